@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.20)
+project(rdfl VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default, for tests too: Jet code is 10-50x slower unoptimised.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(RDFL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RDFL_BUILD_TESTS "Build the unit tests" ON)
+option(RDFL_BUILD_BENCHMARKS "Build the Google Benchmark kernels (if found)" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
+if(RDFL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
+include(cmake/SuiteSparse.cmake)
+
+# ceres/jet.h is header-only and needs only Eigen; find_package(Ceres) would link
+# libceres with glog/gflags and define global SuiteSparse targets, so we only locate the header.
+find_path(CERES_JET_INCLUDE_DIR ceres/jet.h REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(autodiff)
+add_subdirectory(solvers)
+add_subdirectory(domains)
+add_subdirectory(experiments)
+
+if(RDFL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()

@@ -1,0 +1,49 @@
+#pragma once
+// The implicit θ-gradient of the soft-Bellman fixed point (math.md, "The implicit
+// gradient"), in the form Drake's SAP solver uses: the fixed point is solved in double,
+// the Bellman operator is evaluated with θ as Jets while Q* is held constant, and the
+// double factorisation of the Jacobian is reused.
+//
+//   B = ∂𝒯_θ/∂θ |_{Q*} = γ (∂P_θ/∂θ) V*                      ((n·m) × p)
+//   dQ*/dθ = M⁻¹ B          forward mode, M = I − γ P Π
+//   Mᵀ y = ∂L/∂Q*,  ∇θ L = Bᵀ y                              adjoint mode, one solve
+//
+// All solves with M go through the n × n factorisation of A = I − γ Π P (see
+// solvers/state_system.h). The adjoint contraction Bᵀ y = γ Σ_e z_e ∂P_e/∂θ with
+// z_e = y[row e]·V*[col e] is linear in z, so RDF accumulates z over every preference
+// and pays for the Jet passes through P_θ once, not once per w.
+#include <Eigen/Core>
+#include <vector>
+
+#include "autodiff/seeding.h"
+#include "core/model_class.h"
+#include "core/transitions.h"
+#include "solvers/sparse_lu.h"
+
+namespace rdfl {
+
+// B = γ (∂P_θ/∂θ) V, dense (n·m) × p.
+Eigen::MatrixXd BellmanParameterJacobian(const ModelClass& model, const SeedPlan& plan,
+                                         const Eigen::VectorXd& theta, const Eigen::VectorXd& V, double gamma);
+
+// dQ*/dθ = M⁻¹ B = B + γ P A⁻¹ (Π B), with `A_lu` the factorisation of A = I − γ Π P.
+Eigen::MatrixXd ImplicitQJacobian(const TransitionsD& P, const Eigen::VectorXd& pi, int num_actions, double gamma,
+                                  const SparseLu& A_lu, const Eigen::MatrixXd& B);
+
+// y = M⁻ᵀ g = g + γ Πᵀ A⁻ᵀ (Pᵀ g).
+Eigen::VectorXd AdjointSolve(const TransitionsD& P, const Eigen::VectorXd& pi, int num_actions, double gamma,
+                             const SparseLu& A_lu, const Eigen::VectorXd& g);
+
+// z_e += weight · y[row e] · V[col e] over the pattern's entries.
+void AccumulateAdjointOuter(const SparsityPattern& pattern, const Eigen::VectorXd& y, const Eigen::VectorXd& V,
+                            double weight, std::vector<double>* z);
+
+// Σ_e z_e ∂P_θ,e/∂θ (length p), by the plan's Jet passes through the model.
+Eigen::VectorXd ContractTransitionDerivative(const ModelClass& model, const SeedPlan& plan,
+                                             const Eigen::VectorXd& theta, const std::vector<double>& z);
+
+// ‖M X − B‖∞ / max(1, ‖B‖∞), the identity check M·dQ/dθ = B (M applied as I − γ P Π).
+double ImplicitIdentityResidual(const TransitionsD& P, const Eigen::VectorXd& pi, int num_actions, double gamma,
+                                const Eigen::MatrixXd& X, const Eigen::MatrixXd& B);
+
+}  // namespace rdfl

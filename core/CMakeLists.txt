@@ -1,0 +1,7 @@
+add_library(rdfl_core
+  adam.cc domain.cc model_class.cc parse.cc preference.cc problem.cc pw_spec.cc registry.cc
+  soft_bellman.cc transitions.cc)
+target_include_directories(rdfl_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/rdfl>)
+target_include_directories(rdfl_core SYSTEM PUBLIC $<BUILD_INTERFACE:${CERES_JET_INCLUDE_DIR}>)
+target_link_libraries(rdfl_core PUBLIC Eigen3::Eigen)

@@ -1,0 +1,55 @@
+#pragma once
+// A domain: the true environment, the reward bases, and the misspecified model class
+// that rdfl learns. Everything a method needs to train and to be evaluated.
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/model_class.h"
+#include "core/preference.h"
+#include "core/problem.h"
+#include "core/transitions.h"
+
+namespace rdfl {
+
+// Settings a domain suggests for its experiments (overridable from the CLI).
+struct DomainDefaults {
+  std::string w_train = "1";
+  std::string pw = "uniform:0.5:1";
+  int pw_points = 11;
+  double lambda = 1.0;
+  double learning_rate = 0.05;  // Adam step, in units of θ
+  int iterations = 100;
+  int restarts = 4;
+};
+
+// What the deployed policy does at a state: the planner's Q (n*m, row s*m+a) decides.
+enum class PolicyKind { kGreedy, kSoft };
+PolicyKind ParsePolicyKind(const std::string& text);  // "greedy" | "soft"
+std::string ToString(PolicyKind kind);
+
+class Domain {
+ public:
+  virtual ~Domain() = default;
+
+  virtual const Problem& problem() const = 0;
+  virtual const ModelClass& model() const = 0;
+  // The true MDP on the model's discretisation: the exact, deterministic P* that the
+  // decision-focused gradient uses (math.md, last paragraph of "The true return").
+  virtual const TransitionsD& true_transitions() const = 0;
+  virtual DomainDefaults defaults() const { return {}; }
+
+  // θ_MLE from transitions sampled in the true environment (paper Eq 2).
+  virtual Eigen::VectorXd FitMle(std::uint64_t seed) const = 0;
+
+  // The return of the policy planned with Q (n*m), deployed in the true environment's
+  // own simulator under preference w, or nullopt when the domain has none; then the
+  // exact evaluation in true_transitions() is the deployed return (experiments/).
+  virtual std::optional<double> SimulatedReturn(const Eigen::VectorXd& Q, const Preference& w,
+                                                PolicyKind kind, double tau) const;
+};
+
+}  // namespace rdfl

@@ -1,0 +1,32 @@
+#pragma once
+// Errors are exceptions with a message a person can act on (never an abort).
+//  - InputError: a flag, spec, file or option is malformed or out of range. The CLI
+//    prints it as one line and exits with status 2.
+//  - NumericalError: the mathematics failed (non-convergence, singular system, NaN);
+//    the message says where it happened and what to try. Exit status 3.
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace rdfl {
+
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class NumericalError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Concatenates streamable arguments into a string: Cat("got ", x, " rows").
+template <class... Args>
+std::string Cat(const Args&... args) {
+  std::ostringstream out;
+  out.precision(17);
+  (out << ... << args);
+  return out.str();
+}
+
+}  // namespace rdfl

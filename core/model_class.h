@@ -1,0 +1,73 @@
+#pragma once
+// A model class θ -> P_θ, written once over the scalar T.
+//
+// A domain author derives from ModelClass, puts RDFL_MODEL_CLASS_SCALARS() in the
+// class body, writes one member template
+//     template <class T> void TransitionsT(const T* theta, T* values) const;
+// in the .cc, and ends the .cc with RDFL_DEFINE_MODEL_CLASS_SCALARS(ClassName). The
+// two virtual overloads (double and Jet) then forward to that one template.
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/scalar.h"
+#include "core/transitions.h"
+
+namespace rdfl {
+
+// Which parameters each row of P_θ depends on, in compressed-row form. Lets the
+// gradient code seed only the rows a parameter touches (row-local seeding).
+struct RowDependence {
+  std::vector<int> row_ptr;  // size rows + 1
+  std::vector<int> param;    // parameters of row i: param[row_ptr[i] .. row_ptr[i+1])
+};
+
+class ModelClass {
+ public:
+  virtual ~ModelClass() = default;
+
+  virtual int num_params() const = 0;
+  virtual std::vector<std::string> param_names() const;  // default: theta0, theta1, ...
+  virtual Eigen::VectorXd lower_bounds() const = 0;
+  virtual Eigen::VectorXd upper_bounds() const = 0;
+  // A θ inside the bounds where the model is smooth (used by gradcheck by default).
+  virtual Eigen::VectorXd default_theta() const = 0;
+
+  // The fixed sparsity pattern of P_θ, (n*m) x n, valid for every θ in the bounds.
+  virtual std::shared_ptr<const SparsityPattern> pattern() const = 0;
+  // nullptr means every row may depend on every parameter (dense seeding).
+  virtual const RowDependence* row_dependence() const { return nullptr; }
+
+  // Fills values[pattern().nnz()] with P_θ. theta has num_params() entries.
+  virtual void Transitions(const double* theta, double* values) const = 0;
+  virtual void Transitions(const Jet* theta, Jet* values) const = 0;
+
+  // Convenience: P_θ as a TransitionsD.
+  TransitionsD Evaluate(const Eigen::VectorXd& theta) const;
+  // Throws InputError if theta has the wrong size, is not finite or is out of bounds.
+  void CheckTheta(const Eigen::VectorXd& theta, const std::string& what) const;
+};
+
+}  // namespace rdfl
+
+// Declares the scalar overloads and the template the author writes.
+#define RDFL_MODEL_CLASS_SCALARS()                                              \
+ public:                                                                        \
+  void Transitions(const double* theta, double* values) const override;         \
+  void Transitions(const ::rdfl::Jet* theta, ::rdfl::Jet* values) const override; \
+                                                                                \
+ private:                                                                       \
+  template <class T>                                                            \
+  void TransitionsT(const T* theta, T* values) const;                           \
+                                                                                \
+ public:
+
+// Defines the overloads in the .cc that holds TransitionsT's body.
+#define RDFL_DEFINE_MODEL_CLASS_SCALARS(Class)                                     \
+  void Class::Transitions(const double* theta, double* values) const {             \
+    TransitionsT<double>(theta, values);                                           \
+  }                                                                                \
+  void Class::Transitions(const ::rdfl::Jet* theta, ::rdfl::Jet* values) const {   \
+    TransitionsT<::rdfl::Jet>(theta, values);                                      \
+  }

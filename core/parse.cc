@@ -1,0 +1,68 @@
+#include "core/parse.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+#include "core/error.h"
+
+namespace rdfl {
+
+std::vector<std::string> Split(const std::string& text, char sep) {
+  std::vector<std::string> parts;
+  std::string::size_type start = 0;
+  while (true) {
+    const auto pos = text.find(sep, start);
+    parts.push_back(text.substr(start, pos == std::string::npos ? std::string::npos : pos - start));
+    if (pos == std::string::npos) break;
+    start = pos + 1;
+  }
+  return parts;
+}
+
+std::string Trim(const std::string& text) {
+  const auto b = text.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  const auto e = text.find_last_not_of(" \t\r\n");
+  return text.substr(b, e - b + 1);
+}
+
+double ParseDouble(const std::string& raw, const std::string& what) {
+  const std::string text = Trim(raw);
+  if (text.empty()) throw InputError(Cat(what, ": expected a number (got an empty value)"));
+  char* end = nullptr;
+  errno = 0;
+  const double x = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(x))
+    throw InputError(Cat(what, ": expected a finite number (got '", raw, "')"));
+  return x;
+}
+
+long long ParseInt(const std::string& raw, const std::string& what) {
+  const std::string text = Trim(raw);
+  char* end = nullptr;
+  errno = 0;
+  const long long x = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE)
+    throw InputError(Cat(what, ": expected an integer (got '", raw, "')"));
+  return x;
+}
+
+std::uint64_t ParseUint64(const std::string& raw, const std::string& what) {
+  const std::string text = Trim(raw);
+  char* end = nullptr;
+  errno = 0;
+  if (text.empty() || text[0] == '-') throw InputError(Cat(what, ": expected a non-negative integer (got '", raw, "')"));
+  const unsigned long long x = std::strtoull(text.c_str(), &end, 10);
+  if (end != text.c_str() + text.size() || errno == ERANGE)
+    throw InputError(Cat(what, ": expected a non-negative integer (got '", raw, "')"));
+  return x;
+}
+
+std::vector<double> ParseDoubleList(const std::string& text, const std::string& what) {
+  std::vector<double> out;
+  for (const auto& part : Split(text, ',')) out.push_back(ParseDouble(part, what));
+  return out;
+}
+
+}  // namespace rdfl

@@ -1,0 +1,17 @@
+#pragma once
+// Strict parsing of command-line and spec values: the whole text must be consumed,
+// and errors name the flag or field (`what`).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace rdfl {
+
+std::vector<std::string> Split(const std::string& text, char sep);
+std::string Trim(const std::string& text);
+double ParseDouble(const std::string& text, const std::string& what);  // finite only
+long long ParseInt(const std::string& text, const std::string& what);
+std::uint64_t ParseUint64(const std::string& text, const std::string& what);
+std::vector<double> ParseDoubleList(const std::string& text, const std::string& what);
+
+}  // namespace rdfl

@@ -1,0 +1,154 @@
+#include "domains/chain/chain_domain.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "core/rng.h"
+#include "domains/common/mle.h"
+
+namespace rdfl {
+
+namespace {
+
+constexpr int kStates = 8;
+constexpr int kActions = 3;
+constexpr int kOffsets = 3;  // landing offsets −1, 0, +1
+constexpr double kContinue = 0.97;
+constexpr int kStateParams = kStates * kOffsets;
+constexpr int kParams = kStateParams + kActions * kOffsets;
+
+int Successor(int s, int k) { return (s + k - 1 + kStates) % kStates; }
+
+// The successors of a row, sorted by state index, and the offset each came from.
+std::vector<std::pair<int, int>> SortedSuccessors(int s) {
+  std::vector<std::pair<int, int>> out;
+  for (int k = 0; k < kOffsets; ++k) out.emplace_back(Successor(s, k), k);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// A fixed pseudo-random number in [−1, 1] for (a, b, c).
+double Hash(int a, int b, int c) {
+  const std::uint64_t h = SplitMix64((static_cast<std::uint64_t>(a) << 40) ^ (static_cast<std::uint64_t>(b) << 20) ^
+                                     static_cast<std::uint64_t>(c));
+  return 2.0 * static_cast<double>(h >> 11) / 9007199254740992.0 - 1.0;
+}
+
+}  // namespace
+
+SlipperyRingModel::SlipperyRingModel() {
+  std::vector<std::vector<int>> rows(kStates * kActions);
+  deps_.row_ptr.assign(1, 0);
+  for (int s = 0; s < kStates; ++s)
+    for (int a = 0; a < kActions; ++a) {
+      for (int k = 0; k < kOffsets; ++k) rows[s * kActions + a].push_back(Successor(s, k));
+      for (int k = 0; k < kOffsets; ++k) deps_.param.push_back(s * kOffsets + k);
+      for (int k = 0; k < kOffsets; ++k) deps_.param.push_back(kStateParams + a * kOffsets + k);
+      deps_.row_ptr.push_back(static_cast<int>(deps_.param.size()));
+    }
+  pattern_ = std::make_shared<SparsityPattern>(SparsityPattern::FromRows(kStates, std::move(rows)));
+}
+
+int SlipperyRingModel::num_params() const { return kParams; }
+
+std::vector<std::string> SlipperyRingModel::param_names() const {
+  std::vector<std::string> names;
+  for (int s = 0; s < kStates; ++s)
+    for (int k = 0; k < kOffsets; ++k) names.push_back(Cat("u[s=", s, ",k=", k - 1, "]"));
+  for (int a = 0; a < kActions; ++a)
+    for (int k = 0; k < kOffsets; ++k) names.push_back(Cat("g[a=", a, ",k=", k - 1, "]"));
+  return names;
+}
+
+Eigen::VectorXd SlipperyRingModel::lower_bounds() const { return Eigen::VectorXd::Constant(kParams, -6.0); }
+Eigen::VectorXd SlipperyRingModel::upper_bounds() const { return Eigen::VectorXd::Constant(kParams, 6.0); }
+
+Eigen::VectorXd SlipperyRingModel::default_theta() const {
+  Eigen::VectorXd theta(kParams);
+  for (int j = 0; j < kParams; ++j) theta[j] = Hash(7, j, 1);
+  for (int a = 0; a < kActions; ++a) theta[kStateParams + a * kOffsets + a] += 1.5;  // intended move likelier
+  return theta;
+}
+
+template <class T>
+void SlipperyRingModel::TransitionsT(const T* theta, T* values) const {
+  using std::exp;
+  for (int s = 0; s < kStates; ++s)
+    for (int a = 0; a < kActions; ++a) {
+      T logits[kOffsets];
+      double shift = -1e300;
+      for (int k = 0; k < kOffsets; ++k) {
+        logits[k] = theta[s * kOffsets + k] + theta[kStateParams + a * kOffsets + k];
+        shift = std::max(shift, ValueOf(logits[k]));
+      }
+      T e[kOffsets], sum(0.0);
+      for (int k = 0; k < kOffsets; ++k) sum += (e[k] = exp(logits[k] - shift));
+      const int row = s * kActions + a, begin = pattern_->row_ptr[row];
+      const auto succ = SortedSuccessors(s);
+      for (int q = 0; q < kOffsets; ++q) values[begin + q] = kContinue * e[succ[q].second] / sum;
+    }
+}
+
+RDFL_DEFINE_MODEL_CLASS_SCALARS(SlipperyRingModel)
+
+SlipperyRingDomain::SlipperyRingDomain() {
+  problem_.num_states = kStates;
+  problem_.num_actions = kActions;
+  problem_.gamma = 0.95;
+  problem_.tau = 0.2;
+  problem_.basis_names = {"r1: goal state 5", "r0: move cost and hazard state 2"};
+  problem_.rewards.resize(kStates * kActions, 2);
+  problem_.start = Eigen::VectorXd::Constant(kStates, 1.0 / kStates);
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (int s = 0; s < kStates; ++s)
+    for (int a = 0; a < kActions; ++a) {
+      const int row = s * kActions + a;
+      problem_.rewards(row, 0) = s == 5 ? 1.0 : 0.0;
+      problem_.rewards(row, 1) = (a == 1 ? 0.0 : -0.3) + (s == 2 ? -0.5 : 0.0);
+      // True offset logits with an (s, a) interaction the model cannot represent.
+      double p[kOffsets], sum = 0.0;
+      for (int k = 0; k < kOffsets; ++k) sum += (p[k] = std::exp(2.0 * (k == a) + 1.5 * Hash(s, a, k)));
+      for (int k = 0; k < kOffsets; ++k) triplets.emplace_back(row, Successor(s, k), kContinue * p[k] / sum);
+    }
+  true_ = TransitionsFromTriplets(kStates * kActions, kStates, triplets);
+}
+
+DomainDefaults SlipperyRingDomain::defaults() const {
+  DomainDefaults d;
+  d.w_train = "0.7";
+  d.pw = "uniform:0.3:1";
+  d.pw_points = 8;
+  d.lambda = 1.0;
+  d.learning_rate = 0.05;
+  d.iterations = 80;
+  d.restarts = 2;
+  return d;
+}
+
+Eigen::VectorXd SlipperyRingDomain::FitMle(std::uint64_t seed) const {
+  // Sample transitions uniformly over (s, a) in the true MDP; count landings per entry.
+  Rng rng(DeriveSeed(seed, 0x51));
+  const auto& pat = *model_.pattern();
+  std::vector<double> counts(pat.nnz(), 0.0);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 4000; ++i) {
+    const int row = static_cast<int>(u(rng) * kStates * kActions) % (kStates * kActions);
+    double x = u(rng);
+    for (int e = true_.pattern->row_ptr[row]; e < true_.pattern->row_ptr[row + 1]; ++e) {
+      x -= true_.values[e];
+      if (x < 0) {
+        const int next = true_.pattern->col[e];
+        for (int f = pat.row_ptr[row]; f < pat.row_ptr[row + 1]; ++f)
+          if (pat.col[f] == next) counts[f] += 1.0;
+        break;
+      }
+    }
+  }
+  AdamOptions adam;
+  adam.iterations = 300;
+  adam.learning_rate = 0.05;
+  return FitCountsMle(model_, counts, adam);
+}
+
+}  // namespace rdfl

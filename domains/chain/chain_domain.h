@@ -1,0 +1,52 @@
+#pragma once
+// "slippery-ring": a small stochastic test domain whose gradients are non-trivial in
+// every parameter, used by the test suite to exercise dense and row-local seeding,
+// γ < 1 and sub-stochastic rows.
+//
+// n = 8 states on a ring, actions {left, stay, right}; each step the agent lands at
+// offset −1, 0 or +1 with probabilities that depend on (s, a) jointly, and the episode
+// continues with probability 0.97 (the rest terminates). γ = 0.95, d0 uniform.
+// Reward bases: r1 = 1 in the goal state 5; r0 = −0.3 per move (actions left/right)
+// − 0.5 in the hazard state 2.
+// Model class: offset logits u(s, k) + g(a, k) (24 per-state + 9 per-action
+// parameters), which cannot express the true (s, a) interaction. Each row depends on
+// 3 + 9 = 12 parameters, so row-local seeding needs 2 Jet passes instead of 5.
+#include <memory>
+
+#include "core/domain.h"
+
+namespace rdfl {
+
+class SlipperyRingModel final : public ModelClass {
+  RDFL_MODEL_CLASS_SCALARS()
+ public:
+  SlipperyRingModel();
+  int num_params() const override;
+  std::vector<std::string> param_names() const override;
+  Eigen::VectorXd lower_bounds() const override;
+  Eigen::VectorXd upper_bounds() const override;
+  Eigen::VectorXd default_theta() const override;
+  std::shared_ptr<const SparsityPattern> pattern() const override { return pattern_; }
+  const RowDependence* row_dependence() const override { return &deps_; }
+
+ private:
+  std::shared_ptr<const SparsityPattern> pattern_;
+  RowDependence deps_;
+};
+
+class SlipperyRingDomain final : public Domain {
+ public:
+  SlipperyRingDomain();
+  const Problem& problem() const override { return problem_; }
+  const ModelClass& model() const override { return model_; }
+  const TransitionsD& true_transitions() const override { return true_; }
+  DomainDefaults defaults() const override;
+  Eigen::VectorXd FitMle(std::uint64_t seed) const override;
+
+ private:
+  Problem problem_;
+  SlipperyRingModel model_;
+  TransitionsD true_;
+};
+
+}  // namespace rdfl

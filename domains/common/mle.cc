@@ -1,0 +1,35 @@
+#include "domains/common/mle.h"
+
+#include <cmath>
+
+#include "autodiff/implicit_gradient.h"
+#include "autodiff/seeding.h"
+#include "core/error.h"
+
+namespace rdfl {
+
+Eigen::VectorXd FitCountsMle(const ModelClass& model, const std::vector<double>& counts, const AdamOptions& options) {
+  const SeedPlan plan(model);
+  const auto pattern = model.pattern();
+  if (static_cast<int>(counts.size()) != pattern->nnz())
+    throw InputError(Cat("MLE: ", counts.size(), " counts for a pattern of ", pattern->nnz(), " entries"));
+  double total = 0.0;
+  for (double c : counts) total += c;
+  if (!(total > 0.0)) throw InputError("MLE: no transitions were sampled");
+  auto objective = [&](const Eigen::VectorXd& theta) {
+    const TransitionsD P = model.Evaluate(theta);
+    ValueAndGradient vg;
+    std::vector<double> z(counts.size(), 0.0);
+    for (std::size_t e = 0; e < counts.size(); ++e) {
+      if (counts[e] == 0.0) continue;
+      vg.value += counts[e] * std::log(P.values[e]) / total;
+      z[e] = counts[e] / (P.values[e] * total);
+    }
+    vg.gradient = ContractTransitionDerivative(model, plan, theta, z);
+    return vg;
+  };
+  return MaximizeAdam(objective, model.default_theta(), model.lower_bounds(), model.upper_bounds(), options,
+                      "MLE fit").theta;
+}
+
+}  // namespace rdfl

@@ -1,0 +1,18 @@
+#pragma once
+// Maximum likelihood (paper Eq 2) for a tabular-support model class from transition
+// counts: maximise Σ_e n_e log P_θ,e by projected Adam, with the gradient
+// Σ_e (n_e / P_θ,e) ∂P_θ,e/∂θ from the same Jet contraction the decision-focused
+// gradient uses.
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "core/adam.h"
+#include "core/model_class.h"
+
+namespace rdfl {
+
+// counts[e]: number of sampled transitions that landed on pattern entry e.
+Eigen::VectorXd FitCountsMle(const ModelClass& model, const std::vector<double>& counts, const AdamOptions& options);
+
+}  // namespace rdfl

@@ -1,0 +1,143 @@
+#include "domains/toy/toy_domain.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/rng.h"
+
+namespace rdfl {
+
+double ToySquareWave(double s1) { return std::fmod(s1, 5.0) < 2.5 ? 5.0 : -1.0; }
+double ToyQuadratic(double s2) { return s2 <= 13.0 ? 200.0 * (s2 / 13.0) * (s2 / 13.0) - 1.0 : -201.0; }
+
+namespace {
+
+constexpr int kActions = 2;
+
+Grid MakeGrid(const ToyOptions& o) {
+  const int nodes = static_cast<int>(std::floor(o.box / o.spacing + 1e-9)) + 1;  // nodes ≤ box
+  return Grid({Axis{0.0, o.spacing, nodes}, Axis{0.0, o.spacing, nodes}});
+}
+
+}  // namespace
+
+ToyModel::ToyModel(const Grid& grid, const ToyOptions& options) : grid_(grid), options_(options) {
+  // Every node that s + c·a can touch for c in [c_lower, c_upper].
+  std::vector<std::vector<int>> rows(grid.num_nodes() * kActions);
+  for (int s = 0; s < grid.num_nodes(); ++s)
+    for (int a = 0; a < kActions; ++a) {
+      const auto x = grid.Coordinates(s);
+      const Axis& ax = grid.axis(a);
+      const int k_lo = static_cast<int>(std::floor((x[a] + options.c_lower) / ax.step));
+      const int k_hi = static_cast<int>(std::floor((x[a] + options.c_upper) / ax.step)) + 1;
+      auto k = grid.Unravel(s);
+      for (int kk = k_lo; kk <= std::min(k_hi, ax.nodes - 1); ++kk) {
+        k[a] = kk;
+        rows[s * kActions + a].push_back(grid.Index(k));
+      }
+    }
+  pattern_ = std::make_shared<SparsityPattern>(SparsityPattern::FromRows(grid.num_nodes(), std::move(rows)));
+}
+
+template <class T>
+void ToyModel::FillRow(int row, const T& step, T* values) const {
+  const int s = row / kActions, a = row % kActions;
+  const auto x = grid_.Coordinates(s);
+  T next[2] = {T(x[0]), T(x[1])};
+  next[a] += step;
+  const int begin = pattern_->row_ptr[row], end = pattern_->row_ptr[row + 1];
+  grid_.Interpolate(next, Grid::Outside::kDrop, [&](int node, const T& weight) {
+    const auto it = std::lower_bound(pattern_->col.begin() + begin, pattern_->col.begin() + end, node);
+    if (it == pattern_->col.begin() + end || *it != node)
+      throw NumericalError(Cat("toy model: successor node ", node, " of row ", row, " is outside the pattern"));
+    values[it - pattern_->col.begin()] += weight;
+  });
+}
+
+template <class T>
+void ToyModel::TransitionsT(const T* theta, T* values) const {
+  std::fill(values, values + pattern_->nnz(), T(0.0));
+  for (int row = 0; row < pattern_->rows; ++row) FillRow(row, theta[0], values);
+}
+
+RDFL_DEFINE_MODEL_CLASS_SCALARS(ToyModel)
+
+ToyDomain::ToyDomain(ToyOptions options) : options_(options), grid_(MakeGrid(options)) {
+  const int n = grid_.num_nodes();
+  problem_.num_states = n;
+  problem_.num_actions = kActions;
+  problem_.gamma = 1.0;
+  problem_.tau = 0.5;
+  problem_.basis_names = {"r1: square wave in s1", "r0: quadratic in s2"};
+  problem_.rewards.resize(n * kActions, 2);
+  problem_.start = Eigen::VectorXd::Zero(n);
+  problem_.start[grid_.Index({0, 0})] = 1.0;
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (int s = 0; s < n; ++s) {
+    const auto x = grid_.Coordinates(s);
+    for (int a = 0; a < kActions; ++a) {
+      const int row = s * kActions + a;
+      const bool stays = x[a] + options_.theta_true[a] <= options_.box;
+      problem_.rewards(row, 0) = stays ? ToySquareWave(x[0]) : 0.0;
+      problem_.rewards(row, 1) = stays ? ToyQuadratic(x[1]) : 0.0;
+      if (!stays) continue;
+      double next[2] = {x[0], x[1]};
+      next[a] += options_.theta_true[a];
+      grid_.Interpolate(next, Grid::Outside::kDrop,
+                        [&](int node, double weight) { triplets.emplace_back(row, node, weight); });
+    }
+  }
+  true_ = TransitionsFromTriplets(n * kActions, n, triplets);
+  model_ = std::make_unique<ToyModel>(grid_, options_);
+}
+
+DomainDefaults ToyDomain::defaults() const {
+  DomainDefaults d;
+  d.w_train = "1";
+  d.pw = "uniform:0.5:1";
+  d.pw_points = 11;
+  d.lambda = 1.0;
+  d.learning_rate = 0.1;
+  d.iterations = 60;
+  d.restarts = 8;
+  return d;
+}
+
+Eigen::VectorXd ToyDomain::FitMle(std::uint64_t seed) const {
+  // Least squares for s' = s + c·a (Gaussian noise): c = mean displacement along a.
+  Rng rng(DeriveSeed(seed, 0x70c));
+  std::uniform_real_distribution<double> pos(0.0, options_.box);
+  std::bernoulli_distribution coin(0.5);
+  double sum = 0.0;
+  for (int i = 0; i < options_.mle_samples; ++i) {
+    const double s[2] = {pos(rng), pos(rng)};
+    const int a = coin(rng) ? 1 : 0;
+    const double displacement = (s[a] + options_.theta_true[a]) - s[a];
+    sum += displacement;
+  }
+  const double c = sum / options_.mle_samples;
+  return Eigen::VectorXd::Constant(1, std::clamp(c, options_.c_lower, options_.c_upper));
+}
+
+std::optional<double> ToyDomain::SimulatedReturn(const Eigen::VectorXd& Q, const Preference& w, PolicyKind kind,
+                                                 double) const {
+  if (kind != PolicyKind::kGreedy) return std::nullopt;  // the soft policy: exact evaluation on the grid
+  double s[2] = {0.0, 0.0}, J = 0.0;
+  for (int step = 0; step < 100000; ++step) {
+    // Q at the continuous state by multilinear interpolation of the planner's grid Q.
+    double q[kActions] = {0.0, 0.0};
+    grid_.Interpolate(s, Grid::Outside::kClamp, [&](int node, double weight) {
+      for (int a = 0; a < kActions; ++a) q[a] += weight * Q[node * kActions + a];
+    });
+    const int a = q[1] > q[0] ? 1 : 0;
+    double next[2] = {s[0], s[1]};
+    next[a] += options_.theta_true[a];
+    if (next[0] > options_.box || next[1] > options_.box) return J;
+    J += w[0] * ToySquareWave(s[0]) + w[1] * ToyQuadratic(s[1]);
+    s[0] = next[0];
+    s[1] = next[1];
+  }
+  throw NumericalError("toy simulator: an episode exceeded 100000 steps");
+}
+
+}  // namespace rdfl

@@ -1,0 +1,11 @@
+add_library(rdfl_experiments evaluation.cc gradcheck.cc json_io.cc methods.cc objective.cc)
+target_link_libraries(rdfl_experiments PUBLIC rdfl_core rdfl_solvers rdfl_autodiff rdfl_domains
+  nlohmann_json::nlohmann_json Threads::Threads)
+
+add_library(rdfl_cli cli/common.cc cli/train_settings.cc cli/cmd_train.cc cli/cmd_evaluate.cc
+  cli/cmd_gradcheck.cc cli/cmd_compare.cc)
+target_link_libraries(rdfl_cli PUBLIC rdfl_experiments Boost::program_options)
+
+add_executable(rdfl cli/main.cc)
+target_link_libraries(rdfl PRIVATE rdfl_cli)
+set_target_properties(rdfl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,39 @@
+#include <iostream>
+
+#include "core/error.h"
+#include "experiments/cli/common.h"
+#include "experiments/cli/train_settings.h"
+#include "experiments/json_io.h"
+
+namespace rdfl::cli {
+
+int RunTrain(const std::vector<std::string>& args) {
+  po::options_description desc("rdfl train: learn θ with one method and report its deployed returns");
+  TrainFlags flags;
+  std::string method, out;
+  desc.add_options()("method", po::value(&method)->required(), "mle | df | rdf | true")(
+      "out", po::value(&out), "write the result as JSON to this file (atomically)")(
+      "json", po::bool_switch(), "print the result as JSON on stdout");
+  flags.Add(desc);
+  po::variables_map vm;
+  if (!Parse("train", "--domain D --method mle|df|rdf|true [options]", desc, args, &vm)) return 0;
+  const Method m = ParseMethod(method);
+  auto domain = flags.solver.MakeDomain();
+  const TrainSettings settings = flags.Resolve(*domain, m);
+  const TrainResult result = Train(*domain, settings);
+  const nlohmann::json j = TrainResultJson(*domain, flags.solver.domain, settings, result);
+  if (!out.empty()) WriteFileAtomic(out, j.dump(2) + "\n");
+  if (vm["json"].as<bool>()) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << flags.solver.domain << " " << ToString(m) << ": "
+              << (result.theta ? FormatTheta(*result.theta, domain->model()) : std::string("true dynamics")) << "\n"
+              << "  J(w_train = " << FormatPreference(settings.w_train) << ") = " << result.J_train << "\n"
+              << "  J(avg over " << settings.pw.spec << ") = " << result.test.J_avg << "\n";
+    if (std::isfinite(result.objective)) std::cout << "  training objective = " << result.objective << "\n";
+    std::cout << "  " << result.seconds << " s\n";
+  }
+  return 0;
+}
+
+}  // namespace rdfl::cli

@@ -1,0 +1,103 @@
+#include "experiments/cli/common.h"
+
+#include <iostream>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/parse.h"
+#include "core/registry.h"
+
+namespace rdfl::cli {
+
+void SolverFlags::Add(po::options_description& desc, bool need_domain) {
+  auto opt = desc.add_options();
+  if (need_domain) opt("domain", po::value(&domain)->required(), "domain name (see `rdfl domains`)");
+  opt("tau", po::value(&tau), "soft-Bellman temperature τ > 0 (default: the domain's)");
+  opt("planner", po::value(&planner)->default_value(planner), "fixed-point solver: newton | value-iteration");
+  opt("lu", po::value(&lu)->default_value(lu), "sparse LU backend: umfpack | klu | eigen");
+  opt("tolerance", po::value(&tolerance)->default_value(tolerance), "relative sup-norm tolerance of fixed points");
+  opt("threads", po::value(&threads)->default_value(threads), "threads over the preference grid");
+}
+
+std::unique_ptr<Domain> SolverFlags::MakeDomain() const { return DomainRegistry::Global().Create(domain); }
+
+PlannerOptions SolverFlags::Planner() const {
+  PlannerOptions o;
+  o.method = ParsePlannerMethod(planner);
+  o.lu = ParseLuBackend(lu);
+  o.tolerance = ParseDouble(tolerance, "--tolerance");
+  o.Validate();
+  return o;
+}
+
+double SolverFlags::Tau() const {
+  if (tau.empty()) return 0.0;
+  const double t = ParseDouble(tau, "--tau");
+  if (!(t > 0.0)) throw InputError(Cat("--tau: must be > 0 (got ", tau, ")"));
+  return t;
+}
+
+ObjectiveOptions SolverFlags::Objective(const std::string& grad_mode) const {
+  ObjectiveOptions o;
+  o.tau = Tau();
+  o.planner = Planner();
+  o.grad_mode = ParseGradMode(grad_mode);
+  o.threads = ParsePositiveInt(threads, "--threads", 1, 1024);
+  o.Validate();
+  return o;
+}
+
+void PwFlags::Add(po::options_description& desc, const char* pw_help) {
+  desc.add_options()("pw", po::value(&pw)->composing(), pw_help)(
+      "pw-points", po::value(&points), "quadrature points per interval of P(w) (default: the domain's)")(
+      "pw-rule", po::value(&rule)->default_value(rule), "quadrature rule: trapezoid | mean (paper Eq 10: 1/|W|)");
+}
+
+PwOptions PwFlags::Resolve(const DomainDefaults& defaults, std::size_t index) const {
+  PwOptions o;
+  o.spec = index < pw.size() ? pw[index] : defaults.pw;
+  o.points = points.empty() ? defaults.pw_points : ParsePositiveInt(points, "--pw-points", 1, 100000);
+  o.rule = ParseQuadratureRule(rule);
+  MakeQuadrature(o);  // validates the spec now, before any work
+  return o;
+}
+
+bool Parse(const std::string& command, const std::string& synopsis, const po::options_description& desc,
+           const std::vector<std::string>& args, po::variables_map* vm) {
+  for (const auto& a : args)
+    if (a == "--help" || a == "-h") {
+      std::cout << "usage: rdfl " << command << " " << synopsis << "\n\n" << desc << "\n";
+      return false;
+    }
+  try {
+    po::store(po::command_line_parser(args).options(desc).run(), *vm);
+    po::notify(*vm);
+  } catch (const po::error& e) {
+    throw InputError(Cat(e.what(), " (see `rdfl ", command, " --help`)"));
+  }
+  return true;
+}
+
+Eigen::VectorXd ParseTheta(const std::string& text, const ModelClass& model) {
+  const std::vector<double> values = ParseDoubleList(text, "--theta");
+  Eigen::VectorXd theta = Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+  model.CheckTheta(theta, "--theta");
+  return theta;
+}
+
+std::string FormatTheta(const Eigen::VectorXd& theta, const ModelClass& model, int max_items) {
+  const auto names = model.param_names();
+  std::ostringstream out;
+  out.precision(4);
+  for (int j = 0; j < std::min<int>(theta.size(), max_items); ++j) out << (j ? " " : "") << names[j] << "=" << theta[j];
+  if (theta.size() > max_items) out << " … (" << theta.size() << " parameters)";
+  return out.str();
+}
+
+int ParsePositiveInt(const std::string& text, const std::string& flag, int lo, int hi) {
+  const long long v = ParseInt(text, flag);
+  if (v < lo || v > hi) throw InputError(Cat(flag, ": must be in [", lo, ", ", hi, "] (got ", text, ")"));
+  return static_cast<int>(v);
+}
+
+}  // namespace rdfl::cli

@@ -1,0 +1,51 @@
+#pragma once
+// Flag families shared by the rdfl commands. Every value is taken as text and parsed by
+// rdfl's strict parsers, so a bad value is one line naming the flag and what it accepts.
+#include <boost/program_options.hpp>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/domain.h"
+#include "core/pw_spec.h"
+#include "experiments/evaluation.h"
+#include "experiments/objective.h"
+
+namespace rdfl::cli {
+
+namespace po = boost::program_options;
+
+// --domain, --tau, --planner, --lu, --tolerance, --threads
+struct SolverFlags {
+  std::string domain, tau, planner = "newton", lu = "umfpack", tolerance = "1e-12", threads = "1";
+  void Add(po::options_description& desc, bool need_domain = true);
+  std::unique_ptr<Domain> MakeDomain() const;
+  PlannerOptions Planner() const;
+  ObjectiveOptions Objective(const std::string& grad_mode) const;
+  double Tau() const;  // 0 = domain default
+};
+
+// --pw, --pw-points, --pw-rule
+struct PwFlags {
+  std::vector<std::string> pw;
+  std::string points, rule = "trapezoid";
+  void Add(po::options_description& desc, const char* pw_help);
+  PwOptions Resolve(const DomainDefaults& defaults, std::size_t index = 0) const;
+};
+
+// Parses args (after the command name). Returns false if --help was printed.
+bool Parse(const std::string& command, const std::string& synopsis, const po::options_description& desc,
+           const std::vector<std::string>& args, po::variables_map* vm);
+
+Eigen::VectorXd ParseTheta(const std::string& text, const ModelClass& model);
+std::string FormatTheta(const Eigen::VectorXd& theta, const ModelClass& model, int max_items = 8);
+int ParsePositiveInt(const std::string& text, const std::string& flag, int lo, int hi);
+
+int RunDomains(const std::vector<std::string>& args);
+int RunTrain(const std::vector<std::string>& args);
+int RunEvaluate(const std::vector<std::string>& args);
+int RunGradcheck(const std::vector<std::string>& args);
+int RunCompare(const std::vector<std::string>& args);
+
+}  // namespace rdfl::cli

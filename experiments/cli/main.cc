@@ -1,0 +1,56 @@
+// The rdfl command-line tool. Exit status: 0 success, 1 a check failed (gradcheck),
+// 2 bad input (one line on stderr naming the flag), 3 numerical failure (where and why).
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "domains/builtin.h"
+#include "experiments/cli/common.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: rdfl COMMAND [options]   (rdfl COMMAND --help for its options)\n\n"
+    "commands:\n"
+    "  domains     list the registered domains\n"
+    "  train       learn θ with mle | df | rdf | true and report deployed returns\n"
+    "  evaluate    true-environment return of the policy planned with a model\n"
+    "  gradcheck   check the implicit θ-gradient every way\n"
+    "  compare     train every method and print the comparison table (the main job)\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace rdfl;
+  const std::map<std::string, int (*)(const std::vector<std::string>&)> commands = {
+      {"domains", cli::RunDomains},     {"train", cli::RunTrain},     {"evaluate", cli::RunEvaluate},
+      {"gradcheck", cli::RunGradcheck}, {"compare", cli::RunCompare},
+  };
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
+    std::cout << kUsage;
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string command = argv[1];
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  try {
+    RegisterBuiltinDomains();
+    const auto it = commands.find(command);
+    if (it == commands.end()) {
+      std::string known;
+      for (const auto& [name, fn] : commands) known += (known.empty() ? "" : ", ") + name;
+      throw InputError(Cat("unknown command '", command, "' (accepted: ", known, ")"));
+    }
+    return it->second(args);
+  } catch (const InputError& e) {
+    std::cerr << "rdfl " << command << ": error: " << e.what() << "\n";
+    return 2;
+  } catch (const NumericalError& e) {
+    std::cerr << "rdfl " << command << ": numerical failure: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "rdfl " << command << ": internal error: " << e.what() << "\n";
+    return 4;
+  }
+}

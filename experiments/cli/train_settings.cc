@@ -1,0 +1,81 @@
+#include "experiments/cli/train_settings.h"
+
+#include "core/error.h"
+#include "core/parse.h"
+#include "experiments/json_io.h"
+
+namespace rdfl::cli {
+
+void TrainFlags::Add(po::options_description& desc) {
+  solver.Add(desc);
+  pw.Add(desc, "P(w) of the test-time preferences (default: the domain's); grammar in docs/cli.md");
+  desc.add_options()("w-train", po::value(&w_train), "training preference w (default: the domain's)")(
+      "lambda", po::value(&lambda), "RDF weight λ ≥ 0 of the training return (paper Eq 7)")(
+      "seed", po::value(&seed)->default_value(seed), "root seed (restarts, MLE samples)")(
+      "restarts", po::value(&restarts), "optimiser restarts (default: the domain's)")(
+      "iterations", po::value(&iterations), "Adam iterations per restart (default: the domain's)")(
+      "learning-rate", po::value(&learning_rate), "Adam step size in θ units (default: the domain's)")(
+      "grad-mode", po::value(&grad_mode)->default_value(grad_mode), "gradient: ift | unroll | fd")(
+      "policy", po::value(&policy)->default_value(policy), "deployed policy for reported returns: greedy | soft");
+}
+
+TrainSettings TrainFlags::Resolve(const Domain& domain, Method method) const {
+  const DomainDefaults d = domain.defaults();
+  const int K = domain.problem().num_bases();
+  TrainSettings s;
+  s.method = method;
+  s.w_train = ParsePreference(w_train.empty() ? d.w_train : w_train, K, "--w-train");
+  s.pw = pw.Resolve(d);
+  s.lambda = lambda.empty() ? d.lambda : ParseDouble(lambda, "--lambda");
+  if (s.lambda < 0.0) throw InputError(Cat("--lambda: must be >= 0 (got ", lambda, ")"));
+  s.seed = ParseUint64(seed, "--seed");
+  s.restarts = restarts.empty() ? d.restarts : ParsePositiveInt(restarts, "--restarts", 1, 10000);
+  s.adam.iterations = iterations.empty() ? d.iterations : ParsePositiveInt(iterations, "--iterations", 0, 1000000);
+  s.adam.learning_rate = learning_rate.empty() ? d.learning_rate : ParseDouble(learning_rate, "--learning-rate");
+  if (!(s.adam.learning_rate > 0.0)) throw InputError(Cat("--learning-rate: must be > 0 (got ", learning_rate, ")"));
+  s.objective = solver.Objective(grad_mode);
+  s.evaluation.policy = ParsePolicyKind(policy);
+  s.evaluation.tau = s.objective.tau;
+  s.evaluation.planner = s.objective.planner;
+  s.Validate();
+  return s;
+}
+
+nlohmann::json TrainResultJson(const Domain& domain, const std::string& domain_name, const TrainSettings& s,
+                               const TrainResult& r) {
+  nlohmann::json j;
+  j["domain"] = domain_name;
+  j["method"] = ToString(s.method);
+  j["theta"] = r.theta ? ToJson(*r.theta) : nlohmann::json(nullptr);
+  j["param_names"] = domain.model().param_names();
+  j["objective"] = std::isfinite(r.objective) ? nlohmann::json(r.objective) : nlohmann::json(nullptr);
+  j["J_train"] = r.J_train;
+  j["J_avg"] = r.test.J_avg;
+  j["per_w"] = ToJson(r.test)["per_w"];
+  j["restart_objectives"] = r.restart_objectives;
+  j["history"] = r.history;
+  j["health"] = ToJson(r.health);
+  j["rollbacks"] = r.rollbacks;
+  j["seconds"] = r.seconds;
+  const double tau = s.objective.tau > 0 ? s.objective.tau : domain.problem().tau;
+  j["settings"] = {{"w_train", PreferenceJson(s.w_train)},
+                   {"pw", s.pw.spec},
+                   {"pw_points", s.pw.points},
+                   {"pw_rule", ToString(s.pw.rule)},
+                   {"lambda", s.lambda},
+                   {"seed", s.seed},
+                   {"restarts", s.restarts},
+                   {"iterations", s.adam.iterations},
+                   {"learning_rate", s.adam.learning_rate},
+                   {"grad_mode", ToString(s.objective.grad_mode)},
+                   {"tau", tau},
+                   {"gamma", domain.problem().gamma},
+                   {"planner", ToString(s.objective.planner.method)},
+                   {"lu", ToString(s.objective.planner.lu)},
+                   {"tolerance", s.objective.planner.tolerance},
+                   {"threads", s.objective.threads},
+                   {"policy", ToString(s.evaluation.policy)}};
+  return j;
+}
+
+}  // namespace rdfl::cli

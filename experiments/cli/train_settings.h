@@ -1,0 +1,23 @@
+#pragma once
+// The flags of `rdfl train` (shared with `rdfl compare`), resolved into TrainSettings.
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "experiments/cli/common.h"
+#include "experiments/methods.h"
+
+namespace rdfl::cli {
+
+struct TrainFlags {
+  SolverFlags solver;
+  PwFlags pw;
+  std::string w_train, lambda, seed = "0", restarts, iterations, learning_rate, grad_mode = "ift",
+                       policy = "greedy";
+  void Add(po::options_description& desc);
+  TrainSettings Resolve(const Domain& domain, Method method) const;
+};
+
+nlohmann::json TrainResultJson(const Domain& domain, const std::string& domain_name, const TrainSettings& settings,
+                               const TrainResult& result);
+
+}  // namespace rdfl::cli

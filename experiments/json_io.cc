@@ -1,0 +1,65 @@
+#include "experiments/json_io.h"
+
+#include <cstdio>
+#include <fstream>
+#include <unistd.h>
+
+#include "core/error.h"
+
+namespace rdfl {
+
+nlohmann::json ToJson(const Eigen::VectorXd& x) { return std::vector<double>(x.data(), x.data() + x.size()); }
+
+nlohmann::json PreferenceJson(const Preference& w) {
+  if (w.size() == 2) return w[0];
+  return ToJson(w);
+}
+
+nlohmann::json ToJson(const GradientHealth& h) {
+  return {{"max_planner_iterations", h.max_planner_iterations},
+          {"max_planner_residual", h.max_planner_residual},
+          {"min_rcond", h.min_rcond},
+          {"max_adjoint_residual", h.max_adjoint_residual},
+          {"jet_passes", h.jet_passes}};
+}
+
+nlohmann::json ToJson(const DeployedEvaluation& e) {
+  nlohmann::json per_w = nlohmann::json::array();
+  for (const auto& r : e.per_w) per_w.push_back({{"w", PreferenceJson(r.w)}, {"J", r.J}});
+  return {{"per_w", per_w}, {"J_avg", e.J_avg}};
+}
+
+nlohmann::json ToJson(const GradientCheckReport& r) {
+  return {{"ok", r.ok},
+          {"theta", ToJson(r.theta)},
+          {"value", r.value},
+          {"max_rel_error", r.rel_error_fd},
+          {"max_rel_error_unrolled", r.rel_error_unrolled},
+          {"identity_residual", r.identity_residual},
+          {"gradient_ift", ToJson(r.ift)},
+          {"gradient_unrolled", ToJson(r.unrolled)},
+          {"gradient_fd", ToJson(r.fd)},
+          {"taylor", {{"passed", r.taylor.passed},
+                      {"verdict", r.taylor.verdict},
+                      {"steps", r.taylor.steps},
+                      {"remainders", r.taylor.remainders}}},
+          {"health", ToJson(r.health)},
+          {"failures", r.log}};
+}
+
+void WriteFileAtomic(const std::string& path, const std::string& contents) {
+  const std::string tmp = Cat(path, ".tmp.", ::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(Cat("--out: cannot write '", path, "' (is the folder there and writable?)"));
+    out << contents;
+    out.flush();
+    if (!out) throw InputError(Cat("--out: writing '", tmp, "' failed"));
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw InputError(Cat("--out: cannot rename '", tmp, "' to '", path, "'"));
+  }
+}
+
+}  // namespace rdfl

@@ -1,0 +1,49 @@
+#pragma once
+// The four methods compared in the paper: MLE, DF, RDF and True (plan with the true
+// dynamics), trained and then evaluated by their deployed returns.
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/adam.h"
+#include "core/domain.h"
+#include "core/pw_spec.h"
+#include "experiments/evaluation.h"
+#include "experiments/objective.h"
+
+namespace rdfl {
+
+enum class Method { kMle, kDf, kRdf, kTrue };
+Method ParseMethod(const std::string& text);  // "mle" | "df" | "rdf" | "true"
+std::string ToString(Method method);
+
+struct TrainSettings {
+  Method method = Method::kRdf;
+  Preference w_train;
+  PwOptions pw;
+  double lambda = 1.0;
+  std::uint64_t seed = 0;
+  int restarts = 4;  // restart 0 starts at the model's default θ, the others uniformly in the bounds
+  AdamOptions adam;
+  ObjectiveOptions objective;
+  EvaluationOptions evaluation;
+  void Validate() const;
+};
+
+struct TrainResult {
+  std::optional<Eigen::VectorXd> theta;  // none for True
+  double objective = 0.0;                // the training objective at theta (soft policy), NaN for MLE/True
+  double J_train = 0.0;                  // deployed return at w_train
+  DeployedEvaluation test;               // deployed returns over P(w)'s quadrature, J_avg
+  std::vector<double> restart_objectives;
+  std::vector<double> history;  // objective per Adam iteration of the best restart
+  GradientHealth health;        // of the final gradient evaluation
+  int rollbacks = 0;
+  double seconds = 0.0;
+};
+
+TrainResult Train(const Domain& domain, const TrainSettings& settings);
+
+}  // namespace rdfl

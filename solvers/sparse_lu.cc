@@ -1,0 +1,226 @@
+#include "solvers/sparse_lu.h"
+
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+#include <algorithm>
+#include <cmath>
+
+extern "C" {
+#include <klu.h>
+#include <umfpack.h>
+}
+
+#include "core/error.h"
+
+namespace rdfl {
+
+LuBackend ParseLuBackend(const std::string& text) {
+  if (text == "umfpack") return LuBackend::kUmfpack;
+  if (text == "klu") return LuBackend::kKlu;
+  if (text == "eigen") return LuBackend::kEigen;
+  throw InputError(Cat("--lu: unknown backend '", text, "' (accepted: umfpack, klu, eigen)"));
+}
+
+std::string ToString(LuBackend backend) {
+  switch (backend) {
+    case LuBackend::kUmfpack: return "umfpack";
+    case LuBackend::kKlu: return "klu";
+    case LuBackend::kEigen: return "eigen";
+  }
+  return "?";
+}
+
+bool SparseLu::SamePattern(const CsrMatrix& A) const {
+  return A.row_ptr == pattern_row_ptr_ && A.col == pattern_col_;
+}
+
+void SparseLu::RememberPattern(const CsrMatrix& A) {
+  pattern_row_ptr_ = A.row_ptr;
+  pattern_col_ = A.col;
+}
+
+void SparseLu::CheckRcond(double rcond, const std::string& where) {
+  stats_.rcond = rcond;
+  if (!(rcond >= 1e-14))
+    throw NumericalError(Cat(where, ": the linear system is singular or ill-conditioned (reciprocal condition ",
+                             rcond, "); with gamma = 1 this means termination is not certain under the "
+                             "policy: use gamma < 1 or a finite horizon"));
+}
+
+void SparseLu::Solve(const std::vector<double>& b, std::vector<double>* x, bool transpose) const {
+  const CsrMatrix& A = matrix_copy_;
+  if (static_cast<int>(b.size()) != A.n) throw NumericalError(Cat(where_, ": right-hand side has the wrong size"));
+  x->assign(A.n, 0.0);
+  SolveImpl(b.data(), x->data(), transpose);
+  ++stats_.solves;
+  // Relative residual ‖op(A) x − b‖∞ / (‖A‖∞ ‖x‖∞ + ‖b‖∞): catches NaN and a bad solve.
+  std::vector<double> r(b);
+  double norm_a = 0.0;
+  for (int i = 0; i < A.n; ++i) {
+    double row_abs = 0.0;
+    for (int e = A.row_ptr[i]; e < A.row_ptr[i + 1]; ++e) {
+      row_abs += std::abs(A.val[e]);
+      if (transpose) r[A.col[e]] -= A.val[e] * (*x)[i];
+      else r[i] -= A.val[e] * (*x)[A.col[e]];
+    }
+    norm_a = std::max(norm_a, row_abs);
+  }
+  double rmax = 0.0, xmax = 0.0, bmax = 0.0;
+  for (int i = 0; i < A.n; ++i) {
+    rmax = std::max(rmax, std::abs(r[i]));
+    xmax = std::max(xmax, std::abs((*x)[i]));
+    bmax = std::max(bmax, std::abs(b[i]));
+  }
+  const double rel = rmax / (norm_a * xmax + bmax + 1e-300);
+  if (!std::isfinite(rel) || rel > 1e-9)
+    throw NumericalError(Cat(where_, ": ", transpose ? "transposed " : "", "solve is inaccurate (relative residual ",
+                             rel, ")"));
+}
+
+namespace {
+
+// The CSR arrays of A are the CSC arrays of Aᵀ: UMFPACK and KLU are given Aᵀ in CSC and
+// asked for the transposed solve to solve with A, and for the plain solve to solve with Aᵀ.
+class UmfpackLu final : public SparseLu {
+ public:
+  UmfpackLu() { umfpack_di_defaults(control_); }
+  ~UmfpackLu() override { Free(); }
+  LuBackend backend() const override { return LuBackend::kUmfpack; }
+
+  void Factorize(const CsrMatrix& A, const std::string& where) override {
+    where_ = where;
+    matrix_copy_ = A;
+    if (!symbolic_ || !SamePattern(A)) {
+      Free();
+      const int status = umfpack_di_symbolic(A.n, A.n, matrix_copy_.row_ptr.data(), matrix_copy_.col.data(),
+                                             matrix_copy_.val.data(), &symbolic_, control_, info_);
+      if (status != UMFPACK_OK) throw NumericalError(Cat(where, ": UMFPACK symbolic analysis failed (status ", status, ")"));
+      RememberPattern(A);
+      ++stats_.symbolic_factorizations;
+    }
+    if (numeric_) umfpack_di_free_numeric(&numeric_);
+    const int status = umfpack_di_numeric(matrix_copy_.row_ptr.data(), matrix_copy_.col.data(),
+                                          matrix_copy_.val.data(), symbolic_, &numeric_, control_, info_);
+    ++stats_.numeric_factorizations;
+    if (status == UMFPACK_WARNING_singular_matrix) CheckRcond(0.0, where);
+    if (status != UMFPACK_OK) throw NumericalError(Cat(where, ": UMFPACK numeric factorisation failed (status ", status, ")"));
+    CheckRcond(info_[UMFPACK_RCOND], where);
+  }
+
+ protected:
+  void SolveImpl(const double* b, double* x, bool transpose) const override {
+    double info[UMFPACK_INFO];
+    const int sys = transpose ? UMFPACK_A : UMFPACK_At;
+    const int status = umfpack_di_solve(sys, matrix_copy_.row_ptr.data(), matrix_copy_.col.data(),
+                                        matrix_copy_.val.data(), x, b, numeric_, control_, info);
+    if (status != UMFPACK_OK) throw NumericalError(Cat(where_, ": UMFPACK solve failed (status ", status, ")"));
+  }
+
+ private:
+  void Free() {
+    if (numeric_) umfpack_di_free_numeric(&numeric_);
+    if (symbolic_) umfpack_di_free_symbolic(&symbolic_);
+    numeric_ = symbolic_ = nullptr;
+  }
+  double control_[UMFPACK_CONTROL];
+  double info_[UMFPACK_INFO];
+  void* symbolic_ = nullptr;
+  void* numeric_ = nullptr;
+};
+
+class KluLu final : public SparseLu {
+ public:
+  KluLu() { klu_defaults(&common_); }
+  ~KluLu() override { Free(); }
+  LuBackend backend() const override { return LuBackend::kKlu; }
+
+  void Factorize(const CsrMatrix& A, const std::string& where) override {
+    where_ = where;
+    matrix_copy_ = A;
+    auto& M = matrix_copy_;
+    if (!symbolic_ || !SamePattern(A)) {
+      Free();
+      symbolic_ = klu_analyze(A.n, M.row_ptr.data(), M.col.data(), &common_);
+      if (!symbolic_) throw NumericalError(Cat(where, ": KLU symbolic analysis failed (status ", common_.status, ")"));
+      RememberPattern(A);
+      ++stats_.symbolic_factorizations;
+    }
+    if (numeric_) klu_free_numeric(&numeric_, &common_);
+    numeric_ = klu_factor(M.row_ptr.data(), M.col.data(), M.val.data(), symbolic_, &common_);
+    ++stats_.numeric_factorizations;
+    if (!numeric_ || common_.status == KLU_SINGULAR) CheckRcond(0.0, where);
+    klu_rcond(symbolic_, numeric_, &common_);
+    CheckRcond(common_.rcond, where);
+  }
+
+ protected:
+  void SolveImpl(const double* b, double* x, bool transpose) const override {
+    std::copy(b, b + matrix_copy_.n, x);
+    auto* common = const_cast<klu_common*>(&common_);
+    const int ok = transpose ? klu_solve(symbolic_, numeric_, matrix_copy_.n, 1, x, common)
+                             : klu_tsolve(symbolic_, numeric_, matrix_copy_.n, 1, x, common);
+    if (!ok) throw NumericalError(Cat(where_, ": KLU solve failed (status ", common_.status, ")"));
+  }
+
+ private:
+  void Free() {
+    if (numeric_) klu_free_numeric(&numeric_, &common_);
+    if (symbolic_) klu_free_symbolic(&symbolic_, &common_);
+    numeric_ = nullptr;
+    symbolic_ = nullptr;
+  }
+  klu_common common_;
+  klu_symbolic* symbolic_ = nullptr;
+  klu_numeric* numeric_ = nullptr;
+};
+
+class EigenLu final : public SparseLu {
+ public:
+  LuBackend backend() const override { return LuBackend::kEigen; }
+
+  void Factorize(const CsrMatrix& A, const std::string& where) override {
+    where_ = where;
+    matrix_copy_ = A;
+    const Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor, int>> view(
+        A.n, A.n, static_cast<int>(A.col.size()), A.row_ptr.data(), A.col.data(), A.val.data());
+    matrix_ = view;  // column-major copy
+    if (!analysed_ || !SamePattern(A)) {
+      lu_.analyzePattern(matrix_);
+      analysed_ = true;
+      RememberPattern(A);
+      ++stats_.symbolic_factorizations;
+    }
+    lu_.factorize(matrix_);
+    ++stats_.numeric_factorizations;
+    if (lu_.info() != Eigen::Success) CheckRcond(0.0, where);
+    // SparseLU has no condition estimate; singularity shows in info() and in the
+    // residual check of every solve.
+    stats_.rcond = -1.0;
+  }
+
+ protected:
+  void SolveImpl(const double* b, double* x, bool transpose) const override {
+    const Eigen::Map<const Eigen::VectorXd> rhs(b, matrix_copy_.n);
+    Eigen::VectorXd sol = transpose ? Eigen::VectorXd(const_cast<Eigen::SparseLU<Eigen::SparseMatrix<double>>&>(lu_).transpose().solve(rhs))
+                                    : Eigen::VectorXd(lu_.solve(rhs));
+    std::copy(sol.data(), sol.data() + sol.size(), x);
+  }
+
+ private:
+  Eigen::SparseMatrix<double> matrix_;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_;
+  bool analysed_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<SparseLu> MakeSparseLu(LuBackend backend) {
+  switch (backend) {
+    case LuBackend::kUmfpack: return std::make_unique<UmfpackLu>();
+    case LuBackend::kKlu: return std::make_unique<KluLu>();
+    case LuBackend::kEigen: return std::make_unique<EigenLu>();
+  }
+  throw InputError("unknown LU backend");
+}
+
+}  // namespace rdfl

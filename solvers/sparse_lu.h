@@ -1,0 +1,61 @@
+#pragma once
+// Sparse LU of square n x n systems given in compressed-row form, with solves in the
+// matrix and in its transpose from one factorisation (the forward and the adjoint solve
+// of the implicit gradient). The symbolic analysis is kept and reused for as long as
+// the sparsity pattern stays the same (Theseus' analyse-once pattern), so repeated
+// factorisations over w, Newton steps and outer iterations pay only the numeric part.
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rdfl {
+
+enum class LuBackend { kUmfpack, kKlu, kEigen };
+LuBackend ParseLuBackend(const std::string& text);  // "umfpack" | "klu" | "eigen"
+std::string ToString(LuBackend backend);
+
+// An n x n matrix in compressed-row form.
+struct CsrMatrix {
+  int n = 0;
+  std::vector<int> row_ptr;
+  std::vector<int> col;
+  std::vector<double> val;
+};
+
+struct LuStats {
+  int symbolic_factorizations = 0;
+  int numeric_factorizations = 0;
+  int solves = 0;
+  double rcond = 0.0;  // the backend's reciprocal condition estimate (-1: not available)
+};
+
+class SparseLu {
+ public:
+  virtual ~SparseLu() = default;
+  // Factorises A. Throws NumericalError naming `where` if A is singular or its
+  // reciprocal condition estimate is below 1e-14.
+  virtual void Factorize(const CsrMatrix& A, const std::string& where) = 0;
+  // x = A⁻¹ b (transpose = false) or x = A⁻ᵀ b (transpose = true).
+  // Checks the relative residual and throws NumericalError if it exceeds 1e-9.
+  void Solve(const std::vector<double>& b, std::vector<double>* x, bool transpose) const;
+  const LuStats& stats() const { return stats_; }
+  virtual LuBackend backend() const = 0;
+
+ protected:
+  virtual void SolveImpl(const double* b, double* x, bool transpose) const = 0;
+  bool SamePattern(const CsrMatrix& A) const;  // compared with the last analysed one
+  void RememberPattern(const CsrMatrix& A);
+  void CheckRcond(double rcond, const std::string& where);
+
+  mutable LuStats stats_;
+  CsrMatrix matrix_copy_;  // the last factorised matrix (solves and residual checks)
+  std::string where_;
+
+ private:
+  std::vector<int> pattern_row_ptr_;
+  std::vector<int> pattern_col_;
+};
+
+std::unique_ptr<SparseLu> MakeSparseLu(LuBackend backend);
+
+}  // namespace rdfl
