@@ -28,37 +28,36 @@ TaylorTest TaylorRemainderTest(const ScalarFunction& f, const Eigen::VectorXd& t
   TaylorTest t;
   const double f0 = f(theta);
   const double slope = grad.dot(direction);
-  // Below this a remainder is round-off in f, not curvature.
-  const double noise = 1e3 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(f0));
+  // Below this a remainder is round-off in f rather than curvature; above it the
+  // remainders are accurate to ~1e-5 relative, so their ratios can be trusted.
+  const double noise = 1e5 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(f0));
   double h = first_step;
   for (int k = 0; k <= halvings; ++k, h *= 0.5) {
     t.steps.push_back(h);
     t.remainders.push_back(std::abs(f(theta + h * direction) - f0 - h * slope));
   }
-  int good_run = 0, best_run = 0, measured = 0;
+  // The asymptotic regime is at the smallest steps: judge the last two ratios whose
+  // remainders are both above the noise floor. A wrong gradient leaves a term linear in
+  // h there (ratio 2), however second-order the larger steps looked.
+  std::vector<double> measured;
   for (std::size_t k = 0; k + 1 < t.remainders.size(); ++k) {
     const double r0 = t.remainders[k], r1 = t.remainders[k + 1];
     t.ratios.push_back(r1 > 0 ? r0 / r1 : std::numeric_limits<double>::infinity());
-    if (r1 <= noise) {
-      good_run = 0;
-      continue;
-    }
-    ++measured;
-    const double ratio = r0 / r1;
-    good_run = (ratio > 3.0 && ratio < 5.0) ? good_run + 1 : 0;
-    best_run = std::max(best_run, good_run);
+    if (r0 > noise && r1 > noise) measured.push_back(r0 / r1);
   }
-  if (measured == 0) {
-    // Every remainder is round-off: the linear model ∇f·d is exact to machine precision.
+  if (measured.empty()) {
     t.passed = true;
-    t.verdict = "remainders at round-off level for every step: f is linear along d and ∇f·d matches it";
-  } else if (best_run >= 2) {
-    t.passed = true;
-    t.verdict = Cat("second order: ", best_run, " consecutive halvings shrank the remainder by 3..5x");
-  } else {
+    t.verdict = "remainders at round-off level for every step: f is linear along d and the gradient matches it";
+  } else if (measured.size() < 2) {
     t.passed = false;
-    t.verdict = "the remainder never shrank as h^2 (ratio ~4) over two consecutive halvings: the gradient is "
-                "wrong, or f is not smooth at this theta";
+    t.verdict = "inconclusive: only one step had a remainder above round-off (choose a larger first step)";
+  } else {
+    const double a = measured[measured.size() - 2], b = measured.back();
+    t.passed = a > 3.0 && a < 5.0 && b > 3.0 && b < 5.0;
+    t.verdict = t.passed ? Cat("second order: the last two halvings above round-off shrank the remainder by ", a,
+                               "x and ", b, "x (expect 4)")
+                         : Cat("the last two halvings above round-off shrank the remainder by ", a, "x and ", b,
+                               "x, not ~4x: the gradient is wrong or f is not smooth at this theta");
   }
   return t;
 }

@@ -9,8 +9,9 @@
 // Reward bases: r1 = 1 in the goal state 5; r0 = −0.3 per move (actions left/right)
 // − 0.5 in the hazard state 2.
 // Model class: offset logits u(s, k) + g(a, k) (24 per-state + 9 per-action
-// parameters), which cannot express the true (s, a) interaction. Each row depends on
-// 3 + 9 = 12 parameters, so row-local seeding needs 2 Jet passes instead of 5.
+// parameters), which cannot express the true (s, a) interaction. Row (s, a) depends on
+// u(s, ·) and g(a, ·) only, 6 parameters, so row-local seeding needs 1 Jet pass where
+// dense seeding needs 5.
 #include <memory>
 
 #include "core/domain.h"

@@ -1,0 +1,80 @@
+// Every registered domain is gradient-checked here without anyone writing a test for
+// it (Crocoddyl's test_actions.cpp pattern): IFT vs finite differences, IFT vs unrolled
+// Jets, M·dQ/dθ = B, and the Taylor-remainder test, for the DF and the RDF objective.
+#include <doctest/doctest.h>
+
+#include "core/registry.h"
+#include "domains/builtin.h"
+#include "experiments/gradcheck.h"
+
+using namespace rdfl;
+
+namespace {
+
+void CheckReport(const GradientCheckReport& r) {
+  for (const auto& line : r.log) MESSAGE(line);
+  CHECK(r.ok);
+  CHECK(r.rel_error_fd <= 1e-6);
+  CHECK(r.rel_error_unrolled <= 1e-8);
+  CHECK(r.identity_residual <= 1e-10);
+  CHECK(r.taylor.passed);
+  CHECK(r.ift.cwiseAbs().maxCoeff() > 0.0);  // a zero gradient would pass FD trivially
+}
+
+std::vector<PreferenceTerm> RdfTermsFor(const Domain& d, int points) {
+  const DomainDefaults defaults = d.defaults();
+  PwOptions pw{defaults.pw, points, QuadratureRule::kTrapezoid};
+  return RdfTerms(MakeQuadrature(pw), ParsePreference(defaults.w_train, d.problem().num_bases(), "w"), 0.5);
+}
+
+}  // namespace
+
+TEST_CASE("every registered domain: DF and RDF gradients agree every way") {
+  RegisterBuiltinDomains();
+  for (const auto& info : DomainRegistry::Global().List()) {
+    auto d = info.factory();
+    const Eigen::VectorXd theta = d->model().default_theta();
+    const Preference w = ParsePreference(d->defaults().w_train, d->problem().num_bases(), "w");
+    ObjectiveOptions options;
+    INFO("domain ", info.name, " (DF)");
+    CheckReport(CheckGradient(*d, DfTerms(w), theta, options));
+    INFO("domain ", info.name, " (RDF)");
+    CheckReport(CheckGradient(*d, RdfTermsFor(*d, 3), theta, options));
+  }
+}
+
+TEST_CASE("the Taylor test rejects a gradient that is slightly wrong") {
+  RegisterBuiltinDomains();
+  for (const auto& info : DomainRegistry::Global().List()) {
+    INFO("domain ", info.name);
+    auto d = info.factory();
+    const Eigen::VectorXd theta = d->model().default_theta();
+    const Preference w = ParsePreference(d->defaults().w_train, d->problem().num_bases(), "w");
+    DecisionObjective objective(*d, DfTerms(w), ObjectiveOptions{});
+    const Eigen::VectorXd g = objective.Evaluate(theta, true).gradient;
+    auto f = [&](const Eigen::VectorXd& x) { return objective.Evaluate(x, false).value; };
+    const Eigen::VectorXd dir = Eigen::VectorXd::Constant(theta.size(), 1.0 / std::sqrt(theta.size()));
+    CHECK(TaylorRemainderTest(f, theta, g, dir, 0.02).passed);
+    // An error of 1% of the gradient's size along the test direction must be caught.
+    const Eigen::VectorXd wrong = g + 0.01 * g.cwiseAbs().maxCoeff() * dir / dir.squaredNorm();
+    const TaylorTest t = TaylorRemainderTest(f, theta, wrong, dir, 0.02);
+    INFO(t.verdict);
+    CHECK_FALSE(t.passed);
+  }
+}
+
+TEST_CASE("gradients are bit-identical whatever the thread count") {
+  RegisterBuiltinDomains();
+  for (const auto& info : DomainRegistry::Global().List()) {
+    INFO("domain ", info.name);
+    auto d = info.factory();
+    const auto terms = RdfTermsFor(*d, 5);
+    ObjectiveOptions one, two;
+    two.threads = 2;
+    DecisionObjective a(*d, terms, one), b(*d, terms, two);
+    const Eigen::VectorXd theta = d->model().default_theta();
+    const ObjectiveValue va = a.Evaluate(theta, true), vb = b.Evaluate(theta, true);
+    CHECK(va.value == vb.value);
+    CHECK(va.gradient == vb.gradient);
+  }
+}

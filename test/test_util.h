@@ -1,0 +1,30 @@
+#pragma once
+// Small helpers shared by the tests.
+#include <string>
+
+#include "core/error.h"
+
+namespace rdfl::test {
+
+// Runs `command` through the shell; returns its exit status and captures stdout and stderr.
+struct CommandResult {
+  int status = -1;
+  std::string out, err;
+};
+CommandResult RunCommand(const std::string& command);
+
+// Runs the rdfl binary with the given argument string.
+CommandResult RunRdfl(const std::string& args);
+
+// The message of the exception `f` throws as type E (fails the test if none).
+template <class E, class F>
+std::string MessageOf(F&& f) {
+  try {
+    f();
+  } catch (const E& e) {
+    return e.what();
+  }
+  return "<no exception thrown>";
+}
+
+}  // namespace rdfl::test
