@@ -12,8 +12,8 @@ PolicyKind ParsePolicyKind(const std::string& text) {
 
 std::string ToString(PolicyKind kind) { return kind == PolicyKind::kGreedy ? "greedy" : "soft"; }
 
-std::optional<double> Domain::SimulatedReturn(const Eigen::VectorXd&, const Preference&,
-                                              PolicyKind, double) const {
+std::optional<double> Domain::SimulatedReturn(const Eigen::VectorXd&, const Preference&, PolicyKind, double,
+                                              bool) const {
   return std::nullopt;
 }
 

@@ -11,6 +11,7 @@
 #include "core/model_class.h"
 #include "core/preference.h"
 #include "core/problem.h"
+#include "core/q_lift.h"
 #include "core/transitions.h"
 
 namespace rdfl {
@@ -40,16 +41,27 @@ class Domain {
   // The true MDP on the model's discretisation: the exact, deterministic P* that the
   // decision-focused gradient uses (math.md, last paragraph of "The true return").
   virtual const TransitionsD& true_transitions() const = 0;
+
+  // The MDP of true_transitions(). By default it is the model's own discretisation
+  // (problem()). A domain may instead give a finer true MDP (its own states, rewards and
+  // start distribution, the same actions and reward bases) together with q_lift().
+  virtual const Problem& true_problem() const { return problem(); }
+  // How the planner's Q on the model's states is read at the true MDP's states:
+  // Q_true(x, a) = Σ_s L(x, s) Q(s, a), L being (n_true × n_model) with rows summing to
+  // one (e.g. multilinear interpolation weights). nullptr means the identity.
+  virtual const QLift* q_lift() const { return nullptr; }
   virtual DomainDefaults defaults() const { return {}; }
 
   // θ_MLE from transitions sampled in the true environment (paper Eq 2).
   virtual Eigen::VectorXd FitMle(std::uint64_t seed) const = 0;
 
-  // The return of the policy planned with Q (n*m), deployed in the true environment's
-  // own simulator under preference w, or nullopt when the domain has none; then the
-  // exact evaluation in true_transitions() is the deployed return (experiments/).
-  virtual std::optional<double> SimulatedReturn(const Eigen::VectorXd& Q, const Preference& w,
-                                                PolicyKind kind, double tau) const;
+  // The return of the policy planned with Q, deployed in the true environment's own
+  // simulator under preference w, or nullopt when the domain has none; then the exact
+  // evaluation in true_transitions() is the deployed return (experiments/). Q lives on
+  // the model's states (n·m), or on the true MDP's states when `planned_on_truth` (the
+  // True method plans in true_problem() itself).
+  virtual std::optional<double> SimulatedReturn(const Eigen::VectorXd& Q, const Preference& w, PolicyKind kind,
+                                                double tau, bool planned_on_truth) const;
 };
 
 }  // namespace rdfl

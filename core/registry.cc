@@ -24,8 +24,30 @@ std::unique_ptr<Domain> DomainRegistry::Create(const std::string& name) const {
   if (it == domains_.end())
     throw InputError(Cat("--domain: unknown domain '", name, "' (known: ", KnownNames(), ")"));
   auto domain = it->second.factory();
-  domain->problem().Validate();
+  ValidateDomain(*domain, name);
   return domain;
+}
+
+void ValidateDomain(const Domain& domain, const std::string& name) {
+  const Problem& model = domain.problem();
+  const Problem& truth = domain.true_problem();
+  model.Validate();
+  if (&truth != &model) truth.Validate();
+  const std::string what = Cat("domain '", name, "'");
+  if (truth.num_actions != model.num_actions || truth.num_bases() != model.num_bases())
+    throw InputError(Cat(what, ": the true MDP must have the model's actions and reward bases"));
+  const auto pattern = domain.model().pattern();
+  pattern->Validate(Cat(what, " model pattern"));
+  if (pattern->rows != model.num_rows() || pattern->cols != model.num_states)
+    throw InputError(Cat(what, ": the model's transitions must be (n*m) x n = ", model.num_rows(), " x ",
+                         model.num_states, " (got ", pattern->rows, " x ", pattern->cols, ")"));
+  const TransitionsD& P = domain.true_transitions();
+  if (P.rows() != truth.num_rows() || P.cols() != truth.num_states)
+    throw InputError(Cat(what, ": the true transitions must be ", truth.num_rows(), " x ", truth.num_states));
+  ValidateTransitions(P, truth.num_actions, Cat(what, " true transitions"));
+  if (const QLift* L = domain.q_lift()) ValidateQLift(*L, truth.num_states, model.num_states, what);
+  else if (truth.num_states != model.num_states)
+    throw InputError(Cat(what, ": a true MDP with other states than the model's needs a q_lift()"));
 }
 
 std::vector<DomainInfo> DomainRegistry::List() const {

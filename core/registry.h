@@ -20,6 +20,9 @@ struct DomainInfo {
   DomainFactory factory;
 };
 
+// Checks the domain's shapes and its true MDP; throws InputError naming the domain.
+void ValidateDomain(const Domain& domain, const std::string& name);
+
 class DomainRegistry {
  public:
   static DomainRegistry& Global();

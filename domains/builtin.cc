@@ -14,6 +14,10 @@ void RegisterBuiltinDomains() {
   if (!registry.Contains("slippery-ring"))
     registry.Register("slippery-ring", "8-state stochastic ring, 33 logit parameters (test domain, γ = 0.95)",
                       [] { return std::make_unique<SlipperyRingDomain>(); });
+  if (!registry.Contains("aggregated-ring"))
+    registry.Register("aggregated-ring",
+                      "the slippery ring planned with a 4-state model read through a Q lift (test domain)",
+                      [] { return std::make_unique<AggregatedRingDomain>(); });
 }
 
 }  // namespace rdfl

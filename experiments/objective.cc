@@ -6,6 +6,7 @@
 #include "autodiff/implicit_gradient.h"
 #include "autodiff/unrolled_gradient.h"
 #include "core/error.h"
+#include "core/soft_bellman.h"
 #include "experiments/parallel.h"
 #include "solvers/policy_evaluation.h"
 #include "solvers/state_system.h"
@@ -85,13 +86,21 @@ void DecisionObjective::SolveTerm(int t, const TransitionsD& P, const Eigen::Vec
   const PlannerSolution sol = ws.planner.Solve(problem, P, R, tau_, warm, where);
   if (options_.warm_start) warm_V_[t] = sol.V;
   const bool need_gradient = with_gradient && options_.grad_mode != GradMode::kFd;
+  // Deploy in the true MDP: the planner's Q read at the true states (identity unless the
+  // domain's true MDP is finer), then the soft policy, evaluated exactly in P*.
+  const Problem& truth = domain_.true_problem();
+  const QLift* lift = domain_.q_lift();
+  const Eigen::VectorXd R_true = lift ? CombineRewards(truth.rewards, terms_[t].w) : R;
+  Eigen::VectorXd V_true, pi_true;
+  if (lift) SoftPolicy(LiftQ(lift, sol.Q, m), m, tau_, &V_true, &pi_true);
+  const Eigen::VectorXd& pi = lift ? pi_true : sol.pi;
   const PolicyEvaluation eval =
-      ws.evaluator.Evaluate(problem, domain_.true_transitions(), R, sol.pi, need_gradient, where);
+      ws.evaluator.Evaluate(truth, domain_.true_transitions(), R_true, pi, need_gradient, where);
   out->value.J = eval.J;
   out->value.planner = sol.health;
   out->rcond = std::min(sol.health.rcond < 0 ? 1.0 : sol.health.rcond, eval.rcond < 0 ? 1.0 : eval.rcond);
   if (!need_gradient) return;
-  const Eigen::VectorXd g = ReturnGradientWrtQ(eval, sol.pi, m, tau_);
+  const Eigen::VectorXd g = PullBackQGradient(lift, ReturnGradientWrtQ(eval, pi, m, tau_), m);
   if (options_.grad_mode == GradMode::kIft) {
     out->y = AdjointSolve(P, sol.pi, m, problem.gamma, ws.planner.jacobian_lu(), g);
     out->V = sol.V;

@@ -30,7 +30,7 @@ TEST_CASE("cli: domains lists every registered domain, unknown names list the kn
   CHECK(r.status == 0);
   CHECK(r.out.find("toy\t") != std::string::npos);
   CHECK(r.out.find("slippery-ring\t") != std::string::npos);
-  ExpectInputError("train --domain nope --method df", "unknown domain 'nope' (known: slippery-ring, toy)");
+  ExpectInputError("train --domain nope --method df", "unknown domain 'nope' (known: aggregated-ring, slippery-ring, toy)");
   ExpectInputError("frobnicate", "unknown command 'frobnicate'");
 }
 

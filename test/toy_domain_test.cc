@@ -51,7 +51,7 @@ TEST_CASE("toy: the continuous simulator agrees with exact evaluation on the gri
       const Eigen::VectorXd R = CombineRewards(toy.problem().rewards, pw);
       const auto sol = planner.Solve(toy.problem(), toy.model().Evaluate(Eigen::VectorXd::Constant(1, c)), R,
                                      toy.problem().tau, nullptr, "toy");
-      const double simulated = *toy.SimulatedReturn(sol.Q, pw, PolicyKind::kGreedy, toy.problem().tau);
+      const double simulated = *toy.SimulatedReturn(sol.Q, pw, PolicyKind::kGreedy, toy.problem().tau, false);
       const double exact =
           evaluator.Evaluate(toy.problem(), toy.true_transitions(), R, GreedyPolicy(sol.Q, 2), false, "toy").J;
       INFO("c = ", c, ", w = ", w);

@@ -151,4 +151,94 @@ Eigen::VectorXd SlipperyRingDomain::FitMle(std::uint64_t seed) const {
   return FitCountsMle(model_, counts, adam);
 }
 
+namespace {
+constexpr int kCoarse = kStates / 2;
+constexpr int kCoarseParams = kCoarse * kActions * kOffsets;
+int CoarseSuccessor(int c, int k) { return (c + k - 1 + kCoarse) % kCoarse; }
+}  // namespace
+
+AggregatedRingModel::AggregatedRingModel() {
+  std::vector<std::vector<int>> rows(kCoarse * kActions);
+  deps_.row_ptr.assign(1, 0);
+  for (int c = 0; c < kCoarse; ++c)
+    for (int a = 0; a < kActions; ++a) {
+      const int row = c * kActions + a;
+      for (int k = 0; k < kOffsets; ++k) {
+        rows[row].push_back(CoarseSuccessor(c, k));
+        deps_.param.push_back(row * kOffsets + k);
+      }
+      deps_.row_ptr.push_back(static_cast<int>(deps_.param.size()));
+    }
+  pattern_ = std::make_shared<SparsityPattern>(SparsityPattern::FromRows(kCoarse, std::move(rows)));
+}
+
+int AggregatedRingModel::num_params() const { return kCoarseParams; }
+Eigen::VectorXd AggregatedRingModel::lower_bounds() const { return Eigen::VectorXd::Constant(kCoarseParams, -6.0); }
+Eigen::VectorXd AggregatedRingModel::upper_bounds() const { return Eigen::VectorXd::Constant(kCoarseParams, 6.0); }
+Eigen::VectorXd AggregatedRingModel::default_theta() const {
+  Eigen::VectorXd theta(kCoarseParams);
+  for (int j = 0; j < kCoarseParams; ++j) theta[j] = Hash(11, j, 3) + (j % kOffsets == (j / kOffsets) % kActions ? 1.0 : 0.0);
+  return theta;
+}
+
+template <class T>
+void AggregatedRingModel::TransitionsT(const T* theta, T* values) const {
+  using std::exp;
+  for (int row = 0; row < kCoarse * kActions; ++row) {
+    const int c = row / kActions;
+    double shift = -1e300;
+    for (int k = 0; k < kOffsets; ++k) shift = std::max(shift, ValueOf(theta[row * kOffsets + k]));
+    T e[kOffsets], sum(0.0);
+    for (int k = 0; k < kOffsets; ++k) sum += (e[k] = exp(theta[row * kOffsets + k] - shift));
+    std::vector<std::pair<int, int>> succ;
+    for (int k = 0; k < kOffsets; ++k) succ.emplace_back(CoarseSuccessor(c, k), k);
+    std::sort(succ.begin(), succ.end());
+    for (int q = 0; q < kOffsets; ++q) values[pattern_->row_ptr[row] + q] = kContinue * e[succ[q].second] / sum;
+  }
+}
+
+RDFL_DEFINE_MODEL_CLASS_SCALARS(AggregatedRingModel)
+
+AggregatedRingDomain::AggregatedRingDomain() {
+  const Problem& fine = ring_.problem();
+  problem_ = fine;
+  problem_.num_states = kCoarse;
+  problem_.start = Eigen::VectorXd::Constant(kCoarse, 1.0 / kCoarse);
+  problem_.rewards = Eigen::MatrixXd::Zero(kCoarse * kActions, fine.num_bases());
+  for (int x = 0; x < kStates; ++x)
+    for (int a = 0; a < kActions; ++a)
+      problem_.rewards.row((x / 2) * kActions + a) += 0.5 * fine.rewards.row(x * kActions + a);
+  // Ring state x sits at coarse coordinate x/2 − 0.25: interpolate between the two
+  // nearest coarse states (periodically).
+  std::vector<Eigen::Triplet<double>> t;
+  for (int x = 0; x < kStates; ++x) {
+    const double u = x / 2.0 - 0.25;
+    const int lo = static_cast<int>(std::floor(u));
+    const double frac = u - lo;
+    t.emplace_back(x, (lo + kCoarse) % kCoarse, 1.0 - frac);
+    t.emplace_back(x, (lo + 1) % kCoarse, frac);
+  }
+  lift_.resize(kStates, kCoarse);
+  lift_.setFromTriplets(t.begin(), t.end());
+}
+
+Eigen::VectorXd AggregatedRingDomain::FitMle(std::uint64_t) const {
+  // Aggregated transition frequencies of the true ring under a uniform state-action
+  // distribution, fitted by maximum likelihood (exact expected counts, no sampling).
+  const auto& pat = *model_.pattern();
+  const TransitionsD& P = ring_.true_transitions();
+  std::vector<double> counts(pat.nnz(), 0.0);
+  for (int i = 0; i < P.rows(); ++i) {
+    const int row = (i / kActions / 2) * kActions + i % kActions;
+    for (int e = P.pattern->row_ptr[i]; e < P.pattern->row_ptr[i + 1]; ++e) {
+      const int target = P.pattern->col[e] / 2;
+      for (int f = pat.row_ptr[row]; f < pat.row_ptr[row + 1]; ++f)
+        if (pat.col[f] == target) counts[f] += P.values[e];
+    }
+  }
+  AdamOptions adam;
+  adam.iterations = 300;
+  return FitCountsMle(model_, counts, adam);
+}
+
 }  // namespace rdfl

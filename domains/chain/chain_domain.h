@@ -50,4 +50,42 @@ class SlipperyRingDomain final : public Domain {
   TransitionsD true_;
 };
 
+// "aggregated-ring": the slippery ring's true MDP planned with a coarser model: 4
+// model states, each the pair {2c, 2c+1} of ring states, with free offset logits per
+// (model state, action) (36 row-local parameters). The planner's Q is read at the true
+// states through an interpolating lift, the test case for true_problem() / q_lift().
+class AggregatedRingModel final : public ModelClass {
+  RDFL_MODEL_CLASS_SCALARS()
+ public:
+  AggregatedRingModel();
+  int num_params() const override;
+  Eigen::VectorXd lower_bounds() const override;
+  Eigen::VectorXd upper_bounds() const override;
+  Eigen::VectorXd default_theta() const override;
+  std::shared_ptr<const SparsityPattern> pattern() const override { return pattern_; }
+  const RowDependence* row_dependence() const override { return &deps_; }
+
+ private:
+  std::shared_ptr<const SparsityPattern> pattern_;
+  RowDependence deps_;
+};
+
+class AggregatedRingDomain final : public Domain {
+ public:
+  AggregatedRingDomain();
+  const Problem& problem() const override { return problem_; }
+  const ModelClass& model() const override { return model_; }
+  const TransitionsD& true_transitions() const override { return ring_.true_transitions(); }
+  const Problem& true_problem() const override { return ring_.problem(); }
+  const QLift* q_lift() const override { return &lift_; }
+  DomainDefaults defaults() const override { return ring_.defaults(); }
+  Eigen::VectorXd FitMle(std::uint64_t seed) const override;
+
+ private:
+  SlipperyRingDomain ring_;
+  Problem problem_;
+  AggregatedRingModel model_;
+  QLift lift_;
+};
+
 }  // namespace rdfl

@@ -120,7 +120,7 @@ Eigen::VectorXd ToyDomain::FitMle(std::uint64_t seed) const {
 }
 
 std::optional<double> ToyDomain::SimulatedReturn(const Eigen::VectorXd& Q, const Preference& w, PolicyKind kind,
-                                                 double) const {
+                                                 double, bool) const {
   if (kind != PolicyKind::kGreedy) return std::nullopt;  // the soft policy: exact evaluation on the grid
   double s[2] = {0.0, 0.0}, J = 0.0;
   for (int step = 0; step < 100000; ++step) {

@@ -60,7 +60,7 @@ class ToyDomain final : public Domain {
   DomainDefaults defaults() const override;
   Eigen::VectorXd FitMle(std::uint64_t seed) const override;
   std::optional<double> SimulatedReturn(const Eigen::VectorXd& Q, const Preference& w, PolicyKind kind,
-                                        double tau) const override;
+                                        double tau, bool planned_on_truth) const override;
 
  private:
   ToyOptions options_;
