@@ -19,11 +19,13 @@ void DomainRegistry::Register(std::string name, std::string description, DomainF
 
 bool DomainRegistry::Contains(const std::string& name) const { return domains_.count(name) > 0; }
 
-std::unique_ptr<Domain> DomainRegistry::Create(const std::string& name) const {
+std::unique_ptr<Domain> DomainRegistry::Create(const std::string& name, const DomainConfig& config) const {
   const auto it = domains_.find(name);
   if (it == domains_.end())
     throw InputError(Cat("--domain: unknown domain '", name, "' (known: ", KnownNames(), ")"));
-  auto domain = it->second.factory();
+  auto domain = it->second.factory(config);
+  if (!domain) throw InputError(Cat("domain '", name, "': its factory returned nothing"));
+  config.CheckAllUsed(name);
   ValidateDomain(*domain, name);
   return domain;
 }

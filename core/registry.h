@@ -9,10 +9,11 @@
 #include <vector>
 
 #include "core/domain.h"
+#include "core/domain_config.h"
 
 namespace rdfl {
 
-using DomainFactory = std::function<std::unique_ptr<Domain>()>;
+using DomainFactory = std::function<std::unique_ptr<Domain>(const DomainConfig&)>;
 
 struct DomainInfo {
   std::string name;
@@ -30,8 +31,9 @@ class DomainRegistry {
   // Throws InputError on an empty or duplicate name.
   void Register(std::string name, std::string description, DomainFactory factory);
   bool Contains(const std::string& name) const;
-  // Throws InputError listing the known names when `name` is unknown.
-  std::unique_ptr<Domain> Create(const std::string& name) const;
+  // Builds and validates an instance. Throws InputError listing the known names when
+  // `name` is unknown, or the accepted options when `config` has one the domain lacks.
+  std::unique_ptr<Domain> Create(const std::string& name, const DomainConfig& config = {}) const;
   std::vector<DomainInfo> List() const;  // sorted by name
   std::string KnownNames() const;        // "a, b, c"
 

@@ -32,7 +32,7 @@ std::vector<PreferenceTerm> RdfTermsFor(const Domain& d, int points) {
 TEST_CASE("every registered domain: DF and RDF gradients agree every way") {
   RegisterBuiltinDomains();
   for (const auto& info : DomainRegistry::Global().List()) {
-    auto d = info.factory();
+    auto d = DomainRegistry::Global().Create(info.name);
     const Eigen::VectorXd theta = d->model().default_theta();
     const Preference w = ParsePreference(d->defaults().w_train, d->problem().num_bases(), "w");
     ObjectiveOptions options;
@@ -47,7 +47,7 @@ TEST_CASE("the Taylor test rejects a gradient that is slightly wrong") {
   RegisterBuiltinDomains();
   for (const auto& info : DomainRegistry::Global().List()) {
     INFO("domain ", info.name);
-    auto d = info.factory();
+    auto d = DomainRegistry::Global().Create(info.name);
     const Eigen::VectorXd theta = d->model().default_theta();
     const Preference w = ParsePreference(d->defaults().w_train, d->problem().num_bases(), "w");
     DecisionObjective objective(*d, DfTerms(w), ObjectiveOptions{});
@@ -67,7 +67,7 @@ TEST_CASE("gradients are bit-identical whatever the thread count") {
   RegisterBuiltinDomains();
   for (const auto& info : DomainRegistry::Global().List()) {
     INFO("domain ", info.name);
-    auto d = info.factory();
+    auto d = DomainRegistry::Global().Create(info.name);
     const auto terms = RdfTermsFor(*d, 5);
     ObjectiveOptions one, two;
     two.threads = 2;

@@ -41,7 +41,7 @@ struct Loop {
 TEST_CASE("soft value iteration and Newton reach the same fixed point on every domain") {
   RegisterBuiltinDomains();
   for (const auto& info : DomainRegistry::Global().List()) {
-    auto d = info.factory();
+    auto d = DomainRegistry::Global().Create(info.name);
     INFO("domain ", info.name);
     PlannerOptions newton, vi;
     vi.method = PlannerMethod::kValueIteration;

@@ -10,7 +10,7 @@ TEST_CASE("double and Jet evaluations agree on values for every domain's model a
   RegisterBuiltinDomains();
   for (const auto& info : DomainRegistry::Global().List()) {
     INFO("domain ", info.name);
-    auto d = info.factory();
+    auto d = DomainRegistry::Global().Create(info.name);
     const ModelClass& model = d->model();
     const Eigen::VectorXd theta = model.default_theta();
     const TransitionsD P = model.Evaluate(theta);

@@ -66,7 +66,7 @@ int RunCompare(const std::vector<std::string>& args) {
       }
     }
     Row row{ToString(m), best.theta ? FormatTheta(*best.theta, domain->model(), 3) : "true dynamics", best.J_train, {}};
-    nlohmann::json j = TrainResultJson(*domain, flags.solver.domain, best_settings, best);
+    nlohmann::json j = TrainResultJson(*domain, flags.solver.domain, flags.solver.domain_options, best_settings, best);
     nlohmann::json regions_json = nlohmann::json::array();
     for (const auto& region : regions) {
       const DeployedEvaluation e = EvaluateDeployed(*domain, best.theta, MakeQuadrature(region), best_settings.evaluation);

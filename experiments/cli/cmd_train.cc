@@ -21,7 +21,7 @@ int RunTrain(const std::vector<std::string>& args) {
   auto domain = flags.solver.MakeDomain();
   const TrainSettings settings = flags.Resolve(*domain, m);
   const TrainResult result = Train(*domain, settings);
-  const nlohmann::json j = TrainResultJson(*domain, flags.solver.domain, settings, result);
+  const nlohmann::json j = TrainResultJson(*domain, flags.solver.domain, flags.solver.domain_options, settings, result);
   if (!out.empty()) WriteFileAtomic(out, j.dump(2) + "\n");
   if (vm["json"].as<bool>()) {
     std::cout << j.dump(2) << "\n";

@@ -12,6 +12,8 @@ namespace rdfl::cli {
 void SolverFlags::Add(po::options_description& desc, bool need_domain) {
   auto opt = desc.add_options();
   if (need_domain) opt("domain", po::value(&domain)->required(), "domain name (see `rdfl domains`)");
+  opt("domain-option", po::value(&domain_options)->composing(), "domain construction option key=value (repeatable)");
+  opt("seed", po::value(&seed)->default_value(seed), "root seed: domain instance, restarts, sampled data");
   opt("tau", po::value(&tau), "soft-Bellman temperature τ > 0 (default: the domain's)");
   opt("planner", po::value(&planner)->default_value(planner), "fixed-point solver: newton | value-iteration");
   opt("lu", po::value(&lu)->default_value(lu), "sparse LU backend: umfpack | klu | eigen");
@@ -19,7 +21,14 @@ void SolverFlags::Add(po::options_description& desc, bool need_domain) {
   opt("threads", po::value(&threads)->default_value(threads), "threads over the preference grid");
 }
 
-std::unique_ptr<Domain> SolverFlags::MakeDomain() const { return DomainRegistry::Global().Create(domain); }
+std::uint64_t SolverFlags::Seed() const { return ParseUint64(seed, "--seed"); }
+
+std::unique_ptr<Domain> SolverFlags::MakeDomain() const {
+  DomainConfig config;
+  config.seed = Seed();
+  for (const auto& kv : domain_options) config.Set(kv);
+  return DomainRegistry::Global().Create(domain, config);
+}
 
 PlannerOptions SolverFlags::Planner() const {
   PlannerOptions o;

@@ -16,11 +16,13 @@ namespace rdfl::cli {
 
 namespace po = boost::program_options;
 
-// --domain, --tau, --planner, --lu, --tolerance, --threads
+// --domain, --domain-option, --seed, --tau, --planner, --lu, --tolerance, --threads
 struct SolverFlags {
-  std::string domain, tau, planner = "newton", lu = "umfpack", tolerance = "1e-12", threads = "1";
+  std::string domain, seed = "0", tau, planner = "newton", lu = "umfpack", tolerance = "1e-12", threads = "1";
+  std::vector<std::string> domain_options;
   void Add(po::options_description& desc, bool need_domain = true);
-  std::unique_ptr<Domain> MakeDomain() const;
+  std::unique_ptr<Domain> MakeDomain() const;  // with --seed as the instance seed
+  std::uint64_t Seed() const;
   PlannerOptions Planner() const;
   ObjectiveOptions Objective(const std::string& grad_mode) const;
   double Tau() const;  // 0 = domain default

@@ -11,7 +11,6 @@ void TrainFlags::Add(po::options_description& desc) {
   pw.Add(desc, "P(w) of the test-time preferences (default: the domain's); grammar in docs/cli.md");
   desc.add_options()("w-train", po::value(&w_train), "training preference w (default: the domain's)")(
       "lambda", po::value(&lambda), "RDF weight λ ≥ 0 of the training return (paper Eq 7)")(
-      "seed", po::value(&seed)->default_value(seed), "root seed (restarts, MLE samples)")(
       "restarts", po::value(&restarts), "optimiser restarts (default: the domain's)")(
       "iterations", po::value(&iterations), "Adam iterations per restart (default: the domain's)")(
       "learning-rate", po::value(&learning_rate), "Adam step size in θ units (default: the domain's)")(
@@ -28,7 +27,7 @@ TrainSettings TrainFlags::Resolve(const Domain& domain, Method method) const {
   s.pw = pw.Resolve(d);
   s.lambda = lambda.empty() ? d.lambda : ParseDouble(lambda, "--lambda");
   if (s.lambda < 0.0) throw InputError(Cat("--lambda: must be >= 0 (got ", lambda, ")"));
-  s.seed = ParseUint64(seed, "--seed");
+  s.seed = solver.Seed();
   s.restarts = restarts.empty() ? d.restarts : ParsePositiveInt(restarts, "--restarts", 1, 10000);
   s.adam.iterations = iterations.empty() ? d.iterations : ParsePositiveInt(iterations, "--iterations", 0, 1000000);
   s.adam.learning_rate = learning_rate.empty() ? d.learning_rate : ParseDouble(learning_rate, "--learning-rate");
@@ -41,10 +40,12 @@ TrainSettings TrainFlags::Resolve(const Domain& domain, Method method) const {
   return s;
 }
 
-nlohmann::json TrainResultJson(const Domain& domain, const std::string& domain_name, const TrainSettings& s,
+nlohmann::json TrainResultJson(const Domain& domain, const std::string& domain_name,
+                               const std::vector<std::string>& domain_options, const TrainSettings& s,
                                const TrainResult& r) {
   nlohmann::json j;
   j["domain"] = domain_name;
+  j["domain_options"] = domain_options;
   j["method"] = ToString(s.method);
   j["theta"] = r.theta ? ToJson(*r.theta) : nlohmann::json(nullptr);
   j["param_names"] = domain.model().param_names();

@@ -11,13 +11,14 @@ namespace rdfl::cli {
 struct TrainFlags {
   SolverFlags solver;
   PwFlags pw;
-  std::string w_train, lambda, seed = "0", restarts, iterations, learning_rate, grad_mode = "ift",
+  std::string w_train, lambda, restarts, iterations, learning_rate, grad_mode = "ift",
                        policy = "greedy";
   void Add(po::options_description& desc);
   TrainSettings Resolve(const Domain& domain, Method method) const;
 };
 
-nlohmann::json TrainResultJson(const Domain& domain, const std::string& domain_name, const TrainSettings& settings,
+nlohmann::json TrainResultJson(const Domain& domain, const std::string& domain_name,
+                               const std::vector<std::string>& domain_options, const TrainSettings& settings,
                                const TrainResult& result);
 
 }  // namespace rdfl::cli

@@ -1,0 +1,64 @@
+#include "core/domain_config.h"
+
+#include "core/error.h"
+#include "core/parse.h"
+
+namespace rdfl {
+
+void DomainConfig::Set(const std::string& kv) {
+  const auto eq = kv.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError(Cat("--domain-option: expected key=value (got '", kv, "')"));
+  Set(Trim(kv.substr(0, eq)), Trim(kv.substr(eq + 1)));
+}
+
+void DomainConfig::Set(const std::string& key, const std::string& value) {
+  if (values_.count(key)) throw InputError(Cat("--domain-option: '", key, "' is given twice"));
+  values_[key] = value;
+}
+
+std::string DomainConfig::Note(const std::string& key, const std::string& description) const {
+  accepted_[key] = description;
+  used_.insert(key);
+  const auto it = values_.find(key);
+  return it == values_.end() ? std::string() : it->second;
+}
+
+double DomainConfig::GetDouble(const std::string& key, double fallback, double lo, double hi) const {
+  const std::string v = Note(key, Cat("number in [", lo, ", ", hi, "], default ", fallback));
+  if (v.empty()) return fallback;
+  const double x = ParseDouble(v, Cat("--domain-option ", key));
+  if (x < lo || x > hi) throw InputError(Cat("--domain-option ", key, ": must be in [", lo, ", ", hi, "] (got ", v, ")"));
+  return x;
+}
+
+int DomainConfig::GetInt(const std::string& key, int fallback, int lo, int hi) const {
+  const std::string v = Note(key, Cat("integer in [", lo, ", ", hi, "], default ", fallback));
+  if (v.empty()) return fallback;
+  const long long x = ParseInt(v, Cat("--domain-option ", key));
+  if (x < lo || x > hi) throw InputError(Cat("--domain-option ", key, ": must be in [", lo, ", ", hi, "] (got ", v, ")"));
+  return static_cast<int>(x);
+}
+
+std::string DomainConfig::GetString(const std::string& key, const std::string& fallback,
+                                    const std::vector<std::string>& accepted) const {
+  std::string list;
+  for (const auto& a : accepted) list += (list.empty() ? "" : ", ") + a;
+  const std::string v = Note(key, Cat("one of ", list, ", default ", fallback));
+  if (v.empty()) return fallback;
+  for (const auto& a : accepted)
+    if (a == v) return v;
+  throw InputError(Cat("--domain-option ", key, ": unknown value '", v, "' (accepted: ", list, ")"));
+}
+
+void DomainConfig::CheckAllUsed(const std::string& domain) const {
+  for (const auto& [key, value] : values_) {
+    if (used_.count(key)) continue;
+    std::string known;
+    for (const auto& [k, d] : accepted_) known += Cat(known.empty() ? "" : "; ", k, " (", d, ")");
+    throw InputError(Cat("--domain-option: domain '", domain, "' has no option '", key, "' (accepted: ",
+                         known.empty() ? "none" : known, ")"));
+  }
+}
+
+}  // namespace rdfl
