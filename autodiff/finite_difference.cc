@@ -23,6 +23,24 @@ Eigen::VectorXd CentralDifferences(const ScalarFunction& f, const Eigen::VectorX
   return grad;
 }
 
+Eigen::VectorXd DirectionalDifferences(const ScalarFunction& f, const Eigen::VectorXd& theta,
+                                       const Eigen::MatrixXd& directions, const Eigen::VectorXd& lower,
+                                       const Eigen::VectorXd& upper) {
+  const double cbrt_eps = std::cbrt(std::numeric_limits<double>::epsilon());
+  Eigen::VectorXd out(directions.cols());
+  for (Eigen::Index c = 0; c < directions.cols(); ++c) {
+    const Eigen::VectorXd d = directions.col(c);
+    double h = cbrt_eps * std::max(1.0, theta.cwiseAbs().maxCoeff()) / d.cwiseAbs().maxCoeff();
+    for (Eigen::Index j = 0; j < d.size(); ++j) {
+      if (d[j] == 0.0) continue;
+      h = std::min(h, std::min(upper[j] - theta[j], theta[j] - lower[j]) / std::abs(d[j]));
+    }
+    if (!(h > 0.0)) throw InputError("finite differences: theta sits on a bound; move it inside");
+    out[c] = (f(theta + h * d) - f(theta - h * d)) / (2.0 * h);
+  }
+  return out;
+}
+
 TaylorTest TaylorRemainderTest(const ScalarFunction& f, const Eigen::VectorXd& theta, const Eigen::VectorXd& grad,
                                const Eigen::VectorXd& direction, double first_step, int halvings) {
   TaylorTest t;

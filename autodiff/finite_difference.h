@@ -15,6 +15,12 @@ using ScalarFunction = std::function<double(const Eigen::VectorXd&)>;
 Eigen::VectorXd CentralDifferences(const ScalarFunction& f, const Eigen::VectorXd& theta,
                                    const Eigen::VectorXd& lower, const Eigen::VectorXd& upper);
 
+// Central differences along each column d of `directions`: (f(θ + h d) − f(θ − h d)) / 2h
+// with h = ε^{1/3} · max(1, ‖θ‖∞) / ‖d‖∞, shrunk to keep θ ± h d inside the bounds.
+Eigen::VectorXd DirectionalDifferences(const ScalarFunction& f, const Eigen::VectorXd& theta,
+                                       const Eigen::MatrixXd& directions, const Eigen::VectorXd& lower,
+                                       const Eigen::VectorXd& upper);
+
 // Taylor-remainder test: r(h) = |f(θ + h d) − f(θ) − h ∇f·d| must shrink as h² when h
 // halves (ratio 4) for a correct gradient; a wrong one leaves an O(h) term (ratio 2).
 // Unlike a finite-difference comparison it needs no step to be chosen well.

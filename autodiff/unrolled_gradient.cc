@@ -6,25 +6,27 @@
 
 namespace rdfl {
 
-UnrolledJacobian UnrolledQJacobian(const ModelClass& model, const SeedPlan& plan, const Eigen::VectorXd& theta,
-                                   const Problem& problem, const Eigen::VectorXd& R, double tau,
-                                   const Eigen::VectorXd& Q_star, const UnrollOptions& options) {
+UnrolledJacobian UnrolledQJacobian(const ModelClass& model, const Eigen::VectorXd& theta, const Problem& problem,
+                                   const Eigen::VectorXd& R, double tau, const Eigen::VectorXd& Q_star,
+                                   const UnrollOptions& options, const Eigen::MatrixXd* directions) {
   const int p = model.num_params();
+  const int k_total = directions ? static_cast<int>(directions->cols()) : p;
   const int rows = static_cast<int>(Q_star.size());
   UnrolledJacobian out;
-  out.dQ = Eigen::MatrixXd::Zero(rows, p);
+  out.dQ = Eigen::MatrixXd::Zero(rows, k_total);
   out.converged = true;
   Transitions<Jet> P;
   P.pattern = model.pattern();
   P.values.assign(P.pattern->nnz(), Jet(0.0));
   std::vector<Jet> theta_jet;
   // Unrolling propagates every parameter into every row, so passes are always dense.
-  for (int begin = 0; begin < p; begin += kJetStride) {
-    const int end = std::min(p, begin + kJetStride);
+  for (int begin = 0; begin < k_total; begin += kJetStride) {
+    const int end = std::min(k_total, begin + kJetStride);
     theta_jet.assign(p, Jet(0.0));
     for (int j = 0; j < p; ++j) {
       theta_jet[j] = Jet(theta[j]);
-      if (j >= begin && j < end) theta_jet[j].v[j - begin] = 1.0;
+      for (int c = begin; c < end; ++c)
+        theta_jet[j].v[c - begin] = directions ? (*directions)(j, c) : (j == c ? 1.0 : 0.0);
     }
     model.Transitions(theta_jet.data(), P.values.data());
     VectorT<Jet> Q(rows), Qnext, V;

@@ -6,7 +6,6 @@
 // `max_iterations`. It converges to the implicit gradient as the iterations grow.
 #include <Eigen/Core>
 
-#include "autodiff/seeding.h"
 #include "core/model_class.h"
 #include "core/problem.h"
 
@@ -18,13 +17,15 @@ struct UnrollOptions {
 };
 
 struct UnrolledJacobian {
-  Eigen::MatrixXd dQ;  // (n·m) × p
+  Eigen::MatrixXd dQ;  // (n·m) × p, or (n·m) × k: dQ*/dθ · D for directions D
   int iterations = 0;  // the most any pass needed
   bool converged = false;
 };
 
-UnrolledJacobian UnrolledQJacobian(const ModelClass& model, const SeedPlan& plan, const Eigen::VectorXd& theta,
-                                   const Problem& problem, const Eigen::VectorXd& R, double tau,
-                                   const Eigen::VectorXd& Q_star, const UnrollOptions& options);
+// `directions` (p × k, may be null for the identity) seeds the Jets: the result is the
+// directional derivative dQ*/dθ · D, in ceil(k / stride) passes.
+UnrolledJacobian UnrolledQJacobian(const ModelClass& model, const Eigen::VectorXd& theta, const Problem& problem,
+                                   const Eigen::VectorXd& R, double tau, const Eigen::VectorXd& Q_star,
+                                   const UnrollOptions& options, const Eigen::MatrixXd* directions = nullptr);
 
 }  // namespace rdfl

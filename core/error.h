@@ -24,7 +24,7 @@ class NumericalError : public std::runtime_error {
 template <class... Args>
 std::string Cat(const Args&... args) {
   std::ostringstream out;
-  out.precision(17);
+  out.precision(12);
   (out << ... << args);
   return out.str();
 }

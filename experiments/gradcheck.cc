@@ -11,10 +11,10 @@ namespace {
 
 Eigen::VectorXd GradientBy(const Domain& domain, const std::vector<PreferenceTerm>& terms,
                            const Eigen::VectorXd& theta, ObjectiveOptions options, GradMode mode,
-                           ObjectiveValue* value = nullptr) {
+                           const Eigen::MatrixXd* directions, ObjectiveValue* value = nullptr) {
   options.grad_mode = mode;
   DecisionObjective objective(domain, terms, options);
-  ObjectiveValue v = objective.Evaluate(theta, true);
+  ObjectiveValue v = objective.Evaluate(theta, true, directions);
   if (value) *value = v;
   return v.gradient;
 }
@@ -27,11 +27,21 @@ GradientCheckReport CheckGradient(const Domain& domain, const std::vector<Prefer
   GradientCheckReport r;
   r.theta = theta;
   ObjectiveValue v;
-  r.ift = GradientBy(domain, terms, theta, options, GradMode::kIft, &v);
+  const int p = static_cast<int>(theta.size());
+  Eigen::MatrixXd D;
+  r.directional = p > check.max_full_params;
+  if (r.directional) {
+    Rng rng(0xd1ec);
+    D.resize(p, check.directions);
+    for (int c = 0; c < D.cols(); ++c)
+      for (int j = 0; j < p; ++j) D(j, c) = std::bernoulli_distribution(0.5)(rng) ? 1.0 : -1.0;
+  }
+  const Eigen::MatrixXd* dirs = r.directional ? &D : nullptr;
+  r.ift = GradientBy(domain, terms, theta, options, GradMode::kIft, dirs, &v);
   r.value = v.value;
   r.health = v.health;
-  r.unrolled = GradientBy(domain, terms, theta, options, GradMode::kUnroll);
-  r.fd = GradientBy(domain, terms, theta, options, GradMode::kFd);
+  r.unrolled = GradientBy(domain, terms, theta, options, GradMode::kUnroll, dirs);
+  r.fd = GradientBy(domain, terms, theta, options, GradMode::kFd, dirs);
   r.rel_error_fd = RelativeError(r.ift, r.fd);
   r.rel_error_unrolled = RelativeError(r.ift, r.unrolled);
 
@@ -44,7 +54,8 @@ GradientCheckReport CheckGradient(const Domain& domain, const std::vector<Prefer
   const PlannerSolution sol =
       planner.Solve(problem, P, CombineRewards(problem.rewards, terms.front().w), tau, nullptr, "gradcheck");
   const SeedPlan plan(model);
-  const Eigen::MatrixXd B = BellmanParameterJacobian(model, plan, theta, sol.V, problem.gamma);
+  Eigen::MatrixXd B = BellmanParameterJacobian(model, plan, theta, sol.V, problem.gamma);
+  if (r.directional) B = B * D;
   const Eigen::MatrixXd X = ImplicitQJacobian(P, sol.pi, problem.num_actions, problem.gamma, planner.jacobian_lu(), B);
   r.identity_residual = ImplicitIdentityResidual(P, sol.pi, problem.num_actions, problem.gamma, X, B);
 
@@ -63,7 +74,8 @@ GradientCheckReport CheckGradient(const Domain& domain, const std::vector<Prefer
   value_options.grad_mode = GradMode::kIft;
   DecisionObjective objective(domain, terms, value_options);
   auto f = [&](const Eigen::VectorXd& x) { return objective.Evaluate(x, false).value; };
-  r.taylor = TaylorRemainderTest(f, theta, r.ift, d, std::min(0.05, 0.5 * room), 16);
+  const Eigen::VectorXd full_gradient = r.directional ? objective.Evaluate(theta, true).gradient : r.ift;
+  r.taylor = TaylorRemainderTest(f, theta, full_gradient, d, std::min(0.05, 0.5 * room), 16);
 
   auto fmt = [](const Eigen::VectorXd& x) {
     std::string s;

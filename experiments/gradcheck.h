@@ -14,6 +14,11 @@
 namespace rdfl {
 
 struct GradientCheckOptions {
+  // Up to this many parameters every component is checked; above it the check compares
+  // directional derivatives along `directions` fixed pseudo-random ±1 vectors (one Jet
+  // pass for the unrolled side, 2·directions pipeline solves for finite differences).
+  int max_full_params = 40;
+  int directions = 8;
   double fd_tolerance = 1e-6;        // IFT vs FD, normwise relative
   double unroll_tolerance = 1e-8;    // IFT vs unrolled Jets
   double identity_tolerance = 1e-10; // ‖M X − B‖∞ / max(1, ‖B‖∞)
@@ -22,7 +27,8 @@ struct GradientCheckOptions {
 struct GradientCheckReport {
   Eigen::VectorXd theta;
   double value = 0.0;
-  Eigen::VectorXd ift, unrolled, fd;
+  bool directional = false;        // compared ∇J·d along random directions, not ∇J
+  Eigen::VectorXd ift, unrolled, fd; // each ∇J, or ∇J·D when directional
   double rel_error_fd = 0.0;
   double rel_error_unrolled = 0.0;
   double identity_residual = 0.0;

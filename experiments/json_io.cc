@@ -36,6 +36,7 @@ nlohmann::json ToJson(const GradientCheckReport& r) {
           {"max_rel_error", r.rel_error_fd},
           {"max_rel_error_unrolled", r.rel_error_unrolled},
           {"identity_residual", r.identity_residual},
+          {"directional", r.directional},
           {"gradient_ift", ToJson(r.ift)},
           {"gradient_unrolled", ToJson(r.unrolled)},
           {"gradient_fd", ToJson(r.fd)},

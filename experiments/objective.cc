@@ -77,7 +77,7 @@ DecisionObjective::DecisionObjective(const Domain& domain, std::vector<Preferenc
 DecisionObjective::~DecisionObjective() = default;
 
 void DecisionObjective::SolveTerm(int t, const TransitionsD& P, const Eigen::VectorXd& theta, bool with_gradient,
-                                  Workspace& ws, TermOutput* out) {
+                                  const Eigen::MatrixXd* directions, Workspace& ws, TermOutput* out) {
   const Problem& problem = domain_.problem();
   const int m = problem.num_actions;
   const std::string where = Cat("objective term ", t, " (w = ", FormatPreference(terms_[t].w), ")");
@@ -111,14 +111,17 @@ void DecisionObjective::SolveTerm(int t, const TransitionsD& P, const Eigen::Vec
     if (!(out->adjoint_residual <= 1e-8))
       throw NumericalError(Cat(where, ": adjoint solve is inaccurate (relative residual ", out->adjoint_residual, ")"));
   } else {
-    const UnrolledJacobian J = UnrolledQJacobian(domain_.model(), plan_, theta, problem, R, tau_, sol.Q, {});
+    const UnrolledJacobian J = UnrolledQJacobian(domain_.model(), theta, problem, R, tau_, sol.Q, {}, directions);
     if (!J.converged)
       throw NumericalError(Cat(where, ": unrolled Jets did not converge in ", J.iterations, " iterations"));
     out->grad = J.dQ.transpose() * g;
   }
 }
 
-ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool with_gradient) {
+ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool with_gradient,
+                                          const Eigen::MatrixXd* directions) {
+  if (directions && directions->rows() != domain_.model().num_params())
+    throw InputError(Cat("objective: directions must have ", domain_.model().num_params(), " rows"));
   const ModelClass& model = domain_.model();
   model.CheckTheta(theta, "theta");
   const TransitionsD P = model.Evaluate(theta);
@@ -126,7 +129,9 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
   const int count = static_cast<int>(terms_.size());
   std::vector<TermOutput> outs(count);
   ParallelFor(count, options_.threads,
-              [&](int t, int worker) { SolveTerm(t, P, theta, with_gradient, *workspaces_[worker], &outs[t]); });
+              [&](int t, int worker) {
+                SolveTerm(t, P, theta, with_gradient, directions, *workspaces_[worker], &outs[t]);
+              });
   ObjectiveValue result;
   for (int t = 0; t < count; ++t) {
     result.value += terms_[t].weight * outs[t].value.J;
@@ -146,17 +151,20 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
       for (int t = 0; t < count; ++t)
         AccumulateAdjointOuter(*P.pattern, outs[t].y, outs[t].V, gamma * terms_[t].weight, &z);
       result.gradient = ContractTransitionDerivative(model, plan_, theta, z);
+      if (directions) result.gradient = directions->transpose() * result.gradient;
       result.health.jet_passes = plan_.num_passes();
       break;
     }
     case GradMode::kUnroll: {
-      result.gradient = Eigen::VectorXd::Zero(model.num_params());
+      result.gradient = Eigen::VectorXd::Zero(directions ? directions->cols() : model.num_params());
       for (int t = 0; t < count; ++t) result.gradient += terms_[t].weight * outs[t].grad;
       break;
     }
     case GradMode::kFd: {
       auto f = [&](const Eigen::VectorXd& x) { return Evaluate(x, false).value; };
-      result.gradient = CentralDifferences(f, theta, model.lower_bounds(), model.upper_bounds());
+      result.gradient = directions
+                            ? DirectionalDifferences(f, theta, *directions, model.lower_bounds(), model.upper_bounds())
+                            : CentralDifferences(f, theta, model.lower_bounds(), model.upper_bounds());
       break;
     }
   }

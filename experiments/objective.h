@@ -72,7 +72,10 @@ class DecisionObjective {
   DecisionObjective(const Domain& domain, std::vector<PreferenceTerm> terms, ObjectiveOptions options);
   ~DecisionObjective();
 
-  ObjectiveValue Evaluate(const Eigen::VectorXd& theta, bool with_gradient);
+  // With `directions` (p × k), `gradient` holds the k directional derivatives ∇J·d
+  // instead of ∇J: the unrolled and finite-difference modes then cost k, not p, passes.
+  ObjectiveValue Evaluate(const Eigen::VectorXd& theta, bool with_gradient,
+                          const Eigen::MatrixXd* directions = nullptr);
   double tau() const { return tau_; }
   const std::vector<PreferenceTerm>& terms() const { return terms_; }
 
@@ -80,7 +83,7 @@ class DecisionObjective {
   struct Workspace;
   struct TermOutput;
   void SolveTerm(int t, const TransitionsD& P, const Eigen::VectorXd& theta, bool with_gradient,
-                 Workspace& ws, TermOutput* out);
+                 const Eigen::MatrixXd* directions, Workspace& ws, TermOutput* out);
 
   const Domain& domain_;
   std::vector<PreferenceTerm> terms_;

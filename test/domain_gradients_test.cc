@@ -78,3 +78,19 @@ TEST_CASE("gradients are bit-identical whatever the thread count") {
     CHECK(va.gradient == vb.gradient);
   }
 }
+
+TEST_CASE("directional gradient checks (for many parameters) agree with the full check") {
+  RegisterBuiltinDomains();
+  auto d = DomainRegistry::Global().Create("slippery-ring");
+  const Eigen::VectorXd theta = d->model().default_theta();
+  const auto terms = DfTerms(ParsePreference(d->defaults().w_train, 2, "w"));
+  GradientCheckOptions check;
+  check.max_full_params = 10;  // 33 parameters: directional
+  const GradientCheckReport r = CheckGradient(*d, terms, theta, ObjectiveOptions{}, check);
+  CHECK(r.directional);
+  CHECK(r.ift.size() == check.directions);
+  CheckReport(r);
+  const GradientCheckReport full = CheckGradient(*d, terms, theta, ObjectiveOptions{});
+  CHECK_FALSE(full.directional);
+  CHECK(full.ift.size() == theta.size());
+}

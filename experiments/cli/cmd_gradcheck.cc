@@ -42,7 +42,8 @@ int RunGradcheck(const std::vector<std::string>& args) {
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << solver.domain << " gradcheck (" << objective << ", " << th.size() << " parameters): "
-              << (r.ok ? "ok" : "FAILED") << "\n"
+              << (r.ok ? "ok" : "FAILED") << (r.directional ? " (directional derivatives along 8 random directions)" : "")
+              << "\n"
               << "  IFT vs finite differences: relative error " << r.rel_error_fd << "\n"
               << "  IFT vs unrolled Jets:      relative error " << r.rel_error_unrolled << "\n"
               << "  M dQ/dtheta = B:           residual " << r.identity_residual << "\n"
