@@ -1,6 +1,8 @@
 #include "core/pw_spec.h"
 
 #include <algorithm>
+#include <cmath>
+#include <functional>
 #include <numeric>
 
 #include "core/error.h"
@@ -9,8 +11,9 @@
 namespace rdfl {
 
 const char* PwGrammar() {
-  return "accepted: uniform:LO:HI (0 <= LO < HI <= 1) | points:W[@C],W[@C],... (W in [0,1], C > 0), "
-         "terms joined by '+'";
+  return "accepted: uniform:LO:HI | beta:A:B[:LO:HI] (A, B >= 1) | normal:MU:SIGMA:LO:HI | "
+         "points:W[@C],... (C > 0) | simplex:N | dirichlet:A1/.../AK:N, with 0 <= LO < HI <= 1 and W in [0,1], "
+         "terms joined by '+', optionally ';exclude=train' or ';exclude=W,...'";
 }
 
 QuadratureRule ParseQuadratureRule(const std::string& text) {
@@ -26,34 +29,43 @@ std::string ToString(QuadratureRule rule) {
 namespace {
 
 struct WeightedPoints {
-  std::vector<double> w;
+  std::vector<Preference> w;
   std::vector<double> c;  // un-normalised mass of each point
+  void Append(const WeightedPoints& o) {
+    w.insert(w.end(), o.w.begin(), o.w.end());
+    c.insert(c.end(), o.c.begin(), o.c.end());
+  }
 };
 
 [[noreturn]] void Bad(const std::string& spec, const std::string& why) {
   throw InputError(Cat("--pw '", spec, "': ", why, "; ", PwGrammar()));
 }
 
-WeightedPoints UniformTerm(const std::string& spec, const std::vector<std::string>& f,
-                           const PwOptions& options) {
-  if (f.size() != 3) Bad(spec, "uniform takes two bounds, uniform:LO:HI");
-  const double lo = ParseDouble(f[1], "--pw uniform LO");
-  const double hi = ParseDouble(f[2], "--pw uniform HI");
+double Num(const std::string& text, const std::string& spec, const std::string& field) {
+  try {
+    return ParseDouble(text, Cat("--pw ", field));
+  } catch (const InputError&) {
+    Bad(spec, Cat(field, " must be a number (got '", text, "')"));
+  }
+}
+
+void CheckInterval(const std::string& spec, double lo, double hi) {
   if (lo < 0.0 || hi > 1.0) Bad(spec, "bounds must lie in [0, 1]");
   if (!(lo < hi)) Bad(spec, "empty interval (need LO < HI)");
-  const int k = options.points;
+}
+
+// Evenly spaced points on [lo, hi] with the rule's weights times density(w), the
+// interval's total mass being (hi − lo) for the uniform density.
+WeightedPoints IntervalTerm(double lo, double hi, const PwOptions& options, const std::function<double(double)>& density) {
   WeightedPoints out;
+  const int k = options.points;
   const double length = hi - lo;
-  if (k == 1) {
-    out.w = {0.5 * (lo + hi)};
-    out.c = {length};
-    return out;
-  }
   for (int i = 0; i < k; ++i) {
-    out.w.push_back(lo + length * i / (k - 1));
-    double c = length / (options.rule == QuadratureRule::kMean ? k : (k - 1));
-    if (options.rule == QuadratureRule::kTrapezoid && (i == 0 || i == k - 1)) c *= 0.5;
-    out.c.push_back(c);
+    const double w = k == 1 ? 0.5 * (lo + hi) : lo + length * i / (k - 1);
+    double c = k == 1 ? length : length / (options.rule == QuadratureRule::kMean ? k : (k - 1));
+    if (k > 1 && options.rule == QuadratureRule::kTrapezoid && (i == 0 || i == k - 1)) c *= 0.5;
+    out.w.push_back(PreferenceFromScalar(w));
+    out.c.push_back(c * density(w));
   }
   return out;
 }
@@ -64,46 +76,141 @@ WeightedPoints PointsTerm(const std::string& spec, const std::string& body) {
   for (const auto& item : Split(body, ',')) {
     const auto parts = Split(item, '@');
     if (parts.size() > 2) Bad(spec, Cat("point '", item, "' has more than one '@'"));
-    const double w = ParseDouble(parts[0], "--pw points W");
-    const double c = parts.size() == 2 ? ParseDouble(parts[1], "--pw points weight C") : 1.0;
+    const double w = Num(parts[0], spec, "point W");
+    const double c = parts.size() == 2 ? Num(parts[1], spec, "point weight C") : 1.0;
     if (w < 0.0 || w > 1.0) Bad(spec, Cat("point ", w, " lies outside [0, 1]"));
     if (!(c > 0.0)) Bad(spec, Cat("weight ", c, " must be > 0"));
-    out.w.push_back(w);
+    out.w.push_back(PreferenceFromScalar(w));
     out.c.push_back(c);
   }
   return out;
 }
 
+// Every k ∈ N^K with Σ k = N, as w = k / N, lexicographic.
+void Lattice(int K, int N, std::vector<int>& k, int pos, int left, std::vector<Preference>* out) {
+  if (pos == K - 1) {
+    k[pos] = left;
+    Preference w(K);
+    for (int i = 0; i < K; ++i) w[i] = static_cast<double>(k[i]) / N;
+    out->push_back(w);
+    return;
+  }
+  for (int v = left; v >= 0; --v) {
+    k[pos] = v;
+    Lattice(K, N, k, pos + 1, left - v, out);
+  }
+}
+
+WeightedPoints SimplexTerm(const std::string& spec, const std::vector<std::string>& f, int K, bool dirichlet) {
+  std::vector<double> alpha;
+  if (dirichlet) {
+    if (f.size() != 3) Bad(spec, "dirichlet takes concentrations and a lattice size, dirichlet:A1/.../AK:N");
+    for (const auto& a : Split(f[1], '/')) alpha.push_back(Num(a, spec, "dirichlet concentration"));
+    if (static_cast<int>(alpha.size()) != K)
+      Bad(spec, Cat("dirichlet needs K = ", K, " concentrations (got ", alpha.size(), ")"));
+    for (double a : alpha)
+      if (!(a >= 1.0)) Bad(spec, "dirichlet concentrations must be >= 1 (the density is finite on the lattice)");
+  } else if (f.size() != 2) {
+    Bad(spec, "simplex takes one lattice size, simplex:N");
+  }
+  const double n_value = Num(f.back(), spec, "lattice size N");
+  if (n_value != std::floor(n_value) || n_value < 1 || n_value > 1000) Bad(spec, "lattice size N must be an integer in [1, 1000]");
+  const int N = static_cast<int>(n_value);
+  WeightedPoints out;
+  std::vector<int> k(K);
+  Lattice(K, N, k, 0, N, &out.w);
+  if (out.w.size() > 200000) Bad(spec, Cat("the lattice has ", out.w.size(), " points; choose a smaller N"));
+  for (const auto& w : out.w) {
+    double c = 1.0;
+    if (dirichlet)
+      for (int i = 0; i < K; ++i) c *= std::pow(w[i], alpha[i] - 1.0);
+    out.c.push_back(c);
+  }
+  return out;
+}
+
+WeightedPoints Term(const std::string& spec, const std::string& term, const PwOptions& options) {
+  const auto colon = term.find(':');
+  const std::string family = term.substr(0, colon);
+  const std::vector<std::string> f = Split(term, ':');
+  const bool scalar_family = family == "uniform" || family == "beta" || family == "normal" || family == "points";
+  if (scalar_family && options.bases != 2)
+    Bad(spec, Cat("'", family, "' describes a scalar w (K = 2 bases); with K = ", options.bases, " use simplex:N or dirichlet:…"));
+  if (family == "uniform") {
+    if (f.size() != 3) Bad(spec, "uniform takes two bounds, uniform:LO:HI");
+    const double lo = Num(f[1], spec, "uniform LO"), hi = Num(f[2], spec, "uniform HI");
+    CheckInterval(spec, lo, hi);
+    return IntervalTerm(lo, hi, options, [](double) { return 1.0; });
+  }
+  if (family == "beta") {
+    if (f.size() != 3 && f.size() != 5) Bad(spec, "beta takes beta:A:B or beta:A:B:LO:HI");
+    const double a = Num(f[1], spec, "beta A"), b = Num(f[2], spec, "beta B");
+    if (!(a >= 1.0 && b >= 1.0)) Bad(spec, "beta needs A, B >= 1 (the density must be finite at the end points)");
+    const double lo = f.size() == 5 ? Num(f[3], spec, "beta LO") : 0.0, hi = f.size() == 5 ? Num(f[4], spec, "beta HI") : 1.0;
+    CheckInterval(spec, lo, hi);
+    return IntervalTerm(lo, hi, options, [=](double w) {
+      const double u = (w - lo) / (hi - lo);
+      return std::pow(u, a - 1.0) * std::pow(1.0 - u, b - 1.0);
+    });
+  }
+  if (family == "normal") {
+    if (f.size() != 5) Bad(spec, "normal takes normal:MU:SIGMA:LO:HI");
+    const double mu = Num(f[1], spec, "normal MU"), sigma = Num(f[2], spec, "normal SIGMA");
+    if (!(sigma > 0.0)) Bad(spec, "normal needs SIGMA > 0");
+    const double lo = Num(f[3], spec, "normal LO"), hi = Num(f[4], spec, "normal HI");
+    CheckInterval(spec, lo, hi);
+    return IntervalTerm(lo, hi, options, [=](double w) { return std::exp(-0.5 * (w - mu) * (w - mu) / (sigma * sigma)); });
+  }
+  if (family == "points") {
+    if (colon == std::string::npos) Bad(spec, "points needs a list, points:W[@C],...");
+    return PointsTerm(spec, term.substr(colon + 1));
+  }
+  if (family == "simplex" || family == "dirichlet") return SimplexTerm(spec, f, options.bases, family == "dirichlet");
+  Bad(spec, Cat("unknown family '", family, "'"));
+}
+
 }  // namespace
 
-Quadrature MakeQuadrature(const PwOptions& options) {
+Quadrature MakeQuadrature(const PwOptions& options, const Preference* w_train) {
   if (options.points < 1 || options.points > 100000)
     throw InputError(Cat("--pw-points: must be in [1, 100000] (got ", options.points, ")"));
+  if (options.bases < 2) throw InputError(Cat("--bases: must be >= 2 (got ", options.bases, ")"));
   const std::string& spec = options.spec;
-  if (Trim(spec).empty()) Bad(spec, "empty spec");
+  const auto semicolon = spec.find(';');
+  const std::string body = Trim(spec.substr(0, semicolon));
+  if (body.empty()) Bad(spec, "empty spec");
   WeightedPoints all;
-  for (const auto& raw_term : Split(spec, '+')) {
-    const std::string term = Trim(raw_term);
-    const auto colon = term.find(':');
-    const std::string family = term.substr(0, colon);
-    WeightedPoints part;
-    if (family == "uniform") {
-      part = UniformTerm(spec, Split(term, ':'), options);
-    } else if (family == "points") {
-      if (colon == std::string::npos) Bad(spec, "points needs a list, points:W[@C],...");
-      part = PointsTerm(spec, term.substr(colon + 1));
+  for (const auto& raw_term : Split(body, '+')) all.Append(Term(spec, Trim(raw_term), options));
+
+  std::vector<Preference> excluded;
+  if (semicolon != std::string::npos) {
+    const std::string modifier = Trim(spec.substr(semicolon + 1));
+    if (modifier.rfind("exclude=", 0) != 0) Bad(spec, Cat("unknown modifier '", modifier, "'"));
+    const std::string what = modifier.substr(8);
+    if (what == "train") {
+      if (!w_train) Bad(spec, "exclude=train needs a training preference here");
+      excluded.push_back(*w_train);
     } else {
-      Bad(spec, Cat("unknown family '", family, "'"));
+      for (const auto& w : Split(what, ',')) {
+        const double x = Num(w, spec, "exclude W");
+        if (options.bases != 2) Bad(spec, "exclude=W takes scalar points (K = 2); use exclude=train");
+        excluded.push_back(PreferenceFromScalar(x));
+      }
     }
-    all.w.insert(all.w.end(), part.w.begin(), part.w.end());
-    all.c.insert(all.c.end(), part.c.begin(), part.c.end());
   }
-  const double total = std::accumulate(all.c.begin(), all.c.end(), 0.0);
   Quadrature q;
+  double total = 0.0;
   for (std::size_t i = 0; i < all.w.size(); ++i) {
-    q.points.push_back(PreferenceFromScalar(all.w[i]));
-    q.weights.push_back(all.c[i] / total);
+    if (all.c[i] <= 0.0) continue;  // zero density (e.g. a Beta end point)
+    bool drop = false;
+    for (const auto& e : excluded) drop = drop || (all.w[i] - e).cwiseAbs().maxCoeff() < 1e-9;
+    if (drop) continue;
+    q.points.push_back(all.w[i]);
+    q.weights.push_back(all.c[i]);
+    total += all.c[i];
   }
+  if (q.points.empty()) Bad(spec, "no preference points remain (all excluded or of zero density)");
+  for (double& c : q.weights) c /= total;
   q.description = Cat(spec, " (", ToString(options.rule), ", ", options.points, " points per interval)");
   return q;
 }

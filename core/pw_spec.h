@@ -2,13 +2,21 @@
 // P(w): the distribution of test-time preferences, from a textual spec, turned into
 // quadrature points W and weights c_w with Σ c_w = 1 (paper Eq 7, 10).
 //
-// Grammar (K = 2, w is the weight of basis r1):
-//   spec     := term ( "+" term )*           union of terms, weights by length/mass
-//   term     := "uniform:" LO ":" HI         uniform on [LO, HI], 0 ≤ LO < HI ≤ 1
-//             | "points:" w ["@" c] ("," w ["@" c])*   explicit points, weights c > 0
-// The number of points for an interval comes from --pw-points; the rule from --pw-rule:
-//   mean       paper Eq 10: |W| evenly spaced points, each weight 1/|W|
-//   trapezoid  the same points, end points weighted half (the integral's trapezoid rule)
+// Grammar (docs/cli.md has examples):
+//   spec   := body [";exclude=" ("train" | W ("," W)*)]
+//   body   := term ("+" term)*                 union: intervals weighted by length·mass
+//   K = 2 (w is the weight of basis r1):
+//   term   := "uniform:" LO ":" HI             uniform on [LO, HI], 0 ≤ LO < HI ≤ 1
+//           | "beta:" A ":" B [":" LO ":" HI]   Beta(A, B) density (A, B ≥ 1) on [LO, HI]
+//           | "normal:" MU ":" SIGMA ":" LO ":" HI   normal density truncated to [LO, HI]
+//           | "points:" W ["@" C] ("," W ["@" C])*    explicit points, weights C > 0
+//   any K (preferences on the simplex, --bases K):
+//           | "simplex:" N                     the uniform lattice {k/N : Σ k = N}
+//           | "dirichlet:" A1 "/" … "/" AK ":" N   the lattice weighted by a Dirichlet density
+// Interval families take --pw-points evenly spaced points and --pw-rule weights:
+//   mean       paper Eq 10: each point 1/|W| of the interval
+//   trapezoid  the end points weighted half (the integral's trapezoid rule)
+// "exclude" removes the training preference (or the listed points) from W.
 #include <string>
 #include <vector>
 
@@ -30,10 +38,12 @@ struct PwOptions {
   std::string spec = "uniform:0.5:1";
   int points = 11;
   QuadratureRule rule = QuadratureRule::kTrapezoid;
+  int bases = 2;  // K, the number of reward bases of the domain
 };
 
-// Throws InputError with the accepted grammar when the spec is malformed.
-Quadrature MakeQuadrature(const PwOptions& options);
+// Throws InputError with the accepted grammar when the spec is malformed. `w_train` is
+// needed only by ";exclude=train".
+Quadrature MakeQuadrature(const PwOptions& options, const Preference* w_train = nullptr);
 
 // The grammar, for error messages and --help.
 const char* PwGrammar();

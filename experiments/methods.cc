@@ -51,7 +51,7 @@ Eigen::VectorXd RestartPoint(const ModelClass& model, std::uint64_t seed, int re
 TrainResult Train(const Domain& domain, const TrainSettings& settings) {
   settings.Validate();
   const auto start = std::chrono::steady_clock::now();
-  const Quadrature quadrature = MakeQuadrature(settings.pw);
+  const Quadrature quadrature = MakeQuadrature(settings.pw, &settings.w_train);
   TrainResult result;
   result.objective = std::numeric_limits<double>::quiet_NaN();
   const ModelClass& model = domain.model();

@@ -14,6 +14,7 @@ add_executable(rdfl_tests
   pw_spec_test.cc
   scalar_agreement_test.cc
   seeding_test.cc
+  sweep_test.cc
   toy_domain_test.cc)
 target_link_libraries(rdfl_tests PRIVATE rdfl_cli doctest::doctest)
 target_compile_definitions(rdfl_tests PRIVATE RDFL_BINARY="$<TARGET_FILE:rdfl>")

@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <numeric>
 
 #include "core/pw_spec.h"
@@ -64,14 +65,75 @@ TEST_CASE("P(w): invalid specs are one-line errors with the accepted grammar") {
   bad("uniform:-0.1:0.5", "[0, 1]");
   bad("uniform:0.5:1.5", "[0, 1]");
   bad("uniform:0.5", "two bounds");
-  bad("beta:2:2", "unknown family 'beta'");
+  bad("gauss:2:2", "unknown family 'gauss'");
   bad("points:0.5@0", "must be > 0");
   bad("points:0.5@-1", "must be > 0");
   bad("points:1.2", "outside [0, 1]");
   bad("points:", "at least one point");
   bad("", "empty spec");
-  CHECK(test::MessageOf<InputError>([] { Q("uniform:a:1"); }).find("--pw uniform LO") != std::string::npos);
+  CHECK(test::MessageOf<InputError>([] { Q("uniform:a:1"); }).find("uniform LO must be a number") != std::string::npos);
   CHECK(test::MessageOf<InputError>([] { Q("uniform:0:1", 0); }).find("--pw-points") != std::string::npos);
   CHECK(test::MessageOf<InputError>([] { ParseQuadratureRule("simpson"); }).find("mean, trapezoid") !=
         std::string::npos);
+}
+
+TEST_CASE("P(w): densities weight the interval's points by the density") {
+  const Quadrature beta = MakeQuadrature({"beta:2:2:0:1", 5, QuadratureRule::kTrapezoid});
+  // Beta(2,2) ∝ u(1−u) vanishes at the end points, which are dropped; the middle dominates.
+  REQUIRE(beta.points.size() == 3);
+  CHECK(beta.weights[1] > beta.weights[0]);
+  CHECK(beta.weights[0] == doctest::Approx(beta.weights[2]));
+  CHECK(Sum(beta.weights) == doctest::Approx(1.0));
+  const Quadrature normal = MakeQuadrature({"normal:0.9:0.05:0.5:1", 6, QuadratureRule::kMean});
+  const auto best = std::max_element(normal.weights.begin(), normal.weights.end()) - normal.weights.begin();
+  CHECK(normal.points[best][0] == doctest::Approx(0.9));
+}
+
+TEST_CASE("P(w): exclude the training preference or listed points") {
+  const Preference w_train = PreferenceFromScalar(0.75);
+  const Quadrature q = MakeQuadrature({"uniform:0.5:1;exclude=train", 5, QuadratureRule::kTrapezoid}, &w_train);
+  CHECK(q.points.size() == 4);
+  for (const auto& w : q.points) CHECK(std::abs(w[0] - 0.75) > 1e-6);
+  CHECK(Sum(q.weights) == doctest::Approx(1.0));
+  CHECK(MakeQuadrature({"uniform:0.5:1;exclude=0.5,1", 5, QuadratureRule::kTrapezoid}).points.size() == 3);
+  CHECK(test::MessageOf<InputError>([] { MakeQuadrature({"uniform:0.5:1;exclude=train", 5}); })
+            .find("needs a training preference") != std::string::npos);
+  CHECK(test::MessageOf<InputError>([] { MakeQuadrature({"points:0.3;exclude=0.3", 5}); }).find("no preference points") !=
+        std::string::npos);
+  CHECK(test::MessageOf<InputError>([] { MakeQuadrature({"uniform:0.5:1;drop=train", 5}); }).find("unknown modifier") !=
+        std::string::npos);
+}
+
+TEST_CASE("P(w): preferences on the simplex for K > 2 bases") {
+  PwOptions o{"simplex:4", 5, QuadratureRule::kTrapezoid, 3};
+  const Quadrature lattice = MakeQuadrature(o);
+  CHECK(lattice.points.size() == 15);  // C(4 + 2, 2)
+  for (const auto& w : lattice.points) {
+    CHECK(w.size() == 3);
+    CHECK(w.sum() == doctest::Approx(1.0));
+  }
+  o.spec = "dirichlet:2/2/2:4";
+  const Quadrature dir = MakeQuadrature(o);
+  CHECK(dir.points.size() == 3);  // only interior lattice points have positive density
+  o.spec = "uniform:0:1";
+  CHECK(test::MessageOf<InputError>([&] { MakeQuadrature(o); }).find("K = 2") != std::string::npos);
+  o.spec = "dirichlet:2/2:4";
+  CHECK(test::MessageOf<InputError>([&] { MakeQuadrature(o); }).find("K = 3 concentrations") != std::string::npos);
+  o.spec = "simplex:0";
+  CHECK(test::MessageOf<InputError>([&] { MakeQuadrature(o); }).find("integer in [1, 1000]") != std::string::npos);
+  CHECK(MakeQuadrature({"simplex:4", 5}).points.size() == 5);  // K = 2: w = 0, 0.25, …, 1
+}
+
+TEST_CASE("P(w): invalid density and lattice specs") {
+  for (const auto& [spec, needle] : std::vector<std::pair<std::string, std::string>>{
+           {"beta:0.5:2", "A, B >= 1"},
+           {"beta:2", "beta takes"},
+           {"normal:0.5:0:0:1", "SIGMA > 0"},
+           {"normal:0.5:0.1", "normal takes"},
+           {"normal:0.5:0.1:0.8:0.2", "empty interval"},
+           {"simplex:2.5", "integer"}}) {
+    const std::string msg = test::MessageOf<InputError>([&] { MakeQuadrature({spec, 5}); });
+    INFO(spec, " -> ", msg);
+    CHECK(msg.find(needle) != std::string::npos);
+  }
 }

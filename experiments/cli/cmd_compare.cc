@@ -37,7 +37,7 @@ int RunCompare(const std::vector<std::string>& args) {
   for (const auto& spec : eval_pw) {
     PwOptions o = base.pw;
     o.spec = spec;
-    MakeQuadrature(o);
+    MakeQuadrature(o, &base.w_train);
     regions.push_back(o);
   }
 
@@ -69,7 +69,7 @@ int RunCompare(const std::vector<std::string>& args) {
     nlohmann::json j = TrainResultJson(*domain, flags.solver.domain, flags.solver.domain_options, best_settings, best);
     nlohmann::json regions_json = nlohmann::json::array();
     for (const auto& region : regions) {
-      const DeployedEvaluation e = EvaluateDeployed(*domain, best.theta, MakeQuadrature(region), best_settings.evaluation);
+      const DeployedEvaluation e = EvaluateDeployed(*domain, best.theta, MakeQuadrature(region, &base.w_train), best_settings.evaluation);
       row.J_avg.push_back(e.J_avg);
       nlohmann::json rj = ToJson(e);
       rj["pw"] = region.spec;

@@ -38,7 +38,7 @@ int RunEvaluate(const std::vector<std::string>& args) {
       q.points.push_back(ParsePreference(part, domain->problem().num_bases(), "--w"));
     q.weights.assign(q.points.size(), 1.0 / q.points.size());
   } else {
-    q = MakeQuadrature(pw.Resolve(domain->defaults()));
+    q = MakeQuadrature(pw.Resolve(domain->defaults(), domain->problem().num_bases(), nullptr));
   }
   EvaluationOptions options;
   options.policy = ParsePolicyKind(policy);

@@ -33,7 +33,7 @@ int RunGradcheck(const std::vector<std::string>& args) {
       ParsePreference(w.empty() ? domain->defaults().w_train : w, domain->problem().num_bases(), "--w");
   const auto terms = objective == "df"
                          ? DfTerms(wt)
-                         : RdfTerms(MakeQuadrature(pw.Resolve(domain->defaults())), wt, ParseDouble(lambda, "--lambda"));
+                         : RdfTerms(MakeQuadrature(pw.Resolve(domain->defaults(), domain->problem().num_bases(), &wt), &wt), wt, ParseDouble(lambda, "--lambda"));
   const GradientCheckReport r = CheckGradient(*domain, terms, th, solver.Objective("ift"));
   if (vm["json"].as<bool>()) {
     nlohmann::json j = ToJson(r);

@@ -1,6 +1,9 @@
 #include "experiments/cli/common.h"
 
+#include <algorithm>
+#include <fstream>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 #include "core/error.h"
@@ -62,24 +65,48 @@ void PwFlags::Add(po::options_description& desc, const char* pw_help) {
       "pw-rule", po::value(&rule)->default_value(rule), "quadrature rule: trapezoid | mean (paper Eq 10: 1/|W|)");
 }
 
-PwOptions PwFlags::Resolve(const DomainDefaults& defaults, std::size_t index) const {
+PwOptions PwFlags::Resolve(const DomainDefaults& defaults, int bases, const Preference* w_train,
+                           std::size_t index) const {
   PwOptions o;
   o.spec = index < pw.size() ? pw[index] : defaults.pw;
   o.points = points.empty() ? defaults.pw_points : ParsePositiveInt(points, "--pw-points", 1, 100000);
   o.rule = ParseQuadratureRule(rule);
-  MakeQuadrature(o);  // validates the spec now, before any work
+  o.bases = bases;
+  MakeQuadrature(o, w_train);  // validates the spec now, before any work
   return o;
 }
 
 bool Parse(const std::string& command, const std::string& synopsis, const po::options_description& desc,
            const std::vector<std::string>& args, po::variables_map* vm) {
+  std::string config_path;
+  po::options_description config_desc("Configuration");
+  config_desc.add_options()("config", po::value(&config_path),
+                            "read flags from this INI file (key = value per line); command-line flags win");
+  po::options_description all;
+  all.add(desc).add(config_desc);
   for (const auto& a : args)
     if (a == "--help" || a == "-h") {
-      std::cout << "usage: rdfl " << command << " " << synopsis << "\n\n" << desc << "\n";
+      std::cout << "usage: rdfl " << command << " " << synopsis << "\n\n" << all << "\n";
       return false;
     }
   try {
-    po::store(po::command_line_parser(args).options(desc).run(), *vm);
+    const po::parsed_options cmdline = po::command_line_parser(args).options(all).run();
+    po::store(cmdline, *vm);
+    if (vm->count("config")) {
+      const std::string path = (*vm)["config"].as<std::string>();
+      std::ifstream in(path);
+      if (!in) throw InputError(Cat("--config: cannot read '", path, "'"));
+      po::parsed_options file = po::parse_config_file(in, all, false);
+      // Drop every option the command line gave, so flags override the file (also for
+      // repeatable options, which would otherwise be merged).
+      std::set<std::string> given;
+      for (const auto& o : cmdline.options) given.insert(o.string_key);
+      auto& opts = file.options;
+      opts.erase(std::remove_if(opts.begin(), opts.end(),
+                                [&](const po::option& o) { return given.count(o.string_key) || o.string_key == "config"; }),
+                 opts.end());
+      po::store(file, *vm);
+    }
     po::notify(*vm);
   } catch (const po::error& e) {
     throw InputError(Cat(e.what(), " (see `rdfl ", command, " --help`)"));

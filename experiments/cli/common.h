@@ -33,7 +33,9 @@ struct PwFlags {
   std::vector<std::string> pw;
   std::string points, rule = "trapezoid";
   void Add(po::options_description& desc, const char* pw_help);
-  PwOptions Resolve(const DomainDefaults& defaults, std::size_t index = 0) const;
+  // K = the domain's reward bases; w_train (may be null) for ";exclude=train".
+  PwOptions Resolve(const DomainDefaults& defaults, int bases, const Preference* w_train,
+                    std::size_t index = 0) const;
 };
 
 // Parses args (after the command name). Returns false if --help was printed.
@@ -49,5 +51,6 @@ int RunTrain(const std::vector<std::string>& args);
 int RunEvaluate(const std::vector<std::string>& args);
 int RunGradcheck(const std::vector<std::string>& args);
 int RunCompare(const std::vector<std::string>& args);
+int RunSweep(const std::vector<std::string>& args);
 
 }  // namespace rdfl::cli

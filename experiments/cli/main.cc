@@ -18,7 +18,8 @@ constexpr const char* kUsage =
     "  train       learn θ with mle | df | rdf | true and report deployed returns\n"
     "  evaluate    true-environment return of the policy planned with a model\n"
     "  gradcheck   check the implicit θ-gradient every way\n"
-    "  compare     train every method and print the comparison table (the main job)\n";
+    "  compare     train every method and print the comparison table (the main job)\n"
+    "  sweep       a resumable, parallel grid of cells: methods x w_train x P(w) x lambda x seeds\n";
 
 }  // namespace
 
@@ -26,7 +27,7 @@ int main(int argc, char** argv) {
   using namespace rdfl;
   const std::map<std::string, int (*)(const std::vector<std::string>&)> commands = {
       {"domains", cli::RunDomains},     {"train", cli::RunTrain},     {"evaluate", cli::RunEvaluate},
-      {"gradcheck", cli::RunGradcheck}, {"compare", cli::RunCompare},
+      {"gradcheck", cli::RunGradcheck}, {"compare", cli::RunCompare},   {"sweep", cli::RunSweep},
   };
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
     std::cout << kUsage;

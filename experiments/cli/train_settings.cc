@@ -24,7 +24,7 @@ TrainSettings TrainFlags::Resolve(const Domain& domain, Method method) const {
   TrainSettings s;
   s.method = method;
   s.w_train = ParsePreference(w_train.empty() ? d.w_train : w_train, K, "--w-train");
-  s.pw = pw.Resolve(d);
+  s.pw = pw.Resolve(d, K, &s.w_train);
   s.lambda = lambda.empty() ? d.lambda : ParseDouble(lambda, "--lambda");
   if (s.lambda < 0.0) throw InputError(Cat("--lambda: must be >= 0 (got ", lambda, ")"));
   s.seed = solver.Seed();

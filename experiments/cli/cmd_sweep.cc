@@ -1,0 +1,92 @@
+// rdfl sweep: λ × P(w) × w_train × seeds grids, resumable, parallel, shardable.
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "core/error.h"
+#include "core/parse.h"
+#include "experiments/cli/common.h"
+#include "experiments/cli/train_settings.h"
+#include "experiments/sweep/run_sweep.h"
+
+namespace rdfl::cli {
+
+namespace {
+
+void ParseShard(const std::string& text, SweepRunOptions* o) {
+  const auto parts = Split(text, '/');
+  if (parts.size() != 2) throw InputError(Cat("--shard: expected I/N, e.g. 0/4 (got '", text, "')"));
+  o->shard_index = static_cast<int>(ParseInt(parts[0], "--shard I"));
+  o->shard_count = static_cast<int>(ParseInt(parts[1], "--shard N"));
+  if (o->shard_count < 1 || o->shard_index < 0 || o->shard_index >= o->shard_count)
+    throw InputError(Cat("--shard: expected I/N with 0 <= I < N (got '", text, "')"));
+}
+
+std::string ManifestIni(const SweepDefinition& d, const TrainFlags& f, const std::string& methods,
+                        const std::string& lambdas, const std::string& w_trains, const std::string& out) {
+  std::ostringstream ini;
+  ini << "# rdfl sweep --config " << out << "/manifest.ini --resume   re-runs this sweep\n";
+  ini << "domain = " << d.domain << "\n";
+  for (const auto& kv : d.domain_options) ini << "domain-option = " << kv << "\n";
+  ini << "methods = " << methods << "\n";
+  if (!lambdas.empty()) ini << "lambda = " << lambdas << "\n";
+  for (const auto& pw : d.pws) ini << "pw = " << pw.spec << "\n";
+  ini << "pw-points = " << d.pws.front().points << "\npw-rule = " << ToString(d.pws.front().rule) << "\n";
+  ini << "w-train = " << w_trains << "\n";
+  ini << "seeds = " << d.seeds << "\nseed = " << d.root_seed << "\n";
+  ini << "restarts = " << d.base.restarts << "\niterations = " << d.base.adam.iterations << "\n";
+  ini << "learning-rate = " << d.base.adam.learning_rate << "\ngrad-mode = " << f.grad_mode << "\n";
+  if (!f.solver.tau.empty()) ini << "tau = " << f.solver.tau << "\n";
+  ini << "planner = " << f.solver.planner << "\nlu = " << f.solver.lu << "\ntolerance = " << f.solver.tolerance << "\n";
+  ini << "policy = " << f.policy << "\nout = " << out << "\n";
+  return ini.str();
+}
+
+}  // namespace
+
+int RunSweep(const std::vector<std::string>& args) {
+  po::options_description desc("rdfl sweep: train a grid of cells (methods × w_train × P(w) × λ × seeds)");
+  TrainFlags flags;
+  std::string methods = "df,rdf,mle", seeds = "1", jobs, out, shard;
+  flags.Add(desc);
+  desc.add_options()("methods", po::value(&methods)->default_value(methods), "comma-separated subset of mle,df,rdf,true")(
+      "seeds", po::value(&seeds)->default_value(seeds), "number of seeds per cell (derived from --seed)")(
+      "jobs", po::value(&jobs), "cells run in parallel (default: the number of cores)")(
+      "out", po::value(&out)->required(), "output folder (manifest, results.jsonl, results.csv)")(
+      "resume", po::bool_switch(), "finish the missing cells of an existing sweep in --out")(
+      "shard", po::value(&shard), "run only slice I of N of the cells, I/N (e.g. a Slurm array task)");
+  po::variables_map vm;
+  if (!Parse("sweep", "--domain D --out DIR [--lambda 0,1,10] [--pw SPEC ...] [--w-train 0.25,0.75] [--seeds N]", desc,
+             args, &vm))
+    return 0;
+  auto domain = flags.solver.MakeDomain();
+  const DomainDefaults defaults = domain->defaults();
+  const std::string lambdas = flags.lambda, w_trains = flags.w_train.empty() ? defaults.w_train : flags.w_train;
+  // Resolve the shared settings with the first λ and w_train, then the lists.
+  TrainFlags first = flags;
+  first.lambda = lambdas.empty() ? "" : Split(lambdas, ',').front();
+  first.w_train = Split(w_trains, ',').front();
+  SweepDefinition d;
+  d.base = first.Resolve(*domain, Method::kDf);
+  d.domain = flags.solver.domain;
+  d.domain_options = flags.solver.domain_options;
+  for (const auto& m : Split(methods, ',')) d.methods.push_back(ParseMethod(Trim(m)));
+  d.lambdas = lambdas.empty() ? std::vector<double>{defaults.lambda} : ParseDoubleList(lambdas, "--lambda");
+  for (std::size_t i = 0; i < std::max<std::size_t>(1, flags.pw.pw.size()); ++i) d.pws.push_back(flags.pw.Resolve(defaults, domain->problem().num_bases(), &d.base.w_train, i));
+  for (const auto& w : Split(w_trains, ','))
+    d.w_trains.push_back(ParsePreference(w, domain->problem().num_bases(), "--w-train"));
+  d.seeds = ParsePositiveInt(seeds, "--seeds", 1, 1000000);
+  d.root_seed = flags.solver.Seed();
+  SweepRunOptions o;
+  o.out_dir = out;
+  o.resume = vm["resume"].as<bool>();
+  o.jobs = jobs.empty() ? std::max(1u, std::thread::hardware_concurrency()) : ParsePositiveInt(jobs, "--jobs", 1, 4096);
+  if (!shard.empty()) ParseShard(shard, &o);
+  o.manifest_ini = ManifestIni(d, flags, methods, lambdas, w_trains, out);
+  const SweepSummary s = rdfl::RunSweep(d, o);
+  std::cout << "sweep " << out << ": " << s.total << " cells" << (o.shard_count > 1 ? Cat(" in shard ", shard) : "")
+            << ", " << s.skipped << " already done, " << s.ran << " run now\n";
+  return 0;
+}
+
+}  // namespace rdfl::cli

@@ -1,0 +1,50 @@
+#pragma once
+// A sweep: the Cartesian product of methods × w_train × P(w) × λ (RDF only) × seeds,
+// every other setting shared. Each cell is keyed by a hash of its resolved settings, so
+// a resumed sweep recognises finished cells whatever order they finished in.
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "experiments/methods.h"
+
+namespace rdfl {
+
+struct SweepDefinition {
+  std::string domain;
+  std::vector<std::string> domain_options;
+  std::vector<Method> methods;
+  std::vector<double> lambdas;       // RDF cells only
+  std::vector<PwOptions> pws;        // evaluation (and RDF training) distributions
+  std::vector<Preference> w_trains;
+  int seeds = 1;                     // seed indices 0 … seeds−1
+  std::uint64_t root_seed = 0;       // cell seeds are DeriveSeed(root_seed, seed index)
+  TrainSettings base;                // everything else (Adam, planner, τ, policy, …)
+
+  nlohmann::json ToJson() const;     // the manifest's "definition"
+  void Validate() const;             // throws InputError naming the flag
+};
+
+struct SweepCell {
+  int index = 0;  // position in the canonical enumeration
+  Method method = Method::kDf;
+  double lambda = 0.0;
+  int pw_index = 0;
+  int w_train_index = 0;
+  int seed_index = 0;
+  std::uint64_t seed = 0;
+  TrainSettings settings;   // fully resolved
+  nlohmann::json resolved;  // the settings that identify the cell
+  std::string key;          // 16 hex digits of a 64-bit FNV-1a hash of `resolved`
+};
+
+// Cells in canonical order: method, w_train, P(w), λ, seed (innermost).
+std::vector<SweepCell> EnumerateCells(const SweepDefinition& definition);
+
+// The fields whose values differ between two manifests' definitions, "key: a -> b".
+std::vector<std::string> DefinitionDifferences(const nlohmann::json& before, const nlohmann::json& after);
+
+std::string HashKey(const std::string& text);
+
+}  // namespace rdfl

@@ -1,0 +1,135 @@
+// Sweeps: the cell grid, resume after SIGKILL with a different --jobs, refusal when the
+// definition changed, torn last lines, shards, and determinism.
+#include <doctest/doctest.h>
+
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "core/registry.h"
+#include "domains/builtin.h"
+#include "experiments/sweep/results_store.h"
+#include "experiments/sweep/sweep_definition.h"
+#include "test/test_util.h"
+
+using namespace rdfl;
+using test::RunCommand;
+using test::RunRdfl;
+
+namespace {
+
+// key -> the row's numbers (wall time and commit excluded).
+std::map<std::string, std::string> Numbers(const std::string& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& row : ResultsStore::ReadRows(dir)) {
+    const std::string key = row["key"];
+    CHECK_MESSAGE(out.count(key) == 0, "cell ", key, " appears twice");
+    out[key] = nlohmann::json{row["theta"], row["J_train"], row["J_avg"], row["per_w"], row["objective"]}.dump();
+  }
+  return out;
+}
+
+const std::string kSweep =
+    "sweep --domain toy --methods df,rdf,mle --lambda 0,1 --pw uniform:0.5:1 --pw uniform:0.75:1 --pw-points 5 "
+    "--seeds 2 --iterations 4 --restarts 1 ";
+
+}  // namespace
+
+TEST_CASE("sweep cells: the Cartesian product, λ only for RDF, unique keys, hashed seeds") {
+  RegisterBuiltinDomains();
+  SweepDefinition d;
+  d.domain = "toy";
+  d.methods = {Method::kDf, Method::kRdf, Method::kMle};
+  d.lambdas = {0.0, 0.1, 1.0, 10.0};
+  d.pws = {{"uniform:0.5:1", 5, QuadratureRule::kTrapezoid}, {"uniform:0.75:1", 5, QuadratureRule::kTrapezoid}};
+  d.w_trains = {PreferenceFromScalar(1.0), PreferenceFromScalar(0.8)};
+  d.seeds = 5;
+  d.root_seed = 42;
+  const auto cells = EnumerateCells(d);
+  CHECK(cells.size() == (1 + 4 + 1) * 2 * 2 * 5);
+  std::set<std::string> keys;
+  std::set<std::uint64_t> seeds;
+  for (const auto& c : cells) {
+    keys.insert(c.key);
+    seeds.insert(c.seed);
+    if (c.method != Method::kRdf) CHECK(c.lambda == 0.0);
+  }
+  CHECK(keys.size() == cells.size());
+  CHECK(seeds.size() == 5);
+  CHECK(seeds.count(42) == 0);
+  CHECK(seeds.count(43) == 0);
+  SweepDefinition other = d;
+  other.base.adam.iterations += 1;
+  const auto diffs = DefinitionDifferences(d.ToJson(), other.ToJson());
+  REQUIRE(diffs.size() == 1);
+  CHECK(diffs[0].find("shared/iterations") == 0);
+}
+
+TEST_CASE("sweep: killed with SIGKILL and resumed with other --jobs, it matches an uninterrupted run") {
+  const std::string a = "/tmp/rdfl_sweep_test_a", b = "/tmp/rdfl_sweep_test_b";
+  RunCommand("rm -rf " + a + " " + b);
+  // Uninterrupted, one job.
+  const auto full = RunRdfl(kSweep + "--jobs 1 --out " + b);
+  REQUIRE(full.status == 0);
+  const auto reference = Numbers(b);
+  CHECK(reference.size() == 16);  // (df + 2 rdf + mle) × 2 P(w) × 2 seeds
+  // Killed midway (SIGKILL cannot be caught: whatever was written is what survives).
+  RunCommand("timeout -s KILL 2 " + std::string(RDFL_BINARY) + " " + kSweep + "--jobs 1 --out " + a);
+  const std::size_t survived = ResultsStore::ReadRows(a).size();
+  MESSAGE("cells finished before SIGKILL: ", survived, " of 16");
+  // Resume with two jobs; then a second resume has nothing left to do.
+  const auto resumed = RunRdfl(kSweep + "--jobs 2 --resume --out " + a);
+  INFO(resumed.err);
+  REQUIRE(resumed.status == 0);
+  CHECK(resumed.out.find(rdfl::Cat(survived, " already done")) != std::string::npos);
+  CHECK(Numbers(a) == reference);
+  const auto again = RunRdfl(kSweep + "--jobs 2 --resume --out " + a);
+  CHECK(again.out.find("16 already done, 0 run now") != std::string::npos);
+  // The CSV has one header and one line per cell.
+  const auto lines = RunCommand("wc -l < " + a + "/results.csv");
+  CHECK(std::stoi(lines.out) == 17);
+  RunCommand("rm -rf " + a + " " + b);
+}
+
+TEST_CASE("sweep: a torn last line is dropped and re-run; a changed definition is refused with the differences") {
+  const std::string dir = "/tmp/rdfl_sweep_test_torn";
+  RunCommand("rm -rf " + dir);
+  const std::string base = "sweep --domain slippery-ring --methods df,mle --seeds 3 --restarts 1 ";
+  const std::string small = base + "--iterations 3 ";
+  REQUIRE(RunRdfl(small + "--out " + dir).status == 0);
+  const auto reference = Numbers(dir);
+  // Cut the file inside its last line, as a kill during a write would.
+  RunCommand("head -c -40 " + dir + "/results.jsonl > " + dir + "/x && mv " + dir + "/x " + dir + "/results.jsonl");
+  CHECK(ResultsStore::ReadRows(dir).size() == 5);
+  const auto resumed = RunRdfl(small + "--resume --out " + dir);
+  REQUIRE(resumed.status == 0);
+  CHECK(resumed.out.find("5 already done, 1 run now") != std::string::npos);
+  CHECK(Numbers(dir) == reference);
+  // Without --resume an existing sweep is not overwritten.
+  const auto again = RunRdfl(small + "--out " + dir);
+  CHECK(again.status == 2);
+  CHECK(again.err.find("add --resume") != std::string::npos);
+  // A changed definition is refused, naming what changed.
+  const auto changed = RunRdfl(base + "--iterations 4 --resume --out " + dir);
+  CHECK(changed.status == 2);
+  CHECK(changed.err.find("shared/iterations: 3 -> 4") != std::string::npos);
+  // The manifest re-runs the sweep as a config file.
+  const auto rerun = RunRdfl("sweep --config " + dir + "/manifest.ini --resume");
+  INFO(rerun.err);
+  CHECK(rerun.status == 0);
+  CHECK(rerun.out.find("6 already done, 0 run now") != std::string::npos);
+  RunCommand("rm -rf " + dir);
+}
+
+TEST_CASE("sweep: shards partition the cells and together equal the whole sweep") {
+  const std::string dir = "/tmp/rdfl_sweep_test_shards", whole = "/tmp/rdfl_sweep_test_whole";
+  RunCommand("rm -rf " + dir + " " + whole);
+  const std::string s = "sweep --domain slippery-ring --methods df,rdf --lambda 0.5,2 --seeds 2 --iterations 3 --restarts 1 ";
+  REQUIRE(RunRdfl(s + "--out " + whole).status == 0);
+  for (const char* shard : {"0/3", "1/3", "2/3"}) REQUIRE(RunRdfl(s + "--shard " + shard + " --resume --out " + dir).status == 0);
+  CHECK(Numbers(dir) == Numbers(whole));
+  CHECK(RunRdfl(s + "--shard 3/3 --out /tmp/rdfl_never").err.find("--shard: expected I/N with 0 <= I < N") !=
+        std::string::npos);
+  RunCommand("rm -rf " + dir + " " + whole + " /tmp/rdfl_never");
+}
