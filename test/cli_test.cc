@@ -30,7 +30,9 @@ TEST_CASE("cli: domains lists every registered domain, unknown names list the kn
   CHECK(r.status == 0);
   CHECK(r.out.find("toy\t") != std::string::npos);
   CHECK(r.out.find("slippery-ring\t") != std::string::npos);
-  ExpectInputError("train --domain nope --method df", "unknown domain 'nope' (known: aggregated-ring, slippery-ring, toy)");
+  ExpectInputError("train --domain nope --method df", "unknown domain 'nope' (known: ");
+  const auto unknown = RunRdfl("train --domain nope --method df");
+  for (const char* name : {"toy", "slippery-ring", "aggregated-ring"}) CHECK(unknown.err.find(name) != std::string::npos);
   ExpectInputError("frobnicate", "unknown command 'frobnicate'");
 }
 
