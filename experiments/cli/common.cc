@@ -77,7 +77,8 @@ PwOptions PwFlags::Resolve(const DomainDefaults& defaults, int bases, const Pref
 }
 
 bool Parse(const std::string& command, const std::string& synopsis, const po::options_description& desc,
-           const std::vector<std::string>& args, po::variables_map* vm) {
+           const std::vector<std::string>& args, po::variables_map* vm,
+           const po::positional_options_description* positional) {
   std::string config_path;
   po::options_description config_desc("Configuration");
   config_desc.add_options()("config", po::value(&config_path),
@@ -90,7 +91,9 @@ bool Parse(const std::string& command, const std::string& synopsis, const po::op
       return false;
     }
   try {
-    const po::parsed_options cmdline = po::command_line_parser(args).options(all).run();
+    po::positional_options_description none;
+    const po::parsed_options cmdline =
+        po::command_line_parser(args).options(all).positional(positional ? *positional : none).run();
     po::store(cmdline, *vm);
     if (vm->count("config")) {
       const std::string path = (*vm)["config"].as<std::string>();

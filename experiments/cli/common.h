@@ -40,7 +40,8 @@ struct PwFlags {
 
 // Parses args (after the command name). Returns false if --help was printed.
 bool Parse(const std::string& command, const std::string& synopsis, const po::options_description& desc,
-           const std::vector<std::string>& args, po::variables_map* vm);
+           const std::vector<std::string>& args, po::variables_map* vm,
+           const po::positional_options_description* positional = nullptr);
 
 Eigen::VectorXd ParseTheta(const std::string& text, const ModelClass& model);
 std::string FormatTheta(const Eigen::VectorXd& theta, const ModelClass& model, int max_items = 8);
@@ -52,5 +53,7 @@ int RunEvaluate(const std::vector<std::string>& args);
 int RunGradcheck(const std::vector<std::string>& args);
 int RunCompare(const std::vector<std::string>& args);
 int RunSweep(const std::vector<std::string>& args);
+int RunPlot(const std::vector<std::string>& args);
+int RunSelectLambda(const std::vector<std::string>& args);
 
 }  // namespace rdfl::cli

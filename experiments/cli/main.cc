@@ -19,7 +19,9 @@ constexpr const char* kUsage =
     "  evaluate    true-environment return of the policy planned with a model\n"
     "  gradcheck   check the implicit θ-gradient every way\n"
     "  compare     train every method and print the comparison table (the main job)\n"
-    "  sweep       a resumable, parallel grid of cells: methods x w_train x P(w) x lambda x seeds\n";
+    "  sweep       a resumable, parallel grid of cells: methods x w_train x P(w) x lambda x seeds\n"
+    "  plot        render a sweep's figures (J vs w, J(avg) vs lambda, delta vs lambda)\n"
+    "  select-lambda  the smallest lambda within a training-return loss delta of DF\n";
 
 }  // namespace
 
@@ -28,6 +30,7 @@ int main(int argc, char** argv) {
   const std::map<std::string, int (*)(const std::vector<std::string>&)> commands = {
       {"domains", cli::RunDomains},     {"train", cli::RunTrain},     {"evaluate", cli::RunEvaluate},
       {"gradcheck", cli::RunGradcheck}, {"compare", cli::RunCompare},   {"sweep", cli::RunSweep},
+      {"plot", cli::RunPlot},           {"select-lambda", cli::RunSelectLambda},
   };
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
     std::cout << kUsage;

@@ -1,0 +1,130 @@
+// rdfl plot DIR: figures of a sweep folder (J vs w per method, J(avg) vs λ, δ vs λ).
+#include <sys/stat.h>
+
+#include <iostream>
+
+#include "core/error.h"
+#include "core/parse.h"
+#include "experiments/cli/common.h"
+#include "experiments/report/aggregate.h"
+#include "experiments/report/gnuplot.h"
+#include "experiments/sweep/results_store.h"
+
+namespace rdfl::cli {
+
+namespace {
+
+Series Flat(const std::string& name, double x0, double x1, double y) { return {name, {x0, x1}, {y, y}, {}, false}; }
+
+}  // namespace
+
+int RunPlot(const std::vector<std::string>& args) {
+  po::options_description desc("rdfl plot: render a sweep's figures with gnuplot (PNG and SVG) into DIR/plots");
+  std::string dir;
+  desc.add_options()("dir", po::value(&dir)->required(), "the sweep folder (also the first positional argument)");
+  po::positional_options_description pos;
+  pos.add("dir", 1);
+  po::variables_map vm;
+  if (!Parse("plot", "DIR", desc, args, &vm, &pos)) return 0;
+  const auto rows = ResultsStore::ReadRows(dir);
+  if (rows.empty()) throw InputError(Cat("plot: '", dir, "/results.jsonl' has no finished cells"));
+  const std::string out = dir + "/plots";
+  ::mkdir(out.c_str(), 0755);
+  const auto groups = Aggregate(rows);
+  int g = 0;
+  for (const auto& [key, methods] : groups) {
+    const std::string suffix = Cat("_", g++);
+    const std::string where = Cat("w_train = ", key.w_train, ", P(w) = ", key.pw);
+    Plot returns{Cat("Deployed return vs test preference (", where, ")"), "test preference w (weight of r1)",
+                 "true return J(w), mean over seeds", {}, false, "lines"};
+    for (const auto& m : methods) returns.series.push_back({m.label(), m.w, m.J_at_w, {}, false});
+    RenderPlot(returns, out + "/returns_vs_w" + suffix);
+
+    std::vector<double> lambdas, mean, std;
+    for (const auto& m : methods)
+      if (m.method == "rdf") {
+        lambdas.push_back(m.lambda);
+        mean.push_back(m.J_avg.mean());
+        std.push_back(m.J_avg.stddev());
+      }
+    if (lambdas.empty()) continue;
+    const bool log_x = lambdas.front() > 0.0;
+    const double x0 = lambdas.front(), x1 = lambdas.back();
+    Plot javg{Cat("J(avg) vs lambda, mean ± std over seeds (", where, ")"), "lambda (weight of the training return)",
+              "J(avg) over P(w)", {}, log_x, "lines"};
+    javg.series.push_back({"rdf", lambdas, mean, std, false});
+    for (const auto& m : methods)
+      if (m.method != "rdf") javg.series.push_back(Flat(m.label(), x0, x1, m.J_avg.mean()));
+    RenderPlot(javg, out + "/javg_vs_lambda" + suffix);
+
+    const auto curve = DeltaCurve(methods);
+    if (curve.empty()) continue;
+    Plot delta{Cat("delta = J_train(DF) - J_train(RDF) vs lambda, ± s.e. (", where, ")"),
+               "lambda (weight of the training return)", "delta (training-return loss against DF)", {}, log_x, "lines"};
+    Series s{"rdf", {}, {}, {}, false};
+    for (const auto& p : curve) {
+      s.x.push_back(p.lambda);
+      s.y.push_back(p.delta);
+      s.err.push_back(p.delta_stderror);
+    }
+    delta.series.push_back(s);
+    RenderPlot(delta, out + "/delta_vs_lambda" + suffix);
+  }
+  std::cout << "plot: " << groups.size() << " group(s) of " << rows.size() << " cells rendered into " << out << "\n";
+  return 0;
+}
+
+int RunSelectLambda(const std::vector<std::string>& args) {
+  po::options_description desc(
+      "rdfl select-lambda: the smallest λ whose training-return loss against DF is within δ (paper Eq 6, Fig 6)");
+  std::string dir, delta_text;
+  desc.add_options()("dir", po::value(&dir)->required(), "the sweep folder (also the first positional argument)")(
+      "delta", po::value(&delta_text)->required(), "δ ≥ 0: allowed loss of J(w_train) against DF")(
+      "json", po::bool_switch(), "print JSON");
+  po::positional_options_description pos;
+  pos.add("dir", 1);
+  po::variables_map vm;
+  if (!Parse("select-lambda", "DIR --delta D", desc, args, &vm, &pos)) return 0;
+  const double delta = ParseDouble(delta_text, "--delta");
+  if (delta < 0.0) throw InputError(Cat("--delta: must be >= 0 (got ", delta_text, ")"));
+  const auto groups = Aggregate(ResultsStore::ReadRows(dir));
+  nlohmann::json out = nlohmann::json::array();
+  int found = 0;
+  for (const auto& [key, methods] : groups) {
+    const auto curve = DeltaCurve(methods);
+    if (curve.empty()) continue;
+    nlohmann::json j{{"w_train", key.w_train}, {"pw", key.pw}, {"delta", delta}};
+    const DeltaPoint* pick = nullptr;
+    for (const auto& p : curve)  // sorted by λ
+      if (p.delta <= delta) {
+        pick = &p;
+        break;
+      }
+    if (pick) {
+      ++found;
+      j["lambda"] = pick->lambda;
+      j["achieved_delta"] = pick->delta;
+      j["J_avg"] = pick->J_avg;
+    } else {
+      j["lambda"] = nullptr;
+    }
+    nlohmann::json all = nlohmann::json::array();
+    for (const auto& p : curve) all.push_back({{"lambda", p.lambda}, {"delta", p.delta}, {"J_avg", p.J_avg}});
+    j["curve"] = all;
+    out.push_back(j);
+    if (!vm["json"].as<bool>()) {
+      std::cout << "w_train = " << key.w_train << ", P(w) = " << key.pw << ": ";
+      if (pick)
+        std::cout << "lambda = " << pick->lambda << " (delta " << pick->delta << " <= " << delta << ", J(avg) "
+                  << pick->J_avg << ")\n";
+      else
+        std::cout << "no lambda in the sweep keeps delta <= " << delta << " (smallest delta " << curve.back().delta
+                  << " at lambda " << curve.back().lambda << "): sweep larger lambdas\n";
+    }
+  }
+  if (out.empty()) throw InputError(Cat("select-lambda: '", dir, "' needs both df and rdf cells"));
+  if (vm["json"].as<bool>()) std::cout << out.dump(2) << "\n";
+  return found > 0 ? 0 : 1;
+}
+
+}  // namespace rdfl::cli

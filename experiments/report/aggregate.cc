@@ -1,0 +1,100 @@
+#include "experiments/report/aggregate.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace rdfl {
+
+double Stat::mean() const {
+  double s = 0.0;
+  for (double v : values) s += v;
+  return values.empty() ? 0.0 : s / values.size();
+}
+
+double Stat::stddev() const {
+  if (values.size() < 2) return 0.0;
+  const double m = mean();
+  double s = 0.0;
+  for (double v : values) s += (v - m) * (v - m);
+  return std::sqrt(s / (values.size() - 1));
+}
+
+std::string MethodStats::label() const { return method == "rdf" ? Cat("rdf λ=", lambda) : method; }
+
+namespace {
+int MethodOrder(const std::string& m) {
+  if (m == "df") return 0;
+  if (m == "mle") return 1;
+  if (m == "true") return 2;
+  return 3;
+}
+std::string WText(const nlohmann::json& w) { return w.is_number() ? Cat(w.get<double>()) : w.dump(); }
+}  // namespace
+
+std::map<GroupKey, std::vector<MethodStats>> Aggregate(const std::vector<nlohmann::json>& rows) {
+  std::map<GroupKey, std::map<std::pair<std::string, double>, MethodStats>> groups;
+  std::map<GroupKey, std::map<std::pair<std::string, double>, std::vector<std::vector<double>>>> per_w;
+  for (const auto& r : rows) {
+    const GroupKey key{WText(r.at("w_train")), r.at("pw").get<std::string>()};
+    const std::string method = r.at("method");
+    const double lambda = method == "rdf" ? r.at("lambda").get<double>() : 0.0;
+    MethodStats& m = groups[key][{method, lambda}];
+    m.method = method;
+    m.lambda = lambda;
+    m.J_train.values.push_back(r.at("J_train"));
+    m.J_avg.values.push_back(r.at("J_avg"));
+    m.seed_index.push_back(r.value("seed_index", 0));
+    std::vector<double> js;
+    m.w.clear();
+    for (const auto& p : r.at("per_w")) {
+      m.w.push_back(p.at("w").is_number() ? p.at("w").get<double>() : 0.0);
+      js.push_back(p.at("J"));
+    }
+    per_w[key][{method, lambda}].push_back(js);
+  }
+  std::map<GroupKey, std::vector<MethodStats>> out;
+  for (auto& [key, methods] : groups) {
+    for (auto& [id, m] : methods) {
+      // Sort each method's seeds by seed index so paired differences line up.
+      std::vector<std::size_t> order(m.seed_index.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::sort(order.begin(), order.end(), [&](auto a, auto b) { return m.seed_index[a] < m.seed_index[b]; });
+      MethodStats sorted = m;
+      for (std::size_t i = 0; i < order.size(); ++i) {
+        sorted.J_train.values[i] = m.J_train.values[order[i]];
+        sorted.J_avg.values[i] = m.J_avg.values[order[i]];
+        sorted.seed_index[i] = m.seed_index[order[i]];
+      }
+      const auto& curves = per_w[key][id];
+      sorted.J_at_w.assign(sorted.w.size(), 0.0);
+      for (const auto& c : curves)
+        for (std::size_t i = 0; i < c.size() && i < sorted.J_at_w.size(); ++i) sorted.J_at_w[i] += c[i] / curves.size();
+      out[key].push_back(sorted);
+    }
+    std::sort(out[key].begin(), out[key].end(), [](const MethodStats& a, const MethodStats& b) {
+      return std::make_pair(MethodOrder(a.method), a.lambda) < std::make_pair(MethodOrder(b.method), b.lambda);
+    });
+  }
+  return out;
+}
+
+std::vector<DeltaPoint> DeltaCurve(const std::vector<MethodStats>& group) {
+  const MethodStats* df = nullptr;
+  for (const auto& m : group)
+    if (m.method == "df") df = &m;
+  std::vector<DeltaPoint> out;
+  if (!df) return out;
+  for (const auto& m : group) {
+    if (m.method != "rdf") continue;
+    Stat diff;  // paired by seed where both have the seed
+    for (std::size_t i = 0; i < m.seed_index.size(); ++i)
+      for (std::size_t j = 0; j < df->seed_index.size(); ++j)
+        if (df->seed_index[j] == m.seed_index[i]) diff.values.push_back(df->J_train.values[j] - m.J_train.values[i]);
+    out.push_back({m.lambda, diff.mean(), diff.stderror(), m.J_avg.mean()});
+  }
+  return out;
+}
+
+}  // namespace rdfl

@@ -1,0 +1,46 @@
+#pragma once
+// Aggregates sweep rows over seeds: for every (method, λ, w_train, P(w)) group the mean,
+// standard deviation and per-seed values of J(w_train) and J(avg), and the mean return
+// at each test preference.
+#include <cmath>
+#include <map>
+#include <tuple>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace rdfl {
+
+struct Stat {
+  std::vector<double> values;  // by seed index
+  double mean() const;
+  double stddev() const;       // sample standard deviation (n − 1); 0 for one value
+  double stderror() const { return values.size() > 1 ? stddev() / std::sqrt(values.size()) : 0.0; }
+};
+
+struct GroupKey {
+  std::string w_train;  // as printed
+  std::string pw;
+  bool operator<(const GroupKey& o) const { return std::tie(w_train, pw) < std::tie(o.w_train, o.pw); }
+};
+
+struct MethodStats {
+  std::string method;  // "df", "mle", "true", "rdf"
+  double lambda = 0.0;
+  Stat J_train, J_avg;
+  std::vector<int> seed_index;
+  std::vector<double> w;       // test preferences (scalar w)
+  std::vector<double> J_at_w;  // mean over seeds at each w
+  std::string label() const;   // "df", "rdf λ=1"
+};
+
+// For each (w_train, P(w)) group, its methods sorted (df, mle, true, then rdf by λ).
+std::map<GroupKey, std::vector<MethodStats>> Aggregate(const std::vector<nlohmann::json>& rows);
+
+// δ(λ) = mean J_train(DF) − mean J_train(RDF λ) for each λ of a group (paper Fig 6).
+struct DeltaPoint {
+  double lambda, delta, delta_stderror, J_avg;
+};
+std::vector<DeltaPoint> DeltaCurve(const std::vector<MethodStats>& group);
+
+}  // namespace rdfl

@@ -1,0 +1,28 @@
+#pragma once
+// Line and error-bar plots rendered by gnuplot (Debian's gnuplot-nox) to PNG and SVG.
+// The data go inline into the script, which is kept next to the figures so anyone can
+// re-render or restyle them.
+#include <string>
+#include <vector>
+
+namespace rdfl {
+
+struct Series {
+  std::string name;
+  std::vector<double> x, y;
+  std::vector<double> err;  // optional: error bars (same length as y)
+  bool points_only = false;
+};
+
+struct Plot {
+  std::string title, xlabel, ylabel;
+  std::vector<Series> series;
+  bool log_x = false;
+  std::string kind = "lines";  // "lines" or "histogram" (boxes, x = bin centres)
+};
+
+// Writes STEM.gp and renders STEM.png and STEM.svg. Throws InputError if gnuplot is
+// missing (the message says which package to install) or fails.
+void RenderPlot(const Plot& plot, const std::string& stem);
+
+}  // namespace rdfl
