@@ -1,6 +1,7 @@
 #include "domains/builtin.h"
 
 #include "core/registry.h"
+#include "domains/cancer/cancer_domain.h"
 #include "domains/chain/chain_domain.h"
 #include "domains/toy/toy_domain.h"
 
@@ -8,6 +9,19 @@ namespace rdfl {
 
 void RegisterBuiltinDomains() {
   auto& registry = DomainRegistry::Global();
+  if (!registry.Contains("cancer"))
+    registry.Register("cancer",
+                      "the paper's cancer simulator (§5.2, Ribba/Yauney-Shah), one patient per seed, linear MTD "
+                      "model on a (t, MTD, C) grid; options mtd_nodes, conc_nodes, sigma, rollouts, mle_episodes",
+                      [](const DomainConfig& config) {
+                        CancerOptions o;
+                        o.mtd_nodes = config.GetInt("mtd_nodes", o.mtd_nodes, 4, 200);
+                        o.conc_nodes = config.GetInt("conc_nodes", o.conc_nodes, 2, 50);
+                        o.sigma = config.GetDouble("sigma", o.sigma, 0.0, 0.5);
+                        o.rollouts = config.GetInt("rollouts", o.rollouts, 1, 100000);
+                        o.mle_episodes = config.GetInt("mle_episodes", o.mle_episodes, 1, 100000);
+                        return std::make_unique<CancerDomain>(config.seed, o);
+                      });
   if (!registry.Contains("toy"))
     registry.Register("toy",
                       "the paper's synthetic toy (§5.1): s' = s + c·a against θ* = (1.5, 5); option spacing (0.5)",

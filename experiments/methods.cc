@@ -1,5 +1,6 @@
 #include "experiments/methods.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -31,6 +32,10 @@ void TrainSettings::Validate() const {
   if (restarts < 1 || restarts > 10000) throw InputError(Cat("--restarts: must be in [1, 10000] (got ", restarts, ")"));
   if (!(lambda >= 0.0) || !std::isfinite(lambda))
     throw InputError(Cat("--lambda: must be a finite number >= 0 (got ", lambda, ")"));
+  if (delta && !(*delta >= 0.0 && std::isfinite(*delta)))
+    throw InputError(Cat("--delta: must be a finite number >= 0 (got ", *delta, ")"));
+  if (delta && method != Method::kRdf) throw InputError("--delta: applies to --method rdf only");
+  if (dual_steps < 1 || dual_steps > 1000) throw InputError(Cat("--dual-steps: must be in [1, 1000] (got ", dual_steps, ")"));
   adam.Validate();
   objective.Validate();
 }
@@ -44,6 +49,97 @@ Eigen::VectorXd RestartPoint(const ModelClass& model, std::uint64_t seed, int re
   Eigen::VectorXd theta(model.num_params());
   for (int j = 0; j < theta.size(); ++j) theta[j] = std::uniform_real_distribution<double>(lo[j], hi[j])(rng);
   return theta;
+}
+
+}  // namespace
+
+namespace {
+
+// Maximises the objective of `terms` from each restart point; returns the best.
+void OptimiseTerms(const Domain& domain, std::vector<PreferenceTerm> terms, const TrainSettings& settings,
+                   const std::vector<Eigen::VectorXd>& starts, TrainResult* result) {
+  const ModelClass& model = domain.model();
+  DecisionObjective objective(domain, std::move(terms), settings.objective);
+  auto f = [&](const Eigen::VectorXd& theta) {
+    const ObjectiveValue v = objective.Evaluate(theta, true);
+    return ValueAndGradient{v.value, v.gradient};
+  };
+  double best = -std::numeric_limits<double>::infinity();
+  result->restart_objectives.clear();
+  for (std::size_t r = 0; r < starts.size(); ++r) {
+    const AdamResult run = MaximizeAdam(f, starts[r], model.lower_bounds(), model.upper_bounds(), settings.adam,
+                                        Cat(ToString(settings.method), " restart ", r));
+    result->restart_objectives.push_back(run.value);
+    result->rollbacks += run.rollbacks;
+    if (run.value > best) {
+      best = run.value;
+      result->theta = run.theta;
+      result->history = run.history;
+    }
+  }
+  const ObjectiveValue final_value = objective.Evaluate(*result->theta, true);
+  result->objective = final_value.value;
+  result->health = final_value.health;
+}
+
+std::vector<Eigen::VectorXd> RestartPoints(const ModelClass& model, const TrainSettings& settings) {
+  std::vector<Eigen::VectorXd> starts;
+  for (int r = 0; r < settings.restarts; ++r) starts.push_back(RestartPoint(model, settings.seed, r));
+  return starts;
+}
+
+double SoftReturn(const Domain& domain, const Eigen::VectorXd& theta, const Preference& w, const ObjectiveOptions& o) {
+  DecisionObjective objective(domain, DfTerms(w), o);
+  return objective.Evaluate(theta, false).value;
+}
+
+// The constrained form (paper Eq 6): maximise Σ c_w J_w subject to
+// J_wt(θ_DF) − J_wt(θ) ≤ δ, by dual ascent on λ. Each dual step re-optimises θ for the
+// current λ (from the previous θ) and moves λ multiplicatively by the constraint's
+// violation; the best feasible iterate is returned.
+void TrainConstrained(const Domain& domain, const TrainSettings& settings, const Quadrature& quadrature,
+                      TrainResult* result) {
+  TrainSettings df = settings;
+  df.method = Method::kDf;
+  TrainResult df_result;
+  OptimiseTerms(domain, DfTerms(settings.w_train), df, RestartPoints(domain.model(), settings), &df_result);
+  const double J_df = df_result.objective;
+  const double delta = *settings.delta;
+  const double scale = std::max({delta, 1e-3 * std::abs(J_df), 1e-9});
+  double lambda = std::max(settings.lambda, 1e-3);
+  Eigen::VectorXd theta = *df_result.theta;
+  ConstrainedSolution& c = result->constrained;
+  c.J_df = J_df;
+  c.delta = delta;
+  double best_robust = -std::numeric_limits<double>::infinity();
+  for (int step = 0; step < settings.dual_steps; ++step) {
+    TrainResult inner;
+    OptimiseTerms(domain, RdfTerms(quadrature, settings.w_train, lambda), settings, {theta}, &inner);
+    theta = *inner.theta;
+    const double gap = J_df - SoftReturn(domain, theta, settings.w_train, settings.objective);
+    const double robust = inner.objective - lambda * (J_df - gap);
+    c.lambdas.push_back(lambda);
+    c.gaps.push_back(gap);
+    result->rollbacks += inner.rollbacks;
+    if (gap <= delta && robust > best_robust) {
+      best_robust = robust;
+      result->theta = theta;
+      result->objective = inner.objective;
+      result->health = inner.health;
+      result->history = inner.history;
+      c.lambda = lambda;
+      c.achieved_gap = gap;
+      c.feasible = true;
+    }
+    lambda *= std::exp(std::clamp((gap - delta) / scale, -1.0, 1.0));
+  }
+  if (!c.feasible) {  // DF itself satisfies the constraint (gap 0): fall back to it, and say so
+    result->theta = df_result.theta;
+    result->objective = df_result.objective;
+    result->health = df_result.health;
+    c.lambda = std::numeric_limits<double>::infinity();
+    c.achieved_gap = 0.0;
+  }
 }
 
 }  // namespace
@@ -63,32 +159,15 @@ TrainResult Train(const Domain& domain, const TrainSettings& settings) {
       model.CheckTheta(*result.theta, "MLE fit");
       break;
     case Method::kDf:
-    case Method::kRdf: {
-      auto terms = settings.method == Method::kDf ? DfTerms(settings.w_train)
-                                                  : RdfTerms(quadrature, settings.w_train, settings.lambda);
-      DecisionObjective objective(domain, std::move(terms), settings.objective);
-      auto f = [&](const Eigen::VectorXd& theta) {
-        const ObjectiveValue v = objective.Evaluate(theta, true);
-        return ValueAndGradient{v.value, v.gradient};
-      };
-      double best = -std::numeric_limits<double>::infinity();
-      for (int r = 0; r < settings.restarts; ++r) {
-        const AdamResult run = MaximizeAdam(f, RestartPoint(model, settings.seed, r), model.lower_bounds(),
-                                            model.upper_bounds(), settings.adam,
-                                            Cat(ToString(settings.method), " restart ", r));
-        result.restart_objectives.push_back(run.value);
-        result.rollbacks += run.rollbacks;
-        if (run.value > best) {
-          best = run.value;
-          result.theta = run.theta;
-          result.history = run.history;
-        }
-      }
-      const ObjectiveValue final_value = objective.Evaluate(*result.theta, true);
-      result.objective = final_value.value;
-      result.health = final_value.health;
+      OptimiseTerms(domain, DfTerms(settings.w_train), settings, RestartPoints(model, settings), &result);
       break;
-    }
+    case Method::kRdf:
+      if (settings.delta)
+        TrainConstrained(domain, settings, quadrature, &result);
+      else
+        OptimiseTerms(domain, RdfTerms(quadrature, settings.w_train, settings.lambda), settings,
+                      RestartPoints(model, settings), &result);
+      break;
   }
   result.J_train = DeployedReturn(domain, result.theta, settings.w_train, settings.evaluation);
   result.test = EvaluateDeployed(domain, result.theta, quadrature, settings.evaluation);

@@ -29,7 +29,21 @@ struct TrainSettings {
   AdamOptions adam;
   ObjectiveOptions objective;
   EvaluationOptions evaluation;
+  // The constrained form (paper Eq 6) instead of a fixed λ: maximise the P(w) term
+  // subject to J_wt(θ_DF) − J_wt(θ) ≤ delta, by `dual_steps` steps of dual ascent on λ
+  // (starting from `lambda`). RDF only.
+  std::optional<double> delta;
+  int dual_steps = 6;
   void Validate() const;
+};
+
+struct ConstrainedSolution {
+  double delta = 0.0;
+  double J_df = 0.0;          // the DF solution's training objective (soft policy)
+  double lambda = 0.0;        // λ of the returned θ (inf: no RDF iterate was feasible, θ = θ_DF)
+  double achieved_gap = 0.0;  // J_df − J_wt(θ), soft policy
+  bool feasible = false;
+  std::vector<double> lambdas, gaps;  // the dual ascent's path
 };
 
 struct TrainResult {
@@ -42,6 +56,7 @@ struct TrainResult {
   GradientHealth health;        // of the final gradient evaluation
   int rollbacks = 0;
   double seconds = 0.0;
+  ConstrainedSolution constrained;  // filled when settings.delta is set
 };
 
 TrainResult Train(const Domain& domain, const TrainSettings& settings);

@@ -6,8 +6,10 @@ add_executable(rdfl_tests
   test_main.cc
   test_util.cc
   backward_induction_test.cc
+  cancer_test.cc
   cli_test.cc
   domain_gradients_test.cc
+  methods_test.cc
   parse_test.cc
   planner_test.cc
   policy_evaluation_test.cc

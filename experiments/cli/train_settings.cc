@@ -11,6 +11,9 @@ void TrainFlags::Add(po::options_description& desc) {
   pw.Add(desc, "P(w) of the test-time preferences (default: the domain's); grammar in docs/cli.md");
   desc.add_options()("w-train", po::value(&w_train), "training preference w (default: the domain's)")(
       "lambda", po::value(&lambda), "RDF weight λ ≥ 0 of the training return (paper Eq 7)")(
+      "delta", po::value(&delta), "RDF in constrained form (paper Eq 6): allowed loss δ of J(w_train) against DF; λ is "
+                                   "then found by dual ascent starting from --lambda")(
+      "dual-steps", po::value(&dual_steps)->default_value(dual_steps), "dual-ascent steps on λ for --delta")(
       "restarts", po::value(&restarts), "optimiser restarts (default: the domain's)")(
       "iterations", po::value(&iterations), "Adam iterations per restart (default: the domain's)")(
       "learning-rate", po::value(&learning_rate), "Adam step size in θ units (default: the domain's)")(
@@ -28,6 +31,8 @@ TrainSettings TrainFlags::Resolve(const Domain& domain, Method method) const {
   s.lambda = lambda.empty() ? d.lambda : ParseDouble(lambda, "--lambda");
   if (s.lambda < 0.0) throw InputError(Cat("--lambda: must be >= 0 (got ", lambda, ")"));
   s.seed = solver.Seed();
+  if (!delta.empty()) s.delta = ParseDouble(delta, "--delta");
+  s.dual_steps = ParsePositiveInt(dual_steps, "--dual-steps", 1, 1000);
   s.restarts = restarts.empty() ? d.restarts : ParsePositiveInt(restarts, "--restarts", 1, 10000);
   s.adam.iterations = iterations.empty() ? d.iterations : ParsePositiveInt(iterations, "--iterations", 0, 1000000);
   s.adam.learning_rate = learning_rate.empty() ? d.learning_rate : ParseDouble(learning_rate, "--learning-rate");
@@ -76,6 +81,17 @@ nlohmann::json TrainResultJson(const Domain& domain, const std::string& domain_n
                    {"tolerance", s.objective.planner.tolerance},
                    {"threads", s.objective.threads},
                    {"policy", ToString(s.evaluation.policy)}};
+  if (s.delta) {
+    const auto& c = r.constrained;
+    j["settings"]["delta"] = *s.delta;
+    j["settings"]["dual_steps"] = s.dual_steps;
+    j["constrained"] = {{"feasible", c.feasible},
+                        {"lambda", std::isfinite(c.lambda) ? nlohmann::json(c.lambda) : nlohmann::json("inf")},
+                        {"achieved_gap", c.achieved_gap},
+                        {"J_df", c.J_df},
+                        {"lambda_path", c.lambdas},
+                        {"gap_path", c.gaps}};
+  }
   return j;
 }
 

@@ -11,7 +11,7 @@ namespace rdfl::cli {
 struct TrainFlags {
   SolverFlags solver;
   PwFlags pw;
-  std::string w_train, lambda, restarts, iterations, learning_rate, grad_mode = "ift",
+  std::string w_train, lambda, delta, dual_steps = "6", restarts, iterations, learning_rate, grad_mode = "ift",
                        policy = "greedy";
   void Add(po::options_description& desc);
   TrainSettings Resolve(const Domain& domain, Method method) const;

@@ -19,7 +19,9 @@ nlohmann::json SharedSettingsJson(const TrainSettings& s) {
           {"planner", ToString(s.objective.planner.method)},
           {"lu", ToString(s.objective.planner.lu)},
           {"tolerance", s.objective.planner.tolerance},
-          {"policy", ToString(s.evaluation.policy)}};
+          {"policy", ToString(s.evaluation.policy)},
+          {"delta", s.delta ? nlohmann::json(*s.delta) : nlohmann::json(nullptr)},
+          {"dual_steps", s.dual_steps}};
 }
 
 nlohmann::json PwJson(const PwOptions& pw) {
