@@ -3,6 +3,7 @@
 #include "core/registry.h"
 #include "domains/cancer/cancer_domain.h"
 #include "domains/chain/chain_domain.h"
+#include "domains/mountain_car/mountain_car_domain.h"
 #include "domains/toy/toy_domain.h"
 
 namespace rdfl {
@@ -30,6 +31,21 @@ void RegisterBuiltinDomains() {
                         o.spacing = config.GetDouble("spacing", o.spacing, 0.05, 5.0);
                         o.mle_samples = config.GetInt("mle_samples", o.mle_samples, 1, 100000000);
                         return std::make_unique<ToyDomain>(o);
+                      });
+  if (!registry.Contains("mountain-car"))
+    registry.Register("mountain-car",
+                      "the paper's multi-objective Mountain Car (§5.3): 15x15 tabular model, 81x81 true grid; "
+                      "options model_nodes, true_nodes, gamma, mle_samples, eval_starts, prior",
+                      [](const DomainConfig& config) {
+                        MountainCarOptions o;
+                        o.seed = config.seed;
+                        o.model_nodes = config.GetInt("model_nodes", o.model_nodes, 3, 101);
+                        o.true_nodes = config.GetInt("true_nodes", o.true_nodes, 3, 401);
+                        o.gamma = config.GetDouble("gamma", o.gamma, 0.5, 0.9999);
+                        o.mle_samples = config.GetInt("mle_samples", o.mle_samples, 1, 100000000);
+                        o.eval_starts = config.GetInt("eval_starts", o.eval_starts, 1, 100000);
+                        o.prior = config.GetString("prior", o.prior, {"physics", "uniform"});
+                        return std::make_unique<MountainCarDomain>(o);
                       });
   if (!registry.Contains("slippery-ring"))
     registry.Register("slippery-ring", "8-state stochastic ring, 33 logit parameters (test domain, γ = 0.95)",

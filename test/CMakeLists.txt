@@ -10,6 +10,7 @@ add_executable(rdfl_tests
   cli_test.cc
   domain_gradients_test.cc
   methods_test.cc
+  mountain_car_test.cc
   parse_test.cc
   planner_test.cc
   policy_evaluation_test.cc

@@ -33,6 +33,7 @@ std::string ManifestIni(const SweepDefinition& d, const TrainFlags& f, const std
   for (const auto& pw : d.pws) ini << "pw = " << pw.spec << "\n";
   ini << "pw-points = " << d.pws.front().points << "\npw-rule = " << ToString(d.pws.front().rule) << "\n";
   ini << "w-train = " << w_trains << "\n";
+  for (const auto& pw : d.eval_pws) ini << "eval-pw = " << pw.spec << "\n";
   ini << "seeds = " << d.seeds << "\nseed = " << d.root_seed << "\n";
   ini << "restarts = " << d.base.restarts << "\niterations = " << d.base.adam.iterations << "\n";
   ini << "learning-rate = " << d.base.adam.learning_rate << "\ngrad-mode = " << f.grad_mode << "\n";
@@ -48,11 +49,13 @@ int RunSweep(const std::vector<std::string>& args) {
   po::options_description desc("rdfl sweep: train a grid of cells (methods × w_train × P(w) × λ × seeds)");
   TrainFlags flags;
   std::string methods = "df,rdf,mle", seeds = "1", jobs, out, shard;
+  std::vector<std::string> eval_pw;
   flags.Add(desc);
   desc.add_options()("methods", po::value(&methods)->default_value(methods), "comma-separated subset of mle,df,rdf,true")(
       "seeds", po::value(&seeds)->default_value(seeds), "number of seeds per cell (derived from --seed)")(
       "jobs", po::value(&jobs), "cells run in parallel (default: the number of cores)")(
       "out", po::value(&out)->required(), "output folder (manifest, results.jsonl, results.csv)")(
+      "eval-pw", po::value(&eval_pw)->composing(), "extra P(w) regions every cell is also evaluated on (repeatable)")(
       "resume", po::bool_switch(), "finish the missing cells of an existing sweep in --out")(
       "shard", po::value(&shard), "run only slice I of N of the cells, I/N (e.g. a Slurm array task)");
   po::variables_map vm;
@@ -75,6 +78,12 @@ int RunSweep(const std::vector<std::string>& args) {
   for (std::size_t i = 0; i < std::max<std::size_t>(1, flags.pw.pw.size()); ++i) d.pws.push_back(flags.pw.Resolve(defaults, domain->problem().num_bases(), &d.base.w_train, i));
   for (const auto& w : Split(w_trains, ','))
     d.w_trains.push_back(ParsePreference(w, domain->problem().num_bases(), "--w-train"));
+  for (const auto& spec : eval_pw) {
+    PwOptions o = d.pws.front();
+    o.spec = spec;
+    MakeQuadrature(o, &d.base.w_train);
+    d.eval_pws.push_back(o);
+  }
   d.seeds = ParsePositiveInt(seeds, "--seeds", 1, 1000000);
   d.root_seed = flags.solver.Seed();
   SweepRunOptions o;

@@ -105,6 +105,14 @@ SweepSummary RunSweep(const SweepDefinition& definition, const SweepRunOptions& 
     row["J_train"] = r.J_train;
     row["J_avg"] = r.test.J_avg;
     row["per_w"] = ToJson(r.test)["per_w"];
+    nlohmann::json regions = nlohmann::json::array();
+    for (const auto& pw : definition.eval_pws) {
+      nlohmann::json e = ToJson(EvaluateDeployed(*domain, r.theta, MakeQuadrature(pw, &c.settings.w_train),
+                                                 c.settings.evaluation));
+      e["pw"] = pw.spec;
+      regions.push_back(e);
+    }
+    if (!definition.eval_pws.empty()) row["regions"] = regions;
     row["objective"] = std::isfinite(r.objective) ? nlohmann::json(r.objective) : nlohmann::json(nullptr);
     row["health"] = ToJson(r.health);
     row["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -55,6 +55,11 @@ nlohmann::json SweepDefinition::ToJson() const {
   nlohmann::json w = nlohmann::json::array();
   for (const auto& x : w_trains) w.push_back(PreferenceJson(x));
   j["w_trains"] = w;
+  if (!eval_pws.empty()) {
+    nlohmann::json e = nlohmann::json::array();
+    for (const auto& pw : eval_pws) e.push_back(PwJson(pw));
+    j["eval_pws"] = e;
+  }
   j["seeds"] = seeds;
   j["root_seed"] = root_seed;
   j["shared"] = SharedSettingsJson(base);
@@ -105,6 +110,7 @@ std::vector<SweepCell> EnumerateCells(const SweepDefinition& d) {
                           {"w_train", PreferenceJson(d.w_trains[wi])},
                           {"seed", c.seed},
                           {"shared", shared}};
+            if (!d.eval_pws.empty()) c.resolved["eval_pws"] = d.ToJson()["eval_pws"];
             c.key = HashKey(c.resolved.dump());
             cells.push_back(std::move(c));
           }

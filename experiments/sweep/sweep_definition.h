@@ -18,6 +18,7 @@ struct SweepDefinition {
   std::vector<double> lambdas;       // RDF cells only
   std::vector<PwOptions> pws;        // evaluation (and RDF training) distributions
   std::vector<Preference> w_trains;
+  std::vector<PwOptions> eval_pws;   // extra regions every cell's model is evaluated on
   int seeds = 1;                     // seed indices 0 … seeds−1
   std::uint64_t root_seed = 0;       // cell seeds are DeriveSeed(root_seed, seed index)
   TrainSettings base;                // everything else (Adam, planner, τ, policy, …)
