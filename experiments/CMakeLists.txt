@@ -1,18 +1,18 @@
 add_library(rdfl_experiments evaluation.cc gradcheck.cc json_io.cc methods.cc objective.cc
-  report/aggregate.cc report/gnuplot.cc
+  report/aggregate.cc report/gnuplot.cc reproduce/reproduce.cc
   sweep/progress.cc sweep/results_store.cc sweep/run_sweep.cc sweep/sweep_definition.cc)
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   OUTPUT_VARIABLE RDFL_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT RDFL_GIT_COMMIT)
   set(RDFL_GIT_COMMIT unknown)
 endif()
-set_source_files_properties(sweep/run_sweep.cc PROPERTIES COMPILE_DEFINITIONS RDFL_GIT_COMMIT="${RDFL_GIT_COMMIT}")
+set_source_files_properties(sweep/run_sweep.cc reproduce/reproduce.cc PROPERTIES COMPILE_DEFINITIONS RDFL_GIT_COMMIT="${RDFL_GIT_COMMIT}")
 target_link_libraries(rdfl_experiments PUBLIC rdfl_core rdfl_solvers rdfl_autodiff rdfl_domains
   nlohmann_json::nlohmann_json Threads::Threads)
 
 add_library(rdfl_cli cli/common.cc cli/train_settings.cc cli/cmd_train.cc cli/cmd_evaluate.cc
   cli/cmd_gradcheck.cc cli/cmd_compare.cc cli/cmd_sweep.cc
-  cli/cmd_plot.cc)
+  cli/cmd_plot.cc cli/cmd_reproduce.cc)
 target_link_libraries(rdfl_cli PUBLIC rdfl_experiments Boost::program_options)
 
 add_executable(rdfl cli/main.cc)

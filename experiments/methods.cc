@@ -144,6 +144,19 @@ void TrainConstrained(const Domain& domain, const TrainSettings& settings, const
 
 }  // namespace
 
+TrainSettings DefaultSettings(const Domain& domain, Method method) {
+  const DomainDefaults d = domain.defaults();
+  TrainSettings s;
+  s.method = method;
+  s.w_train = ParsePreference(d.w_train, domain.problem().num_bases(), "domain default w_train");
+  s.pw = {d.pw, d.pw_points, QuadratureRule::kTrapezoid, domain.problem().num_bases()};
+  s.lambda = d.lambda;
+  s.restarts = d.restarts;
+  s.adam.iterations = d.iterations;
+  s.adam.learning_rate = d.learning_rate;
+  return s;
+}
+
 TrainResult Train(const Domain& domain, const TrainSettings& settings) {
   settings.Validate();
   const auto start = std::chrono::steady_clock::now();

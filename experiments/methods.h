@@ -61,4 +61,7 @@ struct TrainResult {
 
 TrainResult Train(const Domain& domain, const TrainSettings& settings);
 
+// Settings from the domain's defaults (w_train, P(w), λ, Adam, restarts) and the engine's.
+TrainSettings DefaultSettings(const Domain& domain, Method method);
+
 }  // namespace rdfl

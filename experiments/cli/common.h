@@ -55,5 +55,6 @@ int RunCompare(const std::vector<std::string>& args);
 int RunSweep(const std::vector<std::string>& args);
 int RunPlot(const std::vector<std::string>& args);
 int RunSelectLambda(const std::vector<std::string>& args);
+int RunReproduce(const std::vector<std::string>& args);
 
 }  // namespace rdfl::cli

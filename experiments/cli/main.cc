@@ -21,7 +21,8 @@ constexpr const char* kUsage =
     "  compare     train every method and print the comparison table (the main job)\n"
     "  sweep       a resumable, parallel grid of cells: methods x w_train x P(w) x lambda x seeds\n"
     "  plot        render a sweep's figures (J vs w, J(avg) vs lambda, delta vs lambda)\n"
-    "  select-lambda  the smallest lambda within a training-return loss delta of DF\n";
+    "  select-lambda  the smallest lambda within a training-return loss delta of DF\n"
+    "  reproduce   the paper's tables and figures into docs/ (table1|table2|table3|figures|all)\n";
 
 }  // namespace
 
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
       {"domains", cli::RunDomains},     {"train", cli::RunTrain},     {"evaluate", cli::RunEvaluate},
       {"gradcheck", cli::RunGradcheck}, {"compare", cli::RunCompare},   {"sweep", cli::RunSweep},
       {"plot", cli::RunPlot},           {"select-lambda", cli::RunSelectLambda},
+      {"reproduce", cli::RunReproduce},
   };
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
     std::cout << kUsage;

@@ -25,6 +25,11 @@ std::string Script(const Plot& plot, const std::string& terminal, const std::str
      << Quote(plot.ylabel) << "\n";
   gp << "set grid\nset key outside right top box\n";
   if (plot.log_x) gp << "set logscale x\n";
+  if (!plot.xtic_labels.empty()) {
+    gp << "set xtics (";
+    for (std::size_t i = 0; i < plot.xtic_labels.size(); ++i) gp << (i ? ", " : "") << Quote(plot.xtic_labels[i]) << " " << i;
+    gp << ") rotate by -20\nset xrange [-0.5:" << plot.xtic_labels.size() - 0.5 << "]\n";
+  }
   if (plot.kind == "histogram") gp << "set style fill solid 0.4 border\nset boxwidth 0.9 relative\n";
   for (std::size_t i = 0; i < plot.series.size(); ++i) {
     const Series& s = plot.series[i];

@@ -1,0 +1,29 @@
+#include <thread>
+
+#include "experiments/cli/common.h"
+#include "experiments/reproduce/reproduce.h"
+
+namespace rdfl::cli {
+
+int RunReproduce(const std::vector<std::string>& args) {
+  po::options_description desc("rdfl reproduce: the paper's tables and figures into docs/results.md, docs/results.json, docs/figures/");
+  ReproduceOptions o;
+  std::string seeds = "10", figure_seeds = "3", jobs;
+  desc.add_options()("what", po::value(&o.what)->default_value(o.what), "table1 | table2 | table3 | figures | all (also positional)")(
+      "seeds", po::value(&seeds)->default_value(seeds), "seeds per table cell")(
+      "figure-seeds", po::value(&figure_seeds)->default_value(figure_seeds), "seeds per sensitivity-figure cell")(
+      "jobs", po::value(&jobs), "cells in parallel (default: the number of cores)")(
+      "cache", po::value(&o.cache_dir)->default_value(o.cache_dir), "folder of the cached, resumable sweeps")(
+      "docs", po::value(&o.docs_dir)->default_value(o.docs_dir), "where results.md, results.json and figures/ go");
+  po::positional_options_description pos;
+  pos.add("what", 1);
+  po::variables_map vm;
+  if (!Parse("reproduce", "table1|table2|table3|figures|all [--seeds 10]", desc, args, &vm, &pos)) return 0;
+  o.seeds = ParsePositiveInt(seeds, "--seeds", 1, 10000);
+  o.figure_seeds = ParsePositiveInt(figure_seeds, "--figure-seeds", 1, 10000);
+  o.jobs = jobs.empty() ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))
+                        : ParsePositiveInt(jobs, "--jobs", 1, 4096);
+  return Reproduce(o);
+}
+
+}  // namespace rdfl::cli

@@ -1,0 +1,451 @@
+#include "experiments/reproduce/reproduce.h"
+
+#include <sys/stat.h>
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/registry.h"
+#include "experiments/json_io.h"
+#include "experiments/reproduce/paper_numbers.h"
+#include "experiments/report/aggregate.h"
+#include "experiments/report/gnuplot.h"
+#include "experiments/sweep/results_store.h"
+#include "experiments/sweep/run_sweep.h"
+
+namespace rdfl {
+
+void ReproduceOptions::Validate() const {
+  static const char* kWhat[] = {"table1", "table2", "table3", "figures", "all"};
+  bool ok = false;
+  for (const char* w : kWhat) ok = ok || what == w;
+  if (!ok) throw InputError(Cat("rdfl reproduce: unknown target '", what, "' (accepted: table1, table2, table3, figures, all)"));
+  if (seeds < 2) throw InputError(Cat("--seeds: must be >= 2 for standard deviations (got ", seeds, ")"));
+  if (figure_seeds < 1) throw InputError(Cat("--figure-seeds: must be >= 1 (got ", figure_seeds, ")"));
+  if (jobs < 1) throw InputError(Cat("--jobs: must be >= 1 (got ", jobs, ")"));
+}
+
+namespace {
+
+struct Experiment {
+  std::string name;  // cache folder stem
+  SweepDefinition definition;
+};
+
+std::string Fixed(double x, int digits = 1) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(digits) << x;
+  return o.str();
+}
+
+std::string MeanStd(const Stat& s) { return Fixed(s.mean()) + " ± " + Fixed(s.stddev()); }
+
+SweepDefinition Definition(const std::string& domain_name, std::vector<Method> methods, std::vector<double> lambdas,
+                           const std::string& w_train, std::vector<std::string> pws, std::vector<std::string> eval_pws,
+                           int seeds, int points = 0) {
+  auto domain = DomainRegistry::Global().Create(domain_name);
+  SweepDefinition d;
+  d.domain = domain_name;
+  d.base = DefaultSettings(*domain, Method::kDf);
+  d.base.w_train = ParsePreference(w_train, domain->problem().num_bases(), "w_train");
+  d.methods = std::move(methods);
+  d.lambdas = std::move(lambdas);
+  d.w_trains = {d.base.w_train};
+  for (const auto& spec : pws) {
+    PwOptions o = d.base.pw;
+    o.spec = spec;
+    if (points > 0) o.points = points;
+    d.pws.push_back(o);
+  }
+  for (const auto& spec : eval_pws) {
+    PwOptions o = d.base.pw;
+    o.spec = spec;
+    d.eval_pws.push_back(o);
+  }
+  d.seeds = seeds;
+  d.root_seed = 2023;
+  return d;
+}
+
+std::vector<nlohmann::json> RunCached(const Experiment& e, const ReproduceOptions& o) {
+  const std::string key = HashKey(e.definition.ToJson().dump() + GitCommit()).substr(0, 10);
+  const std::string dir = Cat(o.cache_dir, "/", e.name, "-", key);
+  std::cerr << "reproduce: " << e.name << " -> " << dir << "\n";
+  SweepRunOptions run;
+  run.out_dir = dir;
+  run.jobs = o.jobs;
+  run.resume = true;
+  run.manifest_ini = "# written by rdfl reproduce\n";
+  ::mkdir(o.cache_dir.c_str(), 0755);
+  RunSweep(e.definition, run);
+  return ResultsStore::ReadRows(dir);
+}
+
+// Paired RDF − DF differences over seeds (a seed is the same patient / sample for both).
+Stat Paired(const MethodStats& a, const MethodStats& b, bool use_avg) {
+  Stat d;
+  for (std::size_t i = 0; i < a.seed_index.size(); ++i)
+    for (std::size_t j = 0; j < b.seed_index.size(); ++j)
+      if (a.seed_index[i] == b.seed_index[j])
+        d.values.push_back(use_avg ? a.J_avg.values[i] - b.J_avg.values[j] : a.J_train.values[i] - b.J_train.values[j]);
+  return d;
+}
+
+const MethodStats* Find(const std::vector<MethodStats>& ms, const std::string& method) {
+  for (const auto& m : ms)
+    if (m.method == method) return &m;
+  return nullptr;
+}
+
+// The RDF entry with the best mean J(avg) (the paper's λ search).
+const MethodStats* BestRdf(const std::vector<MethodStats>& ms) {
+  const MethodStats* best = nullptr;
+  for (const auto& m : ms)
+    if (m.method == "rdf" && (!best || m.J_avg.mean() > best->J_avg.mean())) best = &m;
+  return best;
+}
+
+nlohmann::json StatJson(const Stat& s) { return {{"mean", s.mean()}, {"std", s.stddev()}, {"values", s.values}}; }
+
+const PaperEntry* Paper(const std::string& table, const std::string& setting, const std::string& method) {
+  for (const auto& p : PaperNumbers())
+    if (p.table == table && p.setting == setting && p.method == method) return &p;
+  return nullptr;
+}
+
+std::string PaperCell(const PaperEntry* p, bool avg) {
+  if (!p) return "—";
+  const double v = avg ? p->J_avg : p->J_train, s = avg ? p->J_avg_std : p->J_train_std;
+  return s < 0 ? Fixed(v) : Fixed(v) + " ± " + Fixed(s);
+}
+
+struct TableOutput {
+  std::string markdown;
+  nlohmann::json json;
+  std::vector<std::string> verdicts;
+};
+
+// One table setting: rows per method, significance, figures of J vs w.
+TableOutput WriteSetting(const std::string& table, const std::string& title, const std::vector<nlohmann::json>& rows,
+                         const std::string& command, const ReproduceOptions& o, const std::string& figure) {
+  TableOutput out;
+  const auto groups = Aggregate(rows);
+  if (groups.size() != 1) throw NumericalError(Cat("reproduce ", table, ": expected one group, got ", groups.size()));
+  const auto& [key, methods] = *groups.begin();
+  const MethodStats* rdf = BestRdf(methods);
+  const MethodStats* df = Find(methods, "df");
+  const MethodStats* mle = Find(methods, "mle");
+  std::ostringstream md;
+  md << "### " << title << "\n\n    " << command << "\n\n";
+  md << "w_train = " << key.w_train << ", P(w) = " << key.pw << ", " << o.seeds << " seeds, mean ± std over seeds.";
+  if (rdf) md << " RDF's λ = " << rdf->lambda << ".";
+  md << "\n\n| method | J(w_train) | J(avg) |";
+  const bool extra = rows.front().contains("regions");
+  std::string extra_pw;
+  if (extra) {
+    extra_pw = rows.front()["regions"][0]["pw"];
+    md << " J(avg) " << extra_pw << " |";
+  }
+  md << " paper J(w_train) | paper J(avg) |" << (extra ? " paper J(avg) " + extra_pw + " |" : "") << "\n|---|---|---|"
+     << (extra ? "---|" : "") << "---|---|" << (extra ? "---|" : "") << "\n";
+  // Extra-region J(avg) per method (mean, std over seeds).
+  std::map<std::string, Stat> extra_stats;
+  for (const auto& r : rows) {
+    if (!extra) break;
+    const std::string m = r["method"];
+    const std::string label = m == "rdf" ? Cat("rdf λ=", r["lambda"].get<double>()) : m;
+    extra_stats[label].values.push_back(r["regions"][0]["J_avg"]);
+  }
+  nlohmann::json methods_json;
+  for (const auto& m : methods) {
+    if (m.method == "rdf" && &m != rdf) continue;
+    const PaperEntry* p = Paper(table, key.w_train, m.method);
+    md << "| " << (m.method == "rdf" ? "RDF" : m.method == "df" ? "DF" : m.method == "mle" ? "MLE" : "True") << " | "
+       << MeanStd(m.J_train) << " | " << MeanStd(m.J_avg) << " |";
+    if (extra) md << " " << MeanStd(extra_stats[m.label()]) << " |";
+    md << " " << PaperCell(p, false) << " | " << PaperCell(p, true) << " |";
+    if (extra) md << " " << (p ? Fixed(p->J_avg_extra) : "—") << " |";
+    md << "\n";
+    nlohmann::json mj{{"J_train", StatJson(m.J_train)}, {"J_avg", StatJson(m.J_avg)}, {"lambda", m.lambda}};
+    if (extra) mj["J_avg_" + extra_pw] = StatJson(extra_stats[m.label()]);
+    methods_json[m.method] = mj;
+  }
+  if (rdf && df) {
+    const Stat d_avg = Paired(*rdf, *df, true), d_train = Paired(*rdf, *df, false);
+    const bool significant = d_avg.mean() > 2.0 * d_avg.stderror();
+    const bool df_best_train = df->J_train.mean() + 1e-9 >= rdf->J_train.mean() &&
+                               (!mle || df->J_train.mean() + 1e-9 >= mle->J_train.mean());
+    const bool rdf_best_avg = rdf->J_avg.mean() >= df->J_avg.mean() && (!mle || rdf->J_avg.mean() >= mle->J_avg.mean());
+    md << "\nPaired over seeds: RDF − DF on J(avg) = " << Fixed(d_avg.mean(), 3) << " ± " << Fixed(d_avg.stderror(), 3)
+       << " (s.e.); on J(w_train) = " << Fixed(d_train.mean(), 3) << " ± " << Fixed(d_train.stderror(), 3)
+       << ". Pattern: DF best or tied on J(w_train) among DF/MLE/RDF: **" << (df_best_train ? "yes" : "no")
+       << "**; RDF best J(avg): **" << (rdf_best_avg ? "yes" : "no") << "**; RDF − DF > 2 s.e.: **"
+       << (significant ? "yes" : "no") << "**.\n";
+    out.json["rdf_minus_df"] = {{"J_avg", StatJson(d_avg)}, {"J_avg_stderror", d_avg.stderror()},
+                                {"J_train", StatJson(d_train)}, {"significant", significant},
+                                {"df_best_train", df_best_train}, {"rdf_best_avg", rdf_best_avg}};
+    out.verdicts.push_back(Cat(table, " w_train ", key.w_train, ": DF best J(w_train) ", df_best_train ? "yes" : "no",
+                               ", RDF best J(avg) ", rdf_best_avg ? "yes" : "no", ", RDF-DF > 2 s.e. ",
+                               significant ? "yes" : "no"));
+  }
+  Plot plot{Cat(title, ": deployed return vs test preference (mean over ", o.seeds, " seeds)"),
+            "test preference w (weight of r1)", "true return J(w)", {}, false, "lines"};
+  for (const auto& m : methods)
+    if (m.method != "rdf" || &m == rdf) plot.series.push_back({m.label(), m.w, m.J_at_w, {}, false});
+  RenderPlot(plot, Cat(o.docs_dir, "/figures/", figure));
+  md << "\n![" << title << "](figures/" << figure << ".png)\n\n";
+  out.json["w_train"] = key.w_train;
+  out.json["pw"] = key.pw;
+  out.json["methods"] = methods_json;
+  out.json["command"] = command;
+  out.markdown = md.str();
+  return out;
+}
+
+// Paper Fig 5: for each w and each method's seeds, the percentile of the return within
+// the range of all methods' returns at that w; histogram per method.
+std::string PercentileFigure(const std::vector<nlohmann::json>& rows, const ReproduceOptions& o) {
+  const auto groups = Aggregate(rows);
+  const auto& methods = groups.begin()->second;
+  const MethodStats* rdf = BestRdf(methods);
+  std::map<double, std::vector<std::pair<std::string, double>>> at_w;
+  for (const auto& r : rows) {
+    const std::string m = r["method"];
+    if (m == "rdf" && (!rdf || r["lambda"].get<double>() != rdf->lambda)) continue;
+    for (const auto& p : r["per_w"]) at_w[p["w"].get<double>()].push_back({m, p["J"].get<double>()});
+  }
+  const std::vector<std::string> names{"df", "mle", "rdf", "true"};
+  std::map<std::string, std::vector<double>> hist;
+  for (const auto& n : names) hist[n].assign(10, 0.0);
+  for (const auto& [w, list] : at_w) {
+    double lo = 1e300, hi = -1e300;
+    for (const auto& [m, J] : list) lo = std::min(lo, J), hi = std::max(hi, J);
+    for (const auto& [m, J] : list) {
+      const double pct = hi > lo ? 100.0 * (J - lo) / (hi - lo) : 100.0;
+      hist[m][std::min(9, static_cast<int>(pct / 10.0))] += 1.0;
+    }
+  }
+  Plot plot{"Toy: percentile of return within the range of all methods, over w in [0.5, 1] and seeds (paper Fig 5)",
+            "percentile of return (bin centre)", "count of (w, seed) pairs", {}, false, "lines"};
+  for (const auto& n : names) {
+    Series s{n, {}, {}, {}, false};
+    for (int b = 0; b < 10; ++b) {
+      s.x.push_back(10.0 * b + 5.0);
+      s.y.push_back(hist[n][b]);
+    }
+    plot.series.push_back(s);
+  }
+  RenderPlot(plot, o.docs_dir + "/figures/fig5_percentile_toy");
+  return "![Fig 5](figures/fig5_percentile_toy.png)\n\n";
+}
+
+// Paper Fig 3: J(w_train) and J(avg) of the toy as functions of c; two maximisers of the
+// training return with different test returns show DF's non-identifiability.
+std::string NonIdentifiabilityFigure(const ReproduceOptions& o, nlohmann::json* json) {
+  auto toy = DomainRegistry::Global().Create("toy");
+  const TrainSettings s = DefaultSettings(*toy, Method::kDf);
+  const Quadrature q = MakeQuadrature(s.pw, &s.w_train);
+  Series train{"J(w_train = 1)", {}, {}, {}, false}, test{"J(avg) over uniform:0.5:1", {}, {}, {}, false};
+  for (double c = 0.5; c <= 6.0 + 1e-9; c += 0.05) {
+    const Eigen::VectorXd theta = Eigen::VectorXd::Constant(1, c);
+    train.x.push_back(c);
+    train.y.push_back(DeployedReturn(*toy, theta, s.w_train, s.evaluation));
+    test.x.push_back(c);
+    test.y.push_back(EvaluateDeployed(*toy, theta, q, s.evaluation).J_avg);
+  }
+  const double best = *std::max_element(train.y.begin(), train.y.end());
+  int lo = -1, hi = -1;  // the maximisers of J_train with the lowest and highest test return
+  for (std::size_t i = 0; i < train.y.size(); ++i) {
+    if (train.y[i] < best - 1e-9) continue;
+    if (lo < 0 || test.y[i] < test.y[lo]) lo = static_cast<int>(i);
+    if (hi < 0 || test.y[i] > test.y[hi]) hi = static_cast<int>(i);
+  }
+  Series marks{"two DF solutions (equal J(w_train))", {train.x[lo], train.x[hi]}, {test.y[lo], test.y[hi]}, {}, true};
+  Plot plot{"Toy: returns of the policy planned with c (paper Fig 3)", "model parameter c", "true return", {train, test, marks},
+            false, "lines"};
+  RenderPlot(plot, o.docs_dir + "/figures/fig3_nonidentifiability_toy");
+  (*json) = {{"J_train_max", best}, {"c_low", train.x[lo]}, {"J_avg_low", test.y[lo]}, {"c_high", train.x[hi]},
+             {"J_avg_high", test.y[hi]}};
+  std::ostringstream md;
+  md << "### Non-identifiability of DF (paper Fig 3)\n\n    build/rdfl reproduce figures\n\n"
+     << "J(w_train = 1) and J(avg over [0.5, 1]) of the deployed greedy policy for c from 0.5 to 6 in steps of 0.05. "
+     << "The training return's maximum " << Fixed(best) << " is reached by c = " << Fixed(train.x[lo], 2)
+     << " (J(avg) = " << Fixed(test.y[lo]) << ") and by c = " << Fixed(train.x[hi], 2)
+     << " (J(avg) = " << Fixed(test.y[hi]) << "): equal on the training reward, far apart at test time.\n\n"
+     << "![Fig 3](figures/fig3_nonidentifiability_toy.png)\n\n";
+  return md.str();
+}
+
+// Paper Figs 6, 7, 10: λ sensitivity and δ against λ on the cancer domain.
+std::string LambdaFigures(const std::vector<nlohmann::json>& rows, const ReproduceOptions& o) {
+  const auto groups = Aggregate(rows);
+  const auto& methods = groups.begin()->second;
+  Series train{"RDF J(w_train)", {}, {}, {}, false}, avg{"RDF J(avg)", {}, {}, {}, false};
+  for (const auto& m : methods)
+    if (m.method == "rdf") {
+      train.x.push_back(m.lambda), train.y.push_back(m.J_train.mean()), train.err.push_back(m.J_train.stddev());
+      avg.x.push_back(m.lambda), avg.y.push_back(m.J_avg.mean()), avg.err.push_back(m.J_avg.stddev());
+    }
+  Plot plot{Cat("Cancer (w_train 0.75, P(w) uniform:0.5:1): RDF vs lambda, mean ± std over ", o.figure_seeds,
+                " seeds (paper Figs 7, 10)"),
+            "lambda", "true return", {train, avg}, true, "lines"};
+  for (const auto& m : methods)
+    if (m.method != "rdf") {
+      plot.series.push_back({m.label() + " J(w_train)", {train.x.front(), train.x.back()}, {m.J_train.mean(), m.J_train.mean()}, {}, false});
+      plot.series.push_back({m.label() + " J(avg)", {train.x.front(), train.x.back()}, {m.J_avg.mean(), m.J_avg.mean()}, {}, false});
+    }
+  RenderPlot(plot, o.docs_dir + "/figures/fig7_lambda_cancer");
+  const auto curve = DeltaCurve(methods);
+  Series delta{"delta(lambda) = J_train(DF) - J_train(RDF)", {}, {}, {}, false};
+  for (const auto& p : curve) delta.x.push_back(p.lambda), delta.y.push_back(p.delta), delta.err.push_back(p.delta_stderror);
+  RenderPlot({"Cancer: training-return loss delta against lambda, ± s.e. (paper Fig 6)", "lambda", "delta", {delta}, true,
+              "lines"},
+             o.docs_dir + "/figures/fig6_delta_cancer");
+  std::ostringstream md;
+  md << "### λ sensitivity and δ against λ (paper Figs 6, 7 top, 10)\n\n    build/rdfl reproduce figures\n\n"
+     << "| λ | RDF J(w_train) | RDF J(avg) | δ = J_train(DF) − J_train(RDF) |\n|---|---|---|---|\n";
+  for (std::size_t i = 0; i < curve.size(); ++i)
+    md << "| " << curve[i].lambda << " | " << Fixed(train.y[i]) << " | " << Fixed(avg.y[i]) << " | " << Fixed(curve[i].delta, 2)
+       << " ± " << Fixed(curve[i].delta_stderror, 2) << " |\n";
+  md << "\nA practitioner picks δ and takes the smallest λ whose δ(λ) is within it: `build/rdfl select-lambda DIR --delta D` "
+        "on a sweep folder.\n\n![Fig 7](figures/fig7_lambda_cancer.png)\n![Fig 6](figures/fig6_delta_cancer.png)\n\n";
+  return md.str();
+}
+
+// Paper Fig 7 bottom: RDF vs DF for several P(w) (λ = 1); Fig 11: number of points.
+std::string VariantFigure(const std::vector<nlohmann::json>& rows, const ReproduceOptions& o, const std::string& stem,
+                          const std::string& title, const std::string& xlabel, bool by_points) {
+  std::map<std::string, std::map<std::string, Stat>> by;  // variant -> method -> J_avg
+  std::vector<std::string> order;
+  for (const auto& r : rows) {
+    const std::string variant = by_points ? Cat(r["pw_points"].get<int>()) : r["pw"].get<std::string>();
+    if (std::find(order.begin(), order.end(), variant) == order.end()) order.push_back(variant);
+    by[variant][r["method"].get<std::string>()].values.push_back(r["J_avg"]);
+  }
+  if (by_points) std::sort(order.begin(), order.end(), [](const std::string& a, const std::string& b) { return std::stoi(a) < std::stoi(b); });
+  Plot plot{title, xlabel, "J(avg) over P(w), mean ± std over seeds", {}, false, "lines"};
+  plot.xtic_labels = order;
+  std::ostringstream md;
+  md << "| " << xlabel << " | DF J(avg) | RDF J(avg) |\n|---|---|---|\n";
+  for (const std::string m : {"df", "rdf"}) {
+    Series s{m, {}, {}, {}, false};
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      s.x.push_back(static_cast<double>(i));
+      s.y.push_back(by[order[i]][m].mean());
+      s.err.push_back(by[order[i]][m].stddev());
+    }
+    plot.series.push_back(s);
+  }
+  for (const auto& v : order) md << "| " << v << " | " << MeanStd(by[v]["df"]) << " | " << MeanStd(by[v]["rdf"]) << " |\n";
+  RenderPlot(plot, o.docs_dir + "/figures/" + stem);
+  md << "\n![" << stem << "](figures/" << stem << ".png)\n\n";
+  return md.str();
+}
+
+}  // namespace
+
+int Reproduce(const ReproduceOptions& o) {
+  o.Validate();
+  const auto start = std::chrono::steady_clock::now();
+  ::mkdir(o.docs_dir.c_str(), 0755);
+  ::mkdir((o.docs_dir + "/figures").c_str(), 0755);
+  const bool all = o.what == "all";
+  const std::string seeds_flag = Cat(" --seeds ", o.seeds);
+  std::ostringstream md;
+  nlohmann::json json;
+  std::vector<std::string> verdicts;
+  auto add = [&](const std::string& id, TableOutput t) {
+    md << t.markdown;
+    json["tables"][id] = t.json;
+    verdicts.insert(verdicts.end(), t.verdicts.begin(), t.verdicts.end());
+  };
+  const std::vector<Method> kAll{Method::kDf, Method::kMle, Method::kRdf, Method::kTrue};
+  std::vector<nlohmann::json> toy_rows;
+  if (all || o.what == "table2" || o.what == "figures") {
+    toy_rows = RunCached({"table2-toy", Definition("toy", kAll, {0, 1, 10}, "1", {"uniform:0.5:1"}, {"uniform:0.75:1"}, o.seeds)}, o);
+  }
+  if (all || o.what == "table2") {
+    md << "## Table 2: synthetic toy\n\n";
+    add("table2", WriteSetting("table2", "Toy, w_train = 1 (RDF trained on [0.5, 1], λ from {0, 1, 10})", toy_rows,
+                               "build/rdfl reproduce table2" + seeds_flag, o, "fig4_returns_vs_w_toy"));
+  }
+  if (all || o.what == "table1") {
+    md << "## Table 1: cancer\n\n";
+    for (const auto& [w, pw] : std::vector<std::pair<std::string, std::string>>{{"0.25", "uniform:0:0.5"}, {"0.75", "uniform:0.5:1"}}) {
+      const auto rows = RunCached({"table1-cancer-" + w, Definition("cancer", kAll, {1}, w, {pw}, {}, o.seeds)}, o);
+      add("table1_" + w, WriteSetting("table1", "Cancer, w_train = " + w, rows, "build/rdfl reproduce table1" + seeds_flag, o,
+                                      "fig4_returns_vs_w_cancer_" + w));
+    }
+  }
+  if ((all || o.what == "table3") && DomainRegistry::Global().Contains("mountain-car")) {
+    md << "## Table 3: mountain car\n\n";
+    const auto rows = RunCached({"table3-mountain-car", Definition("mountain-car", kAll, {1}, "0.95", {"uniform:0.75:1"}, {}, o.seeds)}, o);
+    add("table3", WriteSetting("table3", "Mountain car, w_train = 0.95", rows, "build/rdfl reproduce table3" + seeds_flag, o,
+                               "fig4_returns_vs_w_mountain_car"));
+  }
+  if (all || o.what == "figures") {
+    md << "## Figures\n\n### Percentile of return (paper Fig 5)\n\n    build/rdfl reproduce figures\n\n" << PercentileFigure(toy_rows, o);
+    nlohmann::json fig3;
+    md << NonIdentifiabilityFigure(o, &fig3);
+    json["figures"]["fig3"] = fig3;
+    const auto lambda_rows = RunCached(
+        {"fig7-cancer-lambda", Definition("cancer", {Method::kDf, Method::kMle, Method::kRdf}, {0.1, 1, 10, 100}, "0.75",
+                                          {"uniform:0.5:1"}, {}, o.figure_seeds)},
+        o);
+    md << LambdaFigures(lambda_rows, o);
+    const auto pw_rows = RunCached(
+        {"fig7-cancer-pw", Definition("cancer", {Method::kDf, Method::kRdf}, {1}, "0.75",
+                                      {"uniform:0.5:1", "uniform:0.75:1", "uniform:0.5:0.75", "beta:2:2:0.5:1",
+                                       "uniform:0.5:1;exclude=train"},
+                                      {}, o.figure_seeds)},
+        o);
+    md << "### P(w) variants (paper Fig 7 bottom; λ = 1)\n\n    build/rdfl reproduce figures\n\n"
+       << VariantFigure(pw_rows, o, "fig7_pw_variants_cancer", "Cancer (w_train 0.75): RDF and DF for several P(w), λ = 1",
+                        "P(w)", false);
+    std::vector<nlohmann::json> point_rows;
+    for (int points : {2, 4, 6, 11}) {
+      const auto rows = RunCached({Cat("fig11-cancer-points-", points),
+                                   Definition("cancer", {Method::kDf, Method::kRdf}, {1}, "0.75", {"uniform:0.5:1"}, {},
+                                              o.figure_seeds, points)},
+                                  o);
+      point_rows.insert(point_rows.end(), rows.begin(), rows.end());
+    }
+    md << "### Number of quadrature points (paper Fig 11; λ = 1)\n\n    build/rdfl reproduce figures\n\n"
+       << VariantFigure(point_rows, o, "fig11_points_cancer", "Cancer (w_train 0.75, uniform:0.5:1): J(avg) vs |W|, λ = 1",
+                        "points in W", true);
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::ostringstream head;
+  const std::time_t now = std::time(nullptr);
+  head << "# Results\n\nGenerated by `build/rdfl reproduce " << o.what << " --seeds " << o.seeds << " --figure-seeds "
+       << o.figure_seeds << " --jobs " << o.jobs << "` at commit " << GitCommit() << " on "
+       << std::put_time(std::gmtime(&now), "%Y-%m-%d") << " in " << Fixed(seconds / 60.0) << " minutes"
+       << " (sweeps cached and resumable under " << o.cache_dir << "). Every number below is what that command measured; "
+       << "the paper's numbers (Sharma et al. 2023) are beside ours for comparison only. Returns are those of the "
+       << "deployed greedy policy in each domain's true environment; per-domain choices are in docs/domains/. "
+       << "A seed varies the domain instance (cancer: the patient), the MLE samples and the optimiser's restarts; "
+       << "RDF − DF is paired by seed.\n\n";
+  if (!verdicts.empty()) {
+    head << "## Summary of the paper's pattern\n\n";
+    for (const auto& v : verdicts) head << "- " << v << "\n";
+    head << "\n";
+  }
+  json["generated"] = {{"command", Cat("build/rdfl reproduce ", o.what)}, {"seeds", o.seeds}, {"figure_seeds", o.figure_seeds},
+                       {"git_commit", GitCommit()}, {"seconds", seconds}};
+  const std::string results_md = o.docs_dir + (o.what == "all" ? "/results.md" : "/results-" + o.what + ".md");
+  const std::string results_json = o.docs_dir + (o.what == "all" ? "/results.json" : "/results-" + o.what + ".json");
+  WriteFileAtomic(results_md, head.str() + md.str());
+  WriteFileAtomic(results_json, json.dump(2) + "\n");
+  std::cerr << "reproduce: wrote " << results_md << ", " << results_json << " and figures in " << Fixed(seconds / 60.0)
+            << " minutes\n";
+  return 0;
+}
+
+}  // namespace rdfl

@@ -1,0 +1,23 @@
+#pragma once
+// `rdfl reproduce`: the paper's tables and figures from sweeps run by rdfl itself.
+// Every experiment is a sweep cached under --cache (keyed by its definition and the
+// git commit, resumable), aggregated over seeds, and written to docs/results.md,
+// docs/results.json and docs/figures/*.png.
+#include <string>
+
+namespace rdfl {
+
+struct ReproduceOptions {
+  std::string what = "all";  // table1 | table2 | table3 | figures | all
+  int seeds = 10;            // seeds of the tables
+  int figure_seeds = 3;      // seeds of the sensitivity figures (λ, P(w), points)
+  int jobs = 1;
+  std::string cache_dir = "build/reproduce";
+  std::string docs_dir = "docs";
+  void Validate() const;
+};
+
+// Returns the process exit status.
+int Reproduce(const ReproduceOptions& options);
+
+}  // namespace rdfl
