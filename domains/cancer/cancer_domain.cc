@@ -204,15 +204,8 @@ void CancerDomain::BuildTrueTransitions() {
 }
 
 DomainDefaults CancerDomain::defaults() const {
-  DomainDefaults d;
-  d.w_train = "0.75";
-  d.pw = "uniform:0.5:1";
-  d.pw_points = 6;
-  d.lambda = 1.0;
-  d.learning_rate = 0.1;
-  d.iterations = 60;
-  d.restarts = 4;
-  return d;
+  // w_train, P(w), points, λ, Adam step, iterations, restarts
+  return {"0.75", "uniform:0.5:1", 6, 1.0, 0.1, 60, 4};
 }
 
 Eigen::VectorXd CancerDomain::FitMle(std::uint64_t seed) const {

@@ -115,15 +115,8 @@ SlipperyRingDomain::SlipperyRingDomain() {
 }
 
 DomainDefaults SlipperyRingDomain::defaults() const {
-  DomainDefaults d;
-  d.w_train = "0.7";
-  d.pw = "uniform:0.3:1";
-  d.pw_points = 8;
-  d.lambda = 1.0;
-  d.learning_rate = 0.05;
-  d.iterations = 80;
-  d.restarts = 2;
-  return d;
+  // w_train, P(w), points, λ, Adam step, iterations, restarts
+  return {"0.7", "uniform:0.3:1", 8, 1.0, 0.05, 80, 2};
 }
 
 Eigen::VectorXd SlipperyRingDomain::FitMle(std::uint64_t seed) const {

@@ -235,15 +235,8 @@ MountainCarDomain::MountainCarDomain(MountainCarOptions options)
 }
 
 DomainDefaults MountainCarDomain::defaults() const {
-  DomainDefaults d;
-  d.w_train = "0.95";
-  d.pw = "uniform:0.75:1";
-  d.pw_points = 11;
-  d.lambda = 1.0;
-  d.learning_rate = 0.1;
-  d.iterations = 60;
-  d.restarts = 1;
-  return d;
+  // w_train, P(w), points, λ, Adam step, iterations, restarts
+  return {"0.95", "uniform:0.75:1", 11, 1.0, 0.1, 60, 1};
 }
 
 std::vector<double> MountainCarDomain::SampleCounts(std::uint64_t seed, int samples, int* folded) const {

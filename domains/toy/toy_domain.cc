@@ -92,15 +92,8 @@ ToyDomain::ToyDomain(ToyOptions options) : options_(options), grid_(MakeGrid(opt
 }
 
 DomainDefaults ToyDomain::defaults() const {
-  DomainDefaults d;
-  d.w_train = "1";
-  d.pw = "uniform:0.5:1";
-  d.pw_points = 11;
-  d.lambda = 1.0;
-  d.learning_rate = 0.1;
-  d.iterations = 60;
-  d.restarts = 8;
-  return d;
+  // w_train, P(w), points, λ, Adam step, iterations, restarts
+  return {"1", "uniform:0.5:1", 11, 1.0, 0.1, 60, 8};
 }
 
 Eigen::VectorXd ToyDomain::FitMle(std::uint64_t seed) const {
