@@ -41,6 +41,7 @@ add_subdirectory(autodiff)
 add_subdirectory(solvers)
 add_subdirectory(domains)
 add_subdirectory(experiments)
+include(cmake/rdflSharedLibrary.cmake)  # librdfl.so = rdfl::rdfl, install rules, package config
 
 if(RDFL_BUILD_TESTS)
   enable_testing()

@@ -1,7 +1,7 @@
 add_library(rdfl_core
-  adam.cc domain.cc model_class.cc parse.cc preference.cc problem.cc pw_spec.cc q_lift.cc registry.cc domain_config.cc
+  adam.cc domain.cc model_class.cc model_validation.cc parse.cc plugin_loader.cc preference.cc problem.cc pw_spec.cc q_lift.cc registry.cc domain_config.cc
   soft_bellman.cc transitions.cc)
 target_include_directories(rdfl_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/rdfl>)
 target_include_directories(rdfl_core SYSTEM PUBLIC $<BUILD_INTERFACE:${CERES_JET_INCLUDE_DIR}>)
-target_link_libraries(rdfl_core PUBLIC Eigen3::Eigen)
+target_link_libraries(rdfl_core PUBLIC Eigen3::Eigen PRIVATE ${CMAKE_DL_LIBS})  # dl: plugin_loader.cc

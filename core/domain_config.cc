@@ -51,6 +51,10 @@ std::string DomainConfig::GetString(const std::string& key, const std::string& f
   throw InputError(Cat("--domain-option ", key, ": unknown value '", v, "' (accepted: ", list, ")"));
 }
 
+std::string DomainConfig::GetText(const std::string& key, const std::string& description) const {
+  return Note(key, description);
+}
+
 void DomainConfig::CheckAllUsed(const std::string& domain) const {
   for (const auto& [key, value] : values_) {
     if (used_.count(key)) continue;

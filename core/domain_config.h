@@ -23,6 +23,8 @@ class DomainConfig {
   int GetInt(const std::string& key, int fallback, int lo, int hi) const;
   std::string GetString(const std::string& key, const std::string& fallback,
                         const std::vector<std::string>& accepted) const;
+  // Free-form text (e.g. a directory); "" when the option is absent.
+  std::string GetText(const std::string& key, const std::string& description) const;
 
   // Throws InputError if an option was given that the domain did not read.
   void CheckAllUsed(const std::string& domain) const;

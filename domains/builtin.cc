@@ -3,7 +3,9 @@
 #include "core/registry.h"
 #include "domains/cancer/cancer_domain.h"
 #include "domains/chain/chain_domain.h"
+#include "domains/file/file_domain.h"
 #include "domains/mountain_car/mountain_car_domain.h"
+#include "domains/navigation/navigation_domain.h"
 #include "domains/toy/toy_domain.h"
 
 namespace rdfl {
@@ -46,6 +48,24 @@ void RegisterBuiltinDomains() {
                         o.eval_starts = config.GetInt("eval_starts", o.eval_starts, 1, 100000);
                         o.prior = config.GetString("prior", o.prior, {"physics", "uniform"});
                         return std::make_unique<MountainCarDomain>(o);
+                      });
+  if (!registry.Contains("navigation"))
+    registry.Register("navigation",
+                      "N x N stochastic grid world with a river and a vortex the 4-parameter model cannot hold "
+                      "(benchmark domain, 4*N^2 state-action pairs); options size (12), gamma (0.95), tau (0.2)",
+                      [](const DomainConfig& config) {
+                        NavigationOptions o;
+                        o.size = config.GetInt("size", o.size, 2, 2000);
+                        o.gamma = config.GetDouble("gamma", o.gamma, 0.5, 0.999);
+                        o.tau = config.GetDouble("tau", o.tau, 0.01, 10.0);
+                        return std::make_unique<NavigationDomain>(o);
+                      });
+  if (!registry.Contains("file"))
+    registry.Register("file",
+                      "an MDP from Matrix Market files (docs/writing-a-domain.md): P_true, kernels K_j, rewards, d0; "
+                      "model P = sum_j softmax(theta)_j K_j; option dir (default: a built-in 3-state example)",
+                      [](const DomainConfig& config) {
+                        return std::make_unique<FileDomain>(config.GetText("dir", "directory with problem.json and *.mtx"));
                       });
   if (!registry.Contains("slippery-ring"))
     registry.Register("slippery-ring", "8-state stochastic ring, 33 logit parameters (test domain, γ = 0.95)",

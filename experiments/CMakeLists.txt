@@ -12,11 +12,12 @@ target_link_libraries(rdfl_experiments PUBLIC rdfl_core rdfl_solvers rdfl_autodi
 
 add_library(rdfl_cli cli/common.cc cli/train_settings.cc cli/cmd_train.cc cli/cmd_evaluate.cc
   cli/cmd_gradcheck.cc cli/cmd_compare.cc cli/cmd_sweep.cc
-  cli/cmd_plot.cc cli/cmd_reproduce.cc)
+  cli/cmd_plot.cc cli/cmd_bench.cc cli/cmd_export.cc cli/cmd_reproduce.cc)
 target_link_libraries(rdfl_cli PUBLIC rdfl_experiments Boost::program_options)
 
 add_executable(rdfl cli/main.cc)
-target_link_libraries(rdfl PRIVATE rdfl_cli)
+# The engine as librdfl.so (cmake/rdflSharedLibrary.cmake), shared with plugins.
+target_link_libraries(rdfl PRIVATE rdfl_shared Boost::program_options nlohmann_json::nlohmann_json)
 set_target_properties(rdfl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 if(RDFL_BUILD_BENCHMARKS)

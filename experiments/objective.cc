@@ -1,6 +1,10 @@
 #include "experiments/objective.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <map>
+#include <numeric>
 
 #include "autodiff/finite_difference.h"
 #include "autodiff/implicit_gradient.h"
@@ -8,10 +12,74 @@
 #include "core/error.h"
 #include "core/soft_bellman.h"
 #include "experiments/parallel.h"
+#include "solvers/nearby_planner.h"
 #include "solvers/policy_evaluation.h"
 #include "solvers/state_system.h"
 
 namespace rdfl {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double SecondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// Two preferences closer than this are one fixed point (e.g. w_train on the P(w) grid).
+constexpr double kSamePreference = 1e-12;
+
+bool SamePreference(const Preference& a, const Preference& b) {
+  return a.size() == b.size() && (a - b).cwiseAbs().maxCoeff() <= kSamePreference;
+}
+
+bool LexicographicLess(const Preference& a, const Preference& b) {
+  for (Eigen::Index k = 0; k < std::min(a.size(), b.size()); ++k)
+    if (a[k] != b[k]) return a[k] < b[k];
+  return a.size() < b.size();
+}
+
+void AddProfile(const ObjectiveProfile& from, ObjectiveProfile* to) {
+  to->build_seconds += from.build_seconds;
+  to->plan_seconds += from.plan_seconds;
+  to->evaluation_seconds += from.evaluation_seconds;
+  to->adjoint_seconds += from.adjoint_seconds;
+  to->jet_seconds += from.jet_seconds;
+  to->factorize_seconds += from.factorize_seconds;
+  to->solve_seconds += from.solve_seconds;
+  to->groups += from.groups;
+  to->newton_iterations += from.newton_iterations;
+  to->factorizations += from.factorizations;
+  to->symbolic_factorizations += from.symbolic_factorizations;
+  to->direct_solves += from.direct_solves;
+  to->krylov_solves += from.krylov_solves;
+  to->krylov_iterations += from.krylov_iterations;
+  to->krylov_fallbacks += from.krylov_fallbacks;
+  to->lu_nnz = std::max(to->lu_nnz, from.lu_nnz);
+}
+
+// The linear-algebra part of a profile: the change of a NearbySolver's counters.
+void AddSolverDelta(const NearbySolveStats& before, const NearbySolveStats& after, const SparseLu& lu,
+                    int symbolic_before, ObjectiveProfile* p) {
+  p->factorizations += after.factorizations - before.factorizations;
+  p->direct_solves += after.direct_solves - before.direct_solves;
+  p->krylov_solves += after.krylov_solves - before.krylov_solves;
+  p->krylov_iterations += after.krylov_iterations - before.krylov_iterations;
+  p->krylov_fallbacks += after.krylov_fallbacks - before.krylov_fallbacks;
+  p->factorize_seconds += after.factorize_seconds - before.factorize_seconds;
+  p->solve_seconds += after.solve_seconds - before.solve_seconds;
+  p->symbolic_factorizations += lu.stats().symbolic_factorizations - symbolic_before;
+  p->lu_nnz = std::max(p->lu_nnz, lu.stats().lu_nnz);
+}
+
+// The secant predictor along the chain: x1 + α (x1 − x2), or x1 without a second point.
+// Starting from it, the error of a neighbour's solution drops from O(Δw) to O(Δw²).
+template <class V>
+V Extrapolate(const V& x1, const V* x2, double alpha) {
+  if (!x2 || x2->size() != x1.size()) return x1;
+  V out(x1.size());
+  for (std::size_t i = 0; i < static_cast<std::size_t>(x1.size()); ++i) out[i] = x1[i] + alpha * (x1[i] - (*x2)[i]);
+  return out;
+}
+
+}  // namespace
 
 GradMode ParseGradMode(const std::string& text) {
   if (text == "ift") return GradMode::kIft;
@@ -32,6 +100,12 @@ std::string ToString(GradMode mode) {
 void ObjectiveOptions::Validate() const {
   if (tau < 0.0 || !std::isfinite(tau)) throw InputError(Cat("--tau: must be > 0 (got ", tau, ")"));
   if (threads < 1 || threads > 1024) throw InputError(Cat("--threads: must be in [1, 1024] (got ", threads, ")"));
+  if (reuse.chains < 1 || reuse.chains > 4096)
+    throw InputError(Cat("--chains: must be in [1, 4096] (got ", reuse.chains, ")"));
+  if (!(reuse.krylov.tolerance > 0.0 && reuse.krylov.tolerance < 1e-6))
+    throw InputError(Cat("--krylov-tolerance: must be in (0, 1e-6) (got ", reuse.krylov.tolerance, ")"));
+  if (reuse.krylov.max_iterations < 0 || reuse.krylov.restart < 1)
+    throw InputError("--krylov-iterations: must be >= 0 (0: always factorise), restart >= 1");
   planner.Validate();
 }
 
@@ -58,6 +132,24 @@ struct DecisionObjective::TermOutput {
   Eigen::VectorXd grad;         // this term's gradient (unroll)
   double adjoint_residual = 0.0;
   double rcond = 1.0;
+  // Reuse path: what the next preference along the chain starts from.
+  PolicyEvaluation eval;
+  std::vector<double> u;        // A⁻ᵀ Pᵀ g of the adjoint solve
+  ObjectiveProfile profile;
+};
+
+// One piece of the preference chain: its reference factorisations (planner Jacobian and
+// policy evaluation in P*) and what each of its preferences ended with at the previous θ.
+struct DecisionObjective::Chain {
+  Chain(LuBackend lu, int refresh_after) : planner_solver(lu, refresh_after), evaluation_solver(lu, refresh_after) {}
+  NearbySolver planner_solver, evaluation_solver;
+  CsrMatrix jacobian;
+  struct Memory {
+    Eigen::VectorXd V;
+    PolicyEvaluation eval;
+    std::vector<double> u;
+  };
+  std::map<int, Memory> previous_theta;  // by group
 };
 
 DecisionObjective::DecisionObjective(const Domain& domain, std::vector<PreferenceTerm> terms,
@@ -72,9 +164,33 @@ DecisionObjective::DecisionObjective(const Domain& domain, std::vector<Preferenc
                            " weights; the domain has ", domain.problem().num_bases(), " reward bases"));
   for (int k = 0; k < options_.threads; ++k) workspaces_.push_back(std::make_unique<Workspace>(options_.planner));
   warm_V_.resize(terms_.size());
+  // Groups of equal preferences in lexicographic order, cut into contiguous chains.
+  std::vector<int> order(terms_.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return LexicographicLess(terms_[a].w, terms_[b].w); });
+  group_of_term_.assign(terms_.size(), -1);
+  for (int t : order) {
+    if (group_terms_.empty() || !SamePreference(terms_[group_terms_.back().front()].w, terms_[t].w))
+      group_terms_.emplace_back();
+    group_terms_.back().push_back(t);
+    group_of_term_[t] = static_cast<int>(group_terms_.size()) - 1;
+  }
+  const int groups = static_cast<int>(group_terms_.size());
+  const int count = std::min(options_.reuse.chains, groups);
+  for (int c = 0, next = 0; c < count; ++c) {
+    const int size = groups / count + (c < groups % count ? 1 : 0);
+    chain_groups_.emplace_back();
+    for (int k = 0; k < size; ++k) chain_groups_.back().push_back(next++);
+    chains_.push_back(std::make_unique<Chain>(options_.planner.lu, options_.reuse.refresh_after));
+  }
 }
 
 DecisionObjective::~DecisionObjective() = default;
+
+bool DecisionObjective::UsesReuse() const {
+  return options_.reuse.enabled && options_.planner.method == PlannerMethod::kNewton;
+}
 
 void DecisionObjective::SolveTerm(int t, const TransitionsD& P, const Eigen::VectorXd& theta, bool with_gradient,
                                   const Eigen::MatrixXd* directions, Workspace& ws, TermOutput* out) {
@@ -83,7 +199,12 @@ void DecisionObjective::SolveTerm(int t, const TransitionsD& P, const Eigen::Vec
   const std::string where = Cat("objective term ", t, " (w = ", FormatPreference(terms_[t].w), ")");
   const Eigen::VectorXd R = CombineRewards(problem.rewards, terms_[t].w);
   const Eigen::VectorXd* warm = options_.warm_start && warm_V_[t].size() ? &warm_V_[t] : nullptr;
+  const LuStats plan_before = ws.planner.jacobian_lu().stats();
+  auto start = Clock::now();
   const PlannerSolution sol = ws.planner.Solve(problem, P, R, tau_, warm, where);
+  out->profile.plan_seconds += SecondsSince(start);
+  out->profile.groups = 1;
+  out->profile.newton_iterations = sol.health.iterations;
   if (options_.warm_start) warm_V_[t] = sol.V;
   const bool need_gradient = with_gradient && options_.grad_mode != GradMode::kFd;
   // Deploy in the true MDP: the planner's Q read at the true states (identity unless the
@@ -94,81 +215,229 @@ void DecisionObjective::SolveTerm(int t, const TransitionsD& P, const Eigen::Vec
   Eigen::VectorXd V_true, pi_true;
   if (lift) SoftPolicy(LiftQ(lift, sol.Q, m), m, tau_, &V_true, &pi_true);
   const Eigen::VectorXd& pi = lift ? pi_true : sol.pi;
+  const LuStats eval_before = ws.evaluator.stats();
+  start = Clock::now();
   const PolicyEvaluation eval =
       ws.evaluator.Evaluate(truth, domain_.true_transitions(), R_true, pi, need_gradient, where);
+  out->profile.evaluation_seconds += SecondsSince(start);
   out->value.J = eval.J;
   out->value.planner = sol.health;
   out->rcond = std::min(sol.health.rcond < 0 ? 1.0 : sol.health.rcond, eval.rcond < 0 ? 1.0 : eval.rcond);
-  if (!need_gradient) return;
-  const Eigen::VectorXd g = PullBackQGradient(lift, ReturnGradientWrtQ(eval, pi, m, tau_), m);
-  if (options_.grad_mode == GradMode::kIft) {
-    out->y = AdjointSolve(P, sol.pi, m, problem.gamma, ws.planner.jacobian_lu(), g);
-    out->V = sol.V;
-    // Mᵀy = y − γ Πᵀ Pᵀ y must reproduce g.
-    const Eigen::VectorXd Mty =
-        out->y - problem.gamma * ApplyPolicyTranspose(sol.pi, m, MultiplyTranspose(P, out->y));
-    out->adjoint_residual = (Mty - g).cwiseAbs().maxCoeff() / std::max(1.0, g.cwiseAbs().maxCoeff());
-    if (!(out->adjoint_residual <= 1e-8))
-      throw NumericalError(Cat(where, ": adjoint solve is inaccurate (relative residual ", out->adjoint_residual, ")"));
-  } else {
-    const UnrolledJacobian J = UnrolledQJacobian(domain_.model(), theta, problem, R, tau_, sol.Q, {}, directions);
-    if (!J.converged)
-      throw NumericalError(Cat(where, ": unrolled Jets did not converge in ", J.iterations, " iterations"));
-    out->grad = J.dQ.transpose() * g;
+  if (need_gradient) {
+    start = Clock::now();
+    const Eigen::VectorXd g = PullBackQGradient(lift, ReturnGradientWrtQ(eval, pi, m, tau_), m);
+    if (options_.grad_mode == GradMode::kIft) {
+      out->y = AdjointSolve(P, sol.pi, m, problem.gamma, ws.planner.jacobian_lu(), g);
+      out->V = sol.V;
+      // Mᵀy = y − γ Πᵀ Pᵀ y must reproduce g.
+      const Eigen::VectorXd Mty =
+          out->y - problem.gamma * ApplyPolicyTranspose(sol.pi, m, MultiplyTranspose(P, out->y));
+      out->adjoint_residual = (Mty - g).cwiseAbs().maxCoeff() / std::max(1.0, g.cwiseAbs().maxCoeff());
+      if (!(out->adjoint_residual <= 1e-8))
+        throw NumericalError(Cat(where, ": adjoint solve is inaccurate (relative residual ", out->adjoint_residual, ")"));
+    } else {
+      const UnrolledJacobian J = UnrolledQJacobian(domain_.model(), theta, problem, R, tau_, sol.Q, {}, directions);
+      if (!J.converged)
+        throw NumericalError(Cat(where, ": unrolled Jets did not converge in ", J.iterations, " iterations"));
+      out->grad = J.dQ.transpose() * g;
+    }
+    out->profile.adjoint_seconds += SecondsSince(start);
+  }
+  const std::pair<LuStats, const LuStats*> lus[] = {{plan_before, &ws.planner.jacobian_lu().stats()},
+                                                    {eval_before, &ws.evaluator.stats()}};
+  for (const auto& [before, lu] : lus) {
+    out->profile.factorizations += lu->numeric_factorizations - before.numeric_factorizations;
+    out->profile.symbolic_factorizations += lu->symbolic_factorizations - before.symbolic_factorizations;
+    out->profile.direct_solves += lu->solves - before.solves;
+    out->profile.factorize_seconds += lu->factorize_seconds - before.factorize_seconds;
+    out->profile.solve_seconds += lu->solve_seconds - before.solve_seconds;
+    out->profile.lu_nnz = std::max(out->profile.lu_nnz, lu->lu_nnz);
+  }
+}
+
+void DecisionObjective::SolveGroupNearby(int group, const TransitionsD& P, const Eigen::VectorXd& theta,
+                                         bool with_gradient, const Eigen::MatrixXd* directions, Chain& chain,
+                                         const TermOutput* neighbour, const TermOutput* second, double alpha,
+                                         TermOutput* out) {
+  const Problem& problem = domain_.problem();
+  const int m = problem.num_actions;
+  const int t = group_terms_[group].front();
+  const Preference& w = terms_[t].w;
+  const std::string where = Cat("objective term ", t, " (w = ", FormatPreference(w), ")");
+  const GmresOptions& krylov = options_.reuse.krylov;
+  const auto memory = chain.previous_theta.find(group);
+  const Chain::Memory* previous =
+      options_.warm_start && memory != chain.previous_theta.end() ? &memory->second : nullptr;
+  const NearbySolveStats plan_before = chain.planner_solver.stats(), eval_before = chain.evaluation_solver.stats();
+  const int plan_symbolic = chain.planner_solver.reference().stats().symbolic_factorizations;
+  const int eval_symbolic = chain.evaluation_solver.reference().stats().symbolic_factorizations;
+
+  // Newton from the same preference at the previous θ if there is one, else from the
+  // neighbouring preference at this θ (math.md: V* is smooth in w).
+  const Eigen::VectorXd R = CombineRewards(problem.rewards, w);
+  Eigen::VectorXd predicted;
+  if (!previous && neighbour) predicted = Extrapolate(neighbour->V, second ? &second->V : nullptr, alpha);
+  const Eigen::VectorXd* warm = previous ? &previous->V : neighbour ? &predicted : nullptr;
+  auto start = Clock::now();
+  const PlannerSolution sol = PlanNearby(problem, P, *model_system_, R, tau_, warm, options_.planner, krylov,
+                                         chain.planner_solver, &chain.jacobian, where);
+  out->profile.plan_seconds += SecondsSince(start);
+  out->profile.groups = 1;
+  out->profile.newton_iterations = sol.health.iterations;
+  out->V = sol.V;
+  const bool need_gradient = with_gradient && options_.grad_mode != GradMode::kFd;
+
+  const Problem& truth = domain_.true_problem();
+  const QLift* lift = domain_.q_lift();
+  const Eigen::VectorXd R_true = lift ? CombineRewards(truth.rewards, w) : R;
+  Eigen::VectorXd V_true, pi_true;
+  if (lift) SoftPolicy(LiftQ(lift, sol.Q, m), m, tau_, &V_true, &pi_true);
+  const Eigen::VectorXd& pi = lift ? pi_true : sol.pi;
+  PolicyEvaluation predicted_eval;
+  if (!previous && neighbour) {
+    predicted_eval.V = Extrapolate(neighbour->eval.V, second ? &second->eval.V : nullptr, alpha);
+    predicted_eval.rho = Extrapolate(neighbour->eval.rho, second ? &second->eval.rho : nullptr, alpha);
+  }
+  const PolicyEvaluation* guess = previous ? &previous->eval : neighbour ? &predicted_eval : nullptr;
+  start = Clock::now();
+  out->eval = EvaluateNearby(truth, domain_.true_transitions(), *true_system_, R_true, pi, need_gradient, krylov,
+                             chain.evaluation_solver, guess, where);
+  out->profile.evaluation_seconds += SecondsSince(start);
+  out->value.J = out->eval.J;
+  out->value.planner = sol.health;
+  out->rcond = std::min(sol.health.rcond < 0 ? 1.0 : sol.health.rcond,
+                        out->eval.rcond < 0 ? 1.0 : out->eval.rcond);
+  if (need_gradient) {
+    start = Clock::now();
+    const Eigen::VectorXd g = PullBackQGradient(lift, ReturnGradientWrtQ(out->eval, pi, m, tau_), m);
+    if (options_.grad_mode == GradMode::kIft) {
+      out->u = previous && !previous->u.empty() ? previous->u
+               : neighbour && !neighbour->u.empty() ? Extrapolate(neighbour->u, second ? &second->u : nullptr, alpha)
+                                                   : std::vector<double>(problem.num_states, 0.0);
+      out->y = AdjointSolveNearby(P, sol.pi, m, problem.gamma, chain.jacobian, g, krylov, chain.planner_solver,
+                                  &out->u, where);
+      const Eigen::VectorXd Mty =
+          out->y - problem.gamma * ApplyPolicyTranspose(sol.pi, m, MultiplyTranspose(P, out->y));
+      out->adjoint_residual = (Mty - g).cwiseAbs().maxCoeff() / std::max(1.0, g.cwiseAbs().maxCoeff());
+      if (!(out->adjoint_residual <= 1e-8))
+        throw NumericalError(Cat(where, ": adjoint solve is inaccurate (relative residual ", out->adjoint_residual, ")"));
+    } else {
+      const UnrolledJacobian J = UnrolledQJacobian(domain_.model(), theta, problem, R, tau_, sol.Q, {}, directions);
+      if (!J.converged)
+        throw NumericalError(Cat(where, ": unrolled Jets did not converge in ", J.iterations, " iterations"));
+      out->grad = J.dQ.transpose() * g;
+    }
+    out->profile.adjoint_seconds += SecondsSince(start);
+  }
+  AddSolverDelta(plan_before, chain.planner_solver.stats(), chain.planner_solver.reference(), plan_symbolic,
+                 &out->profile);
+  AddSolverDelta(eval_before, chain.evaluation_solver.stats(), chain.evaluation_solver.reference(), eval_symbolic,
+                 &out->profile);
+  if (options_.warm_start) chain.previous_theta[group] = {out->V, out->eval, out->u};
+}
+
+void DecisionObjective::SolveChain(int c, const TransitionsD& P, const Eigen::VectorXd& theta, bool with_gradient,
+                                   const Eigen::MatrixXd* directions, std::vector<TermOutput>* group_outs) {
+  Chain& chain = *chains_[c];
+  if (!options_.warm_start) {
+    // A cold evaluation: nothing from an earlier θ (the symbolic analyses are kept).
+    chain.planner_solver.Forget();
+    chain.evaluation_solver.Forget();
+  }
+  const TermOutput *neighbour = nullptr, *second = nullptr;
+  int neighbour_group = -1, second_group = -1;
+  for (int g : chain_groups_[c]) {
+    // α from the preferences: (w − w1)·(w1 − w2) / ‖w1 − w2‖² (1 on an even grid).
+    double alpha = 0.0;
+    if (second) {
+      const Preference& w = terms_[group_terms_[g].front()].w;
+      const Preference& w1 = terms_[group_terms_[neighbour_group].front()].w;
+      const Preference& w2 = terms_[group_terms_[second_group].front()].w;
+      alpha = (w - w1).dot(w1 - w2) / (w1 - w2).squaredNorm();
+    }
+    SolveGroupNearby(g, P, theta, with_gradient, directions, chain, neighbour, second, alpha, &(*group_outs)[g]);
+    second = neighbour;
+    second_group = neighbour_group;
+    neighbour = &(*group_outs)[g];
+    neighbour_group = g;
   }
 }
 
 ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool with_gradient,
                                           const Eigen::MatrixXd* directions) {
+  const auto wall_start = Clock::now();
   if (directions && directions->rows() != domain_.model().num_params())
     throw InputError(Cat("objective: directions must have ", domain_.model().num_params(), " rows"));
   const ModelClass& model = domain_.model();
   model.CheckTheta(theta, "theta");
+  ObjectiveValue result;
+  auto start = Clock::now();
   const TransitionsD P = model.Evaluate(theta);
   ValidateTransitions(P, domain_.problem().num_actions, Cat("model transitions at theta"));
+  result.profile.build_seconds = SecondsSince(start);
   const int count = static_cast<int>(terms_.size());
-  std::vector<TermOutput> outs(count);
-  ParallelFor(count, options_.threads,
-              [&](int t, int worker) {
-                SolveTerm(t, P, theta, with_gradient, directions, *workspaces_[worker], &outs[t]);
-              });
-  ObjectiveValue result;
+  const bool reuse = UsesReuse();
+  // One output per term (plain path) or per group of equal preferences (reuse path).
+  std::vector<TermOutput> outs(reuse ? group_terms_.size() : count);
+  if (reuse) {
+    if (!model_system_ || &model_system_->transition_pattern() != P.pattern.get())
+      model_system_ = std::make_unique<StateSystem>(P.pattern, domain_.problem().num_actions);
+    const TransitionsD& P_true = domain_.true_transitions();
+    if (!true_system_ || &true_system_->transition_pattern() != P_true.pattern.get())
+      true_system_ = std::make_unique<StateSystem>(P_true.pattern, domain_.true_problem().num_actions);
+    ParallelFor(static_cast<int>(chains_.size()), options_.threads,
+                [&](int c, int) { SolveChain(c, P, theta, with_gradient, directions, &outs); });
+  } else {
+    ParallelFor(count, options_.threads, [&](int t, int worker) {
+      SolveTerm(t, P, theta, with_gradient, directions, *workspaces_[worker], &outs[t]);
+    });
+  }
+  auto output_of = [&](int t) -> const TermOutput& { return outs[reuse ? group_of_term_[t] : t]; };
   for (int t = 0; t < count; ++t) {
-    result.value += terms_[t].weight * outs[t].value.J;
-    result.terms.push_back(outs[t].value);
+    const TermOutput& o = output_of(t);
+    result.value += terms_[t].weight * o.value.J;
+    result.terms.push_back(o.value);
     auto& h = result.health;
-    h.max_planner_iterations = std::max(h.max_planner_iterations, outs[t].value.planner.iterations);
-    h.max_planner_residual = std::max(h.max_planner_residual, outs[t].value.planner.residual);
-    h.min_rcond = std::min(h.min_rcond, outs[t].rcond);
-    h.max_adjoint_residual = std::max(h.max_adjoint_residual, outs[t].adjoint_residual);
+    h.max_planner_iterations = std::max(h.max_planner_iterations, o.value.planner.iterations);
+    h.max_planner_residual = std::max(h.max_planner_residual, o.value.planner.residual);
+    h.min_rcond = std::min(h.min_rcond, o.rcond);
+    h.max_adjoint_residual = std::max(h.max_adjoint_residual, o.adjoint_residual);
   }
+  for (const TermOutput& o : outs) AddProfile(o.profile, &result.profile);
   if (!std::isfinite(result.value)) throw NumericalError("objective: the value is NaN or Inf");
-  if (!with_gradient) return result;
-  const double gamma = domain_.problem().gamma;
-  switch (options_.grad_mode) {
-    case GradMode::kIft: {
-      std::vector<double> z;
-      for (int t = 0; t < count; ++t)
-        AccumulateAdjointOuter(*P.pattern, outs[t].y, outs[t].V, gamma * terms_[t].weight, &z);
-      result.gradient = ContractTransitionDerivative(model, plan_, theta, z);
-      if (directions) result.gradient = directions->transpose() * result.gradient;
-      result.health.jet_passes = plan_.num_passes();
-      break;
+  if (with_gradient) {
+    const double gamma = domain_.problem().gamma;
+    // The weight of each output: its term's, or the sum over its group's terms.
+    std::vector<double> weight(outs.size(), 0.0);
+    for (int t = 0; t < count; ++t) weight[reuse ? group_of_term_[t] : t] += terms_[t].weight;
+    switch (options_.grad_mode) {
+      case GradMode::kIft: {
+        start = Clock::now();
+        std::vector<double> z;
+        for (std::size_t k = 0; k < outs.size(); ++k)
+          AccumulateAdjointOuter(*P.pattern, outs[k].y, outs[k].V, gamma * weight[k], &z);
+        result.gradient = ContractTransitionDerivative(model, plan_, theta, z);
+        if (directions) result.gradient = directions->transpose() * result.gradient;
+        result.health.jet_passes = plan_.num_passes();
+        result.profile.jet_seconds = SecondsSince(start);
+        break;
+      }
+      case GradMode::kUnroll: {
+        result.gradient = Eigen::VectorXd::Zero(directions ? directions->cols() : model.num_params());
+        for (std::size_t k = 0; k < outs.size(); ++k) result.gradient += weight[k] * outs[k].grad;
+        break;
+      }
+      case GradMode::kFd: {
+        auto f = [&](const Eigen::VectorXd& x) { return Evaluate(x, false).value; };
+        result.gradient = directions
+                              ? DirectionalDifferences(f, theta, *directions, model.lower_bounds(), model.upper_bounds())
+                              : CentralDifferences(f, theta, model.lower_bounds(), model.upper_bounds());
+        break;
+      }
     }
-    case GradMode::kUnroll: {
-      result.gradient = Eigen::VectorXd::Zero(directions ? directions->cols() : model.num_params());
-      for (int t = 0; t < count; ++t) result.gradient += terms_[t].weight * outs[t].grad;
-      break;
-    }
-    case GradMode::kFd: {
-      auto f = [&](const Eigen::VectorXd& x) { return Evaluate(x, false).value; };
-      result.gradient = directions
-                            ? DirectionalDifferences(f, theta, *directions, model.lower_bounds(), model.upper_bounds())
-                            : CentralDifferences(f, theta, model.lower_bounds(), model.upper_bounds());
-      break;
-    }
+    if (!result.gradient.allFinite()) throw NumericalError("objective: the gradient is NaN or Inf");
   }
-  if (!result.gradient.allFinite()) throw NumericalError("objective: the gradient is NaN or Inf");
+  result.profile.wall_seconds = SecondsSince(wall_start);
   return result;
 }
 

@@ -18,7 +18,9 @@
 #include "autodiff/seeding.h"
 #include "core/domain.h"
 #include "core/pw_spec.h"
+#include "solvers/gmres.h"
 #include "solvers/planner.h"
+#include "solvers/state_system.h"
 
 namespace rdfl {
 
@@ -26,12 +28,33 @@ enum class GradMode { kIft, kUnroll, kFd };
 GradMode ParseGradMode(const std::string& text);  // "ift" | "unroll" | "fd"
 std::string ToString(GradMode mode);
 
+// How the terms share work (docs/performance.md). Off, every term plans from its own
+// warm start and factorises every Newton Jacobian and policy-evaluation matrix (the
+// straightforward path the equivalence test compares against). On, preferences equal to
+// 1e-12 are solved once; the rest are ordered along a chain (lexicographic in w) cut
+// into `chains` contiguous pieces; along a piece each preference starts Newton from its
+// neighbour's V* and solves every system by GMRES preconditioned with the piece's
+// reference factorisations (solvers/nearby_solver.h), refactorising only when GMRES
+// misses `krylov.max_iterations`. The pieces are fixed by the term list, not by the
+// thread count, so any --threads gives bit-identical results.
+struct ReuseOptions {
+  bool enabled = true;
+  int chains = 2;
+  // Tolerance 1e-13 for V^π, ρ and the adjoint (Newton steps use forcing terms); a
+  // GMRES budget of 12 iterations, then the system is factorised (≈ 25–75 iterations' cost).
+  GmresOptions krylov{1e-13, 12, 30};
+  int refresh_after = 10;  // GMRES iterations after which the system becomes the new reference
+};
+
 struct ObjectiveOptions {
   double tau = 0.0;  // 0: the domain's default temperature
   PlannerOptions planner;
   GradMode grad_mode = GradMode::kIft;
   int threads = 1;
-  bool warm_start = true;  // start each term's planner from its previous solution
+  // Start each term from its solution at the previous θ (and, with reuse, keep the
+  // reference factorisations of the previous θ as preconditioners).
+  bool warm_start = true;
+  ReuseOptions reuse;
   void Validate() const;
 };
 
@@ -55,6 +78,28 @@ struct GradientHealth {
   int jet_passes = 0;
 };
 
+// Where the time of one evaluation went (seconds summed over terms and threads, so
+// with threads > 1 they may add up to more than wall_seconds) and how much work it was.
+struct ObjectiveProfile {
+  double wall_seconds = 0.0;
+  double build_seconds = 0.0;       // P_θ = model.Evaluate(θ) and its validation
+  double plan_seconds = 0.0;        // Newton, including its factorisations and solves
+  double evaluation_seconds = 0.0;  // policy evaluation in P*, including its linear algebra
+  double adjoint_seconds = 0.0;     // ∂J/∂Q and the adjoint solve
+  double jet_seconds = 0.0;         // accumulation of z and the Jet passes through P_θ
+  double factorize_seconds = 0.0;   // all sparse LU factorisations (inside the phases above)
+  double solve_seconds = 0.0;       // all triangular and Krylov solves (inside the phases above)
+  int groups = 0;                   // distinct preferences solved
+  int newton_iterations = 0;
+  int factorizations = 0;
+  int symbolic_factorizations = 0;
+  int direct_solves = 0;
+  int krylov_solves = 0;
+  int krylov_iterations = 0;
+  int krylov_fallbacks = 0;
+  long long lu_nnz = 0;             // fill of the largest factorisation seen (L + U)
+};
+
 struct TermValue {
   double J = 0.0;  // soft-policy true return of this term's preference
   PlannerHealth planner;
@@ -65,6 +110,7 @@ struct ObjectiveValue {
   Eigen::VectorXd gradient;  // empty unless requested
   std::vector<TermValue> terms;
   GradientHealth health;
+  ObjectiveProfile profile;
 };
 
 class DecisionObjective {
@@ -82,8 +128,16 @@ class DecisionObjective {
  private:
   struct Workspace;
   struct TermOutput;
+  struct Chain;
   void SolveTerm(int t, const TransitionsD& P, const Eigen::VectorXd& theta, bool with_gradient,
                  const Eigen::MatrixXd* directions, Workspace& ws, TermOutput* out);
+  // The reuse path: solves the groups of chain c in order (experiments/objective.cc).
+  void SolveChain(int c, const TransitionsD& P, const Eigen::VectorXd& theta, bool with_gradient,
+                  const Eigen::MatrixXd* directions, std::vector<TermOutput>* group_outs);
+  void SolveGroupNearby(int g, const TransitionsD& P, const Eigen::VectorXd& theta, bool with_gradient,
+                        const Eigen::MatrixXd* directions, Chain& chain, const TermOutput* neighbour,
+                        const TermOutput* second, double alpha, TermOutput* out);
+  bool UsesReuse() const;  // reuse on, and Newton (value iteration takes the plain path)
 
   const Domain& domain_;
   std::vector<PreferenceTerm> terms_;
@@ -92,6 +146,12 @@ class DecisionObjective {
   SeedPlan plan_;
   std::vector<std::unique_ptr<Workspace>> workspaces_;  // one per thread
   std::vector<Eigen::VectorXd> warm_V_;                 // per term
+  // Reuse path: distinct preferences (groups), each group's terms, the chains.
+  std::vector<int> group_of_term_;
+  std::vector<std::vector<int>> group_terms_;
+  std::vector<std::vector<int>> chain_groups_;
+  std::vector<std::unique_ptr<Chain>> chains_;
+  std::unique_ptr<StateSystem> model_system_, true_system_;  // A's pattern for P_θ and for P*
 };
 
 }  // namespace rdfl

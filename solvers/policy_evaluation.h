@@ -28,6 +28,7 @@ class PolicyEvaluator {
   explicit PolicyEvaluator(LuBackend backend);
   PolicyEvaluation Evaluate(const Problem& problem, const TransitionsD& P_true, const Eigen::VectorXd& R,
                             const Eigen::VectorXd& pi, bool with_visitation, const std::string& where);
+  const LuStats& stats() const { return lu_->stats(); }
 
  private:
   std::unique_ptr<SparseLu> lu_;

@@ -3,6 +3,7 @@
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 extern "C" {
@@ -30,6 +31,20 @@ std::string ToString(LuBackend backend) {
   return "?";
 }
 
+namespace {
+// Adds the wall time of its scope to a counter (phase timings of `rdfl bench`).
+class ScopedSeconds {
+ public:
+  explicit ScopedSeconds(double* total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~ScopedSeconds() { *total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+ private:
+  double* total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace
+
 bool SparseLu::SamePattern(const CsrMatrix& A) const {
   return A.row_ptr == pattern_row_ptr_ && A.col == pattern_col_;
 }
@@ -48,6 +63,7 @@ void SparseLu::CheckRcond(double rcond, const std::string& where) {
 }
 
 void SparseLu::Solve(const std::vector<double>& b, std::vector<double>* x, bool transpose) const {
+  const ScopedSeconds timer(&stats_.solve_seconds);
   const CsrMatrix& A = matrix_copy_;
   if (static_cast<int>(b.size()) != A.n) throw NumericalError(Cat(where_, ": right-hand side has the wrong size"));
   x->assign(A.n, 0.0);
@@ -83,11 +99,18 @@ namespace {
 // asked for the transposed solve to solve with A, and for the plain solve to solve with Aᵀ.
 class UmfpackLu final : public SparseLu {
  public:
-  UmfpackLu() { umfpack_di_defaults(control_); }
+  UmfpackLu() {
+    umfpack_di_defaults(control_);
+    umfpack_di_defaults(raw_control_);
+    // A preconditioner inside GMRES needs no iterative refinement (GMRES corrects the
+    // error); refinement would triple the cost of every iteration.
+    raw_control_[UMFPACK_IRSTEP] = 0;
+  }
   ~UmfpackLu() override { Free(); }
   LuBackend backend() const override { return LuBackend::kUmfpack; }
 
   void Factorize(const CsrMatrix& A, const std::string& where) override {
+    const ScopedSeconds timer(&stats_.factorize_seconds);
     where_ = where;
     matrix_copy_ = A;
     if (!symbolic_ || !SamePattern(A)) {
@@ -104,15 +127,22 @@ class UmfpackLu final : public SparseLu {
     ++stats_.numeric_factorizations;
     if (status == UMFPACK_WARNING_singular_matrix) CheckRcond(0.0, where);
     if (status != UMFPACK_OK) throw NumericalError(Cat(where, ": UMFPACK numeric factorisation failed (status ", status, ")"));
+    stats_.lu_nnz = static_cast<long long>(info_[UMFPACK_LNZ] + info_[UMFPACK_UNZ]);
     CheckRcond(info_[UMFPACK_RCOND], where);
   }
 
  protected:
-  void SolveImpl(const double* b, double* x, bool transpose) const override {
+  void SolveImpl(const double* b, double* x, bool transpose) const override { Run(b, x, transpose, control_); }
+  void SolveRawImpl(const double* b, double* x, bool transpose) const override {
+    Run(b, x, transpose, raw_control_);
+  }
+
+ private:
+  void Run(const double* b, double* x, bool transpose, const double* control) const {
     double info[UMFPACK_INFO];
     const int sys = transpose ? UMFPACK_A : UMFPACK_At;
     const int status = umfpack_di_solve(sys, matrix_copy_.row_ptr.data(), matrix_copy_.col.data(),
-                                        matrix_copy_.val.data(), x, b, numeric_, control_, info);
+                                        matrix_copy_.val.data(), x, b, numeric_, control, info);
     if (status != UMFPACK_OK) throw NumericalError(Cat(where_, ": UMFPACK solve failed (status ", status, ")"));
   }
 
@@ -123,6 +153,7 @@ class UmfpackLu final : public SparseLu {
     numeric_ = symbolic_ = nullptr;
   }
   double control_[UMFPACK_CONTROL];
+  double raw_control_[UMFPACK_CONTROL];
   double info_[UMFPACK_INFO];
   void* symbolic_ = nullptr;
   void* numeric_ = nullptr;
@@ -135,6 +166,7 @@ class KluLu final : public SparseLu {
   LuBackend backend() const override { return LuBackend::kKlu; }
 
   void Factorize(const CsrMatrix& A, const std::string& where) override {
+    const ScopedSeconds timer(&stats_.factorize_seconds);
     where_ = where;
     matrix_copy_ = A;
     auto& M = matrix_copy_;
@@ -145,10 +177,24 @@ class KluLu final : public SparseLu {
       RememberPattern(A);
       ++stats_.symbolic_factorizations;
     }
+    // Same pattern: klu_refactor keeps the pivot sequence of the last klu_factor, about
+    // 3x cheaper. The matrices rdfl factorises (I − γΠP, γ < 1 or terminating rows) are
+    // diagonally dominant, so partial pivoting picks the diagonal anyway; the rcond
+    // estimate and the residual check of every solve guard the rest.
+    if (numeric_ && klu_refactor(M.row_ptr.data(), M.col.data(), M.val.data(), symbolic_, numeric_, &common_)) {
+      ++stats_.numeric_factorizations;
+      stats_.lu_nnz = static_cast<long long>(numeric_->lnz) + numeric_->unz;
+      klu_rcond(symbolic_, numeric_, &common_);
+      if (common_.rcond >= 1e-10) {
+        CheckRcond(common_.rcond, where);
+        return;
+      }
+    }
     if (numeric_) klu_free_numeric(&numeric_, &common_);
     numeric_ = klu_factor(M.row_ptr.data(), M.col.data(), M.val.data(), symbolic_, &common_);
     ++stats_.numeric_factorizations;
     if (!numeric_ || common_.status == KLU_SINGULAR) CheckRcond(0.0, where);
+    stats_.lu_nnz = static_cast<long long>(numeric_->lnz) + numeric_->unz;
     klu_rcond(symbolic_, numeric_, &common_);
     CheckRcond(common_.rcond, where);
   }
@@ -179,6 +225,7 @@ class EigenLu final : public SparseLu {
   LuBackend backend() const override { return LuBackend::kEigen; }
 
   void Factorize(const CsrMatrix& A, const std::string& where) override {
+    const ScopedSeconds timer(&stats_.factorize_seconds);
     where_ = where;
     matrix_copy_ = A;
     const Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor, int>> view(

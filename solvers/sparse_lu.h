@@ -27,6 +27,9 @@ struct LuStats {
   int numeric_factorizations = 0;
   int solves = 0;
   double rcond = 0.0;  // the backend's reciprocal condition estimate (-1: not available)
+  double factorize_seconds = 0.0;  // wall time in symbolic + numeric factorisations
+  double solve_seconds = 0.0;      // wall time in Solve (including its residual check)
+  long long lu_nnz = 0;            // entries of L + U of the last factorisation (0: not reported)
 };
 
 class SparseLu {
@@ -38,11 +41,16 @@ class SparseLu {
   // x = A⁻¹ b (transpose = false) or x = A⁻ᵀ b (transpose = true).
   // Checks the relative residual and throws NumericalError if it exceeds 1e-9.
   void Solve(const std::vector<double>& b, std::vector<double>* x, bool transpose) const;
+  // x = op(A)⁻¹ b without the residual check or stats (a preconditioner inside a Krylov
+  // method, whose own residual test decides); b and x are A.n long and may not alias.
+  void SolveRaw(const double* b, double* x, bool transpose) const { SolveRawImpl(b, x, transpose); }
   const LuStats& stats() const { return stats_; }
   virtual LuBackend backend() const = 0;
 
  protected:
   virtual void SolveImpl(const double* b, double* x, bool transpose) const = 0;
+  // Without iterative refinement where the backend has it (UMFPACK); default: SolveImpl.
+  virtual void SolveRawImpl(const double* b, double* x, bool transpose) const { SolveImpl(b, x, transpose); }
   bool SamePattern(const CsrMatrix& A) const;  // compared with the last analysed one
   void RememberPattern(const CsrMatrix& A);
   void CheckRcond(double rcond, const std::string& where);

@@ -9,9 +9,12 @@ add_executable(rdfl_tests
   cancer_test.cc
   cli_test.cc
   domain_gradients_test.cc
+  export_test.cc
   methods_test.cc
   mountain_car_test.cc
+  navigation_test.cc
   parse_test.cc
+  performance_equivalence_test.cc
   planner_test.cc
   policy_evaluation_test.cc
   pw_spec_test.cc
@@ -23,3 +26,23 @@ target_link_libraries(rdfl_tests PRIVATE rdfl_cli doctest::doctest)
 target_compile_definitions(rdfl_tests PRIVATE RDFL_BINARY="$<TARGET_FILE:rdfl>")
 add_dependencies(rdfl_tests rdfl)
 doctest_discover_tests(rdfl_tests)
+
+# Domain plugins (core/plugin_loader.h, docs/writing-a-domain.md). The fixtures are one
+# source compiled once per refusal case; the docs example is also built in-tree so the
+# fast tests need no install. The rdfl binary loads them all (see plugin_loader_test.cc).
+target_sources(rdfl_tests PRIVATE file_domain_test.cc plugin_loader_test.cc plugin_validation_test.cc)
+foreach(kind IN ITEMS bad_version no_entry duplicate throws bad_models)
+  add_library(rdfl_plugin_fixture_${kind} MODULE plugin_fixtures.cc)
+  target_compile_definitions(rdfl_plugin_fixture_${kind} PRIVATE RDFL_FIXTURE_${kind})
+  target_link_libraries(rdfl_plugin_fixture_${kind} PRIVATE rdfl::rdfl)
+  target_compile_definitions(rdfl_tests PRIVATE RDFL_PLUGIN_FIXTURE_${kind}="$<TARGET_FILE:rdfl_plugin_fixture_${kind}>")
+  add_dependencies(rdfl_tests rdfl_plugin_fixture_${kind})
+endforeach()
+add_library(rdfl_plugin_windy_corridor MODULE ${PROJECT_SOURCE_DIR}/docs/examples/windy-corridor/windy_corridor.cc)
+target_link_libraries(rdfl_plugin_windy_corridor PRIVATE rdfl::rdfl)
+target_compile_definitions(rdfl_tests PRIVATE RDFL_PLUGIN_WINDY_CORRIDOR="$<TARGET_FILE:rdfl_plugin_windy_corridor>")
+add_dependencies(rdfl_tests rdfl_plugin_windy_corridor)
+# The example against the installed package (cmake --install into a temporary prefix).
+add_test(NAME plugin_out_of_tree
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_out_of_tree.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(plugin_out_of_tree PROPERTIES TIMEOUT 120 LABELS plugin)

@@ -48,10 +48,18 @@ int RunPlot(const std::vector<std::string>& args) {
         std.push_back(m.J_avg.stddev());
       }
     if (lambdas.empty()) continue;
+    // λ = 0 rules out a log axis; then λ values are categories, evenly spaced.
     const bool log_x = lambdas.front() > 0.0;
+    std::vector<std::string> labels;
+    if (!log_x)
+      for (std::size_t i = 0; i < lambdas.size(); ++i) {
+        labels.push_back(Cat(lambdas[i]));
+        lambdas[i] = static_cast<double>(i);
+      }
     const double x0 = lambdas.front(), x1 = lambdas.back();
     Plot javg{Cat("J(avg) vs lambda, mean ± std over seeds (", where, ")"), "lambda (weight of the training return)",
               "J(avg) over P(w)", {}, log_x, "lines"};
+    javg.xtic_labels = labels;
     javg.series.push_back({"rdf", lambdas, mean, std, false});
     for (const auto& m : methods)
       if (m.method != "rdf") javg.series.push_back(Flat(m.label(), x0, x1, m.J_avg.mean()));
@@ -61,9 +69,11 @@ int RunPlot(const std::vector<std::string>& args) {
     if (curve.empty()) continue;
     Plot delta{Cat("delta = J_train(DF) - J_train(RDF) vs lambda, ± s.e. (", where, ")"),
                "lambda (weight of the training return)", "delta (training-return loss against DF)", {}, log_x, "lines"};
+    delta.xtic_labels = labels;
     Series s{"rdf", {}, {}, {}, false};
-    for (const auto& p : curve) {
-      s.x.push_back(p.lambda);
+    for (std::size_t i = 0; i < curve.size(); ++i) {
+      const DeltaPoint& p = curve[i];
+      s.x.push_back(log_x ? p.lambda : static_cast<double>(i));
       s.y.push_back(p.delta);
       s.err.push_back(p.delta_stderror);
     }

@@ -54,6 +54,8 @@ int RunGradcheck(const std::vector<std::string>& args);
 int RunCompare(const std::vector<std::string>& args);
 int RunSweep(const std::vector<std::string>& args);
 int RunPlot(const std::vector<std::string>& args);
+int RunBench(const std::vector<std::string>& args);
+int RunExport(const std::vector<std::string>& args);
 int RunSelectLambda(const std::vector<std::string>& args);
 int RunReproduce(const std::vector<std::string>& args);
 

@@ -6,13 +6,15 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/plugin_loader.h"
 #include "domains/builtin.h"
 #include "experiments/cli/common.h"
 
 namespace {
 
 constexpr const char* kUsage =
-    "usage: rdfl COMMAND [options]   (rdfl COMMAND --help for its options)\n\n"
+    "usage: rdfl [--plugin PATH ...] COMMAND [options]   (rdfl COMMAND --help for its options)\n"
+    "  --plugin PATH  load a domain plugin (repeatable, anywhere in the line; also RDFL_PLUGIN_PATH=a.so:b.so)\n\n"
     "commands:\n"
     "  domains     list the registered domains\n"
     "  train       learn θ with mle | df | rdf | true and report deployed returns\n"
@@ -20,6 +22,8 @@ constexpr const char* kUsage =
     "  gradcheck   check the implicit θ-gradient every way\n"
     "  compare     train every method and print the comparison table (the main job)\n"
     "  sweep       a resumable, parallel grid of cells: methods x w_train x P(w) x lambda x seeds\n"
+    "  export      write the problem at θ as Matrix Market files with J_rdf and its gradient\n"
+    "  bench       time one DF and one RDF gradient by phase, with peak memory (docs/performance.md)\n"
     "  plot        render a sweep's figures (J vs w, J(avg) vs lambda, delta vs lambda)\n"
     "  select-lambda  the smallest lambda within a training-return loss delta of DF\n"
     "  reproduce   the paper's tables and figures into docs/ (table1|table2|table3|figures|all)\n";
@@ -31,17 +35,35 @@ int main(int argc, char** argv) {
   const std::map<std::string, int (*)(const std::vector<std::string>&)> commands = {
       {"domains", cli::RunDomains},     {"train", cli::RunTrain},     {"evaluate", cli::RunEvaluate},
       {"gradcheck", cli::RunGradcheck}, {"compare", cli::RunCompare},   {"sweep", cli::RunSweep},
-      {"plot", cli::RunPlot},           {"select-lambda", cli::RunSelectLambda},
+      {"bench", cli::RunBench},         {"export", cli::RunExport},         {"plot", cli::RunPlot},           {"select-lambda", cli::RunSelectLambda},
       {"reproduce", cli::RunReproduce},
   };
-  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
-    std::cout << kUsage;
-    return argc < 2 ? 2 : 0;
+  // `--plugin PATH` may appear anywhere in argv; take it out before dispatching.
+  std::vector<std::string> rest(argv + 1, argv + argc), plugins;
+  try {
+    plugins = TakePluginFlags(&rest);
+  } catch (const InputError& e) {
+    std::cerr << "rdfl: error: " << e.what() << "\n";
+    return 2;
   }
-  const std::string command = argv[1];
-  const std::vector<std::string> args(argv + 2, argv + argc);
+  if (rest.empty() || rest[0] == "--help" || rest[0] == "-h") {
+    std::cout << kUsage;
+    return rest.empty() ? 2 : 0;
+  }
+  const std::string command = rest[0];
+  const std::vector<std::string> args(rest.begin() + 1, rest.end());
   try {
     RegisterBuiltinDomains();
+    // Plugins after the built-ins, so that a clashing name is refused, and before the
+    // command, so that every command sees their domains.
+    for (const auto& path : PluginPathsFromEnvironment()) {
+      try {
+        LoadPlugin(path);
+      } catch (const InputError& e) {
+        throw InputError(Cat("RDFL_PLUGIN_PATH: ", e.what()));
+      }
+    }
+    for (const auto& path : plugins) LoadPlugin(path);
     const auto it = commands.find(command);
     if (it == commands.end()) {
       std::string known;

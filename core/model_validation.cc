@@ -1,0 +1,142 @@
+#include "core/model_validation.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#include "core/error.h"
+#include "core/registry.h"
+#include "core/rng.h"
+
+namespace rdfl {
+
+namespace {
+
+// Guard entries after the nnz values: a model that writes past the end of its pattern
+// overwrites them.
+constexpr int kGuard = 16;
+
+// A NaN with a payload no arithmetic produces, so "never written" is told apart from
+// "computed as NaN".
+double Sentinel() {
+  const std::uint64_t bits = 0x7ff8dead5e7f1a9bULL;
+  double d;
+  std::memcpy(&d, &bits, sizeof d);
+  return d;
+}
+bool IsSentinel(double v) {
+  const double s = Sentinel();
+  return std::memcmp(&v, &s, sizeof v) == 0;
+}
+
+std::string RowName(int row, int num_actions) { return Cat("s=", row / num_actions, ", a=", row % num_actions); }
+
+int RowOf(const SparsityPattern& pat, int entry) {
+  int row = 0;
+  while (row + 1 < static_cast<int>(pat.row_ptr.size()) && pat.row_ptr[row + 1] <= entry) ++row;
+  return row;
+}
+
+std::string FormatTheta(const Eigen::VectorXd& theta) {
+  std::string out = "(";
+  for (int j = 0; j < std::min<int>(theta.size(), 6); ++j) out += Cat(j ? ", " : "", theta[j]);
+  return out + (theta.size() > 6 ? ", …)" : ")");
+}
+
+// θ to try: the default, the corners of the box and two fixed pseudo-random points.
+// Infinite bounds are replaced by default ± 1.
+std::vector<std::pair<std::string, Eigen::VectorXd>> TrialThetas(const ModelClass& model) {
+  const Eigen::VectorXd d = model.default_theta();
+  Eigen::VectorXd lo = model.lower_bounds(), hi = model.upper_bounds();
+  for (int j = 0; j < d.size(); ++j) {
+    if (!std::isfinite(lo[j])) lo[j] = d[j] - 1.0;
+    if (!std::isfinite(hi[j])) hi[j] = d[j] + 1.0;
+  }
+  std::vector<std::pair<std::string, Eigen::VectorXd>> out = {
+      {"the default θ", d}, {"the lower bounds", lo}, {"the upper bounds", hi}, {"the middle of the bounds", 0.5 * (lo + hi)}};
+  Rng rng(0x7a11d);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int k = 0; k < 2; ++k) {
+    Eigen::VectorXd t(d.size());
+    for (int j = 0; j < d.size(); ++j) t[j] = lo[j] + u(rng) * (hi[j] - lo[j]);
+    out.emplace_back(Cat("a random θ in the bounds #", k + 1), t);
+  }
+  return out;
+}
+
+void CheckSizes(const ModelClass& model, const std::string& what) {
+  const int p = model.num_params();
+  if (p < 1) throw InputError(Cat(what, ": num_params() is ", p, "; a model needs at least one parameter"));
+  const auto check = [&](const char* name, long long got) {
+    if (got != p) throw InputError(Cat(what, ": ", name, " has ", got, " entries but num_params() is ", p));
+  };
+  check("lower_bounds()", model.lower_bounds().size());
+  check("upper_bounds()", model.upper_bounds().size());
+  check("default_theta()", model.default_theta().size());
+  check("param_names()", static_cast<long long>(model.param_names().size()));
+  const Eigen::VectorXd lo = model.lower_bounds(), hi = model.upper_bounds();
+  for (int j = 0; j < p; ++j)
+    if (!(lo[j] <= hi[j])) throw InputError(Cat(what, ": parameter ", j, " has lower bound ", lo[j], " > upper bound ", hi[j]));
+  model.CheckTheta(model.default_theta(), Cat(what, ": default_theta()"));
+  const auto pattern = model.pattern();
+  if (!pattern) throw InputError(Cat(what, ": pattern() returned nullptr"));
+  pattern->Validate(Cat(what, " pattern"));
+  if (const RowDependence* deps = model.row_dependence()) {
+    if (static_cast<int>(deps->row_ptr.size()) != pattern->rows + 1 || deps->row_ptr.front() != 0 ||
+        deps->row_ptr.back() != static_cast<int>(deps->param.size()))
+      throw InputError(Cat(what, ": row_dependence().row_ptr must have rows + 1 = ", pattern->rows + 1,
+                           " entries from 0 to param.size()"));
+    for (int j : deps->param)
+      if (j < 0 || j >= p) throw InputError(Cat(what, ": row_dependence() names parameter ", j, " outside [0, ", p, ")"));
+  }
+}
+
+}  // namespace
+
+void ValidateModelClass(const ModelClass& model, int num_actions, const std::string& what) {
+  CheckSizes(model, what);
+  const auto pattern = model.pattern();
+  const int nnz = pattern->nnz();
+  for (const auto& [label, theta] : TrialThetas(model)) {
+    const std::string at = Cat(what, " at ", label, " ", FormatTheta(theta));
+    std::vector<double> values(nnz + kGuard, Sentinel());
+    model.Transitions(theta.data(), values.data());
+    for (int g = nnz; g < nnz + kGuard; ++g)
+      if (!IsSentinel(values[g]))
+        throw InputError(Cat(at, ": Transitions wrote past the ", nnz, " entries of its pattern (wrong sizes?)"));
+    for (int e = 0; e < nnz; ++e)
+      if (IsSentinel(values[e]))
+        throw InputError(Cat(at, ": P(s'=", pattern->col[e], " | ", RowName(RowOf(*pattern, e), num_actions),
+                             ") was never written (every pattern entry must be filled, zeros included)"));
+    TransitionsD P{pattern, std::vector<double>(values.begin(), values.begin() + nnz)};
+    try {
+      ValidateTransitions(P, num_actions, at);
+    } catch (const NumericalError& e) {
+      throw InputError(e.what());  // the plugin's model is wrong: the author's to fix
+    }
+    // The Jet overload must compute the same values (the template is written once, but
+    // a branch or a cast on the Jet path can diverge).
+    std::vector<Jet> jtheta(theta.size()), jvalues(nnz + kGuard, Jet(Sentinel()));
+    for (int j = 0; j < theta.size(); ++j) jtheta[j] = Jet(theta[j]);
+    model.Transitions(jtheta.data(), jvalues.data());
+    for (int g = nnz; g < nnz + kGuard; ++g)
+      if (!IsSentinel(jvalues[g].a))
+        throw InputError(Cat(at, ": the Jet Transitions wrote past the ", nnz, " entries of its pattern"));
+    for (int e = 0; e < nnz; ++e) {
+      const double v = jvalues[e].a;
+      if (!(std::abs(v - values[e]) <= 1e-12 * std::max(1.0, std::abs(values[e]))))
+        throw InputError(Cat(at, ": the Jet and double evaluations disagree at P(s'=", pattern->col[e], " | ",
+                             RowName(RowOf(*pattern, e), num_actions), "): ", v, " vs ", values[e]));
+    }
+  }
+}
+
+void ValidateDomainModel(const Domain& domain, const std::string& name) {
+  if (!domain.model().pattern()) throw InputError(Cat("domain '", name, "': the model's pattern() returned nullptr"));
+  ValidateDomain(domain, name);
+  ValidateModelClass(domain.model(), domain.problem().num_actions, Cat("domain '", name, "' model"));
+}
+
+}  // namespace rdfl

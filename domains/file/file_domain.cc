@@ -1,0 +1,182 @@
+#include "domains/file/file_domain.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <nlohmann/json.hpp>
+#include <sys/stat.h>
+
+#include "core/error.h"
+#include "domains/common/mle.h"
+#include "domains/file/matrix_market.h"
+
+namespace rdfl {
+
+namespace {
+
+// Without dir=PATH the domain reads a built-in 3-state example with the same layout,
+// so that it can be created with no options like every other domain (the test suite
+// runs every registered domain) and `rdfl gradcheck --domain file` shows it working.
+const std::map<std::string, std::string>& ExampleFiles() {
+  static const std::map<std::string, std::string> files = {
+      {"problem.json", R"({"n": 3, "m": 2, "gamma": 0.9, "tau": 0.3})"},
+      {"P_true.mtx", "%%MatrixMarket matrix coordinate real general\n6 3 9\n"
+                     "1 1 0.9\n2 2 0.7\n2 1 0.2\n3 2 0.9\n4 3 0.7\n4 2 0.2\n5 3 0.9\n6 1 0.7\n6 3 0.2\n"},
+      {"K_0.mtx", "%%MatrixMarket matrix coordinate real general\n6 3 6\n"
+                  "1 1 0.95\n2 2 0.95\n3 2 0.95\n4 3 0.95\n5 3 0.95\n6 1 0.95\n"},
+      {"K_1.mtx", "%%MatrixMarket matrix coordinate real general\n6 3 6\n"
+                  "1 2 0.95\n2 1 0.95\n3 3 0.95\n4 2 0.95\n5 1 0.95\n6 3 0.95\n"},
+      {"rewards.mtx", "%%MatrixMarket matrix array real general\n6 2\n0\n0\n0\n0\n1\n1\n0.5\n0\n0.5\n0\n0.5\n0\n"},
+      {"d0.mtx", "%%MatrixMarket matrix array real general\n3 1\n1\n0\n0\n"},
+  };
+  return files;
+}
+
+// The directory, or the built-in example when dir is empty.
+struct Files {
+  std::string dir;
+  std::string Path(const std::string& name) const { return dir.empty() ? "(built-in example)/" + name : dir + "/" + name; }
+  bool Exists(const std::string& name) const {
+    struct stat st;
+    return dir.empty() ? ExampleFiles().count(name) > 0 : ::stat(Path(name).c_str(), &st) == 0;
+  }
+  std::unique_ptr<std::istream> Open(const std::string& name) const {
+    if (dir.empty()) {
+      const auto it = ExampleFiles().find(name);
+      return std::make_unique<std::istringstream>(it == ExampleFiles().end() ? "" : it->second);
+    }
+    auto in = std::make_unique<std::ifstream>(Path(name));
+    if (!*in) throw InputError(Cat(Path(name), ": cannot read the file"));
+    return in;
+  }
+  MatrixMarket Read(const std::string& name) const { return ParseMatrixMarket(*Open(name), Path(name)); }
+  MatrixMarket ReadSized(const std::string& name, int rows, int cols, const char* what) const {
+    MatrixMarket m = Read(name);
+    if (m.rows != rows || m.cols != cols)
+      throw InputError(Cat(Path(name), ": ", what, " must be ", rows, " x ", cols, " (got ", m.rows, " x ", m.cols, ")"));
+    return m;
+  }
+};
+
+// The kernels on the union of their patterns (an entry missing from a kernel is 0).
+std::vector<TransitionsD> OnUnionPattern(const std::vector<MatrixMarket>& files, int rows, int cols) {
+  std::vector<std::vector<int>> union_rows(rows);
+  for (const auto& f : files)
+    for (const auto& t : f.entries) union_rows[t.row()].push_back(t.col());
+  auto pattern = std::make_shared<const SparsityPattern>(SparsityPattern::FromRows(cols, std::move(union_rows)));
+  std::vector<TransitionsD> out;
+  for (const auto& f : files) {
+    TransitionsD K{pattern, std::vector<double>(pattern->nnz(), 0.0)};
+    for (const auto& t : f.entries) {
+      const int* begin = pattern->col.data() + pattern->row_ptr[t.row()];
+      const int* end = pattern->col.data() + pattern->row_ptr[t.row() + 1];
+      K.values[std::lower_bound(begin, end, t.col()) - pattern->col.data()] += t.value();
+    }
+    out.push_back(std::move(K));
+  }
+  return out;
+}
+
+}  // namespace
+
+KernelMixtureModel::KernelMixtureModel(std::vector<TransitionsD> kernels) : kernels_(std::move(kernels)) {
+  pattern_ = kernels_.front().pattern;
+}
+
+std::vector<std::string> KernelMixtureModel::param_names() const {
+  std::vector<std::string> names;
+  for (int j = 0; j < num_params(); ++j) names.push_back(Cat("logit_K", j));
+  return names;
+}
+
+template <class T>
+void KernelMixtureModel::TransitionsT(const T* theta, T* values) const {
+  using std::exp;
+  const int J = num_params();
+  double shift = -1e300;
+  for (int j = 0; j < J; ++j) shift = std::max(shift, ValueOf(theta[j]));
+  std::vector<T> weight(J);
+  T sum(0.0);
+  for (int j = 0; j < J; ++j) sum += (weight[j] = exp(theta[j] - shift));
+  for (int j = 0; j < J; ++j) weight[j] /= sum;
+  std::fill(values, values + pattern_->nnz(), T(0.0));
+  for (int j = 0; j < J; ++j)
+    for (int e = 0; e < pattern_->nnz(); ++e)
+      if (kernels_[j].values[e] != 0.0) values[e] += weight[j] * kernels_[j].values[e];
+}
+
+RDFL_DEFINE_MODEL_CLASS_SCALARS(KernelMixtureModel)
+
+FileDomain::FileDomain(const std::string& dir) {
+  const Files files{dir};
+  const std::string json_path = files.Path("problem.json");
+  try {
+    const nlohmann::json j = nlohmann::json::parse(*files.Open("problem.json"));
+    problem_.num_states = j.at("n").get<int>();
+    problem_.num_actions = j.at("m").get<int>();
+    problem_.gamma = j.at("gamma").get<double>();
+    problem_.tau = j.at("tau").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(Cat(json_path, ": ", e.what(), " (expected {\"n\": int, \"m\": int, \"gamma\": number, \"tau\": number})"));
+  }
+  const int n = problem_.num_states, m = problem_.num_actions;
+  if (n < 1 || m < 1) throw InputError(Cat(json_path, ": n and m must be >= 1"));
+  if (!(problem_.gamma > 0.0 && problem_.gamma <= 1.0)) throw InputError(Cat(json_path, ": gamma must be in (0, 1]"));
+  if (!(problem_.tau > 0.0)) throw InputError(Cat(json_path, ": tau must be > 0"));
+
+  const MatrixMarket rewards = files.Read("rewards.mtx");
+  if (rewards.rows != n * m)
+    throw InputError(Cat(files.Path("rewards.mtx"), ": reward bases must have n*m = ", n * m, " rows (got ", rewards.rows, ")"));
+  problem_.rewards = rewards.ToDense();
+  for (int k = 0; k < rewards.cols; ++k) problem_.basis_names.push_back(Cat("column ", k, " of rewards.mtx"));
+  const MatrixMarket d0 = files.Read("d0.mtx");
+  if (!((d0.rows == n && d0.cols == 1) || (d0.rows == 1 && d0.cols == n)))
+    throw InputError(Cat(files.Path("d0.mtx"), ": the start distribution must be ", n, " x 1 (got ", d0.rows, " x ", d0.cols, ")"));
+  const Eigen::MatrixXd start = d0.ToDense();
+  problem_.start = d0.rows == n ? Eigen::VectorXd(start.col(0)) : Eigen::VectorXd(start.row(0).transpose());
+
+  const std::string p_path = files.Path("P_true.mtx");
+  true_ = OnUnionPattern({files.ReadSized("P_true.mtx", n * m, n, "the true transitions")}, n * m, n).front();
+  try {
+    ValidateTransitions(true_, m, p_path);
+  } catch (const NumericalError& e) {
+    throw InputError(e.what());  // a bad file is the user's to fix
+  }
+
+  std::vector<MatrixMarket> kernel_files;
+  for (int k = 0; files.Exists(Cat("K_", k, ".mtx")); ++k)
+    kernel_files.push_back(files.ReadSized(Cat("K_", k, ".mtx"), n * m, n, "a model kernel"));
+  if (kernel_files.empty()) throw InputError(Cat(files.Path(""), ": no model kernels (expected K_0.mtx, K_1.mtx, ...)"));
+  auto kernels = OnUnionPattern(kernel_files, n * m, n);
+  for (std::size_t k = 0; k < kernels.size(); ++k) {
+    try {
+      ValidateTransitions(kernels[k], m, files.Path(Cat("K_", k, ".mtx")));
+    } catch (const NumericalError& e) {
+      throw InputError(e.what());
+    }
+  }
+  model_ = std::make_unique<KernelMixtureModel>(std::move(kernels));
+}
+
+Eigen::VectorXd FileDomain::FitMle(std::uint64_t) const {
+  // Exact expected counts, no sampling: P*(s' | s, a) on the model's pattern, skipping
+  // entries no kernel can produce (their likelihood would be zero for every θ).
+  const auto& pat = *model_->pattern();
+  std::vector<double> counts(pat.nnz(), 0.0);
+  for (int row = 0; row < pat.rows; ++row)
+    for (int e = true_.pattern->row_ptr[row]; e < true_.pattern->row_ptr[row + 1]; ++e)
+      for (int f = pat.row_ptr[row]; f < pat.row_ptr[row + 1]; ++f) {
+        if (pat.col[f] != true_.pattern->col[e]) continue;
+        bool reachable = false;
+        for (const auto& K : model_->kernels()) reachable = reachable || K.values[f] > 0.0;
+        if (reachable) counts[f] += true_.values[e];
+      }
+  AdamOptions adam;
+  adam.iterations = 300;
+  adam.learning_rate = 0.05;
+  return FitCountsMle(*model_, counts, adam);
+}
+
+}  // namespace rdfl

@@ -1,0 +1,52 @@
+#pragma once
+// "file": an MDP brought in as files, for people who build their MDP in Python.
+// `--domain file --domain-option dir=PATH` reads, from PATH,
+//   problem.json              {"n": states, "m": actions, "gamma": γ in (0, 1], "tau": τ > 0}
+//   P_true.mtx                the true transitions, (n·m) × n, row s·m + a
+//   K_0.mtx … K_{J−1}.mtx     model kernels, each (n·m) × n with rows of probabilities
+//   rewards.mtx               reward bases, (n·m) × K
+//   d0.mtx                    start distribution, n × 1 (or 1 × n), summing to one
+// all Matrix Market (coordinate or array, real general). The model class is the
+// mixture P_θ = Σ_j softmax(θ)_j K_j on the union of the kernels' patterns, θ ∈ [−10, 10]^J,
+// default θ = 0 (the uniform mixture). Without dir, a built-in 3-state example in
+// the same layout (so the domain can be created with no options, like every other).
+#include <memory>
+#include <string>
+
+#include "core/domain.h"
+
+namespace rdfl {
+
+class KernelMixtureModel final : public ModelClass {
+  RDFL_MODEL_CLASS_SCALARS()
+ public:
+  explicit KernelMixtureModel(std::vector<TransitionsD> kernels);  // kernels on one shared pattern
+  int num_params() const override { return static_cast<int>(kernels_.size()); }
+  std::vector<std::string> param_names() const override;
+  Eigen::VectorXd lower_bounds() const override { return Eigen::VectorXd::Constant(num_params(), -10.0); }
+  Eigen::VectorXd upper_bounds() const override { return Eigen::VectorXd::Constant(num_params(), 10.0); }
+  Eigen::VectorXd default_theta() const override { return Eigen::VectorXd::Zero(num_params()); }
+  std::shared_ptr<const SparsityPattern> pattern() const override { return pattern_; }
+  const std::vector<TransitionsD>& kernels() const { return kernels_; }
+
+ private:
+  std::vector<TransitionsD> kernels_;
+  std::shared_ptr<const SparsityPattern> pattern_;
+};
+
+class FileDomain final : public Domain {
+ public:
+  explicit FileDomain(const std::string& dir);  // "" = the built-in example
+  const Problem& problem() const override { return problem_; }
+  const ModelClass& model() const override { return *model_; }
+  const TransitionsD& true_transitions() const override { return true_; }
+  // Expected transition counts of P* under uniform (s, a), fitted by count MLE.
+  Eigen::VectorXd FitMle(std::uint64_t seed) const override;
+
+ private:
+  Problem problem_;
+  TransitionsD true_;
+  std::unique_ptr<KernelMixtureModel> model_;
+};
+
+}  // namespace rdfl

@@ -1,0 +1,177 @@
+// rdfl bench: the time of one DF and one RDF gradient, split by phase, with peak memory,
+// sizes and iteration counts (docs/performance.md). Each timing is the minimum over
+// --repeat fresh objectives ("cold": nothing carried over from an earlier θ); --warm also
+// times the next gradient at a nearby θ (an optimiser step: warm starts and reference
+// factorisations from the previous θ).
+#include <sys/resource.h>
+
+#include <iostream>
+
+#include "core/error.h"
+#include "core/parse.h"
+#include "experiments/cli/common.h"
+#include "experiments/json_io.h"
+
+namespace rdfl::cli {
+
+namespace {
+
+long long PeakRssBytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<long long>(usage.ru_maxrss) * 1024;  // Linux reports KiB
+}
+
+nlohmann::json ProfileJson(const ObjectiveProfile& p) {
+  return {{"wall_seconds", p.wall_seconds},
+          {"phases_seconds",
+           {{"build_P", p.build_seconds},
+            {"plan", p.plan_seconds},
+            {"policy_evaluation", p.evaluation_seconds},
+            {"adjoint", p.adjoint_seconds},
+            {"jet_passes", p.jet_seconds},
+            {"factorize", p.factorize_seconds},
+            {"solve", p.solve_seconds}}},
+          {"preferences_solved", p.groups},
+          {"newton_iterations", p.newton_iterations},
+          {"factorizations", p.factorizations},
+          {"symbolic_factorizations", p.symbolic_factorizations},
+          {"direct_solves", p.direct_solves},
+          {"krylov_solves", p.krylov_solves},
+          {"krylov_iterations", p.krylov_iterations},
+          {"krylov_fallbacks", p.krylov_fallbacks},
+          {"lu_nnz", p.lu_nnz}};
+}
+
+struct Timed {
+  ObjectiveValue cold, warm;
+};
+
+// The fastest of `repeat` cold evaluations on fresh objectives, then (optionally) one
+// step to a nearby θ on the last objective.
+Timed Measure(const Domain& domain, const std::vector<PreferenceTerm>& terms, const ObjectiveOptions& options,
+              const Eigen::VectorXd& theta, const Eigen::VectorXd* theta_step, int repeat) {
+  Timed t;
+  for (int r = 0; r < repeat; ++r) {
+    DecisionObjective objective(domain, terms, options);
+    ObjectiveValue v = objective.Evaluate(theta, true);
+    if (r == 0 || v.profile.wall_seconds < t.cold.profile.wall_seconds) t.cold = v;
+    if (theta_step && r == repeat - 1) t.warm = objective.Evaluate(*theta_step, true);
+  }
+  return t;
+}
+
+void PrintProfile(const std::string& name, const ObjectiveProfile& p) {
+  std::cout << "  " << name << ": " << p.wall_seconds << " s wall  (build " << p.build_seconds << ", plan "
+            << p.plan_seconds << ", policy evaluation " << p.evaluation_seconds << ", adjoint " << p.adjoint_seconds
+            << ", Jet passes " << p.jet_seconds << "; of which factorise " << p.factorize_seconds << ", solve "
+            << p.solve_seconds << ")\n"
+            << "      " << p.groups << " preferences, " << p.newton_iterations << " Newton iterations, "
+            << p.factorizations << " factorisations (" << p.symbolic_factorizations << " symbolic), "
+            << p.direct_solves << " direct solves, " << p.krylov_solves << " GMRES solves / " << p.krylov_iterations
+            << " iterations (" << p.krylov_fallbacks << " fallbacks), L+U nnz " << p.lu_nnz << "\n";
+}
+
+}  // namespace
+
+int RunBench(const std::vector<std::string>& args) {
+  po::options_description desc(
+      "rdfl bench: time one DF and one RDF gradient (cold, fresh objective), split by phase, with peak memory");
+  SolverFlags solver;
+  PwFlags pw;
+  std::string size, theta, w, lambda = "1", repeat = "1", chains, krylov_iterations;
+  solver.Add(desc);
+  pw.Add(desc, "P(w) of the RDF objective (default: the domain's); --pw-points sets |W|");
+  desc.add_options()("size", po::value(&size), "grid side N: sets --domain-option size=N (navigation: 4·N² pairs)")(
+      "theta", po::value(&theta), "parameters v1,v2,... (default: the model's default θ)")(
+      "w-train", po::value(&w), "training preference (default: the domain's)")(
+      "lambda", po::value(&lambda)->default_value(lambda), "λ of the RDF objective")(
+      "repeat", po::value(&repeat)->default_value(repeat), "cold measurements per objective; the fastest is reported")(
+      "warm", po::bool_switch(), "also time one gradient at a nearby θ after the cold one (an optimiser step)")(
+      "straightforward", po::bool_switch(),
+      "turn the reuse optimisations off: every Newton step and evaluation factorises (the reference path)")(
+      "chains", po::value(&chains), "independent preference chains of the reuse path (default 2)")(
+      "krylov-iterations", po::value(&krylov_iterations), "GMRES budget before refactorising (default 30)")(
+      "json", po::bool_switch(), "print JSON on stdout");
+  po::variables_map vm;
+  if (!Parse("bench", "--domain D [--size N] [--pw-points K] [--threads T] [--json]", desc, args, &vm)) return 0;
+  if (!size.empty()) {
+    ParsePositiveInt(size, "--size", 2, 100000);
+    solver.domain_options.push_back("size=" + size);
+  }
+  auto domain = solver.MakeDomain();
+  const ModelClass& model = domain->model();
+  const Eigen::VectorXd th = theta.empty() ? model.default_theta() : ParseTheta(theta, model);
+  const int K = domain->problem().num_bases();
+  const Preference wt = ParsePreference(w.empty() ? domain->defaults().w_train : w, K, "--w-train");
+  const Quadrature q = MakeQuadrature(pw.Resolve(domain->defaults(), K, &wt), &wt);
+  const auto rdf_terms = RdfTerms(q, wt, ParseDouble(lambda, "--lambda"));
+  ObjectiveOptions options = solver.Objective("ift");
+  options.warm_start = true;  // fresh objectives are cold anyway; --warm uses the memory
+  options.reuse.enabled = !vm["straightforward"].as<bool>();
+  if (!chains.empty()) options.reuse.chains = ParsePositiveInt(chains, "--chains", 1, 4096);
+  if (!krylov_iterations.empty())
+    options.reuse.krylov.max_iterations = ParsePositiveInt(krylov_iterations, "--krylov-iterations", 0, 10000);
+  options.Validate();
+  const int reps = ParsePositiveInt(repeat, "--repeat", 1, 1000);
+  // The optimiser step: 1% of the box along a fixed direction, kept inside the bounds.
+  Eigen::VectorXd step = th;
+  const Eigen::VectorXd lo = model.lower_bounds(), hi = model.upper_bounds();
+  for (int j = 0; j < step.size(); ++j) step[j] = std::clamp(th[j] + 0.01 * (hi[j] - lo[j]) * (j % 2 ? -1 : 1), lo[j], hi[j]);
+  const bool warm = vm["warm"].as<bool>();
+  const Timed df = Measure(*domain, DfTerms(wt), options, th, warm ? &step : nullptr, reps);
+  const Timed rdf = Measure(*domain, rdf_terms, options, th, warm ? &step : nullptr, reps);
+  const Problem& problem = domain->problem();
+  const double df_s = df.cold.profile.wall_seconds, rdf_s = rdf.cold.profile.wall_seconds;
+  if (vm["json"].as<bool>()) {
+    nlohmann::json j = {{"domain", solver.domain},
+                        {"domain_options", solver.domain_options},
+                        {"state_actions", problem.num_rows()},
+                        {"states", problem.num_states},
+                        {"actions", problem.num_actions},
+                        {"params", model.num_params()},
+                        {"nnz_P", model.pattern()->nnz()},
+                        {"threads", options.threads},
+                        {"reuse", options.reuse.enabled},
+                        {"chains", options.reuse.chains},
+                        {"lu", ToString(options.planner.lu)},
+                        {"pw", q.description},
+                        {"pw_points", q.points.size()},
+                        {"rdf_terms", rdf_terms.size()},
+                        {"repeat", reps},
+                        {"df_seconds", df_s},
+                        {"rdf_seconds", rdf_s},
+                        {"rdf_over_df", rdf_s / df_s},
+                        {"peak_rss_bytes", PeakRssBytes()},
+                        {"df", ProfileJson(df.cold.profile)},
+                        {"rdf", ProfileJson(rdf.cold.profile)},
+                        {"df_value", df.cold.value},
+                        {"rdf_value", rdf.cold.value},
+                        {"df_gradient", ToJson(df.cold.gradient)},
+                        {"rdf_gradient", ToJson(rdf.cold.gradient)},
+                        {"df_health", ToJson(df.cold.health)},
+                        {"rdf_health", ToJson(rdf.cold.health)}};
+    if (warm)
+      j["warm_step"] = {{"theta", ToJson(step)},
+                        {"df_seconds", df.warm.profile.wall_seconds},
+                        {"rdf_seconds", rdf.warm.profile.wall_seconds},
+                        {"df", ProfileJson(df.warm.profile)},
+                        {"rdf", ProfileJson(rdf.warm.profile)}};
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << solver.domain << ": " << problem.num_rows() << " state-action pairs, " << model.pattern()->nnz()
+              << " nnz in P, " << options.threads << " thread(s), reuse " << (options.reuse.enabled ? "on" : "off")
+              << ", |W| = " << q.points.size() << " (" << rdf_terms.size() << " terms)\n";
+    PrintProfile("DF ", df.cold.profile);
+    PrintProfile("RDF", rdf.cold.profile);
+    std::cout << "  RDF / DF = " << rdf_s / df_s << "\n";
+    if (warm) {
+      PrintProfile("DF  (next θ)", df.warm.profile);
+      PrintProfile("RDF (next θ)", rdf.warm.profile);
+    }
+    std::cout << "  peak RSS " << PeakRssBytes() / 1048576.0 << " MiB\n";
+  }
+  return 0;
+}
+
+}  // namespace rdfl::cli

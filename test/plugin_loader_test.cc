@@ -1,0 +1,107 @@
+// Domain plugins through the rdfl binary (core/plugin_loader.h): loading from --plugin
+// anywhere in the line and from RDFL_PLUGIN_PATH, listing with the origin, gradient
+// checks and training of a plugin domain, every refusal as one line with exit 2 naming
+// the file, and the model validator naming the row. Run through the binary because
+// build/rdfl links librdfl.so, the registry plugins register into (rdfl_tests links the
+// static libraries, whose registry a plugin would not see).
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "test/test_util.h"
+
+using rdfl::test::RunCommand;
+using rdfl::test::RunRdfl;
+
+namespace {
+
+const std::string kCorridor = RDFL_PLUGIN_WINDY_CORRIDOR;
+const std::string kBadModels = RDFL_PLUGIN_FIXTURE_bad_models;
+
+void ExpectRefused(const std::string& args, const std::string& needle, const std::string& path) {
+  const auto r = RunRdfl(args);
+  INFO("rdfl ", args, "\nstderr: ", r.err);
+  CHECK(r.status == 2);
+  CHECK(r.err.find(needle) != std::string::npos);
+  CHECK(r.err.find(path) != std::string::npos);  // names the file
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK(r.out.empty());
+}
+
+}  // namespace
+
+TEST_CASE("plugin: --plugin anywhere, --plugin=, RDFL_PLUGIN_PATH, and domains shows the origin") {
+  for (const std::string& args : {"--plugin " + kCorridor + " domains", "domains --plugin " + kCorridor,
+                                  "domains --plugin=" + kCorridor}) {
+    const auto r = RunRdfl(args);
+    INFO(args, "\n", r.err);
+    CHECK(r.status == 0);
+    CHECK(r.out.find("windy-corridor\t") != std::string::npos);
+    CHECK(r.out.find("[plugin " + kCorridor + "]") != std::string::npos);
+    CHECK(r.out.find("toy\t") != std::string::npos);  // built-ins stay
+  }
+  // From the environment, and the same file again by flag is loaded once (no duplicate).
+  const auto env = RunCommand("RDFL_PLUGIN_PATH=:" + kCorridor + ": " + std::string(RDFL_BINARY) + " domains --plugin " +
+                              kCorridor);
+  INFO(env.err);
+  CHECK(env.status == 0);
+  CHECK(env.out.find("windy-corridor\t") != std::string::npos);
+  const auto bad_env = RunCommand("RDFL_PLUGIN_PATH=/nonexistent/p.so " + std::string(RDFL_BINARY) + " domains");
+  CHECK(bad_env.status == 2);
+  CHECK(bad_env.err.find("RDFL_PLUGIN_PATH: plugin '/nonexistent/p.so': cannot load it") != std::string::npos);
+  const auto no_value = RunRdfl("domains --plugin");
+  CHECK(no_value.status == 2);
+  CHECK(no_value.err.find("--plugin: expected the path of a plugin shared library") != std::string::npos);
+}
+
+TEST_CASE("plugin: the example domain passes gradcheck and trains with DF and RDF") {
+  const auto check = RunRdfl("--plugin " + kCorridor + " gradcheck --domain windy-corridor");
+  INFO(check.out, check.err);
+  CHECK(check.status == 0);
+  CHECK(check.out.find("windy-corridor gradcheck (df, 2 parameters): ok") != std::string::npos);
+  const auto rdf = RunRdfl("--plugin " + kCorridor + " gradcheck --domain windy-corridor --objective rdf");
+  CHECK(rdf.status == 0);
+  for (const char* method : {"df", "rdf"}) {
+    const auto train = RunRdfl(std::string("--plugin ") + kCorridor + " train --domain windy-corridor --method " + method +
+                               " --iterations 3 --restarts 1 --json");
+    INFO(method, train.err);
+    CHECK(train.status == 0);
+    CHECK(train.out.find("\"J_avg\"") != std::string::npos);
+  }
+}
+
+TEST_CASE("plugin: every refusal is one line naming the file, exit 2") {
+  ExpectRefused("--plugin /nonexistent/plugin.so domains", "cannot load it", "/nonexistent/plugin.so");
+  const std::string no_entry = RDFL_PLUGIN_FIXTURE_no_entry;
+  ExpectRefused("--plugin " + no_entry + " domains", "no entry point 'rdfl_plugin_info'", no_entry);
+  const std::string version = RDFL_PLUGIN_FIXTURE_bad_version;
+  ExpectRefused("--plugin " + version + " domains", "built for plugin API version 42 but this rdfl has version 1", version);
+  const std::string duplicate = RDFL_PLUGIN_FIXTURE_duplicate;
+  ExpectRefused("--plugin " + duplicate + " domains", "domain 'toy' is already registered (a built-in domain)", duplicate);
+  const std::string throws = RDFL_PLUGIN_FIXTURE_throws;
+  ExpectRefused("--plugin " + throws + " domains", "registration threw: fixture: cannot read its data file", throws);
+  // Two plugins with the same domain name: the second is refused, naming the first.
+  const auto twice = RunCommand("cp " + kCorridor + " /tmp/rdfl_corridor_copy.so && " + std::string(RDFL_BINARY) +
+                                " --plugin " + kCorridor + " --plugin /tmp/rdfl_corridor_copy.so domains");
+  CHECK(twice.status == 2);
+  CHECK(twice.err.find("plugin '/tmp/rdfl_corridor_copy.so': domain 'windy-corridor' is already registered (by plugin '" +
+                       kCorridor + "')") != std::string::npos);
+  std::remove("/tmp/rdfl_corridor_copy.so");
+}
+
+TEST_CASE("plugin: the model validator rejects bad models, naming the row") {
+  const std::string g = "--plugin " + kBadModels + " gradcheck --domain ";
+  ExpectRefused(g + "bad-negative", "P(s'=1 | s=1, a=1) = -0.25 is not a probability", kBadModels);
+  ExpectRefused(g + "bad-row-sum", "row s=1, a=1 sums to", kBadModels);
+  ExpectRefused(g + "bad-nan", "P(s'=1 | s=1, a=1) = nan is not a probability", kBadModels);
+  ExpectRefused(g + "bad-unwritten", "P(s'=1 | s=1, a=1) was never written", kBadModels);
+  ExpectRefused(g + "bad-overflow", "Transitions wrote past the 8 entries of its pattern", kBadModels);
+  ExpectRefused(g + "bad-sizes", "default_theta() has 2 entries but num_params() is 1", kBadModels);
+  const auto bad = RunRdfl(g + "bad-negative");
+  CHECK(bad.err.find("domain 'bad-negative' model at the default θ") != std::string::npos);
+  // A valid tiny model is accepted (its gradient is ~0, so evaluate rather than gradcheck).
+  const auto good = RunRdfl("--plugin " + kBadModels + " evaluate --domain tiny-good --theta 0.2 --w 0.5");
+  INFO(good.out, good.err);
+  CHECK(good.status == 0);
+}
