@@ -45,7 +45,7 @@ std::string FormatTheta(const Eigen::VectorXd& theta) {
   return out + (theta.size() > 6 ? ", …)" : ")");
 }
 
-// θ to try: the default, the corners of the box and two fixed pseudo-random points.
+// θ to try: the default, the corners of the box and eight fixed pseudo-random points.
 // Infinite bounds are replaced by default ± 1.
 std::vector<std::pair<std::string, Eigen::VectorXd>> TrialThetas(const ModelClass& model) {
   const Eigen::VectorXd d = model.default_theta();
@@ -56,9 +56,17 @@ std::vector<std::pair<std::string, Eigen::VectorXd>> TrialThetas(const ModelClas
   }
   std::vector<std::pair<std::string, Eigen::VectorXd>> out = {
       {"the default θ", d}, {"the lower bounds", lo}, {"the upper bounds", hi}, {"the middle of the bounds", 0.5 * (lo + hi)}};
+  // Every corner of the box for models with few parameters: a sparsity pattern computed
+  // from two corners only misses the others (the mixed corners are where it breaks).
+  if (d.size() <= 10)
+    for (int mask = 1; mask + 1 < (1 << d.size()); ++mask) {
+      Eigen::VectorXd c(d.size());
+      for (int j = 0; j < d.size(); ++j) c[j] = (mask >> j) & 1 ? hi[j] : lo[j];
+      out.emplace_back(Cat("the corner #", mask, " of the bounds"), c);
+    }
   Rng rng(0x7a11d);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (int k = 0; k < 2; ++k) {
+  for (int k = 0; k < 8; ++k) {
     Eigen::VectorXd t(d.size());
     for (int j = 0; j < d.size(); ++j) t[j] = lo[j] + u(rng) * (hi[j] - lo[j]);
     out.emplace_back(Cat("a random θ in the bounds #", k + 1), t);

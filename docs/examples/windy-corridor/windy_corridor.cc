@@ -36,9 +36,15 @@ class CorridorModel final : public ModelClass {
     std::vector<std::vector<int>> rows(grid.num_nodes() * kActions);
     for (int s = 0; s < grid.num_nodes(); ++s)
       for (int a = 0; a < kActions; ++a) {
-        const double reach[2] = {s + lo_[0] * Direction(a) + lo_[1], s + hi_[0] * Direction(a) + hi_[1]};
-        const int first = static_cast<int>(std::floor(std::min(reach[0], reach[1])));
-        const int last = static_cast<int>(std::floor(std::max(reach[0], reach[1]))) + 1;
+        // x + θ0·dir + θ1 is linear in θ: its extremes are at the corners of the box.
+        double lowest = 1e300, highest = -1e300;
+        for (double speed : {lo_[0], hi_[0]})
+          for (double wind : {lo_[1], hi_[1]}) {
+            lowest = std::min(lowest, s + speed * Direction(a) + wind);
+            highest = std::max(highest, s + speed * Direction(a) + wind);
+          }
+        const int first = static_cast<int>(std::floor(lowest));
+        const int last = static_cast<int>(std::floor(highest)) + 1;
         for (int k = std::max(first, 0); k <= std::min(last, grid.num_nodes() - 1); ++k) rows[s * kActions + a].push_back(k);
       }
     pattern_ = std::make_shared<SparsityPattern>(SparsityPattern::FromRows(grid.num_nodes(), std::move(rows)));
@@ -64,8 +70,11 @@ void CorridorModel::TransitionsT(const T* theta, T* values) const {
     const T next = T(double(row / kActions)) + theta[0] * Direction(row % kActions) + theta[1];
     grid_.Interpolate(&next, Grid::Outside::kDrop, [&](int node, const T& weight) {
       const int* cols = pattern_->col.data();
-      const int* it = std::lower_bound(cols + pattern_->row_ptr[row], cols + pattern_->row_ptr[row + 1], node);
-      values[it - cols] += weight;  // the pattern covers every node reachable in the bounds
+      const int* end = cols + pattern_->row_ptr[row + 1];
+      const int* it = std::lower_bound(cols + pattern_->row_ptr[row], end, node);
+      if (it == end || *it != node)  // never write into another entry: say which is missing
+        throw NumericalError(Cat("windy-corridor: node ", node, " of row ", row, " is not in the sparsity pattern"));
+      values[it - cols] += weight;
     });
   }
 }
