@@ -120,6 +120,30 @@ std::vector<PreferenceTerm> RdfTerms(const Quadrature& q, const Preference& w_tr
   return terms;
 }
 
+namespace {
+
+// ‖Mᵀy − g‖∞ / max(1, ‖g‖∞) with Mᵀy = y − γ Πᵀ Pᵀ y; an inaccurate adjoint is an error.
+double CheckedAdjointResidual(const TransitionsD& P, const Eigen::VectorXd& pi, int m, double gamma,
+                              const Eigen::VectorXd& y, const Eigen::VectorXd& g, const std::string& where) {
+  const Eigen::VectorXd Mty = y - gamma * ApplyPolicyTranspose(pi, m, MultiplyTranspose(P, y));
+  const double residual = (Mty - g).cwiseAbs().maxCoeff() / std::max(1.0, g.cwiseAbs().maxCoeff());
+  if (!(residual <= 1e-8))
+    throw NumericalError(Cat(where, ": adjoint solve is inaccurate (relative residual ", residual, ")"));
+  return residual;
+}
+
+// gᵀ dQ*/dθ (or gᵀ dQ*/dθ · D) by unrolled Jets.
+Eigen::VectorXd UnrolledTermGradient(const ModelClass& model, const Eigen::VectorXd& theta, const Problem& problem,
+                                     const Eigen::VectorXd& R, double tau, const Eigen::VectorXd& Q,
+                                     const Eigen::VectorXd& g, const Eigen::MatrixXd* directions,
+                                     const std::string& where) {
+  const UnrolledJacobian J = UnrolledQJacobian(model, theta, problem, R, tau, Q, {}, directions);
+  if (!J.converged) throw NumericalError(Cat(where, ": unrolled Jets did not converge in ", J.iterations, " iterations"));
+  return J.dQ.transpose() * g;
+}
+
+}  // namespace
+
 struct DecisionObjective::Workspace {
   explicit Workspace(const PlannerOptions& o) : planner(o), evaluator(o.lu) {}
   SoftBellmanPlanner planner;
@@ -229,17 +253,9 @@ void DecisionObjective::SolveTerm(int t, const TransitionsD& P, const Eigen::Vec
     if (options_.grad_mode == GradMode::kIft) {
       out->y = AdjointSolve(P, sol.pi, m, problem.gamma, ws.planner.jacobian_lu(), g);
       out->V = sol.V;
-      // Mᵀy = y − γ Πᵀ Pᵀ y must reproduce g.
-      const Eigen::VectorXd Mty =
-          out->y - problem.gamma * ApplyPolicyTranspose(sol.pi, m, MultiplyTranspose(P, out->y));
-      out->adjoint_residual = (Mty - g).cwiseAbs().maxCoeff() / std::max(1.0, g.cwiseAbs().maxCoeff());
-      if (!(out->adjoint_residual <= 1e-8))
-        throw NumericalError(Cat(where, ": adjoint solve is inaccurate (relative residual ", out->adjoint_residual, ")"));
+      out->adjoint_residual = CheckedAdjointResidual(P, sol.pi, m, problem.gamma, out->y, g, where);
     } else {
-      const UnrolledJacobian J = UnrolledQJacobian(domain_.model(), theta, problem, R, tau_, sol.Q, {}, directions);
-      if (!J.converged)
-        throw NumericalError(Cat(where, ": unrolled Jets did not converge in ", J.iterations, " iterations"));
-      out->grad = J.dQ.transpose() * g;
+      out->grad = UnrolledTermGradient(domain_.model(), theta, problem, R, tau_, sol.Q, g, directions, where);
     }
     out->profile.adjoint_seconds += SecondsSince(start);
   }
@@ -316,16 +332,9 @@ void DecisionObjective::SolveGroupNearby(int group, const TransitionsD& P, const
                                                    : std::vector<double>(problem.num_states, 0.0);
       out->y = AdjointSolveNearby(P, sol.pi, m, problem.gamma, chain.jacobian, g, krylov, chain.planner_solver,
                                   &out->u, where);
-      const Eigen::VectorXd Mty =
-          out->y - problem.gamma * ApplyPolicyTranspose(sol.pi, m, MultiplyTranspose(P, out->y));
-      out->adjoint_residual = (Mty - g).cwiseAbs().maxCoeff() / std::max(1.0, g.cwiseAbs().maxCoeff());
-      if (!(out->adjoint_residual <= 1e-8))
-        throw NumericalError(Cat(where, ": adjoint solve is inaccurate (relative residual ", out->adjoint_residual, ")"));
+      out->adjoint_residual = CheckedAdjointResidual(P, sol.pi, m, problem.gamma, out->y, g, where);
     } else {
-      const UnrolledJacobian J = UnrolledQJacobian(domain_.model(), theta, problem, R, tau_, sol.Q, {}, directions);
-      if (!J.converged)
-        throw NumericalError(Cat(where, ": unrolled Jets did not converge in ", J.iterations, " iterations"));
-      out->grad = J.dQ.transpose() * g;
+      out->grad = UnrolledTermGradient(domain_.model(), theta, problem, R, tau_, sol.Q, g, directions, where);
     }
     out->profile.adjoint_seconds += SecondsSince(start);
   }
