@@ -429,7 +429,8 @@ int Reproduce(const ReproduceOptions& o) {
        << std::put_time(std::gmtime(&now), "%Y-%m-%d") << " in " << Fixed(seconds / 60.0) << " minutes"
        << " (sweeps cached and resumable under " << o.cache_dir << "). Every number below is what that command measured; "
        << "the paper's numbers (Sharma et al. 2023) are beside ours for comparison only. Returns are those of the "
-       << "deployed greedy policy in each domain's true environment; per-domain choices are in docs/domains/. "
+       << "deployed greedy policy in each domain's true environment; per-domain choices are in docs/domains/, and "
+       << "why our numbers differ from the paper's is in docs/reproducing.md (\"Differences from the paper\"). "
        << "A seed varies the domain instance (cancer: the patient), the MLE samples and the optimiser's restarts; "
        << "RDF − DF is paired by seed.\n\n";
   if (!verdicts.empty()) {
