@@ -273,13 +273,27 @@ std::string NonIdentifiabilityFigure(const ReproduceOptions& o, nlohmann::json* 
   RenderPlot(plot, o.docs_dir + "/figures/fig3_nonidentifiability_toy");
   (*json) = {{"J_train_max", best}, {"c_low", train.x[lo]}, {"J_avg_low", test.y[lo]}, {"c_high", train.x[hi]},
              {"J_avg_high", test.y[hi]}};
+  // The range of c reaching the maximum, and the best test return at any c (with its training return).
+  double c_min = 1e300, c_max = -1e300;
+  std::size_t best_test = 0;
+  for (std::size_t i = 0; i < train.y.size(); ++i) {
+    if (train.y[i] >= best - 1e-9) c_min = std::min(c_min, train.x[i]), c_max = std::max(c_max, train.x[i]);
+    if (test.y[i] > test.y[best_test]) best_test = i;
+  }
   std::ostringstream md;
   md << "### Non-identifiability of DF (paper Fig 3)\n\n    build/rdfl reproduce figures\n\n"
      << "J(w_train = 1) and J(avg over [0.5, 1]) of the deployed greedy policy for c from 0.5 to 6 in steps of 0.05. "
-     << "The training return's maximum " << Fixed(best) << " is reached by c = " << Fixed(train.x[lo], 2)
-     << " (J(avg) = " << Fixed(test.y[lo]) << ") and by c = " << Fixed(train.x[hi], 2)
-     << " (J(avg) = " << Fixed(test.y[hi]) << "): equal on the training reward, far apart at test time.\n\n"
-     << "![Fig 3](figures/fig3_nonidentifiability_toy.png)\n\n";
+     << "The training return's maximum " << Fixed(best) << " is reached for every c from " << Fixed(c_min, 2) << " to "
+     << Fixed(c_max, 2) << " on this grid: DF's solution is not identifiable. ";
+  if (std::abs(test.y[hi] - test.y[lo]) > 1e-6)
+    md << "Among those maximisers the test return ranges from " << Fixed(test.y[lo]) << " (c = " << Fixed(train.x[lo], 2)
+       << ") to " << Fixed(test.y[hi]) << " (c = " << Fixed(train.x[hi], 2) << ").";
+  else
+    md << "Unlike the paper's Fig 3, all of them have the same test return here (" << Fixed(test.y[lo])
+       << "): in our discretisation the maximisers give one policy. The best test return, " << Fixed(test.y[best_test])
+       << ", needs c = " << Fixed(train.x[best_test], 2) << ", whose training return is " << Fixed(train.y[best_test])
+       << ": the trade RDF makes.";
+  md << "\n\n![Fig 3](figures/fig3_nonidentifiability_toy.png)\n\n";
   return md.str();
 }
 
