@@ -23,6 +23,12 @@ void SparsityPattern::Validate(const std::string& what) const {
   }
 }
 
+int SparsityPattern::Find(int row, int column) const {
+  const auto begin = col.begin() + row_ptr[row], end = col.begin() + row_ptr[row + 1];
+  const auto it = std::lower_bound(begin, end, column);
+  return it != end && *it == column ? static_cast<int>(it - col.begin()) : -1;
+}
+
 SparsityPattern SparsityPattern::FromRows(int num_cols, std::vector<std::vector<int>> row_cols) {
   SparsityPattern p;
   p.rows = static_cast<int>(row_cols.size());

@@ -154,10 +154,9 @@ int MountainCarModel::NearestEntry(int row, int node) const {
   auto k = grid_.Unravel(node);
   for (int d = 0; d < 2; ++d) k[d] = std::clamp(k[d], lo[d], lo[d] + 2);
   const int target = grid_.Index(k);
-  const auto it = std::lower_bound(pattern_->col.begin() + begin, pattern_->col.begin() + end, target);
-  if (it == pattern_->col.begin() + end || *it != target)
-    throw NumericalError(Cat("mountain car model: the stencil of row ", row, " is not a 3x3 block"));
-  return static_cast<int>(it - pattern_->col.begin());
+  const int e = pattern_->Find(row, target);
+  if (e < 0) throw NumericalError(Cat("mountain car model: the stencil of row ", row, " is not a 3x3 block"));
+  return e;
 }
 
 std::vector<std::string> MountainCarModel::param_names() const {

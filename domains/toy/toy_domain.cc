@@ -45,12 +45,10 @@ void ToyModel::FillRow(int row, const T& step, T* values) const {
   const auto x = grid_.Coordinates(s);
   T next[2] = {T(x[0]), T(x[1])};
   next[a] += step;
-  const int begin = pattern_->row_ptr[row], end = pattern_->row_ptr[row + 1];
   grid_.Interpolate(next, Grid::Outside::kDrop, [&](int node, const T& weight) {
-    const auto it = std::lower_bound(pattern_->col.begin() + begin, pattern_->col.begin() + end, node);
-    if (it == pattern_->col.begin() + end || *it != node)
-      throw NumericalError(Cat("toy model: successor node ", node, " of row ", row, " is outside the pattern"));
-    values[it - pattern_->col.begin()] += weight;
+    const int e = pattern_->Find(row, node);
+    if (e < 0) throw NumericalError(Cat("toy model: successor node ", node, " of row ", row, " is outside the pattern"));
+    values[e] += weight;
   });
 }
 

@@ -69,12 +69,10 @@ void CorridorModel::TransitionsT(const T* theta, T* values) const {
   for (int row = 0; row < pattern_->rows; ++row) {
     const T next = T(double(row / kActions)) + theta[0] * Direction(row % kActions) + theta[1];
     grid_.Interpolate(&next, Grid::Outside::kDrop, [&](int node, const T& weight) {
-      const int* cols = pattern_->col.data();
-      const int* end = cols + pattern_->row_ptr[row + 1];
-      const int* it = std::lower_bound(cols + pattern_->row_ptr[row], end, node);
-      if (it == end || *it != node)  // never write into another entry: say which is missing
+      const int e = pattern_->Find(row, node);
+      if (e < 0)  // never write into another entry: say which is missing
         throw NumericalError(Cat("windy-corridor: node ", node, " of row ", row, " is not in the sparsity pattern"));
-      values[it - cols] += weight;
+      values[e] += weight;
     });
   }
 }
