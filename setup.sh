@@ -3,12 +3,15 @@
 # into build/ (Release). Usage:
 #   ./setup.sh            install, build
 #   ./setup.sh --test     install, build, run every test through ctest
+#   ./setup.sh --sanitize install, build the tests with ASan + UBSan into build-sanitize/
+#                         and run them (CI runs this after --test; docs/reliability.md)
 #   ./setup.sh --no-build install only
 set -euo pipefail
 cd "$(dirname "$0")"
 packages=(build-essential cmake ninja-build ccache pkg-config
   libeigen3-dev libceres-dev libsuitesparse-dev libboost-program-options-dev
-  doctest-dev nlohmann-json3-dev gnuplot-nox libbenchmark-dev)
+  doctest-dev nlohmann-json3-dev gnuplot-nox libbenchmark-dev
+  clang libclang-rt-dev)  # clang: the libFuzzer harnesses (test/fuzz)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -21,10 +24,19 @@ if ((${#missing[@]})); then
 fi
 mode="${1:-}"
 case "$mode" in
-  ""|--test|--no-build) ;;
-  *) echo "setup.sh: unknown option '$mode' (accepted: --test, --no-build)" >&2; exit 2 ;;
+  ""|--test|--sanitize|--no-build) ;;
+  *) echo "setup.sh: unknown option '$mode' (accepted: --test, --sanitize, --no-build)" >&2; exit 2 ;;
 esac
 [[ "$mode" == "--no-build" ]] && exit 0
+if [[ "$mode" == "--sanitize" ]]; then
+  # Every unit test under AddressSanitizer + UndefinedBehaviorSanitizer (benchmarks off;
+  # fuzz_short is skipped: the fuzzers are sanitized builds of their own).
+  cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Release -DRDFL_SANITIZE=ON -DRDFL_BUILD_BENCHMARKS=OFF
+  cmake --build build-sanitize --parallel "$(nproc)"
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir build-sanitize --output-on-failure --parallel "$(nproc)" -E fuzz_short
+  exit 0
+fi
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build --parallel "$(nproc)"
 if [[ "$mode" == "--test" ]]; then

@@ -19,6 +19,13 @@ target_include_directories(rdfl_shared PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/rdfl>)
 target_include_directories(rdfl_shared SYSTEM PUBLIC $<BUILD_INTERFACE:${CERES_JET_INCLUDE_DIR}>)
 target_link_libraries(rdfl_shared PUBLIC Eigen3::Eigen)
+# A sanitized engine must be linked by sanitized plugins: Eigen switches to its own
+# aligned allocator under AddressSanitizer (no __SANITIZE_ADDRESS__ → plain malloc), so a
+# vector allocated in an uninstrumented plugin and freed in the engine is a heap error.
+if(RDFL_SANITIZE)
+  target_compile_options(rdfl_shared INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(rdfl_shared INTERFACE -fsanitize=address,undefined)
+endif()
 set_target_properties(rdfl_shared PROPERTIES
   OUTPUT_NAME rdfl EXPORT_NAME rdfl
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}

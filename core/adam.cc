@@ -12,6 +12,7 @@ void AdamOptions::Validate() const {
     throw InputError(Cat("--learning-rate: must be > 0 (got ", learning_rate, ")"));
   if (!(beta1 >= 0.0 && beta1 < 1.0 && beta2 >= 0.0 && beta2 < 1.0))
     throw InputError("adam: beta1 and beta2 must lie in [0, 1)");
+  if (max_rollbacks < 0) throw InputError(Cat("adam: max_rollbacks must be >= 0 (got ", max_rollbacks, ")"));
 }
 
 namespace {
@@ -40,14 +41,17 @@ AdamResult MaximizeAdam(const ObjectiveFn& f, Eigen::VectorXd theta, const Eigen
     Eigen::VectorXd step = (lr * m_hat.array() / (v_hat.array().sqrt() + options.epsilon)).matrix();
     ValueAndGradient next;
     Eigen::VectorXd candidate;
-    while (true) {
+    for (int successive = 0;; ++successive) {
       candidate = (theta + step).cwiseMax(lower).cwiseMin(upper);
       next = f(candidate);
       ++result.evaluations;
       if (Finite(next)) break;
-      if (++result.rollbacks > options.max_rollbacks)
-        throw NumericalError(Cat(where, ": ", result.rollbacks - 1, " successive Adam steps gave NaN/Inf at iteration ",
-                                 t, "; the step was halved each time"));
+      if (successive == options.max_rollbacks)
+        throw NumericalError(Cat(where, ": ", successive + 1, " successive Adam steps gave NaN/Inf at iteration ", t,
+                                 " (the step was halved each time, last step size ", step.cwiseAbs().maxCoeff(),
+                                 "); the objective is not finite near theta = [", theta.transpose(), "]"));
+      // Roll back (θ stays), halve the step and the learning rate from here on.
+      ++result.rollbacks;
       step *= 0.5;
       lr *= 0.5;
     }

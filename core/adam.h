@@ -15,7 +15,7 @@ struct AdamOptions {
   double beta1 = 0.9;
   double beta2 = 0.999;
   double epsilon = 1e-8;
-  int max_rollbacks = 20;
+  int max_rollbacks = 20;  // successive NaN/Inf steps tolerated within one iteration
   void Validate() const;  // throws InputError naming the field
 };
 

@@ -37,6 +37,9 @@ struct WeightedPoints {
   }
 };
 
+// More points than this would take minutes per gradient and gigabytes; refuse early.
+constexpr std::size_t kMaxPoints = 200000;
+
 [[noreturn]] void Bad(const std::string& spec, const std::string& why) {
   throw InputError(Cat("--pw '", spec, "': ", why, "; ", PwGrammar()));
 }
@@ -116,10 +119,13 @@ WeightedPoints SimplexTerm(const std::string& spec, const std::vector<std::strin
   const double n_value = Num(f.back(), spec, "lattice size N");
   if (n_value != std::floor(n_value) || n_value < 1 || n_value > 1000) Bad(spec, "lattice size N must be an integer in [1, 1000]");
   const int N = static_cast<int>(n_value);
+  // Count before building: the lattice has C(N + K − 1, K − 1) points.
+  double count = 1.0;
+  for (int i = 1; i < K; ++i) count = count * (N + i) / i;
+  if (count > static_cast<double>(kMaxPoints)) Bad(spec, Cat("the lattice has ", count, " points (at most ", kMaxPoints, "); choose a smaller N"));
   WeightedPoints out;
   std::vector<int> k(K);
   Lattice(K, N, k, 0, N, &out.w);
-  if (out.w.size() > 200000) Bad(spec, Cat("the lattice has ", out.w.size(), " points; choose a smaller N"));
   for (const auto& w : out.w) {
     double c = 1.0;
     if (dirichlet)
@@ -180,7 +186,10 @@ Quadrature MakeQuadrature(const PwOptions& options, const Preference* w_train) {
   const std::string body = Trim(spec.substr(0, semicolon));
   if (body.empty()) Bad(spec, "empty spec");
   WeightedPoints all;
-  for (const auto& raw_term : Split(body, '+')) all.Append(Term(spec, Trim(raw_term), options));
+  for (const auto& raw_term : Split(body, '+')) {
+    all.Append(Term(spec, Trim(raw_term), options));
+    if (all.w.size() > kMaxPoints) Bad(spec, Cat("more than ", kMaxPoints, " preference points in all; use fewer terms or --pw-points"));
+  }
 
   std::vector<Preference> excluded;
   if (semicolon != std::string::npos) {

@@ -1,8 +1,12 @@
 #include "experiments/json_io.h"
 
-#include <cstdio>
-#include <fstream>
+#include <fcntl.h>
 #include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 
 #include "core/error.h"
 
@@ -49,17 +53,33 @@ nlohmann::json ToJson(const GradientCheckReport& r) {
 }
 
 void WriteFileAtomic(const std::string& path, const std::string& contents) {
-  const std::string tmp = Cat(path, ".tmp.", ::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(Cat("--out: cannot write '", path, "' (is the folder there and writable?)"));
-    out << contents;
-    out.flush();
-    if (!out) throw InputError(Cat("--out: writing '", tmp, "' failed"));
+  // A unique temporary in the same folder (rename is atomic only within a file system),
+  // written and fsync'ed before the rename, so that readers — and a run killed at any
+  // moment — see the old file or the new one, never a mixture or a truncated file.
+  static std::atomic<unsigned> counter{0};
+  const std::string tmp = Cat(path, ".tmp.", ::getpid(), ".", counter++);
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw InputError(Cat("--out: cannot write '", path, "': ", std::strerror(errno), " (is the folder there and writable?)"));
+  std::size_t done = 0;
+  while (done < contents.size()) {
+    const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const std::string why = std::strerror(errno);
+      ::close(fd);
+      std::remove(tmp.c_str());
+      throw InputError(Cat("--out: writing '", tmp, "' failed: ", why));
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    std::remove(tmp.c_str());
+    throw InputError(Cat("--out: flushing '", tmp, "' failed: ", std::strerror(errno)));
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
     std::remove(tmp.c_str());
-    throw InputError(Cat("--out: cannot rename '", tmp, "' to '", path, "'"));
+    throw InputError(Cat("--out: cannot rename '", tmp, "' to '", path, "': ", why));
   }
 }
 

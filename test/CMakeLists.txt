@@ -21,7 +21,8 @@ add_executable(rdfl_tests
   scalar_agreement_test.cc
   seeding_test.cc
   sweep_test.cc
-  toy_domain_test.cc)
+  toy_domain_test.cc
+  reliability_test.cc)
 target_link_libraries(rdfl_tests PRIVATE rdfl_cli doctest::doctest)
 target_compile_definitions(rdfl_tests PRIVATE RDFL_BINARY="$<TARGET_FILE:rdfl>")
 add_dependencies(rdfl_tests rdfl)
@@ -46,3 +47,22 @@ add_dependencies(rdfl_tests rdfl_plugin_windy_corridor)
 add_test(NAME plugin_out_of_tree
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_out_of_tree.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(plugin_out_of_tree PROPERTIES TIMEOUT 120 LABELS plugin)
+
+# Fuzzing (test/fuzz): the checked-in corpora replayed through each harness in this
+# build, and — where clang is installed — a short libFuzzer run of each harness.
+foreach(harness IN ITEMS pw_spec config matrix_market)
+  add_executable(rdfl_fuzz_replay_${harness} fuzz/fuzz_${harness}.cc fuzz/replay_main.cc)
+  add_test(NAME fuzz_corpus_${harness} COMMAND rdfl_fuzz_replay_${harness} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${harness})
+  set_tests_properties(fuzz_corpus_${harness} PROPERTIES LABELS fuzz)
+endforeach()
+target_link_libraries(rdfl_fuzz_replay_pw_spec PRIVATE rdfl_core)
+target_link_libraries(rdfl_fuzz_replay_config PRIVATE rdfl_cli)
+target_link_libraries(rdfl_fuzz_replay_matrix_market PRIVATE rdfl_domains)
+find_program(RDFL_CLANGXX NAMES clang++ clang++-14)
+set(RDFL_FUZZ_SECONDS 15 CACHE STRING "seconds each libFuzzer harness runs in the fuzz_short test")
+if(RDFL_CLANGXX)
+  add_test(NAME fuzz_short COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzers.sh ${PROJECT_BINARY_DIR}/fuzz ${RDFL_FUZZ_SECONDS})
+  set_tests_properties(fuzz_short PROPERTIES LABELS fuzz TIMEOUT 900 ENVIRONMENT "RDFL_FUZZ_CXX=${RDFL_CLANGXX}")
+else()
+  message(STATUS "clang++ not found: the fuzz_short test (libFuzzer) is not registered; ./setup.sh installs clang")
+endif()

@@ -69,7 +69,8 @@ MatrixMarket ParseMatrixMarket(std::istream& in, const std::string& path) {
   }
   if (!coordinate) count = static_cast<long long>(m.rows) * m.cols;
   if (coordinate && count > static_cast<long long>(m.rows) * m.cols) throw fail("more entries than rows * cols");
-  m.entries.reserve(static_cast<std::size_t>(count));
+  // The size line is a claim, not a promise: reserve no more than a modest amount up front.
+  m.entries.reserve(static_cast<std::size_t>(std::min<long long>(count, 1 << 20)));
   long long read = 0;
   while (read < count && std::getline(in, line)) {
     ++line_no;

@@ -105,6 +105,9 @@ int RunExport(const std::vector<std::string>& args) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(Cat("--out: cannot create '", out, "' (", ec.message(), ")"));
+  // problem.json is written last (atomically) and removed first, so a folder that has it
+  // is complete even if an earlier export into it was killed midway.
+  std::filesystem::remove(dir / "problem.json", ec);
   const TransitionsD P = model.Evaluate(th);
   WriteCoordinate(dir / "P_model.mtx", *P.pattern, P.values, "model transitions P_theta, row s*m+a, column s'");
   const auto dP = TransitionDerivatives(model, th);

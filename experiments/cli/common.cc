@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/parse.h"
 #include "core/registry.h"
+#include "experiments/cli/config_file.h"
 
 namespace rdfl::cli {
 
@@ -90,6 +91,7 @@ bool Parse(const std::string& command, const std::string& synopsis, const po::op
       std::cout << "usage: rdfl " << command << " " << synopsis << "\n\n" << all << "\n";
       return false;
     }
+  for (const auto& a : args) RefuseFormatPlaceholders(a, Cat("rdfl ", command, " ", a));
   try {
     po::positional_options_description none;
     const po::parsed_options cmdline =
@@ -99,16 +101,9 @@ bool Parse(const std::string& command, const std::string& synopsis, const po::op
       const std::string path = (*vm)["config"].as<std::string>();
       std::ifstream in(path);
       if (!in) throw InputError(Cat("--config: cannot read '", path, "'"));
-      po::parsed_options file = po::parse_config_file(in, all, false);
-      // Drop every option the command line gave, so flags override the file (also for
-      // repeatable options, which would otherwise be merged).
       std::set<std::string> given;
       for (const auto& o : cmdline.options) given.insert(o.string_key);
-      auto& opts = file.options;
-      opts.erase(std::remove_if(opts.begin(), opts.end(),
-                                [&](const po::option& o) { return given.count(o.string_key) || o.string_key == "config"; }),
-                 opts.end());
-      po::store(file, *vm);
+      StoreConfigFile(in, path, all, given, vm);
     }
     po::notify(*vm);
   } catch (const po::error& e) {

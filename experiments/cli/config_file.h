@@ -1,0 +1,25 @@
+#pragma once
+// --config FILE: flags read from an INI file, `key = value` per line, keys are the long
+// flag names (repeatable flags may repeat, `#` starts a comment). Flags given on the
+// command line win, also for repeatable flags, which would otherwise be merged.
+#include <boost/program_options.hpp>
+#include <istream>
+#include <set>
+#include <string>
+
+namespace rdfl::cli {
+
+// Parses `in` (read from `path`, named in messages) against `options` and stores every
+// option not in `given_on_command_line` into `vm`. Throws InputError, one line naming
+// the file, for an unknown key, a line without `=`, a repeated single-valued key or a
+// value of the wrong type. Reads text only: the values are validated by the commands.
+void StoreConfigFile(std::istream& in, const std::string& path, const boost::program_options::options_description& options,
+                     const std::set<std::string>& given_on_command_line, boost::program_options::variables_map* vm);
+
+// Boost.Program_options 1.74 formats its error messages by replacing placeholders such as
+// %canonical_option% in a loop that never ends when the replacement contains the
+// placeholder itself: `rdfl train --%canonical_option%` would hang. Every flag, value and
+// config text goes through this first; it throws InputError naming `where`.
+void RefuseFormatPlaceholders(const std::string& text, const std::string& where);
+
+}  // namespace rdfl::cli
