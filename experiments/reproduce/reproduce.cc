@@ -34,6 +34,11 @@ void ReproduceOptions::Validate() const {
 
 namespace {
 
+// δ of the verdict "RDF's J(w_train) within δ of DF's", as a fraction of |DF's mean
+// J(w_train)|: the paper's own RDF gives up to 11% of DF's training return (Table 1,
+// w_train 0.75: 12.4 -> 11.0) and calls that loss minimal (docs/reproducing.md).
+constexpr double kDeltaFraction = 0.10;
+
 struct Experiment {
   std::string name;  // cache folder stem
   SweepDefinition definition;
@@ -180,20 +185,33 @@ TableOutput WriteSetting(const std::string& table, const std::string& title, con
   if (rdf && df) {
     const Stat d_avg = Paired(*rdf, *df, true), d_train = Paired(*rdf, *df, false);
     const bool significant = d_avg.mean() > 2.0 * d_avg.stderror();
-    const bool df_best_train = df->J_train.mean() + 1e-9 >= rdf->J_train.mean() &&
-                               (!mle || df->J_train.mean() + 1e-9 >= mle->J_train.mean());
+    // DF is best or tied on J(w_train) when no other learned model beats it by more than
+    // two standard errors of the paired (by seed) difference (docs/reproducing.md).
+    const auto tied_or_worse = [](const Stat& x_minus_df) { return x_minus_df.mean() <= 2.0 * x_minus_df.stderror(); };
+    const Stat d_train_mle = mle ? Paired(*mle, *df, false) : Stat{};
+    const bool df_best_train = tied_or_worse(d_train) && (!mle || tied_or_worse(d_train_mle));
+    // RDF may give up at most δ of DF's training return: δ = kDeltaFraction · |mean J_DF(w_train)|.
+    const double delta = kDeltaFraction * std::abs(df->J_train.mean());
+    const double rdf_loss = -d_train.mean();
+    const bool rdf_within_delta = rdf_loss <= delta;
     const bool rdf_best_avg = rdf->J_avg.mean() >= df->J_avg.mean() && (!mle || rdf->J_avg.mean() >= mle->J_avg.mean());
     md << "\nPaired over seeds: RDF − DF on J(avg) = " << Fixed(d_avg.mean(), 3) << " ± " << Fixed(d_avg.stderror(), 3)
-       << " (s.e.); on J(w_train) = " << Fixed(d_train.mean(), 3) << " ± " << Fixed(d_train.stderror(), 3)
-       << ". Pattern: DF best or tied on J(w_train) among DF/MLE/RDF: **" << (df_best_train ? "yes" : "no")
-       << "**; RDF best J(avg): **" << (rdf_best_avg ? "yes" : "no") << "**; RDF − DF > 2 s.e.: **"
-       << (significant ? "yes" : "no") << "**.\n";
+       << " (s.e.); on J(w_train) = " << Fixed(d_train.mean(), 3) << " ± " << Fixed(d_train.stderror(), 3);
+    if (mle) md << "; MLE − DF on J(w_train) = " << Fixed(d_train_mle.mean(), 3) << " ± " << Fixed(d_train_mle.stderror(), 3);
+    md << ". Pattern: DF best or tied on J(w_train) among DF/MLE/RDF (no X − DF above 2 s.e.): **"
+       << (df_best_train ? "yes" : "no") << "**; RDF best J(avg): **" << (rdf_best_avg ? "yes" : "no")
+       << "**; RDF − DF > 2 s.e.: **" << (significant ? "yes" : "no") << "**; RDF's J(w_train) within δ = "
+       << Fixed(delta, 2) << " (" << Fixed(100.0 * kDeltaFraction, 0) << "% of |DF's J(w_train)|) of DF's, loss "
+       << Fixed(rdf_loss, 3) << ": **" << (rdf_within_delta ? "yes" : "no") << "**.\n";
     out.json["rdf_minus_df"] = {{"J_avg", StatJson(d_avg)}, {"J_avg_stderror", d_avg.stderror()},
-                                {"J_train", StatJson(d_train)}, {"significant", significant},
-                                {"df_best_train", df_best_train}, {"rdf_best_avg", rdf_best_avg}};
-    out.verdicts.push_back(Cat(table, " w_train ", key.w_train, ": DF best J(w_train) ", df_best_train ? "yes" : "no",
+                                {"J_train", StatJson(d_train)}, {"J_train_stderror", d_train.stderror()},
+                                {"significant", significant}, {"df_best_train", df_best_train},
+                                {"rdf_best_avg", rdf_best_avg}, {"delta", delta}, {"rdf_within_delta", rdf_within_delta}};
+    if (mle) out.json["mle_minus_df"] = {{"J_train", StatJson(d_train_mle)}, {"J_train_stderror", d_train_mle.stderror()}};
+    out.verdicts.push_back(Cat(table, " w_train ", key.w_train, ": DF best or tied J(w_train) ", df_best_train ? "yes" : "no",
                                ", RDF best J(avg) ", rdf_best_avg ? "yes" : "no", ", RDF-DF > 2 s.e. ",
-                               significant ? "yes" : "no"));
+                               significant ? "yes" : "no", ", RDF J(w_train) within delta = ", Fixed(delta, 2), " ",
+                               rdf_within_delta ? "yes" : "no"));
   }
   Plot plot{Cat(title, ": deployed return vs test preference (mean over ", o.seeds, " seeds)"),
             "test preference w (weight of r1)", "true return J(w)", {}, false, "lines"};
@@ -450,7 +468,12 @@ int Reproduce(const ReproduceOptions& o) {
   if (!verdicts.empty()) {
     head << "## Summary of the paper's pattern\n\n";
     for (const auto& v : verdicts) head << "- " << v << "\n";
-    head << "\n";
+    head << "\nDefinitions (docs/reproducing.md, \"Verdicts\"); differences are paired by seed over the " << o.seeds
+         << " seeds, s.e. = std / √seeds of the paired difference. *DF best or tied on J(w_train)*: for each other "
+         << "learned model X ∈ {RDF, MLE}, mean(X − DF) on J(w_train) ≤ 2 s.e. of that difference. *RDF best J(avg)*: "
+         << "RDF's mean J(avg) ≥ DF's and MLE's. *RDF − DF > 2 s.e.*: mean(RDF − DF) on J(avg) > 2 s.e. *RDF's "
+         << "J(w_train) within δ*: mean(DF − RDF) on J(w_train) ≤ δ = " << Fixed(100.0 * kDeltaFraction, 0)
+         << "% of |DF's mean J(w_train)| in that setting.\n\n";
   }
   json["generated"] = {{"command", Cat("build/rdfl reproduce ", o.what)}, {"seeds", o.seeds}, {"figure_seeds", o.figure_seeds},
                        {"git_commit", GitCommit()}, {"seconds", seconds}};
