@@ -235,7 +235,7 @@ MountainCarDomain::MountainCarDomain(MountainCarOptions options)
 
 DomainDefaults MountainCarDomain::defaults() const {
   // w_train, P(w), points, λ, Adam step, iterations, restarts
-  return {"0.95", "uniform:0.75:1", 11, 1.0, 0.1, 60, 1};
+  return {"0.95", "uniform:0.75:1", 11, 1.0, 0.3, 60, 1};
 }
 
 std::vector<double> MountainCarDomain::SampleCounts(std::uint64_t seed, int samples, int* folded) const {
