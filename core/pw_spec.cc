@@ -64,7 +64,9 @@ WeightedPoints IntervalTerm(double lo, double hi, const PwOptions& options, cons
   const int k = options.points;
   const double length = hi - lo;
   for (int i = 0; i < k; ++i) {
-    const double w = k == 1 ? 0.5 * (lo + hi) : lo + length * i / (k - 1);
+    // The last point is `hi` exactly: lo + length·(k−1)/(k−1) may round above 1, and
+    // PreferenceFromScalar(1 + 2e-16) has a negative weight (found by fuzz_pw_spec).
+    const double w = k == 1 ? 0.5 * (lo + hi) : i == k - 1 ? hi : lo + length * i / (k - 1);
     double c = k == 1 ? length : length / (options.rule == QuadratureRule::kMean ? k : (k - 1));
     if (k > 1 && options.rule == QuadratureRule::kTrapezoid && (i == 0 || i == k - 1)) c *= 0.5;
     out.w.push_back(PreferenceFromScalar(w));

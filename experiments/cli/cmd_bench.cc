@@ -79,7 +79,7 @@ int RunBench(const std::vector<std::string>& args) {
       "rdfl bench: time one DF and one RDF gradient (cold, fresh objective), split by phase, with peak memory");
   SolverFlags solver;
   PwFlags pw;
-  std::string size, theta, w, lambda = "1", repeat = "1", chains, krylov_iterations;
+  std::string size, theta, w, lambda = "1", repeat = "1", chains, krylov_iterations, refresh_after;
   solver.Add(desc);
   pw.Add(desc, "P(w) of the RDF objective (default: the domain's); --pw-points sets |W|");
   desc.add_options()("size", po::value(&size), "grid side N: sets --domain-option size=N (navigation: 4·N² pairs)")(
@@ -91,7 +91,9 @@ int RunBench(const std::vector<std::string>& args) {
       "straightforward", po::bool_switch(),
       "turn the reuse optimisations off: every Newton step and evaluation factorises (the reference path)")(
       "chains", po::value(&chains), "independent preference chains of the reuse path (default 2)")(
-      "krylov-iterations", po::value(&krylov_iterations), "GMRES budget before refactorising (default 30)")(
+      "krylov-iterations", po::value(&krylov_iterations), "GMRES budget before refactorising (default 12)")(
+      "refresh-after", po::value(&refresh_after),
+      "GMRES iterations after which a solved system becomes the new reference LU (default 10)")(
       "json", po::bool_switch(), "print JSON on stdout");
   po::variables_map vm;
   if (!Parse("bench", "--domain D [--size N] [--pw-points K] [--threads T] [--json]", desc, args, &vm)) return 0;
@@ -112,6 +114,8 @@ int RunBench(const std::vector<std::string>& args) {
   if (!chains.empty()) options.reuse.chains = ParsePositiveInt(chains, "--chains", 1, 4096);
   if (!krylov_iterations.empty())
     options.reuse.krylov.max_iterations = ParsePositiveInt(krylov_iterations, "--krylov-iterations", 0, 10000);
+  if (!refresh_after.empty())
+    options.reuse.refresh_after = ParsePositiveInt(refresh_after, "--refresh-after", 0, 10000);
   options.Validate();
   const int reps = ParsePositiveInt(repeat, "--repeat", 1, 1000);
   // The optimiser step: 1% of the box along a fixed direction, kept inside the bounds.

@@ -1,6 +1,7 @@
 #include "experiments/cli/config_file.h"
 
 #include <algorithm>
+#include <cctype>
 #include <iterator>
 #include <sstream>
 
@@ -11,10 +12,13 @@ namespace rdfl::cli {
 namespace po = boost::program_options;
 
 void RefuseFormatPlaceholders(const std::string& text, const std::string& where) {
-  for (const char* name : {"option", "canonical_option", "original_token", "prefix", "value"}) {
-    const std::string token = Cat("%", name, "%");
-    if (text.find(token) != std::string::npos)
-      throw InputError(Cat(where, ": '", token, "' is not accepted in flags or values"));
+  // Any %name% (letters and '_'): Boost's templates use %option%, %canonical_option%,
+  // %value%, %prefix%, %original_token%, %invalid_line%, … and may add more.
+  for (std::size_t open = text.find('%'); open != std::string::npos; open = text.find('%', open + 1)) {
+    std::size_t end = open + 1;
+    while (end < text.size() && (std::islower(static_cast<unsigned char>(text[end])) || text[end] == '_')) ++end;
+    if (end > open + 1 && end < text.size() && text[end] == '%')
+      throw InputError(Cat(where, ": '", text.substr(open, end - open + 1), "' is not accepted in flags or values"));
   }
 }
 

@@ -19,7 +19,8 @@ void StoreConfigFile(std::istream& in, const std::string& path, const boost::pro
 // Boost.Program_options 1.74 formats its error messages by replacing placeholders such as
 // %canonical_option% in a loop that never ends when the replacement contains the
 // placeholder itself: `rdfl train --%canonical_option%` would hang. Every flag, value and
-// config text goes through this first; it throws InputError naming `where`.
+// config text goes through this first; any `%name%` (lower-case letters and '_') throws
+// InputError naming `where`.
 void RefuseFormatPlaceholders(const std::string& text, const std::string& where);
 
 }  // namespace rdfl::cli
