@@ -2,7 +2,6 @@
 
 #include <sys/stat.h>
 
-#include <atomic>
 #include <chrono>
 #include <fstream>
 
@@ -58,70 +57,78 @@ void CheckManifest(const SweepDefinition& definition, const SweepRunOptions& opt
 
 }  // namespace
 
-SweepSummary RunSweep(const SweepDefinition& definition, const SweepRunOptions& options) {
+SweepPlan PrepareSweep(const SweepDefinition& definition, const SweepRunOptions& options) {
   if (options.shard_count < 1 || options.shard_index < 0 || options.shard_index >= options.shard_count)
     throw InputError(Cat("--shard: expected I/N with 0 <= I < N (got ", options.shard_index, "/", options.shard_count, ")"));
   if (options.jobs < 1) throw InputError("--jobs: must be >= 1");
-  const std::vector<SweepCell> all = EnumerateCells(definition);
+  SweepPlan plan;
+  plan.cells = EnumerateCells(definition);
   DomainConfig probe;  // validate the domain and its options before any work
   for (const auto& kv : definition.domain_options) probe.Set(kv);
   DomainRegistry::Global().Create(definition.domain, probe);
   CheckManifest(definition, options);
-  ResultsStore store(options.out_dir);
-
-  std::vector<const SweepCell*> todo;
-  SweepSummary summary;
-  for (const auto& c : all) {
+  plan.store = std::make_unique<ResultsStore>(options.out_dir);
+  for (const auto& c : plan.cells) {
     if (c.index % options.shard_count != options.shard_index) continue;
-    ++summary.total;
-    if (store.Has(c.key)) ++summary.skipped;
-    else todo.push_back(&c);
+    ++plan.summary.total;
+    if (plan.store->Has(c.key)) ++plan.summary.skipped;
+    else plan.todo.push_back(static_cast<int>(&c - plan.cells.data()));
   }
+  return plan;
+}
+
+nlohmann::json RunSweepCell(const SweepDefinition& definition, const SweepCell& c) {
+  const auto start = std::chrono::steady_clock::now();
+  DomainConfig config;
+  config.seed = c.seed;
+  for (const auto& kv : definition.domain_options) config.Set(kv);
+  auto domain = DomainRegistry::Global().Create(definition.domain, config);
+  TrainResult r;
+  const std::string cell = Cat("sweep cell ", c.index, " (", ToString(c.method), ", seed index ", c.seed_index, ")");
+  try {
+    r = Train(*domain, c.settings);
+  } catch (const NumericalError& e) {
+    throw NumericalError(Cat(cell, ": ", e.what()));
+  } catch (const InputError& e) {
+    throw InputError(Cat(cell, ": ", e.what()));
+  }
+  nlohmann::json row = c.resolved;
+  row["key"] = c.key;
+  row["index"] = c.index;
+  row["seed_index"] = c.seed_index;
+  row["pw"] = c.settings.pw.spec;
+  row["pw_points"] = c.settings.pw.points;
+  row["pw_rule"] = ToString(c.settings.pw.rule);
+  row["theta"] = r.theta ? ToJson(*r.theta) : nlohmann::json(nullptr);
+  row["J_train"] = r.J_train;
+  row["J_avg"] = r.test.J_avg;
+  row["per_w"] = ToJson(r.test)["per_w"];
+  nlohmann::json regions = nlohmann::json::array();
+  for (const auto& pw : definition.eval_pws) {
+    nlohmann::json e = ToJson(EvaluateDeployed(*domain, r.theta, MakeQuadrature(pw, &c.settings.w_train),
+                                               c.settings.evaluation));
+    e["pw"] = pw.spec;
+    regions.push_back(e);
+  }
+  if (!definition.eval_pws.empty()) row["regions"] = regions;
+  row["objective"] = std::isfinite(r.objective) ? nlohmann::json(r.objective) : nlohmann::json(nullptr);
+  row["health"] = ToJson(r.health);
+  row["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  row["git_commit"] = GitCommit();
+  return row;
+}
+
+SweepSummary RunSweep(const SweepDefinition& definition, const SweepRunOptions& options) {
+  SweepPlan plan = PrepareSweep(definition, options);
+  SweepSummary summary = plan.summary;
   Progress progress("sweep", summary.total, summary.skipped);
-  ParallelForDynamic(static_cast<int>(todo.size()), options.jobs, [&](int i, int) {
-    const SweepCell& c = *todo[i];
-    const auto start = std::chrono::steady_clock::now();
-    DomainConfig config;
-    config.seed = c.seed;
-    for (const auto& kv : definition.domain_options) config.Set(kv);
-    auto domain = DomainRegistry::Global().Create(definition.domain, config);
-    TrainResult r;
-    const std::string cell = Cat("sweep cell ", c.index, " (", ToString(c.method), ", seed index ", c.seed_index, ")");
-    try {
-      r = Train(*domain, c.settings);
-    } catch (const NumericalError& e) {
-      throw NumericalError(Cat(cell, ": ", e.what()));
-    } catch (const InputError& e) {
-      throw InputError(Cat(cell, ": ", e.what()));
-    }
-    nlohmann::json row = c.resolved;
-    row["key"] = c.key;
-    row["index"] = c.index;
-    row["seed_index"] = c.seed_index;
-    row["pw"] = c.settings.pw.spec;
-    row["pw_points"] = c.settings.pw.points;
-    row["pw_rule"] = ToString(c.settings.pw.rule);
-    row["theta"] = r.theta ? ToJson(*r.theta) : nlohmann::json(nullptr);
-    row["J_train"] = r.J_train;
-    row["J_avg"] = r.test.J_avg;
-    row["per_w"] = ToJson(r.test)["per_w"];
-    nlohmann::json regions = nlohmann::json::array();
-    for (const auto& pw : definition.eval_pws) {
-      nlohmann::json e = ToJson(EvaluateDeployed(*domain, r.theta, MakeQuadrature(pw, &c.settings.w_train),
-                                                 c.settings.evaluation));
-      e["pw"] = pw.spec;
-      regions.push_back(e);
-    }
-    if (!definition.eval_pws.empty()) row["regions"] = regions;
-    row["objective"] = std::isfinite(r.objective) ? nlohmann::json(r.objective) : nlohmann::json(nullptr);
-    row["health"] = ToJson(r.health);
-    row["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    row["git_commit"] = GitCommit();
-    store.Append(row);
+  ParallelForDynamic(static_cast<int>(plan.todo.size()), options.jobs, [&](int i, int) {
+    const SweepCell& c = plan.cells[plan.todo[i]];
+    plan.store->Append(RunSweepCell(definition, c));
     progress.Tick(Cat(ToString(c.method), " cell ", c.index));
   });
   progress.Finish();
-  summary.ran = static_cast<int>(todo.size());
+  summary.ran = static_cast<int>(plan.todo.size());
   return summary;
 }
 

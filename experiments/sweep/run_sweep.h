@@ -3,8 +3,12 @@
 // each finished cell at once. The folder holds manifest.json (the definition, checked
 // on --resume), manifest.ini (a --config file that re-runs the sweep), results.jsonl and
 // results.csv.
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
+#include "experiments/sweep/results_store.h"
 #include "experiments/sweep/sweep_definition.h"
 
 namespace rdfl {
@@ -25,6 +29,20 @@ struct SweepSummary {
 };
 
 SweepSummary RunSweep(const SweepDefinition& definition, const SweepRunOptions& options);
+
+// The two halves of RunSweep, for runners that schedule cells themselves (the MPI
+// runner, experiments/sweep/mpi_sweep.h). PrepareSweep validates the options and the
+// domain, writes or checks the manifest (--resume rules), opens the results store and
+// lists the cells of this shard that are not in it yet. RunSweepCell trains one cell and
+// returns its results.jsonl row; it touches no file, so it may run on any process.
+struct SweepPlan {
+  std::vector<SweepCell> cells;     // every cell, canonical order
+  std::vector<int> todo;            // indices into cells: this shard's missing cells
+  SweepSummary summary;             // total and skipped filled in
+  std::unique_ptr<ResultsStore> store;
+};
+SweepPlan PrepareSweep(const SweepDefinition& definition, const SweepRunOptions& options);
+nlohmann::json RunSweepCell(const SweepDefinition& definition, const SweepCell& cell);
 
 std::string GitCommit();  // the commit rdfl was configured at
 
