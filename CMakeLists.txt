@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(RDFL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RDFL_BUILD_TESTS "Build the unit tests" ON)
 option(RDFL_BUILD_BENCHMARKS "Build the Google Benchmark kernels (if found)" ON)
+option(RDFL_WITH_MPI "Spread rdfl sweep over MPI ranks under mpirun/srun (if MPI is found)" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -31,6 +32,17 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 include(cmake/SuiteSparse.cmake)
+# MPI is optional: found -> rdfl sweep runs over the ranks when launched by mpirun/srun
+# (docs/distributed.md); not found or RDFL_WITH_MPI=OFF -> the tool is unchanged.
+if(RDFL_WITH_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API only, not the removed C++ bindings
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    message(STATUS "MPI ${MPI_CXX_VERSION} found: rdfl sweep runs over MPI ranks (${MPIEXEC_EXECUTABLE})")
+  else()
+    message(STATUS "MPI not found: rdfl sweep is single-process (install libopenmpi-dev for MPI sweeps)")
+  endif()
+endif()
 
 # ceres/jet.h is header-only and needs only Eigen; find_package(Ceres) would link
 # libceres with glog/gflags and define global SuiteSparse targets, so we only locate the header.

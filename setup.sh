@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 packages=(build-essential cmake ninja-build ccache pkg-config
   libeigen3-dev libceres-dev libsuitesparse-dev libboost-program-options-dev
-  doctest-dev nlohmann-json3-dev gnuplot-nox libbenchmark-dev)
+  doctest-dev nlohmann-json3-dev gnuplot-nox libbenchmark-dev openmpi-bin libopenmpi-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -14,6 +14,15 @@ add_library(rdfl_cli cli/common.cc cli/train_settings.cc cli/cmd_train.cc cli/cm
   cli/cmd_gradcheck.cc cli/cmd_compare.cc cli/cmd_sweep.cc
   cli/cmd_plot.cc cli/cmd_bench.cc cli/cmd_export.cc cli/cmd_reproduce.cc)
 target_link_libraries(rdfl_cli PUBLIC rdfl_experiments Boost::program_options)
+# Sweeps over MPI ranks (sweep/mpi_sweep.h, docs/distributed.md): only mpi_sweep.cc
+# includes mpi.h, and only cmd_sweep.cc sees RDFL_HAVE_MPI, so the rest of the build is
+# the same with and without MPI.
+if(MPI_CXX_FOUND)
+  add_library(rdfl_experiments_mpi sweep/mpi_sweep.cc)
+  target_link_libraries(rdfl_experiments_mpi PUBLIC rdfl_experiments PRIVATE MPI::MPI_CXX)
+  target_link_libraries(rdfl_cli PUBLIC rdfl_experiments_mpi)
+  set_source_files_properties(cli/cmd_sweep.cc PROPERTIES COMPILE_DEFINITIONS RDFL_HAVE_MPI)
+endif()
 
 add_executable(rdfl cli/main.cc)
 # The engine as librdfl.so (cmake/rdflSharedLibrary.cmake), shared with plugins.

@@ -8,6 +8,9 @@
 #include "experiments/cli/common.h"
 #include "experiments/cli/train_settings.h"
 #include "experiments/sweep/run_sweep.h"
+#ifdef RDFL_HAVE_MPI
+#include "experiments/sweep/mpi_sweep.h"
+#endif
 
 namespace rdfl::cli {
 
@@ -43,9 +46,9 @@ std::string ManifestIni(const SweepDefinition& d, const TrainFlags& f, const std
   return ini.str();
 }
 
-}  // namespace
-
-int RunSweep(const std::vector<std::string>& args) {
+// Parses the command line into the sweep; false if it only printed --help.
+bool ParseSweep(const std::vector<std::string>& args, SweepDefinition* definition, SweepRunOptions* options,
+                std::string* shard_text, bool* jobs_given) {
   po::options_description desc("rdfl sweep: train a grid of cells (methods × w_train × P(w) × λ × seeds)");
   TrainFlags flags;
   std::string methods = "df,rdf,mle", seeds = "1", jobs, out, shard;
@@ -61,7 +64,7 @@ int RunSweep(const std::vector<std::string>& args) {
   po::variables_map vm;
   if (!Parse("sweep", "--domain D --out DIR [--lambda 0,1,10] [--pw SPEC ...] [--w-train 0.25,0.75] [--seeds N]", desc,
              args, &vm))
-    return 0;
+    return false;
   auto domain = flags.solver.MakeDomain();
   const DomainDefaults defaults = domain->defaults();
   const std::string lambdas = flags.lambda, w_trains = flags.w_train.empty() ? defaults.w_train : flags.w_train;
@@ -69,7 +72,7 @@ int RunSweep(const std::vector<std::string>& args) {
   TrainFlags first = flags;
   first.lambda = lambdas.empty() ? "" : Split(lambdas, ',').front();
   first.w_train = Split(w_trains, ',').front();
-  SweepDefinition d;
+  SweepDefinition& d = *definition;
   d.base = first.Resolve(*domain, Method::kDf);
   d.domain = flags.solver.domain;
   d.domain_options = flags.solver.domain_options;
@@ -86,15 +89,59 @@ int RunSweep(const std::vector<std::string>& args) {
   }
   d.seeds = ParsePositiveInt(seeds, "--seeds", 1, 1000000);
   d.root_seed = flags.solver.Seed();
-  SweepRunOptions o;
+  SweepRunOptions& o = *options;
   o.out_dir = out;
   o.resume = vm["resume"].as<bool>();
   o.jobs = jobs.empty() ? std::max(1u, std::thread::hardware_concurrency()) : ParsePositiveInt(jobs, "--jobs", 1, 4096);
   if (!shard.empty()) ParseShard(shard, &o);
   o.manifest_ini = ManifestIni(d, flags, methods, lambdas, w_trains, out);
+  *shard_text = shard;
+  *jobs_given = !jobs.empty();
+  return true;
+}
+
+void PrintSummary(const SweepRunOptions& o, const std::string& shard, const SweepSummary& s) {
+  std::cout << "sweep " << o.out_dir << ": " << s.total << " cells" << (o.shard_count > 1 ? Cat(" in shard ", shard) : "")
+            << ", " << s.skipped << " already done, " << s.ran << " run now";
+}
+
+}  // namespace
+
+int RunSweep(const std::vector<std::string>& args) {
+  SweepDefinition d;
+  SweepRunOptions o;
+  std::string shard;
+  bool jobs_given = false;
+#ifdef RDFL_HAVE_MPI
+  // Under mpirun / srun with more than one rank, the cells are spread over the ranks
+  // (experiments/sweep/mpi_sweep.h); with one rank, or without a launcher, this is the
+  // single-process sweep.
+  if (StartedByMpiLauncher()) {
+    MpiSession mpi;
+    if (mpi.size() > 1) {
+      MpiSweepCallbacks callbacks;
+      callbacks.prepare = [&](SweepDefinition* definition, SweepRunOptions* options) {
+        if (!ParseSweep(args, definition, options, &shard, &jobs_given)) return false;
+        if (jobs_given && options->jobs > 1)
+          throw InputError(Cat("--jobs: under MPI every rank runs one cell at a time (got --jobs ", options->jobs,
+                               " on ", mpi.size(), " ranks); start more ranks, and use --threads for the w grid "
+                               "within a cell"));
+        options->jobs = 1;
+        o = *options;
+        return true;
+      };
+      callbacks.report = [&](const SweepSummary& s, int ranks) {
+        PrintSummary(o, shard, s);
+        std::cout << " (" << ranks << " MPI ranks)\n";
+      };
+      return RunSweepOverMpi(mpi, callbacks);
+    }
+  }
+#endif
+  if (!ParseSweep(args, &d, &o, &shard, &jobs_given)) return 0;
   const SweepSummary s = rdfl::RunSweep(d, o);
-  std::cout << "sweep " << out << ": " << s.total << " cells" << (o.shard_count > 1 ? Cat(" in shard ", shard) : "")
-            << ", " << s.skipped << " already done, " << s.ran << " run now\n";
+  PrintSummary(o, shard, s);
+  std::cout << "\n";
   return 0;
 }
 
