@@ -25,6 +25,12 @@ add_executable(rdfl_tests
 target_link_libraries(rdfl_tests PRIVATE rdfl_cli doctest::doctest)
 target_compile_definitions(rdfl_tests PRIVATE RDFL_BINARY="$<TARGET_FILE:rdfl>")
 add_dependencies(rdfl_tests rdfl)
+# rdfl sweep under mpirun (experiments/sweep/mpi_sweep.h), only when CMake found MPI.
+if(MPI_CXX_FOUND)
+  target_sources(rdfl_tests PRIVATE mpi_sweep_test.cc)
+  set_source_files_properties(mpi_sweep_test.cc PROPERTIES COMPILE_DEFINITIONS
+    "RDFL_MPIEXEC=\"${MPIEXEC_EXECUTABLE}\";RDFL_TEST_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\"")
+endif()
 doctest_discover_tests(rdfl_tests)
 
 # Domain plugins (core/plugin_loader.h, docs/writing-a-domain.md). The fixtures are one

@@ -4,13 +4,17 @@
 //   no_entry     no rdfl_plugin_info symbol at all
 //   duplicate    registers "toy", a built-in name
 //   throws       its registration function throws
-//   bad_models   registers tiny domains whose models break one rule each
+//   bad_models   registers tiny domains whose models break one rule each, and
+//                "tiny-fails-on-rank" whose MLE fit throws a NumericalError on the MPI
+//                rank named by RDFL_FIXTURE_FAIL_RANK (test/mpi_sweep_test.cc)
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <stdexcept>
 
 #include "core/domain.h"
+#include "core/error.h"
 #include "core/plugin_api.h"
 
 namespace {
@@ -18,7 +22,7 @@ namespace {
 using namespace rdfl;
 
 // How the "bad-*" model breaks its last row (s=1, a=1).
-enum class Flaw { kNone, kNegative, kRowSum, kNaN, kUnwritten, kOverflow, kSizes };
+enum class Flaw { kNone, kNegative, kRowSum, kNaN, kUnwritten, kOverflow, kSizes, kFailsOnRank };
 
 // Two states, two actions, every row dense; P_θ(s' | s, a) = 0.4 ± θ·0.1.
 class TinyModel final : public ModelClass {
@@ -51,7 +55,7 @@ RDFL_DEFINE_MODEL_CLASS_SCALARS(TinyModel)
 
 class TinyDomain final : public Domain {
  public:
-  explicit TinyDomain(Flaw flaw) : model_(flaw) {
+  explicit TinyDomain(Flaw flaw) : flaw_(flaw), model_(flaw) {
     problem_.num_states = 2;
     problem_.num_actions = 2;
     problem_.gamma = 0.9;
@@ -65,9 +69,16 @@ class TinyDomain final : public Domain {
   const Problem& problem() const override { return problem_; }
   const ModelClass& model() const override { return model_; }
   const TransitionsD& true_transitions() const override { return true_; }
-  Eigen::VectorXd FitMle(std::uint64_t) const override { return Eigen::VectorXd::Constant(1, 0.0); }
+  Eigen::VectorXd FitMle(std::uint64_t) const override {
+    const char* fail = std::getenv("RDFL_FIXTURE_FAIL_RANK");
+    const char* rank = std::getenv("OMPI_COMM_WORLD_RANK");
+    if (flaw_ == Flaw::kFailsOnRank && fail != nullptr && rank != nullptr && std::string(fail) == rank)
+      throw NumericalError(Cat("fixture: the MLE fit fails on MPI rank ", rank));
+    return Eigen::VectorXd::Constant(1, 0.0);
+  }
 
  private:
+  Flaw flaw_;
   TinyModel model_;
   Problem problem_;
   TransitionsD true_;
@@ -91,6 +102,7 @@ class TinyDomain final : public Domain {
   add("bad-unwritten", Flaw::kUnwritten);
   add("bad-overflow", Flaw::kOverflow);
   add("bad-sizes", Flaw::kSizes);
+  add("tiny-fails-on-rank", Flaw::kFailsOnRank);
 #endif
 }
 
