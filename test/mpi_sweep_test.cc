@@ -58,7 +58,8 @@ TEST_CASE("mpi sweep: 3 ranks write the single-process rows, cell for cell, and 
   const auto reference = Rows(single);
   REQUIRE(reference.size() == 16);
 
-  const auto run = RunCommand(Mpirun(3) + kSweep + "--out " + mpi);
+  // Ranks × threads: --threads 2 splits each cell's preference grid; the rows are the same.
+  const auto run = RunCommand(Mpirun(3) + kSweep + "--threads 2 --out " + mpi);
   INFO(run.err);
   REQUIRE(run.status == 0);
   CHECK(run.out.find("16 cells, 0 already done, 16 run now (3 MPI ranks)") != std::string::npos);

@@ -54,11 +54,27 @@ std::string HostName() {
   std::_Exit(code);  // MPI_Abort does not return; this is for the compiler
 }
 
+// Waits for a non-blocking operation by polling with short sleeps. Blocking MPI calls
+// busy-wait, which on oversubscribed or shared nodes takes CPU from the ranks that are
+// training cells; a rank waits for rank 0 at most a few milliseconds per cell.
+void WaitLazily(MPI_Request* request) {
+  for (;;) {
+    int done = 0;
+    MPI_Test(request, &done, MPI_STATUS_IGNORE);
+    if (done) return;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+}
+
 void BroadcastString(std::string* text) {
   unsigned long long size = text->size();
-  MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
+  MPI_Request request;
+  MPI_Ibcast(&size, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD, &request);
+  WaitLazily(&request);
   text->resize(static_cast<std::size_t>(size));
-  if (size > 0) MPI_Bcast(text->data(), static_cast<int>(size), MPI_CHAR, 0, MPI_COMM_WORLD);
+  if (size == 0) return;
+  MPI_Ibcast(text->data(), static_cast<int>(size), MPI_CHAR, 0, MPI_COMM_WORLD, &request);
+  WaitLazily(&request);
 }
 
 // Rank 0: the coordinator (this thread) and one local worker (a second thread).
@@ -160,10 +176,13 @@ int Work(const MpiSession& session, const MpiSweepCallbacks& callbacks) {
   } catch (...) {
     AbortJob(session.rank(), std::current_exception());
   }
-  MPI_Send(nullptr, 0, MPI_CHAR, 0, kTagReady, MPI_COMM_WORLD);
+  MPI_Request request;
+  MPI_Isend(nullptr, 0, MPI_CHAR, 0, kTagReady, MPI_COMM_WORLD, &request);
+  WaitLazily(&request);
   for (;;) {
     int cell = -1;
-    MPI_Recv(&cell, 1, MPI_INT, 0, kTagAssign, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    MPI_Irecv(&cell, 1, MPI_INT, 0, kTagAssign, MPI_COMM_WORLD, &request);
+    WaitLazily(&request);
     if (cell < 0) return 0;
     std::string row;
     try {
@@ -171,7 +190,8 @@ int Work(const MpiSession& session, const MpiSweepCallbacks& callbacks) {
     } catch (...) {
       AbortJob(session.rank(), std::current_exception());
     }
-    MPI_Send(row.data(), static_cast<int>(row.size()), MPI_CHAR, 0, kTagRow, MPI_COMM_WORLD);
+    MPI_Isend(row.data(), static_cast<int>(row.size()), MPI_CHAR, 0, kTagRow, MPI_COMM_WORLD, &request);
+    WaitLazily(&request);
   }
 }
 
