@@ -131,21 +131,26 @@ int Coordinate(const MpiSession& session, const MpiSweepCallbacks& callbacks) {
       std::string message(static_cast<std::size_t>(count), '\0');
       MPI_Recv(message.data(), count, MPI_CHAR, source, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       int& cell = assigned[static_cast<std::size_t>(source)];
+      const SweepCell* finished = nullptr;
+      nlohmann::json row;
       if (status.MPI_TAG == kTagRow) {
-        const nlohmann::json row = nlohmann::json::parse(message);
-        const SweepCell& c = plan.cells.at(static_cast<std::size_t>(cell));
-        if (row.value("key", "") != c.key)
+        row = nlohmann::json::parse(message);
+        finished = &plan.cells.at(static_cast<std::size_t>(cell));
+        if (row.value("key", "") != finished->key)
           throw std::runtime_error(Cat("MPI rank ", source, " sent a row for key ", row.value("key", "?"),
-                                       " but was given cell ", c.index, " (key ", c.key, ")"));
-        plan.store->Append(row);
-        progress.Tick(Cat(ToString(c.method), " cell ", c.index, " on rank ", source));
+                                       " but was given cell ", finished->index, " (key ", finished->key, ")"));
       } else if (status.MPI_TAG != kTagReady) {
         throw std::runtime_error(Cat("unexpected MPI message tag ", status.MPI_TAG, " from rank ", source));
       }
+      // The next cell first, so that the rank trains while rank 0 writes and fsyncs.
       const std::size_t i = next++;
       cell = i < todo.size() ? todo[i] : -1;
       if (cell < 0) --active;
       MPI_Send(&cell, 1, MPI_INT, source, kTagAssign, MPI_COMM_WORLD);
+      if (finished != nullptr) {
+        plan.store->Append(row);
+        progress.Tick(Cat(ToString(finished->method), " cell ", finished->index, " on rank ", source));
+      }
     }
   } catch (...) {
     AbortJob(-1, std::current_exception());  // writing a row, or a broken message
