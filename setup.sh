@@ -11,7 +11,8 @@ cd "$(dirname "$0")"
 packages=(build-essential cmake ninja-build ccache pkg-config
   libeigen3-dev libceres-dev libsuitesparse-dev libboost-program-options-dev
   doctest-dev nlohmann-json3-dev gnuplot-nox libbenchmark-dev
-  clang libclang-rt-dev)  # clang: the libFuzzer harnesses (test/fuzz)
+  openmpi-bin libopenmpi-dev  # MPI sweeps (docs/distributed.md)
+  clang libclang-rt-dev)      # clang: the libFuzzer harnesses (test/fuzz)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
