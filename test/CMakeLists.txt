@@ -72,3 +72,8 @@ if(RDFL_CLANGXX)
 else()
   message(STATUS "clang++ not found: the fuzz_short test (libFuzzer) is not registered; ./setup.sh installs clang")
 endif()
+
+# doctest_discover_tests cuts a TEST_CASE name at ';' (a CMake list separator): such a
+# case would be registered under a name that matches nothing and pass without running.
+add_test(NAME test_names_have_no_semicolons
+  COMMAND sh -c "! grep -n 'TEST_CASE(\"[^\"]*;' ${CMAKE_CURRENT_SOURCE_DIR}/*.cc")

@@ -20,7 +20,7 @@ TrainSettings Quick(Method m) {
 }
 }  // namespace
 
-TEST_CASE("training is deterministic for a seed; restarts and MLE samples follow the seed") {
+TEST_CASE("training is deterministic for a seed, restarts and MLE samples follow the seed") {
   RegisterBuiltinDomains();
   auto d = DomainRegistry::Global().Create("slippery-ring");
   for (Method m : {Method::kDf, Method::kRdf, Method::kMle}) {

@@ -92,7 +92,7 @@ TEST_CASE("sweep: killed with SIGKILL and resumed with other --jobs, it matches 
   RunCommand("rm -rf " + a + " " + b);
 }
 
-TEST_CASE("sweep: a torn last line is dropped and re-run; a changed definition is refused with the differences") {
+TEST_CASE("sweep: a torn last line is dropped and re-run, a changed definition is refused with the differences") {
   const std::string dir = "/tmp/rdfl_sweep_test_torn";
   RunCommand("rm -rf " + dir);
   const std::string base = "sweep --domain slippery-ring --methods df,mle --seeds 3 --restarts 1 ";
