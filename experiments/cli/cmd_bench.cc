@@ -5,6 +5,7 @@
 // factorisations from the previous θ).
 #include <sys/resource.h>
 
+#include <ctime>
 #include <iostream>
 
 #include "core/error.h"
@@ -43,8 +44,19 @@ nlohmann::json ProfileJson(const ObjectiveProfile& p) {
           {"lu_nnz", p.lu_nnz}};
 }
 
+// CPU seconds of the whole process (all threads). On a shared machine wall time also
+// counts the time other jobs held the core; with --threads 1 CPU time is what an idle
+// machine's wall time would be, to within cache effects.
+double ProcessCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 struct Timed {
   ObjectiveValue cold, warm;
+  double cold_cpu_seconds = 0.0;  // the fastest cold evaluation's CPU time (min over repeats)
+  double warm_cpu_seconds = 0.0;
 };
 
 // The fastest of `repeat` cold evaluations on fresh objectives, then (optionally) one
@@ -54,9 +66,16 @@ Timed Measure(const Domain& domain, const std::vector<PreferenceTerm>& terms, co
   Timed t;
   for (int r = 0; r < repeat; ++r) {
     DecisionObjective objective(domain, terms, options);
+    const double cpu_start = ProcessCpuSeconds();
     ObjectiveValue v = objective.Evaluate(theta, true);
+    const double cpu = ProcessCpuSeconds() - cpu_start;
     if (r == 0 || v.profile.wall_seconds < t.cold.profile.wall_seconds) t.cold = v;
-    if (theta_step && r == repeat - 1) t.warm = objective.Evaluate(*theta_step, true);
+    if (r == 0 || cpu < t.cold_cpu_seconds) t.cold_cpu_seconds = cpu;
+    if (theta_step && r == repeat - 1) {
+      const double warm_start = ProcessCpuSeconds();
+      t.warm = objective.Evaluate(*theta_step, true);
+      t.warm_cpu_seconds = ProcessCpuSeconds() - warm_start;
+    }
   }
   return t;
 }
@@ -146,6 +165,9 @@ int RunBench(const std::vector<std::string>& args) {
                         {"df_seconds", df_s},
                         {"rdf_seconds", rdf_s},
                         {"rdf_over_df", rdf_s / df_s},
+                        {"df_cpu_seconds", df.cold_cpu_seconds},
+                        {"rdf_cpu_seconds", rdf.cold_cpu_seconds},
+                        {"rdf_over_df_cpu", rdf.cold_cpu_seconds / df.cold_cpu_seconds},
                         {"peak_rss_bytes", PeakRssBytes()},
                         {"df", ProfileJson(df.cold.profile)},
                         {"rdf", ProfileJson(rdf.cold.profile)},
@@ -159,6 +181,8 @@ int RunBench(const std::vector<std::string>& args) {
       j["warm_step"] = {{"theta", ToJson(step)},
                         {"df_seconds", df.warm.profile.wall_seconds},
                         {"rdf_seconds", rdf.warm.profile.wall_seconds},
+                        {"df_cpu_seconds", df.warm_cpu_seconds},
+                        {"rdf_cpu_seconds", rdf.warm_cpu_seconds},
                         {"df", ProfileJson(df.warm.profile)},
                         {"rdf", ProfileJson(rdf.warm.profile)}};
     std::cout << j.dump(2) << "\n";
@@ -168,7 +192,8 @@ int RunBench(const std::vector<std::string>& args) {
               << ", |W| = " << q.points.size() << " (" << rdf_terms.size() << " terms)\n";
     PrintProfile("DF ", df.cold.profile);
     PrintProfile("RDF", rdf.cold.profile);
-    std::cout << "  RDF / DF = " << rdf_s / df_s << "\n";
+    std::cout << "  RDF / DF = " << rdf_s / df_s << " (wall), " << rdf.cold_cpu_seconds / df.cold_cpu_seconds
+              << " (CPU: DF " << df.cold_cpu_seconds << " s, RDF " << rdf.cold_cpu_seconds << " s)\n";
     if (warm) {
       PrintProfile("DF  (next θ)", df.warm.profile);
       PrintProfile("RDF (next θ)", rdf.warm.profile);
