@@ -1,4 +1,5 @@
 // rdfl sweep: λ × P(w) × w_train × seeds grids, resumable, parallel, shardable.
+#include <cstdlib>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -137,6 +138,12 @@ int RunSweep(const std::vector<std::string>& args) {
       return RunSweepOverMpi(mpi, callbacks);
     }
   }
+#else
+  // Without MPI, R copies under mpirun would each run the whole sweep into one folder.
+  if (const char* size = std::getenv("OMPI_COMM_WORLD_SIZE"); size && std::string(size) != "1")
+    throw InputError(Cat("this rdfl was built without MPI but runs as one of ", size,
+                         " mpirun ranks: rebuild with libopenmpi-dev installed (RDFL_WITH_MPI), or run one process "
+                         "with --jobs / --shard I/N"));
 #endif
   if (!ParseSweep(args, &d, &o, &shard, &jobs_given)) return 0;
   const SweepSummary s = rdfl::RunSweep(d, o);
