@@ -1,8 +1,10 @@
 #include "core/model_class.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
+#include "core/rng.h"
 
 namespace rdfl {
 
@@ -30,6 +32,18 @@ void ModelClass::CheckTheta(const Eigen::VectorXd& theta, const std::string& wha
     if (theta[j] < lo[j] || theta[j] > hi[j])
       throw InputError(Cat(what, ": ", names[j], " = ", theta[j], " is outside its bounds [", lo[j], ", ", hi[j], "]"));
   }
+}
+
+Eigen::VectorXd SeededStart(const ModelClass& model, std::uint64_t seed) {
+  const Eigen::VectorXd d = model.default_theta(), lo = model.lower_bounds(), hi = model.upper_bounds();
+  Rng rng(DeriveSeed(seed, 0x57a27));
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd theta(d.size());
+  for (int j = 0; j < d.size(); ++j) {
+    const double l = std::isfinite(lo[j]) ? lo[j] : d[j] - 1.0, h = std::isfinite(hi[j]) ? hi[j] : d[j] + 1.0;
+    theta[j] = std::clamp(d[j] + kStartJitter * (h - l) * u(rng), lo[j], hi[j]);
+  }
+  return theta;
 }
 
 }  // namespace rdfl

@@ -7,6 +7,7 @@
 // in the .cc, and ends the .cc with RDFL_DEFINE_MODEL_CLASS_SCALARS(ClassName). The
 // two virtual overloads (double and Jet) then forward to that one template.
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,6 +49,14 @@ class ModelClass {
   // Throws InputError if theta has the wrong size, is not finite or is out of bounds.
   void CheckTheta(const Eigen::VectorXd& theta, const std::string& what) const;
 };
+
+// The seeded starting point every iterative fit begins from (restart 0 of DF and RDF,
+// and the counts MLE): default_theta() plus independent uniform noise in ±5% of each
+// parameter's box width (infinite bounds count as default ± 1), clipped to the box.
+// Derived from `seed` alone, so all methods of one seed share it, and a different seed
+// gives a different start (optimisation variability enters the seed-to-seed spread).
+inline constexpr double kStartJitter = 0.05;
+Eigen::VectorXd SeededStart(const ModelClass& model, std::uint64_t seed);
 
 }  // namespace rdfl
 

@@ -43,7 +43,7 @@ void TrainSettings::Validate() const {
 namespace {
 
 Eigen::VectorXd RestartPoint(const ModelClass& model, std::uint64_t seed, int restart) {
-  if (restart == 0) return model.default_theta();
+  if (restart == 0) return SeededStart(model, seed);  // default θ, jittered by the seed
   Rng rng(DeriveSeed(seed, static_cast<std::uint64_t>(restart)));
   const Eigen::VectorXd lo = model.lower_bounds(), hi = model.upper_bounds();
   Eigen::VectorXd theta(model.num_params());

@@ -1,5 +1,7 @@
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 #include "core/registry.h"
 #include "domains/builtin.h"
 #include "experiments/methods.h"
@@ -32,8 +34,44 @@ TEST_CASE("training is deterministic for a seed; restarts and MLE samples follow
     other.seed = 8;
     const TrainResult c = Train(*d, other);
     if (m == Method::kMle) CHECK(*c.theta != *a.theta);  // other samples
-    else CHECK(c.restart_objectives[1] != a.restart_objectives[1]);  // restart 0 is the default θ; 1 is seeded
+    else {  // restart 0 is the seed-jittered default θ, restart 1 uniform in the box: both follow the seed
+      CHECK(c.restart_objectives[0] != a.restart_objectives[0]);
+      CHECK(c.restart_objectives[1] != a.restart_objectives[1]);
+    }
   }
+}
+
+TEST_CASE("the seeded start: default θ jittered within 5% of the box width, clipped, per seed") {
+  RegisterBuiltinDomains();
+  for (const char* name : {"slippery-ring", "toy", "cancer", "mountain-car"}) {
+    INFO(name);
+    auto d = DomainRegistry::Global().Create(name);
+    const ModelClass& model = d->model();
+    const Eigen::VectorXd def = model.default_theta(), lo = model.lower_bounds(), hi = model.upper_bounds();
+    const Eigen::VectorXd a = SeededStart(model, 7), b = SeededStart(model, 8);
+    CHECK(a == SeededStart(model, 7));
+    CHECK(a != b);
+    CHECK(a != def);
+    for (int j = 0; j < a.size(); ++j) {
+      CHECK(a[j] >= lo[j]);
+      CHECK(a[j] <= hi[j]);
+      CHECK(std::abs(a[j] - def[j]) <= kStartJitter * (hi[j] - lo[j]) + 1e-12);
+    }
+  }
+}
+
+TEST_CASE("DF, RDF and the counts MLE start from the seeded start, not the bare default θ") {
+  RegisterBuiltinDomains();
+  auto d = DomainRegistry::Global().Create("slippery-ring");
+  TrainSettings s = Quick(Method::kDf);
+  s.restarts = 1;
+  const TrainResult r = Train(*d, s);
+  DecisionObjective objective(*d, DfTerms(s.w_train), s.objective);
+  CHECK(r.history.front() == doctest::Approx(objective.Evaluate(SeededStart(d->model(), s.seed), false).value).epsilon(1e-12));
+  CHECK(r.history.front() != doctest::Approx(objective.Evaluate(d->model().default_theta(), false).value).epsilon(1e-9));
+  // The counts MLE follows the seed through its start too (aggregated-ring: exact counts, no sampling).
+  auto agg = DomainRegistry::Global().Create("aggregated-ring");
+  CHECK(agg->FitMle(7) != agg->FitMle(8));
 }
 
 TEST_CASE("DF and RDF improve their own objectives over the starting point") {

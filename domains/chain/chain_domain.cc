@@ -141,7 +141,7 @@ Eigen::VectorXd SlipperyRingDomain::FitMle(std::uint64_t seed) const {
   AdamOptions adam;
   adam.iterations = 300;
   adam.learning_rate = 0.05;
-  return FitCountsMle(model_, counts, adam);
+  return FitCountsMle(model_, counts, adam, seed);
 }
 
 namespace {
@@ -215,7 +215,7 @@ AggregatedRingDomain::AggregatedRingDomain() {
   lift_.setFromTriplets(t.begin(), t.end());
 }
 
-Eigen::VectorXd AggregatedRingDomain::FitMle(std::uint64_t) const {
+Eigen::VectorXd AggregatedRingDomain::FitMle(std::uint64_t seed) const {
   // Aggregated transition frequencies of the true ring under a uniform state-action
   // distribution, fitted by maximum likelihood (exact expected counts, no sampling).
   const auto& pat = *model_.pattern();
@@ -231,7 +231,7 @@ Eigen::VectorXd AggregatedRingDomain::FitMle(std::uint64_t) const {
   }
   AdamOptions adam;
   adam.iterations = 300;
-  return FitCountsMle(model_, counts, adam);
+  return FitCountsMle(model_, counts, adam, seed);
 }
 
 }  // namespace rdfl

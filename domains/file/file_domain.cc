@@ -160,7 +160,7 @@ FileDomain::FileDomain(const std::string& dir) {
   model_ = std::make_unique<KernelMixtureModel>(std::move(kernels));
 }
 
-Eigen::VectorXd FileDomain::FitMle(std::uint64_t) const {
+Eigen::VectorXd FileDomain::FitMle(std::uint64_t seed) const {
   // Exact expected counts, no sampling: P*(s' | s, a) on the model's pattern, skipping
   // entries no kernel can produce (their likelihood would be zero for every θ).
   const auto& pat = *model_->pattern();
@@ -176,7 +176,7 @@ Eigen::VectorXd FileDomain::FitMle(std::uint64_t) const {
   AdamOptions adam;
   adam.iterations = 300;
   adam.learning_rate = 0.05;
-  return FitCountsMle(*model_, counts, adam);
+  return FitCountsMle(*model_, counts, adam, seed);
 }
 
 }  // namespace rdfl

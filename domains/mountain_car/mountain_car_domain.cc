@@ -266,7 +266,7 @@ Eigen::VectorXd MountainCarDomain::FitMle(std::uint64_t seed) const {
   AdamOptions adam;
   adam.iterations = 400;
   adam.learning_rate = 0.1;
-  return FitCountsMle(*model_, SampleCounts(seed, options_.mle_samples), adam);
+  return FitCountsMle(*model_, SampleCounts(seed, options_.mle_samples), adam, seed);
 }
 
 double MountainCarDomain::Rollout(const Eigen::VectorXd& Q, const Grid& grid, const Preference& w,

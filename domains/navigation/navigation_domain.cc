@@ -132,13 +132,13 @@ DomainDefaults NavigationDomain::defaults() const {
   return d;
 }
 
-Eigen::VectorXd NavigationDomain::FitMle(std::uint64_t) const {
+Eigen::VectorXd NavigationDomain::FitMle(std::uint64_t seed) const {
   // Exact expected transition counts under a uniform state-action distribution (the
   // limit of many samples), fitted by maximum likelihood.
   AdamOptions adam;
   adam.iterations = 200;
   adam.learning_rate = 0.05;
-  return FitCountsMle(model_, true_.values, adam);
+  return FitCountsMle(model_, true_.values, adam, seed);
 }
 
 }  // namespace rdfl

@@ -463,7 +463,8 @@ int Reproduce(const ReproduceOptions& o) {
        << "the paper's numbers (Sharma et al. 2023) are beside ours for comparison only. Returns are those of the "
        << "deployed greedy policy in each domain's true environment; per-domain choices are in docs/domains/, and "
        << "why our numbers differ from the paper's is in docs/reproducing.md (\"Differences from the paper\"). "
-       << "A seed varies the domain instance (cancer: the patient), the MLE samples and the optimiser's restarts; "
+       << "A seed varies the domain instance (cancer: the patient), the MLE samples and the optimiser's starting points "
+       << "(restart 0: the default θ jittered by ±5% of the box, docs/reproducing.md); "
        << "RDF − DF is paired by seed.\n\n";
   if (!verdicts.empty()) {
     head << "## Summary of the paper's pattern\n\n";
