@@ -41,7 +41,7 @@ TEST_CASE("training is deterministic for a seed; restarts and MLE samples follow
   }
 }
 
-TEST_CASE("the seeded start: default θ jittered within 5% of the box width, clipped, per seed") {
+TEST_CASE("restart 0 (the seeded start): default θ jittered within 5% of the box width, clipped, per seed") {
   RegisterBuiltinDomains();
   for (const char* name : {"slippery-ring", "toy", "cancer", "mountain-car"}) {
     INFO(name);
@@ -60,7 +60,7 @@ TEST_CASE("the seeded start: default θ jittered within 5% of the box width, cli
   }
 }
 
-TEST_CASE("DF, RDF and the counts MLE start from the seeded start, not the bare default θ") {
+TEST_CASE("restart 0 of DF and the counts MLE start from the seeded start, not the bare default θ") {
   RegisterBuiltinDomains();
   auto d = DomainRegistry::Global().Create("slippery-ring");
   TrainSettings s = Quick(Method::kDf);
