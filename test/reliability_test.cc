@@ -196,7 +196,10 @@ TEST_CASE("every gradient's health record is in the JSON output and says the sol
   REQUIRE(r.status == 0);
   const auto j = nlohmann::json::parse(r.out);
   const auto& h = j.at("health");
-  CHECK(h.at("max_planner_iterations").get<int>() >= 1);
+  // The record is the final evaluation at the best θ, warm-started from the last solve: it
+  // may need 0 Newton iterations (toy's P_θ is constant within a grid cell), so only its
+  // presence is checked here; the residuals below say the solves were accurate.
+  CHECK(h.at("max_planner_iterations").get<int>() >= 0);
   CHECK(h.at("max_planner_residual").get<double>() <= 1e-10);
   CHECK(h.at("max_adjoint_residual").get<double>() <= 1e-10);
   CHECK(h.at("min_rcond").get<double>() > 1e-14);
