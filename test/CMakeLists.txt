@@ -30,7 +30,7 @@ add_dependencies(rdfl_tests rdfl)
 if(MPI_CXX_FOUND)
   target_sources(rdfl_tests PRIVATE mpi_sweep_test.cc)
   set_source_files_properties(mpi_sweep_test.cc PROPERTIES COMPILE_DEFINITIONS
-    "RDFL_MPIEXEC=\"${MPIEXEC_EXECUTABLE}\";RDFL_TEST_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\"")
+    "RDFL_MPIEXEC=\"${MPIEXEC_EXECUTABLE}\";RDFL_TEST_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\";$<$<BOOL:${RDFL_SANITIZE}>:RDFL_SANITIZED>")
 endif()
 doctest_discover_tests(rdfl_tests)
 

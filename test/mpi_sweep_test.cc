@@ -17,10 +17,19 @@ using test::RunRdfl;
 
 namespace {
 
+// Under ./setup.sh --sanitize the ranks keep AddressSanitizer but not LeakSanitizer:
+// Open MPI keeps process-lifetime allocations past MPI_Finalize, in dlopen'ed components
+// whose stacks the fast unwinder cannot name, so they cannot be suppressed selectively.
+#ifdef RDFL_SANITIZED
+constexpr const char* kRankEnvironment = " -x ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 ";
+#else
+constexpr const char* kRankEnvironment = " ";
+#endif
+
 // `timeout` so that a hang fails the test instead of stalling ctest.
 std::string Mpirun(int ranks, const std::string& mpi_flags = "") {
-  return Cat("timeout -s KILL 120 ", RDFL_MPIEXEC, " -n ", ranks, " --oversubscribe --allow-run-as-root ", mpi_flags, " ",
-             RDFL_BINARY, " ");
+  return Cat("timeout -s KILL 120 ", RDFL_MPIEXEC, " -n ", ranks, " --oversubscribe --allow-run-as-root", kRankEnvironment,
+             mpi_flags, " ", RDFL_BINARY, " ");
 }
 
 // key -> the whole row except its wall time.
