@@ -1,12 +1,14 @@
 add_library(rdfl_experiments evaluation.cc gradcheck.cc json_io.cc methods.cc objective.cc
   report/aggregate.cc report/gnuplot.cc reproduce/reproduce.cc
   sweep/progress.cc sweep/results_store.cc sweep/run_sweep.cc sweep/sweep_definition.cc)
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  OUTPUT_VARIABLE RDFL_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT RDFL_GIT_COMMIT)
-  set(RDFL_GIT_COMMIT unknown)
-endif()
-set_source_files_properties(sweep/run_sweep.cc reproduce/reproduce.cc PROPERTIES COMPILE_DEFINITIONS RDFL_GIT_COMMIT="${RDFL_GIT_COMMIT}")
+# GitCommit() (run_sweep.cc) from a header regenerated at every build, not at configure.
+set(RDFL_GIT_COMMIT_HEADER ${PROJECT_BINARY_DIR}/generated/rdfl_git_commit.h)
+add_custom_target(rdfl_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${RDFL_GIT_COMMIT_HEADER}
+          -P ${PROJECT_SOURCE_DIR}/cmake/WriteGitCommit.cmake
+  BYPRODUCTS ${RDFL_GIT_COMMIT_HEADER} COMMENT "" VERBATIM)
+add_dependencies(rdfl_experiments rdfl_git_commit)
+target_include_directories(rdfl_experiments PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(rdfl_experiments PUBLIC rdfl_core rdfl_solvers rdfl_autodiff rdfl_domains
   nlohmann_json::nlohmann_json Threads::Threads)
 

@@ -1,5 +1,5 @@
 set terminal pngcairo size 960,600 font 'Sans,11' noenhanced
-set output "/tmp/repro-docs3/figures/fig3_nonidentifiability_toy.png"
+set output "docs/figures/fig3_nonidentifiability_toy.png"
 set title "Toy: returns of the policy planned with c (paper Fig 3)"
 set xlabel "model parameter c"
 set ylabel "true return"
@@ -237,7 +237,7 @@ $d2 << EOD
 EOD
 plot $d0 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "J(w_train = 1)", $d1 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "J(avg) over uniform:0.5:1", $d2 using 1:2 with points pt 7 ps 1.2 lw 2 title "two DF solutions (equal J(w_train))"
 set terminal svg size 960,600 font 'Sans,11' noenhanced
-set output "/tmp/repro-docs3/figures/fig3_nonidentifiability_toy.svg"
+set output "docs/figures/fig3_nonidentifiability_toy.svg"
 set title "Toy: returns of the policy planned with c (paper Fig 3)"
 set xlabel "model parameter c"
 set ylabel "true return"

@@ -1,5 +1,5 @@
 set terminal pngcairo size 960,600 font 'Sans,11' noenhanced
-set output "/tmp/repro-docs3/figures/fig4_returns_vs_w_cancer_0.75.png"
+set output "docs/figures/fig4_returns_vs_w_cancer_0.75.png"
 set title "Cancer, w_train = 0.75: deployed return vs test preference (mean over 10 seeds)"
 set xlabel "test preference w (weight of r1)"
 set ylabel "true return J(w)"
@@ -7,11 +7,11 @@ set grid
 set key outside right top box
 $d0 << EOD
 0.5 -7.357755119
-0.6 -0.6467837287
-0.7 9.960696051
-0.8 16.6097929
-0.9 22.5097152
-1 33.11886298
+0.6 -0.5704226401
+0.7 10.0269641
+0.8 16.61814695
+0.9 22.50802775
+1 33.1147508
 EOD
 $d1 << EOD
 0.5 -5.336491563
@@ -30,16 +30,16 @@ $d2 << EOD
 1 33.15032988
 EOD
 $d3 << EOD
-0.5 -3.372490639
-0.6 5.76582106
-0.7 11.38459246
-0.8 15.98311528
-0.9 22.45463889
-1 32.89813508
+0.5 -3.366636063
+0.6 5.85372175
+0.7 11.25500912
+0.8 16.01244445
+0.9 22.48274403
+1 32.89400404
 EOD
 plot $d0 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "df", $d1 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "mle", $d2 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "true", $d3 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "rdf λ=1"
 set terminal svg size 960,600 font 'Sans,11' noenhanced
-set output "/tmp/repro-docs3/figures/fig4_returns_vs_w_cancer_0.75.svg"
+set output "docs/figures/fig4_returns_vs_w_cancer_0.75.svg"
 set title "Cancer, w_train = 0.75: deployed return vs test preference (mean over 10 seeds)"
 set xlabel "test preference w (weight of r1)"
 set ylabel "true return J(w)"
@@ -47,11 +47,11 @@ set grid
 set key outside right top box
 $d0 << EOD
 0.5 -7.357755119
-0.6 -0.6467837287
-0.7 9.960696051
-0.8 16.6097929
-0.9 22.5097152
-1 33.11886298
+0.6 -0.5704226401
+0.7 10.0269641
+0.8 16.61814695
+0.9 22.50802775
+1 33.1147508
 EOD
 $d1 << EOD
 0.5 -5.336491563
@@ -70,11 +70,11 @@ $d2 << EOD
 1 33.15032988
 EOD
 $d3 << EOD
-0.5 -3.372490639
-0.6 5.76582106
-0.7 11.38459246
-0.8 15.98311528
-0.9 22.45463889
-1 32.89813508
+0.5 -3.366636063
+0.6 5.85372175
+0.7 11.25500912
+0.8 16.01244445
+0.9 22.48274403
+1 32.89400404
 EOD
 plot $d0 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "df", $d1 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "mle", $d2 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "true", $d3 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "rdf λ=1"

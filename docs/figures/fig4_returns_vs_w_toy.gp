@@ -1,5 +1,5 @@
 set terminal pngcairo size 960,600 font 'Sans,11' noenhanced
-set output "/tmp/repro-docs3/figures/fig4_returns_vs_w_toy.png"
+set output "docs/figures/fig4_returns_vs_w_toy.png"
 set title "Toy, w_train = 1 (RDF trained on [0.5, 1], λ from {0, 1, 10}): deployed return vs test preference (mean over 10 seeds)"
 set xlabel "test preference w (weight of r1)"
 set ylabel "true return J(w)"
@@ -59,7 +59,7 @@ $d3 << EOD
 EOD
 plot $d0 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "df", $d1 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "mle", $d2 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "true", $d3 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "rdf λ=0"
 set terminal svg size 960,600 font 'Sans,11' noenhanced
-set output "/tmp/repro-docs3/figures/fig4_returns_vs_w_toy.svg"
+set output "docs/figures/fig4_returns_vs_w_toy.svg"
 set title "Toy, w_train = 1 (RDF trained on [0.5, 1], λ from {0, 1, 10}): deployed return vs test preference (mean over 10 seeds)"
 set xlabel "test preference w (weight of r1)"
 set ylabel "true return J(w)"

@@ -1,5 +1,5 @@
 set terminal pngcairo size 960,600 font 'Sans,11' noenhanced
-set output "/tmp/repro-docs3/figures/fig5_percentile_toy.png"
+set output "docs/figures/fig5_percentile_toy.png"
 set title "Toy: percentile of return within the range of all methods, over w in [0.5, 1] and seeds (paper Fig 5)"
 set xlabel "percentile of return (bin centre)"
 set ylabel "count of (w, seed) pairs"
@@ -55,7 +55,7 @@ $d3 << EOD
 EOD
 plot $d0 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "df", $d1 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "mle", $d2 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "rdf", $d3 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "true"
 set terminal svg size 960,600 font 'Sans,11' noenhanced
-set output "/tmp/repro-docs3/figures/fig5_percentile_toy.svg"
+set output "docs/figures/fig5_percentile_toy.svg"
 set title "Toy: percentile of return within the range of all methods, over w in [0.5, 1] and seeds (paper Fig 5)"
 set xlabel "percentile of return (bin centre)"
 set ylabel "count of (w, seed) pairs"

@@ -12,9 +12,7 @@
 #include "experiments/sweep/progress.h"
 #include "experiments/sweep/results_store.h"
 
-#ifndef RDFL_GIT_COMMIT
-#define RDFL_GIT_COMMIT "unknown"
-#endif
+#include "rdfl_git_commit.h"  // generated at build time (cmake/WriteGitCommit.cmake)
 
 namespace rdfl {
 
