@@ -4,6 +4,8 @@
 # and coverage. Exits non-zero on any finding (crash, sanitizer report, leak, timeout,
 # out-of-memory); libFuzzer leaves the input as BUILD_DIR/findings/<harness>/crash-*.
 # Usage: run_fuzzers.sh BUILD_DIR SECONDS [HARNESS ...]   (default: all three)
+# RDFL_FUZZ_SEED=S fixes libFuzzer's random seed (ctest's fuzz_short uses 1, so a test
+# run explores the same inputs first each time); unset, libFuzzer picks one.
 set -euo pipefail
 build_dir="$1"
 seconds="$2"
@@ -30,7 +32,7 @@ for h in "${harnesses[@]}"; do
   log="$build_dir/$h.log"
   # New inputs go to the scratch folder; the checked-in corpus is read, never written.
   if "$build_dir/fuzz_$h" "$scratch" "$here/corpus/$h" -max_total_time="$seconds" -max_len=4096 \
-      -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$findings/" >"$log" 2>&1; then
+      -timeout=10 -rss_limit_mb=2048 -seed="${RDFL_FUZZ_SEED:-0}" -print_final_stats=1 -artifact_prefix="$findings/" >"$log" 2>&1; then
     execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
     cov=$(grep -E '^#[0-9]+.*(DONE|pulse|NEW|REDUCE)' "$log" | tail -1 | grep -o 'cov: [0-9]*' || echo 'cov: ?')
     ft=$(grep -E '^#[0-9]+.*(DONE|pulse|NEW|REDUCE)' "$log" | tail -1 | grep -o 'ft: [0-9]*' || echo 'ft: ?')
