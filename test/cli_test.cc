@@ -3,7 +3,6 @@
 // fields the docs promise.
 #include <doctest/doctest.h>
 
-#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -16,10 +15,8 @@ namespace {
 
 void ExpectInputError(const std::string& args, const std::string& needle) {
   const auto r = RunRdfl(args);
-  INFO("rdfl ", args, "\nstderr: ", r.err);
-  CHECK(r.status == 2);
-  CHECK(r.err.find(needle) != std::string::npos);
-  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);  // one line
+  INFO("rdfl ", args);
+  rdfl::test::CheckOneLineInputError(r, needle);
   CHECK(r.out.empty());
 }
 

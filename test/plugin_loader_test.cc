@@ -6,7 +6,6 @@
 // static libraries, whose registry a plugin would not see).
 #include <doctest/doctest.h>
 
-#include <algorithm>
 #include <string>
 
 #include "test/test_util.h"
@@ -21,11 +20,9 @@ const std::string kBadModels = RDFL_PLUGIN_FIXTURE_bad_models;
 
 void ExpectRefused(const std::string& args, const std::string& needle, const std::string& path) {
   const auto r = RunRdfl(args);
-  INFO("rdfl ", args, "\nstderr: ", r.err);
-  CHECK(r.status == 2);
-  CHECK(r.err.find(needle) != std::string::npos);
+  INFO("rdfl ", args);
+  rdfl::test::CheckOneLineInputError(r, needle);
   CHECK(r.err.find(path) != std::string::npos);  // names the file
-  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   CHECK(r.out.empty());
 }
 

@@ -34,12 +34,6 @@ std::string WriteTemp(const std::string& name, const std::string& contents) {
   return path;
 }
 
-int Lines(const std::string& text) {
-  int n = 0;
-  for (char c : text) n += c == '\n';
-  return n;
-}
-
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;
@@ -65,15 +59,12 @@ TEST_CASE("config files: unknown keys, missing '=', repeated or mistyped values 
   for (const auto& c : cases) {
     const std::string path = WriteTemp(c.name, c.contents);
     const auto r = RunRdfl("train --method df --iterations 1 --config " + path);
-    INFO(std::string(c.name), ": ", r.err);
-    CHECK(r.status == 2);
-    CHECK(Lines(r.err) == 1);
-    CHECK(r.err.find(c.expect) != std::string::npos);
+    INFO(std::string(c.name));
+    test::CheckOneLineInputError(r, c.expect);
     std::remove(path.c_str());
   }
-  const auto missing = RunRdfl("train --config /tmp/rdfl_reliability_does_not_exist.ini");
-  CHECK(missing.status == 2);
-  CHECK(missing.err.find("--config: cannot read") != std::string::npos);
+  test::CheckOneLineInputError(RunRdfl("train --config /tmp/rdfl_reliability_does_not_exist.ini"),
+                               "--config: cannot read");
 }
 
 TEST_CASE("Boost's message placeholders in a flag, value or config line are refused, never a hang") {
@@ -82,15 +73,12 @@ TEST_CASE("Boost's message placeholders in a flag, value or config line are refu
   for (const std::string args : {"train --%canonical_option%", "train --domain toy --x%option%y=1",
                                  "sweep --domain toy --out /tmp/x --pw %value%"}) {
     const auto r = RunCommand("timeout 20 " + std::string(RDFL_BINARY) + " " + args);
-    INFO(args, ": ", r.err);
-    CHECK(r.status == 2);
-    CHECK(Lines(r.err) == 1);
-    CHECK(r.err.find("is not accepted in flags or values") != std::string::npos);
+    INFO(args);
+    test::CheckOneLineInputError(r, "is not accepted in flags or values");
   }
   const std::string path = WriteTemp("placeholder.ini", "domain = toy\nx%canonical_option%y = 3\n");
-  const auto r = RunCommand("timeout 20 " + std::string(RDFL_BINARY) + " train --config " + path);
-  CHECK(r.status == 2);
-  CHECK(r.err.find("--config '" + path + "': '%canonical_option%' is not accepted") != std::string::npos);
+  test::CheckOneLineInputError(RunCommand("timeout 20 " + std::string(RDFL_BINARY) + " train --config " + path),
+                               "--config '" + path + "': '%canonical_option%' is not accepted");
   std::remove(path.c_str());
 }
 

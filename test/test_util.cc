@@ -1,5 +1,8 @@
 #include "test/test_util.h"
 
+#include <doctest/doctest.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -31,5 +34,12 @@ CommandResult RunCommand(const std::string& command) {
 }
 
 CommandResult RunRdfl(const std::string& args) { return RunCommand(std::string(RDFL_BINARY) + " " + args); }
+
+void CheckOneLineInputError(const CommandResult& r, const std::string& needle) {
+  INFO("stderr: ", r.err);
+  CHECK(r.status == 2);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK(r.err.find(needle) != std::string::npos);
+}
 
 }  // namespace rdfl::test

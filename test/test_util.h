@@ -16,6 +16,10 @@ CommandResult RunCommand(const std::string& command);
 // Runs the rdfl binary with the given argument string.
 CommandResult RunRdfl(const std::string& args);
 
+// The CLI's promise for bad input: exit status 2 and exactly one line on stderr, which
+// contains `needle` (doctest CHECKs, so a failure names the line that called it).
+void CheckOneLineInputError(const CommandResult& r, const std::string& needle);
+
 // The message of the exception `f` throws as type E (fails the test if none).
 template <class E, class F>
 std::string MessageOf(F&& f) {

@@ -44,6 +44,6 @@ struct SweepPlan {
 SweepPlan PrepareSweep(const SweepDefinition& definition, const SweepRunOptions& options);
 nlohmann::json RunSweepCell(const SweepDefinition& definition, const SweepCell& cell);
 
-std::string GitCommit();  // the commit rdfl was configured at
+std::string GitCommit();  // the commit rdfl was built from ("-dirty": with uncommitted changes)
 
 }  // namespace rdfl
