@@ -47,6 +47,7 @@ void AddProfile(const ObjectiveProfile& from, ObjectiveProfile* to) {
   to->groups += from.groups;
   to->newton_iterations += from.newton_iterations;
   to->factorizations += from.factorizations;
+  to->ilu_factorizations += from.ilu_factorizations;
   to->symbolic_factorizations += from.symbolic_factorizations;
   to->direct_solves += from.direct_solves;
   to->krylov_solves += from.krylov_solves;
@@ -59,6 +60,7 @@ void AddProfile(const ObjectiveProfile& from, ObjectiveProfile* to) {
 void AddSolverDelta(const NearbySolveStats& before, const NearbySolveStats& after, const SparseLu& lu,
                     int symbolic_before, ObjectiveProfile* p) {
   p->factorizations += after.factorizations - before.factorizations;
+  p->ilu_factorizations += after.ilu_factorizations - before.ilu_factorizations;
   p->direct_solves += after.direct_solves - before.direct_solves;
   p->krylov_solves += after.krylov_solves - before.krylov_solves;
   p->krylov_iterations += after.krylov_iterations - before.krylov_iterations;
@@ -106,6 +108,8 @@ void ObjectiveOptions::Validate() const {
     throw InputError(Cat("--krylov-tolerance: must be in (0, 1e-6) (got ", reuse.krylov.tolerance, ")"));
   if (reuse.krylov.max_iterations < 0 || reuse.krylov.restart < 1)
     throw InputError("--krylov-iterations: must be >= 0 (0: always factorise), restart >= 1");
+  if (reuse.ilu_krylov.max_iterations < 1 || reuse.ilu_krylov.restart < 1)
+    throw InputError("--ilu-iterations: must be >= 1, restart >= 1");
   planner.Validate();
 }
 
@@ -165,7 +169,15 @@ struct DecisionObjective::TermOutput {
 // One piece of the preference chain: its reference factorisations (planner Jacobian and
 // policy evaluation in P*) and what each of its preferences ended with at the previous θ.
 struct DecisionObjective::Chain {
-  Chain(LuBackend lu, int refresh_after) : planner_solver(lu, refresh_after), evaluation_solver(lu, refresh_after) {}
+  // ILU(0) only for discounted systems (γ < 1): its iteration count is bounded through γ,
+  // while with γ = 1 (the toy's episodic chain) A can be ill-conditioned enough that a
+  // 1e-13 residual is not a 1e-8 gradient; those systems keep the nearby LU.
+  Chain(LuBackend lu, const ReuseOptions& reuse, double model_gamma, double true_gamma)
+      : planner_solver(lu, reuse.refresh_after, Effective(reuse.preconditioning, model_gamma), reuse.ilu_krylov),
+        evaluation_solver(lu, reuse.refresh_after, Effective(reuse.preconditioning, true_gamma), reuse.ilu_krylov) {}
+  static Preconditioning Effective(Preconditioning wanted, double gamma) {
+    return gamma < 1.0 ? wanted : Preconditioning::kNearbyLu;
+  }
   NearbySolver planner_solver, evaluation_solver;
   CsrMatrix jacobian;
   struct Memory {
@@ -206,7 +218,8 @@ DecisionObjective::DecisionObjective(const Domain& domain, std::vector<Preferenc
     const int size = groups / count + (c < groups % count ? 1 : 0);
     chain_groups_.emplace_back();
     for (int k = 0; k < size; ++k) chain_groups_.back().push_back(next++);
-    chains_.push_back(std::make_unique<Chain>(options_.planner.lu, options_.reuse.refresh_after));
+    chains_.push_back(std::make_unique<Chain>(options_.planner.lu, options_.reuse, domain.problem().gamma,
+                                              domain.true_problem().gamma));
   }
 }
 

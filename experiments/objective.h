@@ -19,6 +19,7 @@
 #include "core/domain.h"
 #include "core/pw_spec.h"
 #include "solvers/gmres.h"
+#include "solvers/nearby_solver.h"
 #include "solvers/planner.h"
 #include "solvers/state_system.h"
 
@@ -44,6 +45,11 @@ struct ReuseOptions {
   // GMRES budget of 12 iterations, then the system is factorised (≈ 25–75 iterations' cost).
   GmresOptions krylov{1e-13, 12, 30};
   int refresh_after = 10;  // GMRES iterations after which the system becomes the new reference
+  // kIlu0: every system preconditioned by its own ILU(0), up to `ilu_krylov`'s budget
+  // (then factorised); no reference LU, so a solve is O(n) (solvers/nearby_solver.h).
+  // Applies to discounted systems (γ < 1); with γ = 1 the systems keep kNearbyLu.
+  Preconditioning preconditioning = Preconditioning::kIlu0;
+  GmresOptions ilu_krylov{1e-13, 300, 60};
 };
 
 struct ObjectiveOptions {
@@ -92,6 +98,7 @@ struct ObjectiveProfile {
   int groups = 0;                   // distinct preferences solved
   int newton_iterations = 0;
   int factorizations = 0;
+  int ilu_factorizations = 0;       // ILU(0) preconditioners built (--preconditioner ilu0)
   int symbolic_factorizations = 0;
   int direct_solves = 0;
   int krylov_solves = 0;

@@ -50,7 +50,12 @@ PlannerSolution PlanNearby(const Problem& problem, const TransitionsD& P, const 
     system.Assemble(P, sol.pi, problem.gamma, jacobian);
     for (int s = 0; s < n; ++s) rhs[s] = sol.V[s] - V[s];
     GmresOptions forcing = linear;
-    forcing.tolerance = std::clamp(residual, linear.tolerance, 1e-2);
+    // η_k = min(10⁻², r_k) keeps the convergence quadratic; but the step need not be
+    // solved more accurately than the stopping test asks: the next residual is about
+    // η_k·r_k, so η_k ≥ 0.1·tolerance / r_k (Eisenstat–Walker's safeguard). Without it the
+    // last step from r_k ≈ 1e-10 was solved to 1e-10 when 1e-3 passes the test.
+    const double eta = std::max(std::min(1e-2, residual), 0.1 * options.tolerance / residual);
+    forcing.tolerance = std::clamp(eta, linear.tolerance, 1e-2);
     step.assign(n, 0.0);
     solver.Solve(*jacobian, false, rhs, forcing, &step, Cat(where, " (Newton iteration ", it, ")"));
     for (int s = 0; s < n; ++s) V[s] += step[s];
@@ -59,7 +64,7 @@ PlannerSolution PlanNearby(const Problem& problem, const TransitionsD& P, const 
   system.Assemble(P, sol.pi, problem.gamma, jacobian);
   sol.health.iterations = it;
   sol.health.residual = residual;
-  sol.health.rcond = solver.has_reference() ? solver.reference().stats().rcond : -1.0;
+  sol.health.rcond = solver.rcond();
   return sol;
 }
 
@@ -77,7 +82,7 @@ PolicyEvaluation EvaluateNearby(const Problem& truth, const TransitionsD& P_true
   out.V = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
   out.J = truth.start.dot(out.V);
   out.Qpi = R + truth.gamma * Multiply(P_true, out.V);
-  out.rcond = solver.reference().stats().rcond;
+  out.rcond = solver.rcond();
   if (with_visitation) {
     std::vector<double> rho = guess && guess->rho.size() == n ? ToStd(guess->rho) : std::vector<double>(n, 0.0);
     solver.Solve(A, true, ToStd(truth.start), linear, &rho, Cat(what, ", visitation"));

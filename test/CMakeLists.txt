@@ -17,6 +17,7 @@ add_executable(rdfl_tests
   performance_equivalence_test.cc
   planner_test.cc
   policy_evaluation_test.cc
+  ilu0_test.cc
   pw_spec_test.cc
   scalar_agreement_test.cc
   seeding_test.cc

@@ -30,6 +30,12 @@ std::vector<PreferenceTerm> Rdf(const Domain& d, int points) {
   return RdfTerms(MakeQuadrature({d.defaults().pw, points, QuadratureRule::kTrapezoid}), w, 1.0);
 }
 
+ObjectiveOptions Reuse(Preconditioning kind) {
+  ObjectiveOptions o;
+  o.reuse.preconditioning = kind;
+  return o;
+}
+
 ObjectiveOptions Straightforward() {
   ObjectiveOptions o;
   o.reuse.enabled = false;
@@ -41,19 +47,30 @@ ObjectiveOptions Straightforward() {
 TEST_CASE("reuse path = straightforward path to 1e-8 on navigation, cold and along an optimiser's steps") {
   auto d = Navigation(16);
   const auto terms = Rdf(*d, 21);
-  DecisionObjective fast(*d, terms, ObjectiveOptions{}), plain(*d, terms, Straightforward());
-  Eigen::VectorXd theta = d->model().default_theta();
-  for (int step = 0; step < 3; ++step) {
-    INFO("step ", step);
-    const ObjectiveValue a = fast.Evaluate(theta, true), b = plain.Evaluate(theta, true);
-    CHECK(std::abs(a.value - b.value) <= 1e-10 * std::abs(b.value));
-    CHECK(RelativeDifference(a.gradient, b.gradient) <= 1e-8);
-    for (std::size_t t = 0; t < terms.size(); ++t) CHECK(a.terms[t].J == doctest::Approx(b.terms[t].J).epsilon(1e-10));
-    // The reuse path solves 21 distinct preferences (w_train is a grid point) and
-    // factorises far less often than once per Newton step.
-    CHECK(a.profile.groups == 21);
-    CHECK(a.profile.factorizations < b.profile.factorizations / 2);
-    theta += 0.05 * a.gradient / a.gradient.cwiseAbs().maxCoeff();
+  for (const Preconditioning kind : {Preconditioning::kNearbyLu, Preconditioning::kIlu0}) {
+    INFO("preconditioner ", ToString(kind));
+    DecisionObjective fast(*d, terms, Reuse(kind)), plain(*d, terms, Straightforward());
+    Eigen::VectorXd theta = d->model().default_theta();
+    for (int step = 0; step < 3; ++step) {
+      INFO("step ", step);
+      const ObjectiveValue a = fast.Evaluate(theta, true), b = plain.Evaluate(theta, true);
+      CHECK(std::abs(a.value - b.value) <= 1e-10 * std::abs(b.value));
+      CHECK(RelativeDifference(a.gradient, b.gradient) <= 1e-8);
+      for (std::size_t t = 0; t < terms.size(); ++t)
+        CHECK(a.terms[t].J == doctest::Approx(b.terms[t].J).epsilon(1e-10));
+      // The reuse path solves 21 distinct preferences (w_train is a grid point) and
+      // factorises far less often than once per Newton step; with ILU(0) not at all.
+      CHECK(a.profile.groups == 21);
+      CHECK(a.profile.factorizations < b.profile.factorizations / 2);
+      if (kind == Preconditioning::kIlu0) {
+        CHECK(a.profile.factorizations == 0);
+        CHECK(a.profile.krylov_fallbacks == 0);
+        CHECK(a.profile.ilu_factorizations > 0);
+      } else {
+        CHECK(a.profile.ilu_factorizations == 0);
+      }
+      theta += 0.05 * a.gradient / a.gradient.cwiseAbs().maxCoeff();
+    }
   }
 }
 
@@ -63,20 +80,26 @@ TEST_CASE("reuse path = straightforward path to 1e-8 on every registered domain"
     INFO("domain ", info.name);
     auto d = DomainRegistry::Global().Create(info.name);
     const auto terms = Rdf(*d, 5);
-    DecisionObjective fast(*d, terms, ObjectiveOptions{}), plain(*d, terms, Straightforward());
+    DecisionObjective plain(*d, terms, Straightforward());
     const Eigen::VectorXd theta = d->model().default_theta();
-    const ObjectiveValue a = fast.Evaluate(theta, true), b = plain.Evaluate(theta, true);
-    CHECK(std::abs(a.value - b.value) <= 1e-10 * std::max(1.0, std::abs(b.value)));
-    CHECK(RelativeDifference(a.gradient, b.gradient) <= 1e-8);
+    const ObjectiveValue b = plain.Evaluate(theta, true);
+    for (const Preconditioning kind : {Preconditioning::kNearbyLu, Preconditioning::kIlu0}) {
+      INFO("preconditioner ", ToString(kind));
+      DecisionObjective fast(*d, terms, Reuse(kind));
+      const ObjectiveValue a = fast.Evaluate(theta, true);
+      CHECK(std::abs(a.value - b.value) <= 1e-10 * std::max(1.0, std::abs(b.value)));
+      CHECK(RelativeDifference(a.gradient, b.gradient) <= 1e-8);
+    }
   }
 }
 
 TEST_CASE("reuse path: bit-identical for 1, 2 and 3 threads whatever the chain count") {
   auto d = Navigation(12);
   const auto terms = Rdf(*d, 11);
-  for (int chains : {1, 2, 3}) {
-    INFO("chains ", chains);
-    ObjectiveOptions one;
+  for (int chains : {1, 2, 3})
+  for (const Preconditioning kind : {Preconditioning::kNearbyLu, Preconditioning::kIlu0}) {
+    INFO("chains ", chains, ", preconditioner ", ToString(kind));
+    ObjectiveOptions one = Reuse(kind);
     one.reuse.chains = chains;
     ObjectiveOptions two = one, three = one;
     two.threads = 2;
@@ -94,9 +117,9 @@ TEST_CASE("reuse path: bit-identical for 1, 2 and 3 threads whatever the chain c
   }
 }
 
-TEST_CASE("reuse path: one symbolic analysis per chain and system, reused across θ") {
+TEST_CASE("reuse path with nearby LUs: one symbolic analysis per chain and system, reused across θ") {
   auto d = Navigation(10);
-  ObjectiveOptions o;
+  ObjectiveOptions o = Reuse(Preconditioning::kNearbyLu);  // ILU(0) (the default) analyses nothing
   o.reuse.chains = 2;
   DecisionObjective objective(*d, Rdf(*d, 11), o);
   Eigen::VectorXd theta = d->model().default_theta();

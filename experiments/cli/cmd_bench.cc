@@ -40,6 +40,7 @@ nlohmann::json ProfileJson(const ObjectiveProfile& p) {
           {"direct_solves", p.direct_solves},
           {"krylov_solves", p.krylov_solves},
           {"krylov_iterations", p.krylov_iterations},
+          {"ilu_factorizations", p.ilu_factorizations},
           {"krylov_fallbacks", p.krylov_fallbacks},
           {"lu_nnz", p.lu_nnz}};
 }
@@ -88,7 +89,7 @@ void PrintProfile(const std::string& name, const ObjectiveProfile& p) {
             << "      " << p.groups << " preferences, " << p.newton_iterations << " Newton iterations, "
             << p.factorizations << " factorisations (" << p.symbolic_factorizations << " symbolic), "
             << p.direct_solves << " direct solves, " << p.krylov_solves << " GMRES solves / " << p.krylov_iterations
-            << " iterations (" << p.krylov_fallbacks << " fallbacks), L+U nnz " << p.lu_nnz << "\n";
+            << " iterations (" << p.ilu_factorizations << " ILU(0)s, " << p.krylov_fallbacks << " fallbacks), L+U nnz " << p.lu_nnz << "\n";
 }
 
 }  // namespace
@@ -158,6 +159,7 @@ int RunBench(const std::vector<std::string>& args) {
                         {"reuse", options.reuse.enabled},
                         {"chains", options.reuse.chains},
                         {"lu", ToString(options.planner.lu)},
+                        {"preconditioner", ToString(options.reuse.preconditioning)},
                         {"pw", q.description},
                         {"pw_points", q.points.size()},
                         {"rdf_terms", rdf_terms.size()},

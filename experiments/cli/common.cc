@@ -21,6 +21,8 @@ void SolverFlags::Add(po::options_description& desc, bool need_domain) {
   opt("tau", po::value(&tau), "soft-Bellman temperature τ > 0 (default: the domain's)");
   opt("planner", po::value(&planner)->default_value(planner), "fixed-point solver: newton | value-iteration");
   opt("lu", po::value(&lu)->default_value(lu), "sparse LU backend: umfpack | klu | eigen");
+  opt("preconditioner", po::value(&preconditioner)->default_value(preconditioner),
+      "GMRES preconditioner of the reuse path: ilu0 (each system's own ILU(0), O(n); γ < 1 only) | nearby-lu (a neighbouring system's sparse LU)");
   opt("tolerance", po::value(&tolerance)->default_value(tolerance), "relative sup-norm tolerance of fixed points");
   opt("threads", po::value(&threads)->default_value(threads), "threads over the preference grid");
 }
@@ -56,6 +58,7 @@ ObjectiveOptions SolverFlags::Objective(const std::string& grad_mode) const {
   o.planner = Planner();
   o.grad_mode = ParseGradMode(grad_mode);
   o.threads = ParsePositiveInt(threads, "--threads", 1, 1024);
+  o.reuse.preconditioning = ParsePreconditioning(preconditioner);
   o.Validate();
   return o;
 }

@@ -16,9 +16,10 @@ namespace rdfl::cli {
 
 namespace po = boost::program_options;
 
-// --domain, --domain-option, --seed, --tau, --planner, --lu, --tolerance, --threads
+// --domain, --domain-option, --seed, --tau, --planner, --lu, --preconditioner, --tolerance, --threads
 struct SolverFlags {
-  std::string domain, seed = "0", tau, planner = "newton", lu = "umfpack", tolerance = "1e-12", threads = "1";
+  std::string domain, seed = "0", tau, planner = "newton", lu = "umfpack", tolerance = "1e-12", threads = "1",
+              preconditioner = "ilu0";
   std::vector<std::string> domain_options;
   void Add(po::options_description& desc, bool need_domain = true);
   std::unique_ptr<Domain> MakeDomain() const;  // with --seed as the instance seed
