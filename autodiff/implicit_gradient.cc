@@ -7,15 +7,32 @@ namespace rdfl {
 
 namespace {
 
+std::vector<Jet> JetPass(const ModelClass& model, const SeedPlan& plan, const Eigen::VectorXd& theta, int pass) {
+  std::vector<Jet> theta_jet, values(model.pattern()->nnz(), Jet(0.0));
+  plan.Seed(pass, theta, &theta_jet);
+  model.Transitions(theta_jet.data(), values.data());
+  return values;
+}
+
 // Runs f(row, entry, jet value) over P_θ evaluated with the given pass seeded.
 template <class F>
 void ForEachJetEntry(const ModelClass& model, const SeedPlan& plan, const Eigen::VectorXd& theta, int pass, F&& f) {
   const SparsityPattern& pat = *model.pattern();
-  std::vector<Jet> theta_jet, values(pat.nnz(), Jet(0.0));
-  plan.Seed(pass, theta, &theta_jet);
-  model.Transitions(theta_jet.data(), values.data());
+  const std::vector<Jet> values = JetPass(model, plan, theta, pass);
   for (int i = 0; i < pat.rows; ++i)
     for (int e = pat.row_ptr[i]; e < pat.row_ptr[i + 1]; ++e) f(i, e, values[e]);
+}
+
+// grad += Σ_e z_e ∂P_e/∂θ for one pass: each row's Jet summed first, then its slots
+// scattered to that row's parameters.
+void ContractPass(const SparsityPattern& pat, const SeedPlan& plan, int pass, const std::vector<Jet>& values,
+                  const std::vector<double>& z, Eigen::VectorXd* grad) {
+  for (int i = 0; i < pat.rows; ++i) {
+    if (pat.row_ptr[i] == pat.row_ptr[i + 1]) continue;
+    Jet row_sum(0.0);
+    for (int e = pat.row_ptr[i]; e < pat.row_ptr[i + 1]; ++e) row_sum += z[e] * values[e];
+    plan.ForEachRowParam(i, pass, [&](int j, int slot) { (*grad)[j] += row_sum.v[slot]; });
+  }
 }
 
 }  // namespace
@@ -70,23 +87,25 @@ Eigen::VectorXd ContractTransitionDerivative(const ModelClass& model, const Seed
   if (static_cast<int>(z.size()) != pat.nnz())
     throw InputError(Cat("adjoint weights have ", z.size(), " entries for a pattern of ", pat.nnz()));
   Eigen::VectorXd grad = Eigen::VectorXd::Zero(model.num_params());
-  for (int pass = 0; pass < plan.num_passes(); ++pass) {
-    // Sum each row's Jet first, then scatter its slots to that row's parameters.
-    int current_row = -1;
-    Jet row_sum(0.0);
-    auto flush = [&](int row) {
-      plan.ForEachRowParam(row, pass, [&](int j, int slot) { grad[j] += row_sum.v[slot]; });
-    };
-    ForEachJetEntry(model, plan, theta, pass, [&](int i, int e, const Jet& p) {
-      if (i != current_row) {
-        if (current_row >= 0) flush(current_row);
-        current_row = i;
-        row_sum = Jet(0.0);
-      }
-      row_sum += z[e] * p;
-    });
-    if (current_row >= 0) flush(current_row);
-  }
+  for (int pass = 0; pass < plan.num_passes(); ++pass) ContractPass(pat, plan, pass, JetPass(model, plan, theta, pass), z, &grad);
+  return grad;
+}
+
+TransitionJets EvaluateTransitionJets(const ModelClass& model, const SeedPlan& plan, const Eigen::VectorXd& theta) {
+  TransitionJets jets(plan.num_passes());
+  for (int pass = 0; pass < plan.num_passes(); ++pass) jets[pass] = JetPass(model, plan, theta, pass);
+  return jets;
+}
+
+Eigen::VectorXd ContractTransitionDerivative(const ModelClass& model, const SeedPlan& plan, const TransitionJets& jets,
+                                             const std::vector<double>& z) {
+  const SparsityPattern& pat = *model.pattern();
+  if (static_cast<int>(z.size()) != pat.nnz())
+    throw InputError(Cat("adjoint weights have ", z.size(), " entries for a pattern of ", pat.nnz()));
+  if (static_cast<int>(jets.size()) != plan.num_passes())
+    throw InputError(Cat("transition Jets hold ", jets.size(), " passes; the seed plan has ", plan.num_passes()));
+  Eigen::VectorXd grad = Eigen::VectorXd::Zero(model.num_params());
+  for (int pass = 0; pass < plan.num_passes(); ++pass) ContractPass(pat, plan, pass, jets[pass], z, &grad);
   return grad;
 }
 

@@ -42,6 +42,14 @@ void AccumulateAdjointOuter(const SparsityPattern& pattern, const Eigen::VectorX
 Eigen::VectorXd ContractTransitionDerivative(const ModelClass& model, const SeedPlan& plan,
                                              const Eigen::VectorXd& theta, const std::vector<double>& z);
 
+// The same in two halves: P_θ in Jets for every pass of the plan (independent of z, so
+// it can be computed while the preferences are being solved), then the contraction.
+// The result is bit-identical to the one-call form.
+using TransitionJets = std::vector<std::vector<Jet>>;
+TransitionJets EvaluateTransitionJets(const ModelClass& model, const SeedPlan& plan, const Eigen::VectorXd& theta);
+Eigen::VectorXd ContractTransitionDerivative(const ModelClass& model, const SeedPlan& plan, const TransitionJets& jets,
+                                             const std::vector<double>& z);
+
 // ‖M X − B‖∞ / max(1, ‖B‖∞), the identity check M·dQ/dθ = B (M applied as I − γ P Π).
 double ImplicitIdentityResidual(const TransitionsD& P, const Eigen::VectorXd& pi, int num_actions, double gamma,
                                 const Eigen::MatrixXd& X, const Eigen::MatrixXd& B);

@@ -71,6 +71,13 @@ void AddSolverDelta(const NearbySolveStats& before, const NearbySolveStats& afte
   p->lu_nnz = std::max(p->lu_nnz, lu.stats().lu_nnz);
 }
 
+// Jets of P_θ kept for all passes at once: nnz · passes Jets. Above 1 GiB the passes run
+// one at a time after the solves instead (the same numbers, less overlap).
+constexpr double kMaxJetStorageBytes = 1024.0 * 1024.0 * 1024.0;
+double JetStorageBytes(const ModelClass& model, const SeedPlan& plan) {
+  return static_cast<double>(model.pattern()->nnz()) * plan.num_passes() * sizeof(Jet);
+}
+
 // The secant predictor along the chain: x1 + α (x1 − x2), or x1 without a second point.
 // Starting from it, the error of a neighbour's solution drops from O(Δw) to O(Δw²).
 template <class V>
@@ -401,14 +408,28 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
   const bool reuse = UsesReuse();
   // One output per term (plain path) or per group of equal preferences (reuse path).
   std::vector<TermOutput> outs(reuse ? group_terms_.size() : count);
+  TransitionJets jets;  // filled ahead by a worker (reuse path, more than one thread)
+  double jets_seconds = 0.0;
   if (reuse) {
     if (!model_system_ || &model_system_->transition_pattern() != P.pattern.get())
       model_system_ = std::make_unique<StateSystem>(P.pattern, domain_.problem().num_actions);
     const TransitionsD& P_true = domain_.true_transitions();
     if (!true_system_ || &true_system_->transition_pattern() != P_true.pattern.get())
       true_system_ = std::make_unique<StateSystem>(P_true.pattern, domain_.true_problem().num_actions);
-    ParallelFor(static_cast<int>(chains_.size()), options_.threads,
-                [&](int c, int) { SolveChain(c, P, theta, with_gradient, directions, &outs); });
+    // With more than one thread the Jet passes of P_θ (which do not depend on the
+    // preferences) are one more task after the chains: the worker whose chain ends first
+    // runs them while the others finish, instead of all waiting for them afterwards.
+    const int num_chains = static_cast<int>(chains_.size());
+    const bool jets_ahead = with_gradient && options_.grad_mode == GradMode::kIft && options_.threads > 1 &&
+                            JetStorageBytes(model, plan_) <= kMaxJetStorageBytes;
+    ParallelForDynamic(num_chains + (jets_ahead ? 1 : 0), options_.threads, [&](int c, int) {
+      if (c < num_chains) SolveChain(c, P, theta, with_gradient, directions, &outs);
+      else {
+        const auto jet_start = Clock::now();
+        jets = EvaluateTransitionJets(model, plan_, theta);
+        jets_seconds = SecondsSince(jet_start);
+      }
+    });
   } else {
     ParallelFor(count, options_.threads, [&](int t, int worker) {
       SolveTerm(t, P, theta, with_gradient, directions, *workspaces_[worker], &outs[t]);
@@ -438,10 +459,11 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
         std::vector<double> z;
         for (std::size_t k = 0; k < outs.size(); ++k)
           AccumulateAdjointOuter(*P.pattern, outs[k].y, outs[k].V, gamma * weight[k], &z);
-        result.gradient = ContractTransitionDerivative(model, plan_, theta, z);
+        result.gradient = jets.empty() ? ContractTransitionDerivative(model, plan_, theta, z)
+                                       : ContractTransitionDerivative(model, plan_, jets, z);
         if (directions) result.gradient = directions->transpose() * result.gradient;
         result.health.jet_passes = plan_.num_passes();
-        result.profile.jet_seconds = SecondsSince(start);
+        result.profile.jet_seconds = SecondsSince(start) + jets_seconds;
         break;
       }
       case GradMode::kUnroll: {

@@ -10,14 +10,16 @@ mkdir -p "$OUT"
 bench() { "$BUILD/rdfl" bench --domain navigation --json "$@"; }
 field() { python3 -c "import json,sys; j=json.load(sys.stdin); print(' '.join(str(eval(e, {}, {'j': j})) for e in sys.argv[1:]))" "$@"; }
 
-echo "# N state_actions df_s rdf_s reuse_df_s reuse_rdf_s peak_rss_bytes(reuse)" > "$OUT/size.dat"
-for N in 16 32 56 112 224 500; do
+# One thread throughout, so the growth with size is not mixed with parallel speed-up.
+echo "# N state_actions df_s rdf_s (straightforward) df_s rdf_s (reuse, nearby LU) df_s rdf_s (reuse, ILU(0)) peak_rss_bytes(ILU)" > "$OUT/size.dat"
+for N in 16 32 56 112 224 354 500; do
   [ "$N" -le "$MAX" ] || continue
   plain="NaN NaN"
   if [ "$N" -le 224 ]; then plain=$(bench --size "$N" --pw-points 11 --straightforward | field "j['df_seconds']" "j['rdf_seconds']"); fi
-  reuse=$(bench --size "$N" --pw-points 11 --threads 2 | field "j['state_actions']" "j['df_seconds']" "j['rdf_seconds']" "j['peak_rss_bytes']")
-  set -- $reuse
-  echo "$N $1 $plain $2 $3 $4" >> "$OUT/size.dat"
+  lu=$(bench --size "$N" --pw-points 11 --preconditioner nearby-lu | field "j['df_seconds']" "j['rdf_seconds']")
+  ilu=$(bench --size "$N" --pw-points 11 --preconditioner ilu0 | field "j['state_actions']" "j['df_seconds']" "j['rdf_seconds']" "j['peak_rss_bytes']")
+  set -- $ilu
+  echo "$N $1 $plain $lu $2 $3 $4" >> "$OUT/size.dat"
 done
 
 echo "# pw_points rdf_s(straightforward) rdf_s(reuse, 1 thread) rdf_s(reuse, 2 threads) df_s(reuse)" > "$OUT/pw.dat"
@@ -37,17 +39,18 @@ set fit quiet
 set fit logfile "/dev/null"
 set key top left
 set output "$OUT/time_vs_size.png"
-set title "One gradient on navigation (|W| = 11, lambda = 1; reuse on 2 threads)"
+set title "One gradient on navigation (|W| = 11, lambda = 1, 1 thread)"
 set xlabel "state-action pairs"
 set ylabel "seconds (cold)"
 f(x) = c * x * log(x)
 c = 1e-6
-fit [x=1e4:*] f(x) "$OUT/size.dat" using 2:6 via c
+fit [x=1e4:*] f(x) "$OUT/size.dat" using 2:8 via c
 plot "$OUT/size.dat" using 2:3 with linespoints title "DF, straightforward", \
      "" using 2:4 with linespoints title "RDF, straightforward", \
-     "" using 2:5 with linespoints title "DF, reuse", \
-     "" using 2:6 with linespoints title "RDF, reuse", \
-     f(x) with lines dashtype 2 title "c n log n (fit)"
+     "" using 2:6 with linespoints title "RDF, reuse with nearby LU", \
+     "" using 2:7 with linespoints title "DF, reuse with ILU(0) (default)", \
+     "" using 2:8 with linespoints title "RDF, reuse with ILU(0) (default)", \
+     f(x) with lines dashtype 2 title "c n log n (fit to RDF, ILU(0))"
 set output "$OUT/time_vs_pw.png"
 unset logscale y
 set logscale x
