@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/plugin_loader.h"
 #include "domains/builtin.h"
+#include "experiments/cli/allocator.h"
 #include "experiments/cli/common.h"
 
 namespace {
@@ -32,6 +33,7 @@ constexpr const char* kUsage =
 
 int main(int argc, char** argv) {
   using namespace rdfl;
+  cli::ConfigureAllocator();
   const std::map<std::string, int (*)(const std::vector<std::string>&)> commands = {
       {"domains", cli::RunDomains},     {"train", cli::RunTrain},     {"evaluate", cli::RunEvaluate},
       {"gradcheck", cli::RunGradcheck}, {"compare", cli::RunCompare},   {"sweep", cli::RunSweep},
