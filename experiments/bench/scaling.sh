@@ -7,13 +7,16 @@ BUILD=${1:-build}
 OUT=${2:-docs/performance}
 MAX=${3:-500}
 mkdir -p "$OUT"
-bench() { "$BUILD/rdfl" bench --domain navigation --json "$@"; }
+# The fastest of --repeat fresh objectives: the first gradient of a process also pays
+# for first-touching its memory (page faults), which later gradients do not.
+bench() { "$BUILD/rdfl" bench --domain navigation --json --repeat "$REPEAT" "$@"; }
 field() { python3 -c "import json,sys; j=json.load(sys.stdin); print(' '.join(str(eval(e, {}, {'j': j})) for e in sys.argv[1:]))" "$@"; }
 
 # One thread throughout, so the growth with size is not mixed with parallel speed-up.
 echo "# N state_actions df_s rdf_s (straightforward) df_s rdf_s (reuse, nearby LU) df_s rdf_s (reuse, ILU(0)) peak_rss_bytes(ILU)" > "$OUT/size.dat"
 for N in 16 32 56 112 224 354 500; do
   [ "$N" -le "$MAX" ] || continue
+  REPEAT=3; [ "$N" -le 112 ] || REPEAT=2
   plain="NaN NaN"
   if [ "$N" -le 224 ]; then plain=$(bench --size "$N" --pw-points 11 --straightforward | field "j['df_seconds']" "j['rdf_seconds']"); fi
   lu=$(bench --size "$N" --pw-points 11 --preconditioner nearby-lu | field "j['df_seconds']" "j['rdf_seconds']")
@@ -22,6 +25,7 @@ for N in 16 32 56 112 224 354 500; do
   echo "$N $1 $plain $lu $2 $3 $4" >> "$OUT/size.dat"
 done
 
+REPEAT=3
 echo "# pw_points rdf_s(straightforward) rdf_s(reuse, 1 thread) rdf_s(reuse, 2 threads) df_s(reuse)" > "$OUT/pw.dat"
 for K in 1 3 5 11 21 41; do
   a=$(bench --size 112 --pw-points "$K" --straightforward | field "j['rdf_seconds']")
