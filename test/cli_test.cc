@@ -46,6 +46,7 @@ TEST_CASE("cli: bad values for every flag family are one-line errors with exit 2
   ExpectInputError(t + "--method df --grad-mode magic", "--grad-mode: unknown mode 'magic' (accepted: ift, unroll, fd)");
   ExpectInputError(t + "--method df --policy random", "--policy: unknown policy 'random'");
   ExpectInputError(t + "--method df --lu superlu", "--lu: unknown backend 'superlu' (accepted: umfpack, klu, eigen)");
+  ExpectInputError(t + "--method df --preconditioner ilu", "--preconditioner: unknown value 'ilu' (accepted: nearby-lu, ilu0)");
   ExpectInputError(t + "--method df --planner sgd", "--planner: unknown method 'sgd'");
   ExpectInputError(t + "--method df --tau 0", "--tau: must be > 0");
   ExpectInputError(t + "--method df --tolerance 1", "--tolerance: must be in (0, 1e-3)");

@@ -11,7 +11,7 @@ $d0 << EOD
 0.7 10.0269641
 0.8 16.61814695
 0.9 22.50802775
-1 33.1147508
+1 33.1147124
 EOD
 $d1 << EOD
 0.5 -5.336491563
@@ -35,7 +35,7 @@ $d3 << EOD
 0.7 11.25500912
 0.8 16.01244445
 0.9 22.48274403
-1 32.89400404
+1 32.87908483
 EOD
 plot $d0 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "df", $d1 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "mle", $d2 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "true", $d3 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "rdf λ=1"
 set terminal svg size 960,600 font 'Sans,11' noenhanced
@@ -51,7 +51,7 @@ $d0 << EOD
 0.7 10.0269641
 0.8 16.61814695
 0.9 22.50802775
-1 33.1147508
+1 33.1147124
 EOD
 $d1 << EOD
 0.5 -5.336491563
@@ -75,6 +75,6 @@ $d3 << EOD
 0.7 11.25500912
 0.8 16.01244445
 0.9 22.48274403
-1 32.89400404
+1 32.87908483
 EOD
 plot $d0 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "df", $d1 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "mle", $d2 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "true", $d3 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "rdf λ=1"
