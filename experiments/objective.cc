@@ -116,7 +116,7 @@ void ObjectiveOptions::Validate() const {
   if (reuse.krylov.max_iterations < 0 || reuse.krylov.restart < 1)
     throw InputError("--krylov-iterations: must be >= 0 (0: always factorise), restart >= 1");
   if (reuse.ilu_krylov.max_iterations < 1 || reuse.ilu_krylov.restart < 1)
-    throw InputError("--ilu-iterations: must be >= 1, restart >= 1");
+    throw InputError("ObjectiveOptions::reuse.ilu_krylov: max_iterations and restart must be >= 1");
   planner.Validate();
 }
 

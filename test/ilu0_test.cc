@@ -34,6 +34,20 @@ CsrMatrix Discounted(int n, double gamma, const std::vector<std::vector<int>>& n
   return A;
 }
 
+// The 5-point stencil of an N Ã— N grid (row-major states), diagonal included.
+std::vector<std::vector<int>> GridNeighbours(int N) {
+  std::vector<std::vector<int>> nb(N * N);
+  for (int s = 0; s < N * N; ++s) {
+    const int x = s % N, y = s / N;
+    if (y > 0) nb[s].push_back(s - N);
+    if (x > 0) nb[s].push_back(s - 1);
+    nb[s].push_back(s);
+    if (x + 1 < N) nb[s].push_back(s + 1);
+    if (y + 1 < N) nb[s].push_back(s + N);
+  }
+  return nb;
+}
+
 double MaxAbsResidual(const CsrMatrix& A, bool transpose, const std::vector<double>& x, const std::vector<double>& b) {
   std::vector<double> y(A.n);
   Apply(A, transpose, x.data(), y.data());
@@ -65,17 +79,7 @@ TEST_CASE("ILU(0) is the exact LU of a tridiagonal matrix: solves in A and in Aá
 TEST_CASE("ILU(0)-preconditioned GMRES solves a 2-D discounted grid system, both ways, in few iterations") {
   std::mt19937 rng(5);
   const int N = 40, n = N * N;
-  std::vector<std::vector<int>> nb(n);
-  for (int y = 0; y < N; ++y)
-    for (int x = 0; x < N; ++x) {
-      const int s = y * N + x;
-      if (y > 0) nb[s].push_back(s - N);
-      if (x > 0) nb[s].push_back(s - 1);
-      nb[s].push_back(s);
-      if (x + 1 < N) nb[s].push_back(s + 1);
-      if (y + 1 < N) nb[s].push_back(s + N);
-    }
-  const CsrMatrix A = Discounted(n, 0.95, nb, rng);
+  const CsrMatrix A = Discounted(n, 0.95, GridNeighbours(N), rng);
   Ilu0 ilu;
   REQUIRE(ilu.Factorize(A));
   std::vector<double> b(n);
@@ -100,16 +104,7 @@ TEST_CASE("ILU(0)-preconditioned GMRES solves a 2-D discounted grid system, both
 TEST_CASE("modified ILU (relaxation 1) is exact on the constant vector, plain ILU(0) is not") {
   std::mt19937 rng(7);
   const int N = 20, n = N * N;
-  std::vector<std::vector<int>> nb(n);
-  for (int s = 0; s < n; ++s) {
-    const int x = s % N, y = s / N;
-    if (y > 0) nb[s].push_back(s - N);
-    if (x > 0) nb[s].push_back(s - 1);
-    nb[s].push_back(s);
-    if (x + 1 < N) nb[s].push_back(s + 1);
-    if (y + 1 < N) nb[s].push_back(s + N);
-  }
-  const CsrMatrix A = Discounted(n, 0.95, nb, rng);
+  const CsrMatrix A = Discounted(n, 0.95, GridNeighbours(N), rng);
   std::vector<double> ones(n, 1.0), A_ones(n), x(n);
   Apply(A, false, ones.data(), A_ones.data());
   auto max_error = [&](double relaxation) {
