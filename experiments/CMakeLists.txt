@@ -32,6 +32,10 @@ target_link_libraries(rdfl PRIVATE rdfl_shared Boost::program_options nlohmann_j
 set_target_properties(rdfl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 if(RDFL_BUILD_BENCHMARKS)
+  # The oracle bound on reuse between preferences (docs/performance.md); no Google Benchmark needed.
+  add_executable(rdfl_reuse_bound bench/reuse_bound.cc)
+  target_link_libraries(rdfl_reuse_bound PRIVATE rdfl_cli)
+  set_target_properties(rdfl_reuse_bound PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
   find_package(benchmark QUIET)
   if(benchmark_FOUND)
     add_executable(rdfl_benchmarks bench/gradient_benchmarks.cc)
