@@ -79,12 +79,13 @@ endif()
 add_test(NAME test_names_have_no_semicolons
   COMMAND sh -c "! grep -n 'TEST_CASE(\"[^\"]*;' ${CMAKE_CURRENT_SOURCE_DIR}/*.cc")
 
-# The oracle bound of docs/performance.md at a tiny size: the program checks every
-# iteration count it reports against the true residual of the solution and exits 1 if
-# one is wrong; a mistyped flag must be refused.
+# The oracle bound of docs/performance.md at a tiny size. The program checks that every
+# count it reports is that of a real solution (true residual within 10x the tolerance)
+# before printing anything, so the expected output appears only if the checks passed;
+# an out-of-range flag must be refused with exit status 2 and a one-line message.
 if(TARGET rdfl_reuse_bound)
   add_test(NAME reuse_bound_smoke COMMAND rdfl_reuse_bound --size 8 --pw-points 9 --max-dense 100)
   set_tests_properties(reuse_bound_smoke PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "recycle .* RDF/DF >= ")
   add_test(NAME reuse_bound_bad_flag COMMAND sh -c
-    "out=$($<TARGET_FILE:rdfl_reuse_bound> --size eight 2>&1); test $? -eq 1 && echo \"$out\" | grep -q '^--size: must be an integer'")
+    "out=$($<TARGET_FILE:rdfl_reuse_bound> --size 3 2>&1); test $? -eq 2 && test \"$out\" = '--size: must be in [4, 500] (got 3)'")
 endif()
