@@ -6,7 +6,6 @@
 // n on 2-D grids (docs/performance.md). It is a preconditioner for GMRES on the
 // discounted systems A = I − γΠP: their spectrum lies in the disc |z − 1| ≤ γ for every
 // size, so preconditioned GMRES needs a number of iterations set by γ, not by n.
-#include <string>
 #include <vector>
 
 #include "solvers/sparse_lu.h"
@@ -23,13 +22,12 @@ class Ilu0 {
   bool Factorize(const CsrMatrix& A);
   // x = (LU)⁻¹ b or (LU)⁻ᵀ b; b and x are n long and may not alias.
   void Solve(const double* b, double* x, bool transpose) const;
-  int n() const { return n_; }
 
  private:
   int n_ = 0;
-  std::vector<int> row_ptr_, col_, diag_;  // rows sorted by column; diag_[i]: position of (i, i)
+  std::vector<int> row_ptr_, col_, diag_;    // rows sorted by column; diag_[i]: position of (i, i)
+  std::vector<double> val_, inverse_pivot_;  // L below the diagonal (unit diagonal implied), U on and above
   double relax_;
-  std::vector<double> val_, inverse_pivot_;                // L below the diagonal (unit diagonal implied), U on and above
 };
 
 }  // namespace rdfl
