@@ -30,6 +30,8 @@ AdamResult MaximizeAdam(const ObjectiveFn& f, Eigen::VectorXd theta, const Eigen
     throw NumericalError(Cat(where, ": the objective or its gradient is NaN/Inf at the starting point"));
   result.theta = theta;
   result.value = current.value;
+  result.start_value = current.value;
+  result.start_gradient_norm = current.gradient.size() ? current.gradient.cwiseAbs().maxCoeff() : 0.0;
   result.history.push_back(current.value);
   Eigen::VectorXd m = Eigen::VectorXd::Zero(theta.size()), v = m;
   double lr = options.learning_rate;

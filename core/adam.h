@@ -27,6 +27,8 @@ struct ValueAndGradient {
 struct AdamResult {
   Eigen::VectorXd theta;        // the best iterate seen (not the last one)
   double value = 0.0;           // its objective
+  double start_value = 0.0;     // the objective at the (clipped) starting point
+  double start_gradient_norm = 0.0;  // ‖∇‖∞ there: 0 means the optimiser cannot move at all
   std::vector<double> history;  // objective at each accepted iterate
   int evaluations = 0;
   int rollbacks = 0;

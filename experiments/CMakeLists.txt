@@ -1,10 +1,10 @@
-add_library(rdfl_experiments evaluation.cc gradcheck.cc json_io.cc methods.cc objective.cc
+add_library(rdfl_experiments evaluation.cc gradcheck.cc json_io.cc methods.cc objective.cc version.cc
   report/aggregate.cc report/gnuplot.cc reproduce/reproduce.cc
   sweep/progress.cc sweep/results_store.cc sweep/run_sweep.cc sweep/sweep_definition.cc)
-# GitCommit() (run_sweep.cc) from a header regenerated at every build, not at configure.
+# GitCommit() and RdflVersion() (version.cc) from a header regenerated at every build, not at configure.
 set(RDFL_GIT_COMMIT_HEADER ${PROJECT_BINARY_DIR}/generated/rdfl_git_commit.h)
 add_custom_target(rdfl_git_commit
-  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${RDFL_GIT_COMMIT_HEADER}
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${RDFL_GIT_COMMIT_HEADER} -DVERSION=${PROJECT_VERSION}
           -P ${PROJECT_SOURCE_DIR}/cmake/WriteGitCommit.cmake
   BYPRODUCTS ${RDFL_GIT_COMMIT_HEADER} COMMENT "" VERBATIM)
 add_dependencies(rdfl_experiments rdfl_git_commit)
@@ -12,7 +12,7 @@ target_include_directories(rdfl_experiments PRIVATE ${PROJECT_BINARY_DIR}/genera
 target_link_libraries(rdfl_experiments PUBLIC rdfl_core rdfl_solvers rdfl_autodiff rdfl_domains
   nlohmann_json::nlohmann_json Threads::Threads)
 
-add_library(rdfl_cli cli/allocator.cc cli/common.cc cli/config_file.cc cli/train_settings.cc cli/cmd_train.cc cli/cmd_evaluate.cc
+add_library(rdfl_cli cli/allocator.cc cli/common.cc cli/help.cc cli/cmd_domains.cc cli/config_file.cc cli/train_settings.cc cli/cmd_train.cc cli/cmd_evaluate.cc
   cli/cmd_gradcheck.cc cli/cmd_compare.cc cli/cmd_sweep.cc
   cli/cmd_plot.cc cli/cmd_bench.cc cli/cmd_export.cc cli/cmd_reproduce.cc)
 target_link_libraries(rdfl_cli PUBLIC rdfl_experiments Boost::program_options)

@@ -75,11 +75,19 @@ void OptimiseTerms(const Domain& domain, std::vector<PreferenceTerm> terms, cons
       best = run.value;
       result->theta = run.theta;
       result->history = run.history;
+      result->start_objective = run.start_value;
+      result->start_gradient_norm = run.start_gradient_norm;
     }
   }
   const ObjectiveValue final_value = objective.Evaluate(*result->theta, true);
   result->objective = final_value.value;
   result->health = final_value.health;
+  if (settings.adam.iterations > 0) {
+    // "Improved" needs a strictly better objective than the start, by more than rounding:
+    // a gradient that is identically zero (Jet code that casts to double) leaves θ where it began.
+    const double slack = 1e-12 * std::max(1.0, std::abs(result->start_objective));
+    result->improved = result->start_gradient_norm > 0.0 && result->objective > result->start_objective + slack;
+  }
 }
 
 std::vector<Eigen::VectorXd> RestartPoints(const ModelClass& model, const TrainSettings& settings) {
@@ -103,6 +111,10 @@ void TrainConstrained(const Domain& domain, const TrainSettings& settings, const
   df.method = Method::kDf;
   TrainResult df_result;
   OptimiseTerms(domain, DfTerms(settings.w_train), df, RestartPoints(domain.model(), settings), &df_result);
+  // Whether anything was learned is judged on the DF phase: it is the run from the starts.
+  result->improved = df_result.improved;
+  result->start_objective = df_result.start_objective;
+  result->start_gradient_norm = df_result.start_gradient_norm;
   const double J_df = df_result.objective;
   const double delta = *settings.delta;
   const double scale = std::max({delta, 1e-3 * std::abs(J_df), 1e-9});
@@ -155,6 +167,17 @@ TrainSettings DefaultSettings(const Domain& domain, Method method) {
   s.adam.iterations = d.iterations;
   s.adam.learning_rate = d.learning_rate;
   return s;
+}
+
+std::string TrainingWarning(const TrainSettings& settings, const TrainResult& result) {
+  if (!result.improved || *result.improved) return "";
+  return Cat("warning: ", ToString(settings.method), " did not improve on its start (training objective ",
+             result.start_objective, " -> ", result.objective, ", gradient max-norm at the start ",
+             result.start_gradient_norm, ")",
+             result.start_gradient_norm == 0.0
+                 ? "; a gradient of exactly 0 usually means the model's Jet code casts to double "
+                   "(docs/writing-a-domain.md)"
+                 : "; try another --learning-rate or more --iterations");
 }
 
 TrainResult Train(const Domain& domain, const TrainSettings& settings) {

@@ -54,12 +54,21 @@ struct TrainResult {
   std::vector<double> restart_objectives;
   std::vector<double> history;  // objective per Adam iteration of the best restart
   GradientHealth health;        // of the final gradient evaluation
+  // Did the optimiser learn anything (DF and RDF with iterations > 0; none otherwise)?
+  // start_objective and start_gradient_norm are those of the restart that gave θ.
+  std::optional<bool> improved;
+  double start_objective = 0.0;
+  double start_gradient_norm = 0.0;
   int rollbacks = 0;
   double seconds = 0.0;
   ConstrainedSolution constrained;  // filled when settings.delta is set
 };
 
 TrainResult Train(const Domain& domain, const TrainSettings& settings);
+
+// One line for stderr when training learned nothing (result.improved is false), naming the
+// method and what to check; empty otherwise.
+std::string TrainingWarning(const TrainSettings& settings, const TrainResult& result);
 
 // Settings from the domain's defaults (w_train, P(w), λ, Adam, restarts) and the engine's.
 TrainSettings DefaultSettings(const Domain& domain, Method method);

@@ -8,6 +8,7 @@ add_executable(rdfl_tests
   backward_induction_test.cc
   cancer_test.cc
   cli_test.cc
+  cli_conventions_test.cc
   domain_gradients_test.cc
   export_test.cc
   methods_test.cc
@@ -46,6 +47,11 @@ foreach(kind IN ITEMS bad_version no_entry duplicate throws bad_models)
   target_compile_definitions(rdfl_tests PRIVATE RDFL_PLUGIN_FIXTURE_${kind}="$<TARGET_FILE:rdfl_plugin_fixture_${kind}>")
   add_dependencies(rdfl_tests rdfl_plugin_fixture_${kind})
 endforeach()
+# A plugin whose Jet code casts to double (zero gradient): training must say it learned nothing.
+add_library(rdfl_plugin_zero_gradient MODULE plugin_zero_gradient.cc)
+target_link_libraries(rdfl_plugin_zero_gradient PRIVATE rdfl::rdfl)
+target_compile_definitions(rdfl_tests PRIVATE RDFL_PLUGIN_ZERO_GRADIENT="$<TARGET_FILE:rdfl_plugin_zero_gradient>")
+add_dependencies(rdfl_tests rdfl_plugin_zero_gradient)
 add_library(rdfl_plugin_windy_corridor MODULE ${PROJECT_SOURCE_DIR}/docs/examples/windy-corridor/windy_corridor.cc)
 target_link_libraries(rdfl_plugin_windy_corridor PRIVATE rdfl::rdfl)
 target_compile_definitions(rdfl_tests PRIVATE RDFL_PLUGIN_WINDY_CORRIDOR="$<TARGET_FILE:rdfl_plugin_windy_corridor>")
@@ -88,4 +94,13 @@ if(TARGET rdfl_reuse_bound)
   set_tests_properties(reuse_bound_smoke PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "recycle .* RDF/DF >= ")
   add_test(NAME reuse_bound_bad_flag COMMAND sh -c
     "out=$($<TARGET_FILE:rdfl_reuse_bound> --size 3 2>&1); test $? -eq 2 && test \"$out\" = '--size: must be in [4, 500] (got 3)'")
+endif()
+
+# Every command line of README.md and docs/ marked <!-- doc-test --> runs as printed, in a
+# fresh folder with build/ pointing here (test/doc_commands.py). Needs Debian's python3.
+find_program(RDFL_SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(RDFL_SYSTEM_PYTHON3)
+  add_test(NAME doc_commands
+    COMMAND ${RDFL_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/doc_commands.py ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(doc_commands PROPERTIES TIMEOUT 900 LABELS docs)
 endif()

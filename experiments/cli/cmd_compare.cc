@@ -1,7 +1,9 @@
 // rdfl compare: the main job. Trains MLE, DF, RDF and True on one domain and prints
 // the paper's comparison table: θ, J(w_train) and J(avg) on each evaluation region.
+#include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/parse.h"
@@ -11,28 +13,47 @@
 
 namespace rdfl::cli {
 
+namespace {
+
+// Columns in terminal cells: UTF-8 continuation bytes (θ names such as "…") take none.
+std::size_t DisplayWidth(const std::string& text) {
+  std::size_t width = 0;
+  for (unsigned char c : text) width += (c & 0xC0) != 0x80;
+  return width;
+}
+
+std::string Fixed2(double v) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(2) << v;
+  return out.str();
+}
+
+}  // namespace
+
 int RunCompare(const std::vector<std::string>& args) {
   po::options_description desc(
       "rdfl compare: train MLE, DF, RDF and True and print the comparison table (the paper's Tables 1-3)");
   TrainFlags flags;
-  std::string methods = "df,mle,rdf,true", lambdas, out;
+  std::string methods = "df,mle,rdf,true", out;
   std::vector<std::string> eval_pw;
   flags.Add(desc);
   desc.add_options()("methods", po::value(&methods)->default_value(methods), "comma-separated subset of mle,df,rdf,true")(
-      "lambdas", po::value(&lambdas),
-      "λ values tried for RDF; the one with the best deployed J(avg) on --pw is kept (default: --lambda)")(
       "eval-pw", po::value(&eval_pw)->composing(), "extra P(w) regions to report J(avg) on (repeatable)")(
       "out", po::value(&out), "write all results as JSON to this file (atomically)");
   po::variables_map vm;
-  if (!Parse("compare", "--domain D [--pw SPEC] [--eval-pw SPEC ...] [--lambdas 0,1,10]", desc, args, &vm)) return 0;
+  if (!Parse("compare", "--domain D [--pw SPEC] [--eval-pw SPEC ...] [--lambda 0,1,10]", desc, args, &vm)) return 0;
   auto domain = flags.solver.MakeDomain();
   const DomainDefaults defaults = domain->defaults();
   std::vector<Method> method_list;
   for (const auto& m : Split(methods, ',')) method_list.push_back(ParseMethod(Trim(m)));
-  const TrainSettings base = flags.Resolve(*domain, Method::kDf);
-  std::vector<double> lambda_list = lambdas.empty() ? std::vector<double>{base.lambda} : ParseDoubleList(lambdas, "--lambdas");
+  // --lambda is a list here: every λ is tried for RDF and the best deployed J(avg) on --pw kept.
+  TrainFlags single = flags;
+  single.lambda.clear();
+  TrainSettings base = single.Resolve(*domain, Method::kDf);
+  const std::vector<double> lambda_list =
+      flags.lambda.empty() ? std::vector<double>{base.lambda} : ParseDoubleList(flags.lambda, "--lambda");
   for (double l : lambda_list)
-    if (l < 0.0) throw InputError(Cat("--lambdas: every λ must be >= 0 (got ", l, ")"));
+    if (!(l >= 0.0) || !std::isfinite(l)) throw InputError(Cat("--lambda: every λ must be a finite number >= 0 (got ", l, ")"));
   std::vector<PwOptions> regions{base.pw};
   for (const auto& spec : eval_pw) {
     PwOptions o = base.pw;
@@ -43,7 +64,7 @@ int RunCompare(const std::vector<std::string>& args) {
 
   nlohmann::json all = nlohmann::json::array();
   struct Row {
-    std::string method, theta;
+    std::string method, theta, lambda;
     double J_train;
     std::vector<double> J_avg;
   };
@@ -59,13 +80,16 @@ int RunCompare(const std::vector<std::string>& args) {
       s.lambda = l;
       std::cerr << "compare: training " << ToString(m) << (m == Method::kRdf ? Cat(" (lambda ", l, ")") : "") << "\n";
       TrainResult r = Train(*domain, s);
+      if (const std::string warning = TrainingWarning(s, r); !warning.empty())
+        std::cerr << "rdfl compare: " << warning << "\n";
       if (!have || r.test.J_avg > best.test.J_avg) {
         best = r;
         best_settings = s;
         have = true;
       }
     }
-    Row row{ToString(m), best.theta ? FormatTheta(*best.theta, domain->model(), 3) : "true dynamics", best.J_train, {}};
+    Row row{ToString(m), best.theta ? FormatTheta(*best.theta, domain->model(), 3) : "true dynamics",
+            m == Method::kRdf ? Cat(best_settings.lambda) : "-", best.J_train, {}};
     nlohmann::json j = TrainResultJson(*domain, flags.solver.domain, flags.solver.domain_options, best_settings, best);
     nlohmann::json regions_json = nlohmann::json::array();
     for (const auto& region : regions) {
@@ -84,12 +108,24 @@ int RunCompare(const std::vector<std::string>& args) {
   std::cout << flags.solver.domain << ": w_train = " << FormatPreference(base.w_train) << ", models trained on P(w) = "
             << base.pw.spec << " (" << ToString(base.pw.rule) << ", " << base.pw.points << " points), policy "
             << ToString(base.evaluation.policy) << "\n";
-  std::cout << std::left << std::setw(7) << "method" << std::setw(28) << "theta" << std::setw(12) << "J(w_train)";
-  for (const auto& region : regions) std::cout << std::setw(24) << ("J(avg) " + region.spec);
-  std::cout << "\n" << std::fixed << std::setprecision(2);
+  // Columns as wide as their widest cell (θ strings grow with the parameter count).
+  std::size_t theta_width = 6, lambda_width = 7;
   for (const auto& row : rows) {
-    std::cout << std::setw(7) << row.method << std::setw(28) << row.theta << std::setw(12) << row.J_train;
-    for (double v : row.J_avg) std::cout << std::setw(24) << v;
+    theta_width = std::max(theta_width, DisplayWidth(row.theta) + 2);
+    lambda_width = std::max(lambda_width, row.lambda.size() + 2);
+  }
+  std::vector<std::size_t> region_width;
+  for (const auto& region : regions) region_width.push_back(std::max<std::size_t>(12, region.spec.size() + 9));
+  auto cell = [](const std::string& text, std::size_t width) {
+    return text + std::string(width > DisplayWidth(text) ? width - DisplayWidth(text) : 1, ' ');
+  };
+  std::cout << cell("method", 7) << cell("theta", theta_width) << cell("lambda", lambda_width) << cell("J(w_train)", 12);
+  for (std::size_t k = 0; k < regions.size(); ++k) std::cout << cell("J(avg) " + regions[k].spec, region_width[k]);
+  std::cout << "\n";
+  for (const auto& row : rows) {
+    std::cout << cell(row.method, 7) << cell(row.theta, theta_width) << cell(row.lambda, lambda_width)
+              << cell(Fixed2(row.J_train), 12);
+    for (std::size_t k = 0; k < row.J_avg.size(); ++k) std::cout << cell(Fixed2(row.J_avg[k]), region_width[k]);
     std::cout << "\n";
   }
   if (!out.empty()) WriteFileAtomic(out, nlohmann::json{{"domain", flags.solver.domain}, {"results", all}}.dump(2) + "\n");

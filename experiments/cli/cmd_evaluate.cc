@@ -5,6 +5,7 @@
 #include "experiments/cli/common.h"
 #include "experiments/evaluation.h"
 #include "experiments/json_io.h"
+#include "experiments/version.h"
 
 namespace rdfl::cli {
 
@@ -50,6 +51,7 @@ int RunEvaluate(const std::vector<std::string>& args) {
     j["domain"] = solver.domain;
     j["theta"] = th ? ToJson(*th) : nlohmann::json(nullptr);
     j["policy"] = policy;
+    Stamp(j);
     std::cout << j.dump(2) << "\n";
   } else {
     for (const auto& r : e.per_w) std::cout << "w = " << FormatPreference(r.w) << "  J = " << r.J << "\n";

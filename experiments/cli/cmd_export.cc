@@ -14,6 +14,7 @@
 #include "core/parse.h"
 #include "experiments/cli/common.h"
 #include "experiments/json_io.h"
+#include "experiments/version.h"
 
 namespace rdfl::cli {
 
@@ -158,6 +159,7 @@ int RunExport(const std::vector<std::string>& args) {
                             : " on the true MDP P_true (same states, rewards.mtx, d0.mtx)") +
            ". J_w = d0' V^pi (d0_true with a lift) with V^pi = (I - gamma P_pi)^-1 r_pi: the return WITHOUT the entropy term. "
            "J_rdf = sum_i weights[i] J_{W[i]} + lambda J_{w_train}; grad = dJ_rdf/dtheta (dP_model_J = dP/dtheta_J)."}};
+  Stamp(j);
   WriteFileAtomic((dir / "problem.json").string(), j.dump(2) + "\n");
   std::cout << "wrote " << files.size() + 1 << " files to " << out << " (J_rdf = " << value.value << ")\n";
   return 0;

@@ -6,6 +6,7 @@
 #include "experiments/cli/common.h"
 #include "experiments/gradcheck.h"
 #include "experiments/json_io.h"
+#include "experiments/version.h"
 
 namespace rdfl::cli {
 
@@ -39,6 +40,7 @@ int RunGradcheck(const std::vector<std::string>& args) {
     nlohmann::json j = ToJson(r);
     j["domain"] = solver.domain;
     j["objective"] = objective;
+    Stamp(j);
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << solver.domain << " gradcheck (" << objective << ", " << th.size() << " parameters): "
@@ -51,14 +53,6 @@ int RunGradcheck(const std::vector<std::string>& args) {
     for (const auto& line : r.log) std::cout << "  FAILED: " << line << "\n";
   }
   return r.ok ? 0 : 1;
-}
-
-int RunDomains(const std::vector<std::string>& args) {
-  po::options_description desc("rdfl domains: list the registered domains");
-  po::variables_map vm;
-  if (!Parse("domains", "", desc, args, &vm)) return 0;
-  for (const auto& info : DomainRegistry::Global().List()) std::cout << info.name << "\t" << info.description << "\n";
-  return 0;
 }
 
 }  // namespace rdfl::cli

@@ -21,6 +21,8 @@ int RunTrain(const std::vector<std::string>& args) {
   auto domain = flags.solver.MakeDomain();
   const TrainSettings settings = flags.Resolve(*domain, m);
   const TrainResult result = Train(*domain, settings);
+  if (const std::string warning = TrainingWarning(settings, result); !warning.empty())
+    std::cerr << "rdfl train: " << warning << "\n";
   const nlohmann::json j = TrainResultJson(*domain, flags.solver.domain, flags.solver.domain_options, settings, result);
   if (!out.empty()) WriteFileAtomic(out, j.dump(2) + "\n");
   if (vm["json"].as<bool>()) {

@@ -10,6 +10,7 @@
 #include "core/parse.h"
 #include "core/registry.h"
 #include "experiments/cli/config_file.h"
+#include "experiments/cli/help.h"
 
 namespace rdfl::cli {
 
@@ -80,6 +81,26 @@ PwOptions PwFlags::Resolve(const DomainDefaults& defaults, int bases, const Pref
   return o;
 }
 
+namespace {
+
+// `rdfl CMD --help --domain D`: what the defaults resolve to for that domain.
+void PrintDomainDefaultsForHelp(const std::vector<std::string>& args) {
+  std::string name;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--domain" && i + 1 < args.size()) name = args[i + 1];
+    if (args[i].rfind("--domain=", 0) == 0) name = args[i].substr(9);
+  }
+  if (name.empty()) return;
+  try {
+    const auto domain = DomainRegistry::Global().Create(name);
+    std::cout << "\ndefaults of --domain " << name << ":\n" << DescribeDefaults(*domain);
+  } catch (const std::exception& e) {
+    std::cout << "\n(--domain " << name << ": " << e.what() << ")\n";
+  }
+}
+
+}  // namespace
+
 bool Parse(const std::string& command, const std::string& synopsis, const po::options_description& desc,
            const std::vector<std::string>& args, po::variables_map* vm,
            const po::positional_options_description* positional) {
@@ -91,9 +112,11 @@ bool Parse(const std::string& command, const std::string& synopsis, const po::op
   all.add(desc).add(config_desc);
   for (const auto& a : args)
     if (a == "--help" || a == "-h") {
-      std::cout << "usage: rdfl " << command << " " << synopsis << "\n\n" << all << "\n";
+      PrintHelp(std::cout, Cat("usage: rdfl ", command, " ", synopsis), desc, &config_desc);
+      PrintDomainDefaultsForHelp(args);
       return false;
     }
+  RefuseRenamedFlags(command, args);
   for (const auto& a : args) RefuseFormatPlaceholders(a, Cat("rdfl ", command, " ", a));
   try {
     po::positional_options_description none;

@@ -10,11 +10,13 @@
 #include "domains/builtin.h"
 #include "experiments/cli/allocator.h"
 #include "experiments/cli/common.h"
+#include "experiments/version.h"
 
 namespace {
 
 constexpr const char* kUsage =
     "usage: rdfl [--plugin PATH ...] COMMAND [options]   (rdfl COMMAND --help for its options)\n"
+    "       rdfl --version\n"
     "  --plugin PATH  load a domain plugin (repeatable, anywhere in the line; also RDFL_PLUGIN_PATH=a.so:b.so)\n\n"
     "commands:\n"
     "  domains     list the registered domains\n"
@@ -51,6 +53,10 @@ int main(int argc, char** argv) {
   if (rest.empty() || rest[0] == "--help" || rest[0] == "-h") {
     std::cout << kUsage;
     return rest.empty() ? 2 : 0;
+  }
+  if (rest[0] == "--version") {
+    std::cout << "rdfl " << RdflVersion() << " (commit " << GitCommit() << ")\n";
+    return 0;
   }
   const std::string command = rest[0];
   const std::vector<std::string> args(rest.begin() + 1, rest.end());

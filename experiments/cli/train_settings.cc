@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "core/parse.h"
 #include "experiments/json_io.h"
+#include "experiments/version.h"
 
 namespace rdfl::cli {
 
@@ -10,7 +11,7 @@ void TrainFlags::Add(po::options_description& desc) {
   solver.Add(desc);
   pw.Add(desc, "P(w) of the test-time preferences (default: the domain's); grammar in docs/cli.md");
   desc.add_options()("w-train", po::value(&w_train), "training preference w (default: the domain's)")(
-      "lambda", po::value(&lambda), "RDF weight λ ≥ 0 of the training return (paper Eq 7)")(
+      "lambda", po::value(&lambda), "RDF weight λ ≥ 0 of the training return (paper Eq 7); compare takes a list and keeps the λ with the best J(avg)")(
       "delta", po::value(&delta), "RDF in constrained form (paper Eq 6): allowed loss δ of J(w_train) against DF; λ is "
                                    "then found by dual ascent starting from --lambda")(
       "dual-steps", po::value(&dual_steps)->default_value(dual_steps), "dual-ascent steps on λ for --delta")(
@@ -28,6 +29,9 @@ TrainSettings TrainFlags::Resolve(const Domain& domain, Method method) const {
   s.method = method;
   s.w_train = ParsePreference(w_train.empty() ? d.w_train : w_train, K, "--w-train");
   s.pw = pw.Resolve(d, K, &s.w_train);
+  if (lambda.find(',') != std::string::npos)
+    throw InputError(Cat("--lambda: this command takes one λ (got '", lambda,
+                         "'); `rdfl compare` and `rdfl sweep` take a list"));
   s.lambda = lambda.empty() ? d.lambda : ParseDouble(lambda, "--lambda");
   if (s.lambda < 0.0) throw InputError(Cat("--lambda: must be >= 0 (got ", lambda, ")"));
   s.seed = solver.Seed();
@@ -49,6 +53,7 @@ nlohmann::json TrainResultJson(const Domain& domain, const std::string& domain_n
                                const std::vector<std::string>& domain_options, const TrainSettings& s,
                                const TrainResult& r) {
   nlohmann::json j;
+  Stamp(j);
   j["domain"] = domain_name;
   j["domain_options"] = domain_options;
   j["method"] = ToString(s.method);
@@ -61,6 +66,9 @@ nlohmann::json TrainResultJson(const Domain& domain, const std::string& domain_n
   j["restart_objectives"] = r.restart_objectives;
   j["history"] = r.history;
   j["health"] = ToJson(r.health);
+  j["improved"] = r.improved ? nlohmann::json(*r.improved) : nlohmann::json(nullptr);
+  j["start_objective"] = r.improved ? nlohmann::json(r.start_objective) : nlohmann::json(nullptr);
+  j["start_gradient_norm"] = r.improved ? nlohmann::json(r.start_gradient_norm) : nlohmann::json(nullptr);
   j["rollbacks"] = r.rollbacks;
   j["seconds"] = r.seconds;
   const double tau = s.objective.tau > 0 ? s.objective.tau : domain.problem().tau;
@@ -68,8 +76,8 @@ nlohmann::json TrainResultJson(const Domain& domain, const std::string& domain_n
                    {"pw", s.pw.spec},
                    {"pw_points", s.pw.points},
                    {"pw_rule", ToString(s.pw.rule)},
-                   {"lambda", s.lambda},
-                   {"seed", s.seed},
+                   {"lambda", s.method == Method::kRdf ? nlohmann::json(s.lambda) : nlohmann::json(nullptr)},
+                   {"seed", std::to_string(s.seed)},  // a string: 64-bit seeds exceed a double's 2^53
                    {"restarts", s.restarts},
                    {"iterations", s.adam.iterations},
                    {"learning_rate", s.adam.learning_rate},

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <iostream>
 
 #include "core/error.h"
 #include "core/registry.h"
@@ -12,11 +13,7 @@
 #include "experiments/sweep/progress.h"
 #include "experiments/sweep/results_store.h"
 
-#include "rdfl_git_commit.h"  // generated at build time (cmake/WriteGitCommit.cmake)
-
 namespace rdfl {
-
-std::string GitCommit() { return RDFL_GIT_COMMIT; }
 
 namespace {
 
@@ -91,6 +88,12 @@ nlohmann::json RunSweepCell(const SweepDefinition& definition, const SweepCell& 
     throw InputError(Cat(cell, ": ", e.what()));
   }
   nlohmann::json row = c.resolved;
+  // The row says what ran, in a form any JSON reader reproduces exactly; the key stays the
+  // hash of the definition as resolved (so these edits never change which cells exist):
+  // λ only where it was used, τ as resolved, the 64-bit seed as a decimal string.
+  if (c.method != Method::kRdf) row["lambda"] = nullptr;
+  if (!(c.settings.objective.tau > 0)) row["shared"]["tau"] = domain->problem().tau;
+  row["seed"] = std::to_string(c.seed);
   row["key"] = c.key;
   row["index"] = c.index;
   row["seed_index"] = c.seed_index;
@@ -111,8 +114,12 @@ nlohmann::json RunSweepCell(const SweepDefinition& definition, const SweepCell& 
   if (!definition.eval_pws.empty()) row["regions"] = regions;
   row["objective"] = std::isfinite(r.objective) ? nlohmann::json(r.objective) : nlohmann::json(nullptr);
   row["health"] = ToJson(r.health);
+  row["improved"] = r.improved ? nlohmann::json(*r.improved) : nlohmann::json(nullptr);
+  row["start_objective"] = r.improved ? nlohmann::json(r.start_objective) : nlohmann::json(nullptr);
+  if (const std::string warning = TrainingWarning(c.settings, r); !warning.empty())
+    std::cerr << "rdfl sweep: " << cell << ": " << warning << "\n";
   row["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  row["git_commit"] = GitCommit();
+  Stamp(row);
   return row;
 }
 

@@ -10,6 +10,7 @@
 
 #include "experiments/sweep/results_store.h"
 #include "experiments/sweep/sweep_definition.h"
+#include "experiments/version.h"
 
 namespace rdfl {
 
@@ -44,6 +45,5 @@ struct SweepPlan {
 SweepPlan PrepareSweep(const SweepDefinition& definition, const SweepRunOptions& options);
 nlohmann::json RunSweepCell(const SweepDefinition& definition, const SweepCell& cell);
 
-std::string GitCommit();  // the commit rdfl was built from ("-dirty": with uncommitted changes)
 
 }  // namespace rdfl

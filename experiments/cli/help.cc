@@ -1,0 +1,137 @@
+#include "experiments/cli/help.h"
+
+#include <algorithm>
+#include <map>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace rdfl::cli {
+
+namespace po = boost::program_options;
+
+std::string ValueName(const std::string& flag) {
+  static const std::map<std::string, std::string> names = {
+      {"cache", "DIR"},        {"chains", "N"},          {"config", "FILE"},
+      {"delta", "X"},          {"dir", "DIR"},           {"docs", "DIR"},
+      {"domain", "NAME"},      {"domain-option", "KEY=VALUE"},
+      {"dual-steps", "N"},     {"eval-pw", "SPEC"},      {"figure-seeds", "N"},
+      {"grad-mode", "MODE"},   {"iterations", "N"},      {"jobs", "N"},
+      {"krylov-iterations", "N"}, {"lambda", "X[,X...]"}, {"learning-rate", "X"},
+      {"lu", "BACKEND"},       {"method", "METHOD"},     {"methods", "M[,M...]"},
+      {"objective", "OBJ"},    {"out", "PATH"},          {"planner", "METHOD"},
+      {"policy", "KIND"},      {"preconditioner", "KIND"}, {"pw", "SPEC"},
+      {"pw-points", "N"},      {"pw-rule", "RULE"},      {"refresh-after", "N"},
+      {"repeat", "N"},         {"restarts", "N"},        {"seed", "N"},
+      {"seeds", "N"},          {"shard", "I/N"},         {"size", "N"},
+      {"tau", "X"},            {"theta", "V1,V2,..."},   {"threads", "N"},
+      {"tolerance", "X"},      {"w", "W1,W2,..."},       {"w-train", "W"},
+      {"what", "TARGET"},      {"rtol", "X"},            {"atol", "X"},
+      {"fd-step", "auto|H"},
+  };
+  const auto it = names.find(flag);
+  return it == names.end() ? "VALUE" : it->second;
+}
+
+namespace {
+
+// Words of `text` on lines of at most `width` columns, each line after the first indented.
+std::string Wrap(const std::string& text, std::size_t indent, std::size_t width) {
+  std::istringstream words(text);
+  std::string word, line, out;
+  std::size_t column = indent;
+  while (words >> word) {
+    if (!line.empty() && column + 1 + word.size() > width) {
+      out += line + "\n" + std::string(indent, ' ');
+      line.clear();
+      column = indent;
+    }
+    if (!line.empty()) {
+      line += ' ';
+      ++column;
+    }
+    line += word;
+    column += word.size();
+  }
+  return out + line;
+}
+
+}  // namespace
+
+void PrintHelp(std::ostream& out, const std::string& usage, const po::options_description& desc,
+               const po::options_description* more) {
+  constexpr std::size_t kWidth = 110, kColumn = 34;
+  out << usage << "\n";
+  // Boost 1.74 has no caption() accessor: its own rendering starts with "caption:".
+  std::ostringstream boost_text;
+  boost_text << desc;
+  const std::string first = boost_text.str().substr(0, boost_text.str().find('\n'));
+  if (!first.empty() && first[0] != ' ') out << "\n" << Wrap(first.substr(0, first.find_last_not_of(':') + 1), 0, kWidth) << "\n";
+  out << "\noptions:\n";
+  auto options = desc.options();
+  if (more) options.insert(options.end(), more->options().begin(), more->options().end());
+  for (const auto& option : options) {
+    const std::string name = option->long_name();
+    std::string left = "  --" + name;
+    const auto& semantic = option->semantic();
+    if (semantic->max_tokens() > 0) {
+      left += " " + ValueName(name);
+      // Boost's "arg (=value)" carries the default; keep it, without the "arg".
+      const std::string format = option->format_parameter();
+      const std::size_t open = format.find("(=");
+      if (open != std::string::npos) left += " " + format.substr(open);
+    }
+    const std::string help = option->description();
+    if (left.size() + 2 <= kColumn) {
+      out << left << std::string(kColumn - left.size(), ' ') << Wrap(help, kColumn, kWidth) << "\n";
+    } else {
+      out << left << "\n" << std::string(kColumn, ' ') << Wrap(help, kColumn, kWidth) << "\n";
+    }
+  }
+}
+
+std::string DescribeDefaults(const Domain& domain) {
+  const DomainDefaults d = domain.defaults();
+  const Problem& p = domain.problem();
+  const ModelClass& m = domain.model();
+  std::ostringstream out;
+  out.precision(6);
+  out << "  w_train       = " << d.w_train << "\n"
+      << "  pw            = " << d.pw << "  (pw-points " << d.pw_points << ")\n"
+      << "  lambda        = " << d.lambda << "\n"
+      << "  learning-rate = " << d.learning_rate << "\n"
+      << "  iterations    = " << d.iterations << "\n"
+      << "  restarts      = " << d.restarts << "\n"
+      << "  tau           = " << p.tau << "\n"
+      << "  gamma         = " << p.gamma << "\n"
+      << "  states        = " << p.num_states << ", actions " << p.num_actions << ", reward bases K = "
+      << p.num_bases() << "\n"
+      << "  parameters    = " << m.num_params();
+  const auto names = m.param_names();
+  const Eigen::VectorXd lo = m.lower_bounds(), hi = m.upper_bounds(), th = m.default_theta();
+  const int shown = std::min<int>(m.num_params(), 6);
+  for (int j = 0; j < shown; ++j)
+    out << (j ? "; " : " (") << names[j] << " = " << th[j] << " in [" << lo[j] << ", " << hi[j] << "]";
+  if (shown > 0) out << (m.num_params() > shown ? "; ...)" : ")");
+  out << "\n";
+  return out.str();
+}
+
+void RefuseRenamedFlags(const std::string& command, const std::vector<std::string>& args) {
+  struct Renamed {
+    const char* command;  // nullptr: every command
+    const char* old_flag;
+    const char* message;
+  };
+  static const Renamed renamed[] = {
+      {"compare", "--lambdas", "renamed to --lambda, which takes a list (--lambda 0,1,10)"},
+  };
+  for (const auto& arg : args)
+    for (const auto& r : renamed) {
+      if (r.command && command != r.command) continue;
+      const std::string old = r.old_flag;
+      if (arg == old || arg.rfind(old + "=", 0) == 0) throw InputError(Cat(old, ": ", r.message));
+    }
+}
+
+}  // namespace rdfl::cli
