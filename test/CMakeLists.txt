@@ -5,6 +5,7 @@ include(doctest)
 add_executable(rdfl_tests
   test_main.cc
   test_util.cc
+  aggregate_test.cc
   backward_induction_test.cc
   cancer_test.cc
   cli_test.cc

@@ -45,6 +45,15 @@ std::map<GroupKey, std::vector<MethodStats>> Aggregate(const std::vector<nlohman
     m.lambda = lambda;
     m.J_train.values.push_back(r.at("J_train"));
     m.J_avg.values.push_back(r.at("J_avg"));
+    if (r.contains("regions")) {
+      const auto& regions = r.at("regions");
+      m.J_avg_regions.resize(regions.size());
+      m.region_pw.resize(regions.size());
+      for (std::size_t k = 0; k < regions.size(); ++k) {
+        m.J_avg_regions[k].values.push_back(regions[k].at("J_avg"));
+        m.region_pw[k] = regions[k].at("pw").get<std::string>();
+      }
+    }
     m.seed_index.push_back(r.value("seed_index", 0));
     std::vector<double> js;
     m.w.clear();
@@ -66,6 +75,9 @@ std::map<GroupKey, std::vector<MethodStats>> Aggregate(const std::vector<nlohman
         sorted.J_train.values[i] = m.J_train.values[order[i]];
         sorted.J_avg.values[i] = m.J_avg.values[order[i]];
         sorted.seed_index[i] = m.seed_index[order[i]];
+        for (std::size_t k = 0; k < m.J_avg_regions.size(); ++k)
+          if (order[i] < m.J_avg_regions[k].values.size())
+            sorted.J_avg_regions[k].values[i] = m.J_avg_regions[k].values[order[i]];
       }
       const auto& curves = per_w[key][id];
       sorted.J_at_w.assign(sorted.w.size(), 0.0);

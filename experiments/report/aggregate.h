@@ -28,6 +28,11 @@ struct MethodStats {
   std::string method;  // "df", "mle", "true", "rdf"
   double lambda = 0.0;
   Stat J_train, J_avg;
+  // J(avg) on each `--eval-pw` region of the rows ("regions"), in the rows' region order.
+  std::vector<Stat> J_avg_regions;
+  std::vector<std::string> region_pw;
+  // Every Stat above lists its values in the order of seed_index, sorted ascending, so the
+  // i-th value of two methods is the same seed (paired differences need it).
   std::vector<int> seed_index;
   std::vector<double> w;       // test preferences (scalar w)
   std::vector<double> J_at_w;  // mean over seeds at each w

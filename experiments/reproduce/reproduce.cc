@@ -160,14 +160,11 @@ TableOutput WriteSetting(const std::string& table, const std::string& title, con
   }
   md << " paper J(w_train) | paper J(avg) |" << (extra ? " paper J(avg) " + extra_pw + " |" : "") << "\n|---|---|---|"
      << (extra ? "---|" : "") << "---|---|" << (extra ? "---|" : "") << "\n";
-  // Extra-region J(avg) per method (mean, std over seeds).
+  // Extra-region J(avg) per method (mean, std over seeds), in seed order like the main
+  // region (Aggregate sorts both), so per-seed lists pair the same seeds.
   std::map<std::string, Stat> extra_stats;
-  for (const auto& r : rows) {
-    if (!extra) break;
-    const std::string m = r["method"];
-    const std::string label = m == "rdf" ? Cat("rdf λ=", r["lambda"].get<double>()) : m;
-    extra_stats[label].values.push_back(r["regions"][0]["J_avg"]);
-  }
+  for (const auto& m : methods)
+    if (extra && !m.J_avg_regions.empty()) extra_stats[m.label()] = m.J_avg_regions.front();
   nlohmann::json methods_json;
   for (const auto& m : methods) {
     if (m.method == "rdf" && &m != rdf) continue;

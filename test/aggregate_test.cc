@@ -1,0 +1,57 @@
+// experiments/report/aggregate.h: rows finished in any order (parallel cells, --jobs 2)
+// aggregate to per-seed lists in seed order, on the main P(w) and on every --eval-pw
+// region, so paired RDF − DF differences pair the same seeds.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <vector>
+
+#include "experiments/report/aggregate.h"
+
+namespace {
+
+nlohmann::json Row(const std::string& method, int seed, double lambda) {
+  // Values that encode the seed, so a list in the wrong order is visible.
+  const double base = (method == "df" ? 100.0 : 200.0) + seed;
+  return {{"method", method},
+          {"lambda", method == "rdf" ? nlohmann::json(lambda) : nlohmann::json(nullptr)},
+          {"w_train", 1.0},
+          {"pw", "uniform:0.5:1"},
+          {"seed_index", seed},
+          {"J_train", base},
+          {"J_avg", base + 0.5},
+          {"per_w", nlohmann::json::array({{{"w", 0.5}, {"J", base}}})},
+          {"regions", nlohmann::json::array({{{"pw", "uniform:0.75:1"}, {"J_avg", base + 0.25}},
+                                             {{"pw", "uniform:0:1"}, {"J_avg", base + 0.75}}})}};
+}
+
+}  // namespace
+
+TEST_CASE("aggregated per-seed lists are in seed order for every region, whatever the row order") {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<nlohmann::json> rows;
+    for (int seed = 0; seed < 10; ++seed) {
+      rows.push_back(Row("df", seed, 0));
+      rows.push_back(Row("rdf", seed, 1.0));
+    }
+    std::shuffle(rows.begin(), rows.end(), rng);
+    const auto groups = rdfl::Aggregate(rows);
+    REQUIRE(groups.size() == 1);
+    for (const auto& m : groups.begin()->second) {
+      INFO(m.label() << " trial " << trial);
+      REQUIRE(m.J_avg_regions.size() == 2);
+      CHECK(m.region_pw == std::vector<std::string>{"uniform:0.75:1", "uniform:0:1"});
+      const double base = m.method == "df" ? 100.0 : 200.0;
+      for (int seed = 0; seed < 10; ++seed) {
+        CHECK(m.seed_index[seed] == seed);
+        CHECK(m.J_train.values[seed] == base + seed);
+        CHECK(m.J_avg.values[seed] == base + seed + 0.5);
+        CHECK(m.J_avg_regions[0].values[seed] == base + seed + 0.25);
+        CHECK(m.J_avg_regions[1].values[seed] == base + seed + 0.75);
+      }
+    }
+  }
+}
