@@ -52,6 +52,13 @@ nlohmann::json ToJson(const GradientCheckReport& r) {
           {"failures", r.log}};
 }
 
+nlohmann::json DeployedByPolicyJson(const TrainSettings& s, const TrainResult& r) {
+  const PolicyKind headline = s.evaluation.policy;
+  const PolicyKind other = headline == PolicyKind::kGreedy ? PolicyKind::kSoft : PolicyKind::kGreedy;
+  return {{ToString(headline), {{"J_train", r.J_train}, {"J_avg", r.test.J_avg}}},
+          {ToString(other), {{"J_train", r.J_train_other_policy}, {"J_avg", r.test_other_policy.J_avg}}}};
+}
+
 void WriteFileAtomic(const std::string& path, const std::string& contents) {
   // A unique temporary in the same folder (rename is atomic only within a file system),
   // written and fsync'ed before the rename, so that readers — and a run killed at any

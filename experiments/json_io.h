@@ -16,6 +16,9 @@ nlohmann::json ToJson(const DeployedEvaluation& e);
 nlohmann::json ToJson(const GradientCheckReport& r);
 nlohmann::json PreferenceJson(const Preference& w);  // a number for K = 2, else a list
 
+// {"greedy": {"J_train", "J_avg"}, "soft": {...}}: the returns under both deployed policies.
+nlohmann::json DeployedByPolicyJson(const TrainSettings& settings, const TrainResult& result);
+
 void WriteFileAtomic(const std::string& path, const std::string& contents);
 
 }  // namespace rdfl

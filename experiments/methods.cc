@@ -207,6 +207,10 @@ TrainResult Train(const Domain& domain, const TrainSettings& settings) {
   }
   result.J_train = DeployedReturn(domain, result.theta, settings.w_train, settings.evaluation);
   result.test = EvaluateDeployed(domain, result.theta, quadrature, settings.evaluation);
+  EvaluationOptions other = settings.evaluation;
+  other.policy = other.policy == PolicyKind::kGreedy ? PolicyKind::kSoft : PolicyKind::kGreedy;
+  result.J_train_other_policy = DeployedReturn(domain, result.theta, settings.w_train, other);
+  result.test_other_policy = EvaluateDeployed(domain, result.theta, quadrature, other);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -49,8 +49,13 @@ struct ConstrainedSolution {
 struct TrainResult {
   std::optional<Eigen::VectorXd> theta;  // none for True
   double objective = 0.0;                // the training objective at theta (soft policy), NaN for MLE/True
-  double J_train = 0.0;                  // deployed return at w_train
+  double J_train = 0.0;                  // deployed return at w_train (settings.evaluation.policy)
   DeployedEvaluation test;               // deployed returns over P(w)'s quadrature, J_avg
+  // The same returns under the other deployed policy (soft when the headline is greedy,
+  // and vice versa): training optimises the soft policy's return, reports often use the
+  // greedy one, and a user must see both (docs/cli.md, "Conventions").
+  double J_train_other_policy = 0.0;
+  DeployedEvaluation test_other_policy;
   std::vector<double> restart_objectives;
   std::vector<double> history;  // objective per Adam iteration of the best restart
   GradientHealth health;        // of the final gradient evaluation

@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -268,4 +269,26 @@ TEST_CASE("rdfl domains --defaults lists every domain's resolved defaults") {
     CHECK(r.out.find("w_train       =", at) != std::string::npos);
   }
   CHECK(domains >= 5);
+}
+
+TEST_CASE("rows carry the deployed returns of both policies, the headline being --policy's") {
+  for (const std::string policy : {"greedy", "soft"}) {
+    const CommandResult r =
+        RunRdfl("train --domain toy --method df --json --policy " + policy + kFastTrain);
+    REQUIRE(r.status == 0);
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    INFO(policy);
+    const nlohmann::json& d = j.at("deployed");
+    CHECK(d.at(policy).at("J_train").get<double>() == j.at("J_train").get<double>());
+    CHECK(d.at(policy).at("J_avg").get<double>() == j.at("J_avg").get<double>());
+    const std::string other = policy == "greedy" ? "soft" : "greedy";
+    CHECK(std::isfinite(d.at(other).at("J_train").get<double>()));
+    CHECK(std::isfinite(d.at(other).at("J_avg").get<double>()));
+  }
+  // The other policy's number is the same as asking for that policy directly.
+  const auto greedy = nlohmann::json::parse(RunRdfl(std::string("train --domain toy --method df --json") + kFastTrain).out);
+  const auto soft =
+      nlohmann::json::parse(RunRdfl(std::string("train --domain toy --method df --json --policy soft") + kFastTrain).out);
+  CHECK(greedy.at("deployed").at("soft").at("J_avg").get<double>() == soft.at("J_avg").get<double>());
+  CHECK(soft.at("deployed").at("greedy").at("J_train").get<double>() == greedy.at("J_train").get<double>());
 }

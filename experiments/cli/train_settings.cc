@@ -63,6 +63,7 @@ nlohmann::json TrainResultJson(const Domain& domain, const std::string& domain_n
   j["J_train"] = r.J_train;
   j["J_avg"] = r.test.J_avg;
   j["per_w"] = ToJson(r.test)["per_w"];
+  j["deployed"] = DeployedByPolicyJson(s, r);
   j["restart_objectives"] = r.restart_objectives;
   j["history"] = r.history;
   j["health"] = ToJson(r.health);

@@ -103,6 +103,7 @@ nlohmann::json RunSweepCell(const SweepDefinition& definition, const SweepCell& 
   row["theta"] = r.theta ? ToJson(*r.theta) : nlohmann::json(nullptr);
   row["J_train"] = r.J_train;
   row["J_avg"] = r.test.J_avg;
+  row["deployed"] = DeployedByPolicyJson(c.settings, r);
   row["per_w"] = ToJson(r.test)["per_w"];
   nlohmann::json regions = nlohmann::json::array();
   for (const auto& pw : definition.eval_pws) {
