@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/parse.h"
+#include "core/quadrature_rules.h"
 
 namespace rdfl {
 
@@ -19,11 +20,19 @@ const char* PwGrammar() {
 QuadratureRule ParseQuadratureRule(const std::string& text) {
   if (text == "mean") return QuadratureRule::kMean;
   if (text == "trapezoid") return QuadratureRule::kTrapezoid;
-  throw InputError(Cat("--pw-rule: unknown rule '", text, "' (accepted: mean, trapezoid)"));
+  if (text == "gauss") return QuadratureRule::kGauss;
+  if (text == "clenshaw-curtis") return QuadratureRule::kClenshawCurtis;
+  throw InputError(Cat("--pw-rule: unknown rule '", text, "' (accepted: mean, trapezoid, gauss, clenshaw-curtis)"));
 }
 
 std::string ToString(QuadratureRule rule) {
-  return rule == QuadratureRule::kMean ? "mean" : "trapezoid";
+  switch (rule) {
+    case QuadratureRule::kMean: return "mean";
+    case QuadratureRule::kTrapezoid: return "trapezoid";
+    case QuadratureRule::kGauss: return "gauss";
+    case QuadratureRule::kClenshawCurtis: return "clenshaw-curtis";
+  }
+  return "?";
 }
 
 namespace {
@@ -57,9 +66,37 @@ void CheckInterval(const std::string& spec, double lo, double hi) {
   if (!(lo < hi)) Bad(spec, "empty interval (need LO < HI)");
 }
 
-// Evenly spaced points on [lo, hi] with the rule's weights times density(w), the
-// interval's total mass being (hi − lo) for the uniform density.
-WeightedPoints IntervalTerm(double lo, double hi, const PwOptions& options, const std::function<double(double)>& density) {
+// A rule on [−1, 1] mapped to [lo, hi]: c_i = (hi − lo)/2 · v_i · density(w_i). The end
+// points map to lo and hi exactly (PreferenceFromScalar(1 + 2e-16) would be negative).
+WeightedPoints MappedRule(double lo, double hi, const RuleOnInterval& rule, const std::function<double(double)>& density) {
+  WeightedPoints out;
+  const double half = 0.5 * (hi - lo);
+  for (std::size_t i = 0; i < rule.x.size(); ++i) {
+    const double x = rule.x[i];
+    const double w = x <= -1.0 ? lo : x >= 1.0 ? hi : std::clamp(lo + half * (x + 1.0), lo, hi);
+    out.w.push_back(PreferenceFromScalar(w));
+    out.c.push_back(half * rule.w[i] * density(w));
+  }
+  return out;
+}
+
+// The rule's points on [lo, hi] with its weights times density(w), the interval's total
+// mass being (hi − lo) for the uniform density. `jacobi` (beta only): the density is
+// ((w−lo)/(hi−lo))^(A−1) ((hi−w)/(hi−lo))^(B−1), which Gauss–Jacobi weights carry exactly.
+struct JacobiDensity {
+  double a = 1.0, b = 1.0;
+};
+WeightedPoints IntervalTerm(double lo, double hi, const PwOptions& options, const std::function<double(double)>& density,
+                            const JacobiDensity* jacobi = nullptr) {
+  if (options.rule == QuadratureRule::kGauss) {
+    if (!jacobi) return MappedRule(lo, hi, GaussLegendre(options.points), density);
+    // ∫ u^(A−1) (1−u)^(B−1) dw with x = 2u − 1: (1 − x) = 2(1 − u), (1 + x) = 2u, so
+    // α = B − 1, β = A − 1 and the Jacobi weights carry a factor 2^(α+β) too many.
+    const double alpha = jacobi->b - 1.0, beta = jacobi->a - 1.0;
+    const double scale = std::pow(2.0, -(alpha + beta));
+    return MappedRule(lo, hi, GaussJacobi(options.points, alpha, beta), [scale](double) { return scale; });
+  }
+  if (options.rule == QuadratureRule::kClenshawCurtis) return MappedRule(lo, hi, ClenshawCurtis(options.points), density);
   WeightedPoints out;
   const int k = options.points;
   const double length = hi - lo;
@@ -156,10 +193,14 @@ WeightedPoints Term(const std::string& spec, const std::string& term, const PwOp
     if (!(a >= 1.0 && b >= 1.0)) Bad(spec, "beta needs A, B >= 1 (the density must be finite at the end points)");
     const double lo = f.size() == 5 ? Num(f[3], spec, "beta LO") : 0.0, hi = f.size() == 5 ? Num(f[4], spec, "beta HI") : 1.0;
     CheckInterval(spec, lo, hi);
-    return IntervalTerm(lo, hi, options, [=](double w) {
-      const double u = (w - lo) / (hi - lo);
-      return std::pow(u, a - 1.0) * std::pow(1.0 - u, b - 1.0);
-    });
+    const JacobiDensity jacobi{a, b};
+    return IntervalTerm(
+        lo, hi, options,
+        [=](double w) {
+          const double u = (w - lo) / (hi - lo);
+          return std::pow(u, a - 1.0) * std::pow(1.0 - u, b - 1.0);
+        },
+        &jacobi);
   }
   if (family == "normal") {
     if (f.size() != 5) Bad(spec, "normal takes normal:MU:SIGMA:LO:HI");

@@ -13,9 +13,12 @@
 //   any K (preferences on the simplex, --bases K):
 //           | "simplex:" N                     the uniform lattice {k/N : Σ k = N}
 //           | "dirichlet:" A1 "/" … "/" AK ":" N   the lattice weighted by a Dirichlet density
-// Interval families take --pw-points evenly spaced points and --pw-rule weights:
-//   mean       paper Eq 10: each point 1/|W| of the interval
-//   trapezoid  the end points weighted half (the integral's trapezoid rule)
+// Interval families take --pw-points points per interval, placed and weighted by --pw-rule:
+//   mean       paper Eq 10: evenly spaced, each point 1/|W| of the interval
+//   trapezoid  evenly spaced, the end points weighted half (the integral's trapezoid rule)
+//   gauss      Gauss–Legendre nodes times the density; for beta: Gauss–Jacobi, whose
+//              weights integrate the Beta density exactly (polynomials of degree ≤ 2n − 1)
+//   clenshaw-curtis  nodes cos(kπ/(n−1)) (end points included; nested for n = 2^j + 1)
 // "exclude" removes the training preference (or the listed points) from W.
 #include <string>
 #include <vector>
@@ -24,8 +27,9 @@
 
 namespace rdfl {
 
-enum class QuadratureRule { kMean, kTrapezoid };
-QuadratureRule ParseQuadratureRule(const std::string& text);  // "mean" | "trapezoid"
+enum class QuadratureRule { kMean, kTrapezoid, kGauss, kClenshawCurtis };
+// "mean" | "trapezoid" | "gauss" | "clenshaw-curtis"
+QuadratureRule ParseQuadratureRule(const std::string& text);
 std::string ToString(QuadratureRule rule);
 
 struct Quadrature {

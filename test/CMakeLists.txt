@@ -21,6 +21,7 @@ add_executable(rdfl_tests
   policy_evaluation_test.cc
   ilu0_test.cc
   pw_spec_test.cc
+  quadrature_rules_test.cc
   scalar_agreement_test.cc
   seeding_test.cc
   sweep_test.cc

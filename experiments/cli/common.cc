@@ -67,7 +67,7 @@ ObjectiveOptions SolverFlags::Objective(const std::string& grad_mode) const {
 void PwFlags::Add(po::options_description& desc, const char* pw_help) {
   desc.add_options()("pw", po::value(&pw)->composing(), pw_help)(
       "pw-points", po::value(&points), "quadrature points per interval of P(w) (default: the domain's)")(
-      "pw-rule", po::value(&rule)->default_value(rule), "quadrature rule: trapezoid | mean (paper Eq 10: 1/|W|)");
+      "pw-rule", po::value(&rule)->default_value(rule), "quadrature rule: trapezoid | mean (paper Eq 10: 1/|W|) | gauss (Gauss-Legendre; Gauss-Jacobi for beta:) | clenshaw-curtis");
 }
 
 PwOptions PwFlags::Resolve(const DomainDefaults& defaults, int bases, const Preference* w_train,

@@ -59,5 +59,6 @@ int RunBench(const std::vector<std::string>& args);
 int RunExport(const std::vector<std::string>& args);
 int RunSelectLambda(const std::vector<std::string>& args);
 int RunReproduce(const std::vector<std::string>& args);
+int RunQuadrature(const std::vector<std::string>& args);
 
 }  // namespace rdfl::cli

@@ -29,6 +29,7 @@ constexpr const char* kUsage =
     "  bench       time one DF and one RDF gradient by phase, with peak memory (docs/performance.md)\n"
     "  plot        render a sweep's figures (J vs w, J(avg) vs lambda, delta vs lambda)\n"
     "  select-lambda  the smallest lambda within a training-return loss delta of DF\n"
+    "  quadrature  the P(w) rules' error against a fine reference vs their cost, at one θ\n"
     "  reproduce   the paper's tables and figures into docs/ (table1|table2|table3|figures|all)\n";
 
 }  // namespace
@@ -40,7 +41,7 @@ int main(int argc, char** argv) {
       {"domains", cli::RunDomains},     {"train", cli::RunTrain},     {"evaluate", cli::RunEvaluate},
       {"gradcheck", cli::RunGradcheck}, {"compare", cli::RunCompare},   {"sweep", cli::RunSweep},
       {"bench", cli::RunBench},         {"export", cli::RunExport},         {"plot", cli::RunPlot},           {"select-lambda", cli::RunSelectLambda},
-      {"reproduce", cli::RunReproduce},
+      {"reproduce", cli::RunReproduce}, {"quadrature", cli::RunQuadrature},
   };
   // `--plugin PATH` may appear anywhere in argv; take it out before dispatching.
   std::vector<std::string> rest(argv + 1, argv + argc), plugins;
