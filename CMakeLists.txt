@@ -15,6 +15,7 @@ option(RDFL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(RDFL_BUILD_TESTS "Build the unit tests" ON)
 option(RDFL_BUILD_BENCHMARKS "Build the Google Benchmark kernels (if found)" ON)
 option(RDFL_WITH_MPI "Spread rdfl sweep over MPI ranks under mpirun/srun (if MPI is found)" ON)
+option(RDFL_PYTHON "Build the Python module `import rdfl` (if pybind11 and Python 3 with NumPy are found)" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -58,4 +59,12 @@ include(cmake/rdflSharedLibrary.cmake)  # librdfl.so = rdfl::rdfl, install rules
 if(RDFL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)
+endif()
+
+# The Python bindings (docs/python.md) sit on top of librdfl.so; nothing else refers to them.
+if(RDFL_PYTHON)
+  include(cmake/FindRdflPython.cmake)
+  if(RDFL_PYTHON_FOUND)
+    add_subdirectory(python)
+  endif()
 endif()

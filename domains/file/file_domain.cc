@@ -109,50 +109,84 @@ void KernelMixtureModel::TransitionsT(const T* theta, T* values) const {
 
 RDFL_DEFINE_MODEL_CLASS_SCALARS(KernelMixtureModel)
 
-FileDomain::FileDomain(const std::string& dir) {
+namespace {
+
+FileDomainInput ReadFiles(const std::string& dir) {
   const Files files{dir};
-  const std::string json_path = files.Path("problem.json");
+  FileDomainInput in;
+  in.problem_name = files.Path("problem.json");
   try {
     const nlohmann::json j = nlohmann::json::parse(*files.Open("problem.json"));
-    problem_.num_states = j.at("n").get<int>();
-    problem_.num_actions = j.at("m").get<int>();
-    problem_.gamma = j.at("gamma").get<double>();
-    problem_.tau = j.at("tau").get<double>();
+    in.n = j.at("n").get<int>();
+    in.m = j.at("m").get<int>();
+    in.gamma = j.at("gamma").get<double>();
+    in.tau = j.at("tau").get<double>();
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(Cat(json_path, ": ", e.what(), " (expected {\"n\": int, \"m\": int, \"gamma\": number, \"tau\": number})"));
+    throw InputError(Cat(in.problem_name, ": ", e.what(),
+                         " (expected {\"n\": int, \"m\": int, \"gamma\": number, \"tau\": number})"));
   }
+  // problem.json is checked before any matrix is read, so its errors come first.
+  if (in.n < 1 || in.m < 1) throw InputError(Cat(in.problem_name, ": n and m must be >= 1"));
+  const auto read = [&](const std::string& name) { return NamedMatrix{files.Path(name), files.Read(name)}; };
+  in.rewards = read("rewards.mtx");
+  in.rewards_label = "rewards.mtx";
+  in.d0 = read("d0.mtx");
+  in.P_true = read("P_true.mtx");
+  for (int k = 0; files.Exists(Cat("K_", k, ".mtx")); ++k) in.kernels.push_back(read(Cat("K_", k, ".mtx")));
+  if (in.kernels.empty()) throw InputError(Cat(files.Path(""), ": no model kernels (expected K_0.mtx, K_1.mtx, ...)"));
+  return in;
+}
+
+void CheckSize(const NamedMatrix& f, int rows, int cols, const char* what) {
+  if (f.matrix.rows != rows || f.matrix.cols != cols)
+    throw InputError(Cat(f.name, ": ", what, " must be ", rows, " x ", cols, " (got ", f.matrix.rows, " x ",
+                         f.matrix.cols, ")"));
+}
+
+}  // namespace
+
+FileDomain::FileDomain(const std::string& dir) : FileDomain(ReadFiles(dir)) {}
+
+FileDomain::FileDomain(const FileDomainInput& in) {
+  const std::string& json_path = in.problem_name;
+  problem_.num_states = in.n;
+  problem_.num_actions = in.m;
+  problem_.gamma = in.gamma;
+  problem_.tau = in.tau;
   const int n = problem_.num_states, m = problem_.num_actions;
   if (n < 1 || m < 1) throw InputError(Cat(json_path, ": n and m must be >= 1"));
   if (!(problem_.gamma > 0.0 && problem_.gamma <= 1.0)) throw InputError(Cat(json_path, ": gamma must be in (0, 1]"));
   if (!(problem_.tau > 0.0)) throw InputError(Cat(json_path, ": tau must be > 0"));
 
-  const MatrixMarket rewards = files.Read("rewards.mtx");
+  const MatrixMarket& rewards = in.rewards.matrix;
   if (rewards.rows != n * m)
-    throw InputError(Cat(files.Path("rewards.mtx"), ": reward bases must have n*m = ", n * m, " rows (got ", rewards.rows, ")"));
+    throw InputError(Cat(in.rewards.name, ": reward bases must have n*m = ", n * m, " rows (got ", rewards.rows, ")"));
   problem_.rewards = rewards.ToDense();
-  for (int k = 0; k < rewards.cols; ++k) problem_.basis_names.push_back(Cat("column ", k, " of rewards.mtx"));
-  const MatrixMarket d0 = files.Read("d0.mtx");
+  for (int k = 0; k < rewards.cols; ++k) problem_.basis_names.push_back(Cat("column ", k, " of ", in.rewards_label));
+  const MatrixMarket& d0 = in.d0.matrix;
   if (!((d0.rows == n && d0.cols == 1) || (d0.rows == 1 && d0.cols == n)))
-    throw InputError(Cat(files.Path("d0.mtx"), ": the start distribution must be ", n, " x 1 (got ", d0.rows, " x ", d0.cols, ")"));
+    throw InputError(Cat(in.d0.name, ": the start distribution must be ", n, " x 1 (got ", d0.rows, " x ", d0.cols, ")"));
   const Eigen::MatrixXd start = d0.ToDense();
   problem_.start = d0.rows == n ? Eigen::VectorXd(start.col(0)) : Eigen::VectorXd(start.row(0).transpose());
 
-  const std::string p_path = files.Path("P_true.mtx");
-  true_ = OnUnionPattern({files.ReadSized("P_true.mtx", n * m, n, "the true transitions")}, n * m, n).front();
+  CheckSize(in.P_true, n * m, n, "the true transitions");
+  true_ = OnUnionPattern({in.P_true.matrix}, n * m, n).front();
   try {
-    ValidateTransitions(true_, m, p_path);
+    ValidateTransitions(true_, m, in.P_true.name);
   } catch (const NumericalError& e) {
     throw InputError(e.what());  // a bad file is the user's to fix
   }
 
+  if (in.kernels.empty()) throw InputError("file domain: no model kernels");
   std::vector<MatrixMarket> kernel_files;
-  for (int k = 0; files.Exists(Cat("K_", k, ".mtx")); ++k)
-    kernel_files.push_back(files.ReadSized(Cat("K_", k, ".mtx"), n * m, n, "a model kernel"));
-  if (kernel_files.empty()) throw InputError(Cat(files.Path(""), ": no model kernels (expected K_0.mtx, K_1.mtx, ...)"));
+  for (const auto& k : in.kernels) {
+    CheckSize(k, n * m, n, "a model kernel");
+    kernel_files.push_back(k.matrix);
+  }
   auto kernels = OnUnionPattern(kernel_files, n * m, n);
   for (std::size_t k = 0; k < kernels.size(); ++k) {
     try {
-      ValidateTransitions(kernels[k], m, files.Path(Cat("K_", k, ".mtx")));
+      ValidateTransitions(kernels[k], m, in.kernels[k].name);
     } catch (const NumericalError& e) {
       throw InputError(e.what());
     }

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "core/domain.h"
+#include "domains/file/matrix_market.h"
 
 namespace rdfl {
 
@@ -34,9 +35,27 @@ class KernelMixtureModel final : public ModelClass {
   std::shared_ptr<const SparsityPattern> pattern_;
 };
 
+// The file domain's contents once read, from files (FileDomain(dir)) or from memory (the
+// Python module's rdfl.TabularDomain builds one from NumPy/SciPy arrays). Every check of
+// the files (sizes, probabilities, rows <= 1, d0) happens in the constructor below, on
+// this, so both sources are validated alike; `name` of each matrix is used in messages.
+struct NamedMatrix {
+  std::string name;
+  MatrixMarket matrix;
+};
+struct FileDomainInput {
+  std::string problem_name;  // names n, m, gamma, tau in messages
+  int n = 0, m = 0;
+  double gamma = 1.0, tau = 1.0;
+  NamedMatrix P_true, rewards, d0;
+  std::vector<NamedMatrix> kernels;
+  std::string rewards_label;  // reward basis k is named "column k of <rewards_label>"
+};
+
 class FileDomain final : public Domain {
  public:
   explicit FileDomain(const std::string& dir);  // "" = the built-in example
+  explicit FileDomain(const FileDomainInput& input);
   const Problem& problem() const override { return problem_; }
   const ModelClass& model() const override { return *model_; }
   const TransitionsD& true_transitions() const override { return true_; }

@@ -1,0 +1,56 @@
+# `import rdfl`: the extension rdfl._rdfl (src/, pybind11) linked to librdfl.so, so that
+# plugins loaded from Python share the engine's domain registry, and the pure-Python
+# package rdfl/ around it. The build tree holds an importable package in
+# build/python/rdfl/ (PYTHONPATH=build/python); `cmake --install` puts the same folder
+# into RDFL_PYTHON_INSTALL_DIR (docs/python.md).
+set(RDFL_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/rdfl)
+
+pybind11_add_module(_rdfl MODULE
+  src/module.cc src/arrays.cc src/errors.cc src/flags.cc src/json_to_python.cc src/py_domain.cc
+  src/py_methods.cc src/py_objective.cc
+  src/tabular_domain.cc)
+target_link_libraries(_rdfl PRIVATE rdfl_shared nlohmann_json::nlohmann_json Eigen3::Eigen)
+set_target_properties(_rdfl PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${RDFL_PYTHON_PACKAGE_DIR})
+
+# The pure-Python part is copied next to the extension at build time (not configure
+# time), so an edit to rdfl/*.py is picked up by the next build.
+file(GLOB RDFL_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rdfl/*.py)
+set(RDFL_PYTHON_COPIES)
+foreach(source IN LISTS RDFL_PYTHON_SOURCES)
+  get_filename_component(name ${source} NAME)
+  add_custom_command(OUTPUT ${RDFL_PYTHON_PACKAGE_DIR}/${name}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${source} ${RDFL_PYTHON_PACKAGE_DIR}/${name}
+    DEPENDS ${source} VERBATIM)
+  list(APPEND RDFL_PYTHON_COPIES ${RDFL_PYTHON_PACKAGE_DIR}/${name})
+endforeach()
+add_custom_target(rdfl_python_package ALL DEPENDS ${RDFL_PYTHON_COPIES})
+add_dependencies(_rdfl rdfl_python_package)
+
+# Installed into the interpreter's package folder under the install prefix (Debian:
+# PREFIX/lib/python3.X/dist-packages, on sys.path for PREFIX = /usr/local); an absolute
+# path (a virtualenv's site-packages) works too. The extension finds librdfl.so by a
+# relative RPATH, so `cmake --install --prefix P` keeps working.
+if(Python3_SITEARCH MATCHES "dist-packages")
+  set(_rdfl_site dist-packages)
+else()
+  set(_rdfl_site site-packages)
+endif()
+set(RDFL_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/${_rdfl_site}"
+    CACHE PATH "where `cmake --install` puts the rdfl Python package (relative to the prefix, or absolute)")
+if(IS_ABSOLUTE "${RDFL_PYTHON_INSTALL_DIR}")
+  file(RELATIVE_PATH _rdfl_rpath ${RDFL_PYTHON_INSTALL_DIR}/rdfl ${CMAKE_INSTALL_FULL_LIBDIR})
+else()
+  file(RELATIVE_PATH _rdfl_rpath /prefix/${RDFL_PYTHON_INSTALL_DIR}/rdfl /prefix/${CMAKE_INSTALL_LIBDIR})
+endif()
+set_target_properties(_rdfl PROPERTIES INSTALL_RPATH "$ORIGIN/${_rdfl_rpath}")
+install(TARGETS _rdfl LIBRARY DESTINATION ${RDFL_PYTHON_INSTALL_DIR}/rdfl)
+install(FILES ${RDFL_PYTHON_SOURCES} DESTINATION ${RDFL_PYTHON_INSTALL_DIR}/rdfl)
+
+if(RDFL_BUILD_TESTS)
+  # The Python tests, with the interpreter the module was built for and the build tree's
+  # package first on the path; they call build/rdfl to compare with the CLI.
+  add_test(NAME python_tests
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(python_tests PROPERTIES TIMEOUT 300 LABELS python
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;RDFL_BINARY=$<TARGET_FILE:rdfl>;RDFL_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+endif()

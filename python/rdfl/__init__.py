@@ -1,0 +1,174 @@
+"""rdfl from Python: robust decision-focused model-based RL on rdfl's C++ engine.
+
+The functions here resolve their keywords exactly like the ``rdfl`` command of the same
+name (same defaults, same validation, same one-line messages, which name the CLI flag:
+``--w-train`` for ``w_train``, ``--lambda`` for ``lam``) and return that command's JSON
+document as Python objects. Bad input raises ValueError, a numerical failure raises
+rdfl.NumericalError. Solves run without the GIL. See docs/python.md.
+
+rdfl maximises the return J(theta). To minimise, use ``obj.neg_value_and_grad``.
+"""
+import numbers as _numbers
+import os as _os
+
+from . import _rdfl
+from ._rdfl import Domain, NumericalError
+
+__all__ = [
+    "Domain", "TabularDomain", "Objective", "NumericalError", "domains", "load_plugin", "train", "evaluate",
+    "gradcheck", "read_sweep",
+]
+
+
+def _preference(value, name):
+    """A preference as the CLI writes it: 0.75 (K = 2) or "0.2/0.3/0.5" (any K)."""
+    if value is None or isinstance(value, (str, _numbers.Real)):
+        return value
+    try:
+        parts = list(value)
+    except TypeError:
+        raise ValueError(f"{name}: expected a number, a list of K weights or text like '0.2/0.8'") from None
+    return "/".join(_rdfl._flag_text(p, name) for p in parts)
+
+
+def domains():
+    """The registered domains: a list of {name, description, plugin} (plugin: its file, or "")."""
+    return _rdfl.domains()
+
+
+def load_plugin(path):
+    """Loads a domain plugin (a .so built against librdfl, docs/writing-a-domain.md)."""
+    _rdfl.load_plugin(_os.fspath(path))
+
+
+def TabularDomain(P_true, kernels, rewards, d0, gamma, tau):
+    """An MDP from arrays: the file domain's model class without files.
+
+    P_true: the true transitions, (n*m) x n (row s*m + a), a float64 ndarray or SciPy
+    sparse matrix; kernels: a list of such matrices, the model P_theta =
+    sum_j softmax(theta)_j K_j (theta in [-10, 10]^J, default 0); rewards: (n*m) x K reward
+    bases; d0: the start distribution (n,); gamma in (0, 1]; tau > 0. Validated like a
+    plugin's domain: each problem is one ValueError naming the argument and the row.
+    """
+    return _rdfl.tabular_domain(P_true, kernels, rewards, d0, gamma, tau)
+
+
+class Objective:
+    """The DF or RDF objective J(theta) with its implicit gradient.
+
+    ``obj(theta) -> float`` and ``obj.value_and_grad(theta) -> (float, ndarray)`` evaluate
+    the objective rdfl maximises; ``obj.neg_value_and_grad`` gives (-J, -grad J) for
+    minimisers such as ``scipy.optimize.minimize(obj.neg_value_and_grad, x0, jac=True,
+    bounds=obj.bounds)``. Each evaluation warm-starts from the previous one.
+    """
+
+    def __init__(self, domain, method="rdf", *, w_train=None, pw=None, pw_points=None, pw_rule=None, lam=None,
+                 tau=None, threads=None, planner=None, lu=None, tolerance=None, preconditioner=None, grad_mode=None):
+        self._impl = _rdfl.Objective(domain, method, dict(
+            w_train=_preference(w_train, "w_train"), pw=pw, pw_points=pw_points, pw_rule=pw_rule, lam=lam, tau=tau,
+            threads=threads, planner=planner, lu=lu, tolerance=tolerance, preconditioner=preconditioner,
+            grad_mode=grad_mode))
+        self.domain = domain
+        self.method = method
+
+    def __call__(self, theta):
+        return self._impl(theta)
+
+    def value_and_grad(self, theta):
+        return self._impl.value_and_grad(theta)
+
+    def neg_value_and_grad(self, theta):
+        value, grad = self._impl.value_and_grad(theta)
+        return -value, -grad
+
+    @property
+    def bounds(self):
+        """The model's box as a list of (lower, upper), the form scipy.optimize takes."""
+        return list(zip(self.domain.lower_bounds.tolist(), self.domain.upper_bounds.tolist()))
+
+    @property
+    def tau(self):
+        return self._impl.tau
+
+    @property
+    def terms(self):
+        """The weighted preferences of the objective: list of {w, weight, role}."""
+        return self._impl.terms
+
+    @property
+    def health(self):
+        """The health record of the last evaluation (as in train's JSON)."""
+        return self._impl.health
+
+    @property
+    def term_values(self):
+        """J of each term at the last evaluation."""
+        return self._impl.term_values
+
+    @property
+    def evaluations(self):
+        return self._impl.evaluations
+
+
+def train(domain, method="rdf", *, w_train=None, pw=None, pw_points=None, pw_rule=None, lam=None, delta=None,
+          dual_steps=None, seed=None, restarts=None, iterations=None, learning_rate=None, grad_mode=None, policy=None,
+          tau=None, threads=None, planner=None, lu=None, tolerance=None, preconditioner=None):
+    """Trains theta with mle | df | rdf | true; returns `rdfl train --json`'s document as a dict.
+
+    seed defaults to the domain's instance seed, as `--seed` sets both on the CLI.
+    """
+    return _rdfl.train(domain, method, dict(
+        w_train=_preference(w_train, "w_train"), pw=pw, pw_points=pw_points, pw_rule=pw_rule, lam=lam, delta=delta,
+        dual_steps=dual_steps, seed=seed, restarts=restarts, iterations=iterations, learning_rate=learning_rate,
+        grad_mode=grad_mode, policy=policy, tau=tau, threads=threads, planner=planner, lu=lu, tolerance=tolerance,
+        preconditioner=preconditioner))
+
+
+def evaluate(domain, theta=None, *, w=None, pw=None, pw_points=None, pw_rule=None, policy=None, tau=None,
+             planner=None, lu=None, tolerance=None):
+    """Deployed returns of the policy planned with theta (None: the true dynamics, --true-model)
+    at the preferences w (a list) or over the quadrature of pw; `rdfl evaluate --json`'s dict."""
+    if w is not None:
+        if isinstance(w, (str, _numbers.Real)):
+            w = [w]
+        w = [_preference(x, "w") for x in w]
+    return _rdfl.evaluate(domain, theta, dict(w=w, pw=pw, pw_points=pw_points, pw_rule=pw_rule, policy=policy,
+                                              tau=tau, planner=planner, lu=lu, tolerance=tolerance))
+
+
+def gradcheck(domain, theta=None, *, objective="df", w=None, lam=None, pw=None, pw_points=None, pw_rule=None,
+              tau=None, threads=None, planner=None, lu=None, tolerance=None, preconditioner=None):
+    """The implicit gradient at theta (default: the model's default) checked every way;
+    `rdfl gradcheck --json`'s dict (its "ok" is the CLI's exit status 0)."""
+    return _rdfl.gradcheck(domain, theta, objective, dict(
+        w=_preference(w, "w"), lam=lam, pw=pw, pw_points=pw_points, pw_rule=pw_rule, tau=tau, threads=threads,
+        planner=planner, lu=lu, tolerance=tolerance, preconditioner=preconditioner))
+
+
+def read_sweep(folder, *, as_frame=None):
+    """The finished cells of an `rdfl sweep` folder (its results.jsonl; a torn last line is
+    not a finished cell and is skipped), as columns.
+
+    Returns a pandas DataFrame when pandas is importable (as_frame=None) or as_frame=True,
+    else a dict of column name -> NumPy array: float64 for numeric columns (NaN where a row
+    lacks the field), object arrays for text, lists and objects (per_w, theta, health, ...).
+    """
+    from ._columns import rows_to_columns
+    rows = _rdfl.sweep_rows(_os.fspath(folder))
+    columns = rows_to_columns(rows)
+    if as_frame is False:
+        return columns
+    try:
+        import pandas
+    except ImportError:
+        if as_frame:
+            raise
+        return columns
+    return pandas.DataFrame(columns)
+
+
+for _path in _rdfl.plugin_paths_from_environment():
+    try:
+        _rdfl.load_plugin(_path)
+    except ValueError as _e:
+        raise ValueError(f"RDFL_PLUGIN_PATH: {_e}") from None

@@ -1,0 +1,13 @@
+#pragma once
+// nlohmann::json -> Python objects (dict, list, str, int, float, bool, None), so that the
+// binding's results are the CLI's JSON documents themselves, built by the same code
+// (experiments/json_io.h, experiments/cli/train_settings.h), not a second serialiser.
+#include <pybind11/pybind11.h>
+
+#include <nlohmann/json.hpp>
+
+namespace rdfl::python {
+
+pybind11::object ToPython(const nlohmann::json& j);
+
+}  // namespace rdfl::python

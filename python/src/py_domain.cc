@@ -1,0 +1,99 @@
+#include "py_domain.h"
+
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "core/domain_config.h"
+#include "core/error.h"
+#include "core/parse.h"
+#include "core/registry.h"
+#include "arrays.h"
+#include "flags.h"
+
+namespace py = pybind11;
+
+namespace rdfl::python {
+
+namespace {
+
+// P as (data, indices, indptr, shape): scipy.sparse.csr_matrix((data, indices, indptr), shape).
+py::tuple CsrParts(const TransitionsD& P) {
+  const SparsityPattern& pat = *P.pattern;
+  return py::make_tuple(py::array_t<double>(static_cast<py::ssize_t>(P.values.size()), P.values.data()),
+                        py::array_t<int>(static_cast<py::ssize_t>(pat.col.size()), pat.col.data()),
+                        py::array_t<int>(static_cast<py::ssize_t>(pat.row_ptr.size()), pat.row_ptr.data()),
+                        py::make_tuple(pat.rows, pat.cols));
+}
+
+py::dict Defaults(const DomainDefaults& d) {
+  py::dict out;
+  out["w_train"] = d.w_train;
+  out["pw"] = d.pw;
+  out["pw_points"] = d.pw_points;
+  out["lam"] = d.lambda;
+  out["learning_rate"] = d.learning_rate;
+  out["iterations"] = d.iterations;
+  out["restarts"] = d.restarts;
+  return out;
+}
+
+}  // namespace
+
+std::shared_ptr<PyDomain> MakeRegisteredDomain(const std::string& name, py::handle seed,
+                                               const py::kwargs& options) {
+  auto d = std::make_shared<PyDomain>();
+  DomainConfig config;
+  config.seed = ParseUint64(FlagText(seed, "seed"), "--seed");
+  for (const auto& [key, value] : options) {
+    const std::string k = py::str(key);
+    d->options.push_back(k + "=" + FlagText(value, k));
+    config.Set(d->options.back());
+  }
+  d->domain = DomainRegistry::Global().Create(name, config);
+  d->name = name;
+  d->seed = config.seed;
+  return d;
+}
+
+void BindDomain(py::module_& m) {
+  using D = PyDomain;
+  const auto problem = [](const D& d) -> const Problem& { return d.domain->problem(); };
+  py::class_<D, std::shared_ptr<D>>(m, "Domain")
+      .def(py::init(&MakeRegisteredDomain), py::arg("name"), py::arg("seed") = 0)
+      .def("__repr__", [](const D& d) {
+        return Cat("rdfl.Domain('", d.name, "', ", d.domain->problem().num_states, " states x ",
+                   d.domain->problem().num_actions, " actions, ", d.domain->model().num_params(), " parameters)");
+      })
+      .def_readonly("name", &D::name)
+      .def_readonly("options", &D::options)
+      .def_readonly("seed", &D::seed)
+      .def_property_readonly("num_states", [=](const D& d) { return problem(d).num_states; })
+      .def_property_readonly("num_actions", [=](const D& d) { return problem(d).num_actions; })
+      .def_property_readonly("num_rows", [=](const D& d) { return problem(d).num_rows(); })
+      .def_property_readonly("num_bases", [=](const D& d) { return problem(d).num_bases(); })
+      .def_property_readonly("gamma", [=](const D& d) { return problem(d).gamma; })
+      .def_property_readonly("tau", [=](const D& d) { return problem(d).tau; })
+      .def_property_readonly("basis_names", [=](const D& d) { return problem(d).basis_names; })
+      .def_property_readonly("rewards", [=](const D& d) { return Eigen::MatrixXd(problem(d).rewards); })
+      .def_property_readonly("d0", [=](const D& d) { return Eigen::VectorXd(problem(d).start); })
+      .def_property_readonly("num_true_states", [](const D& d) { return d.domain->true_problem().num_states; })
+      .def_property_readonly("num_params", [](const D& d) { return d.domain->model().num_params(); })
+      .def_property_readonly("param_names", [](const D& d) { return d.domain->model().param_names(); })
+      .def_property_readonly("default_theta", [](const D& d) { return d.domain->model().default_theta(); })
+      .def_property_readonly("lower_bounds", [](const D& d) { return d.domain->model().lower_bounds(); })
+      .def_property_readonly("upper_bounds", [](const D& d) { return d.domain->model().upper_bounds(); })
+      .def_property_readonly("defaults", [](const D& d) { return Defaults(d.domain->defaults()); })
+      .def("true_transitions_csr", [](const D& d) { return CsrParts(d.domain->true_transitions()); })
+      .def("transitions_csr", [](const D& d, py::handle theta) {
+        const ModelClass& model = d.domain->model();
+        const Eigen::VectorXd th = VectorArg(theta, "theta", model.num_params());
+        model.CheckTheta(th, "theta");
+        return CsrParts(model.Evaluate(th));
+      }, py::arg("theta"))
+      .def("fit_mle", [](const D& d, std::uint64_t seed) {
+        py::gil_scoped_release release;
+        return d.domain->FitMle(seed);
+      }, py::arg("seed"));
+}
+
+}  // namespace rdfl::python

@@ -1,0 +1,165 @@
+#include "py_methods.h"
+
+#include <pybind11/stl.h>
+
+#include "arrays.h"
+#include "core/error.h"
+#include "core/parse.h"
+#include "core/plugin_loader.h"
+#include "core/registry.h"
+#include "experiments/gradcheck.h"
+#include "experiments/json_io.h"
+#include "experiments/methods.h"
+#include "experiments/sweep/results_store.h"
+#include "flags.h"
+#include "json_to_python.h"
+#include "py_domain.h"
+
+namespace py = pybind11;
+
+namespace rdfl::python {
+
+namespace {
+
+// Solver flags start from the domain instance: its name, options and seed.
+cli::SolverFlags SolverOf(const PyDomain& d) {
+  cli::SolverFlags s;
+  s.domain = d.name;
+  s.domain_options = d.options;
+  s.seed = std::to_string(d.seed);
+  return s;
+}
+
+// `rdfl train --json`.
+py::object Train(const std::shared_ptr<PyDomain>& d, const std::string& method, const py::dict& kwargs) {
+  cli::TrainFlags f;
+  f.solver = SolverOf(*d);
+  FlagTable("rdfl.train")
+      .Solver(&f.solver)
+      .Pw(&f.pw)
+      .Text("w_train", &f.w_train)
+      .Text("lam", &f.lambda)
+      .Text("delta", &f.delta)
+      .Text("dual_steps", &f.dual_steps)
+      .Text("restarts", &f.restarts)
+      .Text("iterations", &f.iterations)
+      .Text("learning_rate", &f.learning_rate)
+      .Text("grad_mode", &f.grad_mode)
+      .Text("policy", &f.policy)
+      .Apply(ToFlagValues(kwargs));
+  const Method m = ParseMethod(method);
+  const TrainSettings settings = f.Resolve(*d->domain, m);
+  nlohmann::json j;
+  {
+    py::gil_scoped_release release;
+    const TrainResult result = rdfl::Train(*d->domain, settings);
+    j = cli::TrainResultJson(*d->domain, d->name, d->options, settings, result);
+  }
+  return ToPython(j);
+}
+
+// `rdfl evaluate --json`: theta None plans with the true dynamics (--true-model); w (a
+// list of preferences as text) or pw, exactly one.
+py::object Evaluate(const std::shared_ptr<PyDomain>& d, py::object theta, const py::dict& kwargs) {
+  cli::SolverFlags solver = SolverOf(*d);
+  cli::PwFlags pw;
+  std::vector<std::string> w;
+  std::string policy = "greedy";
+  FlagTable("rdfl.evaluate").Solver(&solver).Pw(&pw).List("w", &w).Text("policy", &policy).Apply(ToFlagValues(kwargs));
+  const Domain& domain = *d->domain;
+  if (w.empty() == pw.pw.empty()) throw InputError("rdfl.evaluate: give exactly one of w=[...] or pw=SPEC");
+  if (pw.pw.size() > 1) throw InputError("--pw: rdfl evaluate takes one P(w) spec");
+  std::optional<Eigen::VectorXd> th;
+  if (!theta.is_none()) {
+    th = VectorArg(theta, "theta", domain.model().num_params());
+    domain.model().CheckTheta(*th, "--theta");
+  }
+  Quadrature q;
+  const int K = domain.problem().num_bases();
+  if (!w.empty()) {
+    for (const auto& part : w) q.points.push_back(ParsePreference(part, K, "--w"));
+    q.weights.assign(q.points.size(), 1.0 / q.points.size());
+  } else {
+    q = MakeQuadrature(pw.Resolve(domain.defaults(), K, nullptr));
+  }
+  EvaluationOptions options;
+  options.policy = ParsePolicyKind(policy);
+  options.tau = solver.Tau();
+  options.planner = solver.Planner();
+  nlohmann::json j;
+  {
+    py::gil_scoped_release release;
+    j = ToJson(EvaluateDeployed(domain, th, q, options));
+  }
+  j["domain"] = d->name;
+  j["theta"] = th ? ToJson(*th) : nlohmann::json(nullptr);
+  j["policy"] = policy;
+  return ToPython(j);
+}
+
+// `rdfl gradcheck --json`.
+py::object Gradcheck(const std::shared_ptr<PyDomain>& d, py::object theta, const std::string& objective,
+                     const py::dict& kwargs) {
+  cli::SolverFlags solver = SolverOf(*d);
+  cli::PwFlags pw;
+  std::string w, lambda = "1";
+  FlagTable("rdfl.gradcheck").Solver(&solver).Pw(&pw).Text("w", &w).Text("lam", &lambda).Apply(ToFlagValues(kwargs));
+  if (objective != "df" && objective != "rdf")
+    throw InputError(Cat("--objective: unknown objective '", objective, "' (accepted: df, rdf)"));
+  const Domain& domain = *d->domain;
+  Eigen::VectorXd th = domain.model().default_theta();
+  if (!theta.is_none()) {
+    th = VectorArg(theta, "theta", domain.model().num_params());
+    domain.model().CheckTheta(th, "--theta");
+  }
+  const int K = domain.problem().num_bases();
+  const Preference wt = ParsePreference(w.empty() ? domain.defaults().w_train : w, K, "--w");
+  const auto terms = objective == "df" ? DfTerms(wt)
+                                       : RdfTerms(MakeQuadrature(pw.Resolve(domain.defaults(), K, &wt), &wt), wt,
+                                                  ParseDouble(lambda, "--lambda"));
+  const ObjectiveOptions options = solver.Objective("ift");
+  nlohmann::json j;
+  {
+    py::gil_scoped_release release;
+    j = ToJson(CheckGradient(domain, terms, th, options));
+  }
+  j["domain"] = d->name;
+  j["objective"] = objective;
+  return ToPython(j);
+}
+
+py::list Domains() {
+  py::list out;
+  for (const auto& info : DomainRegistry::Global().List()) {
+    py::dict row;
+    row["name"] = info.name;
+    row["description"] = info.description;
+    row["plugin"] = PluginOrigin(info.name);
+    out.append(row);
+  }
+  return out;
+}
+
+py::list SweepRows(const std::string& folder) {
+  std::vector<nlohmann::json> rows;
+  {
+    py::gil_scoped_release release;
+    rows = ResultsStore::ReadRows(folder);
+  }
+  py::list out;
+  for (const auto& row : rows) out.append(ToPython(row));
+  return out;
+}
+
+}  // namespace
+
+void BindMethods(py::module_& m) {
+  m.def("domains", &Domains);
+  m.def("load_plugin", [](const std::string& path) { LoadPlugin(path); }, py::arg("path"));
+  m.def("train", &Train, py::arg("domain"), py::arg("method"), py::arg("flags"));
+  m.def("evaluate", &Evaluate, py::arg("domain"), py::arg("theta"), py::arg("flags"));
+  m.def("gradcheck", &Gradcheck, py::arg("domain"), py::arg("theta"), py::arg("objective"), py::arg("flags"));
+  m.def("sweep_rows", &SweepRows, py::arg("folder"));
+}
+
+}  // namespace rdfl::python
