@@ -12,7 +12,8 @@ packages=(build-essential cmake ninja-build ccache pkg-config
   libeigen3-dev libceres-dev libsuitesparse-dev libboost-program-options-dev
   doctest-dev nlohmann-json3-dev gnuplot-nox libbenchmark-dev
   openmpi-bin libopenmpi-dev  # MPI sweeps (docs/distributed.md)
-  clang libclang-rt-dev)      # clang: the libFuzzer harnesses (test/fuzz)
+  clang libclang-rt-dev       # clang: the libFuzzer harnesses (test/fuzz)
+  pybind11-dev python3-dev python3-numpy python3-scipy python3-pytest)  # `import rdfl` (docs/python.md)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -13,7 +13,7 @@ namespace {
 std::string DtypeName(const py::array& a) { return py::str(a.dtype()).cast<std::string>(); }
 
 void CheckFloat64(const py::array& a, const std::string& name) {
-  if (!a.dtype().is(py::dtype::of<double>()))
+  if (!py::array_t<double>::check_(a))  // float64 in native byte order (PyArray_EquivTypes)
     throw InputError(Cat(name, ": expected float64 values (got dtype ", DtypeName(a),
                          "); convert with numpy.asarray(x, dtype=numpy.float64)"));
 }

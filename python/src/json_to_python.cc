@@ -1,5 +1,7 @@
 #include "json_to_python.h"
 
+#include <cmath>
+
 namespace py = pybind11;
 
 namespace rdfl::python {
@@ -14,8 +16,11 @@ py::object ToPython(const nlohmann::json& j) {
       return py::int_(j.get<long long>());
     case nlohmann::json::value_t::number_unsigned:
       return py::int_(j.get<unsigned long long>());
-    case nlohmann::json::value_t::number_float:
-      return py::float_(j.get<double>());
+    case nlohmann::json::value_t::number_float: {
+      // As j.dump() writes it: a non-finite number is null in the CLI's JSON.
+      const double v = j.get<double>();
+      return std::isfinite(v) ? py::object(py::float_(v)) : py::object(py::none());
+    }
     case nlohmann::json::value_t::string:
       return py::str(j.get_ref<const std::string&>());
     case nlohmann::json::value_t::array: {

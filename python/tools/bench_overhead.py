@@ -1,0 +1,47 @@
+"""The binding's overhead on one DF gradient: `rdfl bench` (C++) against
+rdfl.Objective(...).value_and_grad from Python, on the same domain and θ, both cold (a
+fresh objective per repeat, its construction not timed, as `rdfl bench` does), CPU
+seconds of the process (robust to other jobs on a shared machine), fastest of --repeat.
+
+    PYTHONPATH=build/python /usr/bin/python3 python/tools/bench_overhead.py build/rdfl --size 112 --repeat 5
+"""
+import argparse
+import json
+import subprocess
+import time
+
+import rdfl
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("rdfl_binary")
+    parser.add_argument("--size", type=int, default=112, help="navigation N: 4*N^2 state-action pairs")
+    parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("--rounds", type=int, default=3, help="alternate C++ and Python this many times")
+    args = parser.parse_args()
+
+    domain = rdfl.Domain("navigation", size=args.size)
+    theta = domain.default_theta
+    cpp, py = [], []
+    for _ in range(args.rounds):
+        out = subprocess.run([args.rdfl_binary, "bench", "--domain", "navigation", "--size", str(args.size),
+                              "--pw-points", "3", "--repeat", str(args.repeat), "--json"],
+                             check=True, capture_output=True, text=True)
+        bench = json.loads(out.stdout)
+        cpp.append(bench["df_cpu_seconds"])
+        best = float("inf")
+        for _ in range(args.repeat):
+            obj = rdfl.Objective(domain, "df")
+            start = time.process_time()
+            value, grad = obj.value_and_grad(theta)
+            best = min(best, time.process_time() - start)
+        py.append(best)
+        assert value == bench["df_value"] and grad.tolist() == bench["df_gradient"], "not the same gradient"
+    c, p = min(cpp), min(py)
+    print(json.dumps({"state_action_pairs": domain.num_rows, "cpp_df_cpu_seconds": c, "python_df_cpu_seconds": p,
+                      "overhead_percent": 100.0 * (p - c) / c, "cpp_rounds": cpp, "python_rounds": py}, indent=2))
+
+
+if __name__ == "__main__":
+    main()
