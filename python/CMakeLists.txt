@@ -5,7 +5,9 @@
 # into RDFL_PYTHON_INSTALL_DIR (docs/python.md).
 set(RDFL_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/rdfl)
 
-pybind11_add_module(_rdfl MODULE
+# NO_EXTRAS: no link-time optimisation (minutes of link time on 2 cores, nothing measurable to gain:
+# the work is in librdfl.so).
+pybind11_add_module(_rdfl MODULE NO_EXTRAS
   src/module.cc src/arrays.cc src/errors.cc src/flags.cc src/json_to_python.cc src/py_domain.cc
   src/py_methods.cc src/py_objective.cc
   src/tabular_domain.cc)
@@ -51,6 +53,24 @@ if(RDFL_BUILD_TESTS)
   # package first on the path; they call build/rdfl to compare with the CLI.
   add_test(NAME python_tests
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  set_tests_properties(python_tests PROPERTIES TIMEOUT 300 LABELS python
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;RDFL_BINARY=$<TARGET_FILE:rdfl>;RDFL_SOURCE_DIR=${PROJECT_SOURCE_DIR};RDFL_TEST_PLUGIN=$<TARGET_FILE:rdfl_plugin_windy_corridor>;PYTHONDONTWRITEBYTECODE=1")
+  set(RDFL_PYTHON_TEST_ENV PYTHONPATH=${PROJECT_BINARY_DIR}/python RDFL_BINARY=$<TARGET_FILE:rdfl>
+      RDFL_SOURCE_DIR=${PROJECT_SOURCE_DIR} RDFL_TEST_PLUGIN=$<TARGET_FILE:rdfl_plugin_windy_corridor>
+      PYTHONDONTWRITEBYTECODE=1)
+  if(RDFL_SANITIZE)
+    # An instrumented extension in an uninstrumented interpreter: the ASan runtime must be
+    # loaded first (LD_PRELOAD). Leak detection is off for this test only: CPython keeps
+    # its objects alive at exit by design, which LeakSanitizer would report; leaks of the
+    # binding are caught by the RSS test instead.
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                    OUTPUT_VARIABLE RDFL_LIBASAN OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND RDFL_PYTHON_TEST_ENV LD_PRELOAD=${RDFL_LIBASAN}
+         ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 RDFL_SANITIZED=1)
+  endif()
+  set_tests_properties(python_tests PROPERTIES TIMEOUT 300 LABELS python ENVIRONMENT "${RDFL_PYTHON_TEST_ENV}")
+endif()
+if(RDFL_BUILD_TESTS AND NOT RDFL_SANITIZE AND NOT IS_ABSOLUTE "${RDFL_PYTHON_INSTALL_DIR}")
+  add_test(NAME python_install
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_test.sh ${PROJECT_BINARY_DIR} ${Python3_EXECUTABLE}
+            ${RDFL_PYTHON_INSTALL_DIR})
+  set_tests_properties(python_install PROPERTIES TIMEOUT 120 LABELS python)
 endif()

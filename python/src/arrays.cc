@@ -27,7 +27,8 @@ py::array AsArray(py::handle value, const std::string& name) {
   if (py::isinstance<py::array>(value)) return py::reinterpret_borrow<py::array>(value);
   if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
     try {
-      return py::array_t<double, py::array::c_style | py::array::forcecast>(py::reinterpret_borrow<py::object>(value));
+      return py::array_t<double, py::array::c_style | py::array::forcecast>(
+          py::reinterpret_borrow<py::object>(value));
     } catch (const py::error_already_set&) {
       throw InputError(Cat(name, ": expected numbers (a list or tuple of floats, or a float64 array)"));
     }
@@ -41,7 +42,8 @@ MatrixMarket FromDense(const py::array& a, const std::string& name) {
   if (a.ndim() != 2) throw InputError(Cat(name, ": expected a 2-D array (got ", a.ndim(), "-D)"));
   const bool c = a.flags() & py::array::c_style, f = a.flags() & py::array::f_style;
   if (!c && !f)
-    throw InputError(Cat(name, ": the array is not contiguous (a strided view?); pass numpy.ascontiguousarray(x)"));
+    throw InputError(
+        Cat(name, ": the array is not contiguous (a strided view?); pass numpy.ascontiguousarray(x)"));
   MatrixMarket mm;
   mm.rows = static_cast<int>(a.shape(0));
   mm.cols = static_cast<int>(a.shape(1));
@@ -49,7 +51,8 @@ MatrixMarket FromDense(const py::array& a, const std::string& name) {
   const double* data = static_cast<const double*>(a.data());
   for (int i = 0; i < mm.rows; ++i)
     for (int j = 0; j < mm.cols; ++j) {
-      const double v = c ? data[static_cast<std::size_t>(i) * mm.cols + j] : data[static_cast<std::size_t>(j) * mm.rows + i];
+      const double v = c ? data[static_cast<std::size_t>(i) * mm.cols + j]
+                         : data[static_cast<std::size_t>(j) * mm.rows + i];
       if (v != 0.0) mm.entries.emplace_back(i, j, v);  // NaN != 0: kept, and refused by validation
     }
   return mm;
@@ -66,11 +69,13 @@ MatrixMarket FromSparse(py::handle value, const std::string& name) {
   const auto r = py::array_t<long long, py::array::c_style | py::array::forcecast>(row);
   const auto c = py::array_t<long long, py::array::c_style | py::array::forcecast>(col);
   const auto d = py::array_t<double, py::array::c_style>(data);
-  if (r.size() != d.size() || c.size() != d.size()) throw InputError(Cat(name, ": inconsistent sparse matrix"));
+  if (r.size() != d.size() || c.size() != d.size())
+    throw InputError(Cat(name, ": inconsistent sparse matrix"));
   for (py::ssize_t e = 0; e < d.size(); ++e) {
     const long long i = r.data()[e], j = c.data()[e];
     if (i < 0 || i >= mm.rows || j < 0 || j >= mm.cols)
-      throw InputError(Cat(name, ": entry (", i, ", ", j, ") outside the ", mm.rows, " x ", mm.cols, " matrix"));
+      throw InputError(
+          Cat(name, ": entry (", i, ", ", j, ") outside the ", mm.rows, " x ", mm.cols, " matrix"));
     mm.entries.emplace_back(static_cast<int>(i), static_cast<int>(j), d.data()[e]);
   }
   return mm;
@@ -83,7 +88,8 @@ Eigen::VectorXd VectorArg(py::handle value, const std::string& name, Eigen::Inde
   CheckFloat64(a, name);
   if (a.ndim() != 1) throw InputError(Cat(name, ": expected a 1-D array (got ", a.ndim(), "-D)"));
   if (!(a.flags() & py::array::c_style))
-    throw InputError(Cat(name, ": the array is not contiguous (a strided view?); pass numpy.ascontiguousarray(x)"));
+    throw InputError(
+        Cat(name, ": the array is not contiguous (a strided view?); pass numpy.ascontiguousarray(x)"));
   if (expected_size >= 0 && a.shape(0) != expected_size)
     throw InputError(Cat(name, ": expected ", expected_size, " entries (got ", a.shape(0), ")"));
   const double* data = static_cast<const double*>(a.data());

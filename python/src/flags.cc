@@ -59,7 +59,8 @@ FlagTable& FlagTable::Pw(cli::PwFlags* p) {
 void FlagTable::Apply(const FlagValues& values) const {
   for (const auto& [key, given] : values) {
     if (const auto it = text_.find(key); it != text_.end()) {
-      if (given.size() != 1) throw InputError(Cat(function_, ": ", key, " takes one value (got ", given.size(), ")"));
+      if (given.size() != 1)
+        throw InputError(Cat(function_, ": ", key, " takes one value (got ", given.size(), ")"));
       *it->second = given.front();
     } else if (const auto jt = lists_.find(key); jt != lists_.end()) {
       *jt->second = given;

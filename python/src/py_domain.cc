@@ -3,11 +3,11 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include "arrays.h"
 #include "core/domain_config.h"
 #include "core/error.h"
 #include "core/parse.h"
 #include "core/registry.h"
-#include "arrays.h"
 #include "flags.h"
 
 namespace py = pybind11;
@@ -60,10 +60,12 @@ void BindDomain(py::module_& m) {
   const auto problem = [](const D& d) -> const Problem& { return d.domain->problem(); };
   py::class_<D, std::shared_ptr<D>>(m, "Domain")
       .def(py::init(&MakeRegisteredDomain), py::arg("name"), py::arg("seed") = 0)
-      .def("__repr__", [](const D& d) {
-        return Cat("rdfl.Domain('", d.name, "', ", d.domain->problem().num_states, " states x ",
-                   d.domain->problem().num_actions, " actions, ", d.domain->model().num_params(), " parameters)");
-      })
+      .def("__repr__",
+           [](const D& d) {
+             return Cat("rdfl.Domain('", d.name, "', ", d.domain->problem().num_states, " states x ",
+                        d.domain->problem().num_actions, " actions, ", d.domain->model().num_params(),
+                        " parameters)");
+           })
       .def_readonly("name", &D::name)
       .def_readonly("options", &D::options)
       .def_readonly("seed", &D::seed)
@@ -76,7 +78,8 @@ void BindDomain(py::module_& m) {
       .def_property_readonly("basis_names", [=](const D& d) { return problem(d).basis_names; })
       .def_property_readonly("rewards", [=](const D& d) { return Eigen::MatrixXd(problem(d).rewards); })
       .def_property_readonly("d0", [=](const D& d) { return Eigen::VectorXd(problem(d).start); })
-      .def_property_readonly("num_true_states", [](const D& d) { return d.domain->true_problem().num_states; })
+      .def_property_readonly("num_true_states",
+                             [](const D& d) { return d.domain->true_problem().num_states; })
       .def_property_readonly("num_params", [](const D& d) { return d.domain->model().num_params(); })
       .def_property_readonly("param_names", [](const D& d) { return d.domain->model().param_names(); })
       .def_property_readonly("default_theta", [](const D& d) { return d.domain->model().default_theta(); })
@@ -84,16 +87,22 @@ void BindDomain(py::module_& m) {
       .def_property_readonly("upper_bounds", [](const D& d) { return d.domain->model().upper_bounds(); })
       .def_property_readonly("defaults", [](const D& d) { return Defaults(d.domain->defaults()); })
       .def("true_transitions_csr", [](const D& d) { return CsrParts(d.domain->true_transitions()); })
-      .def("transitions_csr", [](const D& d, py::handle theta) {
-        const ModelClass& model = d.domain->model();
-        const Eigen::VectorXd th = VectorArg(theta, "theta", model.num_params());
-        model.CheckTheta(th, "theta");
-        return CsrParts(model.Evaluate(th));
-      }, py::arg("theta"))
-      .def("fit_mle", [](const D& d, std::uint64_t seed) {
-        py::gil_scoped_release release;
-        return d.domain->FitMle(seed);
-      }, py::arg("seed"));
+      .def(
+          "transitions_csr",
+          [](const D& d, py::handle theta) {
+            const ModelClass& model = d.domain->model();
+            const Eigen::VectorXd th = VectorArg(theta, "theta", model.num_params());
+            model.CheckTheta(th, "theta");
+            return CsrParts(model.Evaluate(th));
+          },
+          py::arg("theta"))
+      .def(
+          "fit_mle",
+          [](const D& d, std::uint64_t seed) {
+            py::gil_scoped_release release;
+            return d.domain->FitMle(seed);
+          },
+          py::arg("seed"));
 }
 
 }  // namespace rdfl::python

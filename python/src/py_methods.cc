@@ -1,6 +1,7 @@
 #include "py_methods.h"
 
 #include <pybind11/stl.h>
+#include <sys/stat.h>
 
 #include "arrays.h"
 #include "core/error.h"
@@ -65,7 +66,12 @@ py::object Evaluate(const std::shared_ptr<PyDomain>& d, py::object theta, const 
   cli::PwFlags pw;
   std::vector<std::string> w;
   std::string policy = "greedy";
-  FlagTable("rdfl.evaluate").Solver(&solver).Pw(&pw).List("w", &w).Text("policy", &policy).Apply(ToFlagValues(kwargs));
+  FlagTable("rdfl.evaluate")
+      .Solver(&solver)
+      .Pw(&pw)
+      .List("w", &w)
+      .Text("policy", &policy)
+      .Apply(ToFlagValues(kwargs));
   const Domain& domain = *d->domain;
   if (w.empty() == pw.pw.empty()) throw InputError("rdfl.evaluate: give exactly one of w=[...] or pw=SPEC");
   if (pw.pw.size() > 1) throw InputError("--pw: rdfl evaluate takes one P(w) spec");
@@ -103,7 +109,12 @@ py::object Gradcheck(const std::shared_ptr<PyDomain>& d, py::object theta, const
   cli::SolverFlags solver = SolverOf(*d);
   cli::PwFlags pw;
   std::string w, lambda = "1";
-  FlagTable("rdfl.gradcheck").Solver(&solver).Pw(&pw).Text("w", &w).Text("lam", &lambda).Apply(ToFlagValues(kwargs));
+  FlagTable("rdfl.gradcheck")
+      .Solver(&solver)
+      .Pw(&pw)
+      .Text("w", &w)
+      .Text("lam", &lambda)
+      .Apply(ToFlagValues(kwargs));
   if (objective != "df" && objective != "rdf")
     throw InputError(Cat("--objective: unknown objective '", objective, "' (accepted: df, rdf)"));
   const Domain& domain = *d->domain;
@@ -115,8 +126,8 @@ py::object Gradcheck(const std::shared_ptr<PyDomain>& d, py::object theta, const
   const int K = domain.problem().num_bases();
   const Preference wt = ParsePreference(w.empty() ? domain.defaults().w_train : w, K, "--w");
   const auto terms = objective == "df" ? DfTerms(wt)
-                                       : RdfTerms(MakeQuadrature(pw.Resolve(domain.defaults(), K, &wt), &wt), wt,
-                                                  ParseDouble(lambda, "--lambda"));
+                                       : RdfTerms(MakeQuadrature(pw.Resolve(domain.defaults(), K, &wt), &wt),
+                                                  wt, ParseDouble(lambda, "--lambda"));
   const ObjectiveOptions options = solver.Objective("ift");
   nlohmann::json j;
   {
@@ -141,6 +152,9 @@ py::list Domains() {
 }
 
 py::list SweepRows(const std::string& folder) {
+  struct stat st {};
+  if (::stat((folder + "/results.jsonl").c_str(), &st) != 0)
+    throw InputError(Cat("rdfl.read_sweep: '", folder, "' has no results.jsonl (not an rdfl sweep folder?)"));
   std::vector<nlohmann::json> rows;
   {
     py::gil_scoped_release release;
@@ -155,7 +169,8 @@ py::list SweepRows(const std::string& folder) {
 
 void BindMethods(py::module_& m) {
   m.def("domains", &Domains);
-  m.def("load_plugin", [](const std::string& path) { LoadPlugin(path); }, py::arg("path"));
+  m.def(
+      "load_plugin", [](const std::string& path) { LoadPlugin(path); }, py::arg("path"));
   m.def("train", &Train, py::arg("domain"), py::arg("method"), py::arg("flags"));
   m.def("evaluate", &Evaluate, py::arg("domain"), py::arg("theta"), py::arg("flags"));
   m.def("gradcheck", &Gradcheck, py::arg("domain"), py::arg("theta"), py::arg("objective"), py::arg("flags"));

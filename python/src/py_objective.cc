@@ -105,11 +105,15 @@ void BindObjective(py::module_& m) {
   py::class_<O>(m, "Objective")
       .def(py::init<std::shared_ptr<PyDomain>, const std::string&, const py::dict&>(), py::arg("domain"),
            py::arg("method"), py::arg("flags"))
-      .def("__call__", [](O& o, py::handle theta) { return o.Evaluate(theta, false).value; }, py::arg("theta"))
-      .def("value_and_grad", [](O& o, py::handle theta) {
-        ObjectiveValue v = o.Evaluate(theta, true);
-        return py::make_tuple(v.value, py::cast(std::move(v.gradient)));
-      }, py::arg("theta"))
+      .def(
+          "__call__", [](O& o, py::handle theta) { return o.Evaluate(theta, false).value; }, py::arg("theta"))
+      .def(
+          "value_and_grad",
+          [](O& o, py::handle theta) {
+            ObjectiveValue v = o.Evaluate(theta, true);
+            return py::make_tuple(v.value, py::cast(std::move(v.gradient)));
+          },
+          py::arg("theta"))
       .def_property_readonly("domain", &O::domain)
       .def_property_readonly("method", &O::method)
       .def_property_readonly("tau", &O::tau)

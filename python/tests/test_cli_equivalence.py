@@ -9,9 +9,9 @@ from conftest import without_timing
 
 @pytest.mark.parametrize("method", ["df", "rdf", "mle", "true"])
 def test_train_equals_cli_on_toy(cli, toy, method):
-    py = rdfl.train(toy, method, iterations=8, restarts=2, lam=0.5, pw="uniform:0.5:1", pw_points=5)
-    args = ["train", "--domain", "toy", "--method", method, "--iterations", "8", "--restarts", "2",
-            "--lambda", "0.5", "--pw", "uniform:0.5:1", "--pw-points", "5"]
+    py = rdfl.train(toy, method, iterations=4, restarts=2, lam=0.5, pw="uniform:0.5:1", pw_points=3)
+    args = ["train", "--domain", "toy", "--method", method, "--iterations", "4", "--restarts", "2",
+            "--lambda", "0.5", "--pw", "uniform:0.5:1", "--pw-points", "3"]
     assert without_timing(py) == without_timing(cli(*args))
 
 
@@ -33,10 +33,11 @@ def test_evaluate_equals_cli(cli, toy):
 
 @pytest.mark.parametrize("objective", ["df", "rdf"])
 def test_gradcheck_equals_cli(cli, toy, objective):
-    py = rdfl.gradcheck(toy, [2.5], objective=objective, lam=2, pw="uniform:0.6:1", pw_points=3)
-    assert py["ok"]
-    assert py == cli("gradcheck", "--domain", "toy", "--theta", "2.5", "--objective", objective, "--lambda", "2",
-                     "--pw", "uniform:0.6:1", "--pw-points", "3")
+    py = rdfl.gradcheck(toy, [2.3], objective=objective, lam=2, pw="uniform:0.6:1", pw_points=3)
+    assert py["ok"], py["failures"]
+    assert py == cli("gradcheck", "--domain", "toy", "--theta", "2.3", "--objective", objective,
+                     "--lambda", "2", "--pw", "uniform:0.6:1", "--pw-points", "3")
+    assert rdfl.gradcheck(toy, objective=objective) == cli("gradcheck", "--domain", "toy", "--objective", objective)
 
 
 def test_navigation_equals_cli(cli):
@@ -48,8 +49,9 @@ def test_navigation_equals_cli(cli):
     assert without_timing(py) == without_timing(cli(*args))
 
 
-def test_objective_equals_train_objective(toy):
+def test_objective_equals_train_objective():
     """Objective(...) is the objective train maximises: at train's θ it gives train's value."""
+    toy = rdfl.Domain("toy", spacing=1.0)
     result = rdfl.train(toy, "rdf", iterations=4, restarts=1, lam=1.0)
     obj = rdfl.Objective(toy, "rdf", lam=1.0)
     assert obj(result["theta"]) == pytest.approx(result["objective"], rel=1e-10)

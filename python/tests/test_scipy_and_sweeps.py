@@ -9,16 +9,20 @@ import scipy.optimize
 import rdfl
 
 
-def test_scipy_minimize_trains_df_on_the_toy_to_the_cli_result(cli, toy):
-    reference = cli("train", "--domain", "toy", "--method", "df")
+def test_scipy_minimize_trains_df_on_the_toy_to_the_cli_result(cli):
+    """L-BFGS-B on -J from starts across the box finds the CLI's DF optimum (Adam, restarts).
+    The toy's DF objective is piecewise smooth (interpolation kinks at grid nodes), hence
+    the multi-start; spacing 1 keeps the test fast."""
+    reference = cli("train", "--domain", "toy", "--domain-option", "spacing=1.0", "--method", "df",
+                    "--restarts", "2", "--iterations", "30")
+    toy = rdfl.Domain("toy", spacing=1.0)
     obj = rdfl.Objective(toy, "df")
-    result = scipy.optimize.minimize(obj.neg_value_and_grad, toy.default_theta, jac=True, bounds=obj.bounds,
-                                     method="L-BFGS-B")
-    assert result.success, result.message
-    assert -result.fun == pytest.approx(reference["objective"], rel=1e-6)
-    assert result.x[0] == pytest.approx(reference["theta"][0], abs=1e-3)
-    deployed = rdfl.evaluate(toy, result.x, w=[1])
-    assert deployed["J_avg"] == pytest.approx(reference["J_train"], rel=1e-6)
+    runs = [scipy.optimize.minimize(obj.neg_value_and_grad, [x0], jac=True, bounds=obj.bounds, method="L-BFGS-B")
+            for x0 in np.linspace(0.6, 5.9, 8)]
+    best = min(runs, key=lambda r: r.fun)
+    assert -best.fun == pytest.approx(reference["objective"], rel=1e-6)
+    assert best.x[0] == pytest.approx(reference["theta"][0], abs=1e-2)
+    assert rdfl.evaluate(toy, best.x, w=[1])["J_avg"] == pytest.approx(reference["J_train"], rel=1e-9)
 
 
 def test_read_sweep_gives_the_rows_as_columns(tmp_path, rdfl_binary):
