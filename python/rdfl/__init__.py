@@ -16,7 +16,7 @@ from ._rdfl import Domain, NumericalError
 
 __all__ = [
     "Domain", "TabularDomain", "Objective", "NumericalError", "domains", "load_plugin", "train", "evaluate",
-    "gradcheck", "read_sweep",
+    "gradcheck", "read_sweep", "configure_allocator",
 ]
 
 
@@ -29,6 +29,14 @@ def _preference(value, name):
     except TypeError:
         raise ValueError(f"{name}: expected a number, a list of K weights or text like '0.2/0.8'") from None
     return "/".join(_rdfl._flag_text(p, name) for p in parts)
+
+
+def configure_allocator():
+    """Applies the rdfl tool's malloc settings (experiments/cli/allocator.h) to this whole
+    process: large blocks from the heap and freed memory kept, so the solvers' vectors do
+    not come back as fresh pages. Faster cold gradients on large domains; it changes
+    malloc for everything else in the interpreter too, hence opt-in."""
+    _rdfl.configure_allocator()
 
 
 def domains():
@@ -62,12 +70,13 @@ class Objective:
     bounds=obj.bounds)``. Each evaluation warm-starts from the previous one.
     """
 
-    def __init__(self, domain, method="rdf", *, w_train=None, pw=None, pw_points=None, pw_rule=None, lam=None,
-                 tau=None, threads=None, planner=None, lu=None, tolerance=None, preconditioner=None, grad_mode=None):
+    def __init__(self, domain, method="rdf", *, w_train=None, pw=None, pw_points=None, pw_rule=None,
+                 lam=None, tau=None, threads=None, planner=None, lu=None, tolerance=None, preconditioner=None,
+                 grad_mode=None):
         self._impl = _rdfl.Objective(domain, method, dict(
-            w_train=_preference(w_train, "w_train"), pw=pw, pw_points=pw_points, pw_rule=pw_rule, lam=lam, tau=tau,
-            threads=threads, planner=planner, lu=lu, tolerance=tolerance, preconditioner=preconditioner,
-            grad_mode=grad_mode))
+            w_train=_preference(w_train, "w_train"), pw=pw, pw_points=pw_points, pw_rule=pw_rule, lam=lam,
+            tau=tau, threads=threads, planner=planner, lu=lu, tolerance=tolerance,
+            preconditioner=preconditioner, grad_mode=grad_mode))
         self.domain = domain
         self.method = method
 
@@ -110,18 +119,19 @@ class Objective:
         return self._impl.evaluations
 
 
-def train(domain, method="rdf", *, w_train=None, pw=None, pw_points=None, pw_rule=None, lam=None, delta=None,
-          dual_steps=None, seed=None, restarts=None, iterations=None, learning_rate=None, grad_mode=None, policy=None,
-          tau=None, threads=None, planner=None, lu=None, tolerance=None, preconditioner=None):
+def train(domain, method="rdf", *, w_train=None, pw=None, pw_points=None, pw_rule=None, lam=None,
+          delta=None, dual_steps=None, seed=None, restarts=None, iterations=None, learning_rate=None,
+          grad_mode=None, policy=None, tau=None, threads=None, planner=None, lu=None, tolerance=None,
+          preconditioner=None):
     """Trains theta with mle | df | rdf | true; returns `rdfl train --json`'s document as a dict.
 
     seed defaults to the domain's instance seed, as `--seed` sets both on the CLI.
     """
     return _rdfl.train(domain, method, dict(
-        w_train=_preference(w_train, "w_train"), pw=pw, pw_points=pw_points, pw_rule=pw_rule, lam=lam, delta=delta,
-        dual_steps=dual_steps, seed=seed, restarts=restarts, iterations=iterations, learning_rate=learning_rate,
-        grad_mode=grad_mode, policy=policy, tau=tau, threads=threads, planner=planner, lu=lu, tolerance=tolerance,
-        preconditioner=preconditioner))
+        w_train=_preference(w_train, "w_train"), pw=pw, pw_points=pw_points, pw_rule=pw_rule, lam=lam,
+        delta=delta, dual_steps=dual_steps, seed=seed, restarts=restarts, iterations=iterations,
+        learning_rate=learning_rate, grad_mode=grad_mode, policy=policy, tau=tau, threads=threads,
+        planner=planner, lu=lu, tolerance=tolerance, preconditioner=preconditioner))
 
 
 def evaluate(domain, theta=None, *, w=None, pw=None, pw_points=None, pw_rule=None, policy=None, tau=None,

@@ -30,9 +30,19 @@ def cli(rdfl_binary):
     return run
 
 
+def typed(value):
+    """value with the type of every leaf made explicit, so that 1 (int) and 1.0 (float)
+    compare unequal, as they would in the JSON text."""
+    if isinstance(value, dict):
+        return {k: typed(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [typed(v) for v in value]
+    return (type(value).__name__, value)
+
+
 def without_timing(document):
     """The CLI's and the binding's documents differ only by wall time."""
-    return {k: v for k, v in document.items() if k != "seconds"}
+    return typed({k: v for k, v in document.items() if k != "seconds"})
 
 
 @pytest.fixture(scope="session")

@@ -83,3 +83,10 @@ def test_load_plugin_registers_its_domains():
     entry = [d for d in rdfl.domains() if d["name"] == "windy-corridor"]
     assert entry and entry[0]["plugin"] == path
     assert rdfl.gradcheck(rdfl.Domain("windy-corridor"))["ok"]
+
+
+def test_configure_allocator_keeps_results_identical(toy):
+    before = rdfl.Objective(toy, "df").value_and_grad([2.3])
+    rdfl.configure_allocator()
+    after = rdfl.Objective(toy, "df").value_and_grad([2.3])
+    assert before[0] == after[0] and np.array_equal(before[1], after[1])

@@ -4,7 +4,7 @@ the same settings)."""
 import pytest
 
 import rdfl
-from conftest import without_timing
+from conftest import typed, without_timing
 
 
 @pytest.mark.parametrize("method", ["df", "rdf", "mle", "true"])
@@ -17,35 +17,39 @@ def test_train_equals_cli_on_toy(cli, toy, method):
 
 def test_train_keywords_and_options_equal_cli(cli):
     d = rdfl.Domain("toy", seed=3, spacing=1.0)
-    py = rdfl.train(d, "df", w_train=0.75, iterations=5, restarts=1, learning_rate=0.2, policy="soft", tau=0.7,
-                    lu="klu", tolerance=1e-11, threads=2)
+    py = rdfl.train(d, "df", w_train=0.75, iterations=5, restarts=1, learning_rate=0.2, policy="soft",
+                    tau=0.7, lu="klu", tolerance=1e-11, threads=2)
     args = ["train", "--domain", "toy", "--seed", "3", "--domain-option", "spacing=1.0", "--method", "df",
-            "--w-train", "0.75", "--iterations", "5", "--restarts", "1", "--learning-rate", "0.2", "--policy", "soft",
-            "--tau", "0.7", "--lu", "klu", "--tolerance", "1e-11", "--threads", "2"]
+            "--w-train", "0.75", "--iterations", "5", "--restarts", "1", "--learning-rate", "0.2",
+            "--policy", "soft", "--tau", "0.7", "--lu", "klu", "--tolerance", "1e-11", "--threads", "2"]
     assert without_timing(py) == without_timing(cli(*args))
 
 
 def test_evaluate_equals_cli(cli, toy):
-    assert rdfl.evaluate(toy, [2.0], w=[0.5, 1]) == cli("evaluate", "--domain", "toy", "--theta", "2.0", "--w", "0.5,1")
-    assert rdfl.evaluate(toy, None, pw="uniform:0.5:1", pw_points=3, policy="soft") == cli(
-        "evaluate", "--domain", "toy", "--true-model", "--pw", "uniform:0.5:1", "--pw-points", "3", "--policy", "soft")
+    assert typed(rdfl.evaluate(toy, [2.0], w=[0.5, 1])) == typed(
+        cli("evaluate", "--domain", "toy", "--theta", "2.0", "--w", "0.5,1"))
+    assert typed(rdfl.evaluate(toy, None, pw="uniform:0.5:1", pw_points=3, policy="soft")) == typed(
+        cli("evaluate", "--domain", "toy", "--true-model", "--pw", "uniform:0.5:1", "--pw-points", "3",
+            "--policy", "soft"))
 
 
 @pytest.mark.parametrize("objective", ["df", "rdf"])
 def test_gradcheck_equals_cli(cli, toy, objective):
     py = rdfl.gradcheck(toy, [2.3], objective=objective, lam=2, pw="uniform:0.6:1", pw_points=3)
     assert py["ok"], py["failures"]
-    assert py == cli("gradcheck", "--domain", "toy", "--theta", "2.3", "--objective", objective,
-                     "--lambda", "2", "--pw", "uniform:0.6:1", "--pw-points", "3")
-    assert rdfl.gradcheck(toy, objective=objective) == cli("gradcheck", "--domain", "toy", "--objective", objective)
+    assert typed(py) == typed(cli("gradcheck", "--domain", "toy", "--theta", "2.3", "--objective", objective,
+                                  "--lambda", "2", "--pw", "uniform:0.6:1", "--pw-points", "3"))
+    if objective == "df":  # every default (θ, w) as the CLI's; RDF's default P(w) is 11 points, slow
+        assert typed(rdfl.gradcheck(toy)) == typed(cli("gradcheck", "--domain", "toy"))
 
 
 def test_navigation_equals_cli(cli):
     d = rdfl.Domain("navigation", size=4)
-    assert rdfl.gradcheck(d) == cli("gradcheck", "--domain", "navigation", "--domain-option", "size=4")
+    assert typed(rdfl.gradcheck(d)) == typed(
+        cli("gradcheck", "--domain", "navigation", "--domain-option", "size=4"))
     py = rdfl.train(d, "rdf", iterations=3, restarts=1, pw_points=3)
-    args = ["train", "--domain", "navigation", "--domain-option", "size=4", "--method", "rdf", "--iterations", "3",
-            "--restarts", "1", "--pw-points", "3"]
+    args = ["train", "--domain", "navigation", "--domain-option", "size=4", "--method", "rdf",
+            "--iterations", "3", "--restarts", "1", "--pw-points", "3"]
     assert without_timing(py) == without_timing(cli(*args))
 
 

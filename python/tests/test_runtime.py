@@ -40,7 +40,7 @@ def test_the_gil_is_released_while_rdfl_solves():
     d = rdfl.Domain("toy")
     done = threading.Event()
     def work():
-        rdfl.train(d, "rdf", iterations=6, restarts=1, pw_points=5)
+        rdfl.train(d, "rdf", iterations=3, restarts=1, pw_points=3)
         done.set()
     ticks = []
     worker = threading.Thread(target=work)
@@ -53,10 +53,12 @@ def test_the_gil_is_released_while_rdfl_solves():
     elapsed = time.perf_counter() - start
     gaps = np.diff([start, *ticks, time.perf_counter()])
     assert elapsed > 0.05 and len(ticks) >= 5
-    assert gaps.max() < 0.5 * elapsed, f"the main thread was blocked for {gaps.max():.3f} s of {elapsed:.3f} s"
+    blocked = gaps.max()
+    assert blocked < 0.5 * elapsed, f"the main thread was blocked for {blocked:.3f} s of {elapsed:.3f} s"
 
 
-def test_concurrent_callers_of_one_objective_get_serial_results(toy):
+def test_concurrent_callers_of_one_objective_get_serial_results():
+    toy = rdfl.Domain("toy", spacing=1.0)
     obj = rdfl.Objective(toy, "df")
     thetas = [np.array([1.0 + 0.25 * k]) for k in range(8)]
     expected = [rdfl.Objective(toy, "df", planner="newton")(t) for t in thetas]

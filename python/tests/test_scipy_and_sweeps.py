@@ -17,7 +17,8 @@ def test_scipy_minimize_trains_df_on_the_toy_to_the_cli_result(cli):
                     "--restarts", "2", "--iterations", "30")
     toy = rdfl.Domain("toy", spacing=1.0)
     obj = rdfl.Objective(toy, "df")
-    runs = [scipy.optimize.minimize(obj.neg_value_and_grad, [x0], jac=True, bounds=obj.bounds, method="L-BFGS-B")
+    runs = [scipy.optimize.minimize(obj.neg_value_and_grad, [x0], jac=True, bounds=obj.bounds,
+                                    method="L-BFGS-B")
             for x0 in np.linspace(0.6, 5.9, 8)]
     best = min(runs, key=lambda r: r.fun)
     assert -best.fun == pytest.approx(reference["objective"], rel=1e-6)
@@ -27,8 +28,9 @@ def test_scipy_minimize_trains_df_on_the_toy_to_the_cli_result(cli):
 
 def test_read_sweep_gives_the_rows_as_columns(tmp_path, rdfl_binary):
     out = tmp_path / "sweep"
-    subprocess.run([rdfl_binary, "sweep", "--domain", "toy", "--methods", "df,mle", "--seeds", "2", "--iterations", "2",
-                    "--restarts", "1", "--jobs", "1", "--out", str(out)], check=True, capture_output=True)
+    subprocess.run([rdfl_binary, "sweep", "--domain", "toy", "--domain-option", "spacing=1.0",
+                    "--methods", "df,mle", "--seeds", "2", "--iterations", "2", "--restarts", "1",
+                    "--jobs", "1", "--out", str(out)], check=True, capture_output=True)
     rows = [json.loads(line) for line in (out / "results.jsonl").read_text().splitlines()]
     columns = rdfl.read_sweep(out, as_frame=False)
     assert len(rows) == 4 and all(len(c) == 4 for c in columns.values())

@@ -32,7 +32,8 @@ def random_mdp(n=6, m=2, kernels=3, K=2, seed=1):
 def write_files(folder, mdp):
     n = mdp["P_true"].shape[1]
     m = mdp["P_true"].shape[0] // n
-    (folder / "problem.json").write_text(json.dumps({"n": n, "m": m, "gamma": mdp["gamma"], "tau": mdp["tau"]}))
+    problem = {"n": n, "m": m, "gamma": mdp["gamma"], "tau": mdp["tau"]}
+    (folder / "problem.json").write_text(json.dumps(problem))
     scipy.io.mmwrite(str(folder / "P_true.mtx"), mdp["P_true"], precision=17)
     for j, K in enumerate(mdp["kernels"]):
         scipy.io.mmwrite(str(folder / f"K_{j}.mtx"), K, precision=17)

@@ -38,9 +38,22 @@ def main():
             best = min(best, time.process_time() - start)
         py.append(best)
         assert value == bench["df_value"] and grad.tolist() == bench["df_gradient"], "not the same gradient"
+    # An upper bound of the per-call cost of the binding itself: a whole DF gradient on
+    # the file domain's 3-state example (conversion, GIL release, lock, tuple, and the
+    # engine's own work on a 6-row problem).
+    tiny = rdfl.Objective(rdfl.Domain("file"), "df")
+    theta_tiny = tiny.domain.default_theta
+    tiny.value_and_grad(theta_tiny)
+    calls = 2000
+    start = time.process_time()
+    for _ in range(calls):
+        tiny.value_and_grad(theta_tiny)
+    per_call = (time.process_time() - start) / calls
     c, p = min(cpp), min(py)
     print(json.dumps({"state_action_pairs": domain.num_rows, "cpp_df_cpu_seconds": c, "python_df_cpu_seconds": p,
-                      "overhead_percent": 100.0 * (p - c) / c, "cpp_rounds": cpp, "python_rounds": py}, indent=2))
+                      "overhead_percent": 100.0 * (p - c) / c, "cpp_rounds": cpp, "python_rounds": py,
+                      "whole_call_on_3_states_seconds": per_call,
+                      "whole_call_on_3_states_percent_of_cpp": 100.0 * per_call / c}, indent=2))
 
 
 if __name__ == "__main__":
