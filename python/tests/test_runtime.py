@@ -3,6 +3,7 @@ callers of one Objective are serialised, and value_and_grad leaks no memory."""
 import gc
 import threading
 import time
+import tracemalloc
 
 import numpy as np
 
@@ -15,17 +16,23 @@ def rss_bytes():
 
 
 def test_value_and_grad_in_a_loop_leaks_no_memory():
-    obj = rdfl.Objective(rdfl.Domain("navigation", size=6), "rdf", pw_points=3)
+    """Python objects (tuples, arrays, capsules: traced by tracemalloc) and the engine's own
+    memory (RSS; 1600 state-action pairs, so a leaked n-vector per call is over 3 MB) stay
+    flat over 1000 calls."""
+    obj = rdfl.Objective(rdfl.Domain("navigation", size=20), "df")
     theta = np.zeros(4) + 0.1
-    for _ in range(100):  # warm up: workspaces, factorisations, allocator arenas
+    for _ in range(50):  # warm up: workspaces, factorisations, allocator arenas
         obj.value_and_grad(theta)
     gc.collect()
-    objects, rss = len(gc.get_objects()), rss_bytes()
+    tracemalloc.start()
+    traced, rss = tracemalloc.get_traced_memory()[0], rss_bytes()
     for _ in range(1000):
         value, grad = obj.value_and_grad(theta)
     del value, grad
     gc.collect()
-    assert len(gc.get_objects()) - objects <= 10
+    traced_growth = tracemalloc.get_traced_memory()[0] - traced
+    tracemalloc.stop()
+    assert traced_growth <= 16 << 10, f"Python memory grew by {traced_growth} bytes over 1000 calls"
     assert rss_bytes() - rss <= 1 << 20, "RSS grew by more than 1 MB over 1000 calls"
 
 

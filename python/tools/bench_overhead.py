@@ -50,10 +50,11 @@ def main():
         tiny.value_and_grad(theta_tiny)
     per_call = (time.process_time() - start) / calls
     c, p = min(cpp), min(py)
-    print(json.dumps({"state_action_pairs": domain.num_rows, "cpp_df_cpu_seconds": c, "python_df_cpu_seconds": p,
-                      "overhead_percent": 100.0 * (p - c) / c, "cpp_rounds": cpp, "python_rounds": py,
-                      "whole_call_on_3_states_seconds": per_call,
-                      "whole_call_on_3_states_percent_of_cpp": 100.0 * per_call / c}, indent=2))
+    report = {"state_action_pairs": domain.num_rows, "cpp_df_cpu_seconds": c, "python_df_cpu_seconds": p,
+              "overhead_percent": 100.0 * (p - c) / c, "cpp_rounds": cpp, "python_rounds": py,
+              "whole_call_on_3_states_seconds": per_call,
+              "whole_call_on_3_states_percent_of_cpp": 100.0 * per_call / c}
+    print(json.dumps(report, indent=2))
 
 
 if __name__ == "__main__":
