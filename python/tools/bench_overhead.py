@@ -3,7 +3,8 @@ rdfl.Objective(...).value_and_grad from Python, on the same domain and θ, both 
 fresh objective per repeat, its construction not timed, as `rdfl bench` does), CPU
 seconds of the process (robust to other jobs on a shared machine), fastest of --repeat.
 
-    PYTHONPATH=build/python /usr/bin/python3 python/tools/bench_overhead.py build/rdfl --size 112 --repeat 5
+    PYTHONPATH=build/python /usr/bin/python3 python/tools/bench_overhead.py build/rdfl --size 112 --repeat 5 \
+        [--configure-allocator]
 """
 import argparse
 import json
@@ -19,7 +20,11 @@ def main():
     parser.add_argument("--size", type=int, default=112, help="navigation N: 4*N^2 state-action pairs")
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--rounds", type=int, default=3, help="alternate C++ and Python this many times")
+    parser.add_argument("--configure-allocator", action="store_true",
+                        help="rdfl.configure_allocator() first: the malloc settings build/rdfl applies in main()")
     args = parser.parse_args()
+    if args.configure_allocator:
+        rdfl.configure_allocator()
 
     domain = rdfl.Domain("navigation", size=args.size)
     theta = domain.default_theta
@@ -50,7 +55,7 @@ def main():
         tiny.value_and_grad(theta_tiny)
     per_call = (time.process_time() - start) / calls
     c, p = min(cpp), min(py)
-    report = {"state_action_pairs": domain.num_rows, "cpp_df_cpu_seconds": c, "python_df_cpu_seconds": p,
+    report = {"configure_allocator": args.configure_allocator, "state_action_pairs": domain.num_rows, "cpp_df_cpu_seconds": c, "python_df_cpu_seconds": p,
               "overhead_percent": 100.0 * (p - c) / c, "cpp_rounds": cpp, "python_rounds": py,
               "whole_call_on_3_states_seconds": per_call,
               "whole_call_on_3_states_percent_of_cpp": 100.0 * per_call / c}
