@@ -58,7 +58,10 @@ std::shared_ptr<PyDomain> MakeRegisteredDomain(const std::string& name, py::hand
 void BindDomain(py::module_& m) {
   using D = PyDomain;
   const auto problem = [](const D& d) -> const Problem& { return d.domain->problem(); };
-  py::class_<D, std::shared_ptr<D>>(m, "Domain")
+  py::class_<D, std::shared_ptr<D>>(m, "Domain", R"(A domain instance: Domain(name, seed=0, **options).
+
+name is one of rdfl.domains(); options are its --domain-option keys (e.g. size=112 for
+navigation), seed the instance seed (--seed). rdfl.TabularDomain(...) builds one from arrays.)")
       .def(py::init(&MakeRegisteredDomain), py::arg("name"), py::arg("seed") = 0)
       .def("__repr__",
            [](const D& d) {
