@@ -133,7 +133,8 @@ FileDomainInput ReadFiles(const std::string& dir) {
   in.d0 = read("d0.mtx");
   in.P_true = read("P_true.mtx");
   for (int k = 0; files.Exists(Cat("K_", k, ".mtx")); ++k) in.kernels.push_back(read(Cat("K_", k, ".mtx")));
-  if (in.kernels.empty()) throw InputError(Cat(files.Path(""), ": no model kernels (expected K_0.mtx, K_1.mtx, ...)"));
+  if (in.kernels.empty())
+    throw InputError(Cat(files.Path(""), ": no model kernels (expected K_0.mtx, K_1.mtx, ...)"));
   return in;
 }
 
@@ -160,12 +161,15 @@ FileDomain::FileDomain(const FileDomainInput& in) {
 
   const MatrixMarket& rewards = in.rewards.matrix;
   if (rewards.rows != n * m)
-    throw InputError(Cat(in.rewards.name, ": reward bases must have n*m = ", n * m, " rows (got ", rewards.rows, ")"));
+    throw InputError(
+        Cat(in.rewards.name, ": reward bases must have n*m = ", n * m, " rows (got ", rewards.rows, ")"));
   problem_.rewards = rewards.ToDense();
-  for (int k = 0; k < rewards.cols; ++k) problem_.basis_names.push_back(Cat("column ", k, " of ", in.rewards_label));
+  for (int k = 0; k < rewards.cols; ++k)
+    problem_.basis_names.push_back(Cat("column ", k, " of ", in.rewards_label));
   const MatrixMarket& d0 = in.d0.matrix;
   if (!((d0.rows == n && d0.cols == 1) || (d0.rows == 1 && d0.cols == n)))
-    throw InputError(Cat(in.d0.name, ": the start distribution must be ", n, " x 1 (got ", d0.rows, " x ", d0.cols, ")"));
+    throw InputError(Cat(in.d0.name, ": the start distribution must be ", n, " x 1 (got ", d0.rows, " x ",
+                         d0.cols, ")"));
   const Eigen::MatrixXd start = d0.ToDense();
   problem_.start = d0.rows == n ? Eigen::VectorXd(start.col(0)) : Eigen::VectorXd(start.row(0).transpose());
 
