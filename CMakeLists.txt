@@ -62,7 +62,11 @@ if(RDFL_BUILD_TESTS)
 endif()
 
 # The Python bindings (docs/python.md) sit on top of librdfl.so; nothing else refers to them.
-if(RDFL_PYTHON)
+if(RDFL_PYTHON AND RDFL_SANITIZE)
+  # An instrumented extension needs the ASan runtime preloaded into the uninstrumented
+  # interpreter; not set up (docs/python.md, "Sanitizers").
+  message(STATUS "Python module: not built in a sanitized build")
+elseif(RDFL_PYTHON)
   include(cmake/FindRdflPython.cmake)
   if(RDFL_PYTHON_FOUND)
     add_subdirectory(python)

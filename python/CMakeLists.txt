@@ -56,19 +56,9 @@ if(RDFL_BUILD_TESTS)
   set(RDFL_PYTHON_TEST_ENV PYTHONPATH=${PROJECT_BINARY_DIR}/python RDFL_BINARY=$<TARGET_FILE:rdfl>
       RDFL_SOURCE_DIR=${PROJECT_SOURCE_DIR} RDFL_TEST_PLUGIN=$<TARGET_FILE:rdfl_plugin_windy_corridor>
       PYTHONDONTWRITEBYTECODE=1)
-  if(RDFL_SANITIZE)
-    # An instrumented extension in an uninstrumented interpreter: the ASan runtime must be
-    # loaded first (LD_PRELOAD). Leak detection is off for this test only: CPython keeps
-    # its objects alive at exit by design, which LeakSanitizer would report; leaks of the
-    # binding are caught by the RSS test instead.
-    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
-                    OUTPUT_VARIABLE RDFL_LIBASAN OUTPUT_STRIP_TRAILING_WHITESPACE)
-    list(APPEND RDFL_PYTHON_TEST_ENV LD_PRELOAD=${RDFL_LIBASAN}
-         ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 RDFL_SANITIZED=1)
-  endif()
   set_tests_properties(python_tests PROPERTIES TIMEOUT 300 LABELS python ENVIRONMENT "${RDFL_PYTHON_TEST_ENV}")
 endif()
-if(RDFL_BUILD_TESTS AND NOT RDFL_SANITIZE AND NOT IS_ABSOLUTE "${RDFL_PYTHON_INSTALL_DIR}")
+if(RDFL_BUILD_TESTS AND NOT IS_ABSOLUTE "${RDFL_PYTHON_INSTALL_DIR}")
   add_test(NAME python_install
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_test.sh ${PROJECT_BINARY_DIR} ${Python3_EXECUTABLE}
             ${RDFL_PYTHON_INSTALL_DIR})

@@ -1,7 +1,6 @@
 """The GIL is released during solves, threads= gives bit-identical results, concurrent
 callers of one Objective are serialised, and value_and_grad leaks no memory."""
 import gc
-import os
 import threading
 import time
 import tracemalloc
@@ -34,8 +33,7 @@ def test_value_and_grad_in_a_loop_leaks_no_memory():
     traced_growth = tracemalloc.get_traced_memory()[0] - traced
     tracemalloc.stop()
     assert traced_growth <= 16 << 10, f"Python memory grew by {traced_growth} bytes over 1000 calls"
-    if not os.environ.get("RDFL_SANITIZED"):  # ASan's quarantine holds freed memory: RSS grows by design
-        assert rss_bytes() - rss <= 1 << 20, "RSS grew by more than 1 MB over 1000 calls"
+    assert rss_bytes() - rss <= 1 << 20, "RSS grew by more than 1 MB over 1000 calls"
 
 
 def test_threads_give_bit_identical_values_and_gradients(toy):
