@@ -44,10 +44,11 @@ MatrixMarket FromDense(const py::array& a, const std::string& name) {
   if (!c && !f)
     throw InputError(
         Cat(name, ": the array is not contiguous (a strided view?); pass numpy.ascontiguousarray(x)"));
+  if (a.shape(0) > (1 << 30) || a.shape(1) > (1 << 30))
+    throw InputError(Cat(name, ": too large (", a.shape(0), " x ", a.shape(1), ")"));
   MatrixMarket mm;
   mm.rows = static_cast<int>(a.shape(0));
   mm.cols = static_cast<int>(a.shape(1));
-  if (a.shape(0) > (1 << 30) || a.shape(1) > (1 << 30)) throw InputError(Cat(name, ": too large"));
   const double* data = static_cast<const double*>(a.data());
   for (int i = 0; i < mm.rows; ++i)
     for (int j = 0; j < mm.cols; ++j) {
