@@ -12,7 +12,8 @@ packages=(build-essential cmake ninja-build ccache pkg-config
   libeigen3-dev libceres-dev libsuitesparse-dev libboost-program-options-dev
   doctest-dev nlohmann-json3-dev gnuplot-nox libbenchmark-dev
   openmpi-bin libopenmpi-dev  # MPI sweeps (docs/distributed.md)
-  clang libclang-rt-dev)      # clang: the libFuzzer harnesses (test/fuzz)
+  clang libclang-rt-dev       # clang: the libFuzzer harnesses (test/fuzz)
+  pybind11-dev python3-dev python3-numpy python3-scipy python3-pytest)  # `import rdfl` (docs/python.md)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -32,7 +33,10 @@ esac
 if [[ "$mode" == "--sanitize" ]]; then
   # Every unit test under AddressSanitizer + UndefinedBehaviorSanitizer (benchmarks off;
   # fuzz_short is skipped: the fuzzers are sanitized builds of their own).
-  cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Release -DRDFL_SANITIZE=ON -DRDFL_BUILD_BENCHMARKS=OFF
+  # The Python module is off here: an instrumented extension needs the ASan runtime preloaded
+  # into the uninstrumented interpreter (docs/python.md, "Sanitizers").
+  cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Release -DRDFL_SANITIZE=ON -DRDFL_BUILD_BENCHMARKS=OFF \
+    -DRDFL_PYTHON=OFF
   cmake --build build-sanitize --parallel "$(nproc)"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-sanitize --output-on-failure --parallel "$(nproc)" -E fuzz_short
