@@ -12,6 +12,7 @@
 #include "experiments/json_io.h"
 #include "experiments/methods.h"
 #include "experiments/sweep/results_store.h"
+#include "experiments/version.h"
 #include "flags.h"
 #include "json_to_python.h"
 #include "py_domain.h"
@@ -100,6 +101,7 @@ py::object Evaluate(const std::shared_ptr<PyDomain>& d, py::object theta, const 
   j["domain"] = d->name;
   j["theta"] = th ? ToJson(*th) : nlohmann::json(nullptr);
   j["policy"] = policy;
+  Stamp(j);
   return ToPython(j);
 }
 
@@ -136,6 +138,7 @@ py::object Gradcheck(const std::shared_ptr<PyDomain>& d, py::object theta, const
   }
   j["domain"] = d->name;
   j["objective"] = objective;
+  Stamp(j);
   return ToPython(j);
 }
 
