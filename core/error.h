@@ -29,4 +29,13 @@ std::string Cat(const Args&... args) {
   return out.str();
 }
 
+// User text quoted in an error message: '…', at most `max_bytes` bytes of it (cut at a
+// UTF-8 character boundary, with the full size said), control bytes shown as '?', so a
+// 67 MB binary file or a value with newlines stays one short line on stderr.
+std::string Quote(const std::string& text, std::size_t max_bytes = 200);
+
+// The last line of defence for the CLI's "one line" promise, for messages that may quote
+// text through a library (Boost): control bytes replaced, clipped to `max_bytes`.
+std::string OneLine(const std::string& message, std::size_t max_bytes = 1200);
+
 }  // namespace rdfl

@@ -1,5 +1,6 @@
 #include "core/parse.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -7,6 +8,31 @@
 #include "core/error.h"
 
 namespace rdfl {
+
+namespace {
+
+// The longest prefix of `text` of at most `max_bytes` bytes that ends on a UTF-8
+// character boundary, with control bytes shown as '?'.
+std::string PrintablePrefix(const std::string& text, std::size_t max_bytes) {
+  std::size_t cut = std::min(text.size(), max_bytes);
+  while (cut > 0 && cut < text.size() && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+  std::string out = text.substr(0, cut);
+  for (char& c : out)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) c = '?';
+  return out;
+}
+
+}  // namespace
+
+std::string Quote(const std::string& text, std::size_t max_bytes) {
+  const std::string shown = PrintablePrefix(text, max_bytes);
+  return shown.size() == text.size() ? Cat("'", shown, "'") : Cat("'", shown, "…' (", text.size(), " bytes)");
+}
+
+std::string OneLine(const std::string& message, std::size_t max_bytes) {
+  const std::string shown = PrintablePrefix(message, max_bytes);
+  return shown.size() == message.size() ? shown : Cat(shown, "… (message of ", message.size(), " bytes clipped)");
+}
 
 std::vector<std::string> Split(const std::string& text, char sep) {
   std::vector<std::string> parts;
@@ -34,7 +60,7 @@ double ParseDouble(const std::string& raw, const std::string& what) {
   errno = 0;
   const double x = std::strtod(text.c_str(), &end);
   if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(x))
-    throw InputError(Cat(what, ": expected a finite number (got '", raw, "')"));
+    throw InputError(Cat(what, ": expected a finite number (got ", Quote(raw), ")"));
   return x;
 }
 
@@ -44,7 +70,7 @@ long long ParseInt(const std::string& raw, const std::string& what) {
   errno = 0;
   const long long x = std::strtoll(text.c_str(), &end, 10);
   if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE)
-    throw InputError(Cat(what, ": expected an integer (got '", raw, "')"));
+    throw InputError(Cat(what, ": expected an integer (got ", Quote(raw), ")"));
   return x;
 }
 
@@ -52,10 +78,10 @@ std::uint64_t ParseUint64(const std::string& raw, const std::string& what) {
   const std::string text = Trim(raw);
   char* end = nullptr;
   errno = 0;
-  if (text.empty() || text[0] == '-') throw InputError(Cat(what, ": expected a non-negative integer (got '", raw, "')"));
+  if (text.empty() || text[0] == '-') throw InputError(Cat(what, ": expected a non-negative integer (got ", Quote(raw), ")"));
   const unsigned long long x = std::strtoull(text.c_str(), &end, 10);
   if (end != text.c_str() + text.size() || errno == ERANGE)
-    throw InputError(Cat(what, ": expected a non-negative integer (got '", raw, "')"));
+    throw InputError(Cat(what, ": expected a non-negative integer (got ", Quote(raw), ")"));
   return x;
 }
 

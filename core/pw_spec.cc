@@ -19,7 +19,7 @@ const char* PwGrammar() {
 QuadratureRule ParseQuadratureRule(const std::string& text) {
   if (text == "mean") return QuadratureRule::kMean;
   if (text == "trapezoid") return QuadratureRule::kTrapezoid;
-  throw InputError(Cat("--pw-rule: unknown rule '", text, "' (accepted: mean, trapezoid)"));
+  throw InputError(Cat("--pw-rule: unknown rule ", Quote(text), " (accepted: mean, trapezoid)"));
 }
 
 std::string ToString(QuadratureRule rule) {
@@ -41,14 +41,14 @@ struct WeightedPoints {
 constexpr std::size_t kMaxPoints = 200000;
 
 [[noreturn]] void Bad(const std::string& spec, const std::string& why) {
-  throw InputError(Cat("--pw '", spec, "': ", why, "; ", PwGrammar()));
+  throw InputError(Cat("--pw ", Quote(spec), ": ", why, "; ", PwGrammar()));
 }
 
 double Num(const std::string& text, const std::string& spec, const std::string& field) {
   try {
     return ParseDouble(text, Cat("--pw ", field));
   } catch (const InputError&) {
-    Bad(spec, Cat(field, " must be a number (got '", text, "')"));
+    Bad(spec, Cat(field, " must be a number (got ", Quote(text, 40), ")"));
   }
 }
 
@@ -80,7 +80,7 @@ WeightedPoints PointsTerm(const std::string& spec, const std::string& body) {
   if (Trim(body).empty()) Bad(spec, "points: needs at least one point");
   for (const auto& item : Split(body, ',')) {
     const auto parts = Split(item, '@');
-    if (parts.size() > 2) Bad(spec, Cat("point '", item, "' has more than one '@'"));
+    if (parts.size() > 2) Bad(spec, Cat("point ", Quote(item, 40), " has more than one '@'"));
     const double w = Num(parts[0], spec, "point W");
     const double c = parts.size() == 2 ? Num(parts[1], spec, "point weight C") : 1.0;
     if (w < 0.0 || w > 1.0) Bad(spec, Cat("point ", w, " lies outside [0, 1]"));
@@ -143,7 +143,7 @@ WeightedPoints Term(const std::string& spec, const std::string& term, const PwOp
   const std::vector<std::string> f = Split(term, ':');
   const bool scalar_family = family == "uniform" || family == "beta" || family == "normal" || family == "points";
   if (scalar_family && options.bases != 2)
-    Bad(spec, Cat("'", family, "' describes a scalar w (K = 2 bases); with K = ", options.bases, " use simplex:N or dirichlet:…"));
+    Bad(spec, Cat(Quote(family, 40), " describes a scalar w (K = 2 bases); with K = ", options.bases, " use simplex:N or dirichlet:…"));
   if (family == "uniform") {
     if (f.size() != 3) Bad(spec, "uniform takes two bounds, uniform:LO:HI");
     const double lo = Num(f[1], spec, "uniform LO"), hi = Num(f[2], spec, "uniform HI");
@@ -167,14 +167,18 @@ WeightedPoints Term(const std::string& spec, const std::string& term, const PwOp
     if (!(sigma > 0.0)) Bad(spec, "normal needs SIGMA > 0");
     const double lo = Num(f[3], spec, "normal LO"), hi = Num(f[4], spec, "normal HI");
     CheckInterval(spec, lo, hi);
-    return IntervalTerm(lo, hi, options, [=](double w) { return std::exp(-0.5 * (w - mu) * (w - mu) / (sigma * sigma)); });
+    // ((w − μ)/σ)², not (w − μ)²/σ²: σ² underflows to 0 below σ ≈ 1e-154 and 0/0 is NaN.
+    return IntervalTerm(lo, hi, options, [=](double w) {
+      const double z = (w - mu) / sigma;
+      return std::exp(-0.5 * z * z);
+    });
   }
   if (family == "points") {
     if (colon == std::string::npos) Bad(spec, "points needs a list, points:W[@C],...");
     return PointsTerm(spec, term.substr(colon + 1));
   }
   if (family == "simplex" || family == "dirichlet") return SimplexTerm(spec, f, options.bases, family == "dirichlet");
-  Bad(spec, Cat("unknown family '", family, "'"));
+  Bad(spec, Cat("unknown family ", Quote(family, 40)));
 }
 
 }  // namespace
@@ -196,7 +200,7 @@ Quadrature MakeQuadrature(const PwOptions& options, const Preference* w_train) {
   std::vector<Preference> excluded;
   if (semicolon != std::string::npos) {
     const std::string modifier = Trim(spec.substr(semicolon + 1));
-    if (modifier.rfind("exclude=", 0) != 0) Bad(spec, Cat("unknown modifier '", modifier, "'"));
+    if (modifier.rfind("exclude=", 0) != 0) Bad(spec, Cat("unknown modifier ", Quote(modifier, 40)));
     const std::string what = modifier.substr(8);
     if (what == "train") {
       if (!w_train) Bad(spec, "exclude=train needs a training preference here");
@@ -212,6 +216,7 @@ Quadrature MakeQuadrature(const PwOptions& options, const Preference* w_train) {
   Quadrature q;
   double total = 0.0;
   for (std::size_t i = 0; i < all.w.size(); ++i) {
+    if (std::isnan(all.c[i])) Bad(spec, "the density cannot be normalised (it is NaN at a point)");
     if (all.c[i] <= 0.0) continue;  // zero density (e.g. a Beta end point)
     bool drop = false;
     for (const auto& e : excluded) drop = drop || (all.w[i] - e).cwiseAbs().maxCoeff() < 1e-9;
@@ -221,7 +226,15 @@ Quadrature MakeQuadrature(const PwOptions& options, const Preference* w_train) {
     total += all.c[i];
   }
   if (q.points.empty()) Bad(spec, "no preference points remain (all excluded or of zero density)");
-  for (double& c : q.weights) c /= total;
+  // A density that is NaN or infinite at a point, or masses that overflow their sum
+  // (points:W@1e308,...), cannot be normalised into weights: refuse, never NaN weights.
+  if (!std::isfinite(total))
+    Bad(spec, "the density cannot be normalised (its values at the points are not finite or their sum overflows)");
+  for (double& c : q.weights) {
+    c /= total;
+    if (!(c > 0.0 && std::isfinite(c)))
+      Bad(spec, "the density cannot be normalised (a point's weight underflows against the total)");
+  }
   q.description = Cat(spec, " (", ToString(options.rule), ", ", options.points, " points per interval)");
   return q;
 }

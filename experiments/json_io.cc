@@ -6,7 +6,9 @@
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
+#include <cmath>
 #include <cstring>
+#include <iostream>
 
 #include "core/error.h"
 
@@ -59,7 +61,7 @@ void WriteFileAtomic(const std::string& path, const std::string& contents) {
   static std::atomic<unsigned> counter{0};
   const std::string tmp = Cat(path, ".tmp.", ::getpid(), ".", counter++);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw InputError(Cat("--out: cannot write '", path, "': ", std::strerror(errno), " (is the folder there and writable?)"));
+  if (fd < 0) throw InputError(Cat("--out: cannot write ", Quote(path), ": ", std::strerror(errno), " (is the folder there and writable?)"));
   std::size_t done = 0;
   while (done < contents.size()) {
     const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
@@ -68,19 +70,65 @@ void WriteFileAtomic(const std::string& path, const std::string& contents) {
       const std::string why = std::strerror(errno);
       ::close(fd);
       std::remove(tmp.c_str());
-      throw InputError(Cat("--out: writing '", tmp, "' failed: ", why));
+      throw InputError(Cat("--out: writing ", Quote(tmp), " failed: ", why));
     }
     done += static_cast<std::size_t>(n);
   }
   if (::fsync(fd) != 0 || ::close(fd) != 0) {
     std::remove(tmp.c_str());
-    throw InputError(Cat("--out: flushing '", tmp, "' failed: ", std::strerror(errno)));
+    throw InputError(Cat("--out: flushing ", Quote(tmp), " failed: ", std::strerror(errno)));
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const std::string why = std::strerror(errno);
     std::remove(tmp.c_str());
-    throw InputError(Cat("--out: cannot rename '", tmp, "' to '", path, "': ", why));
+    throw InputError(Cat("--out: cannot rename ", Quote(tmp), " to ", Quote(path), ": ", why));
   }
+}
+
+}  // namespace rdfl
+
+namespace rdfl {
+
+namespace {
+
+// Finds the first non-finite number under `j`: its JSON pointer into *at and value into
+// *value. Returns false if every number is finite.
+bool FindNonFinite(const nlohmann::json& j, const std::string& path, std::string* at, double* value) {
+  if (j.is_number_float()) {
+    *at = path.empty() ? "/" : path;
+    *value = j.get<double>();
+    return !std::isfinite(*value);
+  }
+  if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i)
+      if (FindNonFinite(j[i], Cat(path, "/", i), at, value)) return true;
+  } else if (j.is_object()) {
+    for (const auto& [key, item] : j.items())
+      if (FindNonFinite(item, Cat(path, "/", key), at, value)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+void RequireFinite(const nlohmann::json& j, const std::string& where) {
+  std::string at;
+  double value = 0.0;
+  if (!FindNonFinite(j, "", &at, &value)) return;
+  throw NumericalError(Cat(where, ": the result ", at, " is ", value,
+                           " (not a finite number), so nothing is reported; try another --tau, --tolerance or θ"));
+}
+
+void FlushStdout() {
+  std::cout.flush();
+  const bool stream_failed = !std::cout;
+  errno = 0;
+  const bool flush_failed = std::fflush(stdout) != 0;
+  const int cause = errno;  // of this fflush, not a stale one
+  if (!stream_failed && !flush_failed && !std::ferror(stdout)) return;
+  throw InputError(Cat("stdout: writing the output failed",
+                       cause ? Cat(" (", std::strerror(cause), ")") : std::string(" (an earlier write failed)"),
+                       "; is the disk full, or stdout closed?"));
 }
 
 }  // namespace rdfl

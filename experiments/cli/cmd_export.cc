@@ -21,7 +21,7 @@ namespace {
 
 std::ofstream OpenForWrite(const std::filesystem::path& path) {
   std::ofstream out(path);
-  if (!out) throw InputError(Cat("--out: cannot write '", path.string(), "'"));
+  if (!out) throw InputError(Cat("--out: cannot write ", Quote(path.string())));
   out.precision(17);
   return out;
 }
@@ -104,7 +104,7 @@ int RunExport(const std::vector<std::string>& args) {
   const std::filesystem::path dir(out);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(Cat("--out: cannot create '", out, "' (", ec.message(), ")"));
+  if (ec) throw InputError(Cat("--out: cannot create ", Quote(out), " (", ec.message(), ")"));
   // problem.json is written last (atomically) and removed first, so a folder that has it
   // is complete even if an earlier export into it was killed midway.
   std::filesystem::remove(dir / "problem.json", ec);

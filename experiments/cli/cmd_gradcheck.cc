@@ -26,7 +26,7 @@ int RunGradcheck(const std::vector<std::string>& args) {
   po::variables_map vm;
   if (!Parse("gradcheck", "--domain D [--theta ...] [--w W] [--json]", desc, args, &vm)) return 0;
   if (objective != "df" && objective != "rdf")
-    throw InputError(Cat("--objective: unknown objective '", objective, "' (accepted: df, rdf)"));
+    throw InputError(Cat("--objective: unknown objective ", Quote(objective), " (accepted: df, rdf)"));
   auto domain = solver.MakeDomain();
   const Eigen::VectorXd th = theta.empty() ? domain->model().default_theta() : ParseTheta(theta, domain->model());
   const Preference wt =

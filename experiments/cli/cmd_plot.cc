@@ -132,7 +132,7 @@ int RunSelectLambda(const std::vector<std::string>& args) {
                   << " at lambda " << curve.back().lambda << "): sweep larger lambdas\n";
     }
   }
-  if (out.empty()) throw InputError(Cat("select-lambda: '", dir, "' needs both df and rdf cells"));
+  if (out.empty()) throw InputError(Cat("select-lambda: ", Quote(dir), " needs both df and rdf cells"));
   if (vm["json"].as<bool>()) std::cout << out.dump(2) << "\n";
   return found > 0 ? 0 : 1;
 }

@@ -19,11 +19,11 @@ namespace {
 
 void ParseShard(const std::string& text, SweepRunOptions* o) {
   const auto parts = Split(text, '/');
-  if (parts.size() != 2) throw InputError(Cat("--shard: expected I/N, e.g. 0/4 (got '", text, "')"));
+  if (parts.size() != 2) throw InputError(Cat("--shard: expected I/N, e.g. 0/4 (got ", Quote(text), ")"));
   o->shard_index = static_cast<int>(ParseInt(parts[0], "--shard I"));
   o->shard_count = static_cast<int>(ParseInt(parts[1], "--shard N"));
   if (o->shard_count < 1 || o->shard_index < 0 || o->shard_index >= o->shard_count)
-    throw InputError(Cat("--shard: expected I/N with 0 <= I < N (got '", text, "')"));
+    throw InputError(Cat("--shard: expected I/N with 0 <= I < N (got ", Quote(text), ")"));
 }
 
 std::string ManifestIni(const SweepDefinition& d, const TrainFlags& f, const std::string& methods,
@@ -54,7 +54,7 @@ bool ParseSweep(const std::vector<std::string>& args, SweepDefinition* definitio
   TrainFlags flags;
   std::string methods = "df,rdf,mle", seeds = "1", jobs, out, shard;
   std::vector<std::string> eval_pw;
-  flags.Add(desc);
+  flags.Add(desc, /*pw_repeatable=*/true);
   desc.add_options()("methods", po::value(&methods)->default_value(methods), "comma-separated subset of mle,df,rdf,true")(
       "seeds", po::value(&seeds)->default_value(seeds), "number of seeds per cell (derived from --seed)")(
       "jobs", po::value(&jobs), "cells run in parallel (default: the number of cores)")(

@@ -63,9 +63,15 @@ ObjectiveOptions SolverFlags::Objective(const std::string& grad_mode) const {
   return o;
 }
 
-void PwFlags::Add(po::options_description& desc, const char* pw_help) {
-  desc.add_options()("pw", po::value(&pw)->composing(), pw_help)(
-      "pw-points", po::value(&points), "quadrature points per interval of P(w) (default: the domain's)")(
+void PwFlags::Add(po::options_description& desc, const std::string& pw_help, bool repeatable) {
+  // Single-valued where one P(w) is used: a second --pw is refused (Boost: "cannot be
+  // specified more than once"), never silently dropped.
+  if (repeatable)
+    desc.add_options()("pw", po::value(&pw)->composing(), (pw_help + " (repeatable)").c_str());
+  else
+    desc.add_options()("pw", po::value<std::string>()->notifier([this](const std::string& s) { pw = {s}; }),
+                       pw_help.c_str());
+  desc.add_options()("pw-points", po::value(&points), "quadrature points per interval of P(w) (default: the domain's)")(
       "pw-rule", po::value(&rule)->default_value(rule), "quadrature rule: trapezoid | mean (paper Eq 10: 1/|W|)");
 }
 
@@ -94,23 +100,25 @@ bool Parse(const std::string& command, const std::string& synopsis, const po::op
       std::cout << "usage: rdfl " << command << " " << synopsis << "\n\n" << all << "\n";
       return false;
     }
-  for (const auto& a : args) RefuseFormatPlaceholders(a, Cat("rdfl ", command, " ", a));
+  for (const auto& a : args) RefuseFormatPlaceholders(a, Cat("rdfl ", command, " ", Quote(a)));
   try {
     po::positional_options_description none;
     const po::parsed_options cmdline =
         po::command_line_parser(args).options(all).positional(positional ? *positional : none).run();
+    RefuseEmptyValues(cmdline);
+    // A second value of a single-valued flag is refused by Boost's store (multiple
+    // occurrences); list-valued flags are the ones whose help says "(repeatable)".
     po::store(cmdline, *vm);
     if (vm->count("config")) {
       const std::string path = (*vm)["config"].as<std::string>();
-      std::ifstream in(path);
-      if (!in) throw InputError(Cat("--config: cannot read '", path, "'"));
+      std::istringstream in(ReadConfigText(path));
       std::set<std::string> given;
       for (const auto& o : cmdline.options) given.insert(o.string_key);
       StoreConfigFile(in, path, all, given, vm);
     }
     po::notify(*vm);
   } catch (const po::error& e) {
-    throw InputError(Cat(e.what(), " (see `rdfl ", command, " --help`)"));
+    throw InputError(Cat(OneLine(e.what(), 300), " (see `rdfl ", command, " --help`)"));
   }
   return true;
 }

@@ -33,7 +33,8 @@ struct SolverFlags {
 struct PwFlags {
   std::vector<std::string> pw;
   std::string points, rule = "trapezoid";
-  void Add(po::options_description& desc, const char* pw_help);
+  // repeatable: --pw may be given several times (a sweep axis); else once.
+  void Add(po::options_description& desc, const std::string& pw_help, bool repeatable = false);
   // K = the domain's reward bases; w_train (may be null) for ";exclude=train".
   PwOptions Resolve(const DomainDefaults& defaults, int bases, const Preference* w_train,
                     std::size_t index = 0) const;

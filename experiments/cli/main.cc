@@ -10,6 +10,7 @@
 #include "domains/builtin.h"
 #include "experiments/cli/allocator.h"
 #include "experiments/cli/common.h"
+#include "experiments/json_io.h"
 
 namespace {
 
@@ -45,11 +46,17 @@ int main(int argc, char** argv) {
   try {
     plugins = TakePluginFlags(&rest);
   } catch (const InputError& e) {
-    std::cerr << "rdfl: error: " << e.what() << "\n";
+    std::cerr << "rdfl: error: " << OneLine(e.what()) << "\n";
     return 2;
   }
   if (rest.empty() || rest[0] == "--help" || rest[0] == "-h") {
     std::cout << kUsage;
+    try {
+      FlushStdout();
+    } catch (const InputError& e) {
+      std::cerr << "rdfl: error: " << e.what() << "\n";
+      return 2;
+    }
     return rest.empty() ? 2 : 0;
   }
   const std::string command = rest[0];
@@ -70,17 +77,19 @@ int main(int argc, char** argv) {
     if (it == commands.end()) {
       std::string known;
       for (const auto& [name, fn] : commands) known += (known.empty() ? "" : ", ") + name;
-      throw InputError(Cat("unknown command '", command, "' (accepted: ", known, ")"));
+      throw InputError(Cat("unknown command ", Quote(command), " (accepted: ", known, ")"));
     }
-    return it->second(args);
+    const int status = it->second(args);
+    FlushStdout();  // output lost to a full disk or a closed stdout is an error, not exit 0
+    return status;
   } catch (const InputError& e) {
-    std::cerr << "rdfl " << command << ": error: " << e.what() << "\n";
+    std::cerr << "rdfl " << OneLine(command, 40) << ": error: " << OneLine(e.what()) << "\n";
     return 2;
   } catch (const NumericalError& e) {
-    std::cerr << "rdfl " << command << ": numerical failure: " << e.what() << "\n";
+    std::cerr << "rdfl " << OneLine(command, 40) << ": numerical failure: " << OneLine(e.what()) << "\n";
     return 3;
   } catch (const std::exception& e) {
-    std::cerr << "rdfl " << command << ": internal error: " << e.what() << "\n";
+    std::cerr << "rdfl " << OneLine(command, 40) << ": internal error: " << OneLine(e.what()) << "\n";
     return 4;
   }
 }

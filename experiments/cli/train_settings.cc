@@ -6,9 +6,9 @@
 
 namespace rdfl::cli {
 
-void TrainFlags::Add(po::options_description& desc) {
+void TrainFlags::Add(po::options_description& desc, bool pw_repeatable) {
   solver.Add(desc);
-  pw.Add(desc, "P(w) of the test-time preferences (default: the domain's); grammar in docs/cli.md");
+  pw.Add(desc, "P(w) of the test-time preferences (default: the domain's); grammar in docs/cli.md", pw_repeatable);
   desc.add_options()("w-train", po::value(&w_train), "training preference w (default: the domain's)")(
       "lambda", po::value(&lambda), "RDF weight λ ≥ 0 of the training return (paper Eq 7)")(
       "delta", po::value(&delta), "RDF in constrained form (paper Eq 6): allowed loss δ of J(w_train) against DF; λ is "

@@ -13,7 +13,7 @@ struct TrainFlags {
   PwFlags pw;
   std::string w_train, lambda, delta, dual_steps = "6", restarts, iterations, learning_rate, grad_mode = "ift",
                        policy = "greedy";
-  void Add(po::options_description& desc);
+  void Add(po::options_description& desc, bool pw_repeatable = false);  // sweep: --pw is an axis
   TrainSettings Resolve(const Domain& domain, Method method) const;
 };
 
