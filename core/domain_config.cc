@@ -8,17 +8,17 @@ namespace rdfl {
 void DomainConfig::Set(const std::string& kv) {
   const auto eq = kv.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw InputError(Cat("--domain-option: expected key=value (got ", Quote(kv), ")"));
+    throw InputError(Cat("--domain-option: expected key=value (got ", Quoted(kv), ")"));
   Set(Trim(kv.substr(0, eq)), Trim(kv.substr(eq + 1)));
 }
 
 void DomainConfig::Set(const std::string& key, const std::string& value) {
   // An empty value is input, not absence: `dir=` must not mean "the built-in example".
-  if (key.empty()) throw InputError(Cat("--domain-option: expected key=value with a non-empty key (got =", Quote(value), ")"));
+  if (key.empty()) throw InputError(Cat("--domain-option: expected key=value with a non-empty key (got =", Quoted(value), ")"));
   if (value.empty())
-    throw InputError(Cat("--domain-option ", Quote(key), ": empty value (give key=VALUE, or leave the option out for its "
+    throw InputError(Cat("--domain-option ", Quoted(key), ": empty value (give key=VALUE, or leave the option out for its "
                          "default)"));
-  if (values_.count(key)) throw InputError(Cat("--domain-option: ", Quote(key), " is given twice"));
+  if (values_.count(key)) throw InputError(Cat("--domain-option: ", Quoted(key), " is given twice"));
   values_[key] = value;
 }
 
@@ -53,7 +53,7 @@ std::string DomainConfig::GetString(const std::string& key, const std::string& f
   if (v.empty()) return fallback;
   for (const auto& a : accepted)
     if (a == v) return v;
-  throw InputError(Cat("--domain-option ", key, ": unknown value ", Quote(v), " (accepted: ", list, ")"));
+  throw InputError(Cat("--domain-option ", key, ": unknown value ", Quoted(v), " (accepted: ", list, ")"));
 }
 
 std::string DomainConfig::GetText(const std::string& key, const std::string& description) const {
@@ -65,7 +65,7 @@ void DomainConfig::CheckAllUsed(const std::string& domain) const {
     if (used_.count(key)) continue;
     std::string known;
     for (const auto& [k, d] : accepted_) known += Cat(known.empty() ? "" : "; ", k, " (", d, ")");
-    throw InputError(Cat("--domain-option: domain ", Quote(domain), " has no option ", Quote(key), " (accepted: ",
+    throw InputError(Cat("--domain-option: domain ", Quoted(domain), " has no option ", Quoted(key), " (accepted: ",
                          known.empty() ? "none" : known, ")"));
   }
 }

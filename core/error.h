@@ -32,7 +32,7 @@ std::string Cat(const Args&... args) {
 // User text quoted in an error message: '…', at most `max_bytes` bytes of it (cut at a
 // UTF-8 character boundary, with the full size said), control bytes shown as '?', so a
 // 67 MB binary file or a value with newlines stays one short line on stderr.
-std::string Quote(const std::string& text, std::size_t max_bytes = 200);
+std::string Quoted(const std::string& text, std::size_t max_bytes = 200);
 
 // The last line of defence for the CLI's "one line" promise, for messages that may quote
 // text through a library (Boost): control bytes replaced, clipped to `max_bytes`.

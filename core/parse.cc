@@ -24,7 +24,7 @@ std::string PrintablePrefix(const std::string& text, std::size_t max_bytes) {
 
 }  // namespace
 
-std::string Quote(const std::string& text, std::size_t max_bytes) {
+std::string Quoted(const std::string& text, std::size_t max_bytes) {
   const std::string shown = PrintablePrefix(text, max_bytes);
   return shown.size() == text.size() ? Cat("'", shown, "'") : Cat("'", shown, "…' (", text.size(), " bytes)");
 }
@@ -60,7 +60,7 @@ double ParseDouble(const std::string& raw, const std::string& what) {
   errno = 0;
   const double x = std::strtod(text.c_str(), &end);
   if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(x))
-    throw InputError(Cat(what, ": expected a finite number (got ", Quote(raw), ")"));
+    throw InputError(Cat(what, ": expected a finite number (got ", Quoted(raw), ")"));
   return x;
 }
 
@@ -70,7 +70,7 @@ long long ParseInt(const std::string& raw, const std::string& what) {
   errno = 0;
   const long long x = std::strtoll(text.c_str(), &end, 10);
   if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE)
-    throw InputError(Cat(what, ": expected an integer (got ", Quote(raw), ")"));
+    throw InputError(Cat(what, ": expected an integer (got ", Quoted(raw), ")"));
   return x;
 }
 
@@ -78,10 +78,10 @@ std::uint64_t ParseUint64(const std::string& raw, const std::string& what) {
   const std::string text = Trim(raw);
   char* end = nullptr;
   errno = 0;
-  if (text.empty() || text[0] == '-') throw InputError(Cat(what, ": expected a non-negative integer (got ", Quote(raw), ")"));
+  if (text.empty() || text[0] == '-') throw InputError(Cat(what, ": expected a non-negative integer (got ", Quoted(raw), ")"));
   const unsigned long long x = std::strtoull(text.c_str(), &end, 10);
   if (end != text.c_str() + text.size() || errno == ERANGE)
-    throw InputError(Cat(what, ": expected a non-negative integer (got ", Quote(raw), ")"));
+    throw InputError(Cat(what, ": expected a non-negative integer (got ", Quoted(raw), ")"));
   return x;
 }
 

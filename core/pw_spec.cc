@@ -19,7 +19,7 @@ const char* PwGrammar() {
 QuadratureRule ParseQuadratureRule(const std::string& text) {
   if (text == "mean") return QuadratureRule::kMean;
   if (text == "trapezoid") return QuadratureRule::kTrapezoid;
-  throw InputError(Cat("--pw-rule: unknown rule ", Quote(text), " (accepted: mean, trapezoid)"));
+  throw InputError(Cat("--pw-rule: unknown rule ", Quoted(text), " (accepted: mean, trapezoid)"));
 }
 
 std::string ToString(QuadratureRule rule) {
@@ -41,14 +41,14 @@ struct WeightedPoints {
 constexpr std::size_t kMaxPoints = 200000;
 
 [[noreturn]] void Bad(const std::string& spec, const std::string& why) {
-  throw InputError(Cat("--pw ", Quote(spec), ": ", why, "; ", PwGrammar()));
+  throw InputError(Cat("--pw ", Quoted(spec), ": ", why, "; ", PwGrammar()));
 }
 
 double Num(const std::string& text, const std::string& spec, const std::string& field) {
   try {
     return ParseDouble(text, Cat("--pw ", field));
   } catch (const InputError&) {
-    Bad(spec, Cat(field, " must be a number (got ", Quote(text, 40), ")"));
+    Bad(spec, Cat(field, " must be a number (got ", Quoted(text, 40), ")"));
   }
 }
 
@@ -80,7 +80,7 @@ WeightedPoints PointsTerm(const std::string& spec, const std::string& body) {
   if (Trim(body).empty()) Bad(spec, "points: needs at least one point");
   for (const auto& item : Split(body, ',')) {
     const auto parts = Split(item, '@');
-    if (parts.size() > 2) Bad(spec, Cat("point ", Quote(item, 40), " has more than one '@'"));
+    if (parts.size() > 2) Bad(spec, Cat("point ", Quoted(item, 40), " has more than one '@'"));
     const double w = Num(parts[0], spec, "point W");
     const double c = parts.size() == 2 ? Num(parts[1], spec, "point weight C") : 1.0;
     if (w < 0.0 || w > 1.0) Bad(spec, Cat("point ", w, " lies outside [0, 1]"));
@@ -143,7 +143,7 @@ WeightedPoints Term(const std::string& spec, const std::string& term, const PwOp
   const std::vector<std::string> f = Split(term, ':');
   const bool scalar_family = family == "uniform" || family == "beta" || family == "normal" || family == "points";
   if (scalar_family && options.bases != 2)
-    Bad(spec, Cat(Quote(family, 40), " describes a scalar w (K = 2 bases); with K = ", options.bases, " use simplex:N or dirichlet:…"));
+    Bad(spec, Cat(Quoted(family, 40), " describes a scalar w (K = 2 bases); with K = ", options.bases, " use simplex:N or dirichlet:…"));
   if (family == "uniform") {
     if (f.size() != 3) Bad(spec, "uniform takes two bounds, uniform:LO:HI");
     const double lo = Num(f[1], spec, "uniform LO"), hi = Num(f[2], spec, "uniform HI");
@@ -178,7 +178,7 @@ WeightedPoints Term(const std::string& spec, const std::string& term, const PwOp
     return PointsTerm(spec, term.substr(colon + 1));
   }
   if (family == "simplex" || family == "dirichlet") return SimplexTerm(spec, f, options.bases, family == "dirichlet");
-  Bad(spec, Cat("unknown family ", Quote(family, 40)));
+  Bad(spec, Cat("unknown family ", Quoted(family, 40)));
 }
 
 }  // namespace
@@ -200,7 +200,7 @@ Quadrature MakeQuadrature(const PwOptions& options, const Preference* w_train) {
   std::vector<Preference> excluded;
   if (semicolon != std::string::npos) {
     const std::string modifier = Trim(spec.substr(semicolon + 1));
-    if (modifier.rfind("exclude=", 0) != 0) Bad(spec, Cat("unknown modifier ", Quote(modifier, 40)));
+    if (modifier.rfind("exclude=", 0) != 0) Bad(spec, Cat("unknown modifier ", Quoted(modifier, 40)));
     const std::string what = modifier.substr(8);
     if (what == "train") {
       if (!w_train) Bad(spec, "exclude=train needs a training preference here");

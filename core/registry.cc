@@ -22,7 +22,7 @@ bool DomainRegistry::Contains(const std::string& name) const { return domains_.c
 std::unique_ptr<Domain> DomainRegistry::Create(const std::string& name, const DomainConfig& config) const {
   const auto it = domains_.find(name);
   if (it == domains_.end())
-    throw InputError(Cat("--domain: unknown domain ", Quote(name), " (known: ", KnownNames(), ")"));
+    throw InputError(Cat("--domain: unknown domain ", Quoted(name), " (known: ", KnownNames(), ")"));
   auto domain = it->second.factory(config);
   if (!domain) throw InputError(Cat("domain '", name, "': its factory returned nothing"));
   config.CheckAllUsed(name);

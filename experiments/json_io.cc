@@ -26,7 +26,12 @@ nlohmann::json ToJson(const GradientHealth& h) {
           {"max_planner_residual", h.max_planner_residual},
           {"min_rcond", h.min_rcond},
           {"max_adjoint_residual", h.max_adjoint_residual},
-          {"jet_passes", h.jet_passes}};
+          {"jet_passes", h.jet_passes},
+          {"max_adjoint_relative_residual", h.max_adjoint_relative_residual},
+          {"max_adjoint_cancellation", h.max_adjoint_cancellation},
+          {"max_value_offset", h.max_value_offset},
+          {"estimated_relative_error", h.EstimatedRelativeError()},
+          {"precision_ok", h.PrecisionOk()}};
 }
 
 nlohmann::json ToJson(const DeployedEvaluation& e) {
@@ -61,27 +66,33 @@ void WriteFileAtomic(const std::string& path, const std::string& contents) {
   static std::atomic<unsigned> counter{0};
   const std::string tmp = Cat(path, ".tmp.", ::getpid(), ".", counter++);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw InputError(Cat("--out: cannot write ", Quote(path), ": ", std::strerror(errno), " (is the folder there and writable?)"));
+  if (fd < 0) throw InputError(Cat("--out: cannot write ", Quoted(path), ": ", std::strerror(errno), " (is the folder there and writable?)"));
   std::size_t done = 0;
   while (done < contents.size()) {
+    errno = 0;
     const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
-      const std::string why = std::strerror(errno);
+      // This write's own cause: write() returning 0 sets no errno, and a stale one misleads.
+      const std::string why = n < 0 ? std::strerror(errno) : Cat("no bytes written after ", done, "; is the disk full?");
       ::close(fd);
       std::remove(tmp.c_str());
-      throw InputError(Cat("--out: writing ", Quote(tmp), " failed: ", why));
+      throw InputError(Cat("--out: writing ", Quoted(tmp), " failed: ", why));
     }
     done += static_cast<std::size_t>(n);
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+  const bool synced = ::fsync(fd) == 0;
+  const int sync_error = errno;
+  const bool closed = ::close(fd) == 0;
+  const int close_error = errno;
+  if (!synced || !closed) {
     std::remove(tmp.c_str());
-    throw InputError(Cat("--out: flushing ", Quote(tmp), " failed: ", std::strerror(errno)));
+    throw InputError(Cat("--out: flushing ", Quoted(tmp), " failed: ", std::strerror(synced ? close_error : sync_error)));
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const std::string why = std::strerror(errno);
     std::remove(tmp.c_str());
-    throw InputError(Cat("--out: cannot rename ", Quote(tmp), " to ", Quote(path), ": ", why));
+    throw InputError(Cat("--out: cannot rename ", Quoted(tmp), " to ", Quoted(path), ": ", why));
   }
 }
 
@@ -120,12 +131,20 @@ void RequireFinite(const nlohmann::json& j, const std::string& where) {
 }
 
 void FlushStdout() {
-  std::cout.flush();
+  errno = 0;
+  std::cout.flush();  // with sync_with_stdio, this fflush()es stdout: its errno is the cause
+  int cause = errno;
   const bool stream_failed = !std::cout;
   errno = 0;
   const bool flush_failed = std::fflush(stdout) != 0;
-  const int cause = errno;  // of this fflush, not a stale one
+  if (flush_failed && errno) cause = errno;
   if (!stream_failed && !flush_failed && !std::ferror(stdout)) return;
+  if (!cause) {
+    // The write failed earlier (a buffer filled mid-command) and its errno is gone: ask the
+    // descriptor again with one byte, which the failed output no longer minds.
+    errno = 0;
+    if (::write(STDOUT_FILENO, "\n", 1) < 0) cause = errno;
+  }
   throw InputError(Cat("stdout: writing the output failed",
                        cause ? Cat(" (", std::strerror(cause), ")") : std::string(" (an earlier write failed)"),
                        "; is the disk full, or stdout closed?"));

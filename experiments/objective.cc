@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 
@@ -106,6 +107,11 @@ std::string ToString(GradMode mode) {
   return "?";
 }
 
+double GradientHealth::EstimatedRelativeError() const {
+  const double eps = std::numeric_limits<double>::epsilon();
+  return max_adjoint_relative_residual + eps * std::max(max_adjoint_cancellation, max_value_offset);
+}
+
 void ObjectiveOptions::Validate() const {
   if (tau < 0.0 || !std::isfinite(tau)) throw InputError(Cat("--tau: must be > 0 (got ", tau, ")"));
   if (threads < 1 || threads > 1024) throw InputError(Cat("--threads: must be in [1, 1024] (got ", threads, ")"));
@@ -134,13 +140,28 @@ std::vector<PreferenceTerm> RdfTerms(const Quadrature& q, const Preference& w_tr
 namespace {
 
 // ‖Mᵀy − g‖∞ / max(1, ‖g‖∞) with Mᵀy = y − γ Πᵀ Pᵀ y; an inaccurate adjoint is an error.
+// Also measures the cancellation (GradientHealth) into *relative and *cancellation.
 double CheckedAdjointResidual(const TransitionsD& P, const Eigen::VectorXd& pi, int m, double gamma,
-                              const Eigen::VectorXd& y, const Eigen::VectorXd& g, const std::string& where) {
-  const Eigen::VectorXd Mty = y - gamma * ApplyPolicyTranspose(pi, m, MultiplyTranspose(P, y));
-  const double residual = (Mty - g).cwiseAbs().maxCoeff() / std::max(1.0, g.cwiseAbs().maxCoeff());
+                              const Eigen::VectorXd& y, const Eigen::VectorXd& g, const std::string& where,
+                              double* relative, double* cancellation) {
+  const Eigen::VectorXd carried = gamma * ApplyPolicyTranspose(pi, m, MultiplyTranspose(P, y));
+  const Eigen::VectorXd Mty = y - carried;
+  const double g_norm = g.cwiseAbs().maxCoeff(), error = (Mty - g).cwiseAbs().maxCoeff();
+  const double residual = error / std::max(1.0, g_norm);
   if (!(residual <= 1e-8))
     throw NumericalError(Cat(where, ": adjoint solve is inaccurate (relative residual ", residual, ")"));
+  const double terms = y.cwiseAbs().maxCoeff() + carried.cwiseAbs().maxCoeff();
+  *relative = g_norm > 0.0 ? error / g_norm : 0.0;
+  *cancellation = g_norm > 0.0 ? std::max(1.0, terms / g_norm) : 1.0;
   return residual;
+}
+
+// ‖V‖∞ / (max V − min V), at most 1/ε: see GradientHealth::max_value_offset.
+double ValueOffset(const Eigen::VectorXd& V) {
+  if (V.size() == 0) return 1.0;
+  const double norm = V.cwiseAbs().maxCoeff(), spread = V.maxCoeff() - V.minCoeff();
+  const double eps = std::numeric_limits<double>::epsilon();
+  return norm > 0.0 ? std::max(1.0, norm / std::max(spread, eps * norm)) : 1.0;
 }
 
 // gᵀ dQ*/dθ (or gᵀ dQ*/dθ · D) by unrolled Jets.
@@ -166,6 +187,7 @@ struct DecisionObjective::TermOutput {
   Eigen::VectorXd V, y;         // planner values and adjoint (ift)
   Eigen::VectorXd grad;         // this term's gradient (unroll)
   double adjoint_residual = 0.0;
+  double adjoint_relative = 0.0, adjoint_cancellation = 1.0;  // GradientHealth
   double rcond = 1.0;
   // Reuse path: what the next preference along the chain starts from.
   PolicyEvaluation eval;
@@ -273,7 +295,8 @@ void DecisionObjective::SolveTerm(int t, const TransitionsD& P, const Eigen::Vec
     if (options_.grad_mode == GradMode::kIft) {
       out->y = AdjointSolve(P, sol.pi, m, problem.gamma, ws.planner.jacobian_lu(), g);
       out->V = sol.V;
-      out->adjoint_residual = CheckedAdjointResidual(P, sol.pi, m, problem.gamma, out->y, g, where);
+      out->adjoint_residual = CheckedAdjointResidual(P, sol.pi, m, problem.gamma, out->y, g, where,
+                                                     &out->adjoint_relative, &out->adjoint_cancellation);
     } else {
       out->grad = UnrolledTermGradient(domain_.model(), theta, problem, R, tau_, sol.Q, g, directions, where);
     }
@@ -352,7 +375,8 @@ void DecisionObjective::SolveGroupNearby(int group, const TransitionsD& P, const
                                                    : std::vector<double>(problem.num_states, 0.0);
       out->y = AdjointSolveNearby(P, sol.pi, m, problem.gamma, chain.jacobian, g, krylov, chain.planner_solver,
                                   &out->u, where);
-      out->adjoint_residual = CheckedAdjointResidual(P, sol.pi, m, problem.gamma, out->y, g, where);
+      out->adjoint_residual = CheckedAdjointResidual(P, sol.pi, m, problem.gamma, out->y, g, where,
+                                                     &out->adjoint_relative, &out->adjoint_cancellation);
     } else {
       out->grad = UnrolledTermGradient(domain_.model(), theta, problem, R, tau_, sol.Q, g, directions, where);
     }
@@ -445,6 +469,9 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
     h.max_planner_residual = std::max(h.max_planner_residual, o.value.planner.residual);
     h.min_rcond = std::min(h.min_rcond, o.rcond);
     h.max_adjoint_residual = std::max(h.max_adjoint_residual, o.adjoint_residual);
+    h.max_adjoint_relative_residual = std::max(h.max_adjoint_relative_residual, o.adjoint_relative);
+    h.max_adjoint_cancellation = std::max(h.max_adjoint_cancellation, o.adjoint_cancellation);
+    h.max_value_offset = std::max(h.max_value_offset, ValueOffset(o.V));
   }
   for (const TermOutput& o : outs) AddProfile(o.profile, &result.profile);
   if (!std::isfinite(result.value)) throw NumericalError("objective: the value is NaN or Inf");

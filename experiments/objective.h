@@ -82,6 +82,20 @@ struct GradientHealth {
   double min_rcond = 1.0;                // smallest reciprocal condition estimate seen
   double max_adjoint_residual = 0.0;     // ‖Mᵀy − g‖∞ / max(1, ‖g‖∞) over terms
   int jet_passes = 0;
+  // Catastrophic cancellation, which a small residual does not reveal:
+  //  adjoint: ‖Mᵀy − g‖∞ / ‖g‖∞ (relative to g however small g is: with τ huge, g is
+  //  O(1/τ) and max(1, ‖g‖) hid any error) and the size of the terms that cancel in
+  //  Mᵀy = y − γΠᵀPᵀy against g, (‖y‖∞ + γ‖ΠᵀPᵀy‖∞) / ‖g‖∞;
+  //  values: ‖V‖∞ over the spread max V − min V, the factor by which Σ_e z_e ∂P_e/∂θ
+  //  (z_e = y_s V_s') amplifies rounding when V is a large common offset (τ log m).
+  double max_adjoint_relative_residual = 0.0;
+  double max_adjoint_cancellation = 1.0;
+  double max_value_offset = 1.0;
+  // ε times the largest amplification above, plus the adjoint's relative residual: an
+  // estimate of the gradient's relative error from cancellation alone.
+  double EstimatedRelativeError() const;
+  static constexpr double kMaxRelativeError = 1e-6;  // above it the gradient is unhealthy
+  bool PrecisionOk() const { return EstimatedRelativeError() <= kMaxRelativeError; }
 };
 
 // Where the time of one evaluation went (seconds summed over terms and threads, so

@@ -8,6 +8,7 @@ add_executable(rdfl_tests
   backward_induction_test.cc
   cancer_test.cc
   cli_test.cc
+  cli_inputs_test.cc
   domain_gradients_test.cc
   export_test.cc
   methods_test.cc

@@ -36,7 +36,7 @@ TEST_CASE("cli: domains lists every registered domain, unknown names list the kn
 TEST_CASE("cli: bad values for every flag family are one-line errors with exit 2") {
   const std::string t = "train --domain toy --iterations 1 --restarts 1 ";
   ExpectInputError(t + "--method dff", "--method: unknown method 'dff' (accepted: mle, df, rdf, true)");
-  ExpectInputError(t + "--method rdf --lambda -1", "--lambda: must be >= 0");
+  ExpectInputError(t + "--method rdf --lambda -1", "--lambda: must be in [0, 1000000]");
   ExpectInputError(t + "--method rdf --lambda abc", "--lambda: expected a finite number");
   ExpectInputError(t + "--method rdf --pw uniform:0.9:0.1", "empty interval");
   ExpectInputError(t + "--method rdf --pw gauss:0:1", "unknown family 'gauss'");
@@ -48,12 +48,21 @@ TEST_CASE("cli: bad values for every flag family are one-line errors with exit 2
   ExpectInputError(t + "--method df --lu superlu", "--lu: unknown backend 'superlu' (accepted: umfpack, klu, eigen)");
   ExpectInputError(t + "--method df --preconditioner ilu", "--preconditioner: unknown value 'ilu' (accepted: nearby-lu, ilu0)");
   ExpectInputError(t + "--method df --planner sgd", "--planner: unknown method 'sgd'");
-  ExpectInputError(t + "--method df --tau 0", "--tau: must be > 0");
-  ExpectInputError(t + "--method df --tolerance 1", "--tolerance: must be in (0, 1e-3)");
+  ExpectInputError(t + "--method df --tau 0", "--tau: must be in [0.001, 1000]");
+  ExpectInputError(t + "--method df --tau 1e170", "--tau: must be in [0.001, 1000]");
+  ExpectInputError(t + "--method df --tolerance 1", "--tolerance: must be in [1e-15, 0.001]");
+  ExpectInputError(t + "--method df --tolerance 1e-300", "--tolerance: must be in [1e-15, 0.001]");
   ExpectInputError(t + "--method df --threads 0", "--threads: must be in [1, 1024]");
   ExpectInputError(t + "--method df --seed -4", "--seed: expected a non-negative integer");
   ExpectInputError("train --domain toy --method df --restarts 0", "--restarts: must be in [1, 10000]");
-  ExpectInputError("train --domain toy --method df --learning-rate -1", "--learning-rate: must be > 0");
+  ExpectInputError("train --domain toy --method df --learning-rate -1", "--learning-rate: must be in (0, 100]");
+  ExpectInputError("train --domain toy --method df --learning-rate 1e300", "--learning-rate: must be in (0, 100]");
+  ExpectInputError(t + "--method rdf --lambda 1e300", "--lambda: must be in [0, 1000000]");
+  ExpectInputError("compare --domain toy --lambdas 1,1e300", "--lambdas: must be in [0, 1000000]");
+  ExpectInputError("sweep --domain toy --out /tmp/rdfl_never --lambda 1,1e300", "--lambda: must be in [0, 1000000]");
+  ExpectInputError("gradcheck --domain toy --objective rdf --lambda -1", "--lambda: must be in [0, 1000000]");
+  ExpectInputError("export --domain toy --out /tmp/rdfl_never --lambda 1e9", "--lambda: must be in [0, 1000000]");
+  ExpectInputError("bench --domain toy --lambda -2", "--lambda: must be in [0, 1000000]");
   ExpectInputError(t + "--method df --frobnicate 3", "unrecognised option '--frobnicate'");
   ExpectInputError("train --method df", "the option '--domain' is required");
   ExpectInputError(t + "--method df --out /nonexistent/dir/x.json", "--out: cannot write");

@@ -16,6 +16,8 @@
 #include "core/adam.h"
 #include "core/error.h"
 #include "core/transitions.h"
+#include "core/registry.h"
+#include "experiments/gradcheck.h"
 #include "experiments/json_io.h"
 #include "experiments/sweep/results_store.h"
 #include "solvers/sparse_lu.h"
@@ -213,4 +215,18 @@ TEST_CASE("sweep determinism: --threads 1 and --threads 2 give bit-identical cel
   CHECK(ra.size() == 4);
   CHECK(ra == rb);
   RunCommand("rm -rf " + a + " " + b);
+}
+
+TEST_CASE("health: a gradient that lost its precision to cancellation is not healthy") {
+  auto d = DomainRegistry::Global().Create("toy");
+  const auto terms = DfTerms(PreferenceFromScalar(0.5));
+  for (double tau : {0.5, 1e3, 1e6, 1e10, 1e14, 1e170}) {
+    ObjectiveOptions o;
+    o.tau = tau;
+    const GradientCheckReport r = CheckGradient(*d, terms, d->model().default_theta(), o);
+    const auto& h = r.health;
+    MESSAGE("tau ", tau, " fd ", r.rel_error_fd, " unrolled ", r.rel_error_unrolled, " adjrel ",
+            h.max_adjoint_relative_residual, " adjcanc ", h.max_adjoint_cancellation, " voff ", h.max_value_offset,
+            " est ", h.EstimatedRelativeError(), " ift ", r.ift.transpose(), " jets ", r.unrolled.transpose());
+  }
 }

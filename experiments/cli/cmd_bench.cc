@@ -127,7 +127,7 @@ int RunBench(const std::vector<std::string>& args) {
   const int K = domain->problem().num_bases();
   const Preference wt = ParsePreference(w.empty() ? domain->defaults().w_train : w, K, "--w-train");
   const Quadrature q = MakeQuadrature(pw.Resolve(domain->defaults(), K, &wt), &wt);
-  const auto rdf_terms = RdfTerms(q, wt, ParseDouble(lambda, "--lambda"));
+  const auto rdf_terms = RdfTerms(q, wt, ParseLambda(lambda, "--lambda"));
   ObjectiveOptions options = solver.Objective("ift");
   options.warm_start = true;  // fresh objectives are cold anyway; --warm uses the memory
   options.reuse.enabled = !vm["straightforward"].as<bool>();
@@ -147,46 +147,47 @@ int RunBench(const std::vector<std::string>& args) {
   const Timed rdf = Measure(*domain, rdf_terms, options, th, warm ? &step : nullptr, reps);
   const Problem& problem = domain->problem();
   const double df_s = df.cold.profile.wall_seconds, rdf_s = rdf.cold.profile.wall_seconds;
+  nlohmann::json j = {{"domain", solver.domain},
+                      {"domain_options", solver.domain_options},
+                      {"state_actions", problem.num_rows()},
+                      {"states", problem.num_states},
+                      {"actions", problem.num_actions},
+                      {"params", model.num_params()},
+                      {"nnz_P", model.pattern()->nnz()},
+                      {"threads", options.threads},
+                      {"reuse", options.reuse.enabled},
+                      {"chains", options.reuse.chains},
+                      {"lu", ToString(options.planner.lu)},
+                      {"preconditioner", ToString(options.reuse.preconditioning)},
+                      {"pw", q.description},
+                      {"pw_points", q.points.size()},
+                      {"rdf_terms", rdf_terms.size()},
+                      {"repeat", reps},
+                      {"df_seconds", df_s},
+                      {"rdf_seconds", rdf_s},
+                      {"rdf_over_df", rdf_s / df_s},
+                      {"df_cpu_seconds", df.cold_cpu_seconds},
+                      {"rdf_cpu_seconds", rdf.cold_cpu_seconds},
+                      {"rdf_over_df_cpu", rdf.cold_cpu_seconds / df.cold_cpu_seconds},
+                      {"peak_rss_bytes", PeakRssBytes()},
+                      {"df", ProfileJson(df.cold.profile)},
+                      {"rdf", ProfileJson(rdf.cold.profile)},
+                      {"df_value", df.cold.value},
+                      {"rdf_value", rdf.cold.value},
+                      {"df_gradient", ToJson(df.cold.gradient)},
+                      {"rdf_gradient", ToJson(rdf.cold.gradient)},
+                      {"df_health", ToJson(df.cold.health)},
+                      {"rdf_health", ToJson(rdf.cold.health)}};
+  if (warm)
+    j["warm_step"] = {{"theta", ToJson(step)},
+                      {"df_seconds", df.warm.profile.wall_seconds},
+                      {"rdf_seconds", rdf.warm.profile.wall_seconds},
+                      {"df_cpu_seconds", df.warm_cpu_seconds},
+                      {"rdf_cpu_seconds", rdf.warm_cpu_seconds},
+                      {"df", ProfileJson(df.warm.profile)},
+                      {"rdf", ProfileJson(rdf.warm.profile)}};
+  RequireFinite(j, "bench");  // the text below prints the same numbers
   if (vm["json"].as<bool>()) {
-    nlohmann::json j = {{"domain", solver.domain},
-                        {"domain_options", solver.domain_options},
-                        {"state_actions", problem.num_rows()},
-                        {"states", problem.num_states},
-                        {"actions", problem.num_actions},
-                        {"params", model.num_params()},
-                        {"nnz_P", model.pattern()->nnz()},
-                        {"threads", options.threads},
-                        {"reuse", options.reuse.enabled},
-                        {"chains", options.reuse.chains},
-                        {"lu", ToString(options.planner.lu)},
-                        {"preconditioner", ToString(options.reuse.preconditioning)},
-                        {"pw", q.description},
-                        {"pw_points", q.points.size()},
-                        {"rdf_terms", rdf_terms.size()},
-                        {"repeat", reps},
-                        {"df_seconds", df_s},
-                        {"rdf_seconds", rdf_s},
-                        {"rdf_over_df", rdf_s / df_s},
-                        {"df_cpu_seconds", df.cold_cpu_seconds},
-                        {"rdf_cpu_seconds", rdf.cold_cpu_seconds},
-                        {"rdf_over_df_cpu", rdf.cold_cpu_seconds / df.cold_cpu_seconds},
-                        {"peak_rss_bytes", PeakRssBytes()},
-                        {"df", ProfileJson(df.cold.profile)},
-                        {"rdf", ProfileJson(rdf.cold.profile)},
-                        {"df_value", df.cold.value},
-                        {"rdf_value", rdf.cold.value},
-                        {"df_gradient", ToJson(df.cold.gradient)},
-                        {"rdf_gradient", ToJson(rdf.cold.gradient)},
-                        {"df_health", ToJson(df.cold.health)},
-                        {"rdf_health", ToJson(rdf.cold.health)}};
-    if (warm)
-      j["warm_step"] = {{"theta", ToJson(step)},
-                        {"df_seconds", df.warm.profile.wall_seconds},
-                        {"rdf_seconds", rdf.warm.profile.wall_seconds},
-                        {"df_cpu_seconds", df.warm_cpu_seconds},
-                        {"rdf_cpu_seconds", rdf.warm_cpu_seconds},
-                        {"df", ProfileJson(df.warm.profile)},
-                        {"rdf", ProfileJson(rdf.warm.profile)}};
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << solver.domain << ": " << problem.num_rows() << " state-action pairs, " << model.pattern()->nnz()

@@ -30,9 +30,11 @@ int RunCompare(const std::vector<std::string>& args) {
   std::vector<Method> method_list;
   for (const auto& m : Split(methods, ',')) method_list.push_back(ParseMethod(Trim(m)));
   const TrainSettings base = flags.Resolve(*domain, Method::kDf);
-  std::vector<double> lambda_list = lambdas.empty() ? std::vector<double>{base.lambda} : ParseDoubleList(lambdas, "--lambdas");
-  for (double l : lambda_list)
-    if (l < 0.0) throw InputError(Cat("--lambdas: every λ must be >= 0 (got ", l, ")"));
+  std::vector<double> lambda_list{base.lambda};
+  if (!lambdas.empty()) {
+    lambda_list.clear();
+    for (const auto& l : Split(lambdas, ',')) lambda_list.push_back(ParseLambda(l, "--lambdas"));
+  }
   std::vector<PwOptions> regions{base.pw};
   for (const auto& spec : eval_pw) {
     PwOptions o = base.pw;
@@ -81,6 +83,8 @@ int RunCompare(const std::vector<std::string>& args) {
     rows.push_back(row);
   }
 
+  const nlohmann::json result = {{"domain", flags.solver.domain}, {"results", all}};
+  RequireFinite(result, "compare");  // the table below prints the same numbers
   std::cout << flags.solver.domain << ": w_train = " << FormatPreference(base.w_train) << ", models trained on P(w) = "
             << base.pw.spec << " (" << ToString(base.pw.rule) << ", " << base.pw.points << " points), policy "
             << ToString(base.evaluation.policy) << "\n";
@@ -92,7 +96,7 @@ int RunCompare(const std::vector<std::string>& args) {
     for (double v : row.J_avg) std::cout << std::setw(24) << v;
     std::cout << "\n";
   }
-  if (!out.empty()) WriteFileAtomic(out, nlohmann::json{{"domain", flags.solver.domain}, {"results", all}}.dump(2) + "\n");
+  if (!out.empty()) WriteFileAtomic(out, result.dump(2) + "\n");
   return 0;
 }
 

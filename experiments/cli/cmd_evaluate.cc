@@ -45,11 +45,12 @@ int RunEvaluate(const std::vector<std::string>& args) {
   options.tau = solver.Tau();
   options.planner = solver.Planner();
   const DeployedEvaluation e = EvaluateDeployed(*domain, th, q, options);
+  nlohmann::json j = ToJson(e);
+  j["domain"] = solver.domain;
+  j["theta"] = th ? ToJson(*th) : nlohmann::json(nullptr);
+  j["policy"] = policy;
+  RequireFinite(j, "evaluate");  // the text below prints the same numbers
   if (vm["json"].as<bool>()) {
-    nlohmann::json j = ToJson(e);
-    j["domain"] = solver.domain;
-    j["theta"] = th ? ToJson(*th) : nlohmann::json(nullptr);
-    j["policy"] = policy;
     std::cout << j.dump(2) << "\n";
   } else {
     for (const auto& r : e.per_w) std::cout << "w = " << FormatPreference(r.w) << "  J = " << r.J << "\n";

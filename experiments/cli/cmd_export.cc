@@ -6,9 +6,10 @@
 //   P_true.mtx       (n_true·m) × n_true: P*
 //   rewards.mtx      array (n·m) × K: the model MDP's reward bases; d0.mtx array n × 1
 //   rewards_true.mtx, d0_true.mtx, q_lift.mtx (n_true × n)   only when the true MDP is finer
+#include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/parse.h"
@@ -19,36 +20,48 @@ namespace rdfl::cli {
 
 namespace {
 
-std::ofstream OpenForWrite(const std::filesystem::path& path) {
-  std::ofstream out(path);
-  if (!out) throw InputError(Cat("--out: cannot write ", Quote(path.string())));
+// Each file is built in memory and written by WriteFileAtomic (its write errors, with
+// their causes, are exit 2); a non-finite entry is exit 3 naming the file.
+std::ostringstream MatrixText() {
+  std::ostringstream out;
   out.precision(17);
   return out;
 }
 
+void Store(const std::filesystem::path& path, const std::ostringstream& text) { WriteFileAtomic(path.string(), text.str()); }
+
+double Finite(double v, const std::filesystem::path& path) {
+  if (!std::isfinite(v)) throw NumericalError(Cat("export: ", path.filename().string(), " would hold ", v, " (not finite)"));
+  return v;
+}
+
 void WriteCoordinate(const std::filesystem::path& path, const SparsityPattern& pattern,
                      const std::vector<double>& values, const std::string& comment) {
-  std::ofstream out = OpenForWrite(path);
+  std::ostringstream out = MatrixText();
   out << "%%MatrixMarket matrix coordinate real general\n% " << comment << "\n"
       << pattern.rows << " " << pattern.cols << " " << pattern.nnz() << "\n";
   for (int i = 0; i < pattern.rows; ++i)
     for (int e = pattern.row_ptr[i]; e < pattern.row_ptr[i + 1]; ++e)
-      out << i + 1 << " " << pattern.col[e] + 1 << " " << values[e] << "\n";
+      out << i + 1 << " " << pattern.col[e] + 1 << " " << Finite(values[e], path) << "\n";
+  Store(path, out);
 }
 
 void WriteArray(const std::filesystem::path& path, const Eigen::MatrixXd& M, const std::string& comment) {
-  std::ofstream out = OpenForWrite(path);
+  std::ostringstream out = MatrixText();
   out << "%%MatrixMarket matrix array real general\n% " << comment << "\n" << M.rows() << " " << M.cols() << "\n";
   for (Eigen::Index j = 0; j < M.cols(); ++j)  // column-major, as the format requires
-    for (Eigen::Index i = 0; i < M.rows(); ++i) out << M(i, j) << "\n";
+    for (Eigen::Index i = 0; i < M.rows(); ++i) out << Finite(M(i, j), path) << "\n";
+  Store(path, out);
 }
 
 void WriteLift(const std::filesystem::path& path, const QLift& L) {
-  std::ofstream out = OpenForWrite(path);
+  std::ostringstream out = MatrixText();
   out << "%%MatrixMarket matrix coordinate real general\n% q_lift L: Q_true(x,a) = sum_s L(x,s) Q(s,a)\n"
       << L.rows() << " " << L.cols() << " " << L.nonZeros() << "\n";
   for (int x = 0; x < L.outerSize(); ++x)
-    for (QLift::InnerIterator it(L, x); it; ++it) out << x + 1 << " " << it.col() + 1 << " " << it.value() << "\n";
+    for (QLift::InnerIterator it(L, x); it; ++it)
+      out << x + 1 << " " << it.col() + 1 << " " << Finite(it.value(), path) << "\n";
+  Store(path, out);
 }
 
 // ∂P_θ/∂θ_j for every j, by Jet passes of kJetStride parameters.
@@ -96,15 +109,16 @@ int RunExport(const std::vector<std::string>& args) {
   const int K = problem.num_bases();
   const Preference wt = ParsePreference(w.empty() ? domain->defaults().w_train : w, K, "--w-train");
   const Quadrature q = MakeQuadrature(pw.Resolve(domain->defaults(), K, &wt), &wt);
-  const double lam = ParseDouble(lambda, "--lambda");
+  const double lam = ParseLambda(lambda, "--lambda");
   ObjectiveOptions options = solver.Objective("ift");
   DecisionObjective objective(*domain, RdfTerms(q, wt, lam), options);
   const ObjectiveValue value = objective.Evaluate(th, true);
+  RequireFinite({{"J_rdf", value.value}, {"grad", ToJson(value.gradient)}}, "export");  // before any file
 
   const std::filesystem::path dir(out);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(Cat("--out: cannot create ", Quote(out), " (", ec.message(), ")"));
+  if (ec) throw InputError(Cat("--out: cannot create ", Quoted(out), " (", ec.message(), ")"));
   // problem.json is written last (atomically) and removed first, so a folder that has it
   // is complete even if an earlier export into it was killed midway.
   std::filesystem::remove(dir / "problem.json", ec);
@@ -158,6 +172,7 @@ int RunExport(const std::vector<std::string>& args) {
                             : " on the true MDP P_true (same states, rewards.mtx, d0.mtx)") +
            ". J_w = d0' V^pi (d0_true with a lift) with V^pi = (I - gamma P_pi)^-1 r_pi: the return WITHOUT the entropy term. "
            "J_rdf = sum_i weights[i] J_{W[i]} + lambda J_{w_train}; grad = dJ_rdf/dtheta (dP_model_J = dP/dtheta_J)."}};
+  RequireFinite(j, "export problem.json");
   WriteFileAtomic((dir / "problem.json").string(), j.dump(2) + "\n");
   std::cout << "wrote " << files.size() + 1 << " files to " << out << " (J_rdf = " << value.value << ")\n";
   return 0;

@@ -26,19 +26,20 @@ int RunGradcheck(const std::vector<std::string>& args) {
   po::variables_map vm;
   if (!Parse("gradcheck", "--domain D [--theta ...] [--w W] [--json]", desc, args, &vm)) return 0;
   if (objective != "df" && objective != "rdf")
-    throw InputError(Cat("--objective: unknown objective ", Quote(objective), " (accepted: df, rdf)"));
+    throw InputError(Cat("--objective: unknown objective ", Quoted(objective), " (accepted: df, rdf)"));
   auto domain = solver.MakeDomain();
   const Eigen::VectorXd th = theta.empty() ? domain->model().default_theta() : ParseTheta(theta, domain->model());
   const Preference wt =
       ParsePreference(w.empty() ? domain->defaults().w_train : w, domain->problem().num_bases(), "--w");
   const auto terms = objective == "df"
                          ? DfTerms(wt)
-                         : RdfTerms(MakeQuadrature(pw.Resolve(domain->defaults(), domain->problem().num_bases(), &wt), &wt), wt, ParseDouble(lambda, "--lambda"));
+                         : RdfTerms(MakeQuadrature(pw.Resolve(domain->defaults(), domain->problem().num_bases(), &wt), &wt), wt, ParseLambda(lambda, "--lambda"));
   const GradientCheckReport r = CheckGradient(*domain, terms, th, solver.Objective("ift"));
+  nlohmann::json j = ToJson(r);
+  j["domain"] = solver.domain;
+  j["objective"] = objective;
+  RequireFinite(j, "gradcheck");  // the text below prints the same numbers
   if (vm["json"].as<bool>()) {
-    nlohmann::json j = ToJson(r);
-    j["domain"] = solver.domain;
-    j["objective"] = objective;
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << solver.domain << " gradcheck (" << objective << ", " << th.size() << " parameters): "

@@ -2,10 +2,12 @@
 #include <sys/stat.h>
 
 #include <iostream>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/parse.h"
 #include "experiments/cli/common.h"
+#include "experiments/json_io.h"
 #include "experiments/report/aggregate.h"
 #include "experiments/report/gnuplot.h"
 #include "experiments/sweep/results_store.h"
@@ -99,6 +101,7 @@ int RunSelectLambda(const std::vector<std::string>& args) {
   if (delta < 0.0) throw InputError(Cat("--delta: must be >= 0 (got ", delta_text, ")"));
   const auto groups = Aggregate(ResultsStore::ReadRows(dir));
   nlohmann::json out = nlohmann::json::array();
+  std::ostringstream text;  // printed after the finiteness check of the same numbers
   int found = 0;
   for (const auto& [key, methods] : groups) {
     const auto curve = DeltaCurve(methods);
@@ -123,17 +126,18 @@ int RunSelectLambda(const std::vector<std::string>& args) {
     j["curve"] = all;
     out.push_back(j);
     if (!vm["json"].as<bool>()) {
-      std::cout << "w_train = " << key.w_train << ", P(w) = " << key.pw << ": ";
+      text << "w_train = " << key.w_train << ", P(w) = " << key.pw << ": ";
       if (pick)
-        std::cout << "lambda = " << pick->lambda << " (delta " << pick->delta << " <= " << delta << ", J(avg) "
+        text << "lambda = " << pick->lambda << " (delta " << pick->delta << " <= " << delta << ", J(avg) "
                   << pick->J_avg << ")\n";
       else
-        std::cout << "no lambda in the sweep keeps delta <= " << delta << " (smallest delta " << curve.back().delta
+        text << "no lambda in the sweep keeps delta <= " << delta << " (smallest delta " << curve.back().delta
                   << " at lambda " << curve.back().lambda << "): sweep larger lambdas\n";
     }
   }
-  if (out.empty()) throw InputError(Cat("select-lambda: ", Quote(dir), " needs both df and rdf cells"));
-  if (vm["json"].as<bool>()) std::cout << out.dump(2) << "\n";
+  if (out.empty()) throw InputError(Cat("select-lambda: ", Quoted(dir), " needs both df and rdf cells"));
+  RequireFinite(out, "select-lambda");
+  std::cout << (vm["json"].as<bool>() ? out.dump(2) + "\n" : text.str());
   return found > 0 ? 0 : 1;
 }
 

@@ -19,11 +19,11 @@ namespace {
 
 void ParseShard(const std::string& text, SweepRunOptions* o) {
   const auto parts = Split(text, '/');
-  if (parts.size() != 2) throw InputError(Cat("--shard: expected I/N, e.g. 0/4 (got ", Quote(text), ")"));
+  if (parts.size() != 2) throw InputError(Cat("--shard: expected I/N, e.g. 0/4 (got ", Quoted(text), ")"));
   o->shard_index = static_cast<int>(ParseInt(parts[0], "--shard I"));
   o->shard_count = static_cast<int>(ParseInt(parts[1], "--shard N"));
   if (o->shard_count < 1 || o->shard_index < 0 || o->shard_index >= o->shard_count)
-    throw InputError(Cat("--shard: expected I/N with 0 <= I < N (got ", Quote(text), ")"));
+    throw InputError(Cat("--shard: expected I/N with 0 <= I < N (got ", Quoted(text), ")"));
 }
 
 std::string ManifestIni(const SweepDefinition& d, const TrainFlags& f, const std::string& methods,
@@ -78,7 +78,11 @@ bool ParseSweep(const std::vector<std::string>& args, SweepDefinition* definitio
   d.domain = flags.solver.domain;
   d.domain_options = flags.solver.domain_options;
   for (const auto& m : Split(methods, ',')) d.methods.push_back(ParseMethod(Trim(m)));
-  d.lambdas = lambdas.empty() ? std::vector<double>{defaults.lambda} : ParseDoubleList(lambdas, "--lambda");
+  d.lambdas = {defaults.lambda};
+  if (!lambdas.empty()) {
+    d.lambdas.clear();
+    for (const auto& l : Split(lambdas, ',')) d.lambdas.push_back(ParseLambda(l, "--lambda"));
+  }
   for (std::size_t i = 0; i < std::max<std::size_t>(1, flags.pw.pw.size()); ++i) d.pws.push_back(flags.pw.Resolve(defaults, domain->problem().num_bases(), &d.base.w_train, i));
   for (const auto& w : Split(w_trains, ','))
     d.w_trains.push_back(ParsePreference(w, domain->problem().num_bases(), "--w-train"));

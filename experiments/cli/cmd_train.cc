@@ -22,6 +22,7 @@ int RunTrain(const std::vector<std::string>& args) {
   const TrainSettings settings = flags.Resolve(*domain, m);
   const TrainResult result = Train(*domain, settings);
   const nlohmann::json j = TrainResultJson(*domain, flags.solver.domain, flags.solver.domain_options, settings, result);
+  RequireFinite(j, Cat("train ", ToString(m)));  // the text below prints the same numbers
   if (!out.empty()) WriteFileAtomic(out, j.dump(2) + "\n");
   if (vm["json"].as<bool>()) {
     std::cout << j.dump(2) << "\n";

@@ -18,12 +18,12 @@ void SolverFlags::Add(po::options_description& desc, bool need_domain) {
   if (need_domain) opt("domain", po::value(&domain)->required(), "domain name (see `rdfl domains`)");
   opt("domain-option", po::value(&domain_options)->composing(), "domain construction option key=value (repeatable)");
   opt("seed", po::value(&seed)->default_value(seed), "root seed: domain instance, restarts, sampled data");
-  opt("tau", po::value(&tau), "soft-Bellman temperature τ > 0 (default: the domain's)");
+  opt("tau", po::value(&tau), Cat("soft-Bellman temperature τ in [", kMinTau, ", ", kMaxTau, "] (default: the domain's)").c_str());
   opt("planner", po::value(&planner)->default_value(planner), "fixed-point solver: newton | value-iteration");
   opt("lu", po::value(&lu)->default_value(lu), "sparse LU backend: umfpack | klu | eigen");
   opt("preconditioner", po::value(&preconditioner)->default_value(preconditioner),
       "GMRES preconditioner of the reuse path: ilu0 (each system's own ILU(0), O(n); γ < 1 only) | nearby-lu (a neighbouring system's sparse LU)");
-  opt("tolerance", po::value(&tolerance)->default_value(tolerance), "relative sup-norm tolerance of fixed points");
+  opt("tolerance", po::value(&tolerance)->default_value(tolerance), Cat("relative sup-norm tolerance of fixed points, in [", kMinTolerance, ", ", kMaxTolerance, "]").c_str());
   opt("threads", po::value(&threads)->default_value(threads), "threads over the preference grid");
 }
 
@@ -40,16 +40,14 @@ PlannerOptions SolverFlags::Planner() const {
   PlannerOptions o;
   o.method = ParsePlannerMethod(planner);
   o.lu = ParseLuBackend(lu);
-  o.tolerance = ParseDouble(tolerance, "--tolerance");
+  o.tolerance = ParseBoundedDouble(tolerance, "--tolerance", kMinTolerance, kMaxTolerance);
   o.Validate();
   return o;
 }
 
 double SolverFlags::Tau() const {
   if (tau.empty()) return 0.0;
-  const double t = ParseDouble(tau, "--tau");
-  if (!(t > 0.0)) throw InputError(Cat("--tau: must be > 0 (got ", tau, ")"));
-  return t;
+  return ParseBoundedDouble(tau, "--tau", kMinTau, kMaxTau);
 }
 
 ObjectiveOptions SolverFlags::Objective(const std::string& grad_mode) const {
@@ -100,7 +98,7 @@ bool Parse(const std::string& command, const std::string& synopsis, const po::op
       std::cout << "usage: rdfl " << command << " " << synopsis << "\n\n" << all << "\n";
       return false;
     }
-  for (const auto& a : args) RefuseFormatPlaceholders(a, Cat("rdfl ", command, " ", Quote(a)));
+  for (const auto& a : args) RefuseFormatPlaceholders(a, Cat("rdfl ", command, " ", Quoted(a)));
   try {
     po::positional_options_description none;
     const po::parsed_options cmdline =
@@ -137,6 +135,16 @@ std::string FormatTheta(const Eigen::VectorXd& theta, const ModelClass& model, i
   for (int j = 0; j < std::min<int>(theta.size(), max_items); ++j) out << (j ? " " : "") << names[j] << "=" << theta[j];
   if (theta.size() > max_items) out << " … (" << theta.size() << " parameters)";
   return out.str();
+}
+
+double ParseBoundedDouble(const std::string& text, const std::string& flag, double lo, double hi) {
+  const double v = ParseDouble(text, flag);
+  if (!(v >= lo && v <= hi)) throw InputError(Cat(flag, ": must be in [", lo, ", ", hi, "] (got ", Quoted(text), ")"));
+  return v;
+}
+
+double ParseLambda(const std::string& text, const std::string& flag) {
+  return ParseBoundedDouble(text, flag, 0.0, kMaxLambda);
 }
 
 int ParsePositiveInt(const std::string& text, const std::string& flag, int lo, int hi) {

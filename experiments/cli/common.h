@@ -49,6 +49,19 @@ Eigen::VectorXd ParseTheta(const std::string& text, const ModelClass& model);
 std::string FormatTheta(const Eigen::VectorXd& theta, const ModelClass& model, int max_items = 8);
 int ParsePositiveInt(const std::string& text, const std::string& flag, int lo, int hi);
 
+// The ranges of the scale flags, where the numerics hold (docs/cli.md, "Flag ranges"):
+// beyond them a result would be garbage that looks fine, so they are refused (exit 2).
+//  τ: above kMaxTau the soft values are dominated by τ·log m and the gradient loses
+//  its digits to cancellation (gradcheck --tau 1e170 was wrong by 3x); below kMinTau
+//  the soft-max is a hard max and its derivatives overflow.
+constexpr double kMinTau = 1e-3, kMaxTau = 1e3;
+constexpr double kMinTolerance = 1e-15, kMaxTolerance = 1e-3;  // ε·10 … a useful fixed point
+constexpr double kMaxLambda = 1e6;  // J_avg + λ·J_train: beyond, J_avg's digits are lost
+constexpr double kMaxLearningRate = 100.0;  // Adam's step in θ units; boxes are smaller
+// A finite number in [lo, hi]; otherwise InputError naming `flag` and the range.
+double ParseBoundedDouble(const std::string& text, const std::string& flag, double lo, double hi);
+double ParseLambda(const std::string& text, const std::string& flag);  // [0, kMaxLambda]
+
 int RunDomains(const std::vector<std::string>& args);
 int RunTrain(const std::vector<std::string>& args);
 int RunEvaluate(const std::vector<std::string>& args);

@@ -24,7 +24,7 @@ void RefuseFormatPlaceholders(const std::string& text, const std::string& where)
     std::size_t end = open + 1;
     while (end < text.size() && (std::islower(static_cast<unsigned char>(text[end])) || text[end] == '_')) ++end;
     if (end > open + 1 && end < text.size() && text[end] == '%')
-      throw InputError(Cat(where, ": ", Quote(text.substr(open, end - open + 1)), " is not accepted in flags or values"));
+      throw InputError(Cat(where, ": ", Quoted(text.substr(open, end - open + 1)), " is not accepted in flags or values"));
   }
 }
 
@@ -34,15 +34,15 @@ void RefuseEmptyValues(const po::parsed_options& parsed, const std::string& wher
       if (v.empty()) {
         const std::string flag = Cat("--", o.string_key);
         throw InputError(where.empty() ? Cat(flag, ": empty value (give a value, or leave the flag out for its default)")
-                                       : Cat(where, ": key ", Quote(o.string_key), " has an empty value (give a value, "
-                                             "or leave the key out for its default)"));
+                                       : Cat(where, ": key ", Quoted(o.string_key), " (", flag,
+                                             ") has an empty value (give a value, or leave the key out for its default)"));
       }
 }
 
 std::string ReadConfigText(const std::string& path) {
-  const std::string where = Cat("--config ", Quote(path));
+  const std::string where = Cat("--config ", Quoted(path));
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw InputError(Cat("--config: cannot read ", Quote(path), " (", std::strerror(errno), ")"));
+  if (fd < 0) throw InputError(Cat("--config: cannot read ", Quoted(path), " (", std::strerror(errno), ")"));
   struct stat st {};
   if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
     ::close(fd);
@@ -75,7 +75,7 @@ std::string ReadConfigText(const std::string& path) {
 void StoreConfigFile(std::istream& in, const std::string& path, const po::options_description& options,
                      const std::set<std::string>& given_on_command_line, po::variables_map* vm) {
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string where = Cat("--config ", Quote(path));
+  const std::string where = Cat("--config ", Quoted(path));
   if (const auto nul = text.find('\0'); nul != std::string::npos)
     throw InputError(Cat(where, ": not a text file (a NUL byte at offset ", nul, ")"));
   RefuseFormatPlaceholders(text, where);

@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
     if (it == commands.end()) {
       std::string known;
       for (const auto& [name, fn] : commands) known += (known.empty() ? "" : ", ") + name;
-      throw InputError(Cat("unknown command ", Quote(command), " (accepted: ", known, ")"));
+      throw InputError(Cat("unknown command ", Quoted(command), " (accepted: ", known, ")"));
     }
     const int status = it->second(args);
     FlushStdout();  // output lost to a full disk or a closed stdout is an error, not exit 0

@@ -10,13 +10,13 @@ void TrainFlags::Add(po::options_description& desc, bool pw_repeatable) {
   solver.Add(desc);
   pw.Add(desc, "P(w) of the test-time preferences (default: the domain's); grammar in docs/cli.md", pw_repeatable);
   desc.add_options()("w-train", po::value(&w_train), "training preference w (default: the domain's)")(
-      "lambda", po::value(&lambda), "RDF weight λ ≥ 0 of the training return (paper Eq 7)")(
+      "lambda", po::value(&lambda), Cat("RDF weight λ in [0, ", kMaxLambda, "] of the training return (paper Eq 7)").c_str())(
       "delta", po::value(&delta), "RDF in constrained form (paper Eq 6): allowed loss δ of J(w_train) against DF; λ is "
                                    "then found by dual ascent starting from --lambda")(
       "dual-steps", po::value(&dual_steps)->default_value(dual_steps), "dual-ascent steps on λ for --delta")(
       "restarts", po::value(&restarts), "optimiser restarts (default: the domain's)")(
       "iterations", po::value(&iterations), "Adam iterations per restart (default: the domain's)")(
-      "learning-rate", po::value(&learning_rate), "Adam step size in θ units (default: the domain's)")(
+      "learning-rate", po::value(&learning_rate), Cat("Adam step size in θ units, in (0, ", kMaxLearningRate, "] (default: the domain's)").c_str())(
       "grad-mode", po::value(&grad_mode)->default_value(grad_mode), "gradient: ift | unroll | fd")(
       "policy", po::value(&policy)->default_value(policy), "deployed policy for reported returns: greedy | soft");
 }
@@ -28,15 +28,15 @@ TrainSettings TrainFlags::Resolve(const Domain& domain, Method method) const {
   s.method = method;
   s.w_train = ParsePreference(w_train.empty() ? d.w_train : w_train, K, "--w-train");
   s.pw = pw.Resolve(d, K, &s.w_train);
-  s.lambda = lambda.empty() ? d.lambda : ParseDouble(lambda, "--lambda");
-  if (s.lambda < 0.0) throw InputError(Cat("--lambda: must be >= 0 (got ", lambda, ")"));
+  s.lambda = lambda.empty() ? d.lambda : ParseLambda(lambda, "--lambda");
   s.seed = solver.Seed();
   if (!delta.empty()) s.delta = ParseDouble(delta, "--delta");
   s.dual_steps = ParsePositiveInt(dual_steps, "--dual-steps", 1, 1000);
   s.restarts = restarts.empty() ? d.restarts : ParsePositiveInt(restarts, "--restarts", 1, 10000);
   s.adam.iterations = iterations.empty() ? d.iterations : ParsePositiveInt(iterations, "--iterations", 0, 1000000);
   s.adam.learning_rate = learning_rate.empty() ? d.learning_rate : ParseDouble(learning_rate, "--learning-rate");
-  if (!(s.adam.learning_rate > 0.0)) throw InputError(Cat("--learning-rate: must be > 0 (got ", learning_rate, ")"));
+  if (!(s.adam.learning_rate > 0.0 && s.adam.learning_rate <= kMaxLearningRate))
+    throw InputError(Cat("--learning-rate: must be in (0, ", kMaxLearningRate, "] (got ", Quoted(learning_rate), ")"));
   s.objective = solver.Objective(grad_mode);
   s.evaluation.policy = ParsePolicyKind(policy);
   s.evaluation.tau = s.objective.tau;

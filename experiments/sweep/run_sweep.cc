@@ -113,6 +113,7 @@ nlohmann::json RunSweepCell(const SweepDefinition& definition, const SweepCell& 
   row["health"] = ToJson(r.health);
   row["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   row["git_commit"] = GitCommit();
+  RequireFinite(row, cell);  // a NaN cell is a failure, never a row
   return row;
 }
 

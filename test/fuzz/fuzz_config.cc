@@ -1,8 +1,11 @@
 // libFuzzer harness: the --config INI reader (experiments/cli/config_file.h) and the
 // strict value parsers every command then applies to what it read. The options are the
 // kinds rdfl's commands declare: text values, repeatable (composing) values and switches.
-// Bad input must throw InputError; anything else is a finding.
+// Bad input must throw InputError; an accepted empty value, a non-finite number, another
+// exception or a crash is a finding.
 #include <boost/program_options.hpp>
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -19,6 +22,15 @@
 #include "experiments/cli/config_file.h"
 
 namespace po = boost::program_options;
+
+namespace {
+
+[[noreturn]] void Fail(const char* what) {
+  std::fprintf(stderr, "fuzz_config: %s\n", what);
+  std::abort();
+}
+
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::string domain, lambda, w_train = "0.5", seeds = "1", pw_points = "5", pw_rule = "trapezoid", learning_rate = "0.1";
@@ -39,7 +51,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const po::error& e) {  // notify's errors; the CLI turns them into InputError too
       throw rdfl::InputError(e.what());
     }
-    if (!lambda.empty()) rdfl::ParseDoubleList(lambda, "--lambda");
+    // An accepted file holds no empty value: empty is input, never "use the default".
+    for (const auto& [key, value] : vm) {
+      const auto* text = boost::any_cast<std::string>(&value.value());
+      const auto* list = boost::any_cast<std::vector<std::string>>(&value.value());
+      if ((text && text->empty() && !value.defaulted()) || (list && std::count(list->begin(), list->end(), "")))
+        Fail(("config key '" + key + "' was accepted with an empty value").c_str());
+    }
+    if (!lambda.empty())
+      for (double l : rdfl::ParseDoubleList(lambda, "--lambda"))
+        if (!std::isfinite(l)) Fail("--lambda accepted a non-finite number");
     std::vector<rdfl::Preference> w_trains;
     for (const auto& w : rdfl::Split(w_train, ',')) w_trains.push_back(rdfl::ParsePreference(w, 2, "--w-train"));
     rdfl::ParseInt(seeds, "--seeds");
@@ -52,7 +73,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         o.spec = spec;
         rdfl::MakeQuadrature(o, &w_trains.front());
       }
-    rdfl::ParseDouble(learning_rate, "--learning-rate");
+    if (!std::isfinite(rdfl::ParseDouble(learning_rate, "--learning-rate"))) Fail("a non-finite --learning-rate");
     rdfl::DomainConfig config;
     for (const auto& kv : domain_options) config.Set(kv);
   } catch (const rdfl::InputError& e) {
