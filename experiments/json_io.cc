@@ -7,7 +7,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <iostream>
 
 #include "core/error.h"
@@ -120,9 +122,33 @@ bool FindNonFinite(const nlohmann::json& j, const std::string& path, std::string
   return false;
 }
 
+// Test-only fault hook: with RDFL_TEST_FAULT=nonfinite-result every checked result has its
+// first floating-point number replaced by NaN, so a test can see that each command's
+// output goes through RequireFinite before anything is printed or written.
+bool InjectNonFinite(nlohmann::json* j) {
+  if (j->is_number_float()) {
+    *j = std::numeric_limits<double>::quiet_NaN();
+    return true;
+  }
+  if (j->is_array() || j->is_object())
+    for (auto& item : *j)
+      if (InjectNonFinite(&item)) return true;
+  return false;
+}
+
 }  // namespace
 
-void RequireFinite(const nlohmann::json& j, const std::string& where) {
+void RequireFinite(const nlohmann::json& result, const std::string& where) {
+  static const bool inject = [] {
+    const char* fault = std::getenv("RDFL_TEST_FAULT");
+    return fault && std::string(fault) == "nonfinite-result";
+  }();
+  nlohmann::json injected;
+  if (inject) {
+    injected = result;
+    InjectNonFinite(&injected);
+  }
+  const nlohmann::json& j = inject ? injected : result;
   std::string at;
   double value = 0.0;
   if (!FindNonFinite(j, "", &at, &value)) return;

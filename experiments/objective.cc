@@ -153,6 +153,11 @@ double CheckedAdjointResidual(const TransitionsD& P, const Eigen::VectorXd& pi, 
   const double terms = y.cwiseAbs().maxCoeff() + carried.cwiseAbs().maxCoeff();
   *relative = g_norm > 0.0 ? error / g_norm : 0.0;
   *cancellation = g_norm > 0.0 ? std::max(1.0, terms / g_norm) : 1.0;
+  // Relative to g itself: with τ = 1e170, g is O(1e-170) and the check above passed while
+  // the adjoint, and so the IFT gradient, were wrong by 46% (toy gradcheck: 46 vs 135).
+  if (!(*relative <= GradientHealth::kMaxRelativeError))
+    throw NumericalError(Cat(where, ": adjoint solve lost its precision (residual ", *relative,
+                             " relative to its right-hand side of size ", g_norm, "); try a smaller --tau"));
   return residual;
 }
 

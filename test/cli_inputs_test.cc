@@ -178,13 +178,51 @@ TEST_CASE("output lost to a full disk or a closed stdout is exit 2 with the caus
   };
   for (const auto& args : runs) {
     INFO("rdfl ", args);
-    check_last_line(RunCommand(std::string(RDFL_BINARY) + " " + args + " >/dev/full"),
+    // In a subshell: RunCommand's own redirection of stdout comes after, and would win.
+    check_last_line(RunCommand("(" + std::string(RDFL_BINARY) + " " + args + " >/dev/full)"),
                     "stdout: writing the output failed (No space left on device)");
-    check_last_line(RunCommand(std::string(RDFL_BINARY) + " " + args + " >&-"), "stdout: writing the output failed");
+    check_last_line(RunCommand("(" + std::string(RDFL_BINARY) + " " + args + " >&-)"),
+                    "stdout: writing the output failed (Bad file descriptor)");
   }
   for (const std::string command : kCommands)
-    CheckOneLineInputError(RunCommand(std::string(RDFL_BINARY) + " " + command + " --help >/dev/full"),
+    CheckOneLineInputError(RunCommand("(" + std::string(RDFL_BINARY) + " " + command + " --help >/dev/full)"),
                            "No space left on device");
-  CheckOneLineInputError(RunCommand(std::string(RDFL_BINARY) + " --help >/dev/full"), "No space left on device");
+  CheckOneLineInputError(RunCommand("(" + std::string(RDFL_BINARY) + " --help >/dev/full)"), "No space left on device");
   RunCommand("rm -rf " + sweep_dir + " " + sweep_dir + "_export");
+}
+
+TEST_CASE("a non-finite number anywhere in a result is exit 3 naming its JSON path") {
+  // The test-only fault hook turns the first number of every checked result into NaN: each
+  // command must refuse it before printing or writing anything.
+  const std::string dir = "/tmp/rdfl_cli_inputs_nonfinite";
+  RunCommand("rm -rf " + dir + "*");
+  const std::string tiny = " --domain toy --iterations 1 --restarts 1 --pw-points 3";
+  REQUIRE(RunRdfl("sweep --methods df,rdf --jobs 1 --out " + dir + "_sweep" + tiny).status == 0);
+  const std::vector<std::pair<std::string, std::string>> runs = {
+      {"train --method df" + tiny, "train df: the result /"},
+      {"train --method rdf --json --out " + dir + ".json" + tiny, "train rdf: the result /"},
+      {"evaluate --domain toy --theta 2 --w 0.5", "evaluate: the result /"},
+      {"gradcheck --domain toy --json", "gradcheck: the result /"},
+      {"compare --methods df" + tiny, "compare: the result /"},
+      {"export --domain toy --pw-points 3 --out " + dir + "_export", "export: the result /"},
+      {"bench --domain toy --pw-points 3", "bench: the result /"},
+      {"sweep --methods df --jobs 1 --out " + dir + "_sweep2" + tiny, "the result /"},
+      {"select-lambda " + dir + "_sweep --delta 100", "select-lambda: the result /"}};
+  for (const auto& [args, needle] : runs) {
+    const auto r = RunCommand("RDFL_TEST_FAULT=nonfinite-result " + std::string(RDFL_BINARY) + " " + args);
+    INFO("rdfl ", args, "\nstderr: ", r.err);
+    CHECK(r.status == 3);
+    CHECK(r.out.empty());
+    const auto last = r.err.rfind('\n', r.err.size() >= 2 ? r.err.size() - 2 : 0);
+    CHECK(r.err.find(needle, last == std::string::npos ? 0 : last) != std::string::npos);
+    CHECK(r.err.find("is nan (not a finite number)") != std::string::npos);
+  }
+  // Nothing was written: no --out file, no export folder contents, no sweep row.
+  CHECK(!std::ifstream(dir + ".json").good());
+  CHECK(!std::ifstream(dir + "_export/problem.json").good());
+  CHECK(!std::ifstream(dir + "_export/P_model.mtx").good());
+  std::ifstream rows(dir + "_sweep2/results.jsonl");
+  std::string row;
+  CHECK(!std::getline(rows, row));
+  RunCommand("rm -rf " + dir + "*");
 }

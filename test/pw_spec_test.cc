@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include "core/pw_spec.h"
@@ -135,5 +136,31 @@ TEST_CASE("P(w): invalid density and lattice specs") {
     const std::string msg = test::MessageOf<InputError>([&] { MakeQuadrature({spec, 5}); });
     INFO(spec, " -> ", msg);
     CHECK(msg.find(needle) != std::string::npos);
+  }
+}
+
+TEST_CASE("P(w): a density that underflows, is NaN or overflows is refused or exact, never NaN weights") {
+  // σ² = 1e-600 underflowed to 0 and 0/0 made the weight at w = μ NaN (J_avg = -nan, exit 0):
+  // now the density is exp(-((w − μ)/σ)²/2), exactly 1 at μ and 0 elsewhere.
+  for (const char* spec : {"normal:0.5:1e-300:0:1", "normal:0.5:1e-160:0:1", "normal:0.5:1e-3:0:1"}) {
+    const Quadrature q = Q(spec, 11);
+    INFO(spec);
+    REQUIRE(q.points.size() == 1);
+    CHECK(q.points[0][0] == doctest::Approx(0.5));
+    CHECK(q.weights[0] == 1.0);
+  }
+  auto message = [](const std::string& spec) {
+    return test::MessageOf<InputError>([&] { Q(spec, 11); });
+  };
+  // Zero density at every point, masses whose sum overflows, a weight lost against the total.
+  CHECK(message("normal:0.55:1e-300:0:1").find("--pw 'normal:0.55:1e-300:0:1': no preference points remain") == 0);
+  CHECK(message("points:0.1@1e308,0.9@1e308").find("the density cannot be normalised") != std::string::npos);
+  CHECK(message("points:0.1@1e300,0.9@1e-300").find("the density cannot be normalised") != std::string::npos);
+  // Every accepted spec gives finite positive weights summing to 1 (the fuzzer's invariant).
+  for (const char* spec : {"normal:0.3:1e-2:0:1", "beta:200:1", "points:0.2@1e200,0.4@1e200", "dirichlet:1/1:3"}) {
+    const Quadrature q = MakeQuadrature({spec, 11, QuadratureRule::kTrapezoid, spec[0] == 'd' ? 2 : 2});
+    INFO(spec);
+    for (double c : q.weights) CHECK((std::isfinite(c) && c > 0.0));
+    CHECK(Sum(q.weights) == doctest::Approx(1.0));
   }
 }

@@ -17,6 +17,7 @@
 #include "core/error.h"
 #include "core/transitions.h"
 #include "core/registry.h"
+#include "domains/builtin.h"
 #include "experiments/gradcheck.h"
 #include "experiments/json_io.h"
 #include "experiments/sweep/results_store.h"
@@ -218,15 +219,42 @@ TEST_CASE("sweep determinism: --threads 1 and --threads 2 give bit-identical cel
 }
 
 TEST_CASE("health: a gradient that lost its precision to cancellation is not healthy") {
-  auto d = DomainRegistry::Global().Create("toy");
+  // τ beyond the CLI's range (docs/cli.md, Flag ranges), through the library.
+  RegisterBuiltinDomains();
   const auto terms = DfTerms(PreferenceFromScalar(0.5));
-  for (double tau : {0.5, 1e3, 1e6, 1e10, 1e14, 1e170}) {
+  auto check = [&](const char* name, double tau) {
+    auto d = DomainRegistry::Global().Create(name);
     ObjectiveOptions o;
     o.tau = tau;
-    const GradientCheckReport r = CheckGradient(*d, terms, d->model().default_theta(), o);
-    const auto& h = r.health;
-    MESSAGE("tau ", tau, " fd ", r.rel_error_fd, " unrolled ", r.rel_error_unrolled, " adjrel ",
-            h.max_adjoint_relative_residual, " adjcanc ", h.max_adjoint_cancellation, " voff ", h.max_value_offset,
-            " est ", h.EstimatedRelativeError(), " ift ", r.ift.transpose(), " jets ", r.unrolled.transpose());
+    return CheckGradient(*d, terms, d->model().default_theta(), o);
+  };
+  // In range: healthy, and IFT agrees with unrolled Jets.
+  for (const char* name : {"toy", "slippery-ring", "cancer"}) {
+    const GradientCheckReport r = check(name, 0.5);
+    INFO(name);
+    CHECK(r.health.PrecisionOk());
+    CHECK(r.health.EstimatedRelativeError() < 1e-13);
+    CHECK(r.rel_error_unrolled < 1e-12);
   }
+  // γ < 1, τ = 1e10: V is a common offset τ log m / (1 − γ) 8e10 times its spread; the
+  // gradient keeps ~5 digits (IFT vs Jets 5e-5) and the record says so, within 10x.
+  const GradientCheckReport far = check("slippery-ring", 1e10);
+  CHECK(far.health.max_value_offset > 1e10);
+  CHECK_FALSE(far.health.PrecisionOk());
+  CHECK(far.health.EstimatedRelativeError() * 10 > far.rel_error_unrolled);
+  // τ = 1e170 (the report's case): g is O(1e-170); the adjoint's residual relative to g
+  // is 0.46 though relative to max(1, ‖g‖) it was tiny: now a NumericalError.
+  const std::string msg = MessageOf<NumericalError>([&] { check("toy", 1e170); });
+  CHECK(msg.find("adjoint solve lost its precision") != std::string::npos);
+}
+
+TEST_CASE("RequireFinite names the JSON path of the first NaN or infinity, and passes finite results") {
+  const nlohmann::json ok = {{"J_avg", 1.5}, {"per_w", {{{"w", 0.5}, {"J", -2.0}}}}, {"lambda", "inf"}, {"n", 3}};
+  RequireFinite(ok, "evaluate");  // a string "inf" is not a number
+  nlohmann::json bad = ok;
+  bad["per_w"][0]["J"] = std::numeric_limits<double>::quiet_NaN();
+  CHECK(MessageOf<NumericalError>([&] { RequireFinite(bad, "evaluate"); }).find("evaluate: the result /per_w/0/J is nan") == 0);
+  bad = ok;
+  bad["J_avg"] = -std::numeric_limits<double>::infinity();
+  CHECK(MessageOf<NumericalError>([&] { RequireFinite(bad, "train df"); }).find("train df: the result /J_avg is -inf") == 0);
 }
