@@ -226,3 +226,28 @@ TEST_CASE("a non-finite number anywhere in a result is exit 3 naming its JSON pa
   CHECK(!std::getline(rows, row));
   RunCommand("rm -rf " + dir + "*");
 }
+
+TEST_CASE("a full disk is reported with the failing write's own cause, never a stale errno") {
+  // A 16 KiB tmpfs, filled: needs root (mount); skipped, with a message, where that is refused.
+  const std::string dir = "/tmp/rdfl_cli_inputs_full_disk";
+  RunCommand("umount " + dir + " 2>/dev/null; mkdir -p " + dir);
+  if (RunCommand("mount -t tmpfs -o size=16k tmpfs " + dir).status != 0) {
+    MESSAGE("cannot mount a tmpfs here (not root?): full-disk test skipped");
+    return;
+  }
+  const std::string tiny = " --domain toy --iterations 1 --restarts 1 --pw-points 3";
+  const std::vector<std::string> runs = {"train --method df --out " + dir + "/train.json" + tiny,
+                                         "compare --methods df --out " + dir + "/compare.json" + tiny,
+                                         "export --domain toy --pw-points 3 --out " + dir + "/export",
+                                         "sweep --methods df --jobs 1 --out " + dir + "/sweep" + tiny};
+  for (const auto& args : runs) {
+    RunCommand("rm -rf " + dir + "/* && mkdir -p " + dir + "/export " + dir +
+               "/sweep; dd if=/dev/zero of=" + dir + "/fill bs=1k count=64 2>/dev/null");
+    const auto r = RunRdfl(args);
+    INFO("rdfl ", args, "\nstderr: ", r.err);
+    CHECK(r.status == 2);
+    CHECK(r.err.find("No space left on device") != std::string::npos);
+    CHECK(r.err.find("out of range") == std::string::npos);
+  }
+  RunCommand("umount " + dir + " && rmdir " + dir);
+}
