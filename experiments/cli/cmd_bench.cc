@@ -105,7 +105,7 @@ int RunBench(const std::vector<std::string>& args) {
   desc.add_options()("size", po::value(&size), "grid side N: sets --domain-option size=N (navigation: 4·N² pairs)")(
       "theta", po::value(&theta), "parameters v1,v2,... (default: the model's default θ)")(
       "w-train", po::value(&w), "training preference (default: the domain's)")(
-      "lambda", po::value(&lambda)->default_value(lambda), "λ of the RDF objective")(
+      "lambda", po::value(&lambda)->default_value(lambda), "λ in [0, 1000000] of the RDF objective")(
       "repeat", po::value(&repeat)->default_value(repeat), "cold measurements per objective; the fastest is reported")(
       "warm", po::bool_switch(), "also time one gradient at a nearby θ after the cold one (an optimiser step)")(
       "straightforward", po::bool_switch(),

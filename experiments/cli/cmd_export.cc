@@ -95,7 +95,7 @@ int RunExport(const std::vector<std::string>& args) {
   pw.Add(desc, "P(w) of the RDF objective (default: the domain's)");
   desc.add_options()("theta", po::value(&theta), "parameters v1,v2,... (default: the model's default θ)")(
       "w-train", po::value(&w), "training preference (default: the domain's)")(
-      "lambda", po::value(&lambda)->default_value(lambda), "λ of the RDF objective")(
+      "lambda", po::value(&lambda)->default_value(lambda), "λ in [0, 1000000] of the RDF objective")(
       "out", po::value(&out)->required(), "output folder (created if missing)");
   po::variables_map vm;
   if (!Parse("export", "--domain D [--theta ...] --w-train W --pw SPEC --lambda L --out DIR", desc, args, &vm))

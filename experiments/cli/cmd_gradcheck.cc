@@ -21,7 +21,7 @@ int RunGradcheck(const std::vector<std::string>& args) {
   desc.add_options()("theta", po::value(&theta), "parameters v1,v2,... (default: the model's default θ)")(
       "w", po::value(&w), "preference of the DF term (default: the domain's w_train)")(
       "objective", po::value(&objective)->default_value(objective), "df | rdf")(
-      "lambda", po::value(&lambda)->default_value(lambda), "λ for --objective rdf")(
+      "lambda", po::value(&lambda)->default_value(lambda), "λ in [0, 1000000] for --objective rdf")(
       "json", po::bool_switch(), "print JSON on stdout");
   po::variables_map vm;
   if (!Parse("gradcheck", "--domain D [--theta ...] [--w W] [--json]", desc, args, &vm)) return 0;
