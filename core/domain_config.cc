@@ -14,9 +14,12 @@ void DomainConfig::Set(const std::string& kv) {
 
 void DomainConfig::Set(const std::string& key, const std::string& value) {
   // An empty value is input, not absence: `dir=` must not mean "the built-in example".
-  if (key.empty()) throw InputError(Cat("--domain-option: expected key=value with a non-empty key (got =", Quoted(value), ")"));
+  if (key.empty())
+    throw InputError(
+        Cat("--domain-option: expected key=value with a non-empty key (got =", Quoted(value), ")"));
   if (value.empty())
-    throw InputError(Cat("--domain-option ", Quoted(key), ": empty value (give key=VALUE, or leave the option out for its "
+    throw InputError(Cat("--domain-option ", Quoted(key),
+                         ": empty value (give key=VALUE, or leave the option out for its "
                          "default)"));
   if (values_.count(key)) throw InputError(Cat("--domain-option: ", Quoted(key), " is given twice"));
   values_[key] = value;
@@ -65,8 +68,8 @@ void DomainConfig::CheckAllUsed(const std::string& domain) const {
     if (used_.count(key)) continue;
     std::string known;
     for (const auto& [k, d] : accepted_) known += Cat(known.empty() ? "" : "; ", k, " (", d, ")");
-    throw InputError(Cat("--domain-option: domain ", Quoted(domain), " has no option ", Quoted(key), " (accepted: ",
-                         known.empty() ? "none" : known, ")"));
+    throw InputError(Cat("--domain-option: domain ", Quoted(domain), " has no option ", Quoted(key),
+                         " (accepted: ", known.empty() ? "none" : known, ")"));
   }
 }
 

@@ -31,7 +31,8 @@ std::string Quoted(const std::string& text, std::size_t max_bytes) {
 
 std::string OneLine(const std::string& message, std::size_t max_bytes) {
   const std::string shown = PrintablePrefix(message, max_bytes);
-  return shown.size() == message.size() ? shown : Cat(shown, "… (message of ", message.size(), " bytes clipped)");
+  return shown.size() == message.size() ? shown
+                                        : Cat(shown, "… (message of ", message.size(), " bytes clipped)");
 }
 
 std::vector<std::string> Split(const std::string& text, char sep) {
@@ -78,7 +79,8 @@ std::uint64_t ParseUint64(const std::string& raw, const std::string& what) {
   const std::string text = Trim(raw);
   char* end = nullptr;
   errno = 0;
-  if (text.empty() || text[0] == '-') throw InputError(Cat(what, ": expected a non-negative integer (got ", Quoted(raw), ")"));
+  if (text.empty() || text[0] == '-')
+    throw InputError(Cat(what, ": expected a non-negative integer (got ", Quoted(raw), ")"));
   const unsigned long long x = std::strtoull(text.c_str(), &end, 10);
   if (end != text.c_str() + text.size() || errno == ERANGE)
     throw InputError(Cat(what, ": expected a non-negative integer (got ", Quoted(raw), ")"));

@@ -23,15 +23,16 @@ Preference ParsePreference(const std::string& text, int num_bases, const std::st
     return PreferenceFromScalar(x);
   }
   if (static_cast<int>(parts.size()) != num_bases)
-    throw InputError(Cat(flag, ": expected ", num_bases == 2 ? "a number in [0, 1] or " : "",
-                         num_bases, " weights separated by '/' (got ", Quoted(text), ")"));
+    throw InputError(Cat(flag, ": expected ", num_bases == 2 ? "a number in [0, 1] or " : "", num_bases,
+                         " weights separated by '/' (got ", Quoted(text), ")"));
   w.resize(num_bases);
   for (int k = 0; k < num_bases; ++k) {
     w[k] = ParseDouble(parts[k], flag);
     if (w[k] < 0.0) throw InputError(Cat(flag, ": preference weights must be ≥ 0 (got ", Quoted(text), ")"));
   }
   if (std::abs(w.sum() - 1.0) > 1e-9)
-    throw InputError(Cat(flag, ": preference weights must sum to 1 (got ", Quoted(text), ", sum ", w.sum(), ")"));
+    throw InputError(
+        Cat(flag, ": preference weights must sum to 1 (got ", Quoted(text), ", sum ", w.sum(), ")"));
   return w;
 }
 

@@ -143,7 +143,8 @@ WeightedPoints Term(const std::string& spec, const std::string& term, const PwOp
   const std::vector<std::string> f = Split(term, ':');
   const bool scalar_family = family == "uniform" || family == "beta" || family == "normal" || family == "points";
   if (scalar_family && options.bases != 2)
-    Bad(spec, Cat(Quoted(family, 40), " describes a scalar w (K = 2 bases); with K = ", options.bases, " use simplex:N or dirichlet:…"));
+    Bad(spec, Cat(Quoted(family, 40), " describes a scalar w (K = 2 bases); with K = ", options.bases,
+                  " use simplex:N or dirichlet:…"));
   if (family == "uniform") {
     if (f.size() != 3) Bad(spec, "uniform takes two bounds, uniform:LO:HI");
     const double lo = Num(f[1], spec, "uniform LO"), hi = Num(f[2], spec, "uniform HI");
@@ -229,7 +230,8 @@ Quadrature MakeQuadrature(const PwOptions& options, const Preference* w_train) {
   // A density that is NaN or infinite at a point, or masses that overflow their sum
   // (points:W@1e308,...), cannot be normalised into weights: refuse, never NaN weights.
   if (!std::isfinite(total))
-    Bad(spec, "the density cannot be normalised (its values at the points are not finite or their sum overflows)");
+    Bad(spec,
+        "the density cannot be normalised (its values at the points are not finite or their sum overflows)");
   for (double& c : q.weights) {
     c /= total;
     if (!(c > 0.0 && std::isfinite(c)))

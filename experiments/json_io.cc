@@ -5,12 +5,12 @@
 
 #include <atomic>
 #include <cerrno>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <limits>
 #include <iostream>
+#include <limits>
 
 #include "core/error.h"
 
@@ -68,7 +68,9 @@ void WriteFileAtomic(const std::string& path, const std::string& contents) {
   static std::atomic<unsigned> counter{0};
   const std::string tmp = Cat(path, ".tmp.", ::getpid(), ".", counter++);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw InputError(Cat("--out: cannot write ", Quoted(path), ": ", std::strerror(errno), " (is the folder there and writable?)"));
+  if (fd < 0)
+    throw InputError(Cat("--out: cannot write ", Quoted(path), ": ", std::strerror(errno),
+                         " (is the folder there and writable?)"));
   std::size_t done = 0;
   while (done < contents.size()) {
     errno = 0;
@@ -76,7 +78,8 @@ void WriteFileAtomic(const std::string& path, const std::string& contents) {
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
       // This write's own cause: write() returning 0 sets no errno, and a stale one misleads.
-      const std::string why = n < 0 ? std::strerror(errno) : Cat("no bytes written after ", done, "; is the disk full?");
+      const std::string why =
+          n < 0 ? std::strerror(errno) : Cat("no bytes written after ", done, "; is the disk full?");
       ::close(fd);
       std::remove(tmp.c_str());
       throw InputError(Cat("--out: writing ", Quoted(tmp), " failed: ", why));
@@ -89,7 +92,8 @@ void WriteFileAtomic(const std::string& path, const std::string& contents) {
   const int close_error = errno;
   if (!synced || !closed) {
     std::remove(tmp.c_str());
-    throw InputError(Cat("--out: flushing ", Quoted(tmp), " failed: ", std::strerror(synced ? close_error : sync_error)));
+    throw InputError(
+        Cat("--out: flushing ", Quoted(tmp), " failed: ", std::strerror(synced ? close_error : sync_error)));
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const std::string why = std::strerror(errno);
@@ -152,8 +156,9 @@ void RequireFinite(const nlohmann::json& result, const std::string& where) {
   std::string at;
   double value = 0.0;
   if (!FindNonFinite(j, "", &at, &value)) return;
-  throw NumericalError(Cat(where, ": the result ", at, " is ", value,
-                           " (not a finite number), so nothing is reported; try another --tau, --tolerance or θ"));
+  throw NumericalError(
+      Cat(where, ": the result ", at, " is ", value,
+          " (not a finite number), so nothing is reported; try another --tau, --tolerance or θ"));
 }
 
 void FlushStdout() {
@@ -171,9 +176,10 @@ void FlushStdout() {
     errno = 0;
     if (::write(STDOUT_FILENO, "\n", 1) < 0) cause = errno;
   }
-  throw InputError(Cat("stdout: writing the output failed",
-                       cause ? Cat(" (", std::strerror(cause), ")") : std::string(" (an earlier write failed)"),
-                       "; is the disk full, or stdout closed?"));
+  throw InputError(
+      Cat("stdout: writing the output failed",
+          cause ? Cat(" (", std::strerror(cause), ")") : std::string(" (an earlier write failed)"),
+          "; is the disk full, or stdout closed?"));
 }
 
 }  // namespace rdfl

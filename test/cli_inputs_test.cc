@@ -24,8 +24,8 @@ using rdfl::test::RunRdfl;
 
 namespace {
 
-const char* const kCommands[] = {"domains", "train",  "evaluate",      "gradcheck", "compare",  "sweep",
-                                 "export",  "bench",  "plot",          "select-lambda", "reproduce"};
+const char* const kCommands[] = {"domains", "train", "evaluate", "gradcheck",     "compare",  "sweep",
+                                 "export",  "bench", "plot",     "select-lambda", "reproduce"};
 
 struct Flag {
   std::string name;
@@ -51,7 +51,8 @@ std::vector<Flag> FlagsOf(const std::string& command) {
       f.repeatable = line.find("(repeatable") != std::string::npos;
       // A description may continue on the next lines; the marker may be there.
       flags.push_back(f);
-    } else if (!flags.empty() && line.find("(repeatable") != std::string::npos && line.rfind("  --", 0) != 0) {
+    } else if (!flags.empty() && line.find("(repeatable") != std::string::npos &&
+               line.rfind("  --", 0) != 0) {
       flags.back().repeatable = true;
     }
   REQUIRE(!flags.empty());
@@ -90,7 +91,8 @@ TEST_CASE("every --config key refuses an empty value: one line naming the file a
       if (!f.takes_value || f.name == "config") continue;
       const std::string path = WriteTemp("empty.ini", "domain = toy\n" + f.name + " =\n");
       INFO("rdfl ", command, " with '", f.name, " =' in --config");
-      CheckOneLineInputError(RunRdfl(command + " --config " + path), "key '" + f.name + "' (--" + f.name + ") has an empty value");
+      CheckOneLineInputError(RunRdfl(command + " --config " + path),
+                             "key '" + f.name + "' (--" + f.name + ") has an empty value");
       std::remove(path.c_str());
     }
 }
@@ -103,9 +105,11 @@ TEST_CASE("a second value of a single-valued flag is refused, on the command lin
         repeatable.insert(command + " --" + f.name);
         continue;
       }
-      const std::string twice = f.takes_value ? Cat(" --", f.name, " 1 --", f.name, " 1") : Cat(" --", f.name, " --", f.name);
+      const std::string twice =
+          f.takes_value ? Cat(" --", f.name, " 1 --", f.name, " 1") : Cat(" --", f.name, " --", f.name);
       INFO("rdfl ", command, twice);
-      CheckOneLineInputError(RunRdfl(command + twice), "'--" + f.name + "' cannot be specified more than once");
+      CheckOneLineInputError(RunRdfl(command + twice),
+                             "'--" + f.name + "' cannot be specified more than once");
       if (f.takes_value && f.name != "config" && command != "domains") {
         const std::string path = WriteTemp("twice.ini", Cat(f.name, " = 1\n", f.name, " = 1\n"));
         CheckOneLineInputError(RunRdfl(command + " --config " + path), "cannot be specified more than once");
@@ -113,11 +117,16 @@ TEST_CASE("a second value of a single-valued flag is refused, on the command lin
       }
     }
   // The list-valued flags, and nothing else: each of these uses every value it is given.
-  const std::set<std::string> expected = {
-      "train --domain-option",     "evaluate --domain-option", "gradcheck --domain-option",
-      "compare --domain-option",   "compare --eval-pw",        "sweep --domain-option",
-      "sweep --pw",                "sweep --eval-pw",          "export --domain-option",
-      "bench --domain-option"};
+  const std::set<std::string> expected = {"train --domain-option",
+                                          "evaluate --domain-option",
+                                          "gradcheck --domain-option",
+                                          "compare --domain-option",
+                                          "compare --eval-pw",
+                                          "sweep --domain-option",
+                                          "sweep --pw",
+                                          "sweep --eval-pw",
+                                          "export --domain-option",
+                                          "bench --domain-option"};
   CHECK(repeatable == expected);
 }
 
@@ -130,7 +139,8 @@ TEST_CASE("an empty --domain-option value is refused, never the option's default
 }
 
 TEST_CASE("--config that is a directory, binary or huge is one short line, exit 2") {
-  CheckOneLineInputError(RunRdfl("train --config /tmp"), "--config '/tmp': not a regular file (it is a directory)");
+  CheckOneLineInputError(RunRdfl("train --config /tmp"),
+                         "--config '/tmp': not a regular file (it is a directory)");
   std::string binary(300000, '\0');
   for (std::size_t i = 0; i < binary.size(); ++i) binary[i] = static_cast<char>((i * 2654435761u) >> 13);
   const std::string bin = WriteTemp("binary.ini", binary);
@@ -156,19 +166,18 @@ TEST_CASE("output lost to a full disk or a closed stdout is exit 2 with the caus
   const std::string sweep_dir = "/tmp/rdfl_cli_inputs_sweep";
   RunCommand("rm -rf " + sweep_dir);
   const std::string tiny = " --domain toy --iterations 1 --restarts 1 --pw-points 3";
-  const std::vector<std::string> runs = {
-      "domains",
-      "train --method df --json" + tiny,
-      "train --method df" + tiny,
-      "evaluate --domain toy --theta 2 --w 0.5",
-      "evaluate --domain toy --theta 2 --w 0.5 --json",
-      "gradcheck --domain toy",
-      "compare --methods df,rdf" + tiny,
-      "sweep --methods df,rdf --jobs 1 --resume --out " + sweep_dir + tiny,
-      "select-lambda " + sweep_dir + " --delta 100",
-      "plot " + sweep_dir,
-      "export --domain toy --pw-points 3 --out " + sweep_dir + "_export",
-      "bench --domain toy --pw-points 3"};
+  const std::vector<std::string> runs = {"domains",
+                                         "train --method df --json" + tiny,
+                                         "train --method df" + tiny,
+                                         "evaluate --domain toy --theta 2 --w 0.5",
+                                         "evaluate --domain toy --theta 2 --w 0.5 --json",
+                                         "gradcheck --domain toy",
+                                         "compare --methods df,rdf" + tiny,
+                                         "sweep --methods df,rdf --jobs 1 --resume --out " + sweep_dir + tiny,
+                                         "select-lambda " + sweep_dir + " --delta 100",
+                                         "plot " + sweep_dir,
+                                         "export --domain toy --pw-points 3 --out " + sweep_dir + "_export",
+                                         "bench --domain toy --pw-points 3"};
   // compare and sweep print progress on stderr: the error is their last line.
   auto check_last_line = [](const rdfl::test::CommandResult& r, const std::string& needle) {
     INFO("stderr: ", r.err);
@@ -187,7 +196,8 @@ TEST_CASE("output lost to a full disk or a closed stdout is exit 2 with the caus
   for (const std::string command : kCommands)
     CheckOneLineInputError(RunCommand("(" + std::string(RDFL_BINARY) + " " + command + " --help >/dev/full)"),
                            "No space left on device");
-  CheckOneLineInputError(RunCommand("(" + std::string(RDFL_BINARY) + " --help >/dev/full)"), "No space left on device");
+  CheckOneLineInputError(RunCommand("(" + std::string(RDFL_BINARY) + " --help >/dev/full)"),
+                         "No space left on device");
   RunCommand("rm -rf " + sweep_dir + " " + sweep_dir + "_export");
 }
 

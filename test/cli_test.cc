@@ -55,13 +55,17 @@ TEST_CASE("cli: bad values for every flag family are one-line errors with exit 2
   ExpectInputError(t + "--method df --threads 0", "--threads: must be in [1, 1024]");
   ExpectInputError(t + "--method df --seed -4", "--seed: expected a non-negative integer");
   ExpectInputError("train --domain toy --method df --restarts 0", "--restarts: must be in [1, 10000]");
-  ExpectInputError("train --domain toy --method df --learning-rate -1", "--learning-rate: must be in (0, 100]");
-  ExpectInputError("train --domain toy --method df --learning-rate 1e300", "--learning-rate: must be in (0, 100]");
+  ExpectInputError("train --domain toy --method df --learning-rate -1",
+                   "--learning-rate: must be in (0, 100]");
+  ExpectInputError("train --domain toy --method df --learning-rate 1e300",
+                   "--learning-rate: must be in (0, 100]");
   ExpectInputError(t + "--method rdf --lambda 1e300", "--lambda: must be in [0, 1000000]");
   ExpectInputError("compare --domain toy --lambdas 1,1e300", "--lambdas: must be in [0, 1000000]");
-  ExpectInputError("sweep --domain toy --out /tmp/rdfl_never --lambda 1,1e300", "--lambda: must be in [0, 1000000]");
+  ExpectInputError("sweep --domain toy --out /tmp/rdfl_never --lambda 1,1e300",
+                   "--lambda: must be in [0, 1000000]");
   ExpectInputError("gradcheck --domain toy --objective rdf --lambda -1", "--lambda: must be in [0, 1000000]");
-  ExpectInputError("export --domain toy --out /tmp/rdfl_never --lambda 1e9", "--lambda: must be in [0, 1000000]");
+  ExpectInputError("export --domain toy --out /tmp/rdfl_never --lambda 1e9",
+                   "--lambda: must be in [0, 1000000]");
   ExpectInputError("bench --domain toy --lambda -2", "--lambda: must be in [0, 1000000]");
   ExpectInputError(t + "--method df --frobnicate 3", "unrecognised option '--frobnicate'");
   ExpectInputError("train --method df", "the option '--domain' is required");

@@ -1,10 +1,11 @@
+#include "core/pw_spec.h"
+
 #include <doctest/doctest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
-#include "core/pw_spec.h"
 #include "test/test_util.h"
 
 using namespace rdfl;
@@ -149,15 +150,16 @@ TEST_CASE("P(w): a density that underflows, is NaN or overflows is refused or ex
     CHECK(q.points[0][0] == doctest::Approx(0.5));
     CHECK(q.weights[0] == 1.0);
   }
-  auto message = [](const std::string& spec) {
-    return test::MessageOf<InputError>([&] { Q(spec, 11); });
-  };
+  auto message = [](const std::string& spec) { return test::MessageOf<InputError>([&] { Q(spec, 11); }); };
   // Zero density at every point, masses whose sum overflows, a weight lost against the total.
-  CHECK(message("normal:0.55:1e-300:0:1").find("--pw 'normal:0.55:1e-300:0:1': no preference points remain") == 0);
+  CHECK(
+      message("normal:0.55:1e-300:0:1").find("--pw 'normal:0.55:1e-300:0:1': no preference points remain") ==
+      0);
   CHECK(message("points:0.1@1e308,0.9@1e308").find("the density cannot be normalised") != std::string::npos);
   CHECK(message("points:0.1@1e300,0.9@1e-300").find("the density cannot be normalised") != std::string::npos);
   // Every accepted spec gives finite positive weights summing to 1 (the fuzzer's invariant).
-  for (const char* spec : {"normal:0.3:1e-2:0:1", "beta:200:1", "points:0.2@1e200,0.4@1e200", "dirichlet:1/1:3"}) {
+  for (const char* spec :
+       {"normal:0.3:1e-2:0:1", "beta:200:1", "points:0.2@1e200,0.4@1e200", "dirichlet:1/1:3"}) {
     const Quadrature q = MakeQuadrature({spec, 11, QuadratureRule::kTrapezoid, spec[0] == 'd' ? 2 : 2});
     INFO(spec);
     for (double c : q.weights) CHECK((std::isfinite(c) && c > 0.0));

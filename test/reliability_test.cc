@@ -15,8 +15,8 @@
 
 #include "core/adam.h"
 #include "core/error.h"
-#include "core/transitions.h"
 #include "core/registry.h"
+#include "core/transitions.h"
 #include "domains/builtin.h"
 #include "experiments/gradcheck.h"
 #include "experiments/json_io.h"
@@ -249,12 +249,17 @@ TEST_CASE("health: a gradient that lost its precision to cancellation is not hea
 }
 
 TEST_CASE("RequireFinite names the JSON path of the first NaN or infinity, and passes finite results") {
-  const nlohmann::json ok = {{"J_avg", 1.5}, {"per_w", {{{"w", 0.5}, {"J", -2.0}}}}, {"lambda", "inf"}, {"n", 3}};
+  const nlohmann::json ok = {
+      {"J_avg", 1.5}, {"per_w", {{{"w", 0.5}, {"J", -2.0}}}}, {"lambda", "inf"}, {"n", 3}};
   RequireFinite(ok, "evaluate");  // a string "inf" is not a number
   nlohmann::json bad = ok;
   bad["per_w"][0]["J"] = std::numeric_limits<double>::quiet_NaN();
-  CHECK(MessageOf<NumericalError>([&] { RequireFinite(bad, "evaluate"); }).find("evaluate: the result /per_w/0/J is nan") == 0);
+  CHECK(MessageOf<NumericalError>([&] {
+          RequireFinite(bad, "evaluate");
+        }).find("evaluate: the result /per_w/0/J is nan") == 0);
   bad = ok;
   bad["J_avg"] = -std::numeric_limits<double>::infinity();
-  CHECK(MessageOf<NumericalError>([&] { RequireFinite(bad, "train df"); }).find("train df: the result /J_avg is -inf") == 0);
+  CHECK(MessageOf<NumericalError>([&] {
+          RequireFinite(bad, "train df");
+        }).find("train df: the result /J_avg is -inf") == 0);
 }

@@ -102,12 +102,15 @@ int RunBench(const std::vector<std::string>& args) {
   std::string size, theta, w, lambda = "1", repeat = "1", chains, krylov_iterations, refresh_after;
   solver.Add(desc);
   pw.Add(desc, "P(w) of the RDF objective (default: the domain's); --pw-points sets |W|");
-  desc.add_options()("size", po::value(&size), "grid side N: sets --domain-option size=N (navigation: 4·N² pairs)")(
+  desc.add_options()("size", po::value(&size),
+                     "grid side N: sets --domain-option size=N (navigation: 4·N² pairs)")(
       "theta", po::value(&theta), "parameters v1,v2,... (default: the model's default θ)")(
       "w-train", po::value(&w), "training preference (default: the domain's)")(
       "lambda", po::value(&lambda)->default_value(lambda), "λ in [0, 1000000] of the RDF objective")(
-      "repeat", po::value(&repeat)->default_value(repeat), "cold measurements per objective; the fastest is reported")(
-      "warm", po::bool_switch(), "also time one gradient at a nearby θ after the cold one (an optimiser step)")(
+      "repeat", po::value(&repeat)->default_value(repeat),
+      "cold measurements per objective; the fastest is reported")(
+      "warm", po::bool_switch(),
+      "also time one gradient at a nearby θ after the cold one (an optimiser step)")(
       "straightforward", po::bool_switch(),
       "turn the reuse optimisations off: every Newton step and evaluation factorises (the reference path)")(
       "chains", po::value(&chains), "independent preference chains of the reuse path (default 2)")(

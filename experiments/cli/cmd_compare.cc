@@ -18,10 +18,12 @@ int RunCompare(const std::vector<std::string>& args) {
   std::string methods = "df,mle,rdf,true", lambdas, out;
   std::vector<std::string> eval_pw;
   flags.Add(desc);
-  desc.add_options()("methods", po::value(&methods)->default_value(methods), "comma-separated subset of mle,df,rdf,true")(
+  desc.add_options()("methods", po::value(&methods)->default_value(methods),
+                     "comma-separated subset of mle,df,rdf,true")(
       "lambdas", po::value(&lambdas),
-      "λ values in [0, 1000000] tried for RDF; the one with the best deployed J(avg) on --pw is kept (default: --lambda)")(
-      "eval-pw", po::value(&eval_pw)->composing(), "extra P(w) regions to report J(avg) on (repeatable)")(
+      "λ values in [0, 1000000] tried for RDF; the one with the best deployed J(avg) on --pw is kept "
+      "(default: --lambda)")("eval-pw", po::value(&eval_pw)->composing(),
+                             "extra P(w) regions to report J(avg) on (repeatable)")(
       "out", po::value(&out), "write all results as JSON to this file (atomically)");
   po::variables_map vm;
   if (!Parse("compare", "--domain D [--pw SPEC] [--eval-pw SPEC ...] [--lambdas 0,1,10]", desc, args, &vm)) return 0;

@@ -28,10 +28,13 @@ std::ostringstream MatrixText() {
   return out;
 }
 
-void Store(const std::filesystem::path& path, const std::ostringstream& text) { WriteFileAtomic(path.string(), text.str()); }
+void Store(const std::filesystem::path& path, const std::ostringstream& text) {
+  WriteFileAtomic(path.string(), text.str());
+}
 
 double Finite(double v, const std::filesystem::path& path) {
-  if (!std::isfinite(v)) throw NumericalError(Cat("export: ", path.filename().string(), " would hold ", v, " (not finite)"));
+  if (!std::isfinite(v))
+    throw NumericalError(Cat("export: ", path.filename().string(), " would hold ", v, " (not finite)"));
   return v;
 }
 

@@ -31,9 +31,11 @@ int RunGradcheck(const std::vector<std::string>& args) {
   const Eigen::VectorXd th = theta.empty() ? domain->model().default_theta() : ParseTheta(theta, domain->model());
   const Preference wt =
       ParsePreference(w.empty() ? domain->defaults().w_train : w, domain->problem().num_bases(), "--w");
-  const auto terms = objective == "df"
-                         ? DfTerms(wt)
-                         : RdfTerms(MakeQuadrature(pw.Resolve(domain->defaults(), domain->problem().num_bases(), &wt), &wt), wt, ParseLambda(lambda, "--lambda"));
+  const auto terms =
+      objective == "df"
+          ? DfTerms(wt)
+          : RdfTerms(MakeQuadrature(pw.Resolve(domain->defaults(), domain->problem().num_bases(), &wt), &wt),
+                     wt, ParseLambda(lambda, "--lambda"));
   const GradientCheckReport r = CheckGradient(*domain, terms, th, solver.Objective("ift"));
   nlohmann::json j = ToJson(r);
   j["domain"] = solver.domain;

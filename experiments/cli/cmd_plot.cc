@@ -129,10 +129,10 @@ int RunSelectLambda(const std::vector<std::string>& args) {
       text << "w_train = " << key.w_train << ", P(w) = " << key.pw << ": ";
       if (pick)
         text << "lambda = " << pick->lambda << " (delta " << pick->delta << " <= " << delta << ", J(avg) "
-                  << pick->J_avg << ")\n";
+             << pick->J_avg << ")\n";
       else
         text << "no lambda in the sweep keeps delta <= " << delta << " (smallest delta " << curve.back().delta
-                  << " at lambda " << curve.back().lambda << "): sweep larger lambdas\n";
+             << " at lambda " << curve.back().lambda << "): sweep larger lambdas\n";
     }
   }
   if (out.empty()) throw InputError(Cat("select-lambda: ", Quoted(dir), " needs both df and rdf cells"));

@@ -18,12 +18,15 @@ void SolverFlags::Add(po::options_description& desc, bool need_domain) {
   if (need_domain) opt("domain", po::value(&domain)->required(), "domain name (see `rdfl domains`)");
   opt("domain-option", po::value(&domain_options)->composing(), "domain construction option key=value (repeatable)");
   opt("seed", po::value(&seed)->default_value(seed), "root seed: domain instance, restarts, sampled data");
-  opt("tau", po::value(&tau), Cat("soft-Bellman temperature τ in [", kMinTau, ", ", kMaxTau, "] (default: the domain's)").c_str());
+  opt("tau", po::value(&tau),
+      Cat("soft-Bellman temperature τ in [", kMinTau, ", ", kMaxTau, "] (default: the domain's)").c_str());
   opt("planner", po::value(&planner)->default_value(planner), "fixed-point solver: newton | value-iteration");
   opt("lu", po::value(&lu)->default_value(lu), "sparse LU backend: umfpack | klu | eigen");
   opt("preconditioner", po::value(&preconditioner)->default_value(preconditioner),
       "GMRES preconditioner of the reuse path: ilu0 (each system's own ILU(0), O(n); γ < 1 only) | nearby-lu (a neighbouring system's sparse LU)");
-  opt("tolerance", po::value(&tolerance)->default_value(tolerance), Cat("relative sup-norm tolerance of fixed points, in [", kMinTolerance, ", ", kMaxTolerance, "]").c_str());
+  opt("tolerance", po::value(&tolerance)->default_value(tolerance),
+      Cat("relative sup-norm tolerance of fixed points, in [", kMinTolerance, ", ", kMaxTolerance, "]")
+          .c_str());
   opt("threads", po::value(&threads)->default_value(threads), "threads over the preference grid");
 }
 
@@ -69,8 +72,10 @@ void PwFlags::Add(po::options_description& desc, const std::string& pw_help, boo
   else
     desc.add_options()("pw", po::value<std::string>()->notifier([this](const std::string& s) { pw = {s}; }),
                        pw_help.c_str());
-  desc.add_options()("pw-points", po::value(&points), "quadrature points per interval of P(w) (default: the domain's)")(
-      "pw-rule", po::value(&rule)->default_value(rule), "quadrature rule: trapezoid | mean (paper Eq 10: 1/|W|)");
+  desc.add_options()("pw-points", po::value(&points),
+                     "quadrature points per interval of P(w) (default: the domain's)")(
+      "pw-rule", po::value(&rule)->default_value(rule),
+      "quadrature rule: trapezoid | mean (paper Eq 10: 1/|W|)");
 }
 
 PwOptions PwFlags::Resolve(const DomainDefaults& defaults, int bases, const Preference* w_train,
@@ -139,7 +144,8 @@ std::string FormatTheta(const Eigen::VectorXd& theta, const ModelClass& model, i
 
 double ParseBoundedDouble(const std::string& text, const std::string& flag, double lo, double hi) {
   const double v = ParseDouble(text, flag);
-  if (!(v >= lo && v <= hi)) throw InputError(Cat(flag, ": must be in [", lo, ", ", hi, "] (got ", Quoted(text), ")"));
+  if (!(v >= lo && v <= hi))
+    throw InputError(Cat(flag, ": must be in [", lo, ", ", hi, "] (got ", Quoted(text), ")"));
   return v;
 }
 

@@ -56,7 +56,7 @@ int ParsePositiveInt(const std::string& text, const std::string& flag, int lo, i
 //  the soft-max is a hard max and its derivatives overflow.
 constexpr double kMinTau = 1e-3, kMaxTau = 1e3;
 constexpr double kMinTolerance = 1e-15, kMaxTolerance = 1e-3;  // ε·10 … a useful fixed point
-constexpr double kMaxLambda = 1e6;  // J_avg + λ·J_train: beyond, J_avg's digits are lost
+constexpr double kMaxLambda = 1e6;          // J_avg + λ·J_train: beyond, J_avg's digits are lost
 constexpr double kMaxLearningRate = 100.0;  // Adam's step in θ units; boxes are smaller
 // A finite number in [lo, hi]; otherwise InputError naming `flag` and the range.
 double ParseBoundedDouble(const std::string& text, const std::string& flag, double lo, double hi);

@@ -24,7 +24,8 @@ void RefuseFormatPlaceholders(const std::string& text, const std::string& where)
     std::size_t end = open + 1;
     while (end < text.size() && (std::islower(static_cast<unsigned char>(text[end])) || text[end] == '_')) ++end;
     if (end > open + 1 && end < text.size() && text[end] == '%')
-      throw InputError(Cat(where, ": ", Quoted(text.substr(open, end - open + 1)), " is not accepted in flags or values"));
+      throw InputError(
+          Cat(where, ": ", Quoted(text.substr(open, end - open + 1)), " is not accepted in flags or values"));
   }
 }
 
@@ -33,9 +34,10 @@ void RefuseEmptyValues(const po::parsed_options& parsed, const std::string& wher
     for (const auto& v : o.value)
       if (v.empty()) {
         const std::string flag = Cat("--", o.string_key);
-        throw InputError(where.empty() ? Cat(flag, ": empty value (give a value, or leave the flag out for its default)")
-                                       : Cat(where, ": key ", Quoted(o.string_key), " (", flag,
-                                             ") has an empty value (give a value, or leave the key out for its default)"));
+        throw InputError(
+            where.empty() ? Cat(flag, ": empty value (give a value, or leave the flag out for its default)")
+                          : Cat(where, ": key ", Quoted(o.string_key), " (", flag,
+                                ") has an empty value (give a value, or leave the key out for its default)"));
       }
 }
 
@@ -51,8 +53,8 @@ std::string ReadConfigText(const std::string& path) {
   }
   if (st.st_size > kMaxConfigBytes) {
     ::close(fd);
-    throw InputError(Cat(where, ": ", st.st_size, " bytes is larger than a config file can be (", kMaxConfigBytes,
-                         " bytes; it holds key = value lines)"));
+    throw InputError(Cat(where, ": ", st.st_size, " bytes is larger than a config file can be (",
+                         kMaxConfigBytes, " bytes; it holds key = value lines)"));
   }
   std::string text(static_cast<std::size_t>(st.st_size), '\0');
   std::size_t done = 0;

@@ -12,7 +12,8 @@ namespace rdfl::cli {
 // Parses `in` (read from `path`, named in messages) against `options` and stores every
 // option not in `given_on_command_line` into `vm`. Throws InputError, one line naming
 // the file, for an unknown key, a line without `=`, a repeated single-valued key, an
-// empty value, a NUL byte or a value of the wrong type. Reads text only: the values are validated by the commands.
+// empty value, a NUL byte or a value of the wrong type. Reads text only: the values are validated by the
+// commands.
 void StoreConfigFile(std::istream& in, const std::string& path, const boost::program_options::options_description& options,
                      const std::set<std::string>& given_on_command_line, boost::program_options::variables_map* vm);
 

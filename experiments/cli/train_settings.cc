@@ -8,17 +8,22 @@ namespace rdfl::cli {
 
 void TrainFlags::Add(po::options_description& desc, bool pw_repeatable) {
   solver.Add(desc);
-  pw.Add(desc, "P(w) of the test-time preferences (default: the domain's); grammar in docs/cli.md", pw_repeatable);
+  pw.Add(desc, "P(w) of the test-time preferences (default: the domain's); grammar in docs/cli.md",
+         pw_repeatable);
   desc.add_options()("w-train", po::value(&w_train), "training preference w (default: the domain's)")(
-      "lambda", po::value(&lambda), Cat("RDF weight λ in [0, ", kMaxLambda, "] of the training return (paper Eq 7)").c_str())(
-      "delta", po::value(&delta), "RDF in constrained form (paper Eq 6): allowed loss δ of J(w_train) against DF; λ is "
-                                   "then found by dual ascent starting from --lambda")(
+      "lambda", po::value(&lambda),
+      Cat("RDF weight λ in [0, ", kMaxLambda, "] of the training return (paper Eq 7)").c_str())(
+      "delta", po::value(&delta),
+      "RDF in constrained form (paper Eq 6): allowed loss δ of J(w_train) against DF; λ is "
+      "then found by dual ascent starting from --lambda")(
       "dual-steps", po::value(&dual_steps)->default_value(dual_steps), "dual-ascent steps on λ for --delta")(
       "restarts", po::value(&restarts), "optimiser restarts (default: the domain's)")(
       "iterations", po::value(&iterations), "Adam iterations per restart (default: the domain's)")(
-      "learning-rate", po::value(&learning_rate), Cat("Adam step size in θ units, in (0, ", kMaxLearningRate, "] (default: the domain's)").c_str())(
+      "learning-rate", po::value(&learning_rate),
+      Cat("Adam step size in θ units, in (0, ", kMaxLearningRate, "] (default: the domain's)").c_str())(
       "grad-mode", po::value(&grad_mode)->default_value(grad_mode), "gradient: ift | unroll | fd")(
-      "policy", po::value(&policy)->default_value(policy), "deployed policy for reported returns: greedy | soft");
+      "policy", po::value(&policy)->default_value(policy),
+      "deployed policy for reported returns: greedy | soft");
 }
 
 TrainSettings TrainFlags::Resolve(const Domain& domain, Method method) const {
@@ -36,7 +41,8 @@ TrainSettings TrainFlags::Resolve(const Domain& domain, Method method) const {
   s.adam.iterations = iterations.empty() ? d.iterations : ParsePositiveInt(iterations, "--iterations", 0, 1000000);
   s.adam.learning_rate = learning_rate.empty() ? d.learning_rate : ParseDouble(learning_rate, "--learning-rate");
   if (!(s.adam.learning_rate > 0.0 && s.adam.learning_rate <= kMaxLearningRate))
-    throw InputError(Cat("--learning-rate: must be in (0, ", kMaxLearningRate, "] (got ", Quoted(learning_rate), ")"));
+    throw InputError(
+        Cat("--learning-rate: must be in (0, ", kMaxLearningRate, "] (got ", Quoted(learning_rate), ")"));
   s.objective = solver.Objective(grad_mode);
   s.evaluation.policy = ParsePolicyKind(policy);
   s.evaluation.tau = s.objective.tau;

@@ -29,9 +29,12 @@ void WriteAll(int fd, const std::string& text, const std::string& path) {
   const ssize_t n = ::write(fd, text.data(), text.size());
   // The cause of this write: a short count sets no errno, and a stale one would be
   // misleading ("Numerical result out of range" was once reported for a full disk).
-  const std::string cause = n < 0 ? std::strerror(errno) : Cat("only ", n, " of ", text.size(), " bytes written; is the disk full?");
-  if (n != static_cast<ssize_t>(text.size())) throw InputError(Cat("--out: writing ", Quoted(path), " failed: ", cause));
-  if (::fsync(fd) != 0) throw InputError(Cat("--out: flushing ", Quoted(path), " failed: ", std::strerror(errno)));
+  const std::string cause = n < 0 ? std::strerror(errno)
+                                  : Cat("only ", n, " of ", text.size(), " bytes written; is the disk full?");
+  if (n != static_cast<ssize_t>(text.size()))
+    throw InputError(Cat("--out: writing ", Quoted(path), " failed: ", cause));
+  if (::fsync(fd) != 0)
+    throw InputError(Cat("--out: flushing ", Quoted(path), " failed: ", std::strerror(errno)));
 }
 
 std::string CsvEscape(const std::string& s) {

@@ -3,8 +3,8 @@
 // kinds rdfl's commands declare: text values, repeatable (composing) values and switches.
 // Bad input must throw InputError; an accepted empty value, a non-finite number, another
 // exception or a crash is a finding.
-#include <boost/program_options.hpp>
 #include <algorithm>
+#include <boost/program_options.hpp>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -55,7 +55,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const auto& [key, value] : vm) {
       const auto* text = boost::any_cast<std::string>(&value.value());
       const auto* list = boost::any_cast<std::vector<std::string>>(&value.value());
-      if ((text && text->empty() && !value.defaulted()) || (list && std::count(list->begin(), list->end(), "")))
+      if ((text && text->empty() && !value.defaulted()) ||
+          (list && std::count(list->begin(), list->end(), "")))
         Fail(("config key '" + key + "' was accepted with an empty value").c_str());
     }
     if (!lambda.empty())
@@ -73,7 +74,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         o.spec = spec;
         rdfl::MakeQuadrature(o, &w_trains.front());
       }
-    if (!std::isfinite(rdfl::ParseDouble(learning_rate, "--learning-rate"))) Fail("a non-finite --learning-rate");
+    if (!std::isfinite(rdfl::ParseDouble(learning_rate, "--learning-rate")))
+      Fail("a non-finite --learning-rate");
     rdfl::DomainConfig config;
     for (const auto& kv : domain_options) config.Set(kv);
   } catch (const rdfl::InputError& e) {
