@@ -10,6 +10,7 @@ add_executable(rdfl_tests
   cancer_test.cc
   cli_test.cc
   cli_conventions_test.cc
+  cli_inputs_test.cc
   domain_gradients_test.cc
   export_test.cc
   methods_test.cc

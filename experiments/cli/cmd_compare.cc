@@ -50,10 +50,11 @@ int RunCompare(const std::vector<std::string>& args) {
   TrainFlags single = flags;
   single.lambda.clear();
   TrainSettings base = single.Resolve(*domain, Method::kDf);
-  const std::vector<double> lambda_list =
-      flags.lambda.empty() ? std::vector<double>{base.lambda} : ParseDoubleList(flags.lambda, "--lambda");
-  for (double l : lambda_list)
-    if (!(l >= 0.0) || !std::isfinite(l)) throw InputError(Cat("--lambda: every λ must be a finite number >= 0 (got ", l, ")"));
+  std::vector<double> lambda_list{base.lambda};
+  if (!flags.lambda.empty()) {
+    lambda_list.clear();
+    for (const auto& l : Split(flags.lambda, ',')) lambda_list.push_back(ParseLambda(Trim(l), "--lambda"));
+  }
   std::vector<PwOptions> regions{base.pw};
   for (const auto& spec : eval_pw) {
     PwOptions o = base.pw;
@@ -105,6 +106,8 @@ int RunCompare(const std::vector<std::string>& args) {
     rows.push_back(row);
   }
 
+  const nlohmann::json result = {{"domain", flags.solver.domain}, {"results", all}};
+  RequireFinite(result, "compare");  // the table below prints the same numbers
   std::cout << flags.solver.domain << ": w_train = " << FormatPreference(base.w_train) << ", models trained on P(w) = "
             << base.pw.spec << " (" << ToString(base.pw.rule) << ", " << base.pw.points << " points), policy "
             << ToString(base.evaluation.policy) << "\n";
@@ -128,7 +131,7 @@ int RunCompare(const std::vector<std::string>& args) {
     for (std::size_t k = 0; k < row.J_avg.size(); ++k) std::cout << cell(Fixed2(row.J_avg[k]), region_width[k]);
     std::cout << "\n";
   }
-  if (!out.empty()) WriteFileAtomic(out, nlohmann::json{{"domain", flags.solver.domain}, {"results", all}}.dump(2) + "\n");
+  if (!out.empty()) WriteFileAtomic(out, result.dump(2) + "\n");
   return 0;
 }
 

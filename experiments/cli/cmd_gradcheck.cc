@@ -22,25 +22,28 @@ int RunGradcheck(const std::vector<std::string>& args) {
   desc.add_options()("theta", po::value(&theta), "parameters v1,v2,... (default: the model's default θ)")(
       "w", po::value(&w), "preference of the DF term (default: the domain's w_train)")(
       "objective", po::value(&objective)->default_value(objective), "df | rdf")(
-      "lambda", po::value(&lambda)->default_value(lambda), "λ for --objective rdf")(
+      "lambda", po::value(&lambda)->default_value(lambda), "λ in [0, 1000000] for --objective rdf")(
       "json", po::bool_switch(), "print JSON on stdout");
   po::variables_map vm;
   if (!Parse("gradcheck", "--domain D [--theta ...] [--w W] [--json]", desc, args, &vm)) return 0;
   if (objective != "df" && objective != "rdf")
-    throw InputError(Cat("--objective: unknown objective '", objective, "' (accepted: df, rdf)"));
+    throw InputError(Cat("--objective: unknown objective ", Quoted(objective), " (accepted: df, rdf)"));
   auto domain = solver.MakeDomain();
   const Eigen::VectorXd th = theta.empty() ? domain->model().default_theta() : ParseTheta(theta, domain->model());
   const Preference wt =
       ParsePreference(w.empty() ? domain->defaults().w_train : w, domain->problem().num_bases(), "--w");
-  const auto terms = objective == "df"
-                         ? DfTerms(wt)
-                         : RdfTerms(MakeQuadrature(pw.Resolve(domain->defaults(), domain->problem().num_bases(), &wt), &wt), wt, ParseDouble(lambda, "--lambda"));
+  const auto terms =
+      objective == "df"
+          ? DfTerms(wt)
+          : RdfTerms(MakeQuadrature(pw.Resolve(domain->defaults(), domain->problem().num_bases(), &wt), &wt),
+                     wt, ParseLambda(lambda, "--lambda"));
   const GradientCheckReport r = CheckGradient(*domain, terms, th, solver.Objective("ift"));
+  nlohmann::json j = ToJson(r);
+  j["domain"] = solver.domain;
+  j["objective"] = objective;
+  Stamp(j);
+  RequireFinite(j, "gradcheck");  // the text below prints the same numbers
   if (vm["json"].as<bool>()) {
-    nlohmann::json j = ToJson(r);
-    j["domain"] = solver.domain;
-    j["objective"] = objective;
-    Stamp(j);
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << solver.domain << " gradcheck (" << objective << ", " << th.size() << " parameters): "

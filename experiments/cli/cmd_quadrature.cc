@@ -116,7 +116,9 @@ int RunQuadrature(const std::vector<std::string>& args) {
                          {{"rel_difference_value", RelativeDifference(trapezoid401.value, reference.value)},
                           {"rel_difference_gradient", RelativeDifference(trapezoid401.gradient, reference.gradient)}}},
                         {"rows", rows}};
-    std::cout << Stamp(j).dump(2) << "\n";
+    Stamp(j);
+    RequireFinite(j, "quadrature");
+    std::cout << j.dump(2) << "\n";
     return 0;
   }
   std::cout << solver.domain << ": P(w) = " << pw.spec << ", the P(w) term of J_rdf (λ = 0) and its gradient at θ ("

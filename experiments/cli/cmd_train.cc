@@ -24,6 +24,7 @@ int RunTrain(const std::vector<std::string>& args) {
   if (const std::string warning = TrainingWarning(settings, result); !warning.empty())
     std::cerr << "rdfl train: " << warning << "\n";
   const nlohmann::json j = TrainResultJson(*domain, flags.solver.domain, flags.solver.domain_options, settings, result);
+  RequireFinite(j, Cat("train ", ToString(m)));  // the text below prints the same numbers
   if (!out.empty()) WriteFileAtomic(out, j.dump(2) + "\n");
   if (vm["json"].as<bool>()) {
     std::cout << j.dump(2) << "\n";

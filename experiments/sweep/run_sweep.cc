@@ -121,6 +121,7 @@ nlohmann::json RunSweepCell(const SweepDefinition& definition, const SweepCell& 
     std::cerr << "rdfl sweep: " << cell << ": " << warning << "\n";
   row["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   Stamp(row);
+  RequireFinite(row, cell);  // a NaN cell is a failure, never a row
   return row;
 }
 
