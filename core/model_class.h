@@ -2,10 +2,11 @@
 // A model class θ -> P_θ, written once over the scalar T.
 //
 // A domain author derives from ModelClass, puts RDFL_MODEL_CLASS_SCALARS() in the
-// class body, writes one member template
-//     template <class T> void TransitionsT(const T* theta, T* values) const;
-// in the .cc, and ends the .cc with RDFL_DEFINE_MODEL_CLASS_SCALARS(ClassName). The
-// two virtual overloads (double and Jet) then forward to that one template.
+// public part of the class body, writes one member template
+//     template <class T> void TransitionsT(const T* theta, TransitionWriter<T>& out) const;
+// in the .cc (writing P_θ through the checked `out`, core/transition_writer.h), and ends
+// the .cc with RDFL_DEFINE_MODEL_CLASS_SCALARS(ClassName). The two virtual overloads
+// (double and Jet) then forward to that one template.
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "core/scalar.h"
+#include "core/transition_writer.h"
 #include "core/transitions.h"
 
 namespace rdfl {
@@ -60,23 +62,40 @@ Eigen::VectorXd SeededStart(const ModelClass& model, std::uint64_t seed);
 
 }  // namespace rdfl
 
-// Declares the scalar overloads and the template the author writes.
-#define RDFL_MODEL_CLASS_SCALARS()                                              \
- public:                                                                        \
-  void Transitions(const double* theta, double* values) const override;         \
-  void Transitions(const ::rdfl::Jet* theta, ::rdfl::Jet* values) const override; \
-                                                                                \
- private:                                                                       \
-  template <class T>                                                            \
-  void TransitionsT(const T* theta, T* values) const;                           \
-                                                                                \
- public:
+// Declares the scalar overloads and the template the author writes. It contains no
+// access specifier, so the members take the access in force where it is placed and
+// everything after it keeps that access (put it under `public:`).
+//
+// The overrides are inline and call functions only RDFL_DEFINE_MODEL_CLASS_SCALARS
+// defines: a class whose .cc forgets that macro fails to link with an undefined
+// reference (or, for a class in an anonymous namespace, "relocation ... against
+// undefined symbol ... recompile with -fPIC") whose symbol names the macro, e.g.
+// `CorridorModel::TransitionsDefinedBy_RDFL_DEFINE_MODEL_CLASS_SCALARS(double const*, double*)`.
+#define RDFL_MODEL_CLASS_SCALARS()                                                                   \
+  void Transitions(const double* theta, double* values) const override {                            \
+    TransitionsDefinedBy_RDFL_DEFINE_MODEL_CLASS_SCALARS(theta, values);                             \
+  }                                                                                                  \
+  void Transitions(const ::rdfl::Jet* theta, ::rdfl::Jet* values) const override {                  \
+    TransitionsDefinedBy_RDFL_DEFINE_MODEL_CLASS_SCALARS(theta, values);                             \
+  }                                                                                                  \
+  void TransitionsDefinedBy_RDFL_DEFINE_MODEL_CLASS_SCALARS(const double* theta, double* values) const;  \
+  void TransitionsDefinedBy_RDFL_DEFINE_MODEL_CLASS_SCALARS(const ::rdfl::Jet* theta,                 \
+                                                            ::rdfl::Jet* values) const;               \
+  template <class T>                                                                                 \
+  void TransitionsT(const T* theta, ::rdfl::TransitionWriter<T>& out) const;
 
-// Defines the overloads in the .cc that holds TransitionsT's body.
-#define RDFL_DEFINE_MODEL_CLASS_SCALARS(Class)                                     \
-  void Class::Transitions(const double* theta, double* values) const {             \
-    TransitionsT<double>(theta, values);                                           \
-  }                                                                                \
-  void Class::Transitions(const ::rdfl::Jet* theta, ::rdfl::Jet* values) const {   \
-    TransitionsT<::rdfl::Jet>(theta, values);                                      \
+// Defines the overloads in the .cc that holds TransitionsT's body: each wraps the value
+// array in a TransitionWriter over pattern() labelled with the class name.
+#define RDFL_DEFINE_MODEL_CLASS_SCALARS(Class)                                                         \
+  void Class::TransitionsDefinedBy_RDFL_DEFINE_MODEL_CLASS_SCALARS(const double* theta,                \
+                                                                   double* values) const {             \
+    const auto pattern_of_model = pattern();                                                           \
+    ::rdfl::TransitionWriter<double> out(*pattern_of_model, values, #Class);                          \
+    TransitionsT<double>(theta, out);                                                                  \
+  }                                                                                                    \
+  void Class::TransitionsDefinedBy_RDFL_DEFINE_MODEL_CLASS_SCALARS(const ::rdfl::Jet* theta,          \
+                                                                   ::rdfl::Jet* values) const {        \
+    const auto pattern_of_model = pattern();                                                           \
+    ::rdfl::TransitionWriter<::rdfl::Jet> out(*pattern_of_model, values, #Class);                     \
+    TransitionsT<::rdfl::Jet>(theta, out);                                                             \
   }

@@ -101,6 +101,17 @@ void CheckSizes(const ModelClass& model, const std::string& what) {
   }
 }
 
+// Runs one evaluation; a NumericalError it raises (e.g. an entry outside the pattern,
+// core/transition_writer.h) keeps its type and gains the θ it was raised at.
+template <class F>
+void WithContext(const std::string& at, F&& evaluate) {
+  try {
+    evaluate();
+  } catch (const NumericalError& e) {
+    throw NumericalError(Cat(at, ": ", e.what()));
+  }
+}
+
 }  // namespace
 
 void ValidateModelClass(const ModelClass& model, int num_actions, const std::string& what) {
@@ -110,7 +121,7 @@ void ValidateModelClass(const ModelClass& model, int num_actions, const std::str
   for (const auto& [label, theta] : TrialThetas(model)) {
     const std::string at = Cat(what, " at ", label, " ", FormatTheta(theta));
     std::vector<double> values(nnz + kGuard, Sentinel());
-    model.Transitions(theta.data(), values.data());
+    WithContext(at, [&] { model.Transitions(theta.data(), values.data()); });
     for (int g = nnz; g < nnz + kGuard; ++g)
       if (!IsSentinel(values[g]))
         throw InputError(Cat(at, ": Transitions wrote past the ", nnz, " entries of its pattern (wrong sizes?)"));
@@ -128,7 +139,7 @@ void ValidateModelClass(const ModelClass& model, int num_actions, const std::str
     // a branch or a cast on the Jet path can diverge).
     std::vector<Jet> jtheta(theta.size()), jvalues(nnz + kGuard, Jet(Sentinel()));
     for (int j = 0; j < theta.size(); ++j) jtheta[j] = Jet(theta[j]);
-    model.Transitions(jtheta.data(), jvalues.data());
+    WithContext(Cat(at, " (Jet)"), [&] { model.Transitions(jtheta.data(), jvalues.data()); });
     for (int g = nnz; g < nnz + kGuard; ++g)
       if (!IsSentinel(jvalues[g].a))
         throw InputError(Cat(at, ": the Jet Transitions wrote past the ", nnz, " entries of its pattern"));

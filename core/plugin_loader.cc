@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "core/model_validation.h"
 #include "core/plugin_api.h"
+#include "core/plugin_attribution.h"
 
 namespace rdfl {
 
@@ -46,21 +46,6 @@ class CollectingRegistrar final : public PluginRegistrar {
   }
   std::vector<PendingDomain> pending;
 };
-
-// Every instance of a plugin domain is validated like a built-in (ValidateDomain, in
-// Create) and, before that, its model at several θ: plugin code is the least tested.
-DomainFactory Validating(DomainFactory factory, const std::string& name, const std::string& path) {
-  return [factory = std::move(factory), name, path](const DomainConfig& config) -> std::unique_ptr<Domain> {
-    auto domain = factory(config);
-    if (!domain) return domain;  // the registry reports "returned nothing"
-    try {
-      ValidateDomainModel(*domain, name);
-    } catch (const InputError& e) {
-      throw InputError(Cat(e.what(), " [plugin ", path, "]"));
-    }
-    return domain;
-  };
-}
 
 }  // namespace
 
@@ -114,7 +99,8 @@ void LoadPlugin(const std::string& path, DomainRegistry& registry) {
   }
   for (auto& d : registrar.pending) {
     Origins()[d.name] = path;
-    registry.Register(d.name, Cat(d.description, " [plugin ", path, "]"), Validating(std::move(d.factory), d.name, path));
+    registry.Register(d.name, Cat(d.description, " [plugin ", path, "]"),
+                      AttributedValidatingFactory(std::move(d.factory), d.name, path));
   }
   LoadedFiles().insert(canonical);
 }

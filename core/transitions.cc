@@ -23,7 +23,7 @@ void SparsityPattern::Validate(const std::string& what) const {
   }
 }
 
-int SparsityPattern::Find(int row, int column) const {
+int SparsityPattern::FindOrMinusOne(int row, int column) const {
   const auto begin = col.begin() + row_ptr[row], end = col.begin() + row_ptr[row + 1];
   const auto it = std::lower_bound(begin, end, column);
   return it != end && *it == column ? static_cast<int>(it - col.begin()) : -1;

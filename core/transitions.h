@@ -19,8 +19,10 @@ struct SparsityPattern {
   std::vector<int> col;      // size nnz, strictly increasing within each row
 
   int nnz() const { return static_cast<int>(col.size()); }
-  // The index of entry (row, column) in `col` / a value array, or −1 if it is not in the pattern.
-  int Find(int row, int column) const;
+  // The index of entry (row, column) in `col` / a value array, or −1 if it is not in the
+  // pattern: check it before indexing. Model classes write through TransitionWriter
+  // (core/transition_writer.h), whose At/Add check for them.
+  int FindOrMinusOne(int row, int column) const;
   // Throws InputError if the arrays are inconsistent (sizes, ordering, ranges).
   void Validate(const std::string& what) const;
 

@@ -10,6 +10,8 @@
 
 namespace rdfl {
 
+// Every option range below is what test/domain_options_test.cc builds and
+// gradient-checks at both ends and inside; widen one only with that test.
 void RegisterBuiltinDomains() {
   auto& registry = DomainRegistry::Global();
   if (!registry.Contains("cancer"))
@@ -18,8 +20,8 @@ void RegisterBuiltinDomains() {
                       "model on a (t, MTD, C) grid; options mtd_nodes, conc_nodes, sigma, rollouts, mle_episodes",
                       [](const DomainConfig& config) {
                         CancerOptions o;
-                        o.mtd_nodes = config.GetInt("mtd_nodes", o.mtd_nodes, 4, 200);
-                        o.conc_nodes = config.GetInt("conc_nodes", o.conc_nodes, 2, 50);
+                        o.mtd_nodes = config.GetInt("mtd_nodes", o.mtd_nodes, 4, 60);
+                        o.conc_nodes = config.GetInt("conc_nodes", o.conc_nodes, 2, 20);
                         o.sigma = config.GetDouble("sigma", o.sigma, 0.0, 0.5);
                         o.rollouts = config.GetInt("rollouts", o.rollouts, 1, 100000);
                         o.mle_episodes = config.GetInt("mle_episodes", o.mle_episodes, 1, 100000);
@@ -30,7 +32,9 @@ void RegisterBuiltinDomains() {
                       "the paper's synthetic toy (§5.1): s' = s + c·a against θ* = (1.5, 5); option spacing (0.5)",
                       [](const DomainConfig& config) {
                         ToyOptions o;
-                        o.spacing = config.GetDouble("spacing", o.spacing, 0.05, 5.0);
+                        // Coarser than 2 the grid cannot carry the period-5 square wave (the gradient
+                        // vanishes); finer than 0.25 one gradient takes seconds.
+                        o.spacing = config.GetDouble("spacing", o.spacing, 0.25, 2.0);
                         o.mle_samples = config.GetInt("mle_samples", o.mle_samples, 1, 100000000);
                         return std::make_unique<ToyDomain>(o);
                       });
@@ -41,8 +45,8 @@ void RegisterBuiltinDomains() {
                       [](const DomainConfig& config) {
                         MountainCarOptions o;
                         o.seed = config.seed;
-                        o.model_nodes = config.GetInt("model_nodes", o.model_nodes, 3, 101);
-                        o.true_nodes = config.GetInt("true_nodes", o.true_nodes, 3, 401);
+                        o.model_nodes = config.GetInt("model_nodes", o.model_nodes, 3, 31);  // 9 logits per row
+                        o.true_nodes = config.GetInt("true_nodes", o.true_nodes, 3, 161);
                         o.gamma = config.GetDouble("gamma", o.gamma, 0.5, 0.9999);
                         o.mle_samples = config.GetInt("mle_samples", o.mle_samples, 1, 100000000);
                         o.eval_starts = config.GetInt("eval_starts", o.eval_starts, 1, 100000);
@@ -55,7 +59,7 @@ void RegisterBuiltinDomains() {
                       "(benchmark domain, 4*N^2 state-action pairs); options size (12), gamma (0.95), tau (0.2)",
                       [](const DomainConfig& config) {
                         NavigationOptions o;
-                        o.size = config.GetInt("size", o.size, 2, 2000);
+                        o.size = config.GetInt("size", o.size, 2, 1000);  // and what fits in memory (NavigationGrid)
                         o.gamma = config.GetDouble("gamma", o.gamma, 0.5, 0.999);
                         o.tau = config.GetDouble("tau", o.tau, 0.01, 10.0);
                         return std::make_unique<NavigationDomain>(o);

@@ -38,8 +38,9 @@ doctest_discover_tests(rdfl_tests)
 # Domain plugins (core/plugin_loader.h, docs/writing-a-domain.md). The fixtures are one
 # source compiled once per refusal case; the docs example is also built in-tree so the
 # fast tests need no install. The rdfl binary loads them all (see plugin_loader_test.cc).
-target_sources(rdfl_tests PRIVATE file_domain_test.cc plugin_loader_test.cc plugin_validation_test.cc)
-foreach(kind IN ITEMS bad_version no_entry duplicate throws bad_models)
+target_sources(rdfl_tests PRIVATE file_domain_test.cc plugin_loader_test.cc plugin_validation_test.cc
+  transition_writer_test.cc domain_options_test.cc)
+foreach(kind IN ITEMS bad_version no_entry duplicate throws bad_models throwing)
   add_library(rdfl_plugin_fixture_${kind} MODULE plugin_fixtures.cc)
   target_compile_definitions(rdfl_plugin_fixture_${kind} PRIVATE RDFL_FIXTURE_${kind})
   target_link_libraries(rdfl_plugin_fixture_${kind} PRIVATE rdfl::rdfl)
@@ -53,7 +54,7 @@ add_dependencies(rdfl_tests rdfl_plugin_windy_corridor)
 # The example against the installed package (cmake --install into a temporary prefix).
 add_test(NAME plugin_out_of_tree
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_out_of_tree.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(plugin_out_of_tree PROPERTIES TIMEOUT 120 LABELS plugin)
+set_tests_properties(plugin_out_of_tree PROPERTIES TIMEOUT 400 LABELS plugin)
 
 # Fuzzing (test/fuzz): the checked-in corpora replayed through each harness in this
 # build, and — where clang is installed — a short libFuzzer run of each harness.

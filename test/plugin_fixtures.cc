@@ -7,11 +7,16 @@
 //   bad_models   registers tiny domains whose models break one rule each, and
 //                "tiny-fails-on-rank" whose MLE fit throws a NumericalError on the MPI
 //                rank named by RDFL_FIXTURE_FAIL_RANK (test/mpi_sweep_test.cc)
+//   throwing     tiny domains whose factory, FitMle or SimulatedReturn throw a
+//                NumericalError or another exception (the errors name the plugin)
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "core/domain.h"
 #include "core/error.h"
@@ -22,14 +27,21 @@ namespace {
 using namespace rdfl;
 
 // How the "bad-*" model breaks its last row (s=1, a=1).
-enum class Flaw { kNone, kNegative, kRowSum, kNaN, kUnwritten, kOverflow, kSizes, kFailsOnRank };
+enum class Flaw {
+  kNone, kNegative, kRowSum, kNaN, kUnwritten, kOverflow, kSizes, kFailsOnRank,
+  kOutsidePattern,                     // writes P(s'=1 | s=1, a=1), which its pattern lacks
+  kFitThrows, kFitThrowsNumerical,     // FitMle throws std::runtime_error / NumericalError
+  kSimulateThrows,                     // SimulatedReturn throws std::logic_error
+};
 
 // Two states, two actions, every row dense; P_θ(s' | s, a) = 0.4 ± θ·0.1.
 class TinyModel final : public ModelClass {
-  RDFL_MODEL_CLASS_SCALARS()
  public:
+  RDFL_MODEL_CLASS_SCALARS()
   explicit TinyModel(Flaw flaw) : flaw_(flaw) {
-    pattern_ = std::make_shared<SparsityPattern>(SparsityPattern::FromRows(2, {{0, 1}, {0, 1}, {0, 1}, {0, 1}}));
+    std::vector<std::vector<int>> rows{{0, 1}, {0, 1}, {0, 1}, {0, 1}};
+    if (flaw == Flaw::kOutsidePattern) rows[3] = {0};
+    pattern_ = std::make_shared<SparsityPattern>(SparsityPattern::FromRows(2, std::move(rows)));
   }
   int num_params() const override { return 1; }
   Eigen::VectorXd lower_bounds() const override { return Eigen::VectorXd::Constant(1, -1.0); }
@@ -43,13 +55,17 @@ class TinyModel final : public ModelClass {
 };
 
 template <class T>
-void TinyModel::TransitionsT(const T* theta, T* values) const {
-  const int written = flaw_ == Flaw::kUnwritten ? 7 : 8;
-  for (int e = 0; e < written; ++e) values[e] = 0.4 + (e % 2 ? 0.1 : -0.1) * theta[0];
-  if (flaw_ == Flaw::kNegative) values[7] = T(-0.25);
-  if (flaw_ == Flaw::kRowSum) values[6] = T(0.9);
-  if (flaw_ == Flaw::kNaN) values[7] = T(std::numeric_limits<double>::quiet_NaN());
-  if (flaw_ == Flaw::kOverflow) values[8] = T(0.0);  // one entry too many (the validator's guard)
+void TinyModel::TransitionsT(const T* theta, TransitionWriter<T>& out) const {
+  for (int row = 0; row < 4; ++row)
+    for (int next = 0; next < 2; ++next) {
+      if (flaw_ == Flaw::kUnwritten && row == 3 && next == 1) continue;
+      // kOutsidePattern: (3, 1) is written as if it were in the pattern; out.At refuses it.
+      out.At(row, next) = 0.4 + (next ? 0.1 : -0.1) * theta[0];
+    }
+  if (flaw_ == Flaw::kNegative) out.At(3, 1) = T(-0.25);
+  if (flaw_ == Flaw::kRowSum) out.At(3, 0) = T(0.9);
+  if (flaw_ == Flaw::kNaN) out.At(3, 1) = T(std::numeric_limits<double>::quiet_NaN());
+  if (flaw_ == Flaw::kOverflow) out.Entry(8) = T(0.0);  // one entry too many
 }
 RDFL_DEFINE_MODEL_CLASS_SCALARS(TinyModel)
 
@@ -74,7 +90,14 @@ class TinyDomain final : public Domain {
     const char* rank = std::getenv("OMPI_COMM_WORLD_RANK");
     if (flaw_ == Flaw::kFailsOnRank && fail != nullptr && rank != nullptr && std::string(fail) == rank)
       throw NumericalError(Cat("fixture: the MLE fit fails on MPI rank ", rank));
+    if (flaw_ == Flaw::kFitThrows) throw std::runtime_error("fixture: cannot open the MLE data file");
+    if (flaw_ == Flaw::kFitThrowsNumerical) throw NumericalError("fixture: the MLE fit diverged");
     return Eigen::VectorXd::Constant(1, 0.0);
+  }
+  std::optional<double> SimulatedReturn(const Eigen::VectorXd& Q, const Preference& w, PolicyKind kind, double tau,
+                                        bool planned_on_truth) const override {
+    if (flaw_ == Flaw::kSimulateThrows) throw std::logic_error("fixture: the simulator is not initialised");
+    return Domain::SimulatedReturn(Q, w, kind, tau, planned_on_truth);
   }
 
  private:
@@ -91,6 +114,19 @@ class TinyDomain final : public Domain {
 #if defined(RDFL_FIXTURE_throws)
   add("tiny-before-throw", Flaw::kNone);  // must not stay registered
   throw std::runtime_error("fixture: cannot read its data file");
+#elif defined(RDFL_FIXTURE_throwing)
+  registrar.AddDomain("factory-throws", "test fixture", [](const DomainConfig&) -> std::unique_ptr<Domain> {
+    throw std::runtime_error("fixture: cannot read its data file");
+  });
+  registrar.AddDomain("factory-throws-numerical", "test fixture", [](const DomainConfig&) -> std::unique_ptr<Domain> {
+    throw NumericalError("fixture: the true dynamics did not converge");
+  });
+  registrar.AddDomain("factory-throws-int", "test fixture", [](const DomainConfig&) -> std::unique_ptr<Domain> {
+    throw 42;
+  });
+  add("fit-throws", Flaw::kFitThrows);
+  add("fit-throws-numerical", Flaw::kFitThrowsNumerical);
+  add("simulate-throws", Flaw::kSimulateThrows);
 #elif defined(RDFL_FIXTURE_duplicate)
   add("tiny-unique", Flaw::kNone);
   add("toy", Flaw::kNone);
@@ -102,6 +138,7 @@ class TinyDomain final : public Domain {
   add("bad-unwritten", Flaw::kUnwritten);
   add("bad-overflow", Flaw::kOverflow);
   add("bad-sizes", Flaw::kSizes);
+  add("bad-outside-pattern", Flaw::kOutsidePattern);
   add("tiny-fails-on-rank", Flaw::kFailsOnRank);
 #endif
 }

@@ -6,6 +6,7 @@
 // static libraries, whose registry a plugin would not see).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <string>
 
 #include "test/test_util.h"
@@ -17,6 +18,19 @@ namespace {
 
 const std::string kCorridor = RDFL_PLUGIN_WINDY_CORRIDOR;
 const std::string kBadModels = RDFL_PLUGIN_FIXTURE_bad_models;
+const std::string kThrowing = RDFL_PLUGIN_FIXTURE_throwing;
+
+// One line on stderr with the exit status, the needle and the plugin's path; nothing on stdout.
+void ExpectAttributed(const std::string& args, int status, const std::string& needle, const std::string& path) {
+  const auto r = RunRdfl(args);
+  INFO("rdfl ", args, "\nstderr: ", r.err);
+  CHECK(r.status == status);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK(r.err.find(needle) != std::string::npos);
+  CHECK(r.err.find("[plugin " + path + "]\n") != std::string::npos);
+  CHECK(r.err.find("internal error") == std::string::npos);
+  CHECK(r.out.empty());
+}
 
 void ExpectRefused(const std::string& args, const std::string& needle, const std::string& path) {
   const auto r = RunRdfl(args);
@@ -93,7 +107,6 @@ TEST_CASE("plugin: the model validator rejects bad models, naming the row") {
   ExpectRefused(g + "bad-row-sum", "row s=1, a=1 sums to", kBadModels);
   ExpectRefused(g + "bad-nan", "P(s'=1 | s=1, a=1) = nan is not a probability", kBadModels);
   ExpectRefused(g + "bad-unwritten", "P(s'=1 | s=1, a=1) was never written", kBadModels);
-  ExpectRefused(g + "bad-overflow", "Transitions wrote past the 8 entries of its pattern", kBadModels);
   ExpectRefused(g + "bad-sizes", "default_theta() has 2 entries but num_params() is 1", kBadModels);
   const auto bad = RunRdfl(g + "bad-negative");
   CHECK(bad.err.find("domain 'bad-negative' model at the default θ") != std::string::npos);
@@ -101,4 +114,31 @@ TEST_CASE("plugin: the model validator rejects bad models, naming the row") {
   const auto good = RunRdfl("--plugin " + kBadModels + " evaluate --domain tiny-good --theta 0.2 --w 0.5");
   INFO(good.out, good.err);
   CHECK(good.status == 0);
+}
+
+TEST_CASE("plugin: a write outside the model's pattern is one line naming the domain, row, column and plugin, exit 3") {
+  for (const std::string& command : {"gradcheck", "train --method df --iterations 2 --restarts 1"}) {
+    const std::string args = "--plugin " + kBadModels + " " + command + " --domain ";
+    ExpectAttributed(args + "bad-outside-pattern", 3,
+                     "domain 'bad-outside-pattern' model at the default θ (0.2): TinyModel writes P(s'=1 | s=1, a=1) "
+                     "(row 3, column 1), which is not in its sparsity pattern",
+                     kBadModels);
+    ExpectAttributed(args + "bad-overflow", 3, "TinyModel writes entry 8 of a pattern with 8 entries", kBadModels);
+  }
+}
+
+TEST_CASE("plugin: an exception from its factory, FitMle or simulator names the plugin, exit 3 if numerical, else 2") {
+  const std::string p = "--plugin " + kThrowing + " ";
+  ExpectAttributed(p + "gradcheck --domain factory-throws", 2,
+                   "domain 'factory-throws': the plugin threw: fixture: cannot read its data file", kThrowing);
+  ExpectAttributed(p + "gradcheck --domain factory-throws-numerical", 3,
+                   "domain 'factory-throws-numerical': fixture: the true dynamics did not converge", kThrowing);
+  ExpectAttributed(p + "gradcheck --domain factory-throws-int", 2, "the plugin threw a non-standard exception",
+                   kThrowing);
+  ExpectAttributed(p + "train --domain fit-throws --method mle", 2,
+                   "domain 'fit-throws': the plugin threw: fixture: cannot open the MLE data file", kThrowing);
+  ExpectAttributed(p + "train --domain fit-throws-numerical --method mle", 3,
+                   "domain 'fit-throws-numerical': fixture: the MLE fit diverged", kThrowing);
+  ExpectAttributed(p + "evaluate --domain simulate-throws --theta 0.2 --w 0.5", 2,
+                   "domain 'simulate-throws': the plugin threw: fixture: the simulator is not initialised", kThrowing);
 }

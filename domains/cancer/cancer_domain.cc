@@ -81,8 +81,8 @@ Eigen::VectorXd CancerModel::default_theta() const {
 }
 
 template <class T>
-void CancerModel::TransitionsT(const T* theta, T* values) const {
-  std::fill(values, values + pattern_->nnz(), T(0.0));
+void CancerModel::TransitionsT(const T* theta, TransitionWriter<T>& out) const {
+  out.Clear();
   for (int t = 0; t < grid_.horizon(); ++t)
     for (int i = 0; i < grid_.mtd().nodes; ++i)
       for (int j = 0; j < grid_.conc().nodes; ++j)
@@ -90,15 +90,8 @@ void CancerModel::TransitionsT(const T* theta, T* values) const {
           const int row = grid_.Index(t, i, j) * kActions + a;
           const double conc = grid_.conc().node(j);
           const T next = NextMtd(theta, grid_.mtd().node(i), conc, a);
-          const auto begin = pattern_->col.begin() + pattern_->row_ptr[row];
-          const auto end = pattern_->col.begin() + pattern_->row_ptr[row + 1];
-          grid_.Spread(t + 1, next, NextConcentration(conc, a), [&](int node, const T& weight) {
-            const auto it = std::lower_bound(begin, end, node);
-            if (it == end || *it != node)
-              throw NumericalError(Cat("cancer model: successor node ", node, " of row ", row,
-                                       " is outside the sparsity pattern (θ outside its bounds?)"));
-            values[it - pattern_->col.begin()] += weight;
-          });
+          grid_.Spread(t + 1, next, NextConcentration(conc, a),
+                       [&](int node, const T& weight) { out.Add(row, node, weight); });
         }
 }
 

@@ -38,8 +38,8 @@ struct CancerOptions {
 };
 
 class CancerModel final : public ModelClass {
-  RDFL_MODEL_CLASS_SCALARS()
  public:
+  RDFL_MODEL_CLASS_SCALARS()
   CancerModel(const CancerGrid& grid, double mtd_ref);
   int num_params() const override { return 4; }
   std::vector<std::string> param_names() const override;

@@ -72,7 +72,7 @@ Eigen::VectorXd SlipperyRingModel::default_theta() const {
 }
 
 template <class T>
-void SlipperyRingModel::TransitionsT(const T* theta, T* values) const {
+void SlipperyRingModel::TransitionsT(const T* theta, TransitionWriter<T>& out) const {
   using std::exp;
   for (int s = 0; s < kStates; ++s)
     for (int a = 0; a < kActions; ++a) {
@@ -84,9 +84,9 @@ void SlipperyRingModel::TransitionsT(const T* theta, T* values) const {
       }
       T e[kOffsets], sum(0.0);
       for (int k = 0; k < kOffsets; ++k) sum += (e[k] = exp(logits[k] - shift));
-      const int row = s * kActions + a, begin = pattern_->row_ptr[row];
+      const int row = s * kActions + a;
       const auto succ = SortedSuccessors(s);
-      for (int q = 0; q < kOffsets; ++q) values[begin + q] = kContinue * e[succ[q].second] / sum;
+      for (int q = 0; q < kOffsets; ++q) out.InRow(row, q) = kContinue * e[succ[q].second] / sum;
     }
 }
 
@@ -175,7 +175,7 @@ Eigen::VectorXd AggregatedRingModel::default_theta() const {
 }
 
 template <class T>
-void AggregatedRingModel::TransitionsT(const T* theta, T* values) const {
+void AggregatedRingModel::TransitionsT(const T* theta, TransitionWriter<T>& out) const {
   using std::exp;
   for (int row = 0; row < kCoarse * kActions; ++row) {
     const int c = row / kActions;
@@ -186,7 +186,7 @@ void AggregatedRingModel::TransitionsT(const T* theta, T* values) const {
     std::vector<std::pair<int, int>> succ;
     for (int k = 0; k < kOffsets; ++k) succ.emplace_back(CoarseSuccessor(c, k), k);
     std::sort(succ.begin(), succ.end());
-    for (int q = 0; q < kOffsets; ++q) values[pattern_->row_ptr[row] + q] = kContinue * e[succ[q].second] / sum;
+    for (int q = 0; q < kOffsets; ++q) out.InRow(row, q) = kContinue * e[succ[q].second] / sum;
   }
 }
 

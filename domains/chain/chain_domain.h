@@ -19,8 +19,8 @@
 namespace rdfl {
 
 class SlipperyRingModel final : public ModelClass {
-  RDFL_MODEL_CLASS_SCALARS()
  public:
+  RDFL_MODEL_CLASS_SCALARS()
   SlipperyRingModel();
   int num_params() const override;
   std::vector<std::string> param_names() const override;
@@ -55,8 +55,8 @@ class SlipperyRingDomain final : public Domain {
 // (model state, action) (36 row-local parameters). The planner's Q is read at the true
 // states through an interpolating lift, the test case for true_problem() / q_lift().
 class AggregatedRingModel final : public ModelClass {
-  RDFL_MODEL_CLASS_SCALARS()
  public:
+  RDFL_MODEL_CLASS_SCALARS()
   AggregatedRingModel();
   int num_params() const override;
   Eigen::VectorXd lower_bounds() const override;

@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "domains/common/mle.h"
 #include "domains/file/matrix_market.h"
 
@@ -92,7 +93,7 @@ std::vector<std::string> KernelMixtureModel::param_names() const {
 }
 
 template <class T>
-void KernelMixtureModel::TransitionsT(const T* theta, T* values) const {
+void KernelMixtureModel::TransitionsT(const T* theta, TransitionWriter<T>& out) const {
   using std::exp;
   const int J = num_params();
   double shift = -1e300;
@@ -101,10 +102,10 @@ void KernelMixtureModel::TransitionsT(const T* theta, T* values) const {
   T sum(0.0);
   for (int j = 0; j < J; ++j) sum += (weight[j] = exp(theta[j] - shift));
   for (int j = 0; j < J; ++j) weight[j] /= sum;
-  std::fill(values, values + pattern_->nnz(), T(0.0));
+  out.Clear();
   for (int j = 0; j < J; ++j)
     for (int e = 0; e < pattern_->nnz(); ++e)
-      if (kernels_[j].values[e] != 0.0) values[e] += weight[j] * kernels_[j].values[e];
+      if (kernels_[j].values[e] != 0.0) out.Entry(e) += weight[j] * kernels_[j].values[e];
 }
 
 RDFL_DEFINE_MODEL_CLASS_SCALARS(KernelMixtureModel)
@@ -125,6 +126,13 @@ FileDomain::FileDomain(const std::string& dir) {
   if (n < 1 || m < 1) throw InputError(Cat(json_path, ": n and m must be >= 1"));
   if (!(problem_.gamma > 0.0 && problem_.gamma <= 1.0)) throw InputError(Cat(json_path, ": gamma must be in (0, 1]"));
   if (!(problem_.tau > 0.0)) throw InputError(Cat(json_path, ": tau must be > 0"));
+  // Before any file is read into memory: the declared sizes must fit (each state-action
+  // row costs at least its rewards, P*, the kernels' entries and the solver's share; 1 kB
+  // as measured for the built-in grid domains, core/memory_budget.h).
+  const double pairs = static_cast<double>(n) * m;
+  if (pairs > 2e9) throw InputError(Cat(json_path, ": n*m = ", pairs, " state-action pairs is more than rdfl indexes (2e9)"));
+  RefuseIfItCannotFit(Cat(json_path, ": n = ", n, ", m = ", m), 1000.0 * pairs,
+                      Cat(pairs, " state-action pairs at about 1 kB each"), "use a smaller MDP");
 
   const MatrixMarket rewards = files.Read("rewards.mtx");
   if (rewards.rows != n * m)

@@ -18,8 +18,8 @@
 namespace rdfl {
 
 class KernelMixtureModel final : public ModelClass {
-  RDFL_MODEL_CLASS_SCALARS()
  public:
+  RDFL_MODEL_CLASS_SCALARS()
   explicit KernelMixtureModel(std::vector<TransitionsD> kernels);  // kernels on one shared pattern
   int num_params() const override { return static_cast<int>(kernels_.size()); }
   std::vector<std::string> param_names() const override;

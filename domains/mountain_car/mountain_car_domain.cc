@@ -154,7 +154,7 @@ int MountainCarModel::NearestEntry(int row, int node) const {
   auto k = grid_.Unravel(node);
   for (int d = 0; d < 2; ++d) k[d] = std::clamp(k[d], lo[d], lo[d] + 2);
   const int target = grid_.Index(k);
-  const int e = pattern_->Find(row, target);
+  const int e = pattern_->FindOrMinusOne(row, target);
   if (e < 0) throw NumericalError(Cat("mountain car model: the stencil of row ", row, " is not a 3x3 block"));
   return e;
 }
@@ -173,7 +173,7 @@ Eigen::VectorXd MountainCarModel::lower_bounds() const { return Eigen::VectorXd:
 Eigen::VectorXd MountainCarModel::upper_bounds() const { return Eigen::VectorXd::Constant(num_params(), kLogitUpper); }
 
 template <class T>
-void MountainCarModel::TransitionsT(const T* theta, T* values) const {
+void MountainCarModel::TransitionsT(const T* theta, TransitionWriter<T>& out) const {
   using std::exp;
   for (int row = 0; row < pattern_->rows; ++row) {
     const int begin = pattern_->row_ptr[row], end = pattern_->row_ptr[row + 1];
@@ -181,8 +181,8 @@ void MountainCarModel::TransitionsT(const T* theta, T* values) const {
     double shift = -1e300;  // the max logit, a double: exact derivatives, no overflow
     for (int e = begin; e < end; ++e) shift = std::max(shift, ValueOf(theta[e]));
     T sum(0.0);
-    for (int e = begin; e < end; ++e) sum += (values[e] = exp(theta[e] - shift));
-    for (int e = begin; e < end; ++e) values[e] /= sum;
+    for (int e = begin; e < end; ++e) sum += (out.Entry(e) = exp(theta[e] - shift));  // one logit per entry
+    for (int e = begin; e < end; ++e) out.Entry(e) /= sum;
   }
 }
 

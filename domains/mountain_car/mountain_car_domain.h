@@ -67,8 +67,8 @@ Grid MountainCarGrid(int nodes);
 bool IsMountainCarGoalNode(const Grid& grid, int node);
 
 class MountainCarModel final : public ModelClass {
-  RDFL_MODEL_CLASS_SCALARS()
  public:
+  RDFL_MODEL_CLASS_SCALARS()
   MountainCarModel(const Grid& grid, const std::string& prior);
   int num_params() const override { return pattern_->nnz(); }  // one logit per pattern entry
   std::vector<std::string> param_names() const override;

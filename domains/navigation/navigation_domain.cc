@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "domains/common/mle.h"
 
 namespace rdfl {
@@ -33,6 +34,11 @@ void Softmax5(const T* logits, T* p) {
 
 NavigationGrid::NavigationGrid(int size) : size_(size) {
   if (size < 2) throw InputError(Cat("navigation: size must be >= 2 (got ", size, ")"));
+  // Measured peak: about 1 kB per state-action pair (train at size 100, 200, 400: 53, 158,
+  // 600 MB), for the pattern, P*, P_θ, the Jet passes and the LU of the n × n system.
+  const double pairs = 4.0 * size * size;
+  RefuseIfItCannotFit(Cat("--domain-option size=", size), 1000.0 * pairs,
+                      Cat(pairs, " state-action pairs at about 1 kB each"), "use a smaller size");
   const int n = num_states();
   std::vector<std::vector<int>> rows(static_cast<std::size_t>(n) * kM);
   for (int s = 0; s < n; ++s)
@@ -65,7 +71,7 @@ std::vector<std::string> NavigationModel::param_names() const { return {"move", 
 Eigen::VectorXd NavigationModel::default_theta() const { return (Eigen::VectorXd(4) << 2.0, 0.0, 0.5, 0.2).finished(); }
 
 template <class T>
-void NavigationModel::TransitionsT(const T* theta, T* values) const {
+void NavigationModel::TransitionsT(const T* theta, TransitionWriter<T>& out) const {
   // The model's offset distribution depends on the action only: a 4 × 5 table.
   T table[kM][kK];
   for (int a = 0; a < kM; ++a) {
@@ -77,10 +83,9 @@ void NavigationModel::TransitionsT(const T* theta, T* values) const {
     logits[kNorth] += theta[3];
     Softmax5(logits, table[a]);
   }
-  const SparsityPattern& pat = *grid_.pattern();
-  std::fill(values, values + pat.nnz(), T(0.0));
-  for (int row = 0; row < pat.rows; ++row)
-    for (int k = 0; k < kK; ++k) values[grid_.slot(row, k)] += table[row % kM][k];
+  out.Clear();
+  for (int row = 0; row < out.rows(); ++row)
+    for (int k = 0; k < kK; ++k) out.Entry(grid_.slot(row, k)) += table[row % kM][k];
 }
 
 RDFL_DEFINE_MODEL_CLASS_SCALARS(NavigationModel)

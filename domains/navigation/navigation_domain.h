@@ -47,8 +47,8 @@ class NavigationGrid {
 };
 
 class NavigationModel final : public ModelClass {
-  RDFL_MODEL_CLASS_SCALARS()
  public:
+  RDFL_MODEL_CLASS_SCALARS()
   explicit NavigationModel(const NavigationGrid& grid) : grid_(grid) {}
   int num_params() const override { return 4; }
   std::vector<std::string> param_names() const override;

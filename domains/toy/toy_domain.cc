@@ -14,23 +14,36 @@ namespace {
 
 constexpr int kActions = 2;
 
+int NodesPerAxis(const ToyOptions& o) { return static_cast<int>(std::floor(o.box / o.spacing + 1e-9)) + 1; }  // ≤ box
+
 Grid MakeGrid(const ToyOptions& o) {
-  const int nodes = static_cast<int>(std::floor(o.box / o.spacing + 1e-9)) + 1;  // nodes ≤ box
+  const int nodes = NodesPerAxis(o);
   return Grid({Axis{0.0, o.spacing, nodes}, Axis{0.0, o.spacing, nodes}});
+}
+
+// The same nodes in units of the spacing. Steps are interpolated here, as k + c/h: a
+// coordinate that does not move is then the integer k exactly, whereas k·h read back
+// as (k·h)/h can land an ulp below k (h = 0.4: (3·0.4)/0.4 = 2.9999999999999996) and
+// spread a sliver of mass onto the neighbouring node, outside the pattern.
+Grid MakeIndexGrid(const ToyOptions& o) {
+  const int nodes = NodesPerAxis(o);
+  return Grid({Axis{0.0, 1.0, nodes}, Axis{0.0, 1.0, nodes}});
 }
 
 }  // namespace
 
-ToyModel::ToyModel(const Grid& grid, const ToyOptions& options) : grid_(grid), options_(options) {
-  // Every node that s + c·a can touch for c in [c_lower, c_upper].
+ToyModel::ToyModel(const ToyOptions& options) : grid_(MakeIndexGrid(options)), options_(options) {
+  // Every node that s + c·a can touch for c in [c_lower, c_upper], in the arithmetic of
+  // FillRow (k + c/h), so that the pattern and the interpolation agree to the bit.
+  const Grid& grid = grid_;
+  const double h = options.spacing;
   std::vector<std::vector<int>> rows(grid.num_nodes() * kActions);
   for (int s = 0; s < grid.num_nodes(); ++s)
     for (int a = 0; a < kActions; ++a) {
-      const auto x = grid.Coordinates(s);
       const Axis& ax = grid.axis(a);
-      const int k_lo = static_cast<int>(std::floor((x[a] + options.c_lower) / ax.step));
-      const int k_hi = static_cast<int>(std::floor((x[a] + options.c_upper) / ax.step)) + 1;
       auto k = grid.Unravel(s);
+      const int k_lo = static_cast<int>(std::floor(static_cast<double>(k[a]) + options.c_lower / h));
+      const int k_hi = static_cast<int>(std::floor(static_cast<double>(k[a]) + options.c_upper / h)) + 1;
       for (int kk = k_lo; kk <= std::min(k_hi, ax.nodes - 1); ++kk) {
         k[a] = kk;
         rows[s * kActions + a].push_back(grid.Index(k));
@@ -40,27 +53,24 @@ ToyModel::ToyModel(const Grid& grid, const ToyOptions& options) : grid_(grid), o
 }
 
 template <class T>
-void ToyModel::FillRow(int row, const T& step, T* values) const {
+void ToyModel::FillRow(int row, const T& step, TransitionWriter<T>& out) const {
   const int s = row / kActions, a = row % kActions;
-  const auto x = grid_.Coordinates(s);
-  T next[2] = {T(x[0]), T(x[1])};
-  next[a] += step;
-  grid_.Interpolate(next, Grid::Outside::kDrop, [&](int node, const T& weight) {
-    const int e = pattern_->Find(row, node);
-    if (e < 0) throw NumericalError(Cat("toy model: successor node ", node, " of row ", row, " is outside the pattern"));
-    values[e] += weight;
-  });
+  const auto k = grid_.Unravel(s);
+  T next[2] = {T(static_cast<double>(k[0])), T(static_cast<double>(k[1]))};
+  next[a] += step / options_.spacing;
+  grid_.Interpolate(next, Grid::Outside::kDrop, [&](int node, const T& weight) { out.Add(row, node, weight); });
 }
 
 template <class T>
-void ToyModel::TransitionsT(const T* theta, T* values) const {
-  std::fill(values, values + pattern_->nnz(), T(0.0));
-  for (int row = 0; row < pattern_->rows; ++row) FillRow(row, theta[0], values);
+void ToyModel::TransitionsT(const T* theta, TransitionWriter<T>& out) const {
+  out.Clear();
+  for (int row = 0; row < pattern_->rows; ++row) FillRow(row, theta[0], out);
 }
 
 RDFL_DEFINE_MODEL_CLASS_SCALARS(ToyModel)
 
 ToyDomain::ToyDomain(ToyOptions options) : options_(options), grid_(MakeGrid(options)) {
+  const Grid index_grid = MakeIndexGrid(options_);
   const int n = grid_.num_nodes();
   problem_.num_states = n;
   problem_.num_actions = kActions;
@@ -79,14 +89,15 @@ ToyDomain::ToyDomain(ToyOptions options) : options_(options), grid_(MakeGrid(opt
       problem_.rewards(row, 0) = stays ? ToySquareWave(x[0]) : 0.0;
       problem_.rewards(row, 1) = stays ? ToyQuadratic(x[1]) : 0.0;
       if (!stays) continue;
-      double next[2] = {x[0], x[1]};
-      next[a] += options_.theta_true[a];
-      grid_.Interpolate(next, Grid::Outside::kDrop,
-                        [&](int node, double weight) { triplets.emplace_back(row, node, weight); });
+      const auto k = grid_.Unravel(s);
+      double next[2] = {static_cast<double>(k[0]), static_cast<double>(k[1])};  // in units of h, as the model
+      next[a] += options_.theta_true[a] / options_.spacing;
+      index_grid.Interpolate(next, Grid::Outside::kDrop,
+                             [&](int node, double weight) { triplets.emplace_back(row, node, weight); });
     }
   }
   true_ = TransitionsFromTriplets(n * kActions, n, triplets);
-  model_ = std::make_unique<ToyModel>(grid_, options_);
+  model_ = std::make_unique<ToyModel>(options_);
 }
 
 DomainDefaults ToyDomain::defaults() const {

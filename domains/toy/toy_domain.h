@@ -31,9 +31,9 @@ double ToySquareWave(double s1);  // r1: +5 on [0,2.5), −1 on [2.5,5), period 
 double ToyQuadratic(double s2);   // r0: 200 (s2/13)² − 1 for s2 ≤ 13, else −201
 
 class ToyModel final : public ModelClass {
-  RDFL_MODEL_CLASS_SCALARS()
  public:
-  ToyModel(const Grid& grid, const ToyOptions& options);
+  RDFL_MODEL_CLASS_SCALARS()
+  explicit ToyModel(const ToyOptions& options);
   int num_params() const override { return 1; }
   std::vector<std::string> param_names() const override { return {"c"}; }
   Eigen::VectorXd lower_bounds() const override { return Eigen::VectorXd::Constant(1, options_.c_lower); }
@@ -41,12 +41,12 @@ class ToyModel final : public ModelClass {
   Eigen::VectorXd default_theta() const override { return Eigen::VectorXd::Constant(1, 2.3); }
   std::shared_ptr<const SparsityPattern> pattern() const override { return pattern_; }
 
-  // Adds row `row`'s interpolation weights of s + step·a into values.
+  // Adds row `row`'s interpolation weights of s + step·a into out.
   template <class T>
-  void FillRow(int row, const T& step, T* values) const;
+  void FillRow(int row, const T& step, TransitionWriter<T>& out) const;
 
  private:
-  const Grid& grid_;
+  Grid grid_;  // the planner's nodes in units of the spacing (toy_domain.cc: MakeIndexGrid)
   ToyOptions options_;
   std::shared_ptr<const SparsityPattern> pattern_;
 };

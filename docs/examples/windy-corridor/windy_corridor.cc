@@ -10,12 +10,20 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <memory>
+#include <random>
+#include <string>
+#include <vector>
 
-#include "core/domain.h"
-#include "core/plugin_api.h"
-#include "core/rng.h"
-#include "domains/common/grid.h"
+#include "core/domain.h"             // Domain, Problem
+#include "core/domain_config.h"      // DomainConfig (--domain-option)
+#include "core/model_class.h"        // ModelClass, RDFL_MODEL_CLASS_SCALARS
+#include "core/plugin_api.h"         // PluginRegistrar, RDFL_PLUGIN
+#include "core/rng.h"                // Rng, DeriveSeed
+#include "core/transition_writer.h"  // TransitionWriter: the checked way to write P_θ
+#include "core/transitions.h"        // SparsityPattern, TransitionsFromTriplets
+#include "domains/common/grid.h"     // Grid, Axis: multilinear interpolation
 
 namespace {
 
@@ -29,8 +37,8 @@ double Direction(int a) { return a - 1.0; }
 double TrueStep(double x, int a, int nodes) { return x + Direction(a) + 0.6 * std::sin(kPi * x / (nodes - 1)); }
 
 class CorridorModel final : public ModelClass {
-  RDFL_MODEL_CLASS_SCALARS()
  public:
+  RDFL_MODEL_CLASS_SCALARS()
   explicit CorridorModel(const Grid& grid) : grid_(grid) {
     // The pattern: every node x + θ0·dir + θ1 can touch for θ inside the bounds.
     std::vector<std::vector<int>> rows(grid.num_nodes() * kActions);
@@ -64,16 +72,13 @@ class CorridorModel final : public ModelClass {
 
 // Written once over T (double and Jet): interpolate x' onto the nodes of the row.
 template <class T>
-void CorridorModel::TransitionsT(const T* theta, T* values) const {
-  std::fill(values, values + pattern_->nnz(), T(0.0));
+void CorridorModel::TransitionsT(const T* theta, TransitionWriter<T>& out) const {
+  out.Clear();
   for (int row = 0; row < pattern_->rows; ++row) {
     const T next = T(double(row / kActions)) + theta[0] * Direction(row % kActions) + theta[1];
-    grid_.Interpolate(&next, Grid::Outside::kDrop, [&](int node, const T& weight) {
-      const int e = pattern_->Find(row, node);
-      if (e < 0)  // never write into another entry: say which is missing
-        throw NumericalError(Cat("windy-corridor: node ", node, " of row ", row, " is not in the sparsity pattern"));
-      values[e] += weight;
-    });
+    // out.Add checks that (row, node) is in the pattern: a missing entry is an error
+    // naming it, never a write into another entry.
+    grid_.Interpolate(&next, Grid::Outside::kDrop, [&](int node, const T& weight) { out.Add(row, node, weight); });
   }
 }
 RDFL_DEFINE_MODEL_CLASS_SCALARS(CorridorModel)
