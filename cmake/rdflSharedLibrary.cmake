@@ -22,6 +22,13 @@ target_link_libraries(rdfl_shared PUBLIC Eigen3::Eigen)
 # A sanitized engine must be linked by sanitized plugins: Eigen switches to its own
 # aligned allocator under AddressSanitizer (no __SANITIZE_ADDRESS__ → plain malloc), so a
 # vector allocated in an uninstrumented plugin and freed in the engine is a heap error.
+# Plugins are linked with -z defs: an undefined symbol is a link error, not a dlopen
+# failure later. A model class whose .cc forgets RDFL_DEFINE_MODEL_CLASS_SCALARS then
+# fails to link naming TransitionsDefinedBy_RDFL_DEFINE_MODEL_CLASS_SCALARS (core/model_class.h).
+# Not under the sanitizers, whose runtime symbols a shared object leaves to the host.
+if(NOT RDFL_SANITIZE)
+  target_link_options(rdfl_shared INTERFACE $<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,MODULE_LIBRARY>:-Wl,-z,defs>)
+endif()
 if(RDFL_SANITIZE)
   target_compile_options(rdfl_shared INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(rdfl_shared INTERFACE -fsanitize=address,undefined)

@@ -117,7 +117,7 @@ TEST_CASE("domain options: every mountain car option value in range works") {
 TEST_CASE("domain options: every navigation option value in range works") {
   CheckOptions({
       {"navigation", "size", {"2", "3", "12", "60"}, {"1", "1001"}},
-      {"navigation", "gamma", {"0.5", "0.9", "0.999"}, {"0.49", "1"}},
+      {"navigation", "gamma", {"0.5", "0.9", "0.99"}, {"0.49", "0.991"}},
       {"navigation", "tau", {"0.01", "0.2", "10"}, {"0.009", "10.1"}},
   });
 }

@@ -36,8 +36,8 @@ cmake --install "$build_dir" --prefix "$prefix" >"$work/install.log"
 generator=()
 command -v ninja >/dev/null && generator=(-G Ninja)
 (cd "$folder" && cmake -S . -B build "${generator[@]}" -DCMAKE_PREFIX_PATH="$prefix" >"$work/configure.log" &&
-  cmake --build build >"$work/build.log")
-grep -q 'CMAKE_BUILD_TYPE:STRING=Release' "$folder/build/CMakeCache.txt"
+  cmake --build build --verbose >"$work/build.log")  # --verbose only prints the commands
+grep -q -- '-O3' "$work/build.log" || { echo "plugin_out_of_tree: the page's build is not optimised"; exit 1; }
 plugin="$folder/build/librdfl_windy_corridor.so"
 test -f "$plugin"
 
