@@ -8,10 +8,12 @@
 
 namespace rdfl {
 
-std::string AttributeToPlugin(const std::string& message, const std::string& domain, const std::string& path) {
+std::string AttributeToPlugin(const std::string& message, const std::string& domain,
+                              const std::string& path) {
   const std::string prefix = Cat("domain '", domain, "'"), suffix = Cat(" [plugin ", path, "]");
   std::string out = message.rfind(prefix, 0) == 0 ? message : Cat(prefix, ": ", message);
-  const bool has_suffix = out.size() >= suffix.size() && out.compare(out.size() - suffix.size(), suffix.size(), suffix) == 0;
+  const bool has_suffix =
+      out.size() >= suffix.size() && out.compare(out.size() - suffix.size(), suffix.size(), suffix) == 0;
   return has_suffix ? out : out + suffix;
 }
 
@@ -45,12 +47,18 @@ class AttributedModel final : public ModelClass {
  public:
   AttributedModel(const ModelClass& inner, const std::string& name, const std::string& path)
       : inner_(inner), name_(name), path_(path) {}
-  int num_params() const override { return Attributed(name_, path_, [&] { return inner_.num_params(); }); }
+  int num_params() const override {
+    return Attributed(name_, path_, [&] { return inner_.num_params(); });
+  }
   std::vector<std::string> param_names() const override {
     return Attributed(name_, path_, [&] { return inner_.param_names(); });
   }
-  Eigen::VectorXd lower_bounds() const override { return Attributed(name_, path_, [&] { return inner_.lower_bounds(); }); }
-  Eigen::VectorXd upper_bounds() const override { return Attributed(name_, path_, [&] { return inner_.upper_bounds(); }); }
+  Eigen::VectorXd lower_bounds() const override {
+    return Attributed(name_, path_, [&] { return inner_.lower_bounds(); });
+  }
+  Eigen::VectorXd upper_bounds() const override {
+    return Attributed(name_, path_, [&] { return inner_.upper_bounds(); });
+  }
   Eigen::VectorXd default_theta() const override {
     return Attributed(name_, path_, [&] { return inner_.default_theta(); });
   }
@@ -76,8 +84,11 @@ class AttributedModel final : public ModelClass {
 class AttributedDomain final : public Domain {
  public:
   AttributedDomain(std::unique_ptr<Domain> inner, std::string name, std::string path)
-      : inner_(std::move(inner)), name_(std::move(name)), path_(std::move(path)),
-        model_(Attributed(name_, path_, [&]() -> const ModelClass& { return inner_->model(); }), name_, path_) {}
+      : inner_(std::move(inner)),
+        name_(std::move(name)),
+        path_(std::move(path)),
+        model_(Attributed(name_, path_, [&]() -> const ModelClass& { return inner_->model(); }), name_,
+               path_) {}
 
   const Problem& problem() const override {
     return Attributed(name_, path_, [&]() -> const Problem& { return inner_->problem(); });
@@ -89,14 +100,19 @@ class AttributedDomain final : public Domain {
   const Problem& true_problem() const override {
     return Attributed(name_, path_, [&]() -> const Problem& { return inner_->true_problem(); });
   }
-  const QLift* q_lift() const override { return Attributed(name_, path_, [&] { return inner_->q_lift(); }); }
-  DomainDefaults defaults() const override { return Attributed(name_, path_, [&] { return inner_->defaults(); }); }
+  const QLift* q_lift() const override {
+    return Attributed(name_, path_, [&] { return inner_->q_lift(); });
+  }
+  DomainDefaults defaults() const override {
+    return Attributed(name_, path_, [&] { return inner_->defaults(); });
+  }
   Eigen::VectorXd FitMle(std::uint64_t seed) const override {
     return Attributed(name_, path_, [&] { return inner_->FitMle(seed); });
   }
-  std::optional<double> SimulatedReturn(const Eigen::VectorXd& Q, const Preference& w, PolicyKind kind, double tau,
-                                        bool planned_on_truth) const override {
-    return Attributed(name_, path_, [&] { return inner_->SimulatedReturn(Q, w, kind, tau, planned_on_truth); });
+  std::optional<double> SimulatedReturn(const Eigen::VectorXd& Q, const Preference& w, PolicyKind kind,
+                                        double tau, bool planned_on_truth) const override {
+    return Attributed(name_, path_,
+                      [&] { return inner_->SimulatedReturn(Q, w, kind, tau, planned_on_truth); });
   }
 
  private:
@@ -112,8 +128,8 @@ std::unique_ptr<Domain> AttributeErrors(std::unique_ptr<Domain> domain, std::str
 }
 
 DomainFactory AttributedValidatingFactory(DomainFactory factory, std::string name, std::string path) {
-  return [factory = std::move(factory), name = std::move(name), path = std::move(path)](
-             const DomainConfig& config) -> std::unique_ptr<Domain> {
+  return [factory = std::move(factory), name = std::move(name),
+          path = std::move(path)](const DomainConfig& config) -> std::unique_ptr<Domain> {
     std::unique_ptr<Domain> domain;
     try {
       domain = factory(config);

@@ -45,7 +45,7 @@ void RegisterBuiltinDomains() {
                       [](const DomainConfig& config) {
                         MountainCarOptions o;
                         o.seed = config.seed;
-                        o.model_nodes = config.GetInt("model_nodes", o.model_nodes, 3, 31);  // 9 logits per row
+                        o.model_nodes = config.GetInt("model_nodes", o.model_nodes, 3, 31);  // 9 logits/row
                         o.true_nodes = config.GetInt("true_nodes", o.true_nodes, 3, 161);
                         o.gamma = config.GetDouble("gamma", o.gamma, 0.5, 0.9999);
                         o.mle_samples = config.GetInt("mle_samples", o.mle_samples, 1, 100000000);
@@ -59,8 +59,8 @@ void RegisterBuiltinDomains() {
                       "(benchmark domain, 4*N^2 state-action pairs); options size (12), gamma (0.95), tau (0.2)",
                       [](const DomainConfig& config) {
                         NavigationOptions o;
-                        o.size = config.GetInt("size", o.size, 2, 1000);  // and what fits in memory (NavigationGrid)
-                        o.gamma = config.GetDouble("gamma", o.gamma, 0.5, 0.99);  // 0.999: the Taylor test fails
+                        o.size = config.GetInt("size", o.size, 2, 1000);  // if it fits in memory
+                        o.gamma = config.GetDouble("gamma", o.gamma, 0.5, 0.99);  // 0.999 fails Taylor
                         o.tau = config.GetDouble("tau", o.tau, 0.01, 10.0);
                         return std::make_unique<NavigationDomain>(o);
                       });

@@ -85,7 +85,9 @@ void CheckOptions(const std::vector<OptionValues>& grid) {
 
 TEST_CASE("domain options: every toy option value in range works") {
   CheckOptions({
-      {"toy", "spacing", {"0.25", "0.3", "0.4", "0.45", "0.5", "0.55", "0.6", "0.7", "1", "1.3", "2"},
+      {"toy",
+       "spacing",
+       {"0.25", "0.3", "0.4", "0.45", "0.5", "0.55", "0.6", "0.7", "1", "1.3", "2"},
        {"0.24", "2.01", "0"}},
       {"toy", "mle_samples", {"1", "1000", "100000000"}, {"0", "100000001"}},
   });
@@ -124,10 +126,11 @@ TEST_CASE("domain options: every navigation option value in range works") {
 
 TEST_CASE("memory budget: a problem larger than the available memory is refused before it is built") {
   CHECK_NOTHROW(RefuseIfItCannotFit("x", 1e9, "how", "advice", 2e9));
-  CHECK_THROWS_WITH_AS(RefuseIfItCannotFit("--domain-option size=9", 3e9, "3e6 pairs", "use a smaller size", 2e9),
-                       "--domain-option size=9 needs about 3 GB of memory (3e6 pairs), but only 2 GB is available "
-                       "(MemAvailable in /proc/meminfo); use a smaller size",
-                       InputError);
+  CHECK_THROWS_WITH_AS(
+      RefuseIfItCannotFit("--domain-option size=9", 3e9, "3e6 pairs", "use a smaller size", 2e9),
+      "--domain-option size=9 needs about 3 GB of memory (3e6 pairs), but only 2 GB is available "
+      "(MemAvailable in /proc/meminfo); use a smaller size",
+      InputError);
   const double available = AvailableMemoryBytes();
   CHECK(available > 0.0);
   // Navigation at the largest size whose estimate exceeds this machine's memory: refused at once.

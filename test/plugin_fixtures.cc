@@ -94,8 +94,8 @@ class TinyDomain final : public Domain {
     if (flaw_ == Flaw::kFitThrowsNumerical) throw NumericalError("fixture: the MLE fit diverged");
     return Eigen::VectorXd::Constant(1, 0.0);
   }
-  std::optional<double> SimulatedReturn(const Eigen::VectorXd& Q, const Preference& w, PolicyKind kind, double tau,
-                                        bool planned_on_truth) const override {
+  std::optional<double> SimulatedReturn(const Eigen::VectorXd& Q, const Preference& w, PolicyKind kind,
+                                        double tau, bool planned_on_truth) const override {
     if (flaw_ == Flaw::kSimulateThrows) throw std::logic_error("fixture: the simulator is not initialised");
     return Domain::SimulatedReturn(Q, w, kind, tau, planned_on_truth);
   }
@@ -118,12 +118,12 @@ class TinyDomain final : public Domain {
   registrar.AddDomain("factory-throws", "test fixture", [](const DomainConfig&) -> std::unique_ptr<Domain> {
     throw std::runtime_error("fixture: cannot read its data file");
   });
-  registrar.AddDomain("factory-throws-numerical", "test fixture", [](const DomainConfig&) -> std::unique_ptr<Domain> {
-    throw NumericalError("fixture: the true dynamics did not converge");
-  });
-  registrar.AddDomain("factory-throws-int", "test fixture", [](const DomainConfig&) -> std::unique_ptr<Domain> {
-    throw 42;
-  });
+  registrar.AddDomain("factory-throws-numerical", "test fixture",
+                      [](const DomainConfig&) -> std::unique_ptr<Domain> {
+                        throw NumericalError("fixture: the true dynamics did not converge");
+                      });
+  registrar.AddDomain("factory-throws-int", "test fixture",
+                      [](const DomainConfig&) -> std::unique_ptr<Domain> { throw 42; });
   add("fit-throws", Flaw::kFitThrows);
   add("fit-throws-numerical", Flaw::kFitThrowsNumerical);
   add("simulate-throws", Flaw::kSimulateThrows);

@@ -21,7 +21,8 @@ const std::string kBadModels = RDFL_PLUGIN_FIXTURE_bad_models;
 const std::string kThrowing = RDFL_PLUGIN_FIXTURE_throwing;
 
 // One line on stderr with the exit status, the needle and the plugin's path; nothing on stdout.
-void ExpectAttributed(const std::string& args, int status, const std::string& needle, const std::string& path) {
+void ExpectAttributed(const std::string& args, int status, const std::string& needle,
+                      const std::string& path) {
   const auto r = RunRdfl(args);
   INFO("rdfl ", args, "\nstderr: ", r.err);
   CHECK(r.status == status);
@@ -116,18 +117,21 @@ TEST_CASE("plugin: the model validator rejects bad models, naming the row") {
   CHECK(good.status == 0);
 }
 
-TEST_CASE("plugin: a write outside the model's pattern is one line naming the domain, row, column and plugin, exit 3") {
-  for (const std::string& command : {"gradcheck", "train --method df --iterations 2 --restarts 1"}) {
-    const std::string args = "--plugin " + kBadModels + " " + command + " --domain ";
+TEST_CASE("plugin: a write outside the model's pattern is one line naming the domain, row, column and plugin, "
+          "exit 3") {
+  for (const char* command : {"gradcheck", "train --method df --iterations 2 --restarts 1"}) {
+    const std::string args = "--plugin " + kBadModels + " " + std::string(command) + " --domain ";
     ExpectAttributed(args + "bad-outside-pattern", 3,
-                     "domain 'bad-outside-pattern' model at the default θ (0.2): TinyModel writes P(s'=1 | s=1, a=1) "
-                     "(row 3, column 1), which is not in its sparsity pattern",
+                     "domain 'bad-outside-pattern' model at the default θ (0.2): "
+                     "TinyModel writes P(s'=1 | s=1, a=1) (row 3, column 1), which is not in its sparsity pattern",
                      kBadModels);
-    ExpectAttributed(args + "bad-overflow", 3, "TinyModel writes entry 8 of a pattern with 8 entries", kBadModels);
+    ExpectAttributed(args + "bad-overflow", 3, "TinyModel writes entry 8 of a pattern with 8 entries",
+                     kBadModels);
   }
 }
 
-TEST_CASE("plugin: an exception from its factory, FitMle or simulator names the plugin, exit 3 if numerical, else 2") {
+TEST_CASE("plugin: an exception from its factory, FitMle or simulator names the plugin, exit 3 if numerical, "
+          "else 2") {
   const std::string p = "--plugin " + kThrowing + " ";
   ExpectAttributed(p + "gradcheck --domain factory-throws", 2,
                    "domain 'factory-throws': the plugin threw: fixture: cannot read its data file", kThrowing);
@@ -140,5 +144,6 @@ TEST_CASE("plugin: an exception from its factory, FitMle or simulator names the 
   ExpectAttributed(p + "train --domain fit-throws-numerical --method mle", 3,
                    "domain 'fit-throws-numerical': fixture: the MLE fit diverged", kThrowing);
   ExpectAttributed(p + "evaluate --domain simulate-throws --theta 0.2 --w 0.5", 2,
-                   "domain 'simulate-throws': the plugin threw: fixture: the simulator is not initialised", kThrowing);
+                   "domain 'simulate-throws': the plugin threw: fixture: the simulator is not initialised",
+                   kThrowing);
 }

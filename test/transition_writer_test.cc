@@ -35,7 +35,6 @@ class StrayModel final : public ModelClass {
   Eigen::VectorXd upper_bounds() const override { return Eigen::VectorXd::Constant(1, 1.0); }
   Eigen::VectorXd default_theta() const override { return Eigen::VectorXd::Zero(1); }
   std::shared_ptr<const SparsityPattern> pattern() const override { return pattern_; }
-  int hidden() const { return hidden_; }
 
  private:
   bool stray_;
@@ -74,7 +73,6 @@ void CheckNamesTheEntry(const std::string& message) {
 TEST_CASE("transition writer: an entry outside the pattern is an error naming it, in double and in Jet") {
   const StrayModel good(false), stray_model(true);
   const ModelClass& stray = stray_model;  // the overrides are private here: reached through the base
-  CHECK(good.hidden() == 0);
   const ModelClass& base = good;  // the overrides are reached through the base class
   const TransitionsD P = base.Evaluate(Eigen::VectorXd::Constant(1, 0.5));
   CHECK(P.values == std::vector<double>{0.55, 0.45, 0.55, 0.45, 0.55, 0.45, 1.0});
@@ -106,11 +104,13 @@ TEST_CASE("transition writer: At, InRow and Entry refuse every index outside the
   out.InRow(1, 0) = 0.5;
   out.Entry(0) = 0.125;
   CHECK(values == std::vector<double>{0.125, 0.25, 0.5, 7.0});
-  for (const auto& [row, column] : std::vector<std::pair<int, int>>{{0, 1}, {1, 0}, {1, 2}, {-1, 0}, {2, 0}, {0, 3}})
+  for (const auto& [row, column] :
+       std::vector<std::pair<int, int>>{{0, 1}, {1, 0}, {1, 2}, {-1, 0}, {2, 0}, {0, 3}})
     CHECK_THROWS_AS(out.At(row, column), NumericalError);
   for (const auto& [row, k] : std::vector<std::pair<int, int>>{{0, 2}, {1, 1}, {1, -1}, {2, 0}, {-1, 0}})
     CHECK_THROWS_AS(out.InRow(row, k), NumericalError);
   for (int e : {-1, 3, 4}) CHECK_THROWS_AS(out.Entry(e), NumericalError);
   CHECK(values[3] == 7.0);  // nothing was written past the pattern
-  CHECK_THROWS_WITH_AS(out.Entry(3), "Probe writes entry 3 of a pattern with 3 entries (valid: 0..2)", NumericalError);
+  CHECK_THROWS_WITH_AS(out.Entry(3), "Probe writes entry 3 of a pattern with 3 entries (valid: 0..2)",
+                       NumericalError);
 }

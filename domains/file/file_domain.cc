@@ -130,7 +130,8 @@ FileDomain::FileDomain(const std::string& dir) {
   // row costs at least its rewards, P*, the kernels' entries and the solver's share; 1 kB
   // as measured for the built-in grid domains, core/memory_budget.h).
   const double pairs = static_cast<double>(n) * m;
-  if (pairs > 2e9) throw InputError(Cat(json_path, ": n*m = ", pairs, " state-action pairs is more than rdfl indexes (2e9)"));
+  if (pairs > 2e9)
+    throw InputError(Cat(json_path, ": n*m = ", pairs, " state-action pairs is more than rdfl indexes (2e9)"));
   RefuseIfItCannotFit(Cat(json_path, ": n = ", n, ", m = ", m), 1000.0 * pairs,
                       Cat(pairs, " state-action pairs at about 1 kB each"), "use a smaller MDP");
 

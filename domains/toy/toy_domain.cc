@@ -14,7 +14,8 @@ namespace {
 
 constexpr int kActions = 2;
 
-int NodesPerAxis(const ToyOptions& o) { return static_cast<int>(std::floor(o.box / o.spacing + 1e-9)) + 1; }  // ≤ box
+// Nodes at k·h ≤ box.
+int NodesPerAxis(const ToyOptions& o) { return static_cast<int>(std::floor(o.box / o.spacing + 1e-9)) + 1; }
 
 Grid MakeGrid(const ToyOptions& o) {
   const int nodes = NodesPerAxis(o);
@@ -58,7 +59,8 @@ void ToyModel::FillRow(int row, const T& step, TransitionWriter<T>& out) const {
   const auto k = grid_.Unravel(s);
   T next[2] = {T(static_cast<double>(k[0])), T(static_cast<double>(k[1]))};
   next[a] += step / options_.spacing;
-  grid_.Interpolate(next, Grid::Outside::kDrop, [&](int node, const T& weight) { out.Add(row, node, weight); });
+  grid_.Interpolate(next, Grid::Outside::kDrop,
+                    [&](int node, const T& weight) { out.Add(row, node, weight); });
 }
 
 template <class T>

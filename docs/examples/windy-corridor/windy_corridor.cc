@@ -78,7 +78,8 @@ void CorridorModel::TransitionsT(const T* theta, TransitionWriter<T>& out) const
     const T next = T(double(row / kActions)) + theta[0] * Direction(row % kActions) + theta[1];
     // out.Add checks that (row, node) is in the pattern: a missing entry is an error
     // naming it, never a write into another entry.
-    grid_.Interpolate(&next, Grid::Outside::kDrop, [&](int node, const T& weight) { out.Add(row, node, weight); });
+    grid_.Interpolate(&next, Grid::Outside::kDrop,
+                      [&](int node, const T& weight) { out.Add(row, node, weight); });
   }
 }
 RDFL_DEFINE_MODEL_CLASS_SCALARS(CorridorModel)
