@@ -5,10 +5,13 @@
 // (IFT vs finite differences, unrolled Jets, M·dQ/dθ = B, Taylor) at the default θ;
 // values just outside the range are refused with the accepted range.
 #include <doctest/doctest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -141,4 +144,26 @@ TEST_CASE("memory budget: a problem larger than the available memory is refused 
     config.Set("size", std::to_string(size));
     CHECK_THROWS_AS(DomainRegistry::Global().Create("navigation", config), InputError);
   }
+}
+
+TEST_CASE("memory budget: the file domain refuses declared sizes that cannot fit before reading a matrix") {
+  RegisterBuiltinDomains();
+  const std::string dir = Cat("/tmp/rdfl_memory_budget_", ::getpid());
+  REQUIRE(std::system(("mkdir -p " + dir).c_str()) == 0);
+  // No .mtx file exists: the refusal must come from problem.json's sizes alone.
+  const auto refused = [&](const std::string& n, const std::string& m, const std::string& needle) {
+    std::ofstream(dir + "/problem.json") << "{\"n\": " << n << ", \"m\": " << m << ", \"gamma\": 0.9, \"tau\": 0.3}";
+    DomainConfig config;
+    config.Set("dir", dir);
+    try {
+      DomainRegistry::Global().Create("file", config);
+      FAIL("accepted n = " << n << ", m = " << m);
+    } catch (const InputError& e) {
+      INFO(e.what());
+      CHECK(std::string(e.what()).find(needle) != std::string::npos);
+    }
+  };
+  refused("1000000", "1000", "n = 1000000, m = 1000 needs about 1000 GB of memory");
+  refused("2000000000", "2000000000", "state-action pairs is more than rdfl indexes");
+  std::system(("rm -rf " + dir).c_str());
 }
