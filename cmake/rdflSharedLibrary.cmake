@@ -25,9 +25,12 @@ target_link_libraries(rdfl_shared PUBLIC Eigen3::Eigen)
 # Plugins are linked with -z defs: an undefined symbol is a link error, not a dlopen
 # failure later. A model class whose .cc forgets RDFL_DEFINE_MODEL_CLASS_SCALARS then
 # fails to link naming TransitionsDefinedBy_RDFL_DEFINE_MODEL_CLASS_SCALARS (core/model_class.h).
-# Not under the sanitizers, whose runtime symbols a shared object leaves to the host.
+# Not under the sanitizers, whose runtime symbols a shared object leaves to the host, and
+# not for a module that sets RDFL_ALLOW_UNDEFINED (the Python extension: the interpreter
+# provides the Python C API when it loads it).
 if(NOT RDFL_SANITIZE)
-  target_link_options(rdfl_shared INTERFACE $<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,MODULE_LIBRARY>:-Wl,-z,defs>)
+  target_link_options(rdfl_shared INTERFACE
+    $<$<AND:$<STREQUAL:$<TARGET_PROPERTY:TYPE>,MODULE_LIBRARY>,$<NOT:$<BOOL:$<TARGET_PROPERTY:RDFL_ALLOW_UNDEFINED>>>>:-Wl,-z,defs>)
 endif()
 if(RDFL_SANITIZE)
   target_compile_options(rdfl_shared INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)

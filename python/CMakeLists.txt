@@ -12,7 +12,8 @@ pybind11_add_module(_rdfl MODULE NO_EXTRAS
   src/py_methods.cc src/py_objective.cc
   src/tabular_domain.cc)
 target_link_libraries(_rdfl PRIVATE rdfl_shared nlohmann_json::nlohmann_json Eigen3::Eigen)
-set_target_properties(_rdfl PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${RDFL_PYTHON_PACKAGE_DIR})
+set_target_properties(_rdfl PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${RDFL_PYTHON_PACKAGE_DIR}
+  RDFL_ALLOW_UNDEFINED ON)  # no -z defs: libpython provides its symbols at import
 
 # The pure-Python part is copied next to the extension at build time (not configure
 # time), so an edit to rdfl/*.py is picked up by the next build.
