@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "core/error.h"
 
@@ -39,6 +40,96 @@ Eigen::VectorXd DirectionalDifferences(const ScalarFunction& f, const Eigen::Vec
     out[c] = (f(theta + h * d) - f(theta - h * d)) / (2.0 * h);
   }
   return out;
+}
+
+void DerivativeOptions::Validate() const {
+  if (!(fixed_step >= 0.0) || !std::isfinite(fixed_step))
+    throw InputError(Cat("DerivativeOptions.fixed_step: must be 0 (automatic) or a finite step > 0 (got ", fixed_step,
+                         ")"));
+  if (!(initial_step > 0.0) || !std::isfinite(initial_step))
+    throw InputError(Cat("DerivativeOptions.initial_step: must be finite and > 0 (got ", initial_step, ")"));
+  if (!(shrink > 1.0) || !std::isfinite(shrink))
+    throw InputError(Cat("DerivativeOptions.shrink: must be finite and > 1 (got ", shrink, ")"));
+  if (max_rounds < 2 || max_rounds > 30)
+    throw InputError(Cat("DerivativeOptions.max_rounds: must be in [2, 30] (got ", max_rounds, ")"));
+  if (!(target_error >= 0.0)) throw InputError("DerivativeOptions.target_error: must be >= 0");
+  if (!(noise >= 0.0) || !std::isfinite(noise)) throw InputError("DerivativeOptions.noise: must be finite and >= 0");
+}
+
+namespace {
+
+// A central difference's noise is at most 2·noise / 2h; each Ridders level combines two
+// of them with weights (f, −1)/(f − 1), f = shrink^{2k}, which multiplies the noise of
+// the finer one by at most ~1.7 for shrink 2 (1.5, 1.65, 1.69, ...). 2 covers every level.
+constexpr double kNoiseAmplification = 2.0;
+
+DerivativeEstimate FixedStep(const std::function<double(double)>& g, double max_step, const DerivativeOptions& o) {
+  DerivativeEstimate e;
+  const double h = std::min(o.fixed_step, max_step);
+  auto central = [&](double step) {
+    e.evaluations += 2;
+    return (g(step) - g(-step)) / (2.0 * step);
+  };
+  e.value = central(h);
+  e.step = h;
+  // D(h) = g'(0) + c h² + ...: D(2h) − D(h) ≈ 3c h², D(h) − D(h/2) ≈ (3/4) c h².
+  e.truncation_error = 2.0 * h <= max_step ? std::abs(central(2.0 * h) - e.value) / 3.0
+                                           : 4.0 * std::abs(e.value - central(0.5 * h)) / 3.0;
+  e.error = e.truncation_error + o.noise / h;
+  return e;
+}
+
+// Ridders' method (Numerical Recipes' dfridr, Ceres' EvaluateRiddersJacobianColumn): a
+// tableau of central differences at steps h, h/s, h/s², ... extrapolated to h → 0; the
+// error of each entry is estimated from its two neighbours, and the best entry is kept.
+DerivativeEstimate Ridders(const std::function<double(double)>& g, double max_step, const DerivativeOptions& o) {
+  DerivativeEstimate e;
+  const int n = o.max_rounds;
+  std::vector<std::vector<double>> a(n, std::vector<double>(n, 0.0));
+  double h = std::min(o.initial_step, max_step);
+  auto central = [&](double step) {
+    e.evaluations += 2;
+    return (g(step) - g(-step)) / (2.0 * step);
+  };
+  a[0][0] = central(h);
+  e.value = a[0][0];
+  e.step = h;
+  double best = std::numeric_limits<double>::infinity();
+  const double s2 = o.shrink * o.shrink;
+  for (int i = 1; i < n; ++i) {
+    h /= o.shrink;
+    a[0][i] = central(h);
+    double factor = s2;
+    for (int j = 1; j <= i; ++j) {
+      a[j][i] = (a[j - 1][i] * factor - a[j - 1][i - 1]) / (factor - 1.0);
+      factor *= s2;
+      const double candidate = std::max(std::abs(a[j][i] - a[j - 1][i]), std::abs(a[j][i] - a[j - 1][i - 1]));
+      // The truncation estimate plus the noise this entry carries: without the second
+      // term a tableau of pure noise at tiny steps could look converged.
+      const double total = candidate + kNoiseAmplification * o.noise / h;
+      if (total <= best) {
+        best = total;
+        e.value = a[j][i];
+        e.step = h;
+        e.truncation_error = candidate;
+      }
+    }
+    // Higher order is worse by a significant factor: noise has taken over; stop.
+    if (std::abs(a[i][i] - a[i - 1][i - 1]) >= 2.0 * best) break;
+    if (best <= o.target_error) break;
+  }
+  e.error = best;
+  return e;
+}
+
+}  // namespace
+
+DerivativeEstimate DifferentiateAlongLine(const std::function<double(double)>& g, double max_step,
+                                          const DerivativeOptions& options) {
+  options.Validate();
+  if (!(max_step > 0.0))
+    throw InputError("finite differences: theta sits on a bound along this direction; move it inside");
+  return options.fixed_step > 0.0 ? FixedStep(g, max_step, options) : Ridders(g, max_step, options);
 }
 
 TaylorTest TaylorRemainderTest(const ScalarFunction& f, const Eigen::VectorXd& theta, const Eigen::VectorXd& grad,

@@ -1,6 +1,7 @@
 #pragma once
 // Numerical differentiation for checking gradients (Drake's
-// compute_numerical_gradient.h, Ceres' GradientChecker).
+// compute_numerical_gradient.h, Ceres' GradientChecker and its Ridders' extrapolation in
+// internal/ceres/numeric_diff.h), each estimate with an estimate of its own error.
 #include <Eigen/Core>
 #include <functional>
 #include <string>
@@ -20,6 +21,40 @@ Eigen::VectorXd CentralDifferences(const ScalarFunction& f, const Eigen::VectorX
 Eigen::VectorXd DirectionalDifferences(const ScalarFunction& f, const Eigen::VectorXd& theta,
                                        const Eigen::MatrixXd& directions, const Eigen::VectorXd& lower,
                                        const Eigen::VectorXd& upper);
+
+// The derivative g'(0) of a function of one variable, t ↦ f(θ + t·d), with an estimate
+// of its absolute error, so that a checker can tell an analytic gradient that is wrong
+// from a finite difference that is not accurate enough to judge it.
+struct DerivativeEstimate {
+  double value = 0.0;
+  // Estimated absolute error of `value`: the extrapolation's (or Richardson's) own error
+  // estimate plus the amplified noise of g, noise_amplification · noise / step.
+  double error = 0.0;
+  double truncation_error = 0.0;  // the first part alone
+  double step = 0.0;              // the step of the accepted estimate
+  int evaluations = 0;
+};
+
+struct DerivativeOptions {
+  // 0: Ridders' extrapolation of central differences from `initial_step`, the step
+  // divided by `shrink` each round (Ceres' defaults: 10 rounds, factor 2), stopping when
+  // the error estimate grows by 2x or falls below `target_error`. > 0: one central
+  // difference with this step; its truncation error is estimated by Richardson from the
+  // difference at twice (or, without room, half) the step.
+  double fixed_step = 0.0;
+  double initial_step = 1e-2;
+  double shrink = 2.0;
+  int max_rounds = 10;
+  double target_error = 0.0;  // absolute; 0 runs until the estimate stops improving
+  double noise = 0.0;         // absolute noise of one evaluation of g (measured by the caller)
+  // Throws InputError naming the field.
+  void Validate() const;
+};
+
+// `max_step` is the largest |t| at which g may be evaluated (the distance to the bounds
+// along d); the steps used never exceed it. Throws InputError if max_step is not > 0.
+DerivativeEstimate DifferentiateAlongLine(const std::function<double(double)>& g, double max_step,
+                                          const DerivativeOptions& options);
 
 // Taylor-remainder test: r(h) = |f(θ + h d) − f(θ) − h ∇f·d| must shrink as h² when h
 // halves (ratio 4) for a correct gradient; a wrong one leaves an O(h) term (ratio 2).

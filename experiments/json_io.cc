@@ -34,9 +34,32 @@ nlohmann::json ToJson(const DeployedEvaluation& e) {
 }
 
 nlohmann::json ToJson(const GradientCheckReport& r) {
+  nlohmann::json components = nlohmann::json::array();
+  for (const auto& c : r.components)
+    components.push_back({{"index", c.index},
+                          {"ift", c.ift},
+                          {"fd", c.fd},
+                          {"unrolled", c.unrolled},
+                          {"abs_error", c.abs_error},
+                          {"rel_error", c.rel_error},
+                          {"fd_error", c.fd_error},
+                          {"tolerance", c.tolerance},
+                          {"fd_step", c.fd_step},
+                          {"fd_evaluations", c.fd_evaluations},
+                          {"passed", c.passed}});
+  const GradientCheckOptions& o = r.options;
+  nlohmann::json fd_step = o.fd_step > 0.0 ? nlohmann::json(o.fd_step) : nlohmann::json("auto");
   return {{"ok", r.ok},
           {"theta", ToJson(r.theta)},
           {"value", r.value},
+          {"value_noise", r.value_noise},
+          {"settings", {{"rtol", o.rtol}, {"atol", o.atol}, {"fd_step", fd_step}, {"fd_safety", o.fd_safety},
+                        {"unroll_tolerance", o.unroll_tolerance}, {"identity_tolerance", o.identity_tolerance},
+                        {"max_full_params", o.max_full_params}, {"directions", o.directions}}},
+          {"fd_passed", r.fd_passed},
+          {"worst", r.worst},
+          {"resolution", r.resolution},
+          {"components", components},
           {"max_rel_error", r.rel_error_fd},
           {"max_rel_error_unrolled", r.rel_error_unrolled},
           {"identity_residual", r.identity_residual},

@@ -50,6 +50,9 @@ add_library(rdfl_plugin_windy_corridor MODULE ${PROJECT_SOURCE_DIR}/docs/example
 target_link_libraries(rdfl_plugin_windy_corridor PRIVATE rdfl::rdfl)
 target_compile_definitions(rdfl_tests PRIVATE RDFL_PLUGIN_WINDY_CORRIDOR="$<TARGET_FILE:rdfl_plugin_windy_corridor>")
 add_dependencies(rdfl_tests rdfl_plugin_windy_corridor)
+# The gradient checker's sweep over every domain runs the example plugin in-process: its
+# source is compiled into the test binary and its entry point called directly.
+target_sources(rdfl_tests PRIVATE gradcheck_test.cc ${PROJECT_SOURCE_DIR}/docs/examples/windy-corridor/windy_corridor.cc)
 # The example against the installed package (cmake --install into a temporary prefix).
 add_test(NAME plugin_out_of_tree
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_out_of_tree.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})

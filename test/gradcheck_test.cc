@@ -1,0 +1,289 @@
+// The gradient checker's statistical acceptance (issue 14): for every registered domain
+// and the windy-corridor example plugin, at 20 θ drawn uniformly in the model's box and
+// at preferences covering both ends of [0, 1] (the simplex's vertices and interior points
+// for K > 2), a correct IFT gradient never fails (DF at every point, RDF at fewer), and
+// the same gradient with one component perturbed by a relative 1e-4 (the test-only fault
+// hook, GradientCheckOptions::test_fault_component) is caught by the finite-difference
+// comparison at every one of those points. Also: the false-failure class of the issue
+// (a gradient small against |J|) passes at default settings, and the flags validate.
+#include <doctest/doctest.h>
+
+#include <Eigen/Dense>
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <random>
+
+#include "core/error.h"
+#include "core/plugin_api.h"
+#include "core/preference.h"
+#include "core/registry.h"
+#include "domains/builtin.h"
+#include "experiments/gradcheck.h"
+#include "test/test_util.h"
+#include <nlohmann/json.hpp>
+
+extern "C" const RdflPluginInfo* rdfl_plugin_info();  // docs/examples/windy-corridor, compiled in
+
+using namespace rdfl;
+
+namespace {
+
+// The example plugin's registration, run in-process (its source is compiled into this
+// binary: a dlopen'ed plugin would register into librdfl.so's registry, not ours).
+class LocalRegistrar final : public PluginRegistrar {
+ public:
+  void AddDomain(std::string name, std::string, DomainFactory factory) override {
+    factories[std::move(name)] = std::move(factory);
+  }
+  std::map<std::string, DomainFactory> factories;
+};
+
+struct SweepDomain {
+  std::string name;
+  std::unique_ptr<Domain> domain;
+};
+
+// Every registered domain (small options where a domain is big, so the sweep stays in
+// seconds) and the example plugin's.
+std::vector<SweepDomain> AllDomains() {
+  RegisterBuiltinDomains();
+  const std::map<std::string, std::vector<std::string>> small = {
+      {"navigation", {"size=4"}},
+      {"mountain-car", {"model_nodes=3", "true_nodes=9", "eval_starts=4"}},
+      {"cancer", {"mtd_nodes=4", "conc_nodes=2", "rollouts=1"}},
+  };
+  std::vector<SweepDomain> out;
+  for (const auto& info : DomainRegistry::Global().List()) {
+    DomainConfig config;
+    if (small.count(info.name))
+      for (const auto& kv : small.at(info.name)) config.Set(kv);
+    out.push_back({info.name, DomainRegistry::Global().Create(info.name, config)});
+  }
+  LocalRegistrar registrar;
+  const RdflPluginInfo* plugin = rdfl_plugin_info();
+  REQUIRE(plugin->api_version == kPluginApiVersion);
+  plugin->register_domains(registrar);
+  for (auto& [name, factory] : registrar.factories) out.push_back({name, factory(DomainConfig{})});
+  return out;
+}
+
+// θ uniform in the model's box; an infinite bound is replaced by default θ ± 3 (logits:
+// probabilities from ~e^-3 to ~e^3 of their neighbours'), the documented box of the test.
+std::vector<Eigen::VectorXd> DrawThetas(const ModelClass& model, int count, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const Eigen::VectorXd d = model.default_theta();
+  Eigen::VectorXd lo = model.lower_bounds(), hi = model.upper_bounds();
+  for (Eigen::Index j = 0; j < d.size(); ++j) {
+    if (!std::isfinite(lo[j])) lo[j] = d[j] - 3.0;
+    if (!std::isfinite(hi[j])) hi[j] = d[j] + 3.0;
+  }
+  std::vector<Eigen::VectorXd> out;
+  for (int i = 0; i < count; ++i) {
+    Eigen::VectorXd t(d.size());
+    for (Eigen::Index j = 0; j < d.size(); ++j) t[j] = std::uniform_real_distribution<double>(lo[j], hi[j])(rng);
+    out.push_back(t);
+  }
+  return out;
+}
+
+// Both ends of [0, 1] and three interior points (K = 2); for K > 2 the vertices of the
+// simplex, its centre and a point between.
+std::vector<Preference> Preferences(int K) {
+  std::vector<Preference> out;
+  if (K == 2) {
+    for (double w : {0.0, 0.25, 0.5, 0.75, 1.0}) out.push_back(PreferenceFromScalar(w));
+    return out;
+  }
+  for (int k = 0; k < K; ++k) out.push_back(Preference::Unit(K, k));
+  out.push_back(Preference::Constant(K, 1.0 / K));
+  Preference mixed = Preference::LinSpaced(K, 1.0, static_cast<double>(K));
+  out.push_back(mixed / mixed.sum());
+  return out;
+}
+
+int LargestComponent(const Eigen::VectorXd& g) {
+  Eigen::Index j = 0;
+  g.cwiseAbs().maxCoeff(&j);
+  return static_cast<int>(j);
+}
+
+struct Tally {
+  int points = 0, false_failures = 0, faults = 0, faults_caught = 0, old_false_failures = 0;
+  double seconds = 0.0;
+};
+
+// One point: the clean check must pass, the faulted one must fail in the FD comparison at
+// the faulted component. The old criterion (central differences at ∛ε, normwise 1e-6,
+// GradMode::kFd) is recorded alongside, to show the false alarms it raised.
+void CheckPoint(const SweepDomain& d, const std::vector<PreferenceTerm>& terms, const Eigen::VectorXd& theta,
+                Tally* tally) {
+  const ObjectiveOptions options;
+  const GradientCheckReport r = CheckGradient(*d.domain, terms, theta, options);
+  ++tally->points;
+  INFO("domain ", d.name, ", theta [", theta.transpose(), "], w ", FormatPreference(terms.back().w), ", ", terms.size(),
+       " terms");
+  for (const auto& line : r.log) MESSAGE(line);
+  CHECK(r.ok);
+  if (!r.ok) ++tally->false_failures;
+  {
+    ObjectiveOptions fd = options;
+    fd.grad_mode = GradMode::kFd;
+    const Eigen::MatrixXd* dirs = r.directional ? &r.directions : nullptr;
+    const Eigen::VectorXd old_fd = DecisionObjective(*d.domain, terms, fd).Evaluate(theta, true, dirs).gradient;
+    if (!(RelativeError(r.ift, old_fd) <= 1e-6)) ++tally->old_false_failures;
+  }
+  // The fault: the largest component of ∇J off by a relative 1e-4.
+  ObjectiveOptions ift = options;
+  const Eigen::VectorXd g = DecisionObjective(*d.domain, terms, ift).Evaluate(theta, true).gradient;
+  GradientCheckOptions faulty;
+  faulty.test_fault_component = LargestComponent(g);
+  faulty.test_fault_relative = 1e-4;
+  const GradientCheckReport f = CheckGradient(*d.domain, terms, theta, options, faulty);
+  ++tally->faults;
+  INFO("fault in component ", faulty.test_fault_component, " (|g| ", g.cwiseAbs().maxCoeff(), "), resolution ",
+       f.resolution);
+  CHECK_FALSE(f.fd_passed);
+  if (!f.fd_passed) ++tally->faults_caught;
+  if (!f.directional) CHECK(f.worst == faulty.test_fault_component);
+  CHECK(r.resolution < 1e-4);  // the clean check could see the fault too
+}
+
+}  // namespace
+
+TEST_CASE("gradcheck sweep: no false failures and a 1e-4 fault caught, every domain, 20 theta x 5 w (DF)") {
+  const auto start = std::chrono::steady_clock::now();
+  Tally tally;
+  std::uint64_t seed = 14;
+  for (const auto& d : AllDomains()) {
+    const int K = d.domain->problem().num_bases();
+    for (const auto& theta : DrawThetas(d.domain->model(), 20, ++seed))
+      for (const auto& w : Preferences(K)) CheckPoint(d, DfTerms(w), theta, &tally);
+  }
+  tally.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  MESSAGE("DF sweep: ", tally.points, " (domain, theta, w) points, ", tally.false_failures, " false failures (old checker: ",
+          tally.old_false_failures, "), faults caught ", tally.faults_caught, "/", tally.faults, ", ", tally.seconds, " s");
+  CHECK(tally.false_failures == 0);
+  CHECK(tally.faults_caught == tally.faults);
+}
+
+TEST_CASE("gradcheck sweep: no false failures and a 1e-4 fault caught, every domain, RDF") {
+  const auto start = std::chrono::steady_clock::now();
+  Tally tally;
+  std::uint64_t seed = 1400;
+  for (const auto& d : AllDomains()) {
+    const int K = d.domain->problem().num_bases();
+    const DomainDefaults defaults = d.domain->defaults();
+    const Quadrature q = MakeQuadrature(PwOptions{defaults.pw, 3, QuadratureRule::kTrapezoid});
+    const std::vector<Preference> ws = Preferences(K);
+    for (const auto& theta : DrawThetas(d.domain->model(), 4, ++seed))
+      for (const Preference& w : {ws.front(), ws.back()}) CheckPoint(d, RdfTerms(q, w, 0.5), theta, &tally);
+  }
+  tally.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  MESSAGE("RDF sweep: ", tally.points, " points, ", tally.false_failures, " false failures (old checker: ",
+          tally.old_false_failures, "), faults caught ", tally.faults_caught, "/", tally.faults, ", ", tally.seconds, " s");
+  CHECK(tally.false_failures == 0);
+  CHECK(tally.faults_caught == tally.faults);
+}
+
+// The issue's false-failure class: a correct gradient that is small against |J| (there the
+// fixed-step FD's noise, ~ tol·|J|/h, dominated a fixed relative tolerance). Newton's
+// method on ∇J (Hessian by central differences of the IFT gradient) finds a stationary
+// point θ* of J inside the box; θ = θ* + H⁻¹ u with |u| = 1e-4 |J| then has ∇J ≈ u.
+TEST_CASE("gradcheck: a correct gradient small against |J| passes at default settings, a 1e-4 fault is caught") {
+  const auto domains = AllDomains();
+  int found = 0;
+  for (const auto& d : domains) {
+    if (d.name != "toy" && d.name != "windy-corridor" && d.name != "navigation") continue;
+    const ModelClass& model = d.domain->model();
+    const int p = model.num_params();
+    const auto terms = DfTerms(PreferenceFromScalar(0.5));
+    DecisionObjective objective(*d.domain, terms, ObjectiveOptions{});
+    auto grad = [&](const Eigen::VectorXd& t) { return objective.Evaluate(t, true).gradient; };
+    auto hessian = [&](const Eigen::VectorXd& t) {
+      Eigen::MatrixXd H(p, p);
+      for (int j = 0; j < p; ++j) {
+        Eigen::VectorXd plus = t, minus = t;
+        plus[j] += 1e-5;
+        minus[j] -= 1e-5;
+        H.col(j) = (grad(plus) - grad(minus)) / 2e-5;
+      }
+      return Eigen::MatrixXd(0.5 * (H + H.transpose()));
+    };
+    const Eigen::VectorXd lo = model.lower_bounds().array() + 1e-3, hi = model.upper_bounds().array() - 1e-3;
+    Eigen::VectorXd theta = model.default_theta();
+    for (int it = 0; it < 30; ++it)
+      theta = (theta - hessian(theta).fullPivLu().solve(grad(theta))).cwiseMax(lo).cwiseMin(hi);
+    const double J = std::abs(objective.Evaluate(theta, false).value);
+    Eigen::VectorXd u = Eigen::VectorXd::LinSpaced(p, 1.0, 2.0);
+    u *= 1e-4 * J / u.cwiseAbs().maxCoeff();
+    theta += hessian(theta).fullPivLu().solve(u);
+    const Eigen::VectorXd g = grad(theta);
+    INFO(d.name, " at theta [", theta.transpose(), "]: |grad| ", g.cwiseAbs().maxCoeff(), ", |J| ", J);
+    MESSAGE(d.name, ": |grad|/|J| = ", g.cwiseAbs().maxCoeff() / J);
+    if (!((theta.array() > lo.array()).all() && (theta.array() < hi.array()).all())) continue;  // no interior point
+    if (!(g.cwiseAbs().maxCoeff() < 3e-4 * J && g.cwiseAbs().maxCoeff() > 3e-5 * J)) continue;
+    ++found;
+    const GradientCheckReport r = CheckGradient(*d.domain, terms, theta, ObjectiveOptions{});
+    for (const auto& line : r.log) MESSAGE(line);
+    CHECK(r.ok);
+    GradientCheckOptions faulty;
+    faulty.test_fault_component = LargestComponent(g);
+    faulty.test_fault_relative = 1e-4;
+    CHECK_FALSE(CheckGradient(*d.domain, terms, theta, ObjectiveOptions{}, faulty).fd_passed);
+  }
+  CHECK(found >= 1);
+}
+
+TEST_CASE("gradcheck CLI: --rtol, --atol, --fd-step validated in one line, --w refused naming --w-train") {
+  using rdfl::test::CheckOneLineInputError;
+  using rdfl::test::RunRdfl;
+  const std::string g = "gradcheck --domain toy ";
+  for (const auto& [flags, needle] : std::vector<std::pair<std::string, std::string>>{
+           {"--rtol -1", "--rtol: must be a number in [0, 1)"},
+           {"--rtol 1", "--rtol: must be a number in [0, 1)"},
+           {"--rtol nan", "--rtol"},
+           {"--rtol x", "--rtol"},
+           {"--atol -1e-3", "--atol: must be a finite number >= 0"},
+           {"--atol inf", "--atol"},
+           {"--fd-step 0", "--fd-step: expected 'auto' or a step in (0, 0.1]"},
+           {"--fd-step 0.5", "--fd-step: expected 'auto' or a step in (0, 0.1]"},
+           {"--fd-step fast", "--fd-step: expected 'auto' or a step in (0, 0.1]"},
+           {"--w 0.5", "--w: gradcheck's preference flag is --w-train"},
+           {"--w-train 2", "--w-train"}}) {
+    INFO(flags);
+    CheckOneLineInputError(RunRdfl(g + flags), needle);
+  }
+}
+
+TEST_CASE("gradcheck CLI: the JSON carries the settings and the per-component table, for df and rdf") {
+  for (const std::string& extra : {std::string("--objective df --w-train 0"), std::string("--objective rdf"),
+                                   std::string("--fd-step 1e-4 --rtol 1e-5 --atol 1e-12")}) {
+    const auto r = rdfl::test::RunRdfl("gradcheck --json --domain navigation --domain-option size=4 " + extra);
+    INFO(extra, r.err);
+    REQUIRE(r.status == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["ok"] == true);
+    CHECK(j["fd_passed"] == true);
+    REQUIRE(j["components"].size() == 4);
+    for (const auto& c : j["components"]) {
+      for (const char* key : {"index", "ift", "fd", "unrolled", "abs_error", "rel_error", "fd_error", "tolerance",
+                              "fd_step", "fd_evaluations", "passed"})
+        CHECK(c.contains(key));
+      CHECK(c["abs_error"].get<double>() <= c["tolerance"].get<double>());
+    }
+    const auto& s = j["settings"];
+    if (extra.find("--fd-step") != std::string::npos) {
+      CHECK(s["fd_step"].get<double>() == 1e-4);
+      CHECK(s["rtol"].get<double>() == 1e-5);
+      CHECK(s["atol"].get<double>() == 1e-12);
+    } else {
+      CHECK(s["fd_step"] == "auto");
+      CHECK(s["rtol"].get<double>() == 1e-6);
+      CHECK(s["atol"].get<double>() == 0.0);
+    }
+    CHECK(j["worst"].get<int>() >= 0);
+    CHECK(j["resolution"].get<double>() < 1e-4);
+  }
+}
