@@ -80,33 +80,42 @@ DerivativeEstimate FixedStep(const std::function<double(double)>& g, double max_
 }
 
 // Ridders' method (Numerical Recipes' dfridr, Ceres' EvaluateRiddersJacobianColumn): a
-// tableau of central differences at steps h, h/s, h/s², ... extrapolated to h → 0; the
+// tableau of difference quotients at steps h, h/s, h/s², ... extrapolated to h → 0; the
 // error of each entry is estimated from its two neighbours, and the best entry is kept.
-DerivativeEstimate Ridders(const std::function<double(double)>& g, double max_step, const DerivativeOptions& o) {
+// `side` 0 is the central difference (error series in h², h⁴, ...); +1 / −1 the forward /
+// backward one (h, h², ...), for a kink on the other side within the steps.
+DerivativeEstimate Ridders(const std::function<double(double)>& g, double max_step, const DerivativeOptions& o,
+                           int side, double g0) {
   DerivativeEstimate e;
   const int n = o.max_rounds;
   std::vector<std::vector<double>> a(n, std::vector<double>(n, 0.0));
   double h = std::min(o.initial_step, max_step);
-  auto central = [&](double step) {
-    e.evaluations += 2;
-    return (g(step) - g(-step)) / (2.0 * step);
+  auto quotient = [&](double step) {
+    if (side == 0) {
+      e.evaluations += 2;
+      return (g(step) - g(-step)) / (2.0 * step);
+    }
+    e.evaluations += 1;
+    return (g(side * step) - g0) / (side * step);
   };
-  a[0][0] = central(h);
+  // The noise of one quotient: 2·noise/2h central, 2·noise/h one-sided.
+  const double noise_factor = side == 0 ? kNoiseAmplification : 2.0 * kNoiseAmplification;
+  const double base = side == 0 ? o.shrink * o.shrink : o.shrink;
+  a[0][0] = quotient(h);
   e.value = a[0][0];
   e.step = h;
   double best = std::numeric_limits<double>::infinity();
-  const double s2 = o.shrink * o.shrink;
   for (int i = 1; i < n; ++i) {
     h /= o.shrink;
-    a[0][i] = central(h);
-    double factor = s2;
+    a[0][i] = quotient(h);
+    double factor = base;
     for (int j = 1; j <= i; ++j) {
       a[j][i] = (a[j - 1][i] * factor - a[j - 1][i - 1]) / (factor - 1.0);
-      factor *= s2;
+      factor *= base;
       const double candidate = std::max(std::abs(a[j][i] - a[j - 1][i]), std::abs(a[j][i] - a[j - 1][i - 1]));
       // The truncation estimate plus the noise this entry carries: without the second
       // term a tableau of pure noise at tiny steps could look converged.
-      const double total = candidate + kNoiseAmplification * o.noise / h;
+      const double total = candidate + noise_factor * o.noise / h;
       if (total <= best) {
         best = total;
         e.value = a[j][i];
@@ -129,7 +138,21 @@ DerivativeEstimate DifferentiateAlongLine(const std::function<double(double)>& g
   options.Validate();
   if (!(max_step > 0.0))
     throw InputError("finite differences: theta sits on a bound along this direction; move it inside");
-  return options.fixed_step > 0.0 ? FixedStep(g, max_step, options) : Ridders(g, max_step, options);
+  if (options.fixed_step > 0.0) return FixedStep(g, max_step, options);
+  DerivativeEstimate best = Ridders(g, max_step, options, 0, 0.0);
+  if (best.error <= options.target_error) return best;
+  // Not resolved: a kink (piecewise-linear interpolation in θ, a bound of the model's
+  // validity) may lie within the steps on one side. One-sided extrapolations see only
+  // their side; keep whichever estimate is most accurate.
+  const double g0 = g(0.0);
+  int evaluations = best.evaluations + 1;
+  for (int side : {+1, -1}) {
+    const DerivativeEstimate one = Ridders(g, max_step, options, side, g0);
+    evaluations += one.evaluations;
+    if (one.error < best.error) best = one;
+  }
+  best.evaluations = evaluations;
+  return best;
 }
 
 TaylorTest TaylorRemainderTest(const ScalarFunction& f, const Eigen::VectorXd& theta, const Eigen::VectorXd& grad,
@@ -161,12 +184,18 @@ TaylorTest TaylorRemainderTest(const ScalarFunction& f, const Eigen::VectorXd& t
     t.passed = false;
     t.verdict = "inconclusive: only one step had a remainder above round-off (choose a larger first step)";
   } else {
+    // A wrong gradient leaves r(h) ≈ h·|error·d|: each ratio in the tail → 2, so two
+    // halvings shrink r by 4. A correct one shrinks it by 16 (more where d'Hd happens to
+    // vanish), even at a step where the h² and h³ terms cancel and one ratio is large
+    // and the next small. Judge the shrink over the last two halvings above round-off:
+    // more than 9 (a mean ratio above 3) is second order.
     const double a = measured[measured.size() - 2], b = measured.back();
-    t.passed = a > 3.0 && a < 5.0 && b > 3.0 && b < 5.0;
+    t.passed = a * b > 9.0;
     t.verdict = t.passed ? Cat("second order: the last two halvings above round-off shrank the remainder by ", a,
-                               "x and ", b, "x (expect 4)")
+                               "x and ", b, "x (expect 4 each, 16 together)")
                          : Cat("the last two halvings above round-off shrank the remainder by ", a, "x and ", b,
-                               "x, not ~4x: the gradient is wrong or f is not smooth at this theta");
+                               "x (", a * b, "x together, not > 9x): a first-order remainder, the gradient is "
+                               "wrong or f is not smooth at this theta");
   }
   return t;
 }

@@ -38,7 +38,9 @@ struct DerivativeEstimate {
 struct DerivativeOptions {
   // 0: Ridders' extrapolation of central differences from `initial_step`, the step
   // divided by `shrink` each round (Ceres' defaults: 10 rounds, factor 2), stopping when
-  // the error estimate grows by 2x or falls below `target_error`. > 0: one central
+  // the error estimate grows by 2x or falls below `target_error`; if it ends above
+  // `target_error`, forward and backward extrapolations are tried too (a kink on one
+  // side) and the estimate with the smallest error is returned. > 0: one central
   // difference with this step; its truncation error is estimated by Richardson from the
   // difference at twice (or, without room, half) the step.
   double fixed_step = 0.0;

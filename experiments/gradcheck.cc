@@ -23,6 +23,8 @@ void GradientCheckOptions::Validate() const {
     throw InputError("GradientCheckOptions.fd_safety: must be finite and >= 1");
   if (!(unroll_tolerance > 0.0)) throw InputError("GradientCheckOptions.unroll_tolerance: must be > 0");
   if (!(identity_tolerance > 0.0)) throw InputError("GradientCheckOptions.identity_tolerance: must be > 0");
+  if (!(fixed_point_tolerance > 0.0 && fixed_point_tolerance < 1e-3))
+    throw InputError("GradientCheckOptions.fixed_point_tolerance: must be in (0, 1e-3)");
   if (!std::isfinite(test_fault_relative)) throw InputError("GradientCheckOptions.test_fault_relative: must be finite");
 }
 
@@ -61,12 +63,15 @@ double MeasureValueNoise(DecisionObjective& objective, const Eigen::VectorXd& th
   Eigen::VectorXd shift = Eigen::VectorXd::Zero(theta.size());
   for (Eigen::Index j = 0; j < theta.size(); ++j) shift[j] = j % 2 ? -1.0 : 1.0;
   const double room = RoomAlong(theta, shift, lo, hi);
-  if (room > 0.0) objective.Evaluate(theta + std::min(kInitialRelativeStep, room) * shift, false);
-  const double warm = objective.Evaluate(theta, false).value;
+  double spread = 0.0;
+  for (double step : {kInitialRelativeStep, -1e-4}) {
+    if (room > 0.0) objective.Evaluate(theta + std::copysign(std::min(std::abs(step), room), step) * shift, false);
+    spread = std::max(spread, std::abs(objective.Evaluate(theta, false).value - cold.value));
+  }
   double scale = 0.0;
   const auto& terms = objective.terms();
   for (std::size_t t = 0; t < terms.size(); ++t) scale += std::abs(terms[t].weight * cold.terms[t].J);
-  return std::max(std::abs(warm - cold.value), 16.0 * kEps * std::max(scale, std::abs(cold.value)));
+  return std::max(spread, 16.0 * kEps * std::max(scale, std::abs(cold.value)));
 }
 
 std::string Head(const Eigen::VectorXd& x) {
@@ -89,6 +94,13 @@ GradientCheckReport CheckGradient(const Domain& domain, const std::vector<Prefer
   const int p = static_cast<int>(theta.size());
   if (check.test_fault_component >= p)
     throw InputError(Cat("GradientCheckOptions.test_fault_component: must be < ", p, " (the model's parameters)"));
+  // Every solve of the check is direct (no GMRES, no reuse across preferences) and every
+  // fixed point tight, so that J and ∇J carry round-off, not solver tolerances: the check
+  // is of the derivative code, the reuse path's agreement with this one is tested apart.
+  ObjectiveOptions exact = options;
+  exact.planner.tolerance = std::min(options.planner.tolerance, check.fixed_point_tolerance);
+  exact.reuse.enabled = false;
+  exact.warm_start = true;
   r.directional = p > check.max_full_params;
   if (r.directional) {
     Rng rng(0xd1ec);
@@ -100,19 +112,23 @@ GradientCheckReport CheckGradient(const Domain& domain, const std::vector<Prefer
 
   // The IFT gradient (always the full ∇J: the Taylor test needs it), the fault if asked.
   ObjectiveValue v;
-  Eigen::VectorXd full_gradient = GradientBy(domain, terms, theta, options, GradMode::kIft, nullptr, &v);
+  Eigen::VectorXd full_gradient = GradientBy(domain, terms, theta, exact, GradMode::kIft, nullptr, &v);
   if (check.test_fault_component >= 0) full_gradient[check.test_fault_component] *= 1.0 + check.test_fault_relative;
   r.ift = r.directional ? Eigen::VectorXd(r.directions.transpose() * full_gradient) : full_gradient;
   r.value = v.value;
   r.health = v.health;
-  r.unrolled = GradientBy(domain, terms, theta, options, GradMode::kUnroll, dirs);
+  r.unrolled = GradientBy(domain, terms, theta, exact, GradMode::kUnroll, dirs);
   r.rel_error_unrolled = RelativeError(r.ift, r.unrolled);
 
   // Finite differences with error estimates, one line search per component/direction.
-  ObjectiveOptions value_options = options;
-  value_options.grad_mode = GradMode::kIft;
-  DecisionObjective objective(domain, terms, value_options);
+  DecisionObjective objective(domain, terms, exact);
   r.value_noise = MeasureValueNoise(objective, theta, lo, hi);
+  // A gradient this small moves J by less than its noise over the largest FD step: the
+  // round-off floor of every gradient comparison.
+  r.gradient_floor = r.value_noise / (kInitialRelativeStep * std::max(1.0, theta.cwiseAbs().maxCoeff()));
+  const double unrolled_gap = (r.ift - r.unrolled).cwiseAbs().maxCoeff();
+  const double unrolled_size = std::max(r.ift.cwiseAbs().maxCoeff(), r.unrolled.cwiseAbs().maxCoeff());
+  const bool unrolled_ok = unrolled_gap <= check.unroll_tolerance * unrolled_size + r.gradient_floor;
   const int count = r.directional ? check.directions : p;
   r.fd.resize(count);
   r.components.resize(count);
@@ -125,7 +141,10 @@ GradientCheckReport CheckGradient(const Domain& domain, const std::vector<Prefer
     fo.initial_step = kInitialRelativeStep * scale;
     fo.fixed_step = check.fd_step * scale;
     fo.noise = r.value_noise;
-    fo.target_error = 1e-2 * (check.atol + check.rtol * std::abs(r.ift[k])) / check.fd_safety;
+    // Stop refining at a hundredth of the tolerance, or when the noise at the largest
+    // step is all that is left.
+    fo.target_error = std::max(1e-2 * (check.atol + check.rtol * std::abs(r.ift[k])) / check.fd_safety,
+                               8.0 * r.value_noise / fo.initial_step);
     auto g = [&](double t) { return objective.Evaluate(theta + t * d, false).value; };
     const DerivativeEstimate e = DifferentiateAlongLine(g, RoomAlong(theta, d, lo, hi), fo);
     GradientComponentCheck& c = r.components[k];
@@ -155,9 +174,9 @@ GradientCheckReport CheckGradient(const Domain& domain, const std::vector<Prefer
 
   // M·dQ*/dθ = B at the first term.
   const Problem& problem = domain.problem();
-  const double tau = options.tau > 0 ? options.tau : problem.tau;
+  const double tau = exact.tau > 0 ? exact.tau : problem.tau;
   const TransitionsD P = model.Evaluate(theta);
-  SoftBellmanPlanner planner(options.planner);
+  SoftBellmanPlanner planner(exact.planner);
   const PlannerSolution sol =
       planner.Solve(problem, P, CombineRewards(problem.rewards, terms.front().w), tau, nullptr, "gradcheck");
   const SeedPlan plan(model);
@@ -186,9 +205,10 @@ GradientCheckReport CheckGradient(const Domain& domain, const std::vector<Prefer
                         check.atol, " + rtol ", check.rtol, " x ", std::max(std::abs(c.ift), std::abs(c.fd)), " + ",
                         check.fd_safety, " x FD error; relative error ", c.rel_error));
   }
-  if (!(r.rel_error_unrolled <= check.unroll_tolerance))
+  if (!unrolled_ok)
     r.log.push_back(Cat("IFT (adjoint) [", Head(r.ift), "] vs unrolled Jets [", Head(r.unrolled),
-                        "]: relative error ", r.rel_error_unrolled, " > ", check.unroll_tolerance));
+                        "]: max |difference| ", unrolled_gap, " > ", check.unroll_tolerance, " x ", unrolled_size,
+                        " + round-off floor ", r.gradient_floor, " (relative error ", r.rel_error_unrolled, ")"));
   if (!(r.identity_residual <= check.identity_tolerance))
     r.log.push_back(Cat("identity M dQ/dtheta = B: residual ", r.identity_residual, " > ", check.identity_tolerance));
   if (!r.taylor.passed) r.log.push_back(Cat("Taylor remainder test (IFT gradient): ", r.taylor.verdict));

@@ -35,6 +35,9 @@ struct GradientCheckOptions {
   double fd_safety = 4.0;              // multiplies the FD error estimate in the tolerance
   double unroll_tolerance = 1e-8;      // IFT vs unrolled Jets, normwise relative
   double identity_tolerance = 1e-10;   // ‖M X − B‖∞ / max(1, ‖B‖∞)
+  // Every fixed point of the check is solved to min(this, --tolerance), every linear
+  // system directly (no GMRES, no reuse), so that J's noise is round-off.
+  double fixed_point_tolerance = 1e-14;
   // Test-only fault injection: when test_fault_component ≥ 0 the IFT gradient's
   // component (parameter) test_fault_component is multiplied by 1 + test_fault_relative
   // before every comparison, to prove that the checker catches a wrong gradient. No
@@ -68,6 +71,7 @@ struct GradientCheckReport {
   int worst = 0;                     // the component with the largest abs_error / tolerance
   bool fd_passed = false;            // every component within its tolerance
   double value_noise = 0.0;          // measured noise of J at θ (absolute)
+  double gradient_floor = 0.0;       // value_noise / (largest FD step): below it a gradient is round-off
   // max_j tolerance_j / ‖fd‖∞: an error in any one component larger than resolution·‖fd‖∞
   // is caught (in the directional mode: an error in ∇J_j, each d_j being ±1).
   double resolution = 0.0;

@@ -51,6 +51,7 @@ std::vector<SweepDomain> AllDomains() {
   RegisterBuiltinDomains();
   const std::map<std::string, std::vector<std::string>> small = {
       {"navigation", {"size=4"}},
+      {"toy", {"spacing=1"}},
       {"mountain-car", {"model_nodes=3", "true_nodes=9", "eval_starts=4"}},
       {"cancer", {"mtd_nodes=4", "conc_nodes=2", "rollouts=1"}},
   };
@@ -110,7 +111,7 @@ int LargestComponent(const Eigen::VectorXd& g) {
 }
 
 struct Tally {
-  int points = 0, false_failures = 0, faults = 0, faults_caught = 0, old_false_failures = 0;
+  int points = 0, false_failures = 0, faults = 0, faults_caught = 0, old_false_failures = 0, flat = 0;
   double seconds = 0.0;
 };
 
@@ -140,10 +141,17 @@ void CheckPoint(const SweepDomain& d, const std::vector<PreferenceTerm>& terms, 
   GradientCheckOptions faulty;
   faulty.test_fault_component = LargestComponent(g);
   faulty.test_fault_relative = 1e-4;
+  // Where J is flat to round-off (soft policies saturated: |∇J| ~ 1e-20), the fault,
+  // 1e-4 of that, changes J by far less than its noise over any step: no finite
+  // difference can see it. Those points are counted, and must pass, but are not faults.
+  if (1e-4 * g.cwiseAbs().maxCoeff() < 100.0 * r.gradient_floor) {
+    ++tally->flat;
+    return;
+  }
   const GradientCheckReport f = CheckGradient(*d.domain, terms, theta, options, faulty);
   ++tally->faults;
-  INFO("fault in component ", faulty.test_fault_component, " (|g| ", g.cwiseAbs().maxCoeff(), "), resolution ",
-       f.resolution);
+  INFO("fault in component ", faulty.test_fault_component, " (|g| ", g.cwiseAbs().maxCoeff(), ", floor ",
+       r.gradient_floor, "), resolution ", f.resolution);
   CHECK_FALSE(f.fd_passed);
   if (!f.fd_passed) ++tally->faults_caught;
   if (!f.directional) CHECK(f.worst == faulty.test_fault_component);
@@ -163,7 +171,7 @@ TEST_CASE("gradcheck sweep: no false failures and a 1e-4 fault caught, every dom
   }
   tally.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   MESSAGE("DF sweep: ", tally.points, " (domain, theta, w) points, ", tally.false_failures, " false failures (old checker: ",
-          tally.old_false_failures, "), faults caught ", tally.faults_caught, "/", tally.faults, ", ", tally.seconds, " s");
+          tally.old_false_failures, "), ", tally.flat, " flat to round-off, faults caught ", tally.faults_caught, "/", tally.faults, ", ", tally.seconds, " s");
   CHECK(tally.false_failures == 0);
   CHECK(tally.faults_caught == tally.faults);
 }
@@ -182,7 +190,7 @@ TEST_CASE("gradcheck sweep: no false failures and a 1e-4 fault caught, every dom
   }
   tally.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   MESSAGE("RDF sweep: ", tally.points, " points, ", tally.false_failures, " false failures (old checker: ",
-          tally.old_false_failures, "), faults caught ", tally.faults_caught, "/", tally.faults, ", ", tally.seconds, " s");
+          tally.old_false_failures, "), ", tally.flat, " flat to round-off, faults caught ", tally.faults_caught, "/", tally.faults, ", ", tally.seconds, " s");
   CHECK(tally.false_failures == 0);
   CHECK(tally.faults_caught == tally.faults);
 }
