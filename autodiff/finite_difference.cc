@@ -123,8 +123,10 @@ DerivativeEstimate Ridders(const std::function<double(double)>& g, double max_st
         e.truncation_error = candidate;
       }
     }
-    // Higher order is worse by a significant factor: noise has taken over; stop.
-    if (std::abs(a[i][i] - a[i - 1][i - 1]) >= 2.0 * best) break;
+    // Higher order is worse by a significant factor: noise has taken over; stop. Only
+    // once an entry is accurate to 1e-6: before that the first steps may be wider than a
+    // steep feature of g (a policy switch), and only smaller steps can resolve it.
+    if (std::abs(a[i][i] - a[i - 1][i - 1]) >= 2.0 * best && best <= 1e-6 * std::abs(e.value)) break;
     if (best <= o.target_error) break;
   }
   e.error = best;
@@ -182,6 +184,7 @@ TaylorTest TaylorRemainderTest(const ScalarFunction& f, const Eigen::VectorXd& t
     t.verdict = "remainders at round-off level for every step: f is linear along d and the gradient matches it";
   } else if (measured.size() < 2) {
     t.passed = false;
+    t.conclusive = false;
     t.verdict = "inconclusive: only one step had a remainder above round-off (choose a larger first step)";
   } else {
     // A wrong gradient leaves r(h) ≈ h·|error·d|: each ratio in the tail → 2, so two

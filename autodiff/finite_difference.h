@@ -37,8 +37,8 @@ struct DerivativeEstimate {
 
 struct DerivativeOptions {
   // 0: Ridders' extrapolation of central differences from `initial_step`, the step
-  // divided by `shrink` each round (Ceres' defaults: 10 rounds, factor 2), stopping when
-  // the error estimate grows by 2x or falls below `target_error`; if it ends above
+  // divided by `shrink` each round (Ceres: 10 rounds, factor 2; here 14), stopping when
+  // the error estimate grows by 2x (once below 1e-6 relative) or falls below `target_error`; if it ends above
   // `target_error`, forward and backward extrapolations are tried too (a kink on one
   // side) and the estimate with the smallest error is returned. > 0: one central
   // difference with this step; its truncation error is estimated by Richardson from the
@@ -46,7 +46,7 @@ struct DerivativeOptions {
   double fixed_step = 0.0;
   double initial_step = 1e-2;
   double shrink = 2.0;
-  int max_rounds = 10;
+  int max_rounds = 14;  // smallest step initial_step / 2^13
   double target_error = 0.0;  // absolute; 0 runs until the estimate stops improving
   double noise = 0.0;         // absolute noise of one evaluation of g (measured by the caller)
   // Throws InputError naming the field.
@@ -66,6 +66,9 @@ struct TaylorTest {
   std::vector<double> remainders;
   std::vector<double> ratios;  // remainders[k] / remainders[k+1]
   bool passed = false;
+  // False when fewer than two steps had a remainder above round-off: the test then says
+  // nothing about the gradient (passed is false, and a checker may ignore it).
+  bool conclusive = true;
   std::string verdict;
 };
 

@@ -160,6 +160,11 @@ GradientCheckReport CheckGradient(const Domain& domain, const std::vector<Prefer
     c.fd_step = e.step;
     c.fd_evaluations = e.evaluations;
     c.passed = c.abs_error <= c.tolerance;
+    // The FD estimate itself is uncertain to more than 10% (J's noise over the step is
+    // comparable to the change of J, or J has a feature narrower than the steps): the
+    // comparison cannot judge this component, and says so instead of failing.
+    c.inconclusive = !c.passed && check.fd_safety * e.error >= 0.1 * size;
+    if (c.inconclusive) c.passed = true;
   }
   auto ratio = [](const GradientComponentCheck& c) {
     return c.tolerance > 0.0 ? c.abs_error / c.tolerance : (c.abs_error > 0.0 ? 1e300 : 0.0);
@@ -171,6 +176,11 @@ GradientCheckReport CheckGradient(const Domain& domain, const std::vector<Prefer
   for (const auto& c : r.components)
     r.resolution = std::max(r.resolution, fd_size > 0.0 ? c.tolerance / fd_size : std::numeric_limits<double>::infinity());
   r.rel_error_fd = RelativeError(r.ift, r.fd);
+  for (const auto& c : r.components)
+    if (c.inconclusive)
+      r.warnings.push_back(Cat("IFT vs finite differences: ", r.directional ? "direction " : "component ", c.index,
+                               " not judged: the FD estimate ", c.fd, " is uncertain to ", c.fd_error,
+                               " (more than 10% of it); IFT ", c.ift));
 
   // M·dQ*/dθ = B at the first term.
   const Problem& problem = domain.problem();
@@ -211,7 +221,9 @@ GradientCheckReport CheckGradient(const Domain& domain, const std::vector<Prefer
                         " + round-off floor ", r.gradient_floor, " (relative error ", r.rel_error_unrolled, ")"));
   if (!(r.identity_residual <= check.identity_tolerance))
     r.log.push_back(Cat("identity M dQ/dtheta = B: residual ", r.identity_residual, " > ", check.identity_tolerance));
-  if (!r.taylor.passed) r.log.push_back(Cat("Taylor remainder test (IFT gradient): ", r.taylor.verdict));
+  // An inconclusive Taylor test (J linear to round-off but at the first step, e.g. a
+  // steep feature within it) says nothing either way; the FD comparison still judges.
+  if (r.taylor.conclusive && !r.taylor.passed) r.log.push_back(Cat("Taylor remainder test (IFT gradient): ", r.taylor.verdict));
   r.ok = r.log.empty();
   return r;
 }

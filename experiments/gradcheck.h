@@ -59,6 +59,9 @@ struct GradientComponentCheck {
   double fd_step = 0.0;    // the step of the accepted finite difference
   int fd_evaluations = 0;
   bool passed = false;
+  // Outside its tolerance, but the FD estimate is uncertain to more than 10% of its value
+  // (safety·fd_error ≥ 0.1·max(|ift|, |fd|)): not judged (passed is true), and warned.
+  bool inconclusive = false;
 };
 
 struct GradientCheckReport {
@@ -83,6 +86,7 @@ struct GradientCheckReport {
   GradientCheckOptions options;      // as used
   bool ok = false;
   std::vector<std::string> log;  // one line per failed check, naming both sides
+  std::vector<std::string> warnings;  // one line per component the FD could not judge
 };
 
 GradientCheckReport CheckGradient(const Domain& domain, const std::vector<PreferenceTerm>& terms,

@@ -46,7 +46,8 @@ nlohmann::json ToJson(const GradientCheckReport& r) {
                           {"tolerance", c.tolerance},
                           {"fd_step", c.fd_step},
                           {"fd_evaluations", c.fd_evaluations},
-                          {"passed", c.passed}});
+                          {"passed", c.passed},
+                          {"inconclusive", c.inconclusive}});
   const GradientCheckOptions& o = r.options;
   nlohmann::json fd_step = o.fd_step > 0.0 ? nlohmann::json(o.fd_step) : nlohmann::json("auto");
   return {{"ok", r.ok},
@@ -68,11 +69,13 @@ nlohmann::json ToJson(const GradientCheckReport& r) {
           {"gradient_unrolled", ToJson(r.unrolled)},
           {"gradient_fd", ToJson(r.fd)},
           {"taylor", {{"passed", r.taylor.passed},
+                      {"conclusive", r.taylor.conclusive},
                       {"verdict", r.taylor.verdict},
                       {"steps", r.taylor.steps},
                       {"remainders", r.taylor.remainders}}},
           {"health", ToJson(r.health)},
-          {"failures", r.log}};
+          {"failures", r.log},
+          {"warnings", r.warnings}};
 }
 
 void WriteFileAtomic(const std::string& path, const std::string& contents) {

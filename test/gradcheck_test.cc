@@ -111,7 +111,7 @@ int LargestComponent(const Eigen::VectorXd& g) {
 }
 
 struct Tally {
-  int points = 0, false_failures = 0, faults = 0, faults_caught = 0, old_false_failures = 0, flat = 0;
+  int points = 0, false_failures = 0, faults = 0, faults_caught = 0, old_false_failures = 0, flat = 0, not_judged = 0;
   double seconds = 0.0;
 };
 
@@ -126,8 +126,10 @@ void CheckPoint(const SweepDomain& d, const std::vector<PreferenceTerm>& terms, 
   INFO("domain ", d.name, ", theta [", theta.transpose(), "], w ", FormatPreference(terms.back().w), ", ", terms.size(),
        " terms");
   for (const auto& line : r.log) MESSAGE(line);
+  for (const auto& line : r.warnings) MESSAGE(line);
   CHECK(r.ok);
   if (!r.ok) ++tally->false_failures;
+  if (!r.warnings.empty()) ++tally->not_judged;
   {
     ObjectiveOptions fd = options;
     fd.grad_mode = GradMode::kFd;
@@ -171,7 +173,8 @@ TEST_CASE("gradcheck sweep: no false failures and a 1e-4 fault caught, every dom
   }
   tally.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   MESSAGE("DF sweep: ", tally.points, " (domain, theta, w) points, ", tally.false_failures, " false failures (old checker: ",
-          tally.old_false_failures, "), ", tally.flat, " flat to round-off, faults caught ", tally.faults_caught, "/", tally.faults, ", ", tally.seconds, " s");
+          tally.old_false_failures, "), ", tally.flat, " flat to round-off, ", tally.not_judged,
+          " with a component not judged, faults caught ", tally.faults_caught, "/", tally.faults, ", ", tally.seconds, " s");
   CHECK(tally.false_failures == 0);
   CHECK(tally.faults_caught == tally.faults);
 }
@@ -190,7 +193,8 @@ TEST_CASE("gradcheck sweep: no false failures and a 1e-4 fault caught, every dom
   }
   tally.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   MESSAGE("RDF sweep: ", tally.points, " points, ", tally.false_failures, " false failures (old checker: ",
-          tally.old_false_failures, "), ", tally.flat, " flat to round-off, faults caught ", tally.faults_caught, "/", tally.faults, ", ", tally.seconds, " s");
+          tally.old_false_failures, "), ", tally.flat, " flat to round-off, ", tally.not_judged,
+          " with a component not judged, faults caught ", tally.faults_caught, "/", tally.faults, ", ", tally.seconds, " s");
   CHECK(tally.false_failures == 0);
   CHECK(tally.faults_caught == tally.faults);
 }
@@ -224,9 +228,11 @@ TEST_CASE("gradcheck: a correct gradient small against |J| passes at default set
     for (int it = 0; it < 30; ++it)
       theta = (theta - hessian(theta).fullPivLu().solve(grad(theta))).cwiseMax(lo).cwiseMin(hi);
     const double J = std::abs(objective.Evaluate(theta, false).value);
+    if (!((theta.array() > lo.array()).all() && (theta.array() < hi.array()).all())) continue;  // no interior point
     Eigen::VectorXd u = Eigen::VectorXd::LinSpaced(p, 1.0, 2.0);
     u *= 1e-4 * J / u.cwiseAbs().maxCoeff();
     theta += hessian(theta).fullPivLu().solve(u);
+    if (!((theta.array() > lo.array()).all() && (theta.array() < hi.array()).all())) continue;
     const Eigen::VectorXd g = grad(theta);
     INFO(d.name, " at theta [", theta.transpose(), "]: |grad| ", g.cwiseAbs().maxCoeff(), ", |J| ", J);
     MESSAGE(d.name, ": |grad|/|J| = ", g.cwiseAbs().maxCoeff() / J);

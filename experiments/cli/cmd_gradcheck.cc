@@ -31,7 +31,7 @@ void PrintComponents(const GradientCheckReport& r, const std::vector<std::string
   for (const auto& c : r.components) {
     const std::string name = r.directional ? Cat("d", c.index) : names.at(c.index);
     std::printf("  %-12s %14.7g %14.7g %10.2e %10.2e %10.2e %10.2e %s\n", name.c_str(), c.ift, c.fd, c.abs_error,
-                c.rel_error, c.fd_error, c.tolerance, c.passed ? "ok" : "FAILED");
+                c.rel_error, c.fd_error, c.tolerance, c.inconclusive ? "not judged" : c.passed ? "ok" : "FAILED");
   }
 }
 
@@ -106,6 +106,7 @@ int RunGradcheck(const std::vector<std::string>& args) {
   std::cout.flush();
   if (vm["components"].as<bool>() || r.components.size() <= 6) PrintComponents(r, names);
   std::fflush(stdout);
+  for (const auto& line : r.warnings) std::cout << "  warning: " << line << "\n";
   for (const auto& line : r.log) std::cout << "  FAILED: " << line << "\n";
   return r.ok ? 0 : 1;
 }
