@@ -8,8 +8,6 @@
 // (a gradient small against |J|) passes at default settings, and the flags validate.
 #include <doctest/doctest.h>
 
-#include <Eigen/Dense>
-
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -200,54 +198,63 @@ TEST_CASE("gradcheck sweep: no false failures and a 1e-4 fault caught, every dom
 }
 
 // The issue's false-failure class: a correct gradient that is small against |J| (there the
-// fixed-step FD's noise, ~ tol·|J|/h, dominated a fixed relative tolerance). Newton's
-// method on ∇J (Hessian by central differences of the IFT gradient) finds a stationary
-// point θ* of J inside the box; θ = θ* + H⁻¹ u with |u| = 1e-4 |J| then has ∇J ≈ u.
+// fixed-step FD's noise, ~ tol·|J|/h, dominated a fixed relative tolerance). On the toy
+// (one parameter) a scan of c finds where |dJ/dc| / |J| crosses 1e-4 (the tails of its
+// policy switches), refined by bisection; at every such crossing, for every w of the
+// sweep, the check must pass at default settings and catch the 1e-4 fault.
 TEST_CASE("gradcheck: a correct gradient small against |J| passes at default settings, a 1e-4 fault is caught") {
-  const auto domains = AllDomains();
-  int found = 0;
-  for (const auto& d : domains) {
-    if (d.name != "toy" && d.name != "windy-corridor" && d.name != "navigation") continue;
+  int found = 0, old_failures = 0;
+  for (const auto& d : AllDomains()) {
+    if (d.name != "toy") continue;
     const ModelClass& model = d.domain->model();
-    const int p = model.num_params();
-    const auto terms = DfTerms(PreferenceFromScalar(0.5));
-    DecisionObjective objective(*d.domain, terms, ObjectiveOptions{});
-    auto grad = [&](const Eigen::VectorXd& t) { return objective.Evaluate(t, true).gradient; };
-    auto hessian = [&](const Eigen::VectorXd& t) {
-      Eigen::MatrixXd H(p, p);
-      for (int j = 0; j < p; ++j) {
-        Eigen::VectorXd plus = t, minus = t;
-        plus[j] += 1e-5;
-        minus[j] -= 1e-5;
-        H.col(j) = (grad(plus) - grad(minus)) / 2e-5;
+    for (const Preference& w : Preferences(2)) {
+      const auto terms = DfTerms(w);
+      DecisionObjective objective(*d.domain, terms, ObjectiveOptions{});
+      auto excess = [&](double c) {  // log(|g| / |J|) − log(1e-4)
+        const ObjectiveValue v = objective.Evaluate(Eigen::VectorXd::Constant(1, c), true);
+        return std::log(std::abs(v.gradient[0]) / std::abs(v.value)) - std::log(1e-4);
+      };
+      const double lo = model.lower_bounds()[0] + 0.01, hi = model.upper_bounds()[0] - 0.01;
+      double a = lo, fa = excess(a);
+      for (int i = 1; i <= 60; ++i) {
+        const double b = lo + i * (hi - lo) / 60, fb = excess(b);
+        if (std::isfinite(fa) && std::isfinite(fb) && fa * fb < 0) {
+          double x = a, y = b, fx = fa;
+          for (int it = 0; it < 40; ++it) {
+            const double m = 0.5 * (x + y), fm = excess(m);
+            if (fm * fx > 0) x = m, fx = fm;
+            else y = m;
+          }
+          const Eigen::VectorXd theta = Eigen::VectorXd::Constant(1, 0.5 * (x + y));
+          // The toy's P_θ interpolates s + c on a grid of spacing 1 (AllDomains): at integer c
+          // it has a kink, where dJ/dc jumps through the crossing; not a smooth point.
+          if (std::abs(theta[0] - std::round(theta[0])) < 1e-3) {
+            a = b, fa = fb;
+            continue;
+          }
+          const ObjectiveValue v = objective.Evaluate(theta, true);
+          INFO("toy, w ", FormatPreference(w), ", c = ", theta[0], ": dJ/dc ", v.gradient[0], ", J ", v.value);
+          REQUIRE(std::abs(v.gradient[0]) < 2e-4 * std::abs(v.value));
+          ++found;
+          const GradientCheckReport r = CheckGradient(*d.domain, terms, theta, ObjectiveOptions{});
+          for (const auto& line : r.log) MESSAGE(line);
+          CHECK(r.ok);
+          CHECK(r.warnings.empty());
+          ObjectiveOptions fd;
+          fd.grad_mode = GradMode::kFd;
+          const Eigen::VectorXd old_fd = DecisionObjective(*d.domain, terms, fd).Evaluate(theta, true).gradient;
+          if (!(RelativeError(r.ift, old_fd) <= 1e-6)) ++old_failures;
+          GradientCheckOptions faulty;
+          faulty.test_fault_component = 0;
+          faulty.test_fault_relative = 1e-4;
+          CHECK_FALSE(CheckGradient(*d.domain, terms, theta, ObjectiveOptions{}, faulty).fd_passed);
+        }
+        a = b, fa = fb;
       }
-      return Eigen::MatrixXd(0.5 * (H + H.transpose()));
-    };
-    const Eigen::VectorXd lo = model.lower_bounds().array() + 1e-3, hi = model.upper_bounds().array() - 1e-3;
-    Eigen::VectorXd theta = model.default_theta();
-    for (int it = 0; it < 30; ++it)
-      theta = (theta - hessian(theta).fullPivLu().solve(grad(theta))).cwiseMax(lo).cwiseMin(hi);
-    const double J = std::abs(objective.Evaluate(theta, false).value);
-    if (!((theta.array() > lo.array()).all() && (theta.array() < hi.array()).all())) continue;  // no interior point
-    Eigen::VectorXd u = Eigen::VectorXd::LinSpaced(p, 1.0, 2.0);
-    u *= 1e-4 * J / u.cwiseAbs().maxCoeff();
-    theta += hessian(theta).fullPivLu().solve(u);
-    if (!((theta.array() > lo.array()).all() && (theta.array() < hi.array()).all())) continue;
-    const Eigen::VectorXd g = grad(theta);
-    INFO(d.name, " at theta [", theta.transpose(), "]: |grad| ", g.cwiseAbs().maxCoeff(), ", |J| ", J);
-    MESSAGE(d.name, ": |grad|/|J| = ", g.cwiseAbs().maxCoeff() / J);
-    if (!((theta.array() > lo.array()).all() && (theta.array() < hi.array()).all())) continue;  // no interior point
-    if (!(g.cwiseAbs().maxCoeff() < 3e-4 * J && g.cwiseAbs().maxCoeff() > 3e-5 * J)) continue;
-    ++found;
-    const GradientCheckReport r = CheckGradient(*d.domain, terms, theta, ObjectiveOptions{});
-    for (const auto& line : r.log) MESSAGE(line);
-    CHECK(r.ok);
-    GradientCheckOptions faulty;
-    faulty.test_fault_component = LargestComponent(g);
-    faulty.test_fault_relative = 1e-4;
-    CHECK_FALSE(CheckGradient(*d.domain, terms, theta, ObjectiveOptions{}, faulty).fd_passed);
+    }
   }
-  CHECK(found >= 1);
+  MESSAGE(found, " points with |dJ/dc| = 1e-4 |J| on the toy, ", old_failures, " failed by the old criterion");
+  CHECK(found >= 3);
 }
 
 TEST_CASE("gradcheck CLI: --rtol, --atol, --fd-step validated in one line, --w refused naming --w-train") {
