@@ -44,8 +44,8 @@ Eigen::VectorXd DirectionalDifferences(const ScalarFunction& f, const Eigen::Vec
 
 void DerivativeOptions::Validate() const {
   if (!(fixed_step >= 0.0) || !std::isfinite(fixed_step))
-    throw InputError(Cat("DerivativeOptions.fixed_step: must be 0 (automatic) or a finite step > 0 (got ", fixed_step,
-                         ")"));
+    throw InputError(Cat("DerivativeOptions.fixed_step: must be 0 (automatic) or a finite step > 0 (got ",
+                         fixed_step, ")"));
   if (!(initial_step > 0.0) || !std::isfinite(initial_step))
     throw InputError(Cat("DerivativeOptions.initial_step: must be finite and > 0 (got ", initial_step, ")"));
   if (!(shrink > 1.0) || !std::isfinite(shrink))
@@ -53,7 +53,8 @@ void DerivativeOptions::Validate() const {
   if (max_rounds < 2 || max_rounds > 30)
     throw InputError(Cat("DerivativeOptions.max_rounds: must be in [2, 30] (got ", max_rounds, ")"));
   if (!(target_error >= 0.0)) throw InputError("DerivativeOptions.target_error: must be >= 0");
-  if (!(noise >= 0.0) || !std::isfinite(noise)) throw InputError("DerivativeOptions.noise: must be finite and >= 0");
+  if (!(noise >= 0.0) || !std::isfinite(noise))
+    throw InputError("DerivativeOptions.noise: must be finite and >= 0");
 }
 
 namespace {
@@ -63,7 +64,8 @@ namespace {
 // the finer one by at most ~1.7 for shrink 2 (1.5, 1.65, 1.69, ...). 2 covers every level.
 constexpr double kNoiseAmplification = 2.0;
 
-DerivativeEstimate FixedStep(const std::function<double(double)>& g, double max_step, const DerivativeOptions& o) {
+DerivativeEstimate FixedStep(const std::function<double(double)>& g, double max_step,
+                             const DerivativeOptions& o) {
   DerivativeEstimate e;
   const double h = std::min(o.fixed_step, max_step);
   auto central = [&](double step) {
@@ -84,8 +86,8 @@ DerivativeEstimate FixedStep(const std::function<double(double)>& g, double max_
 // error of each entry is estimated from its two neighbours, and the best entry is kept.
 // `side` 0 is the central difference (error series in h², h⁴, ...); +1 / −1 the forward /
 // backward one (h, h², ...), for a kink on the other side within the steps.
-DerivativeEstimate Ridders(const std::function<double(double)>& g, double max_step, const DerivativeOptions& o,
-                           int side, double g0) {
+DerivativeEstimate Ridders(const std::function<double(double)>& g, double max_step,
+                           const DerivativeOptions& o, int side, double g0) {
   DerivativeEstimate e;
   const int n = o.max_rounds;
   std::vector<std::vector<double>> a(n, std::vector<double>(n, 0.0));
@@ -157,8 +159,9 @@ DerivativeEstimate DifferentiateAlongLine(const std::function<double(double)>& g
   return best;
 }
 
-TaylorTest TaylorRemainderTest(const ScalarFunction& f, const Eigen::VectorXd& theta, const Eigen::VectorXd& grad,
-                               const Eigen::VectorXd& direction, double first_step, int halvings) {
+TaylorTest TaylorRemainderTest(const ScalarFunction& f, const Eigen::VectorXd& theta,
+                               const Eigen::VectorXd& grad, const Eigen::VectorXd& direction,
+                               double first_step, int halvings) {
   TaylorTest t;
   const double f0 = f(theta);
   const double slope = grad.dot(direction);
@@ -181,7 +184,8 @@ TaylorTest TaylorRemainderTest(const ScalarFunction& f, const Eigen::VectorXd& t
   }
   if (measured.empty()) {
     t.passed = true;
-    t.verdict = "remainders at round-off level for every step: f is linear along d and the gradient matches it";
+    t.verdict =
+        "remainders at round-off level for every step: f is linear along d and the gradient matches it";
   } else if (measured.size() < 2) {
     t.passed = false;
     t.conclusive = false;
@@ -194,10 +198,11 @@ TaylorTest TaylorRemainderTest(const ScalarFunction& f, const Eigen::VectorXd& t
     // more than 9 (a mean ratio above 3) is second order.
     const double a = measured[measured.size() - 2], b = measured.back();
     t.passed = a * b > 9.0;
-    t.verdict = t.passed ? Cat("second order: the last two halvings above round-off shrank the remainder by ", a,
-                               "x and ", b, "x (expect 4 each, 16 together)")
-                         : Cat("the last two halvings above round-off shrank the remainder by ", a, "x and ", b,
-                               "x (", a * b, "x together, not > 9x): a first-order remainder, the gradient is "
+    t.verdict = t.passed ? Cat("second order: the last two halvings above round-off shrank the remainder by ",
+                               a, "x and ", b, "x (expect 4 each, 16 together)")
+                         : Cat("the last two halvings above round-off shrank the remainder by ", a, "x and ",
+                               b, "x (", a * b,
+                               "x together, not > 9x): a first-order remainder, the gradient is "
                                "wrong or f is not smooth at this theta");
   }
   return t;

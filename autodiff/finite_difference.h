@@ -46,7 +46,7 @@ struct DerivativeOptions {
   double fixed_step = 0.0;
   double initial_step = 1e-2;
   double shrink = 2.0;
-  int max_rounds = 14;  // smallest step initial_step / 2^13
+  int max_rounds = 14;        // smallest step initial_step / 2^13
   double target_error = 0.0;  // absolute; 0 runs until the estimate stops improving
   double noise = 0.0;         // absolute noise of one evaluation of g (measured by the caller)
   // Throws InputError naming the field.
@@ -72,8 +72,9 @@ struct TaylorTest {
   std::string verdict;
 };
 
-TaylorTest TaylorRemainderTest(const ScalarFunction& f, const Eigen::VectorXd& theta, const Eigen::VectorXd& grad,
-                               const Eigen::VectorXd& direction, double first_step, int halvings = 14);
+TaylorTest TaylorRemainderTest(const ScalarFunction& f, const Eigen::VectorXd& theta,
+                               const Eigen::VectorXd& grad, const Eigen::VectorXd& direction,
+                               double first_step, int halvings = 14);
 
 // max_j |a_j − b_j| / max(‖a‖∞, ‖b‖∞, floor): the normwise relative error of two gradients.
 double RelativeError(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double floor = 1e-12);

@@ -14,7 +14,8 @@ namespace rdfl {
 void GradientCheckOptions::Validate() const {
   if (max_full_params < 0) throw InputError("GradientCheckOptions.max_full_params: must be >= 0");
   if (directions < 1) throw InputError("GradientCheckOptions.directions: must be >= 1");
-  if (!(rtol >= 0.0 && rtol < 1.0)) throw InputError(Cat("--rtol: must be a number in [0, 1) (got ", rtol, ")"));
+  if (!(rtol >= 0.0 && rtol < 1.0))
+    throw InputError(Cat("--rtol: must be a number in [0, 1) (got ", rtol, ")"));
   if (!(atol >= 0.0) || !std::isfinite(atol))
     throw InputError(Cat("--atol: must be a finite number >= 0 (got ", atol, ")"));
   if (!(fd_step >= 0.0 && fd_step <= 0.1))
@@ -25,7 +26,8 @@ void GradientCheckOptions::Validate() const {
   if (!(identity_tolerance > 0.0)) throw InputError("GradientCheckOptions.identity_tolerance: must be > 0");
   if (!(fixed_point_tolerance > 0.0 && fixed_point_tolerance < 1e-3))
     throw InputError("GradientCheckOptions.fixed_point_tolerance: must be in (0, 1e-3)");
-  if (!std::isfinite(test_fault_relative)) throw InputError("GradientCheckOptions.test_fault_relative: must be finite");
+  if (!std::isfinite(test_fault_relative))
+    throw InputError("GradientCheckOptions.test_fault_relative: must be finite");
 }
 
 namespace {
@@ -57,15 +59,16 @@ double RoomAlong(const Eigen::VectorXd& theta, const Eigen::VectorXd& d, const E
 
 // The noise of J at θ: a cold solve against a solve warm-started from a neighbour, the
 // situation of every finite-difference evaluation; floored at a few ulps of the terms.
-double MeasureValueNoise(DecisionObjective& objective, const Eigen::VectorXd& theta, const Eigen::VectorXd& lo,
-                         const Eigen::VectorXd& hi) {
+double MeasureValueNoise(DecisionObjective& objective, const Eigen::VectorXd& theta,
+                         const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
   const ObjectiveValue cold = objective.Evaluate(theta, false);
   Eigen::VectorXd shift = Eigen::VectorXd::Zero(theta.size());
   for (Eigen::Index j = 0; j < theta.size(); ++j) shift[j] = j % 2 ? -1.0 : 1.0;
   const double room = RoomAlong(theta, shift, lo, hi);
   double spread = 0.0;
   for (double step : {kInitialRelativeStep, -1e-4}) {
-    if (room > 0.0) objective.Evaluate(theta + std::copysign(std::min(std::abs(step), room), step) * shift, false);
+    if (room > 0.0)
+      objective.Evaluate(theta + std::copysign(std::min(std::abs(step), room), step) * shift, false);
     spread = std::max(spread, std::abs(objective.Evaluate(theta, false).value - cold.value));
   }
   double scale = 0.0;
@@ -93,7 +96,8 @@ GradientCheckReport CheckGradient(const Domain& domain, const std::vector<Prefer
   const Eigen::VectorXd lo = model.lower_bounds(), hi = model.upper_bounds();
   const int p = static_cast<int>(theta.size());
   if (check.test_fault_component >= p)
-    throw InputError(Cat("GradientCheckOptions.test_fault_component: must be < ", p, " (the model's parameters)"));
+    throw InputError(
+        Cat("GradientCheckOptions.test_fault_component: must be < ", p, " (the model's parameters)"));
   // Every solve of the check is direct (no GMRES, no reuse across preferences) and every
   // fixed point tight, so that J and ∇J carry round-off, not solver tolerances: the check
   // is of the derivative code, the reuse path's agreement with this one is tested apart.
@@ -113,7 +117,8 @@ GradientCheckReport CheckGradient(const Domain& domain, const std::vector<Prefer
   // The IFT gradient (always the full ∇J: the Taylor test needs it), the fault if asked.
   ObjectiveValue v;
   Eigen::VectorXd full_gradient = GradientBy(domain, terms, theta, exact, GradMode::kIft, nullptr, &v);
-  if (check.test_fault_component >= 0) full_gradient[check.test_fault_component] *= 1.0 + check.test_fault_relative;
+  if (check.test_fault_component >= 0)
+    full_gradient[check.test_fault_component] *= 1.0 + check.test_fault_relative;
   r.ift = r.directional ? Eigen::VectorXd(r.directions.transpose() * full_gradient) : full_gradient;
   r.value = v.value;
   r.health = v.health;
@@ -134,9 +139,12 @@ GradientCheckReport CheckGradient(const Domain& domain, const std::vector<Prefer
   r.components.resize(count);
   for (int k = 0; k < count; ++k) {
     Eigen::VectorXd d = Eigen::VectorXd::Zero(p);
-    if (r.directional) d = r.directions.col(k);
-    else d[k] = 1.0;
-    const double scale = r.directional ? std::max(1.0, theta.cwiseAbs().maxCoeff()) : std::max(1.0, std::abs(theta[k]));
+    if (r.directional)
+      d = r.directions.col(k);
+    else
+      d[k] = 1.0;
+    const double scale =
+        r.directional ? std::max(1.0, theta.cwiseAbs().maxCoeff()) : std::max(1.0, std::abs(theta[k]));
     DerivativeOptions fo;
     fo.initial_step = kInitialRelativeStep * scale;
     fo.fixed_step = check.fd_step * scale;
@@ -174,13 +182,14 @@ GradientCheckReport CheckGradient(const Domain& domain, const std::vector<Prefer
   r.fd_passed = std::all_of(r.components.begin(), r.components.end(), [](const auto& c) { return c.passed; });
   const double fd_size = r.fd.cwiseAbs().maxCoeff();
   for (const auto& c : r.components)
-    r.resolution = std::max(r.resolution, fd_size > 0.0 ? c.tolerance / fd_size : std::numeric_limits<double>::infinity());
+    r.resolution = std::max(r.resolution,
+                            fd_size > 0.0 ? c.tolerance / fd_size : std::numeric_limits<double>::infinity());
   r.rel_error_fd = RelativeError(r.ift, r.fd);
   for (const auto& c : r.components)
     if (c.inconclusive)
-      r.warnings.push_back(Cat("IFT vs finite differences: ", r.directional ? "direction " : "component ", c.index,
-                               " not judged: the FD estimate ", c.fd, " is uncertain to ", c.fd_error,
-                               " (more than 10% of it); IFT ", c.ift));
+      r.warnings.push_back(Cat("IFT vs finite differences: ", r.directional ? "direction " : "component ",
+                               c.index, " not judged: the FD estimate ", c.fd, " is uncertain to ",
+                               c.fd_error, " (more than 10% of it); IFT ", c.ift));
 
   // M·dQ*/dθ = B at the first term.
   const Problem& problem = domain.problem();
@@ -208,22 +217,26 @@ GradientCheckReport CheckGradient(const Domain& domain, const std::vector<Prefer
   const std::vector<std::string> names = model.param_names();
   if (!r.fd_passed) {
     const GradientComponentCheck& c = r.components[r.worst];
-    const std::string what = r.directional ? Cat("direction ", c.index)
-                                           : Cat("component ", c.index, " (", names.at(c.index), ")");
-    r.log.push_back(Cat("IFT vs finite differences: ", what, ": IFT ", c.ift, ", FD ", c.fd, " (error estimate ",
-                        c.fd_error, "), |difference| ", c.abs_error, " > tolerance ", c.tolerance, " = atol ",
-                        check.atol, " + rtol ", check.rtol, " x ", std::max(std::abs(c.ift), std::abs(c.fd)), " + ",
-                        check.fd_safety, " x FD error; relative error ", c.rel_error));
+    const std::string what =
+        r.directional ? Cat("direction ", c.index) : Cat("component ", c.index, " (", names.at(c.index), ")");
+    r.log.push_back(Cat("IFT vs finite differences: ", what, ": IFT ", c.ift, ", FD ", c.fd,
+                        " (error estimate ", c.fd_error, "), |difference| ", c.abs_error, " > tolerance ",
+                        c.tolerance, " = atol ", check.atol, " + rtol ", check.rtol, " x ",
+                        std::max(std::abs(c.ift), std::abs(c.fd)), " + ", check.fd_safety,
+                        " x FD error; relative error ", c.rel_error));
   }
   if (!unrolled_ok)
     r.log.push_back(Cat("IFT (adjoint) [", Head(r.ift), "] vs unrolled Jets [", Head(r.unrolled),
-                        "]: max |difference| ", unrolled_gap, " > ", check.unroll_tolerance, " x ", unrolled_size,
-                        " + round-off floor ", r.gradient_floor, " (relative error ", r.rel_error_unrolled, ")"));
+                        "]: max |difference| ", unrolled_gap, " > ", check.unroll_tolerance, " x ",
+                        unrolled_size, " + round-off floor ", r.gradient_floor, " (relative error ",
+                        r.rel_error_unrolled, ")"));
   if (!(r.identity_residual <= check.identity_tolerance))
-    r.log.push_back(Cat("identity M dQ/dtheta = B: residual ", r.identity_residual, " > ", check.identity_tolerance));
+    r.log.push_back(
+        Cat("identity M dQ/dtheta = B: residual ", r.identity_residual, " > ", check.identity_tolerance));
   // An inconclusive Taylor test (J linear to round-off but at the first step, e.g. a
   // steep feature within it) says nothing either way; the FD comparison still judges.
-  if (r.taylor.conclusive && !r.taylor.passed) r.log.push_back(Cat("Taylor remainder test (IFT gradient): ", r.taylor.verdict));
+  if (r.taylor.conclusive && !r.taylor.passed)
+    r.log.push_back(Cat("Taylor remainder test (IFT gradient): ", r.taylor.verdict));
   r.ok = r.log.empty();
   return r;
 }

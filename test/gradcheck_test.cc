@@ -6,11 +6,14 @@
 // hook, GradientCheckOptions::test_fault_component) is caught by the finite-difference
 // comparison at every one of those points. Also: the false-failure class of the issue
 // (a gradient small against |J|) passes at default settings, and the flags validate.
+#include "experiments/gradcheck.h"
+
 #include <doctest/doctest.h>
 
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <random>
 
 #include "core/error.h"
@@ -18,9 +21,7 @@
 #include "core/preference.h"
 #include "core/registry.h"
 #include "domains/builtin.h"
-#include "experiments/gradcheck.h"
 #include "test/test_util.h"
-#include <nlohmann/json.hpp>
 
 extern "C" const RdflPluginInfo* rdfl_plugin_info();  // docs/examples/windy-corridor, compiled in
 
@@ -81,7 +82,8 @@ std::vector<Eigen::VectorXd> DrawThetas(const ModelClass& model, int count, std:
   std::vector<Eigen::VectorXd> out;
   for (int i = 0; i < count; ++i) {
     Eigen::VectorXd t(d.size());
-    for (Eigen::Index j = 0; j < d.size(); ++j) t[j] = std::uniform_real_distribution<double>(lo[j], hi[j])(rng);
+    for (Eigen::Index j = 0; j < d.size(); ++j)
+      t[j] = std::uniform_real_distribution<double>(lo[j], hi[j])(rng);
     out.push_back(t);
   }
   return out;
@@ -109,7 +111,8 @@ int LargestComponent(const Eigen::VectorXd& g) {
 }
 
 struct Tally {
-  int points = 0, false_failures = 0, faults = 0, faults_caught = 0, old_false_failures = 0, flat = 0, not_judged = 0;
+  int points = 0, false_failures = 0, faults = 0, faults_caught = 0, old_false_failures = 0, flat = 0,
+      not_judged = 0;
   double seconds = 0.0;
 };
 
@@ -121,8 +124,8 @@ void CheckPoint(const SweepDomain& d, const std::vector<PreferenceTerm>& terms, 
   const ObjectiveOptions options;
   const GradientCheckReport r = CheckGradient(*d.domain, terms, theta, options);
   ++tally->points;
-  INFO("domain ", d.name, ", theta [", theta.transpose(), "], w ", FormatPreference(terms.back().w), ", ", terms.size(),
-       " terms");
+  INFO("domain ", d.name, ", theta [", theta.transpose(), "], w ", FormatPreference(terms.back().w), ", ",
+       terms.size(), " terms");
   for (const auto& line : r.log) MESSAGE(line);
   for (const auto& line : r.warnings) MESSAGE(line);
   CHECK(r.ok);
@@ -132,7 +135,8 @@ void CheckPoint(const SweepDomain& d, const std::vector<PreferenceTerm>& terms, 
     ObjectiveOptions fd = options;
     fd.grad_mode = GradMode::kFd;
     const Eigen::MatrixXd* dirs = r.directional ? &r.directions : nullptr;
-    const Eigen::VectorXd old_fd = DecisionObjective(*d.domain, terms, fd).Evaluate(theta, true, dirs).gradient;
+    const Eigen::VectorXd old_fd =
+        DecisionObjective(*d.domain, terms, fd).Evaluate(theta, true, dirs).gradient;
     if (!(RelativeError(r.ift, old_fd) <= 1e-6)) ++tally->old_false_failures;
   }
   // The fault: the largest component of ∇J off by a relative 1e-4.
@@ -170,9 +174,10 @@ TEST_CASE("gradcheck sweep: no false failures and a 1e-4 fault caught, every dom
       for (const auto& w : Preferences(K)) CheckPoint(d, DfTerms(w), theta, &tally);
   }
   tally.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  MESSAGE("DF sweep: ", tally.points, " (domain, theta, w) points, ", tally.false_failures, " false failures (old checker: ",
-          tally.old_false_failures, "), ", tally.flat, " flat to round-off, ", tally.not_judged,
-          " with a component not judged, faults caught ", tally.faults_caught, "/", tally.faults, ", ", tally.seconds, " s");
+  MESSAGE("DF sweep: ", tally.points, " (domain, theta, w) points, ", tally.false_failures,
+          " false failures (old checker: ", tally.old_false_failures, "), ", tally.flat,
+          " flat to round-off, ", tally.not_judged, " with a component not judged, faults caught ",
+          tally.faults_caught, "/", tally.faults, ", ", tally.seconds, " s");
   CHECK(tally.false_failures == 0);
   CHECK(tally.faults_caught == tally.faults);
 }
@@ -190,9 +195,10 @@ TEST_CASE("gradcheck sweep: no false failures and a 1e-4 fault caught, every dom
       for (const Preference& w : {ws.front(), ws.back()}) CheckPoint(d, RdfTerms(q, w, 0.5), theta, &tally);
   }
   tally.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  MESSAGE("RDF sweep: ", tally.points, " points, ", tally.false_failures, " false failures (old checker: ",
-          tally.old_false_failures, "), ", tally.flat, " flat to round-off, ", tally.not_judged,
-          " with a component not judged, faults caught ", tally.faults_caught, "/", tally.faults, ", ", tally.seconds, " s");
+  MESSAGE("RDF sweep: ", tally.points, " points, ", tally.false_failures,
+          " false failures (old checker: ", tally.old_false_failures, "), ", tally.flat,
+          " flat to round-off, ", tally.not_judged, " with a component not judged, faults caught ",
+          tally.faults_caught, "/", tally.faults, ", ", tally.seconds, " s");
   CHECK(tally.false_failures == 0);
   CHECK(tally.faults_caught == tally.faults);
 }
@@ -202,7 +208,8 @@ TEST_CASE("gradcheck sweep: no false failures and a 1e-4 fault caught, every dom
 // (one parameter) a scan of c finds where |dJ/dc| / |J| crosses 1e-4 (the tails of its
 // policy switches), refined by bisection; at every such crossing, for every w of the
 // sweep, the check must pass at default settings and catch the 1e-4 fault.
-TEST_CASE("gradcheck: a correct gradient small against |J| passes at default settings, a 1e-4 fault is caught") {
+TEST_CASE(
+    "gradcheck: a correct gradient small against |J| passes at default settings, a 1e-4 fault is caught") {
   int found = 0, old_failures = 0;
   for (const auto& d : AllDomains()) {
     if (d.name != "toy") continue;
@@ -222,8 +229,10 @@ TEST_CASE("gradcheck: a correct gradient small against |J| passes at default set
           double x = a, y = b, fx = fa;
           for (int it = 0; it < 40; ++it) {
             const double m = 0.5 * (x + y), fm = excess(m);
-            if (fm * fx > 0) x = m, fx = fm;
-            else y = m;
+            if (fm * fx > 0)
+              x = m, fx = fm;
+            else
+              y = m;
           }
           const Eigen::VectorXd theta = Eigen::VectorXd::Constant(1, 0.5 * (x + y));
           // The toy's P_θ interpolates s + c on a grid of spacing 1 (AllDomains): at integer c
@@ -233,7 +242,8 @@ TEST_CASE("gradcheck: a correct gradient small against |J| passes at default set
             continue;
           }
           const ObjectiveValue v = objective.Evaluate(theta, true);
-          INFO("toy, w ", FormatPreference(w), ", c = ", theta[0], ": dJ/dc ", v.gradient[0], ", J ", v.value);
+          INFO("toy, w ", FormatPreference(w), ", c = ", theta[0], ": dJ/dc ", v.gradient[0], ", J ",
+               v.value);
           REQUIRE(std::abs(v.gradient[0]) < 2e-4 * std::abs(v.value));
           ++found;
           const GradientCheckReport r = CheckGradient(*d.domain, terms, theta, ObjectiveOptions{});
@@ -242,7 +252,8 @@ TEST_CASE("gradcheck: a correct gradient small against |J| passes at default set
           CHECK(r.warnings.empty());
           ObjectiveOptions fd;
           fd.grad_mode = GradMode::kFd;
-          const Eigen::VectorXd old_fd = DecisionObjective(*d.domain, terms, fd).Evaluate(theta, true).gradient;
+          const Eigen::VectorXd old_fd =
+              DecisionObjective(*d.domain, terms, fd).Evaluate(theta, true).gradient;
           if (!(RelativeError(r.ift, old_fd) <= 1e-6)) ++old_failures;
           GradientCheckOptions faulty;
           faulty.test_fault_component = 0;
@@ -253,7 +264,8 @@ TEST_CASE("gradcheck: a correct gradient small against |J| passes at default set
       }
     }
   }
-  MESSAGE(found, " points with |dJ/dc| = 1e-4 |J| on the toy, ", old_failures, " failed by the old criterion");
+  MESSAGE(found, " points with |dJ/dc| = 1e-4 |J| on the toy, ", old_failures,
+          " failed by the old criterion");
   CHECK(found >= 3);
 }
 
@@ -281,7 +293,8 @@ TEST_CASE("gradcheck CLI: --rtol, --atol, --fd-step validated in one line, --w r
 TEST_CASE("gradcheck CLI: the JSON carries the settings and the per-component table, for df and rdf") {
   for (const std::string& extra : {std::string("--objective df --w-train 0"), std::string("--objective rdf"),
                                    std::string("--fd-step 1e-4 --rtol 1e-5 --atol 1e-12")}) {
-    const auto r = rdfl::test::RunRdfl("gradcheck --json --domain navigation --domain-option size=4 " + extra);
+    const auto r =
+        rdfl::test::RunRdfl("gradcheck --json --domain navigation --domain-option size=4 " + extra);
     INFO(extra, r.err);
     REQUIRE(r.status == 0);
     const auto j = nlohmann::json::parse(r.out);
@@ -289,8 +302,8 @@ TEST_CASE("gradcheck CLI: the JSON carries the settings and the per-component ta
     CHECK(j["fd_passed"] == true);
     REQUIRE(j["components"].size() == 4);
     for (const auto& c : j["components"]) {
-      for (const char* key : {"index", "ift", "fd", "unrolled", "abs_error", "rel_error", "fd_error", "tolerance",
-                              "fd_step", "fd_evaluations", "passed"})
+      for (const char* key : {"index", "ift", "fd", "unrolled", "abs_error", "rel_error", "fd_error",
+                              "tolerance", "fd_step", "fd_evaluations", "passed"})
         CHECK(c.contains(key));
       CHECK(c["abs_error"].get<double>() <= c["tolerance"].get<double>());
     }

@@ -21,17 +21,21 @@ double ParseFdStep(const std::string& text) {
   } catch (const InputError&) {
     throw InputError(Cat("--fd-step: expected 'auto' or a step in (0, 0.1] (got '", text, "')"));
   }
-  if (!(h > 0.0 && h <= 0.1)) throw InputError(Cat("--fd-step: expected 'auto' or a step in (0, 0.1] (got ", h, ")"));
+  if (!(h > 0.0 && h <= 0.1))
+    throw InputError(Cat("--fd-step: expected 'auto' or a step in (0, 0.1] (got ", h, ")"));
   return h;
 }
 
 void PrintComponents(const GradientCheckReport& r, const std::vector<std::string>& names) {
-  std::printf("  %-12s %14s %14s %10s %10s %10s %10s %s\n", r.directional ? "direction" : "parameter", "IFT", "FD",
-              "|diff|", "rel", "FD error", "tolerance", "");
+  std::printf("  %-12s %14s %14s %10s %10s %10s %10s %s\n", r.directional ? "direction" : "parameter", "IFT",
+              "FD", "|diff|", "rel", "FD error", "tolerance", "");
   for (const auto& c : r.components) {
     const std::string name = r.directional ? Cat("d", c.index) : names.at(c.index);
-    std::printf("  %-12s %14.7g %14.7g %10.2e %10.2e %10.2e %10.2e %s\n", name.c_str(), c.ift, c.fd, c.abs_error,
-                c.rel_error, c.fd_error, c.tolerance, c.inconclusive ? "not judged" : c.passed ? "ok" : "FAILED");
+    std::printf("  %-12s %14.7g %14.7g %10.2e %10.2e %10.2e %10.2e %s\n", name.c_str(), c.ift, c.fd,
+                c.abs_error, c.rel_error, c.fd_error, c.tolerance,
+                c.inconclusive ? "not judged"
+                : c.passed     ? "ok"
+                               : "FAILED");
   }
 }
 
@@ -39,7 +43,8 @@ void PrintComponents(const GradientCheckReport& r, const std::vector<std::string
 
 int RunGradcheck(const std::vector<std::string>& args) {
   po::options_description desc(
-      "rdfl gradcheck: the implicit θ-gradient against finite differences (with their error estimate), unrolled "
+      "rdfl gradcheck: the implicit θ-gradient against finite differences (with their error estimate), "
+      "unrolled "
       "Jets, M·dQ/dθ = B and a Taylor-remainder test");
   SolverFlags solver;
   PwFlags pw;
@@ -49,23 +54,28 @@ int RunGradcheck(const std::vector<std::string>& args) {
   solver.Add(desc);
   pw.Add(desc, "P(w) for --objective rdf (default: the domain's)");
   desc.add_options()("theta", po::value(&theta), "parameters v1,v2,... (default: the model's default θ)")(
-      "w-train", po::value(&w_train), "training preference: the DF term, and λ's term for rdf (default: the domain's)")(
+      "w-train", po::value(&w_train),
+      "training preference: the DF term, and λ's term for rdf (default: the domain's)")(
       "w", po::value(&removed_w), "removed: use --w-train")(
       "objective", po::value(&objective)->default_value(objective), "df | rdf")(
       "lambda", po::value(&lambda)->default_value(lambda), "λ for --objective rdf")(
-      "rtol", po::value(&rtol)->default_value(rtol), "relative tolerance of IFT vs FD per component, in [0, 1)")(
+      "rtol", po::value(&rtol)->default_value(rtol),
+      "relative tolerance of IFT vs FD per component, in [0, 1)")(
       "atol", po::value(&atol)->default_value(atol), "absolute tolerance of IFT vs FD per component, >= 0")(
       "fd-step", po::value(&fd_step)->default_value(fd_step),
       "auto (Ridders' extrapolation) or H: one central difference with step H·max(1, |θ_j|), H in (0, 0.1]")(
-      "components", po::bool_switch(), "print the per-component table (always printed for up to 6 components)")(
-      "json", po::bool_switch(), "print JSON on stdout");
+      "components", po::bool_switch(),
+      "print the per-component table (always printed for up to 6 components)")("json", po::bool_switch(),
+                                                                               "print JSON on stdout");
   po::variables_map vm;
   if (!Parse("gradcheck",
-             "--domain D [--theta ...] [--w-train W] [--objective df|rdf] [--rtol R] [--atol A] [--fd-step auto|H] "
+             "--domain D [--theta ...] [--w-train W] [--objective df|rdf] [--rtol R] [--atol A] [--fd-step "
+             "auto|H] "
              "[--json]",
              desc, args, &vm))
     return 0;
-  if (vm.count("w")) throw InputError("--w: gradcheck's preference flag is --w-train (the training preference)");
+  if (vm.count("w"))
+    throw InputError("--w: gradcheck's preference flag is --w-train (the training preference)");
   if (objective != "df" && objective != "rdf")
     throw InputError(Cat("--objective: unknown objective '", objective, "' (accepted: df, rdf)"));
   check.rtol = ParseDouble(rtol, "--rtol");
@@ -73,12 +83,14 @@ int RunGradcheck(const std::vector<std::string>& args) {
   check.fd_step = ParseFdStep(fd_step);
   check.Validate();
   auto domain = solver.MakeDomain();
-  const Eigen::VectorXd th = theta.empty() ? domain->model().default_theta() : ParseTheta(theta, domain->model());
+  const Eigen::VectorXd th =
+      theta.empty() ? domain->model().default_theta() : ParseTheta(theta, domain->model());
   const int K = domain->problem().num_bases();
-  const Preference wt = ParsePreference(w_train.empty() ? domain->defaults().w_train : w_train, K, "--w-train");
+  const Preference wt =
+      ParsePreference(w_train.empty() ? domain->defaults().w_train : w_train, K, "--w-train");
   const auto terms = objective == "df" ? DfTerms(wt)
-                                       : RdfTerms(MakeQuadrature(pw.Resolve(domain->defaults(), K, &wt), &wt), wt,
-                                                  ParseDouble(lambda, "--lambda"));
+                                       : RdfTerms(MakeQuadrature(pw.Resolve(domain->defaults(), K, &wt), &wt),
+                                                  wt, ParseDouble(lambda, "--lambda"));
   const GradientCheckReport r = CheckGradient(*domain, terms, th, solver.Objective("ift"), check);
   if (vm["json"].as<bool>()) {
     nlohmann::json j = ToJson(r);
@@ -90,16 +102,19 @@ int RunGradcheck(const std::vector<std::string>& args) {
   }
   const auto names = domain->model().param_names();
   const GradientComponentCheck& c = r.components.at(r.worst);
-  const std::string worst = r.directional ? Cat("direction ", c.index) : Cat(names.at(c.index), " (", c.index, ")");
-  std::cout << solver.domain << " gradcheck (" << objective << ", " << th.size() << " parameters): "
-            << (r.ok ? "ok" : "FAILED")
-            << (r.directional ? Cat(" (directional derivatives along ", r.directions.cols(), " random directions)")
-                              : std::string())
+  const std::string worst =
+      r.directional ? Cat("direction ", c.index) : Cat(names.at(c.index), " (", c.index, ")");
+  std::cout << solver.domain << " gradcheck (" << objective << ", " << th.size()
+            << " parameters): " << (r.ok ? "ok" : "FAILED")
+            << (r.directional
+                    ? Cat(" (directional derivatives along ", r.directions.cols(), " random directions)")
+                    : std::string())
             << "\n"
-            << "  IFT vs finite differences (" << (check.fd_step > 0 ? Cat("step ", check.fd_step) : "Ridders")
-            << ", rtol " << check.rtol << ", atol " << check.atol << "): " << (r.fd_passed ? "ok" : "FAILED")
-            << "; worst " << worst << ": |diff| " << c.abs_error << " vs tolerance " << c.tolerance
-            << " (relative error " << c.rel_error << ", FD error estimate " << c.fd_error << ")\n"
+            << "  IFT vs finite differences ("
+            << (check.fd_step > 0 ? Cat("step ", check.fd_step) : "Ridders") << ", rtol " << check.rtol
+            << ", atol " << check.atol << "): " << (r.fd_passed ? "ok" : "FAILED") << "; worst " << worst
+            << ": |diff| " << c.abs_error << " vs tolerance " << c.tolerance << " (relative error "
+            << c.rel_error << ", FD error estimate " << c.fd_error << ")\n"
             << "  IFT vs unrolled Jets:      relative error " << r.rel_error_unrolled << "\n"
             << "  M dQ/dtheta = B:           residual " << r.identity_residual << "\n"
             << "  Taylor remainder:          " << r.taylor.verdict << "\n";
@@ -115,7 +130,8 @@ int RunDomains(const std::vector<std::string>& args) {
   po::options_description desc("rdfl domains: list the registered domains");
   po::variables_map vm;
   if (!Parse("domains", "", desc, args, &vm)) return 0;
-  for (const auto& info : DomainRegistry::Global().List()) std::cout << info.name << "\t" << info.description << "\n";
+  for (const auto& info : DomainRegistry::Global().List())
+    std::cout << info.name << "\t" << info.description << "\n";
   return 0;
 }
 
