@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "core/error.h"
 
@@ -41,8 +42,126 @@ Eigen::VectorXd DirectionalDifferences(const ScalarFunction& f, const Eigen::Vec
   return out;
 }
 
-TaylorTest TaylorRemainderTest(const ScalarFunction& f, const Eigen::VectorXd& theta, const Eigen::VectorXd& grad,
-                               const Eigen::VectorXd& direction, double first_step, int halvings) {
+void DerivativeOptions::Validate() const {
+  if (!(fixed_step >= 0.0) || !std::isfinite(fixed_step))
+    throw InputError(Cat("DerivativeOptions.fixed_step: must be 0 (automatic) or a finite step > 0 (got ",
+                         fixed_step, ")"));
+  if (!(initial_step > 0.0) || !std::isfinite(initial_step))
+    throw InputError(Cat("DerivativeOptions.initial_step: must be finite and > 0 (got ", initial_step, ")"));
+  if (!(shrink > 1.0) || !std::isfinite(shrink))
+    throw InputError(Cat("DerivativeOptions.shrink: must be finite and > 1 (got ", shrink, ")"));
+  if (max_rounds < 2 || max_rounds > 30)
+    throw InputError(Cat("DerivativeOptions.max_rounds: must be in [2, 30] (got ", max_rounds, ")"));
+  if (!(target_error >= 0.0)) throw InputError("DerivativeOptions.target_error: must be >= 0");
+  if (!(noise >= 0.0) || !std::isfinite(noise))
+    throw InputError("DerivativeOptions.noise: must be finite and >= 0");
+}
+
+namespace {
+
+// A central difference's noise is at most 2·noise / 2h; each Ridders level combines two
+// of them with weights (f, −1)/(f − 1), f = shrink^{2k}, which multiplies the noise of
+// the finer one by at most ~1.7 for shrink 2 (1.5, 1.65, 1.69, ...). 2 covers every level.
+constexpr double kNoiseAmplification = 2.0;
+
+DerivativeEstimate FixedStep(const std::function<double(double)>& g, double max_step,
+                             const DerivativeOptions& o) {
+  DerivativeEstimate e;
+  const double h = std::min(o.fixed_step, max_step);
+  auto central = [&](double step) {
+    e.evaluations += 2;
+    return (g(step) - g(-step)) / (2.0 * step);
+  };
+  e.value = central(h);
+  e.step = h;
+  // D(h) = g'(0) + c h² + ...: D(2h) − D(h) ≈ 3c h², D(h) − D(h/2) ≈ (3/4) c h².
+  e.truncation_error = 2.0 * h <= max_step ? std::abs(central(2.0 * h) - e.value) / 3.0
+                                           : 4.0 * std::abs(e.value - central(0.5 * h)) / 3.0;
+  e.error = e.truncation_error + o.noise / h;
+  return e;
+}
+
+// Ridders' method (Numerical Recipes' dfridr, Ceres' EvaluateRiddersJacobianColumn): a
+// tableau of difference quotients at steps h, h/s, h/s², ... extrapolated to h → 0; the
+// error of each entry is estimated from its two neighbours, and the best entry is kept.
+// `side` 0 is the central difference (error series in h², h⁴, ...); +1 / −1 the forward /
+// backward one (h, h², ...), for a kink on the other side within the steps.
+DerivativeEstimate Ridders(const std::function<double(double)>& g, double max_step,
+                           const DerivativeOptions& o, int side, double g0) {
+  DerivativeEstimate e;
+  const int n = o.max_rounds;
+  std::vector<std::vector<double>> a(n, std::vector<double>(n, 0.0));
+  double h = std::min(o.initial_step, max_step);
+  auto quotient = [&](double step) {
+    if (side == 0) {
+      e.evaluations += 2;
+      return (g(step) - g(-step)) / (2.0 * step);
+    }
+    e.evaluations += 1;
+    return (g(side * step) - g0) / (side * step);
+  };
+  // The noise of one quotient: 2·noise/2h central, 2·noise/h one-sided.
+  const double noise_factor = side == 0 ? kNoiseAmplification : 2.0 * kNoiseAmplification;
+  const double base = side == 0 ? o.shrink * o.shrink : o.shrink;
+  a[0][0] = quotient(h);
+  e.value = a[0][0];
+  e.step = h;
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 1; i < n; ++i) {
+    h /= o.shrink;
+    a[0][i] = quotient(h);
+    double factor = base;
+    for (int j = 1; j <= i; ++j) {
+      a[j][i] = (a[j - 1][i] * factor - a[j - 1][i - 1]) / (factor - 1.0);
+      factor *= base;
+      const double candidate = std::max(std::abs(a[j][i] - a[j - 1][i]), std::abs(a[j][i] - a[j - 1][i - 1]));
+      // The truncation estimate plus the noise this entry carries: without the second
+      // term a tableau of pure noise at tiny steps could look converged.
+      const double total = candidate + noise_factor * o.noise / h;
+      if (total <= best) {
+        best = total;
+        e.value = a[j][i];
+        e.step = h;
+        e.truncation_error = candidate;
+      }
+    }
+    // Higher order is worse by a significant factor: noise has taken over; stop. Only
+    // once an entry is accurate to 1e-6: before that the first steps may be wider than a
+    // steep feature of g (a policy switch), and only smaller steps can resolve it.
+    if (std::abs(a[i][i] - a[i - 1][i - 1]) >= 2.0 * best && best <= 1e-6 * std::abs(e.value)) break;
+    if (best <= o.target_error) break;
+  }
+  e.error = best;
+  return e;
+}
+
+}  // namespace
+
+DerivativeEstimate DifferentiateAlongLine(const std::function<double(double)>& g, double max_step,
+                                          const DerivativeOptions& options) {
+  options.Validate();
+  if (!(max_step > 0.0))
+    throw InputError("finite differences: theta sits on a bound along this direction; move it inside");
+  if (options.fixed_step > 0.0) return FixedStep(g, max_step, options);
+  DerivativeEstimate best = Ridders(g, max_step, options, 0, 0.0);
+  if (best.error <= options.target_error) return best;
+  // Not resolved: a kink (piecewise-linear interpolation in θ, a bound of the model's
+  // validity) may lie within the steps on one side. One-sided extrapolations see only
+  // their side; keep whichever estimate is most accurate.
+  const double g0 = g(0.0);
+  int evaluations = best.evaluations + 1;
+  for (int side : {+1, -1}) {
+    const DerivativeEstimate one = Ridders(g, max_step, options, side, g0);
+    evaluations += one.evaluations;
+    if (one.error < best.error) best = one;
+  }
+  best.evaluations = evaluations;
+  return best;
+}
+
+TaylorTest TaylorRemainderTest(const ScalarFunction& f, const Eigen::VectorXd& theta,
+                               const Eigen::VectorXd& grad, const Eigen::VectorXd& direction,
+                               double first_step, int halvings) {
   TaylorTest t;
   const double f0 = f(theta);
   const double slope = grad.dot(direction);
@@ -65,17 +184,26 @@ TaylorTest TaylorRemainderTest(const ScalarFunction& f, const Eigen::VectorXd& t
   }
   if (measured.empty()) {
     t.passed = true;
-    t.verdict = "remainders at round-off level for every step: f is linear along d and the gradient matches it";
+    t.verdict =
+        "remainders at round-off level for every step: f is linear along d and the gradient matches it";
   } else if (measured.size() < 2) {
     t.passed = false;
+    t.conclusive = false;
     t.verdict = "inconclusive: only one step had a remainder above round-off (choose a larger first step)";
   } else {
+    // A wrong gradient leaves r(h) ≈ h·|error·d|: each ratio in the tail → 2, so two
+    // halvings shrink r by 4. A correct one shrinks it by 16 (more where d'Hd happens to
+    // vanish), even at a step where the h² and h³ terms cancel and one ratio is large
+    // and the next small. Judge the shrink over the last two halvings above round-off:
+    // more than 9 (a mean ratio above 3) is second order.
     const double a = measured[measured.size() - 2], b = measured.back();
-    t.passed = a > 3.0 && a < 5.0 && b > 3.0 && b < 5.0;
-    t.verdict = t.passed ? Cat("second order: the last two halvings above round-off shrank the remainder by ", a,
-                               "x and ", b, "x (expect 4)")
-                         : Cat("the last two halvings above round-off shrank the remainder by ", a, "x and ", b,
-                               "x, not ~4x: the gradient is wrong or f is not smooth at this theta");
+    t.passed = a * b > 9.0;
+    t.verdict = t.passed ? Cat("second order: the last two halvings above round-off shrank the remainder by ",
+                               a, "x and ", b, "x (expect 4 each, 16 together)")
+                         : Cat("the last two halvings above round-off shrank the remainder by ", a, "x and ",
+                               b, "x (", a * b,
+                               "x together, not > 9x): a first-order remainder, the gradient is "
+                               "wrong or f is not smooth at this theta");
   }
   return t;
 }

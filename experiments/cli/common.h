@@ -10,6 +10,7 @@
 #include "core/domain.h"
 #include "core/pw_spec.h"
 #include "experiments/evaluation.h"
+#include "experiments/gradcheck.h"
 #include "experiments/objective.h"
 
 namespace rdfl::cli {
@@ -61,6 +62,19 @@ constexpr double kMaxLearningRate = 100.0;  // Adam's step in θ units; boxes ar
 // A finite number in [lo, hi]; otherwise InputError naming `flag` and the range.
 double ParseBoundedDouble(const std::string& text, const std::string& flag, double lo, double hi);
 double ParseLambda(const std::string& text, const std::string& flag);  // [0, kMaxLambda]
+
+// `rdfl gradcheck`'s settings as text (flags, or the Python binding's keywords), resolved by
+// GradientCheckJson, which runs the check and returns the stamped, finite-checked JSON
+// document that `--json` prints (the report and the resolved options through the pointers).
+struct GradcheckSettings {
+  SolverFlags solver;
+  PwFlags pw;
+  std::string w_train, objective = "df", lambda = "1", rtol = "1e-6", atol = "0", fd_step = "auto";
+  GradientCheckOptions Check() const;  // --rtol, --atol, --fd-step parsed and validated
+};
+nlohmann::json GradientCheckJson(const Domain& domain, const std::string& domain_name, const GradcheckSettings& settings,
+                                 const Eigen::VectorXd& theta, GradientCheckReport* report,
+                                 GradientCheckOptions* check_used = nullptr);
 
 int RunDomains(const std::vector<std::string>& args);
 int RunTrain(const std::vector<std::string>& args);

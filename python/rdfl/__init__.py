@@ -146,13 +146,16 @@ def evaluate(domain, theta=None, *, w=None, pw=None, pw_points=None, pw_rule=Non
                                               tau=tau, planner=planner, lu=lu, tolerance=tolerance))
 
 
-def gradcheck(domain, theta=None, *, objective="df", w=None, lam=None, pw=None, pw_points=None, pw_rule=None,
-              tau=None, threads=None, planner=None, lu=None, tolerance=None, preconditioner=None):
+def gradcheck(domain, theta=None, *, objective="df", w_train=None, lam=None, pw=None, pw_points=None, pw_rule=None,
+              rtol=None, atol=None, fd_step=None, tau=None, threads=None, planner=None, lu=None, tolerance=None,
+              preconditioner=None):
     """The implicit gradient at theta (default: the model's default) checked every way;
-    `rdfl gradcheck --json`'s dict (its "ok" is the CLI's exit status 0)."""
+    `rdfl gradcheck --json`'s dict (its "ok" is the CLI's exit status 0). rtol, atol and
+    fd_step ("auto" or a relative step) are --rtol, --atol and --fd-step (docs/cli.md)."""
     return _rdfl.gradcheck(domain, theta, objective, dict(
-        w=_preference(w, "w"), lam=lam, pw=pw, pw_points=pw_points, pw_rule=pw_rule, tau=tau, threads=threads,
-        planner=planner, lu=lu, tolerance=tolerance, preconditioner=preconditioner))
+        w_train=_preference(w_train, "w_train"), lam=lam, pw=pw, pw_points=pw_points, pw_rule=pw_rule, rtol=rtol,
+        atol=atol, fd_step=fd_step, tau=tau, threads=threads, planner=planner, lu=lu, tolerance=tolerance,
+        preconditioner=preconditioner))
 
 
 def read_sweep(folder, *, as_frame=None):

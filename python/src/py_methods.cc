@@ -105,40 +105,30 @@ py::object Evaluate(const std::shared_ptr<PyDomain>& d, py::object theta, const 
   return ToPython(j);
 }
 
-// `rdfl gradcheck --json`.
+// `rdfl gradcheck --json`: the CLI's own resolution and document (cli::GradientCheckJson).
 py::object Gradcheck(const std::shared_ptr<PyDomain>& d, py::object theta, const std::string& objective,
                      const py::dict& kwargs) {
-  cli::SolverFlags solver = SolverOf(*d);
-  cli::PwFlags pw;
-  std::string w, lambda = "1";
+  cli::GradcheckSettings settings;
+  settings.solver = SolverOf(*d);
+  settings.objective = objective;
   FlagTable("rdfl.gradcheck")
-      .Solver(&solver)
-      .Pw(&pw)
-      .Text("w", &w)
-      .Text("lam", &lambda)
+      .Solver(&settings.solver)
+      .Pw(&settings.pw)
+      .Text("w_train", &settings.w_train)
+      .Text("lam", &settings.lambda)
+      .Text("rtol", &settings.rtol)
+      .Text("atol", &settings.atol)
+      .Text("fd_step", &settings.fd_step)
       .Apply(ToFlagValues(kwargs));
-  if (objective != "df" && objective != "rdf")
-    throw InputError(Cat("--objective: unknown objective '", objective, "' (accepted: df, rdf)"));
   const Domain& domain = *d->domain;
   Eigen::VectorXd th = domain.model().default_theta();
-  if (!theta.is_none()) {
-    th = VectorArg(theta, "theta", domain.model().num_params());
-    domain.model().CheckTheta(th, "--theta");
-  }
-  const int K = domain.problem().num_bases();
-  const Preference wt = ParsePreference(w.empty() ? domain.defaults().w_train : w, K, "--w");
-  const auto terms = objective == "df" ? DfTerms(wt)
-                                       : RdfTerms(MakeQuadrature(pw.Resolve(domain.defaults(), K, &wt), &wt),
-                                                  wt, ParseDouble(lambda, "--lambda"));
-  const ObjectiveOptions options = solver.Objective("ift");
+  if (!theta.is_none()) th = VectorArg(theta, "theta", domain.model().num_params());
   nlohmann::json j;
   {
     py::gil_scoped_release release;
-    j = ToJson(CheckGradient(domain, terms, th, options));
+    GradientCheckReport report;
+    j = cli::GradientCheckJson(domain, d->name, settings, th, &report);
   }
-  j["domain"] = d->name;
-  j["objective"] = objective;
-  Stamp(j);
   return ToPython(j);
 }
 
