@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "core/error.h"
+#include "experiments/file_output.h"
 
 namespace rdfl {
 
@@ -56,6 +57,7 @@ void WriteFileAtomic(const std::string& path, const std::string& contents) {
   // A unique temporary in the same folder (rename is atomic only within a file system),
   // written and fsync'ed before the rename, so that readers — and a run killed at any
   // moment — see the old file or the new one, never a mixture or a truncated file.
+  CreateParentFolders(path);  // `--out deep/x.json` in a fresh clone
   static std::atomic<unsigned> counter{0};
   const std::string tmp = Cat(path, ".tmp.", ::getpid(), ".", counter++);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);

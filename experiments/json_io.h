@@ -16,6 +16,7 @@ nlohmann::json ToJson(const DeployedEvaluation& e);
 nlohmann::json ToJson(const GradientCheckReport& r);
 nlohmann::json PreferenceJson(const Preference& w);  // a number for K = 2, else a list
 
+// Creates the missing parent folders of `path` first (file_output.h).
 void WriteFileAtomic(const std::string& path, const std::string& contents);
 
 }  // namespace rdfl

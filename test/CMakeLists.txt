@@ -22,6 +22,8 @@ add_executable(rdfl_tests
   scalar_agreement_test.cc
   seeding_test.cc
   sweep_test.cc
+  sweep_store_test.cc
+  output_paths_test.cc
   toy_domain_test.cc
   reliability_test.cc)
 target_link_libraries(rdfl_tests PRIVATE rdfl_cli doctest::doctest)

@@ -7,48 +7,53 @@
 //   rewards.mtx      array (n·m) × K: the model MDP's reward bases; d0.mtx array n × 1
 //   rewards_true.mtx, d0_true.mtx, q_lift.mtx (n_true × n)   only when the true MDP is finer
 #include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/parse.h"
 #include "experiments/cli/common.h"
+#include "experiments/file_output.h"
 #include "experiments/json_io.h"
 
 namespace rdfl::cli {
 
 namespace {
 
-std::ofstream OpenForWrite(const std::filesystem::path& path) {
-  std::ofstream out(path);
-  if (!out) throw InputError(Cat("--out: cannot write '", path.string(), "'"));
+// Each file is built in memory and written with WriteFileAtomic (parents created, a
+// temporary renamed into place), like every other output of rdfl.
+std::ostringstream Text() {
+  std::ostringstream out;
   out.precision(17);
   return out;
 }
 
 void WriteCoordinate(const std::filesystem::path& path, const SparsityPattern& pattern,
                      const std::vector<double>& values, const std::string& comment) {
-  std::ofstream out = OpenForWrite(path);
+  std::ostringstream out = Text();
   out << "%%MatrixMarket matrix coordinate real general\n% " << comment << "\n"
       << pattern.rows << " " << pattern.cols << " " << pattern.nnz() << "\n";
   for (int i = 0; i < pattern.rows; ++i)
     for (int e = pattern.row_ptr[i]; e < pattern.row_ptr[i + 1]; ++e)
       out << i + 1 << " " << pattern.col[e] + 1 << " " << values[e] << "\n";
+  WriteFileAtomic(path.string(), out.str());
 }
 
 void WriteArray(const std::filesystem::path& path, const Eigen::MatrixXd& M, const std::string& comment) {
-  std::ofstream out = OpenForWrite(path);
+  std::ostringstream out = Text();
   out << "%%MatrixMarket matrix array real general\n% " << comment << "\n" << M.rows() << " " << M.cols() << "\n";
   for (Eigen::Index j = 0; j < M.cols(); ++j)  // column-major, as the format requires
     for (Eigen::Index i = 0; i < M.rows(); ++i) out << M(i, j) << "\n";
+  WriteFileAtomic(path.string(), out.str());
 }
 
 void WriteLift(const std::filesystem::path& path, const QLift& L) {
-  std::ofstream out = OpenForWrite(path);
+  std::ostringstream out = Text();
   out << "%%MatrixMarket matrix coordinate real general\n% q_lift L: Q_true(x,a) = sum_s L(x,s) Q(s,a)\n"
       << L.rows() << " " << L.cols() << " " << L.nonZeros() << "\n";
   for (int x = 0; x < L.outerSize(); ++x)
     for (QLift::InnerIterator it(L, x); it; ++it) out << x + 1 << " " << it.col() + 1 << " " << it.value() << "\n";
+  WriteFileAtomic(path.string(), out.str());
 }
 
 // ∂P_θ/∂θ_j for every j, by Jet passes of kJetStride parameters.
@@ -102,9 +107,8 @@ int RunExport(const std::vector<std::string>& args) {
   const ObjectiveValue value = objective.Evaluate(th, true);
 
   const std::filesystem::path dir(out);
+  CreateFolders(out);
   std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(Cat("--out: cannot create '", out, "' (", ec.message(), ")"));
   // problem.json is written last (atomically) and removed first, so a folder that has it
   // is complete even if an earlier export into it was killed midway.
   std::filesystem::remove(dir / "problem.json", ec);

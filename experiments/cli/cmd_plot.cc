@@ -1,11 +1,12 @@
 // rdfl plot DIR: figures of a sweep folder (J vs w per method, J(avg) vs λ, δ vs λ).
-#include <sys/stat.h>
-
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 
 #include "core/error.h"
 #include "core/parse.h"
 #include "experiments/cli/common.h"
+#include "experiments/file_output.h"
 #include "experiments/report/aggregate.h"
 #include "experiments/report/gnuplot.h"
 #include "experiments/sweep/results_store.h"
@@ -15,6 +16,30 @@ namespace rdfl::cli {
 namespace {
 
 Series Flat(const std::string& name, double x0, double x1, double y) { return {name, {x0, x1}, {y, y}, {}, false}; }
+
+// Why no λ of the sweep qualified, and what would help, from the shape of δ(λ): larger
+// λ helps only if δ falls as λ grows. δ(λ) "does not move" when its range over the
+// sweep is within twice its largest standard error (or 1e-9 relative, for one seed).
+std::string NoLambdaAdvice(const std::vector<DeltaPoint>& curve) {
+  const DeltaPoint *lo = &curve.front(), *hi = &curve.front();
+  double noise = 0.0;
+  for (const auto& p : curve) {
+    if (p.delta < lo->delta) lo = &p;
+    if (p.delta > hi->delta) hi = &p;
+    noise = std::max(noise, p.delta_stderror);
+  }
+  const double range = hi->delta - lo->delta;
+  const DeltaPoint &first = curve.front(), &last = curve.back();
+  const std::string span = Cat("lambda ", first.lambda, " to ", last.lambda);
+  if (curve.size() < 2 || range <= std::max(2.0 * noise, 1e-9 * std::max(1.0, std::abs(hi->delta))))
+    return Cat("delta does not move with lambda (", lo->delta, " to ", hi->delta, " over ", span,
+               "), so larger lambdas will not help; RDF's training return stays below DF's at every lambda here: "
+               "allow delta >= ", lo->delta, ", or check that DF and RDF train well (more --iterations, --restarts)");
+  if (lo == &last && last.delta < first.delta)
+    return Cat("delta falls from ", first.delta, " to ", last.delta, " over ", span, ": sweep larger lambdas");
+  return Cat("the smallest delta is ", lo->delta, " at lambda ", lo->lambda, " and it does not fall further over ",
+             span, ": larger lambdas are unlikely to help; allow delta >= ", lo->delta);
+}
 
 }  // namespace
 
@@ -29,7 +54,8 @@ int RunPlot(const std::vector<std::string>& args) {
   const auto rows = ResultsStore::ReadRows(dir);
   if (rows.empty()) throw InputError(Cat("plot: '", dir, "/results.jsonl' has no finished cells"));
   const std::string out = dir + "/plots";
-  ::mkdir(out.c_str(), 0755);
+  CreateFolders(out, "plot");
+  RemoveStrayTemporaries(out, {}, /*only_dead_owners=*/true);  // left by a plot that was killed
   const auto groups = Aggregate(rows);
   int g = 0;
   for (const auto& [key, methods] : groups) {
@@ -128,8 +154,7 @@ int RunSelectLambda(const std::vector<std::string>& args) {
         std::cout << "lambda = " << pick->lambda << " (delta " << pick->delta << " <= " << delta << ", J(avg) "
                   << pick->J_avg << ")\n";
       else
-        std::cout << "no lambda in the sweep keeps delta <= " << delta << " (smallest delta " << curve.back().delta
-                  << " at lambda " << curve.back().lambda << "): sweep larger lambdas\n";
+        std::cout << "no lambda in the sweep keeps delta <= " << delta << ": " << NoLambdaAdvice(curve) << "\n";
     }
   }
   if (out.empty()) throw InputError(Cat("select-lambda: '", dir, "' needs both df and rdf cells"));

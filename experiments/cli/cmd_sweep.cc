@@ -1,4 +1,8 @@
 // rdfl sweep: λ × P(w) × w_train × seeds grids, resumable, parallel, shardable.
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
@@ -6,8 +10,10 @@
 
 #include "core/error.h"
 #include "core/parse.h"
+#include "core/plugin_loader.h"
 #include "experiments/cli/common.h"
 #include "experiments/cli/train_settings.h"
+#include "experiments/sweep/input_fingerprint.h"
 #include "experiments/sweep/run_sweep.h"
 #ifdef RDFL_HAVE_MPI
 #include "experiments/sweep/mpi_sweep.h"
@@ -29,6 +35,8 @@ void ParseShard(const std::string& text, SweepRunOptions* o) {
 std::string ManifestIni(const SweepDefinition& d, const TrainFlags& f, const std::string& methods,
                         const std::string& lambdas, const std::string& w_trains, const std::string& out) {
   std::ostringstream ini;
+  // `out = .`: a config file's out is relative to the file's folder (config_paths.h), so
+  // the manifest re-runs the sweep from any working folder.
   ini << "# rdfl sweep --config " << out << "/manifest.ini --resume   re-runs this sweep\n";
   ini << "domain = " << d.domain << "\n";
   for (const auto& kv : d.domain_options) ini << "domain-option = " << kv << "\n";
@@ -43,7 +51,7 @@ std::string ManifestIni(const SweepDefinition& d, const TrainFlags& f, const std
   ini << "learning-rate = " << d.base.adam.learning_rate << "\ngrad-mode = " << f.grad_mode << "\n";
   if (!f.solver.tau.empty()) ini << "tau = " << f.solver.tau << "\n";
   ini << "planner = " << f.solver.planner << "\nlu = " << f.solver.lu << "\ntolerance = " << f.solver.tolerance << "\n";
-  ini << "policy = " << f.policy << "\nout = " << out << "\n";
+  ini << "policy = " << f.policy << "\nout = .\n";
   return ini.str();
 }
 
@@ -90,6 +98,7 @@ bool ParseSweep(const std::vector<std::string>& args, SweepDefinition* definitio
   }
   d.seeds = ParsePositiveInt(seeds, "--seeds", 1, 1000000);
   d.root_seed = flags.solver.Seed();
+  d.inputs = DomainInputs(d.domain, d.domain_options);
   SweepRunOptions& o = *options;
   o.out_dir = out;
   o.resume = vm["resume"].as<bool>();
@@ -104,6 +113,80 @@ bool ParseSweep(const std::vector<std::string>& args, SweepDefinition* definitio
 void PrintSummary(const SweepRunOptions& o, const std::string& shard, const SweepSummary& s) {
   std::cout << "sweep " << o.out_dir << ": " << s.total << " cells" << (o.shard_count > 1 ? Cat(" in shard ", shard) : "")
             << ", " << s.skipped << " already done, " << s.ran << " run now";
+  if (s.elsewhere > 0) std::cout << ", " << s.elsewhere << " by other processes";
+  if (s.running_elsewhere > 0) std::cout << ", " << s.running_elsewhere << " still running in other processes";
+}
+
+std::string ShellQuote(const std::string& s) {
+  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789/._-+=:,") ==
+                        std::string::npos)
+    return s;
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// SIGINT / SIGTERM during a sweep: finished rows are already on disk (each is appended
+// and fsync'ed as its cell ends), so the handler only says how far the sweep got and how
+// to finish it, then exits with 128 + the signal's number. Everything the handler
+// touches is prepared before it is installed; it calls only write(2) and _exit(2).
+struct InterruptMessage {
+  std::string head[2], tail;  // "...interrupted by SIGINT after ", " of N cells ...resume with: ...\n"
+  std::atomic<int> done{0};
+};
+InterruptMessage g_interrupt;
+
+void AppendNumber(char* buffer, std::size_t* at, int value) {
+  char digits[12];
+  int n = 0;
+  do digits[n++] = static_cast<char>('0' + value % 10);
+  while ((value /= 10) > 0 && n < 11);
+  while (n > 0) buffer[(*at)++] = digits[--n];
+}
+
+extern "C" void OnInterrupt(int signal_number) {
+  char buffer[4096];
+  std::size_t at = 0;
+  const std::string& head = g_interrupt.head[signal_number == SIGTERM ? 1 : 0];
+  const std::string& tail = g_interrupt.tail;
+  if (head.size() + tail.size() + 16 < sizeof buffer) {
+    for (char c : head) buffer[at++] = c;
+    AppendNumber(buffer, &at, g_interrupt.done.load());
+    for (char c : tail) buffer[at++] = c;
+    [[maybe_unused]] const ssize_t n = ::write(2, buffer, at);
+  }
+  ::_exit(128 + signal_number);
+}
+
+std::string ProgramPath() {
+  char path[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", path, sizeof path - 1);
+  return n > 0 ? std::string(path, static_cast<std::size_t>(n)) : std::string("rdfl");
+}
+
+void InstallInterruptMessage(const SweepDefinition& d, SweepRunOptions* o, const std::string& shard, int total) {
+  const std::string lead = ::isatty(2) ? "\n" : "";
+  for (int k = 0; k < 2; ++k)
+    g_interrupt.head[k] = Cat(lead, "rdfl sweep: interrupted by ", k == 0 ? "SIGINT" : "SIGTERM", " after ");
+  std::string resume = ShellQuote(ProgramPath());
+  const std::string plugin = PluginOrigin(d.domain);
+  if (!plugin.empty()) resume += " --plugin " + ShellQuote(plugin);
+  resume += " sweep --config " + ShellQuote(o->out_dir + "/manifest.ini") + " --resume";
+  if (o->shard_count > 1) resume += " --shard " + shard;
+  g_interrupt.tail = Cat(" of ", total, " cells", o->shard_count > 1 ? " of this shard" : "",
+                         " (finished rows are kept in ", o->out_dir, "); resume with: ", resume, "\n");
+  o->cells_done = &g_interrupt.done;
+  struct sigaction action {};
+  action.sa_handler = OnInterrupt;
+  sigemptyset(&action.sa_mask);
+  for (int sig : {SIGINT, SIGTERM}) ::sigaction(sig, &action, nullptr);
+}
+
+// The cells of this shard, without touching the folder (for the interrupt message).
+int ShardCells(const SweepDefinition& d, const SweepRunOptions& o) {
+  int n = 0;
+  for (const auto& c : EnumerateCells(d)) n += c.index % o.shard_count == o.shard_index ? 1 : 0;
+  return n;
 }
 
 }  // namespace
@@ -146,6 +229,7 @@ int RunSweep(const std::vector<std::string>& args) {
                          "with --jobs / --shard I/N"));
 #endif
   if (!ParseSweep(args, &d, &o, &shard, &jobs_given)) return 0;
+  InstallInterruptMessage(d, &o, shard, ShardCells(d, o));
   const SweepSummary s = rdfl::RunSweep(d, o);
   PrintSummary(o, shard, s);
   std::cout << "\n";

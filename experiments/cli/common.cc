@@ -10,6 +10,7 @@
 #include "core/parse.h"
 #include "core/registry.h"
 #include "experiments/cli/config_file.h"
+#include "experiments/cli/config_paths.h"
 
 namespace rdfl::cli {
 
@@ -107,6 +108,7 @@ bool Parse(const std::string& command, const std::string& synopsis, const po::op
       std::set<std::string> given;
       for (const auto& o : cmdline.options) given.insert(o.string_key);
       StoreConfigFile(in, path, all, given, vm);
+      ResolveConfigPaths(path, given, vm);  // out = … is relative to the config file's folder
     }
     po::notify(*vm);
   } catch (const po::error& e) {

@@ -13,6 +13,7 @@
 
 #include "core/error.h"
 #include "core/registry.h"
+#include "experiments/file_output.h"
 #include "experiments/json_io.h"
 #include "experiments/reproduce/paper_numbers.h"
 #include "experiments/report/aggregate.h"
@@ -88,8 +89,7 @@ std::vector<nlohmann::json> RunCached(const Experiment& e, const ReproduceOption
   run.jobs = o.jobs;
   run.resume = true;
   run.manifest_ini = "# written by rdfl reproduce\n";
-  ::mkdir(o.cache_dir.c_str(), 0755);
-  RunSweep(e.definition, run);
+  RunSweep(e.definition, run);  // creates the cache folder and its parents
   return ResultsStore::ReadRows(dir);
 }
 
@@ -386,8 +386,7 @@ std::string VariantFigure(const std::vector<nlohmann::json>& rows, const Reprodu
 int Reproduce(const ReproduceOptions& o) {
   o.Validate();
   const auto start = std::chrono::steady_clock::now();
-  ::mkdir(o.docs_dir.c_str(), 0755);
-  ::mkdir((o.docs_dir + "/figures").c_str(), 0755);
+  CreateFolders(o.docs_dir + "/figures", "--docs");
   const bool all = o.what == "all";
   const std::string seeds_flag = Cat(" --seeds ", o.seeds);
   std::ostringstream md;

@@ -96,14 +96,26 @@ int Coordinate(const MpiSession& session, const MpiSweepCallbacks& callbacks) {
 
   const std::vector<int>& todo = plan.todo;
   Progress progress("sweep", plan.summary.total, plan.summary.skipped);
-  std::atomic<std::size_t> next{0};  // the next position in todo to hand out
+  // The next cell to hand out: the next missing one that no other process on the folder
+  // (another sweep, shard or MPI job) has claimed meanwhile; -1 when none is left.
+  std::mutex next_mutex;
+  std::size_t next = 0;
+  std::atomic<int> ran{0};
+  const auto claim_next = [&]() -> int {
+    std::lock_guard<std::mutex> guard(next_mutex);
+    while (next < todo.size()) {
+      const int cell = todo[next++];
+      if (plan.store->Claim(plan.cells[static_cast<std::size_t>(cell)].key)) return cell;
+    }
+    return -1;
+  };
   std::atomic<bool> local_done{false}, local_failed{false};
   std::exception_ptr local_error;
   std::thread local([&] {
     try {
-      for (std::size_t i; (i = next++) < todo.size();) {
-        const SweepCell& c = plan.cells[static_cast<std::size_t>(todo[i])];
-        plan.store->Append(RunSweepCell(definition, c));
+      for (int i; (i = claim_next()) >= 0;) {
+        const SweepCell& c = plan.cells[static_cast<std::size_t>(i)];
+        if (plan.store->Append(RunSweepCell(definition, c))) ++ran;
         progress.Tick(Cat(ToString(c.method), " cell ", c.index, " on rank 0"));
       }
     } catch (...) {
@@ -143,12 +155,11 @@ int Coordinate(const MpiSession& session, const MpiSweepCallbacks& callbacks) {
         throw std::runtime_error(Cat("unexpected MPI message tag ", status.MPI_TAG, " from rank ", source));
       }
       // The next cell first, so that the rank trains while rank 0 writes and fsyncs.
-      const std::size_t i = next++;
-      cell = i < todo.size() ? todo[i] : -1;
+      cell = claim_next();
       if (cell < 0) --active;
       MPI_Send(&cell, 1, MPI_INT, source, kTagAssign, MPI_COMM_WORLD);
       if (finished != nullptr) {
-        plan.store->Append(row);
+        if (plan.store->Append(row)) ++ran;
         progress.Tick(Cat(ToString(finished->method), " cell ", finished->index, " on rank ", source));
       }
     }
@@ -159,7 +170,11 @@ int Coordinate(const MpiSession& session, const MpiSweepCallbacks& callbacks) {
   if (local_failed) AbortJob(0, local_error);
   progress.Finish();
   SweepSummary summary = plan.summary;
-  summary.ran = static_cast<int>(todo.size());
+  summary.ran = ran;
+  for (int i : todo)
+    if (plan.store->Has(plan.cells[static_cast<std::size_t>(i)].key)) ++summary.elsewhere;
+  summary.elsewhere -= summary.ran;
+  summary.running_elsewhere = static_cast<int>(todo.size()) - summary.ran - summary.elsewhere;
   callbacks.report(summary, session.size());
   return 0;
 }

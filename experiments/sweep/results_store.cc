@@ -11,24 +11,19 @@
 
 #include "core/error.h"
 #include "experiments/json_io.h"
+#include "experiments/sweep/row_schema.h"
 
 namespace rdfl {
 
 namespace {
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 void WriteAll(int fd, const std::string& text, const std::string& path) {
   // One write for the whole line: O_APPEND makes it land contiguously at the end.
   const ssize_t n = ::write(fd, text.data(), text.size());
   if (n != static_cast<ssize_t>(text.size()))
-    throw InputError(Cat("--out: writing '", path, "' failed: ", std::strerror(errno)));
-  ::fsync(fd);
+    throw InputError(Cat("--out: writing '", path, "' failed: ",
+                         n < 0 ? std::strerror(errno) : "short write (is the disk full?)"));
+  if (::fsync(fd) != 0) throw InputError(Cat("--out: flushing '", path, "' failed: ", std::strerror(errno)));
 }
 
 std::string CsvEscape(const std::string& s) {
@@ -42,6 +37,48 @@ std::string Field(const nlohmann::json& v) {
   if (v.is_string()) return CsvEscape(v.get<std::string>());
   if (v.is_null()) return "";
   return CsvEscape(v.dump());
+}
+
+std::string CsvHeader() {
+  std::string csv;
+  for (const auto& c : ResultsStore::CsvColumns()) csv += (csv.empty() ? "" : ",") + c;
+  return csv + "\n";
+}
+
+// Parses the complete lines of `text` (line numbers from first_line) into rows; returns
+// the bytes consumed, i.e. up to and including the last '\n'.
+std::size_t ParseLines(const std::string& text, int first_line, const std::string& path,
+                       std::vector<nlohmann::json>* rows) {
+  std::size_t start = 0;
+  int line = first_line;
+  while (start < text.size()) {
+    const std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) break;  // a torn last line: not a finished cell
+    const std::string where = Cat(path, ":", line);
+    nlohmann::json row;
+    try {
+      row = nlohmann::json::parse(text.substr(start, end - start));
+    } catch (const nlohmann::json::exception&) {
+      throw InputError(Cat(where, ": not valid JSON; the file was edited or corrupted"));
+    }
+    ValidateSweepRow(row, where);
+    rows->push_back(std::move(row));
+    start = end + 1;
+    ++line;
+  }
+  return start;
+}
+
+std::string ReadFrom(int fd, long long offset, const std::string& path) {
+  std::string text;
+  char buffer[1 << 16];
+  for (;;) {
+    const ssize_t n = ::pread(fd, buffer, sizeof buffer, static_cast<off_t>(offset + text.size()));
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw InputError(Cat("--out: reading '", path, "' failed: ", std::strerror(errno)));
+    if (n == 0) return text;
+    text.append(buffer, static_cast<std::size_t>(n));
+  }
 }
 
 }  // namespace
@@ -63,63 +100,105 @@ std::string ResultsStore::CsvLine(const nlohmann::json& row) {
 }
 
 std::vector<nlohmann::json> ResultsStore::ReadRows(const std::string& dir) {
-  const std::string path = dir + "/results.jsonl";
-  const std::string text = Slurp(path);
+  struct stat st {};
+  if (::stat(dir.c_str(), &st) != 0) throw InputError(Cat("'", dir, "': no such folder"));
+  if (!S_ISDIR(st.st_mode)) throw InputError(Cat("'", dir, "' is not a folder (expected a sweep folder)"));
+  const std::string path = dir + "/" + kJsonl;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(Cat("'", dir, "' holds no sweep results (no ", kJsonl, ")"));
+  std::stringstream text;
+  text << in.rdbuf();
   std::vector<nlohmann::json> rows;
-  std::size_t start = 0;
-  int line_no = 0;
-  while (start < text.size()) {
-    const std::size_t end = text.find('\n', start);
-    if (end == std::string::npos) break;  // a torn last line: not a finished cell
-    ++line_no;
-    try {
-      rows.push_back(nlohmann::json::parse(text.substr(start, end - start)));
-    } catch (const nlohmann::json::exception&) {
-      throw InputError(Cat(path, ": line ", line_no, " is not valid JSON; the file was edited or corrupted"));
-    }
-    start = end + 1;
-  }
+  ParseLines(text.str(), 1, path, &rows);
   return rows;
 }
 
-ResultsStore::ResultsStore(std::string dir) : dir_(std::move(dir)) {
-  ::mkdir(dir_.c_str(), 0755);
-  struct stat st {};
-  if (::stat(dir_.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
-    throw InputError(Cat("--out: cannot create the folder '", dir_, "'"));
-  rows_ = ReadRows(dir_);
-  // Rewrite both files from the complete rows (drops a torn line, rebuilds the CSV).
-  std::string jsonl, csv;
-  for (const auto& c : CsvColumns()) csv += (csv.empty() ? "" : ",") + c;
-  csv += "\n";
-  for (const auto& row : rows_) {
-    const std::string key = row.value("key", "");
-    if (!keys_.insert(key).second) throw InputError(Cat(dir_, "/results.jsonl: cell ", key, " appears twice"));
-    jsonl += row.dump() + "\n";
-    csv += CsvLine(row);
-  }
-  WriteFileAtomic(dir_ + "/results.jsonl", jsonl);
-  WriteFileAtomic(dir_ + "/results.csv", csv);
-  jsonl_fd_ = ::open((dir_ + "/results.jsonl").c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
-  csv_fd_ = ::open((dir_ + "/results.csv").c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
-  if (jsonl_fd_ < 0 || csv_fd_ < 0) throw InputError(Cat("--out: cannot open the results in '", dir_, "'"));
+ResultsStore::ResultsStore(std::string dir, std::shared_ptr<FolderLock> lock)
+    : dir_(std::move(dir)), jsonl_path_(dir_ + "/" + kJsonl), csv_path_(dir_ + "/" + kCsv), lock_(std::move(lock)) {
+  jsonl_fd_ = ::open(jsonl_path_.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (jsonl_fd_ < 0) throw InputError(Cat("--out: cannot open '", jsonl_path_, "': ", std::strerror(errno)));
+  Refresh();
+  // The CSV is derived: rebuilt from the complete rows (a row whose CSV line a kill
+  // prevented is added). Safe to replace, as appenders open it by name under the lock.
+  std::string csv = CsvHeader();
+  for (const auto& row : rows_) csv += CsvLine(row);
+  WriteFileAtomic(csv_path_, csv);
+  claims_ = std::make_unique<CellClaims>(dir_);
 }
 
 ResultsStore::~ResultsStore() {
   if (jsonl_fd_ >= 0) ::close(jsonl_fd_);
-  if (csv_fd_ >= 0) ::close(csv_fd_);
 }
 
-bool ResultsStore::Has(const std::string& key) const { return keys_.count(key) > 0; }
+void ResultsStore::Refresh() {
+  const std::string text = ReadFrom(jsonl_fd_, offset_, jsonl_path_);
+  std::vector<nlohmann::json> fresh;
+  std::lock_guard<std::mutex> guard(mutex_);
+  const std::size_t used = ParseLines(text, static_cast<int>(rows_.size()) + 1, jsonl_path_, &fresh);
+  for (auto& row : fresh) {
+    const std::string key = row["key"];
+    if (!keys_.insert(key).second)
+      throw InputError(Cat(jsonl_path_, ":", rows_.size() + 1, ": cell ", key, " appears twice"));
+    rows_.push_back(std::move(row));
+  }
+  offset_ += static_cast<long long>(used);
+  // Every writer appends whole lines under the folder lock, which we hold: bytes after
+  // the last newline are a line torn by a process that died mid-write. Cut them off in
+  // place (the file is never replaced, so other processes' descriptors stay valid).
+  if (used < text.size() && ::ftruncate(jsonl_fd_, static_cast<off_t>(offset_)) != 0)
+    throw InputError(Cat("--out: cannot cut the torn last line of '", jsonl_path_, "': ", std::strerror(errno)));
+}
 
-void ResultsStore::Append(const nlohmann::json& row) {
-  std::lock_guard<std::mutex> lock(mutex_);
+std::vector<nlohmann::json> ResultsStore::rows() const {
+  std::lock_guard<std::mutex> guard(mutex_);
+  return rows_;
+}
+
+bool ResultsStore::Has(const std::string& key) const {
+  std::lock_guard<std::mutex> guard(mutex_);
+  return keys_.count(key) > 0;
+}
+
+int ResultsStore::finished_elsewhere() const {
+  std::lock_guard<std::mutex> guard(mutex_);
+  return static_cast<int>(keys_.size() - own_.size());
+}
+
+bool ResultsStore::Claim(const std::string& key) {
+  std::lock_guard<FolderLock> folder(*lock_);
+  Refresh();
+  if (Has(key) || claims_->ClaimedByOthers().count(key)) return false;
+  claims_->Claim(key);
+  return true;
+}
+
+bool ResultsStore::Append(const nlohmann::json& row) {
   const std::string key = row.at("key").get<std::string>();
-  if (!keys_.insert(key).second) throw InputError(Cat("sweep: cell ", key, " was finished twice"));
-  // JSONL first: it is the source of truth; the CSV is rebuilt from it on resume.
-  WriteAll(jsonl_fd_, row.dump() + "\n", dir_ + "/results.jsonl");
-  WriteAll(csv_fd_, CsvLine(row), dir_ + "/results.csv");
-  rows_.push_back(row);
+  std::lock_guard<FolderLock> folder(*lock_);
+  Refresh();
+  if (Has(key)) return false;
+  // JSONL first: it is the source of truth; the CSV is rebuilt from it on opening.
+  const std::string line = row.dump() + "\n";
+  WriteAll(jsonl_fd_, line, jsonl_path_);
+  {
+    std::lock_guard<std::mutex> guard(mutex_);
+    offset_ += static_cast<long long>(line.size());
+    keys_.insert(key);
+    own_.insert(key);
+    rows_.push_back(row);
+  }
+  const int csv = ::open(csv_path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (csv < 0) throw InputError(Cat("--out: cannot open '", csv_path_, "': ", std::strerror(errno)));
+  struct stat st {};
+  const std::string text = (::fstat(csv, &st) == 0 && st.st_size == 0 ? CsvHeader() : "") + CsvLine(row);
+  try {
+    WriteAll(csv, text, csv_path_);
+  } catch (...) {
+    ::close(csv);
+    throw;
+  }
+  ::close(csv);
+  return true;
 }
 
 }  // namespace rdfl

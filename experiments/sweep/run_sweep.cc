@@ -1,12 +1,15 @@
 #include "experiments/sweep/run_sweep.h"
 
+#include <dirent.h>
 #include <sys/stat.h>
 
 #include <chrono>
 #include <fstream>
+#include <set>
 
 #include "core/error.h"
 #include "core/registry.h"
+#include "experiments/file_output.h"
 #include "experiments/json_io.h"
 #include "experiments/parallel.h"
 #include "experiments/sweep/progress.h"
@@ -25,16 +28,53 @@ bool FileExists(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0;
 }
 
+constexpr const char* kManifest = "manifest.json";
+constexpr const char* kManifestIni = "manifest.ini";
+
+// The files rdfl writes atomically into a sweep folder (their temporaries are strays).
+const std::vector<std::string>& SweepFiles() {
+  static const std::vector<std::string> files = {kManifest, kManifestIni, ResultsStore::kJsonl, ResultsStore::kCsv};
+  return files;
+}
+
+// A folder without a manifest becomes a sweep only if it holds nothing but what a
+// sweep starting in it leaves before its manifest exists (the lock, the claims, the
+// temporaries of a manifest write that a kill interrupted): rdfl never writes into a
+// user's folder, and never adds rows to results of unknown origin.
+void CheckNotSomethingElse(const std::string& dir) {
+  if (FileExists(dir + "/" + ResultsStore::kJsonl))
+    throw InputError(Cat("--out: '", dir, "' holds ", ResultsStore::kJsonl, " but no ", kManifest,
+                         ", so its rows cannot be checked against this sweep; restore the manifest or choose a new "
+                         "folder"));
+  DIR* d = ::opendir(dir.c_str());
+  if (!d) throw InputError(Cat("--out: cannot read the folder '", dir, "'"));
+  std::string other;
+  while (const dirent* e = ::readdir(d)) {
+    const std::string name = e->d_name;
+    if (name == "." || name == ".." || name == FolderLock::kFileName || name == CellClaims::kFolderName ||
+        IsTemporaryOf(name, kManifest) || IsTemporaryOf(name, kManifestIni))
+      continue;
+    other = name;
+    break;
+  }
+  ::closedir(d);
+  if (!other.empty())
+    throw InputError(Cat("--out: '", dir, "' is not empty and holds no sweep (it has '", other,
+                         "'); choose a new or empty folder"));
+}
+
+// With the folder lock held: writes the manifest of a new sweep, or checks it against
+// the saved one (the --resume rules).
 void CheckManifest(const SweepDefinition& definition, const SweepRunOptions& options) {
-  const std::string path = options.out_dir + "/manifest.json";
+  const std::string path = options.out_dir + "/" + kManifest, ini = options.out_dir + "/" + kManifestIni;
   const nlohmann::json current = definition.ToJson();
   if (!FileExists(path)) {
-    ::mkdir(options.out_dir.c_str(), 0755);
+    CheckNotSomethingElse(options.out_dir);
     WriteFileAtomic(path, nlohmann::json{{"definition", current}, {"git_commit", GitCommit()}}.dump(2) + "\n");
-    WriteFileAtomic(options.out_dir + "/manifest.ini", options.manifest_ini);
+    WriteFileAtomic(ini, options.manifest_ini);
     return;
   }
-  if (!options.resume)
+  if (!options.joins_existing())
     throw InputError(Cat("--out: '", options.out_dir, "' already holds a sweep; add --resume to finish it, or choose "
                          "another folder"));
   std::ifstream in(path);
@@ -49,7 +89,23 @@ void CheckManifest(const SweepDefinition& definition, const SweepRunOptions& opt
     std::string list;
     for (const auto& d : diffs) list += (list.empty() ? "" : "; ") + d;
     throw InputError(Cat("--resume: the sweep's definition has changed since '", path, "' was written (", list,
-                         "); use a new --out folder or the original flags (", options.out_dir, "/manifest.ini)"));
+                         "); use a new --out folder or the original flags (", ini, ")"));
+  }
+  if (!FileExists(ini)) WriteFileAtomic(ini, options.manifest_ini);  // a kill between the two writes
+}
+
+// Every row must be a cell of this sweep: a row of another sweep (or a hand-written one)
+// would otherwise be averaged into the figures.
+void CheckRowsBelong(const ResultsStore& store, const std::vector<SweepCell>& cells, const std::string& dir) {
+  std::set<std::string> keys;
+  for (const auto& c : cells) keys.insert(c.key);
+  const auto rows = store.rows();
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string key = rows[i]["key"];
+    if (!keys.count(key))
+      throw InputError(Cat(dir, "/", ResultsStore::kJsonl, ":", i + 1, ": cell ", key,
+                           " is not a cell of this sweep (a row of another sweep, or an edited file); remove the "
+                           "line or use a new --out folder"));
   }
 }
 
@@ -60,12 +116,19 @@ SweepPlan PrepareSweep(const SweepDefinition& definition, const SweepRunOptions&
     throw InputError(Cat("--shard: expected I/N with 0 <= I < N (got ", options.shard_index, "/", options.shard_count, ")"));
   if (options.jobs < 1) throw InputError("--jobs: must be >= 1");
   SweepPlan plan;
-  plan.cells = EnumerateCells(definition);
+  plan.cells = EnumerateCells(definition);  // refuses duplicate axis values before any file is touched
   DomainConfig probe;  // validate the domain and its options before any work
   for (const auto& kv : definition.domain_options) probe.Set(kv);
   DomainRegistry::Global().Create(definition.domain, probe);
-  CheckManifest(definition, options);
-  plan.store = std::make_unique<ResultsStore>(options.out_dir);
+  CreateFolders(options.out_dir);
+  auto lock = std::make_shared<FolderLock>(options.out_dir);
+  {
+    std::lock_guard<FolderLock> held(*lock);
+    CheckManifest(definition, options);
+    RemoveStrayTemporaries(options.out_dir, SweepFiles(), false);  // no live writer: we hold the lock
+    plan.store = std::make_unique<ResultsStore>(options.out_dir, lock);
+  }
+  CheckRowsBelong(*plan.store, plan.cells, options.out_dir);
   for (const auto& c : plan.cells) {
     if (c.index % options.shard_count != options.shard_index) continue;
     ++plan.summary.total;
@@ -120,13 +183,38 @@ SweepSummary RunSweep(const SweepDefinition& definition, const SweepRunOptions& 
   SweepPlan plan = PrepareSweep(definition, options);
   SweepSummary summary = plan.summary;
   Progress progress("sweep", summary.total, summary.skipped);
-  ParallelForDynamic(static_cast<int>(plan.todo.size()), options.jobs, [&](int i, int) {
-    const SweepCell& c = plan.cells[plan.todo[i]];
-    plan.store->Append(RunSweepCell(definition, c));
-    progress.Tick(Cat(ToString(c.method), " cell ", c.index));
-  });
+  std::atomic<int> ran{0}, elsewhere{0};
+  const auto publish = [&] {
+    if (options.cells_done) *options.cells_done = summary.skipped + ran + elsewhere;
+  };
+  publish();
+  // Passes over the missing cells until one claims nothing: a later pass takes over the
+  // cells of a process that died while this one ran; cells that live processes claimed
+  // are left to them.
+  std::vector<int> pending = plan.todo;
+  for (bool claimed_any = true; claimed_any && !pending.empty();) {
+    std::atomic<bool> claimed{false};
+    ParallelForDynamic(static_cast<int>(pending.size()), options.jobs, [&](int i, int) {
+      const SweepCell& c = plan.cells[pending[i]];
+      if (!plan.store->Claim(c.key)) {
+        if (plan.store->Has(c.key)) ++elsewhere, publish();
+        return;
+      }
+      claimed = true;
+      if (plan.store->Append(RunSweepCell(definition, c))) ++ran;
+      publish();
+      progress.Tick(Cat(ToString(c.method), " cell ", c.index));
+    });
+    claimed_any = claimed;
+    std::vector<int> still;
+    for (int i : pending)
+      if (!plan.store->Has(plan.cells[i].key)) still.push_back(i);
+    pending.swap(still);
+  }
   progress.Finish();
-  summary.ran = static_cast<int>(plan.todo.size());
+  summary.ran = ran;
+  summary.running_elsewhere = static_cast<int>(pending.size());
+  summary.elsewhere = static_cast<int>(plan.todo.size()) - summary.ran - summary.running_elsewhere;
   return summary;
 }
 

@@ -3,6 +3,7 @@
 // each finished cell at once. The folder holds manifest.json (the definition, checked
 // on --resume), manifest.ini (a --config file that re-runs the sweep), results.jsonl and
 // results.csv.
+#include <atomic>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -20,12 +21,20 @@ struct SweepRunOptions {
   int shard_index = 0;  // --shard I/N runs the cells with index % N == I
   int shard_count = 1;
   std::string manifest_ini;  // the flags of this run, written as manifest.ini
+  // If set, the cells of this shard finished so far (by any process), updated as cells
+  // finish (for the interrupt message of `rdfl sweep`).
+  std::atomic<int>* cells_done = nullptr;
+  // A sweep folder joined by another process is resumed: --resume, or any --shard
+  // (shards of a Slurm array start at once into one folder; docs/sweeps.md).
+  bool joins_existing() const { return resume || shard_count > 1; }
 };
 
 struct SweepSummary {
   int total = 0;    // cells in this shard
   int skipped = 0;  // already finished
-  int ran = 0;
+  int ran = 0;      // computed by this process (or MPI job)
+  int elsewhere = 0;  // finished meanwhile by other processes on the same folder
+  int running_elsewhere = 0;  // still being computed by other live processes at the end
 };
 
 SweepSummary RunSweep(const SweepDefinition& definition, const SweepRunOptions& options);
@@ -33,7 +42,9 @@ SweepSummary RunSweep(const SweepDefinition& definition, const SweepRunOptions& 
 // The two halves of RunSweep, for runners that schedule cells themselves (the MPI
 // runner, experiments/sweep/mpi_sweep.h). PrepareSweep validates the options and the
 // domain, writes or checks the manifest (--resume rules), opens the results store and
-// lists the cells of this shard that are not in it yet. RunSweepCell trains one cell and
+// lists the cells of this shard that are not in it yet. A runner claims each cell
+// through plan.store->Claim before computing it (ResultsStore: many processes may work
+// on one folder), and counts what it ran in summary.ran. RunSweepCell trains one cell and
 // returns its results.jsonl row; it touches no file, so it may run on any process.
 struct SweepPlan {
   std::vector<SweepCell> cells;     // every cell, canonical order

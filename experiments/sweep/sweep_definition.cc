@@ -1,8 +1,12 @@
 #include "experiments/sweep/sweep_definition.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <map>
+#include <set>
 
 #include "core/error.h"
+#include "core/parse.h"
 #include "core/rng.h"
 #include "experiments/json_io.h"
 
@@ -28,6 +32,28 @@ nlohmann::json PwJson(const PwOptions& pw) {
   return {{"spec", pw.spec}, {"points", pw.points}, {"rule", ToString(pw.rule)}};
 }
 
+bool SameQuadrature(const Quadrature& a, const Quadrature& b) {
+  return a.points == b.points && a.weights == b.weights;
+}
+
+// Refuses two entries of `pws` that are the same distribution: the same spec, or specs
+// spelled differently whose quadratures (points and weights) agree for every w_train.
+void DistinctDistributions(const std::vector<PwOptions>& pws, const std::vector<Preference>& w_trains,
+                           const char* flag) {
+  for (std::size_t i = 0; i < pws.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j) {
+      const PwOptions &a = pws[j], &b = pws[i];
+      if (a.spec == b.spec && a.points == b.points && a.rule == b.rule)
+        throw InputError(Cat(flag, ": '", a.spec, "' is given twice (values ", j + 1, " and ", i + 1, ")"));
+      bool same = a.bases == b.bases && !w_trains.empty();
+      for (std::size_t w = 0; same && w < w_trains.size(); ++w)
+        same = SameQuadrature(MakeQuadrature(a, &w_trains[w]), MakeQuadrature(b, &w_trains[w]));
+      if (same)
+        throw InputError(Cat(flag, ": '", a.spec, "' and '", b.spec, "' are the same P(w) (the same points and "
+                             "weights); give each distribution once"));
+    }
+}
+
 }  // namespace
 
 std::string HashKey(const std::string& text) {
@@ -41,10 +67,21 @@ std::string HashKey(const std::string& text) {
   return buf;
 }
 
+std::vector<std::string> CanonicalDomainOptions(const std::vector<std::string>& options) {
+  std::vector<std::string> out;
+  for (const auto& kv : options) {
+    const auto eq = kv.find('=');
+    out.push_back(eq == std::string::npos ? Trim(kv) : Trim(kv.substr(0, eq)) + "=" + Trim(kv.substr(eq + 1)));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 nlohmann::json SweepDefinition::ToJson() const {
   nlohmann::json j;
   j["domain"] = domain;
-  j["domain_options"] = domain_options;
+  j["domain_options"] = CanonicalDomainOptions(domain_options);
+  if (!inputs.is_null() && !inputs.empty()) j["inputs"] = inputs;
   std::vector<std::string> m;
   for (Method x : methods) m.push_back(ToString(x));
   j["methods"] = m;
@@ -76,12 +113,28 @@ void SweepDefinition::Validate() const {
   if (rdf && lambdas.empty()) throw InputError("--lambda: RDF cells need at least one λ");
   for (double l : lambdas)
     if (!(l >= 0.0)) throw InputError(Cat("--lambda: every λ must be >= 0 (got ", l, ")"));
+  // Every axis value once: a repeated value would be the same cells twice.
+  for (std::size_t i = 0; i < methods.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (methods[i] == methods[j]) throw InputError(Cat("--methods: '", ToString(methods[i]), "' is given twice"));
+  for (std::size_t i = 0; i < lambdas.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (lambdas[i] == lambdas[j])
+        throw InputError(Cat("--lambda: ", lambdas[i], " is given twice (values ", j + 1, " and ", i + 1, ")"));
+  for (std::size_t i = 0; i < w_trains.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (w_trains[i] == w_trains[j])
+        throw InputError(Cat("--w-train: ", FormatPreference(w_trains[i]), " is given twice (values ", j + 1, " and ",
+                             i + 1, ")"));
+  DistinctDistributions(pws, w_trains, "--pw");
+  DistinctDistributions(eval_pws, w_trains, "--eval-pw");
 }
 
 std::vector<SweepCell> EnumerateCells(const SweepDefinition& d) {
   d.Validate();
   std::vector<SweepCell> cells;
   const nlohmann::json shared = SharedSettingsJson(d.base);
+  const nlohmann::json eval_pws = d.eval_pws.empty() ? nlohmann::json() : d.ToJson()["eval_pws"];
   for (Method m : d.methods)
     for (std::size_t wi = 0; wi < d.w_trains.size(); ++wi)
       for (std::size_t pi = 0; pi < d.pws.size(); ++pi) {
@@ -103,27 +156,45 @@ std::vector<SweepCell> EnumerateCells(const SweepDefinition& d) {
             c.settings.w_train = d.w_trains[wi];
             c.settings.seed = c.seed;
             c.resolved = {{"domain", d.domain},
-                          {"domain_options", d.domain_options},
+                          {"domain_options", CanonicalDomainOptions(d.domain_options)},
                           {"method", ToString(m)},
                           {"lambda", lambda},
                           {"pw", PwJson(d.pws[pi])},
                           {"w_train", PreferenceJson(d.w_trains[wi])},
                           {"seed", c.seed},
                           {"shared", shared}};
-            if (!d.eval_pws.empty()) c.resolved["eval_pws"] = d.ToJson()["eval_pws"];
+            if (!d.eval_pws.empty()) c.resolved["eval_pws"] = eval_pws;
+            if (!d.inputs.is_null() && !d.inputs.empty()) c.resolved["inputs"] = d.inputs;
             c.key = HashKey(c.resolved.dump());
             cells.push_back(std::move(c));
           }
       }
+  // Validate() refuses repeated axis values; this catches any other way two cells could
+  // be one (a result would be "finished twice").
+  std::map<std::string, int> seen;
+  for (const auto& c : cells)
+    if (!seen.emplace(c.key, c.index).second)
+      throw InputError(Cat("sweep: cells ", seen[c.key], " and ", c.index, " have the same settings (key ", c.key,
+                           "); give every axis value once"));
   return cells;
 }
 
 std::vector<std::string> DefinitionDifferences(const nlohmann::json& before, const nlohmann::json& after) {
+  // json::diff names array elements ("/domain_options/0", "/domain_options/-" for an
+  // append, which no pointer resolves); a difference inside a list is shown as the
+  // whole list, once, so the line says what the two definitions hold.
   std::vector<std::string> diffs;
-  const nlohmann::json patch = nlohmann::json::diff(before, after);
-  for (const auto& op : patch) {
-    const std::string path = op["path"].get<std::string>();
-    const nlohmann::json::json_pointer ptr(path);
+  std::set<std::string> shown;
+  for (const auto& op : nlohmann::json::diff(before, after)) {
+    nlohmann::json::json_pointer ptr(op["path"].get<std::string>());
+    for (auto p = ptr; !p.empty(); p = p.parent_pointer()) {
+      const auto parent = p.parent_pointer();
+      if ((before.contains(parent) && before.at(parent).is_array()) ||
+          (after.contains(parent) && after.at(parent).is_array()))
+        ptr = parent;
+    }
+    const std::string path = ptr.to_string();
+    if (!shown.insert(path).second) continue;
     const std::string old_value = before.contains(ptr) ? before.at(ptr).dump() : "(absent)";
     const std::string new_value = after.contains(ptr) ? after.at(ptr).dump() : "(absent)";
     diffs.push_back(Cat(path.substr(1), ": ", old_value, " -> ", new_value));

@@ -22,9 +22,15 @@ struct SweepDefinition {
   int seeds = 1;                     // seed indices 0 … seeds−1
   std::uint64_t root_seed = 0;       // cell seeds are DeriveSeed(root_seed, seed index)
   TrainSettings base;                // everything else (Adam, planner, τ, policy, …)
+  // What the cells read besides the settings, by content (DomainInputs in
+  // input_fingerprint.h): the files a domain option names, the plugin the domain comes
+  // from. Part of every key and of the manifest; null for built-in domains without files.
+  nlohmann::json inputs;
 
   nlohmann::json ToJson() const;     // the manifest's "definition"
-  void Validate() const;             // throws InputError naming the flag
+  // Throws InputError naming the flag: an empty axis, a bad value, or an axis value
+  // given twice (the same λ, method, P(w) — also spelled differently — or w_train).
+  void Validate() const;
 };
 
 struct SweepCell {
@@ -43,9 +49,14 @@ struct SweepCell {
 // Cells in canonical order: method, w_train, P(w), λ, seed (innermost).
 std::vector<SweepCell> EnumerateCells(const SweepDefinition& definition);
 
-// The fields whose values differ between two manifests' definitions, "key: a -> b".
+// The fields whose values differ between two manifests' definitions, "key: a -> b"; a
+// list that differs is shown whole ("domain_options: [] -> [\"spacing=0.25\"]").
 std::vector<std::string> DefinitionDifferences(const nlohmann::json& before, const nlohmann::json& after);
 
 std::string HashKey(const std::string& text);
+
+// Domain options in a canonical order (sorted by key; spaces around '=' removed), so
+// that the order they were given in does not change a cell's key.
+std::vector<std::string> CanonicalDomainOptions(const std::vector<std::string>& options);
 
 }  // namespace rdfl

@@ -1,0 +1,67 @@
+#include "experiments/sweep/row_schema.h"
+
+#include "core/error.h"
+
+namespace rdfl {
+
+namespace {
+
+bool IsKey(const nlohmann::json& v) {
+  if (!v.is_string()) return false;
+  const std::string s = v.get<std::string>();
+  if (s.size() != 16) return false;
+  for (char c : s)
+    if (!((c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'))) return false;
+  return true;
+}
+
+bool IsPreference(const nlohmann::json& v) {
+  if (v.is_number()) return true;
+  if (!v.is_array() || v.empty()) return false;
+  for (const auto& x : v)
+    if (!x.is_number()) return false;
+  return true;
+}
+
+bool IsIndex(const nlohmann::json& v) { return v.is_number_integer() && v.get<long long>() >= 0; }
+
+struct Checker {
+  const nlohmann::json& row;
+  const std::string& where;
+  const nlohmann::json& Need(const char* field, bool (*ok)(const nlohmann::json&), const char* what) const {
+    if (!row.contains(field))
+      throw InputError(Cat(where, ": field '", field, "' is missing (not a row of an rdfl sweep, or an edited file)"));
+    if (!ok(row[field])) throw InputError(Cat(where, ": field '", field, "' must be ", what, " (got ", Quote(row[field]), ")"));
+    return row[field];
+  }
+  static std::string Quote(const nlohmann::json& v) {
+    const std::string s = v.dump();
+    return s.size() <= 60 ? s : s.substr(0, 57) + "...";
+  }
+};
+
+}  // namespace
+
+void ValidateSweepRow(const nlohmann::json& row, const std::string& where) {
+  if (!row.is_object()) throw InputError(Cat(where, ": a row must be a JSON object (got ", Checker::Quote(row), ")"));
+  const Checker c{row, where};
+  c.Need("key", IsKey, "16 hexadecimal digits");
+  c.Need("index", IsIndex, "an integer >= 0");
+  const std::string method = c.Need("method", [](const nlohmann::json& v) {
+    return v.is_string() && (v == "mle" || v == "df" || v == "rdf" || v == "true");
+  }, "one of mle, df, rdf, true").get<std::string>();
+  if (method == "rdf") c.Need("lambda", [](const nlohmann::json& v) { return v.is_number(); }, "a number for rdf");
+  c.Need("pw", [](const nlohmann::json& v) { return v.is_string(); }, "a P(w) spec string");
+  c.Need("w_train", IsPreference, "a number or a list of numbers");
+  c.Need("seed_index", IsIndex, "an integer >= 0");
+  for (const char* f : {"J_train", "J_avg"}) c.Need(f, [](const nlohmann::json& v) { return v.is_number(); }, "a number");
+  c.Need("per_w", [](const nlohmann::json& v) {
+    if (!v.is_array()) return false;
+    for (const auto& p : v)
+      if (!p.is_object() || !p.contains("w") || !IsPreference(p["w"]) || !p.contains("J") || !p["J"].is_number())
+        return false;
+    return true;
+  }, "a list of {\"w\": preference, \"J\": number}");
+}
+
+}  // namespace rdfl

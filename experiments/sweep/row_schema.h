@@ -1,0 +1,14 @@
+#pragma once
+// What a results.jsonl row must hold for resume, plot and select-lambda to use it. A
+// row that lacks a field or has the wrong type (another program's JSON, a hand edit) is
+// refused with one line naming the file, the line and the field, never read as garbage
+// or left to crash a reader later.
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace rdfl {
+
+// Throws InputError "WHERE: field 'F' …" when `row` is not a sweep row.
+void ValidateSweepRow(const nlohmann::json& row, const std::string& where);
+
+}  // namespace rdfl
