@@ -149,3 +149,19 @@ TEST_CASE("mpi sweep: a cell that fails on a worker rank or on rank 0 ends the j
   }
   RunCommand("rm -rf " + dir);
 }
+
+TEST_CASE("mpi sweep: an MPI job and a single-process sweep on one folder at once compute every cell once") {
+  const std::string single = "/tmp/rdfl_mpi_test_ref2", dir = "/tmp/rdfl_mpi_test_shared";
+  RunCommand("rm -rf " + single + " " + dir);
+  REQUIRE(RunRdfl(kSweep + "--jobs 1 --out " + single).status == 0);
+  const auto reference = Rows(single);
+  REQUIRE(reference.size() == 16);
+  // Rank 0 claims each cell it hands out, as a single-process sweep does (ResultsStore).
+  const auto run = RunCommand(Cat("(", Mpirun(2), kSweep, "--resume --out ", dir, " > ", dir, ".mpi 2>&1) & sleep 0.2; ",
+                                  RDFL_BINARY, " ", kSweep, "--resume --jobs 1 --out ", dir, " 2>/dev/null; wait"));
+  INFO(RunCommand("cat " + dir + ".mpi").out);
+  CHECK(run.status == 0);
+  CHECK(Rows(dir) == reference);
+  CHECK(std::stoi(RunCommand("wc -l < " + dir + "/results.jsonl").out) == 16);
+  RunCommand("rm -rf " + single + " " + dir + " " + dir + ".mpi");
+}

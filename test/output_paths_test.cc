@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "experiments/sweep/results_store.h"
 #include "test/test_util.h"
 
@@ -41,6 +43,13 @@ TEST_CASE("every command that writes creates the parent folders of its output") 
     CHECK(r.status == 0);
     CHECK(Exists(file));
   }
+  // A temporary of the same output left by a killed run (a PID above pid_max) is removed
+  // by the next write; one of a live process (this test's) is kept.
+  const std::string out = root + "/a/b/train.json";
+  RunCommand(Cat("touch ", out, ".tmp.9999991.0 ", out, ".tmp.", ::getpid(), ".0"));
+  REQUIRE(RunRdfl(writers.front().first).status == 0);
+  CHECK(!Exists(out + ".tmp.9999991.0"));
+  CHECK(Exists(Cat(out, ".tmp.", ::getpid(), ".0")));
   // A path through a file is one line, exit 2.
   RunCommand("touch " + root + "/file");
   CheckOneLineInputError(RunRdfl("train " + train + "--method df --out " + root + "/file/x.json"),
@@ -90,9 +99,9 @@ TEST_CASE("sweep: SIGINT and SIGTERM print the cells done and the resume command
     CAPTURE(signal);
     RunCommand("rm -rf " + dir);
     // Start, wait for the first rows, interrupt.
-    const auto run = RunCommand(Cat(RDFL_BINARY, " ", sweep, " 2> ", dir, ".err & pid=$!; for i in $(seq 600); do ",
-                                    "[ -s ", dir, "/results.jsonl ] && break; sleep 0.05; done; kill -", signal,
-                                    " $pid; wait $pid; echo $? > ", dir, ".rc"));
+    RunCommand(Cat("(", RDFL_BINARY, " ", sweep, " 2> ", dir, ".err & pid=$!; for i in $(seq 600); do ",
+                   "[ -s ", dir, "/results.jsonl ] && break; sleep 0.05; done; kill -", signal,
+                   " $pid; wait $pid; echo $? > ", dir, ".rc)"));
     std::ifstream rc(dir + ".rc"), err_file(dir + ".err");
     int code = -1;
     rc >> code;
@@ -113,7 +122,7 @@ TEST_CASE("sweep: SIGINT and SIGTERM print the cells done and the resume command
     CHECK(line.find(Cat(" of 40 cells (finished rows are kept in ", dir, "); resume with: ")) != std::string::npos);
     CHECK(std::count(line.begin(), line.end(), '\n') == 1);
     // The printed command, run as printed, finishes the sweep.
-    const std::string resume = line.substr(line.find("resume with: ") + 13);
+    const std::string resume = line.substr(line.find("resume with: ") + 13, line.find('\n') - line.find("resume with: ") - 13);
     const auto resumed = RunCommand("cd / && " + resume);
     INFO(resumed.err);
     CHECK(resumed.status == 0);

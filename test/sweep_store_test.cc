@@ -201,7 +201,7 @@ TEST_CASE("sweep --resume keys file-domain and plugin cells by content: an edite
                              "--restarts 1 --out " + pdir;
   REQUIRE(RunRdfl(psweep).status == 0);
   CHECK(RunRdfl(psweep + " --resume").out.find("2 already done, 0 run now") != std::string::npos);
-  RunCommand("printf x >> " + plugin);
+  RunCommand("(printf x >> " + plugin + ")");  // in a subshell: RunCommand appends its own redirections
   CheckOneLineInputError(RunRdfl(psweep + " --resume"), "inputs/plugin/content: \"fnv1a64:");
   RunCommand("rm -rf " + mdp + " " + dir + " " + pdir + " " + plugin);
 }
