@@ -70,7 +70,8 @@ bool IsTemporaryOf(const std::string& name, const std::string& base) {
   return name.compare(0, prefix.size(), prefix) == 0 && PidOfSuffix(name.substr(prefix.size())) > 0;
 }
 
-int RemoveStrayTemporaries(const std::string& dir, const std::vector<std::string>& bases, bool only_dead_owners) {
+int RemoveStrayTemporaries(const std::string& dir, const std::vector<std::string>& bases,
+                           bool only_dead_owners) {
   DIR* d = ::opendir(dir.c_str());
   if (!d) return 0;
   std::vector<std::string> stray;

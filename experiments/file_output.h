@@ -20,9 +20,10 @@ bool IsTemporaryOf(const std::string& file_name, const std::string& base);
 // The process id in a temporary's name (0 if the name is not a temporary).
 long TemporaryOwner(const std::string& file_name);
 
-// Removes the temporaries of `bases` (of any file when `bases` is empty) in `dir` (left by runs killed mid-write). With
-// `only_dead_owners`, a temporary whose process is alive on this host is kept (for
-// folders written without a lock). Returns how many were removed.
-int RemoveStrayTemporaries(const std::string& dir, const std::vector<std::string>& bases, bool only_dead_owners);
+// Removes the temporaries of `bases` (of any file when `bases` is empty) in `dir` (left by runs killed
+// mid-write). With `only_dead_owners`, a temporary whose process is alive on this host is kept (for folders
+// written without a lock). Returns how many were removed.
+int RemoveStrayTemporaries(const std::string& dir, const std::vector<std::string>& bases,
+                           bool only_dead_owners);
 
 }  // namespace rdfl

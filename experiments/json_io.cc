@@ -58,10 +58,11 @@ void WriteFileAtomic(const std::string& path, const std::string& contents) {
   // A unique temporary in the same folder (rename is atomic only within a file system),
   // written and fsync'ed before the rename, so that readers — and a run killed at any
   // moment — see the old file or the new one, never a mixture or a truncated file.
-  CreateParentFolders(path);  // `--out deep/x.json` in a fresh clone
+  CreateParentFolders(path);                  // `--out deep/x.json` in a fresh clone
   const std::size_t slash = path.rfind('/');  // temporaries of `path` left by killed runs
   RemoveStrayTemporaries(slash == std::string::npos ? "." : path.substr(0, std::max<std::size_t>(slash, 1)),
-                         {path.substr(slash == std::string::npos ? 0 : slash + 1)}, /*only_dead_owners=*/true);
+                         {path.substr(slash == std::string::npos ? 0 : slash + 1)},
+                         /*only_dead_owners=*/true);
   static std::atomic<unsigned> counter{0};
   const std::string tmp = Cat(path, ".tmp.", ::getpid(), ".", counter++);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);

@@ -157,8 +157,9 @@ TEST_CASE("mpi sweep: an MPI job and a single-process sweep on one folder at onc
   const auto reference = Rows(single);
   REQUIRE(reference.size() == 16);
   // Rank 0 claims each cell it hands out, as a single-process sweep does (ResultsStore).
-  const auto run = RunCommand(Cat("(", Mpirun(2), kSweep, "--resume --out ", dir, " > ", dir, ".mpi 2>&1) & sleep 0.2; ",
-                                  RDFL_BINARY, " ", kSweep, "--resume --jobs 1 --out ", dir, " 2>/dev/null; wait"));
+  const auto run =
+      RunCommand(Cat("(", Mpirun(2), kSweep, "--resume --out ", dir, " > ", dir, ".mpi 2>&1) & sleep 0.2; ",
+                     RDFL_BINARY, " ", kSweep, "--resume --jobs 1 --out ", dir, " 2>/dev/null; wait"));
   INFO(RunCommand("cat " + dir + ".mpi").out);
   CHECK(run.status == 0);
   CHECK(Rows(dir) == reference);

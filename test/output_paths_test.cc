@@ -2,12 +2,11 @@
 // config file's out is relative to the file, a missing folder is called missing, and an
 // interrupted sweep says how to finish.
 #include <doctest/doctest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <fstream>
 #include <sstream>
-
-#include <unistd.h>
 
 #include "experiments/sweep/results_store.h"
 #include "test/test_util.h"
@@ -19,7 +18,8 @@ using test::RunRdfl;
 
 namespace {
 
-const std::string kSix = "sweep --domain slippery-ring --methods df,mle --seeds 3 --iterations 2 --restarts 1 ";
+const std::string kSix =
+    "sweep --domain slippery-ring --methods df,mle --seeds 3 --iterations 2 --restarts 1 ";
 
 bool Exists(const std::string& path) { return RunCommand("test -e '" + path + "'").status == 0; }
 
@@ -54,7 +54,8 @@ TEST_CASE("every command that writes creates the parent folders of its output") 
   RunCommand("touch " + root + "/file");
   CheckOneLineInputError(RunRdfl("train " + train + "--method df --out " + root + "/file/x.json"),
                          "'" + root + "/file' exists but is not a folder");
-  CheckOneLineInputError(RunRdfl(kSix + "--out " + root + "/file/sweep"), "'" + root + "/file' exists but is not a folder");
+  CheckOneLineInputError(RunRdfl(kSix + "--out " + root + "/file/sweep"),
+                         "'" + root + "/file' exists but is not a folder");
   RunCommand("rm -rf " + root);
 }
 
@@ -67,16 +68,19 @@ TEST_CASE("sweep --config DIR/manifest.ini --resume works from any working folde
       if (config == "manifest.ini" && cwd != root + "/runs/toy") continue;
       CAPTURE(cwd);
       CAPTURE(config);
-      const auto r = RunCommand("cd " + cwd + " && " + RDFL_BINARY + " sweep --config " + config + " --resume");
+      const auto r =
+          RunCommand("cd " + cwd + " && " + RDFL_BINARY + " sweep --config " + config + " --resume");
       INFO(r.err);
       CHECK(r.status == 0);
       CHECK(r.out.find("6 already done, 0 run now") != std::string::npos);
     }
   }
-  const auto relative = RunCommand("cd " + root + "/elsewhere && " + RDFL_BINARY + " sweep --config ../runs/toy/manifest.ini --resume");
+  const auto relative = RunCommand("cd " + root + "/elsewhere && " + RDFL_BINARY +
+                                   " sweep --config ../runs/toy/manifest.ini --resume");
   CHECK(relative.out.find("6 already done, 0 run now") != std::string::npos);
   // A flag on the command line stays relative to the working folder.
-  const auto flag = RunCommand("cd " + root + " && " + RDFL_BINARY + " sweep --config runs/toy/manifest.ini --resume --out runs/toy");
+  const auto flag = RunCommand("cd " + root + " && " + RDFL_BINARY +
+                               " sweep --config runs/toy/manifest.ini --resume --out runs/toy");
   CHECK(flag.out.find("6 already done, 0 run now") != std::string::npos);
   CHECK(!Exists(root + "/elsewhere/results.jsonl"));
   RunCommand("rm -rf " + root);
@@ -86,15 +90,19 @@ TEST_CASE("plot and select-lambda name a missing folder as missing") {
   for (const std::string& command : {std::string("plot"), std::string("select-lambda")}) {
     CAPTURE(command);
     const std::string extra = command == "plot" ? "" : " --delta 1";
-    CheckOneLineInputError(RunRdfl(command + " /tmp/rdfl_no_such_folder" + extra), "'/tmp/rdfl_no_such_folder': no such folder");
-    CheckOneLineInputError(RunRdfl(command + " /tmp" + extra), "'/tmp' holds no sweep results (no results.jsonl)");
+    CheckOneLineInputError(RunRdfl(command + " /tmp/rdfl_no_such_folder" + extra),
+                           "'/tmp/rdfl_no_such_folder': no such folder");
+    CheckOneLineInputError(RunRdfl(command + " /tmp" + extra),
+                           "'/tmp' holds no sweep results (no results.jsonl)");
   }
 }
 
 TEST_CASE("sweep: SIGINT and SIGTERM print the cells done and the resume command, which finishes the sweep") {
   const std::string dir = "/tmp/rdfl_paths_test_interrupt";
-  const std::string sweep = "sweep --domain slippery-ring --methods df,rdf,mle --lambda 0,1,10 --seeds 8 --iterations 3 "
-                            "--restarts 1 --jobs 1 --out " + dir;
+  const std::string sweep =
+      "sweep --domain slippery-ring --methods df,rdf,mle --lambda 0,1,10 --seeds 8 --iterations 3 "
+      "--restarts 1 --jobs 1 --out " +
+      dir;
   for (const auto& [signal, status] : {std::pair<std::string, int>{"INT", 130}, {"TERM", 143}}) {
     CAPTURE(signal);
     RunCommand("rm -rf " + dir);
@@ -119,10 +127,12 @@ TEST_CASE("sweep: SIGINT and SIGTERM print the cells done and the resume command
     const std::size_t after = line.find(" after ") + 7;
     const int said = std::stoi(line.substr(after));
     CHECK((said == static_cast<int>(rows) || said + 1 == static_cast<int>(rows)));
-    CHECK(line.find(Cat(" of 40 cells (finished rows are kept in ", dir, "); resume with: ")) != std::string::npos);
+    CHECK(line.find(Cat(" of 40 cells (finished rows are kept in ", dir, "); resume with: ")) !=
+          std::string::npos);
     CHECK(std::count(line.begin(), line.end(), '\n') == 1);
     // The printed command, run as printed, finishes the sweep.
-    const std::string resume = line.substr(line.find("resume with: ") + 13, line.find('\n') - line.find("resume with: ") - 13);
+    const std::string resume =
+        line.substr(line.find("resume with: ") + 13, line.find('\n') - line.find("resume with: ") - 13);
     const auto resumed = RunCommand("cd / && " + resume);
     INFO(resumed.err);
     CHECK(resumed.status == 0);

@@ -25,7 +25,8 @@ std::map<std::string, std::string> Numbers(const std::string& dir) {
   for (const auto& row : ResultsStore::ReadRows(dir)) {
     const std::string key = row["key"];
     CHECK_MESSAGE(out.count(key) == 0, "cell ", key, " appears twice in ", dir);
-    out[key] = nlohmann::json{row["theta"], row["J_train"], row["J_avg"], row["per_w"], row["objective"]}.dump();
+    out[key] =
+        nlohmann::json{row["theta"], row["J_train"], row["J_avg"], row["per_w"], row["objective"]}.dump();
   }
   return out;
 }
@@ -41,13 +42,17 @@ void Write(const std::string& path, const std::string& text) { std::ofstream(pat
 
 // 40 cheap cells: (df + 3 rdf + mle) × 8 seeds.
 const std::string kForty =
-    "sweep --domain slippery-ring --methods df,rdf,mle --lambda 0,1,10 --seeds 8 --iterations 3 --restarts 1 ";
+    "sweep --domain slippery-ring --methods df,rdf,mle --lambda 0,1,10 --seeds 8 --iterations 3 --restarts "
+    "1 ";
 // 6 cheap cells.
-const std::string kSix = "sweep --domain slippery-ring --methods df,mle --seeds 3 --iterations 2 --restarts 1 ";
+const std::string kSix =
+    "sweep --domain slippery-ring --methods df,mle --seeds 3 --iterations 2 --restarts 1 ";
 
 }  // namespace
 
-TEST_CASE("sweep: 2 and 3 concurrent shards, identical sweeps and a resume beside a sweep: every cell exactly once") {
+TEST_CASE(
+    "sweep: 2 and 3 concurrent shards, identical sweeps and a resume beside a sweep: every cell exactly "
+    "once") {
   const std::string ref = "/tmp/rdfl_store_test_ref", dir = "/tmp/rdfl_store_test_many";
   RunCommand("rm -rf " + ref + " " + dir);
   REQUIRE(RunRdfl(kForty + "--jobs 1 --out " + ref).status == 0);
@@ -57,8 +62,8 @@ TEST_CASE("sweep: 2 and 3 concurrent shards, identical sweeps and a resume besid
   const std::vector<std::vector<std::string>> scenarios = {
       {"--shard 0/2 --resume", "--shard 1/2 --resume"},
       {"--shard 0/3", "--shard 1/3", "--shard 2/3"},  // shards join a folder without --resume
-      {"--resume", "--resume"},                        // two identical sweeps
-      {"--jobs 2", "--resume --jobs 2"},               // a resume beside a running sweep
+      {"--resume", "--resume"},                       // two identical sweeps
+      {"--jobs 2", "--resume --jobs 2"},              // a resume beside a running sweep
   };
   int runs = 0;
   for (int repeat = 0; repeat < 3; ++repeat)
@@ -68,8 +73,8 @@ TEST_CASE("sweep: 2 and 3 concurrent shards, identical sweeps and a resume besid
       RunCommand("rm -rf " + dir);
       std::string script;
       for (std::size_t p = 0; p < flags.size(); ++p)
-        script += Cat("(", RDFL_BINARY, " ", kForty, flags[p], " --out ", dir, " > ", dir, ".out", p, " 2> ", dir,
-                      ".err", p, "; echo $? > ", dir, ".rc", p, ") & ", p == 0 ? "sleep 0.05; " : "");
+        script += Cat("(", RDFL_BINARY, " ", kForty, flags[p], " --out ", dir, " > ", dir, ".out", p, " 2> ",
+                      dir, ".err", p, "; echo $? > ", dir, ".rc", p, ") & ", p == 0 ? "sleep 0.05; " : "");
       RunCommand(script + "wait");
       int ran = 0;
       for (std::size_t p = 0; p < flags.size(); ++p) {
@@ -91,7 +96,8 @@ TEST_CASE("sweep: 2 and 3 concurrent shards, identical sweeps and a resume besid
   RunCommand("rm -rf " + ref + " " + dir + " " + dir + ".out* " + dir + ".err* " + dir + ".rc*");
 }
 
-TEST_CASE("sweep rows are validated on read: a bad or foreign row is named by file and line, exit 2 everywhere") {
+TEST_CASE(
+    "sweep rows are validated on read: a bad or foreign row is named by file and line, exit 2 everywhere") {
   const std::string dir = "/tmp/rdfl_store_test_rows";
   RunCommand("rm -rf " + dir);
   REQUIRE(RunRdfl(kSix + "--out " + dir).status == 0);
@@ -121,18 +127,22 @@ TEST_CASE("sweep rows are validated on read: a bad or foreign row is named by fi
                          "results.jsonl:7: cell 0123456789abcdef is not a cell of this sweep");
   // The same cell twice.
   Write(jsonl, good + first.dump() + "\n");
-  CheckOneLineInputError(RunRdfl(kSix + "--resume --out " + dir), "results.jsonl:7: cell " + first["key"].get<std::string>() + " appears twice");
+  CheckOneLineInputError(RunRdfl(kSix + "--resume --out " + dir),
+                         "results.jsonl:7: cell " + first["key"].get<std::string>() + " appears twice");
   // The refusals touched nothing.
   CHECK(Slurp(jsonl) == good + first.dump() + "\n");
   RunCommand("rm -rf " + dir);
 }
 
-TEST_CASE("sweep --out: a non-empty folder that is not a sweep, or results without a manifest, is refused untouched") {
+TEST_CASE(
+    "sweep --out: a non-empty folder that is not a sweep, or results without a manifest, is refused "
+    "untouched") {
   const std::string dir = "/tmp/rdfl_store_test_notsweep";
   RunCommand("rm -rf " + dir + " && mkdir -p " + dir);
   Write(dir + "/results.csv", "my,own,data\n");
   for (const char* resume : {"", "--resume "}) {
-    CheckOneLineInputError(RunRdfl(kSix + resume + "--out " + dir), "is not empty and holds no sweep (it has 'results.csv')");
+    CheckOneLineInputError(RunRdfl(kSix + resume + "--out " + dir),
+                           "is not empty and holds no sweep (it has 'results.csv')");
     CHECK(Slurp(dir + "/results.csv") == "my,own,data\n");
     CHECK(RunCommand("ls " + dir).out == "results.csv\n");
   }
@@ -141,11 +151,14 @@ TEST_CASE("sweep --out: a non-empty folder that is not a sweep, or results witho
   REQUIRE(RunRdfl(kSix + "--out " + dir).status == 0);
   const std::string rows = Slurp(dir + "/results.jsonl");
   RunCommand("rm " + dir + "/manifest.json");
-  const std::string other = "sweep --domain slippery-ring --methods df,mle --seeds 3 --iterations 3 --restarts 1 ";
-  CheckOneLineInputError(RunRdfl(other + "--resume --out " + dir), "holds results.jsonl but no manifest.json");
+  const std::string other =
+      "sweep --domain slippery-ring --methods df,mle --seeds 3 --iterations 3 --restarts 1 ";
+  CheckOneLineInputError(RunRdfl(other + "--resume --out " + dir),
+                         "holds results.jsonl but no manifest.json");
   CHECK(Slurp(dir + "/results.jsonl") == rows);
   // An empty folder, or one holding only what a killed start leaves, becomes a sweep.
-  RunCommand("rm -rf " + dir + " && mkdir -p " + dir + " && touch " + dir + "/.lock " + dir + "/manifest.json.tmp.12.0");
+  RunCommand("rm -rf " + dir + " && mkdir -p " + dir + " && touch " + dir + "/.lock " + dir +
+             "/manifest.json.tmp.12.0");
   CHECK(RunRdfl(kSix + "--out " + dir).status == 0);
   RunCommand("rm -rf " + dir);
 }
@@ -157,8 +170,10 @@ TEST_CASE("sweep: a repeated value on any axis is refused before the first cell"
       {"--methods df,rdf --lambda 0,1,0", "--lambda: 0 is given twice (values 1 and 3)"},
       {"--methods df,rdf --lambda 1,1.0", "--lambda: 1 is given twice"},
       {"--methods df,df", "--methods: 'df' is given twice"},
-      {"--methods df --pw uniform:0.5:1 --pw uniform:0.5:1", "--pw: 'uniform:0.5:1' is given twice (values 1 and 2)"},
-      {"--methods df --pw uniform:0.5:1 --pw uniform:0.50:1.0", "--pw: 'uniform:0.5:1' and 'uniform:0.50:1.0' are the same P(w)"},
+      {"--methods df --pw uniform:0.5:1 --pw uniform:0.5:1",
+       "--pw: 'uniform:0.5:1' is given twice (values 1 and 2)"},
+      {"--methods df --pw uniform:0.5:1 --pw uniform:0.50:1.0",
+       "--pw: 'uniform:0.5:1' and 'uniform:0.50:1.0' are the same P(w)"},
       {"--methods df --w-train 0.5,0.50", "--w-train: 0.5 is given twice"},
       {"--methods df --eval-pw uniform:0:1 --eval-pw uniform:0:1", "--eval-pw: 'uniform:0:1' is given twice"},
   };
@@ -170,17 +185,23 @@ TEST_CASE("sweep: a repeated value on any axis is refused before the first cell"
   }
 }
 
-TEST_CASE("sweep --resume keys file-domain and plugin cells by content: an edited file or a rebuilt plugin is refused") {
+TEST_CASE(
+    "sweep --resume keys file-domain and plugin cells by content: an edited file or a rebuilt plugin is "
+    "refused") {
   const std::string mdp = "/tmp/rdfl_store_test_mdp", dir = "/tmp/rdfl_store_test_inputs";
   RunCommand("rm -rf " + mdp + " " + dir + " && mkdir -p " + mdp);
   Write(mdp + "/problem.json", R"({"n": 3, "m": 2, "gamma": 0.9, "tau": 0.3})");
-  Write(mdp + "/P_true.mtx", "%%MatrixMarket matrix coordinate real general\n6 3 9\n"
-                             "1 1 0.9\n2 2 0.7\n2 1 0.2\n3 2 0.9\n4 3 0.7\n4 2 0.2\n5 3 0.9\n6 1 0.7\n6 3 0.2\n");
-  Write(mdp + "/K_0.mtx", "%%MatrixMarket matrix coordinate real general\n6 3 6\n1 1 0.95\n2 2 0.95\n3 2 0.95\n"
-                          "4 3 0.95\n5 3 0.95\n6 1 0.95\n");
-  Write(mdp + "/K_1.mtx", "%%MatrixMarket matrix coordinate real general\n6 3 6\n1 2 0.95\n2 1 0.95\n3 3 0.95\n"
-                          "4 2 0.95\n5 1 0.95\n6 3 0.95\n");
-  const std::string rewards = "%%MatrixMarket matrix array real general\n6 2\n0\n0\n0\n0\n1\n1\n0.5\n0\n0.5\n0\n0.5\n0\n";
+  Write(mdp + "/P_true.mtx",
+        "%%MatrixMarket matrix coordinate real general\n6 3 9\n"
+        "1 1 0.9\n2 2 0.7\n2 1 0.2\n3 2 0.9\n4 3 0.7\n4 2 0.2\n5 3 0.9\n6 1 0.7\n6 3 0.2\n");
+  Write(mdp + "/K_0.mtx",
+        "%%MatrixMarket matrix coordinate real general\n6 3 6\n1 1 0.95\n2 2 0.95\n3 2 0.95\n"
+        "4 3 0.95\n5 3 0.95\n6 1 0.95\n");
+  Write(mdp + "/K_1.mtx",
+        "%%MatrixMarket matrix coordinate real general\n6 3 6\n1 2 0.95\n2 1 0.95\n3 3 0.95\n"
+        "4 2 0.95\n5 1 0.95\n6 3 0.95\n");
+  const std::string rewards =
+      "%%MatrixMarket matrix array real general\n6 2\n0\n0\n0\n0\n1\n1\n0.5\n0\n0.5\n0\n0.5\n0\n";
   Write(mdp + "/rewards.mtx", rewards);
   Write(mdp + "/d0.mtx", "%%MatrixMarket matrix array real general\n3 1\n1\n0\n0\n");
   const std::string sweep = "sweep --domain file --domain-option dir=" + mdp +
@@ -197,8 +218,10 @@ TEST_CASE("sweep --resume keys file-domain and plugin cells by content: an edite
   // A plugin rebuilt under the same path (here: the same library with one more byte).
   const std::string plugin = "/tmp/rdfl_store_test_plugin.so", pdir = "/tmp/rdfl_store_test_plugin_sweep";
   RunCommand(Cat("rm -rf ", pdir, " && cp ", RDFL_PLUGIN_WINDY_CORRIDOR, " ", plugin));
-  const std::string psweep = "--plugin " + plugin + " sweep --domain windy-corridor --methods mle --seeds 2 --iterations 2 "
-                             "--restarts 1 --out " + pdir;
+  const std::string psweep = "--plugin " + plugin +
+                             " sweep --domain windy-corridor --methods mle --seeds 2 --iterations 2 "
+                             "--restarts 1 --out " +
+                             pdir;
   REQUIRE(RunRdfl(psweep).status == 0);
   CHECK(RunRdfl(psweep + " --resume").out.find("2 already done, 0 run now") != std::string::npos);
   RunCommand("(printf x >> " + plugin + ")");  // in a subshell: RunCommand appends its own redirections
@@ -206,7 +229,9 @@ TEST_CASE("sweep --resume keys file-domain and plugin cells by content: an edite
   RunCommand("rm -rf " + mdp + " " + dir + " " + pdir + " " + plugin);
 }
 
-TEST_CASE("sweep: the resume diff shows what differs, a whole list at a time, and nothing when only the order differs") {
+TEST_CASE(
+    "sweep: the resume diff shows what differs, a whole list at a time, and nothing when only the order "
+    "differs") {
   SweepDefinition a;
   a.domain = "toy";
   a.methods = {Method::kDf, Method::kRdf};
@@ -223,7 +248,8 @@ TEST_CASE("sweep: the resume diff shows what differs, a whole list at a time, an
   diffs = DefinitionDifferences(a.ToJson(), b.ToJson());
   REQUIRE(diffs.size() == 1);
   CHECK(diffs[0] == "lambdas: [0.0,1.0] -> [0.0,1.0,10.0]");
-  for (const auto& d : DefinitionDifferences(a.ToJson(), b.ToJson())) CHECK(d.find("(absent) -> (absent)") == std::string::npos);
+  for (const auto& d : DefinitionDifferences(a.ToJson(), b.ToJson()))
+    CHECK(d.find("(absent) -> (absent)") == std::string::npos);
   // Options in another order (or with spaces around '=') are the same definition.
   a.domain_options = {"b=2", "a=1"};
   b = a;
@@ -237,12 +263,14 @@ TEST_CASE("sweep: temporaries left by killed runs are removed by the next run, i
   RunCommand("rm -rf " + dir);
   REQUIRE(RunRdfl(kSix + "--out " + dir).status == 0);
   // PIDs that cannot be alive (above the kernel's pid_max of 2^22).
-  for (const char* f : {"results.csv.tmp.9999991.0", "manifest.json.tmp.9999992.4", "results.jsonl.tmp.9999993.1"})
+  for (const char* f :
+       {"results.csv.tmp.9999991.0", "manifest.json.tmp.9999992.4", "results.jsonl.tmp.9999993.1"})
     Write(dir + "/" + f, "partial");
   Write(dir + "/notes.tmp.9999994.0", "not ours");  // only rdfl's own names are removed
   REQUIRE(RunRdfl(kSix + "--resume --out " + dir).status == 0);
-  CHECK(RunCommand("ls -A " + dir).out == ".claims\n.lock\nmanifest.ini\nmanifest.json\nnotes.tmp.9999994.0\n"
-                                          "results.csv\nresults.jsonl\n");
+  CHECK(RunCommand("ls -A " + dir).out ==
+        ".claims\n.lock\nmanifest.ini\nmanifest.json\nnotes.tmp.9999994.0\n"
+        "results.csv\nresults.jsonl\n");
   RunCommand("mkdir -p " + dir + "/plots");
   Write(dir + "/plots/returns_vs_w_0.gp.tmp.9999995.0", "partial");
   REQUIRE(RunRdfl("plot " + dir).status == 0);

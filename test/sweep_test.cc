@@ -142,9 +142,16 @@ nlohmann::json Row(int index, const std::string& method, double lambda, const st
                    double J_train) {
   char key[17];
   std::snprintf(key, sizeof key, "%016x", index + 1);
-  return {{"key", key},         {"index", index},     {"method", method},   {"lambda", lambda},
-          {"pw", pw},           {"w_train", 1.0},     {"seed_index", seed_index}, {"J_train", J_train},
-          {"J_avg", J_train / 2}, {"per_w", nlohmann::json::array({{{"w", 1.0}, {"J", J_train}}})}};
+  return {{"key", key},
+          {"index", index},
+          {"method", method},
+          {"lambda", lambda},
+          {"pw", pw},
+          {"w_train", 1.0},
+          {"seed_index", seed_index},
+          {"J_train", J_train},
+          {"J_avg", J_train / 2},
+          {"per_w", nlohmann::json::array({{{"w", 1.0}, {"J", J_train}}})}};
 }
 
 }  // namespace
@@ -163,7 +170,8 @@ TEST_CASE("select-lambda: when no λ qualifies, the advice follows the shape of 
       out << Row(index++, "df", 0.0, pw, seed, 10.0).dump() << "\n";
       const double noise = seed == 0 ? 0.01 : -0.01;  // a standard error of 0.01
       for (std::size_t l = 0; l < 3; ++l)
-        out << Row(index++, "rdf", std::vector<double>{0, 1, 10}[l], pw, seed, 10.0 - delta[l] + noise).dump() << "\n";
+        out << Row(index++, "rdf", std::vector<double>{0, 1, 10}[l], pw, seed, 10.0 - delta[l] + noise).dump()
+            << "\n";
     }
   out.close();
   const auto r = RunRdfl("select-lambda " + dir + " --delta 2");
@@ -174,8 +182,9 @@ TEST_CASE("select-lambda: when no λ qualifies, the advice follows the shape of 
     REQUIRE(at != std::string::npos);
     return r.out.substr(at, r.out.find('\n', at) - at);
   };
-  CHECK(line("uniform:0:1").find("delta does not move with lambda (4 to 4 over lambda 0 to 10), so larger lambdas "
-                                 "will not help") != std::string::npos);
+  CHECK(line("uniform:0:1")
+            .find("delta does not move with lambda (4 to 4 over lambda 0 to 10), so larger lambdas "
+                  "will not help") != std::string::npos);
   CHECK(line("uniform:0.5:1").find("delta falls from 6 to 3 over lambda 0 to 10: sweep larger lambdas") !=
         std::string::npos);
   CHECK(line("uniform:0.25:1").find("the smallest delta is 3 at lambda 1 and it does not fall further") !=

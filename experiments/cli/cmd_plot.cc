@@ -32,13 +32,17 @@ std::string NoLambdaAdvice(const std::vector<DeltaPoint>& curve) {
   const DeltaPoint &first = curve.front(), &last = curve.back();
   const std::string span = Cat("lambda ", first.lambda, " to ", last.lambda);
   if (curve.size() < 2 || range <= std::max(2.0 * noise, 1e-9 * std::max(1.0, std::abs(hi->delta))))
-    return Cat("delta does not move with lambda (", lo->delta, " to ", hi->delta, " over ", span,
-               "), so larger lambdas will not help; RDF's training return stays below DF's at every lambda here: "
-               "allow delta >= ", lo->delta, ", or check that DF and RDF train well (more --iterations, --restarts)");
+    return Cat(
+        "delta does not move with lambda (", lo->delta, " to ", hi->delta, " over ", span,
+        "), so larger lambdas will not help; RDF's training return stays below DF's at every lambda here: "
+        "allow delta >= ",
+        lo->delta, ", or check that DF and RDF train well (more --iterations, --restarts)");
   if (lo == &last && last.delta < first.delta)
-    return Cat("delta falls from ", first.delta, " to ", last.delta, " over ", span, ": sweep larger lambdas");
-  return Cat("the smallest delta is ", lo->delta, " at lambda ", lo->lambda, " and it does not fall further over ",
-             span, ": larger lambdas are unlikely to help; allow delta >= ", lo->delta);
+    return Cat("delta falls from ", first.delta, " to ", last.delta, " over ", span,
+               ": sweep larger lambdas");
+  return Cat("the smallest delta is ", lo->delta, " at lambda ", lo->lambda,
+             " and it does not fall further over ", span,
+             ": larger lambdas are unlikely to help; allow delta >= ", lo->delta);
 }
 
 }  // namespace
@@ -154,7 +158,8 @@ int RunSelectLambda(const std::vector<std::string>& args) {
         std::cout << "lambda = " << pick->lambda << " (delta " << pick->delta << " <= " << delta << ", J(avg) "
                   << pick->J_avg << ")\n";
       else
-        std::cout << "no lambda in the sweep keeps delta <= " << delta << ": " << NoLambdaAdvice(curve) << "\n";
+        std::cout << "no lambda in the sweep keeps delta <= " << delta << ": " << NoLambdaAdvice(curve)
+                  << "\n";
     }
   }
   if (out.empty()) throw InputError(Cat("select-lambda: '", dir, "' needs both df and rdf cells"));

@@ -114,12 +114,14 @@ void PrintSummary(const SweepRunOptions& o, const std::string& shard, const Swee
   std::cout << "sweep " << o.out_dir << ": " << s.total << " cells" << (o.shard_count > 1 ? Cat(" in shard ", shard) : "")
             << ", " << s.skipped << " already done, " << s.ran << " run now";
   if (s.elsewhere > 0) std::cout << ", " << s.elsewhere << " by other processes";
-  if (s.running_elsewhere > 0) std::cout << ", " << s.running_elsewhere << " still running in other processes";
+  if (s.running_elsewhere > 0)
+    std::cout << ", " << s.running_elsewhere << " still running in other processes";
 }
 
 std::string ShellQuote(const std::string& s) {
-  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789/._-+=:,") ==
-                        std::string::npos)
+  if (!s.empty() &&
+      s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789/._-+=:,") ==
+          std::string::npos)
     return s;
   std::string out = "'";
   for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -164,7 +166,8 @@ std::string ProgramPath() {
   return n > 0 ? std::string(path, static_cast<std::size_t>(n)) : std::string("rdfl");
 }
 
-void InstallInterruptMessage(const SweepDefinition& d, SweepRunOptions* o, const std::string& shard, int total) {
+void InstallInterruptMessage(const SweepDefinition& d, SweepRunOptions* o, const std::string& shard,
+                             int total) {
   const std::string lead = ::isatty(2) ? "\n" : "";
   for (int k = 0; k < 2; ++k)
     g_interrupt.head[k] = Cat(lead, "rdfl sweep: interrupted by ", k == 0 ? "SIGINT" : "SIGTERM", " after ");

@@ -72,7 +72,8 @@ std::set<std::string> CellClaims::ClaimedByOthers() const {
 void CellClaims::Claim(const std::string& key) {
   const std::string line = key + "\n";
   if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size()))
-    throw InputError(Cat("--out: writing the claim file '", folder_, "/", name_, "' failed: ", std::strerror(errno)));
+    throw InputError(
+        Cat("--out: writing the claim file '", folder_, "/", name_, "' failed: ", std::strerror(errno)));
 }
 
 }  // namespace rdfl

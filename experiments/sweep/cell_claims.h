@@ -15,7 +15,7 @@ namespace rdfl {
 class CellClaims {
  public:
   explicit CellClaims(const std::string& dir);  // creates this process's claim file
-  ~CellClaims();                                 // removes it (its cells are in the store)
+  ~CellClaims();                                // removes it (its cells are in the store)
   CellClaims(const CellClaims&) = delete;
   CellClaims& operator=(const CellClaims&) = delete;
 

@@ -14,7 +14,8 @@ namespace rdfl {
 FolderLock::FolderLock(const std::string& dir) : path_(dir + "/" + kFileName) {
   // O_CLOEXEC: a child process must not inherit the descriptor, or it would hold the lock.
   fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw InputError(Cat("--out: cannot open the lock file '", path_, "': ", std::strerror(errno)));
+  if (fd_ < 0)
+    throw InputError(Cat("--out: cannot open the lock file '", path_, "': ", std::strerror(errno)));
 }
 
 FolderLock::~FolderLock() {

@@ -53,7 +53,8 @@ nlohmann::json DomainInputs(const std::string& domain, const std::vector<std::st
   for (const auto& kv : domain_options) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos) continue;
-    const std::string key = Trim(kv.substr(0, eq)), value = Trim(kv.substr(eq + 1)), what = "--domain-option " + key;
+    const std::string key = Trim(kv.substr(0, eq)), value = Trim(kv.substr(eq + 1)),
+                      what = "--domain-option " + key;
     const Kind kind = KindOf(value);
     if (kind == Kind::kFile) inputs["options"][key] = FileContentHash(value, what);
     if (kind != Kind::kFolder) continue;

@@ -21,8 +21,8 @@ void WriteAll(int fd, const std::string& text, const std::string& path) {
   // One write for the whole line: O_APPEND makes it land contiguously at the end.
   const ssize_t n = ::write(fd, text.data(), text.size());
   if (n != static_cast<ssize_t>(text.size()))
-    throw InputError(Cat("--out: writing '", path, "' failed: ",
-                         n < 0 ? std::strerror(errno) : "short write (is the disk full?)"));
+    throw InputError(Cat("--out: writing '", path,
+                         "' failed: ", n < 0 ? std::strerror(errno) : "short write (is the disk full?)"));
   if (::fsync(fd) != 0) throw InputError(Cat("--out: flushing '", path, "' failed: ", std::strerror(errno)));
 }
 
@@ -114,7 +114,10 @@ std::vector<nlohmann::json> ResultsStore::ReadRows(const std::string& dir) {
 }
 
 ResultsStore::ResultsStore(std::string dir, std::shared_ptr<FolderLock> lock)
-    : dir_(std::move(dir)), jsonl_path_(dir_ + "/" + kJsonl), csv_path_(dir_ + "/" + kCsv), lock_(std::move(lock)) {
+    : dir_(std::move(dir)),
+      jsonl_path_(dir_ + "/" + kJsonl),
+      csv_path_(dir_ + "/" + kCsv),
+      lock_(std::move(lock)) {
   jsonl_fd_ = ::open(jsonl_path_.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (jsonl_fd_ < 0) throw InputError(Cat("--out: cannot open '", jsonl_path_, "': ", std::strerror(errno)));
   Refresh();
@@ -146,7 +149,8 @@ void ResultsStore::Refresh() {
   // the last newline are a line torn by a process that died mid-write. Cut them off in
   // place (the file is never replaced, so other processes' descriptors stay valid).
   if (used < text.size() && ::ftruncate(jsonl_fd_, static_cast<off_t>(offset_)) != 0)
-    throw InputError(Cat("--out: cannot cut the torn last line of '", jsonl_path_, "': ", std::strerror(errno)));
+    throw InputError(
+        Cat("--out: cannot cut the torn last line of '", jsonl_path_, "': ", std::strerror(errno)));
 }
 
 std::vector<nlohmann::json> ResultsStore::rows() const {

@@ -30,8 +30,10 @@ struct Checker {
   const std::string& where;
   const nlohmann::json& Need(const char* field, bool (*ok)(const nlohmann::json&), const char* what) const {
     if (!row.contains(field))
-      throw InputError(Cat(where, ": field '", field, "' is missing (not a row of an rdfl sweep, or an edited file)"));
-    if (!ok(row[field])) throw InputError(Cat(where, ": field '", field, "' must be ", what, " (got ", Quote(row[field]), ")"));
+      throw InputError(
+          Cat(where, ": field '", field, "' is missing (not a row of an rdfl sweep, or an edited file)"));
+    if (!ok(row[field]))
+      throw InputError(Cat(where, ": field '", field, "' must be ", what, " (got ", Quote(row[field]), ")"));
     return row[field];
   }
   static std::string Quote(const nlohmann::json& v) {
@@ -43,25 +45,40 @@ struct Checker {
 }  // namespace
 
 void ValidateSweepRow(const nlohmann::json& row, const std::string& where) {
-  if (!row.is_object()) throw InputError(Cat(where, ": a row must be a JSON object (got ", Checker::Quote(row), ")"));
+  if (!row.is_object())
+    throw InputError(Cat(where, ": a row must be a JSON object (got ", Checker::Quote(row), ")"));
   const Checker c{row, where};
   c.Need("key", IsKey, "16 hexadecimal digits");
   c.Need("index", IsIndex, "an integer >= 0");
-  const std::string method = c.Need("method", [](const nlohmann::json& v) {
-    return v.is_string() && (v == "mle" || v == "df" || v == "rdf" || v == "true");
-  }, "one of mle, df, rdf, true").get<std::string>();
-  if (method == "rdf") c.Need("lambda", [](const nlohmann::json& v) { return v.is_number(); }, "a number for rdf");
-  c.Need("pw", [](const nlohmann::json& v) { return v.is_string(); }, "a P(w) spec string");
+  const std::string method =
+      c.Need(
+           "method",
+           [](const nlohmann::json& v) {
+             return v.is_string() && (v == "mle" || v == "df" || v == "rdf" || v == "true");
+           },
+           "one of mle, df, rdf, true")
+          .get<std::string>();
+  if (method == "rdf")
+    c.Need(
+        "lambda", [](const nlohmann::json& v) { return v.is_number(); }, "a number for rdf");
+  c.Need(
+      "pw", [](const nlohmann::json& v) { return v.is_string(); }, "a P(w) spec string");
   c.Need("w_train", IsPreference, "a number or a list of numbers");
   c.Need("seed_index", IsIndex, "an integer >= 0");
-  for (const char* f : {"J_train", "J_avg"}) c.Need(f, [](const nlohmann::json& v) { return v.is_number(); }, "a number");
-  c.Need("per_w", [](const nlohmann::json& v) {
-    if (!v.is_array()) return false;
-    for (const auto& p : v)
-      if (!p.is_object() || !p.contains("w") || !IsPreference(p["w"]) || !p.contains("J") || !p["J"].is_number())
-        return false;
-    return true;
-  }, "a list of {\"w\": preference, \"J\": number}");
+  for (const char* f : {"J_train", "J_avg"})
+    c.Need(
+        f, [](const nlohmann::json& v) { return v.is_number(); }, "a number");
+  c.Need(
+      "per_w",
+      [](const nlohmann::json& v) {
+        if (!v.is_array()) return false;
+        for (const auto& p : v)
+          if (!p.is_object() || !p.contains("w") || !IsPreference(p["w"]) || !p.contains("J") ||
+              !p["J"].is_number())
+            return false;
+        return true;
+      },
+      "a list of {\"w\": preference, \"J\": number}");
 }
 
 }  // namespace rdfl

@@ -14,7 +14,6 @@
 #include "experiments/parallel.h"
 #include "experiments/sweep/progress.h"
 #include "experiments/sweep/results_store.h"
-
 #include "rdfl_git_commit.h"  // generated at build time (cmake/WriteGitCommit.cmake)
 
 namespace rdfl {
@@ -33,7 +32,8 @@ constexpr const char* kManifestIni = "manifest.ini";
 
 // The files rdfl writes atomically into a sweep folder (their temporaries are strays).
 const std::vector<std::string>& SweepFiles() {
-  static const std::vector<std::string> files = {kManifest, kManifestIni, ResultsStore::kJsonl, ResultsStore::kCsv};
+  static const std::vector<std::string> files = {kManifest, kManifestIni, ResultsStore::kJsonl,
+                                                 ResultsStore::kCsv};
   return files;
 }
 
@@ -43,9 +43,10 @@ const std::vector<std::string>& SweepFiles() {
 // user's folder, and never adds rows to results of unknown origin.
 void CheckNotSomethingElse(const std::string& dir) {
   if (FileExists(dir + "/" + ResultsStore::kJsonl))
-    throw InputError(Cat("--out: '", dir, "' holds ", ResultsStore::kJsonl, " but no ", kManifest,
-                         ", so its rows cannot be checked against this sweep; restore the manifest or choose a new "
-                         "folder"));
+    throw InputError(
+        Cat("--out: '", dir, "' holds ", ResultsStore::kJsonl, " but no ", kManifest,
+            ", so its rows cannot be checked against this sweep; restore the manifest or choose a new "
+            "folder"));
   DIR* d = ::opendir(dir.c_str());
   if (!d) throw InputError(Cat("--out: cannot read the folder '", dir, "'"));
   std::string other;
@@ -88,8 +89,8 @@ void CheckManifest(const SweepDefinition& definition, const SweepRunOptions& opt
   if (!diffs.empty()) {
     std::string list;
     for (const auto& d : diffs) list += (list.empty() ? "" : "; ") + d;
-    throw InputError(Cat("--resume: the sweep's definition has changed since '", path, "' was written (", list,
-                         "); use a new --out folder or the original flags (", ini, ")"));
+    throw InputError(Cat("--resume: the sweep's definition has changed since '", path, "' was written (",
+                         list, "); use a new --out folder or the original flags (", ini, ")"));
   }
   if (!FileExists(ini)) WriteFileAtomic(ini, options.manifest_ini);  // a kill between the two writes
 }
@@ -103,9 +104,10 @@ void CheckRowsBelong(const ResultsStore& store, const std::vector<SweepCell>& ce
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const std::string key = rows[i]["key"];
     if (!keys.count(key))
-      throw InputError(Cat(dir, "/", ResultsStore::kJsonl, ":", i + 1, ": cell ", key,
-                           " is not a cell of this sweep (a row of another sweep, or an edited file); remove the "
-                           "line or use a new --out folder"));
+      throw InputError(
+          Cat(dir, "/", ResultsStore::kJsonl, ":", i + 1, ": cell ", key,
+              " is not a cell of this sweep (a row of another sweep, or an edited file); remove the "
+              "line or use a new --out folder"));
   }
 }
 

@@ -33,7 +33,7 @@ struct SweepSummary {
   int total = 0;    // cells in this shard
   int skipped = 0;  // already finished
   int ran = 0;      // computed by this process (or MPI job)
-  int elsewhere = 0;  // finished meanwhile by other processes on the same folder
+  int elsewhere = 0;          // finished meanwhile by other processes on the same folder
   int running_elsewhere = 0;  // still being computed by other live processes at the end
 };
 

@@ -49,7 +49,8 @@ void DistinctDistributions(const std::vector<PwOptions>& pws, const std::vector<
       for (std::size_t w = 0; same && w < w_trains.size(); ++w)
         same = SameQuadrature(MakeQuadrature(a, &w_trains[w]), MakeQuadrature(b, &w_trains[w]));
       if (same)
-        throw InputError(Cat(flag, ": '", a.spec, "' and '", b.spec, "' are the same P(w) (the same points and "
+        throw InputError(Cat(flag, ": '", a.spec, "' and '", b.spec,
+                             "' are the same P(w) (the same points and "
                              "weights); give each distribution once"));
     }
 }
@@ -71,7 +72,8 @@ std::vector<std::string> CanonicalDomainOptions(const std::vector<std::string>& 
   std::vector<std::string> out;
   for (const auto& kv : options) {
     const auto eq = kv.find('=');
-    out.push_back(eq == std::string::npos ? Trim(kv) : Trim(kv.substr(0, eq)) + "=" + Trim(kv.substr(eq + 1)));
+    out.push_back(eq == std::string::npos ? Trim(kv)
+                                          : Trim(kv.substr(0, eq)) + "=" + Trim(kv.substr(eq + 1)));
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -116,16 +118,18 @@ void SweepDefinition::Validate() const {
   // Every axis value once: a repeated value would be the same cells twice.
   for (std::size_t i = 0; i < methods.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
-      if (methods[i] == methods[j]) throw InputError(Cat("--methods: '", ToString(methods[i]), "' is given twice"));
+      if (methods[i] == methods[j])
+        throw InputError(Cat("--methods: '", ToString(methods[i]), "' is given twice"));
   for (std::size_t i = 0; i < lambdas.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (lambdas[i] == lambdas[j])
-        throw InputError(Cat("--lambda: ", lambdas[i], " is given twice (values ", j + 1, " and ", i + 1, ")"));
+        throw InputError(
+            Cat("--lambda: ", lambdas[i], " is given twice (values ", j + 1, " and ", i + 1, ")"));
   for (std::size_t i = 0; i < w_trains.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (w_trains[i] == w_trains[j])
-        throw InputError(Cat("--w-train: ", FormatPreference(w_trains[i]), " is given twice (values ", j + 1, " and ",
-                             i + 1, ")"));
+        throw InputError(Cat("--w-train: ", FormatPreference(w_trains[i]), " is given twice (values ", j + 1,
+                             " and ", i + 1, ")"));
   DistinctDistributions(pws, w_trains, "--pw");
   DistinctDistributions(eval_pws, w_trains, "--eval-pw");
 }
@@ -155,14 +159,11 @@ std::vector<SweepCell> EnumerateCells(const SweepDefinition& d) {
             c.settings.pw = d.pws[pi];
             c.settings.w_train = d.w_trains[wi];
             c.settings.seed = c.seed;
-            c.resolved = {{"domain", d.domain},
-                          {"domain_options", CanonicalDomainOptions(d.domain_options)},
-                          {"method", ToString(m)},
-                          {"lambda", lambda},
-                          {"pw", PwJson(d.pws[pi])},
-                          {"w_train", PreferenceJson(d.w_trains[wi])},
-                          {"seed", c.seed},
-                          {"shared", shared}};
+            c.resolved = {
+                {"domain", d.domain},      {"domain_options", CanonicalDomainOptions(d.domain_options)},
+                {"method", ToString(m)},   {"lambda", lambda},
+                {"pw", PwJson(d.pws[pi])}, {"w_train", PreferenceJson(d.w_trains[wi])},
+                {"seed", c.seed},          {"shared", shared}};
             if (!d.eval_pws.empty()) c.resolved["eval_pws"] = eval_pws;
             if (!d.inputs.is_null() && !d.inputs.empty()) c.resolved["inputs"] = d.inputs;
             c.key = HashKey(c.resolved.dump());
@@ -174,8 +175,8 @@ std::vector<SweepCell> EnumerateCells(const SweepDefinition& d) {
   std::map<std::string, int> seen;
   for (const auto& c : cells)
     if (!seen.emplace(c.key, c.index).second)
-      throw InputError(Cat("sweep: cells ", seen[c.key], " and ", c.index, " have the same settings (key ", c.key,
-                           "); give every axis value once"));
+      throw InputError(Cat("sweep: cells ", seen[c.key], " and ", c.index, " have the same settings (key ",
+                           c.key, "); give every axis value once"));
   return cells;
 }
 
