@@ -139,7 +139,7 @@ namespace {
 
 // A results.jsonl row as RunSweepCell writes it, with the fields select-lambda reads.
 nlohmann::json Row(int index, const std::string& method, double lambda, const std::string& pw, int seed_index,
-                   double J_train) {
+                   double J_train, double J_avg) {
   char key[17];
   std::snprintf(key, sizeof key, "%016x", index + 1);
   return {{"key", key},
@@ -150,7 +150,7 @@ nlohmann::json Row(int index, const std::string& method, double lambda, const st
           {"w_train", 1.0},
           {"seed_index", seed_index},
           {"J_train", J_train},
-          {"J_avg", J_train / 2},
+          {"J_avg", J_avg},
           {"per_w", nlohmann::json::array({{{"w", 1.0}, {"J", J_train}}})}};
 }
 
@@ -159,18 +159,23 @@ nlohmann::json Row(int index, const std::string& method, double lambda, const st
 TEST_CASE("select-lambda: when no λ qualifies, the advice follows the shape of δ(λ)") {
   const std::string dir = "/tmp/rdfl_sweep_test_select";
   RunCommand("rm -rf " + dir + " && mkdir -p " + dir);
-  // Three groups (by P(w)), DF J_train 10 on both seeds; RDF's δ(λ) for λ = 0, 1, 10 is
-  // flat (4, 4, 4), falling (6, 4, 3) or lowest in the middle (5, 3, 4).
-  const std::map<std::string, std::vector<double>> deltas = {
-      {"uniform:0:1", {4, 4, 4}}, {"uniform:0.5:1", {6, 4, 3}}, {"uniform:0.25:1", {5, 3, 4}}};
+  // Four groups (by P(w)), DF J_train 10 on both seeds; RDF's δ(λ) for λ = 0, 1, 10 is
+  // flat (4, 4, 4: with RDF's J(avg) 100 above DF's, or not above it), falling (6, 4, 3)
+  // or lowest in the middle (5, 3, 4).
+  const std::map<std::string, std::vector<double>> deltas = {{"uniform:0:1", {4, 4, 4}},
+                                                             {"uniform:0.1:1", {4, 4, 4}},
+                                                             {"uniform:0.5:1", {6, 4, 3}},
+                                                             {"uniform:0.25:1", {5, 3, 4}}};
   std::ofstream out(dir + "/results.jsonl");
   int index = 0;
   for (const auto& [pw, delta] : deltas)
     for (int seed = 0; seed < 2; ++seed) {
-      out << Row(index++, "df", 0.0, pw, seed, 10.0).dump() << "\n";
+      out << Row(index++, "df", 0.0, pw, seed, 10.0, 0.0).dump() << "\n";
+      const double J_avg = pw == "uniform:0.1:1" ? -1.0 : 100.0;
       const double noise = seed == 0 ? 0.01 : -0.01;  // a standard error of 0.01
       for (std::size_t l = 0; l < 3; ++l)
-        out << Row(index++, "rdf", std::vector<double>{0, 1, 10}[l], pw, seed, 10.0 - delta[l] + noise).dump()
+        out << Row(index++, "rdf", std::vector<double>{0, 1, 10}[l], pw, seed, 10.0 - delta[l] + noise, J_avg)
+                   .dump()
             << "\n";
     }
   out.close();
@@ -183,12 +188,16 @@ TEST_CASE("select-lambda: when no λ qualifies, the advice follows the shape of 
     return r.out.substr(at, r.out.find('\n', at) - at);
   };
   CHECK(line("uniform:0:1")
-            .find("delta does not move with lambda (4 to 4 over lambda 0 to 10), so larger lambdas "
-                  "will not help") != std::string::npos);
+            .find("delta does not move with lambda (4 over lambda 0 to 10): RDF's solution is the "
+                  "same at every lambda of the sweep; DF's theta scores higher in RDF's objective "
+                  "once lambda exceeds about dJ(avg)/delta = 100/4 = 25") != std::string::npos);
+  CHECK(line("uniform:0.1:1").find("RDF's J(avg) is not above DF's, so check the training") !=
+        std::string::npos);
   CHECK(line("uniform:0.5:1").find("delta falls from 6 to 3 over lambda 0 to 10: sweep larger lambdas") !=
         std::string::npos);
-  CHECK(line("uniform:0.25:1").find("the smallest delta is 3 at lambda 1 and it does not fall further") !=
-        std::string::npos);
+  CHECK(line("uniform:0.25:1")
+            .find("the smallest delta is 3 at lambda 1 and the larger lambdas of the sweep do "
+                  "not lower it") != std::string::npos);
   // With δ = 4 the flat and the falling groups select λ = 0 and λ = 1.
   const auto ok = RunRdfl("select-lambda " + dir + " --delta 4.5");
   CHECK(ok.status == 0);

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/parse.h"
@@ -17,10 +18,26 @@ namespace {
 
 Series Flat(const std::string& name, double x0, double x1, double y) { return {name, {x0, x1}, {y, y}, {}, false}; }
 
-// Why no λ of the sweep qualified, and what would help, from the shape of δ(λ): larger
-// λ helps only if δ falls as λ grows. δ(λ) "does not move" when its range over the
-// sweep is within twice its largest standard error (or 1e-9 relative, for one seed).
-std::string NoLambdaAdvice(const std::vector<DeltaPoint>& curve) {
+// Why no λ of the sweep qualified, and what would help, from the shape of δ(λ). As λ
+// grows RDF tends to DF (δ → 0), so larger λ always help in the end; what the sweep
+// shows is whether its λ reach that regime. δ(λ) "does not move" when its range over
+// the sweep is within twice its largest standard error (or 1e-9 relative, for one seed).
+// Then the λ at which DF's θ would score higher in RDF's objective, by the deployed
+// returns, is about ΔJ(avg)/δ: the sweep's λ are too small if they stay below it.
+std::string Short(double x) {  // 3 significant digits, for advice (the numbers are printed in full above)
+  std::ostringstream out;
+  out.precision(3);
+  out << x;
+  return out.str();
+}
+
+const MethodStats& DfStats(const std::vector<MethodStats>& group) {
+  for (const auto& m : group)
+    if (m.method == "df") return m;
+  throw InputError("select-lambda: a group without df cells");  // DeltaCurve is empty then
+}
+
+std::string NoLambdaAdvice(const std::vector<DeltaPoint>& curve, double df_J_avg) {
   const DeltaPoint *lo = &curve.front(), *hi = &curve.front();
   double noise = 0.0;
   for (const auto& p : curve) {
@@ -28,21 +45,29 @@ std::string NoLambdaAdvice(const std::vector<DeltaPoint>& curve) {
     if (p.delta > hi->delta) hi = &p;
     noise = std::max(noise, p.delta_stderror);
   }
-  const double range = hi->delta - lo->delta;
   const DeltaPoint &first = curve.front(), &last = curve.back();
   const std::string span = Cat("lambda ", first.lambda, " to ", last.lambda);
-  if (curve.size() < 2 || range <= std::max(2.0 * noise, 1e-9 * std::max(1.0, std::abs(hi->delta))))
-    return Cat(
-        "delta does not move with lambda (", lo->delta, " to ", hi->delta, " over ", span,
-        "), so larger lambdas will not help; RDF's training return stays below DF's at every lambda here: "
-        "allow delta >= ",
-        lo->delta, ", or check that DF and RDF train well (more --iterations, --restarts)");
+  const double range = hi->delta - lo->delta;
+  if (curve.size() < 2 || range <= std::max(2.0 * noise, 1e-9 * std::max(1.0, std::abs(hi->delta)))) {
+    const std::string low = Cat(lo->delta), high = Cat(hi->delta);
+    const std::string flat =
+        Cat("delta does not move with lambda (", low, low == high ? "" : " to " + high, " over ", span,
+            "): RDF's solution is the same at every lambda of the sweep");
+    const double gain = last.J_avg - df_J_avg;
+    if (!(gain > 0.0) || !(last.delta > 0.0))
+      return flat + "; RDF's J(avg) is not above DF's, so check the training (--iterations, --restarts)";
+    return Cat(flat, "; DF's theta scores higher in RDF's objective once lambda exceeds about ",
+               "dJ(avg)/delta = ", Short(gain), "/", Short(last.delta), " = ", Short(gain / last.delta),
+               ": sweep lambdas up to and beyond that");
+  }
   if (lo == &last && last.delta < first.delta)
     return Cat("delta falls from ", first.delta, " to ", last.delta, " over ", span,
                ": sweep larger lambdas");
   return Cat("the smallest delta is ", lo->delta, " at lambda ", lo->lambda,
-             " and it does not fall further over ", span,
-             ": larger lambdas are unlikely to help; allow delta >= ", lo->delta);
+             " and the larger lambdas of the sweep ", "do not lower it; try lambdas well beyond ",
+             last.lambda,
+             ", or check the training (--iterations, "
+             "--restarts)");
 }
 
 }  // namespace
@@ -158,8 +183,8 @@ int RunSelectLambda(const std::vector<std::string>& args) {
         std::cout << "lambda = " << pick->lambda << " (delta " << pick->delta << " <= " << delta << ", J(avg) "
                   << pick->J_avg << ")\n";
       else
-        std::cout << "no lambda in the sweep keeps delta <= " << delta << ": " << NoLambdaAdvice(curve)
-                  << "\n";
+        std::cout << "no lambda in the sweep keeps delta <= " << delta << ": "
+                  << NoLambdaAdvice(curve, DfStats(methods).J_avg.mean()) << "\n";
     }
   }
   if (out.empty()) throw InputError(Cat("select-lambda: '", dir, "' needs both df and rdf cells"));
