@@ -56,7 +56,8 @@ TEST_CASE("cli: bad values for every flag family are one-line errors with exit 2
   ExpectInputError("train --domain toy --method df --learning-rate -1", "--learning-rate: must be > 0");
   ExpectInputError(t + "--method df --frobnicate 3", "unrecognised option '--frobnicate'");
   ExpectInputError("train --method df", "the option '--domain' is required");
-  ExpectInputError(t + "--method df --out /nonexistent/dir/x.json", "--out: cannot write");
+  // Missing parents are created (output_paths_test.cc); a parent that is a file is refused.
+  ExpectInputError(t + "--method df --out /dev/null/dir/x.json", "--out: '/dev/null' exists but is not a folder");
   ExpectInputError("evaluate --domain toy --theta 1,2 --w 1", "--theta: the model has 1 parameters (got 2 values)");
   ExpectInputError("evaluate --domain toy --theta 9 --w 1", "--theta: c = 9 is outside its bounds [0.5, 6]");
   ExpectInputError("evaluate --domain toy --theta x --w 1", "--theta: expected a finite number");

@@ -90,8 +90,8 @@ TEST_CASE("plot and select-lambda name a missing folder as missing") {
   for (const std::string& command : {std::string("plot"), std::string("select-lambda")}) {
     CAPTURE(command);
     const std::string extra = command == "plot" ? "" : " --delta 1";
-    CheckOneLineInputError(RunRdfl(command + " /tmp/rdfl_no_such_folder" + extra),
-                           "'/tmp/rdfl_no_such_folder': no such folder");
+    CheckOneLineInputError(RunRdfl(command + " /tmp/rdfl_paths_test_no_such_folder" + extra),
+                           "'/tmp/rdfl_paths_test_no_such_folder': no such folder");
     CheckOneLineInputError(RunRdfl(command + " /tmp" + extra),
                            "'/tmp' holds no sweep results (no results.jsonl)");
   }

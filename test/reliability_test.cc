@@ -175,8 +175,8 @@ TEST_CASE("atomic output: a writer killed at any moment leaves the old file or t
     CHECK((now == a || now == b));
   }
   RunCommand("rm -f " + path + " " + path + ".tmp.*");
-  CHECK(MessageOf<InputError>([] { WriteFileAtomic("/tmp/rdfl_no_such_folder/x.json", "{}"); })
-            .find("--out: cannot write '/tmp/rdfl_no_such_folder/x.json'") == 0);
+  CHECK(MessageOf<InputError>([] { WriteFileAtomic("/dev/null/x.json", "{}"); })
+            .find("--out: '/dev/null' exists but is not a folder") == 0);
 }
 
 TEST_CASE("every gradient's health record is in the JSON output and says the solves were accurate") {
