@@ -171,6 +171,7 @@ int Coordinate(const MpiSession& session, const MpiSweepCallbacks& callbacks) {
   progress.Finish();
   SweepSummary summary = plan.summary;
   summary.ran = ran;
+  plan.store->Reload();
   for (int i : todo)
     if (plan.store->Has(plan.cells[static_cast<std::size_t>(i)].key)) ++summary.elsewhere;
   summary.elsewhere -= summary.ran;

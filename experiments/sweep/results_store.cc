@@ -163,9 +163,9 @@ bool ResultsStore::Has(const std::string& key) const {
   return keys_.count(key) > 0;
 }
 
-int ResultsStore::finished_elsewhere() const {
-  std::lock_guard<std::mutex> guard(mutex_);
-  return static_cast<int>(keys_.size() - own_.size());
+void ResultsStore::Reload() {
+  std::lock_guard<FolderLock> folder(*lock_);
+  Refresh();
 }
 
 bool ResultsStore::Claim(const std::string& key) {
@@ -188,7 +188,6 @@ bool ResultsStore::Append(const nlohmann::json& row) {
     std::lock_guard<std::mutex> guard(mutex_);
     offset_ += static_cast<long long>(line.size());
     keys_.insert(key);
-    own_.insert(key);
     rows_.push_back(row);
   }
   const int csv = ::open(csv_path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);

@@ -42,8 +42,8 @@ class ResultsStore {
   // Appends one row (with a "key"); false, writing nothing, if another process has
   // already appended that cell. Thread-safe; takes the folder lock.
   bool Append(const nlohmann::json& row);
-  // Keys finished by other processes since this store was opened.
-  int finished_elsewhere() const;
+  // Reads the rows other processes appended since the last call (takes the folder lock).
+  void Reload();
 
   static std::vector<std::string> CsvColumns();
   static std::string CsvLine(const nlohmann::json& row);
@@ -63,7 +63,7 @@ class ResultsStore {
   std::unique_ptr<CellClaims> claims_;
   mutable std::mutex mutex_;  // rows_, keys_, offset_ (inside the folder lock when both are taken)
   std::vector<nlohmann::json> rows_;
-  std::set<std::string> keys_, own_;
+  std::set<std::string> keys_;
   long long offset_ = 0;  // bytes of results.jsonl read into rows_
   int jsonl_fd_ = -1;
 };

@@ -208,6 +208,7 @@ SweepSummary RunSweep(const SweepDefinition& definition, const SweepRunOptions& 
       progress.Tick(Cat(ToString(c.method), " cell ", c.index));
     });
     claimed_any = claimed;
+    plan.store->Reload();
     std::vector<int> still;
     for (int i : pending)
       if (!plan.store->Has(plan.cells[i].key)) still.push_back(i);
