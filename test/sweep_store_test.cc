@@ -63,7 +63,7 @@ TEST_CASE(
       {"--shard 0/2 --resume", "--shard 1/2 --resume"},
       {"--shard 0/3", "--shard 1/3", "--shard 2/3"},  // shards join a folder without --resume
       {"--resume", "--resume"},                       // two identical sweeps
-      {"--jobs 2", "--resume --jobs 2"},              // a resume beside a running sweep
+      {"--jobs 2", "--resume --jobs 2"},              // a resume beside a running sweep (once it has begun)
   };
   int runs = 0;
   for (int repeat = 0; repeat < 3; ++repeat)
@@ -72,9 +72,13 @@ TEST_CASE(
       CAPTURE(flags.size());
       RunCommand("rm -rf " + dir);
       std::string script;
-      for (std::size_t p = 0; p < flags.size(); ++p)
+      for (std::size_t p = 0; p < flags.size(); ++p) {
+        // A sweep without --resume (or --shard) must be the one that starts the folder.
+        if (p > 0 && flags[0].find("--resume") == std::string::npos && flags[0].find("--shard") == std::string::npos)
+          script += Cat("while [ ! -e ", dir, "/manifest.json ]; do sleep 0.01; done; ");
         script += Cat("(", RDFL_BINARY, " ", kForty, flags[p], " --out ", dir, " > ", dir, ".out", p, " 2> ",
                       dir, ".err", p, "; echo $? > ", dir, ".rc", p, ") & ", p == 0 ? "sleep 0.05; " : "");
+      }
       RunCommand(script + "wait");
       int ran = 0;
       for (std::size_t p = 0; p < flags.size(); ++p) {
