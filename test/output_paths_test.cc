@@ -30,8 +30,8 @@ TEST_CASE("every command that writes creates the parent folders of its output") 
   RunCommand("rm -rf " + root);
   const std::string train = "--domain toy --iterations 2 --restarts 1 ";
   const std::vector<std::pair<std::string, std::string>> writers = {
-      {"train " + train + "--method df --out " + root + "/a/b/train.json", root + "/a/b/train.json"},
-      {"compare " + train + "--out " + root + "/c/d/compare.json", root + "/c/d/compare.json"},
+      {"train " + train + "--method mle --out " + root + "/a/b/train.json", root + "/a/b/train.json"},
+      {"compare " + train + "--methods mle --out " + root + "/c/d/compare.json", root + "/c/d/compare.json"},
       {kSix + "--out " + root + "/e/f/sweep", root + "/e/f/sweep/results.jsonl"},
       {"export --domain toy --out " + root + "/g/h/export", root + "/g/h/export/problem.json"},
       {"plot " + root + "/e/f/sweep", root + "/e/f/sweep/plots/returns_vs_w_0.png"},
@@ -52,7 +52,7 @@ TEST_CASE("every command that writes creates the parent folders of its output") 
   CHECK(Exists(Cat(out, ".tmp.", ::getpid(), ".0")));
   // A path through a file is one line, exit 2.
   RunCommand("touch " + root + "/file");
-  CheckOneLineInputError(RunRdfl("train " + train + "--method df --out " + root + "/file/x.json"),
+  CheckOneLineInputError(RunRdfl("train " + train + "--method mle --out " + root + "/file/x.json"),
                          "'" + root + "/file' exists but is not a folder");
   CheckOneLineInputError(RunRdfl(kSix + "--out " + root + "/file/sweep"),
                          "'" + root + "/file' exists but is not a folder");
