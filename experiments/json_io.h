@@ -19,7 +19,8 @@ nlohmann::json PreferenceJson(const Preference& w);  // a number for K = 2, else
 // {"greedy": {"J_train", "J_avg"}, "soft": {...}}: the returns under both deployed policies.
 nlohmann::json DeployedByPolicyJson(const TrainSettings& settings, const TrainResult& result);
 
-// Every file rdfl writes goes through this: a failed open, write, fsync or rename is an
+// Every file rdfl writes goes through this: it creates the missing parent folders of `path`
+// first (file_output.h); a failed open, write, fsync or rename is an
 // InputError (exit 2) with the cause of that call (never a stale errno).
 void WriteFileAtomic(const std::string& path, const std::string& contents);
 

@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/parse.h"
 #include "experiments/cli/common.h"
+#include "experiments/file_output.h"
 #include "experiments/json_io.h"
 #include "experiments/version.h"
 
@@ -120,9 +121,8 @@ int RunExport(const std::vector<std::string>& args) {
   RequireFinite({{"J_rdf", value.value}, {"grad", ToJson(value.gradient)}}, "export");  // before any file
 
   const std::filesystem::path dir(out);
+  CreateFolders(out);
   std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(Cat("--out: cannot create ", Quoted(out), " (", ec.message(), ")"));
   // problem.json is written last (atomically) and removed first, so a folder that has it
   // is complete even if an earlier export into it was killed midway.
   std::filesystem::remove(dir / "problem.json", ec);

@@ -1,6 +1,6 @@
 // rdfl plot DIR: figures of a sweep folder (J vs w per method, J(avg) vs λ, δ vs λ).
-#include <sys/stat.h>
-
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <sstream>
 
@@ -8,15 +8,69 @@
 #include "core/parse.h"
 #include "experiments/cli/common.h"
 #include "experiments/json_io.h"
+#include "experiments/file_output.h"
 #include "experiments/report/aggregate.h"
 #include "experiments/report/gnuplot.h"
 #include "experiments/sweep/results_store.h"
+#include "experiments/version.h"
 
 namespace rdfl::cli {
 
 namespace {
 
 Series Flat(const std::string& name, double x0, double x1, double y) { return {name, {x0, x1}, {y, y}, {}, false}; }
+
+// Why no λ of the sweep qualified, and what would help, from the shape of δ(λ). As λ
+// grows RDF tends to DF (δ → 0), so larger λ always help in the end; what the sweep
+// shows is whether its λ reach that regime. δ(λ) "does not move" when its range over
+// the sweep is within twice its largest standard error (or 1e-9 relative, for one seed).
+// Then the λ at which DF's θ would score higher in RDF's objective, by the deployed
+// returns, is about ΔJ(avg)/δ: the sweep's λ are too small if they stay below it.
+std::string Short(double x) {  // 3 significant digits, for advice (the numbers are printed in full above)
+  std::ostringstream out;
+  out.precision(3);
+  out << x;
+  return out.str();
+}
+
+const MethodStats& DfStats(const std::vector<MethodStats>& group) {
+  for (const auto& m : group)
+    if (m.method == "df") return m;
+  throw InputError("select-lambda: a group without df cells");  // DeltaCurve is empty then
+}
+
+std::string NoLambdaAdvice(const std::vector<DeltaPoint>& curve, double df_J_avg) {
+  const DeltaPoint *lo = &curve.front(), *hi = &curve.front();
+  double noise = 0.0;
+  for (const auto& p : curve) {
+    if (p.delta < lo->delta) lo = &p;
+    if (p.delta > hi->delta) hi = &p;
+    noise = std::max(noise, p.delta_stderror);
+  }
+  const DeltaPoint &first = curve.front(), &last = curve.back();
+  const std::string span = Cat("lambda ", first.lambda, " to ", last.lambda);
+  const double range = hi->delta - lo->delta;
+  if (curve.size() < 2 || range <= std::max(2.0 * noise, 1e-9 * std::max(1.0, std::abs(hi->delta)))) {
+    const std::string low = Cat(lo->delta), high = Cat(hi->delta);
+    const std::string flat =
+        Cat("delta does not move with lambda (", low, low == high ? "" : " to " + high, " over ", span,
+            "): RDF's solution is the same at every lambda of the sweep");
+    const double gain = last.J_avg - df_J_avg;
+    if (!(gain > 0.0) || !(last.delta > 0.0))
+      return flat + "; RDF's J(avg) is not above DF's, so check the training (--iterations, --restarts)";
+    return Cat(flat, "; DF's theta scores higher in RDF's objective once lambda exceeds about ",
+               "dJ(avg)/delta = ", Short(gain), "/", Short(last.delta), " = ", Short(gain / last.delta),
+               ": sweep lambdas up to and beyond that");
+  }
+  if (lo == &last && last.delta < first.delta)
+    return Cat("delta falls from ", first.delta, " to ", last.delta, " over ", span,
+               ": sweep larger lambdas");
+  return Cat("the smallest delta is ", lo->delta, " at lambda ", lo->lambda,
+             " and the larger lambdas of the sweep ", "do not lower it; try lambdas well beyond ",
+             last.lambda,
+             ", or check the training (--iterations, "
+             "--restarts)");
+}
 
 }  // namespace
 
@@ -31,7 +85,8 @@ int RunPlot(const std::vector<std::string>& args) {
   const auto rows = ResultsStore::ReadRows(dir);
   if (rows.empty()) throw InputError(Cat("plot: '", dir, "/results.jsonl' has no finished cells"));
   const std::string out = dir + "/plots";
-  ::mkdir(out.c_str(), 0755);
+  CreateFolders(out, "plot");
+  RemoveStrayTemporaries(out, {}, /*only_dead_owners=*/true);  // left by a plot that was killed
   const auto groups = Aggregate(rows);
   int g = 0;
   for (const auto& [key, methods] : groups) {
@@ -106,7 +161,8 @@ int RunSelectLambda(const std::vector<std::string>& args) {
   for (const auto& [key, methods] : groups) {
     const auto curve = DeltaCurve(methods);
     if (curve.empty()) continue;
-    nlohmann::json j{{"w_train", key.w_train}, {"pw", key.pw}, {"delta", delta}};
+    // w_train as the rows wrote it: a number for K = 2, a K-vector otherwise.
+    nlohmann::json j{{"w_train", nlohmann::json::parse(key.w_train)}, {"pw", key.pw}, {"delta", delta}};
     const DeltaPoint* pick = nullptr;
     for (const auto& p : curve)  // sorted by λ
       if (p.delta <= delta) {
@@ -131,13 +187,15 @@ int RunSelectLambda(const std::vector<std::string>& args) {
         text << "lambda = " << pick->lambda << " (delta " << pick->delta << " <= " << delta << ", J(avg) "
              << pick->J_avg << ")\n";
       else
-        text << "no lambda in the sweep keeps delta <= " << delta << " (smallest delta " << curve.back().delta
-             << " at lambda " << curve.back().lambda << "): sweep larger lambdas\n";
+        text << "no lambda in the sweep keeps delta <= " << delta << ": "
+             << NoLambdaAdvice(curve, DfStats(methods).J_avg.mean()) << "\n";
     }
   }
   if (out.empty()) throw InputError(Cat("select-lambda: ", Quoted(dir), " needs both df and rdf cells"));
-  RequireFinite(out, "select-lambda");
-  std::cout << (vm["json"].as<bool>() ? out.dump(2) + "\n" : text.str());
+  nlohmann::json document{{"delta", delta}, {"groups", out}};
+  Stamp(document);
+  RequireFinite(document, "select-lambda");
+  std::cout << (vm["json"].as<bool>() ? document.dump(2) + "\n" : text.str());
   return found > 0 ? 0 : 1;
 }
 
