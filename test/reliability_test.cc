@@ -244,8 +244,26 @@ TEST_CASE("health: a gradient that lost its precision to cancellation is not hea
   CHECK(far.health.EstimatedRelativeError() * 10 > far.rel_error_unrolled);
   // τ = 1e170 (the report's case): g is O(1e-170); the adjoint's residual relative to g
   // is 0.46 though relative to max(1, ‖g‖) it was tiny: now a NumericalError.
-  const std::string msg = MessageOf<NumericalError>([&] { check("toy", 1e170); });
-  CHECK(msg.find("adjoint solve lost its precision") != std::string::npos);
+  // The check's own exact solves (experiments/gradcheck.cc) may keep it accurate; either
+  // way a wrong gradient must not look healthy: it throws naming the precision loss, or
+  // its record says the precision is gone, or it agrees with the unrolled Jets.
+  try {
+    const GradientCheckReport huge = check("toy", 1e170);
+    INFO("IFT vs unrolled Jets " << huge.rel_error_unrolled);
+    CHECK((!huge.health.PrecisionOk() || huge.rel_error_unrolled < 1e-6));
+  } catch (const NumericalError& e) {
+    CHECK(std::string(e.what()).find("adjoint solve lost its precision") != std::string::npos);
+  }
+  // Through the objective as training runs it (default solves), the report's case throws.
+  {
+    auto toy = DomainRegistry::Global().Create("toy");
+    ObjectiveOptions o;
+    o.tau = 1e170;
+    DecisionObjective objective(*toy, terms, o);
+    const std::string msg = MessageOf<NumericalError>([&] { objective.Evaluate(toy->model().default_theta(), true); });
+    INFO(msg);
+    CHECK(msg.find("adjoint solve lost its precision") != std::string::npos);
+  }
 }
 
 TEST_CASE("RequireFinite names the JSON path of the first NaN or infinity, and passes finite results") {

@@ -112,6 +112,21 @@ RDFL_DEFINE_MODEL_CLASS_SCALARS(KernelMixtureModel)
 
 namespace {
 
+// problem.json's declarations, checked before any matrix is read into memory (files) or
+// used (arrays): sizes, γ, τ, and that the declared sizes fit (each state-action row costs
+// at least its rewards, P*, the kernels' entries and the solver's share; 1 kB as measured
+// for the built-in grid domains, core/memory_budget.h).
+void CheckDeclared(const std::string& where, int n, int m, double gamma, double tau) {
+  if (n < 1 || m < 1) throw InputError(Cat(where, ": n and m must be >= 1"));
+  if (!(gamma > 0.0 && gamma <= 1.0)) throw InputError(Cat(where, ": gamma must be in (0, 1]"));
+  if (!(tau > 0.0)) throw InputError(Cat(where, ": tau must be > 0"));
+  const double pairs = static_cast<double>(n) * m;
+  if (pairs > 2e9)
+    throw InputError(Cat(where, ": n*m = ", pairs, " state-action pairs is more than rdfl indexes (2e9)"));
+  RefuseIfItCannotFit(Cat(where, ": n = ", n, ", m = ", m), 1000.0 * pairs,
+                      Cat(pairs, " state-action pairs at about 1 kB each"), "use a smaller MDP");
+}
+
 FileDomainInput ReadFiles(const std::string& dir) {
   const Files files{dir};
   FileDomainInput in;
@@ -127,7 +142,7 @@ FileDomainInput ReadFiles(const std::string& dir) {
                          " (expected {\"n\": int, \"m\": int, \"gamma\": number, \"tau\": number})"));
   }
   // problem.json is checked before any matrix is read, so its errors come first.
-  if (in.n < 1 || in.m < 1) throw InputError(Cat(in.problem_name, ": n and m must be >= 1"));
+  CheckDeclared(in.problem_name, in.n, in.m, in.gamma, in.tau);
   const auto read = [&](const std::string& name) { return NamedMatrix{files.Path(name), files.Read(name)}; };
   in.rewards = read("rewards.mtx");
   in.rewards_label = "rewards.mtx";
@@ -156,17 +171,7 @@ FileDomain::FileDomain(const FileDomainInput& in) {
   problem_.gamma = in.gamma;
   problem_.tau = in.tau;
   const int n = problem_.num_states, m = problem_.num_actions;
-  if (n < 1 || m < 1) throw InputError(Cat(json_path, ": n and m must be >= 1"));
-  if (!(problem_.gamma > 0.0 && problem_.gamma <= 1.0)) throw InputError(Cat(json_path, ": gamma must be in (0, 1]"));
-  if (!(problem_.tau > 0.0)) throw InputError(Cat(json_path, ": tau must be > 0"));
-  // Before any file is read into memory: the declared sizes must fit (each state-action
-  // row costs at least its rewards, P*, the kernels' entries and the solver's share; 1 kB
-  // as measured for the built-in grid domains, core/memory_budget.h).
-  const double pairs = static_cast<double>(n) * m;
-  if (pairs > 2e9)
-    throw InputError(Cat(json_path, ": n*m = ", pairs, " state-action pairs is more than rdfl indexes (2e9)"));
-  RefuseIfItCannotFit(Cat(json_path, ": n = ", n, ", m = ", m), 1000.0 * pairs,
-                      Cat(pairs, " state-action pairs at about 1 kB each"), "use a smaller MDP");
+  CheckDeclared(json_path, n, m, problem_.gamma, problem_.tau);
 
   const MatrixMarket& rewards = in.rewards.matrix;
   if (rewards.rows != n * m)

@@ -10,6 +10,7 @@
 #include "experiments/cli/common.h"
 #include "experiments/cli/train_settings.h"
 #include "experiments/json_io.h"
+#include "experiments/version.h"
 
 namespace rdfl::cli {
 
@@ -106,7 +107,8 @@ int RunCompare(const std::vector<std::string>& args) {
     rows.push_back(row);
   }
 
-  const nlohmann::json result = {{"domain", flags.solver.domain}, {"results", all}};
+  nlohmann::json result = {{"domain", flags.solver.domain}, {"results", all}};
+  Stamp(result);
   RequireFinite(result, "compare");  // the table below prints the same numbers
   std::cout << flags.solver.domain << ": w_train = " << FormatPreference(base.w_train) << ", models trained on P(w) = "
             << base.pw.spec << " (" << ToString(base.pw.rule) << ", " << base.pw.points << " points), policy "

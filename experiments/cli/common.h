@@ -2,6 +2,7 @@
 // Flag families shared by the rdfl commands. Every value is taken as text and parsed by
 // rdfl's strict parsers, so a bad value is one line naming the flag and what it accepts.
 #include <boost/program_options.hpp>
+#include <nlohmann/json.hpp>
 #include <memory>
 #include <optional>
 #include <string>
