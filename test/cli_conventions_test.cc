@@ -145,7 +145,7 @@ TEST_CASE("rows say lambda only where it was used, tau as resolved and seeds exa
 }
 
 TEST_CASE("training that learned nothing says so, in train, compare and sweep") {
-  const std::string plugin = std::string("--plugin ") + RDFL_PLUGIN_ZERO_GRADIENT + " ";
+  const std::string plugin = std::string("--plugin ") + RDFL_PLUGIN_FIXTURE_bad_models + " ";
   CommandResult r = RunRdfl(plugin + "train --domain zero-gradient --method df --json" + kFastTrain);
   REQUIRE(r.status == 0);
   nlohmann::json j = nlohmann::json::parse(r.out);

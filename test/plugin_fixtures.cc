@@ -6,7 +6,10 @@
 //   throws       its registration function throws
 //   bad_models   registers tiny domains whose models break one rule each, and
 //                "tiny-fails-on-rank" whose MLE fit throws a NumericalError on the MPI
-//                rank named by RDFL_FIXTURE_FAIL_RANK (test/mpi_sweep_test.cc)
+//                rank named by RDFL_FIXTURE_FAIL_RANK (test/mpi_sweep_test.cc), and
+//                "zero-gradient", whose Jet code computes in double (values right,
+//                every θ-gradient 0: training must say it learned nothing,
+//                test/cli_conventions_test.cc)
 //   throwing     tiny domains whose factory, FitMle or SimulatedReturn throw a
 //                NumericalError or another exception (the errors name the plugin)
 #include <cmath>
@@ -16,6 +19,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/domain.h"
@@ -32,6 +36,7 @@ enum class Flaw {
   kOutsidePattern,                     // writes P(s'=1 | s=1, a=1), which its pattern lacks
   kFitThrows, kFitThrowsNumerical,     // FitMle throws std::runtime_error / NumericalError
   kSimulateThrows,                     // SimulatedReturn throws std::logic_error
+  kCastsToDouble,                      // the Jet overload drops θ's derivative part
 };
 
 // Two states, two actions, every row dense; P_θ(s' | s, a) = 0.4 ± θ·0.1.
@@ -60,6 +65,13 @@ void TinyModel::TransitionsT(const T* theta, TransitionWriter<T>& out) const {
     for (int next = 0; next < 2; ++next) {
       if (flaw_ == Flaw::kUnwritten && row == 3 && next == 1) continue;
       // kOutsidePattern: (3, 1) is written as if it were in the pattern; out.At refuses it.
+      if constexpr (std::is_same_v<T, Jet>) {
+        // The classic first-plugin mistake: the value of θ only, so ∂P/∂θ = 0.
+        if (flaw_ == Flaw::kCastsToDouble) {
+          out.At(row, next) = T(0.4 + (next ? 0.1 : -0.1) * theta[0].a);
+          continue;
+        }
+      }
       out.At(row, next) = 0.4 + (next ? 0.1 : -0.1) * theta[0];
     }
   if (flaw_ == Flaw::kNegative) out.At(3, 1) = T(-0.25);
@@ -140,6 +152,7 @@ class TinyDomain final : public Domain {
   add("bad-sizes", Flaw::kSizes);
   add("bad-outside-pattern", Flaw::kOutsidePattern);
   add("tiny-fails-on-rank", Flaw::kFailsOnRank);
+  add("zero-gradient", Flaw::kCastsToDouble);
 #endif
 }
 
