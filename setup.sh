@@ -32,15 +32,18 @@ esac
 [[ "$mode" == "--no-build" ]] && exit 0
 if [[ "$mode" == "--sanitize" ]]; then
   # Every unit test under AddressSanitizer + UndefinedBehaviorSanitizer (benchmarks off;
-  # fuzz_short is skipped: the fuzzers are sanitized builds of their own; doc_commands too:
-  # it runs the documented jobs, which the normal suite already checks).
+  # fuzz_short is skipped: the fuzzers are sanitized builds of their own; so are the
+  # documented jobs (doc_commands) and the statistical numerics sweeps (gradcheck over 800
+  # points, every domain option value): they test numbers, which the normal suite checks,
+  # and cost minutes each under ASan; the code they run is covered by the other tests).
   # The Python module is off here: an instrumented extension needs the ASan runtime preloaded
   # into the uninstrumented interpreter (docs/python.md, "Sanitizers").
   cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Release -DRDFL_SANITIZE=ON -DRDFL_BUILD_BENCHMARKS=OFF \
     -DRDFL_PYTHON=OFF
   cmake --build build-sanitize --parallel "$(nproc)"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir build-sanitize --output-on-failure --parallel "$(nproc)" -E "fuzz_short|doc_commands"
+    ctest --test-dir build-sanitize --output-on-failure --parallel "$(nproc)" \
+      -E "fuzz_short|doc_commands|gradcheck sweep|domain options: every"
   exit 0
 fi
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
