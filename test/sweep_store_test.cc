@@ -19,18 +19,6 @@ using test::RunRdfl;
 
 namespace {
 
-// key -> the row's numbers; every key must appear once.
-std::map<std::string, std::string> Numbers(const std::string& dir) {
-  std::map<std::string, std::string> out;
-  for (const auto& row : ResultsStore::ReadRows(dir)) {
-    const std::string key = row["key"];
-    CHECK_MESSAGE(out.count(key) == 0, "cell ", key, " appears twice in ", dir);
-    out[key] =
-        nlohmann::json{row["theta"], row["J_train"], row["J_avg"], row["per_w"], row["objective"]}.dump();
-  }
-  return out;
-}
-
 std::string Slurp(const std::string& path) {
   std::ifstream in(path);
   std::stringstream s;
@@ -56,7 +44,7 @@ TEST_CASE(
   const std::string ref = "/tmp/rdfl_store_test_ref", dir = "/tmp/rdfl_store_test_many";
   RunCommand("rm -rf " + ref + " " + dir);
   REQUIRE(RunRdfl(kForty + "--jobs 1 --out " + ref).status == 0);
-  const auto reference = Numbers(ref);
+  const auto reference = test::SweepRowNumbers(ref);
   REQUIRE(reference.size() == 40);
   // Each scenario: the extra flags of every process started at once on one folder.
   const std::vector<std::vector<std::string>> scenarios = {
@@ -91,7 +79,7 @@ TEST_CASE(
         ++runs;
       }
       CHECK(ran == 40);  // no cell computed twice
-      CHECK(Numbers(dir) == reference);
+      CHECK(test::SweepRowNumbers(dir) == reference);
       CHECK(std::stoi(RunCommand("wc -l < " + dir + "/results.jsonl").out) == 40);
       CHECK(std::stoi(RunCommand("wc -l < " + dir + "/results.csv").out) == 41);
       CHECK(RunCommand("ls " + dir + "/.claims | wc -l").out == "0\n");  // every process removed its claims

@@ -20,17 +20,6 @@ using test::RunRdfl;
 
 namespace {
 
-// key -> the row's numbers (wall time and commit excluded).
-std::map<std::string, std::string> Numbers(const std::string& dir) {
-  std::map<std::string, std::string> out;
-  for (const auto& row : ResultsStore::ReadRows(dir)) {
-    const std::string key = row["key"];
-    CHECK_MESSAGE(out.count(key) == 0, "cell ", key, " appears twice");
-    out[key] = nlohmann::json{row["theta"], row["J_train"], row["J_avg"], row["per_w"], row["objective"]}.dump();
-  }
-  return out;
-}
-
 const std::string kSweep =
     "sweep --domain toy --methods df,rdf,mle --lambda 0,1 --pw uniform:0.5:1 --pw uniform:0.75:1 --pw-points 5 "
     "--seeds 2 --iterations 4 --restarts 1 ";
@@ -73,7 +62,7 @@ TEST_CASE("sweep: killed with SIGKILL and resumed with other --jobs, it matches 
   // Uninterrupted, one job.
   const auto full = RunRdfl(kSweep + "--jobs 1 --out " + b);
   REQUIRE(full.status == 0);
-  const auto reference = Numbers(b);
+  const auto reference = test::SweepRowNumbers(b);
   CHECK(reference.size() == 16);  // (df + 2 rdf + mle) × 2 P(w) × 2 seeds
   // Killed midway (SIGKILL cannot be caught: whatever was written is what survives).
   RunCommand("timeout -s KILL 2 " + std::string(RDFL_BINARY) + " " + kSweep + "--jobs 1 --out " + a);
@@ -84,7 +73,7 @@ TEST_CASE("sweep: killed with SIGKILL and resumed with other --jobs, it matches 
   INFO(resumed.err);
   REQUIRE(resumed.status == 0);
   CHECK(resumed.out.find(rdfl::Cat(survived, " already done")) != std::string::npos);
-  CHECK(Numbers(a) == reference);
+  CHECK(test::SweepRowNumbers(a) == reference);
   const auto again = RunRdfl(kSweep + "--jobs 2 --resume --out " + a);
   CHECK(again.out.find("16 already done, 0 run now") != std::string::npos);
   // The CSV has one header and one line per cell.
@@ -99,14 +88,14 @@ TEST_CASE("sweep: a torn last line is dropped and re-run, a changed definition i
   const std::string base = "sweep --domain slippery-ring --methods df,mle --seeds 3 --restarts 1 ";
   const std::string small = base + "--iterations 3 ";
   REQUIRE(RunRdfl(small + "--out " + dir).status == 0);
-  const auto reference = Numbers(dir);
+  const auto reference = test::SweepRowNumbers(dir);
   // Cut the file inside its last line, as a kill during a write would.
   RunCommand("head -c -40 " + dir + "/results.jsonl > " + dir + "/x && mv " + dir + "/x " + dir + "/results.jsonl");
   CHECK(ResultsStore::ReadRows(dir).size() == 5);
   const auto resumed = RunRdfl(small + "--resume --out " + dir);
   REQUIRE(resumed.status == 0);
   CHECK(resumed.out.find("5 already done, 1 run now") != std::string::npos);
-  CHECK(Numbers(dir) == reference);
+  CHECK(test::SweepRowNumbers(dir) == reference);
   // Without --resume an existing sweep is not overwritten.
   const auto again = RunRdfl(small + "--out " + dir);
   CHECK(again.status == 2);
@@ -129,7 +118,7 @@ TEST_CASE("sweep: shards partition the cells and together equal the whole sweep"
   const std::string s = "sweep --domain slippery-ring --methods df,rdf --lambda 0.5,2 --seeds 2 --iterations 3 --restarts 1 ";
   REQUIRE(RunRdfl(s + "--out " + whole).status == 0);
   for (const char* shard : {"0/3", "1/3", "2/3"}) REQUIRE(RunRdfl(s + "--shard " + shard + " --resume --out " + dir).status == 0);
-  CHECK(Numbers(dir) == Numbers(whole));
+  CHECK(test::SweepRowNumbers(dir) == test::SweepRowNumbers(whole));
   CHECK(RunRdfl(s + "--shard 3/3 --out /tmp/rdfl_never").err.find("--shard: expected I/N with 0 <= I < N") !=
         std::string::npos);
   RunCommand("rm -rf " + dir + " " + whole + " /tmp/rdfl_never");

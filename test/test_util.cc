@@ -2,6 +2,8 @@
 
 #include <doctest/doctest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -9,6 +11,8 @@
 #include <sstream>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include "experiments/sweep/results_store.h"
 
 namespace rdfl::test {
 
@@ -40,6 +44,17 @@ void CheckOneLineInputError(const CommandResult& r, const std::string& needle) {
   CHECK(r.status == 2);
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   CHECK(r.err.find(needle) != std::string::npos);
+}
+
+std::map<std::string, std::string> SweepRowNumbers(const std::string& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& row : ResultsStore::ReadRows(dir)) {
+    const std::string key = row["key"];
+    CHECK_MESSAGE(out.count(key) == 0, "cell ", key, " appears twice in ", dir);
+    out[key] =
+        nlohmann::json{row["theta"], row["J_train"], row["J_avg"], row["per_w"], row["objective"]}.dump();
+  }
+  return out;
 }
 
 }  // namespace rdfl::test

@@ -1,5 +1,6 @@
 #pragma once
 // Small helpers shared by the tests.
+#include <map>
 #include <string>
 
 #include "core/error.h"
@@ -12,6 +13,11 @@ struct CommandResult {
   std::string out, err;
 };
 CommandResult RunCommand(const std::string& command);
+
+// A sweep folder's rows as key -> the row's numbers (θ, J_train, J_avg, per_w, objective;
+// wall time and commit excluded), so that two runs can be compared; a key that appears
+// twice fails the test.
+std::map<std::string, std::string> SweepRowNumbers(const std::string& dir);
 
 // Runs the rdfl binary with the given argument string.
 CommandResult RunRdfl(const std::string& args);
