@@ -19,7 +19,8 @@ add_compile_options(-g -O1 -fno-omit-frame-pointer -fsanitize=fuzzer,address,und
 add_link_options(-fsanitize=fuzzer,address,undefined)
 include_directories(${RDFL_ROOT})
 
-set(parsers ${RDFL_ROOT}/core/parse.cc ${RDFL_ROOT}/core/preference.cc ${RDFL_ROOT}/core/pw_spec.cc)
+set(parsers ${RDFL_ROOT}/core/parse.cc ${RDFL_ROOT}/core/preference.cc ${RDFL_ROOT}/core/pw_spec.cc
+  ${RDFL_ROOT}/core/quadrature_rules.cc)
 add_executable(fuzz_pw_spec fuzz_pw_spec.cc ${parsers})
 target_link_libraries(fuzz_pw_spec PRIVATE Eigen3::Eigen)
 add_executable(fuzz_config fuzz_config.cc ${parsers} ${RDFL_ROOT}/core/domain_config.cc
