@@ -55,7 +55,11 @@ if cmp -s "$folder/windy_corridor.cc" "$forgot/windy_corridor.cc"; then
   exit 1
 fi
 cmake -S "$forgot" -B "$forgot/build" "${generator[@]}" -DCMAKE_PREFIX_PATH="$prefix" >"$work/configure2.log"
-if cmake --build "$forgot/build" >"$work/forgot.log" 2>&1; then
+# A sanitized engine does not give its plugins -z defs (cmake/rdflSharedLibrary.cmake): the
+# sanitizer runtime's symbols are the host's, so there the build links and only warns.
+if grep -q "^RDFL_SANITIZE:BOOL=ON" "$build_dir/CMakeCache.txt"; then
+  cmake --build "$forgot/build" >"$work/forgot.log" 2>&1 || true
+elif cmake --build "$forgot/build" >"$work/forgot.log" 2>&1; then
   echo "plugin_out_of_tree: a model class without RDFL_DEFINE_MODEL_CLASS_SCALARS built"
   exit 1
 fi
