@@ -9,6 +9,32 @@
 
 namespace rdfl::cli {
 
+nlohmann::json DeployedEvaluationJson(const Domain& domain, const std::string& domain_name,
+                                      const EvaluateSettings& s, const std::optional<Eigen::VectorXd>& theta,
+                                      DeployedEvaluation* evaluation) {
+  if (theta) domain.model().CheckTheta(*theta, "--theta");
+  const int K = domain.problem().num_bases();
+  Quadrature q;
+  if (!s.w.empty()) {
+    for (const auto& part : s.w) q.points.push_back(ParsePreference(part, K, "--w"));
+    q.weights.assign(q.points.size(), 1.0 / q.points.size());
+  } else {
+    q = MakeQuadrature(s.pw.Resolve(domain.defaults(), K, nullptr));
+  }
+  EvaluationOptions options;
+  options.policy = ParsePolicyKind(s.policy);
+  options.tau = s.solver.Tau();
+  options.planner = s.solver.Planner();
+  *evaluation = EvaluateDeployed(domain, theta, q, options);
+  nlohmann::json j = ToJson(*evaluation);
+  j["domain"] = domain_name;
+  j["theta"] = theta ? ToJson(*theta) : nlohmann::json(nullptr);
+  j["policy"] = s.policy;
+  Stamp(j);
+  RequireFinite(j, "evaluate");  // the text output prints the same numbers
+  return j;
+}
+
 int RunEvaluate(const std::vector<std::string>& args) {
   po::options_description desc("rdfl evaluate: true-environment return of the policy planned with a model");
   SolverFlags solver;
@@ -33,25 +59,9 @@ int RunEvaluate(const std::vector<std::string>& args) {
   auto domain = solver.MakeDomain();
   std::optional<Eigen::VectorXd> th;
   if (!true_model) th = ParseTheta(theta, domain->model());
-  Quadrature q;
-  if (!w.empty()) {
-    for (const auto& part : Split(w, ','))
-      q.points.push_back(ParsePreference(part, domain->problem().num_bases(), "--w"));
-    q.weights.assign(q.points.size(), 1.0 / q.points.size());
-  } else {
-    q = MakeQuadrature(pw.Resolve(domain->defaults(), domain->problem().num_bases(), nullptr));
-  }
-  EvaluationOptions options;
-  options.policy = ParsePolicyKind(policy);
-  options.tau = solver.Tau();
-  options.planner = solver.Planner();
-  const DeployedEvaluation e = EvaluateDeployed(*domain, th, q, options);
-  nlohmann::json j = ToJson(e);
-  j["domain"] = solver.domain;
-  j["theta"] = th ? ToJson(*th) : nlohmann::json(nullptr);
-  j["policy"] = policy;
-  Stamp(j);
-  RequireFinite(j, "evaluate");  // the text below prints the same numbers
+  const EvaluateSettings settings{solver, pw, w.empty() ? std::vector<std::string>{} : Split(w, ','), policy};
+  DeployedEvaluation e;
+  const nlohmann::json j = DeployedEvaluationJson(*domain, solver.domain, settings, th, &e);
   if (vm["json"].as<bool>()) {
     std::cout << j.dump(2) << "\n";
   } else {

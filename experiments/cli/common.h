@@ -77,6 +77,20 @@ nlohmann::json GradientCheckJson(const Domain& domain, const std::string& domain
                                  const Eigen::VectorXd& theta, GradientCheckReport* report,
                                  GradientCheckOptions* check_used = nullptr);
 
+// `rdfl evaluate`'s settings as text (flags or the Python binding's keywords): exactly one
+// of the preferences `w` (equal weights) and `pw` is set, which each caller checks with its
+// own spelling. DeployedEvaluationJson evaluates and returns the stamped, finite-checked
+// document `--json` prints (the evaluation itself through the pointer).
+struct EvaluateSettings {
+  SolverFlags solver;
+  PwFlags pw;
+  std::vector<std::string> w;
+  std::string policy = "greedy";
+};
+nlohmann::json DeployedEvaluationJson(const Domain& domain, const std::string& domain_name,
+                                      const EvaluateSettings& settings, const std::optional<Eigen::VectorXd>& theta,
+                                      DeployedEvaluation* evaluation);
+
 int RunDomains(const std::vector<std::string>& args);
 int RunTrain(const std::vector<std::string>& args);
 int RunEvaluate(const std::vector<std::string>& args);

@@ -63,45 +63,26 @@ py::object Train(const std::shared_ptr<PyDomain>& d, const std::string& method, 
 // `rdfl evaluate --json`: theta None plans with the true dynamics (--true-model); w (a
 // list of preferences as text) or pw, exactly one.
 py::object Evaluate(const std::shared_ptr<PyDomain>& d, py::object theta, const py::dict& kwargs) {
-  cli::SolverFlags solver = SolverOf(*d);
-  cli::PwFlags pw;
-  std::vector<std::string> w;
-  std::string policy = "greedy";
+  cli::EvaluateSettings settings;
+  settings.solver = SolverOf(*d);
   FlagTable("rdfl.evaluate")
-      .Solver(&solver)
-      .Pw(&pw)
-      .List("w", &w)
-      .Text("policy", &policy)
+      .Solver(&settings.solver)
+      .Pw(&settings.pw)
+      .List("w", &settings.w)
+      .Text("policy", &settings.policy)
       .Apply(ToFlagValues(kwargs));
+  if (settings.w.empty() == settings.pw.pw.empty())
+    throw InputError("rdfl.evaluate: give exactly one of w=[...] or pw=SPEC");
+  if (settings.pw.pw.size() > 1) throw InputError("--pw: rdfl evaluate takes one P(w) spec");
   const Domain& domain = *d->domain;
-  if (w.empty() == pw.pw.empty()) throw InputError("rdfl.evaluate: give exactly one of w=[...] or pw=SPEC");
-  if (pw.pw.size() > 1) throw InputError("--pw: rdfl evaluate takes one P(w) spec");
   std::optional<Eigen::VectorXd> th;
-  if (!theta.is_none()) {
-    th = VectorArg(theta, "theta", domain.model().num_params());
-    domain.model().CheckTheta(*th, "--theta");
-  }
-  Quadrature q;
-  const int K = domain.problem().num_bases();
-  if (!w.empty()) {
-    for (const auto& part : w) q.points.push_back(ParsePreference(part, K, "--w"));
-    q.weights.assign(q.points.size(), 1.0 / q.points.size());
-  } else {
-    q = MakeQuadrature(pw.Resolve(domain.defaults(), K, nullptr));
-  }
-  EvaluationOptions options;
-  options.policy = ParsePolicyKind(policy);
-  options.tau = solver.Tau();
-  options.planner = solver.Planner();
+  if (!theta.is_none()) th = VectorArg(theta, "theta", domain.model().num_params());
   nlohmann::json j;
   {
     py::gil_scoped_release release;
-    j = ToJson(EvaluateDeployed(domain, th, q, options));
+    DeployedEvaluation evaluation;
+    j = cli::DeployedEvaluationJson(domain, d->name, settings, th, &evaluation);
   }
-  j["domain"] = d->name;
-  j["theta"] = th ? ToJson(*th) : nlohmann::json(nullptr);
-  j["policy"] = policy;
-  Stamp(j);
   return ToPython(j);
 }
 
