@@ -229,6 +229,13 @@ Quadrature MakeQuadrature(const PwOptions& options, const Preference* w_train) {
   if (options.points < 1 || options.points > 100000)
     throw InputError(Cat("--pw-points: must be in [1, 100000] (got ", options.points, ")"));
   if (options.bases < 2) throw InputError(Cat("--bases: must be >= 2 (got ", options.bases, ")"));
+  // Gauss builds a dense n x n Jacobi eigenproblem and Clenshaw-Curtis O(n²) weights:
+  // 100000 points would need 80 GB. Both converge long before kMaxHighOrderPoints
+  // (`rdfl quadrature`, docs/performance.md).
+  if ((options.rule == QuadratureRule::kGauss || options.rule == QuadratureRule::kClenshawCurtis) &&
+      options.points > kMaxHighOrderPoints)
+    throw InputError(Cat("--pw-points: the ", ToString(options.rule), " rule takes at most ", kMaxHighOrderPoints,
+                         " points per interval (got ", options.points, ")"));
   const std::string& spec = options.spec;
   const auto semicolon = spec.find(';');
   const std::string body = Trim(spec.substr(0, semicolon));

@@ -38,6 +38,9 @@ struct Quadrature {
   std::string description;      // the spec and rule, for output files
 };
 
+// The most points per interval the gauss and clenshaw-curtis rules accept.
+inline constexpr int kMaxHighOrderPoints = 1000;
+
 struct PwOptions {
   std::string spec = "uniform:0.5:1";
   int points = 11;

@@ -109,6 +109,14 @@ TEST_CASE("P(w) with --pw-rule gauss and clenshaw-curtis: the mean of smooth fun
   PwOptions fine{"beta:3:2:0.5:1", 20001, QuadratureRule::kTrapezoid, 2};
   const auto cube = [](double w) { return w * w * w; };
   CHECK(mean(MakeQuadrature(beta), cube) == doctest::Approx(mean(MakeQuadrature(fine), cube)).epsilon(1e-8));
+  // The high-order rules refuse more points than they can build (100000 Gauss nodes were
+  // a dense 80 GB eigenproblem and exit 4), naming --pw-points; the largest accepted works.
+  for (const QuadratureRule rule : {QuadratureRule::kGauss, QuadratureRule::kClenshawCurtis}) {
+    PwOptions huge{"uniform:0.5:1", 100000, rule, 2};
+    CHECK_THROWS_WITH_AS(MakeQuadrature(huge), doctest::Contains("--pw-points"), InputError);
+    PwOptions largest{"uniform:0.5:1", kMaxHighOrderPoints, rule, 2};
+    CHECK(MakeQuadrature(largest).points.size() >= static_cast<std::size_t>(kMaxHighOrderPoints) - 2);
+  }
   CHECK(ParseQuadratureRule("gauss") == QuadratureRule::kGauss);
   CHECK(ParseQuadratureRule("clenshaw-curtis") == QuadratureRule::kClenshawCurtis);
   CHECK_THROWS_WITH_AS(ParseQuadratureRule("simpson"), doctest::Contains("clenshaw-curtis"), InputError);

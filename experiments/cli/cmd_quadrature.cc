@@ -65,7 +65,7 @@ int RunQuadrature(const std::vector<std::string>& args) {
       "rules", po::value(&rules)->default_value(rules), "comma-separated --pw-rule values to compare")(
       "points", po::value(&points)->default_value(points), "comma-separated points per interval to try")(
       "reference-points", po::value(&reference_points)->default_value(reference_points),
-      "points per interval of the reference (Gauss), in [8, 2000]; the table also gives its distance to the "
+      "points per interval of the reference (Gauss), in [8, 1000]; the table also gives its distance to the "
       "401-point trapezoid")("json", po::bool_switch(), "print JSON on stdout");
   po::variables_map vm;
   if (!Parse("quadrature", "--domain D [--pw SPEC] [--theta ...] [--rules R1,R2] [--points N1,N2] [--json]", desc,
@@ -87,8 +87,8 @@ int RunQuadrature(const std::vector<std::string>& args) {
       throw InputError(Cat("--rules: unknown rule '", Trim(r), "' (accepted: mean, trapezoid, gauss, clenshaw-curtis)"));
     }
   std::vector<int> point_list;
-  for (const auto& p : Split(points, ',')) point_list.push_back(ParsePositiveInt(Trim(p), "--points", 1, 2000));
-  const int reference_n = ParsePositiveInt(reference_points, "--reference-points", 8, 2000);
+  for (const auto& p : Split(points, ',')) point_list.push_back(ParsePositiveInt(Trim(p), "--points", 1, kMaxHighOrderPoints));
+  const int reference_n = ParsePositiveInt(reference_points, "--reference-points", 8, kMaxHighOrderPoints);
   const ObjectiveOptions options = solver.Objective("ift");
 
   const RuleResult reference = EvaluateRule(*domain, pw, QuadratureRule::kGauss, reference_n, wt, th, options);
