@@ -60,7 +60,7 @@ std::vector<Flag> FlagsOf(const std::string& command) {
 }
 
 std::string WriteTemp(const std::string& name, const std::string& contents) {
-  const std::string path = "/tmp/rdfl_cli_inputs_" + name;
+  const std::string path = rdfl::test::Scratch("cli_inputs_" + name);
   std::ofstream(path, std::ios::binary) << contents;
   return path;
 }
@@ -163,7 +163,7 @@ TEST_CASE("--config that is a directory, binary or huge is one short line, exit 
 }
 
 TEST_CASE("output lost to a full disk or a closed stdout is exit 2 with the cause, for every command") {
-  const std::string sweep_dir = "/tmp/rdfl_cli_inputs_sweep";
+  const std::string sweep_dir = rdfl::test::Scratch("cli_inputs_sweep");
   RunCommand("rm -rf " + sweep_dir);
   const std::string tiny = " --domain toy --iterations 1 --restarts 1 --pw-points 3";
   const std::vector<std::string> runs = {"domains",
@@ -204,7 +204,7 @@ TEST_CASE("output lost to a full disk or a closed stdout is exit 2 with the caus
 TEST_CASE("a non-finite number anywhere in a result is exit 3 naming its JSON path") {
   // The test-only fault hook turns the first number of every checked result into NaN: each
   // command must refuse it before printing or writing anything.
-  const std::string dir = "/tmp/rdfl_cli_inputs_nonfinite";
+  const std::string dir = rdfl::test::Scratch("cli_inputs_nonfinite");
   RunCommand("rm -rf " + dir + "*");
   const std::string tiny = " --domain toy --iterations 1 --restarts 1 --pw-points 3";
   REQUIRE(RunRdfl("sweep --methods df,rdf --jobs 1 --out " + dir + "_sweep" + tiny).status == 0);
@@ -239,7 +239,7 @@ TEST_CASE("a non-finite number anywhere in a result is exit 3 naming its JSON pa
 
 TEST_CASE("a full disk is reported with the failing write's own cause, never a stale errno") {
   // A 16 KiB tmpfs, filled: needs root (mount); skipped, with a message, where that is refused.
-  const std::string dir = "/tmp/rdfl_cli_inputs_full_disk";
+  const std::string dir = rdfl::test::Scratch("cli_inputs_full_disk");
   RunCommand("umount " + dir + " 2>/dev/null; mkdir -p " + dir);
   if (RunCommand("mount -t tmpfs -o size=16k tmpfs " + dir).status != 0) {
     MESSAGE("cannot mount a tmpfs here (not root?): full-disk test skipped");

@@ -102,7 +102,7 @@ TEST_CASE("cli: gradcheck --json reports ok and max_rel_error for every domain")
 }
 
 TEST_CASE("cli: train writes the promised JSON fields, evaluate reproduces its returns") {
-  const std::string out = "/tmp/rdfl_cli_train_test.json";
+  const std::string out = rdfl::test::Scratch("cli_train_test.json");
   const auto r = RunRdfl("train --domain slippery-ring --method rdf --lambda 2 --iterations 5 --restarts 1 --out " + out);
   INFO(r.err);
   REQUIRE(r.status == 0);

@@ -21,6 +21,7 @@
 #include "core/registry.h"
 #include "domains/builtin.h"
 #include "experiments/gradcheck.h"
+#include "test/test_util.h"
 
 using namespace rdfl;
 
@@ -148,7 +149,7 @@ TEST_CASE("memory budget: a problem larger than the available memory is refused 
 
 TEST_CASE("memory budget: the file domain refuses declared sizes that cannot fit before reading a matrix") {
   RegisterBuiltinDomains();
-  const std::string dir = Cat("/tmp/rdfl_memory_budget_", ::getpid());
+  const std::string dir = rdfl::test::Scratch("memory_budget");
   REQUIRE(std::system(("mkdir -p " + dir).c_str()) == 0);
   // No .mtx file exists: the refusal must come from problem.json's sizes alone.
   const auto refused = [&](const std::string& n, const std::string& m, const std::string& needle) {

@@ -24,7 +24,7 @@ void Write(const std::string& path, const std::string& text) { std::ofstream(pat
 // n = 3 states on a ring, m = 2 actions (stay, advance); 6 rows.
 std::string WriteTinyMdp() {
   static int counter = 0;
-  const std::string dir = rdfl::Cat("/tmp/rdfl_file_domain_", ::getpid(), "_", counter++);
+  const std::string dir = rdfl::Cat(rdfl::test::Scratch("file_domain_"), counter++);
   if (std::system(("mkdir -p " + dir).c_str()) != 0) throw std::runtime_error("mkdir " + dir);
   Write(dir + "/problem.json", R"({"n": 3, "m": 2, "gamma": 0.9, "tau": 0.3})");
   Write(dir + "/P_true.mtx",

@@ -61,7 +61,7 @@ int CountLines(const std::string& text, const std::string& needle) {
 }  // namespace
 
 TEST_CASE("mpi sweep: 3 ranks write the single-process rows, cell for cell, and --resume rules as without MPI") {
-  const std::string single = "/tmp/rdfl_mpi_test_single", mpi = "/tmp/rdfl_mpi_test_three";
+  const std::string single = test::Scratch("mpi_test_single"), mpi = test::Scratch("mpi_test_three");
   RunCommand("rm -rf " + single + " " + mpi);
   REQUIRE(RunRdfl(kSweep + "--jobs 1 --out " + single).status == 0);
   const auto reference = Rows(single);
@@ -99,7 +99,7 @@ TEST_CASE("mpi sweep: 3 ranks write the single-process rows, cell for cell, and 
 }
 
 TEST_CASE("mpi sweep: killed midway with SIGKILL and resumed on another rank count, every cell once and equal") {
-  const std::string single = "/tmp/rdfl_mpi_test_ref", dir = "/tmp/rdfl_mpi_test_killed";
+  const std::string single = test::Scratch("mpi_test_ref"), dir = test::Scratch("mpi_test_killed");
   RunCommand("rm -rf " + single + " " + dir);
   // Twice the cells of the first test (4 seeds), so that a kill lands midway.
   const std::string sweep = Sweep(4);
@@ -131,7 +131,7 @@ TEST_CASE("mpi sweep: a cell that fails on a worker rank or on rank 0 ends the j
   // The fixture domain's MLE fit throws a NumericalError on the rank named by
   // RDFL_FIXTURE_FAIL_RANK only (test/plugin_fixtures.cc), so every other rank's cells
   // succeed: the failure is a worker's (rank 2) or rank 0's own compute thread's.
-  const std::string dir = "/tmp/rdfl_mpi_test_fail";
+  const std::string dir = test::Scratch("mpi_test_fail");
   for (const char* rank : {"2", "0"}) {
     CAPTURE(rank);
     RunCommand("rm -rf " + dir);
@@ -151,7 +151,7 @@ TEST_CASE("mpi sweep: a cell that fails on a worker rank or on rank 0 ends the j
 }
 
 TEST_CASE("mpi sweep: an MPI job and a single-process sweep on one folder at once compute every cell once") {
-  const std::string single = "/tmp/rdfl_mpi_test_ref2", dir = "/tmp/rdfl_mpi_test_shared";
+  const std::string single = test::Scratch("mpi_test_ref2"), dir = test::Scratch("mpi_test_shared");
   RunCommand("rm -rf " + single + " " + dir);
   REQUIRE(RunRdfl(kSweep + "--jobs 1 --out " + single).status == 0);
   const auto reference = Rows(single);

@@ -26,7 +26,7 @@ bool Exists(const std::string& path) { return RunCommand("test -e '" + path + "'
 }  // namespace
 
 TEST_CASE("every command that writes creates the parent folders of its output") {
-  const std::string root = "/tmp/rdfl_paths_test";
+  const std::string root = test::Scratch("paths_test");
   RunCommand("rm -rf " + root);
   const std::string train = "--domain toy --iterations 2 --restarts 1 ";
   const std::vector<std::pair<std::string, std::string>> writers = {
@@ -60,7 +60,7 @@ TEST_CASE("every command that writes creates the parent folders of its output") 
 }
 
 TEST_CASE("sweep --config DIR/manifest.ini --resume works from any working folder") {
-  const std::string root = "/tmp/rdfl_paths_test_config";
+  const std::string root = test::Scratch("paths_test_config");
   RunCommand("rm -rf " + root + " && mkdir -p " + root + "/elsewhere");
   REQUIRE(RunCommand("cd " + root + " && " + RDFL_BINARY + " " + kSix + "--out runs/toy").status == 0);
   for (const std::string& cwd : {root + "/elsewhere", std::string("/"), root + "/runs/toy"}) {
@@ -98,7 +98,7 @@ TEST_CASE("plot and select-lambda name a missing folder as missing") {
 }
 
 TEST_CASE("sweep: SIGINT and SIGTERM print the cells done and the resume command, which finishes the sweep") {
-  const std::string dir = "/tmp/rdfl_paths_test_interrupt";
+  const std::string dir = test::Scratch("paths_test_interrupt");
   const std::string sweep =
       "sweep --domain slippery-ring --methods df,rdf,mle --lambda 0,1,10 --seeds 8 --iterations 3 "
       "--restarts 1 --jobs 1 --out " +

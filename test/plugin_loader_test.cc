@@ -94,12 +94,13 @@ TEST_CASE("plugin: every refusal is one line naming the file, exit 2") {
   const std::string throws = RDFL_PLUGIN_FIXTURE_throws;
   ExpectRefused("--plugin " + throws + " domains", "registration threw: fixture: cannot read its data file", throws);
   // Two plugins with the same domain name: the second is refused, naming the first.
-  const auto twice = RunCommand("cp " + kCorridor + " /tmp/rdfl_corridor_copy.so && " + std::string(RDFL_BINARY) +
-                                " --plugin " + kCorridor + " --plugin /tmp/rdfl_corridor_copy.so domains");
+  const std::string copy = rdfl::test::Scratch("corridor_copy.so");
+  const auto twice = RunCommand("cp " + kCorridor + " " + copy + " && " + std::string(RDFL_BINARY) + " --plugin " +
+                                kCorridor + " --plugin " + copy + " domains");
   CHECK(twice.status == 2);
-  CHECK(twice.err.find("plugin '/tmp/rdfl_corridor_copy.so': domain 'windy-corridor' is already registered (by plugin '" +
+  CHECK(twice.err.find("plugin '" + copy + "': domain 'windy-corridor' is already registered (by plugin '" +
                        kCorridor + "')") != std::string::npos);
-  std::remove("/tmp/rdfl_corridor_copy.so");
+  std::remove(copy.c_str());
 }
 
 TEST_CASE("plugin: the model validator rejects bad models, naming the row") {

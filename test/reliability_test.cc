@@ -32,7 +32,7 @@ using test::RunRdfl;
 namespace {
 
 std::string WriteTemp(const std::string& name, const std::string& contents) {
-  const std::string path = "/tmp/rdfl_reliability_" + name;
+  const std::string path = test::Scratch("reliability_" + name);
   std::ofstream(path) << contents;
   return path;
 }
@@ -161,7 +161,7 @@ TEST_CASE("an ill-conditioned system is refused by every LU backend, never solve
 }
 
 TEST_CASE("atomic output: a writer killed at any moment leaves the old file or the new one, whole") {
-  const std::string path = "/tmp/rdfl_reliability_atomic.json";
+  const std::string path = test::Scratch("reliability_atomic.json");
   const std::string a(1 << 20, 'a'), b(1 << 21, 'b');
   WriteFileAtomic(path, a);
   for (int trial = 0; trial < 12; ++trial) {
@@ -200,7 +200,7 @@ TEST_CASE("every gradient's health record is in the JSON output and says the sol
 }
 
 TEST_CASE("sweep determinism: --threads 1 and --threads 2 give bit-identical cells") {
-  const std::string a = "/tmp/rdfl_reliability_sweep_t1", b = "/tmp/rdfl_reliability_sweep_t2";
+  const std::string a = test::Scratch("reliability_sweep_t1"), b = test::Scratch("reliability_sweep_t2");
   RunCommand("rm -rf " + a + " " + b);
   const std::string sweep =
       "sweep --domain toy --methods df,rdf --lambda 1 --pw uniform:0.5:1 --pw-points 7 --seeds 2 --iterations 3 "

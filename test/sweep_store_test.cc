@@ -41,7 +41,7 @@ const std::string kSix =
 TEST_CASE(
     "sweep: 2 and 3 concurrent shards, identical sweeps and a resume beside a sweep: every cell exactly "
     "once") {
-  const std::string ref = "/tmp/rdfl_store_test_ref", dir = "/tmp/rdfl_store_test_many";
+  const std::string ref = test::Scratch("store_test_ref"), dir = test::Scratch("store_test_many");
   RunCommand("rm -rf " + ref + " " + dir);
   REQUIRE(RunRdfl(kForty + "--jobs 1 --out " + ref).status == 0);
   const auto reference = test::SweepRowNumbers(ref);
@@ -90,7 +90,7 @@ TEST_CASE(
 
 TEST_CASE(
     "sweep rows are validated on read: a bad or foreign row is named by file and line, exit 2 everywhere") {
-  const std::string dir = "/tmp/rdfl_store_test_rows";
+  const std::string dir = test::Scratch("store_test_rows");
   RunCommand("rm -rf " + dir);
   REQUIRE(RunRdfl(kSix + "--out " + dir).status == 0);
   const std::string jsonl = dir + "/results.jsonl", good = Slurp(jsonl);
@@ -129,7 +129,7 @@ TEST_CASE(
 TEST_CASE(
     "sweep --out: a non-empty folder that is not a sweep, or results without a manifest, is refused "
     "untouched") {
-  const std::string dir = "/tmp/rdfl_store_test_notsweep";
+  const std::string dir = test::Scratch("store_test_notsweep");
   RunCommand("rm -rf " + dir + " && mkdir -p " + dir);
   Write(dir + "/results.csv", "my,own,data\n");
   for (const char* resume : {"", "--resume "}) {
@@ -156,7 +156,7 @@ TEST_CASE(
 }
 
 TEST_CASE("sweep: a repeated value on any axis is refused before the first cell") {
-  const std::string dir = "/tmp/rdfl_store_test_repeat";
+  const std::string dir = test::Scratch("store_test_repeat");
   const std::string base = "sweep --domain toy --iterations 2 --restarts 1 --out " + dir + " ";
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"--methods df,rdf --lambda 0,1,0", "--lambda: 0 is given twice (values 1 and 3)"},
@@ -180,7 +180,7 @@ TEST_CASE("sweep: a repeated value on any axis is refused before the first cell"
 TEST_CASE(
     "sweep --resume keys file-domain and plugin cells by content: an edited file or a rebuilt plugin is "
     "refused") {
-  const std::string mdp = "/tmp/rdfl_store_test_mdp", dir = "/tmp/rdfl_store_test_inputs";
+  const std::string mdp = test::Scratch("store_test_mdp"), dir = test::Scratch("store_test_inputs");
   RunCommand("rm -rf " + mdp + " " + dir + " && mkdir -p " + mdp);
   Write(mdp + "/problem.json", R"({"n": 3, "m": 2, "gamma": 0.9, "tau": 0.3})");
   Write(mdp + "/P_true.mtx",
@@ -208,7 +208,7 @@ TEST_CASE(
   CHECK(RunRdfl(sweep + " --resume").status == 0);
 
   // A plugin rebuilt under the same path (here: the same library with one more byte).
-  const std::string plugin = "/tmp/rdfl_store_test_plugin.so", pdir = "/tmp/rdfl_store_test_plugin_sweep";
+  const std::string plugin = test::Scratch("store_test_plugin.so"), pdir = test::Scratch("store_test_plugin_sweep");
   RunCommand(Cat("rm -rf ", pdir, " && cp ", RDFL_PLUGIN_WINDY_CORRIDOR, " ", plugin));
   const std::string psweep = "--plugin " + plugin +
                              " sweep --domain windy-corridor --methods mle --seeds 2 --iterations 2 "
@@ -251,7 +251,7 @@ TEST_CASE(
 }
 
 TEST_CASE("sweep: temporaries left by killed runs are removed by the next run, in the folder and in plots/") {
-  const std::string dir = "/tmp/rdfl_store_test_stray";
+  const std::string dir = test::Scratch("store_test_stray");
   RunCommand("rm -rf " + dir);
   REQUIRE(RunRdfl(kSix + "--out " + dir).status == 0);
   // PIDs that cannot be alive (above the kernel's pid_max of 2^22).

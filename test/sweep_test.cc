@@ -57,7 +57,7 @@ TEST_CASE("sweep cells: the Cartesian product, λ only for RDF, unique keys, has
 }
 
 TEST_CASE("sweep: killed with SIGKILL and resumed with other --jobs, it matches an uninterrupted run") {
-  const std::string a = "/tmp/rdfl_sweep_test_a", b = "/tmp/rdfl_sweep_test_b";
+  const std::string a = test::Scratch("sweep_test_a"), b = test::Scratch("sweep_test_b");
   RunCommand("rm -rf " + a + " " + b);
   // Uninterrupted, one job.
   const auto full = RunRdfl(kSweep + "--jobs 1 --out " + b);
@@ -83,7 +83,7 @@ TEST_CASE("sweep: killed with SIGKILL and resumed with other --jobs, it matches 
 }
 
 TEST_CASE("sweep: a torn last line is dropped and re-run, a changed definition is refused with the differences") {
-  const std::string dir = "/tmp/rdfl_sweep_test_torn";
+  const std::string dir = test::Scratch("sweep_test_torn");
   RunCommand("rm -rf " + dir);
   const std::string base = "sweep --domain slippery-ring --methods df,mle --seeds 3 --restarts 1 ";
   const std::string small = base + "--iterations 3 ";
@@ -113,7 +113,7 @@ TEST_CASE("sweep: a torn last line is dropped and re-run, a changed definition i
 }
 
 TEST_CASE("sweep: shards partition the cells and together equal the whole sweep") {
-  const std::string dir = "/tmp/rdfl_sweep_test_shards", whole = "/tmp/rdfl_sweep_test_whole";
+  const std::string dir = test::Scratch("sweep_test_shards"), whole = test::Scratch("sweep_test_whole");
   RunCommand("rm -rf " + dir + " " + whole);
   const std::string s = "sweep --domain slippery-ring --methods df,rdf --lambda 0.5,2 --seeds 2 --iterations 3 --restarts 1 ";
   REQUIRE(RunRdfl(s + "--out " + whole).status == 0);
@@ -146,7 +146,7 @@ nlohmann::json Row(int index, const std::string& method, double lambda, const st
 }  // namespace
 
 TEST_CASE("select-lambda: when no λ qualifies, the advice follows the shape of δ(λ)") {
-  const std::string dir = "/tmp/rdfl_sweep_test_select";
+  const std::string dir = test::Scratch("sweep_test_select");
   RunCommand("rm -rf " + dir + " && mkdir -p " + dir);
   // Four groups (by P(w)), DF J_train 10 on both seeds; RDF's δ(λ) for λ = 0, 1, 10 is
   // flat (4, 4, 4: with RDF's J(avg) 100 above DF's, or not above it), falling (6, 4, 3)

@@ -37,6 +37,8 @@ CommandResult RunCommand(const std::string& command) {
   return r;
 }
 
+std::string Scratch(const std::string& name) { return Cat("/tmp/rdfl_", ::getpid(), "_", name); }
+
 CommandResult RunRdfl(const std::string& args) { return RunCommand(std::string(RDFL_BINARY) + " " + args); }
 
 void CheckOneLineInputError(const CommandResult& r, const std::string& needle) {

@@ -19,6 +19,11 @@ CommandResult RunCommand(const std::string& command);
 // twice fails the test.
 std::map<std::string, std::string> SweepRowNumbers(const std::string& dir);
 
+// A path under /tmp unique to this test process ("/tmp/rdfl_<pid>_<name>"): ctest runs every
+// test case in its own process, so two suites (two checkouts) running at once never share
+// a scratch file or folder.
+std::string Scratch(const std::string& name);
+
 // Runs the rdfl binary with the given argument string.
 CommandResult RunRdfl(const std::string& args);
 
