@@ -1,0 +1,136 @@
+// The P(w) quadrature error estimate (experiments/quadrature_error.h) against the true
+// error, measured with a fine composite Gauss reference, on the four paper-style domains at
+// their default θ and at random θ in the box: the estimate must not underestimate the
+// true error by more than 2× (issue #18), and --pw-tolerance's choice must meet it.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <map>
+#include <random>
+
+#include "core/registry.h"
+#include "domains/builtin.h"
+#include "experiments/quadrature_error.h"
+#include "test/test_util.h"
+
+using namespace rdfl;
+
+namespace {
+
+// "uniform:LO:HI" as the union of `pieces` equal sub-intervals (the union weights pieces
+// by length, so this is the same distribution), each integrated by 16-point Gauss.
+QuadratureTerm Reference(const Domain& domain, double lo, double hi, int pieces, const Preference& wt,
+                         const Eigen::VectorXd& theta, const ObjectiveOptions& options) {
+  PwOptions pw;
+  pw.spec.clear();
+  for (int i = 0; i < pieces; ++i)
+    pw.spec += Cat(i ? "+" : "", "uniform:", lo + (hi - lo) * i / pieces, ":", lo + (hi - lo) * (i + 1) / pieces);
+  pw.rule = QuadratureRule::kGauss;
+  return EvaluateQuadratureTerm(domain, pw, 16, wt, theta, options);
+}
+
+struct Case {
+  std::string domain;
+  double lo, hi;
+  int pieces, random_thetas;
+};
+
+}  // namespace
+
+TEST_CASE("quadrature error: the estimate never underestimates the true error by more than 2x") {
+  RegisterBuiltinDomains();
+  // The toy's J_w switches policy sharply in w (its 401-point trapezoid and 64-point Gauss
+  // differ by 44 % in the gradient), so its reference needs many pieces.
+  const std::vector<Case> cases = {{"toy", 0.5, 1.0, 64, 2},
+                                   {"cancer", 0.5, 1.0, 8, 1},
+                                   {"mountain-car", 0.75, 1.0, 4, 0},
+                                   {"navigation", 0.2, 1.0, 8, 2}};
+  const ObjectiveOptions options;
+  int rows = 0, resolved = 0;
+  std::map<std::string, int> unresolved;
+  for (const Case& c : cases) {
+    auto domain = DomainRegistry::Global().Create(c.domain);
+    const ModelClass& model = domain->model();
+    const Preference wt = ParsePreference(domain->defaults().w_train, 2, "w_train");
+    std::vector<Eigen::VectorXd> thetas = {model.default_theta()};
+    std::mt19937_64 rng(7);
+    for (int r = 0; r < c.random_thetas; ++r) {
+      Eigen::VectorXd th(model.num_params());
+      for (int j = 0; j < th.size(); ++j)
+        th[j] = std::uniform_real_distribution<double>(model.lower_bounds()[j], model.upper_bounds()[j])(rng);
+      thetas.push_back(th);
+    }
+    for (const Eigen::VectorXd& theta : thetas) {
+      const QuadratureTerm reference = Reference(*domain, c.lo, c.hi, c.pieces, wt, theta, options);
+      for (QuadratureRule rule : {QuadratureRule::kTrapezoid, QuadratureRule::kGauss, QuadratureRule::kClenshawCurtis}) {
+        PwOptions pw;
+        pw.spec = Cat("uniform:", c.lo, ":", c.hi);
+        pw.rule = rule;
+        std::vector<QuadratureTerm> ladder;
+        for (int n = 2; n <= 33; n = NextLadderPoints(n))
+          ladder.push_back(EvaluateQuadratureTerm(*domain, pw, n, wt, theta, options));
+        for (std::size_t k = 0; k + 2 < ladder.size(); ++k) {
+          const QuadratureErrorEstimate e = EstimateFromLadder(ladder[k], ladder[k + 1], ladder[k + 2]);
+          const double true_value = RelativeDifference(ladder[k].value, reference.value);
+          const double true_gradient = RelativeDifference(ladder[k].gradient, reference.gradient);
+          INFO(c.domain, " ", ToString(rule), " n=", ladder[k].points, " value: true ", true_value, " est ", e.value,
+               "; gradient: true ", true_gradient, " est ", e.gradient);
+          // 1e-10: below it the solver's own tolerance (1e-12 per fixed point) and the
+          // reference's error dominate, and no rule is distinguishable from another.
+          CHECK(true_value <= 2.0 * e.value + 1e-10);
+          CHECK(true_gradient <= 2.0 * e.gradient + 1e-10);
+          ++rows;
+          if (std::isfinite(e.Max()) && true_value > 1e-8) ++resolved;
+          if (!std::isfinite(e.Max())) ++unresolved[c.domain];
+          // Not vacuous: on the smooth domains, the high-order rules resolve from 9 points on.
+          if (c.domain != "toy" && rule != QuadratureRule::kTrapezoid && ladder[k].points >= 9)
+            CHECK(std::isfinite(e.Max()));
+        }
+      }
+    }
+  }
+  for (const auto& [name, count] : unresolved) MESSAGE(name, ": ", count, " rows unresolved (estimate +inf)");
+  MESSAGE(rows, " (domain, θ, rule, n) rows checked, ", resolved, " resolved with a true value error above 1e-8");
+  CHECK(resolved >= rows / 4);  // and a quarter of all rows give a finite estimate of a visible error
+}
+
+TEST_CASE("quadrature error: --pw-tolerance's choice meets the tolerance against the reference") {
+  RegisterBuiltinDomains();
+  auto domain = DomainRegistry::Global().Create("navigation");
+  const Preference wt = ParsePreference(domain->defaults().w_train, 2, "w_train");
+  const Eigen::VectorXd theta = domain->model().default_theta();
+  const ObjectiveOptions options;
+  const QuadratureTerm reference = Reference(*domain, 0.2, 1.0, 8, wt, theta, options);
+  for (QuadratureRule rule : {QuadratureRule::kGauss, QuadratureRule::kClenshawCurtis, QuadratureRule::kTrapezoid})
+    for (double tolerance : {1e-2, 1e-4, 1e-6}) {
+      PwOptions pw;
+      pw.spec = "uniform:0.2:1";
+      pw.rule = rule;
+      if (rule == QuadratureRule::kTrapezoid && tolerance < 1e-5) continue;  // O(n⁻²): beyond the ladder's cap
+      const QuadratureChoice choice = ChooseQuadrature(*domain, pw, tolerance, wt, theta, options);
+      const QuadratureTerm chosen = EvaluateQuadratureTerm(*domain, pw, choice.pw.points, wt, theta, options);
+      INFO(ToString(rule), " tolerance ", tolerance, ": ", choice.pw.points, " points, estimate ", choice.estimate.Max());
+      CHECK(choice.estimate.Max() <= tolerance);
+      CHECK(RelativeDifference(chosen.value, reference.value) <= 2.0 * tolerance);
+      CHECK(RelativeDifference(chosen.gradient, reference.gradient) <= 2.0 * tolerance);
+      CHECK(choice.ladder.front() == 2);
+    }
+}
+
+TEST_CASE("quadrature error: refusals name --pw-tolerance") {
+  RegisterBuiltinDomains();
+  auto domain = DomainRegistry::Global().Create("navigation");
+  const Preference wt = ParsePreference("1", 2, "w_train");
+  const Eigen::VectorXd theta = domain->model().default_theta();
+  PwOptions pw;
+  pw.spec = "points:0.2,0.6";
+  CHECK(test::MessageOf<InputError>([&] { ChooseQuadrature(*domain, pw, 1e-3, wt, theta, {}); })
+            .find("--pw-tolerance: P(w) 'points:0.2,0.6' has fixed nodes") != std::string::npos);
+  pw.spec = "uniform:0.2:1";
+  for (double bad : {0.0, -1.0, 1.0, std::nan("")})
+    CHECK(test::MessageOf<InputError>([&] { ChooseQuadrature(*domain, pw, bad, wt, theta, {}); })
+              .find("--pw-tolerance: must be in (0, 1)") != std::string::npos);
+  pw.rule = QuadratureRule::kTrapezoid;
+  CHECK(test::MessageOf<NumericalError>([&] { ChooseQuadrature(*domain, pw, 1e-13, wt, theta, {}); })
+            .find("loosen the tolerance or choose another --pw-rule") != std::string::npos);
+}
