@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <memory>
 
 #include "core/error.h"
 #include "core/rng.h"
@@ -36,6 +38,15 @@ void TrainSettings::Validate() const {
     throw InputError(Cat("--delta: must be a finite number >= 0 (got ", *delta, ")"));
   if (delta && method != Method::kRdf) throw InputError("--delta: applies to --method rdf only");
   if (dual_steps < 1 || dual_steps > 1000) throw InputError(Cat("--dual-steps: must be in [1, 1000] (got ", dual_steps, ")"));
+  if (pw_tolerance && !(*pw_tolerance > 0.0 && *pw_tolerance < 1.0))
+    throw InputError(Cat("--pw-tolerance: must be in (0, 1) (got ", *pw_tolerance, ")"));
+  if (pw_tolerance && method != Method::kRdf) throw InputError("--pw-tolerance: applies to --method rdf only");
+  if (pw_tolerance && !HasIntervalFamily(pw.spec))
+    throw InputError(Cat("--pw-tolerance: P(w) ", Quoted(pw.spec, 60),
+                         " has fixed nodes (points:, simplex:, dirichlet:); the tolerance applies to uniform:, beta: "
+                         "and normal: intervals"));
+  if (pw_reestimate_every < 1 || pw_reestimate_every > 1000000)
+    throw InputError(Cat("--pw-reestimate-every: must be in [1, 1000000] (got ", pw_reestimate_every, ")"));
   adam.Validate();
   objective.Validate();
 }
@@ -55,18 +66,37 @@ Eigen::VectorXd RestartPoint(const ModelClass& model, std::uint64_t seed, int re
 
 namespace {
 
-// Maximises the objective of `terms` from each restart point; returns the best.
-void OptimiseTerms(const Domain& domain, std::vector<PreferenceTerm> terms, const TrainSettings& settings,
+// Where an optimisation's preference terms come from: a fixed list, or (--pw-tolerance)
+// the quadrature chosen at the current θ, re-chosen every `every` evaluations.
+struct TermSource {
+  std::vector<PreferenceTerm> fixed;
+  // `first`: the first choice of a restart (the final re-choice at the returned θ is not).
+  std::function<std::vector<PreferenceTerm>(const Eigen::VectorXd& theta, bool first)> choose;
+  int every = 0;
+};
+
+// Maximises the objective of the terms from each restart point; returns the best.
+void OptimiseTerms(const Domain& domain, const TermSource& source, const TrainSettings& settings,
                    const std::vector<Eigen::VectorXd>& starts, TrainResult* result) {
   const ModelClass& model = domain.model();
-  DecisionObjective objective(domain, std::move(terms), settings.objective);
+  std::unique_ptr<DecisionObjective> objective;
+  int evaluations = 0;
+  // Rebuilding the objective drops its warm starts, so it is done only when the terms change.
+  auto retarget = [&](const Eigen::VectorXd& theta, bool first) {
+    objective = std::make_unique<DecisionObjective>(domain, source.choose(theta, first), settings.objective);
+    evaluations = 0;
+  };
+  if (!source.choose) objective = std::make_unique<DecisionObjective>(domain, source.fixed, settings.objective);
   auto f = [&](const Eigen::VectorXd& theta) {
-    const ObjectiveValue v = objective.Evaluate(theta, true);
+    if (source.choose && (!objective || evaluations >= source.every)) retarget(theta, !objective);
+    ++evaluations;
+    const ObjectiveValue v = objective->Evaluate(theta, true);
     return ValueAndGradient{v.value, v.gradient};
   };
   double best = -std::numeric_limits<double>::infinity();
   result->restart_objectives.clear();
   for (std::size_t r = 0; r < starts.size(); ++r) {
+    if (source.choose) objective.reset();  // each restart chooses at its own start
     const AdamResult run = MaximizeAdam(f, starts[r], model.lower_bounds(), model.upper_bounds(), settings.adam,
                                         Cat(ToString(settings.method), " restart ", r));
     result->restart_objectives.push_back(run.value);
@@ -79,7 +109,9 @@ void OptimiseTerms(const Domain& domain, std::vector<PreferenceTerm> terms, cons
       result->start_gradient_norm = run.start_gradient_norm;
     }
   }
-  const ObjectiveValue final_value = objective.Evaluate(*result->theta, true);
+  // The final objective under the quadrature chosen at the returned θ.
+  if (source.choose) retarget(*result->theta, false);
+  const ObjectiveValue final_value = objective->Evaluate(*result->theta, true);
   result->objective = final_value.value;
   result->health = final_value.health;
   if (settings.adam.iterations > 0) {
@@ -88,6 +120,32 @@ void OptimiseTerms(const Domain& domain, std::vector<PreferenceTerm> terms, cons
     const double slack = 1e-12 * std::max(1.0, std::abs(result->start_objective));
     result->improved = result->start_gradient_norm > 0.0 && result->objective > result->start_objective + slack;
   }
+}
+
+// The RDF terms for λ: on the quadrature of settings.pw, or (--pw-tolerance) on the one
+// chosen at the current θ, each choice recorded in `result`.
+TermSource RdfSource(const Domain& domain, const TrainSettings& settings, const Quadrature& quadrature, double lambda,
+                     TrainResult* result) {
+  TermSource source;
+  if (!settings.pw_tolerance) {
+    source.fixed = RdfTerms(quadrature, settings.w_train, lambda);
+    return source;
+  }
+  source.every = settings.pw_reestimate_every;
+  // The gradient's error is judged against its size at the first choice of the run (a
+  // restart's start), not only against its current size, which vanishes at the optimum.
+  auto scale = std::make_shared<double>(0.0);
+  source.choose = [&domain, &settings, lambda, result, scale](const Eigen::VectorXd& theta, bool first) {
+    if (first) *scale = 0.0;
+    QuadratureChoice choice = ChooseQuadrature(domain, settings.pw, *settings.pw_tolerance, settings.w_train, theta,
+                                               settings.objective, *scale);
+    if (first) *scale = choice.gradient_norm;
+    const Quadrature q = MakeQuadrature(choice.pw, &settings.w_train);
+    result->training_quadrature = std::move(choice);
+    ++result->quadrature_choices;
+    return RdfTerms(q, settings.w_train, lambda);
+  };
+  return source;
 }
 
 std::vector<Eigen::VectorXd> RestartPoints(const ModelClass& model, const TrainSettings& settings) {
@@ -110,7 +168,7 @@ void TrainConstrained(const Domain& domain, const TrainSettings& settings, const
   TrainSettings df = settings;
   df.method = Method::kDf;
   TrainResult df_result;
-  OptimiseTerms(domain, DfTerms(settings.w_train), df, RestartPoints(domain.model(), settings), &df_result);
+  OptimiseTerms(domain, {DfTerms(settings.w_train)}, df, RestartPoints(domain.model(), settings), &df_result);
   // Whether anything was learned is judged on the DF phase: it is the run from the starts.
   result->improved = df_result.improved;
   result->start_objective = df_result.start_objective;
@@ -126,7 +184,7 @@ void TrainConstrained(const Domain& domain, const TrainSettings& settings, const
   double best_robust = -std::numeric_limits<double>::infinity();
   for (int step = 0; step < settings.dual_steps; ++step) {
     TrainResult inner;
-    OptimiseTerms(domain, RdfTerms(quadrature, settings.w_train, lambda), settings, {theta}, &inner);
+    OptimiseTerms(domain, RdfSource(domain, settings, quadrature, lambda, result), settings, {theta}, &inner);
     theta = *inner.theta;
     const double gap = J_df - SoftReturn(domain, theta, settings.w_train, settings.objective);
     const double robust = inner.objective - lambda * (J_df - gap);
@@ -195,13 +253,13 @@ TrainResult Train(const Domain& domain, const TrainSettings& settings) {
       model.CheckTheta(*result.theta, "MLE fit");
       break;
     case Method::kDf:
-      OptimiseTerms(domain, DfTerms(settings.w_train), settings, RestartPoints(model, settings), &result);
+      OptimiseTerms(domain, {DfTerms(settings.w_train)}, settings, RestartPoints(model, settings), &result);
       break;
     case Method::kRdf:
       if (settings.delta)
         TrainConstrained(domain, settings, quadrature, &result);
       else
-        OptimiseTerms(domain, RdfTerms(quadrature, settings.w_train, settings.lambda), settings,
+        OptimiseTerms(domain, RdfSource(domain, settings, quadrature, settings.lambda, &result), settings,
                       RestartPoints(model, settings), &result);
       break;
   }

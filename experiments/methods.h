@@ -12,6 +12,7 @@
 #include "core/pw_spec.h"
 #include "experiments/evaluation.h"
 #include "experiments/objective.h"
+#include "experiments/quadrature_error.h"
 
 namespace rdfl {
 
@@ -34,6 +35,13 @@ struct TrainSettings {
   // (starting from `lambda`). RDF only.
   std::optional<double> delta;
   int dual_steps = 6;
+  // RDF: instead of pw.points, train on the fewest points per interval whose estimated
+  // relative error of the P(w) term and its gradient is ≤ pw_tolerance (experiments/
+  // quadrature_error.h), chosen at each restart's start and again every
+  // pw_reestimate_every gradient evaluations (and once at θ_DF under delta). The reported
+  // test returns stay on pw's own grid, so results remain comparable.
+  std::optional<double> pw_tolerance;
+  int pw_reestimate_every = 20;
   void Validate() const;
 };
 
@@ -67,6 +75,9 @@ struct TrainResult {
   int rollbacks = 0;
   double seconds = 0.0;
   ConstrainedSolution constrained;  // filled when settings.delta is set
+  // With pw_tolerance: the last choice (at the returned θ's run) and how many were made.
+  std::optional<QuadratureChoice> training_quadrature;
+  int quadrature_choices = 0;
 };
 
 TrainResult Train(const Domain& domain, const TrainSettings& settings);

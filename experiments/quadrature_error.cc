@@ -50,9 +50,10 @@ LadderDistances ValueDistances(const QuadratureTerm& a, const QuadratureTerm& b,
   return {std::abs(a.value - b.value) / scale, std::abs(a.value - c.value) / scale, std::abs(b.value - c.value) / scale};
 }
 
-LadderDistances GradientDistances(const QuadratureTerm& a, const QuadratureTerm& b, const QuadratureTerm& c) {
+LadderDistances GradientDistances(const QuadratureTerm& a, const QuadratureTerm& b, const QuadratureTerm& c,
+                                  double gradient_scale) {
   if (c.gradient.size() == 0) return {};
-  const double scale = std::max(c.gradient.cwiseAbs().maxCoeff(), 1e-300);
+  const double scale = std::max({c.gradient.cwiseAbs().maxCoeff(), gradient_scale, 1e-300});
   auto d = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& y) { return (x - y).cwiseAbs().maxCoeff() / scale; };
   return {d(a.gradient, b.gradient), d(a.gradient, c.gradient), d(b.gradient, c.gradient)};
 }
@@ -78,8 +79,9 @@ double Estimate(const LadderDistances& d) {
 }  // namespace
 
 QuadratureErrorEstimate EstimateFromLadder(const QuadratureTerm& at_n, const QuadratureTerm& next,
-                                           const QuadratureTerm& after_next) {
-  return {Estimate(ValueDistances(at_n, next, after_next)), Estimate(GradientDistances(at_n, next, after_next))};
+                                           const QuadratureTerm& after_next, double gradient_scale) {
+  return {Estimate(ValueDistances(at_n, next, after_next)),
+          Estimate(GradientDistances(at_n, next, after_next, gradient_scale))};
 }
 
 bool HasIntervalFamily(const std::string& spec) {
@@ -93,7 +95,7 @@ bool HasIntervalFamily(const std::string& spec) {
 
 QuadratureChoice ChooseQuadrature(const Domain& domain, const PwOptions& pw, double tolerance,
                                   const Preference& w_train, const Eigen::VectorXd& theta,
-                                  const ObjectiveOptions& options) {
+                                  const ObjectiveOptions& options, double gradient_scale) {
   if (!(tolerance > 0.0 && tolerance < 1.0))
     throw InputError(Cat("--pw-tolerance: must be in (0, 1) (got ", tolerance, ")"));
   if (!HasIntervalFamily(pw.spec))
@@ -114,7 +116,7 @@ QuadratureChoice ChooseQuadrature(const Domain& domain, const PwOptions& pw, dou
   for (std::size_t k = 0;; ++k) {
     const int finest = NextLadderPoints(ladder.back().points);
     if (finest > kMaxHighOrderPoints) {
-      const double reached = EstimateFromLadder(ladder[k], ladder[k + 1], ladder.back()).Max();
+      const double reached = EstimateFromLadder(ladder[k], ladder[k + 1], ladder.back(), gradient_scale).Max();
       throw NumericalError(Cat("--pw-tolerance ", tolerance, ": the ", ToString(pw.rule), " rule's estimated error at ",
                                ladder[k].points, " points per interval is ",
                                std::isfinite(reached) ? Cat("still ", reached)
@@ -124,11 +126,12 @@ QuadratureChoice ChooseQuadrature(const Domain& domain, const PwOptions& pw, dou
                                " points; loosen the tolerance or choose another --pw-rule"));
     }
     add(finest);
-    const QuadratureErrorEstimate e = EstimateFromLadder(ladder[k], ladder[k + 1], ladder[k + 2]);
+    const QuadratureErrorEstimate e = EstimateFromLadder(ladder[k], ladder[k + 1], ladder[k + 2], gradient_scale);
     if (e.Max() <= tolerance) {
       choice.pw.points = ladder[k].points;
       choice.nodes = ladder[k].nodes;
       choice.estimate = e;
+      choice.gradient_norm = ladder[k + 2].gradient.size() ? ladder[k + 2].gradient.cwiseAbs().maxCoeff() : 0.0;
       break;
     }
   }

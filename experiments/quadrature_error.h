@@ -48,9 +48,12 @@ struct QuadratureErrorEstimate {
 // The next count of the ladder: 2n − 1 (at least n + 1).
 int NextLadderPoints(int points);
 
-// E(n) from the rule at n and its two ladder successors (see the header comment).
+// E(n) from the rule at n and its two ladder successors (see the header comment). The
+// gradient's differences are relative to max(‖∇Q_finest‖∞, gradient_scale): near an
+// optimum the gradient itself tends to 0 and an error relative to it alone would ask for
+// ever more nodes, so training passes the gradient's size at its start (methods.h).
 QuadratureErrorEstimate EstimateFromLadder(const QuadratureTerm& at_n, const QuadratureTerm& next,
-                                           const QuadratureTerm& after_next);
+                                           const QuadratureTerm& after_next, double gradient_scale = 0.0);
 
 // True when the spec has an interval family (uniform, beta, normal) whose nodes
 // --pw-points and --pw-rule place; points:, simplex: and dirichlet: have fixed nodes.
@@ -62,6 +65,7 @@ struct QuadratureChoice {
   QuadratureErrorEstimate estimate;
   std::vector<int> ladder;  // the counts evaluated, in order
   int solves = 0;           // preference solves spent choosing (Σ nodes over the ladder)
+  double gradient_norm = 0.0;  // ‖∇‖∞ of the P(w) term under the finest rule evaluated
   double seconds = 0.0;
 };
 
@@ -71,6 +75,6 @@ struct QuadratureChoice {
 // ladder's finest rule would pass kMaxHighOrderPoints first.
 QuadratureChoice ChooseQuadrature(const Domain& domain, const PwOptions& pw, double tolerance,
                                   const Preference& w_train, const Eigen::VectorXd& theta,
-                                  const ObjectiveOptions& options);
+                                  const ObjectiveOptions& options, double gradient_scale = 0.0);
 
 }  // namespace rdfl

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <random>
 
 #include "core/registry.h"
@@ -133,4 +134,28 @@ TEST_CASE("quadrature error: refusals name --pw-tolerance") {
   pw.rule = QuadratureRule::kTrapezoid;
   CHECK(test::MessageOf<NumericalError>([&] { ChooseQuadrature(*domain, pw, 1e-13, wt, theta, {}); })
             .find("loosen the tolerance or choose another --pw-rule") != std::string::npos);
+}
+
+TEST_CASE("quadrature error: train --pw-tolerance records its choice, and refuses what it cannot do") {
+  const auto r = test::RunRdfl(
+      "train --domain navigation --method rdf --pw-rule gauss --pw-tolerance 1e-3 --restarts 1 --iterations 5 --json");
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& q = j.at("training_quadrature");
+  CHECK(q.at("rule") == "gauss");
+  CHECK(q.at("estimated_rel_error_value").get<double>() <= 1e-3);
+  CHECK(q.at("estimated_rel_error_gradient").get<double>() <= 1e-3);
+  CHECK(q.at("ladder").at(0) == 2);
+  // 5 evaluations with a re-choice every 20: the start's choice and the final one at θ.
+  CHECK(q.at("choices") == 2);
+  CHECK(j.at("settings").at("pw_tolerance") == 1e-3);
+  const std::string t = "train --domain navigation --iterations 1 --restarts 1 ";
+  test::CheckOneLineInputError(test::RunRdfl(t + "--method df --pw-tolerance 1e-3"),
+                               "--pw-tolerance: applies to --method rdf only");
+  test::CheckOneLineInputError(test::RunRdfl(t + "--method rdf --pw points:0.3,0.7 --pw-tolerance 1e-3"),
+                               "--pw-tolerance: P(w) 'points:0.3,0.7' has fixed nodes");
+  for (const char* bad : {"0", "1", "-1e-3", "nan", "x"})
+    test::CheckOneLineInputError(test::RunRdfl(t + "--method rdf --pw-tolerance " + bad), "--pw-tolerance");
+  test::CheckOneLineInputError(test::RunRdfl(t + "--method rdf --pw-tolerance 1e-3 --pw-reestimate-every 0"),
+                               "--pw-reestimate-every");
 }

@@ -20,6 +20,12 @@ void TrainFlags::Add(po::options_description& desc, bool pw_repeatable) {
       "RDF in constrained form (paper Eq 6): allowed loss δ of J(w_train) against DF; λ is "
       "then found by dual ascent starting from --lambda")(
       "dual-steps", po::value(&dual_steps)->default_value(dual_steps), "dual-ascent steps on λ for --delta")(
+      "pw-tolerance", po::value(&pw_tolerance),
+      "RDF: train on the fewest --pw-rule points per interval whose estimated relative error of the P(w) term "
+      "and its gradient is <= this, in (0, 1) (re-chosen every --pw-reestimate-every evaluations; "
+      "docs/performance.md)")(
+      "pw-reestimate-every", po::value(&pw_reestimate_every)->default_value(pw_reestimate_every),
+      "gradient evaluations between two choices of --pw-tolerance's points")(
       "restarts", po::value(&restarts), "optimiser restarts (default: the domain's)")(
       "iterations", po::value(&iterations), "Adam iterations per restart (default: the domain's)")(
       "learning-rate", po::value(&learning_rate),
@@ -43,6 +49,8 @@ TrainSettings TrainFlags::Resolve(const Domain& domain, Method method) const {
   s.seed = solver.Seed();
   if (!delta.empty()) s.delta = ParseDouble(delta, "--delta");
   s.dual_steps = ParsePositiveInt(dual_steps, "--dual-steps", 1, 1000);
+  if (!pw_tolerance.empty()) s.pw_tolerance = ParseDouble(pw_tolerance, "--pw-tolerance");
+  s.pw_reestimate_every = ParsePositiveInt(pw_reestimate_every, "--pw-reestimate-every", 1, 1000000);
   s.restarts = restarts.empty() ? d.restarts : ParsePositiveInt(restarts, "--restarts", 1, 10000);
   s.adam.iterations = iterations.empty() ? d.iterations : ParsePositiveInt(iterations, "--iterations", 0, 1000000);
   s.adam.learning_rate = learning_rate.empty() ? d.learning_rate : ParseDouble(learning_rate, "--learning-rate");
@@ -98,6 +106,22 @@ nlohmann::json TrainResultJson(const Domain& domain, const std::string& domain_n
                    {"tolerance", s.objective.planner.tolerance},
                    {"threads", s.objective.threads},
                    {"policy", ToString(s.evaluation.policy)}};
+  if (s.pw_tolerance) {
+    j["settings"]["pw_tolerance"] = *s.pw_tolerance;
+    j["settings"]["pw_reestimate_every"] = s.pw_reestimate_every;
+    if (r.training_quadrature) {
+      const QuadratureChoice& q = *r.training_quadrature;
+      j["training_quadrature"] = {{"rule", ToString(q.pw.rule)},
+                                  {"points", q.pw.points},
+                                  {"nodes", q.nodes},
+                                  {"estimated_rel_error_value", q.estimate.value},
+                                  {"estimated_rel_error_gradient", q.estimate.gradient},
+                                  {"ladder", q.ladder},
+                                  {"solves", q.solves},
+                                  {"seconds", q.seconds},
+                                  {"choices", r.quadrature_choices}};
+    }
+  }
   if (s.delta) {
     const auto& c = r.constrained;
     j["settings"]["delta"] = *s.delta;
