@@ -45,6 +45,16 @@ void TrainSettings::Validate() const {
     throw InputError(Cat("--pw-tolerance: P(w) ", Quoted(pw.spec, 60),
                          " has fixed nodes (points:, simplex:, dirichlet:); the tolerance applies to uniform:, beta: "
                          "and normal: intervals"));
+  if (anneal_tau && !(*anneal_tau >= 1e-3 && *anneal_tau <= 1e3))
+    throw InputError(Cat("--anneal-tau: must be in [0.001, 1000] (got ", *anneal_tau, ")"));
+  if (anneal_tau && method != Method::kDf && method != Method::kRdf)
+    throw InputError("--anneal-tau: applies to --method df and rdf only");
+  if (anneal_tau && pw_tolerance) throw InputError("--anneal-tau: cannot be combined with --pw-tolerance yet");
+  if (anneal_stages < 2 || anneal_stages > 1000)
+    throw InputError(Cat("--anneal-stages: must be in [2, 1000] (got ", anneal_stages, ")"));
+  if (anneal_tau && adam.iterations < anneal_stages)
+    throw InputError(Cat("--anneal-stages: ", anneal_stages, " stages need at least as many --iterations (got ",
+                         adam.iterations, ")"));
   if (pw_reestimate_every < 1 || pw_reestimate_every > 1000000)
     throw InputError(Cat("--pw-reestimate-every: must be in [1, 1000000] (got ", pw_reestimate_every, ")"));
   adam.Validate();
@@ -75,6 +85,21 @@ struct TermSource {
   int every = 0;
 };
 
+// The stage temperatures of --anneal-tau (empty without it).
+std::vector<double> AnnealingTemperatures(const Domain& domain, const TrainSettings& settings) {
+  if (!settings.anneal_tau) return {};
+  const double tau0 = settings.objective.tau > 0.0 ? settings.objective.tau : domain.problem().tau;
+  std::vector<double> taus;
+  for (int k = 0; k < settings.anneal_stages; ++k)
+    taus.push_back(tau0 * std::pow(*settings.anneal_tau / tau0, static_cast<double>(k) / (settings.anneal_stages - 1)));
+  taus.back() = *settings.anneal_tau;
+  return taus;
+}
+
+Eigen::VectorXd ClampToBox(const Eigen::VectorXd& theta, const ModelClass& model) {
+  return theta.cwiseMax(model.lower_bounds()).cwiseMin(model.upper_bounds());
+}
+
 // Maximises the objective of the terms from each restart point; returns the best.
 void OptimiseTerms(const Domain& domain, const TermSource& source, const TrainSettings& settings,
                    const std::vector<Eigen::VectorXd>& starts, TrainResult* result) {
@@ -93,12 +118,42 @@ void OptimiseTerms(const Domain& domain, const TermSource& source, const TrainSe
     const ObjectiveValue v = objective->Evaluate(theta, true);
     return ValueAndGradient{v.value, v.gradient};
   };
+  // --anneal-tau: the restart runs in stages at τ_k = τ_0 (τ_end/τ_0)^(k/(S−1)), each
+  // from the previous stage's θ with its own share of the iterations; its objective is
+  // the last stage's (at τ_end), and so is the restarts' comparison.
+  const std::vector<double> taus = AnnealingTemperatures(domain, settings);
+  auto run_restart = [&](const Eigen::VectorXd& start, std::size_t r) {
+    if (taus.empty())
+      return MaximizeAdam(f, start, model.lower_bounds(), model.upper_bounds(), settings.adam,
+                          Cat(ToString(settings.method), " restart ", r));
+    AdamResult merged;
+    Eigen::VectorXd theta = start;
+    const int stages = static_cast<int>(taus.size());
+    for (int k = 0; k < stages; ++k) {
+      ObjectiveOptions o = settings.objective;
+      o.tau = taus[k];
+      objective = std::make_unique<DecisionObjective>(domain, source.fixed, o);
+      AdamOptions adam = settings.adam;
+      adam.iterations = settings.adam.iterations / stages + (k < settings.adam.iterations % stages ? 1 : 0);
+      const AdamResult run = MaximizeAdam(f, theta, model.lower_bounds(), model.upper_bounds(), adam,
+                                          Cat(ToString(settings.method), " restart ", r, " at tau ", taus[k]));
+      if (k == 0) merged.start_gradient_norm = run.start_gradient_norm;
+      merged.history.insert(merged.history.end(), run.history.begin(), run.history.end());
+      merged.rollbacks += run.rollbacks;
+      merged.evaluations += run.evaluations;
+      theta = run.theta;
+      merged.theta = run.theta;
+      merged.value = run.value;
+    }
+    // "Improved" compares like with like: the start under the last stage's τ.
+    merged.start_value = objective->Evaluate(ClampToBox(start, model), false).value;
+    return merged;
+  };
   double best = -std::numeric_limits<double>::infinity();
   result->restart_objectives.clear();
   for (std::size_t r = 0; r < starts.size(); ++r) {
     if (source.choose) objective.reset();  // each restart chooses at its own start
-    const AdamResult run = MaximizeAdam(f, starts[r], model.lower_bounds(), model.upper_bounds(), settings.adam,
-                                        Cat(ToString(settings.method), " restart ", r));
+    const AdamResult run = run_restart(starts[r], r);
     result->restart_objectives.push_back(run.value);
     result->rollbacks += run.rollbacks;
     if (run.value > best) {

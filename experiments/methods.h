@@ -42,6 +42,12 @@ struct TrainSettings {
   // test returns stay on pw's own grid, so results remain comparable.
   std::optional<double> pw_tolerance;
   int pw_reestimate_every = 20;
+  // DF/RDF: train through a τ schedule that ends at anneal_tau (towards the greedy limit
+  // the headline returns deploy): anneal_stages stages at geometrically spaced τ from the
+  // objective's τ, the Adam iterations split evenly; the objective reported (and compared
+  // across restarts) is the last stage's. Deployed soft returns stay at the objective's τ.
+  std::optional<double> anneal_tau;
+  int anneal_stages = 4;
   void Validate() const;
 };
 

@@ -26,6 +26,11 @@ void TrainFlags::Add(po::options_description& desc, bool pw_repeatable) {
       "docs/performance.md)")(
       "pw-reestimate-every", po::value(&pw_reestimate_every)->default_value(pw_reestimate_every),
       "gradient evaluations between two choices of --pw-tolerance's points")(
+      "anneal-tau", po::value(&anneal_tau),
+      "DF/RDF: train through --anneal-stages temperatures from --tau down (geometrically) to this one, in "
+      "[0.001, 1000], towards the greedy policy the reported returns deploy")(
+      "anneal-stages", po::value(&anneal_stages)->default_value(anneal_stages),
+      "stages of --anneal-tau, in [2, 1000]; the iterations are split evenly")(
       "restarts", po::value(&restarts), "optimiser restarts (default: the domain's)")(
       "iterations", po::value(&iterations), "Adam iterations per restart (default: the domain's)")(
       "learning-rate", po::value(&learning_rate),
@@ -51,6 +56,8 @@ TrainSettings TrainFlags::Resolve(const Domain& domain, Method method) const {
   s.dual_steps = ParsePositiveInt(dual_steps, "--dual-steps", 1, 1000);
   if (!pw_tolerance.empty()) s.pw_tolerance = ParseDouble(pw_tolerance, "--pw-tolerance");
   s.pw_reestimate_every = ParsePositiveInt(pw_reestimate_every, "--pw-reestimate-every", 1, 1000000);
+  if (!anneal_tau.empty()) s.anneal_tau = ParseDouble(anneal_tau, "--anneal-tau");
+  s.anneal_stages = ParsePositiveInt(anneal_stages, "--anneal-stages", 2, 1000);
   s.restarts = restarts.empty() ? d.restarts : ParsePositiveInt(restarts, "--restarts", 1, 10000);
   s.adam.iterations = iterations.empty() ? d.iterations : ParsePositiveInt(iterations, "--iterations", 0, 1000000);
   s.adam.learning_rate = learning_rate.empty() ? d.learning_rate : ParseDouble(learning_rate, "--learning-rate");
@@ -106,6 +113,10 @@ nlohmann::json TrainResultJson(const Domain& domain, const std::string& domain_n
                    {"tolerance", s.objective.planner.tolerance},
                    {"threads", s.objective.threads},
                    {"policy", ToString(s.evaluation.policy)}};
+  if (s.anneal_tau) {
+    j["settings"]["anneal_tau"] = *s.anneal_tau;
+    j["settings"]["anneal_stages"] = s.anneal_stages;
+  }
   if (s.pw_tolerance) {
     j["settings"]["pw_tolerance"] = *s.pw_tolerance;
     j["settings"]["pw_reestimate_every"] = s.pw_reestimate_every;
