@@ -106,3 +106,39 @@ TEST_CASE("the constrained form (paper Eq 6) keeps the training-return loss with
                   }()),
                   InputError);
 }
+
+TEST_CASE("--anneal-tau trains through the schedule and reports the last stage's objective") {
+  RegisterBuiltinDomains();
+  auto d = DomainRegistry::Global().Create("slippery-ring");
+  for (Method m : {Method::kDf, Method::kRdf}) {
+    INFO(ToString(m));
+    TrainSettings s = Quick(m);
+    s.restarts = 1;
+    s.adam.iterations = 16;
+    s.anneal_tau = 0.05;  // from the domain's 0.2 through 0.2, 0.126, 0.079, 0.05
+    s.anneal_stages = 4;
+    const TrainResult r = Train(*d, s);
+    // Each stage's Adam run records its start and its 4 iterates.
+    CHECK(r.history.size() == 4 * 5);
+    // The reported objective is the soft return at τ_end: evaluate it independently.
+    ObjectiveOptions o;
+    o.tau = 0.05;
+    const auto terms = m == Method::kDf ? DfTerms(s.w_train) : RdfTerms(MakeQuadrature(s.pw, &s.w_train), s.w_train, s.lambda);
+    CHECK(r.objective == doctest::Approx(DecisionObjective(*d, terms, o).Evaluate(*r.theta, false).value).epsilon(1e-10));
+    REQUIRE(r.improved.has_value());
+    CHECK(*r.improved);
+    // The start objective is at τ_end too (like with like): below the trained one.
+    CHECK(r.start_objective < r.objective);
+  }
+  TrainSettings s = Quick(Method::kMle);
+  s.anneal_tau = 0.05;
+  CHECK(test::MessageOf<InputError>([&] { Train(*d, s); }) == "--anneal-tau: applies to --method df and rdf only");
+  s = Quick(Method::kDf);
+  for (double bad : {0.0, 1e-4, 2e3, std::nan("")}) {
+    s.anneal_tau = bad;
+    CHECK(test::MessageOf<InputError>([&] { Train(*d, s); }).rfind("--anneal-tau: must be in [0.001, 1000]", 0) == 0);
+  }
+  s.anneal_tau = 0.05;
+  s.adam.iterations = 3;
+  CHECK(test::MessageOf<InputError>([&] { Train(*d, s); }).rfind("--anneal-stages: 4 stages need", 0) == 0);
+}
