@@ -6,47 +6,64 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/parse.h"
 #include "experiments/cli/common.h"
 #include "experiments/json_io.h"
 #include "experiments/objective.h"
+#include "experiments/quadrature_error.h"
 #include "experiments/version.h"
 
 namespace rdfl::cli {
 
 namespace {
 
-struct RuleResult {
-  std::string rule;
-  int points = 0, nodes = 0;  // per interval / in all after the P(w) term's merges
-  double value = 0.0, seconds = 0.0;
-  Eigen::VectorXd gradient;
+// Every (rule, points) evaluated once: a row's error estimate needs the same rule at
+// 2n − 1 and 4n − 3 points (experiments/quadrature_error.h), which other rows may share.
+class RuleCache {
+ public:
+  RuleCache(const Domain& domain, const PwOptions& pw, const Preference& w_train, const Eigen::VectorXd& theta,
+            const ObjectiveOptions& options)
+      : domain_(domain), pw_(pw), w_train_(w_train), theta_(theta), options_(options) {}
+  const QuadratureTerm& At(QuadratureRule rule, int points) {
+    auto key = std::make_pair(static_cast<int>(rule), points);
+    auto it = cache_.find(key);
+    if (it != cache_.end()) return it->second;
+    PwOptions pw = pw_;
+    pw.rule = rule;
+    return cache_.emplace(key, EvaluateQuadratureTerm(domain_, pw, points, w_train_, theta_, options_)).first->second;
+  }
+  // E(n), or nothing when the ladder's rules would pass the rule's point limit.
+  std::optional<QuadratureErrorEstimate> Estimate(QuadratureRule rule, int points) {
+    const int next = NextLadderPoints(points), finest = NextLadderPoints(next);
+    if (finest > kMaxHighOrderPoints) return std::nullopt;
+    return EstimateFromLadder(At(rule, points), At(rule, next), At(rule, finest));
+  }
+
+ private:
+  const Domain& domain_;
+  PwOptions pw_;
+  Preference w_train_;
+  Eigen::VectorXd theta_;
+  ObjectiveOptions options_;
+  std::map<std::pair<int, int>, QuadratureTerm> cache_;
 };
 
-RuleResult EvaluateRule(const Domain& domain, PwOptions pw, QuadratureRule rule, int points, const Preference& w_train,
-                        const Eigen::VectorXd& theta, const ObjectiveOptions& options) {
-  pw.rule = rule;
-  pw.points = points;
-  const Quadrature q = MakeQuadrature(pw, &w_train);
-  DecisionObjective objective(domain, RdfTerms(q, w_train, 0.0), options);
-  const auto start = std::chrono::steady_clock::now();
-  const ObjectiveValue v = objective.Evaluate(theta, true);
-  RuleResult r{ToString(rule), points, static_cast<int>(q.points.size()), v.value,
-               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), v.gradient};
-  if (!std::isfinite(r.value) || !r.gradient.allFinite())
-    throw NumericalError(Cat("rdfl quadrature: the ", r.rule, " rule with ", points, " points gave a non-finite value"));
-  return r;
+nlohmann::json EstimateJson(double estimate) {
+  return std::isfinite(estimate) ? nlohmann::json(estimate) : nlohmann::json("unresolved");
 }
 
-double RelativeDifference(double a, double reference) {
-  return std::abs(a - reference) / std::max(std::abs(reference), 1e-300);
-}
-
-double RelativeDifference(const Eigen::VectorXd& a, const Eigen::VectorXd& reference) {
-  const double scale = reference.cwiseAbs().maxCoeff();
-  return (a - reference).cwiseAbs().maxCoeff() / std::max(scale, 1e-300);
+std::string EstimateText(const std::optional<QuadratureErrorEstimate>& e, bool value) {
+  if (!e) return "-";
+  const double x = value ? e->value : e->gradient;
+  if (!std::isfinite(x)) return "unresolved";
+  std::ostringstream out;
+  out << std::setprecision(3) << x;
+  return out.str();
 }
 
 }  // namespace
@@ -91,22 +108,32 @@ int RunQuadrature(const std::vector<std::string>& args) {
   const int reference_n = ParsePositiveInt(reference_points, "--reference-points", 8, kMaxHighOrderPoints);
   const ObjectiveOptions options = solver.Objective("ift");
 
-  const RuleResult reference = EvaluateRule(*domain, pw, QuadratureRule::kGauss, reference_n, wt, th, options);
-  const RuleResult trapezoid401 = EvaluateRule(*domain, pw, QuadratureRule::kTrapezoid, 401, wt, th, options);
-  std::vector<RuleResult> results;
+  RuleCache cache(*domain, pw, wt, th, options);
+  const QuadratureTerm reference = cache.At(QuadratureRule::kGauss, reference_n);
+  const QuadratureTerm trapezoid401 = cache.At(QuadratureRule::kTrapezoid, 401);
+  struct Row {
+    std::string rule;
+    QuadratureTerm term;
+    std::optional<QuadratureErrorEstimate> estimate;
+  };
+  std::vector<Row> results;
   for (QuadratureRule rule : rule_list)
-    for (int n : point_list) results.push_back(EvaluateRule(*domain, pw, rule, n, wt, th, options));
-
+    for (int n : point_list) {
+      const QuadratureTerm term = cache.At(rule, n);  // timed alone: the estimate's rules are extra
+      results.push_back({ToString(rule), term, cache.Estimate(rule, n)});
+    }
   if (vm["json"].as<bool>()) {
     nlohmann::json rows = nlohmann::json::array();
     for (const auto& r : results)
       rows.push_back({{"rule", r.rule},
-                      {"points", r.points},
-                      {"nodes", r.nodes},
-                      {"value", r.value},
-                      {"rel_error_value", RelativeDifference(r.value, reference.value)},
-                      {"rel_error_gradient", RelativeDifference(r.gradient, reference.gradient)},
-                      {"seconds", r.seconds}});
+                      {"points", r.term.points},
+                      {"nodes", r.term.nodes},
+                      {"value", r.term.value},
+                      {"rel_error_value", RelativeDifference(r.term.value, reference.value)},
+                      {"rel_error_gradient", RelativeDifference(r.term.gradient, reference.gradient)},
+                      {"estimated_rel_error_value", r.estimate ? EstimateJson(r.estimate->value) : nullptr},
+                      {"estimated_rel_error_gradient", r.estimate ? EstimateJson(r.estimate->gradient) : nullptr},
+                      {"seconds", r.term.seconds}});
     nlohmann::json j = {{"domain", solver.domain},
                         {"pw", pw.spec},
                         {"theta", ToJson(th)},
@@ -127,12 +154,17 @@ int RunQuadrature(const std::vector<std::string>& args) {
             << reference.value << "; its relative distance to the 401-point trapezoid: value " << std::setprecision(3)
             << RelativeDifference(trapezoid401.value, reference.value) << ", gradient "
             << RelativeDifference(trapezoid401.gradient, reference.gradient) << "\n";
+  std::cout << "est: the error estimate of --pw-tolerance (n against 2n-1 and 4n-3; 'unresolved' until the rules "
+               "converge; docs/performance.md)\n";
   std::cout << std::left << std::setw(17) << "rule" << std::setw(8) << "points" << std::setw(7) << "nodes"
-            << std::setw(14) << "rel err J" << std::setw(16) << "rel err grad J" << "seconds\n";
+            << std::setw(12) << "rel err J" << std::setw(12) << "est err J" << std::setw(14) << "rel err grad"
+            << std::setw(14) << "est err grad" << "seconds\n";
   for (const auto& r : results)
-    std::cout << std::setw(17) << r.rule << std::setw(8) << r.points << std::setw(7) << r.nodes << std::setw(14)
-              << std::setprecision(3) << RelativeDifference(r.value, reference.value) << std::setw(16)
-              << RelativeDifference(r.gradient, reference.gradient) << std::setprecision(4) << r.seconds << "\n";
+    std::cout << std::setw(17) << r.rule << std::setw(8) << r.term.points << std::setw(7) << r.term.nodes
+              << std::setw(12) << std::setprecision(3) << RelativeDifference(r.term.value, reference.value)
+              << std::setw(12) << EstimateText(r.estimate, true) << std::setw(14)
+              << RelativeDifference(r.term.gradient, reference.gradient) << std::setw(14)
+              << EstimateText(r.estimate, false) << std::setprecision(4) << r.term.seconds << "\n";
   return 0;
 }
 
