@@ -25,6 +25,7 @@ add_executable(rdfl_tests
   quadrature_rules_test.cc
   scalar_agreement_test.cc
   seeding_test.cc
+  soft_lqr_test.cc
   sweep_test.cc
   sweep_store_test.cc
   output_paths_test.cc
