@@ -35,20 +35,22 @@ void ReverseSoftLqrStep(const LinearGaussian<double>& model, const QuadraticRewa
                         const Eigen::MatrixXd& P, const Eigen::VectorXd& p, double tau, double gamma,
                         const BackupAdjoint& bar, Eigen::MatrixXd* P_bar, Eigen::VectorXd* p_bar,
                         LinearGaussianAdjoint* model_bar) {
+  const SoftLqrBackup<double> b = SoftLqrStep<double>(model, reward, P, p, 0.0, tau, gamma, -1, "reverse");
+  ReverseSoftLqrStep(model, P, p, b.M, b.m, b.G, tau, gamma, bar, P_bar, p_bar, model_bar);
+}
+
+void ReverseSoftLqrStep(const LinearGaussian<double>& model, const Eigen::MatrixXd& P, const Eigen::VectorXd& p,
+                        const Eigen::MatrixXd& M, const Eigen::VectorXd& mv, const Eigen::MatrixXd& G, double tau,
+                        double gamma, const BackupAdjoint& bar, Eigen::MatrixXd* P_bar, Eigen::VectorXd* p_bar,
+                        LinearGaussianAdjoint* model_bar) {
   const int n = model.state_dim(), m = model.control_dim();
-  // The forward backup again (SoftLqrStep), keeping what the reverse needs.
+  // The forward backup's quantities (SoftLqrStep): F = [A B], d = p − P c, K, k.
   Eigen::MatrixXd F(n, n + m);
   F << model.A, model.B;
-  const Eigen::MatrixXd PF = P * F;
-  const Eigen::MatrixXd M = reward.H + gamma * F.transpose() * PF;
   const Eigen::VectorXd d = p - P * model.c;
-  const Eigen::VectorXd mv = reward.h + gamma * F.transpose() * d;
-  const Eigen::MatrixXd Muu = M.bottomRightCorner(m, m), Mux = M.bottomLeftCorner(m, n),
-                        Mxu = M.topRightCorner(n, m);
+  const Eigen::MatrixXd Mux = M.bottomLeftCorner(m, n), Mxu = M.topRightCorner(n, m);
   const Eigen::VectorXd mu = mv.tail(m);
-  const Eigen::MatrixXd G = Sym(Eigen::LLT<Eigen::MatrixXd>(Muu).solve(Eigen::MatrixXd::Identity(m, m)));
   const Eigen::MatrixXd K = -G * Mux;
-  const Eigen::VectorXd k = G * mu;
   // Reverse, output by output (docs/math.md lists the same lines).
   Eigen::MatrixXd Mbar = Eigen::MatrixXd::Zero(n + m, n + m);
   Eigen::VectorXd mbar = Eigen::VectorXd::Zero(n + m);
@@ -59,22 +61,23 @@ void ReverseSoftLqrStep(const LinearGaussian<double>& model, const QuadraticRewa
   mbar.head(n) += bar.p;                                          // p_t = m_x + Kᵀ m_u
   Kbar += mu * bar.p.transpose();
   mbar.tail(m) += K * bar.p;
-  Eigen::MatrixXd Gbar = tau * bar.covariance + bar.k * mu.transpose() - Kbar * Mux.transpose();
+  const Eigen::MatrixXd Gbar = tau * bar.covariance + bar.k * mu.transpose() - Kbar * Mux.transpose();
   mbar.tail(m) += G * bar.k;                                      // k = G m_u
   Mbar.bottomLeftCorner(m, n) += -G * Kbar;                       // K = −G M_ux
   Mbar.bottomRightCorner(m, m) += -G * Sym(Gbar) * G;             // G = sym(M_uu⁻¹)
   const Eigen::VectorXd dbar = gamma * F * mbar;                  // m = h + γ Fᵀ d
   Eigen::MatrixXd Fbar = gamma * d * mbar.transpose();
   *p_bar = dbar;                                                  // d = p − P c
-  *P_bar = -dbar * model.c.transpose() + gamma * F * Mbar * F.transpose();  // M = H + γ FᵀPF
-  Fbar += gamma * (PF * Mbar.transpose() + P.transpose() * F * Mbar);
+  const Eigen::MatrixXd FMbar = F * Mbar;
+  *P_bar = -dbar * model.c.transpose() + gamma * FMbar * F.transpose();  // M = H + γ FᵀPF
+  Fbar += gamma * (P * (F * Mbar.transpose() + FMbar));           // P symmetric
   model_bar->A += Fbar.leftCols(n);
   model_bar->B += Fbar.rightCols(m);
-  model_bar->c += -P.transpose() * dbar;
+  model_bar->c += -P * dbar;
 }
 
-double PolicyAdjoint(const LinearGaussian<double>& model, const QuadraticReward& reward,
-                     const SoftLqrPolicy<double>& policy, const SoftLqrOptions& options, const GainAdjoint& gains,
+double PolicyAdjoint(const LinearGaussian<double>& model, const SoftLqrPolicy<double>& policy,
+                     const SoftLqrOptions& options, const GainAdjoint& gains,
                      LinearGaussianAdjoint* model_bar) {
   const int n = model.state_dim(), m = model.control_dim();
   const double tau = options.tau, gamma = options.gamma;
@@ -87,7 +90,8 @@ double PolicyAdjoint(const LinearGaussian<double>& model, const QuadraticReward&
       bar.covariance = gains.covariance[t];
       Eigen::MatrixXd P_bar;
       Eigen::VectorXd p_bar;
-      ReverseSoftLqrStep(model, reward, policy.P[t + 1], policy.p[t + 1], tau, gamma, bar, &P_bar, &p_bar, model_bar);
+      ReverseSoftLqrStep(model, policy.P[t + 1], policy.p[t + 1], policy.M[t], policy.m[t], policy.G[t], tau, gamma,
+                         bar, &P_bar, &p_bar, model_bar);
       bar.P = P_bar;
       bar.p = p_bar;
     }
@@ -106,12 +110,14 @@ double PolicyAdjoint(const LinearGaussian<double>& model, const QuadraticReward&
   bar.covariance = gains.covariance[0];
   Eigen::MatrixXd bP, crossP, P_in;
   Eigen::VectorXd bp, crossp, p_in;
-  ReverseSoftLqrStep(model, reward, P, p, tau, gamma, bar, &bP, &bp, &scratch);
+  ReverseSoftLqrStep(model, P, p, policy.M[0], policy.m[0], policy.G[0], tau, gamma,
+                     bar, &bP, &bp, &scratch);
   const Eigen::VectorXd lambda_p =
       Eigen::PartialPivLU<Eigen::MatrixXd>(Eigen::MatrixXd::Identity(n, n) - gamma * Acl).solve(bp);
   BackupAdjoint only_p = BackupAdjoint::Zero(n, m);
   only_p.p = lambda_p;
-  ReverseSoftLqrStep(model, reward, P, p, tau, gamma, only_p, &crossP, &crossp, &scratch);
+  ReverseSoftLqrStep(model, P, p, policy.M[0], policy.m[0], policy.G[0], tau, gamma,
+                     only_p, &crossP, &crossp, &scratch);
   // λ_P = Q + γ A_cl sym(λ_P) A_clᵀ: the symmetric part solves a Stein equation, the
   // antisymmetric part is Q's.
   const Eigen::MatrixXd Q = bP + crossP;
@@ -119,20 +125,21 @@ double PolicyAdjoint(const LinearGaussian<double>& model, const QuadraticReward&
   const Eigen::MatrixXd lambda_P = S + 0.5 * (Q - Q.transpose());
   bar.P = lambda_P;
   bar.p = lambda_p;
-  ReverseSoftLqrStep(model, reward, P, p, tau, gamma, bar, &P_in, &p_in, model_bar);
+  ReverseSoftLqrStep(model, P, p, policy.M[0], policy.m[0], policy.G[0], tau, gamma,
+                     bar, &P_in, &p_in, model_bar);
   const double scale = std::max({1.0, SupNorm(lambda_P), SupNorm(lambda_p)});
   return std::max(SupNorm(P_in - lambda_P), SupNorm(p_in - lambda_p)) / scale;
 }
 
 double AdjointReturn(const LinearGaussian<double>& model, const QuadraticReward& reward,
                      const SoftLqrOptions& options, const LinearDeployment& deployment, double weight,
-                     const std::string& where, LinearGaussianAdjoint* model_bar, double* ift_residual) {
+                     const std::string& where, LinearGaussianAdjoint* model_bar, AdjointReturnInfo* info) {
   const SoftLqrPolicy<double> policy = PlanSoftLqr<double>(model, reward, options, where);
   GainAdjoint gains;
   const double J = ExactReturnWithGainAdjoint(policy, reward, deployment, where, &gains);
   LinearGaussianAdjoint term = LinearGaussianAdjoint::Zero(model.state_dim(), model.control_dim());
-  const double residual = PolicyAdjoint(model, reward, policy, options, gains, &term);
-  if (ift_residual) *ift_residual = residual;
+  const double residual = PolicyAdjoint(model, policy, options, gains, &term);
+  if (info) *info = {policy.iterations, policy.residual, residual};
   model_bar->Add(term, weight);
   return J;
 }

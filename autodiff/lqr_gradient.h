@@ -42,18 +42,31 @@ void ReverseSoftLqrStep(const LinearGaussian<double>& model, const QuadraticRewa
                         const BackupAdjoint& bar, Eigen::MatrixXd* P_next_bar, Eigen::VectorXd* p_next_bar,
                         LinearGaussianAdjoint* model_bar);
 
+// The same, from the backup's kept Q-function (M, m) and G = M_uu⁻¹ (SoftLqrBackup).
+void ReverseSoftLqrStep(const LinearGaussian<double>& model, const Eigen::MatrixXd& P_next,
+                        const Eigen::VectorXd& p_next, const Eigen::MatrixXd& M, const Eigen::VectorXd& mv,
+                        const Eigen::MatrixXd& G, double tau, double gamma, const BackupAdjoint& bar,
+                        Eigen::MatrixXd* P_next_bar, Eigen::VectorXd* p_next_bar, LinearGaussianAdjoint* model_bar);
+
 // From ∂J/∂(K_t, k_t, Σ_t) to ∂J/∂(A, B, c, Σ) of the model the policy was planned with:
 // the reverse sweep t = 0 … H−1 (finite horizon) or the IFT (stationary). Returns the
 // IFT's relative residual ‖λ − R(λ)‖∞ / max(1, ‖λ‖∞) (0 for a finite horizon).
-double PolicyAdjoint(const LinearGaussian<double>& model, const QuadraticReward& reward,
-                     const SoftLqrPolicy<double>& policy, const SoftLqrOptions& options, const GainAdjoint& gains,
+double PolicyAdjoint(const LinearGaussian<double>& model, const SoftLqrPolicy<double>& policy,
+                     const SoftLqrOptions& options, const GainAdjoint& gains,
                      LinearGaussianAdjoint* model_bar);
 
+// Health of one AdjointReturn: the planner's iterations and DARE residual, the IFT's residual.
+struct AdjointReturnInfo {
+  int planner_iterations = 0;
+  double planner_residual = 0.0;
+  double ift_residual = 0.0;
+};
+
 // Plan in double, deploy in the linear truth, and add weight · ∂J/∂(A,B,c,Σ) to *model_bar.
-// Returns J. *ift_residual (if given) gets PolicyAdjoint's residual.
+// Returns J.
 double AdjointReturn(const LinearGaussian<double>& model, const QuadraticReward& reward,
                      const SoftLqrOptions& options, const LinearDeployment& deployment, double weight,
-                     const std::string& where, LinearGaussianAdjoint* model_bar, double* ift_residual = nullptr);
+                     const std::string& where, LinearGaussianAdjoint* model_bar, AdjointReturnInfo* info = nullptr);
 
 // ∇_θ of objective(model(θ)) by forward Jets in ⌈p / kJetStride⌉ passes. *value gets the
 // objective's value, *passes (if given) the number of passes.

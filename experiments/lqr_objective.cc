@@ -1,5 +1,6 @@
 #include "experiments/lqr_objective.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "autodiff/finite_difference.h"
@@ -47,7 +48,20 @@ LqrObjective::LqrObjective(const LinearGaussianModelClass& model, LqrTask task, 
     : model_(model), task_(std::move(task)), terms_(std::move(terms)), mode_(mode) {
   task_.Validate(model_.state_dim(), model_.control_dim());
   if (terms_.empty()) throw InputError("LQR objective: no preference terms");
-  for (const PreferenceTerm& term : terms_) rewards_.push_back(CombineQuadraticRewards(task_.bases, term.w));
+  for (std::size_t i = 0; i < terms_.size(); ++i) {
+    const PreferenceTerm& term = terms_[i];
+    if (term.w.size() != static_cast<Eigen::Index>(task_.bases.size()))
+      throw InputError(Cat("LQR objective: term ", i, " has ", term.w.size(), " weights for ", task_.bases.size(),
+                           " reward bases"));
+    auto same = [&](const Group& g) { return (g.w - term.w).cwiseAbs().maxCoeff() <= 1e-12; };
+    auto group = std::find_if(groups_.begin(), groups_.end(), same);
+    if (group == groups_.end()) {
+      groups_.push_back({term.w, CombineQuadraticRewards(task_.bases, term.w), 0.0, {}});
+      group = groups_.end() - 1;
+    }
+    group->weight += term.weight;
+    group->terms.push_back(static_cast<int>(i));
+  }
   if (mode_ == LqrGradMode::kAdjoint && task_.monte_carlo)
     throw InputError("LQR objective: --grad adjoint needs a linear-Gaussian truth; use jets or fd with Monte Carlo");
 }
@@ -55,22 +69,23 @@ LqrObjective::LqrObjective(const LinearGaussianModelClass& model, LqrTask task, 
 double LqrObjective::Value(const Eigen::VectorXd& theta, ObjectiveValue* out) const {
   const LinearGaussian<double> model = model_.Evaluate(theta, "LQR objective");
   double total = 0.0;
-  for (std::size_t i = 0; i < terms_.size(); ++i) {
-    const std::string where = Cat("LQR term ", i, " (w = ", FormatPreference(terms_[i].w), ")");
-    const SoftLqrPolicy<double> policy = PlanSoftLqr<double>(model, rewards_[i], task_.planner, where);
+  if (out) out->terms.assign(terms_.size(), TermValue{});
+  for (const Group& group : groups_) {
+    const std::string where = Cat("LQR term ", group.terms[0], " (w = ", FormatPreference(group.w), ")");
+    const SoftLqrPolicy<double> policy = PlanSoftLqr<double>(model, group.reward, task_.planner, where);
     const double J = task_.monte_carlo
-                         ? MonteCarloReturn<double>(policy, rewards_[i], task_.monte_carlo->simulator,
+                         ? MonteCarloReturn<double>(policy, group.reward, task_.monte_carlo->simulator,
                                                     task_.deployment.initial, task_.planner.gamma,
                                                     task_.deployment.policy, task_.monte_carlo->crn, where)
                                .mean
-                         : ExactReturn<double>(policy, rewards_[i], task_.deployment, where);
-    total += terms_[i].weight * J;
+                         : ExactReturn<double>(policy, group.reward, task_.deployment, where);
+    total += group.weight * J;
     if (out) {
-      TermValue term;
-      term.J = J;
-      term.planner.iterations = policy.iterations;
-      term.planner.residual = policy.residual;
-      out->terms.push_back(term);
+      for (int i : group.terms) {
+        out->terms[i].J = J;
+        out->terms[i].planner.iterations = policy.iterations;
+        out->terms[i].planner.residual = policy.residual;
+      }
       out->health.max_planner_iterations = std::max(out->health.max_planner_iterations, policy.iterations);
       out->health.max_planner_residual = std::max(out->health.max_planner_residual, policy.residual);
     }
@@ -80,15 +95,15 @@ double LqrObjective::Value(const Eigen::VectorXd& theta, ObjectiveValue* out) co
 
 Jet LqrObjective::JetValue(const LinearGaussian<Jet>& model) const {
   Jet total(0);
-  for (std::size_t i = 0; i < terms_.size(); ++i) {
-    const std::string where = Cat("LQR term ", i, " (forward Jets)");
-    const SoftLqrPolicy<Jet> policy = PlanSoftLqr<Jet>(model, rewards_[i], task_.planner, where);
-    const Jet J = task_.monte_carlo ? MonteCarloReturn<Jet>(policy, rewards_[i], task_.monte_carlo->simulator,
+  for (const Group& group : groups_) {
+    const std::string where = Cat("LQR term ", group.terms[0], " (forward Jets)");
+    const SoftLqrPolicy<Jet> policy = PlanSoftLqr<Jet>(model, group.reward, task_.planner, where);
+    const Jet J = task_.monte_carlo ? MonteCarloReturn<Jet>(policy, group.reward, task_.monte_carlo->simulator,
                                                             task_.deployment.initial, task_.planner.gamma,
                                                             task_.deployment.policy, task_.monte_carlo->crn, where)
                                           .mean
-                                    : ExactReturn<Jet>(policy, rewards_[i], task_.deployment, where);
-    total += Jet(terms_[i].weight) * J;
+                                    : ExactReturn<Jet>(policy, group.reward, task_.deployment, where);
+    total += Jet(group.weight) * J;
   }
   return total;
 }
@@ -96,7 +111,7 @@ Jet LqrObjective::JetValue(const LinearGaussian<Jet>& model) const {
 ObjectiveValue LqrObjective::Evaluate(const Eigen::VectorXd& theta, bool with_gradient) const {
   const auto start = std::chrono::steady_clock::now();
   ObjectiveValue out;
-  out.profile.groups = static_cast<int>(terms_.size());
+  out.profile.groups = static_cast<int>(groups_.size());
   if (!with_gradient || mode_ == LqrGradMode::kFd) out.value = Value(theta, &out);
   if (with_gradient) {
     switch (mode_) {
@@ -113,16 +128,21 @@ ObjectiveValue LqrObjective::Evaluate(const Eigen::VectorXd& theta, bool with_gr
       case LqrGradMode::kAdjoint: {
         const LinearGaussian<double> model = model_.Evaluate(theta, "LQR objective");
         LinearGaussianAdjoint adjoint = LinearGaussianAdjoint::Zero(model.state_dim(), model.control_dim());
-        for (std::size_t i = 0; i < terms_.size(); ++i) {
-          const std::string where = Cat("LQR term ", i, " (w = ", FormatPreference(terms_[i].w), ")");
-          double residual = 0.0;
-          const double J = AdjointReturn(model, rewards_[i], task_.planner, task_.deployment, terms_[i].weight, where,
-                                         &adjoint, &residual);
-          out.value += terms_[i].weight * J;
-          TermValue term;
-          term.J = J;
-          out.terms.push_back(term);
-          out.health.max_adjoint_residual = std::max(out.health.max_adjoint_residual, residual);
+        out.terms.assign(terms_.size(), TermValue{});
+        for (const Group& group : groups_) {
+          const std::string where = Cat("LQR term ", group.terms[0], " (w = ", FormatPreference(group.w), ")");
+          AdjointReturnInfo info;
+          const double J = AdjointReturn(model, group.reward, task_.planner, task_.deployment, group.weight, where,
+                                         &adjoint, &info);
+          out.value += group.weight * J;
+          for (int i : group.terms) {
+            out.terms[i].J = J;
+            out.terms[i].planner.iterations = info.planner_iterations;
+            out.terms[i].planner.residual = info.planner_residual;
+          }
+          out.health.max_planner_iterations = std::max(out.health.max_planner_iterations, info.planner_iterations);
+          out.health.max_planner_residual = std::max(out.health.max_planner_residual, info.planner_residual);
+          out.health.max_adjoint_residual = std::max(out.health.max_adjoint_residual, info.ift_residual);
         }
         out.gradient = ContractModelAdjoint(model_, theta, adjoint, &out.health.jet_passes);
         break;

@@ -56,10 +56,19 @@ class LqrObjective {
   double Value(const Eigen::VectorXd& theta, ObjectiveValue* out) const;
   Jet JetValue(const LinearGaussian<Jet>& model) const;
 
+  // Terms whose preferences agree to 1e-12 (RDF's λ term is often a quadrature point)
+  // are planned once, with their weights summed.
+  struct Group {
+    Preference w;
+    QuadraticReward reward;  // R_w
+    double weight = 0.0;     // Σ of its terms' weights
+    std::vector<int> terms;
+  };
+
   const LinearGaussianModelClass& model_;
   LqrTask task_;
   std::vector<PreferenceTerm> terms_;
-  std::vector<QuadraticReward> rewards_;  // R_w per term
+  std::vector<Group> groups_;
   LqrGradMode mode_;
 };
 

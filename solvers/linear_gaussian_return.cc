@@ -23,20 +23,23 @@ VectorX<T> OffsetOf(const VectorX<T>& k, Eigen::Index n) {
   return e;
 }
 
-// E[r] = −½ tr(H Z) + hᵀ z1 + r0 m0 from (sums of) the moments of z = E x + e + [0; η]:
-// Z = E X Eᵀ + E μ eᵀ + e μᵀ Eᵀ + m0 (e eᵀ + diag(0, Σ_η)), z1 = E μ + m0 e,
-// with X = Σ E[x xᵀ], μ = Σ E[x] and m0 = Σ 1 over the same (discounted) steps.
+// E[r] = −½ tr(H Z) + hᵀ z1 + r0 m0 from (sums of) the moments of z = E x + e + [0; η],
+// E = [I; K], e = [0; k]: Z = E X Eᵀ + E μ eᵀ + e μᵀ Eᵀ + m0 (e eᵀ + diag(0, Σ_η)),
+// z1 = E μ + m0 e, with X = Σ E[x xᵀ], μ = Σ E[x] and m0 = Σ 1 over the same
+// (discounted) steps. Evaluated blockwise, tr(Eᵀ H E X) as an elementwise sum.
 template <class T>
 T ExpectedReward(const QuadraticReward& r, const MatrixX<T>& K, const VectorX<T>& k, const MatrixX<T>& noise,
                  const MatrixX<T>& X, const VectorX<T>& mu, const T& m0) {
   const Eigen::Index n = K.cols(), m = K.rows();
-  const MatrixX<T> E = ClosedLoopMap<T>(K);
-  const VectorX<T> e = OffsetOf<T>(k, n);
-  const VectorX<T> Emu = E * mu;
-  MatrixX<T> Z = E * X * E.transpose() + Emu * e.transpose() + e * Emu.transpose() + m0 * (e * e.transpose());
-  Z.bottomRightCorner(m, m) += m0 * noise;
-  const VectorX<T> z1 = Emu + m0 * e;
-  return T(-0.5) * (r.H.cast<T>() * Z).trace() + r.h.cast<T>().dot(z1) + T(r.r0) * m0;
+  const MatrixX<T> Hx = r.H.leftCols(n).cast<T>(), Hu = r.H.rightCols(m).cast<T>();
+  const MatrixX<T> HE = Hx + Hu * K;                                  // H E
+  const MatrixX<T> EHE = HE.topRows(n) + K.transpose() * HE.bottomRows(m);
+  const VectorX<T> He = Hu * k;                                       // H e
+  const VectorX<T> EHe = He.head(n) + K.transpose() * He.tail(m);
+  const T quadratic = EHE.cwiseProduct(X).sum() + T(2.0) * EHe.dot(mu) +
+                      m0 * (k.dot(He.tail(m)) + Hu.bottomRows(m).cwiseProduct(noise).sum());
+  const T linear = r.h.head(n).cast<T>().dot(mu) + r.h.tail(m).cast<T>().dot(K * mu + m0 * k);
+  return T(-0.5) * quadratic + linear + T(r.r0) * m0;
 }
 
 template <class T>
@@ -142,7 +145,6 @@ T ExactReturn(const SoftLqrPolicy<T>& policy, const QuadraticReward& reward, con
 
 double ExactReturnWithGainAdjoint(const SoftLqrPolicy<double>& policy, const QuadraticReward& reward,
                                   const LinearDeployment& d, const std::string& where, GainAdjoint* adjoint) {
-  const double J = ExactReturn<double>(policy, reward, d, where);
   const Eigen::Index n = d.truth.state_dim(), m = d.truth.control_dim();
   const bool soft = d.policy == DeployedPolicy::kSoft;
   const double gamma = d.gamma;
@@ -173,7 +175,7 @@ double ExactReturnWithGainAdjoint(const SoftLqrPolicy<double>& policy, const Qua
     const Eigen::VectorXd ht = reward.h + gamma * F.transpose() * (omega - W * d.truth.c);
     LocalGainAdjoint(Ht, ht, K, k, Y, m1, 1.0 / (1.0 - gamma), soft, &adjoint->K[0], &adjoint->k[0],
                      &adjoint->covariance[0]);
-    return J;
+    return ExpectedReward<double>(reward, K, k, noise, Y, m1, 1.0 / (1.0 - gamma));
   }
   // Forward moments, then the true value backwards: W_t = Eᵀ H̃_t E, ω_t = Eᵀ(h̃_t − H̃_t e),
   // H̃_t = H + γ F*ᵀ W_{t+1} F*, h̃_t = h + γ F*ᵀ(ω_{t+1} − W_{t+1} c*).
@@ -181,28 +183,34 @@ double ExactReturnWithGainAdjoint(const SoftLqrPolicy<double>& policy, const Qua
   std::vector<Eigen::MatrixXd> X(steps);
   Eigen::VectorXd mean = d.initial.mean;
   Eigen::MatrixXd S = d.initial.covariance;
+  double J = 0.0, discount = 1.0;
   for (int t = 0; t < steps; ++t) {
     mu[t] = mean;
     X[t] = S + mean * mean.transpose();
     const Eigen::MatrixXd Acl = d.truth.A + d.truth.B * policy.K[t];
     const Eigen::MatrixXd& noise = soft ? policy.covariance[t] : no_noise;
+    J += discount * ExpectedReward<double>(reward, policy.K[t], policy.k[t], noise, X[t], mean, 1.0);
+    discount *= gamma;
     mean = Acl * mean + d.truth.B * policy.k[t] + d.truth.c;
     S = Acl * S * Acl.transpose() + d.truth.B * noise * d.truth.B.transpose() + d.truth.Sigma;
   }
   Eigen::MatrixXd W = Eigen::MatrixXd::Zero(n, n);
   Eigen::VectorXd omega = Eigen::VectorXd::Zero(n);
   for (int t = steps - 1; t >= 0; --t) {
-    const Eigen::MatrixXd Ht = reward.H + gamma * F.transpose() * W * F;
+    const Eigen::MatrixXd WF = W * F;
+    const Eigen::MatrixXd Ht = reward.H + gamma * F.transpose() * WF;
     const Eigen::VectorXd ht = reward.h + gamma * F.transpose() * (omega - W * d.truth.c);
-    const double discount = std::pow(gamma, t);
+    const double weight = std::pow(gamma, t);
     LocalGainAdjoint(Ht, ht, policy.K[t], policy.k[t], X[t], mu[t], 1.0, soft, &adjoint->K[t], &adjoint->k[t],
                      &adjoint->covariance[t]);
-    adjoint->K[t] *= discount;
-    adjoint->k[t] *= discount;
-    adjoint->covariance[t] *= discount;
-    const Eigen::MatrixXd E = ClosedLoopMap<double>(policy.K[t]);
-    W = E.transpose() * Ht * E;
-    omega = E.transpose() * (ht - Ht * OffsetOf<double>(policy.k[t], n));
+    adjoint->K[t] *= weight;
+    adjoint->k[t] *= weight;
+    adjoint->covariance[t] *= weight;
+    const Eigen::MatrixXd& K = policy.K[t];
+    const Eigen::MatrixXd HtE = Ht.leftCols(n) + Ht.rightCols(m) * K;
+    W = HtE.topRows(n) + K.transpose() * HtE.bottomRows(m);
+    const Eigen::VectorXd g = ht - Ht.rightCols(m) * policy.k[t];
+    omega = g.head(n) + K.transpose() * g.tail(m);
   }
   return J;
 }

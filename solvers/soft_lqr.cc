@@ -25,6 +25,12 @@ double RelativeChange(const Eigen::MatrixXd& next, const Eigen::MatrixXd& previo
 
 // M_uu = −Q_uu must be positive definite for the backup's Gaussian to exist.
 void CheckControlCost(const Eigen::MatrixXd& Muu, int t, const std::string& where) {
+  // Fast path: a Cholesky factor whose pivots are all clearly positive (the message's
+  // eigenvalue is computed only on failure).
+  const Eigen::LLT<Eigen::MatrixXd> llt(Muu);
+  if (llt.info() == Eigen::Success && Muu.allFinite() &&
+      llt.matrixLLT().diagonal().cwiseAbs2().minCoeff() > 1e-12 * std::max(1.0, SupNorm(Muu)))
+    return;
   const double lowest = Muu.allFinite()
                             ? Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Muu, Eigen::EigenvaluesOnly)
                                   .eigenvalues()(0)
@@ -60,6 +66,9 @@ SoftLqrPolicy<T> PlanFinite(const LinearGaussian<T>& model, const QuadraticRewar
   policy.K.resize(H);
   policy.k.resize(H);
   policy.covariance.resize(H);
+  policy.M.resize(H);
+  policy.m.resize(H);
+  policy.G.resize(H);
   policy.P.resize(H + 1);
   policy.p.resize(H + 1);
   policy.v.resize(H + 1);
@@ -72,6 +81,9 @@ SoftLqrPolicy<T> PlanFinite(const LinearGaussian<T>& model, const QuadraticRewar
     policy.K[t] = std::move(b.K);
     policy.k[t] = std::move(b.k);
     policy.covariance[t] = std::move(b.covariance);
+    policy.M[t] = std::move(b.M);
+    policy.m[t] = std::move(b.m);
+    policy.G[t] = std::move(b.G);
     policy.P[t] = std::move(b.P);
     policy.p[t] = std::move(b.p);
     policy.v[t] = b.v;
@@ -144,6 +156,9 @@ SoftLqrPolicy<T> PlanDare(const LinearGaussian<T>& model, const QuadraticReward&
   policy.K = {last.K};
   policy.k = {last.k};
   policy.covariance = {last.covariance};
+  policy.M = {last.M};
+  policy.m = {last.m};
+  policy.G = {last.G};
   policy.P = {P};
   policy.p = {p};
   policy.v = {last.v / T(1.0 - o.gamma)};  // v = a + γ v with a the constant of one backup from v = 0
@@ -197,6 +212,9 @@ SoftLqrBackup<T> SoftLqrStep(const LinearGaussian<T>& model, const QuadraticRewa
     for (int i = 0; i < m; ++i) logdet += T(2.0) * log(llt.matrixL()(i, i));
     out.v += T(0.5 * tau) * (T(m * std::log(2.0 * M_PI * tau)) - logdet);
   }
+  out.M = M;
+  out.m = mv;
+  out.G = std::move(G);
   return out;
 }
 

@@ -38,6 +38,11 @@ struct SoftLqrBackup {
   MatrixX<T> P;           // n × n
   VectorX<T> p;           // n
   T v = T(0);
+  // The backup's Q-function Q(z) = −½ zᵀ M z + mᵀ z + q0 and G = M_uu⁻¹, kept so the
+  // reverse sweep (autodiff/lqr_gradient.h) need not recompute them.
+  MatrixX<T> M;
+  VectorX<T> m;
+  MatrixX<T> G;
 };
 
 template <class T>
@@ -49,6 +54,9 @@ struct SoftLqrPolicy {
   std::vector<MatrixX<T>> P;               // value at t = 0..H (H + 1 entries; P[H] = 0), or 1
   std::vector<VectorX<T>> p;
   std::vector<T> v;
+  std::vector<MatrixX<T>> M;               // per backup (H entries, or 1): see SoftLqrBackup
+  std::vector<VectorX<T>> m;
+  std::vector<MatrixX<T>> G;
   // Health: Riccati + Newton iterations and the DARE residual ‖Φ(P) − P‖∞ / max(1, ‖P‖∞)
   // (0 for a finite horizon, which is exact by construction).
   int iterations = 0;

@@ -294,10 +294,12 @@ void CheckThreeGradientsAgree(int horizon, double gamma) {
     const ScalarFunction f = [&](const Eigen::VectorXd& t) { return ReturnAt(model, t, r, o, d); };
     // (b)/(c) the adjoint sweep or the DARE's IFT, contracted through the model class.
     LinearGaussianAdjoint adjoint = LinearGaussianAdjoint::Zero(n, m);
-    double ift_residual = 1.0;
-    const double J = AdjointReturn(model.Evaluate(theta), r, o, d, 1.0, "t", &adjoint, &ift_residual);
+    AdjointReturnInfo info;
+    info.ift_residual = 1.0;
+    const double J = AdjointReturn(model.Evaluate(theta), r, o, d, 1.0, "t", &adjoint, &info);
     const Eigen::VectorXd g_adjoint = ContractModelAdjoint(model, theta, adjoint);
-    CHECK(ift_residual <= 1e-10);
+    CHECK(info.ift_residual <= 1e-10);
+    if (horizon == 0) CHECK(info.planner_residual <= 1e-10);
     // (a) forward Jets through plan and deployment.
     double J_jets = 0.0;
     const Eigen::VectorXd g_jets = ForwardJetGradient(
@@ -393,6 +395,11 @@ TEST_CASE("LqrObjective: DF and RDF terms, every gradient mode agrees and the va
     CHECK(RelativeError(adjoint.gradient, jets.gradient) <= 1e-8);
     CHECK(RelativeError(adjoint.gradient, fd.gradient) <= 1e-6);
     CHECK(adjoint.health.jet_passes == 3);  // 18 parameters: the model-class contraction only
+    CHECK(adjoint.profile.groups == 5);      // w_train = 0.75 is a quadrature point: planned once
+    CHECK(rdf.size() == 6);
+    CHECK(adjoint.terms.size() == 6);
+    CHECK(adjoint.terms[5].J == adjoint.terms[2].J);
+    CHECK(adjoint.health.max_adjoint_residual <= 1e-10);
     CHECK(jets.health.jet_passes == 3);
     const ObjectiveValue df = LqrObjective(model, task, DfTerms(w)).Evaluate(theta, false);
     CHECK(df.value == doctest::Approx(ReturnAt(model, theta, CombineQuadraticRewards(task.bases, w),
