@@ -56,21 +56,23 @@ void ReverseSoftLqrStep(const LinearGaussian<double>& model, const Eigen::Matrix
   Eigen::VectorXd mbar = Eigen::VectorXd::Zero(n + m);
   const Eigen::MatrixXd Pout_bar = Sym(bar.P);                   // P_t = sym(Mxx + Mxu K)
   Mbar.topLeftCorner(n, n) += Pout_bar;
-  Mbar.topRightCorner(n, m) += Pout_bar * K.transpose();
-  Eigen::MatrixXd Kbar = bar.K + Mxu.transpose() * Pout_bar;
+  Mbar.topRightCorner(n, m) += Pout_bar.lazyProduct(K.transpose());
+  Eigen::MatrixXd Kbar = bar.K + Mxu.transpose().lazyProduct(Pout_bar);
   mbar.head(n) += bar.p;                                          // p_t = m_x + Kᵀ m_u
   Kbar += mu * bar.p.transpose();
   mbar.tail(m) += K * bar.p;
-  const Eigen::MatrixXd Gbar = tau * bar.covariance + bar.k * mu.transpose() - Kbar * Mux.transpose();
+  const Eigen::MatrixXd Gbar = tau * bar.covariance + bar.k * mu.transpose() - Kbar.lazyProduct(Mux.transpose());
   mbar.tail(m) += G * bar.k;                                      // k = G m_u
-  Mbar.bottomLeftCorner(m, n) += -G * Kbar;                       // K = −G M_ux
-  Mbar.bottomRightCorner(m, m) += -G * Sym(Gbar) * G;             // G = sym(M_uu⁻¹)
+  Mbar.bottomLeftCorner(m, n) -= G.lazyProduct(Kbar);             // K = −G M_ux
+  const Eigen::MatrixXd GGbar = G.lazyProduct(Sym(Gbar));
+  Mbar.bottomRightCorner(m, m) -= GGbar.lazyProduct(G);           // G = sym(M_uu⁻¹)
   const Eigen::VectorXd dbar = gamma * F * mbar;                  // m = h + γ Fᵀ d
   Eigen::MatrixXd Fbar = gamma * d * mbar.transpose();
   *p_bar = dbar;                                                  // d = p − P c
-  const Eigen::MatrixXd FMbar = F * Mbar;
-  *P_bar = -dbar * model.c.transpose() + gamma * FMbar * F.transpose();  // M = H + γ FᵀPF
-  Fbar += gamma * (P * (F * Mbar.transpose() + FMbar));           // P symmetric
+  const Eigen::MatrixXd FMbar = F.lazyProduct(Mbar);
+  *P_bar = -dbar * model.c.transpose() + gamma * FMbar.lazyProduct(F.transpose());  // M = H + γ FᵀPF
+  const Eigen::MatrixXd FMsum = F.lazyProduct(Mbar.transpose()) + FMbar;
+  Fbar += gamma * P.lazyProduct(FMsum);                           // P symmetric
   model_bar->A += Fbar.leftCols(n);
   model_bar->B += Fbar.rightCols(m);
   model_bar->c += -P * dbar;

@@ -32,8 +32,8 @@ T ExpectedReward(const QuadraticReward& r, const MatrixX<T>& K, const VectorX<T>
                  const MatrixX<T>& X, const VectorX<T>& mu, const T& m0) {
   const Eigen::Index n = K.cols(), m = K.rows();
   const MatrixX<T> Hx = r.H.leftCols(n).cast<T>(), Hu = r.H.rightCols(m).cast<T>();
-  const MatrixX<T> HE = Hx + Hu * K;                                  // H E
-  const MatrixX<T> EHE = HE.topRows(n) + K.transpose() * HE.bottomRows(m);
+  const MatrixX<T> HE = Hx + Hu.lazyProduct(K);                       // H E
+  const MatrixX<T> EHE = HE.topRows(n) + K.transpose().lazyProduct(HE.bottomRows(m));
   const VectorX<T> He = Hu * k;                                       // H e
   const VectorX<T> EHe = He.head(n) + K.transpose() * He.tail(m);
   const T quadratic = EHE.cwiseProduct(X).sum() + T(2.0) * EHe.dot(mu) +
@@ -85,9 +85,9 @@ void LocalGainAdjoint(const Eigen::MatrixXd& Ht, const Eigen::VectorXd& ht, cons
                       bool soft, Eigen::MatrixXd* Kbar, Eigen::VectorXd* kbar, Eigen::MatrixXd* covbar) {
   const Eigen::Index n = K.cols(), m = K.rows();
   const Eigen::MatrixXd Huu = Ht.bottomRightCorner(m, m);
-  const Eigen::MatrixXd HuE = Ht.bottomLeftCorner(m, n) + Huu * K;  // H̃_u: E
+  const Eigen::MatrixXd HuE = Ht.bottomLeftCorner(m, n) + Huu.lazyProduct(K);  // H̃_u: E
   const Eigen::VectorXd g = ht.tail(m) - Huu * k;
-  *Kbar = -HuE * X + g * mu.transpose();
+  *Kbar = -HuE.lazyProduct(X) + g * mu.transpose();
   *kbar = -HuE * mu + m0 * g;
   *covbar = soft ? Eigen::MatrixXd(-0.5 * m0 * Huu) : Eigen::MatrixXd::Zero(m, m);
 }
@@ -187,18 +187,23 @@ double ExactReturnWithGainAdjoint(const SoftLqrPolicy<double>& policy, const Qua
   for (int t = 0; t < steps; ++t) {
     mu[t] = mean;
     X[t] = S + mean * mean.transpose();
-    const Eigen::MatrixXd Acl = d.truth.A + d.truth.B * policy.K[t];
+    const Eigen::MatrixXd Acl = d.truth.A + d.truth.B.lazyProduct(policy.K[t]);
     const Eigen::MatrixXd& noise = soft ? policy.covariance[t] : no_noise;
     J += discount * ExpectedReward<double>(reward, policy.K[t], policy.k[t], noise, X[t], mean, 1.0);
     discount *= gamma;
     mean = Acl * mean + d.truth.B * policy.k[t] + d.truth.c;
-    S = Acl * S * Acl.transpose() + d.truth.B * noise * d.truth.B.transpose() + d.truth.Sigma;
+    const Eigen::MatrixXd AS = Acl.lazyProduct(S);
+    S = AS.lazyProduct(Acl.transpose()) + d.truth.Sigma;
+    if (soft) {
+      const Eigen::MatrixXd BN = d.truth.B.lazyProduct(noise);
+      S += BN.lazyProduct(d.truth.B.transpose());
+    }
   }
   Eigen::MatrixXd W = Eigen::MatrixXd::Zero(n, n);
   Eigen::VectorXd omega = Eigen::VectorXd::Zero(n);
   for (int t = steps - 1; t >= 0; --t) {
-    const Eigen::MatrixXd WF = W * F;
-    const Eigen::MatrixXd Ht = reward.H + gamma * F.transpose() * WF;
+    const Eigen::MatrixXd WF = W.lazyProduct(F);
+    const Eigen::MatrixXd Ht = reward.H + gamma * F.transpose().lazyProduct(WF);
     const Eigen::VectorXd ht = reward.h + gamma * F.transpose() * (omega - W * d.truth.c);
     const double weight = std::pow(gamma, t);
     LocalGainAdjoint(Ht, ht, policy.K[t], policy.k[t], X[t], mu[t], 1.0, soft, &adjoint->K[t], &adjoint->k[t],
@@ -207,8 +212,8 @@ double ExactReturnWithGainAdjoint(const SoftLqrPolicy<double>& policy, const Qua
     adjoint->k[t] *= weight;
     adjoint->covariance[t] *= weight;
     const Eigen::MatrixXd& K = policy.K[t];
-    const Eigen::MatrixXd HtE = Ht.leftCols(n) + Ht.rightCols(m) * K;
-    W = HtE.topRows(n) + K.transpose() * HtE.bottomRows(m);
+    const Eigen::MatrixXd HtE = Ht.leftCols(n) + Ht.rightCols(m).lazyProduct(K);
+    W = HtE.topRows(n) + K.transpose().lazyProduct(HtE.bottomRows(m));
     const Eigen::VectorXd g = ht - Ht.rightCols(m) * policy.k[t];
     omega = g.head(n) + K.transpose() * g.tail(m);
   }

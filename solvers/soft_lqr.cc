@@ -188,7 +188,10 @@ SoftLqrBackup<T> SoftLqrStep(const LinearGaussian<T>& model, const QuadraticRewa
   MatrixX<T> F(n, n + m);
   F << model.A, model.B;
   // Q(z) = −½ zᵀ M z + mᵀ z + q0 with M = H + γ FᵀPF, m = h + γ Fᵀ(p − P c).
-  const MatrixX<T> M = reward.H.cast<T>() + T(gamma) * (F.transpose() * (P * F));
+  // Products of these small matrices are coefficient-based (lazyProduct): Eigen's GEMM
+  // path packs its operands, which costs more than the product at n + m ≈ 10.
+  const MatrixX<T> PF = P.lazyProduct(F);
+  const MatrixX<T> M = reward.H.cast<T>() + T(gamma) * F.transpose().lazyProduct(PF);
   const VectorX<T> Pc = P * model.c;
   const VectorX<T> mv = reward.h.cast<T>() + T(gamma) * (F.transpose() * (p - Pc));
   const MatrixX<T> Muu = M.bottomRightCorner(m, m);
@@ -197,10 +200,10 @@ SoftLqrBackup<T> SoftLqrStep(const LinearGaussian<T>& model, const QuadraticRewa
   MatrixX<T> G = llt.solve(MatrixX<T>::Identity(m, m));
   G = (G + G.transpose()) * T(0.5);
   SoftLqrBackup<T> out;
-  out.K = -(G * M.bottomLeftCorner(m, n));
+  out.K = -G.lazyProduct(M.bottomLeftCorner(m, n));
   out.k = G * mv.tail(m);
   out.covariance = T(tau) * G;
-  const MatrixX<T> Praw = M.topLeftCorner(n, n) + M.topRightCorner(n, m) * out.K;
+  const MatrixX<T> Praw = M.topLeftCorner(n, n) + M.topRightCorner(n, m).lazyProduct(out.K);
   out.P = (Praw + Praw.transpose()) * T(0.5);
   out.p = mv.head(n) + out.K.transpose() * mv.tail(m);
   const T q0 = T(reward.r0) +
