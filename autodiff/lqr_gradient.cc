@@ -39,10 +39,10 @@ void ReverseSoftLqrStep(const LinearGaussian<double>& model, const QuadraticRewa
   ReverseSoftLqrStep(model, P, p, b.M, b.m, b.G, tau, gamma, bar, P_bar, p_bar, model_bar);
 }
 
-void ReverseSoftLqrStep(const LinearGaussian<double>& model, const Eigen::MatrixXd& P, const Eigen::VectorXd& p,
-                        const Eigen::MatrixXd& M, const Eigen::VectorXd& mv, const Eigen::MatrixXd& G, double tau,
-                        double gamma, const BackupAdjoint& bar, Eigen::MatrixXd* P_bar, Eigen::VectorXd* p_bar,
-                        LinearGaussianAdjoint* model_bar) {
+void ReverseSoftLqrStep(const LinearGaussian<double>& model, const Eigen::MatrixXd& P,
+                        const Eigen::VectorXd& p, const Eigen::MatrixXd& M, const Eigen::VectorXd& mv,
+                        const Eigen::MatrixXd& G, double tau, double gamma, const BackupAdjoint& bar,
+                        Eigen::MatrixXd* P_bar, Eigen::VectorXd* p_bar, LinearGaussianAdjoint* model_bar) {
   const int n = model.state_dim(), m = model.control_dim();
   // The forward backup's quantities (SoftLqrStep): F = [A B], d = p − P c, K, k.
   Eigen::MatrixXd F(n, n + m);
@@ -54,25 +54,26 @@ void ReverseSoftLqrStep(const LinearGaussian<double>& model, const Eigen::Matrix
   // Reverse, output by output (docs/math.md lists the same lines).
   Eigen::MatrixXd Mbar = Eigen::MatrixXd::Zero(n + m, n + m);
   Eigen::VectorXd mbar = Eigen::VectorXd::Zero(n + m);
-  const Eigen::MatrixXd Pout_bar = Sym(bar.P);                   // P_t = sym(Mxx + Mxu K)
+  const Eigen::MatrixXd Pout_bar = Sym(bar.P);  // P_t = sym(Mxx + Mxu K)
   Mbar.topLeftCorner(n, n) += Pout_bar;
   Mbar.topRightCorner(n, m) += Pout_bar.lazyProduct(K.transpose());
   Eigen::MatrixXd Kbar = bar.K + Mxu.transpose().lazyProduct(Pout_bar);
-  mbar.head(n) += bar.p;                                          // p_t = m_x + Kᵀ m_u
+  mbar.head(n) += bar.p;  // p_t = m_x + Kᵀ m_u
   Kbar += mu * bar.p.transpose();
   mbar.tail(m) += K * bar.p;
-  const Eigen::MatrixXd Gbar = tau * bar.covariance + bar.k * mu.transpose() - Kbar.lazyProduct(Mux.transpose());
-  mbar.tail(m) += G * bar.k;                                      // k = G m_u
-  Mbar.bottomLeftCorner(m, n) -= G.lazyProduct(Kbar);             // K = −G M_ux
+  const Eigen::MatrixXd Gbar =
+      tau * bar.covariance + bar.k * mu.transpose() - Kbar.lazyProduct(Mux.transpose());
+  mbar.tail(m) += G * bar.k;                           // k = G m_u
+  Mbar.bottomLeftCorner(m, n) -= G.lazyProduct(Kbar);  // K = −G M_ux
   const Eigen::MatrixXd GGbar = G.lazyProduct(Sym(Gbar));
-  Mbar.bottomRightCorner(m, m) -= GGbar.lazyProduct(G);           // G = sym(M_uu⁻¹)
-  const Eigen::VectorXd dbar = gamma * F * mbar;                  // m = h + γ Fᵀ d
+  Mbar.bottomRightCorner(m, m) -= GGbar.lazyProduct(G);  // G = sym(M_uu⁻¹)
+  const Eigen::VectorXd dbar = gamma * F * mbar;         // m = h + γ Fᵀ d
   Eigen::MatrixXd Fbar = gamma * d * mbar.transpose();
-  *p_bar = dbar;                                                  // d = p − P c
+  *p_bar = dbar;  // d = p − P c
   const Eigen::MatrixXd FMbar = F.lazyProduct(Mbar);
   *P_bar = -dbar * model.c.transpose() + gamma * FMbar.lazyProduct(F.transpose());  // M = H + γ FᵀPF
   const Eigen::MatrixXd FMsum = F.lazyProduct(Mbar.transpose()) + FMbar;
-  Fbar += gamma * P.lazyProduct(FMsum);                           // P symmetric
+  Fbar += gamma * P.lazyProduct(FMsum);  // P symmetric
   model_bar->A += Fbar.leftCols(n);
   model_bar->B += Fbar.rightCols(m);
   model_bar->c += -P * dbar;
@@ -92,8 +93,8 @@ double PolicyAdjoint(const LinearGaussian<double>& model, const SoftLqrPolicy<do
       bar.covariance = gains.covariance[t];
       Eigen::MatrixXd P_bar;
       Eigen::VectorXd p_bar;
-      ReverseSoftLqrStep(model, policy.P[t + 1], policy.p[t + 1], policy.M[t], policy.m[t], policy.G[t], tau, gamma,
-                         bar, &P_bar, &p_bar, model_bar);
+      ReverseSoftLqrStep(model, policy.P[t + 1], policy.p[t + 1], policy.M[t], policy.m[t], policy.G[t], tau,
+                         gamma, bar, &P_bar, &p_bar, model_bar);
       bar.P = P_bar;
       bar.p = p_bar;
     }
@@ -112,23 +113,23 @@ double PolicyAdjoint(const LinearGaussian<double>& model, const SoftLqrPolicy<do
   bar.covariance = gains.covariance[0];
   Eigen::MatrixXd bP, crossP, P_in;
   Eigen::VectorXd bp, crossp, p_in;
-  ReverseSoftLqrStep(model, P, p, policy.M[0], policy.m[0], policy.G[0], tau, gamma,
-                     bar, &bP, &bp, &scratch);
+  ReverseSoftLqrStep(model, P, p, policy.M[0], policy.m[0], policy.G[0], tau, gamma, bar, &bP, &bp, &scratch);
   const Eigen::VectorXd lambda_p =
       Eigen::PartialPivLU<Eigen::MatrixXd>(Eigen::MatrixXd::Identity(n, n) - gamma * Acl).solve(bp);
   BackupAdjoint only_p = BackupAdjoint::Zero(n, m);
   only_p.p = lambda_p;
-  ReverseSoftLqrStep(model, P, p, policy.M[0], policy.m[0], policy.G[0], tau, gamma,
-                     only_p, &crossP, &crossp, &scratch);
+  ReverseSoftLqrStep(model, P, p, policy.M[0], policy.m[0], policy.G[0], tau, gamma, only_p, &crossP, &crossp,
+                     &scratch);
   // λ_P = Q + γ A_cl sym(λ_P) A_clᵀ: the symmetric part solves a Stein equation, the
   // antisymmetric part is Q's.
   const Eigen::MatrixXd Q = bP + crossP;
-  const Eigen::MatrixXd S = SolveStein<double>(Eigen::MatrixXd(Acl.transpose()), Sym(Q), gamma, "DARE adjoint");
+  const Eigen::MatrixXd S =
+      SolveStein<double>(Eigen::MatrixXd(Acl.transpose()), Sym(Q), gamma, "DARE adjoint");
   const Eigen::MatrixXd lambda_P = S + 0.5 * (Q - Q.transpose());
   bar.P = lambda_P;
   bar.p = lambda_p;
-  ReverseSoftLqrStep(model, P, p, policy.M[0], policy.m[0], policy.G[0], tau, gamma,
-                     bar, &P_in, &p_in, model_bar);
+  ReverseSoftLqrStep(model, P, p, policy.M[0], policy.m[0], policy.G[0], tau, gamma, bar, &P_in, &p_in,
+                     model_bar);
   const double scale = std::max({1.0, SupNorm(lambda_P), SupNorm(lambda_p)});
   return std::max(SupNorm(P_in - lambda_P), SupNorm(p_in - lambda_p)) / scale;
 }
@@ -149,7 +150,8 @@ double AdjointReturn(const LinearGaussian<double>& model, const QuadraticReward&
 Eigen::VectorXd ForwardJetGradient(const LinearGaussianModelClass& model, const Eigen::VectorXd& theta,
                                    const JetObjective& objective, double* value, int* passes) {
   const int p = model.num_params();
-  if (theta.size() != p) throw InputError(Cat("forward Jets: theta has ", theta.size(), " entries, the model ", p));
+  if (theta.size() != p)
+    throw InputError(Cat("forward Jets: theta has ", theta.size(), " entries, the model ", p));
   Eigen::VectorXd grad = Eigen::VectorXd::Zero(p);
   std::vector<Jet> theta_jet(p);
   int count = 0;

@@ -38,15 +38,16 @@ struct BackupAdjoint {
 // Reverse of SoftLqrStep at inputs (P_next, p_next): given the outputs' adjoints `bar`,
 // sets the inputs' adjoints *P_next_bar, *p_next_bar and adds the model's to *model_bar.
 void ReverseSoftLqrStep(const LinearGaussian<double>& model, const QuadraticReward& reward,
-                        const Eigen::MatrixXd& P_next, const Eigen::VectorXd& p_next, double tau, double gamma,
-                        const BackupAdjoint& bar, Eigen::MatrixXd* P_next_bar, Eigen::VectorXd* p_next_bar,
-                        LinearGaussianAdjoint* model_bar);
+                        const Eigen::MatrixXd& P_next, const Eigen::VectorXd& p_next, double tau,
+                        double gamma, const BackupAdjoint& bar, Eigen::MatrixXd* P_next_bar,
+                        Eigen::VectorXd* p_next_bar, LinearGaussianAdjoint* model_bar);
 
 // The same, from the backup's kept Q-function (M, m) and G = M_uu⁻¹ (SoftLqrBackup).
 void ReverseSoftLqrStep(const LinearGaussian<double>& model, const Eigen::MatrixXd& P_next,
                         const Eigen::VectorXd& p_next, const Eigen::MatrixXd& M, const Eigen::VectorXd& mv,
                         const Eigen::MatrixXd& G, double tau, double gamma, const BackupAdjoint& bar,
-                        Eigen::MatrixXd* P_next_bar, Eigen::VectorXd* p_next_bar, LinearGaussianAdjoint* model_bar);
+                        Eigen::MatrixXd* P_next_bar, Eigen::VectorXd* p_next_bar,
+                        LinearGaussianAdjoint* model_bar);
 
 // From ∂J/∂(K_t, k_t, Σ_t) to ∂J/∂(A, B, c, Σ) of the model the policy was planned with:
 // the reverse sweep t = 0 … H−1 (finite horizon) or the IFT (stationary). Returns the
@@ -66,7 +67,8 @@ struct AdjointReturnInfo {
 // Returns J.
 double AdjointReturn(const LinearGaussian<double>& model, const QuadraticReward& reward,
                      const SoftLqrOptions& options, const LinearDeployment& deployment, double weight,
-                     const std::string& where, LinearGaussianAdjoint* model_bar, AdjointReturnInfo* info = nullptr);
+                     const std::string& where, LinearGaussianAdjoint* model_bar,
+                     AdjointReturnInfo* info = nullptr);
 
 // ∇_θ of objective(model(θ)) by forward Jets in ⌈p / kJetStride⌉ passes. *value gets the
 // objective's value, *passes (if given) the number of passes.

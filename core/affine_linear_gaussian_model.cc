@@ -7,7 +7,9 @@ namespace rdfl {
 AffineLinearGaussianModel::AffineLinearGaussianModel(LinearGaussian<double> base,
                                                      std::vector<AffineDirection> directions,
                                                      Eigen::VectorXd default_theta, double bound)
-    : base_(std::move(base)), directions_(std::move(directions)), default_theta_(std::move(default_theta)),
+    : base_(std::move(base)),
+      directions_(std::move(directions)),
+      default_theta_(std::move(default_theta)),
       bound_(bound) {
   ValidateLinearGaussian(base_, "affine model base");
   for (std::size_t i = 0; i < directions_.size(); ++i) {
@@ -22,10 +24,11 @@ AffineLinearGaussianModel::AffineLinearGaussianModel(LinearGaussian<double> base
   if (!(bound_ > 0)) throw InputError("affine model: bound must be > 0");
 }
 
-AffineLinearGaussianModel AffineLinearGaussianModel::AllEntries(const LinearGaussian<double>& at, double bound) {
+AffineLinearGaussianModel AffineLinearGaussianModel::AllEntries(const LinearGaussian<double>& at,
+                                                                double bound) {
   const int n = at.state_dim(), m = at.control_dim();
-  LinearGaussian<double> zero{Eigen::MatrixXd::Zero(n, n), Eigen::MatrixXd::Zero(n, m), Eigen::VectorXd::Zero(n),
-                              at.Sigma};
+  LinearGaussian<double> zero{Eigen::MatrixXd::Zero(n, n), Eigen::MatrixXd::Zero(n, m),
+                              Eigen::VectorXd::Zero(n), at.Sigma};
   std::vector<AffineDirection> directions;
   Eigen::VectorXd theta(n * n + n * m + n);
   int i = 0;

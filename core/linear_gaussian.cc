@@ -19,9 +19,11 @@ void CheckSymmetricPsd(const Eigen::MatrixXd& M, const std::string& what, const 
   if ((M - M.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale)
     throw InputError(Cat(what, ": ", field, " must be symmetric"));
   if (M.size() == 0) return;
-  const double lowest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M, Eigen::EigenvaluesOnly).eigenvalues()(0);
+  const double lowest =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M, Eigen::EigenvaluesOnly).eigenvalues()(0);
   if (lowest < -1e-12 * scale)
-    throw InputError(Cat(what, ": ", field, " must be positive semi-definite (smallest eigenvalue ", lowest, ")"));
+    throw InputError(
+        Cat(what, ": ", field, " must be positive semi-definite (smallest eigenvalue ", lowest, ")"));
 }
 
 }  // namespace

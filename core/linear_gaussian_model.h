@@ -40,17 +40,17 @@ class LinearGaussianModelClass {
 
 }  // namespace rdfl
 
-#define RDFL_LINEAR_GAUSSIAN_MODEL_SCALARS()                                                 \
-  void Evaluate(const double* theta, ::rdfl::LinearGaussian<double>* out) const override;   \
+#define RDFL_LINEAR_GAUSSIAN_MODEL_SCALARS()                                                        \
+  void Evaluate(const double* theta, ::rdfl::LinearGaussian<double>* out) const override;           \
   void Evaluate(const ::rdfl::Jet* theta, ::rdfl::LinearGaussian<::rdfl::Jet>* out) const override; \
-  using ::rdfl::LinearGaussianModelClass::Evaluate;                                           \
-  template <class T>                                                                           \
+  using ::rdfl::LinearGaussianModelClass::Evaluate;                                                 \
+  template <class T>                                                                                \
   void EvaluateT(const T* theta, ::rdfl::LinearGaussian<T>* out) const;
 
-#define RDFL_DEFINE_LINEAR_GAUSSIAN_MODEL_SCALARS(Class)                                              \
-  void Class::Evaluate(const double* theta, ::rdfl::LinearGaussian<double>* out) const {            \
-    EvaluateT<double>(theta, out);                                                                  \
-  }                                                                                                  \
-  void Class::Evaluate(const ::rdfl::Jet* theta, ::rdfl::LinearGaussian<::rdfl::Jet>* out) const {  \
-    EvaluateT<::rdfl::Jet>(theta, out);                                                             \
+#define RDFL_DEFINE_LINEAR_GAUSSIAN_MODEL_SCALARS(Class)                                           \
+  void Class::Evaluate(const double* theta, ::rdfl::LinearGaussian<double>* out) const {           \
+    EvaluateT<double>(theta, out);                                                                 \
+  }                                                                                                \
+  void Class::Evaluate(const ::rdfl::Jet* theta, ::rdfl::LinearGaussian<::rdfl::Jet>* out) const { \
+    EvaluateT<::rdfl::Jet>(theta, out);                                                            \
   }

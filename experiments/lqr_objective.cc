@@ -18,9 +18,12 @@ LqrGradMode ParseLqrGradMode(const std::string& text) {
 
 std::string ToString(LqrGradMode mode) {
   switch (mode) {
-    case LqrGradMode::kAdjoint: return "adjoint";
-    case LqrGradMode::kForwardJets: return "jets";
-    case LqrGradMode::kFd: return "fd";
+    case LqrGradMode::kAdjoint:
+      return "adjoint";
+    case LqrGradMode::kForwardJets:
+      return "jets";
+    case LqrGradMode::kFd:
+      return "fd";
   }
   return "?";
 }
@@ -43,16 +46,16 @@ void LqrTask::Validate(int n, int m) const {
   }
 }
 
-LqrObjective::LqrObjective(const LinearGaussianModelClass& model, LqrTask task, std::vector<PreferenceTerm> terms,
-                           LqrGradMode mode)
+LqrObjective::LqrObjective(const LinearGaussianModelClass& model, LqrTask task,
+                           std::vector<PreferenceTerm> terms, LqrGradMode mode)
     : model_(model), task_(std::move(task)), terms_(std::move(terms)), mode_(mode) {
   task_.Validate(model_.state_dim(), model_.control_dim());
   if (terms_.empty()) throw InputError("LQR objective: no preference terms");
   for (std::size_t i = 0; i < terms_.size(); ++i) {
     const PreferenceTerm& term = terms_[i];
     if (term.w.size() != static_cast<Eigen::Index>(task_.bases.size()))
-      throw InputError(Cat("LQR objective: term ", i, " has ", term.w.size(), " weights for ", task_.bases.size(),
-                           " reward bases"));
+      throw InputError(Cat("LQR objective: term ", i, " has ", term.w.size(), " weights for ",
+                           task_.bases.size(), " reward bases"));
     auto same = [&](const Group& g) { return (g.w - term.w).cwiseAbs().maxCoeff() <= 1e-12; };
     auto group = std::find_if(groups_.begin(), groups_.end(), same);
     if (group == groups_.end()) {
@@ -63,7 +66,8 @@ LqrObjective::LqrObjective(const LinearGaussianModelClass& model, LqrTask task, 
     group->terms.push_back(static_cast<int>(i));
   }
   if (mode_ == LqrGradMode::kAdjoint && task_.monte_carlo)
-    throw InputError("LQR objective: --grad adjoint needs a linear-Gaussian truth; use jets or fd with Monte Carlo");
+    throw InputError(
+        "LQR objective: --grad adjoint needs a linear-Gaussian truth; use jets or fd with Monte Carlo");
 }
 
 double LqrObjective::Value(const Eigen::VectorXd& theta, ObjectiveValue* out) const {
@@ -98,11 +102,12 @@ Jet LqrObjective::JetValue(const LinearGaussian<Jet>& model) const {
   for (const Group& group : groups_) {
     const std::string where = Cat("LQR term ", group.terms[0], " (forward Jets)");
     const SoftLqrPolicy<Jet> policy = PlanSoftLqr<Jet>(model, group.reward, task_.planner, where);
-    const Jet J = task_.monte_carlo ? MonteCarloReturn<Jet>(policy, group.reward, task_.monte_carlo->simulator,
-                                                            task_.deployment.initial, task_.planner.gamma,
-                                                            task_.deployment.policy, task_.monte_carlo->crn, where)
-                                          .mean
-                                    : ExactReturn<Jet>(policy, group.reward, task_.deployment, where);
+    const Jet J = task_.monte_carlo
+                      ? MonteCarloReturn<Jet>(policy, group.reward, task_.monte_carlo->simulator,
+                                              task_.deployment.initial, task_.planner.gamma,
+                                              task_.deployment.policy, task_.monte_carlo->crn, where)
+                            .mean
+                      : ExactReturn<Jet>(policy, group.reward, task_.deployment, where);
     total += Jet(group.weight) * J;
   }
   return total;
@@ -116,13 +121,14 @@ ObjectiveValue LqrObjective::Evaluate(const Eigen::VectorXd& theta, bool with_gr
   if (with_gradient) {
     switch (mode_) {
       case LqrGradMode::kFd:
-        out.gradient = CentralDifferences([this](const Eigen::VectorXd& t) { return Value(t, nullptr); }, theta,
-                                          model_.lower_bounds(), model_.upper_bounds());
+        out.gradient = CentralDifferences([this](const Eigen::VectorXd& t) { return Value(t, nullptr); },
+                                          theta, model_.lower_bounds(), model_.upper_bounds());
         break;
       case LqrGradMode::kForwardJets: {
         Value(theta, &out);  // checks θ and the model, and fills the per-term health
-        out.gradient = ForwardJetGradient(model_, theta, [this](const LinearGaussian<Jet>& m) { return JetValue(m); },
-                                          &out.value, &out.health.jet_passes);
+        out.gradient = ForwardJetGradient(
+            model_, theta, [this](const LinearGaussian<Jet>& m) { return JetValue(m); }, &out.value,
+            &out.health.jet_passes);
         break;
       }
       case LqrGradMode::kAdjoint: {
@@ -130,17 +136,19 @@ ObjectiveValue LqrObjective::Evaluate(const Eigen::VectorXd& theta, bool with_gr
         LinearGaussianAdjoint adjoint = LinearGaussianAdjoint::Zero(model.state_dim(), model.control_dim());
         out.terms.assign(terms_.size(), TermValue{});
         for (const Group& group : groups_) {
-          const std::string where = Cat("LQR term ", group.terms[0], " (w = ", FormatPreference(group.w), ")");
+          const std::string where =
+              Cat("LQR term ", group.terms[0], " (w = ", FormatPreference(group.w), ")");
           AdjointReturnInfo info;
-          const double J = AdjointReturn(model, group.reward, task_.planner, task_.deployment, group.weight, where,
-                                         &adjoint, &info);
+          const double J = AdjointReturn(model, group.reward, task_.planner, task_.deployment, group.weight,
+                                         where, &adjoint, &info);
           out.value += group.weight * J;
           for (int i : group.terms) {
             out.terms[i].J = J;
             out.terms[i].planner.iterations = info.planner_iterations;
             out.terms[i].planner.residual = info.planner_residual;
           }
-          out.health.max_planner_iterations = std::max(out.health.max_planner_iterations, info.planner_iterations);
+          out.health.max_planner_iterations =
+              std::max(out.health.max_planner_iterations, info.planner_iterations);
           out.health.max_planner_residual = std::max(out.health.max_planner_residual, info.planner_residual);
           out.health.max_adjoint_residual = std::max(out.health.max_adjoint_residual, info.ift_residual);
         }

@@ -34,9 +34,9 @@ struct MonteCarloTruth {
 
 // Everything of an LQR decision problem but θ and the preferences: what an LQR domain provides.
 struct LqrTask {
-  std::vector<QuadraticReward> bases;  // the K reward bases r_k
-  SoftLqrOptions planner;              // τ, γ, horizon (0: discounted DARE)
-  LinearDeployment deployment;         // truth, x0, γ (must equal planner.gamma), soft/greedy
+  std::vector<QuadraticReward> bases;          // the K reward bases r_k
+  SoftLqrOptions planner;                      // τ, γ, horizon (0: discounted DARE)
+  LinearDeployment deployment;                 // truth, x0, γ (must equal planner.gamma), soft/greedy
   std::optional<MonteCarloTruth> monte_carlo;  // set: J by rollouts in this simulator instead
   // InputError naming the field; n, m are the model class's dimensions.
   void Validate(int n, int m) const;

@@ -32,9 +32,9 @@ T ExpectedReward(const QuadraticReward& r, const MatrixX<T>& K, const VectorX<T>
                  const MatrixX<T>& X, const VectorX<T>& mu, const T& m0) {
   const Eigen::Index n = K.cols(), m = K.rows();
   const MatrixX<T> Hx = r.H.leftCols(n).cast<T>(), Hu = r.H.rightCols(m).cast<T>();
-  const MatrixX<T> HE = Hx + Hu.lazyProduct(K);                       // H E
+  const MatrixX<T> HE = Hx + Hu.lazyProduct(K);  // H E
   const MatrixX<T> EHE = HE.topRows(n) + K.transpose().lazyProduct(HE.bottomRows(m));
-  const VectorX<T> He = Hu * k;                                       // H e
+  const VectorX<T> He = Hu * k;  // H e
   const VectorX<T> EHe = He.head(n) + K.transpose() * He.tail(m);
   const T quadratic = EHE.cwiseProduct(X).sum() + T(2.0) * EHe.dot(mu) +
                       m0 * (k.dot(He.tail(m)) + Hu.bottomRows(m).cwiseProduct(noise).sum());
@@ -50,7 +50,8 @@ void CheckDeployedLoop(const LinearGaussian<double>& truth, const MatrixX<T>& K,
   const double rho = SpectralRadius(truth.A + truth.B * Kd);
   if (!(rho * std::sqrt(gamma) < 1.0))
     throw NumericalError(Cat(where, ": deployment: the true closed loop A*+B*K has spectral radius ", rho,
-                             " >= 1/sqrt(gamma) = ", 1.0 / std::sqrt(gamma), ": the discounted return is unbounded"));
+                             " >= 1/sqrt(gamma) = ", 1.0 / std::sqrt(gamma),
+                             ": the discounted return is unbounded"));
 }
 
 // Discounted occupancy moments of a stationary policy in the truth:
@@ -58,8 +59,8 @@ void CheckDeployedLoop(const LinearGaussian<double>& truth, const MatrixX<T>& K,
 // Y = X0 + γ (A_cl Y A_clᵀ + A_cl m1 bᵀ + b m1ᵀ A_clᵀ + (b bᵀ + N)/(1−γ)).
 template <class T>
 void DiscountedMoments(const LinearGaussian<T>& truth, const MatrixX<T>& K, const VectorX<T>& k,
-                       const MatrixX<T>& noise, const InitialState& x0, double gamma, const std::string& where,
-                       MatrixX<T>* Y, VectorX<T>* m1) {
+                       const MatrixX<T>& noise, const InitialState& x0, double gamma,
+                       const std::string& where, MatrixX<T>* Y, VectorX<T>* m1) {
   const Eigen::Index n = K.cols();
   const MatrixX<T> Acl = truth.A + truth.B * K;
   const VectorX<T> b = truth.B * k + truth.c;
@@ -81,8 +82,9 @@ LinearGaussian<T> Cast(const LinearGaussian<double>& s) {
 // ∂/∂(K, k, Σ_η) of Σ_t γ^t L_t, L the expected true Q-function −½ zᵀ H̃ z + h̃ᵀ z at one
 // step, over the moments (X, μ, m0) of that step (or their discounted sums).
 void LocalGainAdjoint(const Eigen::MatrixXd& Ht, const Eigen::VectorXd& ht, const Eigen::MatrixXd& K,
-                      const Eigen::VectorXd& k, const Eigen::MatrixXd& X, const Eigen::VectorXd& mu, double m0,
-                      bool soft, Eigen::MatrixXd* Kbar, Eigen::VectorXd* kbar, Eigen::MatrixXd* covbar) {
+                      const Eigen::VectorXd& k, const Eigen::MatrixXd& X, const Eigen::VectorXd& mu,
+                      double m0, bool soft, Eigen::MatrixXd* Kbar, Eigen::VectorXd* kbar,
+                      Eigen::MatrixXd* covbar) {
   const Eigen::Index n = K.cols(), m = K.rows();
   const Eigen::MatrixXd Huu = Ht.bottomRightCorner(m, m);
   const Eigen::MatrixXd HuE = Ht.bottomLeftCorner(m, n) + Huu.lazyProduct(K);  // H̃_u: E
@@ -105,7 +107,8 @@ std::string ToString(DeployedPolicy kind) { return kind == DeployedPolicy::kSoft
 void LinearDeployment::Validate(int n, int m, const std::string& what) const {
   ValidateLinearGaussian(truth, what + ": truth");
   if (truth.state_dim() != n || truth.control_dim() != m)
-    throw InputError(Cat(what, ": truth is ", truth.state_dim(), "x", truth.control_dim(), ", the model ", n, "x", m));
+    throw InputError(
+        Cat(what, ": truth is ", truth.state_dim(), "x", truth.control_dim(), ", the model ", n, "x", m));
   initial.Validate(n, what);
   if (!(gamma > 0 && gamma <= 1)) throw InputError(Cat(what, ": gamma must be in (0, 1] (got ", gamma, ")"));
 }
@@ -167,11 +170,14 @@ double ExactReturnWithGainAdjoint(const SoftLqrPolicy<double>& policy, const Qua
     const Eigen::MatrixXd E = ClosedLoopMap<double>(K);
     const Eigen::VectorXd e = OffsetOf<double>(k, n);
     const Eigen::MatrixXd Acl = d.truth.A + d.truth.B * K;
-    const Eigen::MatrixXd W = SolveStein<double>(Acl, E.transpose() * reward.H * E, gamma, where + ": true value");
+    const Eigen::MatrixXd W =
+        SolveStein<double>(Acl, E.transpose() * reward.H * E, gamma, where + ": true value");
     const Eigen::MatrixXd Ht = reward.H + gamma * F.transpose() * W * F;
-    const Eigen::VectorXd rhs = E.transpose() * (reward.h - Ht * e) - gamma * Acl.transpose() * (W * d.truth.c);
+    const Eigen::VectorXd rhs =
+        E.transpose() * (reward.h - Ht * e) - gamma * Acl.transpose() * (W * d.truth.c);
     const Eigen::VectorXd omega =
-        Eigen::PartialPivLU<Eigen::MatrixXd>(Eigen::MatrixXd::Identity(n, n) - gamma * Acl.transpose()).solve(rhs);
+        Eigen::PartialPivLU<Eigen::MatrixXd>(Eigen::MatrixXd::Identity(n, n) - gamma * Acl.transpose())
+            .solve(rhs);
     const Eigen::VectorXd ht = reward.h + gamma * F.transpose() * (omega - W * d.truth.c);
     LocalGainAdjoint(Ht, ht, K, k, Y, m1, 1.0 / (1.0 - gamma), soft, &adjoint->K[0], &adjoint->k[0],
                      &adjoint->covariance[0]);

@@ -31,8 +31,8 @@ struct LinearDeployment {
 // policy. Throws NumericalError naming `where` if a stationary policy's true closed loop
 // has ρ(A* + B*K) ≥ 1/√γ (the discounted return is unbounded).
 template <class T>
-T ExactReturn(const SoftLqrPolicy<T>& policy, const QuadraticReward& reward, const LinearDeployment& deployment,
-              const std::string& where);
+T ExactReturn(const SoftLqrPolicy<T>& policy, const QuadraticReward& reward,
+              const LinearDeployment& deployment, const std::string& where);
 
 // ∂J/∂(K_t, k_t, Σ_t) of the same J (one entry, or one per t), from the TRUE value
 // function of the policy, W_t, ω_t (a backward recursion, or a Stein solve when
@@ -46,8 +46,8 @@ double ExactReturnWithGainAdjoint(const SoftLqrPolicy<double>& policy, const Qua
                                   const LinearDeployment& deployment, const std::string& where,
                                   GainAdjoint* adjoint);
 
-extern template double ExactReturn(const SoftLqrPolicy<double>&, const QuadraticReward&, const LinearDeployment&,
-                                   const std::string&);
+extern template double ExactReturn(const SoftLqrPolicy<double>&, const QuadraticReward&,
+                                   const LinearDeployment&, const std::string&);
 extern template Jet ExactReturn(const SoftLqrPolicy<Jet>&, const QuadraticReward&, const LinearDeployment&,
                                 const std::string&);
 

@@ -38,7 +38,8 @@ CommonRandomNumbers CommonRandomNumbers::Draw(std::uint64_t seed, int rollouts, 
   crn.horizon = horizon;
   std::normal_distribution<double> normal;
   for (int i = 0; i < rollouts; ++i) {
-    Rng rng(DeriveSeed(seed, static_cast<std::uint64_t>(i)));  // rollout i's numbers do not depend on the count
+    Rng rng(
+        DeriveSeed(seed, static_cast<std::uint64_t>(i)));  // rollout i's numbers do not depend on the count
     auto draw = [&](Eigen::Index rows, Eigen::Index cols) {
       Eigen::MatrixXd out(rows, cols);
       for (Eigen::Index j = 0; j < out.size(); ++j) out.data()[j] = normal(rng);
@@ -58,9 +59,11 @@ MonteCarloEstimate<T> MonteCarloReturn(const SoftLqrPolicy<T>& policy, const Qua
                                        const std::string& where) {
   const int n = sim.state_dim, m = sim.control_dim;
   if (!policy.stationary && policy.horizon() != crn.horizon)
-    throw InputError(Cat(where, ": Monte Carlo horizon ", crn.horizon, " differs from the policy's ", policy.horizon()));
+    throw InputError(
+        Cat(where, ": Monte Carlo horizon ", crn.horizon, " differs from the policy's ", policy.horizon()));
   if (policy.K.empty() || policy.K[0].rows() != m || policy.K[0].cols() != n)
-    throw InputError(Cat(where, ": the policy's gains do not fit the simulator (", n, " states, ", m, " controls)"));
+    throw InputError(
+        Cat(where, ": the policy's gains do not fit the simulator (", n, " states, ", m, " controls)"));
   initial.Validate(n, where);
   const Eigen::MatrixXd L0 = PsdSquareRoot(initial.covariance);
   // Policy noise η = chol(τ M_uu⁻¹) ξ, per distinct gain (one if stationary).
@@ -86,7 +89,8 @@ MonteCarloEstimate<T> MonteCarloReturn(const SoftLqrPolicy<T>& policy, const Qua
       discount *= gamma;
     }
     if (!std::isfinite(ValueOf(ret)))
-      throw NumericalError(Cat(where, ": Monte Carlo rollout ", i, " has a non-finite return (the simulator diverged)"));
+      throw NumericalError(
+          Cat(where, ": Monte Carlo rollout ", i, " has a non-finite return (the simulator diverged)"));
     sum += ret;
     sum_value += ValueOf(ret);
     sum_square += ValueOf(ret) * ValueOf(ret);
@@ -100,10 +104,12 @@ MonteCarloEstimate<T> MonteCarloReturn(const SoftLqrPolicy<T>& policy, const Qua
 }
 
 template MonteCarloEstimate<double> MonteCarloReturn(const SoftLqrPolicy<double>&, const QuadraticReward&,
-                                                     const Simulator&, const InitialState&, double, DeployedPolicy,
-                                                     const CommonRandomNumbers&, const std::string&);
+                                                     const Simulator&, const InitialState&, double,
+                                                     DeployedPolicy, const CommonRandomNumbers&,
+                                                     const std::string&);
 template MonteCarloEstimate<Jet> MonteCarloReturn(const SoftLqrPolicy<Jet>&, const QuadraticReward&,
-                                                  const Simulator&, const InitialState&, double, DeployedPolicy,
-                                                  const CommonRandomNumbers&, const std::string&);
+                                                  const Simulator&, const InitialState&, double,
+                                                  DeployedPolicy, const CommonRandomNumbers&,
+                                                  const std::string&);
 
 }  // namespace rdfl

@@ -56,7 +56,7 @@ struct CommonRandomNumbers {
 
 template <class T>
 struct MonteCarloEstimate {
-  T mean = T(0);               // the sampled objective: mean return over the rollouts
+  T mean = T(0);                // the sampled objective: mean return over the rollouts
   double standard_error = 0.0;  // of the mean's value
 };
 
@@ -70,10 +70,10 @@ MonteCarloEstimate<T> MonteCarloReturn(const SoftLqrPolicy<T>& policy, const Qua
                                        DeployedPolicy kind, const CommonRandomNumbers& crn,
                                        const std::string& where);
 
-extern template MonteCarloEstimate<double> MonteCarloReturn(const SoftLqrPolicy<double>&, const QuadraticReward&,
-                                                            const Simulator&, const InitialState&, double,
-                                                            DeployedPolicy, const CommonRandomNumbers&,
-                                                            const std::string&);
+extern template MonteCarloEstimate<double> MonteCarloReturn(const SoftLqrPolicy<double>&,
+                                                            const QuadraticReward&, const Simulator&,
+                                                            const InitialState&, double, DeployedPolicy,
+                                                            const CommonRandomNumbers&, const std::string&);
 extern template MonteCarloEstimate<Jet> MonteCarloReturn(const SoftLqrPolicy<Jet>&, const QuadraticReward&,
                                                          const Simulator&, const InitialState&, double,
                                                          DeployedPolicy, const CommonRandomNumbers&,

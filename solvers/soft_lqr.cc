@@ -31,10 +31,10 @@ void CheckControlCost(const Eigen::MatrixXd& Muu, int t, const std::string& wher
   if (llt.info() == Eigen::Success && Muu.allFinite() &&
       llt.matrixLLT().diagonal().cwiseAbs2().minCoeff() > 1e-12 * std::max(1.0, SupNorm(Muu)))
     return;
-  const double lowest = Muu.allFinite()
-                            ? Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Muu, Eigen::EigenvaluesOnly)
-                                  .eigenvalues()(0)
-                            : std::nan("");
+  const double lowest =
+      Muu.allFinite()
+          ? Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Muu, Eigen::EigenvaluesOnly).eigenvalues()(0)
+          : std::nan("");
   if (!(lowest > 1e-12 * std::max(1.0, SupNorm(Muu))))
     throw NumericalError(Cat(where, ": soft LQR: control cost not positive definite ",
                              t >= 0 ? Cat("at t = ", t) : std::string("in the stationary (DARE) backup"),
@@ -51,7 +51,8 @@ MatrixX<T> Stack(const MatrixX<T>& top, const MatrixX<T>& bottom) {
 
 // ρ(A + BK) < 1/√γ: the closed loop of the planned gain is stable at this discount.
 template <class T>
-void CheckStabilising(const LinearGaussian<T>& model, const MatrixX<T>& K, double gamma, const std::string& where) {
+void CheckStabilising(const LinearGaussian<T>& model, const MatrixX<T>& K, double gamma,
+                      const std::string& where) {
   const double rho = SpectralRadius(Values<T>(model.A + model.B * K));
   if (!(rho * std::sqrt(gamma) < 1.0))
     throw NumericalError(Cat(where, ": DARE has no stabilising solution: spectral radius of A+BK is ", rho,
@@ -76,8 +77,8 @@ SoftLqrPolicy<T> PlanFinite(const LinearGaussian<T>& model, const QuadraticRewar
   policy.p[H] = VectorX<T>::Zero(n);
   policy.v[H] = T(0);
   for (int t = H - 1; t >= 0; --t) {
-    SoftLqrBackup<T> b = SoftLqrStep<T>(model, reward, policy.P[t + 1], policy.p[t + 1], policy.v[t + 1], o.tau,
-                                        o.gamma, t, where);
+    SoftLqrBackup<T> b = SoftLqrStep<T>(model, reward, policy.P[t + 1], policy.p[t + 1], policy.v[t + 1],
+                                        o.tau, o.gamma, t, where);
     policy.K[t] = std::move(b.K);
     policy.k[t] = std::move(b.k);
     policy.covariance[t] = std::move(b.covariance);
@@ -98,8 +99,8 @@ SoftLqrPolicy<T> PlanFinite(const LinearGaussian<T>& model, const QuadraticRewar
 // gain) converges quadratically once the gain is stabilising, and its map has zero
 // derivative at the root, so forward Jets through it converge with the values.
 template <class T>
-SoftLqrPolicy<T> PlanDare(const LinearGaussian<T>& model, const QuadraticReward& reward, const SoftLqrOptions& o,
-                          const std::string& where) {
+SoftLqrPolicy<T> PlanDare(const LinearGaussian<T>& model, const QuadraticReward& reward,
+                          const SoftLqrOptions& o, const std::string& where) {
   const int n = model.state_dim(), m = model.control_dim();
   MatrixX<T> P = MatrixX<T>::Zero(n, n);
   const VectorX<T> zero_n = VectorX<T>::Zero(n);
@@ -112,8 +113,9 @@ SoftLqrPolicy<T> PlanDare(const LinearGaussian<T>& model, const QuadraticReward&
     P = b.P;
     ++iterations;
     if (!std::isfinite(change) || iterations >= o.max_riccati_iterations) {
-      throw NumericalError(Cat(where, ": DARE has no stabilising solution: the Riccati iteration did not converge in ",
-                               iterations, " iterations (relative change ", change, ")"));
+      throw NumericalError(
+          Cat(where, ": DARE has no stabilising solution: the Riccati iteration did not converge in ",
+              iterations, " iterations (relative change ", change, ")"));
     }
     if (change <= o.riccati_switch_tolerance) break;
   }
@@ -139,8 +141,8 @@ SoftLqrPolicy<T> PlanDare(const LinearGaussian<T>& model, const QuadraticReward&
   }
   if (!converged)
     throw NumericalError(Cat(where, ": DARE has no stabilising solution: Newton-Kleinman did not reach ",
-                             o.dare_tolerance, " in ", o.max_newton_iterations, " steps (relative change ", change,
-                             ")"));
+                             o.dare_tolerance, " in ", o.max_newton_iterations, " steps (relative change ",
+                             change, ")"));
   CheckStabilising<T>(model, K, o.gamma, where);
   // p solves p = Eᵀ(h + γ Fᵀ(p − P c)), i.e. (I − γ A_clᵀ) p = Eᵀ h − γ A_clᵀ P c.
   const MatrixX<T> Acl = model.A + model.B * K;
@@ -169,9 +171,12 @@ SoftLqrPolicy<T> PlanDare(const LinearGaussian<T>& model, const QuadraticReward&
 }  // namespace
 
 void SoftLqrOptions::Validate() const {
-  if (!(tau >= 0) || !std::isfinite(tau)) throw InputError(Cat("soft LQR: tau must be >= 0 and finite (got ", tau, ")"));
-  if (!(gamma > 0 && gamma <= 1)) throw InputError(Cat("soft LQR: gamma must be in (0, 1] (got ", gamma, ")"));
-  if (horizon < 0) throw InputError(Cat("soft LQR: horizon must be >= 0, 0 for the discounted DARE (got ", horizon, ")"));
+  if (!(tau >= 0) || !std::isfinite(tau))
+    throw InputError(Cat("soft LQR: tau must be >= 0 and finite (got ", tau, ")"));
+  if (!(gamma > 0 && gamma <= 1))
+    throw InputError(Cat("soft LQR: gamma must be in (0, 1] (got ", gamma, ")"));
+  if (horizon < 0)
+    throw InputError(Cat("soft LQR: horizon must be >= 0, 0 for the discounted DARE (got ", horizon, ")"));
   if (horizon == 0 && !(gamma < 1))
     throw InputError(Cat("soft LQR: horizon 0 (discounted DARE) needs gamma < 1 (got ", gamma, ")"));
   if (max_riccati_iterations < 1 || max_newton_iterations < 1)
@@ -181,9 +186,9 @@ void SoftLqrOptions::Validate() const {
 }
 
 template <class T>
-SoftLqrBackup<T> SoftLqrStep(const LinearGaussian<T>& model, const QuadraticReward& reward, const MatrixX<T>& P,
-                             const VectorX<T>& p, const T& v, double tau, double gamma, int t,
-                             const std::string& where) {
+SoftLqrBackup<T> SoftLqrStep(const LinearGaussian<T>& model, const QuadraticReward& reward,
+                             const MatrixX<T>& P, const VectorX<T>& p, const T& v, double tau, double gamma,
+                             int t, const std::string& where) {
   const int n = model.state_dim(), m = model.control_dim();
   MatrixX<T> F(n, n + m);
   F << model.A, model.B;
@@ -206,8 +211,8 @@ SoftLqrBackup<T> SoftLqrStep(const LinearGaussian<T>& model, const QuadraticRewa
   const MatrixX<T> Praw = M.topLeftCorner(n, n) + M.topRightCorner(n, m).lazyProduct(out.K);
   out.P = (Praw + Praw.transpose()) * T(0.5);
   out.p = mv.head(n) + out.K.transpose() * mv.tail(m);
-  const T q0 = T(reward.r0) +
-               T(gamma) * (T(-0.5) * model.c.dot(Pc) - T(0.5) * (P * model.Sigma).trace() + p.dot(model.c) + v);
+  const T q0 = T(reward.r0) + T(gamma) * (T(-0.5) * model.c.dot(Pc) - T(0.5) * (P * model.Sigma).trace() +
+                                          p.dot(model.c) + v);
   out.v = q0 + T(0.5) * mv.tail(m).dot(out.k);
   if (tau > 0) {
     // τ log ∫ exp(Q/τ) du = max_u Q + (τ/2)(m log(2πτ) − log det M_uu).
@@ -227,23 +232,26 @@ SoftLqrPolicy<T> PlanSoftLqr(const LinearGaussian<T>& model, const QuadraticRewa
   options.Validate();
   reward.Validate(model.state_dim(), model.control_dim(), where + ": reward");
   if (model.B.rows() != model.A.rows() || model.c.size() != model.A.rows())
-    throw InputError(Cat(where, ": model shapes do not match (A ", model.A.rows(), "x", model.A.cols(), ", B ",
-                         model.B.rows(), "x", model.B.cols(), ", c ", model.c.size(), ")"));
-  return options.horizon > 0 ? PlanFinite<T>(model, reward, options, where) : PlanDare<T>(model, reward, options, where);
+    throw InputError(Cat(where, ": model shapes do not match (A ", model.A.rows(), "x", model.A.cols(),
+                         ", B ", model.B.rows(), "x", model.B.cols(), ", c ", model.c.size(), ")"));
+  return options.horizon > 0 ? PlanFinite<T>(model, reward, options, where)
+                             : PlanDare<T>(model, reward, options, where);
 }
 
-double DareResidual(const LinearGaussian<double>& model, const QuadraticReward& reward, const Eigen::MatrixXd& P,
-                    double gamma) {
+double DareResidual(const LinearGaussian<double>& model, const QuadraticReward& reward,
+                    const Eigen::MatrixXd& P, double gamma) {
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.state_dim());
-  const SoftLqrBackup<double> b = SoftLqrStep<double>(model, reward, P, zero, 0.0, 0.0, gamma, -1, "DARE residual");
+  const SoftLqrBackup<double> b =
+      SoftLqrStep<double>(model, reward, P, zero, 0.0, 0.0, gamma, -1, "DARE residual");
   return RelativeChange(b.P, P);
 }
 
-#define RDFL_SOFT_LQR_INSTANTIATE(T)                                                                        \
+#define RDFL_SOFT_LQR_INSTANTIATE(T)                                                                         \
   template SoftLqrBackup<T> SoftLqrStep(const LinearGaussian<T>&, const QuadraticReward&, const MatrixX<T>&, \
-                                        const VectorX<T>&, const T&, double, double, int, const std::string&); \
-  template SoftLqrPolicy<T> PlanSoftLqr(const LinearGaussian<T>&, const QuadraticReward&, const SoftLqrOptions&, \
-                                        const std::string&);
+                                        const VectorX<T>&, const T&, double, double, int,                    \
+                                        const std::string&);                                                 \
+  template SoftLqrPolicy<T> PlanSoftLqr(const LinearGaussian<T>&, const QuadraticReward&,                    \
+                                        const SoftLqrOptions&, const std::string&);
 RDFL_SOFT_LQR_INSTANTIATE(double)
 RDFL_SOFT_LQR_INSTANTIATE(Jet)
 #undef RDFL_SOFT_LQR_INSTANTIATE

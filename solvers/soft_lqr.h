@@ -47,14 +47,14 @@ struct SoftLqrBackup {
 
 template <class T>
 struct SoftLqrPolicy {
-  bool stationary = false;                 // true: one gain for all t (discounted DARE)
-  std::vector<MatrixX<T>> K;               // per t (H entries), or 1 if stationary
+  bool stationary = false;    // true: one gain for all t (discounted DARE)
+  std::vector<MatrixX<T>> K;  // per t (H entries), or 1 if stationary
   std::vector<VectorX<T>> k;
   std::vector<MatrixX<T>> covariance;
-  std::vector<MatrixX<T>> P;               // value at t = 0..H (H + 1 entries; P[H] = 0), or 1
+  std::vector<MatrixX<T>> P;  // value at t = 0..H (H + 1 entries; P[H] = 0), or 1
   std::vector<VectorX<T>> p;
   std::vector<T> v;
-  std::vector<MatrixX<T>> M;               // per backup (H entries, or 1): see SoftLqrBackup
+  std::vector<MatrixX<T>> M;  // per backup (H entries, or 1): see SoftLqrBackup
   std::vector<VectorX<T>> m;
   std::vector<MatrixX<T>> G;
   // Health: Riccati + Newton iterations and the DARE residual ‖Φ(P) − P‖∞ / max(1, ‖P‖∞)
@@ -70,9 +70,9 @@ struct SoftLqrPolicy {
 // The backup at step t (for messages). Throws NumericalError naming `where` and t if the
 // control cost is not positive definite: M_uu = −Q_uu not positive definite.
 template <class T>
-SoftLqrBackup<T> SoftLqrStep(const LinearGaussian<T>& model, const QuadraticReward& reward, const MatrixX<T>& P,
-                             const VectorX<T>& p, const T& v, double tau, double gamma, int t,
-                             const std::string& where);
+SoftLqrBackup<T> SoftLqrStep(const LinearGaussian<T>& model, const QuadraticReward& reward,
+                             const MatrixX<T>& P, const VectorX<T>& p, const T& v, double tau, double gamma,
+                             int t, const std::string& where);
 
 // Plans: finite horizon (options.horizon > 0) or the DARE (horizon 0). Throws InputError
 // (options, shapes) or NumericalError naming `where`: control cost not positive definite;
@@ -82,8 +82,8 @@ SoftLqrPolicy<T> PlanSoftLqr(const LinearGaussian<T>& model, const QuadraticRewa
                              const SoftLqrOptions& options, const std::string& where);
 
 // ‖Φ(P) − P‖∞ / max(1, ‖P‖∞) for the stationary Riccati map Φ (the DARE residual).
-double DareResidual(const LinearGaussian<double>& model, const QuadraticReward& reward, const Eigen::MatrixXd& P,
-                    double gamma);
+double DareResidual(const LinearGaussian<double>& model, const QuadraticReward& reward,
+                    const Eigen::MatrixXd& P, double gamma);
 
 extern template SoftLqrPolicy<double> PlanSoftLqr(const LinearGaussian<double>&, const QuadraticReward&,
                                                   const SoftLqrOptions&, const std::string&);

@@ -27,11 +27,13 @@ MatrixX<T> SolveStein(const MatrixX<T>& A, const MatrixX<T>& Q, double gamma, co
   MatrixX<T> X = Eigen::Map<const MatrixX<T>>(x.data(), n, n);
   for (Eigen::Index i = 0; i < X.size(); ++i)
     if (!std::isfinite(ValueOf(X.data()[i])))
-      throw NumericalError(Cat(where, ": the Stein equation X = Q + gamma A'XA is singular (gamma rho(A)^2 >= 1?)"));
+      throw NumericalError(
+          Cat(where, ": the Stein equation X = Q + gamma A'XA is singular (gamma rho(A)^2 >= 1?)"));
   return X;
 }
 
-template MatrixX<double> SolveStein(const MatrixX<double>&, const MatrixX<double>&, double, const std::string&);
+template MatrixX<double> SolveStein(const MatrixX<double>&, const MatrixX<double>&, double,
+                                    const std::string&);
 template MatrixX<Jet> SolveStein(const MatrixX<Jet>&, const MatrixX<Jet>&, double, const std::string&);
 
 }  // namespace rdfl

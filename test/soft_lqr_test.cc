@@ -2,10 +2,12 @@
 // (solvers/linear_gaussian_return.h, solvers/monte_carlo_return.h) and its three
 // gradients (autodiff/lqr_gradient.h), checked against closed forms, Monte Carlo, each
 // other and Ridders' finite differences.
+#include "solvers/soft_lqr.h"
+
 #include <doctest/doctest.h>
 
-#include <cmath>
 #include <Eigen/Dense>
+#include <cmath>
 #include <random>
 
 #include "autodiff/finite_difference.h"
@@ -16,7 +18,6 @@
 #include "experiments/lqr_objective.h"
 #include "solvers/linear_gaussian_return.h"
 #include "solvers/monte_carlo_return.h"
-#include "solvers/soft_lqr.h"
 #include "solvers/stein_equation.h"
 #include "test/test_util.h"
 
@@ -130,7 +131,8 @@ TEST_CASE("soft LQR: a 1-D system matches the textbook scalar Riccati recursion 
     const double P_dare = (-lin + std::sqrt(lin * lin + 4 * gamma * b * b * q * rho)) / (2 * gamma * b * b);
     const SoftLqrPolicy<double> dare = PlanSoftLqr<double>(s, r, Options(tau, gamma, 0), "test");
     CHECK(dare.P[0](0, 0) == doctest::Approx(P_dare).epsilon(1e-12));
-    CHECK(dare.K[0](0, 0) == doctest::Approx(-gamma * a * b * P_dare / (rho + gamma * b * b * P_dare)).epsilon(1e-12));
+    CHECK(dare.K[0](0, 0) ==
+          doctest::Approx(-gamma * a * b * P_dare / (rho + gamma * b * b * P_dare)).epsilon(1e-12));
   }
 }
 
@@ -139,12 +141,12 @@ TEST_CASE("soft LQR: as tau -> 0 the soft return tends to the greedy (standard L
   const QuadraticReward r = CombineQuadraticRewards(TwoBases(3, 2), PreferenceFromScalar(0.7));
   for (int horizon : {12, 0}) {
     CAPTURE(horizon);
-    const double greedy = ExactReturn<double>(PlanSoftLqr<double>(model, r, Options(0.5, 0.9, horizon), "t"), r,
-                                              Deployment(truth, 0.9, DeployedPolicy::kGreedy), "t");
+    const double greedy = ExactReturn<double>(PlanSoftLqr<double>(model, r, Options(0.5, 0.9, horizon), "t"),
+                                              r, Deployment(truth, 0.9, DeployedPolicy::kGreedy), "t");
     double previous_gap = INFINITY;
     for (double tau : {1e-1, 1e-3, 1e-5, 1e-8}) {
-      const double soft = ExactReturn<double>(PlanSoftLqr<double>(model, r, Options(tau, 0.9, horizon), "t"), r,
-                                              Deployment(truth, 0.9, DeployedPolicy::kSoft), "t");
+      const double soft = ExactReturn<double>(PlanSoftLqr<double>(model, r, Options(tau, 0.9, horizon), "t"),
+                                              r, Deployment(truth, 0.9, DeployedPolicy::kSoft), "t");
       const double gap = std::abs(soft - greedy);
       CHECK(gap < previous_gap);
       previous_gap = gap;
@@ -199,7 +201,8 @@ TEST_CASE("soft LQR: the exact return equals the mean of Monte Carlo rollouts in
       const SoftLqrPolicy<double> policy = PlanSoftLqr<double>(model, r, Options(0.5, gamma, horizon), "t");
       const double exact = ExactReturn<double>(policy, r, Deployment(truth, gamma, kind), "t");
       // A stationary policy is rolled out 150 steps: the tail is below γ^150 ≈ 3e-11 of it.
-      const CommonRandomNumbers crn = CommonRandomNumbers::Draw(7, 20000, horizon > 0 ? horizon : 150, simulator);
+      const CommonRandomNumbers crn =
+          CommonRandomNumbers::Draw(7, 20000, horizon > 0 ? horizon : 150, simulator);
       const MonteCarloEstimate<double> mc =
           MonteCarloReturn<double>(policy, r, simulator, Start(3), gamma, kind, crn, "t");
       CHECK(mc.standard_error > 0);
@@ -215,55 +218,65 @@ TEST_CASE("soft LQR: refusals name the control cost, the DARE, the deployment an
   SUBCASE("control cost not positive definite") {
     const QuadraticReward convex_u{Eigen::Vector2d(1.0, -0.5).asDiagonal(), Eigen::VectorXd::Zero(2), 0.0};
     for (int horizon : {5, 0}) {
-      const std::string message =
-          test::MessageOf<NumericalError>([&] { PlanSoftLqr<double>(s, convex_u, Options(0.1, 0.9, horizon), "w1"); });
+      const std::string message = test::MessageOf<NumericalError>(
+          [&] { PlanSoftLqr<double>(s, convex_u, Options(0.1, 0.9, horizon), "w1"); });
       CHECK(message.find("w1: soft LQR: control cost not positive definite") != std::string::npos);
       CHECK(message.find('\n') == std::string::npos);
     }
     // H_uu = 0 is not enough either (the Gaussian policy would not exist).
     const QuadraticReward flat_u{Eigen::Vector2d(1.0, 0.0).asDiagonal(), Eigen::VectorXd::Zero(2), 0.0};
-    CHECK(test::MessageOf<NumericalError>([&] { PlanSoftLqr<double>(s, flat_u, Options(0.1, 0.9, 5), "w"); })
-              .find("at t = 4") != std::string::npos);
+    CHECK(test::MessageOf<NumericalError>([&] {
+            PlanSoftLqr<double>(s, flat_u, Options(0.1, 0.9, 5), "w");
+          }).find("at t = 4") != std::string::npos);
   }
   SUBCASE("DARE: no stabilising solution") {
     // Uncontrollable and unstable with a state cost: the Riccati iteration diverges.
     LinearGaussian<double> stuck = s;
     stuck.B(0, 0) = 0.0;
-    CHECK(test::MessageOf<NumericalError>([&] { PlanSoftLqr<double>(stuck, concave, Options(0.1, 0.99, 0), "d"); })
-              .find("d: DARE has no stabilising solution: the Riccati iteration did not converge") !=
+    CHECK(test::MessageOf<NumericalError>([&] {
+            PlanSoftLqr<double>(stuck, concave, Options(0.1, 0.99, 0), "d");
+          }).find("d: DARE has no stabilising solution: the Riccati iteration did not converge") !=
           std::string::npos);
     // No state cost: P = 0 is a fixed point, K = 0, and ρ(A) = 2 ≥ 1/√0.3.
     const QuadraticReward effort_only{Eigen::Vector2d(0.0, 1.0).asDiagonal(), Eigen::VectorXd::Zero(2), 0.0};
-    CHECK(test::MessageOf<NumericalError>([&] { PlanSoftLqr<double>(s, effort_only, Options(0.1, 0.3, 0), "d"); })
-              .find("d: DARE has no stabilising solution: spectral radius of A+BK is 2") != std::string::npos);
+    CHECK(test::MessageOf<NumericalError>([&] {
+            PlanSoftLqr<double>(s, effort_only, Options(0.1, 0.3, 0), "d");
+          }).find("d: DARE has no stabilising solution: spectral radius of A+BK is 2") != std::string::npos);
   }
   SUBCASE("deployment: the true closed loop is unstable") {
     const SoftLqrPolicy<double> policy = PlanSoftLqr<double>(s, concave, Options(0.1, 0.9, 0), "p");
     LinearGaussian<double> wild = s;
     wild.A(0, 0) = 9.0;
-    CHECK(test::MessageOf<NumericalError>(
-              [&] { ExactReturn<double>(policy, concave, Deployment(wild, 0.9, DeployedPolicy::kSoft), "e"); })
-              .find("e: deployment: the true closed loop A*+B*K has spectral radius") != std::string::npos);
+    CHECK(test::MessageOf<NumericalError>([&] {
+            ExactReturn<double>(policy, concave, Deployment(wild, 0.9, DeployedPolicy::kSoft), "e");
+          }).find("e: deployment: the true closed loop A*+B*K has spectral radius") != std::string::npos);
   }
   SUBCASE("options and shapes") {
-    CHECK(test::MessageOf<InputError>([&] { PlanSoftLqr<double>(s, concave, Options(-1, 0.9, 5), "o"); })
-              .find("tau must be >= 0") != std::string::npos);
-    CHECK(test::MessageOf<InputError>([&] { PlanSoftLqr<double>(s, concave, Options(0.1, 0.0, 5), "o"); })
-              .find("gamma must be in (0, 1]") != std::string::npos);
-    CHECK(test::MessageOf<InputError>([&] { PlanSoftLqr<double>(s, concave, Options(0.1, 1.0, 0), "o"); })
-              .find("horizon 0 (discounted DARE) needs gamma < 1") != std::string::npos);
-    CHECK(test::MessageOf<InputError>([&] { PlanSoftLqr<double>(s, concave, Options(0.1, 0.9, -2), "o"); })
-              .find("horizon must be >= 0") != std::string::npos);
+    CHECK(test::MessageOf<InputError>([&] {
+            PlanSoftLqr<double>(s, concave, Options(-1, 0.9, 5), "o");
+          }).find("tau must be >= 0") != std::string::npos);
+    CHECK(test::MessageOf<InputError>([&] {
+            PlanSoftLqr<double>(s, concave, Options(0.1, 0.0, 5), "o");
+          }).find("gamma must be in (0, 1]") != std::string::npos);
+    CHECK(test::MessageOf<InputError>([&] {
+            PlanSoftLqr<double>(s, concave, Options(0.1, 1.0, 0), "o");
+          }).find("horizon 0 (discounted DARE) needs gamma < 1") != std::string::npos);
+    CHECK(test::MessageOf<InputError>([&] {
+            PlanSoftLqr<double>(s, concave, Options(0.1, 0.9, -2), "o");
+          }).find("horizon must be >= 0") != std::string::npos);
     const QuadraticReward wrong{Eigen::Matrix3d::Identity(), Eigen::VectorXd::Zero(3), 0.0};
-    CHECK(test::MessageOf<InputError>([&] { PlanSoftLqr<double>(s, wrong, Options(0.1, 0.9, 5), "o"); })
-              .find("o: reward: H is 3x3, expected 2x2") != std::string::npos);
+    CHECK(test::MessageOf<InputError>([&] {
+            PlanSoftLqr<double>(s, wrong, Options(0.1, 0.9, 5), "o");
+          }).find("o: reward: H is 3x3, expected 2x2") != std::string::npos);
     LinearGaussian<double> bad_sigma = s;
     bad_sigma.Sigma(0, 0) = -1.0;
-    CHECK(test::MessageOf<InputError>([&] { ValidateLinearGaussian(bad_sigma, "m"); })
-              .find("m: Sigma must be positive semi-definite") != std::string::npos);
+    CHECK(test::MessageOf<InputError>([&] {
+            ValidateLinearGaussian(bad_sigma, "m");
+          }).find("m: Sigma must be positive semi-definite") != std::string::npos);
     const AffineLinearGaussianModel model = AffineLinearGaussianModel::AllEntries(s);
-    CHECK(test::MessageOf<InputError>([&] { model.Evaluate(Eigen::VectorXd::Zero(2)); })
-              .find("theta has 2 entries, the model has 3") != std::string::npos);
+    CHECK(test::MessageOf<InputError>([&] {
+            model.Evaluate(Eigen::VectorXd::Zero(2));
+          }).find("theta has 2 entries, the model has 3") != std::string::npos);
     CHECK(test::MessageOf<InputError>([&] { ParseDeployedPolicy("mean"); }).find("soft, greedy") !=
           std::string::npos);
     CHECK(test::MessageOf<InputError>([&] { ParseLqrGradMode("reverse"); }).find("adjoint, jets, fd") !=
@@ -274,8 +287,8 @@ TEST_CASE("soft LQR: refusals name the control cost, the DARE, the deployment an
 namespace {
 
 // J(θ) of one preference through the checked model class, in double.
-double ReturnAt(const AffineLinearGaussianModel& model, const Eigen::VectorXd& theta, const QuadraticReward& r,
-                const SoftLqrOptions& o, const LinearDeployment& d) {
+double ReturnAt(const AffineLinearGaussianModel& model, const Eigen::VectorXd& theta,
+                const QuadraticReward& r, const SoftLqrOptions& o, const LinearDeployment& d) {
   return ExactReturn<double>(PlanSoftLqr<double>(model.Evaluate(theta), r, o, "t"), r, d, "t");
 }
 
@@ -290,7 +303,8 @@ void CheckThreeGradientsAgree(int horizon, double gamma) {
     const Eigen::VectorXd theta = model.default_theta() + RandomMatrix(model.num_params(), 1, rng, 0.05);
     const QuadraticReward r = CombineQuadraticRewards(bases, PreferenceFromScalar(0.05 * trial));
     const SoftLqrOptions o = Options(trial % 3 == 0 ? 0.0 : 0.4, gamma, horizon);
-    const LinearDeployment d = Deployment(truth, gamma, trial % 2 ? DeployedPolicy::kGreedy : DeployedPolicy::kSoft);
+    const LinearDeployment d =
+        Deployment(truth, gamma, trial % 2 ? DeployedPolicy::kGreedy : DeployedPolicy::kSoft);
     const ScalarFunction f = [&](const Eigen::VectorXd& t) { return ReturnAt(model, t, r, o, d); };
     // (b)/(c) the adjoint sweep or the DARE's IFT, contracted through the model class.
     LinearGaussianAdjoint adjoint = LinearGaussianAdjoint::Zero(n, m);
@@ -304,14 +318,17 @@ void CheckThreeGradientsAgree(int horizon, double gamma) {
     double J_jets = 0.0;
     const Eigen::VectorXd g_jets = ForwardJetGradient(
         model, theta,
-        [&](const LinearGaussian<Jet>& s) { return ExactReturn<Jet>(PlanSoftLqr<Jet>(s, r, o, "t"), r, d, "t"); },
+        [&](const LinearGaussian<Jet>& s) {
+          return ExactReturn<Jet>(PlanSoftLqr<Jet>(s, r, o, "t"), r, d, "t");
+        },
         &J_jets);
     CHECK(J_jets == doctest::Approx(J).epsilon(1e-12));
     CHECK(J == doctest::Approx(f(theta)).epsilon(1e-14));
     CHECK(RelativeError(g_adjoint, g_jets) <= 1e-8);
     // Ridders along a random direction, within its own error estimate.
     const Eigen::VectorXd dir = RandomMatrix(model.num_params(), 1, rng, 1.0).normalized();
-    const DerivativeEstimate fd = DifferentiateAlongLine([&](double t) { return f(theta + t * dir); }, 1e-2, {});
+    const DerivativeEstimate fd =
+        DifferentiateAlongLine([&](double t) { return f(theta + t * dir); }, 1e-2, {});
     const double analytic = g_adjoint.dot(dir);
     CHECK(std::abs(fd.value - analytic) <= 10 * fd.error + 1e-8 * std::max(1.0, std::abs(analytic)));
     // Taylor remainder: O(ε²).
@@ -335,16 +352,17 @@ TEST_CASE("soft LQR gradients: pathwise Jets through a nonlinear simulator match
   const LinearGaussian<double> nominal = RandomSystem(n, m, 30);
   const AffineLinearGaussianModel model = AffineLinearGaussianModel::AllEntries(nominal);
   // A point mass with drag and a saturating actuator: nonlinear, smooth in (x, u).
-  const Simulator simulator = MakeSimulator(n, m, n, [](const auto& x, const auto& u, const Eigen::VectorXd& e) {
-    using T = typename std::decay_t<decltype(x)>::Scalar;
-    using std::tanh;
-    VectorX<T> next(2);
-    next(0) = x(0) + T(0.1) * x(1);
-    next(1) = x(1) + T(0.1) * (T(2.0) * tanh(u(0)) - T(0.5) * x(1) * (T(1.0) + x(1) * x(1) * T(0.1))) +
-              T(0.05) * e(1);
-    next(0) += T(0.02) * e(0);
-    return next;
-  });
+  const Simulator simulator =
+      MakeSimulator(n, m, n, [](const auto& x, const auto& u, const Eigen::VectorXd& e) {
+        using T = typename std::decay_t<decltype(x)>::Scalar;
+        using std::tanh;
+        VectorX<T> next(2);
+        next(0) = x(0) + T(0.1) * x(1);
+        next(1) = x(1) + T(0.1) * (T(2.0) * tanh(u(0)) - T(0.5) * x(1) * (T(1.0) + x(1) * x(1) * T(0.1))) +
+                  T(0.05) * e(1);
+        next(0) += T(0.02) * e(0);
+        return next;
+      });
   const CommonRandomNumbers crn = CommonRandomNumbers::Draw(3, 40, 12, simulator);
   const QuadraticReward r = CombineQuadraticRewards(TwoBases(n, m), PreferenceFromScalar(0.8));
   const SoftLqrOptions o = Options(0.2, 0.95, 12);
@@ -353,7 +371,8 @@ TEST_CASE("soft LQR gradients: pathwise Jets through a nonlinear simulator match
     const Eigen::VectorXd theta = model.default_theta() + RandomMatrix(model.num_params(), 1, rng, 0.05);
     const ScalarFunction f = [&](const Eigen::VectorXd& t) {
       const SoftLqrPolicy<double> policy = PlanSoftLqr<double>(model.Evaluate(t), r, o, "t");
-      return MonteCarloReturn<double>(policy, r, simulator, Start(n), 0.95, DeployedPolicy::kSoft, crn, "t").mean;
+      return MonteCarloReturn<double>(policy, r, simulator, Start(n), 0.95, DeployedPolicy::kSoft, crn, "t")
+          .mean;
     };
     double value = 0.0;
     const Eigen::VectorXd g = ForwardJetGradient(
@@ -366,7 +385,8 @@ TEST_CASE("soft LQR gradients: pathwise Jets through a nonlinear simulator match
         &value);
     CHECK(value == doctest::Approx(f(theta)).epsilon(1e-13));
     const Eigen::VectorXd dir = RandomMatrix(model.num_params(), 1, rng, 1.0).normalized();
-    const DerivativeEstimate fd = DifferentiateAlongLine([&](double t) { return f(theta + t * dir); }, 1e-2, {});
+    const DerivativeEstimate fd =
+        DifferentiateAlongLine([&](double t) { return f(theta + t * dir); }, 1e-2, {});
     CHECK(std::abs(fd.value - g.dot(dir)) <= 10 * fd.error + 1e-8 * std::max(1.0, std::abs(g.dot(dir))));
     CHECK_MESSAGE(TaylorRemainderTest(f, theta, g, dir, 1e-2, 8).passed, "Taylor remainder");
   }
@@ -385,8 +405,10 @@ TEST_CASE("LqrObjective: DF and RDF terms, every gradient mode agrees and the va
     const Preference w = PreferenceFromScalar(0.75);
     const std::vector<PreferenceTerm> rdf = RdfTerms(MakeQuadrature({"uniform:0.5:1", 5}), w, 0.5);
     const Eigen::VectorXd theta = model.default_theta();
-    const ObjectiveValue adjoint = LqrObjective(model, task, rdf, LqrGradMode::kAdjoint).Evaluate(theta, true);
-    const ObjectiveValue jets = LqrObjective(model, task, rdf, LqrGradMode::kForwardJets).Evaluate(theta, true);
+    const ObjectiveValue adjoint =
+        LqrObjective(model, task, rdf, LqrGradMode::kAdjoint).Evaluate(theta, true);
+    const ObjectiveValue jets =
+        LqrObjective(model, task, rdf, LqrGradMode::kForwardJets).Evaluate(theta, true);
     const ObjectiveValue fd = LqrObjective(model, task, rdf, LqrGradMode::kFd).Evaluate(theta, true);
     double sum = 0.0;
     for (std::size_t i = 0; i < rdf.size(); ++i) sum += rdf[i].weight * adjoint.terms[i].J;
@@ -395,7 +417,7 @@ TEST_CASE("LqrObjective: DF and RDF terms, every gradient mode agrees and the va
     CHECK(RelativeError(adjoint.gradient, jets.gradient) <= 1e-8);
     CHECK(RelativeError(adjoint.gradient, fd.gradient) <= 1e-6);
     CHECK(adjoint.health.jet_passes == 3);  // 18 parameters: the model-class contraction only
-    CHECK(adjoint.profile.groups == 5);      // w_train = 0.75 is a quadrature point: planned once
+    CHECK(adjoint.profile.groups == 5);     // w_train = 0.75 is a quadrature point: planned once
     CHECK(rdf.size() == 6);
     CHECK(adjoint.terms.size() == 6);
     CHECK(adjoint.terms[5].J == adjoint.terms[2].J);
@@ -403,12 +425,14 @@ TEST_CASE("LqrObjective: DF and RDF terms, every gradient mode agrees and the va
     CHECK(jets.health.jet_passes == 3);
     const ObjectiveValue df = LqrObjective(model, task, DfTerms(w)).Evaluate(theta, false);
     CHECK(df.value == doctest::Approx(ReturnAt(model, theta, CombineQuadraticRewards(task.bases, w),
-                                               task.planner, task.deployment)).epsilon(1e-14));
+                                               task.planner, task.deployment))
+                          .epsilon(1e-14));
   }
   LqrTask bad;
   bad.bases = TwoBases(n, m);
   bad.planner = Options(0.3, 0.9, 8);
   bad.deployment = Deployment(Perturbed(nominal, 41), 0.8, DeployedPolicy::kSoft);
-  CHECK(test::MessageOf<InputError>([&] { LqrObjective(model, bad, DfTerms(PreferenceFromScalar(0.5))); })
-            .find("deployment.gamma (0.8) must equal planner.gamma (0.9)") != std::string::npos);
+  CHECK(test::MessageOf<InputError>([&] {
+          LqrObjective(model, bad, DfTerms(PreferenceFromScalar(0.5)));
+        }).find("deployment.gamma (0.8) must equal planner.gamma (0.9)") != std::string::npos);
 }

@@ -7,9 +7,9 @@
 
 #include <random>
 
+#include "autodiff/lqr_gradient.h"
 #include "core/affine_linear_gaussian_model.h"
 #include "core/pw_spec.h"
-#include "autodiff/lqr_gradient.h"
 #include "experiments/lqr_objective.h"
 
 namespace {
@@ -38,7 +38,8 @@ LinearGaussian<double> Nominal(std::mt19937_64& rng) {
 AffineLinearGaussianModel Model(int p) {
   std::mt19937_64 rng(1);
   const LinearGaussian<double> nominal = Nominal(rng);
-  if (p == kStates * kStates + kStates * kControls + kStates) return AffineLinearGaussianModel::AllEntries(nominal);
+  if (p == kStates * kStates + kStates * kControls + kStates)
+    return AffineLinearGaussianModel::AllEntries(nominal);
   std::vector<AffineDirection> directions;
   for (int i = 0; i < p; ++i)
     directions.push_back({Random(kStates, kStates, rng, 0.01), Random(kStates, kControls, rng, 0.01),
@@ -63,8 +64,11 @@ LqrTask Task(int horizon) {
   LinearGaussian<double> truth = Nominal(rng);
   truth.A += Random(kStates, kStates, rng, 0.03);
   truth.B += Random(kStates, kControls, rng, 0.05);
-  task.deployment = {truth, {Eigen::VectorXd::Constant(kStates, 0.2), 0.04 * Eigen::MatrixXd::Identity(kStates, kStates)},
-                     0.97, DeployedPolicy::kSoft};
+  task.deployment = {
+      truth,
+      {Eigen::VectorXd::Constant(kStates, 0.2), 0.04 * Eigen::MatrixXd::Identity(kStates, kStates)},
+      0.97,
+      DeployedPolicy::kSoft};
   return task;
 }
 
@@ -105,7 +109,8 @@ struct OneTerm {
 
 void Plan(benchmark::State& state) {
   const OneTerm one;
-  for (auto _ : state) benchmark::DoNotOptimize(PlanSoftLqr<double>(one.system, one.reward, one.task.planner, "b"));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(PlanSoftLqr<double>(one.system, one.reward, one.task.planner, "b"));
   state.SetLabel("one term");
 }
 
@@ -114,7 +119,8 @@ void DeployWithGainAdjoint(benchmark::State& state) {
   const SoftLqrPolicy<double> policy = PlanSoftLqr<double>(one.system, one.reward, one.task.planner, "b");
   GainAdjoint gains;
   for (auto _ : state)
-    benchmark::DoNotOptimize(ExactReturnWithGainAdjoint(policy, one.reward, one.task.deployment, "b", &gains));
+    benchmark::DoNotOptimize(
+        ExactReturnWithGainAdjoint(policy, one.reward, one.task.deployment, "b", &gains));
 }
 
 void ReverseSweep(benchmark::State& state) {
