@@ -52,10 +52,10 @@ LqrTask Task(int horizon) {
   LqrTask task;
   const int N = kStates + kControls;
   for (double target : {1.0, -0.5}) {
-    Eigen::VectorXd diag(N), z(N);
-    diag << Eigen::VectorXd::Constant(kStates, target > 0 ? 1.0 : 0.3),
-        Eigen::VectorXd::Constant(kControls, target > 0 ? 0.2 : 1.5);
-    z << Eigen::VectorXd::Constant(kStates, target), Eigen::VectorXd::Zero(kControls);
+    Eigen::VectorXd diag = Eigen::VectorXd::Constant(N, target > 0 ? 0.2 : 1.5);  // control weights
+    diag.head(kStates).setConstant(target > 0 ? 1.0 : 0.3);
+    Eigen::VectorXd z = Eigen::VectorXd::Zero(N);
+    z.head(kStates).setConstant(target);
     task.bases.push_back({diag.asDiagonal(), diag.asDiagonal() * z, -0.5 * z.dot(diag.asDiagonal() * z)});
   }
   task.planner.tau = 0.3;
