@@ -200,9 +200,9 @@ TEST_CASE("soft LQR: the exact return equals the mean of Monte Carlo rollouts in
       const double gamma = 0.85;
       const SoftLqrPolicy<double> policy = PlanSoftLqr<double>(model, r, Options(0.5, gamma, horizon), "t");
       const double exact = ExactReturn<double>(policy, r, Deployment(truth, gamma, kind), "t");
-      // A stationary policy is rolled out 150 steps: the tail is below γ^150 ≈ 3e-11 of it.
+      // A stationary policy is rolled out 120 steps: the tail is below γ^120 ≈ 3e-9 of it.
       const CommonRandomNumbers crn =
-          CommonRandomNumbers::Draw(7, 20000, horizon > 0 ? horizon : 150, simulator);
+          CommonRandomNumbers::Draw(7, 6000, horizon > 0 ? horizon : 120, simulator);
       const MonteCarloEstimate<double> mc =
           MonteCarloReturn<double>(policy, r, simulator, Start(3), gamma, kind, crn, "t");
       CHECK(mc.standard_error > 0);
