@@ -1,4 +1,5 @@
-add_library(rdfl_experiments evaluation.cc file_output.cc gradcheck.cc json_io.cc methods.cc objective.cc quadrature_error.cc version.cc
+add_library(rdfl_experiments evaluation.cc file_output.cc gradcheck.cc json_io.cc lqr_objective.cc methods.cc objective.cc
+  quadrature_error.cc version.cc
   report/aggregate.cc report/gnuplot.cc reproduce/reproduce.cc
   sweep/cell_claims.cc sweep/folder_lock.cc sweep/input_fingerprint.cc sweep/progress.cc sweep/results_store.cc
   sweep/row_schema.cc sweep/run_sweep.cc sweep/sweep_definition.cc)
@@ -42,6 +43,9 @@ if(RDFL_BUILD_BENCHMARKS)
     add_executable(rdfl_benchmarks bench/gradient_benchmarks.cc)
     target_link_libraries(rdfl_benchmarks PRIVATE rdfl_experiments benchmark::benchmark)
     set_target_properties(rdfl_benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+    add_executable(rdfl_lqr_benchmarks bench/lqr_benchmarks.cc)
+    target_link_libraries(rdfl_lqr_benchmarks PRIVATE rdfl_experiments benchmark::benchmark)
+    set_target_properties(rdfl_lqr_benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
   else()
     message(STATUS "Google Benchmark not found: build/rdfl_benchmarks is skipped")
   endif()
