@@ -89,39 +89,26 @@ std::vector<std::vector<double>> TransitionDerivatives(const ModelClass& model, 
 
 }  // namespace
 
-int RunExport(const std::vector<std::string>& args) {
-  po::options_description desc(
-      "rdfl export: the problem at θ (P_θ, ∂P_θ/∂θ, P*, rewards, d0, lift) as Matrix Market files and problem.json "
-      "with the RDF objective and its gradient");
-  SolverFlags solver;
-  PwFlags pw;
-  std::string theta, w, lambda = "1", out;
-  solver.Add(desc);
-  pw.Add(desc, "P(w) of the RDF objective (default: the domain's)");
-  desc.add_options()("theta", po::value(&theta), "parameters v1,v2,... (default: the model's default θ)")(
-      "w-train", po::value(&w), "training preference (default: the domain's)")(
-      "lambda", po::value(&lambda)->default_value(lambda), "λ in [0, 1000000] of the RDF objective")(
-      "out", po::value(&out)->required(), "output folder (created if missing)");
-  po::variables_map vm;
-  if (!Parse("export", "--domain D [--theta ...] --w-train W --pw SPEC --lambda L --out DIR", desc, args, &vm))
-    return 0;
-  auto domain = solver.MakeDomain();
-  const ModelClass& model = domain->model();
-  const Problem& problem = domain->problem();
-  const Problem& truth = domain->true_problem();
-  const QLift* lift = domain->q_lift();
-  const Eigen::VectorXd th = theta.empty() ? model.default_theta() : ParseTheta(theta, model);
+nlohmann::json ExportProblem(const Domain& domain, const std::string& domain_name, const ExportSettings& s,
+                             const std::optional<Eigen::VectorXd>& theta) {
+  const ModelClass& model = domain.model();
+  const Problem& problem = domain.problem();
+  const Problem& truth = domain.true_problem();
+  const QLift* lift = domain.q_lift();
+  if (theta) model.CheckTheta(*theta, "--theta");
+  const Eigen::VectorXd th = theta ? *theta : model.default_theta();
   const int K = problem.num_bases();
-  const Preference wt = ParsePreference(w.empty() ? domain->defaults().w_train : w, K, "--w-train");
-  const Quadrature q = MakeQuadrature(pw.Resolve(domain->defaults(), K, &wt), &wt);
-  const double lam = ParseLambda(lambda, "--lambda");
-  ObjectiveOptions options = solver.Objective("ift");
-  DecisionObjective objective(*domain, RdfTerms(q, wt, lam), options);
+  const Preference wt = ParsePreference(s.w_train.empty() ? domain.defaults().w_train : s.w_train, K, "--w-train");
+  const Quadrature q = MakeQuadrature(s.pw.Resolve(domain.defaults(), K, &wt), &wt);
+  const double lam = ParseLambda(s.lambda, "--lambda");
+  if (s.out.empty()) throw InputError("--out: give the output folder");
+  ObjectiveOptions options = s.solver.Objective("ift");
+  DecisionObjective objective(domain, RdfTerms(q, wt, lam), options);
   const ObjectiveValue value = objective.Evaluate(th, true);
   RequireFinite({{"J_rdf", value.value}, {"grad", ToJson(value.gradient)}}, "export");  // before any file
 
-  const std::filesystem::path dir(out);
-  CreateFolders(out);
+  const std::filesystem::path dir(s.out);
+  CreateFolders(s.out);
   std::error_code ec;
   // problem.json is written last (atomically) and removed first, so a folder that has it
   // is complete even if an earlier export into it was killed midway.
@@ -131,7 +118,7 @@ int RunExport(const std::vector<std::string>& args) {
   const auto dP = TransitionDerivatives(model, th);
   for (int j = 0; j < model.num_params(); ++j)
     WriteCoordinate(dir / Cat("dP_model_", j, ".mtx"), *P.pattern, dP[j], Cat("dP_theta/dtheta_", j));
-  const TransitionsD& P_true = domain->true_transitions();
+  const TransitionsD& P_true = domain.true_transitions();
   WriteCoordinate(dir / "P_true.mtx", *P_true.pattern, P_true.values, "true transitions P*, row x*m+a");
   WriteArray(dir / "rewards.mtx", problem.rewards, "reward bases of the model MDP, row s*m+a, column k");
   WriteArray(dir / "d0.mtx", problem.start, "start distribution of the model MDP");
@@ -147,8 +134,8 @@ int RunExport(const std::vector<std::string>& args) {
   for (const auto& p : q.points) W.push_back(ToJson(p));
   const auto names = model.param_names();
   nlohmann::json j = {
-      {"domain", solver.domain},
-      {"domain_options", solver.domain_options},
+      {"domain", domain_name},
+      {"domain_options", s.solver.domain_options},
       {"n", problem.num_states},
       {"m", problem.num_actions},
       {"K", K},
@@ -179,7 +166,30 @@ int RunExport(const std::vector<std::string>& args) {
   Stamp(j);
   RequireFinite(j, "export problem.json");
   WriteFileAtomic((dir / "problem.json").string(), j.dump(2) + "\n");
-  std::cout << "wrote " << files.size() + 1 << " files to " << out << " (J_rdf = " << value.value << ")\n";
+  return j;
+}
+
+int RunExport(const std::vector<std::string>& args) {
+  po::options_description desc(
+      "rdfl export: the problem at θ (P_θ, ∂P_θ/∂θ, P*, rewards, d0, lift) as Matrix Market files and problem.json "
+      "with the RDF objective and its gradient");
+  ExportSettings s;
+  std::string theta;
+  s.solver.Add(desc);
+  s.pw.Add(desc, "P(w) of the RDF objective (default: the domain's)");
+  desc.add_options()("theta", po::value(&theta), "parameters v1,v2,... (default: the model's default θ)")(
+      "w-train", po::value(&s.w_train), "training preference (default: the domain's)")(
+      "lambda", po::value(&s.lambda)->default_value(s.lambda), "λ in [0, 1000000] of the RDF objective")(
+      "out", po::value(&s.out)->required(), "output folder (created if missing)");
+  po::variables_map vm;
+  if (!Parse("export", "--domain D [--theta ...] --w-train W --pw SPEC --lambda L --out DIR", desc, args, &vm))
+    return 0;
+  auto domain = s.solver.MakeDomain();
+  std::optional<Eigen::VectorXd> th;
+  if (!theta.empty()) th = ParseTheta(theta, domain->model());
+  const nlohmann::json j = ExportProblem(*domain, s.solver.domain, s, th);
+  std::cout << "wrote " << j["files"].size() + 1 << " files to " << s.out << " (J_rdf = " << j["J_rdf"].get<double>()
+            << ")\n";
   return 0;
 }
 

@@ -91,6 +91,17 @@ nlohmann::json DeployedEvaluationJson(const Domain& domain, const std::string& d
                                       const EvaluateSettings& settings, const std::optional<Eigen::VectorXd>& theta,
                                       DeployedEvaluation* evaluation);
 
+// `rdfl export`'s settings as text (flags or the Python binding's keywords). ExportProblem
+// writes the problem at θ (default: the model's default) into the folder `out` and returns
+// the stamped problem.json document it wrote last.
+struct ExportSettings {
+  SolverFlags solver;
+  PwFlags pw;
+  std::string w_train, lambda = "1", out;
+};
+nlohmann::json ExportProblem(const Domain& domain, const std::string& domain_name, const ExportSettings& settings,
+                             const std::optional<Eigen::VectorXd>& theta);
+
 int RunDomains(const std::vector<std::string>& args);
 int RunTrain(const std::vector<std::string>& args);
 int RunEvaluate(const std::vector<std::string>& args);

@@ -16,7 +16,7 @@ from ._rdfl import Domain, NumericalError
 
 __all__ = [
     "Domain", "TabularDomain", "Objective", "NumericalError", "domains", "load_plugin", "train", "evaluate",
-    "gradcheck", "read_sweep", "configure_allocator",
+    "gradcheck", "export", "read_sweep", "configure_allocator",
 ]
 
 
@@ -156,6 +156,16 @@ def gradcheck(domain, theta=None, *, objective="df", w_train=None, lam=None, pw=
         w_train=_preference(w_train, "w_train"), lam=lam, pw=pw, pw_points=pw_points, pw_rule=pw_rule, rtol=rtol,
         atol=atol, fd_step=fd_step, tau=tau, threads=threads, planner=planner, lu=lu, tolerance=tolerance,
         preconditioner=preconditioner))
+
+
+def export(domain, out, theta=None, *, w_train=None, lam=None, pw=None, pw_points=None, pw_rule=None, tau=None,
+           threads=None, planner=None, lu=None, tolerance=None, preconditioner=None):
+    """Writes the problem at theta (default: the model's default) into the folder out, as
+    `rdfl export` does (P_theta, its derivatives, P*, rewards, d0 as Matrix Market files),
+    and returns the problem.json document it wrote last (J_rdf, grad, files, ...)."""
+    return _rdfl.export(domain, _os.fspath(out), theta, dict(
+        w_train=_preference(w_train, "w_train"), lam=lam, pw=pw, pw_points=pw_points, pw_rule=pw_rule, tau=tau,
+        threads=threads, planner=planner, lu=lu, tolerance=tolerance, preconditioner=preconditioner))
 
 
 def read_sweep(folder, *, as_frame=None):

@@ -113,6 +113,29 @@ py::object Gradcheck(const std::shared_ptr<PyDomain>& d, py::object theta, const
   return ToPython(j);
 }
 
+// `rdfl export`: the files in `out` and problem.json's document (cli::ExportProblem).
+py::object Export(const std::shared_ptr<PyDomain>& d, const std::string& out, py::object theta,
+                  const py::dict& kwargs) {
+  cli::ExportSettings settings;
+  settings.solver = SolverOf(*d);
+  settings.out = out;
+  FlagTable("rdfl.export")
+      .Solver(&settings.solver)
+      .Pw(&settings.pw)
+      .Text("w_train", &settings.w_train)
+      .Text("lam", &settings.lambda)
+      .Apply(ToFlagValues(kwargs));
+  const Domain& domain = *d->domain;
+  std::optional<Eigen::VectorXd> th;
+  if (!theta.is_none()) th = VectorArg(theta, "theta", domain.model().num_params());
+  nlohmann::json j;
+  {
+    py::gil_scoped_release release;
+    j = cli::ExportProblem(domain, d->name, settings, th);
+  }
+  return ToPython(j);
+}
+
 py::list Domains() {
   py::list out;
   for (const auto& info : DomainRegistry::Global().List()) {
@@ -148,6 +171,7 @@ void BindMethods(py::module_& m) {
   m.def("train", &Train, py::arg("domain"), py::arg("method"), py::arg("flags"));
   m.def("evaluate", &Evaluate, py::arg("domain"), py::arg("theta"), py::arg("flags"));
   m.def("gradcheck", &Gradcheck, py::arg("domain"), py::arg("theta"), py::arg("objective"), py::arg("flags"));
+  m.def("export", &Export, py::arg("domain"), py::arg("out"), py::arg("theta"), py::arg("flags"));
   m.def("sweep_rows", &SweepRows, py::arg("folder"));
 }
 
