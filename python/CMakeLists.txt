@@ -8,7 +8,7 @@ set(RDFL_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/rdfl)
 # NO_EXTRAS: no link-time optimisation (minutes of link time on 2 cores, nothing measurable to gain:
 # the work is in librdfl.so).
 pybind11_add_module(_rdfl MODULE NO_EXTRAS
-  src/module.cc src/arrays.cc src/errors.cc src/flags.cc src/json_to_python.cc src/py_domain.cc
+  src/module.cc src/arrays.cc src/callable_model.cc src/errors.cc src/flags.cc src/json_to_python.cc src/py_domain.cc
   src/py_methods.cc src/py_objective.cc
   src/tabular_domain.cc)
 target_link_libraries(_rdfl PRIVATE rdfl_shared nlohmann_json::nlohmann_json Eigen3::Eigen)

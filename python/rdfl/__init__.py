@@ -49,16 +49,43 @@ def load_plugin(path):
     _rdfl.load_plugin(_os.fspath(path))
 
 
-def TabularDomain(P_true, kernels, rewards, d0, gamma, tau):
-    """An MDP from arrays: the file domain's model class without files.
+def TabularDomain(P_true, kernels=None, rewards=None, d0=None, gamma=None, tau=None, *, model=None, jacobian=None,
+                  theta0=None, lower=None, upper=None, pattern=None, param_names=None):
+    """An MDP from arrays: the file domain's model class without files, or your own.
 
     P_true: the true transitions, (n*m) x n (row s*m + a), a float64 ndarray or SciPy
-    sparse matrix; kernels: a list of such matrices, the model P_theta =
-    sum_j softmax(theta)_j K_j (theta in [-10, 10]^J, default 0); rewards: (n*m) x K reward
-    bases; d0: the start distribution (n,); gamma in (0, 1]; tau > 0. Validated like a
-    plugin's domain: each problem is one ValueError naming the argument and the row.
+    sparse matrix; rewards: (n*m) x K reward bases; d0: the start distribution (n,);
+    gamma in (0, 1]; tau > 0. The model class is one of:
+
+    - kernels: a list of such matrices, P_theta = sum_j softmax(theta)_j K_j
+      (theta in [-10, 10]^J, default 0);
+    - model: a callable theta -> P_theta ((n*m) x n, dense or sparse) with jacobian: a
+      callable theta -> [dP/dtheta_0, ..., dP/dtheta_{p-1}] (a list of p such matrices or
+      a (p, n*m, n) array), theta0 the default theta (it fixes p), lower/upper the box
+      (numbers or p-vectors; default unbounded), pattern an optional matrix whose non-zeros
+      P_theta may also use. The Jacobian is required (rdfl's gradients are exact) and is
+      checked against central differences of model at theta0.
+
+    Validated like a plugin's domain: each problem is one ValueError naming the argument
+    and the row. An exception raised inside model or jacobian propagates unchanged.
     """
-    return _rdfl.tabular_domain(P_true, kernels, rewards, d0, gamma, tau)
+    def required(value, name):
+        if value is None:
+            raise ValueError(f"{name}: required")
+        return value
+
+    rewards, d0 = required(rewards, "rewards"), required(d0, "d0")
+    gamma, tau = float(required(gamma, "gamma")), float(required(tau, "tau"))
+    if (kernels is None) == (model is None):
+        raise ValueError("give either kernels=[K_0, ...] or model=callable (with jacobian=callable), not both")
+    if model is None:
+        for name, value in dict(jacobian=jacobian, theta0=theta0, lower=lower, upper=upper, pattern=pattern,
+                                param_names=param_names).items():
+            if value is not None:
+                raise ValueError(f"{name}: only with model= (the kernel mixture has its own parameters)")
+        return _rdfl.tabular_domain(P_true, kernels, rewards, d0, gamma, tau)
+    return _rdfl.callable_model_domain(P_true, rewards, d0, gamma, tau, model, jacobian, theta0, lower, upper,
+                                       pattern, param_names)
 
 
 class Objective:

@@ -6,6 +6,7 @@
 #include "core/plugin_loader.h"
 #include "domains/builtin.h"
 #include "experiments/cli/allocator.h"
+#include "callable_model.h"
 #include "errors.h"
 #include "flags.h"
 #include "py_domain.h"
@@ -21,6 +22,7 @@ PYBIND11_MODULE(_rdfl, m) {
   rdfl::python::BindObjective(m);
   rdfl::python::BindMethods(m);
   rdfl::python::BindTabularDomain(m);
+  rdfl::python::BindCallableModelDomain(m);
   m.def("plugin_paths_from_environment", &rdfl::PluginPathsFromEnvironment);
   m.def("configure_allocator", &rdfl::cli::ConfigureAllocator);
   m.def("_flag_text", &rdfl::python::FlagText, pybind11::arg("value"), pybind11::arg("key"));
