@@ -62,11 +62,9 @@ if(RDFL_BUILD_TESTS)
 endif()
 
 # The Python bindings (docs/python.md) sit on top of librdfl.so; nothing else refers to them.
-if(RDFL_PYTHON AND RDFL_SANITIZE)
-  # An instrumented extension needs the ASan runtime preloaded into the uninstrumented
-  # interpreter; not set up (docs/python.md, "Sanitizers").
-  message(STATUS "Python module: not built in a sanitized build")
-elseif(RDFL_PYTHON)
+# In a sanitized build the module is instrumented too, and only the python_asan test runs
+# it (python/CMakeLists.txt: the ASan runtime preloaded into the uninstrumented python3).
+if(RDFL_PYTHON)
   include(cmake/FindRdflPython.cmake)
   if(RDFL_PYTHON_FOUND)
     add_subdirectory(python)

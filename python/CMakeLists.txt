@@ -8,9 +8,8 @@ set(RDFL_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/rdfl)
 # NO_EXTRAS: no link-time optimisation (minutes of link time on 2 cores, nothing measurable to gain:
 # the work is in librdfl.so).
 pybind11_add_module(_rdfl MODULE NO_EXTRAS
-  src/module.cc src/arrays.cc src/callable_model.cc src/errors.cc src/flags.cc src/json_to_python.cc src/py_domain.cc
-  src/py_methods.cc src/py_objective.cc
-  src/tabular_domain.cc)
+  src/module.cc src/arrays.cc src/callable_model.cc src/errors.cc src/flags.cc src/json_to_python.cc
+  src/malloc_priming.cc src/py_domain.cc src/py_methods.cc src/py_objective.cc src/tabular_domain.cc)
 target_link_libraries(_rdfl PRIVATE rdfl_shared nlohmann_json::nlohmann_json Eigen3::Eigen)
 set_target_properties(_rdfl PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${RDFL_PYTHON_PACKAGE_DIR}
   RDFL_ALLOW_UNDEFINED ON)  # no -z defs: libpython provides its symbols at import
@@ -49,7 +48,22 @@ set_target_properties(_rdfl PROPERTIES INSTALL_RPATH "$ORIGIN/${_rdfl_rpath}")
 install(TARGETS _rdfl LIBRARY DESTINATION ${RDFL_PYTHON_INSTALL_DIR}/rdfl)
 install(FILES ${RDFL_PYTHON_SOURCES} DESTINATION ${RDFL_PYTHON_INSTALL_DIR}/rdfl)
 
-if(RDFL_BUILD_TESTS)
+if(RDFL_BUILD_TESTS AND RDFL_SANITIZE)
+  # Under ASan/UBSan: the instrumented module in the uninstrumented interpreter, with the
+  # ASan runtime preloaded (it must own malloc from the first allocation) and leak checks
+  # off (CPython keeps objects alive at exit by design); PYTHONMALLOC=malloc so that
+  # Python's own objects go through ASan too. The tests of bad input and of the array and
+  # callable domains: the binding's own code paths (docs/python.md, "Sanitizers").
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE RDFL_ASAN_RUNTIME
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  add_test(NAME python_asan
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_bad_input.py
+            ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_tabular.py ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_callable_model.py)
+  set_tests_properties(python_asan PROPERTIES TIMEOUT 300 LABELS python ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;RDFL_BINARY=$<TARGET_FILE:rdfl>;PYTHONDONTWRITEBYTECODE=1;\
+PYTHONMALLOC=malloc;LD_PRELOAD=${RDFL_ASAN_RUNTIME};ASAN_OPTIONS=detect_leaks=0:abort_on_error=1;\
+UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+elseif(RDFL_BUILD_TESTS)
   # The Python tests, with the interpreter the module was built for and the build tree's
   # package first on the path; they call build/rdfl to compare with the CLI.
   add_test(NAME python_tests
@@ -59,7 +73,7 @@ if(RDFL_BUILD_TESTS)
       PYTHONDONTWRITEBYTECODE=1)
   set_tests_properties(python_tests PROPERTIES TIMEOUT 300 LABELS python ENVIRONMENT "${RDFL_PYTHON_TEST_ENV}")
 endif()
-if(RDFL_BUILD_TESTS AND NOT IS_ABSOLUTE "${RDFL_PYTHON_INSTALL_DIR}")
+if(RDFL_BUILD_TESTS AND NOT RDFL_SANITIZE AND NOT IS_ABSOLUTE "${RDFL_PYTHON_INSTALL_DIR}")
   add_test(NAME python_install
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_test.sh ${PROJECT_BINARY_DIR} ${Python3_EXECUTABLE}
             ${RDFL_PYTHON_INSTALL_DIR})

@@ -9,6 +9,7 @@
 #include "callable_model.h"
 #include "errors.h"
 #include "flags.h"
+#include "malloc_priming.h"
 #include "py_domain.h"
 #include "py_methods.h"
 #include "py_objective.h"
@@ -16,6 +17,7 @@
 
 PYBIND11_MODULE(_rdfl, m) {
   m.doc() = "rdfl's engine (robust decision-focused model-based RL); use the rdfl package";
+  m.attr("malloc_primed") = rdfl::python::PrimeMallocThresholds();
   rdfl::python::RegisterErrors(m);
   rdfl::RegisterBuiltinDomains();
   rdfl::python::BindDomain(m);

@@ -1,13 +1,18 @@
 """The binding's overhead on one DF gradient: `rdfl bench` (C++) against
 rdfl.Objective(...).value_and_grad from Python, on the same domain and θ, both cold (a
 fresh objective per repeat, its construction not timed, as `rdfl bench` does), CPU
-seconds of the process (robust to other jobs on a shared machine), fastest of --repeat.
+seconds of the process (robust to other jobs on a shared machine), fastest of --repeat,
+and the page faults of every call.
 
     PYTHONPATH=build/python /usr/bin/python3 python/tools/bench_overhead.py build/rdfl --size 112 --repeat 5 \
         [--configure-allocator]
+
+By default the module's import-time malloc priming is on (python/src/malloc_priming.h);
+RDFL_MALLOC_PRIMING=0 in the environment measures glibc's untouched defaults.
 """
 import argparse
 import json
+import resource
 import subprocess
 import time
 
@@ -28,7 +33,7 @@ def main():
 
     domain = rdfl.Domain("navigation", size=args.size)
     theta = domain.default_theta
-    cpp, py = [], []
+    cpp, py, py_faults = [], [], []
     for _ in range(args.rounds):
         out = subprocess.run([args.rdfl_binary, "bench", "--domain", "navigation", "--size", str(args.size),
                               "--pw-points", "3", "--repeat", str(args.repeat), "--json"],
@@ -38,9 +43,12 @@ def main():
         best = float("inf")
         for _ in range(args.repeat):
             obj = rdfl.Objective(domain, "df")
+            faults = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
             start = time.process_time()
             value, grad = obj.value_and_grad(theta)
-            best = min(best, time.process_time() - start)
+            seconds = time.process_time() - start
+            py_faults.append(resource.getrusage(resource.RUSAGE_SELF).ru_minflt - faults)
+            best = min(best, seconds)
         py.append(best)
         assert value == bench["df_value"] and grad.tolist() == bench["df_gradient"], "not the same gradient"
     # An upper bound of the per-call cost of the binding itself: a whole DF gradient on
@@ -55,8 +63,10 @@ def main():
         tiny.value_and_grad(theta_tiny)
     per_call = (time.process_time() - start) / calls
     c, p = min(cpp), min(py)
-    report = {"configure_allocator": args.configure_allocator, "state_action_pairs": domain.num_rows, "cpp_df_cpu_seconds": c, "python_df_cpu_seconds": p,
+    report = {"configure_allocator": args.configure_allocator, "malloc_primed": rdfl._rdfl.malloc_primed,
+              "state_action_pairs": domain.num_rows, "cpp_df_cpu_seconds": c, "python_df_cpu_seconds": p,
               "overhead_percent": 100.0 * (p - c) / c, "cpp_rounds": cpp, "python_rounds": py,
+              "python_page_faults": py_faults,
               "whole_call_on_3_states_seconds": per_call,
               "whole_call_on_3_states_percent_of_cpp": 100.0 * per_call / c}
     print(json.dumps(report, indent=2))
