@@ -36,10 +36,10 @@ if [[ "$mode" == "--sanitize" ]]; then
   # documented jobs (doc_commands) and the statistical numerics sweeps (gradcheck over 800
   # points, every domain option value): they test numbers, which the normal suite checks,
   # and cost minutes each under ASan; the code they run is covered by the other tests).
-  # The Python module is off here: an instrumented extension needs the ASan runtime preloaded
-  # into the uninstrumented interpreter (docs/python.md, "Sanitizers").
-  cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Release -DRDFL_SANITIZE=ON -DRDFL_BUILD_BENCHMARKS=OFF \
-    -DRDFL_PYTHON=OFF
+  # The Python module is instrumented too; its test python_asan preloads the ASan runtime into
+  # the uninstrumented interpreter (docs/python.md, "Sanitizers").
+  cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Release -DRDFL_SANITIZE=ON \
+    -DRDFL_BUILD_BENCHMARKS=OFF
   cmake --build build-sanitize --parallel "$(nproc)"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-sanitize --output-on-failure --parallel "$(nproc)" \

@@ -56,9 +56,11 @@ if(RDFL_BUILD_TESTS AND RDFL_SANITIZE)
   # callable domains: the binding's own code paths (docs/python.md, "Sanitizers").
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE RDFL_ASAN_RUNTIME
                   OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(_rdfl_tests ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   add_test(NAME python_asan
-    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_bad_input.py
-            ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_tabular.py ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_callable_model.py)
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+            ${_rdfl_tests}/test_bad_input.py ${_rdfl_tests}/test_tabular.py
+            ${_rdfl_tests}/test_callable_model.py)
   set_tests_properties(python_asan PROPERTIES TIMEOUT 300 LABELS python ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;RDFL_BINARY=$<TARGET_FILE:rdfl>;PYTHONDONTWRITEBYTECODE=1;\
 PYTHONMALLOC=malloc;LD_PRELOAD=${RDFL_ASAN_RUNTIME};ASAN_OPTIONS=detect_leaks=0:abort_on_error=1;\

@@ -34,8 +34,9 @@ def _preference(value, name):
 def configure_allocator():
     """Applies the rdfl tool's malloc settings (experiments/cli/allocator.h) to this whole
     process: large blocks from the heap and freed memory kept, so the solvers' vectors do
-    not come back as fresh pages. Faster cold gradients on large domains; it changes
-    malloc for everything else in the interpreter too, hence opt-in."""
+    not come back as fresh pages. It changes malloc for everything else in the
+    interpreter too, hence opt-in; without it the module's import-time priming of glibc's
+    adaptive thresholds already avoids those page faults (docs/python.md, "Overhead")."""
     _rdfl.configure_allocator()
 
 
@@ -49,8 +50,8 @@ def load_plugin(path):
     _rdfl.load_plugin(_os.fspath(path))
 
 
-def TabularDomain(P_true, kernels=None, rewards=None, d0=None, gamma=None, tau=None, *, model=None, jacobian=None,
-                  theta0=None, lower=None, upper=None, pattern=None, param_names=None):
+def TabularDomain(P_true, kernels=None, rewards=None, d0=None, gamma=None, tau=None, *, model=None,
+                  jacobian=None, theta0=None, lower=None, upper=None, pattern=None, param_names=None):
     """An MDP from arrays: the file domain's model class without files, or your own.
 
     P_true: the true transitions, (n*m) x n (row s*m + a), a float64 ndarray or SciPy
@@ -77,7 +78,8 @@ def TabularDomain(P_true, kernels=None, rewards=None, d0=None, gamma=None, tau=N
     rewards, d0 = required(rewards, "rewards"), required(d0, "d0")
     gamma, tau = float(required(gamma, "gamma")), float(required(tau, "tau"))
     if (kernels is None) == (model is None):
-        raise ValueError("give either kernels=[K_0, ...] or model=callable (with jacobian=callable), not both")
+        raise ValueError(
+            "give either kernels=[K_0, ...] or model=callable (with jacobian=callable), not both")
     if model is None:
         for name, value in dict(jacobian=jacobian, theta0=theta0, lower=lower, upper=upper, pattern=pattern,
                                 param_names=param_names).items():
@@ -185,14 +187,14 @@ def gradcheck(domain, theta=None, *, objective="df", w_train=None, lam=None, pw=
         preconditioner=preconditioner))
 
 
-def export(domain, out, theta=None, *, w_train=None, lam=None, pw=None, pw_points=None, pw_rule=None, tau=None,
-           threads=None, planner=None, lu=None, tolerance=None, preconditioner=None):
+def export(domain, out, theta=None, *, w_train=None, lam=None, pw=None, pw_points=None, pw_rule=None,
+           tau=None, threads=None, planner=None, lu=None, tolerance=None, preconditioner=None):
     """Writes the problem at theta (default: the model's default) into the folder out, as
     `rdfl export` does (P_theta, its derivatives, P*, rewards, d0 as Matrix Market files),
     and returns the problem.json document it wrote last (J_rdf, grad, files, ...)."""
     return _rdfl.export(domain, _os.fspath(out), theta, dict(
-        w_train=_preference(w_train, "w_train"), lam=lam, pw=pw, pw_points=pw_points, pw_rule=pw_rule, tau=tau,
-        threads=threads, planner=planner, lu=lu, tolerance=tolerance, preconditioner=preconditioner))
+        w_train=_preference(w_train, "w_train"), lam=lam, pw=pw, pw_points=pw_points, pw_rule=pw_rule,
+        tau=tau, threads=threads, planner=planner, lu=lu, tolerance=tolerance, preconditioner=preconditioner))
 
 
 def read_sweep(folder, *, as_frame=None):

@@ -49,8 +49,8 @@ MatrixMarket SizedMatrix(py::handle value, const std::string& name, int rows, in
 std::vector<MatrixMarket> JacobianMatrices(const py::object& result, const std::string& name, int p, int rows,
                                            int cols) {
   if (py::isinstance<py::str>(result) || !py::isinstance<py::sequence>(result))
-    throw InputError(Cat(name, ": expected a list of ", p, " matrices dP/dtheta_j or a (", p, ", ", rows, ", ",
-                         cols, ") array (got ", TypeName(result), ")"));
+    throw InputError(Cat(name, ": expected a list of ", p, " matrices dP/dtheta_j or a (", p, ", ", rows,
+                         ", ", cols, ") array (got ", TypeName(result), ")"));
   const auto list = py::reinterpret_borrow<py::sequence>(result);
   if (static_cast<int>(list.size()) != p)
     throw InputError(
@@ -64,12 +64,19 @@ class CallableModel final : public ModelClass {
  public:
   CallableModel(py::object model, py::object jacobian, Eigen::VectorXd theta0, Eigen::VectorXd lower,
                 Eigen::VectorXd upper, std::vector<std::string> names, int rows, int cols, py::handle pattern)
-      : model_(std::move(model)), jacobian_(std::move(jacobian)), theta0_(std::move(theta0)),
-        lower_(std::move(lower)), upper_(std::move(upper)), names_(std::move(names)), rows_(rows), cols_(cols) {
+      : model_(std::move(model)),
+        jacobian_(std::move(jacobian)),
+        theta0_(std::move(theta0)),
+        lower_(std::move(lower)),
+        upper_(std::move(upper)),
+        names_(std::move(names)),
+        rows_(rows),
+        cols_(cols) {
     const int p = static_cast<int>(theta0_.size());
-    const MatrixMarket P0 = SizedMatrix(Call(model_, theta0_, "model(theta0)"), "model(theta0)", rows_, cols_);
-    const auto J0 = JacobianMatrices(Call(jacobian_, theta0_, "jacobian(theta0)"), "jacobian(theta0)", p, rows_,
-                                     cols_);
+    const MatrixMarket P0 =
+        SizedMatrix(Call(model_, theta0_, "model(theta0)"), "model(theta0)", rows_, cols_);
+    const auto J0 =
+        JacobianMatrices(Call(jacobian_, theta0_, "jacobian(theta0)"), "jacobian(theta0)", p, rows_, cols_);
     std::vector<std::vector<int>> union_rows(rows_);
     const auto add = [&](const MatrixMarket& mm) {
       for (const auto& t : mm.entries) union_rows[t.row()].push_back(t.col());
@@ -77,7 +84,8 @@ class CallableModel final : public ModelClass {
     add(P0);
     for (const auto& J : J0) add(J);
     if (!pattern.is_none()) add(SizedMatrix(pattern, "pattern", rows_, cols_));
-    pattern_ = std::make_shared<const SparsityPattern>(SparsityPattern::FromRows(cols_, std::move(union_rows)));
+    pattern_ =
+        std::make_shared<const SparsityPattern>(SparsityPattern::FromRows(cols_, std::move(union_rows)));
   }
 
   // The callables are Python objects: released with the GIL held, whichever thread drops
@@ -114,19 +122,18 @@ class CallableModel final : public ModelClass {
         if (std::abs(fd - J[j][e]) > 1e-5 * (1.0 + std::abs(fd))) {
           int row = 0;
           while (pattern_->row_ptr[row + 1] <= e) ++row;
-          throw InputError(Cat("jacobian(theta0)[", j, "]: entry (", row, ", ", pattern_->col[e], ") is ", J[j][e],
-                               " but central differences of model give ", fd,
+          throw InputError(Cat("jacobian(theta0)[", j, "]: entry (", row, ", ", pattern_->col[e], ") is ",
+                               J[j][e], " but central differences of model give ", fd,
                                " (is jacobian the derivative of model?)"));
         }
       }
     }
   }
 
-
   void Transitions(const double* theta, double* values) const override {
     const Eigen::VectorXd th = Eigen::Map<const Eigen::VectorXd>(theta, num_params());
     py::gil_scoped_acquire gil;
-    const std::vector<double>& P = Values(th);
+    const std::vector<double> P = Values(th);
     std::copy(P.begin(), P.end(), values);
   }
 
@@ -135,8 +142,8 @@ class CallableModel final : public ModelClass {
     Eigen::VectorXd th(p);
     for (int j = 0; j < p; ++j) th[j] = theta[j].a;
     py::gil_scoped_acquire gil;
-    const std::vector<double>& P = Values(th);
-    const std::vector<std::vector<double>>& dP = Derivatives(th);
+    const std::vector<double> P = Values(th);
+    const std::vector<std::vector<double>> dP = Derivatives(th);
     for (int e = 0; e < nnz; ++e) {
       values[e] = Jet(P[e]);
       for (int j = 0; j < p; ++j)
@@ -161,33 +168,37 @@ class CallableModel final : public ModelClass {
       const int e = pattern_->FindOrMinusOne(t.row(), t.col());
       if (e < 0) {
         if (t.value() == 0.0) continue;
-        throw InputError(Cat(name, ": a non-zero (", t.value(), ") at row ", t.row(), ", column ", t.col(),
-                             ", outside the sparsity pattern fixed when the domain was built (the non-zeros of "
-                             "model(theta0) and jacobian(theta0); give pattern= to widen it)"));
+        throw InputError(
+            Cat(name, ": a non-zero (", t.value(), ") at row ", t.row(), ", column ", t.col(),
+                ", outside the sparsity pattern fixed when the domain was built (the non-zeros of "
+                "model(theta0) and jacobian(theta0); give pattern= to widen it)"));
       }
       out[e] += t.value();
     }
     return out;
   }
 
-  const std::vector<double>& Values(const Eigen::VectorXd& theta) const {
-    if (!(values_at_.size() == theta.size() && values_at_ == theta)) {
-      const std::string name = Cat("model(theta = ", ThetaText(theta), ")");
-      values_ = OnPattern(SizedMatrix(Call(model_, theta, name), name, rows_, cols_), name);
-      values_at_ = theta;
-    }
-    return values_;
+  // Returned by value: a callable is Python code, during which the interpreter may run
+  // another engine thread that replaces the cache; the cache itself is only read and
+  // written while this thread holds the GIL between Python calls.
+  std::vector<double> Values(const Eigen::VectorXd& theta) const {
+    if (values_at_.size() == theta.size() && values_at_ == theta) return values_;
+    const std::string name = Cat("model(theta = ", ThetaText(theta), ")");
+    std::vector<double> P = OnPattern(SizedMatrix(Call(model_, theta, name), name, rows_, cols_), name);
+    values_ = P;
+    values_at_ = theta;
+    return P;
   }
 
-  const std::vector<std::vector<double>>& Derivatives(const Eigen::VectorXd& theta) const {
-    if (!(derivatives_at_.size() == theta.size() && derivatives_at_ == theta)) {
-      const std::string name = Cat("jacobian(theta = ", ThetaText(theta), ")");
-      const auto J = JacobianMatrices(Call(jacobian_, theta, name), name, num_params(), rows_, cols_);
-      derivatives_.clear();
-      for (int j = 0; j < num_params(); ++j) derivatives_.push_back(OnPattern(J[j], Cat(name, "[", j, "]")));
-      derivatives_at_ = theta;
-    }
-    return derivatives_;
+  std::vector<std::vector<double>> Derivatives(const Eigen::VectorXd& theta) const {
+    if (derivatives_at_.size() == theta.size() && derivatives_at_ == theta) return derivatives_;
+    const std::string name = Cat("jacobian(theta = ", ThetaText(theta), ")");
+    const auto J = JacobianMatrices(Call(jacobian_, theta, name), name, num_params(), rows_, cols_);
+    std::vector<std::vector<double>> dP;
+    for (int j = 0; j < num_params(); ++j) dP.push_back(OnPattern(J[j], Cat(name, "[", j, "]")));
+    derivatives_ = dP;
+    derivatives_at_ = theta;
+    return dP;
   }
 
   py::object model_, jacobian_;
@@ -240,17 +251,20 @@ Eigen::VectorXd BoundArg(py::handle value, const std::string& name, Eigen::Index
   return VectorArg(value, name, p);
 }
 
-std::shared_ptr<PyDomain> MakeCallableModelDomain(py::handle P_true, py::handle rewards, py::handle d0, double gamma,
-                                                  double tau, py::object model, py::object jacobian,
-                                                  py::handle theta0, py::handle lower, py::handle upper,
-                                                  py::handle pattern, py::handle param_names) {
+std::shared_ptr<PyDomain> MakeCallableModelDomain(py::handle P_true, py::handle rewards, py::handle d0,
+                                                  double gamma, double tau, py::object model,
+                                                  py::object jacobian, py::handle theta0, py::handle lower,
+                                                  py::handle upper, py::handle pattern,
+                                                  py::handle param_names) {
   if (!PyCallable_Check(model.ptr()))
     throw InputError(Cat("model: expected a callable theta -> P_theta (got ", TypeName(model), ")"));
   if (jacobian.is_none())
-    throw InputError("jacobian: required with model= (a callable theta -> [dP/dtheta_j]); rdfl's gradients are "
-                     "exact, so it does not differentiate model by finite differences");
+    throw InputError(
+        "jacobian: required with model= (a callable theta -> [dP/dtheta_j]); rdfl's gradients are "
+        "exact, so it does not differentiate model by finite differences");
   if (!PyCallable_Check(jacobian.ptr()))
-    throw InputError(Cat("jacobian: expected a callable theta -> [dP/dtheta_j] (got ", TypeName(jacobian), ")"));
+    throw InputError(
+        Cat("jacobian: expected a callable theta -> [dP/dtheta_j] (got ", TypeName(jacobian), ")"));
   if (theta0.is_none()) throw InputError("theta0: required with model= (the default theta; it fixes p)");
   const Eigen::VectorXd th0 = VectorArg(theta0, "theta0");
   const Eigen::Index p = th0.size();
@@ -297,9 +311,9 @@ std::shared_ptr<PyDomain> MakeCallableModelDomain(py::handle P_true, py::handle 
 }  // namespace
 
 void BindCallableModelDomain(py::module_& m) {
-  m.def("callable_model_domain", &MakeCallableModelDomain, py::arg("P_true"), py::arg("rewards"), py::arg("d0"),
-        py::arg("gamma"), py::arg("tau"), py::arg("model"), py::arg("jacobian"), py::arg("theta0"),
-        py::arg("lower"), py::arg("upper"), py::arg("pattern"), py::arg("param_names"));
+  m.def("callable_model_domain", &MakeCallableModelDomain, py::arg("P_true"), py::arg("rewards"),
+        py::arg("d0"), py::arg("gamma"), py::arg("tau"), py::arg("model"), py::arg("jacobian"),
+        py::arg("theta0"), py::arg("lower"), py::arg("upper"), py::arg("pattern"), py::arg("param_names"));
 }
 
 }  // namespace rdfl::python

@@ -3,11 +3,11 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "callable_model.h"
 #include "core/plugin_loader.h"
 #include "domains/builtin.h"
-#include "experiments/cli/allocator.h"
-#include "callable_model.h"
 #include "errors.h"
+#include "experiments/cli/allocator.h"
 #include "flags.h"
 #include "malloc_priming.h"
 #include "py_domain.h"

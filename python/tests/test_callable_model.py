@@ -163,7 +163,8 @@ def test_a_non_zero_outside_the_pattern_is_refused_later():
 
     d = domain(f, model=model)
     spread["on"] = True
-    with pytest.raises(ValueError, match=r"model\(theta = \[0.5, 0, 0\]\): a non-zero .* outside the sparsity"):
+    outside = r"model\(theta = \[0.5, 0, 0\]\): a non-zero .* outside the sparsity"
+    with pytest.raises(ValueError, match=outside):
         rdfl.Objective(d, "df")(np.array([0.5, 0.0, 0.0]))
     spread["on"] = False
     wide = domain(f, model=model, pattern=np.ones((12, 6)))
@@ -203,3 +204,17 @@ def test_exceptions_inside_callables_propagate():
     armed["always"] = True
     with pytest.raises(KeyError, match="jacobian refuses"):
         rdfl.train(d, "df", iterations=5, restarts=1)
+
+
+def test_the_two_model_classes_do_not_mix():
+    mdp = random_mdp(seed=6)
+    f = LogitRows()
+    with pytest.raises(ValueError, match="give either kernels=.* or model=callable"):
+        rdfl.TabularDomain(**mdp, model=f.model, jacobian=f.jacobian, theta0=np.zeros(3))
+    with pytest.raises(ValueError, match="jacobian: only with model="):
+        rdfl.TabularDomain(**mdp, jacobian=f.jacobian)
+    del mdp["kernels"]
+    with pytest.raises(ValueError, match="give either kernels=.* or model=callable"):
+        rdfl.TabularDomain(**mdp)
+    with pytest.raises(ValueError, match="rewards: required"):
+        rdfl.TabularDomain(mdp["P_true"], model=f.model, jacobian=f.jacobian, theta0=np.zeros(3))
