@@ -54,7 +54,12 @@ if(RDFL_BUILD_TESTS AND RDFL_SANITIZE)
   # off (CPython keeps objects alive at exit by design); PYTHONMALLOC=malloc so that
   # Python's own objects go through ASan too. The tests of bad input and of the array and
   # callable domains: the binding's own code paths (docs/python.md, "Sanitizers").
+  # libstdc++ is preloaded too: python3 does not link it, and ASan's __cxa_throw interceptor
+  # finds no real __cxa_throw unless libstdc++ is loaded when ASan starts (the first C++
+  # exception then aborts with "CHECK failed: ... real___cxa_throw").
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE RDFL_ASAN_RUNTIME
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so OUTPUT_VARIABLE RDFL_LIBSTDCXX
                   OUTPUT_STRIP_TRAILING_WHITESPACE)
   set(_rdfl_tests ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   add_test(NAME python_asan
@@ -63,7 +68,7 @@ if(RDFL_BUILD_TESTS AND RDFL_SANITIZE)
             ${_rdfl_tests}/test_callable_model.py)
   set_tests_properties(python_asan PROPERTIES TIMEOUT 300 LABELS python ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;RDFL_BINARY=$<TARGET_FILE:rdfl>;PYTHONDONTWRITEBYTECODE=1;\
-PYTHONMALLOC=malloc;LD_PRELOAD=${RDFL_ASAN_RUNTIME};ASAN_OPTIONS=detect_leaks=0:abort_on_error=1;\
+PYTHONMALLOC=malloc;LD_PRELOAD=${RDFL_ASAN_RUNTIME} ${RDFL_LIBSTDCXX};ASAN_OPTIONS=detect_leaks=0:abort_on_error=1;\
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 elseif(RDFL_BUILD_TESTS)
   # The Python tests, with the interpreter the module was built for and the build tree's

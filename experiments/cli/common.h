@@ -99,8 +99,8 @@ struct ExportSettings {
   PwFlags pw;
   std::string w_train, lambda = "1", out;
 };
-nlohmann::json ExportProblem(const Domain& domain, const std::string& domain_name,
-                             const ExportSettings& settings, const std::optional<Eigen::VectorXd>& theta);
+nlohmann::json ExportProblem(const Domain& domain, const std::string& domain_name, const ExportSettings& settings,
+                             const std::optional<Eigen::VectorXd>& theta);
 
 int RunDomains(const std::vector<std::string>& args);
 int RunTrain(const std::vector<std::string>& args);
