@@ -27,6 +27,7 @@ add_executable(rdfl_tests
   seeding_test.cc
   sweep_test.cc
   sweep_store_test.cc
+  mo_metrics_test.cc
   output_paths_test.cc
   toy_domain_test.cc
   reliability_test.cc)

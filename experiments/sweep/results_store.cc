@@ -6,11 +6,13 @@
 
 #include <cerrno>
 #include <cstring>
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
 #include "core/error.h"
 #include "experiments/json_io.h"
+#include "experiments/sweep/flat_row.h"
 #include "experiments/sweep/row_schema.h"
 
 namespace rdfl {
@@ -29,25 +31,6 @@ void WriteAll(int fd, const std::string& text, const std::string& path) {
     throw InputError(Cat("--out: writing ", Quoted(path), " failed: ", cause));
   if (::fsync(fd) != 0)
     throw InputError(Cat("--out: flushing ", Quoted(path), " failed: ", std::strerror(errno)));
-}
-
-std::string CsvEscape(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += (c == '"') ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-std::string Field(const nlohmann::json& v) {
-  if (v.is_string()) return CsvEscape(v.get<std::string>());
-  if (v.is_null()) return "";
-  return CsvEscape(v.dump());
-}
-
-std::string CsvHeader() {
-  std::string csv;
-  for (const auto& c : ResultsStore::CsvColumns()) csv += (csv.empty() ? "" : ",") + c;
-  return csv + "\n";
 }
 
 // Parses the complete lines of `text` (line numbers from first_line) into rows; returns
@@ -88,22 +71,6 @@ std::string ReadFrom(int fd, long long offset, const std::string& path) {
 
 }  // namespace
 
-std::vector<std::string> ResultsStore::CsvColumns() {
-  return {"key",    "index",   "method",   "lambda",        "pw",       "w_train", "seed_index",
-          "seed",   "J_train", "J_avg",    "objective",     "theta",    "per_w",   "wall_seconds",
-          "health", "git_commit"};
-}
-
-std::string ResultsStore::CsvLine(const nlohmann::json& row) {
-  std::string line;
-  bool first = true;
-  for (const auto& c : CsvColumns()) {
-    line += (first ? "" : ",") + (row.contains(c) ? Field(row[c]) : std::string());
-    first = false;
-  }
-  return line + "\n";
-}
-
 std::vector<nlohmann::json> ResultsStore::ReadRows(const std::string& dir) {
   struct stat st {};
   if (::stat(dir.c_str(), &st) != 0) throw InputError(Cat("'", dir, "': no such folder"));
@@ -128,9 +95,7 @@ ResultsStore::ResultsStore(std::string dir, std::shared_ptr<FolderLock> lock)
   Refresh();
   // The CSV is derived: rebuilt from the complete rows (a row whose CSV line a kill
   // prevented is added). Safe to replace, as appenders open it by name under the lock.
-  std::string csv = CsvHeader();
-  for (const auto& row : rows_) csv += CsvLine(row);
-  WriteFileAtomic(csv_path_, csv);
+  RewriteCsv();
   claims_ = std::make_unique<CellClaims>(dir_);
 }
 
@@ -156,6 +121,14 @@ void ResultsStore::Refresh() {
   if (used < text.size() && ::ftruncate(jsonl_fd_, static_cast<off_t>(offset_)) != 0)
     throw InputError(
         Cat("--out: cannot cut the torn last line of '", jsonl_path_, "': ", std::strerror(errno)));
+}
+
+void ResultsStore::RewriteCsv() {
+  const std::vector<nlohmann::json> all = rows();
+  const std::vector<std::string> columns = FlatColumns(all);
+  std::string csv = CsvHeaderLine(columns);
+  for (const auto& row : all) csv += CsvRowLine(row, columns);
+  WriteFileAtomic(csv_path_, csv);
 }
 
 std::vector<nlohmann::json> ResultsStore::rows() const {
@@ -195,12 +168,25 @@ bool ResultsStore::Append(const nlohmann::json& row) {
     keys_.insert(key);
     rows_.push_back(row);
   }
-  const int csv = ::open(csv_path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  // The columns follow the rows (a domain option, an --eval-pw region): a row with a column
+  // the file's header lacks (a row of a newer schema beside older ones) rewrites the CSV.
+  std::vector<std::string> columns;
+  {
+    std::ifstream in(csv_path_);
+    std::string header;
+    if (in && std::getline(in, header) && !header.empty()) columns = ParseCsvHeader(header);
+  }
+  bool fits = !columns.empty();
+  for (const auto& [column, value] : FlattenRow(row))
+    fits = fits && std::find(columns.begin(), columns.end(), column) != columns.end();
+  if (!fits) {
+    RewriteCsv();
+    return true;
+  }
+  const int csv = ::open(csv_path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC, 0644);
   if (csv < 0) throw InputError(Cat("--out: cannot open '", csv_path_, "': ", std::strerror(errno)));
-  struct stat st {};
-  const std::string text = (::fstat(csv, &st) == 0 && st.st_size == 0 ? CsvHeader() : "") + CsvLine(row);
   try {
-    WriteAll(csv, text, csv_path_);
+    WriteAll(csv, CsvRowLine(row, columns), csv_path_);
   } catch (...) {
     ::close(csv);
     throw;

@@ -45,8 +45,6 @@ class ResultsStore {
   // Reads the rows other processes appended since the last call (takes the folder lock).
   void Reload();
 
-  static std::vector<std::string> CsvColumns();
-  static std::string CsvLine(const nlohmann::json& row);
   // Reads DIR/results.jsonl without locking (appends are whole lines; a torn last line
   // is skipped). Throws InputError if DIR or the file does not exist, or a complete line
   // is not a valid row (naming the file, the line and the field).
@@ -57,6 +55,7 @@ class ResultsStore {
 
  private:
   void Refresh();  // with the folder lock held: reads the rows appended since the last call
+  void RewriteCsv();  // with the folder lock held: results.csv from every row (flat_row.h), atomically
 
   std::string dir_, jsonl_path_, csv_path_;
   std::shared_ptr<FolderLock> lock_;

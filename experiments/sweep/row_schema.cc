@@ -23,6 +23,13 @@ bool IsPreference(const nlohmann::json& v) {
   return true;
 }
 
+bool IsNumberList(const nlohmann::json& v) {
+  if (!v.is_array()) return false;
+  for (const auto& x : v)
+    if (!x.is_number()) return false;
+  return true;
+}
+
 bool IsIndex(const nlohmann::json& v) { return v.is_number_integer() && v.get<long long>() >= 0; }
 
 struct Checker {
@@ -48,6 +55,15 @@ void ValidateSweepRow(const nlohmann::json& row, const std::string& where) {
   if (!row.is_object())
     throw InputError(Cat(where, ": a row must be a JSON object (got ", Checker::Quote(row), ")"));
   const Checker c{row, where};
+  int schema = 1;
+  if (row.contains("schema")) {
+    schema = c.Need("schema", IsIndex, "an integer >= 1").get<int>();
+    if (schema < 1 || schema > kSweepRowSchema)
+      throw InputError(Cat(where, ": field 'schema' is ", schema, "; this rdfl reads sweep rows of schema 1 to ",
+                           kSweepRowSchema, schema > kSweepRowSchema ? " (the rows were written by a newer rdfl: "
+                                                                       "read them with that version)"
+                                                                     : ""));
+  }
   c.Need("key", IsKey, "16 hexadecimal digits");
   c.Need("index", IsIndex, "an integer >= 0");
   const std::string method =
@@ -79,6 +95,18 @@ void ValidateSweepRow(const nlohmann::json& row, const std::string& where) {
         return true;
       },
       "a list of {\"w\": preference, \"J\": number}");
+  if (schema < 2) return;
+  for (const char* f : {"history", "restart_objectives"}) c.Need(f, IsNumberList, "a list of numbers");
+  c.Need(
+      "EUM", [](const nlohmann::json& v) { return v.is_number(); }, "a number");
+  c.Need(
+      "per_w",
+      [](const nlohmann::json& v) {
+        for (const auto& p : v)
+          if (!p.contains("V") || !IsNumberList(p["V"]) || p["V"].empty()) return false;
+        return true;
+      },
+      "a list of {\"w\", \"J\", \"V\": per-basis returns} in schema 2");
 }
 
 }  // namespace rdfl

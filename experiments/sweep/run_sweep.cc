@@ -13,7 +13,10 @@
 #include "experiments/file_output.h"
 #include "experiments/json_io.h"
 #include "experiments/parallel.h"
+#include "experiments/sweep/basis_returns.h"
+#include "experiments/sweep/mo_metrics.h"
 #include "experiments/sweep/progress.h"
+#include "experiments/sweep/row_schema.h"
 #include "experiments/sweep/results_store.h"
 
 namespace rdfl {
@@ -109,6 +112,21 @@ void CheckRowsBelong(const ResultsStore& store, const std::vector<SweepCell>& ce
   }
 }
 
+// per_w with each test preference's per-basis returns V (basis_returns.h), and the
+// expected utility of the set of policies planned at the test preferences (mo_metrics.h).
+void AddMultiObjective(const Domain& domain, const TrainSettings& s, const TrainResult& r, nlohmann::json* row) {
+  const Quadrature q = MakeQuadrature(s.pw, &s.w_train);
+  nlohmann::json per_w = ToJson(r.test)["per_w"];
+  std::vector<Eigen::VectorXd> returns, w;
+  for (std::size_t i = 0; i < r.test.per_w.size(); ++i) {
+    returns.push_back(DeployedBasisReturns(domain, r.theta, r.test.per_w[i].w, s.evaluation));
+    w.push_back(r.test.per_w[i].w);
+    per_w[i]["V"] = ToJson(returns.back());
+  }
+  (*row)["per_w"] = per_w;
+  (*row)["EUM"] = ExpectedUtility(returns, w, q.weights);
+}
+
 }  // namespace
 
 SweepPlan PrepareSweep(const SweepDefinition& definition, const SweepRunOptions& options) {
@@ -170,7 +188,7 @@ nlohmann::json RunSweepCell(const SweepDefinition& definition, const SweepCell& 
   row["J_train"] = r.J_train;
   row["J_avg"] = r.test.J_avg;
   row["deployed"] = DeployedByPolicyJson(c.settings, r);
-  row["per_w"] = ToJson(r.test)["per_w"];
+  AddMultiObjective(*domain, c.settings, r, &row);
   nlohmann::json regions = nlohmann::json::array();
   for (const auto& pw : definition.eval_pws) {
     nlohmann::json e = ToJson(EvaluateDeployed(*domain, r.theta, MakeQuadrature(pw, &c.settings.w_train),
@@ -183,6 +201,11 @@ nlohmann::json RunSweepCell(const SweepDefinition& definition, const SweepCell& 
   row["health"] = ToJson(r.health);
   row["improved"] = r.improved ? nlohmann::json(*r.improved) : nlohmann::json(nullptr);
   row["start_objective"] = r.improved ? nlohmann::json(r.start_objective) : nlohmann::json(nullptr);
+  // What a researcher plots afterwards: the learning curve of the best restart and every
+  // restart's final objective (empty for MLE and True, which do not optimise).
+  row["history"] = r.history;
+  row["restart_objectives"] = r.restart_objectives;
+  row["schema"] = kSweepRowSchema;
   if (const std::string warning = TrainingWarning(c.settings, r); !warning.empty())
     std::cerr << "rdfl sweep: " << cell << ": " << warning << "\n";
   row["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

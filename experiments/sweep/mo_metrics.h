@@ -1,0 +1,23 @@
+#pragma once
+// Multi-objective metrics of a set of deployed vector returns (one per policy, one entry
+// per reward basis), as MO-Gymnasium and morl-baselines define them (docs/sweeps.md,
+// "Multi-objective metrics"):
+//  - the hypervolume of the points that dominate a reference point r: the Lebesgue
+//    measure of ∪_i [r, V_i], in (return units)^K;
+//  - the expected utility over P(w), EUM = Σ_j c_j max_i w_j·V_i: at each test
+//    preference the best policy of the set is used, so EUM ≥ Σ_j c_j w_j·V_j (J_avg).
+#include <Eigen/Core>
+#include <vector>
+
+namespace rdfl {
+
+// Exact, by recursive slicing along the last coordinate (fine for the tens of points of a
+// sweep's test preferences, any K ≥ 1). Coordinates at or below r contribute nothing; an
+// empty set has hypervolume 0. Throws InputError when a point's size differs from r's.
+double Hypervolume(const std::vector<Eigen::VectorXd>& points, const Eigen::VectorXd& reference);
+
+// EUM for the test preferences `w` (each of size K) with quadrature weights `c`.
+double ExpectedUtility(const std::vector<Eigen::VectorXd>& returns, const std::vector<Eigen::VectorXd>& w,
+                       const std::vector<double>& c);
+
+}  // namespace rdfl
