@@ -29,13 +29,15 @@ void RegisterBuiltinDomains() {
                       });
   if (!registry.Contains("toy"))
     registry.Register("toy",
-                      "the paper's synthetic toy (§5.1): s' = s + c·a against θ* = (1.5, 5); option spacing (0.5)",
+                      "the paper's synthetic toy (§5.1): s' = s + c·a against θ* = (1.5, 5); options spacing (0.5), "
+                      "bases (2; 3 adds r2 = -1 per step)",
                       [](const DomainConfig& config) {
                         ToyOptions o;
                         // Coarser than 2 the grid cannot carry the period-5 square wave (the gradient
                         // vanishes); finer than 0.25 one gradient takes seconds.
                         o.spacing = config.GetDouble("spacing", o.spacing, 0.25, 2.0);
                         o.mle_samples = config.GetInt("mle_samples", o.mle_samples, 1, 100000000);
+                        o.bases = config.GetInt("bases", o.bases, 2, 3);  // 3: + r2 = -1 per step
                         return std::make_unique<ToyDomain>(o);
                       });
   if (!registry.Contains("mountain-car"))

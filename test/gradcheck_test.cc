@@ -61,6 +61,14 @@ std::vector<SweepDomain> AllDomains() {
       for (const auto& kv : small.at(info.name)) config.Set(kv);
     out.push_back({info.name, DomainRegistry::Global().Create(info.name, config)});
   }
+  for (const auto& [name, options] : test::BasesVariants()) {  // K = 3 options of built-in domains
+    DomainConfig config;
+    if (small.count(name))
+      for (const auto& kv : small.at(name)) config.Set(kv);
+    std::string label = name;
+    for (const auto& kv : options) config.Set(kv), label += " " + kv;
+    out.push_back({label, DomainRegistry::Global().Create(name, config)});
+  }
   LocalRegistrar registrar;
   const RdflPluginInfo* plugin = rdfl_plugin_info();
   REQUIRE(plugin->api_version == kPluginApiVersion);
@@ -189,7 +197,7 @@ TEST_CASE("gradcheck sweep: no false failures and a 1e-4 fault caught, every dom
   for (const auto& d : AllDomains()) {
     const int K = d.domain->problem().num_bases();
     const DomainDefaults defaults = d.domain->defaults();
-    const Quadrature q = MakeQuadrature(PwOptions{defaults.pw, 3, QuadratureRule::kTrapezoid});
+    const Quadrature q = MakeQuadrature(PwOptions{defaults.pw, 3, QuadratureRule::kTrapezoid, K});
     const std::vector<Preference> ws = Preferences(K);
     for (const auto& theta : DrawThetas(d.domain->model(), 4, ++seed))
       for (const Preference& w : {ws.front(), ws.back()}) CheckPoint(d, RdfTerms(q, w, 0.5), theta, &tally);

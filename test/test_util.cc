@@ -59,4 +59,8 @@ std::map<std::string, std::string> SweepRowNumbers(const std::string& dir) {
   return out;
 }
 
+std::vector<std::pair<std::string, std::vector<std::string>>> BasesVariants() {
+  return {{"toy", {"bases=3"}}};
+}
+
 }  // namespace rdfl::test

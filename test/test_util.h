@@ -2,6 +2,8 @@
 // Small helpers shared by the tests.
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/error.h"
 
@@ -23,6 +25,11 @@ std::map<std::string, std::string> SweepRowNumbers(const std::string& dir);
 // test case in its own process, so two suites (two checkouts) running at once never share
 // a scratch file or folder.
 std::string Scratch(const std::string& name);
+
+// Option sets of built-in domains that change their number of reward bases K, as
+// (domain, options): a test that loops over the registered domains covers these too.
+// (The file domain's K is its rewards.mtx's column count: see domain_defaults_test.cc.)
+std::vector<std::pair<std::string, std::vector<std::string>>> BasesVariants();
 
 // Runs the rdfl binary with the given argument string.
 CommandResult RunRdfl(const std::string& args);

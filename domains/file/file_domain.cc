@@ -1,5 +1,7 @@
 #include "domains/file/file_domain.h"
 
+#include "domains/common/defaults_for_bases.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -230,5 +232,7 @@ Eigen::VectorXd FileDomain::FitMle(std::uint64_t seed) const {
   adam.learning_rate = 0.05;
   return FitCountsMle(*model_, counts, adam, seed);
 }
+
+DomainDefaults FileDomain::defaults() const { return DefaultsForBases({}, problem_.num_bases()); }
 
 }  // namespace rdfl

@@ -59,6 +59,7 @@ class FileDomain final : public Domain {
   const Problem& problem() const override { return problem_; }
   const ModelClass& model() const override { return *model_; }
   const TransitionsD& true_transitions() const override { return true_; }
+  DomainDefaults defaults() const override;  // valid for the files' K (defaults_for_bases.h)
   // Expected transition counts of P* under uniform (s, a), fitted by count MLE.
   Eigen::VectorXd FitMle(std::uint64_t seed) const override;
 

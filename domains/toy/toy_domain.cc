@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/rng.h"
+#include "domains/common/defaults_for_bases.h"
 
 namespace rdfl {
 
@@ -79,7 +80,8 @@ ToyDomain::ToyDomain(ToyOptions options) : options_(options), grid_(MakeGrid(opt
   problem_.gamma = 1.0;
   problem_.tau = 0.5;
   problem_.basis_names = {"r1: square wave in s1", "r0: quadratic in s2"};
-  problem_.rewards.resize(n * kActions, 2);
+  if (options_.bases == 3) problem_.basis_names.push_back("r2: -1 per step (time cost)");
+  problem_.rewards.resize(n * kActions, options_.bases);
   problem_.start = Eigen::VectorXd::Zero(n);
   problem_.start[grid_.Index({0, 0})] = 1.0;
   std::vector<Eigen::Triplet<double>> triplets;
@@ -90,6 +92,7 @@ ToyDomain::ToyDomain(ToyOptions options) : options_(options), grid_(MakeGrid(opt
       const bool stays = x[a] + options_.theta_true[a] <= options_.box;
       problem_.rewards(row, 0) = stays ? ToySquareWave(x[0]) : 0.0;
       problem_.rewards(row, 1) = stays ? ToyQuadratic(x[1]) : 0.0;
+      if (options_.bases == 3) problem_.rewards(row, 2) = stays ? kToyStepCost : 0.0;
       if (!stays) continue;
       const auto k = grid_.Unravel(s);
       double next[2] = {static_cast<double>(k[0]), static_cast<double>(k[1])};  // in units of h, as the model
@@ -104,7 +107,7 @@ ToyDomain::ToyDomain(ToyOptions options) : options_(options), grid_(MakeGrid(opt
 
 DomainDefaults ToyDomain::defaults() const {
   // w_train, P(w), points, λ, Adam step, iterations, restarts
-  return {"1", "uniform:0.5:1", 11, 1.0, 0.1, 60, 8};
+  return DefaultsForBases({"1", "uniform:0.5:1", 11, 1.0, 0.1, 60, 8}, options_.bases);
 }
 
 Eigen::VectorXd ToyDomain::FitMle(std::uint64_t seed) const {
@@ -137,7 +140,7 @@ std::optional<double> ToyDomain::SimulatedReturn(const Eigen::VectorXd& Q, const
     double next[2] = {s[0], s[1]};
     next[a] += options_.theta_true[a];
     if (next[0] > options_.box || next[1] > options_.box) return J;
-    J += w[0] * ToySquareWave(s[0]) + w[1] * ToyQuadratic(s[1]);
+    J += w[0] * ToySquareWave(s[0]) + w[1] * ToyQuadratic(s[1]) + (options_.bases == 3 ? w[2] * kToyStepCost : 0.0);
     s[0] = next[0];
     s[1] = next[1];
   }

@@ -25,10 +25,14 @@ struct ToyOptions {
   double c_upper = 6.0;
   double theta_true[2] = {1.5, 5.0};
   int mle_samples = 1000;
+  // 3 adds a third reward basis r2 = −1 per step that stays in the box (a time cost), a
+  // K = 3 variant of the paper's toy; 2 is the paper's.
+  int bases = 2;
 };
 
 double ToySquareWave(double s1);  // r1: +5 on [0,2.5), −1 on [2.5,5), period 5
 double ToyQuadratic(double s2);   // r0: 200 (s2/13)² − 1 for s2 ≤ 13, else −201
+constexpr double kToyStepCost = -1.0;  // r2 of the bases = 3 variant, per step
 
 class ToyModel final : public ModelClass {
  public:

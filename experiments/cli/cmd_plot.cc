@@ -1,7 +1,9 @@
-// rdfl plot DIR: figures of a sweep folder (J vs w per method, J(avg) vs λ, δ vs λ).
+// rdfl plot DIR: figures of a sweep folder (J over the test preferences per method, J(avg)
+// vs λ, δ vs λ, EUM and hypervolume) and DIR/plots/metrics.md.
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include "core/error.h"
@@ -11,6 +13,8 @@
 #include "experiments/file_output.h"
 #include "experiments/report/aggregate.h"
 #include "experiments/report/gnuplot.h"
+#include "experiments/report/metrics_table.h"
+#include "experiments/report/simplex_plot.h"
 #include "experiments/sweep/results_store.h"
 #include "experiments/version.h"
 
@@ -72,6 +76,67 @@ std::string NoLambdaAdvice(const std::vector<DeltaPoint>& curve, double df_J_avg
              "--restarts)");
 }
 
+// A file-name part from a method label ("rdf λ=1" -> "rdf_lambda1").
+std::string FileLabel(const MethodStats& m) { return m.method == "rdf" ? Cat("rdf_lambda", m.lambda) : m.method; }
+
+// The deployed return over the test preferences, per method: against w for K = 2; a
+// ternary heat map per method for K = 3 (one colour range for the group); for K > 3 one
+// slice per basis k, the return against w_k.
+void RenderReturnsOverPreferences(const std::vector<MethodStats>& methods, const std::string& where,
+                                  const std::string& out, const std::string& suffix) {
+  const int K = methods.front().num_bases;
+  if (K == 2) {
+    Plot returns{Cat("Deployed return vs test preference (", where, ")"), "test preference w (weight of r1)",
+                 "true return J(w), mean over seeds", {}, false, "lines"};
+    for (const auto& m : methods) returns.series.push_back({m.label(), m.w, m.J_at_w, {}, false});
+    RenderPlot(returns, out + "/returns_vs_w" + suffix);
+    return;
+  }
+  if (K == 3) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& m : methods)
+      for (double J : m.J_at_w) lo = std::min(lo, J), hi = std::max(hi, J);
+    for (const auto& m : methods)
+      RenderSimplex({Cat("Deployed return over the simplex, ", m.label(), " (", where, ")"), m.w_points, m.J_at_w, lo,
+                     hi, "J(w), mean over seeds"},
+                    out + "/returns_simplex_" + FileLabel(m) + suffix);
+    return;
+  }
+  for (int k = 0; k < K; ++k) {
+    Plot slice{Cat("Deployed return vs the weight of basis ", k + 1, " (", where, ")"),
+               Cat("w_", k + 1, " (weight of basis ", k + 1, ")"), "true return J(w), mean over seeds", {}, false,
+               "lines"};
+    for (const auto& m : methods) {
+      Series s{m.label(), {}, m.J_at_w, {}, true};
+      for (const auto& w : m.w_points) s.x.push_back(w[k]);
+      slice.series.push_back(s);
+    }
+    RenderPlot(slice, Cat(out, "/returns_vs_w", k + 1, suffix));
+  }
+}
+
+// EUM and (K <= 3) the hypervolume per method, mean ± std over seeds, methods as categories.
+void RenderMetrics(const std::vector<MethodStats>& methods, const std::string& where, const std::string& stem) {
+  std::vector<std::string> labels;
+  Series eum{"EUM", {}, {}, {}, true}, hv{"hypervolume", {}, {}, {}, true};
+  for (const auto& m : methods) {
+    const double x = static_cast<double>(labels.size());
+    labels.push_back(m.label());
+    if (!m.EUM.values.empty()) eum.x.push_back(x), eum.y.push_back(m.EUM.mean()), eum.err.push_back(m.EUM.stddev());
+    if (!m.hypervolume.values.empty())
+      hv.x.push_back(x), hv.y.push_back(m.hypervolume.mean()), hv.err.push_back(m.hypervolume.stddev());
+  }
+  for (auto* metric : {&eum, &hv}) {
+    if (metric->x.empty()) continue;
+    const bool is_eum = metric == &eum;
+    Plot p{Cat(is_eum ? "Expected utility over P(w)" : "Hypervolume of the deployed returns",
+               ", mean ± std over seeds (", where, ")"),
+           "method", is_eum ? "EUM (return units)" : "hypervolume ((return units)^K)", {*metric}, false, "lines"};
+    p.xtic_labels = labels;
+    RenderPlot(p, stem + (is_eum ? "_eum" : "_hypervolume"));
+  }
+}
+
 }  // namespace
 
 int RunPlot(const std::vector<std::string>& args) {
@@ -92,10 +157,8 @@ int RunPlot(const std::vector<std::string>& args) {
   for (const auto& [key, methods] : groups) {
     const std::string suffix = Cat("_", g++);
     const std::string where = Cat("w_train = ", key.w_train, ", P(w) = ", key.pw);
-    Plot returns{Cat("Deployed return vs test preference (", where, ")"), "test preference w (weight of r1)",
-                 "true return J(w), mean over seeds", {}, false, "lines"};
-    for (const auto& m : methods) returns.series.push_back({m.label(), m.w, m.J_at_w, {}, false});
-    RenderPlot(returns, out + "/returns_vs_w" + suffix);
+    RenderReturnsOverPreferences(methods, where, out, suffix);
+    RenderMetrics(methods, where, out + "/metrics" + suffix);
 
     std::vector<double> lambdas, mean, std;
     for (const auto& m : methods)
@@ -137,7 +200,9 @@ int RunPlot(const std::vector<std::string>& args) {
     delta.series.push_back(s);
     RenderPlot(delta, out + "/delta_vs_lambda" + suffix);
   }
+  WriteFileAtomic(out + "/metrics.md", MetricsMarkdown(groups, rows));
   std::cout << "plot: " << groups.size() << " group(s) of " << rows.size() << " cells rendered into " << out << "\n";
+  std::cout << "plot: J(avg), EUM and hypervolume per method in " << out << "/metrics.md\n";
   return 0;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "experiments/sweep/mo_metrics.h"
 
 namespace rdfl {
 
@@ -31,11 +32,47 @@ int MethodOrder(const std::string& m) {
   return 3;
 }
 std::string WText(const nlohmann::json& w) { return w.is_number() ? Cat(w.get<double>()) : w.dump(); }
+
+Eigen::VectorXd PreferenceOf(const nlohmann::json& w) {
+  if (w.is_number()) return Eigen::Vector2d(w.get<double>(), 1.0 - w.get<double>());
+  Eigen::VectorXd v(static_cast<Eigen::Index>(w.size()));
+  for (std::size_t k = 0; k < w.size(); ++k) v[static_cast<Eigen::Index>(k)] = w[k].get<double>();
+  return v;
+}
+
+// The per-basis returns of a row's test preferences (empty for rows of schema 1).
+std::vector<Eigen::VectorXd> ReturnsOf(const nlohmann::json& row) {
+  std::vector<Eigen::VectorXd> out;
+  for (const auto& p : row.at("per_w")) {
+    if (!p.contains("V")) return {};
+    out.push_back(PreferenceOf(p.at("V")));  // a list of numbers, read the same way
+  }
+  return out;
+}
 }  // namespace
+
+Eigen::VectorXd HypervolumeReference(const std::vector<nlohmann::json>& group_rows) {
+  Eigen::VectorXd lo, hi;
+  for (const auto& r : group_rows)
+    for (const auto& V : ReturnsOf(r)) {
+      if (lo.size() == 0) lo = hi = V;
+      lo = lo.cwiseMin(V);
+      hi = hi.cwiseMax(V);
+    }
+  if (lo.size() == 0) return lo;
+  const Eigen::VectorXd range = hi - lo;
+  return lo - range.unaryExpr([](double x) { return x > 0.0 ? 0.1 * x : 1.0; });
+}
 
 std::map<GroupKey, std::vector<MethodStats>> Aggregate(const std::vector<nlohmann::json>& rows) {
   std::map<GroupKey, std::map<std::pair<std::string, double>, MethodStats>> groups;
   std::map<GroupKey, std::map<std::pair<std::string, double>, std::vector<std::vector<double>>>> per_w;
+  std::map<GroupKey, std::vector<nlohmann::json>> group_rows;
+  for (const auto& r : rows) group_rows[{WText(r.at("w_train")), r.at("pw").get<std::string>()}].push_back(r);
+  std::map<GroupKey, Eigen::VectorXd> references;
+  for (const auto& [key, members] : group_rows) references[key] = HypervolumeReference(members);
+  // EUM and hypervolume by seed index, sorted with the other stats below.
+  std::map<GroupKey, std::map<std::pair<std::string, double>, std::vector<std::pair<int, double>>>> eum, hv;
   for (const auto& r : rows) {
     const GroupKey key{WText(r.at("w_train")), r.at("pw").get<std::string>()};
     const std::string method = r.at("method");
@@ -57,9 +94,21 @@ std::map<GroupKey, std::vector<MethodStats>> Aggregate(const std::vector<nlohman
     m.seed_index.push_back(r.value("seed_index", 0));
     std::vector<double> js;
     m.w.clear();
+    m.w_points.clear();
     for (const auto& p : r.at("per_w")) {
-      m.w.push_back(p.at("w").is_number() ? p.at("w").get<double>() : 0.0);
+      m.w_points.push_back(PreferenceOf(p.at("w")));
+      m.w.push_back(m.w_points.back()[0]);
       js.push_back(p.at("J"));
+    }
+    if (!m.w_points.empty()) m.num_bases = static_cast<int>(m.w_points.front().size());
+    const int seed = r.value("seed_index", 0);
+    const auto returns = ReturnsOf(r);
+    if (returns.empty() || !r.contains("EUM")) {
+      ++m.rows_without_returns;
+    } else {
+      eum[key][{method, lambda}].emplace_back(seed, r.at("EUM").get<double>());
+      if (returns.front().size() <= kMaxHypervolumeBases)
+        hv[key][{method, lambda}].emplace_back(seed, Hypervolume(returns, references[key]));
     }
     per_w[key][{method, lambda}].push_back(js);
   }
@@ -78,6 +127,13 @@ std::map<GroupKey, std::vector<MethodStats>> Aggregate(const std::vector<nlohman
         for (std::size_t k = 0; k < m.J_avg_regions.size(); ++k)
           if (order[i] < m.J_avg_regions[k].values.size())
             sorted.J_avg_regions[k].values[i] = m.J_avg_regions[k].values[order[i]];
+      }
+      for (auto* source : {&eum, &hv}) {
+        auto values = (*source)[key][id];
+        std::sort(values.begin(), values.end());
+        Stat& target = source == &eum ? sorted.EUM : sorted.hypervolume;
+        target.values.clear();
+        for (const auto& [seed, v] : values) target.values.push_back(v);
       }
       const auto& curves = per_w[key][id];
       sorted.J_at_w.assign(sorted.w.size(), 0.0);

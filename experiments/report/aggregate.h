@@ -2,6 +2,7 @@
 // Aggregates sweep rows over seeds: for every (method, λ, w_train, P(w)) group the mean,
 // standard deviation and per-seed values of J(w_train) and J(avg), and the mean return
 // at each test preference.
+#include <Eigen/Core>
 #include <cmath>
 #include <map>
 #include <tuple>
@@ -34,13 +35,28 @@ struct MethodStats {
   // Every Stat above lists its values in the order of seed_index, sorted ascending, so the
   // i-th value of two methods is the same seed (paired differences need it).
   std::vector<int> seed_index;
-  std::vector<double> w;       // test preferences (scalar w)
+  std::vector<double> w;       // test preferences: the weight of basis 0 (w itself for K = 2)
+  std::vector<Eigen::VectorXd> w_points;  // the same test preferences, K entries each
   std::vector<double> J_at_w;  // mean over seeds at each w
+  int num_bases = 2;
+  // Multi-objective metrics (docs/sweeps.md), per seed, over the rows that carry per-basis
+  // returns (row schema 2; `rows_without_returns` counts the others): the expected utility
+  // over P(w) and, for K <= 3, the hypervolume of the cell's deployed vector returns at the
+  // test preferences against the group's reference point (the same for every method).
+  Stat EUM, hypervolume;
+  int rows_without_returns = 0;
   std::string label() const;   // "df", "rdf λ=1"
 };
 
 // For each (w_train, P(w)) group, its methods sorted (df, mle, true, then rdf by λ).
 std::map<GroupKey, std::vector<MethodStats>> Aggregate(const std::vector<nlohmann::json>& rows);
+
+// The hypervolume reference point of a group: per basis, the worst return any cell of the
+// group deployed at any test preference, less a tenth of that basis's range (one return
+// unit when the range is 0), so that every cell's points dominate it. Empty when no row
+// carries per-basis returns.
+Eigen::VectorXd HypervolumeReference(const std::vector<nlohmann::json>& group_rows);
+constexpr int kMaxHypervolumeBases = 3;
 
 // δ(λ) = mean J_train(DF) − mean J_train(RDF λ) for each λ of a group (paper Fig 6).
 struct DeltaPoint {

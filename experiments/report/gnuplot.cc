@@ -56,11 +56,18 @@ std::string Script(const Plot& plot, const std::string& terminal, const std::str
 
 }  // namespace
 
+std::string GnuplotQuote(const std::string& text) { return Quote(text); }
+
 void RenderPlot(const Plot& plot, const std::string& stem) {
+  RenderScript([&](const std::string& terminal, const std::string& output) { return Script(plot, terminal, output); },
+               stem);
+}
+
+void RenderScript(const GnuplotScript& figure, const std::string& stem) {
   if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)
     throw InputError("plot: gnuplot is not installed (apt-get install gnuplot-nox, or run ./setup.sh)");
-  const std::string script = Script(plot, "set terminal pngcairo size 960,600 font 'Sans,11'", stem + ".png") +
-                             Script(plot, "set terminal svg size 960,600 font 'Sans,11'", stem + ".svg");
+  const std::string script = figure("set terminal pngcairo size 960,600 font 'Sans,11'", stem + ".png") +
+                             figure("set terminal svg size 960,600 font 'Sans,11'", stem + ".svg");
   WriteFileAtomic(stem + ".gp", script);
   const std::string cmd = "gnuplot " + Quote(stem + ".gp") + " 2> " + Quote(stem + ".gnuplot.log");
   if (std::system(cmd.c_str()) != 0)

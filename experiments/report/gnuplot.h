@@ -2,6 +2,7 @@
 // Line and error-bar plots rendered by gnuplot (Debian's gnuplot-nox) to PNG and SVG.
 // The data go inline into the script, which is kept next to the figures so anyone can
 // re-render or restyle them.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,5 +30,11 @@ struct Plot {
 // Writes STEM.gp and renders STEM.png and STEM.svg. Throws InputError if gnuplot is
 // missing (the message says which package to install) or fails.
 void RenderPlot(const Plot& plot, const std::string& stem);
+
+// The same for any figure: `script(terminal, output)` is the gnuplot text that draws it
+// with the given terminal line into the given file; PNG and SVG are rendered from it.
+using GnuplotScript = std::function<std::string(const std::string& terminal, const std::string& output)>;
+void RenderScript(const GnuplotScript& script, const std::string& stem);
+std::string GnuplotQuote(const std::string& text);  // a gnuplot string literal
 
 }  // namespace rdfl

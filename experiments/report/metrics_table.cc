@@ -1,0 +1,62 @@
+#include "experiments/report/metrics_table.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace rdfl {
+
+namespace {
+
+std::string MeanStd(const Stat& s) {
+  if (s.values.empty()) return "–";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.4g ± %.2g", s.mean(), s.stddev());
+  return buf;
+}
+
+std::string VectorText(const Eigen::VectorXd& v) {
+  std::string text = "(";
+  for (Eigen::Index k = 0; k < v.size(); ++k) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", v[k]);
+    text += (k ? ", " : "") + std::string(buf);
+  }
+  return text + ")";
+}
+
+}  // namespace
+
+std::string MetricsMarkdown(const std::map<GroupKey, std::vector<MethodStats>>& groups,
+                            const std::vector<nlohmann::json>& rows) {
+  std::ostringstream md;
+  md << "# Multi-objective metrics\n\nMean ± standard deviation over seeds. J(avg) = Σ c_w J(w) of the policy "
+        "planned at each test preference; EUM = Σ c_w max over the cell's policies of w·V (docs/sweeps.md, "
+        "\"Multi-objective metrics\"); hypervolume of the cell's deployed vector returns V, in (return "
+        "units)^K, against the group's reference point.\n";
+  for (const auto& [key, methods] : groups) {
+    std::vector<nlohmann::json> members;
+    for (const auto& r : rows) {
+      const auto& w = r.at("w_train");
+      if ((w.is_number() ? Cat(w.get<double>()) : w.dump()) == key.w_train && r.at("pw") == key.pw)
+        members.push_back(r);
+    }
+    const Eigen::VectorXd reference = HypervolumeReference(members);
+    const int K = methods.empty() ? 2 : methods.front().num_bases;
+    md << "\n## w_train = " << key.w_train << ", P(w) = " << key.pw << "\n\n";
+    if (reference.size() == 0) md << "No row of this group has per-basis returns (rows of schema 1).\n\n";
+    else if (K <= kMaxHypervolumeBases) md << "Hypervolume reference point: " << VectorText(reference) << ".\n\n";
+    else md << "K = " << K << ": no hypervolume (computed for K <= " << kMaxHypervolumeBases << ").\n\n";
+    md << "| method | seeds | J(avg) | EUM | hypervolume |\n|---|---|---|---|---|\n";
+    for (const auto& m : methods) {
+      const std::string note =
+          m.rows_without_returns > 0 ? Cat(" (", m.rows_without_returns, " rows of schema 1: no EUM, hypervolume)") : "";
+      md << "| " << m.label() << note << " | " << m.J_avg.values.size() << " | " << MeanStd(m.J_avg) << " | "
+         << MeanStd(m.EUM) << " | " << MeanStd(m.hypervolume) << " |\n";
+    }
+  }
+  return md.str();
+}
+
+}  // namespace rdfl

@@ -1,0 +1,50 @@
+#include "experiments/report/simplex_plot.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+#include "experiments/report/gnuplot.h"
+
+namespace rdfl {
+
+Eigen::Vector2d SimplexPosition(const Eigen::VectorXd& w) {
+  return {w[1] + 0.5 * w[2], 0.5 * std::sqrt(3.0) * w[2]};
+}
+
+void RenderSimplex(const SimplexFigure& f, const std::string& stem) {
+  for (const auto& w : f.w)
+    if (w.size() != 3) throw InputError(Cat("plot: a simplex figure needs K = 3 preferences (got ", w.size(), ")"));
+  // Equal ranges would make gnuplot refuse the colour box: widen a constant one.
+  const double pad = f.colour_max > f.colour_min ? 0.0 : std::max(1.0, std::abs(f.colour_min)) * 1e-3;
+  // Marker size from the spacing of the lattice, so neighbouring preferences nearly touch.
+  const double spacing = f.w.size() > 1 ? 1.0 / std::max(1.0, (std::sqrt(8.0 * f.w.size() + 1.0) - 3.0) / 2.0) : 1.0;
+  const double size = std::clamp(18.0 * spacing, 1.0, 6.0);
+  RenderScript(
+      [&](const std::string& terminal, const std::string& output) {
+        std::ostringstream gp;
+        gp.precision(10);
+        gp << terminal << " noenhanced\nset output " << GnuplotQuote(output) << "\n";
+        gp << "set title " << GnuplotQuote(f.title) << "\n";
+        gp << "set size ratio -1\nunset xtics\nunset ytics\nunset border\nunset key\n";
+        gp << "set xrange [-0.12:1.12]\nset yrange [-0.1:0.95]\n";
+        gp << "set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', 4 '#fde725')\n";
+        gp << "set cbrange [" << f.colour_min - pad << ":" << f.colour_max + pad << "]\n";
+        gp << "set cblabel " << GnuplotQuote(f.colour_label) << "\n";
+        gp << "set object 1 polygon from 0,0 to 1,0 to 0.5," << 0.5 * std::sqrt(3.0)
+           << " to 0,0 fillstyle empty border lc rgb 'black' lw 1.5\n";
+        gp << "set label 1 'w = 1/0/0 (basis 1)' at 0,-0.05 center\n";
+        gp << "set label 2 'w = 0/1/0 (basis 2)' at 1,-0.05 center\n";
+        gp << "set label 3 'w = 0/0/1 (basis 3)' at 0.5," << 0.5 * std::sqrt(3.0) + 0.04 << " center\n";
+        gp << "$d << EOD\n";
+        for (std::size_t i = 0; i < f.w.size(); ++i) {
+          const Eigen::Vector2d p = SimplexPosition(f.w[i]);
+          gp << p.x() << " " << p.y() << " " << f.J[i] << "\n";
+        }
+        gp << "EOD\nplot $d using 1:2:3 with points pt 7 ps " << size << " lc palette\n";
+        return gp.str();
+      },
+      stem);
+}
+
+}  // namespace rdfl
