@@ -29,6 +29,7 @@ add_executable(rdfl_tests
   sweep_store_test.cc
   mo_metrics_test.cc
   domain_defaults_test.cc
+  sweep_rows_test.cc
   output_paths_test.cc
   toy_domain_test.cc
   reliability_test.cc)

@@ -46,6 +46,7 @@ std::string Script(const Plot& plot, const std::string& terminal, const std::str
     const Series& s = plot.series[i];
     gp << (i ? ", " : "") << "$d" << i;
     if (plot.kind == "histogram") gp << " using 1:2 with boxes";
+    else if (!s.err.empty() && s.points_only) gp << " using 1:2:3 with yerrorbars pt 7 ps 1.2";  // categories
     else if (!s.err.empty()) gp << " using 1:2:3 with yerrorlines";
     else gp << " using 1:2 with " << (s.points_only ? "points pt 7 ps 1.2" : "linespoints pt 7 ps 0.6");
     gp << " lw 2 title " << Quote(s.name);

@@ -1,6 +1,7 @@
 #include "experiments/sweep/flat_row.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -25,9 +26,14 @@ bool IsNumberList(const nlohmann::json& v) {
   return std::all_of(v.begin(), v.end(), [](const nlohmann::json& x) { return x.is_number(); });
 }
 
+// "1/0/0" rather than "1.0/0.0/0.0": the spelling --w-train takes.
 std::string PreferenceText(const nlohmann::json& v) {
   std::string text;
-  for (const auto& x : v) text += (text.empty() ? "" : "/") + (x.is_number_integer() ? x.dump() : x.dump());
+  for (const auto& x : v) {
+    const double d = x.get<double>();
+    const bool whole = d == std::floor(d) && std::abs(d) < 1e15;
+    text += (text.empty() ? "" : "/") + (whole ? std::to_string(static_cast<long long>(d)) : x.dump());
+  }
   return text;
 }
 

@@ -1,0 +1,176 @@
+// What a sweep row keeps (schema 2: learning curve, restart objectives, per-basis returns,
+// EUM), results.csv flat (one column per scalar, domain options and regions as columns),
+// rows of the older schema read and of a newer one refused, and `plot` for every K: the w
+// axis for K = 2, simplex figures for K = 3, per-basis slices for K > 3.
+#include <doctest/doctest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "experiments/sweep/flat_row.h"
+#include "experiments/sweep/row_schema.h"
+#include "test/test_util.h"
+
+using namespace rdfl;
+using test::RunCommand;
+using test::RunRdfl;
+
+namespace {
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::vector<nlohmann::json> Rows(const std::string& dir) {
+  std::vector<nlohmann::json> rows;
+  for (const auto& line : Lines(Slurp(dir + "/results.jsonl"))) rows.push_back(nlohmann::json::parse(line));
+  return rows;
+}
+
+bool Exists(const std::string& path) { return std::ifstream(path).good(); }
+
+// A file-domain MDP (the 3-state ring of file_domain_test.cc) with K reward bases.
+std::string WriteRing(int K) {
+  const std::string dir = test::Scratch(Cat("rows_ring_k", K));
+  REQUIRE(RunCommand("rm -rf " + dir + " && mkdir -p " + dir).status == 0);
+  std::ofstream(dir + "/problem.json") << R"({"n": 3, "m": 2, "gamma": 0.9, "tau": 0.3})";
+  std::ofstream(dir + "/P_true.mtx") << "%%MatrixMarket matrix coordinate real general\n6 3 9\n"
+                                        "1 1 0.9\n2 2 0.7\n2 1 0.2\n3 2 0.9\n4 3 0.7\n4 2 0.2\n5 3 0.9\n6 1 0.7\n6 3 0.2\n";
+  std::ofstream(dir + "/K_0.mtx") << "%%MatrixMarket matrix coordinate real general\n6 3 6\n"
+                                     "1 1 0.95\n2 2 0.95\n3 2 0.95\n4 3 0.95\n5 3 0.95\n6 1 0.95\n";
+  std::ofstream(dir + "/K_1.mtx") << "%%MatrixMarket matrix coordinate real general\n6 3 6\n"
+                                     "1 2 0.95\n2 1 0.95\n3 3 0.95\n4 2 0.95\n5 1 0.95\n6 3 0.95\n";
+  std::ostringstream rewards;
+  rewards << "%%MatrixMarket matrix array real general\n6 " << K << "\n";
+  for (int k = 0; k < K; ++k)
+    for (int row = 0; row < 6; ++row) rewards << ((row + k) % 3 == 0 ? 1.0 : 0.25 * k) << "\n";
+  std::ofstream(dir + "/rewards.mtx") << rewards.str();
+  std::ofstream(dir + "/d0.mtx") << "%%MatrixMarket matrix array real general\n3 1\n1\n0\n0\n";
+  return dir;
+}
+
+}  // namespace
+
+TEST_CASE("sweep rows: learning curve, restart objectives, per-basis returns and EUM; results.csv is flat") {
+  const std::string dir = test::Scratch("rows_flat");
+  RunCommand("rm -rf " + dir);
+  REQUIRE(RunRdfl("sweep --domain toy --domain-option spacing=1 --methods df,mle,rdf --lambda 0.5 --seeds 2 "
+                  "--iterations 3 --restarts 2 --pw-points 3 --eval-pw uniform:0.9:1 --eval-pw "
+                  "points:0.6@2,0.9@1 --jobs 1 --out " + dir)
+              .status == 0);
+  const auto rows = Rows(dir);
+  REQUIRE(rows.size() == 6);
+  for (const auto& r : rows) {
+    CAPTURE(r["method"]);
+    CHECK(r["schema"] == kSweepRowSchema);
+    const bool trains = r["method"] != "mle";
+    CHECK(r["history"].size() == (trains ? 4u : 0u));  // the start and 3 Adam steps
+    CHECK(r["restart_objectives"].size() == (trains ? 2u : 0u));
+    for (const auto& p : r["per_w"]) {
+      REQUIRE(p["V"].size() == 2);
+      const double w = p["w"];
+      CHECK(w * p["V"][0].get<double>() + (1 - w) * p["V"][1].get<double>() == doctest::Approx(p["J"].get<double>()));
+    }
+    CHECK(r["EUM"].get<double>() >= r["J_avg"].get<double>() - 1e-9);  // the best of the set at each w
+  }
+  // Flat CSV: a header of scalars, the options and regions as columns, the same number of
+  // fields in every line, and no JSON list or object in any field.
+  const auto lines = Lines(Slurp(dir + "/results.csv"));
+  REQUIRE(lines.size() == 7);
+  const auto header = ParseCsvHeader(lines[0]);
+  for (const char* column : {"domain", "domain.spacing", "method", "lambda", "w_train", "seed_index", "J_avg",
+                             "J_avg[uniform:0.9:1]", "J_avg[points:0.6@2,0.9@1]", "EUM", "shared.iterations",
+                             "health.min_rcond"})
+    CHECK_MESSAGE(std::find(header.begin(), header.end(), column) != header.end(), column);
+  for (const char* list : {"theta", "per_w", "history", "restart_objectives", "regions", "domain_options"})
+    CHECK(std::find(header.begin(), header.end(), list) == header.end());
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const auto fields = ParseCsvHeader(lines[i]);
+    CHECK(fields.size() == header.size());
+    for (const auto& f : fields) CHECK((f.empty() || (f.front() != '[' && f.front() != '{')));
+  }
+  // A resumed store rebuilds the same CSV from the JSONL.
+  const std::string before = Slurp(dir + "/results.csv");
+  RunCommand("rm " + dir + "/results.csv");
+  REQUIRE(RunRdfl("sweep --config " + dir + "/manifest.ini --resume").status == 0);
+  CHECK(Slurp(dir + "/results.csv") == before);
+}
+
+TEST_CASE("sweep rows: rows of schema 1 are read (metrics left out, said so), a newer schema is refused") {
+  const std::string dir = test::Scratch("rows_schema");
+  RunCommand("rm -rf " + dir);
+  REQUIRE(RunRdfl("sweep --domain slippery-ring --methods df,mle --seeds 2 --iterations 2 --restarts 1 --jobs 1 "
+                  "--out " + dir)
+              .status == 0);
+  auto rows = Rows(dir);
+  const auto rewrite = [&](const std::vector<nlohmann::json>& new_rows) {
+    std::ofstream out(dir + "/results.jsonl");
+    for (const auto& r : new_rows) out << r.dump() << "\n";
+  };
+  std::vector<nlohmann::json> old = rows;
+  for (auto& r : old) {  // as an rdfl before schema 2 wrote them
+    for (const char* f : {"schema", "history", "restart_objectives", "EUM"}) r.erase(f);
+    for (auto& p : r["per_w"]) p.erase("V");
+  }
+  rewrite(old);
+  const auto plot = RunRdfl("plot " + dir);
+  CHECK(plot.status == 0);
+  const std::string metrics = Slurp(dir + "/plots/metrics.md");
+  CHECK(metrics.find("schema 1") != std::string::npos);
+  // A schema-2 row missing a field of schema 2 is refused naming the field.
+  auto broken = rows;
+  broken[1].erase("history");
+  rewrite(broken);
+  test::CheckOneLineInputError(RunRdfl("plot " + dir), "results.jsonl:2: field 'history' is missing");
+  auto newer = rows;
+  newer[0]["schema"] = kSweepRowSchema + 1;
+  rewrite(newer);
+  test::CheckOneLineInputError(RunRdfl("plot " + dir), "newer rdfl");
+}
+
+TEST_CASE("plot: K = 2 on the w axis, K = 3 simplex figures per method, K = 4 a slice per basis") {
+  for (int K : {2, 3, 4}) {
+    CAPTURE(K);
+    const std::string ring = WriteRing(K), dir = test::Scratch(Cat("rows_plot_k", K));
+    RunCommand("rm -rf " + dir);
+    const std::string pw = K == 2 ? "uniform:0:1" : "simplex:2";
+    REQUIRE(RunRdfl("sweep --domain file --domain-option dir=" + ring + " --methods df,rdf --lambda 1 --pw " + pw +
+                    " --iterations 2 --restarts 1 --jobs 1 --out " + dir)
+                .status == 0);
+    REQUIRE(RunRdfl("plot " + dir).status == 0);
+    const std::string plots = dir + "/plots/";
+    CHECK(Exists(plots + "returns_vs_w_0.png") == (K == 2));
+    CHECK(Exists(plots + "returns_simplex_df_0.png") == (K == 3));
+    CHECK(Exists(plots + "returns_simplex_rdf_lambda1_0.png") == (K == 3));
+    for (int k = 1; k <= 4; ++k) CHECK(Exists(Cat(plots, "returns_vs_w", k, "_0.png")) == (K == 4));
+    CHECK(Exists(plots + "metrics_0_eum.png"));
+    CHECK(Exists(plots + "metrics_0_hypervolume.png") == (K <= 3));
+    if (K == 3) {
+      // Every test preference at its own place in the triangle (before: all at x = 0).
+      const std::string gp = Slurp(plots + "returns_simplex_df_0.gp");
+      const auto start = gp.find("$d << EOD\n") + 10;
+      std::set<std::string> positions;
+      for (const auto& line : Lines(gp.substr(start, gp.find("EOD", start) - start))) {
+        std::istringstream in(line);
+        double x = 0, y = 0;
+        in >> x >> y;
+        positions.insert(Cat(x, ",", y));
+      }
+      CHECK(positions.size() == 6);  // simplex:2 has 6 points
+    }
+    const std::string metrics = Slurp(plots + "metrics.md");
+    CHECK(metrics.find(K <= 3 ? "Hypervolume reference point" : "no hypervolume") != std::string::npos);
+  }
+}
