@@ -42,6 +42,9 @@ if(MPI_CXX_FOUND)
   set_source_files_properties(mpi_sweep_test.cc PROPERTIES COMPILE_DEFINITIONS
     "RDFL_MPIEXEC=\"${MPIEXEC_EXECUTABLE}\";RDFL_TEST_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\";$<$<BOOL:${RDFL_SANITIZE}>:RDFL_SANITIZED>")
 endif()
+# The docs/sweeps.md snippet that sweep_rows_test.cc runs.
+set_source_files_properties(sweep_rows_test.cc PROPERTIES COMPILE_DEFINITIONS
+  "RDFL_TEST_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\"")
 doctest_discover_tests(rdfl_tests)
 
 # Domain plugins (core/plugin_loader.h, docs/writing-a-domain.md). The fixtures are one

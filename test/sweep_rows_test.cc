@@ -174,3 +174,31 @@ TEST_CASE("plot: K = 2 on the w axis, K = 3 simplex figures per method, K = 4 a 
     CHECK(metrics.find(K <= 3 ? "Hypervolume reference point" : "no hypervolume") != std::string::npos);
   }
 }
+
+TEST_CASE("sweep rows: the NumPy snippet of docs/sweeps.md reads results.jsonl into arrays") {
+  if (RunCommand("/usr/bin/python3 -c 'import numpy'").status != 0) {
+    MESSAGE("skipped: no /usr/bin/python3 with NumPy");
+    return;
+  }
+  const std::string doc = Slurp(std::string(RDFL_TEST_SOURCE_DIR) + "/../docs/sweeps.md");
+  const auto marker = doc.find("<!-- results.jsonl snippet");
+  REQUIRE(marker != std::string::npos);
+  const auto begin = doc.find("```python\n", marker) + 10;
+  std::string code = doc.substr(begin, doc.find("```", begin) - begin);
+  const std::string dir = test::Scratch("rows_snippet");
+  RunCommand("rm -rf " + dir);
+  REQUIRE(RunRdfl("sweep --domain slippery-ring --methods df,mle,rdf --lambda 1 --seeds 2 --iterations 2 "
+                  "--restarts 1 --jobs 1 --out " + dir)
+              .status == 0);
+  const std::string documented = "runs/toy-lambda/results.jsonl";
+  REQUIRE(code.find(documented) != std::string::npos);
+  code.replace(code.find(documented), documented.size(), dir + "/results.jsonl");
+  std::ofstream(dir + "/snippet.py") << code;
+  const auto r = RunCommand("/usr/bin/python3 " + dir + "/snippet.py");
+  CHECK(r.status == 0);
+  CHECK(r.err == "");
+  const auto lines = Lines(r.out);
+  REQUIRE(lines.size() == 3);  // df, mle, rdf
+  CHECK(lines[0].rfind("df ", 0) == 0);
+  CHECK(lines[2].rfind("rdf ", 0) == 0);
+}
