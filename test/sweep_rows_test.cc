@@ -66,16 +66,16 @@ std::string WriteRing(int K) {
 TEST_CASE("sweep rows: learning curve, restart objectives, per-basis returns and EUM; results.csv is flat") {
   const std::string dir = test::Scratch("rows_flat");
   RunCommand("rm -rf " + dir);
-  REQUIRE(RunRdfl("sweep --domain toy --domain-option spacing=1 --methods df,mle,rdf --lambda 0.5 --seeds 2 "
-                  "--iterations 3 --restarts 2 --pw-points 3 --eval-pw uniform:0.9:1 --eval-pw "
+  REQUIRE(RunRdfl("sweep --domain toy --domain-option spacing=1 --methods df,mle,rdf,true --lambda 0.5 "
+                  "--seeds 2 --iterations 3 --restarts 2 --pw-points 3 --eval-pw uniform:0.9:1 --eval-pw "
                   "points:0.6@2,0.9@1 --jobs 1 --out " + dir)
               .status == 0);
   const auto rows = Rows(dir);
-  REQUIRE(rows.size() == 6);
+  REQUIRE(rows.size() == 8);
   for (const auto& r : rows) {
     CAPTURE(r["method"]);
     CHECK(r["schema"] == kSweepRowSchema);
-    const bool trains = r["method"] != "mle";
+    const bool trains = r["method"] == "df" || r["method"] == "rdf";
     CHECK(r["history"].size() == (trains ? 4u : 0u));  // the start and 3 Adam steps
     CHECK(r["restart_objectives"].size() == (trains ? 2u : 0u));
     for (const auto& p : r["per_w"]) {
@@ -88,7 +88,7 @@ TEST_CASE("sweep rows: learning curve, restart objectives, per-basis returns and
   // Flat CSV: a header of scalars, the options and regions as columns, the same number of
   // fields in every line, and no JSON list or object in any field.
   const auto lines = Lines(Slurp(dir + "/results.csv"));
-  REQUIRE(lines.size() == 7);
+  REQUIRE(lines.size() == 9);
   const auto header = ParseCsvHeader(lines[0]);
   for (const char* column : {"domain", "domain.spacing", "method", "lambda", "w_train", "seed_index", "J_avg",
                              "J_avg[uniform:0.9:1]", "J_avg[points:0.6@2,0.9@1]", "EUM", "shared.iterations",

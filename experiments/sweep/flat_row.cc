@@ -82,8 +82,11 @@ FlatRow FlattenRow(const nlohmann::json& row) {
   }
   std::map<std::string, nlohmann::json> rest;
   nlohmann::json others = nlohmann::json::object();
+  // Fields that hold lists, also where a row has null instead (θ of the True method).
+  static const std::set<std::string> lists = {"domain_options", "regions", "theta", "per_w", "history",
+                                              "restart_objectives", "eval_pws"};
   for (auto it = row.begin(); it != row.end(); ++it)
-    if (!used.count(it.key()) && it.key() != "domain_options" && it.key() != "regions") others[it.key()] = *it;
+    if (!used.count(it.key()) && !lists.count(it.key())) others[it.key()] = *it;
   FlattenObject(others, "", &rest);
   for (const auto& [column, value] : rest) add(column, value);
   return out;

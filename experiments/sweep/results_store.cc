@@ -126,7 +126,7 @@ void ResultsStore::Refresh() {
 void ResultsStore::RewriteCsv() {
   const std::vector<nlohmann::json> all = rows();
   const std::vector<std::string> columns = FlatColumns(all);
-  std::string csv = CsvHeaderLine(columns);
+  std::string csv = columns.empty() ? std::string() : CsvHeaderLine(columns);  // no rows yet: an empty file
   for (const auto& row : all) csv += CsvRowLine(row, columns);
   WriteFileAtomic(csv_path_, csv);
 }
