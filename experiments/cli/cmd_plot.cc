@@ -156,7 +156,7 @@ int RunPlot(const std::vector<std::string>& args) {
   int g = 0;
   for (const auto& [key, methods] : groups) {
     const std::string suffix = Cat("_", g++);
-    const std::string where = Cat("w_train = ", key.w_train, ", P(w) = ", key.pw);
+    const std::string where = Cat("w_train = ", DisplayPreference(key.w_train), ", P(w) = ", key.pw);
     RenderReturnsOverPreferences(methods, where, out, suffix);
     RenderMetrics(methods, where, out + "/metrics" + suffix);
 

@@ -51,6 +51,14 @@ std::vector<Eigen::VectorXd> ReturnsOf(const nlohmann::json& row) {
 }
 }  // namespace
 
+std::string DisplayPreference(const std::string& w_train_json) {
+  const nlohmann::json w = nlohmann::json::parse(w_train_json, nullptr, false);
+  if (!w.is_array()) return w_train_json;
+  std::string text;
+  for (const auto& x : w) text += (text.empty() ? "" : "/") + Cat(x.get<double>());
+  return text;
+}
+
 Eigen::VectorXd HypervolumeReference(const std::vector<nlohmann::json>& group_rows) {
   Eigen::VectorXd lo, hi;
   for (const auto& r : group_rows)

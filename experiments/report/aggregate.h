@@ -20,7 +20,7 @@ struct Stat {
 };
 
 struct GroupKey {
-  std::string w_train;  // as printed
+  std::string w_train;  // as the rows hold it, in JSON ("1", "[0.2,0.3,0.5]")
   std::string pw;
   bool operator<(const GroupKey& o) const { return std::tie(w_train, pw) < std::tie(o.w_train, o.pw); }
 };
@@ -57,6 +57,9 @@ std::map<GroupKey, std::vector<MethodStats>> Aggregate(const std::vector<nlohman
 // carries per-basis returns.
 Eigen::VectorXd HypervolumeReference(const std::vector<nlohmann::json>& group_rows);
 constexpr int kMaxHypervolumeBases = 3;
+
+// A group's w_train as --w-train spells it: "1", "0.2/0.3/0.5" (titles, tables).
+std::string DisplayPreference(const std::string& w_train_json);
 
 // δ(λ) = mean J_train(DF) − mean J_train(RDF λ) for each λ of a group (paper Fig 6).
 struct DeltaPoint {

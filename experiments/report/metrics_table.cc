@@ -44,7 +44,7 @@ std::string MetricsMarkdown(const std::map<GroupKey, std::vector<MethodStats>>& 
     }
     const Eigen::VectorXd reference = HypervolumeReference(members);
     const int K = methods.empty() ? 2 : methods.front().num_bases;
-    md << "\n## w_train = " << key.w_train << ", P(w) = " << key.pw << "\n\n";
+    md << "\n## w_train = " << DisplayPreference(key.w_train) << ", P(w) = " << key.pw << "\n\n";
     if (reference.size() == 0) md << "No row of this group has per-basis returns (rows of schema 1).\n\n";
     else if (K <= kMaxHypervolumeBases) md << "Hypervolume reference point: " << VectorText(reference) << ".\n\n";
     else md << "K = " << K << ": no hypervolume (computed for K <= " << kMaxHypervolumeBases << ").\n\n";
