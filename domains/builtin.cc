@@ -29,8 +29,8 @@ void RegisterBuiltinDomains() {
                       });
   if (!registry.Contains("toy"))
     registry.Register("toy",
-                      "the paper's synthetic toy (§5.1): s' = s + c·a against θ* = (1.5, 5); options spacing (0.5), "
-                      "bases (2; 3 adds r2 = -1 per step)",
+                      "the paper's synthetic toy (§5.1): s' = s + c·a against θ* = (1.5, 5); "
+                      "options spacing (0.5), bases (2; 3 adds r2 = -1 per step)",
                       [](const DomainConfig& config) {
                         ToyOptions o;
                         // Coarser than 2 the grid cannot carry the period-5 square wave (the gradient

@@ -27,10 +27,12 @@ std::string WriteThreeBasisMdp() {
         "%%MatrixMarket matrix coordinate real general\n6 3 9\n"
         "1 1 0.9\n2 2 0.7\n2 1 0.2\n3 2 0.9\n4 3 0.7\n4 2 0.2\n5 3 0.9\n6 1 0.7\n6 3 0.2\n");
   Write(dir + "/K_0.mtx",
-        "%%MatrixMarket matrix coordinate real general\n6 3 6\n1 1 0.95\n2 2 0.95\n3 2 0.95\n4 3 0.95\n5 3 0.95\n"
+        "%%MatrixMarket matrix coordinate real general\n6 3 6\n1 1 0.95\n2 2 0.95\n3 2 0.95\n4 3 0.95\n5 3 "
+        "0.95\n"
         "6 1 0.95\n");
   Write(dir + "/K_1.mtx",
-        "%%MatrixMarket matrix coordinate real general\n6 3 6\n1 2 0.95\n2 1 0.95\n3 3 0.95\n4 2 0.95\n5 1 0.95\n"
+        "%%MatrixMarket matrix coordinate real general\n6 3 6\n1 2 0.95\n2 1 0.95\n3 3 0.95\n4 2 0.95\n5 1 "
+        "0.95\n"
         "6 3 0.95\n");
   Write(dir + "/rewards.mtx",
         "%%MatrixMarket matrix array real general\n6 3\n0\n0\n0\n0\n1\n1\n0.5\n0\n0.5\n0\n0.5\n0\n"
@@ -91,7 +93,8 @@ TEST_CASE("domain defaults: train and sweep run with no preference flags for eve
     if (DomainRegistry::Global().Create(c.name, config)->problem().num_bases() == 2) continue;
     const std::string small = c.name == "toy" ? " --domain-option spacing=1" : "";
     CAPTURE(Flags(c));
-    const auto train = test::RunRdfl("train " + Flags(c) + small + " --method df --iterations 1 --restarts 1");
+    const auto train =
+        test::RunRdfl("train " + Flags(c) + small + " --method df --iterations 1 --restarts 1");
     CHECK(train.status == 0);
     CHECK(train.err == "");
     const std::string out = test::Scratch("defaults_sweep_" + c.name);

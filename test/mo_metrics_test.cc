@@ -1,12 +1,13 @@
 // Multi-objective metrics against hand-computed cases, and the per-basis returns they are
 // computed from against the scalar deployed return of every registered domain.
+#include "experiments/sweep/mo_metrics.h"
+
 #include <doctest/doctest.h>
 
 #include "core/registry.h"
 #include "domains/builtin.h"
 #include "experiments/evaluation.h"
 #include "experiments/sweep/basis_returns.h"
-#include "experiments/sweep/mo_metrics.h"
 #include "test/test_util.h"
 
 using namespace rdfl;
@@ -29,8 +30,9 @@ TEST_CASE("hypervolume: 2-D staircase, dominated points, points below the refere
   // Shifting the reference to (1, 0.5): [1,2]x[.5,2] ∪ [1,3]x[.5,1] = 1·1.5 + 1·0.5 = 2.
   CHECK(Hypervolume({V({1, 3}), V({2, 2}), V({3, 1})}, V({1, 0.5})) == doctest::Approx(2.0));
   CHECK(Hypervolume({}, V({0, 0})) == 0.0);
-  CHECK(test::MessageOf<InputError>([] { Hypervolume({V({1, 2, 3})}, V({0, 0})); }).find("reference") !=
-        std::string::npos);
+  CHECK(test::MessageOf<InputError>([] {
+          Hypervolume({V({1, 2, 3})}, V({0, 0}));
+        }).find("reference") != std::string::npos);
 }
 
 TEST_CASE("hypervolume: 3-D unions by inclusion-exclusion") {
@@ -67,8 +69,8 @@ TEST_CASE("per-basis returns: w·V is the deployed return, for every registered 
       o.policy = policy;
       Preference w = Eigen::VectorXd::LinSpaced(K, 1.0, 2.0);
       w /= w.sum();
-      for (const std::optional<Eigen::VectorXd>& t : {std::optional<Eigen::VectorXd>(theta),
-                                                     std::optional<Eigen::VectorXd>()}) {
+      for (const std::optional<Eigen::VectorXd>& t :
+           {std::optional<Eigen::VectorXd>(theta), std::optional<Eigen::VectorXd>()}) {
         const Eigen::VectorXd V = DeployedBasisReturns(*domain, t, w, o);
         REQUIRE(V.size() == K);
         const double J = DeployedReturn(*domain, t, w, o);

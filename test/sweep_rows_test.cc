@@ -46,8 +46,9 @@ std::string WriteRing(int K) {
   const std::string dir = test::Scratch(Cat("rows_ring_k", K));
   REQUIRE(RunCommand("rm -rf " + dir + " && mkdir -p " + dir).status == 0);
   std::ofstream(dir + "/problem.json") << R"({"n": 3, "m": 2, "gamma": 0.9, "tau": 0.3})";
-  std::ofstream(dir + "/P_true.mtx") << "%%MatrixMarket matrix coordinate real general\n6 3 9\n"
-                                        "1 1 0.9\n2 2 0.7\n2 1 0.2\n3 2 0.9\n4 3 0.7\n4 2 0.2\n5 3 0.9\n6 1 0.7\n6 3 0.2\n";
+  std::ofstream(dir + "/P_true.mtx")
+      << "%%MatrixMarket matrix coordinate real general\n6 3 9\n"
+         "1 1 0.9\n2 2 0.7\n2 1 0.2\n3 2 0.9\n4 3 0.7\n4 2 0.2\n5 3 0.9\n6 1 0.7\n6 3 0.2\n";
   std::ofstream(dir + "/K_0.mtx") << "%%MatrixMarket matrix coordinate real general\n6 3 6\n"
                                      "1 1 0.95\n2 2 0.95\n3 2 0.95\n4 3 0.95\n5 3 0.95\n6 1 0.95\n";
   std::ofstream(dir + "/K_1.mtx") << "%%MatrixMarket matrix coordinate real general\n6 3 6\n"
@@ -63,12 +64,13 @@ std::string WriteRing(int K) {
 
 }  // namespace
 
-TEST_CASE("sweep rows: learning curve, restart objectives, per-basis returns and EUM; results.csv is flat") {
+TEST_CASE("sweep rows: learning curve, restart objectives, per-basis returns and EUM, and a flat results.csv") {
   const std::string dir = test::Scratch("rows_flat");
   RunCommand("rm -rf " + dir);
   REQUIRE(RunRdfl("sweep --domain toy --domain-option spacing=1 --methods df,mle,rdf,true --lambda 0.5 "
                   "--seeds 2 --iterations 3 --restarts 2 --pw-points 3 --eval-pw uniform:0.9:1 --eval-pw "
-                  "points:0.6@2,0.9@1 --jobs 1 --out " + dir)
+                  "points:0.6@2,0.9@1 --jobs 1 --out " +
+                  dir)
               .status == 0);
   const auto rows = Rows(dir);
   REQUIRE(rows.size() == 8);
@@ -81,7 +83,8 @@ TEST_CASE("sweep rows: learning curve, restart objectives, per-basis returns and
     for (const auto& p : r["per_w"]) {
       REQUIRE(p["V"].size() == 2);
       const double w = p["w"];
-      CHECK(w * p["V"][0].get<double>() + (1 - w) * p["V"][1].get<double>() == doctest::Approx(p["J"].get<double>()));
+      CHECK(w * p["V"][0].get<double>() + (1 - w) * p["V"][1].get<double>() ==
+            doctest::Approx(p["J"].get<double>()));
     }
     CHECK(r["EUM"].get<double>() >= r["J_avg"].get<double>() - 1e-9);  // the best of the set at each w
   }
@@ -90,9 +93,9 @@ TEST_CASE("sweep rows: learning curve, restart objectives, per-basis returns and
   const auto lines = Lines(Slurp(dir + "/results.csv"));
   REQUIRE(lines.size() == 9);
   const auto header = ParseCsvHeader(lines[0]);
-  for (const char* column : {"domain", "domain.spacing", "method", "lambda", "w_train", "seed_index", "J_avg",
-                             "J_avg[uniform:0.9:1]", "J_avg[points:0.6@2,0.9@1]", "EUM", "shared.iterations",
-                             "health.min_rcond"})
+  for (const char* column :
+       {"domain", "domain.spacing", "method", "lambda", "w_train", "seed_index", "J_avg",
+        "J_avg[uniform:0.9:1]", "J_avg[points:0.6@2,0.9@1]", "EUM", "shared.iterations", "health.min_rcond"})
     CHECK_MESSAGE(std::find(header.begin(), header.end(), column) != header.end(), column);
   for (const char* list : {"theta", "per_w", "history", "restart_objectives", "regions", "domain_options"})
     CHECK(std::find(header.begin(), header.end(), list) == header.end());
@@ -111,9 +114,11 @@ TEST_CASE("sweep rows: learning curve, restart objectives, per-basis returns and
 TEST_CASE("sweep rows: rows of schema 1 are read (metrics left out, said so), a newer schema is refused") {
   const std::string dir = test::Scratch("rows_schema");
   RunCommand("rm -rf " + dir);
-  REQUIRE(RunRdfl("sweep --domain slippery-ring --methods df,mle --seeds 2 --iterations 2 --restarts 1 --jobs 1 "
-                  "--out " + dir)
-              .status == 0);
+  REQUIRE(
+      RunRdfl("sweep --domain slippery-ring --methods df,mle --seeds 2 --iterations 2 --restarts 1 --jobs 1 "
+              "--out " +
+              dir)
+          .status == 0);
   auto rows = Rows(dir);
   const auto rewrite = [&](const std::vector<nlohmann::json>& new_rows) {
     std::ofstream out(dir + "/results.jsonl");
@@ -146,8 +151,8 @@ TEST_CASE("plot: K = 2 on the w axis, K = 3 simplex figures per method, K = 4 a 
     const std::string ring = WriteRing(K), dir = test::Scratch(Cat("rows_plot_k", K));
     RunCommand("rm -rf " + dir);
     const std::string pw = K == 2 ? "uniform:0:1" : "simplex:2";
-    REQUIRE(RunRdfl("sweep --domain file --domain-option dir=" + ring + " --methods df,rdf --lambda 1 --pw " + pw +
-                    " --iterations 2 --restarts 1 --jobs 1 --out " + dir)
+    REQUIRE(RunRdfl("sweep --domain file --domain-option dir=" + ring + " --methods df,rdf --lambda 1 --pw " +
+                    pw + " --iterations 2 --restarts 1 --jobs 1 --out " + dir)
                 .status == 0);
     REQUIRE(RunRdfl("plot " + dir).status == 0);
     const std::string plots = dir + "/plots/";
@@ -188,7 +193,8 @@ TEST_CASE("sweep rows: the NumPy snippet of docs/sweeps.md reads results.jsonl i
   const std::string dir = test::Scratch("rows_snippet");
   RunCommand("rm -rf " + dir);
   REQUIRE(RunRdfl("sweep --domain slippery-ring --methods df,mle,rdf --lambda 1 --seeds 2 --iterations 2 "
-                  "--restarts 1 --jobs 1 --out " + dir)
+                  "--restarts 1 --jobs 1 --out " +
+                  dir)
               .status == 0);
   const std::string documented = "runs/toy-lambda/results.jsonl";
   REQUIRE(code.find(documented) != std::string::npos);

@@ -140,7 +140,8 @@ std::optional<double> ToyDomain::SimulatedReturn(const Eigen::VectorXd& Q, const
     double next[2] = {s[0], s[1]};
     next[a] += options_.theta_true[a];
     if (next[0] > options_.box || next[1] > options_.box) return J;
-    J += w[0] * ToySquareWave(s[0]) + w[1] * ToyQuadratic(s[1]) + (options_.bases == 3 ? w[2] * kToyStepCost : 0.0);
+    J += w[0] * ToySquareWave(s[0]) + w[1] * ToyQuadratic(s[1]);
+    if (options_.bases == 3) J += w[2] * kToyStepCost;
     s[0] = next[0];
     s[1] = next[1];
   }

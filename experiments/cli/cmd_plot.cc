@@ -77,7 +77,9 @@ std::string NoLambdaAdvice(const std::vector<DeltaPoint>& curve, double df_J_avg
 }
 
 // A file-name part from a method label ("rdf λ=1" -> "rdf_lambda1").
-std::string FileLabel(const MethodStats& m) { return m.method == "rdf" ? Cat("rdf_lambda", m.lambda) : m.method; }
+std::string FileLabel(const MethodStats& m) {
+  return m.method == "rdf" ? Cat("rdf_lambda", m.lambda) : m.method;
+}
 
 // The deployed return over the test preferences, per method: against w for K = 2; a
 // ternary heat map per method for K = 3 (one colour range for the group); for K > 3 one
@@ -97,15 +99,15 @@ void RenderReturnsOverPreferences(const std::vector<MethodStats>& methods, const
     for (const auto& m : methods)
       for (double J : m.J_at_w) lo = std::min(lo, J), hi = std::max(hi, J);
     for (const auto& m : methods)
-      RenderSimplex({Cat("Deployed return over the simplex, ", m.label(), " (", where, ")"), m.w_points, m.J_at_w, lo,
-                     hi, "J(w), mean over seeds"},
+      RenderSimplex({Cat("Deployed return over the simplex, ", m.label(), " (", where, ")"), m.w_points,
+                     m.J_at_w, lo, hi, "J(w), mean over seeds"},
                     out + "/returns_simplex_" + FileLabel(m) + suffix);
     return;
   }
   for (int k = 0; k < K; ++k) {
     Plot slice{Cat("Deployed return vs the weight of basis ", k + 1, " (", where, ")"),
-               Cat("w_", k + 1, " (weight of basis ", k + 1, ")"), "true return J(w), mean over seeds", {}, false,
-               "lines"};
+               Cat("w_", k + 1, " (weight of basis ", k + 1, ")"), "true return J(w), mean over seeds", {},
+               false, "lines"};
     for (const auto& m : methods) {
       Series s{m.label(), {}, m.J_at_w, {}, true};
       for (const auto& w : m.w_points) s.x.push_back(w[k]);
@@ -116,22 +118,27 @@ void RenderReturnsOverPreferences(const std::vector<MethodStats>& methods, const
 }
 
 // EUM and (K <= 3) the hypervolume per method, mean ± std over seeds, methods as categories.
-void RenderMetrics(const std::vector<MethodStats>& methods, const std::string& where, const std::string& stem) {
+void RenderMetrics(const std::vector<MethodStats>& methods, const std::string& where,
+                   const std::string& stem) {
   std::vector<std::string> labels;
   Series eum{"EUM", {}, {}, {}, true}, hv{"hypervolume", {}, {}, {}, true};
   for (const auto& m : methods) {
     const double x = static_cast<double>(labels.size());
     labels.push_back(m.label());
-    if (!m.EUM.values.empty()) eum.x.push_back(x), eum.y.push_back(m.EUM.mean()), eum.err.push_back(m.EUM.stddev());
-    if (!m.hypervolume.values.empty())
-      hv.x.push_back(x), hv.y.push_back(m.hypervolume.mean()), hv.err.push_back(m.hypervolume.stddev());
+    for (auto [series, stat] : {std::pair<Series*, const Stat*>{&eum, &m.EUM}, {&hv, &m.hypervolume}}) {
+      if (stat->values.empty()) continue;
+      series->x.push_back(x);
+      series->y.push_back(stat->mean());
+      series->err.push_back(stat->stddev());
+    }
   }
   for (auto* metric : {&eum, &hv}) {
     if (metric->x.empty()) continue;
     const bool is_eum = metric == &eum;
     Plot p{Cat(is_eum ? "Expected utility over P(w)" : "Hypervolume of the deployed returns",
                ", mean ± std over seeds (", where, ")"),
-           "method", is_eum ? "EUM (return units)" : "hypervolume ((return units)^K)", {*metric}, false, "lines"};
+           "method", is_eum ? "EUM (return units)" : "hypervolume ((return units)^K)", {*metric}, false,
+           "lines"};
     p.xtic_labels = labels;
     RenderPlot(p, stem + (is_eum ? "_eum" : "_hypervolume"));
   }

@@ -60,8 +60,9 @@ std::string Script(const Plot& plot, const std::string& terminal, const std::str
 std::string GnuplotQuote(const std::string& text) { return Quote(text); }
 
 void RenderPlot(const Plot& plot, const std::string& stem) {
-  RenderScript([&](const std::string& terminal, const std::string& output) { return Script(plot, terminal, output); },
-               stem);
+  RenderScript(
+      [&](const std::string& terminal, const std::string& output) { return Script(plot, terminal, output); },
+      stem);
 }
 
 void RenderScript(const GnuplotScript& figure, const std::string& stem) {

@@ -31,7 +31,8 @@ std::string VectorText(const Eigen::VectorXd& v) {
 std::string MetricsMarkdown(const std::map<GroupKey, std::vector<MethodStats>>& groups,
                             const std::vector<nlohmann::json>& rows) {
   std::ostringstream md;
-  md << "# Multi-objective metrics\n\nMean ± standard deviation over seeds. J(avg) = Σ c_w J(w) of the policy "
+  md << "# Multi-objective metrics\n\nMean ± standard deviation over seeds. J(avg) = Σ c_w J(w) of the "
+        "policy "
         "planned at each test preference; EUM = Σ c_w max over the cell's policies of w·V (docs/sweeps.md, "
         "\"Multi-objective metrics\"); hypervolume of the cell's deployed vector returns V, in (return "
         "units)^K, against the group's reference point.\n";
@@ -45,13 +46,17 @@ std::string MetricsMarkdown(const std::map<GroupKey, std::vector<MethodStats>>& 
     const Eigen::VectorXd reference = HypervolumeReference(members);
     const int K = methods.empty() ? 2 : methods.front().num_bases;
     md << "\n## w_train = " << DisplayPreference(key.w_train) << ", P(w) = " << key.pw << "\n\n";
-    if (reference.size() == 0) md << "No row of this group has per-basis returns (rows of schema 1).\n\n";
-    else if (K <= kMaxHypervolumeBases) md << "Hypervolume reference point: " << VectorText(reference) << ".\n\n";
-    else md << "K = " << K << ": no hypervolume (computed for K <= " << kMaxHypervolumeBases << ").\n\n";
+    if (reference.size() == 0)
+      md << "No row of this group has per-basis returns (rows of schema 1).\n\n";
+    else if (K <= kMaxHypervolumeBases)
+      md << "Hypervolume reference point: " << VectorText(reference) << ".\n\n";
+    else
+      md << "K = " << K << ": no hypervolume (computed for K <= " << kMaxHypervolumeBases << ").\n\n";
     md << "| method | seeds | J(avg) | EUM | hypervolume |\n|---|---|---|---|---|\n";
     for (const auto& m : methods) {
-      const std::string note =
-          m.rows_without_returns > 0 ? Cat(" (", m.rows_without_returns, " rows of schema 1: no EUM, hypervolume)") : "";
+      const std::string note = m.rows_without_returns > 0 ? Cat(" (", m.rows_without_returns,
+                                                                " rows of schema 1: no EUM, hypervolume)")
+                                                          : "";
       md << "| " << m.label() << note << " | " << m.J_avg.values.size() << " | " << MeanStd(m.J_avg) << " | "
          << MeanStd(m.EUM) << " | " << MeanStd(m.hypervolume) << " |\n";
     }

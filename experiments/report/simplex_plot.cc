@@ -14,11 +14,13 @@ Eigen::Vector2d SimplexPosition(const Eigen::VectorXd& w) {
 
 void RenderSimplex(const SimplexFigure& f, const std::string& stem) {
   for (const auto& w : f.w)
-    if (w.size() != 3) throw InputError(Cat("plot: a simplex figure needs K = 3 preferences (got ", w.size(), ")"));
+    if (w.size() != 3)
+      throw InputError(Cat("plot: a simplex figure needs K = 3 preferences (got ", w.size(), ")"));
   // Equal ranges would make gnuplot refuse the colour box: widen a constant one.
   const double pad = f.colour_max > f.colour_min ? 0.0 : std::max(1.0, std::abs(f.colour_min)) * 1e-3;
   // Marker size from the spacing of the lattice, so neighbouring preferences nearly touch.
-  const double spacing = f.w.size() > 1 ? 1.0 / std::max(1.0, (std::sqrt(8.0 * f.w.size() + 1.0) - 3.0) / 2.0) : 1.0;
+  const double spacing =
+      f.w.size() > 1 ? 1.0 / std::max(1.0, (std::sqrt(8.0 * f.w.size() + 1.0) - 3.0) / 2.0) : 1.0;
   const double size = std::clamp(18.0 * spacing, 1.0, 6.0);
   RenderScript(
       [&](const std::string& terminal, const std::string& output) {

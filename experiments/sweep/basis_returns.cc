@@ -26,18 +26,22 @@ Eigen::VectorXd DeployedBasisReturns(const Domain& domain, const std::optional<E
   }
   const std::string where = Cat("per-basis evaluation at w = ", FormatPreference(w));
   SoftBellmanPlanner planner(options.planner);
-  const PlannerSolution sol = planner.Solve(planning, P, CombineRewards(planning.rewards, w), tau, nullptr, where);
+  const PlannerSolution sol =
+      planner.Solve(planning, P, CombineRewards(planning.rewards, w), tau, nullptr, where);
   Eigen::VectorXd V(K);
   for (int k = 0; k < K; ++k) {
     const Preference basis = Eigen::VectorXd::Unit(K, k);
-    if (auto simulated = domain.SimulatedReturn(sol.Q, basis, options.policy, tau, /*planned_on_truth=*/!theta)) {
+    if (auto simulated =
+            domain.SimulatedReturn(sol.Q, basis, options.policy, tau, /*planned_on_truth=*/!theta)) {
       V[k] = *simulated;
       continue;
     }
     const Eigen::VectorXd Q_true = LiftQ(lift, sol.Q, m);
     Eigen::VectorXd value, pi;
-    if (options.policy == PolicyKind::kGreedy) pi = GreedyPolicy(Q_true, m);
-    else SoftPolicy(Q_true, m, tau, &value, &pi);
+    if (options.policy == PolicyKind::kGreedy)
+      pi = GreedyPolicy(Q_true, m);
+    else
+      SoftPolicy(Q_true, m, tau, &value, &pi);
     PolicyEvaluator evaluator(options.planner.lu);
     V[k] = evaluator.Evaluate(truth, domain.true_transitions(), truth.rewards.col(k), pi, false, where).J;
   }

@@ -13,10 +13,9 @@ namespace {
 // options and the regions (inserted after "domain" and "J_avg"), then the rest by name.
 const std::vector<std::string>& LeadingColumns() {
   static const std::vector<std::string> columns = {
-      "key",   "index",  "schema",         "domain",         "method",      "lambda",
-      "pw",    "pw_points", "pw_rule",     "w_train",        "seed_index",  "seed",
-      "J_train", "J_avg", "EUM",           "objective",      "start_objective", "improved",
-      "wall_seconds", "git_commit"};
+      "key",       "index",     "schema",          "domain",     "method",       "lambda",    "pw",
+      "pw_points", "pw_rule",   "w_train",         "seed_index", "seed",         "J_train",   "J_avg",
+      "EUM",       "objective", "start_objective", "improved",   "wall_seconds", "git_commit"};
   return columns;
 }
 
@@ -37,11 +36,14 @@ std::string PreferenceText(const nlohmann::json& v) {
   return text;
 }
 
-void FlattenObject(const nlohmann::json& object, const std::string& prefix, std::map<std::string, nlohmann::json>* out) {
+void FlattenObject(const nlohmann::json& object, const std::string& prefix,
+                   std::map<std::string, nlohmann::json>* out) {
   for (auto it = object.begin(); it != object.end(); ++it) {
     const std::string name = prefix + it.key();
-    if (it->is_object()) FlattenObject(*it, name + ".", out);
-    else if (!it->is_array()) (*out)[name] = *it;  // lists stay in the JSONL
+    if (it->is_object())
+      FlattenObject(*it, name + ".", out);
+    else if (!it->is_array())
+      (*out)[name] = *it;  // lists stay in the JSONL
   }
 }
 
@@ -69,21 +71,25 @@ FlatRow FlattenRow(const nlohmann::json& row) {
   for (const auto& column : LeadingColumns()) {
     if (!row.contains(column)) continue;
     const nlohmann::json& v = row[column];
-    if (column == "w_train" && IsNumberList(v)) add(column, PreferenceText(v));
-    else if (!v.is_array() && !v.is_object()) add(column, v);
+    if (column == "w_train" && IsNumberList(v))
+      add(column, PreferenceText(v));
+    else if (!v.is_array() && !v.is_object())
+      add(column, v);
     if (column == "domain" && row.contains("domain_options"))
       for (const auto& kv : row["domain_options"]) {
         const std::string text = kv.get<std::string>();
         const auto eq = text.find('=');
-        add("domain." + text.substr(0, eq), eq == std::string::npos ? nlohmann::json(true) : nlohmann::json(text.substr(eq + 1)));
+        add("domain." + text.substr(0, eq),
+            eq == std::string::npos ? nlohmann::json(true) : nlohmann::json(text.substr(eq + 1)));
       }
     if (column == "J_avg" && row.contains("regions"))
-      for (const auto& region : row["regions"]) add("J_avg[" + region.at("pw").get<std::string>() + "]", region.at("J_avg"));
+      for (const auto& region : row["regions"])
+        add("J_avg[" + region.at("pw").get<std::string>() + "]", region.at("J_avg"));
   }
   std::map<std::string, nlohmann::json> rest;
   nlohmann::json others = nlohmann::json::object();
   // Fields that hold lists, also where a row has null instead (θ of the True method).
-  static const std::set<std::string> lists = {"domain_options", "regions", "theta", "per_w", "history",
+  static const std::set<std::string> lists = {"domain_options",     "regions", "theta", "per_w", "history",
                                               "restart_objectives", "eval_pws"};
   for (auto it = row.begin(); it != row.end(); ++it)
     if (!used.count(it.key()) && !lists.count(it.key())) others[it.key()] = *it;
@@ -125,9 +131,12 @@ std::vector<std::string> ParseCsvHeader(const std::string& line) {
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char c = line[i];
     if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') field += '"', ++i;
-      else if (c == '"') quoted = false;
-      else field += c;
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+        field += '"', ++i;
+      else if (c == '"')
+        quoted = false;
+      else
+        field += c;
     } else if (c == '"') {
       quoted = true;
     } else if (c == ',') {

@@ -38,8 +38,8 @@ double Hypervolume(const std::vector<Eigen::VectorXd>& points, const Eigen::Vect
   std::vector<Eigen::VectorXd> above;
   for (const auto& p : points) {
     if (p.size() != reference.size())
-      throw InputError(Cat("hypervolume: a return has ", p.size(), " entries, the reference point ",
-                           reference.size()));
+      throw InputError(
+          Cat("hypervolume: a return has ", p.size(), " entries, the reference point ", reference.size()));
     const Eigen::VectorXd shifted = p - reference;
     if ((shifted.array() > 0.0).all()) above.push_back(shifted);
   }

@@ -59,10 +59,11 @@ void ValidateSweepRow(const nlohmann::json& row, const std::string& where) {
   if (row.contains("schema")) {
     schema = c.Need("schema", IsIndex, "an integer >= 1").get<int>();
     if (schema < 1 || schema > kSweepRowSchema)
-      throw InputError(Cat(where, ": field 'schema' is ", schema, "; this rdfl reads sweep rows of schema 1 to ",
-                           kSweepRowSchema, schema > kSweepRowSchema ? " (the rows were written by a newer rdfl: "
-                                                                       "read them with that version)"
-                                                                     : ""));
+      throw InputError(Cat(where, ": field 'schema' is ", schema,
+                           "; this rdfl reads sweep rows of schema 1 to ", kSweepRowSchema,
+                           schema > kSweepRowSchema
+                               ? " (the rows were written by a newer rdfl: read them with that version)"
+                               : ""));
   }
   c.Need("key", IsKey, "16 hexadecimal digits");
   c.Need("index", IsIndex, "an integer >= 0");

@@ -114,7 +114,8 @@ void CheckRowsBelong(const ResultsStore& store, const std::vector<SweepCell>& ce
 
 // per_w with each test preference's per-basis returns V (basis_returns.h), and the
 // expected utility of the set of policies planned at the test preferences (mo_metrics.h).
-void AddMultiObjective(const Domain& domain, const TrainSettings& s, const TrainResult& r, nlohmann::json* row) {
+void AddMultiObjective(const Domain& domain, const TrainSettings& s, const TrainResult& r,
+                       nlohmann::json* row) {
   const Quadrature q = MakeQuadrature(s.pw, &s.w_train);
   nlohmann::json per_w = ToJson(r.test)["per_w"];
   std::vector<Eigen::VectorXd> returns, w;
