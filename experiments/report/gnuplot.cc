@@ -46,6 +46,7 @@ std::string Script(const Plot& plot, const std::string& terminal, const std::str
     const Series& s = plot.series[i];
     gp << (i ? ", " : "") << "$d" << i;
     if (plot.kind == "histogram") gp << " using 1:2 with boxes";
+    else if (!s.err.empty() && s.points_only) gp << " using 1:2:3 with yerrorbars pt 7 ps 1.2";  // categories
     else if (!s.err.empty()) gp << " using 1:2:3 with yerrorlines";
     else gp << " using 1:2 with " << (s.points_only ? "points pt 7 ps 1.2" : "linespoints pt 7 ps 0.6");
     gp << " lw 2 title " << Quote(s.name);
@@ -56,11 +57,19 @@ std::string Script(const Plot& plot, const std::string& terminal, const std::str
 
 }  // namespace
 
+std::string GnuplotQuote(const std::string& text) { return Quote(text); }
+
 void RenderPlot(const Plot& plot, const std::string& stem) {
+  RenderScript(
+      [&](const std::string& terminal, const std::string& output) { return Script(plot, terminal, output); },
+      stem);
+}
+
+void RenderScript(const GnuplotScript& figure, const std::string& stem) {
   if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)
     throw InputError("plot: gnuplot is not installed (apt-get install gnuplot-nox, or run ./setup.sh)");
-  const std::string script = Script(plot, "set terminal pngcairo size 960,600 font 'Sans,11'", stem + ".png") +
-                             Script(plot, "set terminal svg size 960,600 font 'Sans,11'", stem + ".svg");
+  const std::string script = figure("set terminal pngcairo size 960,600 font 'Sans,11'", stem + ".png") +
+                             figure("set terminal svg size 960,600 font 'Sans,11'", stem + ".svg");
   WriteFileAtomic(stem + ".gp", script);
   const std::string cmd = "gnuplot " + Quote(stem + ".gp") + " 2> " + Quote(stem + ".gnuplot.log");
   if (std::system(cmd.c_str()) != 0)
