@@ -64,11 +64,12 @@ Eigen::MatrixXd ImplicitQJacobian(const TransitionsD& P, const Eigen::VectorXd& 
 }
 
 Eigen::VectorXd AdjointSolve(const TransitionsD& P, const Eigen::VectorXd& pi, int m, double gamma,
-                             const SparseLu& A_lu, const Eigen::VectorXd& g) {
+                             const CsrMatrix& jacobian, const Eigen::VectorXd& g, const GmresOptions& linear,
+                             SystemSolver& solver, std::vector<double>* u, const std::string& where) {
   const Eigen::VectorXd Ptg = MultiplyTranspose(P, g);
-  std::vector<double> rhs(Ptg.data(), Ptg.data() + Ptg.size()), sol;
-  A_lu.Solve(rhs, &sol, true);
-  return g + gamma * ApplyPolicyTranspose(pi, m, Eigen::Map<const Eigen::VectorXd>(sol.data(), sol.size()));
+  const std::vector<double> rhs(Ptg.data(), Ptg.data() + Ptg.size());
+  solver.Solve(jacobian, true, rhs, linear, u, Cat(where, " (adjoint solve)"));
+  return g + gamma * ApplyPolicyTranspose(pi, m, Eigen::Map<const Eigen::VectorXd>(u->data(), u->size()));
 }
 
 void AccumulateAdjointOuter(const SparsityPattern& pat, const Eigen::VectorXd& y, const Eigen::VectorXd& V,

@@ -13,12 +13,15 @@
 // z_e = y[row e]·V*[col e] is linear in z, so RDF accumulates z over every preference
 // and pays for the Jet passes through P_θ once, not once per w.
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "autodiff/seeding.h"
 #include "core/model_class.h"
 #include "core/transitions.h"
+#include "solvers/gmres.h"
 #include "solvers/sparse_lu.h"
+#include "solvers/system_solver.h"
 
 namespace rdfl {
 
@@ -30,9 +33,13 @@ Eigen::MatrixXd BellmanParameterJacobian(const ModelClass& model, const SeedPlan
 Eigen::MatrixXd ImplicitQJacobian(const TransitionsD& P, const Eigen::VectorXd& pi, int num_actions, double gamma,
                                   const SparseLu& A_lu, const Eigen::MatrixXd& B);
 
-// y = M⁻ᵀ g = g + γ Πᵀ A⁻ᵀ (Pᵀ g).
+// The one adjoint solve: y = M⁻ᵀ g = g + γ Πᵀ u with Aᵀ u = Pᵀ g, A = `jacobian` (the
+// planner's, already prepared in `solver`, so a direct solver reuses its factorisation).
+// `u` holds the initial guess on entry (GMRES; a direct solver ignores it) and the
+// solution on exit, for the next preference's guess.
 Eigen::VectorXd AdjointSolve(const TransitionsD& P, const Eigen::VectorXd& pi, int num_actions, double gamma,
-                             const SparseLu& A_lu, const Eigen::VectorXd& g);
+                             const CsrMatrix& jacobian, const Eigen::VectorXd& g, const GmresOptions& linear,
+                             SystemSolver& solver, std::vector<double>* u, const std::string& where);
 
 // z_e += weight · y[row e] · V[col e] over the pattern's entries.
 void AccumulateAdjointOuter(const SparsityPattern& pattern, const Eigen::VectorXd& y, const Eigen::VectorXd& V,

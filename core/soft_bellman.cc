@@ -36,7 +36,7 @@ void SoftBackup(const Transitions<T>& P, const Eigen::VectorXd& R, double gamma,
 void SoftPolicy(const Eigen::VectorXd& Q, int num_actions, double tau, Eigen::VectorXd* V,
                 Eigen::VectorXd* pi) {
   const int n = static_cast<int>(Q.size()) / num_actions;
-  V->resize(n);
+  if (V) V->resize(n);
   pi->resize(Q.size());
   for (int s = 0; s < n; ++s) {
     const double* q = Q.data() + static_cast<std::ptrdiff_t>(s) * num_actions;
@@ -45,7 +45,7 @@ void SoftPolicy(const Eigen::VectorXd& Q, int num_actions, double tau, Eigen::Ve
     double sum = 0.0;
     for (int a = 0; a < num_actions; ++a) sum += (p[a] = std::exp((q[a] - shift) / tau));
     for (int a = 0; a < num_actions; ++a) p[a] /= sum;
-    (*V)[s] = shift + tau * std::log(sum);
+    if (V) (*V)[s] = shift + tau * std::log(sum);
   }
 }
 

@@ -24,6 +24,7 @@ void SoftBackup(const Transitions<T>& P, const Eigen::VectorXd& R, double gamma,
                 const VectorT<T>& V, VectorT<T>* Q);
 
 // V and π from Q (double only: the policy is never differentiated through directly).
+// V may be null when only the policy is wanted.
 void SoftPolicy(const Eigen::VectorXd& Q, int num_actions, double tau, Eigen::VectorXd* V,
                 Eigen::VectorXd* pi);
 

@@ -13,7 +13,7 @@
 #include "core/error.h"
 #include "core/soft_bellman.h"
 #include "experiments/parallel.h"
-#include "solvers/nearby_planner.h"
+#include "solvers/planner.h"
 #include "solvers/policy_evaluation.h"
 #include "solvers/state_system.h"
 
@@ -57,19 +57,49 @@ void AddProfile(const ObjectiveProfile& from, ObjectiveProfile* to) {
   to->lu_nnz = std::max(to->lu_nnz, from.lu_nnz);
 }
 
-// The linear-algebra part of a profile: the change of a NearbySolver's counters.
-void AddSolverDelta(const NearbySolveStats& before, const NearbySolveStats& after, const SparseLu& lu,
-                    int symbolic_before, ObjectiveProfile* p) {
-  p->factorizations += after.factorizations - before.factorizations;
-  p->ilu_factorizations += after.ilu_factorizations - before.ilu_factorizations;
-  p->direct_solves += after.direct_solves - before.direct_solves;
-  p->krylov_solves += after.krylov_solves - before.krylov_solves;
-  p->krylov_iterations += after.krylov_iterations - before.krylov_iterations;
-  p->krylov_fallbacks += after.krylov_fallbacks - before.krylov_fallbacks;
-  p->factorize_seconds += after.factorize_seconds - before.factorize_seconds;
-  p->solve_seconds += after.solve_seconds - before.solve_seconds;
-  p->symbolic_factorizations += lu.stats().symbolic_factorizations - symbolic_before;
-  p->lu_nnz = std::max(p->lu_nnz, lu.stats().lu_nnz);
+// The linear-algebra part of a profile: what one solver did during one group.
+void AddSolveStats(const SolveStats& d, ObjectiveProfile* p) {
+  p->factorizations += d.factorizations;
+  p->symbolic_factorizations += d.symbolic_factorizations;
+  p->ilu_factorizations += d.ilu_factorizations;
+  p->direct_solves += d.direct_solves;
+  p->krylov_solves += d.krylov_solves;
+  p->krylov_iterations += d.krylov_iterations;
+  p->krylov_fallbacks += d.krylov_fallbacks;
+  p->factorize_seconds += d.factorize_seconds;
+  p->solve_seconds += d.solve_seconds;
+  p->lu_nnz = std::max(p->lu_nnz, d.lu_nnz);
+}
+
+// The groups of terms solved as one fixed point, and the order they are solved in.
+// Reuse: equal preferences merged, in lexicographic order of w (so a chain walks w in
+// small steps and each preference's neighbour is a good start); plain: one group per
+// term in term order.
+std::vector<std::vector<int>> GroupTerms(const std::vector<PreferenceTerm>& terms, bool merge_equal) {
+  std::vector<int> order(terms.size());
+  std::iota(order.begin(), order.end(), 0);
+  if (merge_equal)
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return LexicographicLess(terms[a].w, terms[b].w); });
+  std::vector<std::vector<int>> groups;
+  for (int t : order) {
+    if (groups.empty() || !merge_equal || !SamePreference(terms[groups.back().front()].w, terms[t].w))
+      groups.emplace_back();
+    groups.back().push_back(t);
+  }
+  return groups;
+}
+
+// 0 … count−1 cut into `pieces` contiguous runs, the first count % pieces one longer.
+std::vector<std::vector<int>> ContiguousPieces(int count, int pieces) {
+  std::vector<std::vector<int>> out;
+  pieces = std::min(pieces, count);
+  for (int c = 0, next = 0; c < pieces; ++c) {
+    const int size = count / pieces + (c < count % pieces ? 1 : 0);
+    out.emplace_back();
+    for (int k = 0; k < size; ++k) out.back().push_back(next++);
+  }
+  return out;
 }
 
 // Jets of P_θ kept for all passes at once: nnz · passes Jets. Above 1 GiB the passes run
@@ -181,46 +211,48 @@ Eigen::VectorXd UnrolledTermGradient(const ModelClass& model, const Eigen::Vecto
 
 }  // namespace
 
-struct DecisionObjective::Workspace {
-  explicit Workspace(const PlannerOptions& o) : planner(o), evaluator(o.lu) {}
-  SoftBellmanPlanner planner;
-  PolicyEvaluator evaluator;
-};
-
-struct DecisionObjective::TermOutput {
+// What one group's solve produced: its value and health, the adjoint pieces of the IFT
+// gradient, and (reuse path) what the next preference along the chain starts from.
+struct DecisionObjective::GroupOutput {
   TermValue value;
   Eigen::VectorXd V, y;         // planner values and adjoint (ift)
-  Eigen::VectorXd grad;         // this term's gradient (unroll)
+  Eigen::VectorXd grad;         // this group's gradient (unroll)
   double adjoint_residual = 0.0;
   double adjoint_relative = 0.0, adjoint_cancellation = 1.0;  // GradientHealth
   double rcond = 1.0;
-  // Reuse path: what the next preference along the chain starts from.
   PolicyEvaluation eval;
   std::vector<double> u;        // A⁻ᵀ Pᵀ g of the adjoint solve
   ObjectiveProfile profile;
 };
 
-// One piece of the preference chain: its reference factorisations (planner Jacobian and
-// policy evaluation in P*) and what each of its preferences ended with at the previous θ.
-struct DecisionObjective::Chain {
-  // ILU(0) only for discounted systems (γ < 1): its iteration count is bounded through γ,
-  // while with γ = 1 (the toy's episodic chain) A can be ill-conditioned enough that a
-  // 1e-13 residual is not a 1e-8 gradient; those systems keep the nearby LU.
-  Chain(LuBackend lu, const ReuseOptions& reuse, double model_gamma, double true_gamma)
-      : planner_solver(lu, reuse.refresh_after, Effective(reuse.preconditioning, model_gamma), reuse.ilu_krylov),
-        evaluation_solver(lu, reuse.refresh_after, Effective(reuse.preconditioning, true_gamma), reuse.ilu_krylov) {}
-  static Preconditioning Effective(Preconditioning wanted, double gamma) {
-    return gamma < 1.0 ? wanted : Preconditioning::kNearbyLu;
-  }
-  NearbySolver planner_solver, evaluation_solver;
-  CsrMatrix jacobian;
-  struct Memory {
-    Eigen::VectorXd V;
-    PolicyEvaluation eval;
-    std::vector<double> u;
-  };
-  std::map<int, Memory> previous_theta;  // by group
+// What a group ended with at the previous θ: the warm start of the next evaluation.
+struct DecisionObjective::Memory {
+  Eigen::VectorXd V;
+  PolicyEvaluation eval;  // iterative solvers only (a direct solver ignores guesses)
+  std::vector<double> u;
 };
+
+// The solvers a sequence of groups runs on: a worker thread's (plain path, direct) or
+// a chain's (reuse path, iterative, its reference factorisations carried along the chain
+// and from one θ to the next).
+struct DecisionObjective::Lane {
+  Lane(SystemSolver planner, SystemSolver evaluation)
+      : planner_solver(std::move(planner)), evaluation_solver(std::move(evaluation)) {}
+  SystemSolver planner_solver, evaluation_solver;
+  CsrMatrix jacobian;  // A = I − γ Π P_θ at the last fixed point (the adjoint's matrix)
+};
+
+namespace {
+
+// ILU(0) only for discounted systems (γ < 1): its iteration count is bounded through γ,
+// while with γ = 1 (the toy's episodic chain) A can be ill-conditioned enough that a
+// 1e-13 residual is not a 1e-8 gradient; those systems keep the nearby LU.
+SystemSolver ChainSolver(LuBackend lu, const ReuseOptions& reuse, double gamma) {
+  const Preconditioning kind = gamma < 1.0 ? reuse.preconditioning : Preconditioning::kNearbyLu;
+  return SystemSolver::Iterative(lu, reuse.refresh_after, kind, reuse.ilu_krylov);
+}
+
+}  // namespace
 
 DecisionObjective::DecisionObjective(const Domain& domain, std::vector<PreferenceTerm> terms,
                                      ObjectiveOptions options)
@@ -232,28 +264,21 @@ DecisionObjective::DecisionObjective(const Domain& domain, std::vector<Preferenc
     if (t.w.size() != domain.problem().num_bases())
       throw InputError(Cat("objective: preference ", FormatPreference(t.w), " has ", t.w.size(),
                            " weights; the domain has ", domain.problem().num_bases(), " reward bases"));
-  for (int k = 0; k < options_.threads; ++k) workspaces_.push_back(std::make_unique<Workspace>(options_.planner));
-  warm_V_.resize(terms_.size());
-  // Groups of equal preferences in lexicographic order, cut into contiguous chains.
-  std::vector<int> order(terms_.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return LexicographicLess(terms_[a].w, terms_[b].w); });
+  const bool reuse = UsesReuse();
+  group_terms_ = GroupTerms(terms_, reuse);
   group_of_term_.assign(terms_.size(), -1);
-  for (int t : order) {
-    if (group_terms_.empty() || !SamePreference(terms_[group_terms_.back().front()].w, terms_[t].w))
-      group_terms_.emplace_back();
-    group_terms_.back().push_back(t);
-    group_of_term_[t] = static_cast<int>(group_terms_.size()) - 1;
-  }
-  const int groups = static_cast<int>(group_terms_.size());
-  const int count = std::min(options_.reuse.chains, groups);
-  for (int c = 0, next = 0; c < count; ++c) {
-    const int size = groups / count + (c < groups % count ? 1 : 0);
-    chain_groups_.emplace_back();
-    for (int k = 0; k < size; ++k) chain_groups_.back().push_back(next++);
-    chains_.push_back(std::make_unique<Chain>(options_.planner.lu, options_.reuse, domain.problem().gamma,
-                                              domain.true_problem().gamma));
+  for (std::size_t g = 0; g < group_terms_.size(); ++g)
+    for (int t : group_terms_[g]) group_of_term_[t] = static_cast<int>(g);
+  previous_.resize(group_terms_.size());
+  const LuBackend lu = options_.planner.lu;
+  if (reuse) {
+    chain_groups_ = ContiguousPieces(static_cast<int>(group_terms_.size()), options_.reuse.chains);
+    for (std::size_t c = 0; c < chain_groups_.size(); ++c)
+      lanes_.push_back(std::make_unique<Lane>(ChainSolver(lu, options_.reuse, domain.problem().gamma),
+                                              ChainSolver(lu, options_.reuse, domain.true_problem().gamma)));
+  } else {
+    for (int k = 0; k < options_.threads; ++k)
+      lanes_.push_back(std::make_unique<Lane>(SystemSolver::Direct(lu), SystemSolver::Direct(lu)));
   }
 }
 
@@ -263,112 +288,59 @@ bool DecisionObjective::UsesReuse() const {
   return options_.reuse.enabled && options_.planner.method == PlannerMethod::kNewton;
 }
 
-void DecisionObjective::SolveTerm(int t, const TransitionsD& P, const Eigen::VectorXd& theta, bool with_gradient,
-                                  const Eigen::MatrixXd* directions, Workspace& ws, TermOutput* out) {
-  const Problem& problem = domain_.problem();
-  const int m = problem.num_actions;
-  const std::string where = Cat("objective term ", t, " (w = ", FormatPreference(terms_[t].w), ")");
-  const Eigen::VectorXd R = CombineRewards(problem.rewards, terms_[t].w);
-  const Eigen::VectorXd* warm = options_.warm_start && warm_V_[t].size() ? &warm_V_[t] : nullptr;
-  const LuStats plan_before = ws.planner.jacobian_lu().stats();
-  auto start = Clock::now();
-  const PlannerSolution sol = ws.planner.Solve(problem, P, R, tau_, warm, where);
-  out->profile.plan_seconds += SecondsSince(start);
-  out->profile.groups = 1;
-  out->profile.newton_iterations = sol.health.iterations;
-  if (options_.warm_start) warm_V_[t] = sol.V;
-  const bool need_gradient = with_gradient && options_.grad_mode != GradMode::kFd;
-  // Deploy in the true MDP: the planner's Q read at the true states (identity unless the
-  // domain's true MDP is finer), then the soft policy, evaluated exactly in P*.
-  const Problem& truth = domain_.true_problem();
-  const QLift* lift = domain_.q_lift();
-  const Eigen::VectorXd R_true = lift ? CombineRewards(truth.rewards, terms_[t].w) : R;
-  Eigen::VectorXd V_true, pi_true;
-  if (lift) SoftPolicy(LiftQ(lift, sol.Q, m), m, tau_, &V_true, &pi_true);
-  const Eigen::VectorXd& pi = lift ? pi_true : sol.pi;
-  const LuStats eval_before = ws.evaluator.stats();
-  start = Clock::now();
-  const PolicyEvaluation eval =
-      ws.evaluator.Evaluate(truth, domain_.true_transitions(), R_true, pi, need_gradient, where);
-  out->profile.evaluation_seconds += SecondsSince(start);
-  out->value.J = eval.J;
-  out->value.planner = sol.health;
-  out->rcond = std::min(sol.health.rcond < 0 ? 1.0 : sol.health.rcond, eval.rcond < 0 ? 1.0 : eval.rcond);
-  if (need_gradient) {
-    start = Clock::now();
-    const Eigen::VectorXd g = PullBackQGradient(lift, ReturnGradientWrtQ(eval, pi, m, tau_), m);
-    if (options_.grad_mode == GradMode::kIft) {
-      out->y = AdjointSolve(P, sol.pi, m, problem.gamma, ws.planner.jacobian_lu(), g);
-      out->V = sol.V;
-      out->adjoint_residual = CheckedAdjointResidual(P, sol.pi, m, problem.gamma, out->y, g, where,
-                                                     &out->adjoint_relative, &out->adjoint_cancellation);
-    } else {
-      out->grad = UnrolledTermGradient(domain_.model(), theta, problem, R, tau_, sol.Q, g, directions, where);
-    }
-    out->profile.adjoint_seconds += SecondsSince(start);
-  }
-  const std::pair<LuStats, const LuStats*> lus[] = {{plan_before, &ws.planner.jacobian_lu().stats()},
-                                                    {eval_before, &ws.evaluator.stats()}};
-  for (const auto& [before, lu] : lus) {
-    out->profile.factorizations += lu->numeric_factorizations - before.numeric_factorizations;
-    out->profile.symbolic_factorizations += lu->symbolic_factorizations - before.symbolic_factorizations;
-    out->profile.direct_solves += lu->solves - before.solves;
-    out->profile.factorize_seconds += lu->factorize_seconds - before.factorize_seconds;
-    out->profile.solve_seconds += lu->solve_seconds - before.solve_seconds;
-    out->profile.lu_nnz = std::max(out->profile.lu_nnz, lu->lu_nnz);
-  }
-}
-
-void DecisionObjective::SolveGroupNearby(int group, const TransitionsD& P, const Eigen::VectorXd& theta,
-                                         bool with_gradient, const Eigen::MatrixXd* directions, Chain& chain,
-                                         const TermOutput* neighbour, const TermOutput* second, double alpha,
-                                         TermOutput* out) {
+void DecisionObjective::SolveGroup(int group, const TransitionsD& P, const Eigen::VectorXd& theta,
+                                   bool with_gradient, const Eigen::MatrixXd* directions, Lane& lane,
+                                   const Neighbours& near, GroupOutput* out) {
   const Problem& problem = domain_.problem();
   const int m = problem.num_actions;
   const int t = group_terms_[group].front();
   const Preference& w = terms_[t].w;
   const std::string where = Cat("objective term ", t, " (w = ", FormatPreference(w), ")");
-  const GmresOptions& krylov = options_.reuse.krylov;
-  const auto memory = chain.previous_theta.find(group);
-  const Chain::Memory* previous =
-      options_.warm_start && memory != chain.previous_theta.end() ? &memory->second : nullptr;
-  const NearbySolveStats plan_before = chain.planner_solver.stats(), eval_before = chain.evaluation_solver.stats();
-  const int plan_symbolic = chain.planner_solver.reference().stats().symbolic_factorizations;
-  const int eval_symbolic = chain.evaluation_solver.reference().stats().symbolic_factorizations;
+  const GmresOptions& krylov = options_.reuse.krylov;  // ignored by direct solvers
+  const Memory* previous = options_.warm_start && previous_[group].V.size() ? &previous_[group] : nullptr;
+  const GroupOutput *neighbour = near.first, *second = near.second;
+  const SolveStats plan_before = lane.planner_solver.stats(), eval_before = lane.evaluation_solver.stats();
 
-  // Newton from the same preference at the previous θ if there is one, else from the
-  // neighbouring preference at this θ (math.md: V* is smooth in w).
+  // The warm start: the same preference at the previous θ if there is one (θ moves by an
+  // optimiser step, so that fixed point is the nearest), else the secant prediction from
+  // the neighbouring preferences at this θ (math.md: V* is smooth in w), else cold.
   const Eigen::VectorXd R = CombineRewards(problem.rewards, w);
   Eigen::VectorXd predicted;
-  if (!previous && neighbour) predicted = Extrapolate(neighbour->V, second ? &second->V : nullptr, alpha);
+  if (!previous && neighbour) predicted = Extrapolate(neighbour->V, second ? &second->V : nullptr, near.alpha);
   const Eigen::VectorXd* warm = previous ? &previous->V : neighbour ? &predicted : nullptr;
   auto start = Clock::now();
-  const PlannerSolution sol = PlanNearby(problem, P, *model_system_, R, tau_, warm, options_.planner, krylov,
-                                         chain.planner_solver, &chain.jacobian, where);
+  const PlannerSolution sol = Plan(problem, P, *model_system_, R, tau_, warm, options_.planner, krylov,
+                                   lane.planner_solver, &lane.jacobian, where);
   out->profile.plan_seconds += SecondsSince(start);
   out->profile.groups = 1;
   out->profile.newton_iterations = sol.health.iterations;
   out->V = sol.V;
   const bool need_gradient = with_gradient && options_.grad_mode != GradMode::kFd;
 
+  // Deploy in the true MDP: the planner's Q read at the true states through the lift
+  // (identity unless the domain's true MDP is finer), then the soft policy of the lifted
+  // Q, evaluated exactly in P*. The lift is linear, so its gradient pulls back by Lᵀ below.
   const Problem& truth = domain_.true_problem();
   const QLift* lift = domain_.q_lift();
   const Eigen::VectorXd R_true = lift ? CombineRewards(truth.rewards, w) : R;
-  Eigen::VectorXd V_true, pi_true;
-  if (lift) SoftPolicy(LiftQ(lift, sol.Q, m), m, tau_, &V_true, &pi_true);
+  Eigen::VectorXd pi_true;
+  if (lift) SoftPolicy(LiftQ(lift, sol.Q, m), m, tau_, nullptr, &pi_true);
   const Eigen::VectorXd& pi = lift ? pi_true : sol.pi;
   PolicyEvaluation predicted_eval;
   if (!previous && neighbour) {
-    predicted_eval.V = Extrapolate(neighbour->eval.V, second ? &second->eval.V : nullptr, alpha);
-    predicted_eval.rho = Extrapolate(neighbour->eval.rho, second ? &second->eval.rho : nullptr, alpha);
+    predicted_eval.V = Extrapolate(neighbour->eval.V, second ? &second->eval.V : nullptr, near.alpha);
+    predicted_eval.rho = Extrapolate(neighbour->eval.rho, second ? &second->eval.rho : nullptr, near.alpha);
   }
   const PolicyEvaluation* guess = previous ? &previous->eval : neighbour ? &predicted_eval : nullptr;
   start = Clock::now();
-  out->eval = EvaluateNearby(truth, domain_.true_transitions(), *true_system_, R_true, pi, need_gradient, krylov,
-                             chain.evaluation_solver, guess, where);
+  out->eval = EvaluatePolicy(truth, domain_.true_transitions(), *true_system_, R_true, pi, need_gradient, krylov,
+                             lane.evaluation_solver, guess, where);
   out->profile.evaluation_seconds += SecondsSince(start);
   out->value.J = out->eval.J;
   out->value.planner = sol.health;
+  // The rcond rule: the smaller estimate of the two factorised systems. −1 means the
+  // solver built no LU (ILU(0)-preconditioned GMRES throughout): no estimate is not
+  // evidence of ill-conditioning, and GMRES's true-residual test vouched for the solves.
   out->rcond = std::min(sol.health.rcond < 0 ? 1.0 : sol.health.rcond,
                         out->eval.rcond < 0 ? 1.0 : out->eval.rcond);
   if (need_gradient) {
@@ -376,10 +348,11 @@ void DecisionObjective::SolveGroupNearby(int group, const TransitionsD& P, const
     const Eigen::VectorXd g = PullBackQGradient(lift, ReturnGradientWrtQ(out->eval, pi, m, tau_), m);
     if (options_.grad_mode == GradMode::kIft) {
       out->u = previous && !previous->u.empty() ? previous->u
-               : neighbour && !neighbour->u.empty() ? Extrapolate(neighbour->u, second ? &second->u : nullptr, alpha)
-                                                   : std::vector<double>(problem.num_states, 0.0);
-      out->y = AdjointSolveNearby(P, sol.pi, m, problem.gamma, chain.jacobian, g, krylov, chain.planner_solver,
-                                  &out->u, where);
+               : neighbour && !neighbour->u.empty()
+                   ? Extrapolate(neighbour->u, second ? &second->u : nullptr, near.alpha)
+                   : std::vector<double>(problem.num_states, 0.0);
+      out->y = AdjointSolve(P, sol.pi, m, problem.gamma, lane.jacobian, g, krylov, lane.planner_solver, &out->u,
+                            where);
       out->adjoint_residual = CheckedAdjointResidual(P, sol.pi, m, problem.gamma, out->y, g, where,
                                                      &out->adjoint_relative, &out->adjoint_cancellation);
     } else {
@@ -387,36 +360,37 @@ void DecisionObjective::SolveGroupNearby(int group, const TransitionsD& P, const
     }
     out->profile.adjoint_seconds += SecondsSince(start);
   }
-  AddSolverDelta(plan_before, chain.planner_solver.stats(), chain.planner_solver.reference(), plan_symbolic,
-                 &out->profile);
-  AddSolverDelta(eval_before, chain.evaluation_solver.stats(), chain.evaluation_solver.reference(), eval_symbolic,
-                 &out->profile);
-  if (options_.warm_start) chain.previous_theta[group] = {out->V, out->eval, out->u};
+  AddSolveStats(lane.planner_solver.stats().Since(plan_before), &out->profile);
+  AddSolveStats(lane.evaluation_solver.stats().Since(eval_before), &out->profile);
+  if (options_.warm_start) {
+    if (lane.planner_solver.iterative()) previous_[group] = {out->V, out->eval, out->u};
+    else previous_[group] = {out->V, {}, {}};
+  }
 }
 
 void DecisionObjective::SolveChain(int c, const TransitionsD& P, const Eigen::VectorXd& theta, bool with_gradient,
-                                   const Eigen::MatrixXd* directions, std::vector<TermOutput>* group_outs) {
-  Chain& chain = *chains_[c];
+                                   const Eigen::MatrixXd* directions, std::vector<GroupOutput>* outs) {
+  Lane& lane = *lanes_[c];
   if (!options_.warm_start) {
     // A cold evaluation: nothing from an earlier θ (the symbolic analyses are kept).
-    chain.planner_solver.Forget();
-    chain.evaluation_solver.Forget();
+    lane.planner_solver.Forget();
+    lane.evaluation_solver.Forget();
   }
-  const TermOutput *neighbour = nullptr, *second = nullptr;
+  Neighbours near;
   int neighbour_group = -1, second_group = -1;
   for (int g : chain_groups_[c]) {
     // α from the preferences: (w − w1)·(w1 − w2) / ‖w1 − w2‖² (1 on an even grid).
-    double alpha = 0.0;
-    if (second) {
+    near.alpha = 0.0;
+    if (near.second) {
       const Preference& w = terms_[group_terms_[g].front()].w;
       const Preference& w1 = terms_[group_terms_[neighbour_group].front()].w;
       const Preference& w2 = terms_[group_terms_[second_group].front()].w;
-      alpha = (w - w1).dot(w1 - w2) / (w1 - w2).squaredNorm();
+      near.alpha = (w - w1).dot(w1 - w2) / (w1 - w2).squaredNorm();
     }
-    SolveGroupNearby(g, P, theta, with_gradient, directions, chain, neighbour, second, alpha, &(*group_outs)[g]);
-    second = neighbour;
+    SolveGroup(g, P, theta, with_gradient, directions, lane, near, &(*outs)[g]);
+    near.second = near.first;
     second_group = neighbour_group;
-    neighbour = &(*group_outs)[g];
+    near.first = &(*outs)[g];
     neighbour_group = g;
   }
 }
@@ -434,21 +408,20 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
   ValidateTransitions(P, domain_.problem().num_actions, Cat("model transitions at theta"));
   result.profile.build_seconds = SecondsSince(start);
   const int count = static_cast<int>(terms_.size());
-  const bool reuse = UsesReuse();
-  // One output per term (plain path) or per group of equal preferences (reuse path).
-  std::vector<TermOutput> outs(reuse ? group_terms_.size() : count);
+  // One output per group (the plain path: one group per term).
+  std::vector<GroupOutput> outs(group_terms_.size());
+  if (!model_system_ || &model_system_->transition_pattern() != P.pattern.get())
+    model_system_ = std::make_unique<StateSystem>(P.pattern, domain_.problem().num_actions);
+  const TransitionsD& P_true = domain_.true_transitions();
+  if (!true_system_ || &true_system_->transition_pattern() != P_true.pattern.get())
+    true_system_ = std::make_unique<StateSystem>(P_true.pattern, domain_.true_problem().num_actions);
   TransitionJets jets;  // filled ahead by a worker (reuse path, more than one thread)
   double jets_seconds = 0.0;
-  if (reuse) {
-    if (!model_system_ || &model_system_->transition_pattern() != P.pattern.get())
-      model_system_ = std::make_unique<StateSystem>(P.pattern, domain_.problem().num_actions);
-    const TransitionsD& P_true = domain_.true_transitions();
-    if (!true_system_ || &true_system_->transition_pattern() != P_true.pattern.get())
-      true_system_ = std::make_unique<StateSystem>(P_true.pattern, domain_.true_problem().num_actions);
+  if (UsesReuse()) {
     // With more than one thread the Jet passes of P_θ (which do not depend on the
     // preferences) are one more task after the chains: the worker whose chain ends first
     // runs them while the others finish, instead of all waiting for them afterwards.
-    const int num_chains = static_cast<int>(chains_.size());
+    const int num_chains = static_cast<int>(chain_groups_.size());
     const bool jets_ahead = with_gradient && options_.grad_mode == GradMode::kIft && options_.threads > 1 &&
                             JetStorageBytes(model, plan_) <= kMaxJetStorageBytes;
     ParallelForDynamic(num_chains + (jets_ahead ? 1 : 0), options_.threads, [&](int c, int) {
@@ -460,13 +433,14 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
       }
     });
   } else {
-    ParallelFor(count, options_.threads, [&](int t, int worker) {
-      SolveTerm(t, P, theta, with_gradient, directions, *workspaces_[worker], &outs[t]);
+    // Direct solves do not depend on what a solver solved before, so groups go to the
+    // threads statically and each thread's lane serves whichever groups it gets.
+    ParallelFor(static_cast<int>(outs.size()), options_.threads, [&](int g, int worker) {
+      SolveGroup(g, P, theta, with_gradient, directions, *lanes_[worker], Neighbours{}, &outs[g]);
     });
   }
-  auto output_of = [&](int t) -> const TermOutput& { return outs[reuse ? group_of_term_[t] : t]; };
   for (int t = 0; t < count; ++t) {
-    const TermOutput& o = output_of(t);
+    const GroupOutput& o = outs[group_of_term_[t]];
     result.value += terms_[t].weight * o.value.J;
     result.terms.push_back(o.value);
     auto& h = result.health;
@@ -476,15 +450,16 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
     h.max_adjoint_residual = std::max(h.max_adjoint_residual, o.adjoint_residual);
     h.max_adjoint_relative_residual = std::max(h.max_adjoint_relative_residual, o.adjoint_relative);
     h.max_adjoint_cancellation = std::max(h.max_adjoint_cancellation, o.adjoint_cancellation);
-    h.max_value_offset = std::max(h.max_value_offset, ValueOffset(o.V));
+    // The value offset amplifies rounding in the IFT contraction only: counted where an adjoint was solved.
+    if (o.y.size()) h.max_value_offset = std::max(h.max_value_offset, ValueOffset(o.V));
   }
-  for (const TermOutput& o : outs) AddProfile(o.profile, &result.profile);
+  for (const GroupOutput& o : outs) AddProfile(o.profile, &result.profile);
   if (!std::isfinite(result.value)) throw NumericalError("objective: the value is NaN or Inf");
   if (with_gradient) {
     const double gamma = domain_.problem().gamma;
-    // The weight of each output: its term's, or the sum over its group's terms.
+    // The weight of each group: the sum over its terms.
     std::vector<double> weight(outs.size(), 0.0);
-    for (int t = 0; t < count; ++t) weight[reuse ? group_of_term_[t] : t] += terms_[t].weight;
+    for (int t = 0; t < count; ++t) weight[group_of_term_[t]] += terms_[t].weight;
     switch (options_.grad_mode) {
       case GradMode::kIft: {
         start = Clock::now();

@@ -147,17 +147,23 @@ class DecisionObjective {
   const std::vector<PreferenceTerm>& terms() const { return terms_; }
 
  private:
-  struct Workspace;
-  struct TermOutput;
-  struct Chain;
-  void SolveTerm(int t, const TransitionsD& P, const Eigen::VectorXd& theta, bool with_gradient,
-                 const Eigen::MatrixXd* directions, Workspace& ws, TermOutput* out);
-  // The reuse path: solves the groups of chain c in order (experiments/objective.cc).
+  struct GroupOutput;
+  struct Memory;
+  struct Lane;
+  // The neighbouring preferences' outputs along a chain (reuse path) and the secant
+  // step α of the prediction from them; none on the plain path.
+  struct Neighbours {
+    const GroupOutput* first = nullptr;
+    const GroupOutput* second = nullptr;
+    double alpha = 0.0;
+  };
+  // The one pipeline of a group of equal preferences: rewards, warm start, plan, lift,
+  // π, evaluation in P*, rcond, then the gradient per mode (experiments/objective.cc).
+  void SolveGroup(int g, const TransitionsD& P, const Eigen::VectorXd& theta, bool with_gradient,
+                  const Eigen::MatrixXd* directions, Lane& lane, const Neighbours& near, GroupOutput* out);
+  // The reuse path: solves the groups of chain c in order on the chain's lane.
   void SolveChain(int c, const TransitionsD& P, const Eigen::VectorXd& theta, bool with_gradient,
-                  const Eigen::MatrixXd* directions, std::vector<TermOutput>* group_outs);
-  void SolveGroupNearby(int g, const TransitionsD& P, const Eigen::VectorXd& theta, bool with_gradient,
-                        const Eigen::MatrixXd* directions, Chain& chain, const TermOutput* neighbour,
-                        const TermOutput* second, double alpha, TermOutput* out);
+                  const Eigen::MatrixXd* directions, std::vector<GroupOutput>* outs);
   bool UsesReuse() const;  // reuse on, and Newton (value iteration takes the plain path)
 
   const Domain& domain_;
@@ -165,13 +171,13 @@ class DecisionObjective {
   ObjectiveOptions options_;
   double tau_;
   SeedPlan plan_;
-  std::vector<std::unique_ptr<Workspace>> workspaces_;  // one per thread
-  std::vector<Eigen::VectorXd> warm_V_;                 // per term
-  // Reuse path: distinct preferences (groups), each group's terms, the chains.
+  // Groups (reuse: distinct preferences; plain: one per term), each group's terms, and
+  // (reuse) the chains of groups. Built once, by GroupTerms and ContiguousPieces.
   std::vector<int> group_of_term_;
   std::vector<std::vector<int>> group_terms_;
   std::vector<std::vector<int>> chain_groups_;
-  std::vector<std::unique_ptr<Chain>> chains_;
+  std::vector<Memory> previous_;              // per group: the solution at the previous θ
+  std::vector<std::unique_ptr<Lane>> lanes_;  // one per chain (reuse) or per thread (plain)
   std::unique_ptr<StateSystem> model_system_, true_system_;  // A's pattern for P_θ and for P*
 };
 

@@ -1,2 +1,3 @@
-add_library(rdfl_solvers backward_induction.cc gmres.cc ilu0.cc nearby_planner.cc nearby_solver.cc planner.cc policy_evaluation.cc sparse_lu.cc state_system.cc)
+add_library(rdfl_solvers backward_induction.cc gmres.cc ilu0.cc planner.cc policy_evaluation.cc sparse_lu.cc
+  state_system.cc system_solver.cc)
 target_link_libraries(rdfl_solvers PUBLIC rdfl_core PRIVATE rdfl_suitesparse)

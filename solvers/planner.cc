@@ -1,5 +1,6 @@
 #include "solvers/planner.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -25,14 +26,8 @@ void PlannerOptions::Validate() const {
 }
 
 SoftBellmanPlanner::SoftBellmanPlanner(PlannerOptions options)
-    : options_(options), lu_(MakeSparseLu(options.lu)) {
+    : options_(options), solver_(SystemSolver::Direct(options.lu)) {
   options_.Validate();
-}
-
-const StateSystem& SoftBellmanPlanner::SystemFor(const TransitionsD& P, int num_actions) {
-  if (!system_ || &system_->transition_pattern() != P.pattern.get())
-    system_ = std::make_unique<StateSystem>(P.pattern, num_actions);
-  return *system_;
 }
 
 namespace {
@@ -52,59 +47,84 @@ void CheckFinite(const Eigen::VectorXd& V, const std::string& where, int iterati
                              " (check rewards and transitions for NaN, or use gamma < 1)"));
 }
 
-}  // namespace
+// The relative residual to which an inexact Newton step from residual r is solved.
+// η = min(10⁻², r) keeps the convergence quadratic (Eisenstat–Walker "choice 2"-like);
+// but the step need not be solved more accurately than the stopping test asks: the next
+// residual is about η·r, so η ≥ 0.1·tolerance / r (Eisenstat–Walker's safeguard). Without
+// it the last step from r ≈ 1e-10 was solved to 1e-10 when 1e-3 passes the test.
+double ForcingTerm(double residual, double tolerance, const GmresOptions& linear) {
+  const double eta = std::max(std::min(1e-2, residual), 0.1 * tolerance / residual);
+  return std::clamp(eta, linear.tolerance, 1e-2);
+}
 
-PlannerSolution SoftBellmanPlanner::Solve(const Problem& problem, const TransitionsD& P,
-                                          const Eigen::VectorXd& R, double tau,
-                                          const Eigen::VectorXd* warm_V, const std::string& where) {
+void CheckInputs(const Problem& problem, const TransitionsD& P, const Eigen::VectorXd& R, double tau,
+                 const std::string& where) {
   const int n = problem.num_states, m = problem.num_actions;
   if (P.rows() != n * m || P.cols() != n || R.size() != n * m)
     throw InputError(Cat(where, ": transitions ", P.rows(), " x ", P.cols(), " and rewards ", R.size(),
                          " do not match n = ", n, ", m = ", m));
   if (!(tau > 0.0)) throw InputError(Cat(where, ": tau must be > 0 (got ", tau, ")"));
-  const StateSystem& system = SystemFor(P, m);
+}
+
+}  // namespace
+
+PlannerSolution Plan(const Problem& problem, const TransitionsD& P, const StateSystem& system,
+                     const Eigen::VectorXd& R, double tau, const Eigen::VectorXd* warm_V,
+                     const PlannerOptions& options, const GmresOptions& linear, SystemSolver& solver,
+                     CsrMatrix* jacobian, const std::string& where) {
+  CheckInputs(problem, P, R, tau, where);
+  const int n = problem.num_states;
+  const bool newton = options.method == PlannerMethod::kNewton;
+  const std::string method = newton && solver.iterative() ? "Newton-Krylov" : newton ? "Newton" : "value iteration";
+  const int max_iterations = newton ? options.max_newton_iterations : options.max_value_iterations;
   Eigen::VectorXd V = (warm_V && warm_V->size() == n) ? *warm_V : Eigen::VectorXd::Zero(n);
   PlannerSolution sol;
-  const std::string method = ToString(options_.method);
+  std::vector<double> rhs(n), step;
   int it = 0;
   double residual = 0.0;
-  if (options_.method == PlannerMethod::kNewton) {
-    std::vector<double> rhs(n), step;
-    for (;; ++it) {
-      residual = Apply(problem, P, R, tau, V, &sol);
-      CheckFinite(sol.V, where, it);
-      if (residual <= options_.tolerance) break;
-      if (it == options_.max_newton_iterations)
-        throw NumericalError(Cat(where, ": Newton did not converge in ", it, " iterations (relative residual ",
-                                 residual, " > ", options_.tolerance, ")"));
-      // Newton step on V − F(V) = 0: (I − γΠP) δ = F(V) − V (one soft policy iteration).
-      system.Assemble(P, sol.pi, problem.gamma, &A_);
-      lu_->Factorize(A_, Cat(where, " (Newton iteration ", it, ")"));
-      for (int s = 0; s < n; ++s) rhs[s] = sol.V[s] - V[s];
-      lu_->Solve(rhs, &step, false);
-      for (int s = 0; s < n; ++s) V[s] += step[s];
+  for (;; ++it) {
+    residual = Apply(problem, P, R, tau, V, &sol);
+    CheckFinite(sol.V, where, it);
+    if (residual <= options.tolerance) break;
+    if (it == max_iterations) {
+      if (newton)
+        throw NumericalError(Cat(where, ": ", method, " did not converge in ", it, " iterations (relative residual ",
+                                 residual, " > ", options.tolerance, ")"));
+      throw NumericalError(Cat(where, ": value iteration did not converge in ", it, " iterations (relative residual ",
+                               residual, "); with gamma = 1 termination may not be certain: use gamma < 1, a "
+                               "horizon, or --planner newton"));
     }
-  } else {
-    for (;; ++it) {
-      residual = Apply(problem, P, R, tau, V, &sol);
-      CheckFinite(sol.V, where, it);
-      if (residual <= options_.tolerance) break;
-      if (it == options_.max_value_iterations)
-        throw NumericalError(Cat(where, ": value iteration did not converge in ", it, " iterations (relative residual ",
-                                 residual, "); with gamma = 1 termination may not be certain: use gamma < 1, a "
-                                 "horizon, or --planner newton"));
+    if (!newton) {
       V = sol.V;
+      continue;
     }
+    // Newton step on V − F(V) = 0: (I − γΠP) δ = F(V) − V (one soft policy iteration).
+    system.Assemble(P, sol.pi, problem.gamma, jacobian);
+    for (int s = 0; s < n; ++s) rhs[s] = sol.V[s] - V[s];
+    GmresOptions forcing = linear;
+    forcing.tolerance = ForcingTerm(residual, options.tolerance, linear);
+    step.assign(n, 0.0);
+    solver.Solve(*jacobian, false, rhs, forcing, &step, Cat(where, " (Newton iteration ", it, ")"));
+    for (int s = 0; s < n; ++s) V[s] += step[s];
   }
   // sol.Q, sol.pi are at V (the converged iterate); report V itself, not F(V), so that
   // Q = R + γ P V holds exactly.
   sol.V = V;
-  system.Assemble(P, sol.pi, problem.gamma, &A_);
-  lu_->Factorize(A_, Cat(where, " (Jacobian at the ", method, " solution)"));
+  system.Assemble(P, sol.pi, problem.gamma, jacobian);
+  solver.Prepare(*jacobian, Cat(where, " (Jacobian at the ", ToString(options.method), " solution)"));
   sol.health.iterations = it;
   sol.health.residual = residual;
-  sol.health.rcond = lu_->stats().rcond;
+  sol.health.rcond = solver.rcond();
   return sol;
+}
+
+PlannerSolution SoftBellmanPlanner::Solve(const Problem& problem, const TransitionsD& P,
+                                          const Eigen::VectorXd& R, double tau,
+                                          const Eigen::VectorXd* warm_V, const std::string& where) {
+  CheckInputs(problem, P, R, tau, where);  // before the state system, which needs the shapes right
+  if (!system_ || &system_->transition_pattern() != P.pattern.get())
+    system_ = std::make_unique<StateSystem>(P.pattern, problem.num_actions);
+  return Plan(problem, P, *system_, R, tau, warm_V, options_, GmresOptions{}, solver_, &A_, where);
 }
 
 }  // namespace rdfl

@@ -1,16 +1,22 @@
 #pragma once
 // Solves the soft-Bellman fixed point Q = 𝒯_θ Q (math.md) to a relative sup-norm
 // residual of 1e-12, by Newton's method on the state values (soft policy iteration)
-// or by plain soft value iteration. Either way the solver ends by factorising the
-// Jacobian A = I − γ Π P at the solution, which the implicit gradient reuses.
+// or by plain soft value iteration (the same loop without the linear solve). Either
+// way the planner ends by assembling the Jacobian A = I − γ Π P at the solution and
+// handing it to its SystemSolver (a direct solver factorises it there), which the
+// adjoint of the implicit gradient then reuses. With an iterative SystemSolver, Newton
+// is inexact Newton–Krylov: step k is solved only as accurately as the forcing term
+// η_k asks (planner.cc); the stopping test is the same, so is the fixed point's accuracy.
 #include <Eigen/Core>
 #include <memory>
 #include <string>
 
 #include "core/problem.h"
 #include "core/transitions.h"
+#include "solvers/gmres.h"
 #include "solvers/sparse_lu.h"
 #include "solvers/state_system.h"
+#include "solvers/system_solver.h"
 
 namespace rdfl {
 
@@ -42,23 +48,30 @@ struct PlannerSolution {
   PlannerHealth health;
 };
 
+// The one Newton loop. `warm_V` (may be null or empty) seeds the iteration; `linear`
+// bounds the Newton steps' GMRES (an iterative `solver` only); `jacobian` receives
+// A = I − γ Π P at the solution, already handed to solver.Prepare. `where` names the
+// caller in errors.
+PlannerSolution Plan(const Problem& problem, const TransitionsD& P, const StateSystem& system,
+                     const Eigen::VectorXd& R, double tau, const Eigen::VectorXd* warm_V,
+                     const PlannerOptions& options, const GmresOptions& linear, SystemSolver& solver,
+                     CsrMatrix* jacobian, const std::string& where);
+
+// Plan with a direct solver and the state system of its own: the straightforward planner.
 class SoftBellmanPlanner {
  public:
   explicit SoftBellmanPlanner(PlannerOptions options);
 
-  // `warm_V` (may be null or empty) seeds the iteration. `where` names the caller in errors.
   PlannerSolution Solve(const Problem& problem, const TransitionsD& P, const Eigen::VectorXd& R,
                         double tau, const Eigen::VectorXd* warm_V, const std::string& where);
 
   // The factorisation of A = I − γ Π P at the last solution.
-  const SparseLu& jacobian_lu() const { return *lu_; }
+  const SparseLu& jacobian_lu() const { return solver_.lu(); }
   const PlannerOptions& options() const { return options_; }
 
  private:
-  const StateSystem& SystemFor(const TransitionsD& P, int num_actions);
-
   PlannerOptions options_;
-  std::unique_ptr<SparseLu> lu_;
+  SystemSolver solver_;
   std::unique_ptr<StateSystem> system_;
   CsrMatrix A_;
 };

@@ -6,31 +6,43 @@
 
 namespace rdfl {
 
-PolicyEvaluator::PolicyEvaluator(LuBackend backend) : lu_(MakeSparseLu(backend)) {}
+namespace {
+std::vector<double> ToStd(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+}  // namespace
 
-PolicyEvaluation PolicyEvaluator::Evaluate(const Problem& problem, const TransitionsD& P_true,
-                                           const Eigen::VectorXd& R, const Eigen::VectorXd& pi,
-                                           bool with_visitation, const std::string& where) {
-  const int n = problem.num_states, m = problem.num_actions;
-  if (!system_ || &system_->transition_pattern() != P_true.pattern.get())
-    system_ = std::make_unique<StateSystem>(P_true.pattern, m);
-  system_->Assemble(P_true, pi, problem.gamma, &A_);
-  lu_->Factorize(A_, Cat(where, " (policy evaluation in the true MDP)"));
-  const Eigen::VectorXd r_pi = ApplyPolicy(pi, m, R);
-  std::vector<double> b(r_pi.data(), r_pi.data() + n), x;
-  lu_->Solve(b, &x, false);
+PolicyEvaluation EvaluatePolicy(const Problem& truth, const TransitionsD& P_true, const StateSystem& system,
+                                const Eigen::VectorXd& R, const Eigen::VectorXd& pi, bool with_visitation,
+                                const GmresOptions& linear, SystemSolver& solver, const PolicyEvaluation* guess,
+                                const std::string& where) {
+  const int n = truth.num_states, m = truth.num_actions;
+  CsrMatrix A;
+  system.Assemble(P_true, pi, truth.gamma, &A);
+  const std::string what = Cat(where, " (policy evaluation in the true MDP)");
+  solver.Prepare(A, what);  // V^π and ρ share A: a direct solver factorises it once
+  std::vector<double> x = guess ? ToStd(guess->V) : std::vector<double>(n, 0.0);
+  solver.Solve(A, false, ToStd(ApplyPolicy(pi, m, R)), linear, &x, what);
   PolicyEvaluation out;
   out.V = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
-  out.J = problem.start.dot(out.V);
-  out.Qpi = R + problem.gamma * Multiply(P_true, out.V);
-  out.rcond = lu_->stats().rcond;
+  out.J = truth.start.dot(out.V);
+  out.Qpi = R + truth.gamma * Multiply(P_true, out.V);
+  out.rcond = solver.rcond();
   if (with_visitation) {
-    std::vector<double> d0(problem.start.data(), problem.start.data() + n), rho;
-    lu_->Solve(d0, &rho, true);
+    std::vector<double> rho = guess && guess->rho.size() == n ? ToStd(guess->rho) : std::vector<double>(n, 0.0);
+    solver.Solve(A, true, ToStd(truth.start), linear, &rho, Cat(what, ", visitation"));
     out.rho = Eigen::Map<const Eigen::VectorXd>(rho.data(), n);
   }
   if (!std::isfinite(out.J)) throw NumericalError(Cat(where, ": the true return is not finite"));
   return out;
+}
+
+PolicyEvaluator::PolicyEvaluator(LuBackend backend) : solver_(SystemSolver::Direct(backend)) {}
+
+PolicyEvaluation PolicyEvaluator::Evaluate(const Problem& problem, const TransitionsD& P_true,
+                                           const Eigen::VectorXd& R, const Eigen::VectorXd& pi,
+                                           bool with_visitation, const std::string& where) {
+  if (!system_ || &system_->transition_pattern() != P_true.pattern.get())
+    system_ = std::make_unique<StateSystem>(P_true.pattern, problem.num_actions);
+  return EvaluatePolicy(problem, P_true, *system_, R, pi, with_visitation, GmresOptions{}, solver_, nullptr, where);
 }
 
 Eigen::VectorXd ReturnGradientWrtQ(const PolicyEvaluation& eval, const Eigen::VectorXd& pi, int m, double tau) {

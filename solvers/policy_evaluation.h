@@ -10,8 +10,10 @@
 
 #include "core/problem.h"
 #include "core/transitions.h"
+#include "solvers/gmres.h"
 #include "solvers/sparse_lu.h"
 #include "solvers/state_system.h"
+#include "solvers/system_solver.h"
 
 namespace rdfl {
 
@@ -23,17 +25,25 @@ struct PolicyEvaluation {
   double rcond = 0.0;
 };
 
+// The one policy evaluation: A = I − γ Π P* assembled by `system`, V^π (and ρ) solved
+// through `solver` (to `linear`'s tolerance if it is iterative). `guess` (may be null):
+// a neighbouring evaluation whose V and ρ start GMRES.
+PolicyEvaluation EvaluatePolicy(const Problem& truth, const TransitionsD& P_true, const StateSystem& system,
+                                const Eigen::VectorXd& R, const Eigen::VectorXd& pi, bool with_visitation,
+                                const GmresOptions& linear, SystemSolver& solver, const PolicyEvaluation* guess,
+                                const std::string& where);
+
+// EvaluatePolicy with a direct solver and the state system of its own.
 class PolicyEvaluator {
  public:
   explicit PolicyEvaluator(LuBackend backend);
   PolicyEvaluation Evaluate(const Problem& problem, const TransitionsD& P_true, const Eigen::VectorXd& R,
                             const Eigen::VectorXd& pi, bool with_visitation, const std::string& where);
-  const LuStats& stats() const { return lu_->stats(); }
+  SolveStats stats() const { return solver_.stats(); }
 
  private:
-  std::unique_ptr<SparseLu> lu_;
+  SystemSolver solver_;
   std::unique_ptr<StateSystem> system_;
-  CsrMatrix A_;
 };
 
 // ∂J/∂Q for the softmax policy π = softmax(Q/τ) (needs the visitation ρ).

@@ -45,6 +45,10 @@ class SparseLu {
   // method, whose own residual test decides); b and x are A.n long and may not alias.
   void SolveRaw(const double* b, double* x, bool transpose) const { SolveRawImpl(b, x, transpose); }
   const LuStats& stats() const { return stats_; }
+  // Whether A (pattern and values) is the matrix factorised last.
+  bool Holds(const CsrMatrix& A) const {
+    return A.val == matrix_copy_.val && A.col == matrix_copy_.col && A.row_ptr == matrix_copy_.row_ptr;
+  }
   virtual LuBackend backend() const = 0;
 
  protected:

@@ -1,0 +1,104 @@
+#pragma once
+// The one seam at the linear solve. The planner's Newton steps, the exact policy
+// evaluation and the adjoint of the implicit gradient all solve n × n systems
+// op(A) x = b with A = I − γ Π P (solvers/state_system.h); they take a SystemSolver by
+// reference and never know which kind runs (jaxopt's `solve=` argument, Ceres'
+// LinearSolver):
+//  - direct: every new matrix is factorised by sparse LU (solvers/sparse_lu.h, with its
+//    rcond and residual checks) and solved exactly; the straightforward path;
+//  - iterative (the reuse path): GMRES preconditioned by ILU(0) of the system's own
+//    matrix, or by the LU of an earlier, nearby matrix (the *reference*: M⁻¹A = I + small
+//    when A is near it). Only when GMRES misses its budget is A itself factorised,
+//    becoming the new reference, and solved directly. Every decision depends on
+//    iteration counts only, never on timings, so results are reproducible bit for bit.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "solvers/gmres.h"
+#include "solvers/ilu0.h"
+#include "solvers/sparse_lu.h"
+
+namespace rdfl {
+
+// What preconditions GMRES. kNearbyLu: the reference LU of an earlier, nearby matrix
+// (its cost grows with the LU's fill). kIlu0: the ILU(0) of the system's own matrix,
+// O(nnz) to build and apply, so a solve costs O(n) times an iteration count set by γ —
+// the choice for large grids, where one sparse factorisation costs hundreds of ILU
+// iterations (docs/performance.md, "Scaling").
+enum class Preconditioning { kNearbyLu, kIlu0 };
+Preconditioning ParsePreconditioning(const std::string& text);  // "nearby-lu" | "ilu0"
+std::string ToString(Preconditioning preconditioning);
+
+// What a SystemSolver did, cumulative over its lifetime (subtract two snapshots for a phase).
+struct SolveStats {
+  int factorizations = 0;           // numeric sparse LU factorisations
+  int symbolic_factorizations = 0;  // symbolic analyses (reused while the pattern stays)
+  int ilu_factorizations = 0;       // ILU(0)s built (kIlu0)
+  int direct_solves = 0;            // triangular solves with A's own LU
+  int krylov_solves = 0;            // systems solved by preconditioned GMRES
+  int krylov_iterations = 0;
+  int krylov_fallbacks = 0;         // GMRES missed the budget: factorised and solved directly
+  double factorize_seconds = 0.0;
+  double solve_seconds = 0.0;       // triangular solves and GMRES (including its preconditioner)
+  long long lu_nnz = 0;             // L + U of the last factorisation (0: none or not reported)
+  // this − before for the counters and times; lu_nnz is this one's (a level, not a count).
+  SolveStats Since(const SolveStats& before) const;
+  void Add(const SolveStats& other);  // counters and times summed, lu_nnz the larger
+};
+
+class SystemSolver {
+ public:
+  // Factorises every new matrix and solves it directly (tolerances are ignored).
+  static SystemSolver Direct(LuBackend backend);
+  // GMRES first. A solve that needed more than `refresh_after` iterations makes its
+  // matrix the new reference (the next systems are nearer to it than to the old one).
+  // With kIlu0 every system gets its own ILU(0) and GMRES runs up to `ilu_krylov`'s
+  // budget and restart (the tolerance is the caller's); a miss or a zero pivot falls
+  // back to the sparse LU of A, as with kNearbyLu.
+  static SystemSolver Iterative(LuBackend backend, int refresh_after, Preconditioning preconditioning,
+                                GmresOptions ilu_krylov = {});
+
+  bool iterative() const { return iterative_; }
+  // Announces A as the matrix of the next solves. Direct: factorises it now, so that
+  // its rcond (and a singular A, named by `where`) is known before any solve; iterative:
+  // nothing (a reference is made only when GMRES needs one).
+  void Prepare(const CsrMatrix& A, const std::string& where);
+  // Solves op(A) x = b. Iterative: to `options.tolerance` (relative true residual),
+  // x the initial guess; direct: exactly, with A's LU (factorised here unless A is the
+  // matrix factorised last), x's content ignored.
+  void Solve(const CsrMatrix& A, bool transpose, const std::vector<double>& b, const GmresOptions& options,
+             std::vector<double>* x, const std::string& where);
+  // Drops the reference (the next solve factorises) but keeps the symbolic analysis.
+  void Forget() { has_reference_ = false; }
+  // The last LU's reciprocal condition estimate, or −1 if there is none (kIlu0 without
+  // a fallback: ILU(0) gives no estimate).
+  double rcond() const { return lu_->stats().numeric_factorizations > 0 ? lu_->stats().rcond : -1.0; }
+  const SparseLu& lu() const { return *lu_; }
+  SolveStats stats() const;
+
+ private:
+  SystemSolver(LuBackend backend, bool iterative, int refresh_after, Preconditioning preconditioning,
+               GmresOptions ilu_krylov);
+  void Factorize(const CsrMatrix& A, const std::string& where);
+  void SolveDirect(const CsrMatrix& A, bool transpose, const std::vector<double>& b, std::vector<double>* x,
+                   const std::string& where);
+  bool SolveIlu(const CsrMatrix& A, bool transpose, const std::vector<double>& b, const GmresOptions& options,
+                std::vector<double>* x);
+  bool SolveNearbyLu(const CsrMatrix& A, bool transpose, const std::vector<double>& b,
+                     const GmresOptions& options, std::vector<double>* x, const std::string& where);
+
+  std::unique_ptr<SparseLu> lu_;
+  bool iterative_;
+  int refresh_after_;
+  Preconditioning preconditioning_;
+  GmresOptions ilu_krylov_;
+  bool has_reference_ = false;      // lu_ holds a factorisation usable for solves
+  Ilu0 ilu_;
+  GmresWorkspace gmres_workspace_;
+  bool ilu_valid_ = false;
+  std::vector<double> ilu_values_;  // the values ilu_ factorised (the pattern is fixed per solver)
+  SolveStats stats_;                // the LU's own counters are read from lu_ in stats()
+};
+
+}  // namespace rdfl
