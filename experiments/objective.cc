@@ -306,7 +306,8 @@ void DecisionObjective::SolveGroup(int group, const TransitionsD& P, const Eigen
   // the neighbouring preferences at this θ (math.md: V* is smooth in w), else cold.
   const Eigen::VectorXd R = CombineRewards(problem.rewards, w);
   Eigen::VectorXd predicted;
-  if (!previous && neighbour) predicted = Extrapolate(neighbour->V, second ? &second->V : nullptr, near.alpha);
+  if (!previous && neighbour)
+    predicted = Extrapolate(neighbour->V, second ? &second->V : nullptr, near.alpha);
   const Eigen::VectorXd* warm = previous ? &previous->V : neighbour ? &predicted : nullptr;
   auto start = Clock::now();
   const PlannerSolution sol = Plan(problem, P, *model_system_, R, tau_, warm, options_.planner, krylov,
@@ -333,8 +334,8 @@ void DecisionObjective::SolveGroup(int group, const TransitionsD& P, const Eigen
   }
   const PolicyEvaluation* guess = previous ? &previous->eval : neighbour ? &predicted_eval : nullptr;
   start = Clock::now();
-  out->eval = EvaluatePolicy(truth, domain_.true_transitions(), *true_system_, R_true, pi, need_gradient, krylov,
-                             lane.evaluation_solver, guess, where);
+  out->eval = EvaluatePolicy(truth, domain_.true_transitions(), *true_system_, R_true, pi, need_gradient,
+                             krylov, lane.evaluation_solver, guess, where);
   out->profile.evaluation_seconds += SecondsSince(start);
   out->value.J = out->eval.J;
   out->value.planner = sol.health;
@@ -351,8 +352,8 @@ void DecisionObjective::SolveGroup(int group, const TransitionsD& P, const Eigen
                : neighbour && !neighbour->u.empty()
                    ? Extrapolate(neighbour->u, second ? &second->u : nullptr, near.alpha)
                    : std::vector<double>(problem.num_states, 0.0);
-      out->y = AdjointSolve(P, sol.pi, m, problem.gamma, lane.jacobian, g, krylov, lane.planner_solver, &out->u,
-                            where);
+      out->y = AdjointSolve(P, sol.pi, m, problem.gamma, lane.jacobian, g, krylov, lane.planner_solver,
+                            &out->u, where);
       out->adjoint_residual = CheckedAdjointResidual(P, sol.pi, m, problem.gamma, out->y, g, where,
                                                      &out->adjoint_relative, &out->adjoint_cancellation);
     } else {

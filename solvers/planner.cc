@@ -75,7 +75,7 @@ PlannerSolution Plan(const Problem& problem, const TransitionsD& P, const StateS
   CheckInputs(problem, P, R, tau, where);
   const int n = problem.num_states;
   const bool newton = options.method == PlannerMethod::kNewton;
-  const std::string method = newton && solver.iterative() ? "Newton-Krylov" : newton ? "Newton" : "value iteration";
+  const std::string method = !newton ? "value iteration" : solver.iterative() ? "Newton-Krylov" : "Newton";
   const int max_iterations = newton ? options.max_newton_iterations : options.max_value_iterations;
   Eigen::VectorXd V = (warm_V && warm_V->size() == n) ? *warm_V : Eigen::VectorXd::Zero(n);
   PlannerSolution sol;
@@ -88,10 +88,11 @@ PlannerSolution Plan(const Problem& problem, const TransitionsD& P, const StateS
     if (residual <= options.tolerance) break;
     if (it == max_iterations) {
       if (newton)
-        throw NumericalError(Cat(where, ": ", method, " did not converge in ", it, " iterations (relative residual ",
-                                 residual, " > ", options.tolerance, ")"));
-      throw NumericalError(Cat(where, ": value iteration did not converge in ", it, " iterations (relative residual ",
-                               residual, "); with gamma = 1 termination may not be certain: use gamma < 1, a "
+        throw NumericalError(Cat(where, ": ", method, " did not converge in ", it,
+                                 " iterations (relative residual ", residual, " > ", options.tolerance, ")"));
+      throw NumericalError(Cat(where, ": value iteration did not converge in ", it,
+                               " iterations (relative residual ", residual,
+                               "); with gamma = 1 termination may not be certain: use gamma < 1, a "
                                "horizon, or --planner newton"));
     }
     if (!newton) {

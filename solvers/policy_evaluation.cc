@@ -7,13 +7,15 @@
 namespace rdfl {
 
 namespace {
-std::vector<double> ToStd(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+std::vector<double> ToStd(const Eigen::VectorXd& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
 }  // namespace
 
 PolicyEvaluation EvaluatePolicy(const Problem& truth, const TransitionsD& P_true, const StateSystem& system,
                                 const Eigen::VectorXd& R, const Eigen::VectorXd& pi, bool with_visitation,
-                                const GmresOptions& linear, SystemSolver& solver, const PolicyEvaluation* guess,
-                                const std::string& where) {
+                                const GmresOptions& linear, SystemSolver& solver,
+                                const PolicyEvaluation* guess, const std::string& where) {
   const int n = truth.num_states, m = truth.num_actions;
   CsrMatrix A;
   system.Assemble(P_true, pi, truth.gamma, &A);
@@ -27,7 +29,8 @@ PolicyEvaluation EvaluatePolicy(const Problem& truth, const TransitionsD& P_true
   out.Qpi = R + truth.gamma * Multiply(P_true, out.V);
   out.rcond = solver.rcond();
   if (with_visitation) {
-    std::vector<double> rho = guess && guess->rho.size() == n ? ToStd(guess->rho) : std::vector<double>(n, 0.0);
+    std::vector<double> rho =
+        guess && guess->rho.size() == n ? ToStd(guess->rho) : std::vector<double>(n, 0.0);
     solver.Solve(A, true, ToStd(truth.start), linear, &rho, Cat(what, ", visitation"));
     out.rho = Eigen::Map<const Eigen::VectorXd>(rho.data(), n);
   }
@@ -42,7 +45,8 @@ PolicyEvaluation PolicyEvaluator::Evaluate(const Problem& problem, const Transit
                                            bool with_visitation, const std::string& where) {
   if (!system_ || &system_->transition_pattern() != P_true.pattern.get())
     system_ = std::make_unique<StateSystem>(P_true.pattern, problem.num_actions);
-  return EvaluatePolicy(problem, P_true, *system_, R, pi, with_visitation, GmresOptions{}, solver_, nullptr, where);
+  return EvaluatePolicy(problem, P_true, *system_, R, pi, with_visitation, GmresOptions{}, solver_, nullptr,
+                        where);
 }
 
 Eigen::VectorXd ReturnGradientWrtQ(const PolicyEvaluation& eval, const Eigen::VectorXd& pi, int m, double tau) {

@@ -30,8 +30,8 @@ struct PolicyEvaluation {
 // a neighbouring evaluation whose V and ρ start GMRES.
 PolicyEvaluation EvaluatePolicy(const Problem& truth, const TransitionsD& P_true, const StateSystem& system,
                                 const Eigen::VectorXd& R, const Eigen::VectorXd& pi, bool with_visitation,
-                                const GmresOptions& linear, SystemSolver& solver, const PolicyEvaluation* guess,
-                                const std::string& where);
+                                const GmresOptions& linear, SystemSolver& solver,
+                                const PolicyEvaluation* guess, const std::string& where);
 
 // EvaluatePolicy with a direct solver and the state system of its own.
 class PolicyEvaluator {

@@ -51,10 +51,13 @@ void SolveStats::Add(const SolveStats& o) {
   lu_nnz = std::max(lu_nnz, o.lu_nnz);
 }
 
-SystemSolver::SystemSolver(LuBackend backend, bool iterative, int refresh_after, Preconditioning preconditioning,
-                           GmresOptions ilu_krylov)
-    : lu_(MakeSparseLu(backend)), iterative_(iterative), refresh_after_(refresh_after),
-      preconditioning_(preconditioning), ilu_krylov_(ilu_krylov) {}
+SystemSolver::SystemSolver(LuBackend backend, bool iterative, int refresh_after,
+                           Preconditioning preconditioning, GmresOptions ilu_krylov)
+    : lu_(MakeSparseLu(backend)),
+      iterative_(iterative),
+      refresh_after_(refresh_after),
+      preconditioning_(preconditioning),
+      ilu_krylov_(ilu_krylov) {}
 
 SystemSolver SystemSolver::Direct(LuBackend backend) {
   return SystemSolver(backend, false, 0, Preconditioning::kNearbyLu, {});
@@ -112,13 +115,16 @@ bool SystemSolver::SolveIlu(const CsrMatrix& A, bool transpose, const std::vecto
     converged = r.converged;
   }
   stats_.solve_seconds += Seconds(start);
-  if (converged) ++stats_.krylov_solves;
-  else ++stats_.krylov_fallbacks;
+  if (converged)
+    ++stats_.krylov_solves;
+  else
+    ++stats_.krylov_fallbacks;
   return converged;
 }
 
 bool SystemSolver::SolveNearbyLu(const CsrMatrix& A, bool transpose, const std::vector<double>& b,
-                                 const GmresOptions& options, std::vector<double>* x, const std::string& where) {
+                                 const GmresOptions& options, std::vector<double>* x,
+                                 const std::string& where) {
   const auto start = std::chrono::steady_clock::now();
   const SparseLu& lu = *lu_;
   const Preconditioner M = [&](const double* v, double* out) { lu.SolveRaw(v, out, transpose); };

@@ -38,10 +38,10 @@ struct SolveStats {
   int direct_solves = 0;            // triangular solves with A's own LU
   int krylov_solves = 0;            // systems solved by preconditioned GMRES
   int krylov_iterations = 0;
-  int krylov_fallbacks = 0;         // GMRES missed the budget: factorised and solved directly
+  int krylov_fallbacks = 0;  // GMRES missed the budget: factorised and solved directly
   double factorize_seconds = 0.0;
-  double solve_seconds = 0.0;       // triangular solves and GMRES (including its preconditioner)
-  long long lu_nnz = 0;             // L + U of the last factorisation (0: none or not reported)
+  double solve_seconds = 0.0;  // triangular solves and GMRES (including its preconditioner)
+  long long lu_nnz = 0;        // L + U of the last factorisation (0: none or not reported)
   // this − before for the counters and times; lu_nnz is this one's (a level, not a count).
   SolveStats Since(const SolveStats& before) const;
   void Add(const SolveStats& other);  // counters and times summed, lu_nnz the larger
@@ -93,7 +93,7 @@ class SystemSolver {
   int refresh_after_;
   Preconditioning preconditioning_;
   GmresOptions ilu_krylov_;
-  bool has_reference_ = false;      // lu_ holds a factorisation usable for solves
+  bool has_reference_ = false;  // lu_ holds a factorisation usable for solves
   Ilu0 ilu_;
   GmresWorkspace gmres_workspace_;
   bool ilu_valid_ = false;

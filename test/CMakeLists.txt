@@ -29,7 +29,12 @@ add_executable(rdfl_tests
   sweep_store_test.cc
   output_paths_test.cc
   toy_domain_test.cc
-  reliability_test.cc)
+  reliability_test.cc
+  gmres_test.cc
+  implicit_gradient_test.cc
+  objective_test.cc
+  sparse_lu_test.cc
+  system_solver_test.cc)
 target_link_libraries(rdfl_tests PRIVATE rdfl_cli doctest::doctest)
 target_compile_definitions(rdfl_tests PRIVATE RDFL_BINARY="$<TARGET_FILE:rdfl>")
 add_dependencies(rdfl_tests rdfl)

@@ -71,33 +71,6 @@ TEST_CASE("UMFPACK, KLU and Eigen's SparseLU give the same Newton solution") {
   }
 }
 
-TEST_CASE("sparse LU: plain and transposed solves on every backend, symbolic analysis reused") {
-  // A small non-symmetric matrix: transpose mistakes show.
-  CsrMatrix A;
-  A.n = 3;
-  A.row_ptr = {0, 2, 4, 6};
-  A.col = {0, 1, 1, 2, 0, 2};
-  A.val = {4.0, 1.0, 3.0, -1.0, 2.0, 5.0};
-  const Eigen::Matrix3d dense = (Eigen::Matrix3d() << 4, 1, 0, 0, 3, -1, 2, 0, 5).finished();
-  const std::vector<double> b = {1.0, 2.0, 3.0};
-  for (LuBackend backend : {LuBackend::kUmfpack, LuBackend::kKlu, LuBackend::kEigen}) {
-    INFO(ToString(backend));
-    auto lu = MakeSparseLu(backend);
-    lu->Factorize(A, "test");
-    std::vector<double> x, y;
-    lu->Solve(b, &x, false);
-    lu->Solve(b, &y, true);
-    const Eigen::Vector3d bx(b.data());
-    CHECK((dense * Eigen::Vector3d(x.data()) - bx).norm() < 1e-12);
-    CHECK((dense.transpose() * Eigen::Vector3d(y.data()) - bx).norm() < 1e-12);
-    A.val[0] = 5.0;  // same pattern: numeric factorisation only
-    lu->Factorize(A, "test");
-    A.val[0] = 4.0;
-    CHECK(lu->stats().symbolic_factorizations == 1);
-    CHECK(lu->stats().numeric_factorizations == 2);
-  }
-}
-
 TEST_CASE("gamma = 1 without certain termination is a clear error, never a hang") {
   Loop loop;
   const Eigen::VectorXd R = loop.problem.rewards.col(0);

@@ -1,0 +1,142 @@
+// SystemSolver (solvers/system_solver.h), the seam at the linear solve: every kind
+// (direct, GMRES with ILU(0), GMRES with a nearby LU) solves op(A) x = b, and each does
+// the work its contract promises — counted in its SolveStats.
+#include "solvers/system_solver.h"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "core/error.h"
+#include "test/solver_test_matrices.h"
+#include "test/test_util.h"
+
+using namespace rdfl;
+
+namespace {
+
+const GmresOptions kTight{1e-13, 30, 30};
+
+SystemSolver Make(const std::string& kind) {
+  if (kind == "direct") return SystemSolver::Direct(LuBackend::kUmfpack);
+  if (kind == "ilu0")
+    return SystemSolver::Iterative(LuBackend::kUmfpack, 10, Preconditioning::kIlu0, {1e-13, 300, 60});
+  return SystemSolver::Iterative(LuBackend::kUmfpack, 10, Preconditioning::kNearbyLu);
+}
+
+// A nearby matrix: A's off-diagonal entries scaled by (1 + ε).
+CsrMatrix Perturbed(CsrMatrix A, double eps) {
+  for (int i = 0; i < A.n; ++i)
+    for (int e = A.row_ptr[i]; e < A.row_ptr[i + 1]; ++e)
+      if (A.col[e] != i) A.val[e] *= 1.0 + eps;
+  return A;
+}
+
+}  // namespace
+
+TEST_CASE("system solver: every kind solves plain and transposed systems, nearby matrices included") {
+  const CsrMatrix A = test::DiscountedGrid(8, 0.95, 11), B = Perturbed(A, 0.01);
+  const std::vector<double> b = test::Ramp(A.n);
+  for (const std::string kind : {"direct", "ilu0", "nearby-lu"}) {
+    SystemSolver solver = Make(kind);
+    for (const CsrMatrix* M : {&A, &B})
+      for (bool transpose : {false, true}) {
+        INFO(kind, " transpose ", transpose);
+        std::vector<double> x(A.n, 0.0);
+        solver.Solve(*M, transpose, b, kTight, &x, "test");
+        CHECK(test::MaxResidual(*M, transpose, x, b) < 1e-11);
+      }
+    CHECK(solver.iterative() == (kind != "direct"));
+  }
+}
+
+TEST_CASE(
+    "system solver, direct: Prepare factorises once; solves with that matrix reuse it, a new one is "
+    "factorised") {
+  const CsrMatrix A = test::DiscountedGrid(6, 0.9, 12), B = Perturbed(A, 0.01);
+  const std::vector<double> b = test::Ramp(A.n);
+  SystemSolver solver = Make("direct");
+  std::vector<double> x;
+  solver.Prepare(A, "test");
+  CHECK(solver.stats().factorizations == 1);
+  CHECK(solver.rcond() > 0.0);
+  solver.Solve(A, false, b, kTight, &x, "test");
+  solver.Solve(A, true, b, kTight, &x, "test");
+  CHECK(solver.stats().factorizations == 1);
+  CHECK(solver.stats().direct_solves == 2);
+  solver.Solve(B, false, b, kTight, &x, "test");  // not the prepared matrix: factorised, never a stale LU
+  CHECK(test::MaxResidual(B, false, x, b) < 1e-12);
+  CHECK(solver.stats().factorizations == 2);
+  CHECK(solver.stats().symbolic_factorizations == 1);
+  CHECK(solver.stats().krylov_solves == 0);
+}
+
+TEST_CASE("system solver, direct: a singular matrix is refused by name and leaves no factorisation behind") {
+  const CsrMatrix singular = test::DiscountedGrid(4, 1.0, 13);  // I − M with M stochastic: singular
+  const CsrMatrix good = test::DiscountedGrid(4, 0.9, 13);
+  const std::vector<double> b = test::Ramp(good.n);
+  SystemSolver solver = Make("direct");
+  solver.Prepare(good, "good");
+  const std::string message =
+      test::MessageOf<NumericalError>([&] { solver.Prepare(singular, "the singular one"); });
+  CHECK(message.find("the singular one") != std::string::npos);
+  std::vector<double> x;
+  // What failed to factorise is never solved with: asked again, it is refused again.
+  CHECK_THROWS_AS(solver.Solve(singular, false, b, kTight, &x, "singular again"), NumericalError);
+  solver.Solve(good, false, b, kTight, &x, "good again");
+  CHECK(test::MaxResidual(good, false, x, b) < 1e-12);
+}
+
+TEST_CASE(
+    "system solver, nearby LU: GMRES from the reference; a miss is factorised and becomes the reference") {
+  const CsrMatrix A = test::DiscountedGrid(8, 0.95, 14);
+  const std::vector<double> b = test::Ramp(A.n);
+  SystemSolver solver = Make("nearby-lu");
+  std::vector<double> x(A.n, 0.0);
+  solver.Prepare(A, "test");  // iterative: nothing yet
+  CHECK(solver.stats().factorizations == 0);
+  CHECK(solver.rcond() == -1.0);
+  solver.Solve(A, false, b, kTight, &x, "test");  // no reference: factorised, solved directly
+  CHECK(solver.stats().factorizations == 1);
+  CHECK(solver.stats().direct_solves == 1);
+  const CsrMatrix near = Perturbed(A, 1e-3);
+  x.assign(A.n, 0.0);
+  solver.Solve(near, false, b, kTight, &x, "test");
+  CHECK(solver.stats().krylov_solves == 1);
+  CHECK(solver.stats().factorizations == 1);
+  CHECK(test::MaxResidual(near, false, x, b) < 1e-11);
+  const CsrMatrix far = Perturbed(A, 0.5);
+  x.assign(A.n, 0.0);
+  solver.Solve(far, true, b, {1e-13, 1, 30}, &x, "test");  // a budget of one iteration misses
+  CHECK(solver.stats().krylov_fallbacks == 1);
+  CHECK(solver.stats().factorizations == 2);
+  CHECK(solver.lu().Holds(far));
+  CHECK(test::MaxResidual(far, true, x, b) < 1e-12);
+  solver.Forget();  // the next solve factorises again
+  solver.Solve(near, false, b, kTight, &x, "test");
+  CHECK(solver.stats().factorizations == 3);
+}
+
+TEST_CASE("system solver, ILU(0): no LU unless GMRES misses, rcond −1 until then; one ILU per matrix") {
+  const CsrMatrix A = test::DiscountedGrid(8, 0.95, 15);
+  const std::vector<double> b = test::Ramp(A.n);
+  SystemSolver solver = Make("ilu0");
+  std::vector<double> x(A.n, 0.0), y(A.n, 0.0);
+  solver.Solve(A, false, b, kTight, &x, "test");
+  solver.Solve(A, true, b, kTight, &y, "test");  // the same matrix: its ILU(0) is kept
+  CHECK(solver.stats().ilu_factorizations == 1);
+  CHECK(solver.stats().krylov_solves == 2);
+  CHECK(solver.stats().factorizations == 0);
+  CHECK(solver.rcond() == -1.0);
+  const SolveStats before = solver.stats();
+  solver.Solve(A, false, b, {1e-13, 0, 30}, &x, "test");  // no budget: factorised and solved directly
+  const SolveStats d = solver.stats().Since(before);
+  CHECK(d.factorizations == 1);
+  CHECK(d.direct_solves == 1);
+  CHECK(d.krylov_solves == 0);
+  CHECK(solver.rcond() > 0.0);
+  SolveStats sum = before;
+  sum.Add(d);
+  CHECK(sum.factorizations == solver.stats().factorizations);
+  CHECK(sum.direct_solves == solver.stats().direct_solves);
+}
