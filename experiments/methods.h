@@ -25,7 +25,9 @@ struct TrainSettings {
   PwOptions pw;
   double lambda = 1.0;
   std::uint64_t seed = 0;
-  int restarts = 4;  // restart 0 starts at the model's default θ, the others uniformly in the bounds
+  // Restart 0 starts at SeededStart (the default θ jittered by ±5% of the box, from the seed),
+  // the others uniformly in the bounds.
+  int restarts = 4;
   AdamOptions adam;
   ObjectiveOptions objective;
   EvaluationOptions evaluation;

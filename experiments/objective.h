@@ -19,9 +19,9 @@
 #include "core/domain.h"
 #include "core/pw_spec.h"
 #include "solvers/gmres.h"
-#include "solvers/nearby_solver.h"
 #include "solvers/planner.h"
 #include "solvers/state_system.h"
+#include "solvers/system_solver.h"
 
 namespace rdfl {
 
@@ -29,15 +29,16 @@ enum class GradMode { kIft, kUnroll, kFd };
 GradMode ParseGradMode(const std::string& text);  // "ift" | "unroll" | "fd"
 std::string ToString(GradMode mode);
 
-// How the terms share work (docs/performance.md). Off, every term plans from its own
-// warm start and factorises every Newton Jacobian and policy-evaluation matrix (the
-// straightforward path the equivalence test compares against). On, preferences equal to
-// 1e-12 are solved once; the rest are ordered along a chain (lexicographic in w) cut
-// into `chains` contiguous pieces; along a piece each preference starts Newton from its
-// neighbour's V* and solves every system by GMRES preconditioned with the piece's
-// reference factorisations (solvers/nearby_solver.h), refactorising only when GMRES
-// misses `krylov.max_iterations`. The pieces are fixed by the term list, not by the
-// thread count, so any --threads gives bit-identical results.
+// How the terms share work (docs/performance.md). Both paths run the same group pipeline
+// (objective.cc: plan, lift, evaluate, adjoint) on SystemSolvers (solvers/system_solver.h).
+// Off, every term is its own group, planned from its own warm start on direct solvers that
+// factorise every Newton Jacobian and policy-evaluation matrix (the straightforward path
+// the equivalence test compares against). On, preferences within 1e-12 of each other (sup
+// norm) are one group, solved once; the groups are ordered along a chain (lexicographic in
+// w) cut into `chains` contiguous pieces; along a piece each preference starts Newton from
+// its neighbours' V* (a secant prediction) and solves every system by GMRES on the piece's
+// iterative solvers, factorising only when GMRES misses its budget. The pieces are fixed
+// by the term list, not by the thread count, so any --threads gives bit-identical results.
 struct ReuseOptions {
   bool enabled = true;
   int chains = 2;
@@ -46,7 +47,7 @@ struct ReuseOptions {
   GmresOptions krylov{1e-13, 12, 30};
   int refresh_after = 10;  // GMRES iterations after which the system becomes the new reference
   // kIlu0: every system preconditioned by its own ILU(0), up to `ilu_krylov`'s budget
-  // (then factorised); no reference LU, so a solve is O(n) (solvers/nearby_solver.h).
+  // (then factorised); no reference LU, so a solve is O(n) (solvers/system_solver.h).
   // Applies to discounted systems (γ < 1); with γ = 1 the systems keep kNearbyLu.
   Preconditioning preconditioning = Preconditioning::kIlu0;
   GmresOptions ilu_krylov{1e-13, 300, 60};

@@ -23,31 +23,26 @@ std::string ToString(Preconditioning preconditioning) {
   return preconditioning == Preconditioning::kIlu0 ? "ilu0" : "nearby-lu";
 }
 
+void SolveStats::Accumulate(const SolveStats& o, int sign) {
+  factorizations += sign * o.factorizations;
+  symbolic_factorizations += sign * o.symbolic_factorizations;
+  ilu_factorizations += sign * o.ilu_factorizations;
+  direct_solves += sign * o.direct_solves;
+  krylov_solves += sign * o.krylov_solves;
+  krylov_iterations += sign * o.krylov_iterations;
+  krylov_fallbacks += sign * o.krylov_fallbacks;
+  factorize_seconds += sign * o.factorize_seconds;
+  solve_seconds += sign * o.solve_seconds;
+}
+
 SolveStats SolveStats::Since(const SolveStats& before) const {
-  SolveStats d;
-  d.factorizations = factorizations - before.factorizations;
-  d.symbolic_factorizations = symbolic_factorizations - before.symbolic_factorizations;
-  d.ilu_factorizations = ilu_factorizations - before.ilu_factorizations;
-  d.direct_solves = direct_solves - before.direct_solves;
-  d.krylov_solves = krylov_solves - before.krylov_solves;
-  d.krylov_iterations = krylov_iterations - before.krylov_iterations;
-  d.krylov_fallbacks = krylov_fallbacks - before.krylov_fallbacks;
-  d.factorize_seconds = factorize_seconds - before.factorize_seconds;
-  d.solve_seconds = solve_seconds - before.solve_seconds;
-  d.lu_nnz = lu_nnz;
+  SolveStats d = *this;  // lu_nnz stays this one's
+  d.Accumulate(before, -1);
   return d;
 }
 
 void SolveStats::Add(const SolveStats& o) {
-  factorizations += o.factorizations;
-  symbolic_factorizations += o.symbolic_factorizations;
-  ilu_factorizations += o.ilu_factorizations;
-  direct_solves += o.direct_solves;
-  krylov_solves += o.krylov_solves;
-  krylov_iterations += o.krylov_iterations;
-  krylov_fallbacks += o.krylov_fallbacks;
-  factorize_seconds += o.factorize_seconds;
-  solve_seconds += o.solve_seconds;
+  Accumulate(o, 1);
   lu_nnz = std::max(lu_nnz, o.lu_nnz);
 }
 

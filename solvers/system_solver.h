@@ -45,6 +45,9 @@ struct SolveStats {
   // this − before for the counters and times; lu_nnz is this one's (a level, not a count).
   SolveStats Since(const SolveStats& before) const;
   void Add(const SolveStats& other);  // counters and times summed, lu_nnz the larger
+
+ private:
+  void Accumulate(const SolveStats& other, int sign);  // counters and times += sign · other's
 };
 
 class SystemSolver {
