@@ -37,7 +37,7 @@ ObjectiveOptions Plain() {
 }  // namespace
 
 TEST_CASE(
-    "objective: plain path one group per term, reuse path merges equal preferences; value = Σ c_t J_t") {
+    "objective: plain path one group per term, reuse path merges equal preferences, value = Σ c_t J_t") {
   const auto d = SmallNavigation();
   const Eigen::VectorXd theta = d->model().default_theta();
   const std::vector<PreferenceTerm> terms = TermsWithRepeat();
@@ -62,7 +62,7 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "objective: warm starts from the previous θ on both paths; warm_start off repeats the cold numbers") {
+    "objective: warm starts from the previous θ on both paths, warm_start off repeats the cold numbers") {
   const auto d = SmallNavigation();
   const Eigen::VectorXd theta = d->model().default_theta();
   for (bool reuse : {false, true}) {

@@ -50,9 +50,7 @@ TEST_CASE("system solver: every kind solves plain and transposed systems, nearby
   }
 }
 
-TEST_CASE(
-    "system solver, direct: Prepare factorises once; solves with that matrix reuse it, a new one is "
-    "factorised") {
+TEST_CASE("system solver, direct: a prepared matrix is factorised once, any other matrix again") {
   const CsrMatrix A = test::DiscountedGrid(6, 0.9, 12), B = Perturbed(A, 0.01);
   const std::vector<double> b = test::Ramp(A.n);
   SystemSolver solver = Make("direct");
@@ -88,7 +86,7 @@ TEST_CASE("system solver, direct: a singular matrix is refused by name and leave
 }
 
 TEST_CASE(
-    "system solver, nearby LU: GMRES from the reference; a miss is factorised and becomes the reference") {
+    "system solver, nearby LU: GMRES from the reference, a miss is factorised and becomes the reference") {
   const CsrMatrix A = test::DiscountedGrid(8, 0.95, 14);
   const std::vector<double> b = test::Ramp(A.n);
   SystemSolver solver = Make("nearby-lu");
@@ -117,7 +115,7 @@ TEST_CASE(
   CHECK(solver.stats().factorizations == 3);
 }
 
-TEST_CASE("system solver, ILU(0): no LU unless GMRES misses, rcond −1 until then; one ILU per matrix") {
+TEST_CASE("system solver, ILU(0): no LU unless GMRES misses, rcond −1 until then, one ILU per matrix") {
   const CsrMatrix A = test::DiscountedGrid(8, 0.95, 15);
   const std::vector<double> b = test::Ramp(A.n);
   SystemSolver solver = Make("ilu0");
