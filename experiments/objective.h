@@ -19,9 +19,9 @@
 #include "core/domain.h"
 #include "core/pw_spec.h"
 #include "solvers/gmres.h"
-#include "solvers/nearby_solver.h"
 #include "solvers/planner.h"
 #include "solvers/state_system.h"
+#include "solvers/system_solver.h"
 
 namespace rdfl {
 
@@ -29,15 +29,16 @@ enum class GradMode { kIft, kUnroll, kFd };
 GradMode ParseGradMode(const std::string& text);  // "ift" | "unroll" | "fd"
 std::string ToString(GradMode mode);
 
-// How the terms share work (docs/performance.md). Off, every term plans from its own
-// warm start and factorises every Newton Jacobian and policy-evaluation matrix (the
-// straightforward path the equivalence test compares against). On, preferences equal to
-// 1e-12 are solved once; the rest are ordered along a chain (lexicographic in w) cut
-// into `chains` contiguous pieces; along a piece each preference starts Newton from its
-// neighbour's V* and solves every system by GMRES preconditioned with the piece's
-// reference factorisations (solvers/nearby_solver.h), refactorising only when GMRES
-// misses `krylov.max_iterations`. The pieces are fixed by the term list, not by the
-// thread count, so any --threads gives bit-identical results.
+// How the terms share work (docs/performance.md). Both paths run the same group pipeline
+// (objective.cc: plan, lift, evaluate, adjoint) on SystemSolvers (solvers/system_solver.h).
+// Off, every term is its own group, planned from its own warm start on direct solvers that
+// factorise every Newton Jacobian and policy-evaluation matrix (the straightforward path
+// the equivalence test compares against). On, preferences within 1e-12 of each other (sup
+// norm) are one group, solved once; the groups are ordered along a chain (lexicographic in
+// w) cut into `chains` contiguous pieces; along a piece each preference starts Newton from
+// its neighbours' V* (a secant prediction) and solves every system by GMRES on the piece's
+// iterative solvers, factorising only when GMRES misses its budget. The pieces are fixed
+// by the term list, not by the thread count, so any --threads gives bit-identical results.
 struct ReuseOptions {
   bool enabled = true;
   int chains = 2;
@@ -46,7 +47,7 @@ struct ReuseOptions {
   GmresOptions krylov{1e-13, 12, 30};
   int refresh_after = 10;  // GMRES iterations after which the system becomes the new reference
   // kIlu0: every system preconditioned by its own ILU(0), up to `ilu_krylov`'s budget
-  // (then factorised); no reference LU, so a solve is O(n) (solvers/nearby_solver.h).
+  // (then factorised); no reference LU, so a solve is O(n) (solvers/system_solver.h).
   // Applies to discounted systems (γ < 1); with γ = 1 the systems keep kNearbyLu.
   Preconditioning preconditioning = Preconditioning::kIlu0;
   GmresOptions ilu_krylov{1e-13, 300, 60};
@@ -147,17 +148,23 @@ class DecisionObjective {
   const std::vector<PreferenceTerm>& terms() const { return terms_; }
 
  private:
-  struct Workspace;
-  struct TermOutput;
-  struct Chain;
-  void SolveTerm(int t, const TransitionsD& P, const Eigen::VectorXd& theta, bool with_gradient,
-                 const Eigen::MatrixXd* directions, Workspace& ws, TermOutput* out);
-  // The reuse path: solves the groups of chain c in order (experiments/objective.cc).
+  struct GroupOutput;
+  struct Memory;
+  struct Lane;
+  // The neighbouring preferences' outputs along a chain (reuse path) and the secant
+  // step α of the prediction from them; none on the plain path.
+  struct Neighbours {
+    const GroupOutput* first = nullptr;
+    const GroupOutput* second = nullptr;
+    double alpha = 0.0;
+  };
+  // The one pipeline of a group of equal preferences: rewards, warm start, plan, lift,
+  // π, evaluation in P*, rcond, then the gradient per mode (experiments/objective.cc).
+  void SolveGroup(int g, const TransitionsD& P, const Eigen::VectorXd& theta, bool with_gradient,
+                  const Eigen::MatrixXd* directions, Lane& lane, const Neighbours& near, GroupOutput* out);
+  // The reuse path: solves the groups of chain c in order on the chain's lane.
   void SolveChain(int c, const TransitionsD& P, const Eigen::VectorXd& theta, bool with_gradient,
-                  const Eigen::MatrixXd* directions, std::vector<TermOutput>* group_outs);
-  void SolveGroupNearby(int g, const TransitionsD& P, const Eigen::VectorXd& theta, bool with_gradient,
-                        const Eigen::MatrixXd* directions, Chain& chain, const TermOutput* neighbour,
-                        const TermOutput* second, double alpha, TermOutput* out);
+                  const Eigen::MatrixXd* directions, std::vector<GroupOutput>* outs);
   bool UsesReuse() const;  // reuse on, and Newton (value iteration takes the plain path)
 
   const Domain& domain_;
@@ -165,13 +172,13 @@ class DecisionObjective {
   ObjectiveOptions options_;
   double tau_;
   SeedPlan plan_;
-  std::vector<std::unique_ptr<Workspace>> workspaces_;  // one per thread
-  std::vector<Eigen::VectorXd> warm_V_;                 // per term
-  // Reuse path: distinct preferences (groups), each group's terms, the chains.
+  // Groups (reuse: distinct preferences; plain: one per term), each group's terms, and
+  // (reuse) the chains of groups. Built once, by GroupTerms and ContiguousPieces.
   std::vector<int> group_of_term_;
   std::vector<std::vector<int>> group_terms_;
   std::vector<std::vector<int>> chain_groups_;
-  std::vector<std::unique_ptr<Chain>> chains_;
+  std::vector<Memory> previous_;              // per group: the solution at the previous θ
+  std::vector<std::unique_ptr<Lane>> lanes_;  // one per chain (reuse) or per thread (plain)
   std::unique_ptr<StateSystem> model_system_, true_system_;  // A's pattern for P_θ and for P*
 };
 
