@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/domain_defaults.h"
 #include "core/model_class.h"
 #include "core/preference.h"
 #include "core/problem.h"
@@ -16,24 +17,21 @@
 
 namespace rdfl {
 
-// Settings a domain suggests for its experiments (overridable from the CLI).
-struct DomainDefaults {
-  std::string w_train = "1";
-  std::string pw = "uniform:0.5:1";
-  int pw_points = 11;
-  double lambda = 1.0;
-  double learning_rate = 0.05;  // Adam step, in units of θ
-  int iterations = 100;
-  int restarts = 4;
-};
-
 // What the deployed policy does at a state: the planner's Q (n*m, row s*m+a) decides.
 enum class PolicyKind { kGreedy, kSoft };
 PolicyKind ParsePolicyKind(const std::string& text);  // "greedy" | "soft"
 std::string ToString(PolicyKind kind);
 
+// Not copyable and not movable: a domain's model may hold references into the domain
+// (its grid), which a copy or a move would leave pointing at the old object. Domains
+// live behind the registry's unique_ptr; test/domain_lifetime_test.cc checks this.
 class Domain {
  public:
+  Domain() = default;
+  Domain(const Domain&) = delete;
+  Domain& operator=(const Domain&) = delete;
+  Domain(Domain&&) = delete;
+  Domain& operator=(Domain&&) = delete;
   virtual ~Domain() = default;
 
   virtual const Problem& problem() const = 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include "core/error.h"
@@ -91,6 +92,15 @@ std::vector<double> ParseDoubleList(const std::string& text, const std::string& 
   std::vector<double> out;
   for (const auto& part : Split(text, ',')) out.push_back(ParseDouble(part, what));
   return out;
+}
+
+std::string RoundTripText(double v) {
+  char buf[32];
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
 }
 
 }  // namespace rdfl

@@ -13,5 +13,7 @@ double ParseDouble(const std::string& text, const std::string& what);  // finite
 long long ParseInt(const std::string& text, const std::string& what);
 std::uint64_t ParseUint64(const std::string& text, const std::string& what);
 std::vector<double> ParseDoubleList(const std::string& text, const std::string& what);
+// The shortest of %.15g … %.17g that ParseDouble reads back as exactly v (0.1, not 0.1000…01).
+std::string RoundTripText(double v);
 
 }  // namespace rdfl

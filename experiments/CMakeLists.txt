@@ -1,4 +1,4 @@
-add_library(rdfl_experiments evaluation.cc file_output.cc gradcheck.cc json_io.cc methods.cc objective.cc version.cc
+add_library(rdfl_experiments evaluation.cc file_output.cc gradcheck.cc json_io.cc methods.cc objective.cc solver_settings.cc version.cc
   report/aggregate.cc report/gnuplot.cc reproduce/reproduce.cc
   sweep/cell_claims.cc sweep/folder_lock.cc sweep/input_fingerprint.cc sweep/progress.cc sweep/results_store.cc
   sweep/row_schema.cc sweep/run_sweep.cc sweep/sweep_definition.cc)

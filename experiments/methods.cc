@@ -30,8 +30,7 @@ std::string ToString(Method method) {
 
 void TrainSettings::Validate() const {
   if (restarts < 1 || restarts > 10000) throw InputError(Cat("--restarts: must be in [1, 10000] (got ", restarts, ")"));
-  if (!(lambda >= 0.0) || !std::isfinite(lambda))
-    throw InputError(Cat("--lambda: must be a finite number >= 0 (got ", lambda, ")"));
+  ValidateLambda(lambda);
   if (delta && !(*delta >= 0.0 && std::isfinite(*delta)))
     throw InputError(Cat("--delta: must be a finite number >= 0 (got ", *delta, ")"));
   if (delta && method != Method::kRdf) throw InputError("--delta: applies to --method rdf only");

@@ -50,6 +50,9 @@ struct ReuseOptions {
   // Applies to discounted systems (γ < 1); with γ = 1 the systems keep kNearbyLu.
   Preconditioning preconditioning = Preconditioning::kIlu0;
   GmresOptions ilu_krylov{1e-13, 300, 60};
+  // The ranges ObjectiveOptions::Validate accepts (--chains, --krylov-tolerance, budgets).
+  static constexpr int kMaxChains = 4096, kMaxIterations = 10000;
+  static constexpr double kMinKrylovTolerance = 1e-15, kMaxKrylovTolerance = 1e-6;
 };
 
 struct ObjectiveOptions {
@@ -61,6 +64,13 @@ struct ObjectiveOptions {
   // reference factorisations of the previous θ as preconditioners).
   bool warm_start = true;
   ReuseOptions reuse;
+  // τ's range, where the numerics hold (docs/cli.md, "Flag ranges"): above kMaxTau the
+  // soft values are dominated by τ·log m and the gradient loses its digits to
+  // cancellation (gradcheck --tau 1e170 was wrong by 3x); below kMinTau the soft-max is a
+  // hard max and its derivatives overflow.
+  static constexpr double kMinTau = 1e-3, kMaxTau = 1e3;
+  // The one check of every field (and of `planner`'s); InputError naming the flag
+  // (experiments/solver_settings.h) and the accepted range.
   void Validate() const;
 };
 
@@ -72,6 +82,10 @@ struct PreferenceTerm {
 
 // DF: the training preference alone.
 std::vector<PreferenceTerm> DfTerms(const Preference& w_train);
+// λ's range: J_avg + λ·J_train beyond kMaxLambda loses J_avg's digits. ValidateLambda is
+// the one check of λ (InputError naming --lambda and the range), wherever λ comes from.
+constexpr double kMaxLambda = 1e6;
+void ValidateLambda(double lambda);
 // RDF: the quadrature of P(w) plus λ times the training preference (paper Eq 7/10).
 std::vector<PreferenceTerm> RdfTerms(const Quadrature& quadrature, const Preference& w_train, double lambda);
 

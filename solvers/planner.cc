@@ -18,10 +18,12 @@ std::string ToString(PlannerMethod method) {
 }
 
 void PlannerOptions::Validate() const {
-  if (!(tolerance > 0.0 && tolerance < 1e-3))
-    throw InputError(Cat("--tolerance: must be in (0, 1e-3) (got ", tolerance, ")"));
-  if (max_newton_iterations < 1) throw InputError("planner: max_newton_iterations must be >= 1");
-  if (max_value_iterations < 1) throw InputError("planner: max_value_iterations must be >= 1");
+  if (!(tolerance >= kMinTolerance && tolerance <= kMaxTolerance))
+    throw InputError(Cat("--tolerance: must be in [", kMinTolerance, ", ", kMaxTolerance, "] (got ", tolerance, ")"));
+  if (max_newton_iterations < 1)
+    throw InputError(Cat("PlannerOptions::max_newton_iterations: must be >= 1 (got ", max_newton_iterations, ")"));
+  if (max_value_iterations < 1)
+    throw InputError(Cat("PlannerOptions::max_value_iterations: must be >= 1 (got ", max_value_iterations, ")"));
 }
 
 SoftBellmanPlanner::SoftBellmanPlanner(PlannerOptions options)

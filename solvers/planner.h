@@ -25,7 +25,9 @@ struct PlannerOptions {
   double tolerance = 1e-12;
   int max_newton_iterations = 100;
   int max_value_iterations = 1000000;
-  // Throws InputError naming the field.
+  // --tolerance's range: ε·10 … the loosest fixed point still useful for a gradient.
+  static constexpr double kMinTolerance = 1e-15, kMaxTolerance = 1e-3;
+  // Throws InputError naming the flag (or, for fields without one, the field) and its range.
   void Validate() const;
 };
 

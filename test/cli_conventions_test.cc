@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "core/domain_defaults.h"
 #include "test/test_util.h"
 
 namespace {
@@ -266,7 +267,8 @@ TEST_CASE("rdfl domains --defaults lists every domain's resolved defaults") {
     INFO(name);
     const std::size_t at = r.out.find(name + "\t");
     REQUIRE(at != std::string::npos);
-    CHECK(r.out.find("w_train       =", at) != std::string::npos);
+    for (const auto& field : rdfl::DefaultsFields({}))
+      CHECK(r.out.find("  " + field.first + " ", at) != std::string::npos);
   }
   CHECK(domains >= 5);
 }

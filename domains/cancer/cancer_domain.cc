@@ -99,8 +99,25 @@ RDFL_DEFINE_MODEL_CLASS_SCALARS(CancerModel)
 
 // --------------------------------------------------------------------------- domain
 
+namespace {
+
+DomainDefaults CancerDefaults() {
+  DomainDefaults d;
+  d.w_train = "0.75";
+  d.pw = "uniform:0.5:1";
+  d.pw_points = 6;
+  d.lambda = 1.0;
+  d.learning_rate = 0.1;
+  d.iterations = 60;
+  d.restarts = 4;
+  return d;
+}
+
+}  // namespace
+
 CancerDomain::CancerDomain(std::uint64_t seed, CancerOptions options)
-    : options_(options), patient_(PatientForSeed(seed)), grid_(MakeGrid()), seed_(seed) {
+    : BasicDomain(CancerDefaults()),
+      options_(options), patient_(PatientForSeed(seed)), grid_(MakeGrid()), seed_(seed) {
   if (options_.horizon < 1) throw InputError("cancer: horizon must be >= 1");
   model_ = std::make_unique<CancerModel>(grid_, patient_.mtd0());
   BuildProblem();
@@ -196,10 +213,6 @@ void CancerDomain::BuildTrueTransitions() {
   true_ = TransitionsFromTriplets(grid_.num_states() * kActions, grid_.num_states(), triplets);
 }
 
-DomainDefaults CancerDomain::defaults() const {
-  // w_train, P(w), points, λ, Adam step, iterations, restarts
-  return {"0.75", "uniform:0.5:1", 6, 1.0, 0.1, 60, 4};
-}
 
 Eigen::VectorXd CancerDomain::FitMle(std::uint64_t seed) const {
   // Least squares of MTD' − MTD on (MTD − MTD_ref, C, dose, 1) over noisy simulator

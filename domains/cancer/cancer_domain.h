@@ -21,7 +21,7 @@
 #include <memory>
 #include <vector>
 
-#include "core/domain.h"
+#include "core/basic_domain.h"
 #include "domains/cancer/cancer_grid.h"
 #include "domains/cancer/cancer_simulator.h"
 
@@ -61,13 +61,9 @@ class CancerModel final : public ModelClass {
   std::shared_ptr<const SparsityPattern> pattern_;
 };
 
-class CancerDomain final : public Domain {
+class CancerDomain final : public BasicDomain<CancerModel> {
  public:
   CancerDomain(std::uint64_t seed, CancerOptions options = {});
-  const Problem& problem() const override { return problem_; }
-  const ModelClass& model() const override { return *model_; }
-  const TransitionsD& true_transitions() const override { return true_; }
-  DomainDefaults defaults() const override;
   Eigen::VectorXd FitMle(std::uint64_t seed) const override;
   std::optional<double> SimulatedReturn(const Eigen::VectorXd& Q, const Preference& w, PolicyKind kind,
                                         double tau, bool planned_on_truth) const override;
@@ -92,10 +88,7 @@ class CancerDomain final : public Domain {
   CancerOptions options_;
   Patient patient_;
   CancerGrid grid_;
-  Problem problem_;
-  std::unique_ptr<CancerModel> model_;
   std::vector<TumourState> representative_;
-  TransitionsD true_;
   std::uint64_t seed_;
 };
 

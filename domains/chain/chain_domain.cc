@@ -92,7 +92,24 @@ void SlipperyRingModel::TransitionsT(const T* theta, TransitionWriter<T>& out) c
 
 RDFL_DEFINE_MODEL_CLASS_SCALARS(SlipperyRingModel)
 
-SlipperyRingDomain::SlipperyRingDomain() {
+namespace {
+
+DomainDefaults SlipperyRingDefaults() {
+  DomainDefaults d;
+  d.w_train = "0.7";
+  d.pw = "uniform:0.3:1";
+  d.pw_points = 8;
+  d.lambda = 1.0;
+  d.learning_rate = 0.05;
+  d.iterations = 80;
+  d.restarts = 2;
+  return d;
+}
+
+}  // namespace
+
+SlipperyRingDomain::SlipperyRingDomain() : BasicDomain(SlipperyRingDefaults()) {
+  model_ = std::make_unique<SlipperyRingModel>();
   problem_.num_states = kStates;
   problem_.num_actions = kActions;
   problem_.gamma = 0.95;
@@ -114,15 +131,11 @@ SlipperyRingDomain::SlipperyRingDomain() {
   true_ = TransitionsFromTriplets(kStates * kActions, kStates, triplets);
 }
 
-DomainDefaults SlipperyRingDomain::defaults() const {
-  // w_train, P(w), points, λ, Adam step, iterations, restarts
-  return {"0.7", "uniform:0.3:1", 8, 1.0, 0.05, 80, 2};
-}
 
 Eigen::VectorXd SlipperyRingDomain::FitMle(std::uint64_t seed) const {
   // Sample transitions uniformly over (s, a) in the true MDP; count landings per entry.
   Rng rng(DeriveSeed(seed, 0x51));
-  const auto& pat = *model_.pattern();
+  const auto& pat = *model_->pattern();
   std::vector<double> counts(pat.nnz(), 0.0);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int i = 0; i < 4000; ++i) {
@@ -141,7 +154,7 @@ Eigen::VectorXd SlipperyRingDomain::FitMle(std::uint64_t seed) const {
   AdamOptions adam;
   adam.iterations = 300;
   adam.learning_rate = 0.05;
-  return FitCountsMle(model_, counts, adam, seed);
+  return FitCountsMle(*model_, counts, adam, seed);
 }
 
 namespace {

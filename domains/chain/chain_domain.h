@@ -14,7 +14,7 @@
 // dense seeding needs 5.
 #include <memory>
 
-#include "core/domain.h"
+#include "core/basic_domain.h"
 
 namespace rdfl {
 
@@ -35,19 +35,10 @@ class SlipperyRingModel final : public ModelClass {
   RowDependence deps_;
 };
 
-class SlipperyRingDomain final : public Domain {
+class SlipperyRingDomain final : public BasicDomain<SlipperyRingModel> {
  public:
   SlipperyRingDomain();
-  const Problem& problem() const override { return problem_; }
-  const ModelClass& model() const override { return model_; }
-  const TransitionsD& true_transitions() const override { return true_; }
-  DomainDefaults defaults() const override;
   Eigen::VectorXd FitMle(std::uint64_t seed) const override;
-
- private:
-  Problem problem_;
-  SlipperyRingModel model_;
-  TransitionsD true_;
 };
 
 // "aggregated-ring": the slippery ring's true MDP planned with a coarser model: 4

@@ -13,7 +13,7 @@
 #include <memory>
 #include <string>
 
-#include "core/domain.h"
+#include "core/basic_domain.h"
 #include "domains/file/matrix_market.h"
 
 namespace rdfl {
@@ -52,20 +52,12 @@ struct FileDomainInput {
   std::string rewards_label;  // reward basis k is named "column k of <rewards_label>"
 };
 
-class FileDomain final : public Domain {
+class FileDomain final : public BasicDomain<KernelMixtureModel> {
  public:
   explicit FileDomain(const std::string& dir);  // "" = the built-in example
   explicit FileDomain(const FileDomainInput& input);
-  const Problem& problem() const override { return problem_; }
-  const ModelClass& model() const override { return *model_; }
-  const TransitionsD& true_transitions() const override { return true_; }
   // Expected transition counts of P* under uniform (s, a), fitted by count MLE.
   Eigen::VectorXd FitMle(std::uint64_t seed) const override;
-
- private:
-  Problem problem_;
-  TransitionsD true_;
-  std::unique_ptr<KernelMixtureModel> model_;
 };
 
 }  // namespace rdfl

@@ -191,8 +191,26 @@ RDFL_DEFINE_MODEL_CLASS_SCALARS(MountainCarModel)
 // ---------------------------------------------------------------------------------
 // The domain.
 
+namespace {
+
+DomainDefaults MountainCarDefaults() {
+  DomainDefaults d;
+  d.w_train = "0.95";
+  d.pw = "uniform:0.75:1";
+  d.pw_points = 11;
+  d.lambda = 1.0;
+  d.learning_rate = 0.3;
+  d.iterations = 60;
+  d.restarts = 1;
+  return d;
+}
+
+}  // namespace
+
 MountainCarDomain::MountainCarDomain(MountainCarOptions options)
-    : options_(options), model_grid_(MountainCarGrid(options.model_nodes)), true_grid_(MountainCarGrid(options.true_nodes)) {
+    : BasicDomain(MountainCarDefaults()),
+      options_(options),
+      model_grid_(MountainCarGrid(options.model_nodes)), true_grid_(MountainCarGrid(options.true_nodes)) {
   if (!(options_.gamma > 0.0 && options_.gamma < 1.0))
     throw InputError(Cat("mountain car: gamma must be in (0, 1) (got ", options_.gamma,
                          "); gamma = 1 is singular for a policy that never reaches the goal"));
@@ -233,10 +251,6 @@ MountainCarDomain::MountainCarDomain(MountainCarOptions options)
     eval_starts_.push_back(kStartLo + (kStartHi - kStartLo) * (i + u(rng)) / options_.eval_starts);
 }
 
-DomainDefaults MountainCarDomain::defaults() const {
-  // w_train, P(w), points, λ, Adam step, iterations, restarts
-  return {"0.95", "uniform:0.75:1", 11, 1.0, 0.3, 60, 1};
-}
 
 std::vector<double> MountainCarDomain::SampleCounts(std::uint64_t seed, int samples, int* folded) const {
   const auto& pat = *model_->pattern();

@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "core/domain.h"
+#include "core/basic_domain.h"
 #include "domains/common/grid.h"
 
 namespace rdfl {
@@ -89,15 +89,11 @@ class MountainCarModel final : public ModelClass {
   Eigen::VectorXd default_theta_;
 };
 
-class MountainCarDomain final : public Domain {
+class MountainCarDomain final : public BasicDomain<MountainCarModel> {
  public:
   explicit MountainCarDomain(MountainCarOptions options = {});
-  const Problem& problem() const override { return problem_; }
-  const ModelClass& model() const override { return *model_; }
   const Problem& true_problem() const override { return true_problem_; }
-  const TransitionsD& true_transitions() const override { return true_; }
   const QLift* q_lift() const override { return &lift_; }
-  DomainDefaults defaults() const override;
   Eigen::VectorXd FitMle(std::uint64_t seed) const override;
   std::optional<double> SimulatedReturn(const Eigen::VectorXd& Q, const Preference& w, PolicyKind kind,
                                         double tau, bool planned_on_truth) const override;
@@ -116,9 +112,7 @@ class MountainCarDomain final : public Domain {
  private:
   MountainCarOptions options_;
   Grid model_grid_, true_grid_;
-  Problem problem_, true_problem_;
-  std::unique_ptr<MountainCarModel> model_;
-  TransitionsD true_;
+  Problem true_problem_;  // true_ (BasicDomain) is on these states, problem_ on the model's
   QLift lift_;
   std::vector<double> eval_starts_;
 };

@@ -90,8 +90,25 @@ void NavigationModel::TransitionsT(const T* theta, TransitionWriter<T>& out) con
 
 RDFL_DEFINE_MODEL_CLASS_SCALARS(NavigationModel)
 
+namespace {
+
+DomainDefaults NavigationDefaults() {
+  DomainDefaults d;
+  d.w_train = "0.8";
+  d.pw = "uniform:0.2:1";
+  d.pw_points = 11;
+  d.lambda = 1.0;
+  d.learning_rate = 0.1;
+  d.iterations = 60;
+  d.restarts = 2;
+  return d;
+}
+
+}  // namespace
+
 NavigationDomain::NavigationDomain(NavigationOptions options)
-    : options_(options), grid_(options.size), model_(grid_) {
+    : BasicDomain(NavigationDefaults()), options_(options), grid_(options.size) {
+  model_ = std::make_unique<NavigationModel>(grid_);
   const int N = options_.size, n = grid_.num_states();
   problem_.num_states = n;
   problem_.num_actions = kM;
@@ -125,25 +142,13 @@ NavigationDomain::NavigationDomain(NavigationOptions options)
   }
 }
 
-DomainDefaults NavigationDomain::defaults() const {
-  DomainDefaults d;
-  d.w_train = "0.8";
-  d.pw = "uniform:0.2:1";
-  d.pw_points = 11;
-  d.lambda = 1.0;
-  d.learning_rate = 0.1;
-  d.iterations = 60;
-  d.restarts = 2;
-  return d;
-}
-
 Eigen::VectorXd NavigationDomain::FitMle(std::uint64_t seed) const {
   // Exact expected transition counts under a uniform state-action distribution (the
   // limit of many samples), fitted by maximum likelihood.
   AdamOptions adam;
   adam.iterations = 200;
   adam.learning_rate = 0.05;
-  return FitCountsMle(model_, true_.values, adam, seed);
+  return FitCountsMle(*model_, true_.values, adam, seed);
 }
 
 }  // namespace rdfl

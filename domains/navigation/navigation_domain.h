@@ -15,7 +15,7 @@
 // move cost. γ = 0.95 (option gamma), τ = 0.2, d0 uniform.
 #include <memory>
 
-#include "core/domain.h"
+#include "core/basic_domain.h"
 
 namespace rdfl {
 
@@ -61,21 +61,14 @@ class NavigationModel final : public ModelClass {
   const NavigationGrid& grid_;
 };
 
-class NavigationDomain final : public Domain {
+class NavigationDomain final : public BasicDomain<NavigationModel> {
  public:
   explicit NavigationDomain(NavigationOptions options = {});
-  const Problem& problem() const override { return problem_; }
-  const ModelClass& model() const override { return model_; }
-  const TransitionsD& true_transitions() const override { return true_; }
-  DomainDefaults defaults() const override;
   Eigen::VectorXd FitMle(std::uint64_t seed) const override;
 
  private:
   NavigationOptions options_;
   NavigationGrid grid_;
-  Problem problem_;
-  NavigationModel model_;
-  TransitionsD true_;
 };
 
 }  // namespace rdfl

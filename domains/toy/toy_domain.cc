@@ -71,7 +71,24 @@ void ToyModel::TransitionsT(const T* theta, TransitionWriter<T>& out) const {
 
 RDFL_DEFINE_MODEL_CLASS_SCALARS(ToyModel)
 
-ToyDomain::ToyDomain(ToyOptions options) : options_(options), grid_(MakeGrid(options)) {
+namespace {
+
+DomainDefaults ToyDefaults() {
+  DomainDefaults d;
+  d.w_train = "1";
+  d.pw = "uniform:0.5:1";
+  d.pw_points = 11;
+  d.lambda = 1.0;
+  d.learning_rate = 0.1;
+  d.iterations = 60;
+  d.restarts = 8;
+  return d;
+}
+
+}  // namespace
+
+ToyDomain::ToyDomain(ToyOptions options)
+    : BasicDomain(ToyDefaults()), options_(options), grid_(MakeGrid(options)) {
   const Grid index_grid = MakeIndexGrid(options_);
   const int n = grid_.num_nodes();
   problem_.num_states = n;
@@ -102,10 +119,6 @@ ToyDomain::ToyDomain(ToyOptions options) : options_(options), grid_(MakeGrid(opt
   model_ = std::make_unique<ToyModel>(options_);
 }
 
-DomainDefaults ToyDomain::defaults() const {
-  // w_train, P(w), points, λ, Adam step, iterations, restarts
-  return {"1", "uniform:0.5:1", 11, 1.0, 0.1, 60, 8};
-}
 
 Eigen::VectorXd ToyDomain::FitMle(std::uint64_t seed) const {
   // Least squares for s' = s + c·a (Gaussian noise): c = mean displacement along a.

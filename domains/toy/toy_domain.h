@@ -13,7 +13,7 @@
 // else 0 (the reward function is known; only the dynamics are learned).
 #include <memory>
 
-#include "core/domain.h"
+#include "core/basic_domain.h"
 #include "domains/common/grid.h"
 
 namespace rdfl {
@@ -51,13 +51,9 @@ class ToyModel final : public ModelClass {
   std::shared_ptr<const SparsityPattern> pattern_;
 };
 
-class ToyDomain final : public Domain {
+class ToyDomain final : public BasicDomain<ToyModel> {
  public:
   explicit ToyDomain(ToyOptions options = {});
-  const Problem& problem() const override { return problem_; }
-  const ModelClass& model() const override { return *model_; }
-  const TransitionsD& true_transitions() const override { return true_; }
-  DomainDefaults defaults() const override;
   Eigen::VectorXd FitMle(std::uint64_t seed) const override;
   std::optional<double> SimulatedReturn(const Eigen::VectorXd& Q, const Preference& w, PolicyKind kind,
                                         double tau, bool planned_on_truth) const override;
@@ -65,9 +61,6 @@ class ToyDomain final : public Domain {
  private:
   ToyOptions options_;
   Grid grid_;
-  Problem problem_;
-  std::unique_ptr<ToyModel> model_;
-  TransitionsD true_;
 };
 
 }  // namespace rdfl

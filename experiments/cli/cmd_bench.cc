@@ -99,7 +99,7 @@ int RunBench(const std::vector<std::string>& args) {
       "rdfl bench: time one DF and one RDF gradient (cold, fresh objective), split by phase, with peak memory");
   SolverFlags solver;
   PwFlags pw;
-  std::string size, theta, w, lambda = "1", repeat = "1", chains, krylov_iterations, refresh_after;
+  std::string size, theta, w, lambda = "1", repeat = "1";
   solver.Add(desc);
   pw.Add(desc, "P(w) of the RDF objective (default: the domain's); --pw-points sets |W|");
   desc.add_options()("size", po::value(&size),
@@ -111,12 +111,7 @@ int RunBench(const std::vector<std::string>& args) {
       "cold measurements per objective; the fastest is reported")(
       "warm", po::bool_switch(),
       "also time one gradient at a nearby θ after the cold one (an optimiser step)")(
-      "straightforward", po::bool_switch(),
-      "turn the reuse optimisations off: every Newton step and evaluation factorises (the reference path)")(
-      "chains", po::value(&chains), "independent preference chains of the reuse path (default 2)")(
-      "krylov-iterations", po::value(&krylov_iterations), "GMRES budget before refactorising (default 12)")(
-      "refresh-after", po::value(&refresh_after),
-      "GMRES iterations after which a solved system becomes the new reference LU (default 10)")(
+      "straightforward", po::bool_switch(), "the same as --reuse off (the reference path)")(
       "json", po::bool_switch(), "print JSON on stdout");
   po::variables_map vm;
   if (!Parse("bench", "--domain D [--size N] [--pw-points K] [--threads T] [--json]", desc, args, &vm)) return 0;
@@ -133,13 +128,7 @@ int RunBench(const std::vector<std::string>& args) {
   const auto rdf_terms = RdfTerms(q, wt, ParseLambda(lambda, "--lambda"));
   ObjectiveOptions options = solver.Objective("ift");
   options.warm_start = true;  // fresh objectives are cold anyway; --warm uses the memory
-  options.reuse.enabled = !vm["straightforward"].as<bool>();
-  if (!chains.empty()) options.reuse.chains = ParsePositiveInt(chains, "--chains", 1, 4096);
-  if (!krylov_iterations.empty())
-    options.reuse.krylov.max_iterations = ParsePositiveInt(krylov_iterations, "--krylov-iterations", 0, 10000);
-  if (!refresh_after.empty())
-    options.reuse.refresh_after = ParsePositiveInt(refresh_after, "--refresh-after", 0, 10000);
-  options.Validate();
+  if (vm["straightforward"].as<bool>()) options.reuse.enabled = false;
   const int reps = ParsePositiveInt(repeat, "--repeat", 1, 1000);
   // The optimiser step: 1% of the box along a fixed direction, kept inside the bounds.
   Eigen::VectorXd step = th;

@@ -13,6 +13,7 @@
 #include "core/plugin_loader.h"
 #include "experiments/cli/common.h"
 #include "experiments/cli/train_settings.h"
+#include "experiments/solver_settings.h"
 #include "experiments/sweep/input_fingerprint.h"
 #include "experiments/sweep/run_sweep.h"
 #ifdef RDFL_HAVE_MPI
@@ -49,8 +50,11 @@ std::string ManifestIni(const SweepDefinition& d, const TrainFlags& f, const std
   ini << "seeds = " << d.seeds << "\nseed = " << d.root_seed << "\n";
   ini << "restarts = " << d.base.restarts << "\niterations = " << d.base.adam.iterations << "\n";
   ini << "learning-rate = " << d.base.adam.learning_rate << "\ngrad-mode = " << f.grad_mode << "\n";
-  if (!f.solver.tau.empty()) ini << "tau = " << f.solver.tau << "\n";
-  ini << "planner = " << f.solver.planner << "\nlu = " << f.solver.lu << "\ntolerance = " << f.solver.tolerance << "\n";
+  // The solver settings that change results, where they differ from the defaults (as the
+  // definition's "shared" records them, so a resume with other settings is refused).
+  for (const auto kind : {SolverSetting::Kind::kPlanner, SolverSetting::Kind::kReuse})
+    for (const auto& [flag, text] : NonDefaultSolverSettings(f.solver.options, kind))
+      ini << flag << " = " << text << "\n";
   ini << "policy = " << f.policy << "\nout = .\n";
   return ini.str();
 }

@@ -12,6 +12,7 @@
 #include "experiments/cli/config_file.h"
 #include "experiments/cli/help.h"
 #include "experiments/cli/config_paths.h"
+#include "experiments/solver_settings.h"
 
 namespace rdfl::cli {
 
@@ -19,20 +20,23 @@ void SolverFlags::Add(po::options_description& desc, bool need_domain) {
   auto opt = desc.add_options();
   if (need_domain) opt("domain", po::value(&domain)->required(), "domain name (see `rdfl domains`)");
   opt("domain-option", po::value(&domain_options)->composing(), "domain construction option key=value (repeatable)");
-  opt("seed", po::value(&seed)->default_value(seed), "root seed: domain instance, restarts, sampled data");
-  opt("tau", po::value(&tau),
-      Cat("soft-Bellman temperature τ in [", kMinTau, ", ", kMaxTau, "] (default: the domain's)").c_str());
-  opt("planner", po::value(&planner)->default_value(planner), "fixed-point solver: newton | value-iteration");
-  opt("lu", po::value(&lu)->default_value(lu), "sparse LU backend: umfpack | klu | eigen");
-  opt("preconditioner", po::value(&preconditioner)->default_value(preconditioner),
-      "GMRES preconditioner of the reuse path: ilu0 (each system's own ILU(0), O(n); γ < 1 only) | nearby-lu (a neighbouring system's sparse LU)");
-  opt("tolerance", po::value(&tolerance)->default_value(tolerance),
-      Cat("relative sup-norm tolerance of fixed points, in [", kMinTolerance, ", ", kMaxTolerance, "]")
-          .c_str());
-  opt("threads", po::value(&threads)->default_value(threads), "threads over the preference grid");
+  opt("seed", po::value<std::string>()->notifier([this](const std::string& t) { Set("seed", t); }),
+      "root seed: domain instance, restarts, sampled data (default 0)");
+  // Each value is parsed into `options` as it is stored; ranges wait for Validate().
+  for (const SolverSetting& s : SolverSettings()) {
+    const std::string flag = s.flag;
+    opt(flag.c_str(), po::value<std::string>()->notifier([this, flag](const std::string& t) { Set(flag, t); }),
+        s.help.c_str());
+  }
 }
 
-std::uint64_t SolverFlags::Seed() const { return ParseUint64(seed, "--seed"); }
+void SolverFlags::Set(const std::string& flag, const std::string& text) {
+  if (flag == "seed") {
+    seed = ParseUint64(text, "--seed");
+  } else {
+    SetSolverSetting(flag, text, &options);
+  }
+}
 
 std::unique_ptr<Domain> SolverFlags::MakeDomain() const {
   DomainConfig config;
@@ -41,27 +45,13 @@ std::unique_ptr<Domain> SolverFlags::MakeDomain() const {
   return DomainRegistry::Global().Create(domain, config);
 }
 
-PlannerOptions SolverFlags::Planner() const {
-  PlannerOptions o;
-  o.method = ParsePlannerMethod(planner);
-  o.lu = ParseLuBackend(lu);
-  o.tolerance = ParseBoundedDouble(tolerance, "--tolerance", kMinTolerance, kMaxTolerance);
-  o.Validate();
-  return o;
-}
+PlannerOptions SolverFlags::Planner() const { return Objective(ToString(options.grad_mode)).planner; }
 
-double SolverFlags::Tau() const {
-  if (tau.empty()) return 0.0;
-  return ParseBoundedDouble(tau, "--tau", kMinTau, kMaxTau);
-}
+double SolverFlags::Tau() const { return Objective(ToString(options.grad_mode)).tau; }
 
 ObjectiveOptions SolverFlags::Objective(const std::string& grad_mode) const {
-  ObjectiveOptions o;
-  o.tau = Tau();
-  o.planner = Planner();
+  ObjectiveOptions o = options;
   o.grad_mode = ParseGradMode(grad_mode);
-  o.threads = ParsePositiveInt(threads, "--threads", 1, 1024);
-  o.reuse.preconditioning = ParsePreconditioning(preconditioner);
   o.Validate();
   return o;
 }
@@ -176,7 +166,9 @@ double ParseBoundedDouble(const std::string& text, const std::string& flag, doub
 }
 
 double ParseLambda(const std::string& text, const std::string& flag) {
-  return ParseBoundedDouble(text, flag, 0.0, kMaxLambda);
+  const double lambda = ParseDouble(text, flag);
+  ValidateLambda(lambda);
+  return lambda;
 }
 
 int ParsePositiveInt(const std::string& text, const std::string& flag, int lo, int hi) {

@@ -1,6 +1,8 @@
 #pragma once
 // Flag families shared by the rdfl commands. Every value is taken as text and parsed by
 // rdfl's strict parsers, so a bad value is one line naming the flag and what it accepts.
+// The solver flags are parsed as Boost stores them, once, into typed ObjectiveOptions
+// (experiments/solver_settings.h), and validated once by ObjectiveOptions::Validate.
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
 #include <memory>
@@ -18,14 +20,20 @@ namespace rdfl::cli {
 
 namespace po = boost::program_options;
 
-// --domain, --domain-option, --seed, --tau, --planner, --lu, --preconditioner, --tolerance, --threads
+// --domain, --domain-option, --seed and every solver setting of SolverSettings()
+// (--tau, --planner, --lu, --tolerance, --threads, --reuse, --preconditioner, --chains,
+// --krylov-tolerance, --krylov-iterations, --ilu-iterations, --refresh-after).
 struct SolverFlags {
-  std::string domain, seed = "0", tau, planner = "newton", lu = "umfpack", tolerance = "1e-12", threads = "1",
-              preconditioner = "ilu0";
+  std::string domain;
   std::vector<std::string> domain_options;
+  std::uint64_t seed = 0;
+  ObjectiveOptions options;  // as parsed; tau 0 = the domain's; grad_mode is set by Objective()
   void Add(po::options_description& desc, bool need_domain = true);
+  // Sets "seed" or one solver setting from its text (the Python keywords come here).
+  void Set(const std::string& flag, const std::string& text);
   std::unique_ptr<Domain> MakeDomain() const;  // with --seed as the instance seed
-  std::uint64_t Seed() const;
+  std::uint64_t Seed() const { return seed; }
+  // Validated (ObjectiveOptions::Validate) copies of the parsed settings.
   PlannerOptions Planner() const;
   ObjectiveOptions Objective(const std::string& grad_mode) const;
   double Tau() const;  // 0 = domain default
@@ -53,16 +61,13 @@ int ParsePositiveInt(const std::string& text, const std::string& flag, int lo, i
 
 // The ranges of the scale flags, where the numerics hold (docs/cli.md, "Flag ranges"):
 // beyond them a result would be garbage that looks fine, so they are refused (exit 2).
-//  τ: above kMaxTau the soft values are dominated by τ·log m and the gradient loses
-//  its digits to cancellation (gradcheck --tau 1e170 was wrong by 3x); below kMinTau
-//  the soft-max is a hard max and its derivatives overflow.
-constexpr double kMinTau = 1e-3, kMaxTau = 1e3;
-constexpr double kMinTolerance = 1e-15, kMaxTolerance = 1e-3;  // ε·10 … a useful fixed point
-constexpr double kMaxLambda = 1e6;          // J_avg + λ·J_train: beyond, J_avg's digits are lost
+// τ's and the tolerance's are ObjectiveOptions::kMinTau … and PlannerOptions::kMinTolerance …,
+// λ's kMaxLambda (experiments/objective.h), checked where the options are validated.
 constexpr double kMaxLearningRate = 100.0;  // Adam's step in θ units; boxes are smaller
 // A finite number in [lo, hi]; otherwise InputError naming `flag` and the range.
 double ParseBoundedDouble(const std::string& text, const std::string& flag, double lo, double hi);
-double ParseLambda(const std::string& text, const std::string& flag);  // [0, kMaxLambda]
+// A λ parsed and checked by ValidateLambda (experiments/objective.h).
+double ParseLambda(const std::string& text, const std::string& flag);
 
 // `rdfl gradcheck`'s settings as text (flags, or the Python binding's keywords), resolved by
 // GradientCheckJson, which runs the check and returns the stamped, finite-checked JSON

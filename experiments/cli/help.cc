@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "experiments/solver_settings.h"
 
 namespace rdfl::cli {
 
@@ -29,6 +30,8 @@ std::string ValueName(const std::string& flag) {
       {"what", "TARGET"},      {"rtol", "X"},            {"atol", "X"},
       {"fd-step", "auto|H"},
   };
+  for (const SolverSetting& s : SolverSettings())
+    if (s.flag == flag) return s.value_name;
   const auto it = names.find(flag);
   return it == names.end() ? "VALUE" : it->second;
 }
@@ -96,13 +99,10 @@ std::string DescribeDefaults(const Domain& domain) {
   const ModelClass& m = domain.model();
   std::ostringstream out;
   out.precision(6);
-  out << "  w_train       = " << d.w_train << "\n"
-      << "  pw            = " << d.pw << "  (pw-points " << d.pw_points << ")\n"
-      << "  lambda        = " << d.lambda << "\n"
-      << "  learning-rate = " << d.learning_rate << "\n"
-      << "  iterations    = " << d.iterations << "\n"
-      << "  restarts      = " << d.restarts << "\n"
-      << "  tau           = " << p.tau << "\n"
+  // The DomainDefaults fields under their flag names (config-file lines), then facts.
+  for (const auto& [flag, text] : DefaultsFields(d))
+    out << "  " << flag << std::string(flag.size() < 14 ? 14 - flag.size() : 1, ' ') << "= " << text << "\n";
+  out << "  tau           = " << p.tau << "\n"
       << "  gamma         = " << p.gamma << "\n"
       << "  states        = " << p.num_states << ", actions " << p.num_actions << ", reward bases K = "
       << p.num_bases() << "\n"

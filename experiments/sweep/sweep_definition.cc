@@ -9,6 +9,7 @@
 #include "core/parse.h"
 #include "core/rng.h"
 #include "experiments/json_io.h"
+#include "experiments/solver_settings.h"
 
 namespace rdfl {
 
@@ -26,6 +27,16 @@ nlohmann::json SharedSettingsJson(const TrainSettings& s) {
           {"policy", ToString(s.evaluation.policy)},
           {"delta", s.delta ? nlohmann::json(*s.delta) : nlohmann::json(nullptr)},
           {"dual_steps", s.dual_steps}};
+}
+
+// The shared settings with the reuse/Krylov solver settings that differ from the
+// defaults (experiments/solver_settings.h): a sweep with the defaults keeps the keys it
+// had before they were recorded, one with other values gets other keys.
+nlohmann::json SharedSettingsWithSolverJson(const TrainSettings& s) {
+  nlohmann::json j = SharedSettingsJson(s);
+  for (const auto& [flag, text] : NonDefaultSolverSettings(s.objective, SolverSetting::Kind::kReuse))
+    j["solver"][flag] = text;
+  return j;
 }
 
 nlohmann::json PwJson(const PwOptions& pw) {
@@ -101,7 +112,7 @@ nlohmann::json SweepDefinition::ToJson() const {
   }
   j["seeds"] = seeds;
   j["root_seed"] = root_seed;
-  j["shared"] = SharedSettingsJson(base);
+  j["shared"] = SharedSettingsWithSolverJson(base);
   return j;
 }
 
@@ -113,8 +124,7 @@ void SweepDefinition::Validate() const {
   bool rdf = false;
   for (Method m : methods) rdf = rdf || m == Method::kRdf;
   if (rdf && lambdas.empty()) throw InputError("--lambda: RDF cells need at least one λ");
-  for (double l : lambdas)
-    if (!(l >= 0.0)) throw InputError(Cat("--lambda: every λ must be >= 0 (got ", l, ")"));
+  for (double l : lambdas) ValidateLambda(l);
   // Every axis value once: a repeated value would be the same cells twice.
   for (std::size_t i = 0; i < methods.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
@@ -137,7 +147,7 @@ void SweepDefinition::Validate() const {
 std::vector<SweepCell> EnumerateCells(const SweepDefinition& d) {
   d.Validate();
   std::vector<SweepCell> cells;
-  const nlohmann::json shared = SharedSettingsJson(d.base);
+  const nlohmann::json shared = SharedSettingsWithSolverJson(d.base);
   const nlohmann::json eval_pws = d.eval_pws.empty() ? nlohmann::json() : d.ToJson()["eval_pws"];
   for (Method m : d.methods)
     for (std::size_t wi = 0; wi < d.w_trains.size(); ++wi)

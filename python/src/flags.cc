@@ -1,6 +1,9 @@
 #include "flags.h"
 
+#include <algorithm>
+
 #include "core/error.h"
+#include "experiments/solver_settings.h"
 
 namespace py = pybind11;
 
@@ -43,13 +46,13 @@ FlagTable& FlagTable::List(const std::string& key, std::vector<std::string>* fie
 }
 
 FlagTable& FlagTable::Solver(cli::SolverFlags* s) {
-  return Text("seed", &s->seed)
-      .Text("tau", &s->tau)
-      .Text("planner", &s->planner)
-      .Text("lu", &s->lu)
-      .Text("tolerance", &s->tolerance)
-      .Text("threads", &s->threads)
-      .Text("preconditioner", &s->preconditioner);
+  setters_["seed"] = [s](const std::string& text) { s->Set("seed", text); };
+  for (const auto& setting : SolverSettings()) {
+    std::string key = setting.flag;
+    std::replace(key.begin(), key.end(), '-', '_');
+    setters_[key] = [s, flag = setting.flag](const std::string& text) { s->Set(flag, text); };
+  }
+  return *this;
 }
 
 FlagTable& FlagTable::Pw(cli::PwFlags* p) {
@@ -58,7 +61,11 @@ FlagTable& FlagTable::Pw(cli::PwFlags* p) {
 
 void FlagTable::Apply(const FlagValues& values) const {
   for (const auto& [key, given] : values) {
-    if (const auto it = text_.find(key); it != text_.end()) {
+    if (const auto st = setters_.find(key); st != setters_.end()) {
+      if (given.size() != 1)
+        throw InputError(Cat(function_, ": ", key, " takes one value (got ", given.size(), ")"));
+      st->second(given.front());
+    } else if (const auto it = text_.find(key); it != text_.end()) {
       if (given.size() != 1)
         throw InputError(Cat(function_, ": ", key, " takes one value (got ", given.size(), ")"));
       *it->second = given.front();
@@ -66,8 +73,9 @@ void FlagTable::Apply(const FlagValues& values) const {
       *jt->second = given;
     } else {
       std::string accepted;
+      for (const auto& [k, f] : setters_) accepted += (accepted.empty() ? "" : ", ") + k;
       for (const auto& [k, f] : text_) accepted += (accepted.empty() ? "" : ", ") + k;
-      for (const auto& [k, f] : lists_) accepted += ", " + k;
+      for (const auto& [k, f] : lists_) accepted += (accepted.empty() ? "" : ", ") + k;
       throw InputError(Cat(function_, ": unknown keyword '", key, "' (accepted: ", accepted, ")"));
     }
   }

@@ -5,6 +5,7 @@
 // name the flag, e.g. `--w-train` for the keyword `w_train`).
 #include <pybind11/pybind11.h>
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -29,13 +30,15 @@ class FlagTable {
   explicit FlagTable(std::string function) : function_(std::move(function)) {}
   FlagTable& Text(const std::string& key, std::string* field);
   FlagTable& List(const std::string& key, std::vector<std::string>* field);
-  FlagTable& Solver(cli::SolverFlags* s);  // seed tau planner lu tolerance threads preconditioner
+  // seed and every solver setting (experiments/solver_settings.h), '-' spelled '_'.
+  FlagTable& Solver(cli::SolverFlags* s);
   FlagTable& Pw(cli::PwFlags* p);          // pw pw_points pw_rule
   void Apply(const FlagValues& values) const;
 
  private:
   std::string function_;
   std::map<std::string, std::string*> text_;
+  std::map<std::string, std::function<void(const std::string&)>> setters_;  // typed fields
   std::map<std::string, std::vector<std::string>*> lists_;
 };
 

@@ -28,7 +28,7 @@ cli::SolverFlags SolverOf(const PyDomain& d) {
   cli::SolverFlags s;
   s.domain = d.name;
   s.domain_options = d.options;
-  s.seed = std::to_string(d.seed);
+  s.seed = d.seed;
   return s;
 }
 

@@ -39,8 +39,7 @@ class PyObjective {
     const DomainDefaults defaults = d.defaults();
     const int K = d.problem().num_bases();
     const Preference wt = ParsePreference(w_train.empty() ? defaults.w_train : w_train, K, "--w-train");
-    const double lam = lambda.empty() ? defaults.lambda : ParseDouble(lambda, "--lambda");
-    if (lam < 0.0) throw InputError(Cat("--lambda: must be >= 0 (got ", lambda, ")"));
+    const double lam = lambda.empty() ? defaults.lambda : cli::ParseLambda(lambda, "--lambda");
     std::vector<PreferenceTerm> terms;
     if (method == "df") {
       terms = DfTerms(wt);
