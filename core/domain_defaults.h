@@ -12,13 +12,13 @@ namespace rdfl {
 // change by name (`d.restarts = 8`), never by position, so adding or reordering fields
 // cannot shift one domain's value into another field.
 struct DomainDefaults {
-  std::string w_train = "1";        // --w-train
-  std::string pw = "uniform:0.5:1"; // --pw
-  int pw_points = 11;               // --pw-points
-  double lambda = 1.0;              // --lambda
-  double learning_rate = 0.05;      // --learning-rate: Adam step, in units of θ
-  int iterations = 100;             // --iterations
-  int restarts = 4;                 // --restarts
+  std::string w_train = "1";         // --w-train
+  std::string pw = "uniform:0.5:1";  // --pw
+  int pw_points = 11;                // --pw-points
+  double lambda = 1.0;               // --lambda
+  double learning_rate = 0.05;       // --learning-rate: Adam step, in units of θ
+  int iterations = 100;              // --iterations
+  int restarts = 4;                  // --restarts
 };
 
 bool operator==(const DomainDefaults& a, const DomainDefaults& b);

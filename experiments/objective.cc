@@ -112,23 +112,28 @@ double GradientHealth::EstimatedRelativeError() const {
   return max_adjoint_relative_residual + eps * std::max(max_adjoint_cancellation, max_value_offset);
 }
 
+void ObjectiveOptions::ValidateTau(double tau) {
+  if (!(tau >= kMinTau && tau <= kMaxTau))
+    throw InputError(Cat("--tau: must be in [", kMinTau, ", ", kMaxTau, "] (got ", tau, ")"));
+}
+
 void ObjectiveOptions::Validate() const {
-  // 0 is "the domain's τ" (the flag left out); anything else must be in range.
-  if (tau != 0.0 && !(tau >= kMinTau && tau <= kMaxTau))
-    throw InputError(Cat("--tau: must be in [", kMinTau, ", ", kMaxTau, "], or 0 for the domain's (got ", tau, ")"));
+  if (tau != 0.0) ValidateTau(tau);  // 0: the domain's τ (the flag left out)
   if (threads < 1 || threads > 1024) throw InputError(Cat("--threads: must be in [1, 1024] (got ", threads, ")"));
   const int max_it = ReuseOptions::kMaxIterations;
   if (reuse.chains < 1 || reuse.chains > ReuseOptions::kMaxChains)
-    throw InputError(Cat("--chains: must be in [1, ", ReuseOptions::kMaxChains, "] (got ", reuse.chains, ")"));
+    throw InputError(
+        Cat("--chains: must be in [1, ", ReuseOptions::kMaxChains, "] (got ", reuse.chains, ")"));
   const double lo = ReuseOptions::kMinKrylovTolerance, hi = ReuseOptions::kMaxKrylovTolerance;
   if (!(reuse.krylov.tolerance >= lo && reuse.krylov.tolerance <= hi))
-    throw InputError(Cat("--krylov-tolerance: must be in [", lo, ", ", hi, "] (got ", reuse.krylov.tolerance, ")"));
+    throw InputError(
+        Cat("--krylov-tolerance: must be in [", lo, ", ", hi, "] (got ", reuse.krylov.tolerance, ")"));
   if (reuse.krylov.max_iterations < 0 || reuse.krylov.max_iterations > max_it)
     throw InputError(Cat("--krylov-iterations: must be in [0, ", max_it, "] (0: always factorise) (got ",
                          reuse.krylov.max_iterations, ")"));
   if (reuse.ilu_krylov.max_iterations < 1 || reuse.ilu_krylov.max_iterations > max_it)
-    throw InputError(Cat("--ilu-iterations: must be in [1, ", max_it, "] (got ", reuse.ilu_krylov.max_iterations,
-                         ")"));
+    throw InputError(
+        Cat("--ilu-iterations: must be in [1, ", max_it, "] (got ", reuse.ilu_krylov.max_iterations, ")"));
   if (reuse.refresh_after < 0 || reuse.refresh_after > max_it)
     throw InputError(Cat("--refresh-after: must be in [0, ", max_it, "] (got ", reuse.refresh_after, ")"));
   // No flags: only a library caller can set these.

@@ -19,11 +19,15 @@ std::string ToString(PlannerMethod method) {
 
 void PlannerOptions::Validate() const {
   if (!(tolerance >= kMinTolerance && tolerance <= kMaxTolerance))
-    throw InputError(Cat("--tolerance: must be in [", kMinTolerance, ", ", kMaxTolerance, "] (got ", tolerance, ")"));
+    throw InputError(
+        Cat("--tolerance: must be in [", kMinTolerance, ", ", kMaxTolerance, "] (got ", tolerance, ")"));
+  // No flags: only a library caller sets these.
   if (max_newton_iterations < 1)
-    throw InputError(Cat("PlannerOptions::max_newton_iterations: must be >= 1 (got ", max_newton_iterations, ")"));
+    throw InputError(
+        Cat("PlannerOptions::max_newton_iterations: must be >= 1 (got ", max_newton_iterations, ")"));
   if (max_value_iterations < 1)
-    throw InputError(Cat("PlannerOptions::max_value_iterations: must be >= 1 (got ", max_value_iterations, ")"));
+    throw InputError(
+        Cat("PlannerOptions::max_value_iterations: must be >= 1 (got ", max_value_iterations, ")"));
 }
 
 SoftBellmanPlanner::SoftBellmanPlanner(PlannerOptions options)

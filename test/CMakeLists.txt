@@ -11,6 +11,8 @@ add_executable(rdfl_tests
   cli_test.cc
   cli_conventions_test.cc
   cli_inputs_test.cc
+  domain_lifetime_test.cc
+  options_test.cc
   domain_gradients_test.cc
   export_test.cc
   methods_test.cc

@@ -25,8 +25,8 @@ void SolverFlags::Add(po::options_description& desc, bool need_domain) {
   // Each value is parsed into `options` as it is stored; ranges wait for Validate().
   for (const SolverSetting& s : SolverSettings()) {
     const std::string flag = s.flag;
-    opt(flag.c_str(), po::value<std::string>()->notifier([this, flag](const std::string& t) { Set(flag, t); }),
-        s.help.c_str());
+    const auto set = [this, flag](const std::string& t) { Set(flag, t); };
+    opt(flag.c_str(), po::value<std::string>()->notifier(set), s.help.c_str());
   }
 }
 
