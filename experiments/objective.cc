@@ -118,7 +118,11 @@ void ObjectiveOptions::ValidateTau(double tau) {
 }
 
 void ObjectiveOptions::Validate() const {
-  if (tau != 0.0) ValidateTau(tau);  // 0: the domain's τ (the flag left out)
+  // 0: the domain's τ (the flag left out). The library takes any τ > 0 (tests probe τ far
+  // beyond the flag's range); --tau itself is held to [kMinTau, kMaxTau] by ValidateTau,
+  // which its setting calls (experiments/solver_settings.cc).
+  if (!(tau >= 0.0 && std::isfinite(tau)))
+    throw InputError(Cat("--tau: must be in [", kMinTau, ", ", kMaxTau, "] (got ", tau, ")"));
   if (threads < 1 || threads > 1024) throw InputError(Cat("--threads: must be in [1, 1024] (got ", threads, ")"));
   const int max_it = ReuseOptions::kMaxIterations;
   if (reuse.chains < 1 || reuse.chains > ReuseOptions::kMaxChains)

@@ -69,8 +69,9 @@ struct ObjectiveOptions {
   // cancellation (gradcheck --tau 1e170 was wrong by 3x); below kMinTau the soft-max is a
   // hard max and its derivatives overflow.
   static constexpr double kMinTau = 1e-3, kMaxTau = 1e3;
-  // The check of a given τ (0, the "domain's τ" marker, is refused: a --tau 0 must not
-  // silently mean the default). InputError naming --tau and the range.
+  // The check of a τ given as --tau (0, the "domain's τ" marker, is refused: --tau 0 must
+  // not silently mean the default). InputError naming --tau and the range. Validate()
+  // itself accepts any finite τ >= 0, for library callers that probe beyond the range.
   static void ValidateTau(double tau);
   // The one check of every field (and of `planner`'s); InputError naming the flag
   // (experiments/solver_settings.h) and the accepted range.
