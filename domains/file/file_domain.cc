@@ -233,6 +233,6 @@ Eigen::VectorXd FileDomain::FitMle(std::uint64_t seed) const {
   return FitCountsMle(*model_, counts, adam, seed);
 }
 
-DomainDefaults FileDomain::defaults() const { return DefaultsForBases({}, problem_.num_bases()); }
+DomainDefaults FileDomain::defaults() const { return DefaultsForBases(defaults_, problem_.num_bases()); }
 
 }  // namespace rdfl
