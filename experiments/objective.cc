@@ -193,25 +193,24 @@ std::vector<PreferenceTerm> RdfTerms(const Quadrature& q, const Preference& w_tr
 namespace {
 
 // ‖Mᵀy − g‖∞ / max(1, ‖g‖∞) with Mᵀy = y − γ Πᵀ Pᵀ y; an inaccurate adjoint is an error.
-// Also measures the cancellation (GradientHealth) into *relative and *cancellation.
-double CheckedAdjointResidual(const TransitionsD& P, const Eigen::VectorXd& pi, int m, double gamma,
-                              const Eigen::VectorXd& y, const Eigen::VectorXd& g, const std::string& where,
-                              double* relative, double* cancellation) {
+// Also returns ‖Mᵀy − g‖∞, ‖g‖∞ and the size of the terms that cancel in Mᵀy, from which
+// Evaluate judges the precision against the whole objective's gradient (PrecisionCheck).
+struct AdjointCheck {
+  double residual = 0.0, error = 0.0, g_norm = 0.0, terms = 0.0;
+};
+
+AdjointCheck CheckedAdjointResidual(const TransitionsD& P, const Eigen::VectorXd& pi, int m, double gamma,
+                                    const Eigen::VectorXd& y, const Eigen::VectorXd& g, const std::string& where) {
   const Eigen::VectorXd carried = gamma * ApplyPolicyTranspose(pi, m, MultiplyTranspose(P, y));
   const Eigen::VectorXd Mty = y - carried;
-  const double g_norm = g.cwiseAbs().maxCoeff(), error = (Mty - g).cwiseAbs().maxCoeff();
-  const double residual = error / std::max(1.0, g_norm);
-  if (!(residual <= 1e-8))
-    throw NumericalError(Cat(where, ": adjoint solve is inaccurate (relative residual ", residual, ")"));
-  const double terms = y.cwiseAbs().maxCoeff() + carried.cwiseAbs().maxCoeff();
-  *relative = g_norm > 0.0 ? error / g_norm : 0.0;
-  *cancellation = g_norm > 0.0 ? std::max(1.0, terms / g_norm) : 1.0;
-  // Relative to g itself: with τ = 1e170, g is O(1e-170) and the check above passed while
-  // the adjoint, and so the IFT gradient, were wrong by 46% (toy gradcheck: 46 vs 135).
-  if (!(*relative <= GradientHealth::kMaxRelativeError))
-    throw NumericalError(Cat(where, ": adjoint solve lost its precision (residual ", *relative,
-                             " relative to its right-hand side of size ", g_norm, "); try a smaller --tau"));
-  return residual;
+  AdjointCheck c;
+  c.g_norm = g.cwiseAbs().maxCoeff();
+  c.error = (Mty - g).cwiseAbs().maxCoeff();
+  c.residual = c.error / std::max(1.0, c.g_norm);
+  if (!(c.residual <= 1e-8))
+    throw NumericalError(Cat(where, ": adjoint solve is inaccurate (relative residual ", c.residual, ")"));
+  c.terms = y.cwiseAbs().maxCoeff() + carried.cwiseAbs().maxCoeff();
+  return c;
 }
 
 // ‖V‖∞ / (max V − min V), at most 1/ε: see GradientHealth::max_value_offset.
@@ -241,7 +240,9 @@ struct DecisionObjective::GroupOutput {
   Eigen::VectorXd V, y;         // planner values and adjoint (ift)
   Eigen::VectorXd grad;         // this group's gradient (unroll)
   double adjoint_residual = 0.0;
-  double adjoint_relative = 0.0, adjoint_cancellation = 1.0;  // GradientHealth
+  // ‖Mᵀy − g‖∞, ‖g‖∞ and the cancelling terms' size (see PrecisionCheck in Evaluate).
+  double adjoint_error = 0.0, adjoint_rhs_norm = 0.0, adjoint_terms = 0.0;
+  std::string where;
   double rcond = 1.0;
   PolicyEvaluation eval;
   std::vector<double> u;        // A⁻ᵀ Pᵀ g of the adjoint solve
@@ -377,8 +378,12 @@ void DecisionObjective::SolveGroup(int group, const TransitionsD& P, const Eigen
                    : std::vector<double>(problem.num_states, 0.0);
       out->y = AdjointSolve(P, sol.pi, m, problem.gamma, lane.jacobian, g, krylov, lane.planner_solver,
                             &out->u, where);
-      out->adjoint_residual = CheckedAdjointResidual(P, sol.pi, m, problem.gamma, out->y, g, where,
-                                                     &out->adjoint_relative, &out->adjoint_cancellation);
+      const AdjointCheck check = CheckedAdjointResidual(P, sol.pi, m, problem.gamma, out->y, g, where);
+      out->adjoint_residual = check.residual;
+      out->adjoint_error = check.error;
+      out->adjoint_rhs_norm = check.g_norm;
+      out->adjoint_terms = check.terms;
+      out->where = where;
     } else {
       out->grad = UnrolledTermGradient(domain_.model(), theta, problem, R, tau_, sol.Q, g, directions, where);
     }
@@ -416,6 +421,38 @@ void DecisionObjective::SolveChain(int c, const TransitionsD& P, const Eigen::Ve
     second_group = neighbour_group;
     near.first = &(*outs)[g];
     neighbour_group = g;
+  }
+}
+
+// The adjoints' precision judged against the objective's gradient, not each term's own:
+// the IFT gradient is Σ_g c_g Bᵀ y_g, so an adjoint error e_g = ‖Mᵀy_g − g_g‖∞ matters as
+// c_g e_g against the largest right-hand side c_g ‖g_g‖∞ of the objective. A term whose
+// soft policy is saturated (small τ: ‖g‖∞ ≈ 1e-169 at w = 0.5 on the toy at τ = 0.1)
+// contributes nothing to the gradient, and its relative precision does not matter; when
+// every term is tiny (huge τ: ‖g‖ = O(1/τ) everywhere) the scale is tiny too, and the
+// check still catches the 46 % error of the toy at τ = 1e170.
+void DecisionObjective::CheckAdjointPrecision(const std::vector<GroupOutput>& outs, GradientHealth* h) const {
+  std::vector<double> weight(outs.size(), 0.0);
+  for (std::size_t t = 0; t < terms_.size(); ++t) weight[group_of_term_[t]] += std::abs(terms_[t].weight);
+  double scale = 0.0;
+  for (std::size_t k = 0; k < outs.size(); ++k)
+    if (outs[k].y.size()) scale = std::max(scale, weight[k] * outs[k].adjoint_rhs_norm);
+  if (!(scale > 0.0)) return;  // every right-hand side is 0: the gradient is exactly 0
+  const double domain_tau = domain_.problem().tau;
+  const std::string advice = tau_ > domain_tau   ? "try a smaller --tau"
+                             : tau_ < domain_tau ? Cat("try a larger --tau (at τ = ", tau_,
+                                                       " the soft policy is nearly greedy and its gradient underflows)")
+                                                 : "try another --tau";
+  for (std::size_t k = 0; k < outs.size(); ++k) {
+    const GroupOutput& o = outs[k];
+    if (!o.y.size()) continue;
+    const double relative = weight[k] * o.adjoint_error / scale;
+    h->max_adjoint_relative_residual = std::max(h->max_adjoint_relative_residual, relative);
+    h->max_adjoint_cancellation = std::max(h->max_adjoint_cancellation, std::max(1.0, weight[k] * o.adjoint_terms / scale));
+    if (!(relative <= GradientHealth::kMaxRelativeError))
+      throw NumericalError(Cat(o.where, ": adjoint solve lost its precision (residual ", relative,
+                               " relative to the objective's largest adjoint right-hand side, of size ", scale, "); ",
+                               advice));
   }
 }
 
@@ -472,12 +509,11 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
     h.max_planner_residual = std::max(h.max_planner_residual, o.value.planner.residual);
     h.min_rcond = std::min(h.min_rcond, o.rcond);
     h.max_adjoint_residual = std::max(h.max_adjoint_residual, o.adjoint_residual);
-    h.max_adjoint_relative_residual = std::max(h.max_adjoint_relative_residual, o.adjoint_relative);
-    h.max_adjoint_cancellation = std::max(h.max_adjoint_cancellation, o.adjoint_cancellation);
     // The value offset amplifies rounding in the IFT contraction only: counted where an adjoint was solved.
     if (o.y.size()) h.max_value_offset = std::max(h.max_value_offset, ValueOffset(o.V));
   }
   for (const GroupOutput& o : outs) AddProfile(o.profile, &result.profile);
+  if (with_gradient && options_.grad_mode == GradMode::kIft) CheckAdjointPrecision(outs, &result.health);
   if (!std::isfinite(result.value)) throw NumericalError("objective: the value is NaN or Inf");
   if (with_gradient) {
     const double gamma = domain_.problem().gamma;

@@ -176,6 +176,9 @@ class DecisionObjective {
     const GroupOutput* second = nullptr;
     double alpha = 0.0;
   };
+  // Refuses (NumericalError) an adjoint whose error is large against the whole
+  // objective's adjoint right-hand side, and records the health's precision fields.
+  void CheckAdjointPrecision(const std::vector<GroupOutput>& outs, GradientHealth* health) const;
   // The one pipeline of a group of equal preferences: rewards, warm start, plan, lift,
   // π, evaluation in P*, rcond, then the gradient per mode (experiments/objective.cc).
   void SolveGroup(int g, const TransitionsD& P, const Eigen::VectorXd& theta, bool with_gradient,

@@ -29,11 +29,25 @@ nlohmann::json SharedSettingsJson(const TrainSettings& s) {
           {"dual_steps", s.dual_steps}};
 }
 
+// The optional training settings, recorded only when set, so that sweeps without them keep
+// the keys (and the config hash) they had before these existed.
+void AddOptionalTrainingSettings(const TrainSettings& s, nlohmann::json* j) {
+  if (s.pw_tolerance) {
+    (*j)["pw_tolerance"] = *s.pw_tolerance;
+    (*j)["pw_reestimate_every"] = s.pw_reestimate_every;
+  }
+  if (s.anneal_tau) {
+    (*j)["anneal_tau"] = *s.anneal_tau;
+    (*j)["anneal_stages"] = s.anneal_stages;
+  }
+}
+
 // The shared settings with the reuse/Krylov solver settings that differ from the
 // defaults (experiments/solver_settings.h): a sweep with the defaults keeps the keys it
 // had before they were recorded, one with other values gets other keys.
 nlohmann::json SharedSettingsWithSolverJson(const TrainSettings& s) {
   nlohmann::json j = SharedSettingsJson(s);
+  AddOptionalTrainingSettings(s, &j);
   for (const auto& [flag, text] : NonDefaultSolverSettings(s.objective, SolverSetting::Kind::kReuse))
     j["solver"][flag] = text;
   return j;
