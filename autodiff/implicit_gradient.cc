@@ -7,7 +7,8 @@ namespace rdfl {
 
 namespace {
 
-std::vector<Jet> JetPass(const ModelClass& model, const SeedPlan& plan, const Eigen::VectorXd& theta, int pass) {
+std::vector<Jet> JetPass(const ModelClass& model, const SeedPlan& plan, const Eigen::VectorXd& theta,
+                         int pass) {
   std::vector<Jet> theta_jet, values(model.pattern()->nnz(), Jet(0.0));
   plan.Seed(pass, theta, &theta_jet);
   model.Transitions(theta_jet.data(), values.data());
@@ -16,7 +17,8 @@ std::vector<Jet> JetPass(const ModelClass& model, const SeedPlan& plan, const Ei
 
 // Runs f(row, entry, jet value) over P_θ evaluated with the given pass seeded.
 template <class F>
-void ForEachJetEntry(const ModelClass& model, const SeedPlan& plan, const Eigen::VectorXd& theta, int pass, F&& f) {
+void ForEachJetEntry(const ModelClass& model, const SeedPlan& plan, const Eigen::VectorXd& theta, int pass,
+                     F&& f) {
   const SparsityPattern& pat = *model.pattern();
   const std::vector<Jet> values = JetPass(model, plan, theta, pass);
   for (int i = 0; i < pat.rows; ++i)
@@ -38,7 +40,8 @@ void ContractPass(const SparsityPattern& pat, const SeedPlan& plan, int pass, co
 }  // namespace
 
 Eigen::MatrixXd BellmanParameterJacobian(const ModelClass& model, const SeedPlan& plan,
-                                         const Eigen::VectorXd& theta, const Eigen::VectorXd& V, double gamma) {
+                                         const Eigen::VectorXd& theta, const Eigen::VectorXd& V,
+                                         double gamma) {
   const SparsityPattern& pat = *model.pattern();
   Eigen::MatrixXd B = Eigen::MatrixXd::Zero(pat.rows, model.num_params());
   for (int pass = 0; pass < plan.num_passes(); ++pass) {
@@ -88,23 +91,26 @@ Eigen::VectorXd ContractTransitionDerivative(const ModelClass& model, const Seed
   if (static_cast<int>(z.size()) != pat.nnz())
     throw InputError(Cat("adjoint weights have ", z.size(), " entries for a pattern of ", pat.nnz()));
   Eigen::VectorXd grad = Eigen::VectorXd::Zero(model.num_params());
-  for (int pass = 0; pass < plan.num_passes(); ++pass) ContractPass(pat, plan, pass, JetPass(model, plan, theta, pass), z, &grad);
+  for (int pass = 0; pass < plan.num_passes(); ++pass)
+    ContractPass(pat, plan, pass, JetPass(model, plan, theta, pass), z, &grad);
   return grad;
 }
 
-TransitionJets EvaluateTransitionJets(const ModelClass& model, const SeedPlan& plan, const Eigen::VectorXd& theta) {
+TransitionJets EvaluateTransitionJets(const ModelClass& model, const SeedPlan& plan,
+                                      const Eigen::VectorXd& theta) {
   TransitionJets jets(plan.num_passes());
   for (int pass = 0; pass < plan.num_passes(); ++pass) jets[pass] = JetPass(model, plan, theta, pass);
   return jets;
 }
 
-Eigen::VectorXd ContractTransitionDerivative(const ModelClass& model, const SeedPlan& plan, const TransitionJets& jets,
-                                             const std::vector<double>& z) {
+Eigen::VectorXd ContractTransitionDerivative(const ModelClass& model, const SeedPlan& plan,
+                                             const TransitionJets& jets, const std::vector<double>& z) {
   const SparsityPattern& pat = *model.pattern();
   if (static_cast<int>(z.size()) != pat.nnz())
     throw InputError(Cat("adjoint weights have ", z.size(), " entries for a pattern of ", pat.nnz()));
   if (static_cast<int>(jets.size()) != plan.num_passes())
-    throw InputError(Cat("transition Jets hold ", jets.size(), " passes; the seed plan has ", plan.num_passes()));
+    throw InputError(
+        Cat("transition Jets hold ", jets.size(), " passes; the seed plan has ", plan.num_passes()));
   Eigen::VectorXd grad = Eigen::VectorXd::Zero(model.num_params());
   for (int pass = 0; pass < plan.num_passes(); ++pass) ContractPass(pat, plan, pass, jets[pass], z, &grad);
   return grad;

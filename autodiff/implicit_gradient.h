@@ -27,11 +27,12 @@ namespace rdfl {
 
 // B = γ (∂P_θ/∂θ) V, dense (n·m) × p.
 Eigen::MatrixXd BellmanParameterJacobian(const ModelClass& model, const SeedPlan& plan,
-                                         const Eigen::VectorXd& theta, const Eigen::VectorXd& V, double gamma);
+                                         const Eigen::VectorXd& theta, const Eigen::VectorXd& V,
+                                         double gamma);
 
 // dQ*/dθ = M⁻¹ B = B + γ P A⁻¹ (Π B), with `A_lu` the factorisation of A = I − γ Π P.
-Eigen::MatrixXd ImplicitQJacobian(const TransitionsD& P, const Eigen::VectorXd& pi, int num_actions, double gamma,
-                                  const SparseLu& A_lu, const Eigen::MatrixXd& B);
+Eigen::MatrixXd ImplicitQJacobian(const TransitionsD& P, const Eigen::VectorXd& pi, int num_actions,
+                                  double gamma, const SparseLu& A_lu, const Eigen::MatrixXd& B);
 
 // The one adjoint solve: y = M⁻ᵀ g = g + γ Πᵀ u with Aᵀ u = Pᵀ g, A = `jacobian` (the
 // planner's, already prepared in `solver`, so a direct solver reuses its factorisation).
@@ -42,8 +43,8 @@ Eigen::VectorXd AdjointSolve(const TransitionsD& P, const Eigen::VectorXd& pi, i
                              SystemSolver& solver, std::vector<double>* u, const std::string& where);
 
 // z_e += weight · y[row e] · V[col e] over the pattern's entries.
-void AccumulateAdjointOuter(const SparsityPattern& pattern, const Eigen::VectorXd& y, const Eigen::VectorXd& V,
-                            double weight, std::vector<double>* z);
+void AccumulateAdjointOuter(const SparsityPattern& pattern, const Eigen::VectorXd& y,
+                            const Eigen::VectorXd& V, double weight, std::vector<double>* z);
 
 // Σ_e z_e ∂P_θ,e/∂θ (length p), by the plan's Jet passes through the model.
 Eigen::VectorXd ContractTransitionDerivative(const ModelClass& model, const SeedPlan& plan,
@@ -53,12 +54,13 @@ Eigen::VectorXd ContractTransitionDerivative(const ModelClass& model, const Seed
 // it can be computed while the preferences are being solved), then the contraction.
 // The result is bit-identical to the one-call form.
 using TransitionJets = std::vector<std::vector<Jet>>;
-TransitionJets EvaluateTransitionJets(const ModelClass& model, const SeedPlan& plan, const Eigen::VectorXd& theta);
-Eigen::VectorXd ContractTransitionDerivative(const ModelClass& model, const SeedPlan& plan, const TransitionJets& jets,
-                                             const std::vector<double>& z);
+TransitionJets EvaluateTransitionJets(const ModelClass& model, const SeedPlan& plan,
+                                      const Eigen::VectorXd& theta);
+Eigen::VectorXd ContractTransitionDerivative(const ModelClass& model, const SeedPlan& plan,
+                                             const TransitionJets& jets, const std::vector<double>& z);
 
 // ‖M X − B‖∞ / max(1, ‖B‖∞), the identity check M·dQ/dθ = B (M applied as I − γ P Π).
-double ImplicitIdentityResidual(const TransitionsD& P, const Eigen::VectorXd& pi, int num_actions, double gamma,
-                                const Eigen::MatrixXd& X, const Eigen::MatrixXd& B);
+double ImplicitIdentityResidual(const TransitionsD& P, const Eigen::VectorXd& pi, int num_actions,
+                                double gamma, const Eigen::MatrixXd& X, const Eigen::MatrixXd& B);
 
 }  // namespace rdfl

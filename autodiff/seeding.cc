@@ -27,12 +27,15 @@ SeedPlan::SeedPlan(const ModelClass& model)
     std::vector<int> forbidden;
     for (int j = 0; j < num_params_; ++j) {
       forbidden.clear();
-      for (int i : rows_of[j]) forbidden.insert(forbidden.end(), colors_in_row[i].begin(), colors_in_row[i].end());
+      for (int i : rows_of[j])
+        forbidden.insert(forbidden.end(), colors_in_row[i].begin(), colors_in_row[i].end());
       std::sort(forbidden.begin(), forbidden.end());
       int c = 0;
       for (int f : forbidden) {
-        if (f == c) ++c;
-        else if (f > c) break;
+        if (f == c)
+          ++c;
+        else if (f > c)
+          break;
       }
       color_[j] = c;
       for (int i : rows_of[j]) colors_in_row[i].push_back(c);

@@ -6,9 +6,10 @@
 
 namespace rdfl {
 
-UnrolledJacobian UnrolledQJacobian(const ModelClass& model, const Eigen::VectorXd& theta, const Problem& problem,
-                                   const Eigen::VectorXd& R, double tau, const Eigen::VectorXd& Q_star,
-                                   const UnrollOptions& options, const Eigen::MatrixXd* directions) {
+UnrolledJacobian UnrolledQJacobian(const ModelClass& model, const Eigen::VectorXd& theta,
+                                   const Problem& problem, const Eigen::VectorXd& R, double tau,
+                                   const Eigen::VectorXd& Q_star, const UnrollOptions& options,
+                                   const Eigen::MatrixXd* directions) {
   const int p = model.num_params();
   const int k_total = directions ? static_cast<int>(directions->cols()) : p;
   const int rows = static_cast<int>(Q_star.size());

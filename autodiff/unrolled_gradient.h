@@ -24,8 +24,9 @@ struct UnrolledJacobian {
 
 // `directions` (p × k, may be null for the identity) seeds the Jets: the result is the
 // directional derivative dQ*/dθ · D, in ceil(k / stride) passes.
-UnrolledJacobian UnrolledQJacobian(const ModelClass& model, const Eigen::VectorXd& theta, const Problem& problem,
-                                   const Eigen::VectorXd& R, double tau, const Eigen::VectorXd& Q_star,
-                                   const UnrollOptions& options, const Eigen::MatrixXd* directions = nullptr);
+UnrolledJacobian UnrolledQJacobian(const ModelClass& model, const Eigen::VectorXd& theta,
+                                   const Problem& problem, const Eigen::VectorXd& R, double tau,
+                                   const Eigen::VectorXd& Q_star, const UnrollOptions& options,
+                                   const Eigen::MatrixXd* directions = nullptr);
 
 }  // namespace rdfl

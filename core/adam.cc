@@ -49,9 +49,10 @@ AdamResult MaximizeAdam(const ObjectiveFn& f, Eigen::VectorXd theta, const Eigen
       ++result.evaluations;
       if (Finite(next)) break;
       if (successive == options.max_rollbacks)
-        throw NumericalError(Cat(where, ": ", successive + 1, " successive Adam steps gave NaN/Inf at iteration ", t,
-                                 " (the step was halved each time, last step size ", step.cwiseAbs().maxCoeff(),
-                                 "); the objective is not finite near theta = [", theta.transpose(), "]"));
+        throw NumericalError(
+            Cat(where, ": ", successive + 1, " successive Adam steps gave NaN/Inf at iteration ", t,
+                " (the step was halved each time, last step size ", step.cwiseAbs().maxCoeff(),
+                "); the objective is not finite near theta = [", theta.transpose(), "]"));
       // Roll back (θ stays), halve the step and the learning rate from here on.
       ++result.rollbacks;
       step *= 0.5;

@@ -16,7 +16,7 @@ struct AdamOptions {
   double beta2 = 0.999;
   double epsilon = 1e-8;
   int max_rollbacks = 20;  // successive NaN/Inf steps tolerated within one iteration
-  void Validate() const;  // throws InputError naming the field
+  void Validate() const;   // throws InputError naming the field
 };
 
 struct ValueAndGradient {
@@ -25,11 +25,11 @@ struct ValueAndGradient {
 };
 
 struct AdamResult {
-  Eigen::VectorXd theta;        // the best iterate seen (not the last one)
-  double value = 0.0;           // its objective
-  double start_value = 0.0;     // the objective at the (clipped) starting point
+  Eigen::VectorXd theta;             // the best iterate seen (not the last one)
+  double value = 0.0;                // its objective
+  double start_value = 0.0;          // the objective at the (clipped) starting point
   double start_gradient_norm = 0.0;  // ‖∇‖∞ there: 0 means the optimiser cannot move at all
-  std::vector<double> history;  // objective at each accepted iterate
+  std::vector<double> history;       // objective at each accepted iterate
   int evaluations = 0;
   int rollbacks = 0;
 };

@@ -58,8 +58,8 @@ class Domain {
   // evaluation in true_transitions() is the deployed return (experiments/). Q lives on
   // the model's states (n·m), or on the true MDP's states when `planned_on_truth` (the
   // True method plans in true_problem() itself).
-  virtual std::optional<double> SimulatedReturn(const Eigen::VectorXd& Q, const Preference& w, PolicyKind kind,
-                                                double tau, bool planned_on_truth) const;
+  virtual std::optional<double> SimulatedReturn(const Eigen::VectorXd& Q, const Preference& w,
+                                                PolicyKind kind, double tau, bool planned_on_truth) const;
 };
 
 }  // namespace rdfl

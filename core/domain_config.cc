@@ -36,7 +36,8 @@ double DomainConfig::GetDouble(const std::string& key, double fallback, double l
   const std::string v = Note(key, Cat("number in [", lo, ", ", hi, "], default ", fallback));
   if (v.empty()) return fallback;
   const double x = ParseDouble(v, Cat("--domain-option ", key));
-  if (x < lo || x > hi) throw InputError(Cat("--domain-option ", key, ": must be in [", lo, ", ", hi, "] (got ", v, ")"));
+  if (x < lo || x > hi)
+    throw InputError(Cat("--domain-option ", key, ": must be in [", lo, ", ", hi, "] (got ", v, ")"));
   return x;
 }
 
@@ -44,7 +45,8 @@ int DomainConfig::GetInt(const std::string& key, int fallback, int lo, int hi) c
   const std::string v = Note(key, Cat("integer in [", lo, ", ", hi, "], default ", fallback));
   if (v.empty()) return fallback;
   const long long x = ParseInt(v, Cat("--domain-option ", key));
-  if (x < lo || x > hi) throw InputError(Cat("--domain-option ", key, ": must be in [", lo, ", ", hi, "] (got ", v, ")"));
+  if (x < lo || x > hi)
+    throw InputError(Cat("--domain-option ", key, ": must be in [", lo, ", ", hi, "] (got ", v, ")"));
   return static_cast<int>(x);
 }
 

@@ -30,8 +30,10 @@ void RefuseIfItCannotFit(const std::string& what, double needed_bytes, const std
   if (!(needed_bytes > available_bytes)) return;
   const auto gb = [](double bytes) {
     std::ostringstream out;
-    if (bytes >= 1e11) out << std::fixed << std::setprecision(0);  // 1000, not 1e+03
-    else out << std::setprecision(3);
+    if (bytes >= 1e11)
+      out << std::fixed << std::setprecision(0);  // 1000, not 1e+03
+    else
+      out << std::setprecision(3);
     out << bytes / 1e9;
     return out.str();
   };

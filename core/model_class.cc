@@ -24,13 +24,15 @@ TransitionsD ModelClass::Evaluate(const Eigen::VectorXd& theta) const {
 
 void ModelClass::CheckTheta(const Eigen::VectorXd& theta, const std::string& what) const {
   if (theta.size() != num_params())
-    throw InputError(Cat(what, ": the model has ", num_params(), " parameters (got ", theta.size(), " values)"));
+    throw InputError(
+        Cat(what, ": the model has ", num_params(), " parameters (got ", theta.size(), " values)"));
   const Eigen::VectorXd lo = lower_bounds(), hi = upper_bounds();
   const auto names = param_names();
   for (int j = 0; j < theta.size(); ++j) {
     if (!std::isfinite(theta[j])) throw InputError(Cat(what, ": ", names[j], " is not finite"));
     if (theta[j] < lo[j] || theta[j] > hi[j])
-      throw InputError(Cat(what, ": ", names[j], " = ", theta[j], " is outside its bounds [", lo[j], ", ", hi[j], "]"));
+      throw InputError(
+          Cat(what, ": ", names[j], " = ", theta[j], " is outside its bounds [", lo[j], ", ", hi[j], "]"));
   }
 }
 

@@ -71,31 +71,31 @@ Eigen::VectorXd SeededStart(const ModelClass& model, std::uint64_t seed);
 // reference (or, for a class in an anonymous namespace, "relocation ... against
 // undefined symbol ... recompile with -fPIC") whose symbol names the macro, e.g.
 // `CorridorModel::TransitionsDefinedBy_RDFL_DEFINE_MODEL_CLASS_SCALARS(double const*, double*)`.
-#define RDFL_MODEL_CLASS_SCALARS()                                                                   \
-  void Transitions(const double* theta, double* values) const override {                            \
-    TransitionsDefinedBy_RDFL_DEFINE_MODEL_CLASS_SCALARS(theta, values);                             \
-  }                                                                                                  \
-  void Transitions(const ::rdfl::Jet* theta, ::rdfl::Jet* values) const override {                  \
-    TransitionsDefinedBy_RDFL_DEFINE_MODEL_CLASS_SCALARS(theta, values);                             \
-  }                                                                                                  \
-  void TransitionsDefinedBy_RDFL_DEFINE_MODEL_CLASS_SCALARS(const double* theta, double* values) const;  \
-  void TransitionsDefinedBy_RDFL_DEFINE_MODEL_CLASS_SCALARS(const ::rdfl::Jet* theta,                 \
-                                                            ::rdfl::Jet* values) const;               \
-  template <class T>                                                                                 \
+#define RDFL_MODEL_CLASS_SCALARS()                                                                         \
+  void Transitions(const double* theta, double* values) const override {                                   \
+    TransitionsDefinedBy_RDFL_DEFINE_MODEL_CLASS_SCALARS(theta, values);                                   \
+  }                                                                                                        \
+  void Transitions(const ::rdfl::Jet* theta, ::rdfl::Jet* values) const override {                         \
+    TransitionsDefinedBy_RDFL_DEFINE_MODEL_CLASS_SCALARS(theta, values);                                   \
+  }                                                                                                        \
+  void TransitionsDefinedBy_RDFL_DEFINE_MODEL_CLASS_SCALARS(const double* theta, double* values) const;    \
+  void TransitionsDefinedBy_RDFL_DEFINE_MODEL_CLASS_SCALARS(const ::rdfl::Jet* theta, ::rdfl::Jet* values) \
+      const;                                                                                               \
+  template <class T>                                                                                       \
   void TransitionsT(const T* theta, ::rdfl::TransitionWriter<T>& out) const;
 
 // Defines the overloads in the .cc that holds TransitionsT's body: each wraps the value
 // array in a TransitionWriter over pattern() labelled with the class name.
-#define RDFL_DEFINE_MODEL_CLASS_SCALARS(Class)                                                         \
-  void Class::TransitionsDefinedBy_RDFL_DEFINE_MODEL_CLASS_SCALARS(const double* theta,                \
-                                                                   double* values) const {             \
-    const auto pattern_of_model = pattern();                                                           \
-    ::rdfl::TransitionWriter<double> out(*pattern_of_model, values, #Class);                          \
-    TransitionsT<double>(theta, out);                                                                  \
-  }                                                                                                    \
-  void Class::TransitionsDefinedBy_RDFL_DEFINE_MODEL_CLASS_SCALARS(const ::rdfl::Jet* theta,          \
-                                                                   ::rdfl::Jet* values) const {        \
-    const auto pattern_of_model = pattern();                                                           \
-    ::rdfl::TransitionWriter<::rdfl::Jet> out(*pattern_of_model, values, #Class);                     \
-    TransitionsT<::rdfl::Jet>(theta, out);                                                             \
+#define RDFL_DEFINE_MODEL_CLASS_SCALARS(Class)                                                          \
+  void Class::TransitionsDefinedBy_RDFL_DEFINE_MODEL_CLASS_SCALARS(const double* theta, double* values) \
+      const {                                                                                           \
+    const auto pattern_of_model = pattern();                                                            \
+    ::rdfl::TransitionWriter<double> out(*pattern_of_model, values, #Class);                            \
+    TransitionsT<double>(theta, out);                                                                   \
+  }                                                                                                     \
+  void Class::TransitionsDefinedBy_RDFL_DEFINE_MODEL_CLASS_SCALARS(const ::rdfl::Jet* theta,            \
+                                                                   ::rdfl::Jet* values) const {         \
+    const auto pattern_of_model = pattern();                                                            \
+    ::rdfl::TransitionWriter<::rdfl::Jet> out(*pattern_of_model, values, #Class);                       \
+    TransitionsT<::rdfl::Jet>(theta, out);                                                              \
   }

@@ -31,7 +31,9 @@ bool IsSentinel(double v) {
   return std::memcmp(&v, &s, sizeof v) == 0;
 }
 
-std::string RowName(int row, int num_actions) { return Cat("s=", row / num_actions, ", a=", row % num_actions); }
+std::string RowName(int row, int num_actions) {
+  return Cat("s=", row / num_actions, ", a=", row % num_actions);
+}
 
 int RowOf(const SparsityPattern& pat, int entry) {
   int row = 0;
@@ -54,8 +56,10 @@ std::vector<std::pair<std::string, Eigen::VectorXd>> TrialThetas(const ModelClas
     if (!std::isfinite(lo[j])) lo[j] = d[j] - 1.0;
     if (!std::isfinite(hi[j])) hi[j] = d[j] + 1.0;
   }
-  std::vector<std::pair<std::string, Eigen::VectorXd>> out = {
-      {"the default θ", d}, {"the lower bounds", lo}, {"the upper bounds", hi}, {"the middle of the bounds", 0.5 * (lo + hi)}};
+  std::vector<std::pair<std::string, Eigen::VectorXd>> out = {{"the default θ", d},
+                                                              {"the lower bounds", lo},
+                                                              {"the upper bounds", hi},
+                                                              {"the middle of the bounds", 0.5 * (lo + hi)}};
   // Every corner of the box for models with few parameters: a sparsity pattern computed
   // from two corners only misses the others (the mixed corners are where it breaks).
   if (d.size() <= 10)
@@ -86,7 +90,8 @@ void CheckSizes(const ModelClass& model, const std::string& what) {
   check("param_names()", static_cast<long long>(model.param_names().size()));
   const Eigen::VectorXd lo = model.lower_bounds(), hi = model.upper_bounds();
   for (int j = 0; j < p; ++j)
-    if (!(lo[j] <= hi[j])) throw InputError(Cat(what, ": parameter ", j, " has lower bound ", lo[j], " > upper bound ", hi[j]));
+    if (!(lo[j] <= hi[j]))
+      throw InputError(Cat(what, ": parameter ", j, " has lower bound ", lo[j], " > upper bound ", hi[j]));
   model.CheckTheta(model.default_theta(), Cat(what, ": default_theta()"));
   const auto pattern = model.pattern();
   if (!pattern) throw InputError(Cat(what, ": pattern() returned nullptr"));
@@ -97,7 +102,8 @@ void CheckSizes(const ModelClass& model, const std::string& what) {
       throw InputError(Cat(what, ": row_dependence().row_ptr must have rows + 1 = ", pattern->rows + 1,
                            " entries from 0 to param.size()"));
     for (int j : deps->param)
-      if (j < 0 || j >= p) throw InputError(Cat(what, ": row_dependence() names parameter ", j, " outside [0, ", p, ")"));
+      if (j < 0 || j >= p)
+        throw InputError(Cat(what, ": row_dependence() names parameter ", j, " outside [0, ", p, ")"));
   }
 }
 
@@ -124,7 +130,8 @@ void ValidateModelClass(const ModelClass& model, int num_actions, const std::str
     WithContext(at, [&] { model.Transitions(theta.data(), values.data()); });
     for (int g = nnz; g < nnz + kGuard; ++g)
       if (!IsSentinel(values[g]))
-        throw InputError(Cat(at, ": Transitions wrote past the ", nnz, " entries of its pattern (wrong sizes?)"));
+        throw InputError(
+            Cat(at, ": Transitions wrote past the ", nnz, " entries of its pattern (wrong sizes?)"));
     for (int e = 0; e < nnz; ++e)
       if (IsSentinel(values[e]))
         throw InputError(Cat(at, ": P(s'=", pattern->col[e], " | ", RowName(RowOf(*pattern, e), num_actions),
@@ -153,7 +160,8 @@ void ValidateModelClass(const ModelClass& model, int num_actions, const std::str
 }
 
 void ValidateDomainModel(const Domain& domain, const std::string& name) {
-  if (!domain.model().pattern()) throw InputError(Cat("domain '", name, "': the model's pattern() returned nullptr"));
+  if (!domain.model().pattern())
+    throw InputError(Cat("domain '", name, "': the model's pattern() returned nullptr"));
   ValidateDomain(domain, name);
   ValidateModelClass(domain.model(), domain.problem().num_actions, Cat("domain '", name, "' model"));
 }

@@ -52,8 +52,8 @@ struct RdflPluginInfo {
 // The name of the entry point the loader looks up with dlsym.
 #define RDFL_PLUGIN_ENTRY_POINT "rdfl_plugin_info"
 
-#define RDFL_PLUGIN(plugin_name, register_function)                                              \
-  extern "C" __attribute__((visibility("default"))) const RdflPluginInfo* rdfl_plugin_info() {   \
+#define RDFL_PLUGIN(plugin_name, register_function)                                             \
+  extern "C" __attribute__((visibility("default"))) const RdflPluginInfo* rdfl_plugin_info() {  \
     static const RdflPluginInfo info{RDFL_PLUGIN_API_VERSION, plugin_name, &register_function}; \
-    return &info;                                                                                \
+    return &info;                                                                               \
   }

@@ -71,8 +71,9 @@ void LoadPlugin(const std::string& path, DomainRegistry& registry) {
   const RdflPluginInfo* info = info_fn();
   if (!info) throw InputError(Cat(where, ": ", RDFL_PLUGIN_ENTRY_POINT, "() returned null"));
   if (info->api_version != kPluginApiVersion)
-    throw InputError(Cat(where, ": built for plugin API version ", info->api_version, " but this rdfl has version ",
-                         kPluginApiVersion, "; rebuild the plugin against this rdfl's headers"));
+    throw InputError(Cat(where, ": built for plugin API version ", info->api_version,
+                         " but this rdfl has version ", kPluginApiVersion,
+                         "; rebuild the plugin against this rdfl's headers"));
   if (!info->register_domains) throw InputError(Cat(where, ": its registration function is null"));
 
   CollectingRegistrar registrar;

@@ -49,7 +49,8 @@ std::string FormatPreference(const Preference& w) {
 
 Eigen::VectorXd CombineRewards(const Eigen::MatrixXd& rewards, const Preference& w) {
   if (rewards.cols() != w.size())
-    throw InputError(Cat("preference has ", w.size(), " weights but the domain has ", rewards.cols(), " reward bases"));
+    throw InputError(
+        Cat("preference has ", w.size(), " weights but the domain has ", rewards.cols(), " reward bases"));
   return rewards * w;
 }
 

@@ -13,7 +13,8 @@ namespace rdfl {
 
 const char* PwGrammar() {
   return "accepted: uniform:LO:HI | beta:A:B[:LO:HI] (A, B >= 1) | normal:MU:SIGMA:LO:HI | "
-         "points:W[@C],... (C > 0) | simplex:N | dirichlet:A1/.../AK:N, with 0 <= LO < HI <= 1 and W in [0,1], "
+         "points:W[@C],... (C > 0) | simplex:N | dirichlet:A1/.../AK:N, with 0 <= LO < HI <= 1 and W in "
+         "[0,1], "
          "terms joined by '+', optionally ';exclude=train' or ';exclude=W,...'";
 }
 
@@ -22,15 +23,20 @@ QuadratureRule ParseQuadratureRule(const std::string& text) {
   if (text == "trapezoid") return QuadratureRule::kTrapezoid;
   if (text == "gauss") return QuadratureRule::kGauss;
   if (text == "clenshaw-curtis") return QuadratureRule::kClenshawCurtis;
-  throw InputError(Cat("--pw-rule: unknown rule ", Quoted(text), " (accepted: mean, trapezoid, gauss, clenshaw-curtis)"));
+  throw InputError(
+      Cat("--pw-rule: unknown rule ", Quoted(text), " (accepted: mean, trapezoid, gauss, clenshaw-curtis)"));
 }
 
 std::string ToString(QuadratureRule rule) {
   switch (rule) {
-    case QuadratureRule::kMean: return "mean";
-    case QuadratureRule::kTrapezoid: return "trapezoid";
-    case QuadratureRule::kGauss: return "gauss";
-    case QuadratureRule::kClenshawCurtis: return "clenshaw-curtis";
+    case QuadratureRule::kMean:
+      return "mean";
+    case QuadratureRule::kTrapezoid:
+      return "trapezoid";
+    case QuadratureRule::kGauss:
+      return "gauss";
+    case QuadratureRule::kClenshawCurtis:
+      return "clenshaw-curtis";
   }
   return "?";
 }
@@ -68,7 +74,8 @@ void CheckInterval(const std::string& spec, double lo, double hi) {
 
 // A rule on [−1, 1] mapped to [lo, hi]: c_i = (hi − lo)/2 · v_i · density(w_i). The end
 // points map to lo and hi exactly (PreferenceFromScalar(1 + 2e-16) would be negative).
-WeightedPoints MappedRule(double lo, double hi, const RuleOnInterval& rule, const std::function<double(double)>& density) {
+WeightedPoints MappedRule(double lo, double hi, const RuleOnInterval& rule,
+                          const std::function<double(double)>& density) {
   WeightedPoints out;
   const double half = 0.5 * (hi - lo);
   for (std::size_t i = 0; i < rule.x.size(); ++i) {
@@ -86,7 +93,8 @@ WeightedPoints MappedRule(double lo, double hi, const RuleOnInterval& rule, cons
 struct JacobiDensity {
   double a = 1.0, b = 1.0;
 };
-WeightedPoints IntervalTerm(double lo, double hi, const PwOptions& options, const std::function<double(double)>& density,
+WeightedPoints IntervalTerm(double lo, double hi, const PwOptions& options,
+                            const std::function<double(double)>& density,
                             const JacobiDensity* jacobi = nullptr) {
   if (options.rule == QuadratureRule::kGauss) {
     if (!jacobi) return MappedRule(lo, hi, GaussLegendre(options.points), density);
@@ -96,7 +104,8 @@ WeightedPoints IntervalTerm(double lo, double hi, const PwOptions& options, cons
     const double scale = std::pow(2.0, -(alpha + beta));
     return MappedRule(lo, hi, GaussJacobi(options.points, alpha, beta), [scale](double) { return scale; });
   }
-  if (options.rule == QuadratureRule::kClenshawCurtis) return MappedRule(lo, hi, ClenshawCurtis(options.points), density);
+  if (options.rule == QuadratureRule::kClenshawCurtis)
+    return MappedRule(lo, hi, ClenshawCurtis(options.points), density);
   WeightedPoints out;
   const int k = options.points;
   const double length = hi - lo;
@@ -143,7 +152,8 @@ void Lattice(int K, int N, std::vector<int>& k, int pos, int left, std::vector<P
   }
 }
 
-WeightedPoints SimplexTerm(const std::string& spec, const std::vector<std::string>& f, int K, bool dirichlet) {
+WeightedPoints SimplexTerm(const std::string& spec, const std::vector<std::string>& f, int K,
+                           bool dirichlet) {
   std::vector<double> alpha;
   if (dirichlet) {
     if (f.size() != 3) Bad(spec, "dirichlet takes concentrations and a lattice size, dirichlet:A1/.../AK:N");
@@ -151,17 +161,20 @@ WeightedPoints SimplexTerm(const std::string& spec, const std::vector<std::strin
     if (static_cast<int>(alpha.size()) != K)
       Bad(spec, Cat("dirichlet needs K = ", K, " concentrations (got ", alpha.size(), ")"));
     for (double a : alpha)
-      if (!(a >= 1.0)) Bad(spec, "dirichlet concentrations must be >= 1 (the density is finite on the lattice)");
+      if (!(a >= 1.0))
+        Bad(spec, "dirichlet concentrations must be >= 1 (the density is finite on the lattice)");
   } else if (f.size() != 2) {
     Bad(spec, "simplex takes one lattice size, simplex:N");
   }
   const double n_value = Num(f.back(), spec, "lattice size N");
-  if (n_value != std::floor(n_value) || n_value < 1 || n_value > 1000) Bad(spec, "lattice size N must be an integer in [1, 1000]");
+  if (n_value != std::floor(n_value) || n_value < 1 || n_value > 1000)
+    Bad(spec, "lattice size N must be an integer in [1, 1000]");
   const int N = static_cast<int>(n_value);
   // Count before building: the lattice has C(N + K − 1, K − 1) points.
   double count = 1.0;
   for (int i = 1; i < K; ++i) count = count * (N + i) / i;
-  if (count > static_cast<double>(kMaxPoints)) Bad(spec, Cat("the lattice has ", count, " points (at most ", kMaxPoints, "); choose a smaller N"));
+  if (count > static_cast<double>(kMaxPoints))
+    Bad(spec, Cat("the lattice has ", count, " points (at most ", kMaxPoints, "); choose a smaller N"));
   WeightedPoints out;
   std::vector<int> k(K);
   Lattice(K, N, k, 0, N, &out.w);
@@ -178,7 +191,8 @@ WeightedPoints Term(const std::string& spec, const std::string& term, const PwOp
   const auto colon = term.find(':');
   const std::string family = term.substr(0, colon);
   const std::vector<std::string> f = Split(term, ':');
-  const bool scalar_family = family == "uniform" || family == "beta" || family == "normal" || family == "points";
+  const bool scalar_family =
+      family == "uniform" || family == "beta" || family == "normal" || family == "points";
   if (scalar_family && options.bases != 2)
     Bad(spec, Cat(Quoted(family, 40), " describes a scalar w (K = 2 bases); with K = ", options.bases,
                   " use simplex:N or dirichlet:…"));
@@ -191,8 +205,10 @@ WeightedPoints Term(const std::string& spec, const std::string& term, const PwOp
   if (family == "beta") {
     if (f.size() != 3 && f.size() != 5) Bad(spec, "beta takes beta:A:B or beta:A:B:LO:HI");
     const double a = Num(f[1], spec, "beta A"), b = Num(f[2], spec, "beta B");
-    if (!(a >= 1.0 && b >= 1.0)) Bad(spec, "beta needs A, B >= 1 (the density must be finite at the end points)");
-    const double lo = f.size() == 5 ? Num(f[3], spec, "beta LO") : 0.0, hi = f.size() == 5 ? Num(f[4], spec, "beta HI") : 1.0;
+    if (!(a >= 1.0 && b >= 1.0))
+      Bad(spec, "beta needs A, B >= 1 (the density must be finite at the end points)");
+    const double lo = f.size() == 5 ? Num(f[3], spec, "beta LO") : 0.0,
+                 hi = f.size() == 5 ? Num(f[4], spec, "beta HI") : 1.0;
     CheckInterval(spec, lo, hi);
     const JacobiDensity jacobi{a, b};
     return IntervalTerm(
@@ -219,7 +235,8 @@ WeightedPoints Term(const std::string& spec, const std::string& term, const PwOp
     if (colon == std::string::npos) Bad(spec, "points needs a list, points:W[@C],...");
     return PointsTerm(spec, term.substr(colon + 1));
   }
-  if (family == "simplex" || family == "dirichlet") return SimplexTerm(spec, f, options.bases, family == "dirichlet");
+  if (family == "simplex" || family == "dirichlet")
+    return SimplexTerm(spec, f, options.bases, family == "dirichlet");
   Bad(spec, Cat("unknown family ", Quoted(family, 40)));
 }
 
@@ -234,8 +251,8 @@ Quadrature MakeQuadrature(const PwOptions& options, const Preference* w_train) {
   // (`rdfl quadrature`, docs/performance.md).
   if ((options.rule == QuadratureRule::kGauss || options.rule == QuadratureRule::kClenshawCurtis) &&
       options.points > kMaxHighOrderPoints)
-    throw InputError(Cat("--pw-points: the ", ToString(options.rule), " rule takes at most ", kMaxHighOrderPoints,
-                         " points per interval (got ", options.points, ")"));
+    throw InputError(Cat("--pw-points: the ", ToString(options.rule), " rule takes at most ",
+                         kMaxHighOrderPoints, " points per interval (got ", options.points, ")"));
   const std::string& spec = options.spec;
   const auto semicolon = spec.find(';');
   const std::string body = Trim(spec.substr(0, semicolon));
@@ -243,7 +260,8 @@ Quadrature MakeQuadrature(const PwOptions& options, const Preference* w_train) {
   WeightedPoints all;
   for (const auto& raw_term : Split(body, '+')) {
     all.Append(Term(spec, Trim(raw_term), options));
-    if (all.w.size() > kMaxPoints) Bad(spec, Cat("more than ", kMaxPoints, " preference points in all; use fewer terms or --pw-points"));
+    if (all.w.size() > kMaxPoints)
+      Bad(spec, Cat("more than ", kMaxPoints, " preference points in all; use fewer terms or --pw-points"));
   }
 
   std::vector<Preference> excluded;

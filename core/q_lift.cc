@@ -26,7 +26,8 @@ Eigen::VectorXd PullBackQGradient(const QLift* L, const Eigen::VectorXd& g_true,
 
 void ValidateQLift(const QLift& L, int n_true, int n_model, const std::string& what) {
   if (L.rows() != n_true || L.cols() != n_model)
-    throw InputError(Cat(what, ": Q lift must be ", n_true, " x ", n_model, " (got ", L.rows(), " x ", L.cols(), ")"));
+    throw InputError(
+        Cat(what, ": Q lift must be ", n_true, " x ", n_model, " (got ", L.rows(), " x ", L.cols(), ")"));
   for (int x = 0; x < L.outerSize(); ++x) {
     double sum = 0.0;
     for (QLift::InnerIterator it(L, x); it; ++it) {
@@ -34,7 +35,8 @@ void ValidateQLift(const QLift& L, int n_true, int n_model, const std::string& w
         throw InputError(Cat(what, ": Q lift row ", x, " has a negative or non-finite weight"));
       sum += it.value();
     }
-    if (std::abs(sum - 1.0) > 1e-9) throw InputError(Cat(what, ": Q lift row ", x, " sums to ", sum, ", not 1"));
+    if (std::abs(sum - 1.0) > 1e-9)
+      throw InputError(Cat(what, ": Q lift row ", x, " sums to ", sum, ", not 1"));
   }
 }
 

@@ -11,7 +11,8 @@ namespace rdfl {
 RuleOnInterval GaussJacobi(int n, double alpha, double beta) {
   if (n < 1) throw InputError(Cat("Gauss-Jacobi: the number of nodes must be >= 1 (got ", n, ")"));
   if (!(alpha > -1.0) || !(beta > -1.0))
-    throw InputError(Cat("Gauss-Jacobi: the exponents must be > -1 (got alpha ", alpha, ", beta ", beta, ")"));
+    throw InputError(
+        Cat("Gauss-Jacobi: the exponents must be > -1 (got alpha ", alpha, ", beta ", beta, ")"));
   // The three-term recurrence of the monic Jacobi polynomials: diagonal a_k, off-diagonal
   // sqrt(b_k) (Golub & Welsch 1969; the closed forms of e.g. Gautschi, "Orthogonal
   // Polynomials", Table 1.1).
@@ -27,8 +28,8 @@ RuleOnInterval GaussJacobi(int n, double alpha, double beta) {
     }
   }
   // μ0 = ∫ ρ = 2^(α+β+1) Γ(α+1) Γ(β+1) / Γ(α+β+2), through lgamma to stay finite.
-  const double mu0 =
-      std::exp((ab + 1.0) * std::log(2.0) + std::lgamma(alpha + 1.0) + std::lgamma(beta + 1.0) - std::lgamma(ab + 2.0));
+  const double mu0 = std::exp((ab + 1.0) * std::log(2.0) + std::lgamma(alpha + 1.0) +
+                              std::lgamma(beta + 1.0) - std::lgamma(ab + 2.0));
   RuleOnInterval rule;
   if (n == 1) {
     rule.x = {J(0, 0)};
@@ -36,7 +37,8 @@ RuleOnInterval GaussJacobi(int n, double alpha, double beta) {
     return rule;
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(J);
-  if (eig.info() != Eigen::Success) throw NumericalError(Cat("Gauss-Jacobi: the eigensolver failed for n = ", n));
+  if (eig.info() != Eigen::Success)
+    throw NumericalError(Cat("Gauss-Jacobi: the eigensolver failed for n = ", n));
   for (int i = 0; i < n; ++i) {  // eigenvalues come ascending
     rule.x.push_back(std::clamp(eig.eigenvalues()[i], -1.0, 1.0));
     const double v = eig.eigenvectors()(0, i);

@@ -11,7 +11,8 @@ DomainRegistry& DomainRegistry::Global() {
 
 void DomainRegistry::Register(std::string name, std::string description, DomainFactory factory) {
   if (name.empty()) throw InputError("domain registry: a domain needs a non-empty name");
-  if (domains_.count(name)) throw InputError(Cat("domain registry: domain '", name, "' is already registered"));
+  if (domains_.count(name))
+    throw InputError(Cat("domain registry: domain '", name, "' is already registered"));
   if (!factory) throw InputError(Cat("domain registry: domain '", name, "' has no factory"));
   DomainInfo info{name, std::move(description), std::move(factory)};
   domains_.emplace(std::move(name), std::move(info));
@@ -47,7 +48,8 @@ void ValidateDomain(const Domain& domain, const std::string& name) {
   if (P.rows() != truth.num_rows() || P.cols() != truth.num_states)
     throw InputError(Cat(what, ": the true transitions must be ", truth.num_rows(), " x ", truth.num_states));
   ValidateTransitions(P, truth.num_actions, Cat(what, " true transitions"));
-  if (const QLift* L = domain.q_lift()) ValidateQLift(*L, truth.num_states, model.num_states, what);
+  if (const QLift* L = domain.q_lift())
+    ValidateQLift(*L, truth.num_states, model.num_states, what);
   else if (truth.num_states != model.num_states)
     throw InputError(Cat(what, ": a true MDP with other states than the model's needs a q_lift()"));
 }

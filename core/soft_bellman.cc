@@ -22,8 +22,8 @@ void SoftValue(const VectorT<T>& Q, int num_actions, double tau, VectorT<T>* V) 
 }
 
 template <class T>
-void SoftBackup(const Transitions<T>& P, const Eigen::VectorXd& R, double gamma,
-                const VectorT<T>& V, VectorT<T>* Q) {
+void SoftBackup(const Transitions<T>& P, const Eigen::VectorXd& R, double gamma, const VectorT<T>& V,
+                VectorT<T>* Q) {
   const SparsityPattern& pat = *P.pattern;
   Q->resize(pat.rows);
   for (int i = 0; i < pat.rows; ++i) {
@@ -63,7 +63,7 @@ template void SoftValue<double>(const VectorT<double>&, int, double, VectorT<dou
 template void SoftValue<Jet>(const VectorT<Jet>&, int, double, VectorT<Jet>*);
 template void SoftBackup<double>(const Transitions<double>&, const Eigen::VectorXd&, double,
                                  const VectorT<double>&, VectorT<double>*);
-template void SoftBackup<Jet>(const Transitions<Jet>&, const Eigen::VectorXd&, double,
-                              const VectorT<Jet>&, VectorT<Jet>*);
+template void SoftBackup<Jet>(const Transitions<Jet>&, const Eigen::VectorXd&, double, const VectorT<Jet>&,
+                              VectorT<Jet>*);
 
 }  // namespace rdfl

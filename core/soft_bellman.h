@@ -20,8 +20,8 @@ void SoftValue(const VectorT<T>& Q, int num_actions, double tau, VectorT<T>* V);
 
 // Q = R + γ P V.
 template <class T>
-void SoftBackup(const Transitions<T>& P, const Eigen::VectorXd& R, double gamma,
-                const VectorT<T>& V, VectorT<T>* Q);
+void SoftBackup(const Transitions<T>& P, const Eigen::VectorXd& R, double gamma, const VectorT<T>& V,
+                VectorT<T>* Q);
 
 // V and π from Q (double only: the policy is never differentiated through directly).
 // V may be null when only the policy is wanted.

@@ -9,8 +9,7 @@ namespace rdfl {
 
 void SparsityPattern::Validate(const std::string& what) const {
   if (rows < 0 || cols < 0) throw InputError(Cat(what, ": negative size"));
-  if (static_cast<int>(row_ptr.size()) != rows + 1 || row_ptr.front() != 0 ||
-      row_ptr.back() != nnz())
+  if (static_cast<int>(row_ptr.size()) != rows + 1 || row_ptr.front() != 0 || row_ptr.back() != nnz())
     throw InputError(Cat(what, ": row_ptr must have rows+1 = ", rows + 1, " entries from 0 to nnz"));
   for (int i = 0; i < rows; ++i) {
     if (row_ptr[i + 1] < row_ptr[i]) throw InputError(Cat(what, ": row_ptr decreases at row ", i));
@@ -47,20 +46,21 @@ SparsityPattern SparsityPattern::FromRows(int num_cols, std::vector<std::vector<
 void ValidateTransitions(const TransitionsD& P, int num_actions, const std::string& what) {
   const SparsityPattern& pat = *P.pattern;
   if (static_cast<int>(P.values.size()) != pat.nnz())
-    throw NumericalError(Cat(what, ": ", P.values.size(), " values for a pattern with ", pat.nnz(), " entries"));
+    throw NumericalError(
+        Cat(what, ": ", P.values.size(), " values for a pattern with ", pat.nnz(), " entries"));
   constexpr double kTol = 1e-9;
   for (int i = 0; i < pat.rows; ++i) {
     double sum = 0.0;
     for (int e = pat.row_ptr[i]; e < pat.row_ptr[i + 1]; ++e) {
       const double v = P.values[e];
       if (!std::isfinite(v) || v < -kTol || v > 1.0 + kTol)
-        throw NumericalError(Cat(what, ": P(s'=", pat.col[e], " | s=", i / num_actions, ", a=",
-                                 i % num_actions, ") = ", v, " is not a probability"));
+        throw NumericalError(Cat(what, ": P(s'=", pat.col[e], " | s=", i / num_actions,
+                                 ", a=", i % num_actions, ") = ", v, " is not a probability"));
       sum += v;
     }
     if (sum > 1.0 + kTol)
-      throw NumericalError(Cat(what, ": row s=", i / num_actions, ", a=", i % num_actions,
-                               " sums to ", sum, " > 1"));
+      throw NumericalError(
+          Cat(what, ": row s=", i / num_actions, ", a=", i % num_actions, " sums to ", sum, " > 1"));
   }
 }
 

@@ -39,8 +39,8 @@ struct Transitions {
   int cols() const { return pattern->cols; }
   // A read-only Eigen view (CSR) sharing the arrays.
   Eigen::Map<const Eigen::SparseMatrix<T, Eigen::RowMajor, int>> view() const {
-    return {pattern->rows, pattern->cols, pattern->nnz(), pattern->row_ptr.data(),
-            pattern->col.data(), values.data()};
+    return {pattern->rows,           pattern->cols,       pattern->nnz(),
+            pattern->row_ptr.data(), pattern->col.data(), values.data()};
   }
 };
 
@@ -52,7 +52,6 @@ void ValidateTransitions(const TransitionsD& P, int num_actions, const std::stri
 
 // Builds transitions from a dense-ish list of triplets (row, col, prob); used by domains
 // that construct P* directly. Duplicate entries are summed.
-TransitionsD TransitionsFromTriplets(int rows, int cols,
-                                     const std::vector<Eigen::Triplet<double>>& triplets);
+TransitionsD TransitionsFromTriplets(int rows, int cols, const std::vector<Eigen::Triplet<double>>& triplets);
 
 }  // namespace rdfl

@@ -15,18 +15,19 @@ namespace rdfl {
 void RegisterBuiltinDomains() {
   auto& registry = DomainRegistry::Global();
   if (!registry.Contains("cancer"))
-    registry.Register("cancer",
-                      "the paper's cancer simulator (§5.2, Ribba/Yauney-Shah), one patient per seed, linear MTD "
-                      "model on a (t, MTD, C) grid; options mtd_nodes, conc_nodes, sigma, rollouts, mle_episodes",
-                      [](const DomainConfig& config) {
-                        CancerOptions o;
-                        o.mtd_nodes = config.GetInt("mtd_nodes", o.mtd_nodes, 4, 60);
-                        o.conc_nodes = config.GetInt("conc_nodes", o.conc_nodes, 2, 20);
-                        o.sigma = config.GetDouble("sigma", o.sigma, 0.0, 0.5);
-                        o.rollouts = config.GetInt("rollouts", o.rollouts, 1, 100000);
-                        o.mle_episodes = config.GetInt("mle_episodes", o.mle_episodes, 1, 100000);
-                        return std::make_unique<CancerDomain>(config.seed, o);
-                      });
+    registry.Register(
+        "cancer",
+        "the paper's cancer simulator (§5.2, Ribba/Yauney-Shah), one patient per seed, linear MTD "
+        "model on a (t, MTD, C) grid; options mtd_nodes, conc_nodes, sigma, rollouts, mle_episodes",
+        [](const DomainConfig& config) {
+          CancerOptions o;
+          o.mtd_nodes = config.GetInt("mtd_nodes", o.mtd_nodes, 4, 60);
+          o.conc_nodes = config.GetInt("conc_nodes", o.conc_nodes, 2, 20);
+          o.sigma = config.GetDouble("sigma", o.sigma, 0.0, 0.5);
+          o.rollouts = config.GetInt("rollouts", o.rollouts, 1, 100000);
+          o.mle_episodes = config.GetInt("mle_episodes", o.mle_episodes, 1, 100000);
+          return std::make_unique<CancerDomain>(config.seed, o);
+        });
   if (!registry.Contains("toy"))
     registry.Register("toy",
                       "the paper's synthetic toy (§5.1): s' = s + c·a against θ* = (1.5, 5); "
@@ -41,38 +42,41 @@ void RegisterBuiltinDomains() {
                         return std::make_unique<ToyDomain>(o);
                       });
   if (!registry.Contains("mountain-car"))
-    registry.Register("mountain-car",
-                      "the paper's multi-objective Mountain Car (§5.3): 15x15 tabular model, 81x81 true grid; "
-                      "options model_nodes, true_nodes, gamma, mle_samples, eval_starts, prior",
-                      [](const DomainConfig& config) {
-                        MountainCarOptions o;
-                        o.seed = config.seed;
-                        o.model_nodes = config.GetInt("model_nodes", o.model_nodes, 3, 31);  // 9 logits/row
-                        o.true_nodes = config.GetInt("true_nodes", o.true_nodes, 3, 161);
-                        o.gamma = config.GetDouble("gamma", o.gamma, 0.5, 0.9999);
-                        o.mle_samples = config.GetInt("mle_samples", o.mle_samples, 1, 100000000);
-                        o.eval_starts = config.GetInt("eval_starts", o.eval_starts, 1, 100000);
-                        o.prior = config.GetString("prior", o.prior, {"physics", "uniform"});
-                        return std::make_unique<MountainCarDomain>(o);
-                      });
+    registry.Register(
+        "mountain-car",
+        "the paper's multi-objective Mountain Car (§5.3): 15x15 tabular model, 81x81 true grid; "
+        "options model_nodes, true_nodes, gamma, mle_samples, eval_starts, prior",
+        [](const DomainConfig& config) {
+          MountainCarOptions o;
+          o.seed = config.seed;
+          o.model_nodes = config.GetInt("model_nodes", o.model_nodes, 3, 31);  // 9 logits/row
+          o.true_nodes = config.GetInt("true_nodes", o.true_nodes, 3, 161);
+          o.gamma = config.GetDouble("gamma", o.gamma, 0.5, 0.9999);
+          o.mle_samples = config.GetInt("mle_samples", o.mle_samples, 1, 100000000);
+          o.eval_starts = config.GetInt("eval_starts", o.eval_starts, 1, 100000);
+          o.prior = config.GetString("prior", o.prior, {"physics", "uniform"});
+          return std::make_unique<MountainCarDomain>(o);
+        });
   if (!registry.Contains("navigation"))
-    registry.Register("navigation",
-                      "N x N stochastic grid world with a river and a vortex the 4-parameter model cannot hold "
-                      "(benchmark domain, 4*N^2 state-action pairs); options size (12), gamma (0.95), tau (0.2)",
-                      [](const DomainConfig& config) {
-                        NavigationOptions o;
-                        o.size = config.GetInt("size", o.size, 2, 1000);  // if it fits in memory
-                        o.gamma = config.GetDouble("gamma", o.gamma, 0.5, 0.99);  // 0.999 fails Taylor
-                        o.tau = config.GetDouble("tau", o.tau, 0.01, 10.0);
-                        return std::make_unique<NavigationDomain>(o);
-                      });
+    registry.Register(
+        "navigation",
+        "N x N stochastic grid world with a river and a vortex the 4-parameter model cannot hold "
+        "(benchmark domain, 4*N^2 state-action pairs); options size (12), gamma (0.95), tau (0.2)",
+        [](const DomainConfig& config) {
+          NavigationOptions o;
+          o.size = config.GetInt("size", o.size, 2, 1000);          // if it fits in memory
+          o.gamma = config.GetDouble("gamma", o.gamma, 0.5, 0.99);  // 0.999 fails Taylor
+          o.tau = config.GetDouble("tau", o.tau, 0.01, 10.0);
+          return std::make_unique<NavigationDomain>(o);
+        });
   if (!registry.Contains("file"))
-    registry.Register("file",
-                      "an MDP from Matrix Market files (docs/writing-a-domain.md): P_true, kernels K_j, rewards, d0; "
-                      "model P = sum_j softmax(theta)_j K_j; option dir (default: a built-in 3-state example)",
-                      [](const DomainConfig& config) {
-                        return std::make_unique<FileDomain>(config.GetText("dir", "directory with problem.json and *.mtx"));
-                      });
+    registry.Register(
+        "file",
+        "an MDP from Matrix Market files (docs/writing-a-domain.md): P_true, kernels K_j, rewards, d0; "
+        "model P = sum_j softmax(theta)_j K_j; option dir (default: a built-in 3-state example)",
+        [](const DomainConfig& config) {
+          return std::make_unique<FileDomain>(config.GetText("dir", "directory with problem.json and *.mtx"));
+        });
   if (!registry.Contains("slippery-ring"))
     registry.Register("slippery-ring", "8-state stochastic ring, 33 logit parameters (test domain, γ = 0.95)",
                       [](const DomainConfig&) { return std::make_unique<SlipperyRingDomain>(); });

@@ -25,15 +25,20 @@ double DeployedReturn(const Domain& domain, const std::optional<Eigen::VectorXd>
   }
   const std::string where = Cat("evaluation at w = ", FormatPreference(w));
   SoftBellmanPlanner planner(options.planner);
-  const PlannerSolution sol = planner.Solve(planning, P, CombineRewards(planning.rewards, w), tau, nullptr, where);
+  const PlannerSolution sol =
+      planner.Solve(planning, P, CombineRewards(planning.rewards, w), tau, nullptr, where);
   if (auto simulated = domain.SimulatedReturn(sol.Q, w, options.policy, tau, /*planned_on_truth=*/!theta))
     return *simulated;
   const Eigen::VectorXd Q_true = LiftQ(lift, sol.Q, m);
   Eigen::VectorXd V, pi;
-  if (options.policy == PolicyKind::kGreedy) pi = GreedyPolicy(Q_true, m);
-  else SoftPolicy(Q_true, m, tau, &V, &pi);
+  if (options.policy == PolicyKind::kGreedy)
+    pi = GreedyPolicy(Q_true, m);
+  else
+    SoftPolicy(Q_true, m, tau, &V, &pi);
   PolicyEvaluator evaluator(options.planner.lu);
-  return evaluator.Evaluate(truth, domain.true_transitions(), CombineRewards(truth.rewards, w), pi, false, where).J;
+  return evaluator
+      .Evaluate(truth, domain.true_transitions(), CombineRewards(truth.rewards, w), pi, false, where)
+      .J;
 }
 
 DeployedEvaluation EvaluateDeployed(const Domain& domain, const std::optional<Eigen::VectorXd>& theta,

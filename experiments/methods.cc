@@ -22,38 +22,47 @@ Method ParseMethod(const std::string& text) {
 
 std::string ToString(Method method) {
   switch (method) {
-    case Method::kMle: return "mle";
-    case Method::kDf: return "df";
-    case Method::kRdf: return "rdf";
-    case Method::kTrue: return "true";
+    case Method::kMle:
+      return "mle";
+    case Method::kDf:
+      return "df";
+    case Method::kRdf:
+      return "rdf";
+    case Method::kTrue:
+      return "true";
   }
   return "?";
 }
 
 void TrainSettings::Validate() const {
-  if (restarts < 1 || restarts > 10000) throw InputError(Cat("--restarts: must be in [1, 10000] (got ", restarts, ")"));
+  if (restarts < 1 || restarts > 10000)
+    throw InputError(Cat("--restarts: must be in [1, 10000] (got ", restarts, ")"));
   ValidateLambda(lambda);
   if (delta && !(*delta >= 0.0 && std::isfinite(*delta)))
     throw InputError(Cat("--delta: must be a finite number >= 0 (got ", *delta, ")"));
   if (delta && method != Method::kRdf) throw InputError("--delta: applies to --method rdf only");
-  if (dual_steps < 1 || dual_steps > 1000) throw InputError(Cat("--dual-steps: must be in [1, 1000] (got ", dual_steps, ")"));
+  if (dual_steps < 1 || dual_steps > 1000)
+    throw InputError(Cat("--dual-steps: must be in [1, 1000] (got ", dual_steps, ")"));
   if (pw_tolerance && !(*pw_tolerance > 0.0 && *pw_tolerance < 1.0))
     throw InputError(Cat("--pw-tolerance: must be in (0, 1) (got ", *pw_tolerance, ")"));
-  if (pw_tolerance && method != Method::kRdf) throw InputError("--pw-tolerance: applies to --method rdf only");
+  if (pw_tolerance && method != Method::kRdf)
+    throw InputError("--pw-tolerance: applies to --method rdf only");
   if (pw_tolerance && !HasIntervalFamily(pw.spec))
-    throw InputError(Cat("--pw-tolerance: P(w) ", Quoted(pw.spec, 60),
-                         " has fixed nodes (points:, simplex:, dirichlet:); the tolerance applies to uniform:, beta: "
-                         "and normal: intervals"));
+    throw InputError(
+        Cat("--pw-tolerance: P(w) ", Quoted(pw.spec, 60),
+            " has fixed nodes (points:, simplex:, dirichlet:); the tolerance applies to uniform:, beta: "
+            "and normal: intervals"));
   if (anneal_tau && !(*anneal_tau >= 1e-3 && *anneal_tau <= 1e3))
     throw InputError(Cat("--anneal-tau: must be in [0.001, 1000] (got ", *anneal_tau, ")"));
   if (anneal_tau && method != Method::kDf && method != Method::kRdf)
     throw InputError("--anneal-tau: applies to --method df and rdf only");
-  if (anneal_tau && pw_tolerance) throw InputError("--anneal-tau: cannot be combined with --pw-tolerance yet");
+  if (anneal_tau && pw_tolerance)
+    throw InputError("--anneal-tau: cannot be combined with --pw-tolerance yet");
   if (anneal_stages < 2 || anneal_stages > 1000)
     throw InputError(Cat("--anneal-stages: must be in [2, 1000] (got ", anneal_stages, ")"));
   if (anneal_tau && adam.iterations < anneal_stages)
-    throw InputError(Cat("--anneal-stages: ", anneal_stages, " stages need at least as many --iterations (got ",
-                         adam.iterations, ")"));
+    throw InputError(Cat("--anneal-stages: ", anneal_stages,
+                         " stages need at least as many --iterations (got ", adam.iterations, ")"));
   if (pw_reestimate_every < 1 || pw_reestimate_every > 1000000)
     throw InputError(Cat("--pw-reestimate-every: must be in [1, 1000000] (got ", pw_reestimate_every, ")"));
   adam.Validate();
@@ -90,7 +99,8 @@ std::vector<double> AnnealingTemperatures(const Domain& domain, const TrainSetti
   const double tau0 = settings.objective.tau > 0.0 ? settings.objective.tau : domain.problem().tau;
   std::vector<double> taus;
   for (int k = 0; k < settings.anneal_stages; ++k)
-    taus.push_back(tau0 * std::pow(*settings.anneal_tau / tau0, static_cast<double>(k) / (settings.anneal_stages - 1)));
+    taus.push_back(
+        tau0 * std::pow(*settings.anneal_tau / tau0, static_cast<double>(k) / (settings.anneal_stages - 1)));
   taus.back() = *settings.anneal_tau;
   return taus;
 }
@@ -110,7 +120,8 @@ void OptimiseTerms(const Domain& domain, const TermSource& source, const TrainSe
     objective = std::make_unique<DecisionObjective>(domain, source.choose(theta, first), settings.objective);
     evaluations = 0;
   };
-  if (!source.choose) objective = std::make_unique<DecisionObjective>(domain, source.fixed, settings.objective);
+  if (!source.choose)
+    objective = std::make_unique<DecisionObjective>(domain, source.fixed, settings.objective);
   auto f = [&](const Eigen::VectorXd& theta) {
     if (source.choose && (!objective || evaluations >= source.every)) retarget(theta, !objective);
     ++evaluations;
@@ -134,8 +145,9 @@ void OptimiseTerms(const Domain& domain, const TermSource& source, const TrainSe
       objective = std::make_unique<DecisionObjective>(domain, source.fixed, o);
       AdamOptions adam = settings.adam;
       adam.iterations = settings.adam.iterations / stages + (k < settings.adam.iterations % stages ? 1 : 0);
-      const AdamResult run = MaximizeAdam(f, theta, model.lower_bounds(), model.upper_bounds(), adam,
-                                          Cat(ToString(settings.method), " restart ", r, " at tau ", taus[k]));
+      const AdamResult run =
+          MaximizeAdam(f, theta, model.lower_bounds(), model.upper_bounds(), adam,
+                       Cat(ToString(settings.method), " restart ", r, " at tau ", taus[k]));
       if (k == 0) merged.start_gradient_norm = run.start_gradient_norm;
       merged.history.insert(merged.history.end(), run.history.begin(), run.history.end());
       merged.rollbacks += run.rollbacks;
@@ -172,14 +184,15 @@ void OptimiseTerms(const Domain& domain, const TermSource& source, const TrainSe
     // "Improved" needs a strictly better objective than the start, by more than rounding:
     // a gradient that is identically zero (Jet code that casts to double) leaves θ where it began.
     const double slack = 1e-12 * std::max(1.0, std::abs(result->start_objective));
-    result->improved = result->start_gradient_norm > 0.0 && result->objective > result->start_objective + slack;
+    result->improved =
+        result->start_gradient_norm > 0.0 && result->objective > result->start_objective + slack;
   }
 }
 
 // The RDF terms for λ: on the quadrature of settings.pw, or (--pw-tolerance) on the one
 // chosen at the current θ, each choice recorded in `result`.
-TermSource RdfSource(const Domain& domain, const TrainSettings& settings, const Quadrature& quadrature, double lambda,
-                     TrainResult* result) {
+TermSource RdfSource(const Domain& domain, const TrainSettings& settings, const Quadrature& quadrature,
+                     double lambda, TrainResult* result) {
   TermSource source;
   if (!settings.pw_tolerance) {
     source.fixed = RdfTerms(quadrature, settings.w_train, lambda);
@@ -191,8 +204,8 @@ TermSource RdfSource(const Domain& domain, const TrainSettings& settings, const 
   auto scale = std::make_shared<double>(0.0);
   source.choose = [&domain, &settings, lambda, result, scale](const Eigen::VectorXd& theta, bool first) {
     if (first) *scale = 0.0;
-    QuadratureChoice choice = ChooseQuadrature(domain, settings.pw, *settings.pw_tolerance, settings.w_train, theta,
-                                               settings.objective, *scale);
+    QuadratureChoice choice = ChooseQuadrature(domain, settings.pw, *settings.pw_tolerance, settings.w_train,
+                                               theta, settings.objective, *scale);
     if (first) *scale = choice.gradient_norm;
     const Quadrature q = MakeQuadrature(choice.pw, &settings.w_train);
     result->training_quadrature = std::move(choice);
@@ -208,7 +221,8 @@ std::vector<Eigen::VectorXd> RestartPoints(const ModelClass& model, const TrainS
   return starts;
 }
 
-double SoftReturn(const Domain& domain, const Eigen::VectorXd& theta, const Preference& w, const ObjectiveOptions& o) {
+double SoftReturn(const Domain& domain, const Eigen::VectorXd& theta, const Preference& w,
+                  const ObjectiveOptions& o) {
   DecisionObjective objective(domain, DfTerms(w), o);
   return objective.Evaluate(theta, false).value;
 }

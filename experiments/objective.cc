@@ -21,7 +21,9 @@ namespace rdfl {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double SecondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
 
 // Two preferences closer than this are one fixed point (e.g. w_train on the P(w) grid).
 constexpr double kSamePreference = 1e-12;
@@ -114,7 +116,8 @@ template <class V>
 V Extrapolate(const V& x1, const V* x2, double alpha) {
   if (!x2 || x2->size() != x1.size()) return x1;
   V out(x1.size());
-  for (std::size_t i = 0; i < static_cast<std::size_t>(x1.size()); ++i) out[i] = x1[i] + alpha * (x1[i] - (*x2)[i]);
+  for (std::size_t i = 0; i < static_cast<std::size_t>(x1.size()); ++i)
+    out[i] = x1[i] + alpha * (x1[i] - (*x2)[i]);
   return out;
 }
 
@@ -129,9 +132,12 @@ GradMode ParseGradMode(const std::string& text) {
 
 std::string ToString(GradMode mode) {
   switch (mode) {
-    case GradMode::kIft: return "ift";
-    case GradMode::kUnroll: return "unroll";
-    case GradMode::kFd: return "fd";
+    case GradMode::kIft:
+      return "ift";
+    case GradMode::kUnroll:
+      return "unroll";
+    case GradMode::kFd:
+      return "fd";
   }
   return "?";
 }
@@ -152,7 +158,8 @@ void ObjectiveOptions::Validate() const {
   // which its setting calls (experiments/solver_settings.cc).
   if (!(tau >= 0.0 && std::isfinite(tau)))
     throw InputError(Cat("--tau: must be in [", kMinTau, ", ", kMaxTau, "] (got ", tau, ")"));
-  if (threads < 1 || threads > 1024) throw InputError(Cat("--threads: must be in [1, 1024] (got ", threads, ")"));
+  if (threads < 1 || threads > 1024)
+    throw InputError(Cat("--threads: must be in [1, 1024] (got ", threads, ")"));
   const int max_it = ReuseOptions::kMaxIterations;
   if (reuse.chains < 1 || reuse.chains > ReuseOptions::kMaxChains)
     throw InputError(
@@ -200,7 +207,8 @@ struct AdjointCheck {
 };
 
 AdjointCheck CheckedAdjointResidual(const TransitionsD& P, const Eigen::VectorXd& pi, int m, double gamma,
-                                    const Eigen::VectorXd& y, const Eigen::VectorXd& g, const std::string& where) {
+                                    const Eigen::VectorXd& y, const Eigen::VectorXd& g,
+                                    const std::string& where) {
   const Eigen::VectorXd carried = gamma * ApplyPolicyTranspose(pi, m, MultiplyTranspose(P, y));
   const Eigen::VectorXd Mty = y - carried;
   AdjointCheck c;
@@ -222,12 +230,13 @@ double ValueOffset(const Eigen::VectorXd& V) {
 }
 
 // gᵀ dQ*/dθ (or gᵀ dQ*/dθ · D) by unrolled Jets.
-Eigen::VectorXd UnrolledTermGradient(const ModelClass& model, const Eigen::VectorXd& theta, const Problem& problem,
-                                     const Eigen::VectorXd& R, double tau, const Eigen::VectorXd& Q,
-                                     const Eigen::VectorXd& g, const Eigen::MatrixXd* directions,
-                                     const std::string& where) {
+Eigen::VectorXd UnrolledTermGradient(const ModelClass& model, const Eigen::VectorXd& theta,
+                                     const Problem& problem, const Eigen::VectorXd& R, double tau,
+                                     const Eigen::VectorXd& Q, const Eigen::VectorXd& g,
+                                     const Eigen::MatrixXd* directions, const std::string& where) {
   const UnrolledJacobian J = UnrolledQJacobian(model, theta, problem, R, tau, Q, {}, directions);
-  if (!J.converged) throw NumericalError(Cat(where, ": unrolled Jets did not converge in ", J.iterations, " iterations"));
+  if (!J.converged)
+    throw NumericalError(Cat(where, ": unrolled Jets did not converge in ", J.iterations, " iterations"));
   return J.dQ.transpose() * g;
 }
 
@@ -237,15 +246,15 @@ Eigen::VectorXd UnrolledTermGradient(const ModelClass& model, const Eigen::Vecto
 // gradient, and (reuse path) what the next preference along the chain starts from.
 struct DecisionObjective::GroupOutput {
   TermValue value;
-  Eigen::VectorXd V, y;         // planner values and adjoint (ift)
-  Eigen::VectorXd grad;         // this group's gradient (unroll)
+  Eigen::VectorXd V, y;  // planner values and adjoint (ift)
+  Eigen::VectorXd grad;  // this group's gradient (unroll)
   double adjoint_residual = 0.0;
   // ‖Mᵀy − g‖∞, ‖g‖∞ and the cancelling terms' size (see PrecisionCheck in Evaluate).
   double adjoint_error = 0.0, adjoint_rhs_norm = 0.0, adjoint_terms = 0.0;
   std::string where;
   double rcond = 1.0;
   PolicyEvaluation eval;
-  std::vector<double> u;        // A⁻ᵀ Pᵀ g of the adjoint solve
+  std::vector<double> u;  // A⁻ᵀ Pᵀ g of the adjoint solve
   ObjectiveProfile profile;
 };
 
@@ -280,8 +289,11 @@ SystemSolver ChainSolver(LuBackend lu, const ReuseOptions& reuse, double gamma) 
 
 DecisionObjective::DecisionObjective(const Domain& domain, std::vector<PreferenceTerm> terms,
                                      ObjectiveOptions options)
-    : domain_(domain), terms_(std::move(terms)), options_(options),
-      tau_(options.tau > 0.0 ? options.tau : domain.problem().tau), plan_(domain.model()) {
+    : domain_(domain),
+      terms_(std::move(terms)),
+      options_(options),
+      tau_(options.tau > 0.0 ? options.tau : domain.problem().tau),
+      plan_(domain.model()) {
   options_.Validate();
   if (terms_.empty()) throw InputError("objective: no preference terms (check --pw and --lambda)");
   for (const auto& t : terms_)
@@ -366,8 +378,8 @@ void DecisionObjective::SolveGroup(int group, const TransitionsD& P, const Eigen
   // The rcond rule: the smaller estimate of the two factorised systems. −1 means the
   // solver built no LU (ILU(0)-preconditioned GMRES throughout): no estimate is not
   // evidence of ill-conditioning, and GMRES's true-residual test vouched for the solves.
-  out->rcond = std::min(sol.health.rcond < 0 ? 1.0 : sol.health.rcond,
-                        out->eval.rcond < 0 ? 1.0 : out->eval.rcond);
+  out->rcond =
+      std::min(sol.health.rcond < 0 ? 1.0 : sol.health.rcond, out->eval.rcond < 0 ? 1.0 : out->eval.rcond);
   if (need_gradient) {
     start = Clock::now();
     const Eigen::VectorXd g = PullBackQGradient(lift, ReturnGradientWrtQ(out->eval, pi, m, tau_), m);
@@ -392,13 +404,16 @@ void DecisionObjective::SolveGroup(int group, const TransitionsD& P, const Eigen
   AddSolveStats(lane.planner_solver.stats().Since(plan_before), &out->profile);
   AddSolveStats(lane.evaluation_solver.stats().Since(eval_before), &out->profile);
   if (options_.warm_start) {
-    if (lane.planner_solver.iterative()) previous_[group] = {out->V, out->eval, out->u};
-    else previous_[group] = {out->V, {}, {}};
+    if (lane.planner_solver.iterative())
+      previous_[group] = {out->V, out->eval, out->u};
+    else
+      previous_[group] = {out->V, {}, {}};
   }
 }
 
-void DecisionObjective::SolveChain(int c, const TransitionsD& P, const Eigen::VectorXd& theta, bool with_gradient,
-                                   const Eigen::MatrixXd* directions, std::vector<GroupOutput>* outs) {
+void DecisionObjective::SolveChain(int c, const TransitionsD& P, const Eigen::VectorXd& theta,
+                                   bool with_gradient, const Eigen::MatrixXd* directions,
+                                   std::vector<GroupOutput>* outs) {
   Lane& lane = *lanes_[c];
   if (!options_.warm_start) {
     // A cold evaluation: nothing from an earlier θ (the symbolic analyses are kept).
@@ -439,25 +454,27 @@ void DecisionObjective::CheckAdjointPrecision(const std::vector<GroupOutput>& ou
     if (outs[k].y.size()) scale = std::max(scale, weight[k] * outs[k].adjoint_rhs_norm);
   if (!(scale > 0.0)) return;  // every right-hand side is 0: the gradient is exactly 0
   const double domain_tau = domain_.problem().tau;
-  const std::string advice = tau_ > domain_tau   ? "try a smaller --tau"
-                             : tau_ < domain_tau ? Cat("try a larger --tau (at τ = ", tau_,
-                                                       " the soft policy is nearly greedy and its gradient underflows)")
-                                                 : "try another --tau";
+  const std::string advice = tau_ > domain_tau ? "try a smaller --tau"
+                             : tau_ < domain_tau
+                                 ? Cat("try a larger --tau (at τ = ", tau_,
+                                       " the soft policy is nearly greedy and its gradient underflows)")
+                                 : "try another --tau";
   for (std::size_t k = 0; k < outs.size(); ++k) {
     const GroupOutput& o = outs[k];
     if (!o.y.size()) continue;
     const double relative = weight[k] * o.adjoint_error / scale;
     h->max_adjoint_relative_residual = std::max(h->max_adjoint_relative_residual, relative);
-    h->max_adjoint_cancellation = std::max(h->max_adjoint_cancellation, std::max(1.0, weight[k] * o.adjoint_terms / scale));
+    h->max_adjoint_cancellation =
+        std::max(h->max_adjoint_cancellation, std::max(1.0, weight[k] * o.adjoint_terms / scale));
     if (!(relative <= GradientHealth::kMaxRelativeError))
       throw NumericalError(Cat(o.where, ": adjoint solve lost its precision (residual ", relative,
-                               " relative to the objective's largest adjoint right-hand side, of size ", scale, "); ",
-                               advice));
+                               " relative to the objective's largest adjoint right-hand side, of size ",
+                               scale, "); ", advice));
   }
 }
 
 ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool with_gradient,
-                                          const Eigen::MatrixXd* directions) {
+                                           const Eigen::MatrixXd* directions) {
   const auto wall_start = Clock::now();
   if (directions && directions->rows() != domain_.model().num_params())
     throw InputError(Cat("objective: directions must have ", domain_.model().num_params(), " rows"));
@@ -486,7 +503,8 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
     const bool jets_ahead = with_gradient && options_.grad_mode == GradMode::kIft && options_.threads > 1 &&
                             JetStorageBytes(model, plan_) <= kMaxJetStorageBytes;
     ParallelForDynamic(num_chains + (jets_ahead ? 1 : 0), options_.threads, [&](int c, int) {
-      if (c < num_chains) SolveChain(c, P, theta, with_gradient, directions, &outs);
+      if (c < num_chains)
+        SolveChain(c, P, theta, with_gradient, directions, &outs);
       else {
         const auto jet_start = Clock::now();
         jets = EvaluateTransitionJets(model, plan_, theta);
@@ -540,9 +558,10 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
       }
       case GradMode::kFd: {
         auto f = [&](const Eigen::VectorXd& x) { return Evaluate(x, false).value; };
-        result.gradient = directions
-                              ? DirectionalDifferences(f, theta, *directions, model.lower_bounds(), model.upper_bounds())
-                              : CentralDifferences(f, theta, model.lower_bounds(), model.upper_bounds());
+        result.gradient =
+            directions
+                ? DirectionalDifferences(f, theta, *directions, model.lower_bounds(), model.upper_bounds())
+                : CentralDifferences(f, theta, model.lower_bounds(), model.upper_bounds());
         break;
       }
     }

@@ -97,9 +97,9 @@ std::vector<PreferenceTerm> RdfTerms(const Quadrature& quadrature, const Prefere
 // Health of one gradient evaluation; every field is reported in JSON outputs.
 struct GradientHealth {
   int max_planner_iterations = 0;
-  double max_planner_residual = 0.0;     // relative sup-norm residual of the fixed points
-  double min_rcond = 1.0;                // smallest reciprocal condition estimate seen
-  double max_adjoint_residual = 0.0;     // ‖Mᵀy − g‖∞ / max(1, ‖g‖∞) over terms
+  double max_planner_residual = 0.0;  // relative sup-norm residual of the fixed points
+  double min_rcond = 1.0;             // smallest reciprocal condition estimate seen
+  double max_adjoint_residual = 0.0;  // ‖Mᵀy − g‖∞ / max(1, ‖g‖∞) over terms
   int jet_passes = 0;
   // Catastrophic cancellation, which a small residual does not reveal:
   //  adjoint: ‖Mᵀy − g‖∞ / ‖g‖∞ (relative to g however small g is: with τ huge, g is
@@ -131,13 +131,13 @@ struct ObjectiveProfile {
   int groups = 0;                   // distinct preferences solved
   int newton_iterations = 0;
   int factorizations = 0;
-  int ilu_factorizations = 0;       // ILU(0) preconditioners built (--preconditioner ilu0)
+  int ilu_factorizations = 0;  // ILU(0) preconditioners built (--preconditioner ilu0)
   int symbolic_factorizations = 0;
   int direct_solves = 0;
   int krylov_solves = 0;
   int krylov_iterations = 0;
   int krylov_fallbacks = 0;
-  long long lu_nnz = 0;             // fill of the largest factorisation seen (L + U)
+  long long lu_nnz = 0;  // fill of the largest factorisation seen (L + U)
 };
 
 struct TermValue {
@@ -198,8 +198,8 @@ class DecisionObjective {
   std::vector<int> group_of_term_;
   std::vector<std::vector<int>> group_terms_;
   std::vector<std::vector<int>> chain_groups_;
-  std::vector<Memory> previous_;              // per group: the solution at the previous θ
-  std::vector<std::unique_ptr<Lane>> lanes_;  // one per chain (reuse) or per thread (plain)
+  std::vector<Memory> previous_;                             // per group: the solution at the previous θ
+  std::vector<std::unique_ptr<Lane>> lanes_;                 // one per chain (reuse) or per thread (plain)
   std::unique_ptr<StateSystem> model_system_, true_system_;  // A's pattern for P_θ and for P*
 };
 

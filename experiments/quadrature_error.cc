@@ -10,8 +10,9 @@
 
 namespace rdfl {
 
-QuadratureTerm EvaluateQuadratureTerm(const Domain& domain, PwOptions pw, int points, const Preference& w_train,
-                                      const Eigen::VectorXd& theta, const ObjectiveOptions& options) {
+QuadratureTerm EvaluateQuadratureTerm(const Domain& domain, PwOptions pw, int points,
+                                      const Preference& w_train, const Eigen::VectorXd& theta,
+                                      const ObjectiveOptions& options) {
   pw.points = points;
   const Quadrature q = MakeQuadrature(pw, &w_train);
   // λ = 0: the λ J(w_train) term of J_rdf is one preference and has no quadrature error.
@@ -47,14 +48,17 @@ struct LadderDistances {
 
 LadderDistances ValueDistances(const QuadratureTerm& a, const QuadratureTerm& b, const QuadratureTerm& c) {
   const double scale = std::max(std::abs(c.value), 1e-300);
-  return {std::abs(a.value - b.value) / scale, std::abs(a.value - c.value) / scale, std::abs(b.value - c.value) / scale};
+  return {std::abs(a.value - b.value) / scale, std::abs(a.value - c.value) / scale,
+          std::abs(b.value - c.value) / scale};
 }
 
 LadderDistances GradientDistances(const QuadratureTerm& a, const QuadratureTerm& b, const QuadratureTerm& c,
                                   double gradient_scale) {
   if (c.gradient.size() == 0) return {};
   const double scale = std::max({c.gradient.cwiseAbs().maxCoeff(), gradient_scale, 1e-300});
-  auto d = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& y) { return (x - y).cwiseAbs().maxCoeff() / scale; };
+  auto d = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
+    return (x - y).cwiseAbs().maxCoeff() / scale;
+  };
   return {d(a.gradient, b.gradient), d(a.gradient, c.gradient), d(b.gradient, c.gradient)};
 }
 
@@ -116,22 +120,26 @@ QuadratureChoice ChooseQuadrature(const Domain& domain, const PwOptions& pw, dou
   for (std::size_t k = 0;; ++k) {
     const int finest = NextLadderPoints(ladder.back().points);
     if (finest > kMaxHighOrderPoints) {
-      const double reached = EstimateFromLadder(ladder[k], ladder[k + 1], ladder.back(), gradient_scale).Max();
-      throw NumericalError(Cat("--pw-tolerance ", tolerance, ": the ", ToString(pw.rule), " rule's estimated error at ",
-                               ladder[k].points, " points per interval is ",
-                               std::isfinite(reached) ? Cat("still ", reached)
-                                                      : std::string("unresolved (the rules disagree: J_w has a "
-                                                                    "feature narrower than their node spacing)"),
+      const double reached =
+          EstimateFromLadder(ladder[k], ladder[k + 1], ladder.back(), gradient_scale).Max();
+      throw NumericalError(Cat("--pw-tolerance ", tolerance, ": the ", ToString(pw.rule),
+                               " rule's estimated error at ", ladder[k].points, " points per interval is ",
+                               std::isfinite(reached)
+                                   ? Cat("still ", reached)
+                                   : std::string("unresolved (the rules disagree: J_w has a "
+                                                 "feature narrower than their node spacing)"),
                                ", and the next check would need more than ", kMaxHighOrderPoints,
                                " points; loosen the tolerance or choose another --pw-rule"));
     }
     add(finest);
-    const QuadratureErrorEstimate e = EstimateFromLadder(ladder[k], ladder[k + 1], ladder[k + 2], gradient_scale);
+    const QuadratureErrorEstimate e =
+        EstimateFromLadder(ladder[k], ladder[k + 1], ladder[k + 2], gradient_scale);
     if (e.Max() <= tolerance) {
       choice.pw.points = ladder[k].points;
       choice.nodes = ladder[k].nodes;
       choice.estimate = e;
-      choice.gradient_norm = ladder[k + 2].gradient.size() ? ladder[k + 2].gradient.cwiseAbs().maxCoeff() : 0.0;
+      choice.gradient_norm =
+          ladder[k + 2].gradient.size() ? ladder[k + 2].gradient.cwiseAbs().maxCoeff() : 0.0;
       break;
     }
   }

@@ -32,8 +32,9 @@ struct QuadratureTerm {
   double seconds = 0.0;
 };
 
-QuadratureTerm EvaluateQuadratureTerm(const Domain& domain, PwOptions pw, int points, const Preference& w_train,
-                                      const Eigen::VectorXd& theta, const ObjectiveOptions& options);
+QuadratureTerm EvaluateQuadratureTerm(const Domain& domain, PwOptions pw, int points,
+                                      const Preference& w_train, const Eigen::VectorXd& theta,
+                                      const ObjectiveOptions& options);
 
 // |a − b| / |b| and ‖a − b‖∞ / ‖b‖∞ (denominators floored at 1e-300).
 double RelativeDifference(double a, double reference);
@@ -63,8 +64,8 @@ struct QuadratureChoice {
   PwOptions pw;  // the input with `points` set to the chosen count
   int nodes = 0;
   QuadratureErrorEstimate estimate;
-  std::vector<int> ladder;  // the counts evaluated, in order
-  int solves = 0;           // preference solves spent choosing (Σ nodes over the ladder)
+  std::vector<int> ladder;     // the counts evaluated, in order
+  int solves = 0;              // preference solves spent choosing (Σ nodes over the ladder)
   double gradient_norm = 0.0;  // ‖∇‖∞ of the P(w) term under the finest rule evaluated
   double seconds = 0.0;
 };

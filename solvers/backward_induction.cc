@@ -37,8 +37,9 @@ double FiniteHorizonReturn(const std::vector<Eigen::VectorXd>& Q, const Transiti
   return J;
 }
 
-template std::vector<VectorT<double>> SoftBackwardInduction<double>(const Transitions<double>&, const Eigen::VectorXd&,
-                                                                    double, double, int, int);
+template std::vector<VectorT<double>> SoftBackwardInduction<double>(const Transitions<double>&,
+                                                                    const Eigen::VectorXd&, double, double,
+                                                                    int, int);
 template std::vector<VectorT<Jet>> SoftBackwardInduction<Jet>(const Transitions<Jet>&, const Eigen::VectorXd&,
                                                               double, double, int, int);
 

@@ -33,8 +33,9 @@ double Residual(const CsrMatrix& A, bool transpose, const Eigen::Map<const Vec>&
 
 }  // namespace
 
-GmresResult Gmres(const CsrMatrix& A, bool transpose, const std::vector<double>& b_in, const Preconditioner& M,
-                  const GmresOptions& options, std::vector<double>* x_io, GmresWorkspace* workspace) {
+GmresResult Gmres(const CsrMatrix& A, bool transpose, const std::vector<double>& b_in,
+                  const Preconditioner& M, const GmresOptions& options, std::vector<double>* x_io,
+                  GmresWorkspace* workspace) {
   const int n = A.n;
   if (static_cast<int>(x_io->size()) != n) x_io->assign(n, 0.0);
   GmresResult result;

@@ -38,8 +38,10 @@ bool Ilu0::Factorize(const CsrMatrix& A) {
       const double l = val_[e] / val_[diag_[k]];
       val_[e] = l;
       for (int f = diag_[k] + 1; f < row_ptr_[k + 1]; ++f) {
-        if (position[col_[f]] >= 0) val_[position[col_[f]]] -= l * val_[f];
-        else val_[diag_[i]] -= relax_ * l * val_[f];
+        if (position[col_[f]] >= 0)
+          val_[position[col_[f]]] -= l * val_[f];
+        else
+          val_[diag_[i]] -= relax_ * l * val_[f];
       }
     }
     for (int e = row_ptr_[i]; e < row_ptr_[i + 1]; ++e) position[col_[e]] = -1;

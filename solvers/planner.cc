@@ -126,8 +126,8 @@ PlannerSolution Plan(const Problem& problem, const TransitionsD& P, const StateS
 }
 
 PlannerSolution SoftBellmanPlanner::Solve(const Problem& problem, const TransitionsD& P,
-                                          const Eigen::VectorXd& R, double tau,
-                                          const Eigen::VectorXd* warm_V, const std::string& where) {
+                                          const Eigen::VectorXd& R, double tau, const Eigen::VectorXd* warm_V,
+                                          const std::string& where) {
   CheckInputs(problem, P, R, tau, where);  // before the state system, which needs the shapes right
   if (!system_ || &system_->transition_pattern() != P.pattern.get())
     system_ = std::make_unique<StateSystem>(P.pattern, problem.num_actions);

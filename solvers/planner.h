@@ -64,8 +64,8 @@ class SoftBellmanPlanner {
  public:
   explicit SoftBellmanPlanner(PlannerOptions options);
 
-  PlannerSolution Solve(const Problem& problem, const TransitionsD& P, const Eigen::VectorXd& R,
-                        double tau, const Eigen::VectorXd* warm_V, const std::string& where);
+  PlannerSolution Solve(const Problem& problem, const TransitionsD& P, const Eigen::VectorXd& R, double tau,
+                        const Eigen::VectorXd* warm_V, const std::string& where);
 
   // The factorisation of A = I − γ Π P at the last solution.
   const SparseLu& jacobian_lu() const { return solver_.lu(); }

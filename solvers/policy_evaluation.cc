@@ -49,7 +49,8 @@ PolicyEvaluation PolicyEvaluator::Evaluate(const Problem& problem, const Transit
                         where);
 }
 
-Eigen::VectorXd ReturnGradientWrtQ(const PolicyEvaluation& eval, const Eigen::VectorXd& pi, int m, double tau) {
+Eigen::VectorXd ReturnGradientWrtQ(const PolicyEvaluation& eval, const Eigen::VectorXd& pi, int m,
+                                   double tau) {
   Eigen::VectorXd g(pi.size());
   for (Eigen::Index i = 0; i < pi.size(); ++i) {
     const Eigen::Index s = i / m;

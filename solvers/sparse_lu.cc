@@ -24,9 +24,12 @@ LuBackend ParseLuBackend(const std::string& text) {
 
 std::string ToString(LuBackend backend) {
   switch (backend) {
-    case LuBackend::kUmfpack: return "umfpack";
-    case LuBackend::kKlu: return "klu";
-    case LuBackend::kEigen: return "eigen";
+    case LuBackend::kUmfpack:
+      return "umfpack";
+    case LuBackend::kKlu:
+      return "klu";
+    case LuBackend::kEigen:
+      return "eigen";
   }
   return "?";
 }
@@ -36,7 +39,9 @@ namespace {
 class ScopedSeconds {
  public:
   explicit ScopedSeconds(double* total) : total_(total), start_(std::chrono::steady_clock::now()) {}
-  ~ScopedSeconds() { *total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  ~ScopedSeconds() {
+    *total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
 
  private:
   double* total_;
@@ -57,15 +62,17 @@ void SparseLu::RememberPattern(const CsrMatrix& A) {
 void SparseLu::CheckRcond(double rcond, const std::string& where) {
   stats_.rcond = rcond;
   if (!(rcond >= 1e-14))
-    throw NumericalError(Cat(where, ": the linear system is singular or ill-conditioned (reciprocal condition ",
-                             rcond, "); with gamma = 1 this means termination is not certain under the "
-                             "policy: use gamma < 1 or a finite horizon"));
+    throw NumericalError(
+        Cat(where, ": the linear system is singular or ill-conditioned (reciprocal condition ", rcond,
+            "); with gamma = 1 this means termination is not certain under the "
+            "policy: use gamma < 1 or a finite horizon"));
 }
 
 void SparseLu::Solve(const std::vector<double>& b, std::vector<double>* x, bool transpose) const {
   const ScopedSeconds timer(&stats_.solve_seconds);
   const CsrMatrix& A = matrix_copy_;
-  if (static_cast<int>(b.size()) != A.n) throw NumericalError(Cat(where_, ": right-hand side has the wrong size"));
+  if (static_cast<int>(b.size()) != A.n)
+    throw NumericalError(Cat(where_, ": right-hand side has the wrong size"));
   x->assign(A.n, 0.0);
   SolveImpl(b.data(), x->data(), transpose);
   ++stats_.solves;
@@ -76,8 +83,10 @@ void SparseLu::Solve(const std::vector<double>& b, std::vector<double>* x, bool 
     double row_abs = 0.0;
     for (int e = A.row_ptr[i]; e < A.row_ptr[i + 1]; ++e) {
       row_abs += std::abs(A.val[e]);
-      if (transpose) r[A.col[e]] -= A.val[e] * (*x)[i];
-      else r[i] -= A.val[e] * (*x)[A.col[e]];
+      if (transpose)
+        r[A.col[e]] -= A.val[e] * (*x)[i];
+      else
+        r[i] -= A.val[e] * (*x)[A.col[e]];
     }
     norm_a = std::max(norm_a, row_abs);
   }
@@ -89,8 +98,8 @@ void SparseLu::Solve(const std::vector<double>& b, std::vector<double>* x, bool 
   }
   const double rel = rmax / (norm_a * xmax + bmax + 1e-300);
   if (!std::isfinite(rel) || rel > 1e-9)
-    throw NumericalError(Cat(where_, ": ", transpose ? "transposed " : "", "solve is inaccurate (relative residual ",
-                             rel, ")"));
+    throw NumericalError(Cat(where_, ": ", transpose ? "transposed " : "",
+                             "solve is inaccurate (relative residual ", rel, ")"));
 }
 
 namespace {
@@ -117,7 +126,8 @@ class UmfpackLu final : public SparseLu {
       Free();
       const int status = umfpack_di_symbolic(A.n, A.n, matrix_copy_.row_ptr.data(), matrix_copy_.col.data(),
                                              matrix_copy_.val.data(), &symbolic_, control_, info_);
-      if (status != UMFPACK_OK) throw NumericalError(Cat(where, ": UMFPACK symbolic analysis failed (status ", status, ")"));
+      if (status != UMFPACK_OK)
+        throw NumericalError(Cat(where, ": UMFPACK symbolic analysis failed (status ", status, ")"));
       RememberPattern(A);
       ++stats_.symbolic_factorizations;
     }
@@ -126,13 +136,16 @@ class UmfpackLu final : public SparseLu {
                                           matrix_copy_.val.data(), symbolic_, &numeric_, control_, info_);
     ++stats_.numeric_factorizations;
     if (status == UMFPACK_WARNING_singular_matrix) CheckRcond(0.0, where);
-    if (status != UMFPACK_OK) throw NumericalError(Cat(where, ": UMFPACK numeric factorisation failed (status ", status, ")"));
+    if (status != UMFPACK_OK)
+      throw NumericalError(Cat(where, ": UMFPACK numeric factorisation failed (status ", status, ")"));
     stats_.lu_nnz = static_cast<long long>(info_[UMFPACK_LNZ] + info_[UMFPACK_UNZ]);
     CheckRcond(info_[UMFPACK_RCOND], where);
   }
 
  protected:
-  void SolveImpl(const double* b, double* x, bool transpose) const override { Run(b, x, transpose, control_); }
+  void SolveImpl(const double* b, double* x, bool transpose) const override {
+    Run(b, x, transpose, control_);
+  }
   void SolveRawImpl(const double* b, double* x, bool transpose) const override {
     Run(b, x, transpose, raw_control_);
   }
@@ -143,7 +156,8 @@ class UmfpackLu final : public SparseLu {
     const int sys = transpose ? UMFPACK_A : UMFPACK_At;
     const int status = umfpack_di_solve(sys, matrix_copy_.row_ptr.data(), matrix_copy_.col.data(),
                                         matrix_copy_.val.data(), x, b, numeric_, control, info);
-    if (status != UMFPACK_OK) throw NumericalError(Cat(where_, ": UMFPACK solve failed (status ", status, ")"));
+    if (status != UMFPACK_OK)
+      throw NumericalError(Cat(where_, ": UMFPACK solve failed (status ", status, ")"));
   }
 
  private:
@@ -173,7 +187,8 @@ class KluLu final : public SparseLu {
     if (!symbolic_ || !SamePattern(A)) {
       Free();
       symbolic_ = klu_analyze(A.n, M.row_ptr.data(), M.col.data(), &common_);
-      if (!symbolic_) throw NumericalError(Cat(where, ": KLU symbolic analysis failed (status ", common_.status, ")"));
+      if (!symbolic_)
+        throw NumericalError(Cat(where, ": KLU symbolic analysis failed (status ", common_.status, ")"));
       RememberPattern(A);
       ++stats_.symbolic_factorizations;
     }
@@ -181,7 +196,8 @@ class KluLu final : public SparseLu {
     // 3x cheaper. The matrices rdfl factorises (I − γΠP, γ < 1 or terminating rows) are
     // diagonally dominant, so partial pivoting picks the diagonal anyway; the rcond
     // estimate and the residual check of every solve guard the rest.
-    if (numeric_ && klu_refactor(M.row_ptr.data(), M.col.data(), M.val.data(), symbolic_, numeric_, &common_)) {
+    if (numeric_ &&
+        klu_refactor(M.row_ptr.data(), M.col.data(), M.val.data(), symbolic_, numeric_, &common_)) {
       ++stats_.numeric_factorizations;
       stats_.lu_nnz = static_cast<long long>(numeric_->lnz) + numeric_->unz;
       klu_rcond(symbolic_, numeric_, &common_);
@@ -248,8 +264,10 @@ class EigenLu final : public SparseLu {
  protected:
   void SolveImpl(const double* b, double* x, bool transpose) const override {
     const Eigen::Map<const Eigen::VectorXd> rhs(b, matrix_copy_.n);
-    Eigen::VectorXd sol = transpose ? Eigen::VectorXd(const_cast<Eigen::SparseLU<Eigen::SparseMatrix<double>>&>(lu_).transpose().solve(rhs))
-                                    : Eigen::VectorXd(lu_.solve(rhs));
+    Eigen::VectorXd sol =
+        transpose ? Eigen::VectorXd(
+                        const_cast<Eigen::SparseLU<Eigen::SparseMatrix<double>>&>(lu_).transpose().solve(rhs))
+                  : Eigen::VectorXd(lu_.solve(rhs));
     std::copy(sol.data(), sol.data() + sol.size(), x);
   }
 
@@ -263,9 +281,12 @@ class EigenLu final : public SparseLu {
 
 std::unique_ptr<SparseLu> MakeSparseLu(LuBackend backend) {
   switch (backend) {
-    case LuBackend::kUmfpack: return std::make_unique<UmfpackLu>();
-    case LuBackend::kKlu: return std::make_unique<KluLu>();
-    case LuBackend::kEigen: return std::make_unique<EigenLu>();
+    case LuBackend::kUmfpack:
+      return std::make_unique<UmfpackLu>();
+    case LuBackend::kKlu:
+      return std::make_unique<KluLu>();
+    case LuBackend::kEigen:
+      return std::make_unique<EigenLu>();
   }
   throw InputError("unknown LU backend");
 }

@@ -26,7 +26,7 @@ struct LuStats {
   int symbolic_factorizations = 0;
   int numeric_factorizations = 0;
   int solves = 0;
-  double rcond = 0.0;  // the backend's reciprocal condition estimate (-1: not available)
+  double rcond = 0.0;              // the backend's reciprocal condition estimate (-1: not available)
   double factorize_seconds = 0.0;  // wall time in symbolic + numeric factorisations
   double solve_seconds = 0.0;      // wall time in Solve (including its residual check)
   long long lu_nnz = 0;            // entries of L + U of the last factorisation (0: not reported)

@@ -10,7 +10,8 @@ StateSystem::StateSystem(std::shared_ptr<const SparsityPattern> pattern, int num
     : pattern_(std::move(pattern)), num_actions_(num_actions) {
   const SparsityPattern& P = *pattern_;
   if (P.rows % num_actions != 0 || P.rows / num_actions != P.cols)
-    throw InputError(Cat("transitions must be (n*m) x n: got ", P.rows, " x ", P.cols, " with m = ", num_actions));
+    throw InputError(
+        Cat("transitions must be (n*m) x n: got ", P.rows, " x ", P.cols, " with m = ", num_actions));
   const int n = P.cols;
   std::vector<std::vector<int>> cols(n);
   for (int s = 0; s < n; ++s) {
@@ -37,7 +38,8 @@ StateSystem::StateSystem(std::shared_ptr<const SparsityPattern> pattern, int num
     for (int e = P.row_ptr[i]; e < P.row_ptr[i + 1]; ++e) dest_[e] = position(i / num_actions, P.col[e]);
 }
 
-void StateSystem::Assemble(const TransitionsD& P, const Eigen::VectorXd& pi, double gamma, CsrMatrix* A) const {
+void StateSystem::Assemble(const TransitionsD& P, const Eigen::VectorXd& pi, double gamma,
+                           CsrMatrix* A) const {
   if (A->row_ptr != skeleton_.row_ptr) *A = skeleton_;
   std::fill(A->val.begin(), A->val.end(), 0.0);
   for (int s = 0; s < skeleton_.n; ++s) A->val[diag_[s]] = 1.0;

@@ -52,7 +52,7 @@ TEST_CASE("cancer: one simulator month matches the hand-computed update of domai
   const double C = 0.76, kill = 0.729 * 0.76 * 0.24;
   const double P = 7.13 + 0.121 * 7.13 * (1 - 48.33 / 100) - 0.0295 * 7.13 - kill * 7.13;
   const double Q = 41.2 + 0.0295 * P - kill * 41.2;  // uses the P just updated
-  const double Qp = kill * Q;                         // uses the Q just updated
+  const double Qp = kill * Q;                        // uses the Q just updated
   CHECK(s.C == doctest::Approx(C).epsilon(1e-14));
   CHECK(s.P == doctest::Approx(P).epsilon(1e-14));
   CHECK(s.Q == doctest::Approx(Q).epsilon(1e-14));
@@ -143,7 +143,8 @@ TEST_CASE("cancer: model rows are stochastic, fit the pattern over the whole box
   }
 }
 
-TEST_CASE("cancer: MLE is deterministic by seed, inside the bounds, and finds the drug shrinking the tumour") {
+TEST_CASE(
+    "cancer: MLE is deterministic by seed, inside the bounds, and finds the drug shrinking the tumour") {
   CancerDomain d(2);
   const Eigen::VectorXd a = d.FitMle(5), b = d.FitMle(5), c = d.FitMle(6);
   CHECK(a == b);
@@ -176,12 +177,13 @@ TEST_CASE("cancer: the true tabular MDP agrees with the simulator on treatment s
   for (int seed : {0, 1, 2}) {
     const CancerDomain d(seed);
     ValidateTransitions(d.true_transitions(), 2, "cancer P*");
-    for (auto [first, last] : std::vector<std::pair<int, int>>{{30, 0}, {6, 0}, {3, 0}, {0, 4}, {6, 4}, {10, 0}})
+    for (auto [first, last] :
+         std::vector<std::pair<int, int>>{{30, 0}, {6, 0}, {3, 0}, {0, 4}, {6, 4}, {10, 0}})
       for (double w : {0.25, 0.75}) {
         const double sim = SimulatorReturn(d, Schedule(first, last), w);
         const double tab = TabularReturn(d, Schedule(first, last), w);
-        INFO("seed ", seed, ", dose first ", first, " and last ", last, " months, w = ", w, ": simulator ", sim,
-             ", tabular ", tab);
+        INFO("seed ", seed, ", dose first ", first, " and last ", last, " months, w = ", w, ": simulator ",
+             sim, ", tabular ", tab);
         CHECK(std::abs(sim - tab) <= 2.0);
       }
     // Never treating: the tabular MDP under-predicts untreated growth (documented bias).

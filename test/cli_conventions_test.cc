@@ -85,8 +85,8 @@ TEST_CASE("rdfl --version prints the version and the commit") {
 TEST_CASE("every JSON output carries the version and the commit") {
   const std::string version = VersionFromFlag();
   TempDir dir;
-  CommandResult r = RunRdfl(std::string("train --domain toy --method df --json --out ") + (dir / "deep/train.json") +
-                            kFastTrain);
+  CommandResult r = RunRdfl(std::string("train --domain toy --method df --json --out ") +
+                            (dir / "deep/train.json") + kFastTrain);
   REQUIRE(r.status == 0);
   CheckStamp(nlohmann::json::parse(r.out), "train --json", version);
   CheckStamp(ReadJson(dir / "deep/train.json"), "train --out", version);
@@ -99,8 +99,8 @@ TEST_CASE("every JSON output carries the version and the commit") {
   REQUIRE(r.status == 0);
   CheckStamp(nlohmann::json::parse(r.out), "gradcheck --json", version);
 
-  r = RunRdfl(std::string("compare --domain slippery-ring --methods df,rdf --lambda 0,1 --out ") + (dir / "compare.json") +
-              kFastTrain);
+  r = RunRdfl(std::string("compare --domain slippery-ring --methods df,rdf --lambda 0,1 --out ") +
+              (dir / "compare.json") + kFastTrain);
   REQUIRE(r.status == 0);
   CheckStamp(ReadJson(dir / "compare.json"), "compare --out", version);
 
@@ -108,8 +108,8 @@ TEST_CASE("every JSON output carries the version and the commit") {
   REQUIRE(r.status == 0);
   CheckStamp(ReadJson(dir / "export/problem.json"), "export problem.json", version);
 
-  r = RunRdfl(std::string("sweep --domain slippery-ring --methods df,rdf,mle --lambda 0,1 --seeds 2 --out ") + (dir / "sweep") +
-              kFastTrain);
+  r = RunRdfl(std::string("sweep --domain slippery-ring --methods df,rdf,mle --lambda 0,1 --seeds 2 --out ") +
+              (dir / "sweep") + kFastTrain);
   REQUIRE(r.status == 0);
   for (const auto& row : ReadJsonLines(dir / "sweep/results.jsonl")) CheckStamp(row, "sweep row", version);
 
@@ -121,7 +121,8 @@ TEST_CASE("every JSON output carries the version and the commit") {
 TEST_CASE("rows say lambda only where it was used, tau as resolved and seeds exactly") {
   TempDir dir;
   for (const std::string method : {"df", "mle", "rdf", "true"}) {
-    const CommandResult r = RunRdfl("train --domain toy --seed 18446744073709551615 --json --method " + method + kFastTrain);
+    const CommandResult r =
+        RunRdfl("train --domain toy --seed 18446744073709551615 --json --method " + method + kFastTrain);
     REQUIRE(r.status == 0);
     const nlohmann::json s = nlohmann::json::parse(r.out).at("settings");
     INFO(method);
@@ -129,8 +130,9 @@ TEST_CASE("rows say lambda only where it was used, tau as resolved and seeds exa
     CHECK(s.at("tau").get<double>() > 0.0);
     CHECK(s.at("seed") == "18446744073709551615");  // 2^64 − 1: beyond a double's 53 bits
   }
-  const CommandResult r = RunRdfl(std::string("sweep --domain toy --methods df,rdf,mle --lambda 0,1 --seeds 2 --out ") +
-                                  (dir / "sweep") + kFastTrain);
+  const CommandResult r =
+      RunRdfl(std::string("sweep --domain toy --methods df,rdf,mle --lambda 0,1 --seeds 2 --out ") +
+              (dir / "sweep") + kFastTrain);
   REQUIRE(r.status == 0);
   const auto rows = ReadJsonLines(dir / "sweep/results.jsonl");
   REQUIRE(rows.size() == 8);
@@ -168,7 +170,8 @@ TEST_CASE("training that learned nothing says so, in train, compare and sweep") 
   CHECK(r.err.find("mle did not improve") == std::string::npos);  // MLE is not an iterative fit here
 
   TempDir dir;
-  r = RunRdfl(plugin + "sweep --domain zero-gradient --methods df --seeds 2 --out " + (dir / "s") + kFastTrain);
+  r = RunRdfl(plugin + "sweep --domain zero-gradient --methods df --seeds 2 --out " + (dir / "s") +
+              kFastTrain);
   REQUIRE(r.status == 0);
   CHECK(r.err.find("did not improve") != std::string::npos);
   for (const auto& row : ReadJsonLines(dir / "s/results.jsonl")) {
@@ -200,7 +203,8 @@ TEST_CASE("compare's table keeps its columns for any theta length and shows the 
   // slippery-ring has 33 parameters (a long θ string); toy has one.
   for (const std::string domain : {"toy", "slippery-ring"}) {
     const CommandResult r =
-        RunRdfl("compare --domain " + domain + " --methods df,rdf,true --lambda 0,1 --eval-pw uniform:0.75:1" + kFastTrain);
+        RunRdfl("compare --domain " + domain +
+                " --methods df,rdf,true --lambda 0,1 --eval-pw uniform:0.75:1" + kFastTrain);
     REQUIRE(r.status == 0);
     std::istringstream lines(r.out);
     std::string line, header;
@@ -217,7 +221,8 @@ TEST_CASE("compare's table keeps its columns for any theta length and shows the 
       // Byte offsets equal display offsets only for ASCII; compare cells by display columns.
       auto display = [](const std::string& s, std::size_t bytes) {
         std::size_t w = 0;
-        for (std::size_t i = 0; i < bytes && i < s.size(); ++i) w += (static_cast<unsigned char>(s[i]) & 0xC0) != 0x80;
+        for (std::size_t i = 0; i < bytes && i < s.size(); ++i)
+          w += (static_cast<unsigned char>(s[i]) & 0xC0) != 0x80;
         return w;
       };
       // Cell starts, in display columns; the λ cell and J(w_train) start under their headers.
@@ -242,8 +247,8 @@ TEST_CASE("compare's table keeps its columns for any theta length and shows the 
 }
 
 TEST_CASE("--help names values instead of Boost's arg, for every command") {
-  for (const std::string command : {"train", "evaluate", "gradcheck", "compare", "sweep", "plot", "select-lambda",
-                                    "export", "bench", "reproduce", "domains"}) {
+  for (const std::string command : {"train", "evaluate", "gradcheck", "compare", "sweep", "plot",
+                                    "select-lambda", "export", "bench", "reproduce", "domains"}) {
     const CommandResult r = RunRdfl(command + " --help");
     INFO(command << "\n" << r.out);
     CHECK(r.status == 0);
@@ -275,8 +280,7 @@ TEST_CASE("rdfl domains --defaults lists every domain's resolved defaults") {
 
 TEST_CASE("rows carry the deployed returns of both policies, the headline being --policy's") {
   for (const std::string policy : {"greedy", "soft"}) {
-    const CommandResult r =
-        RunRdfl("train --domain toy --method df --json --policy " + policy + kFastTrain);
+    const CommandResult r = RunRdfl("train --domain toy --method df --json --policy " + policy + kFastTrain);
     REQUIRE(r.status == 0);
     const nlohmann::json j = nlohmann::json::parse(r.out);
     INFO(policy);
@@ -288,9 +292,10 @@ TEST_CASE("rows carry the deployed returns of both policies, the headline being 
     CHECK(std::isfinite(d.at(other).at("J_avg").get<double>()));
   }
   // The other policy's number is the same as asking for that policy directly.
-  const auto greedy = nlohmann::json::parse(RunRdfl(std::string("train --domain toy --method df --json") + kFastTrain).out);
-  const auto soft =
-      nlohmann::json::parse(RunRdfl(std::string("train --domain toy --method df --json --policy soft") + kFastTrain).out);
+  const auto greedy =
+      nlohmann::json::parse(RunRdfl(std::string("train --domain toy --method df --json") + kFastTrain).out);
+  const auto soft = nlohmann::json::parse(
+      RunRdfl(std::string("train --domain toy --method df --json --policy soft") + kFastTrain).out);
   CHECK(greedy.at("deployed").at("soft").at("J_avg").get<double>() == soft.at("J_avg").get<double>());
   CHECK(soft.at("deployed").at("greedy").at("J_train").get<double>() == greedy.at("J_train").get<double>());
 }

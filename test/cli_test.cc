@@ -29,7 +29,8 @@ TEST_CASE("cli: domains lists every registered domain, unknown names list the kn
   CHECK(r.out.find("slippery-ring\t") != std::string::npos);
   ExpectInputError("train --domain nope --method df", "unknown domain 'nope' (known: ");
   const auto unknown = RunRdfl("train --domain nope --method df");
-  for (const char* name : {"toy", "slippery-ring", "aggregated-ring"}) CHECK(unknown.err.find(name) != std::string::npos);
+  for (const char* name : {"toy", "slippery-ring", "aggregated-ring"})
+    CHECK(unknown.err.find(name) != std::string::npos);
   ExpectInputError("frobnicate", "unknown command 'frobnicate'");
 }
 
@@ -43,10 +44,13 @@ TEST_CASE("cli: bad values for every flag family are one-line errors with exit 2
   ExpectInputError(t + "--method rdf --pw-points 0", "--pw-points: must be in [1, 100000]");
   ExpectInputError(t + "--method rdf --pw-rule simpson", "--pw-rule: unknown rule 'simpson'");
   ExpectInputError(t + "--method df --w-train 1.5", "--w-train: preference w must be in [0, 1]");
-  ExpectInputError(t + "--method df --grad-mode magic", "--grad-mode: unknown mode 'magic' (accepted: ift, unroll, fd)");
+  ExpectInputError(t + "--method df --grad-mode magic",
+                   "--grad-mode: unknown mode 'magic' (accepted: ift, unroll, fd)");
   ExpectInputError(t + "--method df --policy random", "--policy: unknown policy 'random'");
-  ExpectInputError(t + "--method df --lu superlu", "--lu: unknown backend 'superlu' (accepted: umfpack, klu, eigen)");
-  ExpectInputError(t + "--method df --preconditioner ilu", "--preconditioner: unknown value 'ilu' (accepted: nearby-lu, ilu0)");
+  ExpectInputError(t + "--method df --lu superlu",
+                   "--lu: unknown backend 'superlu' (accepted: umfpack, klu, eigen)");
+  ExpectInputError(t + "--method df --preconditioner ilu",
+                   "--preconditioner: unknown value 'ilu' (accepted: nearby-lu, ilu0)");
   ExpectInputError(t + "--method df --planner sgd", "--planner: unknown method 'sgd'");
   ExpectInputError(t + "--method df --tau 0", "--tau: must be in [0.001, 1000]");
   ExpectInputError(t + "--method df --tau 1e170", "--tau: must be in [0.001, 1000]");
@@ -70,8 +74,10 @@ TEST_CASE("cli: bad values for every flag family are one-line errors with exit 2
   ExpectInputError(t + "--method df --frobnicate 3", "unrecognised option '--frobnicate'");
   ExpectInputError("train --method df", "the option '--domain' is required");
   // Missing parents are created (output_paths_test.cc); a parent that is a file is refused.
-  ExpectInputError(t + "--method df --out /dev/null/dir/x.json", "--out: '/dev/null' exists but is not a folder");
-  ExpectInputError("evaluate --domain toy --theta 1,2 --w 1", "--theta: the model has 1 parameters (got 2 values)");
+  ExpectInputError(t + "--method df --out /dev/null/dir/x.json",
+                   "--out: '/dev/null' exists but is not a folder");
+  ExpectInputError("evaluate --domain toy --theta 1,2 --w 1",
+                   "--theta: the model has 1 parameters (got 2 values)");
   ExpectInputError("evaluate --domain toy --theta 9 --w 1", "--theta: c = 9 is outside its bounds [0.5, 6]");
   ExpectInputError("evaluate --domain toy --theta x --w 1", "--theta: expected a finite number");
   ExpectInputError("evaluate --domain toy --theta 2 --true-model --w 1", "exactly one of --theta");
@@ -103,18 +109,21 @@ TEST_CASE("cli: gradcheck --json reports ok and max_rel_error for every domain")
 
 TEST_CASE("cli: train writes the promised JSON fields, evaluate reproduces its returns") {
   const std::string out = rdfl::test::Scratch("cli_train_test.json");
-  const auto r = RunRdfl("train --domain slippery-ring --method rdf --lambda 2 --iterations 5 --restarts 1 --out " + out);
+  const auto r = RunRdfl(
+      "train --domain slippery-ring --method rdf --lambda 2 --iterations 5 --restarts 1 --out " + out);
   INFO(r.err);
   REQUIRE(r.status == 0);
   std::ifstream in(out);
   const auto j = nlohmann::json::parse(in);
-  for (const char* key : {"theta", "J_train", "J_avg", "per_w", "method", "settings", "health"}) CHECK(j.contains(key));
+  for (const char* key : {"theta", "J_train", "J_avg", "per_w", "method", "settings", "health"})
+    CHECK(j.contains(key));
   CHECK(j["method"] == "rdf");
   CHECK(j["settings"]["lambda"].get<double>() == 2.0);
   CHECK(j["per_w"].size() == 8);
   std::string theta;
   for (const auto& v : j["theta"]) theta += (theta.empty() ? "" : ",") + rdfl::Cat(v.get<double>());
-  const auto e = RunRdfl("evaluate --json --domain slippery-ring --pw uniform:0.3:1 --pw-points 8 --theta " + theta);
+  const auto e =
+      RunRdfl("evaluate --json --domain slippery-ring --pw uniform:0.3:1 --pw-points 8 --theta " + theta);
   REQUIRE(e.status == 0);
   const auto ej = nlohmann::json::parse(e.out);
   CHECK(ej["J_avg"].get<double>() == doctest::Approx(j["J_avg"].get<double>()).epsilon(1e-12));

@@ -153,7 +153,8 @@ TEST_CASE("memory budget: the file domain refuses declared sizes that cannot fit
   REQUIRE(std::system(("mkdir -p " + dir).c_str()) == 0);
   // No .mtx file exists: the refusal must come from problem.json's sizes alone.
   const auto refused = [&](const std::string& n, const std::string& m, const std::string& needle) {
-    std::ofstream(dir + "/problem.json") << "{\"n\": " << n << ", \"m\": " << m << ", \"gamma\": 0.9, \"tau\": 0.3}";
+    std::ofstream(dir + "/problem.json")
+        << "{\"n\": " << n << ", \"m\": " << m << ", \"gamma\": 0.9, \"tau\": 0.3}";
     DomainConfig config;
     config.Set("dir", dir);
     try {

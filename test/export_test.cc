@@ -59,7 +59,8 @@ Exported Load(const std::filesystem::path& dir) {
   e.rewards = ReadMtx(dir / "rewards.mtx");
   e.d0_true = ReadMtx(dir / (lift ? "d0_true.mtx" : "d0.mtx"));
   if (lift) e.L = ReadMtx(dir / "q_lift.mtx");
-  for (int j = 0; j < e.problem["p"].get<int>(); ++j) e.dP.push_back(ReadMtx(dir / ("dP_model_" + std::to_string(j) + ".mtx")));
+  for (int j = 0; j < e.problem["p"].get<int>(); ++j)
+    e.dP.push_back(ReadMtx(dir / ("dP_model_" + std::to_string(j) + ".mtx")));
   return e;
 }
 
@@ -119,7 +120,8 @@ double DenseReturn(const Exported& e, const Eigen::MatrixXd& P, const Eigen::Vec
 double DenseRdf(const Exported& e, const Eigen::MatrixXd& P) {
   double J = 0.0;
   const auto& W = e.problem["W"];
-  for (std::size_t k = 0; k < W.size(); ++k) J += e.problem["weights"][k].get<double>() * DenseReturn(e, P, Vec(W[k]));
+  for (std::size_t k = 0; k < W.size(); ++k)
+    J += e.problem["weights"][k].get<double>() * DenseReturn(e, P, Vec(W[k]));
   return J + e.problem["lambda"].get<double>() * DenseReturn(e, P, Vec(e.problem["w_train"]));
 }
 
@@ -152,8 +154,8 @@ void CheckExport(const std::vector<std::string>& args, const std::string& folder
 }  // namespace
 
 TEST_CASE("rdfl export: J_rdf and its gradient recomputed from the files by a dense implementation") {
-  CheckExport({"--domain", "navigation", "--domain-option", "size=4", "--w-train", "0.7", "--pw", "uniform:0.2:1",
-               "--pw-points", "5", "--lambda", "0.5"},
+  CheckExport({"--domain", "navigation", "--domain-option", "size=4", "--w-train", "0.7", "--pw",
+               "uniform:0.2:1", "--pw-points", "5", "--lambda", "0.5"},
               "rdfl_export_test_navigation");
 }
 

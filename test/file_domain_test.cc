@@ -3,9 +3,9 @@
 // RDF, and malformed files are one-line errors naming the file and line.
 #include <doctest/doctest.h>
 
+#include <unistd.h>
 #include <cstdlib>
 #include <fstream>
-#include <unistd.h>
 #include <string>
 
 #include "core/model_validation.h"
@@ -31,7 +31,8 @@ std::string WriteTinyMdp() {
         "%%MatrixMarket matrix coordinate real general\n% true: advance mostly works\n6 3 9\n"
         "1 1 0.9\n2 2 0.7\n2 1 0.2\n3 2 0.9\n4 3 0.7\n4 2 0.2\n5 3 0.9\n6 1 0.7\n6 3 0.2\n");
   Write(dir + "/K_0.mtx",  // a kernel believing that action 0 stays and action 1 advances
-        "%%MatrixMarket matrix coordinate real general\n6 3 6\n1 1 0.95\n2 2 0.95\n3 2 0.95\n4 3 0.95\n5 3 0.95\n6 1 0.95\n");
+        "%%MatrixMarket matrix coordinate real general\n6 3 6\n1 1 0.95\n2 2 0.95\n3 2 0.95\n4 3 0.95\n5 3 "
+        "0.95\n6 1 0.95\n");
   Write(dir + "/K_1.mtx",  // the actions swapped, in array form (column-major)
         "%%MatrixMarket matrix array real general\n6 3\n"
         "0\n0.95\n0\n0\n0.95\n0\n"
@@ -77,7 +78,8 @@ TEST_CASE("file domain: gradcheck passes and it trains with DF and RDF") {
   INFO(check.out, check.err);
   CHECK(check.status == 0);
   for (const char* method : {"df", "rdf"}) {
-    const auto train = RunRdfl(std::string("train") + opt + " --method " + method + " --iterations 3 --restarts 1");
+    const auto train =
+        RunRdfl(std::string("train") + opt + " --method " + method + " --iterations 3 --restarts 1");
     INFO(method, train.err);
     CHECK(train.status == 0);
   }
@@ -93,7 +95,8 @@ TEST_CASE("file domain: malformed files are one-line errors naming file and line
         dir + "/x.mtx:1: unsupported field 'complex' (accepted: real)");
   CHECK(message("x.mtx", "%%MatrixMarket matrix coordinate real symmetric\n1 1 1\n1 1 1\n") ==
         dir + "/x.mtx:1: unsupported symmetry 'symmetric' (accepted: general)");
-  CHECK(message("x.mtx", "hello\n") == dir + "/x.mtx:1: expected the header '%%MatrixMarket matrix coordinate|array real general'");
+  CHECK(message("x.mtx", "hello\n") ==
+        dir + "/x.mtx:1: expected the header '%%MatrixMarket matrix coordinate|array real general'");
   CHECK(message("x.mtx", "%%MatrixMarket matrix coordinate real general\n%c\n2 2 1\n3 1 0.5\n") ==
         dir + "/x.mtx:4: entry (3, 1) is outside the 2 x 2 matrix (indices are 1-based)");
   CHECK(message("x.mtx", "%%MatrixMarket matrix coordinate real general\n2 2 2\n1 1 0.5\n") ==

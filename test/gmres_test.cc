@@ -48,7 +48,8 @@ TEST_CASE("GMRES: a budget too small is reported as a miss with its residual, ne
   CHECK(r.relative_residual < 1.0);  // two iterations still reduce it
 }
 
-TEST_CASE("GMRES: the initial guess is used, and an exact guess and a zero right-hand side cost no iteration") {
+TEST_CASE(
+    "GMRES: the initial guess is used, and an exact guess and a zero right-hand side cost no iteration") {
   const CsrMatrix A = test::DiscountedGrid(6, 0.9, 5);
   const std::vector<double> b = test::Ramp(A.n);
   std::vector<double> exact;

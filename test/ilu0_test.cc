@@ -15,7 +15,8 @@ namespace {
 
 // I − γ M for a random row-stochastic M on a pattern given by `neighbours` (with the
 // diagonal), columns stored in a scrambled order to exercise the sort.
-CsrMatrix Discounted(int n, double gamma, const std::vector<std::vector<int>>& neighbours, std::mt19937& rng) {
+CsrMatrix Discounted(int n, double gamma, const std::vector<std::vector<int>>& neighbours,
+                     std::mt19937& rng) {
   std::uniform_real_distribution<double> u(0.1, 1.0);
   CsrMatrix A;
   A.n = n;
@@ -48,7 +49,8 @@ std::vector<std::vector<int>> GridNeighbours(int N) {
   return nb;
 }
 
-double MaxAbsResidual(const CsrMatrix& A, bool transpose, const std::vector<double>& x, const std::vector<double>& b) {
+double MaxAbsResidual(const CsrMatrix& A, bool transpose, const std::vector<double>& x,
+                      const std::vector<double>& b) {
   std::vector<double> y(A.n);
   Apply(A, transpose, x.data(), y.data());
   double r = 0.0;
@@ -97,7 +99,8 @@ TEST_CASE("ILU(0)-preconditioned GMRES solves a 2-D discounted grid system, both
     CHECK(MaxAbsResidual(A, transpose, with, b) < 1e-11);
     // The preconditioner earns its keep: fewer iterations than plain GMRES.
     CHECK(r.iterations < plain.iterations);
-    MESSAGE("ILU(0) GMRES ", r.iterations, " iterations, plain ", plain.iterations, std::string(plain.converged ? "" : " (not converged)"));
+    MESSAGE("ILU(0) GMRES ", r.iterations, " iterations, plain ", plain.iterations,
+            std::string(plain.converged ? "" : " (not converged)"));
   }
 }
 

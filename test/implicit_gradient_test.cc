@@ -73,7 +73,8 @@ TEST_CASE("implicit gradient: the adjoint solve gives Mᵀ y = g through every S
 }
 
 TEST_CASE(
-    "implicit gradient: forward mode M⁻¹B satisfies M·X = B and agrees with the adjoint, Bᵀ y = contraction") {
+    "implicit gradient: forward mode M⁻¹B satisfies M·X = B and agrees with the adjoint, Bᵀ y = "
+    "contraction") {
   const Fixture f;
   const Problem& pr = f.problem();
   const ModelClass& model = f.d->model();

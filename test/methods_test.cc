@@ -33,7 +33,8 @@ TEST_CASE("training is deterministic for a seed, restarts and MLE samples follow
     TrainSettings other = Quick(m);
     other.seed = 8;
     const TrainResult c = Train(*d, other);
-    if (m == Method::kMle) CHECK(*c.theta != *a.theta);  // other samples
+    if (m == Method::kMle)
+      CHECK(*c.theta != *a.theta);  // other samples
     else {  // restart 0 is the seed-jittered default θ, restart 1 uniform in the box: both follow the seed
       CHECK(c.restart_objectives[0] != a.restart_objectives[0]);
       CHECK(c.restart_objectives[1] != a.restart_objectives[1]);
@@ -67,8 +68,10 @@ TEST_CASE("restart 0 of DF and the counts MLE start from the seeded start, not t
   s.restarts = 1;
   const TrainResult r = Train(*d, s);
   DecisionObjective objective(*d, DfTerms(s.w_train), s.objective);
-  CHECK(r.history.front() == doctest::Approx(objective.Evaluate(SeededStart(d->model(), s.seed), false).value).epsilon(1e-12));
-  CHECK(r.history.front() != doctest::Approx(objective.Evaluate(d->model().default_theta(), false).value).epsilon(1e-9));
+  CHECK(r.history.front() ==
+        doctest::Approx(objective.Evaluate(SeededStart(d->model(), s.seed), false).value).epsilon(1e-12));
+  CHECK(r.history.front() !=
+        doctest::Approx(objective.Evaluate(d->model().default_theta(), false).value).epsilon(1e-9));
   // The counts MLE follows the seed through its start too (aggregated-ring: exact counts, no sampling).
   auto agg = DomainRegistry::Global().Create("aggregated-ring");
   CHECK(agg->FitMle(7) != agg->FitMle(8));
@@ -123,8 +126,10 @@ TEST_CASE("--anneal-tau trains through the schedule and reports the last stage's
     // The reported objective is the soft return at τ_end: evaluate it independently.
     ObjectiveOptions o;
     o.tau = 0.05;
-    const auto terms = m == Method::kDf ? DfTerms(s.w_train) : RdfTerms(MakeQuadrature(s.pw, &s.w_train), s.w_train, s.lambda);
-    CHECK(r.objective == doctest::Approx(DecisionObjective(*d, terms, o).Evaluate(*r.theta, false).value).epsilon(1e-10));
+    const auto terms = m == Method::kDf ? DfTerms(s.w_train)
+                                        : RdfTerms(MakeQuadrature(s.pw, &s.w_train), s.w_train, s.lambda);
+    CHECK(r.objective ==
+          doctest::Approx(DecisionObjective(*d, terms, o).Evaluate(*r.theta, false).value).epsilon(1e-10));
     REQUIRE(r.improved.has_value());
     CHECK(*r.improved);
     // The start objective is at τ_end too (like with like): below the trained one.
@@ -132,11 +137,14 @@ TEST_CASE("--anneal-tau trains through the schedule and reports the last stage's
   }
   TrainSettings s = Quick(Method::kMle);
   s.anneal_tau = 0.05;
-  CHECK(test::MessageOf<InputError>([&] { Train(*d, s); }) == "--anneal-tau: applies to --method df and rdf only");
+  CHECK(test::MessageOf<InputError>([&] { Train(*d, s); }) ==
+        "--anneal-tau: applies to --method df and rdf only");
   s = Quick(Method::kDf);
   for (double bad : {0.0, 1e-4, 2e3, std::nan("")}) {
     s.anneal_tau = bad;
-    CHECK(test::MessageOf<InputError>([&] { Train(*d, s); }).rfind("--anneal-tau: must be in [0.001, 1000]", 0) == 0);
+    CHECK(test::MessageOf<InputError>([&] {
+            Train(*d, s);
+          }).rfind("--anneal-tau: must be in [0.001, 1000]", 0) == 0);
   }
   s.anneal_tau = 0.05;
   s.adam.iterations = 3;

@@ -42,9 +42,9 @@ TEST_CASE("mountain car: one physics step as Gymnasium computes it (hand-checked
   CheckStep(-0.5, 0.0, 1, -0.5001768430041692, -0.00017684300416925727, false);
   CheckStep(-0.5, 0.0, 0, -0.5011768430041692, -0.0011768430041692573, false);
   CheckStep(0.3, -0.01, 0, 0.28744597507932335, -0.01255402492067666, false);
-  CheckStep(-0.5, 0.0695, 2, -0.43, 0.07, false);                        // speed clip
-  CheckStep(-1.19, -0.02, 0, -1.2, 0.0, false);                          // left wall stops the car
-  CheckStep(0.49, 0.02, 1, 0.5097484356665327, 0.01974843566653267, true); // goal
+  CheckStep(-0.5, 0.0695, 2, -0.43, 0.07, false);                           // speed clip
+  CheckStep(-1.19, -0.02, 0, -1.2, 0.0, false);                             // left wall stops the car
+  CheckStep(0.49, 0.02, 1, 0.5097484356665327, 0.01974843566653267, true);  // goal
   CHECK(MountainCarTimeReward(1) == -1.0);
   CHECK(MountainCarThrottleReward(0) == -0.1);
   CHECK(MountainCarThrottleReward(1) == 0.0);
@@ -131,7 +131,8 @@ TEST_CASE("mountain car: the true MDP terminates exactly at the goal, starts in 
     const auto c = car.true_grid().Coordinates(x);
     for (int a = 0; a < 3; ++a) {
       const int row = x * 3 + a;
-      const bool ends = IsMountainCarGoalNode(car.true_grid(), x) || MountainCarStep({c[0], c[1]}, a).terminated;
+      const bool ends =
+          IsMountainCarGoalNode(car.true_grid(), x) || MountainCarStep({c[0], c[1]}, a).terminated;
       const double sum = P.view().row(row).sum();
       CHECK(sum == doctest::Approx(ends ? 0.0 : 1.0).epsilon(1e-12));
     }
@@ -141,12 +142,13 @@ TEST_CASE("mountain car: the true MDP terminates exactly at the goal, starts in 
 TEST_CASE("mountain car: MLE counts and fit are deterministic for a seed and differ across seeds") {
   const MountainCarDomain& car = Car();
   int folded = 0;
-  const auto a = car.SampleCounts(1, 20000, &folded), b = car.SampleCounts(1, 20000), c = car.SampleCounts(2, 20000);
+  const auto a = car.SampleCounts(1, 20000, &folded), b = car.SampleCounts(1, 20000),
+             c = car.SampleCounts(2, 20000);
   CHECK(a == b);
   CHECK(a != c);
   double total = 0.0;
   for (double x : a) total += x;
-  CHECK(total > 19000);           // only samples aggregated into goal nodes are skipped
+  CHECK(total > 19000);          // only samples aggregated into goal nodes are skipped
   CHECK(folded < 0.01 * total);  // successors almost always land inside the stencil
   const Eigen::VectorXd theta = car.FitMle(1);
   CHECK(theta == car.FitMle(1));
@@ -172,8 +174,9 @@ TEST_CASE("mountain car: rollouts follow the simulator and agree with the fine t
   for (double x0 : car.eval_start_positions()) mean += car.Rollout(coast, car.model_grid(), w, {x0, 0.0});
   CHECK(*car.SimulatedReturn(coast, w, PolicyKind::kGreedy, 0.1, false) == doctest::Approx(mean / 50));
   CHECK_FALSE(car.SimulatedReturn(coast, w, PolicyKind::kSoft, 0.1, false).has_value());
-  CHECK(MessageOf<InputError>([&] { car.SimulatedReturn(coast, w, PolicyKind::kGreedy, 0.1, true); })
-            .find("true grid") != std::string::npos);
+  CHECK(MessageOf<InputError>([&] {
+          car.SimulatedReturn(coast, w, PolicyKind::kGreedy, 0.1, true);
+        }).find("true grid") != std::string::npos);
 
   // The fine MDP's discounted return of the bang-bang policy matches discounted
   // continuous rollouts from the same start distribution (within the grid's diffusion).
@@ -182,7 +185,8 @@ TEST_CASE("mountain car: rollouts follow the simulator and agree with the fine t
   const Eigen::VectorXd pi = BangBangQ(fine);  // one-hot: a deterministic policy
   PolicyEvaluator evaluator(LuBackend::kUmfpack);
   const double exact =
-      evaluator.Evaluate(truth, car.true_transitions(), CombineRewards(truth.rewards, w), pi, false, "test").J;
+      evaluator.Evaluate(truth, car.true_transitions(), CombineRewards(truth.rewards, w), pi, false, "test")
+          .J;
   double simulated = 0.0;
   constexpr int kStarts = 200;
   for (int i = 0; i < kStarts; ++i) {

@@ -28,8 +28,8 @@ constexpr const char* kRankEnvironment = " ";
 
 // `timeout` so that a hang fails the test instead of stalling ctest.
 std::string Mpirun(int ranks, const std::string& mpi_flags = "") {
-  return Cat("timeout -s KILL 120 ", RDFL_MPIEXEC, " -n ", ranks, " --oversubscribe --allow-run-as-root", kRankEnvironment,
-             mpi_flags, " ", RDFL_BINARY, " ");
+  return Cat("timeout -s KILL 120 ", RDFL_MPIEXEC, " -n ", ranks, " --oversubscribe --allow-run-as-root",
+             kRankEnvironment, mpi_flags, " ", RDFL_BINARY, " ");
 }
 
 // key -> the whole row except its wall time.
@@ -60,7 +60,8 @@ int CountLines(const std::string& text, const std::string& needle) {
 
 }  // namespace
 
-TEST_CASE("mpi sweep: 3 ranks write the single-process rows, cell for cell, and --resume rules as without MPI") {
+TEST_CASE(
+    "mpi sweep: 3 ranks write the single-process rows, cell for cell, and --resume rules as without MPI") {
   const std::string single = test::Scratch("mpi_test_single"), mpi = test::Scratch("mpi_test_three");
   RunCommand("rm -rf " + single + " " + mpi);
   REQUIRE(RunRdfl(kSweep + "--jobs 1 --out " + single).status == 0);
@@ -76,7 +77,8 @@ TEST_CASE("mpi sweep: 3 ranks write the single-process rows, cell for cell, and 
   CHECK(Rows(mpi) == reference);
   CHECK(std::stoi(RunCommand("wc -l < " + mpi + "/results.csv").out) == 17);
   // Every rank took part: the progress lines name the rank that ran each cell.
-  for (const char* rank : {"on rank 0)", "on rank 1)", "on rank 2)"}) CHECK(run.err.find(rank) != std::string::npos);
+  for (const char* rank : {"on rank 0)", "on rank 1)", "on rank 2)"})
+    CHECK(run.err.find(rank) != std::string::npos);
 
   // An existing sweep is not overwritten without --resume: one line from rank 0, exit 2.
   const auto again = RunCommand(Mpirun(3) + kSweep + "--out " + mpi);
@@ -94,11 +96,13 @@ TEST_CASE("mpi sweep: 3 ranks write the single-process rows, cell for cell, and 
   // Under MPI every rank runs one cell at a time.
   const auto jobs = RunCommand(Mpirun(2) + kSweep + "--jobs 2 --resume --out " + mpi);
   CHECK(jobs.status == 2);
-  CHECK(jobs.err.find("rdfl sweep: error: --jobs: under MPI every rank runs one cell at a time") != std::string::npos);
+  CHECK(jobs.err.find("rdfl sweep: error: --jobs: under MPI every rank runs one cell at a time") !=
+        std::string::npos);
   RunCommand("rm -rf " + single + " " + mpi);
 }
 
-TEST_CASE("mpi sweep: killed midway with SIGKILL and resumed on another rank count, every cell once and equal") {
+TEST_CASE(
+    "mpi sweep: killed midway with SIGKILL and resumed on another rank count, every cell once and equal") {
   const std::string single = test::Scratch("mpi_test_ref"), dir = test::Scratch("mpi_test_killed");
   RunCommand("rm -rf " + single + " " + dir);
   // Twice the cells of the first test (4 seeds), so that a kill lands midway.
@@ -109,8 +113,8 @@ TEST_CASE("mpi sweep: killed midway with SIGKILL and resumed on another rank cou
 
   // Start on 3 ranks; once results.jsonl holds a row, SIGKILL mpirun and every rank at
   // once (test/kill_when_rows.sh) and wait until none is left.
-  const std::string script =
-      Cat("bash ", RDFL_TEST_SOURCE_DIR, "/kill_when_rows.sh ", dir, "/results.jsonl 1 ", Mpirun(3), sweep, "--out ", dir);
+  const std::string script = Cat("bash ", RDFL_TEST_SOURCE_DIR, "/kill_when_rows.sh ", dir,
+                                 "/results.jsonl 1 ", Mpirun(3), sweep, "--out ", dir);
   REQUIRE(RunCommand(script).status == 0);
   const std::size_t survived = ResultsStore::ReadRows(dir).size();
   MESSAGE("cells finished before SIGKILL: ", survived, " of 32");
@@ -120,14 +124,16 @@ TEST_CASE("mpi sweep: killed midway with SIGKILL and resumed on another rank cou
   const auto resumed = RunCommand(Mpirun(2) + sweep + "--resume --out " + dir);
   INFO(resumed.err);
   REQUIRE(resumed.status == 0);
-  CHECK(resumed.out.find(Cat("32 cells, ", survived, " already done, ", 32 - survived, " run now (2 MPI ranks)")) !=
-        std::string::npos);
+  CHECK(resumed.out.find(Cat("32 cells, ", survived, " already done, ", 32 - survived,
+                             " run now (2 MPI ranks)")) != std::string::npos);
   CHECK(Rows(dir) == reference);
   CHECK(std::stoi(RunCommand("wc -l < " + dir + "/results.jsonl").out) == 32);
   RunCommand("rm -rf " + single + " " + dir);
 }
 
-TEST_CASE("mpi sweep: a cell that fails on a worker rank or on rank 0 ends the job with one line and exit status 3") {
+TEST_CASE(
+    "mpi sweep: a cell that fails on a worker rank or on rank 0 ends the job with one line and exit status "
+    "3") {
   // The fixture domain's MLE fit throws a NumericalError on the rank named by
   // RDFL_FIXTURE_FAIL_RANK only (test/plugin_fixtures.cc), so every other rank's cells
   // succeed: the failure is a worker's (rank 2) or rank 0's own compute thread's.
@@ -135,11 +141,13 @@ TEST_CASE("mpi sweep: a cell that fails on a worker rank or on rank 0 ends the j
   for (const char* rank : {"2", "0"}) {
     CAPTURE(rank);
     RunCommand("rm -rf " + dir);
-    const auto run = RunCommand(Cat("RDFL_FIXTURE_FAIL_RANK=", rank, " ", Mpirun(3, "-x RDFL_FIXTURE_FAIL_RANK"),
-                                    "--plugin ", RDFL_PLUGIN_FIXTURE_bad_models, " sweep --domain tiny-fails-on-rank ",
-                                    "--methods mle --seeds 12 --out ", dir));
+    const auto run =
+        RunCommand(Cat("RDFL_FIXTURE_FAIL_RANK=", rank, " ", Mpirun(3, "-x RDFL_FIXTURE_FAIL_RANK"),
+                       "--plugin ", RDFL_PLUGIN_FIXTURE_bad_models, " sweep --domain tiny-fails-on-rank ",
+                       "--methods mle --seeds 12 --out ", dir));
     INFO(run.err);
-    CHECK(run.status == 3);  // the single-process tool's status for a numerical failure; the hang guard gives 137
+    CHECK(run.status ==
+          3);  // the single-process tool's status for a numerical failure; the hang guard gives 137
     CHECK(CountLines(run.err, "rdfl sweep: numerical failure: ") == 1);
     CHECK(run.err.find(Cat("rdfl sweep: numerical failure: MPI rank ", rank, " (")) != std::string::npos);
     CHECK(run.err.find("fixture: the MLE fit fails on MPI rank " + std::string(rank)) != std::string::npos);

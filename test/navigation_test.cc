@@ -27,8 +27,9 @@ TEST_CASE("navigation: the size flag sets 4·N² state-action pairs and a 5-poin
   }
   DomainConfig bad;
   bad.Set("size", "1");
-  CHECK(test::MessageOf<InputError>([&] { DomainRegistry::Global().Create("navigation", bad); }).find("size") !=
-        std::string::npos);
+  CHECK(test::MessageOf<InputError>([&] {
+          DomainRegistry::Global().Create("navigation", bad);
+        }).find("size") != std::string::npos);
 }
 
 TEST_CASE("navigation: the 4-parameter model cannot represent the spatially varying drift") {

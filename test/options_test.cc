@@ -131,7 +131,8 @@ TEST_CASE("options: a sweep's definition records the reuse settings that differ 
   }
 }
 
-TEST_CASE("options: a sweep resumed with another reuse setting is refused, and its manifest keeps the setting") {
+TEST_CASE(
+    "options: a sweep resumed with another reuse setting is refused, and its manifest keeps the setting") {
   const std::string dir = test::Scratch("options_test_resume");
   test::RunCommand("rm -rf " + dir);
   const std::string sweep = "sweep --domain slippery-ring --methods df --iterations 2 --restarts 1 ";

@@ -15,7 +15,8 @@ TEST_CASE("strict number parsing names the flag and rejects trailing junk, NaN a
   }
   CHECK(ParseInt("42", "--seed") == 42);
   CHECK(test::MessageOf<InputError>([] { ParseInt("4.2", "--restarts"); }).find("--restarts") == 0);
-  CHECK(test::MessageOf<InputError>([] { ParseUint64("-3", "--seed"); }).find("non-negative") != std::string::npos);
+  CHECK(test::MessageOf<InputError>([] { ParseUint64("-3", "--seed"); }).find("non-negative") !=
+        std::string::npos);
   CHECK(ParseDoubleList("1,2.5,3", "--theta") == std::vector<double>{1, 2.5, 3});
 }
 

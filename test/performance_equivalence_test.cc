@@ -97,24 +97,25 @@ TEST_CASE("reuse path: bit-identical for 1, 2 and 3 threads whatever the chain c
   auto d = Navigation(12);
   const auto terms = Rdf(*d, 11);
   for (int chains : {1, 2, 3})
-  for (const Preconditioning kind : {Preconditioning::kNearbyLu, Preconditioning::kIlu0}) {
-    INFO("chains ", chains, ", preconditioner ", ToString(kind));
-    ObjectiveOptions one = Reuse(kind);
-    one.reuse.chains = chains;
-    ObjectiveOptions two = one, three = one;
-    two.threads = 2;
-    three.threads = 3;
-    DecisionObjective a(*d, terms, one), b(*d, terms, two), c(*d, terms, three);
-    Eigen::VectorXd theta = d->model().default_theta();
-    for (int step = 0; step < 2; ++step) {
-      const ObjectiveValue va = a.Evaluate(theta, true), vb = b.Evaluate(theta, true), vc = c.Evaluate(theta, true);
-      CHECK(va.value == vb.value);
-      CHECK(va.value == vc.value);
-      CHECK(va.gradient == vb.gradient);
-      CHECK(va.gradient == vc.gradient);
-      theta[0] += 0.01;
+    for (const Preconditioning kind : {Preconditioning::kNearbyLu, Preconditioning::kIlu0}) {
+      INFO("chains ", chains, ", preconditioner ", ToString(kind));
+      ObjectiveOptions one = Reuse(kind);
+      one.reuse.chains = chains;
+      ObjectiveOptions two = one, three = one;
+      two.threads = 2;
+      three.threads = 3;
+      DecisionObjective a(*d, terms, one), b(*d, terms, two), c(*d, terms, three);
+      Eigen::VectorXd theta = d->model().default_theta();
+      for (int step = 0; step < 2; ++step) {
+        const ObjectiveValue va = a.Evaluate(theta, true), vb = b.Evaluate(theta, true),
+                             vc = c.Evaluate(theta, true);
+        CHECK(va.value == vb.value);
+        CHECK(va.value == vc.value);
+        CHECK(va.gradient == vb.gradient);
+        CHECK(va.gradient == vc.gradient);
+        theta[0] += 0.01;
+      }
     }
-  }
 }
 
 TEST_CASE("reuse path with nearby LUs: one symbolic analysis per chain and system, reused across θ") {

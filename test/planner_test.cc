@@ -76,7 +76,8 @@ TEST_CASE("gamma = 1 without certain termination is a clear error, never a hang"
   const Eigen::VectorXd R = loop.problem.rewards.col(0);
   PlannerOptions newton;
   SoftBellmanPlanner p1(newton);
-  const std::string m1 = test::MessageOf<NumericalError>([&] { p1.Solve(loop.problem, loop.P, R, 1.0, nullptr, "loop"); });
+  const std::string m1 =
+      test::MessageOf<NumericalError>([&] { p1.Solve(loop.problem, loop.P, R, 1.0, nullptr, "loop"); });
   CHECK(m1.find("singular") != std::string::npos);
   CHECK(m1.find("gamma < 1 or a finite horizon") != std::string::npos);
   CHECK(m1.find("loop") == 0);
@@ -91,7 +92,8 @@ TEST_CASE("gamma = 1 without certain termination is a clear error, never a hang"
   vi.method = PlannerMethod::kValueIteration;
   vi.max_value_iterations = 2000;
   SoftBellmanPlanner p2(vi);
-  const std::string m2 = test::MessageOf<NumericalError>([&] { p2.Solve(loop.problem, loop.P, R, 1.0, nullptr, "loop"); });
+  const std::string m2 =
+      test::MessageOf<NumericalError>([&] { p2.Solve(loop.problem, loop.P, R, 1.0, nullptr, "loop"); });
   CHECK(m2.find("did not converge in 2000 iterations") != std::string::npos);
 }
 
@@ -101,8 +103,9 @@ TEST_CASE("NaN in rewards or transitions is caught and located") {
   Eigen::VectorXd R = loop.problem.rewards.col(0);
   R[1] = std::numeric_limits<double>::quiet_NaN();
   SoftBellmanPlanner planner(PlannerOptions{});
-  CHECK(test::MessageOf<NumericalError>([&] { planner.Solve(loop.problem, loop.P, R, 1.0, nullptr, "nan test"); })
-            .find("NaN") != std::string::npos);
+  CHECK(test::MessageOf<NumericalError>([&] {
+          planner.Solve(loop.problem, loop.P, R, 1.0, nullptr, "nan test");
+        }).find("NaN") != std::string::npos);
   TransitionsD P = loop.P;
   P.values[1] = std::numeric_limits<double>::quiet_NaN();
   const std::string msg = test::MessageOf<NumericalError>([&] { ValidateTransitions(P, 1, "model"); });
@@ -113,7 +116,8 @@ TEST_CASE("NaN in rewards or transitions is caught and located") {
   CHECK(test::MessageOf<NumericalError>([&] { ValidateTransitions(Q2, 1, "model"); }).find("sums to 1.2") !=
         std::string::npos);
   loop.problem.rewards(0, 0) = std::numeric_limits<double>::infinity();
-  CHECK(test::MessageOf<InputError>([&] { loop.problem.Validate(); }).find("NaN or Inf") != std::string::npos);
+  CHECK(test::MessageOf<InputError>([&] { loop.problem.Validate(); }).find("NaN or Inf") !=
+        std::string::npos);
 }
 
 TEST_CASE("Newton from a warm start needs few iterations") {

@@ -32,11 +32,19 @@ using namespace rdfl;
 
 // How the "bad-*" model breaks its last row (s=1, a=1).
 enum class Flaw {
-  kNone, kNegative, kRowSum, kNaN, kUnwritten, kOverflow, kSizes, kFailsOnRank,
-  kOutsidePattern,                     // writes P(s'=1 | s=1, a=1), which its pattern lacks
-  kFitThrows, kFitThrowsNumerical,     // FitMle throws std::runtime_error / NumericalError
-  kSimulateThrows,                     // SimulatedReturn throws std::logic_error
-  kCastsToDouble,                      // the Jet overload drops θ's derivative part
+  kNone,
+  kNegative,
+  kRowSum,
+  kNaN,
+  kUnwritten,
+  kOverflow,
+  kSizes,
+  kFailsOnRank,
+  kOutsidePattern,  // writes P(s'=1 | s=1, a=1), which its pattern lacks
+  kFitThrows,
+  kFitThrowsNumerical,  // FitMle throws std::runtime_error / NumericalError
+  kSimulateThrows,      // SimulatedReturn throws std::logic_error
+  kCastsToDouble,       // the Jet overload drops θ's derivative part
 };
 
 // Two states, two actions, every row dense; P_θ(s' | s, a) = 0.4 ± θ·0.1.
@@ -51,7 +59,9 @@ class TinyModel final : public ModelClass {
   int num_params() const override { return 1; }
   Eigen::VectorXd lower_bounds() const override { return Eigen::VectorXd::Constant(1, -1.0); }
   Eigen::VectorXd upper_bounds() const override { return Eigen::VectorXd::Constant(1, 1.0); }
-  Eigen::VectorXd default_theta() const override { return Eigen::VectorXd::Constant(flaw_ == Flaw::kSizes ? 2 : 1, 0.2); }
+  Eigen::VectorXd default_theta() const override {
+    return Eigen::VectorXd::Constant(flaw_ == Flaw::kSizes ? 2 : 1, 0.2);
+  }
   std::shared_ptr<const SparsityPattern> pattern() const override { return pattern_; }
 
  private:
@@ -91,8 +101,15 @@ class TinyDomain final : public Domain {
     problem_.basis_names = {"r1", "r0"};
     problem_.rewards = Eigen::MatrixXd::Identity(4, 2);
     problem_.start = Eigen::Vector2d(0.5, 0.5);
-    true_ = TransitionsFromTriplets(4, 2, {{0, 0, 0.5}, {0, 1, 0.4}, {1, 0, 0.3}, {1, 1, 0.6},
-                                           {2, 0, 0.4}, {2, 1, 0.4}, {3, 0, 0.2}, {3, 1, 0.7}});
+    true_ = TransitionsFromTriplets(4, 2,
+                                    {{0, 0, 0.5},
+                                     {0, 1, 0.4},
+                                     {1, 0, 0.3},
+                                     {1, 1, 0.6},
+                                     {2, 0, 0.4},
+                                     {2, 1, 0.4},
+                                     {3, 0, 0.2},
+                                     {3, 1, 0.7}});
   }
   const Problem& problem() const override { return problem_; }
   const ModelClass& model() const override { return model_; }
@@ -121,7 +138,8 @@ class TinyDomain final : public Domain {
 
 [[maybe_unused]] void Register(PluginRegistrar& registrar) {
   const auto add = [&](const char* name, Flaw flaw) {
-    registrar.AddDomain(name, "test fixture", [flaw](const DomainConfig&) { return std::make_unique<TinyDomain>(flaw); });
+    registrar.AddDomain(name, "test fixture",
+                        [flaw](const DomainConfig&) { return std::make_unique<TinyDomain>(flaw); });
   };
 #if defined(RDFL_FIXTURE_throws)
   add("tiny-before-throw", Flaw::kNone);  // must not stay registered

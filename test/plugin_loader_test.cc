@@ -54,14 +54,16 @@ TEST_CASE("plugin: --plugin anywhere, --plugin=, RDFL_PLUGIN_PATH, and domains s
     CHECK(r.out.find("toy\t") != std::string::npos);  // built-ins stay
   }
   // From the environment, and the same file again by flag is loaded once (no duplicate).
-  const auto env = RunCommand("RDFL_PLUGIN_PATH=:" + kCorridor + ": " + std::string(RDFL_BINARY) + " domains --plugin " +
-                              kCorridor);
+  const auto env = RunCommand("RDFL_PLUGIN_PATH=:" + kCorridor + ": " + std::string(RDFL_BINARY) +
+                              " domains --plugin " + kCorridor);
   INFO(env.err);
   CHECK(env.status == 0);
   CHECK(env.out.find("windy-corridor\t") != std::string::npos);
-  const auto bad_env = RunCommand("RDFL_PLUGIN_PATH=/nonexistent/p.so " + std::string(RDFL_BINARY) + " domains");
+  const auto bad_env =
+      RunCommand("RDFL_PLUGIN_PATH=/nonexistent/p.so " + std::string(RDFL_BINARY) + " domains");
   CHECK(bad_env.status == 2);
-  CHECK(bad_env.err.find("RDFL_PLUGIN_PATH: plugin '/nonexistent/p.so': cannot load it") != std::string::npos);
+  CHECK(bad_env.err.find("RDFL_PLUGIN_PATH: plugin '/nonexistent/p.so': cannot load it") !=
+        std::string::npos);
   const auto no_value = RunRdfl("domains --plugin");
   CHECK(no_value.status == 2);
   CHECK(no_value.err.find("--plugin: expected the path of a plugin shared library") != std::string::npos);
@@ -75,8 +77,9 @@ TEST_CASE("plugin: the example domain passes gradcheck and trains with DF and RD
   const auto rdf = RunRdfl("--plugin " + kCorridor + " gradcheck --domain windy-corridor --objective rdf");
   CHECK(rdf.status == 0);
   for (const char* method : {"df", "rdf"}) {
-    const auto train = RunRdfl(std::string("--plugin ") + kCorridor + " train --domain windy-corridor --method " + method +
-                               " --iterations 3 --restarts 1 --json");
+    const auto train =
+        RunRdfl(std::string("--plugin ") + kCorridor + " train --domain windy-corridor --method " + method +
+                " --iterations 3 --restarts 1 --json");
     INFO(method, train.err);
     CHECK(train.status == 0);
     CHECK(train.out.find("\"J_avg\"") != std::string::npos);
@@ -88,15 +91,18 @@ TEST_CASE("plugin: every refusal is one line naming the file, exit 2") {
   const std::string no_entry = RDFL_PLUGIN_FIXTURE_no_entry;
   ExpectRefused("--plugin " + no_entry + " domains", "no entry point 'rdfl_plugin_info'", no_entry);
   const std::string version = RDFL_PLUGIN_FIXTURE_bad_version;
-  ExpectRefused("--plugin " + version + " domains", "built for plugin API version 42 but this rdfl has version 1", version);
+  ExpectRefused("--plugin " + version + " domains",
+                "built for plugin API version 42 but this rdfl has version 1", version);
   const std::string duplicate = RDFL_PLUGIN_FIXTURE_duplicate;
-  ExpectRefused("--plugin " + duplicate + " domains", "domain 'toy' is already registered (a built-in domain)", duplicate);
+  ExpectRefused("--plugin " + duplicate + " domains",
+                "domain 'toy' is already registered (a built-in domain)", duplicate);
   const std::string throws = RDFL_PLUGIN_FIXTURE_throws;
-  ExpectRefused("--plugin " + throws + " domains", "registration threw: fixture: cannot read its data file", throws);
+  ExpectRefused("--plugin " + throws + " domains", "registration threw: fixture: cannot read its data file",
+                throws);
   // Two plugins with the same domain name: the second is refused, naming the first.
   const std::string copy = rdfl::test::Scratch("corridor_copy.so");
-  const auto twice = RunCommand("cp " + kCorridor + " " + copy + " && " + std::string(RDFL_BINARY) + " --plugin " +
-                                kCorridor + " --plugin " + copy + " domains");
+  const auto twice = RunCommand("cp " + kCorridor + " " + copy + " && " + std::string(RDFL_BINARY) +
+                                " --plugin " + kCorridor + " --plugin " + copy + " domains");
   CHECK(twice.status == 2);
   CHECK(twice.err.find("plugin '" + copy + "': domain 'windy-corridor' is already registered (by plugin '" +
                        kCorridor + "')") != std::string::npos);
@@ -118,30 +124,36 @@ TEST_CASE("plugin: the model validator rejects bad models, naming the row") {
   CHECK(good.status == 0);
 }
 
-TEST_CASE("plugin: a write outside the model's pattern is one line naming the domain, row, column and plugin, "
-          "exit 3") {
+TEST_CASE(
+    "plugin: a write outside the model's pattern is one line naming the domain, row, column and plugin, "
+    "exit 3") {
   for (const char* command : {"gradcheck", "train --method df --iterations 2 --restarts 1"}) {
     const std::string args = "--plugin " + kBadModels + " " + std::string(command) + " --domain ";
-    ExpectAttributed(args + "bad-outside-pattern", 3,
-                     "domain 'bad-outside-pattern' model at the default θ (0.2): "
-                     "TinyModel writes P(s'=1 | s=1, a=1) (row 3, column 1), which is not in its sparsity pattern",
-                     kBadModels);
+    ExpectAttributed(
+        args + "bad-outside-pattern", 3,
+        "domain 'bad-outside-pattern' model at the default θ (0.2): "
+        "TinyModel writes P(s'=1 | s=1, a=1) (row 3, column 1), which is not in its sparsity pattern",
+        kBadModels);
     ExpectAttributed(args + "bad-overflow", 3, "TinyModel writes entry 8 of a pattern with 8 entries",
                      kBadModels);
   }
 }
 
-TEST_CASE("plugin: an exception from its factory, FitMle or simulator names the plugin, exit 3 if numerical, "
-          "else 2") {
+TEST_CASE(
+    "plugin: an exception from its factory, FitMle or simulator names the plugin, exit 3 if numerical, "
+    "else 2") {
   const std::string p = "--plugin " + kThrowing + " ";
   ExpectAttributed(p + "gradcheck --domain factory-throws", 2,
-                   "domain 'factory-throws': the plugin threw: fixture: cannot read its data file", kThrowing);
-  ExpectAttributed(p + "gradcheck --domain factory-throws-numerical", 3,
-                   "domain 'factory-throws-numerical': fixture: the true dynamics did not converge", kThrowing);
-  ExpectAttributed(p + "gradcheck --domain factory-throws-int", 2, "the plugin threw a non-standard exception",
+                   "domain 'factory-throws': the plugin threw: fixture: cannot read its data file",
                    kThrowing);
+  ExpectAttributed(p + "gradcheck --domain factory-throws-numerical", 3,
+                   "domain 'factory-throws-numerical': fixture: the true dynamics did not converge",
+                   kThrowing);
+  ExpectAttributed(p + "gradcheck --domain factory-throws-int", 2,
+                   "the plugin threw a non-standard exception", kThrowing);
   ExpectAttributed(p + "train --domain fit-throws --method mle", 2,
-                   "domain 'fit-throws': the plugin threw: fixture: cannot open the MLE data file", kThrowing);
+                   "domain 'fit-throws': the plugin threw: fixture: cannot open the MLE data file",
+                   kThrowing);
   ExpectAttributed(p + "train --domain fit-throws-numerical --method mle", 3,
                    "domain 'fit-throws-numerical': fixture: the MLE fit diverged", kThrowing);
   ExpectAttributed(p + "evaluate --domain simulate-throws --theta 0.2 --w 0.5", 2,

@@ -18,7 +18,8 @@ TEST_CASE("plugin validation: every built-in domain passes the plugin model chec
 }
 
 TEST_CASE("plugin validation: TakePluginFlags removes --plugin PATH and --plugin=PATH anywhere") {
-  std::vector<std::string> args = {"--plugin", "a.so", "train", "--domain", "x", "--plugin=b.so", "--seed", "1"};
+  std::vector<std::string> args = {"--plugin", "a.so",          "train",  "--domain",
+                                   "x",        "--plugin=b.so", "--seed", "1"};
   CHECK(rdfl::TakePluginFlags(&args) == std::vector<std::string>{"a.so", "b.so"});
   CHECK(args == std::vector<std::string>{"train", "--domain", "x", "--seed", "1"});
   std::vector<std::string> dangling = {"domains", "--plugin"};

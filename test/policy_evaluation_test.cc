@@ -30,7 +30,8 @@ double Rollout(const Problem& pr, const TransitionsD& P, const Eigen::VectorXd& 
     const int i = s * pr.num_actions + a;
     J += discount * R[i];
     discount *= pr.gamma;
-    const int begin = P.pattern->row_ptr[i], k = sample(P.values.data() + begin, P.pattern->row_ptr[i + 1] - begin);
+    const int begin = P.pattern->row_ptr[i],
+              k = sample(P.values.data() + begin, P.pattern->row_ptr[i + 1] - begin);
     s = k < 0 ? -1 : P.pattern->col[begin + k];
   }
   return J;
@@ -44,7 +45,9 @@ struct Setup {
     d = DomainRegistry::Global().Create("slippery-ring");
     R = CombineRewards(d->problem().rewards, PreferenceFromScalar(0.6));
     SoftBellmanPlanner planner(PlannerOptions{});
-    pi = planner.Solve(d->problem(), d->model().Evaluate(d->model().default_theta()), R, d->problem().tau, nullptr, "t")
+    pi = planner
+             .Solve(d->problem(), d->model().Evaluate(d->model().default_theta()), R, d->problem().tau,
+                    nullptr, "t")
              .pi;
   }
 };
@@ -54,7 +57,8 @@ struct Setup {
 TEST_CASE("exact policy evaluation agrees with Monte Carlo rollouts in the true MDP") {
   Setup s;
   PolicyEvaluator evaluator(LuBackend::kUmfpack);
-  const PolicyEvaluation e = evaluator.Evaluate(s.d->problem(), s.d->true_transitions(), s.R, s.pi, true, "test");
+  const PolicyEvaluation e =
+      evaluator.Evaluate(s.d->problem(), s.d->true_transitions(), s.R, s.pi, true, "test");
   std::mt19937_64 rng(12345);
   const int episodes = 40000;
   double sum = 0.0, sum2 = 0.0;

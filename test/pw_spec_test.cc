@@ -73,7 +73,8 @@ TEST_CASE("P(w): invalid specs are one-line errors with the accepted grammar") {
   bad("points:1.2", "outside [0, 1]");
   bad("points:", "at least one point");
   bad("", "empty spec");
-  CHECK(test::MessageOf<InputError>([] { Q("uniform:a:1"); }).find("uniform LO must be a number") != std::string::npos);
+  CHECK(test::MessageOf<InputError>([] { Q("uniform:a:1"); }).find("uniform LO must be a number") !=
+        std::string::npos);
   CHECK(test::MessageOf<InputError>([] { Q("uniform:0:1", 0); }).find("--pw-points") != std::string::npos);
   CHECK(test::MessageOf<InputError>([] { ParseQuadratureRule("simpson"); }).find("mean, trapezoid") !=
         std::string::npos);
@@ -93,17 +94,21 @@ TEST_CASE("P(w): densities weight the interval's points by the density") {
 
 TEST_CASE("P(w): exclude the training preference or listed points") {
   const Preference w_train = PreferenceFromScalar(0.75);
-  const Quadrature q = MakeQuadrature({"uniform:0.5:1;exclude=train", 5, QuadratureRule::kTrapezoid}, &w_train);
+  const Quadrature q =
+      MakeQuadrature({"uniform:0.5:1;exclude=train", 5, QuadratureRule::kTrapezoid}, &w_train);
   CHECK(q.points.size() == 4);
   for (const auto& w : q.points) CHECK(std::abs(w[0] - 0.75) > 1e-6);
   CHECK(Sum(q.weights) == doctest::Approx(1.0));
   CHECK(MakeQuadrature({"uniform:0.5:1;exclude=0.5,1", 5, QuadratureRule::kTrapezoid}).points.size() == 3);
-  CHECK(test::MessageOf<InputError>([] { MakeQuadrature({"uniform:0.5:1;exclude=train", 5}); })
-            .find("needs a training preference") != std::string::npos);
-  CHECK(test::MessageOf<InputError>([] { MakeQuadrature({"points:0.3;exclude=0.3", 5}); }).find("no preference points") !=
-        std::string::npos);
-  CHECK(test::MessageOf<InputError>([] { MakeQuadrature({"uniform:0.5:1;drop=train", 5}); }).find("unknown modifier") !=
-        std::string::npos);
+  CHECK(test::MessageOf<InputError>([] {
+          MakeQuadrature({"uniform:0.5:1;exclude=train", 5});
+        }).find("needs a training preference") != std::string::npos);
+  CHECK(test::MessageOf<InputError>([] {
+          MakeQuadrature({"points:0.3;exclude=0.3", 5});
+        }).find("no preference points") != std::string::npos);
+  CHECK(test::MessageOf<InputError>([] {
+          MakeQuadrature({"uniform:0.5:1;drop=train", 5});
+        }).find("unknown modifier") != std::string::npos);
 }
 
 TEST_CASE("P(w): preferences on the simplex for K > 2 bases") {
@@ -120,20 +125,22 @@ TEST_CASE("P(w): preferences on the simplex for K > 2 bases") {
   o.spec = "uniform:0:1";
   CHECK(test::MessageOf<InputError>([&] { MakeQuadrature(o); }).find("K = 2") != std::string::npos);
   o.spec = "dirichlet:2/2:4";
-  CHECK(test::MessageOf<InputError>([&] { MakeQuadrature(o); }).find("K = 3 concentrations") != std::string::npos);
+  CHECK(test::MessageOf<InputError>([&] { MakeQuadrature(o); }).find("K = 3 concentrations") !=
+        std::string::npos);
   o.spec = "simplex:0";
-  CHECK(test::MessageOf<InputError>([&] { MakeQuadrature(o); }).find("integer in [1, 1000]") != std::string::npos);
+  CHECK(test::MessageOf<InputError>([&] { MakeQuadrature(o); }).find("integer in [1, 1000]") !=
+        std::string::npos);
   CHECK(MakeQuadrature({"simplex:4", 5}).points.size() == 5);  // K = 2: w = 0, 0.25, …, 1
 }
 
 TEST_CASE("P(w): invalid density and lattice specs") {
-  for (const auto& [spec, needle] : std::vector<std::pair<std::string, std::string>>{
-           {"beta:0.5:2", "A, B >= 1"},
-           {"beta:2", "beta takes"},
-           {"normal:0.5:0:0:1", "SIGMA > 0"},
-           {"normal:0.5:0.1", "normal takes"},
-           {"normal:0.5:0.1:0.8:0.2", "empty interval"},
-           {"simplex:2.5", "integer"}}) {
+  for (const auto& [spec, needle] :
+       std::vector<std::pair<std::string, std::string>>{{"beta:0.5:2", "A, B >= 1"},
+                                                        {"beta:2", "beta takes"},
+                                                        {"normal:0.5:0:0:1", "SIGMA > 0"},
+                                                        {"normal:0.5:0.1", "normal takes"},
+                                                        {"normal:0.5:0.1:0.8:0.2", "empty interval"},
+                                                        {"simplex:2.5", "integer"}}) {
     const std::string msg = test::MessageOf<InputError>([&] { MakeQuadrature({spec, 5}); });
     INFO(spec, " -> ", msg);
     CHECK(msg.find(needle) != std::string::npos);

@@ -25,7 +25,8 @@ QuadratureTerm Reference(const Domain& domain, double lo, double hi, int pieces,
   PwOptions pw;
   pw.spec.clear();
   for (int i = 0; i < pieces; ++i)
-    pw.spec += Cat(i ? "+" : "", "uniform:", lo + (hi - lo) * i / pieces, ":", lo + (hi - lo) * (i + 1) / pieces);
+    pw.spec +=
+        Cat(i ? "+" : "", "uniform:", lo + (hi - lo) * i / pieces, ":", lo + (hi - lo) * (i + 1) / pieces);
   pw.rule = QuadratureRule::kGauss;
   return EvaluateQuadratureTerm(domain, pw, 16, wt, theta, options);
 }
@@ -63,7 +64,8 @@ TEST_CASE("quadrature error: the estimate never underestimates the true error by
     }
     for (const Eigen::VectorXd& theta : thetas) {
       const QuadratureTerm reference = Reference(*domain, c.lo, c.hi, c.pieces, wt, theta, options);
-      for (QuadratureRule rule : {QuadratureRule::kTrapezoid, QuadratureRule::kGauss, QuadratureRule::kClenshawCurtis}) {
+      for (QuadratureRule rule :
+           {QuadratureRule::kTrapezoid, QuadratureRule::kGauss, QuadratureRule::kClenshawCurtis}) {
         PwOptions pw;
         pw.spec = Cat("uniform:", c.lo, ":", c.hi);
         pw.rule = rule;
@@ -74,8 +76,8 @@ TEST_CASE("quadrature error: the estimate never underestimates the true error by
           const QuadratureErrorEstimate e = EstimateFromLadder(ladder[k], ladder[k + 1], ladder[k + 2]);
           const double true_value = RelativeDifference(ladder[k].value, reference.value);
           const double true_gradient = RelativeDifference(ladder[k].gradient, reference.gradient);
-          INFO(c.domain, " ", ToString(rule), " n=", ladder[k].points, " value: true ", true_value, " est ", e.value,
-               "; gradient: true ", true_gradient, " est ", e.gradient);
+          INFO(c.domain, " ", ToString(rule), " n=", ladder[k].points, " value: true ", true_value, " est ",
+               e.value, "; gradient: true ", true_gradient, " est ", e.gradient);
           // 1e-10: below it the solver's own tolerance (1e-12 per fixed point) and the
           // reference's error dominate, and no rule is distinguishable from another.
           CHECK(true_value <= 2.0 * e.value + 1e-10);
@@ -91,7 +93,8 @@ TEST_CASE("quadrature error: the estimate never underestimates the true error by
     }
   }
   for (const auto& [name, count] : unresolved) MESSAGE(name, ": ", count, " rows unresolved (estimate +inf)");
-  MESSAGE(rows, " (domain, θ, rule, n) rows checked, ", resolved, " resolved with a true value error above 1e-8");
+  MESSAGE(rows, " (domain, θ, rule, n) rows checked, ", resolved,
+          " resolved with a true value error above 1e-8");
   CHECK(resolved >= rows / 4);  // and a quarter of all rows give a finite estimate of a visible error
 }
 
@@ -102,15 +105,18 @@ TEST_CASE("quadrature error: --pw-tolerance's choice meets the tolerance against
   const Eigen::VectorXd theta = domain->model().default_theta();
   const ObjectiveOptions options;
   const QuadratureTerm reference = Reference(*domain, 0.2, 1.0, 8, wt, theta, options);
-  for (QuadratureRule rule : {QuadratureRule::kGauss, QuadratureRule::kClenshawCurtis, QuadratureRule::kTrapezoid})
+  for (QuadratureRule rule :
+       {QuadratureRule::kGauss, QuadratureRule::kClenshawCurtis, QuadratureRule::kTrapezoid})
     for (double tolerance : {1e-2, 1e-4, 1e-6}) {
       PwOptions pw;
       pw.spec = "uniform:0.2:1";
       pw.rule = rule;
-      if (rule == QuadratureRule::kTrapezoid && tolerance < 1e-5) continue;  // O(n⁻²): beyond the ladder's cap
+      if (rule == QuadratureRule::kTrapezoid && tolerance < 1e-5)
+        continue;  // O(n⁻²): beyond the ladder's cap
       const QuadratureChoice choice = ChooseQuadrature(*domain, pw, tolerance, wt, theta, options);
       const QuadratureTerm chosen = EvaluateQuadratureTerm(*domain, pw, choice.pw.points, wt, theta, options);
-      INFO(ToString(rule), " tolerance ", tolerance, ": ", choice.pw.points, " points, estimate ", choice.estimate.Max());
+      INFO(ToString(rule), " tolerance ", tolerance, ": ", choice.pw.points, " points, estimate ",
+           choice.estimate.Max());
       CHECK(choice.estimate.Max() <= tolerance);
       CHECK(RelativeDifference(chosen.value, reference.value) <= 2.0 * tolerance);
       CHECK(RelativeDifference(chosen.gradient, reference.gradient) <= 2.0 * tolerance);
@@ -125,20 +131,24 @@ TEST_CASE("quadrature error: refusals name --pw-tolerance") {
   const Eigen::VectorXd theta = domain->model().default_theta();
   PwOptions pw;
   pw.spec = "points:0.2,0.6";
-  CHECK(test::MessageOf<InputError>([&] { ChooseQuadrature(*domain, pw, 1e-3, wt, theta, {}); })
-            .find("--pw-tolerance: P(w) 'points:0.2,0.6' has fixed nodes") != std::string::npos);
+  CHECK(test::MessageOf<InputError>([&] {
+          ChooseQuadrature(*domain, pw, 1e-3, wt, theta, {});
+        }).find("--pw-tolerance: P(w) 'points:0.2,0.6' has fixed nodes") != std::string::npos);
   pw.spec = "uniform:0.2:1";
   for (double bad : {0.0, -1.0, 1.0, std::nan("")})
-    CHECK(test::MessageOf<InputError>([&] { ChooseQuadrature(*domain, pw, bad, wt, theta, {}); })
-              .find("--pw-tolerance: must be in (0, 1)") != std::string::npos);
+    CHECK(test::MessageOf<InputError>([&] {
+            ChooseQuadrature(*domain, pw, bad, wt, theta, {});
+          }).find("--pw-tolerance: must be in (0, 1)") != std::string::npos);
   pw.rule = QuadratureRule::kTrapezoid;
-  CHECK(test::MessageOf<NumericalError>([&] { ChooseQuadrature(*domain, pw, 1e-13, wt, theta, {}); })
-            .find("loosen the tolerance or choose another --pw-rule") != std::string::npos);
+  CHECK(test::MessageOf<NumericalError>([&] {
+          ChooseQuadrature(*domain, pw, 1e-13, wt, theta, {});
+        }).find("loosen the tolerance or choose another --pw-rule") != std::string::npos);
 }
 
 TEST_CASE("quadrature error: train --pw-tolerance records its choice, and refuses what it cannot do") {
   const auto r = test::RunRdfl(
-      "train --domain navigation --method rdf --pw-rule gauss --pw-tolerance 1e-3 --restarts 1 --iterations 5 --json");
+      "train --domain navigation --method rdf --pw-rule gauss --pw-tolerance 1e-3 --restarts 1 --iterations "
+      "5 --json");
   REQUIRE(r.status == 0);
   const auto j = nlohmann::json::parse(r.out);
   const auto& q = j.at("training_quadrature");

@@ -55,8 +55,8 @@ TEST_CASE("Gauss-Legendre is exact to degree 2n-1 and Clenshaw-Curtis to degree 
     // Past its degree the rule has the classical error for x^(2n):
     // ∫ − Q = 2^(2n+1) (n!)^4 / ((2n + 1) ((2n)!)^2), which the rule must match.
     if (n <= 10) {
-      const double error = std::exp((2 * n + 1) * std::log(2.0) + 4 * std::lgamma(n + 1.0) - std::log(2.0 * n + 1) -
-                                    2 * std::lgamma(2.0 * n + 1));
+      const double error = std::exp((2 * n + 1) * std::log(2.0) + 4 * std::lgamma(n + 1.0) -
+                                    std::log(2.0 * n + 1) - 2 * std::lgamma(2.0 * n + 1));
       CHECK(2.0 / (2 * n + 1) - Apply(g, 2 * n) == doctest::Approx(error).epsilon(1e-6));
     }
   }
@@ -101,7 +101,8 @@ TEST_CASE("P(w) with --pw-rule gauss and clenshaw-curtis: the mean of smooth fun
       CHECK(std::abs(mean(q, f) - reference) < tolerance * std::abs(reference) + 1e-9);
       PwOptions trapezoid{spec, 12, QuadratureRule::kTrapezoid, 2};
       // The point of the new rules: far more accurate than the trapezoid at 12 points.
-      CHECK(std::abs(mean(q, f) - reference) < 0.01 * std::abs(mean(MakeQuadrature(trapezoid), f) - reference));
+      CHECK(std::abs(mean(q, f) - reference) <
+            0.01 * std::abs(mean(MakeQuadrature(trapezoid), f) - reference));
     }
   }
   // Beta with integer exponents is a polynomial density: Gauss-Jacobi's mean of w^3 is exact at 2 points.
@@ -135,7 +136,8 @@ TEST_CASE("rdfl quadrature prints the error table, and its errors fall with the 
   CHECK(rows[2].at("rel_error_value").get<double>() < rows[5].at("rel_error_value").get<double>());
   CHECK(rows[2].at("rel_error_gradient").get<double>() < rows[5].at("rel_error_gradient").get<double>());
   CHECK(!j.value("git_commit", "").empty());
-  rdfl::test::CheckOneLineInputError(rdfl::test::RunRdfl("quadrature --domain toy --rules simpson"), "--rules");
+  rdfl::test::CheckOneLineInputError(rdfl::test::RunRdfl("quadrature --domain toy --rules simpson"),
+                                     "--rules");
   rdfl::test::CheckOneLineInputError(rdfl::test::RunRdfl("quadrature --domain toy --points 0"), "--points");
   rdfl::test::CheckOneLineInputError(rdfl::test::RunRdfl("quadrature --domain toy --reference-points 3"),
                                      "--reference-points");

@@ -80,8 +80,9 @@ TEST_CASE("Boost's message placeholders in a flag, value or config line are refu
     test::CheckOneLineInputError(r, "is not accepted in flags or values");
   }
   const std::string path = WriteTemp("placeholder.ini", "domain = toy\nx%canonical_option%y = 3\n");
-  test::CheckOneLineInputError(RunCommand("timeout 20 " + std::string(RDFL_BINARY) + " train --config " + path),
-                               "--config '" + path + "': '%canonical_option%' is not accepted");
+  test::CheckOneLineInputError(
+      RunCommand("timeout 20 " + std::string(RDFL_BINARY) + " train --config " + path),
+      "--config '" + path + "': '%canonical_option%' is not accepted");
   std::remove(path.c_str());
 }
 
@@ -112,7 +113,8 @@ TEST_CASE("Adam: a NaN step is rolled back with a halved step, counted, and neve
 
   // NaN everywhere but the start: a clear error after max_rollbacks successive halvings.
   const ObjectiveFn nan_after_start = [](const Eigen::VectorXd& x) {
-    ValueAndGradient vg{x[0] == 0.0 ? 0.0 : std::numeric_limits<double>::quiet_NaN(), Eigen::VectorXd::Ones(1)};
+    ValueAndGradient vg{x[0] == 0.0 ? 0.0 : std::numeric_limits<double>::quiet_NaN(),
+                        Eigen::VectorXd::Ones(1)};
     return vg;
   };
   o.max_rollbacks = 5;
@@ -132,16 +134,19 @@ TEST_CASE("Adam: a NaN step is rolled back with a halved step, counted, and neve
 }
 
 TEST_CASE("probabilities below 0 or above 1 are named by state and action") {
-  TransitionsD P = TransitionsFromTriplets(4, 2, {{0, 0, 0.5}, {0, 1, 0.5}, {1, 1, 1.0}, {2, 0, 1.0}, {3, 1, 1.0}});
+  TransitionsD P =
+      TransitionsFromTriplets(4, 2, {{0, 0, 0.5}, {0, 1, 0.5}, {1, 1, 1.0}, {2, 0, 1.0}, {3, 1, 1.0}});
   CHECK_NOTHROW(ValidateTransitions(P, 2, "model"));
   P.values[2] = -0.25;  // row 1 = (s=0, a=1)
   CHECK(MessageOf<NumericalError>([&] { ValidateTransitions(P, 2, "model"); }) ==
         "model: P(s'=1 | s=0, a=1) = -0.25 is not a probability");
   P.values[2] = 1.5;
-  CHECK(MessageOf<NumericalError>([&] { ValidateTransitions(P, 2, "model"); }).find("= 1.5 is not a probability") !=
-        std::string::npos);
+  CHECK(MessageOf<NumericalError>([&] {
+          ValidateTransitions(P, 2, "model");
+        }).find("= 1.5 is not a probability") != std::string::npos);
   P.values[2] = std::numeric_limits<double>::infinity();
-  CHECK(MessageOf<NumericalError>([&] { ValidateTransitions(P, 2, "model"); }).find("s=0, a=1") != std::string::npos);
+  CHECK(MessageOf<NumericalError>([&] { ValidateTransitions(P, 2, "model"); }).find("s=0, a=1") !=
+        std::string::npos);
 }
 
 TEST_CASE("an ill-conditioned system is refused by every LU backend, never solved into a wrong answer") {
@@ -154,7 +159,8 @@ TEST_CASE("an ill-conditioned system is refused by every LU backend, never solve
   for (const auto backend : {LuBackend::kUmfpack, LuBackend::kKlu, LuBackend::kEigen}) {
     INFO(ToString(backend));
     auto lu = MakeSparseLu(backend);
-    const std::string msg = MessageOf<NumericalError>([&] { lu->Factorize(A, "policy evaluation at w = 0.5"); });
+    const std::string msg =
+        MessageOf<NumericalError>([&] { lu->Factorize(A, "policy evaluation at w = 0.5"); });
     CHECK(msg.find("policy evaluation at w = 0.5") == 0);
     CHECK((msg.find("singular") != std::string::npos || msg.find("failed") != std::string::npos));
   }
@@ -178,8 +184,9 @@ TEST_CASE("atomic output: a writer killed at any moment leaves the old file or t
     CHECK((now == a || now == b));
   }
   RunCommand("rm -f " + path + " " + path + ".tmp.*");
-  CHECK(MessageOf<InputError>([] { WriteFileAtomic("/dev/null/x.json", "{}"); })
-            .find("--out: '/dev/null' exists but is not a folder") == 0);
+  CHECK(MessageOf<InputError>([] {
+          WriteFileAtomic("/dev/null/x.json", "{}");
+        }).find("--out: '/dev/null' exists but is not a folder") == 0);
 }
 
 TEST_CASE("every gradient's health record is in the JSON output and says the solves were accurate") {
@@ -203,16 +210,19 @@ TEST_CASE("sweep determinism: --threads 1 and --threads 2 give bit-identical cel
   const std::string a = test::Scratch("reliability_sweep_t1"), b = test::Scratch("reliability_sweep_t2");
   RunCommand("rm -rf " + a + " " + b);
   const std::string sweep =
-      "sweep --domain toy --methods df,rdf --lambda 1 --pw uniform:0.5:1 --pw-points 7 --seeds 2 --iterations 3 "
+      "sweep --domain toy --methods df,rdf --lambda 1 --pw uniform:0.5:1 --pw-points 7 --seeds 2 "
+      "--iterations 3 "
       "--restarts 1 --jobs 1 ";
   REQUIRE(RunRdfl(sweep + "--threads 1 --out " + a).status == 0);
   REQUIRE(RunRdfl(sweep + "--threads 2 --out " + b).status == 0);
   // By cell index: --threads is not part of a cell's identity, but compare positions anyway.
   std::map<int, std::string> ra, rb;
   for (const auto& row : ResultsStore::ReadRows(a))
-    ra[row["index"].get<int>()] = nlohmann::json{row["theta"], row["J_train"], row["J_avg"], row["per_w"], row["objective"]}.dump();
+    ra[row["index"].get<int>()] =
+        nlohmann::json{row["theta"], row["J_train"], row["J_avg"], row["per_w"], row["objective"]}.dump();
   for (const auto& row : ResultsStore::ReadRows(b))
-    rb[row["index"].get<int>()] = nlohmann::json{row["theta"], row["J_train"], row["J_avg"], row["per_w"], row["objective"]}.dump();
+    rb[row["index"].get<int>()] =
+        nlohmann::json{row["theta"], row["J_train"], row["J_avg"], row["per_w"], row["objective"]}.dump();
   CHECK(ra.size() == 4);
   CHECK(ra == rb);
   RunCommand("rm -rf " + a + " " + b);
@@ -260,7 +270,8 @@ TEST_CASE("health: a gradient that lost its precision to cancellation is not hea
     ObjectiveOptions o;
     o.tau = 1e170;
     DecisionObjective objective(*toy, terms, o);
-    const std::string msg = MessageOf<NumericalError>([&] { objective.Evaluate(toy->model().default_theta(), true); });
+    const std::string msg =
+        MessageOf<NumericalError>([&] { objective.Evaluate(toy->model().default_theta(), true); });
     INFO(msg);
     CHECK(msg.find("adjoint solve lost its precision") != std::string::npos);
   }

@@ -21,7 +21,8 @@ TEST_CASE("double and Jet evaluations agree on values for every domain's model a
     for (int j = 0; j < theta.size(); ++j) tj[j] = Jet(theta[j], j % kJetStride);
     model.Transitions(tj.data(), PJ.values.data());
     double worst = 0.0;
-    for (int e = 0; e < PJ.pattern->nnz(); ++e) worst = std::max(worst, std::abs(PJ.values[e].a - P.values[e]));
+    for (int e = 0; e < PJ.pattern->nnz(); ++e)
+      worst = std::max(worst, std::abs(PJ.values[e].a - P.values[e]));
     CHECK(worst <= 1e-14);  // Jet division multiplies by a reciprocal: a few ulps
 
     const Eigen::VectorXd R = CombineRewards(d->problem().rewards, PreferenceFromScalar(0.5));

@@ -64,7 +64,8 @@ std::string WriteRing(int K) {
 
 }  // namespace
 
-TEST_CASE("sweep rows: learning curve, restart objectives, per-basis returns and EUM, and a flat results.csv") {
+TEST_CASE(
+    "sweep rows: learning curve, restart objectives, per-basis returns and EUM, and a flat results.csv") {
   const std::string dir = test::Scratch("rows_flat");
   RunCommand("rm -rf " + dir);
   REQUIRE(RunRdfl("sweep --domain toy --domain-option spacing=1 --methods df,mle,rdf,true --lambda 0.5 "

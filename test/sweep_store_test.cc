@@ -62,7 +62,8 @@ TEST_CASE(
       std::string script;
       for (std::size_t p = 0; p < flags.size(); ++p) {
         // A sweep without --resume (or --shard) must be the one that starts the folder.
-        if (p > 0 && flags[0].find("--resume") == std::string::npos && flags[0].find("--shard") == std::string::npos)
+        if (p > 0 && flags[0].find("--resume") == std::string::npos &&
+            flags[0].find("--shard") == std::string::npos)
           script += Cat("while [ ! -e ", dir, "/manifest.json ]; do sleep 0.01; done; ");
         script += Cat("(", RDFL_BINARY, " ", kForty, flags[p], " --out ", dir, " > ", dir, ".out", p, " 2> ",
                       dir, ".err", p, "; echo $? > ", dir, ".rc", p, ") & ", p == 0 ? "sleep 0.05; " : "");
@@ -208,7 +209,8 @@ TEST_CASE(
   CHECK(RunRdfl(sweep + " --resume").status == 0);
 
   // A plugin rebuilt under the same path (here: the same library with one more byte).
-  const std::string plugin = test::Scratch("store_test_plugin.so"), pdir = test::Scratch("store_test_plugin_sweep");
+  const std::string plugin = test::Scratch("store_test_plugin.so"),
+                    pdir = test::Scratch("store_test_plugin_sweep");
   RunCommand(Cat("rm -rf ", pdir, " && cp ", RDFL_PLUGIN_WINDY_CORRIDOR, " ", plugin));
   const std::string psweep = "--plugin " + plugin +
                              " sweep --domain windy-corridor --methods mle --seeds 2 --iterations 2 "

@@ -21,7 +21,8 @@ using test::RunRdfl;
 namespace {
 
 const std::string kSweep =
-    "sweep --domain toy --methods df,rdf,mle --lambda 0,1 --pw uniform:0.5:1 --pw uniform:0.75:1 --pw-points 5 "
+    "sweep --domain toy --methods df,rdf,mle --lambda 0,1 --pw uniform:0.5:1 --pw uniform:0.75:1 --pw-points "
+    "5 "
     "--seeds 2 --iterations 4 --restarts 1 ";
 
 }  // namespace
@@ -32,7 +33,8 @@ TEST_CASE("sweep cells: the Cartesian product, λ only for RDF, unique keys, has
   d.domain = "toy";
   d.methods = {Method::kDf, Method::kRdf, Method::kMle};
   d.lambdas = {0.0, 0.1, 1.0, 10.0};
-  d.pws = {{"uniform:0.5:1", 5, QuadratureRule::kTrapezoid}, {"uniform:0.75:1", 5, QuadratureRule::kTrapezoid}};
+  d.pws = {{"uniform:0.5:1", 5, QuadratureRule::kTrapezoid},
+           {"uniform:0.75:1", 5, QuadratureRule::kTrapezoid}};
   d.w_trains = {PreferenceFromScalar(1.0), PreferenceFromScalar(0.8)};
   d.seeds = 5;
   d.root_seed = 42;
@@ -82,7 +84,8 @@ TEST_CASE("sweep: killed with SIGKILL and resumed with other --jobs, it matches 
   RunCommand("rm -rf " + a + " " + b);
 }
 
-TEST_CASE("sweep: a torn last line is dropped and re-run, a changed definition is refused with the differences") {
+TEST_CASE(
+    "sweep: a torn last line is dropped and re-run, a changed definition is refused with the differences") {
   const std::string dir = test::Scratch("sweep_test_torn");
   RunCommand("rm -rf " + dir);
   const std::string base = "sweep --domain slippery-ring --methods df,mle --seeds 3 --restarts 1 ";
@@ -90,7 +93,8 @@ TEST_CASE("sweep: a torn last line is dropped and re-run, a changed definition i
   REQUIRE(RunRdfl(small + "--out " + dir).status == 0);
   const auto reference = test::SweepRowNumbers(dir);
   // Cut the file inside its last line, as a kill during a write would.
-  RunCommand("head -c -40 " + dir + "/results.jsonl > " + dir + "/x && mv " + dir + "/x " + dir + "/results.jsonl");
+  RunCommand("head -c -40 " + dir + "/results.jsonl > " + dir + "/x && mv " + dir + "/x " + dir +
+             "/results.jsonl");
   CHECK(ResultsStore::ReadRows(dir).size() == 5);
   const auto resumed = RunRdfl(small + "--resume --out " + dir);
   REQUIRE(resumed.status == 0);
@@ -115,9 +119,11 @@ TEST_CASE("sweep: a torn last line is dropped and re-run, a changed definition i
 TEST_CASE("sweep: shards partition the cells and together equal the whole sweep") {
   const std::string dir = test::Scratch("sweep_test_shards"), whole = test::Scratch("sweep_test_whole");
   RunCommand("rm -rf " + dir + " " + whole);
-  const std::string s = "sweep --domain slippery-ring --methods df,rdf --lambda 0.5,2 --seeds 2 --iterations 3 --restarts 1 ";
+  const std::string s =
+      "sweep --domain slippery-ring --methods df,rdf --lambda 0.5,2 --seeds 2 --iterations 3 --restarts 1 ";
   REQUIRE(RunRdfl(s + "--out " + whole).status == 0);
-  for (const char* shard : {"0/3", "1/3", "2/3"}) REQUIRE(RunRdfl(s + "--shard " + shard + " --resume --out " + dir).status == 0);
+  for (const char* shard : {"0/3", "1/3", "2/3"})
+    REQUIRE(RunRdfl(s + "--shard " + shard + " --resume --out " + dir).status == 0);
   CHECK(test::SweepRowNumbers(dir) == test::SweepRowNumbers(whole));
   CHECK(RunRdfl(s + "--shard 3/3 --out /tmp/rdfl_never").err.find("--shard: expected I/N with 0 <= I < N") !=
         std::string::npos);

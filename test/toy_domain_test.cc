@@ -53,7 +53,8 @@ TEST_CASE("toy: the continuous simulator agrees with exact evaluation on the gri
                                      toy.problem().tau, nullptr, "toy");
       const double simulated = *toy.SimulatedReturn(sol.Q, pw, PolicyKind::kGreedy, toy.problem().tau, false);
       const double exact =
-          evaluator.Evaluate(toy.problem(), toy.true_transitions(), R, GreedyPolicy(sol.Q, 2), false, "toy").J;
+          evaluator.Evaluate(toy.problem(), toy.true_transitions(), R, GreedyPolicy(sol.Q, 2), false, "toy")
+              .J;
       INFO("c = ", c, ", w = ", w);
       CHECK(simulated == doctest::Approx(exact).epsilon(1e-12));
     }
@@ -74,5 +75,7 @@ TEST_CASE("toy: planning with the true dynamics collects the optimal return at w
   const double J_true = DeployedReturn(toy, std::nullopt, PreferenceFromScalar(1.0), o);
   // No misspecified model's plan should beat planning with the true dynamics.
   CHECK(J_true > 0.0);
-  for (double c : {1.0, 2.0, 3.0, 4.5}) CHECK(DeployedReturn(toy, Eigen::VectorXd::Constant(1, c), PreferenceFromScalar(1.0), o) <= J_true + 1e-9);
+  for (double c : {1.0, 2.0, 3.0, 4.5})
+    CHECK(DeployedReturn(toy, Eigen::VectorXd::Constant(1, c), PreferenceFromScalar(1.0), o) <=
+          J_true + 1e-9);
 }

@@ -73,7 +73,7 @@ void CheckNamesTheEntry(const std::string& message) {
 TEST_CASE("transition writer: an entry outside the pattern is an error naming it, in double and in Jet") {
   const StrayModel good(false), stray_model(true);
   const ModelClass& stray = stray_model;  // the overrides are private here: reached through the base
-  const ModelClass& base = good;  // the overrides are reached through the base class
+  const ModelClass& base = good;          // the overrides are reached through the base class
   const TransitionsD P = base.Evaluate(Eigen::VectorXd::Constant(1, 0.5));
   CHECK(P.values == std::vector<double>{0.55, 0.45, 0.55, 0.45, 0.55, 0.45, 1.0});
 

@@ -59,8 +59,10 @@ CancerModel::CancerModel(const CancerGrid& grid, double mtd_ref) : grid_(grid), 
       for (int j = 0; j < grid.conc().nodes; ++j)
         for (int a = 0; a < kActions; ++a) {
           const double mtd = grid.mtd().node(i), conc = grid.conc().node(j), d = mtd - mtd_ref_;
-          const double m_lo = mtd + std::min(lo[0] / 20.0 * d, hi[0] / 20.0 * d) + lo[1] * conc + lo[2] * a + lo[3];
-          const double m_hi = mtd + std::max(lo[0] / 20.0 * d, hi[0] / 20.0 * d) + hi[1] * conc + hi[2] * a + hi[3];
+          const double m_lo =
+              mtd + std::min(lo[0] / 20.0 * d, hi[0] / 20.0 * d) + lo[1] * conc + lo[2] * a + lo[3];
+          const double m_hi =
+              mtd + std::max(lo[0] / 20.0 * d, hi[0] / 20.0 * d) + hi[1] * conc + hi[2] * a + hi[3];
           int first, last;
           grid.MtdSupport(m_lo, m_hi, &first, &last);
           auto& row = rows[grid.Index(t, i, j) * kActions + a];
@@ -74,8 +76,12 @@ CancerModel::CancerModel(const CancerGrid& grid, double mtd_ref) : grid_(grid), 
 std::vector<std::string> CancerModel::param_names() const {
   return {"growth", "conc", "dose", "drift"};  // see the header for units
 }
-Eigen::VectorXd CancerModel::lower_bounds() const { return (Eigen::VectorXd(4) << -3.0, -3.0, -3.0, -3.0).finished(); }
-Eigen::VectorXd CancerModel::upper_bounds() const { return (Eigen::VectorXd(4) << 3.0, 1.0, 1.0, 3.0).finished(); }
+Eigen::VectorXd CancerModel::lower_bounds() const {
+  return (Eigen::VectorXd(4) << -3.0, -3.0, -3.0, -3.0).finished();
+}
+Eigen::VectorXd CancerModel::upper_bounds() const {
+  return (Eigen::VectorXd(4) << 3.0, 1.0, 1.0, 3.0).finished();
+}
 Eigen::VectorXd CancerModel::default_theta() const {
   return (Eigen::VectorXd(4) << 0.4, -0.6, -0.7, 0.3).finished();
 }
@@ -117,7 +123,10 @@ DomainDefaults CancerDefaults() {
 
 CancerDomain::CancerDomain(std::uint64_t seed, CancerOptions options)
     : BasicDomain(CancerDefaults()),
-      options_(options), patient_(PatientForSeed(seed)), grid_(MakeGrid()), seed_(seed) {
+      options_(options),
+      patient_(PatientForSeed(seed)),
+      grid_(MakeGrid()),
+      seed_(seed) {
   if (options_.horizon < 1) throw InputError("cancer: horizon must be >= 1");
   model_ = std::make_unique<CancerModel>(grid_, patient_.mtd0());
   BuildProblem();
@@ -213,7 +222,6 @@ void CancerDomain::BuildTrueTransitions() {
   true_ = TransitionsFromTriplets(grid_.num_states() * kActions, grid_.num_states(), triplets);
 }
 
-
 Eigen::VectorXd CancerDomain::FitMle(std::uint64_t seed) const {
   // Least squares of MTD' − MTD on (MTD − MTD_ref, C, dose, 1) over noisy simulator
   // transitions of this patient, episodes dosing with a per-episode probability
@@ -243,8 +251,8 @@ Eigen::VectorXd CancerDomain::FitMle(std::uint64_t seed) const {
   return theta.cwiseMax(model_->lower_bounds()).cwiseMin(model_->upper_bounds());
 }
 
-std::optional<double> CancerDomain::SimulatedReturn(const Eigen::VectorXd& Q, const Preference& w, PolicyKind kind,
-                                                    double tau, bool) const {
+std::optional<double> CancerDomain::SimulatedReturn(const Eigen::VectorXd& Q, const Preference& w,
+                                                    PolicyKind kind, double tau, bool) const {
   // The planner's Q (on the grid; the True method plans on the same grid) read at the
   // continuous (t, MTD, C) with the grid's own spreading weights, i.e. the planner's
   // expected value of being there; greedy or softmax(Q/τ) sampled. Rollout r uses the

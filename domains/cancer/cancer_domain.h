@@ -51,7 +51,8 @@ class CancerModel final : public ModelClass {
   // The model's continuous successor MTD' (the C' law is fixed: NextConcentration).
   template <class T>
   T NextMtd(const T* theta, double mtd, double conc, int dose) const {
-    return mtd + theta[0] / 20.0 * (mtd - mtd_ref_) + theta[1] * conc + theta[2] * static_cast<double>(dose) + theta[3];
+    return mtd + theta[0] / 20.0 * (mtd - mtd_ref_) + theta[1] * conc + theta[2] * static_cast<double>(dose) +
+           theta[3];
   }
   static double NextConcentration(double conc, int dose);
 

@@ -49,8 +49,8 @@ class CancerGrid {
     if (uv > last + 3.0) return f(last, T(1.0));  // (constant weights, zero derivative)
     const int k = static_cast<int>(std::floor(uv));
     const T x = u - static_cast<double>(k), x2 = x * x, x3 = x2 * x, y = 1.0 - x;
-    const T w[4] = {y * y * y / 6.0, (3.0 * x3 - 6.0 * x2 + 4.0) / 6.0, (-3.0 * x3 + 3.0 * x2 + 3.0 * x + 1.0) / 6.0,
-                    x3 / 6.0};
+    const T w[4] = {y * y * y / 6.0, (3.0 * x3 - 6.0 * x2 + 4.0) / 6.0,
+                    (-3.0 * x3 + 3.0 * x2 + 3.0 * x + 1.0) / 6.0, x3 / 6.0};
     for (int q = 0; q < 4; ++q) f(std::clamp(k - 1 + q, 0, last), w[q]);
   }
   // The MTD nodes MtdWeights can report for any point in [lo, hi].

@@ -10,11 +10,11 @@
 namespace rdfl {
 
 namespace cancer {
-inline constexpr double kKde = 0.24;       // drug elimination per month
-inline constexpr double kLambdaP = 0.121;  // proliferation
-inline constexpr double kKQpP = 0.0031;    // repair Q_p -> P
-inline constexpr double kKPQ = 0.0295;     // P -> Q
-inline constexpr double kGammaC = 0.729;   // drug kill
+inline constexpr double kKde = 0.24;         // drug elimination per month
+inline constexpr double kLambdaP = 0.121;    // proliferation
+inline constexpr double kKQpP = 0.0031;      // repair Q_p -> P
+inline constexpr double kKPQ = 0.0295;       // P -> Q
+inline constexpr double kGammaC = 0.729;     // drug kill
 inline constexpr double kDeltaQP = 0.00867;  // elimination of damaged cells
 inline constexpr double kCapacity = 100.0;   // K (mm)
 inline constexpr double kP0 = 7.13;

@@ -30,8 +30,8 @@ std::vector<std::pair<int, int>> SortedSuccessors(int s) {
 
 // A fixed pseudo-random number in [−1, 1] for (a, b, c).
 double Hash(int a, int b, int c) {
-  const std::uint64_t h = SplitMix64((static_cast<std::uint64_t>(a) << 40) ^ (static_cast<std::uint64_t>(b) << 20) ^
-                                     static_cast<std::uint64_t>(c));
+  const std::uint64_t h = SplitMix64((static_cast<std::uint64_t>(a) << 40) ^
+                                     (static_cast<std::uint64_t>(b) << 20) ^ static_cast<std::uint64_t>(c));
   return 2.0 * static_cast<double>(h >> 11) / 9007199254740992.0 - 1.0;
 }
 
@@ -131,7 +131,6 @@ SlipperyRingDomain::SlipperyRingDomain() : BasicDomain(SlipperyRingDefaults()) {
   true_ = TransitionsFromTriplets(kStates * kActions, kStates, triplets);
 }
 
-
 Eigen::VectorXd SlipperyRingDomain::FitMle(std::uint64_t seed) const {
   // Sample transitions uniformly over (s, a) in the true MDP; count landings per entry.
   Rng rng(DeriveSeed(seed, 0x51));
@@ -179,11 +178,16 @@ AggregatedRingModel::AggregatedRingModel() {
 }
 
 int AggregatedRingModel::num_params() const { return kCoarseParams; }
-Eigen::VectorXd AggregatedRingModel::lower_bounds() const { return Eigen::VectorXd::Constant(kCoarseParams, -6.0); }
-Eigen::VectorXd AggregatedRingModel::upper_bounds() const { return Eigen::VectorXd::Constant(kCoarseParams, 6.0); }
+Eigen::VectorXd AggregatedRingModel::lower_bounds() const {
+  return Eigen::VectorXd::Constant(kCoarseParams, -6.0);
+}
+Eigen::VectorXd AggregatedRingModel::upper_bounds() const {
+  return Eigen::VectorXd::Constant(kCoarseParams, 6.0);
+}
 Eigen::VectorXd AggregatedRingModel::default_theta() const {
   Eigen::VectorXd theta(kCoarseParams);
-  for (int j = 0; j < kCoarseParams; ++j) theta[j] = Hash(11, j, 3) + (j % kOffsets == (j / kOffsets) % kActions ? 1.0 : 0.0);
+  for (int j = 0; j < kCoarseParams; ++j)
+    theta[j] = Hash(11, j, 3) + (j % kOffsets == (j / kOffsets) % kActions ? 1.0 : 0.0);
   return theta;
 }
 

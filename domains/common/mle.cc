@@ -8,8 +8,8 @@
 
 namespace rdfl {
 
-Eigen::VectorXd FitCountsMle(const ModelClass& model, const std::vector<double>& counts, const AdamOptions& options,
-                             std::uint64_t seed) {
+Eigen::VectorXd FitCountsMle(const ModelClass& model, const std::vector<double>& counts,
+                             const AdamOptions& options, std::uint64_t seed) {
   const SeedPlan plan(model);
   const auto pattern = model.pattern();
   if (static_cast<int>(counts.size()) != pattern->nnz())
@@ -29,8 +29,9 @@ Eigen::VectorXd FitCountsMle(const ModelClass& model, const std::vector<double>&
     vg.gradient = ContractTransitionDerivative(model, plan, theta, z);
     return vg;
   };
-  return MaximizeAdam(objective, SeededStart(model, seed), model.lower_bounds(), model.upper_bounds(), options,
-                      "MLE fit").theta;
+  return MaximizeAdam(objective, SeededStart(model, seed), model.lower_bounds(), model.upper_bounds(),
+                      options, "MLE fit")
+      .theta;
 }
 
 }  // namespace rdfl

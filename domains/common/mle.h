@@ -14,7 +14,7 @@ namespace rdfl {
 
 // counts[e]: number of sampled transitions that landed on pattern entry e. Adam starts
 // from SeededStart(model, seed), the same seeded start DF and RDF use.
-Eigen::VectorXd FitCountsMle(const ModelClass& model, const std::vector<double>& counts, const AdamOptions& options,
-                             std::uint64_t seed);
+Eigen::VectorXd FitCountsMle(const ModelClass& model, const std::vector<double>& counts,
+                             const AdamOptions& options, std::uint64_t seed);
 
 }  // namespace rdfl

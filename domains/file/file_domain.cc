@@ -2,13 +2,13 @@
 
 #include "domains/common/defaults_for_bases.h"
 
+#include <sys/stat.h>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <nlohmann/json.hpp>
-#include <sys/stat.h>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/memory_budget.h"
@@ -25,13 +25,17 @@ namespace {
 const std::map<std::string, std::string>& ExampleFiles() {
   static const std::map<std::string, std::string> files = {
       {"problem.json", R"({"n": 3, "m": 2, "gamma": 0.9, "tau": 0.3})"},
-      {"P_true.mtx", "%%MatrixMarket matrix coordinate real general\n6 3 9\n"
-                     "1 1 0.9\n2 2 0.7\n2 1 0.2\n3 2 0.9\n4 3 0.7\n4 2 0.2\n5 3 0.9\n6 1 0.7\n6 3 0.2\n"},
-      {"K_0.mtx", "%%MatrixMarket matrix coordinate real general\n6 3 6\n"
-                  "1 1 0.95\n2 2 0.95\n3 2 0.95\n4 3 0.95\n5 3 0.95\n6 1 0.95\n"},
-      {"K_1.mtx", "%%MatrixMarket matrix coordinate real general\n6 3 6\n"
-                  "1 2 0.95\n2 1 0.95\n3 3 0.95\n4 2 0.95\n5 1 0.95\n6 3 0.95\n"},
-      {"rewards.mtx", "%%MatrixMarket matrix array real general\n6 2\n0\n0\n0\n0\n1\n1\n0.5\n0\n0.5\n0\n0.5\n0\n"},
+      {"P_true.mtx",
+       "%%MatrixMarket matrix coordinate real general\n6 3 9\n"
+       "1 1 0.9\n2 2 0.7\n2 1 0.2\n3 2 0.9\n4 3 0.7\n4 2 0.2\n5 3 0.9\n6 1 0.7\n6 3 0.2\n"},
+      {"K_0.mtx",
+       "%%MatrixMarket matrix coordinate real general\n6 3 6\n"
+       "1 1 0.95\n2 2 0.95\n3 2 0.95\n4 3 0.95\n5 3 0.95\n6 1 0.95\n"},
+      {"K_1.mtx",
+       "%%MatrixMarket matrix coordinate real general\n6 3 6\n"
+       "1 2 0.95\n2 1 0.95\n3 3 0.95\n4 2 0.95\n5 1 0.95\n6 3 0.95\n"},
+      {"rewards.mtx",
+       "%%MatrixMarket matrix array real general\n6 2\n0\n0\n0\n0\n1\n1\n0.5\n0\n0.5\n0\n0.5\n0\n"},
       {"d0.mtx", "%%MatrixMarket matrix array real general\n3 1\n1\n0\n0\n"},
   };
   return files;
@@ -40,7 +44,9 @@ const std::map<std::string, std::string>& ExampleFiles() {
 // The directory, or the built-in example when dir is empty.
 struct Files {
   std::string dir;
-  std::string Path(const std::string& name) const { return dir.empty() ? "(built-in example)/" + name : dir + "/" + name; }
+  std::string Path(const std::string& name) const {
+    return dir.empty() ? "(built-in example)/" + name : dir + "/" + name;
+  }
   bool Exists(const std::string& name) const {
     struct stat st;
     return dir.empty() ? ExampleFiles().count(name) > 0 : ::stat(Path(name).c_str(), &st) == 0;
@@ -58,7 +64,8 @@ struct Files {
   MatrixMarket ReadSized(const std::string& name, int rows, int cols, const char* what) const {
     MatrixMarket m = Read(name);
     if (m.rows != rows || m.cols != cols)
-      throw InputError(Cat(Path(name), ": ", what, " must be ", rows, " x ", cols, " (got ", m.rows, " x ", m.cols, ")"));
+      throw InputError(
+          Cat(Path(name), ": ", what, " must be ", rows, " x ", cols, " (got ", m.rows, " x ", m.cols, ")"));
     return m;
   }
 };
@@ -68,7 +75,8 @@ std::vector<TransitionsD> OnUnionPattern(const std::vector<MatrixMarket>& files,
   std::vector<std::vector<int>> union_rows(rows);
   for (const auto& f : files)
     for (const auto& t : f.entries) union_rows[t.row()].push_back(t.col());
-  auto pattern = std::make_shared<const SparsityPattern>(SparsityPattern::FromRows(cols, std::move(union_rows)));
+  auto pattern =
+      std::make_shared<const SparsityPattern>(SparsityPattern::FromRows(cols, std::move(union_rows)));
   std::vector<TransitionsD> out;
   for (const auto& f : files) {
     TransitionsD K{pattern, std::vector<double>(pattern->nnz(), 0.0)};
@@ -184,8 +192,8 @@ FileDomain::FileDomain(const FileDomainInput& in) {
     problem_.basis_names.push_back(Cat("column ", k, " of ", in.rewards_label));
   const MatrixMarket& d0 = in.d0.matrix;
   if (!((d0.rows == n && d0.cols == 1) || (d0.rows == 1 && d0.cols == n)))
-    throw InputError(Cat(in.d0.name, ": the start distribution must be ", n, " x 1 (got ", d0.rows, " x ",
-                         d0.cols, ")"));
+    throw InputError(
+        Cat(in.d0.name, ": the start distribution must be ", n, " x 1 (got ", d0.rows, " x ", d0.cols, ")"));
   const Eigen::MatrixXd start = d0.ToDense();
   problem_.start = d0.rows == n ? Eigen::VectorXd(start.col(0)) : Eigen::VectorXd(start.row(0).transpose());
 

@@ -48,7 +48,8 @@ MatrixMarket ParseMatrixMarket(std::istream& in, const std::string& path) {
   header >> banner >> object >> format >> field >> symmetry;
   if (banner != "%%matrixmarket" || object != "matrix")
     throw fail("expected the header '%%MatrixMarket matrix coordinate|array real general'");
-  if (format != "coordinate" && format != "array") throw fail(Cat("unsupported format '", format, "' (accepted: coordinate, array)"));
+  if (format != "coordinate" && format != "array")
+    throw fail(Cat("unsupported format '", format, "' (accepted: coordinate, array)"));
   if (field != "real" && field != "integer" && field != "double")
     throw fail(Cat("unsupported field '", field, "' (accepted: real)"));
   if (symmetry != "general") throw fail(Cat("unsupported symmetry '", symmetry, "' (accepted: general)"));
@@ -62,13 +63,14 @@ MatrixMarket ParseMatrixMarket(std::istream& in, const std::string& path) {
   {
     std::istringstream size(line);
     std::string extra;
-    if (!(size >> m.rows >> m.cols) || (coordinate && !(size >> count)) || (size >> extra) || m.rows < 1 || m.cols < 1 ||
-        count < 0)
+    if (!(size >> m.rows >> m.cols) || (coordinate && !(size >> count)) || (size >> extra) || m.rows < 1 ||
+        m.cols < 1 || count < 0)
       throw fail(coordinate ? "expected the size line 'rows cols entries' (positive integers)"
                             : "expected the size line 'rows cols' (positive integers)");
   }
   if (!coordinate) count = static_cast<long long>(m.rows) * m.cols;
-  if (coordinate && count > static_cast<long long>(m.rows) * m.cols) throw fail("more entries than rows * cols");
+  if (coordinate && count > static_cast<long long>(m.rows) * m.cols)
+    throw fail("more entries than rows * cols");
   // The size line is a claim, not a promise: reserve no more than a modest amount up front.
   m.entries.reserve(static_cast<std::size_t>(std::min<long long>(count, 1 << 20)));
   long long read = 0;
@@ -82,7 +84,8 @@ MatrixMarket ParseMatrixMarket(std::istream& in, const std::string& path) {
     if (coordinate) {
       if (!(entry >> i >> j >> v) || (entry >> extra)) throw fail("expected an entry 'row col value'");
       if (i < 1 || i > m.rows || j < 1 || j > m.cols)
-        throw fail(Cat("entry (", i, ", ", j, ") is outside the ", m.rows, " x ", m.cols, " matrix (indices are 1-based)"));
+        throw fail(Cat("entry (", i, ", ", j, ") is outside the ", m.rows, " x ", m.cols,
+                       " matrix (indices are 1-based)"));
     } else {
       if (!(entry >> v) || (entry >> extra)) throw fail("expected one value per line");
       i = read % m.rows + 1;  // column-major

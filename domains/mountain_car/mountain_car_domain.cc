@@ -93,7 +93,8 @@ double MountainCarTimeReward(int) { return -1.0; }
 double MountainCarThrottleReward(int action) { return action == 1 ? 0.0 : -0.1; }
 
 Grid MountainCarGrid(int nodes) {
-  if (nodes < 3) throw InputError(Cat("mountain car: a grid needs at least 3 nodes per axis (got ", nodes, ")"));
+  if (nodes < 3)
+    throw InputError(Cat("mountain car: a grid needs at least 3 nodes per axis (got ", nodes, ")"));
   return Grid({Axis{kMinPosition, (kMountainCarGoal - kMinPosition) / (nodes - 1), nodes},
                Axis{-kMaxSpeed, 2.0 * kMaxSpeed / (nodes - 1), nodes}});
 }
@@ -121,7 +122,8 @@ MountainCarModel::MountainCarModel(const Grid& grid, const std::string& prior) :
       for (int d = 0; d < 2; ++d)
         center[d] = std::clamp(NearestIndex(grid.axis(d), next[d]), 1, grid.axis(d).nodes - 2);
       for (int i = -1; i <= 1; ++i)
-        for (int j = -1; j <= 1; ++j) rows[s * kMountainCarActions + a].push_back(grid.Index({center[0] + i, center[1] + j}));
+        for (int j = -1; j <= 1; ++j)
+          rows[s * kMountainCarActions + a].push_back(grid.Index({center[0] + i, center[1] + j}));
     }
   }
   pattern_ = std::make_shared<SparsityPattern>(SparsityPattern::FromRows(n, std::move(rows)));
@@ -129,9 +131,11 @@ MountainCarModel::MountainCarModel(const Grid& grid, const std::string& prior) :
   deps_.param.resize(pattern_->nnz());
   for (int e = 0; e < pattern_->nnz(); ++e) deps_.param[e] = e;
 
-  default_theta_ = Eigen::VectorXd::Constant(pattern_->nnz(), prior == "uniform" ? 0.0 : std::log(kDefaultFloor));
+  default_theta_ =
+      Eigen::VectorXd::Constant(pattern_->nnz(), prior == "uniform" ? 0.0 : std::log(kDefaultFloor));
   if (prior == "uniform") return;
-  if (prior != "physics") throw InputError(Cat("mountain car: unknown prior '", prior, "' (accepted: physics, uniform)"));
+  if (prior != "physics")
+    throw InputError(Cat("mountain car: unknown prior '", prior, "' (accepted: physics, uniform)"));
   for (int s = 0; s < n; ++s) {
     if (IsMountainCarGoalNode(grid, s)) continue;
     const auto x = grid.Coordinates(s);
@@ -148,7 +152,8 @@ MountainCarModel::MountainCarModel(const Grid& grid, const std::string& prior) :
 
 int MountainCarModel::NearestEntry(int row, int node) const {
   const int begin = pattern_->row_ptr[row], end = pattern_->row_ptr[row + 1];
-  if (begin == end) throw InputError(Cat("mountain car model: row ", row, " (a goal node) has no successors"));
+  if (begin == end)
+    throw InputError(Cat("mountain car model: row ", row, " (a goal node) has no successors"));
   // The stencil is a 3×3 block; its first entry is the block's lowest corner.
   const auto lo = grid_.Unravel(pattern_->col[begin]);
   auto k = grid_.Unravel(node);
@@ -164,13 +169,18 @@ std::vector<std::string> MountainCarModel::param_names() const {
   for (int row = 0; row < pattern_->rows; ++row)
     for (int e = pattern_->row_ptr[row]; e < pattern_->row_ptr[row + 1]; ++e) {
       const auto from = grid_.Unravel(row / kMountainCarActions), to = grid_.Unravel(pattern_->col[e]);
-      names[e] = Cat("logit[x", from[0], ",v", from[1], ",a", row % kMountainCarActions, "->x", to[0], ",v", to[1], "]");
+      names[e] = Cat("logit[x", from[0], ",v", from[1], ",a", row % kMountainCarActions, "->x", to[0], ",v",
+                     to[1], "]");
     }
   return names;
 }
 
-Eigen::VectorXd MountainCarModel::lower_bounds() const { return Eigen::VectorXd::Constant(num_params(), kLogitLower); }
-Eigen::VectorXd MountainCarModel::upper_bounds() const { return Eigen::VectorXd::Constant(num_params(), kLogitUpper); }
+Eigen::VectorXd MountainCarModel::lower_bounds() const {
+  return Eigen::VectorXd::Constant(num_params(), kLogitLower);
+}
+Eigen::VectorXd MountainCarModel::upper_bounds() const {
+  return Eigen::VectorXd::Constant(num_params(), kLogitUpper);
+}
 
 template <class T>
 void MountainCarModel::TransitionsT(const T* theta, TransitionWriter<T>& out) const {
@@ -210,7 +220,8 @@ DomainDefaults MountainCarDefaults() {
 MountainCarDomain::MountainCarDomain(MountainCarOptions options)
     : BasicDomain(MountainCarDefaults()),
       options_(options),
-      model_grid_(MountainCarGrid(options.model_nodes)), true_grid_(MountainCarGrid(options.true_nodes)) {
+      model_grid_(MountainCarGrid(options.model_nodes)),
+      true_grid_(MountainCarGrid(options.true_nodes)) {
   if (!(options_.gamma > 0.0 && options_.gamma < 1.0))
     throw InputError(Cat("mountain car: gamma must be in (0, 1) (got ", options_.gamma,
                          "); gamma = 1 is singular for a policy that never reaches the goal"));
@@ -239,7 +250,8 @@ MountainCarDomain::MountainCarDomain(MountainCarOptions options)
   std::vector<Eigen::Triplet<double>> lift;
   for (int x = 0; x < true_grid_.num_nodes(); ++x) {
     const auto c = true_grid_.Coordinates(x);
-    model_grid_.Interpolate(c.data(), Grid::Outside::kClamp, [&](int node, double w) { lift.emplace_back(x, node, w); });
+    model_grid_.Interpolate(c.data(), Grid::Outside::kClamp,
+                            [&](int node, double w) { lift.emplace_back(x, node, w); });
   }
   lift_.resize(true_grid_.num_nodes(), model_grid_.num_nodes());
   lift_.setFromTriplets(lift.begin(), lift.end());
@@ -250,7 +262,6 @@ MountainCarDomain::MountainCarDomain(MountainCarOptions options)
   for (int i = 0; i < options_.eval_starts; ++i)
     eval_starts_.push_back(kStartLo + (kStartHi - kStartLo) * (i + u(rng)) / options_.eval_starts);
 }
-
 
 std::vector<double> MountainCarDomain::SampleCounts(std::uint64_t seed, int samples, int* folded) const {
   const auto& pat = *model_->pattern();
@@ -263,11 +274,12 @@ std::vector<double> MountainCarDomain::SampleCounts(std::uint64_t seed, int samp
     const MountainCarState s{pos(rng), vel(rng)};
     const int a = act(rng);
     // Aggregation: a continuous state belongs to its nearest node, and so does its successor.
-    const int from = model_grid_.Index({NearestIndex(model_grid_.axis(0), s.position),
-                                        NearestIndex(model_grid_.axis(1), s.velocity)});
+    const int from = model_grid_.Index(
+        {NearestIndex(model_grid_.axis(0), s.position), NearestIndex(model_grid_.axis(1), s.velocity)});
     if (IsMountainCarGoalNode(model_grid_, from)) continue;  // goal rows are not learned
     const auto next = SuccessorPoint(MountainCarStep(s, a));
-    const int to = model_grid_.Index({NearestIndex(model_grid_.axis(0), next[0]), NearestIndex(model_grid_.axis(1), next[1])});
+    const int to = model_grid_.Index(
+        {NearestIndex(model_grid_.axis(0), next[0]), NearestIndex(model_grid_.axis(1), next[1])});
     const int row = from * kMountainCarActions + a;
     const int e = model_->NearestEntry(row, to);
     if (folded && pat.col[e] != to) ++*folded;
@@ -306,12 +318,14 @@ double MountainCarDomain::Rollout(const Eigen::VectorXd& Q, const Grid& grid, co
 }
 
 std::optional<double> MountainCarDomain::SimulatedReturn(const Eigen::VectorXd& Q, const Preference& w,
-                                                         PolicyKind kind, double, bool planned_on_truth) const {
+                                                         PolicyKind kind, double,
+                                                         bool planned_on_truth) const {
   if (kind != PolicyKind::kGreedy) return std::nullopt;  // soft policy: exact evaluation in the fine MDP
   const Grid& grid = planned_on_truth ? true_grid_ : model_grid_;
   if (Q.size() != grid.num_nodes() * kMountainCarActions)
-    throw InputError(Cat("mountain car: Q has ", Q.size(), " entries; the ", planned_on_truth ? "true" : "model",
-                         " grid needs ", grid.num_nodes() * kMountainCarActions));
+    throw InputError(Cat("mountain car: Q has ", Q.size(), " entries; the ",
+                         planned_on_truth ? "true" : "model", " grid needs ",
+                         grid.num_nodes() * kMountainCarActions));
   double total = 0.0;
   for (double x0 : eval_starts_) total += Rollout(Q, grid, w, {x0, 0.0});
   return total / static_cast<double>(eval_starts_.size());

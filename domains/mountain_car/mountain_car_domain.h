@@ -31,13 +31,13 @@
 namespace rdfl {
 
 struct MountainCarOptions {
-  int model_nodes = 15;   // per axis of the model grid (the paper's 15×15)
-  int true_nodes = 81;    // per axis of the fine grid of the true MDP
+  int model_nodes = 15;  // per axis of the model grid (the paper's 15×15)
+  int true_nodes = 81;   // per axis of the fine grid of the true MDP
   double gamma = 0.99;
-  double tau = 0.1;       // soft-Bellman temperature (entropy bonus ≤ τ·log 3 per step)
+  double tau = 0.1;  // soft-Bellman temperature (entropy bonus ≤ τ·log 3 per step)
   int mle_samples = 30000;
-  int eval_starts = 50;   // start states of the reported rollouts
-  std::uint64_t seed = 0; // evaluation start states (MLE samples use FitMle's seed)
+  int eval_starts = 50;    // start states of the reported rollouts
+  std::uint64_t seed = 0;  // evaluation start states (MLE samples use FitMle's seed)
   // Default θ (restart 0 of DF/RDF, start of the MLE fit): "physics" puts the logits at
   // log(0.02 + interpolation weight of the true successor); "uniform" is all zeros.
   std::string prior = "physics";
@@ -58,8 +58,8 @@ inline constexpr int kMountainCarActions = 3;
 inline constexpr int kMountainCarHorizon = 200;
 inline constexpr double kMountainCarGoal = 0.5;
 // The reward bases of one step taking `action`: {r1, r0}.
-double MountainCarTimeReward(int action);    // r1 = −1
-double MountainCarThrottleReward(int action); // r0 = −0.1 for actions 0 and 2
+double MountainCarTimeReward(int action);      // r1 = −1
+double MountainCarThrottleReward(int action);  // r0 = −0.1 for actions 0 and 2
 
 // A (position, velocity) grid on [−1.2, 0.5] × [−0.07, 0.07] with `nodes` per axis.
 Grid MountainCarGrid(int nodes);

@@ -50,25 +50,32 @@ NavigationGrid::NavigationGrid(int size) : size_(size) {
     const auto begin = pattern_->col.begin() + pattern_->row_ptr[row];
     const auto end = pattern_->col.begin() + pattern_->row_ptr[row + 1];
     for (int k = 0; k < kK; ++k)
-      slot_[row * kK + k] = static_cast<int>(std::lower_bound(begin, end, Destination(row / kM, k)) -
-                                             pattern_->col.begin());
+      slot_[row * kK + k] =
+          static_cast<int>(std::lower_bound(begin, end, Destination(row / kM, k)) - pattern_->col.begin());
   }
 }
 
 int NavigationGrid::Destination(int s, int k) const {
   const int x = s % size_, y = s / size_;
   switch (k) {
-    case kNorth: return y + 1 < size_ ? s + size_ : s;
-    case kEast: return x + 1 < size_ ? s + 1 : s;
-    case kSouth: return y > 0 ? s - size_ : s;
-    case kWest: return x > 0 ? s - 1 : s;
-    default: return s;
+    case kNorth:
+      return y + 1 < size_ ? s + size_ : s;
+    case kEast:
+      return x + 1 < size_ ? s + 1 : s;
+    case kSouth:
+      return y > 0 ? s - size_ : s;
+    case kWest:
+      return x > 0 ? s - 1 : s;
+    default:
+      return s;
   }
 }
 
 std::vector<std::string> NavigationModel::param_names() const { return {"move", "stay", "east", "north"}; }
 
-Eigen::VectorXd NavigationModel::default_theta() const { return (Eigen::VectorXd(4) << 2.0, 0.0, 0.5, 0.2).finished(); }
+Eigen::VectorXd NavigationModel::default_theta() const {
+  return (Eigen::VectorXd(4) << 2.0, 0.0, 0.5, 0.2).finished();
+}
 
 template <class T>
 void NavigationModel::TransitionsT(const T* theta, TransitionWriter<T>& out) const {

@@ -20,7 +20,7 @@
 namespace rdfl {
 
 struct NavigationOptions {
-  int size = 12;         // N: the grid is N × N
+  int size = 12;  // N: the grid is N × N
   double gamma = 0.95;
   double tau = 0.2;
   double period = 24.0;  // reward pattern period, in cells (independent of N)

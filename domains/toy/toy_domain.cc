@@ -89,7 +89,9 @@ DomainDefaults ToyDefaults() {
 }  // namespace
 
 ToyDomain::ToyDomain(ToyOptions options)
-    : BasicDomain(DefaultsForBases(ToyDefaults(), options.bases)), options_(options), grid_(MakeGrid(options)) {
+    : BasicDomain(DefaultsForBases(ToyDefaults(), options.bases)),
+      options_(options),
+      grid_(MakeGrid(options)) {
   const Grid index_grid = MakeIndexGrid(options_);
   const int n = grid_.num_nodes();
   problem_.num_states = n;
@@ -122,7 +124,6 @@ ToyDomain::ToyDomain(ToyOptions options)
   model_ = std::make_unique<ToyModel>(options_);
 }
 
-
 Eigen::VectorXd ToyDomain::FitMle(std::uint64_t seed) const {
   // Least squares for s' = s + c·a (Gaussian noise): c = mean displacement along a.
   Rng rng(DeriveSeed(seed, 0x70c));
@@ -139,8 +140,8 @@ Eigen::VectorXd ToyDomain::FitMle(std::uint64_t seed) const {
   return Eigen::VectorXd::Constant(1, std::clamp(c, options_.c_lower, options_.c_upper));
 }
 
-std::optional<double> ToyDomain::SimulatedReturn(const Eigen::VectorXd& Q, const Preference& w, PolicyKind kind,
-                                                 double, bool) const {
+std::optional<double> ToyDomain::SimulatedReturn(const Eigen::VectorXd& Q, const Preference& w,
+                                                 PolicyKind kind, double, bool) const {
   if (kind != PolicyKind::kGreedy) return std::nullopt;  // the soft policy: exact evaluation on the grid
   double s[2] = {0.0, 0.0}, J = 0.0;
   for (int step = 0; step < 100000; ++step) {

@@ -30,8 +30,8 @@ struct ToyOptions {
   int bases = 2;
 };
 
-double ToySquareWave(double s1);  // r1: +5 on [0,2.5), −1 on [2.5,5), period 5
-double ToyQuadratic(double s2);   // r0: 200 (s2/13)² − 1 for s2 ≤ 13, else −201
+double ToySquareWave(double s1);       // r1: +5 on [0,2.5), −1 on [2.5,5), period 5
+double ToyQuadratic(double s2);        // r0: 200 (s2/13)² − 1 for s2 ≤ 13, else −201
 constexpr double kToyStepCost = -1.0;  // r2 of the bases = 3 variant, per step
 
 class ToyModel final : public ModelClass {

@@ -46,7 +46,8 @@ void PlannerSolve(benchmark::State& state, const std::string& domain) {
   const TransitionsD P = d->model().Evaluate(d->model().default_theta());
   const Eigen::VectorXd R = CombineRewards(d->problem().rewards, PreferenceFromScalar(0.8));
   int iterations = 0;
-  for (auto _ : state) iterations = planner.Solve(d->problem(), P, R, d->problem().tau, nullptr, "bench").health.iterations;
+  for (auto _ : state)
+    iterations = planner.Solve(d->problem(), P, R, d->problem().tau, nullptr, "bench").health.iterations;
   state.counters["newton_iterations"] = iterations;
 }
 
@@ -54,10 +55,12 @@ void EvaluatePolicy(benchmark::State& state, const std::string& domain) {
   auto d = Make(domain);
   SoftBellmanPlanner planner(PlannerOptions{});
   const Eigen::VectorXd R = CombineRewards(d->true_problem().rewards, PreferenceFromScalar(0.8));
-  const auto sol = planner.Solve(d->true_problem(), d->true_transitions(), R, d->problem().tau, nullptr, "bench");
+  const auto sol =
+      planner.Solve(d->true_problem(), d->true_transitions(), R, d->problem().tau, nullptr, "bench");
   PolicyEvaluator evaluator(LuBackend::kUmfpack);
   for (auto _ : state)
-    benchmark::DoNotOptimize(evaluator.Evaluate(d->true_problem(), d->true_transitions(), R, sol.pi, true, "bench").J);
+    benchmark::DoNotOptimize(
+        evaluator.Evaluate(d->true_problem(), d->true_transitions(), R, sol.pi, true, "bench").J);
 }
 
 std::unique_ptr<Domain> Navigation(int size) {
@@ -135,17 +138,34 @@ void NavigationPreconditionedGmres(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(NavigationGradient)
-    ->Args({56, 0, 1})->Args({56, 21, 1})->Args({56, 21, 0})->Args({112, 0, 1})->Args({112, 21, 1})->Args({112, 21, 0})
+    ->Args({56, 0, 1})
+    ->Args({56, 21, 1})
+    ->Args({56, 21, 0})
+    ->Args({112, 0, 1})
+    ->Args({112, 21, 1})
+    ->Args({112, 21, 0})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(NavigationFactorize)->Arg(56)->Arg(112)->Arg(224)->Unit(benchmark::kMillisecond);
 BENCHMARK(NavigationTriangularSolve)->Arg(56)->Arg(112)->Arg(224)->Unit(benchmark::kMillisecond);
 BENCHMARK(NavigationPreconditionedGmres)->Arg(56)->Arg(112)->Arg(224)->Unit(benchmark::kMillisecond);
 
-BENCHMARK_CAPTURE(Gradient, toy_df_cold, std::string("toy"), false, false)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Gradient, toy_rdf_cold, std::string("toy"), true, false)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Gradient, toy_df_warm, std::string("toy"), false, true)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Gradient, toy_rdf_warm, std::string("toy"), true, true)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Gradient, ring_rdf_warm, std::string("slippery-ring"), true, true)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(Gradient, toy_df_cold, std::string("toy"), false, false)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Gradient, toy_rdf_cold, std::string("toy"), true, false)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Gradient, toy_df_warm, std::string("toy"), false, true)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Gradient, toy_rdf_warm, std::string("toy"), true, true)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Gradient, ring_rdf_warm, std::string("slippery-ring"), true, true)
+    ->Arg(1)
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(PlannerSolve, toy, std::string("toy"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(EvaluatePolicy, toy, std::string("toy"))->Unit(benchmark::kMillisecond);
 

@@ -66,7 +66,8 @@ constexpr int kMaxIterations = 200;
 constexpr int kSystems = 3;
 const char* const kSystemNames[kSystems] = {"V_pi", "rho", "adjoint"};
 enum Strategy { kCold, kNeighbour, kSecant, kRecycle, kEigen, kNearbyLu, kStrategies };
-const char* const kStrategyNames[kStrategies] = {"cold", "neighbour", "secant", "recycle", "+eigen", "nearby-LU"};
+const char* const kStrategyNames[kStrategies] = {"cold",    "neighbour", "secant",
+                                                 "recycle", "+eigen",    "nearby-LU"};
 
 struct KrylovRun {
   int iterations = 0;
@@ -145,7 +146,8 @@ KrylovRun AugmentedGmres(const Op& op, const Op& precondition, const Vec& b, con
     g[0] = beta;
     while (true) {
       if (j == kMaxIterations)
-        throw NumericalError(Cat(where, ": GMRES did not reach ", tolerance, " in ", kMaxIterations, " iterations"));
+        throw NumericalError(
+            Cat(where, ": GMRES did not reach ", tolerance, " in ", kMaxIterations, " iterations"));
       Vec z(n), w(n);
       precondition(V.col(j), &z);
       Z.col(j) = z;
@@ -277,8 +279,8 @@ struct Tally {
   double rdfl_seconds = 0.0;
 };
 
-Tally RunOracles(const std::vector<std::array<System, kSystems>>& chain, const Quadrature& q, double tolerance,
-                 bool dense) {
+Tally RunOracles(const std::vector<std::array<System, kSystems>>& chain, const Quadrature& q,
+                 double tolerance, bool dense) {
   const int n = chain.front()[0].A.n;
   Tally tally;
   std::vector<std::array<KrylovRun, kSystems>> cold(chain.size());
@@ -338,9 +340,9 @@ Tally RunOracles(const std::vector<std::array<System, kSystems>>& chain, const Q
       // timer: the cost of one iteration of exactly the kind the bound counts.
       std::vector<double> x, b(s.b.data(), s.b.data() + n);
       const auto start = Clock::now();
-      const GmresResult result =
-          Gmres(s.A, s.transpose, b, [&](const double* v, double* out) { ilu.Solve(v, out, s.transpose); },
-                rdfl_gmres, &x, &workspace);
+      const GmresResult result = Gmres(
+          s.A, s.transpose, b, [&](const double* v, double* out) { ilu.Solve(v, out, s.transpose); },
+          rdfl_gmres, &x, &workspace);
       tally.rdfl_seconds += std::chrono::duration<double>(Clock::now() - start).count();
       if (!result.converged) throw NumericalError(Cat(where, ": rdfl's GMRES did not converge"));
       tally.rdfl_iterations += result.iterations;
@@ -360,8 +362,10 @@ void PrintTables(const Tally& t, bool dense) {
       double sum = 0.0;
       for (int kk = 0; kk < kSystems; ++kk)
         if (k == kSystems || kk == k) sum += t.iterations[kk][s];
-      if (s == kEigen && !dense) std::printf("%11s", "-");
-      else std::printf("%11.1f", sum / t.counted);
+      if (s == kEigen && !dense)
+        std::printf("%11s", "-");
+      else
+        std::printf("%11.1f", sum / t.counted);
     }
     std::printf("\n");
   }
@@ -369,8 +373,10 @@ void PrintTables(const Tally& t, bool dense) {
   for (int k = 0; k < kSystems; ++k) {
     std::printf("%-10s", kSystemNames[k]);
     for (int s = 0; s < kStrategies; ++s) {
-      if (s == kEigen && !dense) std::printf("%11s", "-");
-      else std::printf("%11.2f", t.log_r0[k][s] / t.counted);
+      if (s == kEigen && !dense)
+        std::printf("%11s", "-");
+      else
+        std::printf("%11.2f", t.log_r0[k][s] / t.counted);
     }
     std::printf("\n");
   }
@@ -382,8 +388,9 @@ void PrintTables(const Tally& t, bool dense) {
 // nearby LU's factorisations are free. Nearby-LU iterations are scaled by their cost
 // relative to cold ILU(0) ones, both measured here.
 void PrintBound(const Tally& t, bool dense, int preferences, double t_df, double t_it) {
-  std::printf("\nlower bound on RDF/DF with these oracles (%d extra preferences, t_DF %.4f s, t_it %.3f ms):\n",
-              preferences - 1, t_df, 1e3 * t_it);
+  std::printf(
+      "\nlower bound on RDF/DF with these oracles (%d extra preferences, t_DF %.4f s, t_it %.3f ms):\n",
+      preferences - 1, t_df, 1e3 * t_it);
   const double lu_scale =
       (t.seconds[kNearbyLu] / t.all_iterations[kNearbyLu]) / (t.seconds[kCold] / t.all_iterations[kCold]);
   for (int s = 0; s < kStrategies; ++s) {
@@ -404,7 +411,8 @@ int Run(int argc, char** argv) {
   po::options_description desc(
       "rdfl_reuse_bound: GMRES iterations of each preference's V^π, ρ and adjoint systems under oracle reuse "
       "between neighbouring preferences, and the lower bound on RDF/DF they imply (navigation)");
-  desc.add_options()("help", "this text")("size", po::value(&size)->default_value(size), "grid side N (4·N² pairs)")(
+  desc.add_options()("help", "this text")("size", po::value(&size)->default_value(size),
+                                          "grid side N (4·N² pairs)")(
       "pw", po::value(&pw), "P(w) (default: the domain's, uniform:0.2:1)")(
       "pw-points", po::value(&points)->default_value(points), "quadrature points of P(w)")(
       "tolerance", po::value(&tolerance)->default_value(tolerance), "relative residual of every solve")(
@@ -421,7 +429,8 @@ int Run(int argc, char** argv) {
     return 0;
   }
   if (size < 4 || size > 500) throw InputError(Cat("--size: must be in [4, 500] (got ", size, ")"));
-  if (points < 5 || points > 1000) throw InputError(Cat("--pw-points: must be in [5, 1000] (got ", points, ")"));
+  if (points < 5 || points > 1000)
+    throw InputError(Cat("--pw-points: must be in [5, 1000] (got ", points, ")"));
   if (!(tolerance >= 1e-15 && tolerance <= 1e-7))
     throw InputError(Cat("--tolerance: must be in [1e-15, 1e-7] (got ", tolerance, ")"));
   if (max_dense < 0) throw InputError(Cat("--max-dense: must be >= 0 (got ", max_dense, ")"));
@@ -460,22 +469,24 @@ int Run(int argc, char** argv) {
   // Every count must be that of a real solution (the minimal-residual estimate is
   // checked against ‖b − op x‖), or nothing is printed.
   if (!(tally.worst_residual <= 10 * tolerance))
-    throw NumericalError(Cat("reuse_bound: a counted solve's true residual is ", tally.worst_residual, " > 10 x ",
-                             tolerance, ": the counts are wrong"));
+    throw NumericalError(Cat("reuse_bound: a counted solve's true residual is ", tally.worst_residual,
+                             " > 10 x ", tolerance, ": the counts are wrong"));
 
-  std::printf("navigation N = %d: %d states, %d state-action pairs, %d preferences (%s), tolerance %.0e\n", size,
-              problem.num_states, problem.num_rows(), preferences, q.description.c_str(), tolerance);
-  std::printf("rdfl, one thread: DF %.4f s (%d GMRES iterations, %d Newton steps), RDF %.4f s (%d iterations, "
-              "%d Newton steps, plan phase %.0f%% of the time), RDF/DF %.1f\n",
-              df.profile.wall_seconds, df.profile.krylov_iterations, df.profile.newton_iterations,
-              rdf.profile.wall_seconds, rdf.profile.krylov_iterations, rdf.profile.newton_iterations,
-              100.0 * rdf.profile.plan_seconds / rdf.profile.wall_seconds,
-              rdf.profile.wall_seconds / df.profile.wall_seconds);
+  std::printf("navigation N = %d: %d states, %d state-action pairs, %d preferences (%s), tolerance %.0e\n",
+              size, problem.num_states, problem.num_rows(), preferences, q.description.c_str(), tolerance);
+  std::printf(
+      "rdfl, one thread: DF %.4f s (%d GMRES iterations, %d Newton steps), RDF %.4f s (%d iterations, "
+      "%d Newton steps, plan phase %.0f%% of the time), RDF/DF %.1f\n",
+      df.profile.wall_seconds, df.profile.krylov_iterations, df.profile.newton_iterations,
+      rdf.profile.wall_seconds, rdf.profile.krylov_iterations, rdf.profile.newton_iterations,
+      100.0 * rdf.profile.plan_seconds / rdf.profile.wall_seconds,
+      rdf.profile.wall_seconds / df.profile.wall_seconds);
   PrintTables(tally, dense);
-  std::printf("\nworst true residual of the counted solves: %.1e; rdfl's GMRES(60) on the cold systems: %.1f "
-              "iterations per preference (the oracle's cold: %.1f)\n",
-              tally.worst_residual, static_cast<double>(tally.rdfl_iterations) / tally.counted,
-              tally.all_iterations[kCold] / tally.counted);
+  std::printf(
+      "\nworst true residual of the counted solves: %.1e; rdfl's GMRES(60) on the cold systems: %.1f "
+      "iterations per preference (the oracle's cold: %.1f)\n",
+      tally.worst_residual, static_cast<double>(tally.rdfl_iterations) / tally.counted,
+      tally.all_iterations[kCold] / tally.counted);
   const double t_it = tally.rdfl_seconds / tally.rdfl_iterations;
   PrintBound(tally, dense, preferences, df.profile.wall_seconds, t_it);
   return 0;

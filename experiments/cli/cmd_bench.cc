@@ -83,20 +83,22 @@ Timed Measure(const Domain& domain, const std::vector<PreferenceTerm>& terms, co
 
 void PrintProfile(const std::string& name, const ObjectiveProfile& p) {
   std::cout << "  " << name << ": " << p.wall_seconds << " s wall  (build " << p.build_seconds << ", plan "
-            << p.plan_seconds << ", policy evaluation " << p.evaluation_seconds << ", adjoint " << p.adjoint_seconds
-            << ", Jet passes " << p.jet_seconds << "; of which factorise " << p.factorize_seconds << ", solve "
-            << p.solve_seconds << ")\n"
+            << p.plan_seconds << ", policy evaluation " << p.evaluation_seconds << ", adjoint "
+            << p.adjoint_seconds << ", Jet passes " << p.jet_seconds << "; of which factorise "
+            << p.factorize_seconds << ", solve " << p.solve_seconds << ")\n"
             << "      " << p.groups << " preferences, " << p.newton_iterations << " Newton iterations, "
             << p.factorizations << " factorisations (" << p.symbolic_factorizations << " symbolic), "
-            << p.direct_solves << " direct solves, " << p.krylov_solves << " GMRES solves / " << p.krylov_iterations
-            << " iterations (" << p.ilu_factorizations << " ILU(0)s, " << p.krylov_fallbacks << " fallbacks), L+U nnz " << p.lu_nnz << "\n";
+            << p.direct_solves << " direct solves, " << p.krylov_solves << " GMRES solves / "
+            << p.krylov_iterations << " iterations (" << p.ilu_factorizations << " ILU(0)s, "
+            << p.krylov_fallbacks << " fallbacks), L+U nnz " << p.lu_nnz << "\n";
 }
 
 }  // namespace
 
 int RunBench(const std::vector<std::string>& args) {
   po::options_description desc(
-      "rdfl bench: time one DF and one RDF gradient (cold, fresh objective), split by phase, with peak memory");
+      "rdfl bench: time one DF and one RDF gradient (cold, fresh objective), split by phase, with peak "
+      "memory");
   SolverFlags solver;
   PwFlags pw;
   std::string size, theta, w, lambda = "1", repeat = "1";
@@ -114,7 +116,8 @@ int RunBench(const std::vector<std::string>& args) {
       "straightforward", po::bool_switch(), "the same as --reuse off (the reference path)")(
       "json", po::bool_switch(), "print JSON on stdout");
   po::variables_map vm;
-  if (!Parse("bench", "--domain D [--size N] [--pw-points K] [--threads T] [--json]", desc, args, &vm)) return 0;
+  if (!Parse("bench", "--domain D [--size N] [--pw-points K] [--threads T] [--json]", desc, args, &vm))
+    return 0;
   if (!size.empty()) {
     ParsePositiveInt(size, "--size", 2, 100000);
     solver.domain_options.push_back("size=" + size);
@@ -133,7 +136,8 @@ int RunBench(const std::vector<std::string>& args) {
   // The optimiser step: 1% of the box along a fixed direction, kept inside the bounds.
   Eigen::VectorXd step = th;
   const Eigen::VectorXd lo = model.lower_bounds(), hi = model.upper_bounds();
-  for (int j = 0; j < step.size(); ++j) step[j] = std::clamp(th[j] + 0.01 * (hi[j] - lo[j]) * (j % 2 ? -1 : 1), lo[j], hi[j]);
+  for (int j = 0; j < step.size(); ++j)
+    step[j] = std::clamp(th[j] + 0.01 * (hi[j] - lo[j]) * (j % 2 ? -1 : 1), lo[j], hi[j]);
   const bool warm = vm["warm"].as<bool>();
   const Timed df = Measure(*domain, DfTerms(wt), options, th, warm ? &step : nullptr, reps);
   const Timed rdf = Measure(*domain, rdf_terms, options, th, warm ? &step : nullptr, reps);
@@ -182,9 +186,10 @@ int RunBench(const std::vector<std::string>& args) {
   if (vm["json"].as<bool>()) {
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << solver.domain << ": " << problem.num_rows() << " state-action pairs, " << model.pattern()->nnz()
-              << " nnz in P, " << options.threads << " thread(s), reuse " << (options.reuse.enabled ? "on" : "off")
-              << ", |W| = " << q.points.size() << " (" << rdf_terms.size() << " terms)\n";
+    std::cout << solver.domain << ": " << problem.num_rows() << " state-action pairs, "
+              << model.pattern()->nnz() << " nnz in P, " << options.threads << " thread(s), reuse "
+              << (options.reuse.enabled ? "on" : "off") << ", |W| = " << q.points.size() << " ("
+              << rdf_terms.size() << " terms)\n";
     PrintProfile("DF ", df.cold.profile);
     PrintProfile("RDF", rdf.cold.profile);
     std::cout << "  RDF / DF = " << rdf_s / df_s << " (wall), " << rdf.cold_cpu_seconds / df.cold_cpu_seconds

@@ -38,11 +38,13 @@ int RunCompare(const std::vector<std::string>& args) {
   std::string methods = "df,mle,rdf,true", out;
   std::vector<std::string> eval_pw;
   flags.Add(desc);
-  desc.add_options()("methods", po::value(&methods)->default_value(methods), "comma-separated subset of mle,df,rdf,true")(
+  desc.add_options()("methods", po::value(&methods)->default_value(methods),
+                     "comma-separated subset of mle,df,rdf,true")(
       "eval-pw", po::value(&eval_pw)->composing(), "extra P(w) regions to report J(avg) on (repeatable)")(
       "out", po::value(&out), "write all results as JSON to this file (atomically)");
   po::variables_map vm;
-  if (!Parse("compare", "--domain D [--pw SPEC] [--eval-pw SPEC ...] [--lambda 0,1,10]", desc, args, &vm)) return 0;
+  if (!Parse("compare", "--domain D [--pw SPEC] [--eval-pw SPEC ...] [--lambda 0,1,10]", desc, args, &vm))
+    return 0;
   auto domain = flags.solver.MakeDomain();
   const DomainDefaults defaults = domain->defaults();
   std::vector<Method> method_list;
@@ -80,7 +82,8 @@ int RunCompare(const std::vector<std::string>& args) {
       TrainSettings s = base;
       s.method = m;
       s.lambda = l;
-      std::cerr << "compare: training " << ToString(m) << (m == Method::kRdf ? Cat(" (lambda ", l, ")") : "") << "\n";
+      std::cerr << "compare: training " << ToString(m) << (m == Method::kRdf ? Cat(" (lambda ", l, ")") : "")
+                << "\n";
       TrainResult r = Train(*domain, s);
       if (const std::string warning = TrainingWarning(s, r); !warning.empty())
         std::cerr << "rdfl compare: " << warning << "\n";
@@ -90,12 +93,17 @@ int RunCompare(const std::vector<std::string>& args) {
         have = true;
       }
     }
-    Row row{ToString(m), best.theta ? FormatTheta(*best.theta, domain->model(), 3) : "true dynamics",
-            m == Method::kRdf ? Cat(best_settings.lambda) : "-", best.J_train, {}};
-    nlohmann::json j = TrainResultJson(*domain, flags.solver.domain, flags.solver.domain_options, best_settings, best);
+    Row row{ToString(m),
+            best.theta ? FormatTheta(*best.theta, domain->model(), 3) : "true dynamics",
+            m == Method::kRdf ? Cat(best_settings.lambda) : "-",
+            best.J_train,
+            {}};
+    nlohmann::json j =
+        TrainResultJson(*domain, flags.solver.domain, flags.solver.domain_options, best_settings, best);
     nlohmann::json regions_json = nlohmann::json::array();
     for (const auto& region : regions) {
-      const DeployedEvaluation e = EvaluateDeployed(*domain, best.theta, MakeQuadrature(region, &base.w_train), best_settings.evaluation);
+      const DeployedEvaluation e = EvaluateDeployed(
+          *domain, best.theta, MakeQuadrature(region, &base.w_train), best_settings.evaluation);
       row.J_avg.push_back(e.J_avg);
       nlohmann::json rj = ToJson(e);
       rj["pw"] = region.spec;
@@ -110,9 +118,9 @@ int RunCompare(const std::vector<std::string>& args) {
   nlohmann::json result = {{"domain", flags.solver.domain}, {"results", all}};
   Stamp(result);
   RequireFinite(result, "compare");  // the table below prints the same numbers
-  std::cout << flags.solver.domain << ": w_train = " << FormatPreference(base.w_train) << ", models trained on P(w) = "
-            << base.pw.spec << " (" << ToString(base.pw.rule) << ", " << base.pw.points << " points), policy "
-            << ToString(base.evaluation.policy) << "\n";
+  std::cout << flags.solver.domain << ": w_train = " << FormatPreference(base.w_train)
+            << ", models trained on P(w) = " << base.pw.spec << " (" << ToString(base.pw.rule) << ", "
+            << base.pw.points << " points), policy " << ToString(base.evaluation.policy) << "\n";
   // Columns as wide as their widest cell (θ strings grow with the parameter count).
   std::size_t theta_width = 6, lambda_width = 7;
   for (const auto& row : rows) {
@@ -120,17 +128,21 @@ int RunCompare(const std::vector<std::string>& args) {
     lambda_width = std::max(lambda_width, row.lambda.size() + 2);
   }
   std::vector<std::size_t> region_width;
-  for (const auto& region : regions) region_width.push_back(std::max<std::size_t>(12, region.spec.size() + 9));
+  for (const auto& region : regions)
+    region_width.push_back(std::max<std::size_t>(12, region.spec.size() + 9));
   auto cell = [](const std::string& text, std::size_t width) {
     return text + std::string(width > DisplayWidth(text) ? width - DisplayWidth(text) : 1, ' ');
   };
-  std::cout << cell("method", 7) << cell("theta", theta_width) << cell("lambda", lambda_width) << cell("J(w_train)", 12);
-  for (std::size_t k = 0; k < regions.size(); ++k) std::cout << cell("J(avg) " + regions[k].spec, region_width[k]);
+  std::cout << cell("method", 7) << cell("theta", theta_width) << cell("lambda", lambda_width)
+            << cell("J(w_train)", 12);
+  for (std::size_t k = 0; k < regions.size(); ++k)
+    std::cout << cell("J(avg) " + regions[k].spec, region_width[k]);
   std::cout << "\n";
   for (const auto& row : rows) {
     std::cout << cell(row.method, 7) << cell(row.theta, theta_width) << cell(row.lambda, lambda_width)
               << cell(Fixed2(row.J_train), 12);
-    for (std::size_t k = 0; k < row.J_avg.size(); ++k) std::cout << cell(Fixed2(row.J_avg[k]), region_width[k]);
+    for (std::size_t k = 0; k < row.J_avg.size(); ++k)
+      std::cout << cell(Fixed2(row.J_avg[k]), region_width[k]);
     std::cout << "\n";
   }
   if (!out.empty()) WriteFileAtomic(out, result.dump(2) + "\n");

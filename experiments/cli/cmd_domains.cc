@@ -9,9 +9,10 @@ namespace rdfl::cli {
 
 int RunDomains(const std::vector<std::string>& args) {
   po::options_description desc("rdfl domains: list the registered domains");
-  desc.add_options()("defaults", po::bool_switch(),
-                     "also print each domain's resolved defaults (w_train, P(w), λ, Adam, τ, γ, sizes, θ box), "
-                     "built with its default options");
+  desc.add_options()(
+      "defaults", po::bool_switch(),
+      "also print each domain's resolved defaults (w_train, P(w), λ, Adam, τ, γ, sizes, θ box), "
+      "built with its default options");
   po::variables_map vm;
   if (!Parse("domains", "[--defaults]", desc, args, &vm)) return 0;
   const bool defaults = vm["defaults"].as<bool>();

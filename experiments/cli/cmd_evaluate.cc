@@ -48,13 +48,14 @@ int RunEvaluate(const std::vector<std::string>& args) {
       "policy", po::value(&policy)->default_value(policy), "deployed policy: greedy | soft")(
       "json", po::bool_switch(), "print JSON on stdout");
   po::variables_map vm;
-  if (!Parse("evaluate", "--domain D (--theta v1,v2,... | --true-model) (--w W1,W2,... | --pw SPEC)", desc, args,
-             &vm))
+  if (!Parse("evaluate", "--domain D (--theta v1,v2,... | --true-model) (--w W1,W2,... | --pw SPEC)", desc,
+             args, &vm))
     return 0;
   const bool true_model = vm["true-model"].as<bool>();
   if (true_model == !theta.empty())
     throw InputError("rdfl evaluate: give exactly one of --theta v1,v2,... or --true-model");
-  if (w.empty() == pw.pw.empty()) throw InputError("rdfl evaluate: give exactly one of --w W1,W2,... or --pw SPEC");
+  if (w.empty() == pw.pw.empty())
+    throw InputError("rdfl evaluate: give exactly one of --w W1,W2,... or --pw SPEC");
   if (pw.pw.size() > 1) throw InputError("--pw: rdfl evaluate takes one P(w) spec");
   auto domain = solver.MakeDomain();
   std::optional<Eigen::VectorXd> th;

@@ -53,7 +53,8 @@ void WriteCoordinate(const std::filesystem::path& path, const SparsityPattern& p
 
 void WriteArray(const std::filesystem::path& path, const Eigen::MatrixXd& M, const std::string& comment) {
   std::ostringstream out = MatrixText();
-  out << "%%MatrixMarket matrix array real general\n% " << comment << "\n" << M.rows() << " " << M.cols() << "\n";
+  out << "%%MatrixMarket matrix array real general\n% " << comment << "\n"
+      << M.rows() << " " << M.cols() << "\n";
   for (Eigen::Index j = 0; j < M.cols(); ++j)  // column-major, as the format requires
     for (Eigen::Index i = 0; i < M.rows(); ++i) out << Finite(M(i, j), path) << "\n";
   Store(path, out);
@@ -70,7 +71,8 @@ void WriteLift(const std::filesystem::path& path, const QLift& L) {
 }
 
 // ∂P_θ/∂θ_j for every j, by Jet passes of kJetStride parameters.
-std::vector<std::vector<double>> TransitionDerivatives(const ModelClass& model, const Eigen::VectorXd& theta) {
+std::vector<std::vector<double>> TransitionDerivatives(const ModelClass& model,
+                                                       const Eigen::VectorXd& theta) {
   const int p = model.num_params(), nnz = model.pattern()->nnz();
   std::vector<std::vector<double>> dP(p, std::vector<double>(nnz));
   std::vector<Jet> theta_jet(p), values(nnz);
@@ -98,7 +100,8 @@ nlohmann::json ExportProblem(const Domain& domain, const std::string& domain_nam
   if (theta) model.CheckTheta(*theta, "--theta");
   const Eigen::VectorXd th = theta ? *theta : model.default_theta();
   const int K = problem.num_bases();
-  const Preference wt = ParsePreference(s.w_train.empty() ? domain.defaults().w_train : s.w_train, K, "--w-train");
+  const Preference wt =
+      ParsePreference(s.w_train.empty() ? domain.defaults().w_train : s.w_train, K, "--w-train");
   const Quadrature q = MakeQuadrature(s.pw.Resolve(domain.defaults(), K, &wt), &wt);
   const double lam = ParseLambda(s.lambda, "--lambda");
   if (s.out.empty()) throw InputError("--out: give the output folder");
@@ -114,7 +117,8 @@ nlohmann::json ExportProblem(const Domain& domain, const std::string& domain_nam
   // is complete even if an earlier export into it was killed midway.
   std::filesystem::remove(dir / "problem.json", ec);
   const TransitionsD P = model.Evaluate(th);
-  WriteCoordinate(dir / "P_model.mtx", *P.pattern, P.values, "model transitions P_theta, row s*m+a, column s'");
+  WriteCoordinate(dir / "P_model.mtx", *P.pattern, P.values,
+                  "model transitions P_theta, row s*m+a, column s'");
   const auto dP = TransitionDerivatives(model, th);
   for (int j = 0; j < model.num_params(); ++j)
     WriteCoordinate(dir / Cat("dP_model_", j, ".mtx"), *P.pattern, dP[j], Cat("dP_theta/dtheta_", j));
@@ -155,14 +159,18 @@ nlohmann::json ExportProblem(const Domain& domain, const std::string& domain_nam
       {"lift", lift != nullptr},
       {"n_true", truth.num_states},
       {"convention",
-       "Matrix Market indices are 1-based; state-action row i = s*m + a (0-based). Planner: soft Bellman on the model "
-       "MDP, Q = R_w + gamma P_model V, V(s) = tau*logsumexp_a(Q(s,a)/tau) at the fixed point, R_w = sum_k w_k "
+       "Matrix Market indices are 1-based; state-action row i = s*m + a (0-based). Planner: soft Bellman on "
+       "the model "
+       "MDP, Q = R_w + gamma P_model V, V(s) = tau*logsumexp_a(Q(s,a)/tau) at the fixed point, R_w = sum_k "
+       "w_k "
        "rewards(:,k) for a preference w (a K-vector on the simplex). Deployed policy pi = softmax(Q/tau)" +
            std::string(lift ? " of the lifted Q_true = q_lift * Q (per action), on the true MDP (P_true, "
                               "rewards_true, d0_true)"
                             : " on the true MDP P_true (same states, rewards.mtx, d0.mtx)") +
-           ". J_w = d0' V^pi (d0_true with a lift) with V^pi = (I - gamma P_pi)^-1 r_pi: the return WITHOUT the entropy term. "
-           "J_rdf = sum_i weights[i] J_{W[i]} + lambda J_{w_train}; grad = dJ_rdf/dtheta (dP_model_J = dP/dtheta_J)."}};
+           ". J_w = d0' V^pi (d0_true with a lift) with V^pi = (I - gamma P_pi)^-1 r_pi: the return WITHOUT "
+           "the entropy term. "
+           "J_rdf = sum_i weights[i] J_{W[i]} + lambda J_{w_train}; grad = dJ_rdf/dtheta (dP_model_J = "
+           "dP/dtheta_J)."}};
   Stamp(j);
   RequireFinite(j, "export problem.json");
   WriteFileAtomic((dir / "problem.json").string(), j.dump(2) + "\n");
@@ -171,7 +179,8 @@ nlohmann::json ExportProblem(const Domain& domain, const std::string& domain_nam
 
 int RunExport(const std::vector<std::string>& args) {
   po::options_description desc(
-      "rdfl export: the problem at θ (P_θ, ∂P_θ/∂θ, P*, rewards, d0, lift) as Matrix Market files and problem.json "
+      "rdfl export: the problem at θ (P_θ, ∂P_θ/∂θ, P*, rewards, d0, lift) as Matrix Market files and "
+      "problem.json "
       "with the RDF objective and its gradient");
   ExportSettings s;
   std::string theta;
@@ -182,14 +191,15 @@ int RunExport(const std::vector<std::string>& args) {
       "lambda", po::value(&s.lambda)->default_value(s.lambda), "λ in [0, 1000000] of the RDF objective")(
       "out", po::value(&s.out)->required(), "output folder (created if missing)");
   po::variables_map vm;
-  if (!Parse("export", "--domain D [--theta ...] --w-train W --pw SPEC --lambda L --out DIR", desc, args, &vm))
+  if (!Parse("export", "--domain D [--theta ...] --w-train W --pw SPEC --lambda L --out DIR", desc, args,
+             &vm))
     return 0;
   auto domain = s.solver.MakeDomain();
   std::optional<Eigen::VectorXd> th;
   if (!theta.empty()) th = ParseTheta(theta, domain->model());
   const nlohmann::json j = ExportProblem(*domain, s.solver.domain, s, th);
-  std::cout << "wrote " << j["files"].size() + 1 << " files to " << s.out << " (J_rdf = " << j["J_rdf"].get<double>()
-            << ")\n";
+  std::cout << "wrote " << j["files"].size() + 1 << " files to " << s.out
+            << " (J_rdf = " << j["J_rdf"].get<double>() << ")\n";
   return 0;
 }
 

@@ -51,15 +51,16 @@ GradientCheckOptions GradcheckSettings::Check() const {
   return check;
 }
 
-nlohmann::json GradientCheckJson(const Domain& domain, const std::string& domain_name, const GradcheckSettings& s,
-                                 const Eigen::VectorXd& theta, GradientCheckReport* report,
-                                 GradientCheckOptions* check_used) {
+nlohmann::json GradientCheckJson(const Domain& domain, const std::string& domain_name,
+                                 const GradcheckSettings& s, const Eigen::VectorXd& theta,
+                                 GradientCheckReport* report, GradientCheckOptions* check_used) {
   if (s.objective != "df" && s.objective != "rdf")
     throw InputError(Cat("--objective: unknown objective ", Quoted(s.objective), " (accepted: df, rdf)"));
   const GradientCheckOptions check = s.Check();
   domain.model().CheckTheta(theta, "--theta");
   const int K = domain.problem().num_bases();
-  const Preference wt = ParsePreference(s.w_train.empty() ? domain.defaults().w_train : s.w_train, K, "--w-train");
+  const Preference wt =
+      ParsePreference(s.w_train.empty() ? domain.defaults().w_train : s.w_train, K, "--w-train");
   const auto terms = s.objective == "df"
                          ? DfTerms(wt)
                          : RdfTerms(MakeQuadrature(s.pw.Resolve(domain.defaults(), K, &wt), &wt), wt,

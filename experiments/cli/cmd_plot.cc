@@ -9,8 +9,8 @@
 #include "core/error.h"
 #include "core/parse.h"
 #include "experiments/cli/common.h"
-#include "experiments/json_io.h"
 #include "experiments/file_output.h"
+#include "experiments/json_io.h"
 #include "experiments/report/aggregate.h"
 #include "experiments/report/gnuplot.h"
 #include "experiments/report/metrics_table.h"
@@ -22,7 +22,9 @@ namespace rdfl::cli {
 
 namespace {
 
-Series Flat(const std::string& name, double x0, double x1, double y) { return {name, {x0, x1}, {y, y}, {}, false}; }
+Series Flat(const std::string& name, double x0, double x1, double y) {
+  return {name, {x0, x1}, {y, y}, {}, false};
+}
 
 // Why no λ of the sweep qualified, and what would help, from the shape of δ(λ). As λ
 // grows RDF tends to DF (δ → 0), so larger λ always help in the end; what the sweep
@@ -88,8 +90,12 @@ void RenderReturnsOverPreferences(const std::vector<MethodStats>& methods, const
                                   const std::string& out, const std::string& suffix) {
   const int K = methods.front().num_bases;
   if (K == 2) {
-    Plot returns{Cat("Deployed return vs test preference (", where, ")"), "test preference w (weight of r1)",
-                 "true return J(w), mean over seeds", {}, false, "lines"};
+    Plot returns{Cat("Deployed return vs test preference (", where, ")"),
+                 "test preference w (weight of r1)",
+                 "true return J(w), mean over seeds",
+                 {},
+                 false,
+                 "lines"};
     for (const auto& m : methods) returns.series.push_back({m.label(), m.w, m.J_at_w, {}, false});
     RenderPlot(returns, out + "/returns_vs_w" + suffix);
     return;
@@ -106,8 +112,11 @@ void RenderReturnsOverPreferences(const std::vector<MethodStats>& methods, const
   }
   for (int k = 0; k < K; ++k) {
     Plot slice{Cat("Deployed return vs the weight of basis ", k + 1, " (", where, ")"),
-               Cat("w_", k + 1, " (weight of basis ", k + 1, ")"), "true return J(w), mean over seeds", {},
-               false, "lines"};
+               Cat("w_", k + 1, " (weight of basis ", k + 1, ")"),
+               "true return J(w), mean over seeds",
+               {},
+               false,
+               "lines"};
     for (const auto& m : methods) {
       Series s{m.label(), {}, m.J_at_w, {}, true};
       for (const auto& w : m.w_points) s.x.push_back(w[k]);
@@ -137,7 +146,10 @@ void RenderMetrics(const std::vector<MethodStats>& methods, const std::string& w
     const bool is_eum = metric == &eum;
     Plot p{Cat(is_eum ? "Expected utility over P(w)" : "Hypervolume of the deployed returns",
                ", mean ± std over seeds (", where, ")"),
-           "method", is_eum ? "EUM (return units)" : "hypervolume ((return units)^K)", {*metric}, false,
+           "method",
+           is_eum ? "EUM (return units)" : "hypervolume ((return units)^K)",
+           {*metric},
+           false,
            "lines"};
     p.xtic_labels = labels;
     RenderPlot(p, stem + (is_eum ? "_eum" : "_hypervolume"));
@@ -147,9 +159,11 @@ void RenderMetrics(const std::vector<MethodStats>& methods, const std::string& w
 }  // namespace
 
 int RunPlot(const std::vector<std::string>& args) {
-  po::options_description desc("rdfl plot: render a sweep's figures with gnuplot (PNG and SVG) into DIR/plots");
+  po::options_description desc(
+      "rdfl plot: render a sweep's figures with gnuplot (PNG and SVG) into DIR/plots");
   std::string dir;
-  desc.add_options()("dir", po::value(&dir)->required(), "the sweep folder (also the first positional argument)");
+  desc.add_options()("dir", po::value(&dir)->required(),
+                     "the sweep folder (also the first positional argument)");
   po::positional_options_description pos;
   pos.add("dir", 1);
   po::variables_map vm;
@@ -184,8 +198,12 @@ int RunPlot(const std::vector<std::string>& args) {
         lambdas[i] = static_cast<double>(i);
       }
     const double x0 = lambdas.front(), x1 = lambdas.back();
-    Plot javg{Cat("J(avg) vs lambda, mean ± std over seeds (", where, ")"), "lambda (weight of the training return)",
-              "J(avg) over P(w)", {}, log_x, "lines"};
+    Plot javg{Cat("J(avg) vs lambda, mean ± std over seeds (", where, ")"),
+              "lambda (weight of the training return)",
+              "J(avg) over P(w)",
+              {},
+              log_x,
+              "lines"};
     javg.xtic_labels = labels;
     javg.series.push_back({"rdf", lambdas, mean, std, false});
     for (const auto& m : methods)
@@ -195,7 +213,11 @@ int RunPlot(const std::vector<std::string>& args) {
     const auto curve = DeltaCurve(methods);
     if (curve.empty()) continue;
     Plot delta{Cat("delta = J_train(DF) - J_train(RDF) vs lambda, ± s.e. (", where, ")"),
-               "lambda (weight of the training return)", "delta (training-return loss against DF)", {}, log_x, "lines"};
+               "lambda (weight of the training return)",
+               "delta (training-return loss against DF)",
+               {},
+               log_x,
+               "lines"};
     delta.xtic_labels = labels;
     Series s{"rdf", {}, {}, {}, false};
     for (std::size_t i = 0; i < curve.size(); ++i) {
@@ -208,16 +230,19 @@ int RunPlot(const std::vector<std::string>& args) {
     RenderPlot(delta, out + "/delta_vs_lambda" + suffix);
   }
   WriteFileAtomic(out + "/metrics.md", MetricsMarkdown(groups, rows));
-  std::cout << "plot: " << groups.size() << " group(s) of " << rows.size() << " cells rendered into " << out << "\n";
+  std::cout << "plot: " << groups.size() << " group(s) of " << rows.size() << " cells rendered into " << out
+            << "\n";
   std::cout << "plot: J(avg), EUM and hypervolume per method in " << out << "/metrics.md\n";
   return 0;
 }
 
 int RunSelectLambda(const std::vector<std::string>& args) {
   po::options_description desc(
-      "rdfl select-lambda: the smallest λ whose training-return loss against DF is within δ (paper Eq 6, Fig 6)");
+      "rdfl select-lambda: the smallest λ whose training-return loss against DF is within δ (paper Eq 6, Fig "
+      "6)");
   std::string dir, delta_text;
-  desc.add_options()("dir", po::value(&dir)->required(), "the sweep folder (also the first positional argument)")(
+  desc.add_options()("dir", po::value(&dir)->required(),
+                     "the sweep folder (also the first positional argument)")(
       "delta", po::value(&delta_text)->required(), "δ ≥ 0: allowed loss of J(w_train) against DF")(
       "json", po::bool_switch(), "print JSON");
   po::positional_options_description pos;

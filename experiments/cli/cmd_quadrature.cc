@@ -26,8 +26,8 @@ namespace {
 // 2n − 1 and 4n − 3 points (experiments/quadrature_error.h), which other rows may share.
 class RuleCache {
  public:
-  RuleCache(const Domain& domain, const PwOptions& pw, const Preference& w_train, const Eigen::VectorXd& theta,
-            const ObjectiveOptions& options)
+  RuleCache(const Domain& domain, const PwOptions& pw, const Preference& w_train,
+            const Eigen::VectorXd& theta, const ObjectiveOptions& options)
       : domain_(domain), pw_(pw), w_train_(w_train), theta_(theta), options_(options) {}
   const QuadratureTerm& At(QuadratureRule rule, int points) {
     auto key = std::make_pair(static_cast<int>(rule), points);
@@ -35,7 +35,8 @@ class RuleCache {
     if (it != cache_.end()) return it->second;
     PwOptions pw = pw_;
     pw.rule = rule;
-    return cache_.emplace(key, EvaluateQuadratureTerm(domain_, pw, points, w_train_, theta_, options_)).first->second;
+    return cache_.emplace(key, EvaluateQuadratureTerm(domain_, pw, points, w_train_, theta_, options_))
+        .first->second;
   }
   // E(n), or nothing when the ladder's rules would pass the rule's point limit.
   std::optional<QuadratureErrorEstimate> Estimate(QuadratureRule rule, int points) {
@@ -73,8 +74,8 @@ int RunQuadrature(const std::vector<std::string>& args) {
       "rdfl quadrature: the error of the P(w) term of the RDF objective and of its gradient against a fine "
       "reference, for each --pw-rule and node count, with the time of one gradient (docs/performance.md)");
   SolverFlags solver;
-  std::string pw_spec, theta, w_train, rules = "trapezoid,gauss,clenshaw-curtis", points = "2,3,4,5,6,8,11,16,21",
-                                        reference_points = "64";
+  std::string pw_spec, theta, w_train, rules = "trapezoid,gauss,clenshaw-curtis",
+                                       points = "2,3,4,5,6,8,11,16,21", reference_points = "64";
   solver.Add(desc);
   desc.add_options()("pw", po::value(&pw_spec), "P(w) (default: the domain's)")(
       "theta", po::value(&theta), "parameters v1,v2,... (default: the model's default θ)")(
@@ -85,26 +86,28 @@ int RunQuadrature(const std::vector<std::string>& args) {
       "points per interval of the reference (Gauss), in [8, 1000]; the table also gives its distance to the "
       "401-point trapezoid")("json", po::bool_switch(), "print JSON on stdout");
   po::variables_map vm;
-  if (!Parse("quadrature", "--domain D [--pw SPEC] [--theta ...] [--rules R1,R2] [--points N1,N2] [--json]", desc,
-             args, &vm))
+  if (!Parse("quadrature", "--domain D [--pw SPEC] [--theta ...] [--rules R1,R2] [--points N1,N2] [--json]",
+             desc, args, &vm))
     return 0;
   auto domain = solver.MakeDomain();
   const DomainDefaults defaults = domain->defaults();
   const int K = domain->problem().num_bases();
-  const Eigen::VectorXd th = theta.empty() ? domain->model().default_theta() : ParseTheta(theta, domain->model());
+  const Eigen::VectorXd th =
+      theta.empty() ? domain->model().default_theta() : ParseTheta(theta, domain->model());
   const Preference wt = ParsePreference(w_train.empty() ? defaults.w_train : w_train, K, "--w-train");
   PwOptions pw;
   pw.spec = pw_spec.empty() ? defaults.pw : pw_spec;
   pw.bases = K;
   std::vector<QuadratureRule> rule_list;
-  for (const auto& r : Split(rules, ','))
-    try {
+  for (const auto& r : Split(rules, ',')) try {
       rule_list.push_back(ParseQuadratureRule(Trim(r)));
     } catch (const InputError&) {
-      throw InputError(Cat("--rules: unknown rule '", Trim(r), "' (accepted: mean, trapezoid, gauss, clenshaw-curtis)"));
+      throw InputError(
+          Cat("--rules: unknown rule '", Trim(r), "' (accepted: mean, trapezoid, gauss, clenshaw-curtis)"));
     }
   std::vector<int> point_list;
-  for (const auto& p : Split(points, ',')) point_list.push_back(ParsePositiveInt(Trim(p), "--points", 1, kMaxHighOrderPoints));
+  for (const auto& p : Split(points, ','))
+    point_list.push_back(ParsePositiveInt(Trim(p), "--points", 1, kMaxHighOrderPoints));
   const int reference_n = ParsePositiveInt(reference_points, "--reference-points", 8, kMaxHighOrderPoints);
   const ObjectiveOptions options = solver.Objective("ift");
 
@@ -125,40 +128,48 @@ int RunQuadrature(const std::vector<std::string>& args) {
   if (vm["json"].as<bool>()) {
     nlohmann::json rows = nlohmann::json::array();
     for (const auto& r : results)
-      rows.push_back({{"rule", r.rule},
-                      {"points", r.term.points},
-                      {"nodes", r.term.nodes},
-                      {"value", r.term.value},
-                      {"rel_error_value", RelativeDifference(r.term.value, reference.value)},
-                      {"rel_error_gradient", RelativeDifference(r.term.gradient, reference.gradient)},
-                      {"estimated_rel_error_value", r.estimate ? EstimateJson(r.estimate->value) : nullptr},
-                      {"estimated_rel_error_gradient", r.estimate ? EstimateJson(r.estimate->gradient) : nullptr},
-                      {"seconds", r.term.seconds}});
-    nlohmann::json j = {{"domain", solver.domain},
-                        {"pw", pw.spec},
-                        {"theta", ToJson(th)},
-                        {"reference", {{"rule", "gauss"}, {"points", reference_n}, {"value", reference.value},
-                                       {"gradient", ToJson(reference.gradient)}, {"seconds", reference.seconds}}},
-                        {"reference_vs_trapezoid_401",
-                         {{"rel_difference_value", RelativeDifference(trapezoid401.value, reference.value)},
-                          {"rel_difference_gradient", RelativeDifference(trapezoid401.gradient, reference.gradient)}}},
-                        {"rows", rows}};
+      rows.push_back(
+          {{"rule", r.rule},
+           {"points", r.term.points},
+           {"nodes", r.term.nodes},
+           {"value", r.term.value},
+           {"rel_error_value", RelativeDifference(r.term.value, reference.value)},
+           {"rel_error_gradient", RelativeDifference(r.term.gradient, reference.gradient)},
+           {"estimated_rel_error_value", r.estimate ? EstimateJson(r.estimate->value) : nullptr},
+           {"estimated_rel_error_gradient", r.estimate ? EstimateJson(r.estimate->gradient) : nullptr},
+           {"seconds", r.term.seconds}});
+    nlohmann::json j = {
+        {"domain", solver.domain},
+        {"pw", pw.spec},
+        {"theta", ToJson(th)},
+        {"reference",
+         {{"rule", "gauss"},
+          {"points", reference_n},
+          {"value", reference.value},
+          {"gradient", ToJson(reference.gradient)},
+          {"seconds", reference.seconds}}},
+        {"reference_vs_trapezoid_401",
+         {{"rel_difference_value", RelativeDifference(trapezoid401.value, reference.value)},
+          {"rel_difference_gradient", RelativeDifference(trapezoid401.gradient, reference.gradient)}}},
+        {"rows", rows}};
     Stamp(j);
     RequireFinite(j, "quadrature");
     std::cout << j.dump(2) << "\n";
     return 0;
   }
-  std::cout << solver.domain << ": P(w) = " << pw.spec << ", the P(w) term of J_rdf (λ = 0) and its gradient at θ ("
-            << th.size() << " parameters)\n"
+  std::cout << solver.domain << ": P(w) = " << pw.spec
+            << ", the P(w) term of J_rdf (λ = 0) and its gradient at θ (" << th.size() << " parameters)\n"
             << "reference: gauss, " << reference_n << " points per interval: value " << std::setprecision(12)
-            << reference.value << "; its relative distance to the 401-point trapezoid: value " << std::setprecision(3)
-            << RelativeDifference(trapezoid401.value, reference.value) << ", gradient "
-            << RelativeDifference(trapezoid401.gradient, reference.gradient) << "\n";
-  std::cout << "est: the error estimate of --pw-tolerance (n against 2n-1 and 4n-3; 'unresolved' until the rules "
-               "converge; docs/performance.md)\n";
+            << reference.value << "; its relative distance to the 401-point trapezoid: value "
+            << std::setprecision(3) << RelativeDifference(trapezoid401.value, reference.value)
+            << ", gradient " << RelativeDifference(trapezoid401.gradient, reference.gradient) << "\n";
+  std::cout
+      << "est: the error estimate of --pw-tolerance (n against 2n-1 and 4n-3; 'unresolved' until the rules "
+         "converge; docs/performance.md)\n";
   std::cout << std::left << std::setw(17) << "rule" << std::setw(8) << "points" << std::setw(7) << "nodes"
             << std::setw(12) << "rel err J" << std::setw(12) << "est err J" << std::setw(14) << "rel err grad"
-            << std::setw(14) << "est err grad" << "seconds\n";
+            << std::setw(14) << "est err grad"
+            << "seconds\n";
   for (const auto& r : results)
     std::cout << std::setw(17) << r.rule << std::setw(8) << r.term.points << std::setw(7) << r.term.nodes
               << std::setw(12) << std::setprecision(3) << RelativeDifference(r.term.value, reference.value)

@@ -6,15 +6,20 @@
 namespace rdfl::cli {
 
 int RunReproduce(const std::vector<std::string>& args) {
-  po::options_description desc("rdfl reproduce: the paper's tables and figures into docs/results.md, docs/results.json, docs/figures/");
+  po::options_description desc(
+      "rdfl reproduce: the paper's tables and figures into docs/results.md, docs/results.json, "
+      "docs/figures/");
   ReproduceOptions o;
   std::string seeds = "10", figure_seeds = "3", jobs;
-  desc.add_options()("what", po::value(&o.what)->default_value(o.what), "table1 | table2 | table3 | figures | all (also positional)")(
+  desc.add_options()("what", po::value(&o.what)->default_value(o.what),
+                     "table1 | table2 | table3 | figures | all (also positional)")(
       "seeds", po::value(&seeds)->default_value(seeds), "seeds per table cell")(
-      "figure-seeds", po::value(&figure_seeds)->default_value(figure_seeds), "seeds per sensitivity-figure cell")(
-      "jobs", po::value(&jobs), "cells in parallel (default: the number of cores)")(
+      "figure-seeds", po::value(&figure_seeds)->default_value(figure_seeds),
+      "seeds per sensitivity-figure cell")("jobs", po::value(&jobs),
+                                           "cells in parallel (default: the number of cores)")(
       "cache", po::value(&o.cache_dir)->default_value(o.cache_dir), "folder of the cached, resumable sweeps")(
-      "docs", po::value(&o.docs_dir)->default_value(o.docs_dir), "where results.md, results.json and figures/ go");
+      "docs", po::value(&o.docs_dir)->default_value(o.docs_dir),
+      "where results.md, results.json and figures/ go");
   po::positional_options_description pos;
   pos.add("what", 1);
   po::variables_map vm;

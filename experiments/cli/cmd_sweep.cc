@@ -67,20 +67,24 @@ bool ParseSweep(const std::vector<std::string>& args, SweepDefinition* definitio
   std::string methods = "df,rdf,mle", seeds = "1", jobs, out, shard;
   std::vector<std::string> eval_pw;
   flags.Add(desc, /*pw_repeatable=*/true);
-  desc.add_options()("methods", po::value(&methods)->default_value(methods), "comma-separated subset of mle,df,rdf,true")(
+  desc.add_options()("methods", po::value(&methods)->default_value(methods),
+                     "comma-separated subset of mle,df,rdf,true")(
       "seeds", po::value(&seeds)->default_value(seeds), "number of seeds per cell (derived from --seed)")(
       "jobs", po::value(&jobs), "cells run in parallel (default: the number of cores)")(
       "out", po::value(&out)->required(), "output folder (manifest, results.jsonl, results.csv)")(
-      "eval-pw", po::value(&eval_pw)->composing(), "extra P(w) regions every cell is also evaluated on (repeatable)")(
+      "eval-pw", po::value(&eval_pw)->composing(),
+      "extra P(w) regions every cell is also evaluated on (repeatable)")(
       "resume", po::bool_switch(), "finish the missing cells of an existing sweep in --out")(
       "shard", po::value(&shard), "run only slice I of N of the cells, I/N (e.g. a Slurm array task)");
   po::variables_map vm;
-  if (!Parse("sweep", "--domain D --out DIR [--lambda 0,1,10] [--pw SPEC ...] [--w-train 0.25,0.75] [--seeds N]", desc,
+  if (!Parse("sweep",
+             "--domain D --out DIR [--lambda 0,1,10] [--pw SPEC ...] [--w-train 0.25,0.75] [--seeds N]", desc,
              args, &vm))
     return false;
   auto domain = flags.solver.MakeDomain();
   const DomainDefaults defaults = domain->defaults();
-  const std::string lambdas = flags.lambda, w_trains = flags.w_train.empty() ? defaults.w_train : flags.w_train;
+  const std::string lambdas = flags.lambda,
+                    w_trains = flags.w_train.empty() ? defaults.w_train : flags.w_train;
   // Resolve the shared settings with the first λ and w_train, then the lists.
   TrainFlags first = flags;
   first.lambda = lambdas.empty() ? "" : Split(lambdas, ',').front();
@@ -95,7 +99,8 @@ bool ParseSweep(const std::vector<std::string>& args, SweepDefinition* definitio
     d.lambdas.clear();
     for (const auto& l : Split(lambdas, ',')) d.lambdas.push_back(ParseLambda(l, "--lambda"));
   }
-  for (std::size_t i = 0; i < std::max<std::size_t>(1, flags.pw.pw.size()); ++i) d.pws.push_back(flags.pw.Resolve(defaults, domain->problem().num_bases(), &d.base.w_train, i));
+  for (std::size_t i = 0; i < std::max<std::size_t>(1, flags.pw.pw.size()); ++i)
+    d.pws.push_back(flags.pw.Resolve(defaults, domain->problem().num_bases(), &d.base.w_train, i));
   for (const auto& w : Split(w_trains, ','))
     d.w_trains.push_back(ParsePreference(w, domain->problem().num_bases(), "--w-train"));
   for (const auto& spec : eval_pw) {
@@ -110,7 +115,8 @@ bool ParseSweep(const std::vector<std::string>& args, SweepDefinition* definitio
   SweepRunOptions& o = *options;
   o.out_dir = out;
   o.resume = vm["resume"].as<bool>();
-  o.jobs = jobs.empty() ? std::max(1u, std::thread::hardware_concurrency()) : ParsePositiveInt(jobs, "--jobs", 1, 4096);
+  o.jobs = jobs.empty() ? std::max(1u, std::thread::hardware_concurrency())
+                        : ParsePositiveInt(jobs, "--jobs", 1, 4096);
   if (!shard.empty()) ParseShard(shard, &o);
   o.manifest_ini = ManifestIni(d, flags, methods, lambdas, w_trains, out);
   *shard_text = shard;
@@ -119,8 +125,9 @@ bool ParseSweep(const std::vector<std::string>& args, SweepDefinition* definitio
 }
 
 void PrintSummary(const SweepRunOptions& o, const std::string& shard, const SweepSummary& s) {
-  std::cout << "sweep " << o.out_dir << ": " << s.total << " cells" << (o.shard_count > 1 ? Cat(" in shard ", shard) : "")
-            << ", " << s.skipped << " already done, " << s.ran << " run now";
+  std::cout << "sweep " << o.out_dir << ": " << s.total << " cells"
+            << (o.shard_count > 1 ? Cat(" in shard ", shard) : "") << ", " << s.skipped << " already done, "
+            << s.ran << " run now";
   if (s.elsewhere > 0) std::cout << ", " << s.elsewhere << " by other processes";
   if (s.running_elsewhere > 0)
     std::cout << ", " << s.running_elsewhere << " still running in other processes";
@@ -218,8 +225,9 @@ int RunSweep(const std::vector<std::string>& args) {
       callbacks.prepare = [&](SweepDefinition* definition, SweepRunOptions* options) {
         if (!ParseSweep(args, definition, options, &shard, &jobs_given)) return false;
         if (jobs_given && options->jobs > 1)
-          throw InputError(Cat("--jobs: under MPI every rank runs one cell at a time (got --jobs ", options->jobs,
-                               " on ", mpi.size(), " ranks); start more ranks, and use --threads for the w grid "
+          throw InputError(Cat("--jobs: under MPI every rank runs one cell at a time (got --jobs ",
+                               options->jobs, " on ", mpi.size(),
+                               " ranks); start more ranks, and use --threads for the w grid "
                                "within a cell"));
         options->jobs = 1;
         o = *options;
@@ -235,9 +243,10 @@ int RunSweep(const std::vector<std::string>& args) {
 #else
   // Without MPI, R copies under mpirun would each run the whole sweep into one folder.
   if (const char* size = std::getenv("OMPI_COMM_WORLD_SIZE"); size && std::string(size) != "1")
-    throw InputError(Cat("this rdfl was built without MPI but runs as one of ", size,
-                         " mpirun ranks: rebuild with libopenmpi-dev installed (RDFL_WITH_MPI), or run one process "
-                         "with --jobs / --shard I/N"));
+    throw InputError(
+        Cat("this rdfl was built without MPI but runs as one of ", size,
+            " mpirun ranks: rebuild with libopenmpi-dev installed (RDFL_WITH_MPI), or run one process "
+            "with --jobs / --shard I/N"));
 #endif
   if (!ParseSweep(args, &d, &o, &shard, &jobs_given)) return 0;
   InstallInterruptMessage(d, &o, shard, ShardCells(d, o));

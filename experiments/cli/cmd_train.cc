@@ -23,14 +23,16 @@ int RunTrain(const std::vector<std::string>& args) {
   const TrainResult result = Train(*domain, settings);
   if (const std::string warning = TrainingWarning(settings, result); !warning.empty())
     std::cerr << "rdfl train: " << warning << "\n";
-  const nlohmann::json j = TrainResultJson(*domain, flags.solver.domain, flags.solver.domain_options, settings, result);
+  const nlohmann::json j =
+      TrainResultJson(*domain, flags.solver.domain, flags.solver.domain_options, settings, result);
   RequireFinite(j, Cat("train ", ToString(m)));  // the text below prints the same numbers
   if (!out.empty()) WriteFileAtomic(out, j.dump(2) + "\n");
   if (vm["json"].as<bool>()) {
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << flags.solver.domain << " " << ToString(m) << ": "
-              << (result.theta ? FormatTheta(*result.theta, domain->model()) : std::string("true dynamics")) << "\n"
+              << (result.theta ? FormatTheta(*result.theta, domain->model()) : std::string("true dynamics"))
+              << "\n"
               << "  J(w_train = " << FormatPreference(settings.w_train) << ") = " << result.J_train << "\n"
               << "  J(avg over " << settings.pw.spec << ") = " << result.test.J_avg << "\n";
     if (std::isfinite(result.objective)) std::cout << "  training objective = " << result.objective << "\n";

@@ -10,8 +10,8 @@
 #include "core/parse.h"
 #include "core/registry.h"
 #include "experiments/cli/config_file.h"
-#include "experiments/cli/help.h"
 #include "experiments/cli/config_paths.h"
+#include "experiments/cli/help.h"
 #include "experiments/solver_settings.h"
 
 namespace rdfl::cli {
@@ -19,7 +19,8 @@ namespace rdfl::cli {
 void SolverFlags::Add(po::options_description& desc, bool need_domain) {
   auto opt = desc.add_options();
   if (need_domain) opt("domain", po::value(&domain)->required(), "domain name (see `rdfl domains`)");
-  opt("domain-option", po::value(&domain_options)->composing(), "domain construction option key=value (repeatable)");
+  opt("domain-option", po::value(&domain_options)->composing(),
+      "domain construction option key=value (repeatable)");
   opt("seed", po::value<std::string>()->notifier([this](const std::string& t) { Set("seed", t); }),
       "root seed: domain instance, restarts, sampled data (default 0)");
   // Each value is parsed into `options` as it is stored; ranges wait for Validate().
@@ -67,7 +68,8 @@ void PwFlags::Add(po::options_description& desc, const std::string& pw_help, boo
   desc.add_options()("pw-points", po::value(&points),
                      "quadrature points per interval of P(w) (default: the domain's)")(
       "pw-rule", po::value(&rule)->default_value(rule),
-      "quadrature rule: trapezoid | mean (paper Eq 10: 1/|W|) | gauss (Gauss-Legendre; Gauss-Jacobi for beta:) | "
+      "quadrature rule: trapezoid | mean (paper Eq 10: 1/|W|) | gauss (Gauss-Legendre; Gauss-Jacobi for "
+      "beta:) | "
       "clenshaw-curtis");
 }
 
@@ -144,7 +146,8 @@ bool Parse(const std::string& command, const std::string& synopsis, const po::op
 
 Eigen::VectorXd ParseTheta(const std::string& text, const ModelClass& model) {
   const std::vector<double> values = ParseDoubleList(text, "--theta");
-  Eigen::VectorXd theta = Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+  Eigen::VectorXd theta =
+      Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
   model.CheckTheta(theta, "--theta");
   return theta;
 }
@@ -153,7 +156,8 @@ std::string FormatTheta(const Eigen::VectorXd& theta, const ModelClass& model, i
   const auto names = model.param_names();
   std::ostringstream out;
   out.precision(4);
-  for (int j = 0; j < std::min<int>(theta.size(), max_items); ++j) out << (j ? " " : "") << names[j] << "=" << theta[j];
+  for (int j = 0; j < std::min<int>(theta.size(), max_items); ++j)
+    out << (j ? " " : "") << names[j] << "=" << theta[j];
   if (theta.size() > max_items) out << " … (" << theta.size() << " parameters)";
   return out.str();
 }

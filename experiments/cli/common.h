@@ -4,8 +4,8 @@
 // The solver flags are parsed as Boost stores them, once, into typed ObjectiveOptions
 // (experiments/solver_settings.h), and validated once by ObjectiveOptions::Validate.
 #include <boost/program_options.hpp>
-#include <nlohmann/json.hpp>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -78,9 +78,9 @@ struct GradcheckSettings {
   std::string w_train, objective = "df", lambda = "1", rtol = "1e-6", atol = "0", fd_step = "auto";
   GradientCheckOptions Check() const;  // --rtol, --atol, --fd-step parsed and validated
 };
-nlohmann::json GradientCheckJson(const Domain& domain, const std::string& domain_name, const GradcheckSettings& settings,
-                                 const Eigen::VectorXd& theta, GradientCheckReport* report,
-                                 GradientCheckOptions* check_used = nullptr);
+nlohmann::json GradientCheckJson(const Domain& domain, const std::string& domain_name,
+                                 const GradcheckSettings& settings, const Eigen::VectorXd& theta,
+                                 GradientCheckReport* report, GradientCheckOptions* check_used = nullptr);
 
 // `rdfl evaluate`'s settings as text (flags or the Python binding's keywords): exactly one
 // of the preferences `w` (equal weights) and `pw` is set, which each caller checks with its
@@ -93,7 +93,8 @@ struct EvaluateSettings {
   std::string policy = "greedy";
 };
 nlohmann::json DeployedEvaluationJson(const Domain& domain, const std::string& domain_name,
-                                      const EvaluateSettings& settings, const std::optional<Eigen::VectorXd>& theta,
+                                      const EvaluateSettings& settings,
+                                      const std::optional<Eigen::VectorXd>& theta,
                                       DeployedEvaluation* evaluation);
 
 // `rdfl export`'s settings as text (flags or the Python binding's keywords). ExportProblem
@@ -104,8 +105,8 @@ struct ExportSettings {
   PwFlags pw;
   std::string w_train, lambda = "1", out;
 };
-nlohmann::json ExportProblem(const Domain& domain, const std::string& domain_name, const ExportSettings& settings,
-                             const std::optional<Eigen::VectorXd>& theta);
+nlohmann::json ExportProblem(const Domain& domain, const std::string& domain_name,
+                             const ExportSettings& settings, const std::optional<Eigen::VectorXd>& theta);
 
 int RunDomains(const std::vector<std::string>& args);
 int RunTrain(const std::vector<std::string>& args);

@@ -22,7 +22,8 @@ void RefuseFormatPlaceholders(const std::string& text, const std::string& where)
   // %value%, %prefix%, %original_token%, %invalid_line%, … and may add more.
   for (std::size_t open = text.find('%'); open != std::string::npos; open = text.find('%', open + 1)) {
     std::size_t end = open + 1;
-    while (end < text.size() && (std::islower(static_cast<unsigned char>(text[end])) || text[end] == '_')) ++end;
+    while (end < text.size() && (std::islower(static_cast<unsigned char>(text[end])) || text[end] == '_'))
+      ++end;
     if (end > open + 1 && end < text.size() && text[end] == '%')
       throw InputError(
           Cat(where, ": ", Quoted(text.substr(open, end - open + 1)), " is not accepted in flags or values"));

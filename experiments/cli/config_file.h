@@ -14,8 +14,10 @@ namespace rdfl::cli {
 // the file, for an unknown key, a line without `=`, a repeated single-valued key, an
 // empty value, a NUL byte or a value of the wrong type. Reads text only: the values are validated by the
 // commands.
-void StoreConfigFile(std::istream& in, const std::string& path, const boost::program_options::options_description& options,
-                     const std::set<std::string>& given_on_command_line, boost::program_options::variables_map* vm);
+void StoreConfigFile(std::istream& in, const std::string& path,
+                     const boost::program_options::options_description& options,
+                     const std::set<std::string>& given_on_command_line,
+                     boost::program_options::variables_map* vm);
 
 // The text of a --config file. Throws InputError, one line naming the file, when it cannot
 // be read, is not a regular file (a directory) or is larger than kMaxConfigBytes.

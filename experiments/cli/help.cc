@@ -13,21 +13,50 @@ namespace po = boost::program_options;
 
 std::string ValueName(const std::string& flag) {
   static const std::map<std::string, std::string> names = {
-      {"cache", "DIR"},        {"chains", "N"},          {"config", "FILE"},
-      {"delta", "X"},          {"dir", "DIR"},           {"docs", "DIR"},
-      {"domain", "NAME"},      {"domain-option", "KEY=VALUE"},
-      {"dual-steps", "N"},     {"eval-pw", "SPEC"},      {"figure-seeds", "N"},
-      {"grad-mode", "MODE"},   {"iterations", "N"},      {"jobs", "N"},
-      {"krylov-iterations", "N"}, {"lambda", "X[,X...]"}, {"learning-rate", "X"},
-      {"lu", "BACKEND"},       {"method", "METHOD"},     {"methods", "M[,M...]"},
-      {"objective", "OBJ"},    {"out", "PATH"},          {"planner", "METHOD"},
-      {"policy", "KIND"},      {"preconditioner", "KIND"}, {"pw", "SPEC"},
-      {"pw-points", "N"},      {"pw-rule", "RULE"},      {"refresh-after", "N"},
-      {"repeat", "N"},         {"restarts", "N"},        {"seed", "N"},
-      {"seeds", "N"},          {"shard", "I/N"},         {"size", "N"},
-      {"tau", "X"},            {"theta", "V1,V2,..."},   {"threads", "N"},
-      {"tolerance", "X"},      {"w", "W1,W2,..."},       {"w-train", "W"},
-      {"what", "TARGET"},      {"rtol", "X"},            {"atol", "X"},
+      {"cache", "DIR"},
+      {"chains", "N"},
+      {"config", "FILE"},
+      {"delta", "X"},
+      {"dir", "DIR"},
+      {"docs", "DIR"},
+      {"domain", "NAME"},
+      {"domain-option", "KEY=VALUE"},
+      {"dual-steps", "N"},
+      {"eval-pw", "SPEC"},
+      {"figure-seeds", "N"},
+      {"grad-mode", "MODE"},
+      {"iterations", "N"},
+      {"jobs", "N"},
+      {"krylov-iterations", "N"},
+      {"lambda", "X[,X...]"},
+      {"learning-rate", "X"},
+      {"lu", "BACKEND"},
+      {"method", "METHOD"},
+      {"methods", "M[,M...]"},
+      {"objective", "OBJ"},
+      {"out", "PATH"},
+      {"planner", "METHOD"},
+      {"policy", "KIND"},
+      {"preconditioner", "KIND"},
+      {"pw", "SPEC"},
+      {"pw-points", "N"},
+      {"pw-rule", "RULE"},
+      {"refresh-after", "N"},
+      {"repeat", "N"},
+      {"restarts", "N"},
+      {"seed", "N"},
+      {"seeds", "N"},
+      {"shard", "I/N"},
+      {"size", "N"},
+      {"tau", "X"},
+      {"theta", "V1,V2,..."},
+      {"threads", "N"},
+      {"tolerance", "X"},
+      {"w", "W1,W2,..."},
+      {"w-train", "W"},
+      {"what", "TARGET"},
+      {"rtol", "X"},
+      {"atol", "X"},
       {"fd-step", "auto|H"},
   };
   for (const SolverSetting& s : SolverSettings())
@@ -69,7 +98,8 @@ void PrintHelp(std::ostream& out, const std::string& usage, const po::options_de
   std::ostringstream boost_text;
   boost_text << desc;
   const std::string first = boost_text.str().substr(0, boost_text.str().find('\n'));
-  if (!first.empty() && first[0] != ' ') out << "\n" << Wrap(first.substr(0, first.find_last_not_of(':') + 1), 0, kWidth) << "\n";
+  if (!first.empty() && first[0] != ' ')
+    out << "\n" << Wrap(first.substr(0, first.find_last_not_of(':') + 1), 0, kWidth) << "\n";
   out << "\noptions:\n";
   auto options = desc.options();
   if (more) options.insert(options.end(), more->options().begin(), more->options().end());
@@ -104,8 +134,8 @@ std::string DescribeDefaults(const Domain& domain) {
     out << "  " << flag << std::string(flag.size() < 14 ? 14 - flag.size() : 1, ' ') << "= " << text << "\n";
   out << "  tau           = " << p.tau << "\n"
       << "  gamma         = " << p.gamma << "\n"
-      << "  states        = " << p.num_states << ", actions " << p.num_actions << ", reward bases K = "
-      << p.num_bases() << "\n"
+      << "  states        = " << p.num_states << ", actions " << p.num_actions
+      << ", reward bases K = " << p.num_bases() << "\n"
       << "  parameters    = " << m.num_params();
   const auto names = m.param_names();
   const Eigen::VectorXd lo = m.lower_bounds(), hi = m.upper_bounds(), th = m.default_theta();

@@ -16,7 +16,8 @@ namespace rdfl::cli {
 std::string ValueName(const std::string& flag);
 
 // The caption of `desc`, then its options and those of `more` (may be null).
-void PrintHelp(std::ostream& out, const std::string& usage, const boost::program_options::options_description& desc,
+void PrintHelp(std::ostream& out, const std::string& usage,
+               const boost::program_options::options_description& desc,
                const boost::program_options::options_description* more = nullptr);
 
 // The domain's resolved defaults, one "key = value" per line (for `--help --domain D` and

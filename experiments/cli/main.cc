@@ -10,15 +10,16 @@
 #include "domains/builtin.h"
 #include "experiments/cli/allocator.h"
 #include "experiments/cli/common.h"
-#include "experiments/version.h"
 #include "experiments/json_io.h"
+#include "experiments/version.h"
 
 namespace {
 
 constexpr const char* kUsage =
     "usage: rdfl [--plugin PATH ...] COMMAND [options]   (rdfl COMMAND --help for its options)\n"
     "       rdfl --version\n"
-    "  --plugin PATH  load a domain plugin (repeatable, anywhere in the line; also RDFL_PLUGIN_PATH=a.so:b.so)\n\n"
+    "  --plugin PATH  load a domain plugin (repeatable, anywhere in the line; also "
+    "RDFL_PLUGIN_PATH=a.so:b.so)\n\n"
     "commands:\n"
     "  domains     list the registered domains\n"
     "  train       learn θ with mle | df | rdf | true and report deployed returns\n"
@@ -39,9 +40,11 @@ int main(int argc, char** argv) {
   using namespace rdfl;
   cli::ConfigureAllocator();
   const std::map<std::string, int (*)(const std::vector<std::string>&)> commands = {
-      {"domains", cli::RunDomains},     {"train", cli::RunTrain},     {"evaluate", cli::RunEvaluate},
-      {"gradcheck", cli::RunGradcheck}, {"compare", cli::RunCompare},   {"sweep", cli::RunSweep},
-      {"bench", cli::RunBench},         {"export", cli::RunExport},         {"plot", cli::RunPlot},           {"select-lambda", cli::RunSelectLambda},
+      {"domains", cli::RunDomains},     {"train", cli::RunTrain},
+      {"evaluate", cli::RunEvaluate},   {"gradcheck", cli::RunGradcheck},
+      {"compare", cli::RunCompare},     {"sweep", cli::RunSweep},
+      {"bench", cli::RunBench},         {"export", cli::RunExport},
+      {"plot", cli::RunPlot},           {"select-lambda", cli::RunSelectLambda},
       {"reproduce", cli::RunReproduce}, {"quadrature", cli::RunQuadrature},
   };
   // `--plugin PATH` may appear anywhere in argv; take it out before dispatching.

@@ -14,18 +14,20 @@ void TrainFlags::Add(po::options_description& desc, bool pw_repeatable) {
   desc.add_options()("w-train", po::value(&w_train), "training preference w (default: the domain's)")(
       "lambda", po::value(&lambda),
       Cat("RDF weight λ in [0, ", kMaxLambda,
-          "] of the training return (paper Eq 7); compare and sweep take a list (compare keeps the λ with the best "
-          "J(avg))").c_str())(
-      "delta", po::value(&delta),
-      "RDF in constrained form (paper Eq 6): allowed loss δ of J(w_train) against DF; λ is "
-      "then found by dual ascent starting from --lambda")(
+          "] of the training return (paper Eq 7); compare and sweep take a list (compare keeps the λ with "
+          "the best "
+          "J(avg))")
+          .c_str())("delta", po::value(&delta),
+                    "RDF in constrained form (paper Eq 6): allowed loss δ of J(w_train) against DF; λ is "
+                    "then found by dual ascent starting from --lambda")(
       "dual-steps", po::value(&dual_steps)->default_value(dual_steps), "dual-ascent steps on λ for --delta")(
       "pw-tolerance", po::value(&pw_tolerance),
-      "RDF: train on the fewest --pw-rule points per interval whose estimated relative error of the P(w) term "
+      "RDF: train on the fewest --pw-rule points per interval whose estimated relative error of the P(w) "
+      "term "
       "and its gradient is <= this, in (0, 1) (re-chosen every --pw-reestimate-every evaluations; "
-      "docs/performance.md)")(
-      "pw-reestimate-every", po::value(&pw_reestimate_every)->default_value(pw_reestimate_every),
-      "gradient evaluations between two choices of --pw-tolerance's points")(
+      "docs/performance.md)")("pw-reestimate-every",
+                              po::value(&pw_reestimate_every)->default_value(pw_reestimate_every),
+                              "gradient evaluations between two choices of --pw-tolerance's points")(
       "anneal-tau", po::value(&anneal_tau),
       "DF/RDF: train through --anneal-stages temperatures from --tau down (geometrically) to this one, in "
       "[0.001, 1000], towards the greedy policy the reported returns deploy")(
@@ -59,8 +61,10 @@ TrainSettings TrainFlags::Resolve(const Domain& domain, Method method) const {
   if (!anneal_tau.empty()) s.anneal_tau = ParseDouble(anneal_tau, "--anneal-tau");
   s.anneal_stages = ParsePositiveInt(anneal_stages, "--anneal-stages", 2, 1000);
   s.restarts = restarts.empty() ? d.restarts : ParsePositiveInt(restarts, "--restarts", 1, 10000);
-  s.adam.iterations = iterations.empty() ? d.iterations : ParsePositiveInt(iterations, "--iterations", 0, 1000000);
-  s.adam.learning_rate = learning_rate.empty() ? d.learning_rate : ParseDouble(learning_rate, "--learning-rate");
+  s.adam.iterations =
+      iterations.empty() ? d.iterations : ParsePositiveInt(iterations, "--iterations", 0, 1000000);
+  s.adam.learning_rate =
+      learning_rate.empty() ? d.learning_rate : ParseDouble(learning_rate, "--learning-rate");
   if (!(s.adam.learning_rate > 0.0 && s.adam.learning_rate <= kMaxLearningRate))
     throw InputError(
         Cat("--learning-rate: must be in (0, ", kMaxLearningRate, "] (got ", Quoted(learning_rate), ")"));
@@ -137,12 +141,13 @@ nlohmann::json TrainResultJson(const Domain& domain, const std::string& domain_n
     const auto& c = r.constrained;
     j["settings"]["delta"] = *s.delta;
     j["settings"]["dual_steps"] = s.dual_steps;
-    j["constrained"] = {{"feasible", c.feasible},
-                        {"lambda", std::isfinite(c.lambda) ? nlohmann::json(c.lambda) : nlohmann::json("inf")},
-                        {"achieved_gap", c.achieved_gap},
-                        {"J_df", c.J_df},
-                        {"lambda_path", c.lambdas},
-                        {"gap_path", c.gaps}};
+    j["constrained"] = {
+        {"feasible", c.feasible},
+        {"lambda", std::isfinite(c.lambda) ? nlohmann::json(c.lambda) : nlohmann::json("inf")},
+        {"achieved_gap", c.achieved_gap},
+        {"J_df", c.J_df},
+        {"lambda_path", c.lambdas},
+        {"gap_path", c.gaps}};
   }
   return j;
 }

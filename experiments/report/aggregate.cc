@@ -126,7 +126,8 @@ std::map<GroupKey, std::vector<MethodStats>> Aggregate(const std::vector<nlohman
       // Sort each method's seeds by seed index so paired differences line up.
       std::vector<std::size_t> order(m.seed_index.size());
       for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-      std::sort(order.begin(), order.end(), [&](auto a, auto b) { return m.seed_index[a] < m.seed_index[b]; });
+      std::sort(order.begin(), order.end(),
+                [&](auto a, auto b) { return m.seed_index[a] < m.seed_index[b]; });
       MethodStats sorted = m;
       for (std::size_t i = 0; i < order.size(); ++i) {
         sorted.J_train.values[i] = m.J_train.values[order[i]];
@@ -146,11 +147,13 @@ std::map<GroupKey, std::vector<MethodStats>> Aggregate(const std::vector<nlohman
       const auto& curves = per_w[key][id];
       sorted.J_at_w.assign(sorted.w.size(), 0.0);
       for (const auto& c : curves)
-        for (std::size_t i = 0; i < c.size() && i < sorted.J_at_w.size(); ++i) sorted.J_at_w[i] += c[i] / curves.size();
+        for (std::size_t i = 0; i < c.size() && i < sorted.J_at_w.size(); ++i)
+          sorted.J_at_w[i] += c[i] / curves.size();
       out[key].push_back(sorted);
     }
     std::sort(out[key].begin(), out[key].end(), [](const MethodStats& a, const MethodStats& b) {
-      return std::make_pair(MethodOrder(a.method), a.lambda) < std::make_pair(MethodOrder(b.method), b.lambda);
+      return std::make_pair(MethodOrder(a.method), a.lambda) <
+             std::make_pair(MethodOrder(b.method), b.lambda);
     });
   }
   return out;
@@ -167,7 +170,8 @@ std::vector<DeltaPoint> DeltaCurve(const std::vector<MethodStats>& group) {
     Stat diff;  // paired by seed where both have the seed
     for (std::size_t i = 0; i < m.seed_index.size(); ++i)
       for (std::size_t j = 0; j < df->seed_index.size(); ++j)
-        if (df->seed_index[j] == m.seed_index[i]) diff.values.push_back(df->J_train.values[j] - m.J_train.values[i]);
+        if (df->seed_index[j] == m.seed_index[i])
+          diff.values.push_back(df->J_train.values[j] - m.J_train.values[i]);
     out.push_back({m.lambda, diff.mean(), diff.stderror(), m.J_avg.mean()});
   }
   return out;

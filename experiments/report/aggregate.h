@@ -5,9 +5,9 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <map>
-#include <tuple>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace rdfl {
@@ -15,7 +15,7 @@ namespace rdfl {
 struct Stat {
   std::vector<double> values;  // by seed index
   double mean() const;
-  double stddev() const;       // sample standard deviation (n − 1); 0 for one value
+  double stddev() const;  // sample standard deviation (n − 1); 0 for one value
   double stderror() const { return values.size() > 1 ? stddev() / std::sqrt(values.size()) : 0.0; }
 };
 
@@ -35,9 +35,9 @@ struct MethodStats {
   // Every Stat above lists its values in the order of seed_index, sorted ascending, so the
   // i-th value of two methods is the same seed (paired differences need it).
   std::vector<int> seed_index;
-  std::vector<double> w;       // test preferences: the weight of basis 0 (w itself for K = 2)
+  std::vector<double> w;                  // test preferences: the weight of basis 0 (w itself for K = 2)
   std::vector<Eigen::VectorXd> w_points;  // the same test preferences, K entries each
-  std::vector<double> J_at_w;  // mean over seeds at each w
+  std::vector<double> J_at_w;             // mean over seeds at each w
   int num_bases = 2;
   // Multi-objective metrics (docs/sweeps.md), per seed, over the rows that carry per-basis
   // returns (row schema 2; `rows_without_returns` counts the others): the expected utility
@@ -45,7 +45,7 @@ struct MethodStats {
   // test preferences against the group's reference point (the same for every method).
   Stat EUM, hypervolume;
   int rows_without_returns = 0;
-  std::string label() const;   // "df", "rdf λ=1"
+  std::string label() const;  // "df", "rdf λ=1"
 };
 
 // For each (w_train, P(w)) group, its methods sorted (df, mle, true, then rdf by λ).

@@ -27,7 +27,8 @@ std::string Script(const Plot& plot, const std::string& terminal, const std::str
   if (plot.log_x) gp << "set logscale x\n";
   if (!plot.xtic_labels.empty()) {
     gp << "set xtics (";
-    for (std::size_t i = 0; i < plot.xtic_labels.size(); ++i) gp << (i ? ", " : "") << Quote(plot.xtic_labels[i]) << " " << i;
+    for (std::size_t i = 0; i < plot.xtic_labels.size(); ++i)
+      gp << (i ? ", " : "") << Quote(plot.xtic_labels[i]) << " " << i;
     gp << ") rotate by -20\nset xrange [-0.5:" << plot.xtic_labels.size() - 0.5 << "]\n";
   }
   if (plot.kind == "histogram") gp << "set style fill solid 0.4 border\nset boxwidth 0.9 relative\n";
@@ -45,10 +46,14 @@ std::string Script(const Plot& plot, const std::string& terminal, const std::str
   for (std::size_t i = 0; i < plot.series.size(); ++i) {
     const Series& s = plot.series[i];
     gp << (i ? ", " : "") << "$d" << i;
-    if (plot.kind == "histogram") gp << " using 1:2 with boxes";
-    else if (!s.err.empty() && s.points_only) gp << " using 1:2:3 with yerrorbars pt 7 ps 1.2";  // categories
-    else if (!s.err.empty()) gp << " using 1:2:3 with yerrorlines";
-    else gp << " using 1:2 with " << (s.points_only ? "points pt 7 ps 1.2" : "linespoints pt 7 ps 0.6");
+    if (plot.kind == "histogram")
+      gp << " using 1:2 with boxes";
+    else if (!s.err.empty() && s.points_only)
+      gp << " using 1:2:3 with yerrorbars pt 7 ps 1.2";  // categories
+    else if (!s.err.empty())
+      gp << " using 1:2:3 with yerrorlines";
+    else
+      gp << " using 1:2 with " << (s.points_only ? "points pt 7 ps 1.2" : "linespoints pt 7 ps 0.6");
     gp << " lw 2 title " << Quote(s.name);
   }
   gp << "\n";

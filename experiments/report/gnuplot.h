@@ -18,12 +18,16 @@ struct Series {
 struct Plot {
   Plot(std::string title_, std::string xlabel_, std::string ylabel_, std::vector<Series> series_ = {},
        bool log_x_ = false, std::string kind_ = "lines")
-      : title(std::move(title_)), xlabel(std::move(xlabel_)), ylabel(std::move(ylabel_)), series(std::move(series_)),
-        log_x(log_x_), kind(std::move(kind_)) {}
+      : title(std::move(title_)),
+        xlabel(std::move(xlabel_)),
+        ylabel(std::move(ylabel_)),
+        series(std::move(series_)),
+        log_x(log_x_),
+        kind(std::move(kind_)) {}
   std::string title, xlabel, ylabel;
   std::vector<Series> series;
   bool log_x = false;
-  std::string kind = "lines";  // "lines" or "histogram" (boxes, x = bin centres)
+  std::string kind = "lines";            // "lines" or "histogram" (boxes, x = bin centres)
   std::vector<std::string> xtic_labels;  // if set, x = 0, 1, … is labelled with these
 };
 

@@ -15,9 +15,9 @@
 #include "core/registry.h"
 #include "experiments/file_output.h"
 #include "experiments/json_io.h"
-#include "experiments/reproduce/paper_numbers.h"
 #include "experiments/report/aggregate.h"
 #include "experiments/report/gnuplot.h"
+#include "experiments/reproduce/paper_numbers.h"
 #include "experiments/sweep/results_store.h"
 #include "experiments/sweep/run_sweep.h"
 
@@ -27,7 +27,9 @@ void ReproduceOptions::Validate() const {
   static const char* kWhat[] = {"table1", "table2", "table3", "figures", "all"};
   bool ok = false;
   for (const char* w : kWhat) ok = ok || what == w;
-  if (!ok) throw InputError(Cat("rdfl reproduce: unknown target '", what, "' (accepted: table1, table2, table3, figures, all)"));
+  if (!ok)
+    throw InputError(
+        Cat("rdfl reproduce: unknown target '", what, "' (accepted: table1, table2, table3, figures, all)"));
   if (seeds < 2) throw InputError(Cat("--seeds: must be >= 2 for standard deviations (got ", seeds, ")"));
   if (figure_seeds < 1) throw InputError(Cat("--figure-seeds: must be >= 1 (got ", figure_seeds, ")"));
   if (jobs < 1) throw InputError(Cat("--jobs: must be >= 1 (got ", jobs, ")"));
@@ -53,9 +55,10 @@ std::string Fixed(double x, int digits = 1) {
 
 std::string MeanStd(const Stat& s) { return Fixed(s.mean()) + " ± " + Fixed(s.stddev()); }
 
-SweepDefinition Definition(const std::string& domain_name, std::vector<Method> methods, std::vector<double> lambdas,
-                           const std::string& w_train, std::vector<std::string> pws, std::vector<std::string> eval_pws,
-                           int seeds, int points = 0) {
+SweepDefinition Definition(const std::string& domain_name, std::vector<Method> methods,
+                           std::vector<double> lambdas, const std::string& w_train,
+                           std::vector<std::string> pws, std::vector<std::string> eval_pws, int seeds,
+                           int points = 0) {
   auto domain = DomainRegistry::Global().Create(domain_name);
   SweepDefinition d;
   d.domain = domain_name;
@@ -99,7 +102,8 @@ Stat Paired(const MethodStats& a, const MethodStats& b, bool use_avg) {
   for (std::size_t i = 0; i < a.seed_index.size(); ++i)
     for (std::size_t j = 0; j < b.seed_index.size(); ++j)
       if (a.seed_index[i] == b.seed_index[j])
-        d.values.push_back(use_avg ? a.J_avg.values[i] - b.J_avg.values[j] : a.J_train.values[i] - b.J_train.values[j]);
+        d.values.push_back(use_avg ? a.J_avg.values[i] - b.J_avg.values[j]
+                                   : a.J_train.values[i] - b.J_train.values[j]);
   return d;
 }
 
@@ -117,7 +121,9 @@ const MethodStats* BestRdf(const std::vector<MethodStats>& ms) {
   return best;
 }
 
-nlohmann::json StatJson(const Stat& s) { return {{"mean", s.mean()}, {"std", s.stddev()}, {"values", s.values}}; }
+nlohmann::json StatJson(const Stat& s) {
+  return {{"mean", s.mean()}, {"std", s.stddev()}, {"values", s.values}};
+}
 
 const PaperEntry* Paper(const std::string& table, const std::string& setting, const std::string& method) {
   for (const auto& p : PaperNumbers())
@@ -138,18 +144,21 @@ struct TableOutput {
 };
 
 // One table setting: rows per method, significance, figures of J vs w.
-TableOutput WriteSetting(const std::string& table, const std::string& title, const std::vector<nlohmann::json>& rows,
-                         const std::string& command, const ReproduceOptions& o, const std::string& figure) {
+TableOutput WriteSetting(const std::string& table, const std::string& title,
+                         const std::vector<nlohmann::json>& rows, const std::string& command,
+                         const ReproduceOptions& o, const std::string& figure) {
   TableOutput out;
   const auto groups = Aggregate(rows);
-  if (groups.size() != 1) throw NumericalError(Cat("reproduce ", table, ": expected one group, got ", groups.size()));
+  if (groups.size() != 1)
+    throw NumericalError(Cat("reproduce ", table, ": expected one group, got ", groups.size()));
   const auto& [key, methods] = *groups.begin();
   const MethodStats* rdf = BestRdf(methods);
   const MethodStats* df = Find(methods, "df");
   const MethodStats* mle = Find(methods, "mle");
   std::ostringstream md;
   md << "### " << title << "\n\n    " << command << "\n\n";
-  md << "w_train = " << key.w_train << ", P(w) = " << key.pw << ", " << o.seeds << " seeds, mean ± std over seeds.";
+  md << "w_train = " << key.w_train << ", P(w) = " << key.pw << ", " << o.seeds
+     << " seeds, mean ± std over seeds.";
   if (rdf) md << " RDF's λ = " << rdf->lambda << ".";
   md << "\n\n| method | J(w_train) | J(avg) |";
   const bool extra = rows.front().contains("regions");
@@ -158,8 +167,8 @@ TableOutput WriteSetting(const std::string& table, const std::string& title, con
     extra_pw = rows.front()["regions"][0]["pw"];
     md << " J(avg) " << extra_pw << " |";
   }
-  md << " paper J(w_train) | paper J(avg) |" << (extra ? " paper J(avg) " + extra_pw + " |" : "") << "\n|---|---|---|"
-     << (extra ? "---|" : "") << "---|---|" << (extra ? "---|" : "") << "\n";
+  md << " paper J(w_train) | paper J(avg) |" << (extra ? " paper J(avg) " + extra_pw + " |" : "")
+     << "\n|---|---|---|" << (extra ? "---|" : "") << "---|---|" << (extra ? "---|" : "") << "\n";
   // Extra-region J(avg) per method (mean, std over seeds), in seed order like the main
   // region (Aggregate sorts both), so per-seed lists pair the same seeds.
   std::map<std::string, Stat> extra_stats;
@@ -169,8 +178,12 @@ TableOutput WriteSetting(const std::string& table, const std::string& title, con
   for (const auto& m : methods) {
     if (m.method == "rdf" && &m != rdf) continue;
     const PaperEntry* p = Paper(table, key.w_train, m.method);
-    md << "| " << (m.method == "rdf" ? "RDF" : m.method == "df" ? "DF" : m.method == "mle" ? "MLE" : "True") << " | "
-       << MeanStd(m.J_train) << " | " << MeanStd(m.J_avg) << " |";
+    md << "| "
+       << (m.method == "rdf"   ? "RDF"
+           : m.method == "df"  ? "DF"
+           : m.method == "mle" ? "MLE"
+                               : "True")
+       << " | " << MeanStd(m.J_train) << " | " << MeanStd(m.J_avg) << " |";
     if (extra) md << " " << MeanStd(extra_stats[m.label()]) << " |";
     md << " " << PaperCell(p, false) << " | " << PaperCell(p, true) << " |";
     if (extra) md << " " << (p ? Fixed(p->J_avg_extra) : "—") << " |";
@@ -184,34 +197,52 @@ TableOutput WriteSetting(const std::string& table, const std::string& title, con
     const bool significant = d_avg.mean() > 2.0 * d_avg.stderror();
     // DF is best or tied on J(w_train) when no other learned model beats it by more than
     // two standard errors of the paired (by seed) difference (docs/reproducing.md).
-    const auto tied_or_worse = [](const Stat& x_minus_df) { return x_minus_df.mean() <= 2.0 * x_minus_df.stderror(); };
+    const auto tied_or_worse = [](const Stat& x_minus_df) {
+      return x_minus_df.mean() <= 2.0 * x_minus_df.stderror();
+    };
     const Stat d_train_mle = mle ? Paired(*mle, *df, false) : Stat{};
     const bool df_best_train = tied_or_worse(d_train) && (!mle || tied_or_worse(d_train_mle));
     // RDF may give up at most δ of DF's training return: δ = kDeltaFraction · |mean J_DF(w_train)|.
     const double delta = kDeltaFraction * std::abs(df->J_train.mean());
     const double rdf_loss = -d_train.mean();
     const bool rdf_within_delta = rdf_loss <= delta;
-    const bool rdf_best_avg = rdf->J_avg.mean() >= df->J_avg.mean() && (!mle || rdf->J_avg.mean() >= mle->J_avg.mean());
-    md << "\nPaired over seeds: RDF − DF on J(avg) = " << Fixed(d_avg.mean(), 3) << " ± " << Fixed(d_avg.stderror(), 3)
-       << " (s.e.); on J(w_train) = " << Fixed(d_train.mean(), 3) << " ± " << Fixed(d_train.stderror(), 3);
-    if (mle) md << "; MLE − DF on J(w_train) = " << Fixed(d_train_mle.mean(), 3) << " ± " << Fixed(d_train_mle.stderror(), 3);
+    const bool rdf_best_avg =
+        rdf->J_avg.mean() >= df->J_avg.mean() && (!mle || rdf->J_avg.mean() >= mle->J_avg.mean());
+    md << "\nPaired over seeds: RDF − DF on J(avg) = " << Fixed(d_avg.mean(), 3) << " ± "
+       << Fixed(d_avg.stderror(), 3) << " (s.e.); on J(w_train) = " << Fixed(d_train.mean(), 3) << " ± "
+       << Fixed(d_train.stderror(), 3);
+    if (mle)
+      md << "; MLE − DF on J(w_train) = " << Fixed(d_train_mle.mean(), 3) << " ± "
+         << Fixed(d_train_mle.stderror(), 3);
     md << ". Pattern: DF best or tied on J(w_train) among DF/MLE/RDF (no X − DF above 2 s.e.): **"
        << (df_best_train ? "yes" : "no") << "**; RDF best J(avg): **" << (rdf_best_avg ? "yes" : "no")
-       << "**; RDF − DF > 2 s.e.: **" << (significant ? "yes" : "no") << "**; RDF's J(w_train) within δ = "
-       << Fixed(delta, 2) << " (" << Fixed(100.0 * kDeltaFraction, 0) << "% of |DF's J(w_train)|) of DF's, loss "
-       << Fixed(rdf_loss, 3) << ": **" << (rdf_within_delta ? "yes" : "no") << "**.\n";
-    out.json["rdf_minus_df"] = {{"J_avg", StatJson(d_avg)}, {"J_avg_stderror", d_avg.stderror()},
-                                {"J_train", StatJson(d_train)}, {"J_train_stderror", d_train.stderror()},
-                                {"significant", significant}, {"df_best_train", df_best_train},
-                                {"rdf_best_avg", rdf_best_avg}, {"delta", delta}, {"rdf_within_delta", rdf_within_delta}};
-    if (mle) out.json["mle_minus_df"] = {{"J_train", StatJson(d_train_mle)}, {"J_train_stderror", d_train_mle.stderror()}};
-    out.verdicts.push_back(Cat(table, " w_train ", key.w_train, ": DF best or tied J(w_train) ", df_best_train ? "yes" : "no",
-                               ", RDF best J(avg) ", rdf_best_avg ? "yes" : "no", ", RDF-DF > 2 s.e. ",
-                               significant ? "yes" : "no", ", RDF J(w_train) within delta = ", Fixed(delta, 2), " ",
-                               rdf_within_delta ? "yes" : "no"));
+       << "**; RDF − DF > 2 s.e.: **" << (significant ? "yes" : "no")
+       << "**; RDF's J(w_train) within δ = " << Fixed(delta, 2) << " (" << Fixed(100.0 * kDeltaFraction, 0)
+       << "% of |DF's J(w_train)|) of DF's, loss " << Fixed(rdf_loss, 3) << ": **"
+       << (rdf_within_delta ? "yes" : "no") << "**.\n";
+    out.json["rdf_minus_df"] = {{"J_avg", StatJson(d_avg)},
+                                {"J_avg_stderror", d_avg.stderror()},
+                                {"J_train", StatJson(d_train)},
+                                {"J_train_stderror", d_train.stderror()},
+                                {"significant", significant},
+                                {"df_best_train", df_best_train},
+                                {"rdf_best_avg", rdf_best_avg},
+                                {"delta", delta},
+                                {"rdf_within_delta", rdf_within_delta}};
+    if (mle)
+      out.json["mle_minus_df"] = {{"J_train", StatJson(d_train_mle)},
+                                  {"J_train_stderror", d_train_mle.stderror()}};
+    out.verdicts.push_back(Cat(
+        table, " w_train ", key.w_train, ": DF best or tied J(w_train) ", df_best_train ? "yes" : "no",
+        ", RDF best J(avg) ", rdf_best_avg ? "yes" : "no", ", RDF-DF > 2 s.e. ", significant ? "yes" : "no",
+        ", RDF J(w_train) within delta = ", Fixed(delta, 2), " ", rdf_within_delta ? "yes" : "no"));
   }
   Plot plot{Cat(title, ": deployed return vs test preference (mean over ", o.seeds, " seeds)"),
-            "test preference w (weight of r1)", "true return J(w)", {}, false, "lines"};
+            "test preference w (weight of r1)",
+            "true return J(w)",
+            {},
+            false,
+            "lines"};
   for (const auto& m : methods)
     if (m.method != "rdf" || &m == rdf) plot.series.push_back({m.label(), m.w, m.J_at_w, {}, false});
   RenderPlot(plot, Cat(o.docs_dir, "/figures/", figure));
@@ -247,8 +278,13 @@ std::string PercentileFigure(const std::vector<nlohmann::json>& rows, const Repr
       hist[m][std::min(9, static_cast<int>(pct / 10.0))] += 1.0;
     }
   }
-  Plot plot{"Toy: percentile of return within the range of all methods, over w in [0.5, 1] and seeds (paper Fig 5)",
-            "percentile of return (bin centre)", "count of (w, seed) pairs", {}, false, "lines"};
+  Plot plot{
+      "Toy: percentile of return within the range of all methods, over w in [0.5, 1] and seeds (paper Fig 5)",
+      "percentile of return (bin centre)",
+      "count of (w, seed) pairs",
+      {},
+      false,
+      "lines"};
   for (const auto& n : names) {
     Series s{n, {}, {}, {}, false};
     for (int b = 0; b < 10; ++b) {
@@ -282,11 +318,19 @@ std::string NonIdentifiabilityFigure(const ReproduceOptions& o, nlohmann::json* 
     if (lo < 0 || test.y[i] < test.y[lo]) lo = static_cast<int>(i);
     if (hi < 0 || test.y[i] > test.y[hi]) hi = static_cast<int>(i);
   }
-  Series marks{"two DF solutions (equal J(w_train))", {train.x[lo], train.x[hi]}, {test.y[lo], test.y[hi]}, {}, true};
-  Plot plot{"Toy: returns of the policy planned with c (paper Fig 3)", "model parameter c", "true return", {train, test, marks},
-            false, "lines"};
+  Series marks{
+      "two DF solutions (equal J(w_train))", {train.x[lo], train.x[hi]}, {test.y[lo], test.y[hi]}, {}, true};
+  Plot plot{"Toy: returns of the policy planned with c (paper Fig 3)",
+            "model parameter c",
+            "true return",
+            {train, test, marks},
+            false,
+            "lines"};
   RenderPlot(plot, o.docs_dir + "/figures/fig3_nonidentifiability_toy");
-  (*json) = {{"J_train_max", best}, {"c_low", train.x[lo]}, {"J_avg_low", test.y[lo]}, {"c_high", train.x[hi]},
+  (*json) = {{"J_train_max", best},
+             {"c_low", train.x[lo]},
+             {"J_avg_low", test.y[lo]},
+             {"c_high", train.x[hi]},
              {"J_avg_high", test.y[hi]}};
   // The range of c reaching the maximum, and the best test return at any c (with its training return).
   double c_min = 1e300, c_max = -1e300;
@@ -297,17 +341,19 @@ std::string NonIdentifiabilityFigure(const ReproduceOptions& o, nlohmann::json* 
   }
   std::ostringstream md;
   md << "### Non-identifiability of DF (paper Fig 3)\n\n    build/rdfl reproduce figures\n\n"
-     << "J(w_train = 1) and J(avg over [0.5, 1]) of the deployed greedy policy for c from 0.5 to 6 in steps of 0.05. "
-     << "The training return's maximum " << Fixed(best) << " is reached for every c from " << Fixed(c_min, 2) << " to "
-     << Fixed(c_max, 2) << " on this grid: DF's solution is not identifiable. ";
+     << "J(w_train = 1) and J(avg over [0.5, 1]) of the deployed greedy policy for c from 0.5 to 6 in steps "
+        "of 0.05. "
+     << "The training return's maximum " << Fixed(best) << " is reached for every c from " << Fixed(c_min, 2)
+     << " to " << Fixed(c_max, 2) << " on this grid: DF's solution is not identifiable. ";
   if (std::abs(test.y[hi] - test.y[lo]) > 1e-6)
-    md << "Among those maximisers the test return ranges from " << Fixed(test.y[lo]) << " (c = " << Fixed(train.x[lo], 2)
-       << ") to " << Fixed(test.y[hi]) << " (c = " << Fixed(train.x[hi], 2) << ").";
+    md << "Among those maximisers the test return ranges from " << Fixed(test.y[lo])
+       << " (c = " << Fixed(train.x[lo], 2) << ") to " << Fixed(test.y[hi])
+       << " (c = " << Fixed(train.x[hi], 2) << ").";
   else
     md << "Unlike the paper's Fig 3, all of them have the same test return here (" << Fixed(test.y[lo])
-       << "): in our discretisation the maximisers give one policy. The best test return, " << Fixed(test.y[best_test])
-       << ", needs c = " << Fixed(train.x[best_test], 2) << ", whose training return is " << Fixed(train.y[best_test])
-       << ": the trade RDF makes.";
+       << "): in our discretisation the maximisers give one policy. The best test return, "
+       << Fixed(test.y[best_test]) << ", needs c = " << Fixed(train.x[best_test], 2)
+       << ", whose training return is " << Fixed(train.y[best_test]) << ": the trade RDF makes.";
   md << "\n\n![Fig 3](figures/fig3_nonidentifiability_toy.png)\n\n";
   return md.str();
 }
@@ -319,38 +365,59 @@ std::string LambdaFigures(const std::vector<nlohmann::json>& rows, const Reprodu
   Series train{"RDF J(w_train)", {}, {}, {}, false}, avg{"RDF J(avg)", {}, {}, {}, false};
   for (const auto& m : methods)
     if (m.method == "rdf") {
-      train.x.push_back(m.lambda), train.y.push_back(m.J_train.mean()), train.err.push_back(m.J_train.stddev());
+      train.x.push_back(m.lambda), train.y.push_back(m.J_train.mean()),
+          train.err.push_back(m.J_train.stddev());
       avg.x.push_back(m.lambda), avg.y.push_back(m.J_avg.mean()), avg.err.push_back(m.J_avg.stddev());
     }
   Plot plot{Cat("Cancer (w_train 0.75, P(w) uniform:0.5:1): RDF vs lambda, mean ± std over ", o.figure_seeds,
                 " seeds (paper Figs 7, 10)"),
-            "lambda", "true return", {train, avg}, true, "lines"};
+            "lambda",
+            "true return",
+            {train, avg},
+            true,
+            "lines"};
   for (const auto& m : methods)
     if (m.method != "rdf") {
-      plot.series.push_back({m.label() + " J(w_train)", {train.x.front(), train.x.back()}, {m.J_train.mean(), m.J_train.mean()}, {}, false});
-      plot.series.push_back({m.label() + " J(avg)", {train.x.front(), train.x.back()}, {m.J_avg.mean(), m.J_avg.mean()}, {}, false});
+      plot.series.push_back({m.label() + " J(w_train)",
+                             {train.x.front(), train.x.back()},
+                             {m.J_train.mean(), m.J_train.mean()},
+                             {},
+                             false});
+      plot.series.push_back({m.label() + " J(avg)",
+                             {train.x.front(), train.x.back()},
+                             {m.J_avg.mean(), m.J_avg.mean()},
+                             {},
+                             false});
     }
   RenderPlot(plot, o.docs_dir + "/figures/fig7_lambda_cancer");
   const auto curve = DeltaCurve(methods);
   Series delta{"delta(lambda) = J_train(DF) - J_train(RDF)", {}, {}, {}, false};
-  for (const auto& p : curve) delta.x.push_back(p.lambda), delta.y.push_back(p.delta), delta.err.push_back(p.delta_stderror);
-  RenderPlot({"Cancer: training-return loss delta against lambda, ± s.e. (paper Fig 6)", "lambda", "delta", {delta}, true,
+  for (const auto& p : curve)
+    delta.x.push_back(p.lambda), delta.y.push_back(p.delta), delta.err.push_back(p.delta_stderror);
+  RenderPlot({"Cancer: training-return loss delta against lambda, ± s.e. (paper Fig 6)",
+              "lambda",
+              "delta",
+              {delta},
+              true,
               "lines"},
              o.docs_dir + "/figures/fig6_delta_cancer");
   std::ostringstream md;
   md << "### λ sensitivity and δ against λ (paper Figs 6, 7 top, 10)\n\n    build/rdfl reproduce figures\n\n"
      << "| λ | RDF J(w_train) | RDF J(avg) | δ = J_train(DF) − J_train(RDF) |\n|---|---|---|---|\n";
   for (std::size_t i = 0; i < curve.size(); ++i)
-    md << "| " << curve[i].lambda << " | " << Fixed(train.y[i]) << " | " << Fixed(avg.y[i]) << " | " << Fixed(curve[i].delta, 2)
-       << " ± " << Fixed(curve[i].delta_stderror, 2) << " |\n";
-  md << "\nA practitioner picks δ and takes the smallest λ whose δ(λ) is within it: `build/rdfl select-lambda DIR --delta D` "
-        "on a sweep folder.\n\n![Fig 7](figures/fig7_lambda_cancer.png)\n![Fig 6](figures/fig6_delta_cancer.png)\n\n";
+    md << "| " << curve[i].lambda << " | " << Fixed(train.y[i]) << " | " << Fixed(avg.y[i]) << " | "
+       << Fixed(curve[i].delta, 2) << " ± " << Fixed(curve[i].delta_stderror, 2) << " |\n";
+  md << "\nA practitioner picks δ and takes the smallest λ whose δ(λ) is within it: `build/rdfl "
+        "select-lambda DIR --delta D` "
+        "on a sweep folder.\n\n![Fig 7](figures/fig7_lambda_cancer.png)\n![Fig "
+        "6](figures/fig6_delta_cancer.png)\n\n";
   return md.str();
 }
 
 // Paper Fig 7 bottom: RDF vs DF for several P(w) (λ = 1); Fig 11: number of points.
-std::string VariantFigure(const std::vector<nlohmann::json>& rows, const ReproduceOptions& o, const std::string& stem,
-                          const std::string& title, const std::string& xlabel, bool by_points) {
+std::string VariantFigure(const std::vector<nlohmann::json>& rows, const ReproduceOptions& o,
+                          const std::string& stem, const std::string& title, const std::string& xlabel,
+                          bool by_points) {
   std::map<std::string, std::map<std::string, Stat>> by;  // variant -> method -> J_avg
   std::vector<std::string> order;
   for (const auto& r : rows) {
@@ -358,7 +425,9 @@ std::string VariantFigure(const std::vector<nlohmann::json>& rows, const Reprodu
     if (std::find(order.begin(), order.end(), variant) == order.end()) order.push_back(variant);
     by[variant][r["method"].get<std::string>()].values.push_back(r["J_avg"]);
   }
-  if (by_points) std::sort(order.begin(), order.end(), [](const std::string& a, const std::string& b) { return std::stoi(a) < std::stoi(b); });
+  if (by_points)
+    std::sort(order.begin(), order.end(),
+              [](const std::string& a, const std::string& b) { return std::stoi(a) < std::stoi(b); });
   Plot plot{title, xlabel, "J(avg) over P(w), mean ± std over seeds", {}, false, "lines"};
   plot.xtic_labels = order;
   std::ostringstream md;
@@ -372,7 +441,8 @@ std::string VariantFigure(const std::vector<nlohmann::json>& rows, const Reprodu
     }
     plot.series.push_back(s);
   }
-  for (const auto& v : order) md << "| " << v << " | " << MeanStd(by[v]["df"]) << " | " << MeanStd(by[v]["rdf"]) << " |\n";
+  for (const auto& v : order)
+    md << "| " << v << " | " << MeanStd(by[v]["df"]) << " | " << MeanStd(by[v]["rdf"]) << " |\n";
   RenderPlot(plot, o.docs_dir + "/figures/" + stem);
   md << "\n![" << stem << "](figures/" << stem << ".png)\n\n";
   return md.str();
@@ -397,89 +467,114 @@ int Reproduce(const ReproduceOptions& o) {
   const std::vector<Method> kAll{Method::kDf, Method::kMle, Method::kRdf, Method::kTrue};
   std::vector<nlohmann::json> toy_rows;
   if (all || o.what == "table2" || o.what == "figures") {
-    toy_rows = RunCached({"table2-toy", Definition("toy", kAll, {0, 1, 10}, "1", {"uniform:0.5:1"}, {"uniform:0.75:1"}, o.seeds)}, o);
+    toy_rows = RunCached({"table2-toy", Definition("toy", kAll, {0, 1, 10}, "1", {"uniform:0.5:1"},
+                                                   {"uniform:0.75:1"}, o.seeds)},
+                         o);
   }
   if (all || o.what == "table2") {
     md << "## Table 2: synthetic toy\n\n";
-    add("table2", WriteSetting("table2", "Toy, w_train = 1 (RDF trained on [0.5, 1], λ from {0, 1, 10})", toy_rows,
-                               "build/rdfl reproduce table2" + seeds_flag, o, "fig4_returns_vs_w_toy"));
+    add("table2",
+        WriteSetting("table2", "Toy, w_train = 1 (RDF trained on [0.5, 1], λ from {0, 1, 10})", toy_rows,
+                     "build/rdfl reproduce table2" + seeds_flag, o, "fig4_returns_vs_w_toy"));
   }
   if (all || o.what == "table1") {
     md << "## Table 1: cancer\n\n";
-    for (const auto& [w, pw] : std::vector<std::pair<std::string, std::string>>{{"0.25", "uniform:0:0.5"}, {"0.75", "uniform:0.5:1"}}) {
-      const auto rows = RunCached({"table1-cancer-" + w, Definition("cancer", kAll, {1}, w, {pw}, {}, o.seeds)}, o);
-      add("table1_" + w, WriteSetting("table1", "Cancer, w_train = " + w, rows, "build/rdfl reproduce table1" + seeds_flag, o,
-                                      "fig4_returns_vs_w_cancer_" + w));
+    for (const auto& [w, pw] : std::vector<std::pair<std::string, std::string>>{{"0.25", "uniform:0:0.5"},
+                                                                                {"0.75", "uniform:0.5:1"}}) {
+      const auto rows =
+          RunCached({"table1-cancer-" + w, Definition("cancer", kAll, {1}, w, {pw}, {}, o.seeds)}, o);
+      add("table1_" + w,
+          WriteSetting("table1", "Cancer, w_train = " + w, rows, "build/rdfl reproduce table1" + seeds_flag,
+                       o, "fig4_returns_vs_w_cancer_" + w));
     }
   }
   if ((all || o.what == "table3") && DomainRegistry::Global().Contains("mountain-car")) {
     md << "## Table 3: mountain car\n\n";
-    const auto rows = RunCached({"table3-mountain-car", Definition("mountain-car", kAll, {1}, "0.95", {"uniform:0.75:1"}, {}, o.seeds)}, o);
-    add("table3", WriteSetting("table3", "Mountain car, w_train = 0.95", rows, "build/rdfl reproduce table3" + seeds_flag, o,
-                               "fig4_returns_vs_w_mountain_car"));
+    const auto rows = RunCached({"table3-mountain-car", Definition("mountain-car", kAll, {1}, "0.95",
+                                                                   {"uniform:0.75:1"}, {}, o.seeds)},
+                                o);
+    add("table3",
+        WriteSetting("table3", "Mountain car, w_train = 0.95", rows,
+                     "build/rdfl reproduce table3" + seeds_flag, o, "fig4_returns_vs_w_mountain_car"));
   }
   if (all || o.what == "figures") {
-    md << "## Figures\n\n### Percentile of return (paper Fig 5)\n\n    build/rdfl reproduce figures\n\n" << PercentileFigure(toy_rows, o);
+    md << "## Figures\n\n### Percentile of return (paper Fig 5)\n\n    build/rdfl reproduce figures\n\n"
+       << PercentileFigure(toy_rows, o);
     nlohmann::json fig3;
     md << NonIdentifiabilityFigure(o, &fig3);
     json["figures"]["fig3"] = fig3;
     const auto lambda_rows = RunCached(
-        {"fig7-cancer-lambda", Definition("cancer", {Method::kDf, Method::kMle, Method::kRdf}, {0.1, 1, 10, 100}, "0.75",
-                                          {"uniform:0.5:1"}, {}, o.figure_seeds)},
+        {"fig7-cancer-lambda", Definition("cancer", {Method::kDf, Method::kMle, Method::kRdf},
+                                          {0.1, 1, 10, 100}, "0.75", {"uniform:0.5:1"}, {}, o.figure_seeds)},
         o);
     md << LambdaFigures(lambda_rows, o);
-    const auto pw_rows = RunCached(
-        {"fig7-cancer-pw", Definition("cancer", {Method::kDf, Method::kRdf}, {1}, "0.75",
-                                      {"uniform:0.5:1", "uniform:0.75:1", "uniform:0.5:0.75", "beta:2:2:0.5:1",
-                                       "uniform:0.5:1;exclude=train"},
-                                      {}, o.figure_seeds)},
-        o);
+    const auto pw_rows =
+        RunCached({"fig7-cancer-pw", Definition("cancer", {Method::kDf, Method::kRdf}, {1}, "0.75",
+                                                {"uniform:0.5:1", "uniform:0.75:1", "uniform:0.5:0.75",
+                                                 "beta:2:2:0.5:1", "uniform:0.5:1;exclude=train"},
+                                                {}, o.figure_seeds)},
+                  o);
     md << "### P(w) variants (paper Fig 7 bottom; λ = 1)\n\n    build/rdfl reproduce figures\n\n"
-       << VariantFigure(pw_rows, o, "fig7_pw_variants_cancer", "Cancer (w_train 0.75): RDF and DF for several P(w), λ = 1",
-                        "P(w)", false);
+       << VariantFigure(pw_rows, o, "fig7_pw_variants_cancer",
+                        "Cancer (w_train 0.75): RDF and DF for several P(w), λ = 1", "P(w)", false);
     std::vector<nlohmann::json> point_rows;
     for (int points : {2, 4, 6, 11}) {
-      const auto rows = RunCached({Cat("fig11-cancer-points-", points),
-                                   Definition("cancer", {Method::kDf, Method::kRdf}, {1}, "0.75", {"uniform:0.5:1"}, {},
-                                              o.figure_seeds, points)},
-                                  o);
+      const auto rows = RunCached(
+          {Cat("fig11-cancer-points-", points), Definition("cancer", {Method::kDf, Method::kRdf}, {1}, "0.75",
+                                                           {"uniform:0.5:1"}, {}, o.figure_seeds, points)},
+          o);
       point_rows.insert(point_rows.end(), rows.begin(), rows.end());
     }
     md << "### Number of quadrature points (paper Fig 11; λ = 1)\n\n    build/rdfl reproduce figures\n\n"
-       << VariantFigure(point_rows, o, "fig11_points_cancer", "Cancer (w_train 0.75, uniform:0.5:1): J(avg) vs |W|, λ = 1",
-                        "points in W", true);
+       << VariantFigure(point_rows, o, "fig11_points_cancer",
+                        "Cancer (w_train 0.75, uniform:0.5:1): J(avg) vs |W|, λ = 1", "points in W", true);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::ostringstream head;
   const std::time_t now = std::time(nullptr);
-  head << "# Results\n\nGenerated by `build/rdfl reproduce " << o.what << " --seeds " << o.seeds << " --figure-seeds "
-       << o.figure_seeds << " --jobs " << o.jobs << "` at commit " << GitCommit() << " on "
-       << std::put_time(std::gmtime(&now), "%Y-%m-%d") << " in " << Fixed(seconds / 60.0) << " minutes"
-       << " (sweeps cached and resumable under " << o.cache_dir << "). Every number below is what that command measured; "
-       << "the paper's numbers (Sharma et al. 2023) are beside ours for comparison only. Returns are those of the "
-       << "deployed greedy policy in each domain's true environment; per-domain choices are in docs/domains/, and "
-       << "why our numbers differ from the paper's is in docs/reproducing.md (\"Differences from the paper\"). "
-       << "A seed varies the domain instance (cancer: the patient), the MLE samples and the optimiser's starting points "
+  head << "# Results\n\nGenerated by `build/rdfl reproduce " << o.what << " --seeds " << o.seeds
+       << " --figure-seeds " << o.figure_seeds << " --jobs " << o.jobs << "` at commit " << GitCommit()
+       << " on " << std::put_time(std::gmtime(&now), "%Y-%m-%d") << " in " << Fixed(seconds / 60.0)
+       << " minutes"
+       << " (sweeps cached and resumable under " << o.cache_dir
+       << "). Every number below is what that command measured; "
+       << "the paper's numbers (Sharma et al. 2023) are beside ours for comparison only. Returns are those "
+          "of the "
+       << "deployed greedy policy in each domain's true environment; per-domain choices are in "
+          "docs/domains/, and "
+       << "why our numbers differ from the paper's is in docs/reproducing.md (\"Differences from the "
+          "paper\"). "
+       << "A seed varies the domain instance (cancer: the patient), the MLE samples and the optimiser's "
+          "starting points "
        << "(restart 0: the default θ jittered by ±5% of the box, docs/reproducing.md); "
        << "RDF − DF is paired by seed.\n\n";
   if (!verdicts.empty()) {
     head << "## Summary of the paper's pattern\n\n";
     for (const auto& v : verdicts) head << "- " << v << "\n";
-    head << "\nDefinitions (docs/reproducing.md, \"Verdicts\"); differences are paired by seed over the " << o.seeds
-         << " seeds, s.e. = std / √seeds of the paired difference. *DF best or tied on J(w_train)*: for each other "
-         << "learned model X ∈ {RDF, MLE}, mean(X − DF) on J(w_train) ≤ 2 s.e. of that difference. *RDF best J(avg)*: "
-         << "RDF's mean J(avg) ≥ DF's and MLE's. *RDF − DF > 2 s.e.*: mean(RDF − DF) on J(avg) > 2 s.e. *RDF's "
+    head << "\nDefinitions (docs/reproducing.md, \"Verdicts\"); differences are paired by seed over the "
+         << o.seeds
+         << " seeds, s.e. = std / √seeds of the paired difference. *DF best or tied on J(w_train)*: for each "
+            "other "
+         << "learned model X ∈ {RDF, MLE}, mean(X − DF) on J(w_train) ≤ 2 s.e. of that difference. *RDF best "
+            "J(avg)*: "
+         << "RDF's mean J(avg) ≥ DF's and MLE's. *RDF − DF > 2 s.e.*: mean(RDF − DF) on J(avg) > 2 s.e. "
+            "*RDF's "
          << "J(w_train) within δ*: mean(DF − RDF) on J(w_train) ≤ δ = " << Fixed(100.0 * kDeltaFraction, 0)
          << "% of |DF's mean J(w_train)| in that setting.\n\n";
   }
-  json["generated"] = {{"command", Cat("build/rdfl reproduce ", o.what)}, {"seeds", o.seeds}, {"figure_seeds", o.figure_seeds},
-                       {"git_commit", GitCommit()}, {"seconds", seconds}};
-  const std::string results_md = o.docs_dir + (o.what == "all" ? "/results.md" : "/results-" + o.what + ".md");
-  const std::string results_json = o.docs_dir + (o.what == "all" ? "/results.json" : "/results-" + o.what + ".json");
+  json["generated"] = {{"command", Cat("build/rdfl reproduce ", o.what)},
+                       {"seeds", o.seeds},
+                       {"figure_seeds", o.figure_seeds},
+                       {"git_commit", GitCommit()},
+                       {"seconds", seconds}};
+  const std::string results_md =
+      o.docs_dir + (o.what == "all" ? "/results.md" : "/results-" + o.what + ".md");
+  const std::string results_json =
+      o.docs_dir + (o.what == "all" ? "/results.json" : "/results-" + o.what + ".json");
   WriteFileAtomic(results_md, head.str() + md.str());
   WriteFileAtomic(results_json, json.dump(2) + "\n");
-  std::cerr << "reproduce: wrote " << results_md << ", " << results_json << " and figures in " << Fixed(seconds / 60.0)
-            << " minutes\n";
+  std::cerr << "reproduce: wrote " << results_md << ", " << results_json << " and figures in "
+            << Fixed(seconds / 60.0) << " minutes\n";
   return 0;
 }
 

@@ -150,7 +150,8 @@ int Coordinate(const MpiSession& session, const MpiSweepCallbacks& callbacks) {
         finished = &plan.cells.at(static_cast<std::size_t>(cell));
         if (row.value("key", "") != finished->key)
           throw std::runtime_error(Cat("MPI rank ", source, " sent a row for key ", row.value("key", "?"),
-                                       " but was given cell ", finished->index, " (key ", finished->key, ")"));
+                                       " but was given cell ", finished->index, " (key ", finished->key,
+                                       ")"));
       } else if (status.MPI_TAG != kTagReady) {
         throw std::runtime_error(Cat("unexpected MPI message tag ", status.MPI_TAG, " from rank ", source));
       }
@@ -230,7 +231,8 @@ MpiSession::MpiSession() {
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
   if (provided < MPI_THREAD_FUNNELED && size_ > 1) {
-    std::fprintf(stderr, "rdfl sweep: internal error: the MPI library does not support MPI_THREAD_FUNNELED\n");
+    std::fprintf(stderr,
+                 "rdfl sweep: internal error: the MPI library does not support MPI_THREAD_FUNNELED\n");
     MPI_Abort(MPI_COMM_WORLD, 4);
   }
 }

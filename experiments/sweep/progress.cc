@@ -9,15 +9,22 @@ namespace rdfl {
 std::string FormatDuration(double seconds) {
   char buf[32];
   const long s = static_cast<long>(seconds + 0.5);
-  if (s >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s % 3600) / 60);
-  else if (s >= 60) std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
-  else std::snprintf(buf, sizeof buf, "%lds", s);
+  if (s >= 3600)
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s % 3600) / 60);
+  else if (s >= 60)
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%lds", s);
   return buf;
 }
 
 Progress::Progress(std::string label, int total, int already_done)
-    : label_(std::move(label)), total_(total), done_(already_done), start_done_(already_done),
-      tty_(::isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()) {}
+    : label_(std::move(label)),
+      total_(total),
+      done_(already_done),
+      start_done_(already_done),
+      tty_(::isatty(STDERR_FILENO) != 0),
+      start_(std::chrono::steady_clock::now()) {}
 
 void Progress::Tick(const std::string& what) {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -30,8 +37,8 @@ void Progress::Tick(const std::string& what) {
     std::fprintf(stderr, "\r%s [%s%s] %d/%d, ETA %s   ", label_.c_str(), std::string(filled, '#').c_str(),
                  std::string(width - filled, '.').c_str(), done_, total_, FormatDuration(eta).c_str());
   } else {
-    std::fprintf(stderr, "%s: %d/%d done (%s), elapsed %s, ETA %s\n", label_.c_str(), done_, total_, what.c_str(),
-                 FormatDuration(elapsed).c_str(), FormatDuration(eta).c_str());
+    std::fprintf(stderr, "%s: %d/%d done (%s), elapsed %s, ETA %s\n", label_.c_str(), done_, total_,
+                 what.c_str(), FormatDuration(elapsed).c_str(), FormatDuration(eta).c_str());
   }
   std::fflush(stderr);
 }

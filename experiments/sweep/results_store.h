@@ -54,7 +54,7 @@ class ResultsStore {
   static constexpr const char* kCsv = "results.csv";
 
  private:
-  void Refresh();  // with the folder lock held: reads the rows appended since the last call
+  void Refresh();     // with the folder lock held: reads the rows appended since the last call
   void RewriteCsv();  // with the folder lock held: results.csv from every row (flat_row.h), atomically
 
   std::string dir_, jsonl_path_, csv_path_;

@@ -16,8 +16,8 @@
 #include "experiments/sweep/basis_returns.h"
 #include "experiments/sweep/mo_metrics.h"
 #include "experiments/sweep/progress.h"
-#include "experiments/sweep/row_schema.h"
 #include "experiments/sweep/results_store.h"
+#include "experiments/sweep/row_schema.h"
 
 namespace rdfl {
 
@@ -72,12 +72,14 @@ void CheckManifest(const SweepDefinition& definition, const SweepRunOptions& opt
   const nlohmann::json current = definition.ToJson();
   if (!FileExists(path)) {
     CheckNotSomethingElse(options.out_dir);
-    WriteFileAtomic(path, nlohmann::json{{"definition", current}, {"git_commit", GitCommit()}}.dump(2) + "\n");
+    WriteFileAtomic(path,
+                    nlohmann::json{{"definition", current}, {"git_commit", GitCommit()}}.dump(2) + "\n");
     WriteFileAtomic(ini, options.manifest_ini);
     return;
   }
   if (!options.joins_existing())
-    throw InputError(Cat("--out: '", options.out_dir, "' already holds a sweep; add --resume to finish it, or choose "
+    throw InputError(Cat("--out: '", options.out_dir,
+                         "' already holds a sweep; add --resume to finish it, or choose "
                          "another folder"));
   std::ifstream in(path);
   nlohmann::json saved;
@@ -132,11 +134,12 @@ void AddMultiObjective(const Domain& domain, const TrainSettings& s, const Train
 
 SweepPlan PrepareSweep(const SweepDefinition& definition, const SweepRunOptions& options) {
   if (options.shard_count < 1 || options.shard_index < 0 || options.shard_index >= options.shard_count)
-    throw InputError(Cat("--shard: expected I/N with 0 <= I < N (got ", options.shard_index, "/", options.shard_count, ")"));
+    throw InputError(Cat("--shard: expected I/N with 0 <= I < N (got ", options.shard_index, "/",
+                         options.shard_count, ")"));
   if (options.jobs < 1) throw InputError("--jobs: must be >= 1");
   SweepPlan plan;
   plan.cells = EnumerateCells(definition);  // refuses duplicate axis values before any file is touched
-  DomainConfig probe;  // validate the domain and its options before any work
+  DomainConfig probe;                       // validate the domain and its options before any work
   for (const auto& kv : definition.domain_options) probe.Set(kv);
   DomainRegistry::Global().Create(definition.domain, probe);
   CreateFolders(options.out_dir);
@@ -151,8 +154,10 @@ SweepPlan PrepareSweep(const SweepDefinition& definition, const SweepRunOptions&
   for (const auto& c : plan.cells) {
     if (c.index % options.shard_count != options.shard_index) continue;
     ++plan.summary.total;
-    if (plan.store->Has(c.key)) ++plan.summary.skipped;
-    else plan.todo.push_back(static_cast<int>(&c - plan.cells.data()));
+    if (plan.store->Has(c.key))
+      ++plan.summary.skipped;
+    else
+      plan.todo.push_back(static_cast<int>(&c - plan.cells.data()));
   }
   return plan;
 }
@@ -164,7 +169,8 @@ nlohmann::json RunSweepCell(const SweepDefinition& definition, const SweepCell& 
   for (const auto& kv : definition.domain_options) config.Set(kv);
   auto domain = DomainRegistry::Global().Create(definition.domain, config);
   TrainResult r;
-  const std::string cell = Cat("sweep cell ", c.index, " (", ToString(c.method), ", seed index ", c.seed_index, ")");
+  const std::string cell =
+      Cat("sweep cell ", c.index, " (", ToString(c.method), ", seed index ", c.seed_index, ")");
   try {
     r = Train(*domain, c.settings);
   } catch (const NumericalError& e) {
@@ -192,8 +198,8 @@ nlohmann::json RunSweepCell(const SweepDefinition& definition, const SweepCell& 
   AddMultiObjective(*domain, c.settings, r, &row);
   nlohmann::json regions = nlohmann::json::array();
   for (const auto& pw : definition.eval_pws) {
-    nlohmann::json e = ToJson(EvaluateDeployed(*domain, r.theta, MakeQuadrature(pw, &c.settings.w_train),
-                                               c.settings.evaluation));
+    nlohmann::json e = ToJson(
+        EvaluateDeployed(*domain, r.theta, MakeQuadrature(pw, &c.settings.w_train), c.settings.evaluation));
     e["pw"] = pw.spec;
     regions.push_back(e);
   }

@@ -31,9 +31,9 @@ struct SweepRunOptions {
 };
 
 struct SweepSummary {
-  int total = 0;    // cells in this shard
-  int skipped = 0;  // already finished
-  int ran = 0;      // computed by this process (or MPI job)
+  int total = 0;              // cells in this shard
+  int skipped = 0;            // already finished
+  int ran = 0;                // computed by this process (or MPI job)
   int elsewhere = 0;          // finished meanwhile by other processes on the same folder
   int running_elsewhere = 0;  // still being computed by other live processes at the end
 };
@@ -48,13 +48,12 @@ SweepSummary RunSweep(const SweepDefinition& definition, const SweepRunOptions& 
 // on one folder), and counts what it ran in summary.ran. RunSweepCell trains one cell and
 // returns its results.jsonl row; it touches no file, so it may run on any process.
 struct SweepPlan {
-  std::vector<SweepCell> cells;     // every cell, canonical order
-  std::vector<int> todo;            // indices into cells: this shard's missing cells
-  SweepSummary summary;             // total and skipped filled in
+  std::vector<SweepCell> cells;  // every cell, canonical order
+  std::vector<int> todo;         // indices into cells: this shard's missing cells
+  SweepSummary summary;          // total and skipped filled in
   std::unique_ptr<ResultsStore> store;
 };
 SweepPlan PrepareSweep(const SweepDefinition& definition, const SweepRunOptions& options);
 nlohmann::json RunSweepCell(const SweepDefinition& definition, const SweepCell& cell);
-
 
 }  // namespace rdfl

@@ -15,19 +15,19 @@ struct SweepDefinition {
   std::string domain;
   std::vector<std::string> domain_options;
   std::vector<Method> methods;
-  std::vector<double> lambdas;       // RDF cells only
-  std::vector<PwOptions> pws;        // evaluation (and RDF training) distributions
+  std::vector<double> lambdas;  // RDF cells only
+  std::vector<PwOptions> pws;   // evaluation (and RDF training) distributions
   std::vector<Preference> w_trains;
-  std::vector<PwOptions> eval_pws;   // extra regions every cell's model is evaluated on
-  int seeds = 1;                     // seed indices 0 … seeds−1
-  std::uint64_t root_seed = 0;       // cell seeds are DeriveSeed(root_seed, seed index)
-  TrainSettings base;                // everything else (Adam, planner, τ, policy, …)
+  std::vector<PwOptions> eval_pws;  // extra regions every cell's model is evaluated on
+  int seeds = 1;                    // seed indices 0 … seeds−1
+  std::uint64_t root_seed = 0;      // cell seeds are DeriveSeed(root_seed, seed index)
+  TrainSettings base;               // everything else (Adam, planner, τ, policy, …)
   // What the cells read besides the settings, by content (DomainInputs in
   // input_fingerprint.h): the files a domain option names, the plugin the domain comes
   // from. Part of every key and of the manifest; null for built-in domains without files.
   nlohmann::json inputs;
 
-  nlohmann::json ToJson() const;     // the manifest's "definition"
+  nlohmann::json ToJson() const;  // the manifest's "definition"
   // Throws InputError naming the flag: an empty axis, a bad value, or an axis value
   // given twice (the same λ, method, P(w) — also spelled differently — or w_train).
   void Validate() const;

@@ -32,7 +32,7 @@ class FlagTable {
   FlagTable& List(const std::string& key, std::vector<std::string>* field);
   // seed and every solver setting (experiments/solver_settings.h), '-' spelled '_'.
   FlagTable& Solver(cli::SolverFlags* s);
-  FlagTable& Pw(cli::PwFlags* p);          // pw pw_points pw_rule
+  FlagTable& Pw(cli::PwFlags* p);  // pw pw_points pw_rule
   void Apply(const FlagValues& values) const;
 
  private:

@@ -33,15 +33,18 @@ namespace {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  std::string domain, lambda, w_train = "0.5", seeds = "1", pw_points = "5", pw_rule = "trapezoid", learning_rate = "0.1";
+  std::string domain, lambda, w_train = "0.5", seeds = "1", pw_points = "5", pw_rule = "trapezoid",
+                              learning_rate = "0.1";
   std::vector<std::string> domain_options, pw, eval_pw;
   po::options_description options;
-  options.add_options()("domain", po::value(&domain))("domain-option", po::value(&domain_options)->composing())(
-      "lambda", po::value(&lambda))("w-train", po::value(&w_train))("seeds", po::value(&seeds))(
-      "pw", po::value(&pw)->composing())("eval-pw", po::value(&eval_pw)->composing())("pw-points", po::value(&pw_points))(
-      "pw-rule", po::value(&pw_rule))("learning-rate", po::value(&learning_rate))("resume", po::bool_switch())(
-      "config", po::value<std::string>());
-  const std::set<std::string> given = size > 0 && data[0] % 2 ? std::set<std::string>{"lambda", "pw"} : std::set<std::string>{};
+  options.add_options()("domain", po::value(&domain))(
+      "domain-option", po::value(&domain_options)->composing())("lambda", po::value(&lambda))(
+      "w-train", po::value(&w_train))("seeds", po::value(&seeds))("pw", po::value(&pw)->composing())(
+      "eval-pw", po::value(&eval_pw)->composing())("pw-points", po::value(&pw_points))(
+      "pw-rule", po::value(&pw_rule))("learning-rate", po::value(&learning_rate))(
+      "resume", po::bool_switch())("config", po::value<std::string>());
+  const std::set<std::string> given =
+      size > 0 && data[0] % 2 ? std::set<std::string>{"lambda", "pw"} : std::set<std::string>{};
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
   po::variables_map vm;
   try {
@@ -63,7 +66,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       for (double l : rdfl::ParseDoubleList(lambda, "--lambda"))
         if (!std::isfinite(l)) Fail("--lambda accepted a non-finite number");
     std::vector<rdfl::Preference> w_trains;
-    for (const auto& w : rdfl::Split(w_train, ',')) w_trains.push_back(rdfl::ParsePreference(w, 2, "--w-train"));
+    for (const auto& w : rdfl::Split(w_train, ','))
+      w_trains.push_back(rdfl::ParsePreference(w, 2, "--w-train"));
     rdfl::ParseInt(seeds, "--seeds");
     rdfl::PwOptions o;
     const long long points = rdfl::ParseInt(pw_points, "--pw-points");

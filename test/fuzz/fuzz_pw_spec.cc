@@ -36,13 +36,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (std::string(e.what()).empty()) Fail("empty error message", options.spec);
     return 0;
   }
-  if (q.points.empty() || q.points.size() != q.weights.size()) Fail("points and weights disagree", options.spec);
+  if (q.points.empty() || q.points.size() != q.weights.size())
+    Fail("points and weights disagree", options.spec);
   double total = 0.0;
   for (std::size_t i = 0; i < q.points.size(); ++i) {
     const auto& w = q.points[i];
     if (w.size() != options.bases) Fail("a point of the wrong dimension", options.spec);
-    if (!(w.minCoeff() >= 0.0) || !(std::abs(w.sum() - 1.0) <= 1e-9)) Fail("a point off the simplex", options.spec);
-    if (!(q.weights[i] > 0.0) || !std::isfinite(q.weights[i])) Fail("a weight not finite and positive", options.spec);
+    if (!(w.minCoeff() >= 0.0) || !(std::abs(w.sum() - 1.0) <= 1e-9))
+      Fail("a point off the simplex", options.spec);
+    if (!(q.weights[i] > 0.0) || !std::isfinite(q.weights[i]))
+      Fail("a weight not finite and positive", options.spec);
     total += q.weights[i];
   }
   if (!(std::abs(total - 1.0) <= 1e-9)) Fail("weights do not sum to 1", options.spec);

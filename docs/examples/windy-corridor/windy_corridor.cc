@@ -34,7 +34,9 @@ constexpr double kPi = 3.14159265358979323846;
 double Direction(int a) { return a - 1.0; }
 
 // The true simulator: one step from x with action a.
-double TrueStep(double x, int a, int nodes) { return x + Direction(a) + 0.6 * std::sin(kPi * x / (nodes - 1)); }
+double TrueStep(double x, int a, int nodes) {
+  return x + Direction(a) + 0.6 * std::sin(kPi * x / (nodes - 1));
+}
 
 class CorridorModel final : public ModelClass {
  public:
@@ -53,9 +55,11 @@ class CorridorModel final : public ModelClass {
           }
         const int first = static_cast<int>(std::floor(lowest));
         const int last = static_cast<int>(std::floor(highest)) + 1;
-        for (int k = std::max(first, 0); k <= std::min(last, grid.num_nodes() - 1); ++k) rows[s * kActions + a].push_back(k);
+        for (int k = std::max(first, 0); k <= std::min(last, grid.num_nodes() - 1); ++k)
+          rows[s * kActions + a].push_back(k);
       }
-    pattern_ = std::make_shared<SparsityPattern>(SparsityPattern::FromRows(grid.num_nodes(), std::move(rows)));
+    pattern_ =
+        std::make_shared<SparsityPattern>(SparsityPattern::FromRows(grid.num_nodes(), std::move(rows)));
   }
   int num_params() const override { return 2; }
   std::vector<std::string> param_names() const override { return {"speed", "wind"}; }
@@ -103,7 +107,8 @@ class CorridorDomain final : public Domain {
         problem_.rewards(row, 0) = s == n - 1 ? 1.0 : 0.0;
         problem_.rewards(row, 1) = (s == 0 ? 1.0 : 0.0) - (a == 1 ? 0.0 : 0.05);
         const double next = TrueStep(s, a, n);
-        grid_.Interpolate(&next, Grid::Outside::kDrop, [&](int node, double w) { triplets.emplace_back(row, node, w); });
+        grid_.Interpolate(&next, Grid::Outside::kDrop,
+                          [&](int node, double w) { triplets.emplace_back(row, node, w); });
       }
     true_ = TransitionsFromTriplets(n * kActions, n, triplets);
   }
@@ -136,7 +141,8 @@ class CorridorDomain final : public Domain {
 };
 
 void RegisterCorridor(PluginRegistrar& registrar) {
-  registrar.AddDomain("windy-corridor", "1-D corridor with a varying wind, constant-wind model; option nodes (11)",
+  registrar.AddDomain("windy-corridor",
+                      "1-D corridor with a varying wind, constant-wind model; option nodes (11)",
                       [](const DomainConfig& config) {
                         return std::make_unique<CorridorDomain>(config.GetInt("nodes", 11, 3, 1001));
                       });
