@@ -13,6 +13,7 @@ packages=(build-essential cmake ninja-build ccache pkg-config
   doctest-dev nlohmann-json3-dev gnuplot-nox libbenchmark-dev
   openmpi-bin libopenmpi-dev  # MPI sweeps (docs/distributed.md)
   clang libclang-rt-dev       # clang: the libFuzzer harnesses (test/fuzz)
+  clang-format                # the `format` test (.clang-format, test/check_format.sh)
   pybind11-dev python3-dev python3-numpy python3-scipy python3-pytest)  # `import rdfl` (docs/python.md)
 missing=()
 for p in "${packages[@]}"; do

@@ -123,3 +123,10 @@ if(RDFL_SYSTEM_PYTHON3)
     COMMAND ${RDFL_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/doc_commands.py ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(doc_commands PROPERTIES TIMEOUT 900 LABELS docs)
 endif()
+
+# Formatting: every C++ file as .clang-format prints it, no line over 110 columns
+# (test/check_format.sh). Registered only where clang-format is installed (setup.sh does).
+find_program(RDFL_CLANG_FORMAT NAMES clang-format clang-format-14)
+if(RDFL_CLANG_FORMAT)
+  add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh ${PROJECT_SOURCE_DIR} ${RDFL_CLANG_FORMAT})
+endif()
