@@ -13,6 +13,8 @@ namespace po = boost::program_options;
 
 std::string ValueName(const std::string& flag) {
   static const std::map<std::string, std::string> names = {
+      {"anneal-stages", "N"},
+      {"anneal-tau", "T"},
       {"cache", "DIR"},
       {"chains", "N"},
       {"config", "FILE"},
@@ -38,6 +40,8 @@ std::string ValueName(const std::string& flag) {
       {"planner", "METHOD"},
       {"policy", "KIND"},
       {"preconditioner", "KIND"},
+      {"pw-reestimate-every", "N"},
+      {"pw-tolerance", "EPS"},
       {"pw", "SPEC"},
       {"pw-points", "N"},
       {"pw-rule", "RULE"},
