@@ -1,20 +1,24 @@
 #include "experiments/evaluation.h"
 
+#include "experiments/deployed_policy.h"
+
 #include "core/error.h"
 #include "core/soft_bellman.h"
 #include "solvers/policy_evaluation.h"
 
 namespace rdfl {
 
-double DeployedReturn(const Domain& domain, const std::optional<Eigen::VectorXd>& theta, const Preference& w,
-                      const EvaluationOptions& options) {
+DeploymentPlan PlanForDeployment(const Domain& domain, const std::optional<Eigen::VectorXd>& theta,
+                                 const Preference& w, const EvaluationOptions& options,
+                                 const std::string& where) {
   // The True method plans in the true MDP itself (no lift); a model plans on its own
   // discretisation and its Q is read at the true states through the domain's lift.
-  const Problem& truth = domain.true_problem();
-  const Problem& planning = theta ? domain.problem() : truth;
-  const QLift* lift = theta ? domain.q_lift() : nullptr;
+  const Problem& planning = theta ? domain.problem() : domain.true_problem();
   const int m = planning.num_actions;
-  const double tau = options.tau > 0.0 ? options.tau : domain.problem().tau;
+  DeploymentPlan plan;
+  plan.tau = options.tau > 0.0 ? options.tau : domain.problem().tau;
+  plan.planned_on_truth = !theta;
+  plan.num_actions = m;
   TransitionsD P;
   if (theta) {
     domain.model().CheckTheta(*theta, "--theta");
@@ -23,21 +27,35 @@ double DeployedReturn(const Domain& domain, const std::optional<Eigen::VectorXd>
   } else {
     P = domain.true_transitions();
   }
-  const std::string where = Cat("evaluation at w = ", FormatPreference(w));
   SoftBellmanPlanner planner(options.planner);
-  const PlannerSolution sol =
-      planner.Solve(planning, P, CombineRewards(planning.rewards, w), tau, nullptr, where);
-  if (auto simulated = domain.SimulatedReturn(sol.Q, w, options.policy, tau, /*planned_on_truth=*/!theta))
-    return *simulated;
-  const Eigen::VectorXd Q_true = LiftQ(lift, sol.Q, m);
+  plan.solution = planner.Solve(planning, P, CombineRewards(planning.rewards, w), plan.tau, nullptr, where);
+  return plan;
+}
+
+Eigen::VectorXd DeployedPolicy(const Domain& domain, const DeploymentPlan& plan,
+                               const EvaluationOptions& options) {
+  const int m = plan.num_actions;
+  const Eigen::VectorXd Q_true = LiftQ(plan.planned_on_truth ? nullptr : domain.q_lift(), plan.solution.Q, m);
   Eigen::VectorXd V, pi;
   if (options.policy == PolicyKind::kGreedy)
     pi = GreedyPolicy(Q_true, m);
   else
-    SoftPolicy(Q_true, m, tau, &V, &pi);
+    SoftPolicy(Q_true, m, plan.tau, &V, &pi);
+  return pi;
+}
+
+double DeployedReturn(const Domain& domain, const std::optional<Eigen::VectorXd>& theta, const Preference& w,
+                      const EvaluationOptions& options) {
+  const std::string where = Cat("evaluation at w = ", FormatPreference(w));
+  const DeploymentPlan plan = PlanForDeployment(domain, theta, w, options, where);
+  if (auto simulated =
+          domain.SimulatedReturn(plan.solution.Q, w, options.policy, plan.tau, plan.planned_on_truth))
+    return *simulated;
+  const Problem& truth = domain.true_problem();
   PolicyEvaluator evaluator(options.planner.lu);
   return evaluator
-      .Evaluate(truth, domain.true_transitions(), CombineRewards(truth.rewards, w), pi, false, where)
+      .Evaluate(truth, domain.true_transitions(), CombineRewards(truth.rewards, w),
+                DeployedPolicy(domain, plan, options), false, where)
       .J;
 }
 
