@@ -12,14 +12,13 @@
 #include "domains/common/mle.h"
 #include "domains/file/file_domain.h"
 #include "py_domain.h"
+#include "tabular_domain.h"
 
 namespace py = pybind11;
 
 namespace rdfl::python {
 
 namespace {
-
-constexpr const char* kName = "rdfl.TabularDomain";
 
 std::string TypeName(py::handle value) {
   return py::str(py::type::handle_of(value).attr("__name__")).cast<std::string>();
@@ -283,19 +282,8 @@ std::shared_ptr<PyDomain> MakeCallableModelDomain(py::handle P_true, py::handle 
     if (static_cast<Eigen::Index>(names.size()) != p)
       throw InputError(Cat("param_names: expected ", p, " names (got ", names.size(), ")"));
   }
-  FileDomainInput in;
-  in.problem_name = kName;
-  in.P_true = {"P_true", MatrixArg(P_true, "P_true")};
+  FileDomainInput in = TabularMdpInput(P_true, rewards, d0, gamma, tau);
   const int rows = in.P_true.matrix.rows, n = in.P_true.matrix.cols;
-  if (n < 1 || rows < n || rows % n != 0)
-    throw InputError(Cat("P_true: must be (n*m) x n, n states and m actions (got ", rows, " x ", n, ")"));
-  in.n = n;
-  in.m = rows / n;
-  in.gamma = gamma;
-  in.tau = tau;
-  in.rewards = {"rewards", MatrixArg(rewards, "rewards")};
-  in.rewards_label = "rewards";
-  in.d0 = {"d0", ColumnArg(d0, "d0")};
   in.kernels.push_back({"P_true", in.P_true.matrix});
   auto arrays = std::make_unique<FileDomain>(in);
   auto m = std::make_unique<CallableModel>(model, jacobian, th0, lo, hi, names, rows, n, pattern);

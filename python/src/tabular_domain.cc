@@ -16,8 +16,10 @@ namespace {
 
 constexpr const char* kName = "rdfl.TabularDomain";
 
-std::shared_ptr<PyDomain> MakeTabularDomain(py::handle P_true, py::handle kernels, py::handle rewards,
-                                            py::handle d0, double gamma, double tau) {
+}  // namespace
+
+FileDomainInput TabularMdpInput(py::handle P_true, py::handle rewards, py::handle d0, double gamma,
+                                double tau) {
   FileDomainInput in;
   in.problem_name = kName;
   in.P_true = {"P_true", MatrixArg(P_true, "P_true")};
@@ -31,6 +33,14 @@ std::shared_ptr<PyDomain> MakeTabularDomain(py::handle P_true, py::handle kernel
   in.rewards = {"rewards", MatrixArg(rewards, "rewards")};
   in.rewards_label = "rewards";
   in.d0 = {"d0", ColumnArg(d0, "d0")};
+  return in;
+}
+
+namespace {
+
+std::shared_ptr<PyDomain> MakeTabularDomain(py::handle P_true, py::handle kernels, py::handle rewards,
+                                            py::handle d0, double gamma, double tau) {
+  FileDomainInput in = TabularMdpInput(P_true, rewards, d0, gamma, tau);
   if (py::isinstance<py::str>(kernels) || !py::isinstance<py::sequence>(kernels))
     throw InputError("kernels: expected a list of (n*m) x n arrays or sparse matrices");
   const auto list = py::reinterpret_borrow<py::sequence>(kernels);

@@ -4,8 +4,15 @@
 // instead of files, then validated like a plugin's domain (core/model_validation.h).
 #include <pybind11/pybind11.h>
 
+#include "domains/file/file_domain.h"
+
 namespace rdfl::python {
 
 void BindTabularDomain(pybind11::module_& m);
+
+// The MDP part of a tabular domain from arrays (P_true, rewards, d0, γ, τ; no kernels),
+// each argument checked and named: shared by kernels= and model= (callable_model.cc).
+FileDomainInput TabularMdpInput(pybind11::handle P_true, pybind11::handle rewards, pybind11::handle d0,
+                                double gamma, double tau);
 
 }  // namespace rdfl::python
