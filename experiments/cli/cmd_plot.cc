@@ -12,8 +12,10 @@
 #include "experiments/file_output.h"
 #include "experiments/json_io.h"
 #include "experiments/report/aggregate.h"
+#include "experiments/report/figure_index.h"
 #include "experiments/report/gnuplot.h"
 #include "experiments/report/metrics_table.h"
+#include "experiments/report/returns_figure.h"
 #include "experiments/report/simplex_plot.h"
 #include "experiments/sweep/results_store.h"
 #include "experiments/version.h"
@@ -21,10 +23,6 @@
 namespace rdfl::cli {
 
 namespace {
-
-Series Flat(const std::string& name, double x0, double x1, double y) {
-  return {name, {x0, x1}, {y, y}, {}, false};
-}
 
 // Why no λ of the sweep qualified, and what would help, from the shape of δ(λ). As λ
 // grows RDF tends to DF (δ → 0), so larger λ always help in the end; what the sweep
@@ -83,77 +81,187 @@ std::string FileLabel(const MethodStats& m) {
   return m.method == "rdf" ? Cat("rdf_lambda", m.lambda) : m.method;
 }
 
+std::vector<const MethodStats*> Pointers(const std::vector<MethodStats>& methods) {
+  std::vector<const MethodStats*> out;
+  for (const auto& m : methods) out.push_back(&m);
+  return out;
+}
+
+// Draws `plot` into OUT/STEM and lists it in the index.
+void Render(const Plot& plot, const std::string& out, const std::string& stem, const std::string& what,
+            FigureIndex* index) {
+  RenderPlot(plot, out + "/" + stem);
+  index->Add(stem, what);
+}
+
 // The deployed return over the test preferences, per method: against w for K = 2; a
 // ternary heat map per method for K = 3 (one colour range for the group); for K > 3 one
 // slice per basis k, the return against w_k.
-void RenderReturnsOverPreferences(const std::vector<MethodStats>& methods, const std::string& where,
-                                  const std::string& out, const std::string& suffix) {
+void RenderReturnsOverPreferences(const std::vector<MethodStats>& methods, const GroupKey& key,
+                                  const std::string& where, const std::string& out, const std::string& tag,
+                                  FigureIndex* index) {
   const int K = methods.front().num_bases;
+  const int seeds = SeedCount(Pointers(methods));
   if (K == 2) {
-    Plot returns{Cat("Deployed return vs test preference (", where, ")"),
-                 "test preference w (weight of r1)",
-                 "true return J(w), mean over seeds",
-                 {},
-                 false,
-                 "lines"};
-    for (const auto& m : methods) returns.series.push_back({m.label(), m.w, m.J_at_w, {}, false});
-    RenderPlot(returns, out + "/returns_vs_w" + suffix);
+    Render(ReturnsVsW(Pointers(methods), key, Cat("Deployed return vs test preference (", where, ")")), out,
+           "returns_vs_w_" + tag,
+           Cat("deployed return against w per method, mean ± s.e. band over seeds; training P(w), --eval-pw "
+               "regions and w_train marked (",
+               where, ")"),
+           index);
     return;
   }
   if (K == 3) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (const auto& m : methods)
       for (double J : m.J_at_w) lo = std::min(lo, J), hi = std::max(hi, J);
-    for (const auto& m : methods)
-      RenderSimplex({Cat("Deployed return over the simplex, ", m.label(), " (", where, ")"), m.w_points,
-                     m.J_at_w, lo, hi, "J(w), mean over seeds"},
-                    out + "/returns_simplex_" + FileLabel(m) + suffix);
+    for (const auto& m : methods) {
+      double largest_se = 0.0;  // a heat map has no room for bands: the title says how large they would be
+      for (const auto& stat : m.J_w) largest_se = std::max(largest_se, stat.stderror());
+      const std::string stem = "returns_simplex_" + FileLabel(m) + "_" + tag;
+      RenderSimplex({Cat("Deployed return over the simplex, ", m.label(), " (", where, ")\nmean over ", seeds,
+                         " seeds; largest s.e. at any preference ", Short(largest_se)),
+                     m.w_points, m.J_at_w, lo, hi, "J(w), mean over seeds"},
+                    out + "/" + stem);
+      index->Add(stem, Cat("ternary heat map of the deployed return of ", m.label(),
+                           " over the test preferences, one colour range for the group (", where, ")"));
+    }
     return;
   }
   for (int k = 0; k < K; ++k) {
-    Plot slice{Cat("Deployed return vs the weight of basis ", k + 1, " (", where, ")"),
-               Cat("w_", k + 1, " (weight of basis ", k + 1, ")"),
-               "true return J(w), mean over seeds",
-               {},
-               false,
-               "lines"};
+    Plot slice{Cat("Deployed return vs the weight of basis ", k + 1, " (", where, ")\nmean ± s.e. over ",
+                   seeds, " seeds"),
+               Cat("w_", k + 1, " (weight of basis ", k + 1, ")"), "true return J(w)"};
     for (const auto& m : methods) {
-      Series s{m.label(), {}, m.J_at_w, {}, true};
+      Series s{m.label(), {}, m.J_at_w, {}, true, MethodStyle(m.method, m.lambda)};
       for (const auto& w : m.w_points) s.x.push_back(w[k]);
+      for (const auto& stat : m.J_w) s.err.push_back(stat.stderror());
+      if (s.err.size() != s.y.size()) s.err.clear();
       slice.series.push_back(s);
     }
-    RenderPlot(slice, Cat(out, "/returns_vs_w", k + 1, suffix));
+    Render(
+        slice, out, Cat("returns_vs_w", k + 1, "_", tag),
+        Cat("deployed return against the weight of basis ", k + 1, ", per method, mean ± s.e. (", where, ")"),
+        index);
   }
 }
 
 // EUM and (K <= 3) the hypervolume per method, mean ± std over seeds, methods as categories.
-void RenderMetrics(const std::vector<MethodStats>& methods, const std::string& where,
-                   const std::string& stem) {
+void RenderMetrics(const std::vector<MethodStats>& methods, const std::string& where, const std::string& out,
+                   const std::string& tag, FigureIndex* index) {
   std::vector<std::string> labels;
-  Series eum{"EUM", {}, {}, {}, true}, hv{"hypervolume", {}, {}, {}, true};
-  for (const auto& m : methods) {
-    const double x = static_cast<double>(labels.size());
-    labels.push_back(m.label());
-    for (auto [series, stat] : {std::pair<Series*, const Stat*>{&eum, &m.EUM}, {&hv, &m.hypervolume}}) {
-      if (stat->values.empty()) continue;
-      series->x.push_back(x);
-      series->y.push_back(stat->mean());
-      series->err.push_back(stat->stddev());
-    }
-  }
-  for (auto* metric : {&eum, &hv}) {
-    if (metric->x.empty()) continue;
-    const bool is_eum = metric == &eum;
-    Plot p{Cat(is_eum ? "Expected utility over P(w)" : "Hypervolume of the deployed returns",
-               ", mean ± std over seeds (", where, ")"),
+  for (const auto& m : methods) labels.push_back(m.label());
+  for (const bool is_eum : {true, false}) {
+    Plot p{Cat(is_eum ? "Expected utility over P(w)" : "Hypervolume of the deployed returns", " per method (",
+               where, ")\nmean ± std over seeds"),
            "method",
            is_eum ? "EUM (return units)" : "hypervolume ((return units)^K)",
-           {*metric},
+           {},
            false,
-           "lines"};
+           "categories"};
     p.xtic_labels = labels;
-    RenderPlot(p, stem + (is_eum ? "_eum" : "_hypervolume"));
+    for (std::size_t i = 0; i < methods.size(); ++i) {
+      const Stat& stat = is_eum ? methods[i].EUM : methods[i].hypervolume;
+      if (stat.values.empty()) continue;
+      p.series.push_back({methods[i].label(),
+                          {static_cast<double>(i)},
+                          {stat.mean()},
+                          {stat.stddev()},
+                          true,
+                          MethodStyle(methods[i].method, methods[i].lambda)});
+    }
+    if (p.series.empty()) continue;
+    Render(p, out, Cat(is_eum ? "eum_" : "hypervolume_", tag),
+           Cat(is_eum ? "expected utility over P(w)" : "hypervolume of the deployed returns",
+               " per method, mean ± std over seeds (", where, ")"),
+           index);
   }
+}
+
+// J(avg) against λ (RDF; the other methods as flat lines), ± s.e. bands, and below it the
+// paired difference RDF λ − DF on J(avg) seed by seed, ± s.e.; δ(λ) in its own figure.
+void RenderLambdaFigures(const std::vector<MethodStats>& methods, const std::string& where,
+                         const std::string& out, const std::string& tag, FigureIndex* index) {
+  std::vector<const MethodStats*> rdf;
+  const MethodStats* df = nullptr;
+  for (const auto& m : methods) {
+    if (m.method == "rdf") rdf.push_back(&m);
+    if (m.method == "df") df = &m;
+  }
+  if (rdf.empty()) return;
+  // λ = 0 rules out a log axis; then λ values are categories, evenly spaced.
+  const bool log_x = rdf.front()->lambda > 0.0;
+  std::vector<std::string> labels;
+  std::vector<double> x;
+  for (std::size_t i = 0; i < rdf.size(); ++i) {
+    x.push_back(log_x ? rdf[i]->lambda : static_cast<double>(i));
+    if (!log_x) labels.push_back(Cat(rdf[i]->lambda));
+  }
+  const int seeds = SeedCount(Pointers(methods));
+  Plot javg{"J(avg) vs lambda, mean ± s.e. band over seeds",
+            "lambda (weight of the training return)",
+            "J(avg) over P(w)",
+            {},
+            log_x};
+  javg.xtic_labels = labels;
+  for (const auto& m : methods)
+    if (m.method != "rdf")
+      javg.series.push_back({m.label(),
+                             {x.front(), x.back()},
+                             {m.J_avg.mean(), m.J_avg.mean()},
+                             {m.J_avg.stderror(), m.J_avg.stderror()},
+                             false,
+                             MethodStyle(m.method, m.lambda),
+                             true});
+  Series r{"rdf", x, {}, {}, false, MethodStyle("rdf", 1.0), true};
+  for (const auto* m : rdf) r.y.push_back(m->J_avg.mean()), r.err.push_back(m->J_avg.stderror());
+  javg.series.push_back(r);
+  std::vector<Plot> panels{javg};  // RDF drawn last: on top where it meets another method
+  if (df) {
+    Plot paired{"RDF - DF on J(avg), paired by seed: mean ± s.e. of the per-seed difference",
+                "lambda (weight of the training return)",
+                "J(avg) of RDF - J(avg) of DF",
+                {},
+                log_x};
+    paired.xtic_labels = labels;
+    paired.zero_line = true;
+    Series d{"rdf - df", x, {}, {}, false, MethodStyle("rdf", 1.0)};
+    for (const auto* m : rdf) {
+      const Stat diff = PairedDifference(*m, *df, &MethodStats::J_avg);
+      d.y.push_back(diff.mean());
+      d.err.push_back(diff.stderror());
+    }
+    paired.series.push_back(d);
+    panels.push_back(paired);
+  }
+  const std::string stem = "javg_vs_lambda_" + tag;
+  RenderPanels(panels, Cat("J(avg) vs lambda (", where, "), ", seeds, " seeds"), out + "/" + stem);
+  index->Add(stem, Cat("J(avg) against λ, RDF and the other methods, ± s.e. bands",
+                       df ? "; below, RDF − DF paired by seed ± s.e." : "", " (", where, ")"));
+
+  const auto curve = DeltaCurve(methods);
+  if (curve.empty()) return;
+  Plot delta{Cat("delta = J_train(DF) - J_train(RDF) vs lambda (", where, ")\npaired by seed, ± s.e."),
+             "lambda (weight of the training return)",
+             "delta (training-return loss against DF)",
+             {},
+             log_x};
+  delta.xtic_labels = labels;
+  delta.zero_line = true;
+  Series s{"df - rdf on J(w_train)", {}, {}, {}, false, MethodStyle("rdf", 1.0)};
+  for (std::size_t i = 0; i < curve.size(); ++i) {
+    s.x.push_back(log_x ? curve[i].lambda : static_cast<double>(i));
+    s.y.push_back(curve[i].delta);
+    s.err.push_back(curve[i].delta_stderror);
+  }
+  delta.series.push_back(s);
+  Render(delta, out, "delta_vs_lambda_" + tag,
+         Cat("δ(λ) = J_train(DF) − J_train(RDF λ), paired by seed, ± s.e. (", where, ")"), index);
+}
+
+// The part of a figure's file name that names its group ("wtrain0.75_pw-uniform-0.5-1").
+std::string GroupFileTag(const GroupKey& key) {
+  return Cat("wtrain", FileTag(DisplayPreference(key.w_train)), "_pw-", FileTag(key.pw));
 }
 
 }  // namespace
@@ -174,65 +282,20 @@ int RunPlot(const std::vector<std::string>& args) {
   CreateFolders(out, "plot");
   RemoveStrayTemporaries(out, {}, /*only_dead_owners=*/true);  // left by a plot that was killed
   const auto groups = Aggregate(rows);
-  int g = 0;
+  FigureIndex index;
   for (const auto& [key, methods] : groups) {
-    const std::string suffix = Cat("_", g++);
+    const std::string tag = GroupFileTag(key);
     const std::string where = Cat("w_train = ", DisplayPreference(key.w_train), ", P(w) = ", key.pw);
-    RenderReturnsOverPreferences(methods, where, out, suffix);
-    RenderMetrics(methods, where, out + "/metrics" + suffix);
-
-    std::vector<double> lambdas, mean, std;
-    for (const auto& m : methods)
-      if (m.method == "rdf") {
-        lambdas.push_back(m.lambda);
-        mean.push_back(m.J_avg.mean());
-        std.push_back(m.J_avg.stddev());
-      }
-    if (lambdas.empty()) continue;
-    // λ = 0 rules out a log axis; then λ values are categories, evenly spaced.
-    const bool log_x = lambdas.front() > 0.0;
-    std::vector<std::string> labels;
-    if (!log_x)
-      for (std::size_t i = 0; i < lambdas.size(); ++i) {
-        labels.push_back(Cat(lambdas[i]));
-        lambdas[i] = static_cast<double>(i);
-      }
-    const double x0 = lambdas.front(), x1 = lambdas.back();
-    Plot javg{Cat("J(avg) vs lambda, mean ± std over seeds (", where, ")"),
-              "lambda (weight of the training return)",
-              "J(avg) over P(w)",
-              {},
-              log_x,
-              "lines"};
-    javg.xtic_labels = labels;
-    javg.series.push_back({"rdf", lambdas, mean, std, false});
-    for (const auto& m : methods)
-      if (m.method != "rdf") javg.series.push_back(Flat(m.label(), x0, x1, m.J_avg.mean()));
-    RenderPlot(javg, out + "/javg_vs_lambda" + suffix);
-
-    const auto curve = DeltaCurve(methods);
-    if (curve.empty()) continue;
-    Plot delta{Cat("delta = J_train(DF) - J_train(RDF) vs lambda, ± s.e. (", where, ")"),
-               "lambda (weight of the training return)",
-               "delta (training-return loss against DF)",
-               {},
-               log_x,
-               "lines"};
-    delta.xtic_labels = labels;
-    Series s{"rdf", {}, {}, {}, false};
-    for (std::size_t i = 0; i < curve.size(); ++i) {
-      const DeltaPoint& p = curve[i];
-      s.x.push_back(log_x ? p.lambda : static_cast<double>(i));
-      s.y.push_back(p.delta);
-      s.err.push_back(p.delta_stderror);
-    }
-    delta.series.push_back(s);
-    RenderPlot(delta, out + "/delta_vs_lambda" + suffix);
+    RenderReturnsOverPreferences(methods, key, where, out, tag, &index);
+    RenderMetrics(methods, where, out, tag, &index);
+    RenderLambdaFigures(methods, where, out, tag, &index);
   }
   WriteFileAtomic(out + "/metrics.md", MetricsMarkdown(groups, rows));
+  index.Write(out, "Figures of the sweep " + dir, "rdfl plot " + dir);
   std::cout << "plot: " << groups.size() << " group(s) of " << rows.size() << " cells rendered into " << out
             << "\n";
-  std::cout << "plot: J(avg), EUM and hypervolume per method in " << out << "/metrics.md\n";
+  std::cout << "plot: J(avg), EUM and hypervolume per method in " << out << "/metrics.md; the figures are "
+            << "listed in " << out << "/figures.md\n";
   return 0;
 }
 

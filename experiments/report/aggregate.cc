@@ -144,11 +144,15 @@ std::map<GroupKey, std::vector<MethodStats>> Aggregate(const std::vector<nlohman
         target.values.clear();
         for (const auto& [seed, v] : values) target.values.push_back(v);
       }
-      const auto& curves = per_w[key][id];
+      const auto& curves = per_w[key][id];  // one per row, in the rows' order like m's stats
       sorted.J_at_w.assign(sorted.w.size(), 0.0);
+      sorted.J_w.assign(sorted.w.size(), Stat{});
       for (const auto& c : curves)
         for (std::size_t i = 0; i < c.size() && i < sorted.J_at_w.size(); ++i)
           sorted.J_at_w[i] += c[i] / curves.size();
+      for (std::size_t seed = 0; seed < order.size() && order[seed] < curves.size(); ++seed)
+        for (std::size_t i = 0; i < curves[order[seed]].size() && i < sorted.J_w.size(); ++i)
+          sorted.J_w[i].values.push_back(curves[order[seed]][i]);
       out[key].push_back(sorted);
     }
     std::sort(out[key].begin(), out[key].end(), [](const MethodStats& a, const MethodStats& b) {
@@ -159,6 +163,15 @@ std::map<GroupKey, std::vector<MethodStats>> Aggregate(const std::vector<nlohman
   return out;
 }
 
+Stat PairedDifference(const MethodStats& a, const MethodStats& b, Stat MethodStats::*quantity) {
+  Stat d;
+  const Stat &x = a.*quantity, &y = b.*quantity;
+  for (std::size_t i = 0; i < a.seed_index.size() && i < x.values.size(); ++i)
+    for (std::size_t j = 0; j < b.seed_index.size() && j < y.values.size(); ++j)
+      if (a.seed_index[i] == b.seed_index[j]) d.values.push_back(x.values[i] - y.values[j]);
+  return d;
+}
+
 std::vector<DeltaPoint> DeltaCurve(const std::vector<MethodStats>& group) {
   const MethodStats* df = nullptr;
   for (const auto& m : group)
@@ -167,11 +180,7 @@ std::vector<DeltaPoint> DeltaCurve(const std::vector<MethodStats>& group) {
   if (!df) return out;
   for (const auto& m : group) {
     if (m.method != "rdf") continue;
-    Stat diff;  // paired by seed where both have the seed
-    for (std::size_t i = 0; i < m.seed_index.size(); ++i)
-      for (std::size_t j = 0; j < df->seed_index.size(); ++j)
-        if (df->seed_index[j] == m.seed_index[i])
-          diff.values.push_back(df->J_train.values[j] - m.J_train.values[i]);
+    const Stat diff = PairedDifference(*df, m, &MethodStats::J_train);
     out.push_back({m.lambda, diff.mean(), diff.stderror(), m.J_avg.mean()});
   }
   return out;

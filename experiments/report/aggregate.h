@@ -38,6 +38,7 @@ struct MethodStats {
   std::vector<double> w;                  // test preferences: the weight of basis 0 (w itself for K = 2)
   std::vector<Eigen::VectorXd> w_points;  // the same test preferences, K entries each
   std::vector<double> J_at_w;             // mean over seeds at each w
+  std::vector<Stat> J_w;                  // the per-seed returns at each w (seed order), for bands
   int num_bases = 2;
   // Multi-objective metrics (docs/sweeps.md), per seed, over the rows that carry per-basis
   // returns (row schema 2; `rows_without_returns` counts the others): the expected utility
@@ -60,6 +61,10 @@ constexpr int kMaxHypervolumeBases = 3;
 
 // A group's w_train as --w-train spells it: "1", "0.2/0.3/0.5" (titles, tables).
 std::string DisplayPreference(const std::string& w_train_json);
+
+// a − b seed by seed, over the seeds both have: `quantity` is &MethodStats::J_avg, say.
+// Pairs by seed_index, never by position, so rows in any order give the same difference.
+Stat PairedDifference(const MethodStats& a, const MethodStats& b, Stat MethodStats::*quantity);
 
 // δ(λ) = mean J_train(DF) − mean J_train(RDF λ) for each λ of a group (paper Fig 6).
 struct DeltaPoint {

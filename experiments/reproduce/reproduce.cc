@@ -17,6 +17,7 @@
 #include "experiments/json_io.h"
 #include "experiments/report/aggregate.h"
 #include "experiments/report/gnuplot.h"
+#include "experiments/reproduce/figures.h"
 #include "experiments/reproduce/paper_numbers.h"
 #include "experiments/sweep/results_store.h"
 #include "experiments/sweep/run_sweep.h"
@@ -237,215 +238,16 @@ TableOutput WriteSetting(const std::string& table, const std::string& title,
         ", RDF best J(avg) ", rdf_best_avg ? "yes" : "no", ", RDF-DF > 2 s.e. ", significant ? "yes" : "no",
         ", RDF J(w_train) within delta = ", Fixed(delta, 2), " ", rdf_within_delta ? "yes" : "no"));
   }
-  Plot plot{Cat(title, ": deployed return vs test preference (mean over ", o.seeds, " seeds)"),
-            "test preference w (weight of r1)",
-            "true return J(w)",
-            {},
-            false,
-            "lines"};
+  std::vector<const MethodStats*> shown;  // every method, RDF at the table's λ
   for (const auto& m : methods)
-    if (m.method != "rdf" || &m == rdf) plot.series.push_back({m.label(), m.w, m.J_at_w, {}, false});
-  RenderPlot(plot, Cat(o.docs_dir, "/figures/", figure));
-  md << "\n![" << title << "](figures/" << figure << ".png)\n\n";
+    if (m.method != "rdf" || &m == rdf) shown.push_back(&m);
+  md << ReturnsFigure(shown, key, title, command, o.docs_dir + "/figures", figure);
   out.json["w_train"] = key.w_train;
   out.json["pw"] = key.pw;
   out.json["methods"] = methods_json;
   out.json["command"] = command;
   out.markdown = md.str();
   return out;
-}
-
-// Paper Fig 5: for each w and each method's seeds, the percentile of the return within
-// the range of all methods' returns at that w; histogram per method.
-std::string PercentileFigure(const std::vector<nlohmann::json>& rows, const ReproduceOptions& o) {
-  const auto groups = Aggregate(rows);
-  const auto& methods = groups.begin()->second;
-  const MethodStats* rdf = BestRdf(methods);
-  std::map<double, std::vector<std::pair<std::string, double>>> at_w;
-  for (const auto& r : rows) {
-    const std::string m = r["method"];
-    if (m == "rdf" && (!rdf || r["lambda"].get<double>() != rdf->lambda)) continue;
-    for (const auto& p : r["per_w"]) at_w[p["w"].get<double>()].push_back({m, p["J"].get<double>()});
-  }
-  const std::vector<std::string> names{"df", "mle", "rdf", "true"};
-  std::map<std::string, std::vector<double>> hist;
-  for (const auto& n : names) hist[n].assign(10, 0.0);
-  for (const auto& [w, list] : at_w) {
-    double lo = 1e300, hi = -1e300;
-    for (const auto& [m, J] : list) lo = std::min(lo, J), hi = std::max(hi, J);
-    for (const auto& [m, J] : list) {
-      const double pct = hi > lo ? 100.0 * (J - lo) / (hi - lo) : 100.0;
-      hist[m][std::min(9, static_cast<int>(pct / 10.0))] += 1.0;
-    }
-  }
-  Plot plot{
-      "Toy: percentile of return within the range of all methods, over w in [0.5, 1] and seeds (paper Fig 5)",
-      "percentile of return (bin centre)",
-      "count of (w, seed) pairs",
-      {},
-      false,
-      "lines"};
-  for (const auto& n : names) {
-    Series s{n, {}, {}, {}, false};
-    for (int b = 0; b < 10; ++b) {
-      s.x.push_back(10.0 * b + 5.0);
-      s.y.push_back(hist[n][b]);
-    }
-    plot.series.push_back(s);
-  }
-  RenderPlot(plot, o.docs_dir + "/figures/fig5_percentile_toy");
-  return "![Fig 5](figures/fig5_percentile_toy.png)\n\n";
-}
-
-// Paper Fig 3: J(w_train) and J(avg) of the toy as functions of c; two maximisers of the
-// training return with different test returns show DF's non-identifiability.
-std::string NonIdentifiabilityFigure(const ReproduceOptions& o, nlohmann::json* json) {
-  auto toy = DomainRegistry::Global().Create("toy");
-  const TrainSettings s = DefaultSettings(*toy, Method::kDf);
-  const Quadrature q = MakeQuadrature(s.pw, &s.w_train);
-  Series train{"J(w_train = 1)", {}, {}, {}, false}, test{"J(avg) over uniform:0.5:1", {}, {}, {}, false};
-  for (double c = 0.5; c <= 6.0 + 1e-9; c += 0.05) {
-    const Eigen::VectorXd theta = Eigen::VectorXd::Constant(1, c);
-    train.x.push_back(c);
-    train.y.push_back(DeployedReturn(*toy, theta, s.w_train, s.evaluation));
-    test.x.push_back(c);
-    test.y.push_back(EvaluateDeployed(*toy, theta, q, s.evaluation).J_avg);
-  }
-  const double best = *std::max_element(train.y.begin(), train.y.end());
-  int lo = -1, hi = -1;  // the maximisers of J_train with the lowest and highest test return
-  for (std::size_t i = 0; i < train.y.size(); ++i) {
-    if (train.y[i] < best - 1e-9) continue;
-    if (lo < 0 || test.y[i] < test.y[lo]) lo = static_cast<int>(i);
-    if (hi < 0 || test.y[i] > test.y[hi]) hi = static_cast<int>(i);
-  }
-  Series marks{
-      "two DF solutions (equal J(w_train))", {train.x[lo], train.x[hi]}, {test.y[lo], test.y[hi]}, {}, true};
-  Plot plot{"Toy: returns of the policy planned with c (paper Fig 3)",
-            "model parameter c",
-            "true return",
-            {train, test, marks},
-            false,
-            "lines"};
-  RenderPlot(plot, o.docs_dir + "/figures/fig3_nonidentifiability_toy");
-  (*json) = {{"J_train_max", best},
-             {"c_low", train.x[lo]},
-             {"J_avg_low", test.y[lo]},
-             {"c_high", train.x[hi]},
-             {"J_avg_high", test.y[hi]}};
-  // The range of c reaching the maximum, and the best test return at any c (with its training return).
-  double c_min = 1e300, c_max = -1e300;
-  std::size_t best_test = 0;
-  for (std::size_t i = 0; i < train.y.size(); ++i) {
-    if (train.y[i] >= best - 1e-9) c_min = std::min(c_min, train.x[i]), c_max = std::max(c_max, train.x[i]);
-    if (test.y[i] > test.y[best_test]) best_test = i;
-  }
-  std::ostringstream md;
-  md << "### Non-identifiability of DF (paper Fig 3)\n\n    build/rdfl reproduce figures\n\n"
-     << "J(w_train = 1) and J(avg over [0.5, 1]) of the deployed greedy policy for c from 0.5 to 6 in steps "
-        "of 0.05. "
-     << "The training return's maximum " << Fixed(best) << " is reached for every c from " << Fixed(c_min, 2)
-     << " to " << Fixed(c_max, 2) << " on this grid: DF's solution is not identifiable. ";
-  if (std::abs(test.y[hi] - test.y[lo]) > 1e-6)
-    md << "Among those maximisers the test return ranges from " << Fixed(test.y[lo])
-       << " (c = " << Fixed(train.x[lo], 2) << ") to " << Fixed(test.y[hi])
-       << " (c = " << Fixed(train.x[hi], 2) << ").";
-  else
-    md << "Unlike the paper's Fig 3, all of them have the same test return here (" << Fixed(test.y[lo])
-       << "): in our discretisation the maximisers give one policy. The best test return, "
-       << Fixed(test.y[best_test]) << ", needs c = " << Fixed(train.x[best_test], 2)
-       << ", whose training return is " << Fixed(train.y[best_test]) << ": the trade RDF makes.";
-  md << "\n\n![Fig 3](figures/fig3_nonidentifiability_toy.png)\n\n";
-  return md.str();
-}
-
-// Paper Figs 6, 7, 10: λ sensitivity and δ against λ on the cancer domain.
-std::string LambdaFigures(const std::vector<nlohmann::json>& rows, const ReproduceOptions& o) {
-  const auto groups = Aggregate(rows);
-  const auto& methods = groups.begin()->second;
-  Series train{"RDF J(w_train)", {}, {}, {}, false}, avg{"RDF J(avg)", {}, {}, {}, false};
-  for (const auto& m : methods)
-    if (m.method == "rdf") {
-      train.x.push_back(m.lambda), train.y.push_back(m.J_train.mean()),
-          train.err.push_back(m.J_train.stddev());
-      avg.x.push_back(m.lambda), avg.y.push_back(m.J_avg.mean()), avg.err.push_back(m.J_avg.stddev());
-    }
-  Plot plot{Cat("Cancer (w_train 0.75, P(w) uniform:0.5:1): RDF vs lambda, mean ± std over ", o.figure_seeds,
-                " seeds (paper Figs 7, 10)"),
-            "lambda",
-            "true return",
-            {train, avg},
-            true,
-            "lines"};
-  for (const auto& m : methods)
-    if (m.method != "rdf") {
-      plot.series.push_back({m.label() + " J(w_train)",
-                             {train.x.front(), train.x.back()},
-                             {m.J_train.mean(), m.J_train.mean()},
-                             {},
-                             false});
-      plot.series.push_back({m.label() + " J(avg)",
-                             {train.x.front(), train.x.back()},
-                             {m.J_avg.mean(), m.J_avg.mean()},
-                             {},
-                             false});
-    }
-  RenderPlot(plot, o.docs_dir + "/figures/fig7_lambda_cancer");
-  const auto curve = DeltaCurve(methods);
-  Series delta{"delta(lambda) = J_train(DF) - J_train(RDF)", {}, {}, {}, false};
-  for (const auto& p : curve)
-    delta.x.push_back(p.lambda), delta.y.push_back(p.delta), delta.err.push_back(p.delta_stderror);
-  RenderPlot({"Cancer: training-return loss delta against lambda, ± s.e. (paper Fig 6)",
-              "lambda",
-              "delta",
-              {delta},
-              true,
-              "lines"},
-             o.docs_dir + "/figures/fig6_delta_cancer");
-  std::ostringstream md;
-  md << "### λ sensitivity and δ against λ (paper Figs 6, 7 top, 10)\n\n    build/rdfl reproduce figures\n\n"
-     << "| λ | RDF J(w_train) | RDF J(avg) | δ = J_train(DF) − J_train(RDF) |\n|---|---|---|---|\n";
-  for (std::size_t i = 0; i < curve.size(); ++i)
-    md << "| " << curve[i].lambda << " | " << Fixed(train.y[i]) << " | " << Fixed(avg.y[i]) << " | "
-       << Fixed(curve[i].delta, 2) << " ± " << Fixed(curve[i].delta_stderror, 2) << " |\n";
-  md << "\nA practitioner picks δ and takes the smallest λ whose δ(λ) is within it: `build/rdfl "
-        "select-lambda DIR --delta D` "
-        "on a sweep folder.\n\n![Fig 7](figures/fig7_lambda_cancer.png)\n![Fig "
-        "6](figures/fig6_delta_cancer.png)\n\n";
-  return md.str();
-}
-
-// Paper Fig 7 bottom: RDF vs DF for several P(w) (λ = 1); Fig 11: number of points.
-std::string VariantFigure(const std::vector<nlohmann::json>& rows, const ReproduceOptions& o,
-                          const std::string& stem, const std::string& title, const std::string& xlabel,
-                          bool by_points) {
-  std::map<std::string, std::map<std::string, Stat>> by;  // variant -> method -> J_avg
-  std::vector<std::string> order;
-  for (const auto& r : rows) {
-    const std::string variant = by_points ? Cat(r["pw_points"].get<int>()) : r["pw"].get<std::string>();
-    if (std::find(order.begin(), order.end(), variant) == order.end()) order.push_back(variant);
-    by[variant][r["method"].get<std::string>()].values.push_back(r["J_avg"]);
-  }
-  if (by_points)
-    std::sort(order.begin(), order.end(),
-              [](const std::string& a, const std::string& b) { return std::stoi(a) < std::stoi(b); });
-  Plot plot{title, xlabel, "J(avg) over P(w), mean ± std over seeds", {}, false, "lines"};
-  plot.xtic_labels = order;
-  std::ostringstream md;
-  md << "| " << xlabel << " | DF J(avg) | RDF J(avg) |\n|---|---|---|\n";
-  for (const std::string m : {"df", "rdf"}) {
-    Series s{m, {}, {}, {}, false};
-    for (std::size_t i = 0; i < order.size(); ++i) {
-      s.x.push_back(static_cast<double>(i));
-      s.y.push_back(by[order[i]][m].mean());
-      s.err.push_back(by[order[i]][m].stddev());
-    }
-    plot.series.push_back(s);
-  }
-  for (const auto& v : order)
-    md << "| " << v << " | " << MeanStd(by[v]["df"]) << " | " << MeanStd(by[v]["rdf"]) << " |\n";
-  RenderPlot(plot, o.docs_dir + "/figures/" + stem);
-  md << "\n![" << stem << "](figures/" << stem << ".png)\n\n";
-  return md.str();
 }
 
 }  // namespace
@@ -499,15 +301,15 @@ int Reproduce(const ReproduceOptions& o) {
   }
   if (all || o.what == "figures") {
     md << "## Figures\n\n### Percentile of return (paper Fig 5)\n\n    build/rdfl reproduce figures\n\n"
-       << PercentileFigure(toy_rows, o);
+       << PercentileFigure(toy_rows, o.docs_dir + "/figures");
     nlohmann::json fig3;
-    md << NonIdentifiabilityFigure(o, &fig3);
+    md << NonIdentifiabilityFigure(o.docs_dir + "/figures", &fig3);
     json["figures"]["fig3"] = fig3;
     const auto lambda_rows = RunCached(
         {"fig7-cancer-lambda", Definition("cancer", {Method::kDf, Method::kMle, Method::kRdf},
                                           {0.1, 1, 10, 100}, "0.75", {"uniform:0.5:1"}, {}, o.figure_seeds)},
         o);
-    md << LambdaFigures(lambda_rows, o);
+    md << LambdaFigures(lambda_rows, o.docs_dir + "/figures");
     const auto pw_rows =
         RunCached({"fig7-cancer-pw", Definition("cancer", {Method::kDf, Method::kRdf}, {1}, "0.75",
                                                 {"uniform:0.5:1", "uniform:0.75:1", "uniform:0.5:0.75",
@@ -515,7 +317,7 @@ int Reproduce(const ReproduceOptions& o) {
                                                 {}, o.figure_seeds)},
                   o);
     md << "### P(w) variants (paper Fig 7 bottom; λ = 1)\n\n    build/rdfl reproduce figures\n\n"
-       << VariantFigure(pw_rows, o, "fig7_pw_variants_cancer",
+       << VariantFigure(pw_rows, o.docs_dir + "/figures", "fig7_pw_variants_cancer",
                         "Cancer (w_train 0.75): RDF and DF for several P(w), λ = 1", "P(w)", false);
     std::vector<nlohmann::json> point_rows;
     for (int points : {2, 4, 6, 11}) {
@@ -526,7 +328,7 @@ int Reproduce(const ReproduceOptions& o) {
       point_rows.insert(point_rows.end(), rows.begin(), rows.end());
     }
     md << "### Number of quadrature points (paper Fig 11; λ = 1)\n\n    build/rdfl reproduce figures\n\n"
-       << VariantFigure(point_rows, o, "fig11_points_cancer",
+       << VariantFigure(point_rows, o.docs_dir + "/figures", "fig11_points_cancer",
                         "Cancer (w_train 0.75, uniform:0.5:1): J(avg) vs |W|, λ = 1", "points in W", true);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
