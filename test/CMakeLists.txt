@@ -15,6 +15,7 @@ add_executable(rdfl_tests
   options_test.cc
   domain_gradients_test.cc
   export_test.cc
+  figures_test.cc
   methods_test.cc
   mountain_car_test.cc
   navigation_test.cc

@@ -17,10 +17,22 @@ std::vector<std::pair<double, double>> PwIntervals(const std::string& spec) {
     try {
       PwOptions options;
       options.spec = term;
-      const Quadrature q = MakeQuadrature(options);
-      double lo = 1.0, hi = 0.0;
-      for (const auto& w : q.points) lo = std::min(lo, w[0]), hi = std::max(hi, w[0]);
-      if (lo <= hi) out.push_back({lo, hi});
+      const Quadrature q = MakeQuadrature(options);  // refuses a term that is not K = 2
+      std::vector<std::string> parts;
+      std::istringstream fields(term);
+      for (std::string f; std::getline(fields, f, ':');) parts.push_back(f);
+      // The interval the term names (its quadrature nodes may stop short of the ends).
+      if (parts[0] == "uniform" && parts.size() == 3)
+        out.push_back({std::stod(parts[1]), std::stod(parts[2])});
+      else if ((parts[0] == "beta" || parts[0] == "normal") && parts.size() == 5)
+        out.push_back({std::stod(parts[3]), std::stod(parts[4])});
+      else if (parts[0] == "beta")
+        out.push_back({0.0, 1.0});
+      else {  // points: their span
+        double lo = 1.0, hi = 0.0;
+        for (const auto& w : q.points) lo = std::min(lo, w[0]), hi = std::max(hi, w[0]);
+        if (lo <= hi) out.push_back({lo, hi});
+      }
     } catch (const InputError&) {
       return {};  // not a K = 2 spec this function can place on the w axis
     }

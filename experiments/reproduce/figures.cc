@@ -129,13 +129,13 @@ std::string PercentileFigure(const std::vector<nlohmann::json>& rows, const std:
   return "![Fig 5](figures/fig5_percentile_toy.png)\n\n";
 }
 
-std::string NonIdentifiabilityFigure(const std::string& figures, nlohmann::json* json) {
+std::string NonIdentifiabilityFigure(const std::string& figures, nlohmann::json* json, double c_step) {
   auto toy = DomainRegistry::Global().Create("toy");
   const TrainSettings s = DefaultSettings(*toy, Method::kDf);
   const Quadrature q = MakeQuadrature(s.pw, &s.w_train);
   Series train{"J(w_train = 1)", {}, {}, {}, false, QuantityStyle(0)};
   Series test{"J(avg) over uniform:0.5:1", {}, {}, {}, false, QuantityStyle(1)};
-  for (double c = 0.5; c <= 6.0 + 1e-9; c += 0.05) {
+  for (double c = 0.5; c <= 6.0 + 1e-9; c += c_step) {
     const Eigen::VectorXd theta = Eigen::VectorXd::Constant(1, c);
     train.x.push_back(c);
     train.y.push_back(DeployedReturn(*toy, theta, s.w_train, s.evaluation));
@@ -203,7 +203,7 @@ std::string NonIdentifiabilityFigure(const std::string& figures, nlohmann::json*
   std::ostringstream md;
   md << "### Non-identifiability of DF (paper Fig 3)\n\n    build/rdfl reproduce figures\n\n"
      << "J(w_train = 1) and J(avg over [0.5, 1]) of the deployed greedy policy for c from 0.5 to 6 in steps "
-        "of 0.05. "
+     << "of " << c_step << ". "
      << "The training return's maximum " << Fixed(best) << " is reached for every c from " << Fixed(c_min, 2)
      << " to " << Fixed(c_max, 2) << " on this grid (shaded): DF's solution is not identifiable. ";
   if (spread)

@@ -23,8 +23,9 @@ std::string ReturnsFigure(const std::vector<const MethodStats*>& methods, const 
 std::string PercentileFigure(const std::vector<nlohmann::json>& rows, const std::string& figures);
 
 // Paper Fig 3: the toy's J(w_train) and J(avg) of the policy planned with c, the set of
-// c maximising J(w_train) shaded; fills `json` with the numbers the text quotes.
-std::string NonIdentifiabilityFigure(const std::string& figures, nlohmann::json* json);
+// c maximising J(w_train) shaded, on a grid of c from 0.5 to 6 in steps of `c_step`;
+// fills `json` with the numbers the text quotes.
+std::string NonIdentifiabilityFigure(const std::string& figures, nlohmann::json* json, double c_step = 0.05);
 
 // Paper Figs 6, 7 (top), 10: J(w_train) and J(avg) against λ, the paired RDF − DF, and δ(λ).
 std::string LambdaFigures(const std::vector<nlohmann::json>& rows, const std::string& figures);
