@@ -214,12 +214,13 @@ TEST_CASE("plot: every figure kind of a sweep, named by group, styled by method,
   CHECK(RunCommand("ls " + plots + " | grep -c '_[0-9]\\.png'").out == "0\n");  // no _0, _1 names
   // The same method, the same style, in every figure it appears in.
   for (const std::string method : {"df", "mle", "true"}) {
-    const std::string style = GnuplotStyle(MethodStyle(method));
+    const LineStyle style = MethodStyle(method);
     for (const std::string kind : {"returns_vs_w", "javg_vs_lambda", "eum"}) {
       CAPTURE(method);
       CAPTURE(kind);
       const std::string clause = ClauseOf(gp[kind], method);
-      CHECK(Contains(clause, style));
+      CHECK(Contains(clause, Cat("lc rgb '", style.colour, "'")));
+      CHECK(Contains(clause, Cat(" pt ", style.point, " ")));
     }
   }
   CHECK(Contains(ClauseOf(gp["returns_vs_w"], "rdf λ=0.1"), GnuplotStyle(MethodStyle("rdf", 0.1))));

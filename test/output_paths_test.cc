@@ -34,7 +34,7 @@ TEST_CASE("every command that writes creates the parent folders of its output") 
       {"compare " + train + "--methods mle --out " + root + "/c/d/compare.json", root + "/c/d/compare.json"},
       {kSix + "--out " + root + "/e/f/sweep", root + "/e/f/sweep/results.jsonl"},
       {"export --domain toy --out " + root + "/g/h/export", root + "/g/h/export/problem.json"},
-      {"plot " + root + "/e/f/sweep", root + "/e/f/sweep/plots/returns_vs_w_0.png"},
+      {"plot " + root + "/e/f/sweep", root + "/e/f/sweep/plots/figures.md"},
   };
   for (const auto& [command, file] : writers) {
     CAPTURE(command);

@@ -157,15 +157,18 @@ TEST_CASE("plot: K = 2 on the w axis, K = 3 simplex figures per method, K = 4 a 
                 .status == 0);
     REQUIRE(RunRdfl("plot " + dir).status == 0);
     const std::string plots = dir + "/plots/";
-    CHECK(Exists(plots + "returns_vs_w_0.png") == (K == 2));
-    CHECK(Exists(plots + "returns_simplex_df_0.png") == (K == 3));
-    CHECK(Exists(plots + "returns_simplex_rdf_lambda1_0.png") == (K == 3));
-    for (int k = 1; k <= 4; ++k) CHECK(Exists(Cat(plots, "returns_vs_w", k, "_0.png")) == (K == 4));
-    CHECK(Exists(plots + "metrics_0_eum.png"));
-    CHECK(Exists(plots + "metrics_0_hypervolume.png") == (K <= 3));
+    // File names say which group they hold: w_train (1/0/…) and P(w).
+    const std::string tag =
+        K == 2 ? "_wtrain1_pw-uniform-0-1" : Cat("_wtrain1", K == 3 ? "-0-0" : "-0-0-0", "_pw-simplex-2");
+    CHECK(Exists(plots + "returns_vs_w" + tag + ".png") == (K == 2));
+    CHECK(Exists(plots + "returns_simplex_df" + tag + ".png") == (K == 3));
+    CHECK(Exists(plots + "returns_simplex_rdf_lambda1" + tag + ".png") == (K == 3));
+    for (int k = 1; k <= 4; ++k) CHECK(Exists(Cat(plots, "returns_vs_w", k, tag, ".png")) == (K == 4));
+    CHECK(Exists(plots + "eum" + tag + ".png"));
+    CHECK(Exists(plots + "hypervolume" + tag + ".png") == (K <= 3));
     if (K == 3) {
       // Every test preference at its own place in the triangle (before: all at x = 0).
-      const std::string gp = Slurp(plots + "returns_simplex_df_0.gp");
+      const std::string gp = Slurp(plots + "returns_simplex_df" + tag + ".gp");
       const auto start = gp.find("$d << EOD\n") + 10;
       std::set<std::string> positions;
       for (const auto& line : Lines(gp.substr(start, gp.find("EOD", start) - start))) {

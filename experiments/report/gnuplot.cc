@@ -85,7 +85,7 @@ std::string PlotCommands(const Plot& plot, const std::string& prefix) {
   // the SVG, the panel above) but not the terminal or the output.
   gp << "reset\nset title " << Quote(plot.title) << "\nset xlabel " << Quote(plot.xlabel) << "\nset ylabel "
      << Quote(plot.ylabel) << "\n";
-  gp << "set grid\nset key outside below center horizontal Left reverse box\n";
+  gp << "set grid\nset key outside below center horizontal Left reverse box height 0.6\n";
   // gnuplot does not make room for a key below the x label: the bottom margin is set from
   // an estimate of the key's rows (names of the longest length side by side in ~90 columns).
   std::size_t longest = 0, titled = 0;
@@ -157,7 +157,11 @@ std::string PlotCommands(const Plot& plot, const std::string& prefix) {
   }
   for (std::size_t i = 0; i < n; ++i) {
     const Series& s = plot.series[i];
-    const std::string style = GnuplotStyle(s.style);
+    // Error bars are drawn solid: a dotted error bar is hard to read (colour and marker
+    // still tell the methods apart).
+    LineStyle solid = s.style;
+    solid.dash = 1;
+    const std::string style = GnuplotStyle(s.style), bars = GnuplotStyle(solid);
     std::string title = s.name;
     if (plot.kind == "lines") {
       const int same = IdenticalTo(plot, i, y_range);
@@ -169,9 +173,9 @@ std::string PlotCommands(const Plot& plot, const std::string& prefix) {
              (s.style.colour.empty() ? std::string() : " fc rgb '" + s.style.colour + "'");
     else if (plot.kind == "categories" || s.points_only)
       with = s.err.empty() ? " using 1:2 with points " + style + " lw 2"
-                           : " using 1:2:3 with yerrorbars " + style + " lw 2";
+                           : " using 1:2:3 with yerrorbars " + bars + " lw 2";
     else if (!s.err.empty() && !s.band)
-      with = " using 1:2:3 with yerrorlines " + style + " lw 2";
+      with = " using 1:2:3 with yerrorlines " + bars + " lw 2";
     else
       with = " using 1:2 with linespoints " + style + " lw 2";
     clauses.push_back(Cat("$", prefix, i, with, " title ", Quote(title)));

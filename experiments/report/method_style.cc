@@ -52,7 +52,7 @@ LineStyle MethodStyle(const std::string& method, double lambda) {
   if (method == "true") return kTrue;
   if (method == "rdf") {
     const int i = RdfIndex(lambda);
-    return {kRdfColours[i], 3 + (i % 2) * 2, kRdfPoints[i], 1.0};
+    return {kRdfColours[i], i % 2 == 0 ? 5 : 3, kRdfPoints[i], 1.0};
   }
   const std::uint32_t h = Fnv1a(method) % 5;
   return {kOtherColours[h], 6 + static_cast<int>(h % 3), kOtherPoints[h], 0.9};
