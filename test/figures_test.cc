@@ -169,6 +169,11 @@ TEST_CASE("gnuplot: constant series, coinciding curves, categories and bars") {
   CHECK(Contains(cat, "-0.075 1 0.1\n"));  // df and rdf side by side around x = 0
   CHECK(Contains(cat, "0.075 1 0.1\n"));
 
+  Plot alone{"t", "method", "y", {}, false, "categories"};  // one series per category (EUM per method)
+  alone.xtic_labels = {"df", "mle"};
+  alone.series = {Line("df", {0}, {1}, {0.1}), Line("mle", {1}, {2}, {0.1})};
+  CHECK(Contains(PlotCommands(alone), "$d1 << EOD\n1 2 0.1\n"));  // at its category's centre
+
   Plot bars{"t", "bin", "count", {}, false, "histogram"};
   bars.series = {Line("df", {5, 15}, {3, 4}), Line("rdf", {5, 15}, {3, 4})};
   const std::string hist = PlotCommands(bars);

@@ -119,8 +119,10 @@ void RenderReturnsOverPreferences(const std::vector<MethodStats>& methods, const
       double largest_se = 0.0;  // a heat map has no room for bands: the title says how large they would be
       for (const auto& stat : m.J_w) largest_se = std::max(largest_se, stat.stderror());
       const std::string stem = "returns_simplex_" + FileLabel(m) + "_" + tag;
-      RenderSimplex({Cat("Deployed return over the simplex, ", m.label(), " (", where, ")\nmean over ", seeds,
-                         " seeds; largest s.e. at any preference ", Short(largest_se)),
+      RenderSimplex({Cat("Deployed return over the simplex, ", m.label(), " (", where, ")\n",
+                         seeds > 1 ? Cat("mean over ", seeds, " seeds; largest s.e. at any preference ",
+                                         Short(largest_se))
+                                   : std::string("one seed")),
                      m.w_points, m.J_at_w, lo, hi, "J(w), mean over seeds"},
                     out + "/" + stem);
       index->Add(stem, Cat("ternary heat map of the deployed return of ", m.label(),

@@ -66,12 +66,25 @@ double BarWidth(const Plot& plot) {
   return 0.8 * spacing / static_cast<double>(plot.series.size());
 }
 
-// Bars or category points of series i of n side by side around their x, so that no
-// series hides another's bar or error bar.
-double Dodge(const Plot& plot, std::size_t i, std::size_t n) {
-  if (n < 2 || plot.kind == "lines") return 0.0;
-  const double step = plot.kind == "histogram" ? BarWidth(plot) : std::min(0.6 / n, 0.15);
-  return (static_cast<double>(i) - 0.5 * static_cast<double>(n - 1)) * step;
+// Bars of series i of n side by side around their bin centre, so that no series hides
+// another's bar.
+double BarOffset(const Plot& plot, std::size_t i, std::size_t n) {
+  return (static_cast<double>(i) - 0.5 * static_cast<double>(n - 1)) * BarWidth(plot);
+}
+
+// Category points of the series that share a category side by side, so that no error bar
+// hides another; a series alone in its category stays at the category's centre.
+double CategoryOffset(const Plot& plot, std::size_t i, double x) {
+  std::size_t rank = 0, sharing = 0;
+  for (std::size_t j = 0; j < plot.series.size(); ++j) {
+    const auto& xs = plot.series[j].x;
+    if (std::find(xs.begin(), xs.end(), x) == xs.end()) continue;
+    if (j < i) ++rank;
+    ++sharing;
+  }
+  if (sharing < 2) return 0.0;
+  const double step = std::min(0.6 / static_cast<double>(sharing), 0.15);
+  return (static_cast<double>(rank) - 0.5 * static_cast<double>(sharing - 1)) * step;
 }
 
 }  // namespace
@@ -138,9 +151,11 @@ std::string PlotCommands(const Plot& plot, const std::string& prefix) {
        << " absolute\n";
   for (std::size_t i = 0; i < n; ++i) {
     const Series& s = plot.series[i];
-    const double dx = Dodge(plot, i, n);
     gp << "$" << prefix << i << " << EOD\n";
     for (std::size_t k = 0; k < s.x.size(); ++k) {
+      const double dx = plot.kind == "histogram"    ? BarOffset(plot, i, n)
+                        : plot.kind == "categories" ? CategoryOffset(plot, i, s.x[k])
+                                                    : 0.0;
       gp << s.x[k] + dx << " " << s.y[k];
       if (!s.err.empty()) gp << " " << s.err[k];
       gp << "\n";
