@@ -39,44 +39,73 @@ void ReverseSoftLqrStep(const LinearGaussian<double>& model, const QuadraticRewa
   ReverseSoftLqrStep(model, P, p, b.M, b.m, b.G, tau, gamma, bar, P_bar, p_bar, model_bar);
 }
 
+namespace {
+
+// The reverse backup, written once over the workspace types: bounded-size matrices (on
+// the stack, no allocation) when n + m ≤ kSmallDim, dynamic ones otherwise. At n + m ≈ 10
+// the heap allocations of ~20 temporaries per step cost as much as the arithmetic.
+template <class Mat, class Vec>
+void ReverseStep(const LinearGaussian<double>& model, const Eigen::MatrixXd& P, const Eigen::VectorXd& p,
+                 const Eigen::MatrixXd& M, const Eigen::VectorXd& mv, const Eigen::MatrixXd& G, double tau,
+                 double gamma, const BackupAdjoint& bar, Eigen::MatrixXd* P_bar, Eigen::VectorXd* p_bar,
+                 LinearGaussianAdjoint* model_bar) {
+  const int n = model.state_dim(), m = model.control_dim();
+  // The forward backup's quantities (SoftLqrStep): F = [A B], d = p − P c, K, k.
+  Mat F(n, n + m);
+  F << model.A, model.B;
+  const Vec d = p - P * model.c;
+  const auto Mux = M.bottomLeftCorner(m, n);
+  const auto Mxu = M.topRightCorner(n, m);
+  const auto mu = mv.tail(m);
+  const Mat K = -G.lazyProduct(Mux);
+  // Reverse, output by output (docs/math.md lists the same lines).
+  Mat Mbar = Mat::Zero(n + m, n + m);
+  Vec mbar = Vec::Zero(n + m);
+  const Mat Pout_bar = 0.5 * (bar.P + bar.P.transpose());  // P_t = sym(Mxx + Mxu K)
+  Mbar.topLeftCorner(n, n) += Pout_bar;
+  Mbar.topRightCorner(n, m) += Pout_bar.lazyProduct(K.transpose());
+  Mat Kbar = bar.K + Mxu.transpose().lazyProduct(Pout_bar);
+  mbar.head(n) += bar.p;  // p_t = m_x + Kᵀ m_u
+  Kbar += mu * bar.p.transpose();
+  mbar.tail(m) += K * bar.p;
+  Mat Gbar = tau * bar.covariance + bar.k * mu.transpose() - Kbar.lazyProduct(Mux.transpose());
+  Gbar = 0.5 * (Gbar + Gbar.transpose()).eval();
+  mbar.tail(m) += G * bar.k;                           // k = G m_u
+  Mbar.bottomLeftCorner(m, n) -= G.lazyProduct(Kbar);  // K = −G M_ux
+  const Mat GGbar = G.lazyProduct(Gbar);
+  Mbar.bottomRightCorner(m, m) -= GGbar.lazyProduct(G);  // G = sym(M_uu⁻¹)
+  const Vec dbar = gamma * (F * mbar);                   // m = h + γ Fᵀ d
+  // M = H + γ FᵀPF: P̄ = γ F M̄ Fᵀ, F̄ = γ P F (M̄ + M̄ᵀ). Only sym(P̄) reaches an earlier
+  // backup (P_t = sym(…)) or θ, so P̄'s quadratic part is taken as γ F sym(M̄) Fᵀ, which
+  // shares the product F (M̄ + M̄ᵀ) with F̄.
+  const Mat Msum = Mbar + Mbar.transpose();
+  const Mat FMsum = F.lazyProduct(Msum);
+  *p_bar = dbar;  // d = p − P c
+  P_bar->noalias() = (0.5 * gamma) * FMsum.lazyProduct(F.transpose());
+  P_bar->noalias() -= dbar * model.c.transpose();
+  const Mat PFMsum = P.lazyProduct(FMsum);  // P symmetric
+  model_bar->A.noalias() += gamma * d * mbar.head(n).transpose();
+  model_bar->B.noalias() += gamma * d * mbar.tail(m).transpose();
+  model_bar->A += gamma * PFMsum.leftCols(n);
+  model_bar->B += gamma * PFMsum.rightCols(m);
+  model_bar->c.noalias() -= P * dbar;
+}
+
+constexpr int kSmallDim = 16;
+using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kSmallDim, kSmallDim>;
+using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kSmallDim, 1>;
+
+}  // namespace
+
 void ReverseSoftLqrStep(const LinearGaussian<double>& model, const Eigen::MatrixXd& P,
                         const Eigen::VectorXd& p, const Eigen::MatrixXd& M, const Eigen::VectorXd& mv,
                         const Eigen::MatrixXd& G, double tau, double gamma, const BackupAdjoint& bar,
                         Eigen::MatrixXd* P_bar, Eigen::VectorXd* p_bar, LinearGaussianAdjoint* model_bar) {
-  const int n = model.state_dim(), m = model.control_dim();
-  // The forward backup's quantities (SoftLqrStep): F = [A B], d = p − P c, K, k.
-  Eigen::MatrixXd F(n, n + m);
-  F << model.A, model.B;
-  const Eigen::VectorXd d = p - P * model.c;
-  const Eigen::MatrixXd Mux = M.bottomLeftCorner(m, n), Mxu = M.topRightCorner(n, m);
-  const Eigen::VectorXd mu = mv.tail(m);
-  const Eigen::MatrixXd K = -G * Mux;
-  // Reverse, output by output (docs/math.md lists the same lines).
-  Eigen::MatrixXd Mbar = Eigen::MatrixXd::Zero(n + m, n + m);
-  Eigen::VectorXd mbar = Eigen::VectorXd::Zero(n + m);
-  const Eigen::MatrixXd Pout_bar = Sym(bar.P);  // P_t = sym(Mxx + Mxu K)
-  Mbar.topLeftCorner(n, n) += Pout_bar;
-  Mbar.topRightCorner(n, m) += Pout_bar.lazyProduct(K.transpose());
-  Eigen::MatrixXd Kbar = bar.K + Mxu.transpose().lazyProduct(Pout_bar);
-  mbar.head(n) += bar.p;  // p_t = m_x + Kᵀ m_u
-  Kbar += mu * bar.p.transpose();
-  mbar.tail(m) += K * bar.p;
-  const Eigen::MatrixXd Gbar =
-      tau * bar.covariance + bar.k * mu.transpose() - Kbar.lazyProduct(Mux.transpose());
-  mbar.tail(m) += G * bar.k;                           // k = G m_u
-  Mbar.bottomLeftCorner(m, n) -= G.lazyProduct(Kbar);  // K = −G M_ux
-  const Eigen::MatrixXd GGbar = G.lazyProduct(Sym(Gbar));
-  Mbar.bottomRightCorner(m, m) -= GGbar.lazyProduct(G);  // G = sym(M_uu⁻¹)
-  const Eigen::VectorXd dbar = gamma * F * mbar;         // m = h + γ Fᵀ d
-  Eigen::MatrixXd Fbar = gamma * d * mbar.transpose();
-  *p_bar = dbar;  // d = p − P c
-  const Eigen::MatrixXd FMbar = F.lazyProduct(Mbar);
-  *P_bar = -dbar * model.c.transpose() + gamma * FMbar.lazyProduct(F.transpose());  // M = H + γ FᵀPF
-  const Eigen::MatrixXd FMsum = F.lazyProduct(Mbar.transpose()) + FMbar;
-  Fbar += gamma * P.lazyProduct(FMsum);  // P symmetric
-  model_bar->A += Fbar.leftCols(n);
-  model_bar->B += Fbar.rightCols(m);
-  model_bar->c += -P * dbar;
+  if (model.state_dim() + model.control_dim() <= kSmallDim)
+    ReverseStep<SmallMatrix, SmallVector>(model, P, p, M, mv, G, tau, gamma, bar, P_bar, p_bar, model_bar);
+  else
+    ReverseStep<Eigen::MatrixXd, Eigen::VectorXd>(model, P, p, M, mv, G, tau, gamma, bar, P_bar, p_bar,
+                                                  model_bar);
 }
 
 double PolicyAdjoint(const LinearGaussian<double>& model, const SoftLqrPolicy<double>& policy,
@@ -87,16 +116,16 @@ double PolicyAdjoint(const LinearGaussian<double>& model, const SoftLqrPolicy<do
   if (!policy.stationary) {
     // Reverse sweep: P_{t+1}, p_{t+1} are inputs of backup t and outputs of backup t+1.
     BackupAdjoint bar = BackupAdjoint::Zero(n, m);
+    Eigen::MatrixXd P_bar(n, n);
+    Eigen::VectorXd p_bar(n);
     for (int t = 0; t < policy.horizon(); ++t) {
       bar.K = gains.K[t];
       bar.k = gains.k[t];
       bar.covariance = gains.covariance[t];
-      Eigen::MatrixXd P_bar;
-      Eigen::VectorXd p_bar;
       ReverseSoftLqrStep(model, policy.P[t + 1], policy.p[t + 1], policy.M[t], policy.m[t], policy.G[t], tau,
                          gamma, bar, &P_bar, &p_bar, model_bar);
-      bar.P = P_bar;
-      bar.p = p_bar;
+      bar.P.swap(P_bar);
+      bar.p.swap(p_bar);
     }
     return 0.0;
   }

@@ -66,11 +66,16 @@ void AffineLinearGaussianModel::EvaluateT(const T* theta, LinearGaussian<T>* out
   out->B = base_.B.cast<T>();
   out->c = base_.c.cast<T>();
   out->Sigma = base_.Sigma.cast<T>();
+  // Entry by entry, skipping zeros: AllEntries' directions are unit matrices, and a
+  // cast of each direction to Jets would allocate three Jet matrices per direction.
+  auto add = [](const auto& direction, const T& t, auto* target) {
+    for (Eigen::Index j = 0; j < direction.size(); ++j)
+      if (direction.data()[j] != 0.0) target->data()[j] += direction.data()[j] * t;
+  };
   for (std::size_t i = 0; i < directions_.size(); ++i) {
-    const T& t = theta[i];
-    out->A += directions_[i].A.cast<T>() * t;
-    out->B += directions_[i].B.cast<T>() * t;
-    out->c += directions_[i].c.cast<T>() * t;
+    add(directions_[i].A, theta[i], &out->A);
+    add(directions_[i].B, theta[i], &out->B);
+    add(directions_[i].c, theta[i], &out->c);
   }
 }
 

@@ -27,15 +27,16 @@ VectorX<T> OffsetOf(const VectorX<T>& k, Eigen::Index n) {
 // E = [I; K], e = [0; k]: Z = E X Eᵀ + E μ eᵀ + e μᵀ Eᵀ + m0 (e eᵀ + diag(0, Σ_η)),
 // z1 = E μ + m0 e, with X = Σ E[x xᵀ], μ = Σ E[x] and m0 = Σ 1 over the same
 // (discounted) steps. Evaluated blockwise, tr(Eᵀ H E X) as an elementwise sum.
-template <class T>
+// Mat, Vec: the workspace types (bounded-size in the double sweeps: no allocation).
+template <class T, class Mat = MatrixX<T>, class Vec = VectorX<T>, class XMat, class XVec>
 T ExpectedReward(const QuadraticReward& r, const MatrixX<T>& K, const VectorX<T>& k, const MatrixX<T>& noise,
-                 const MatrixX<T>& X, const VectorX<T>& mu, const T& m0) {
+                 const XMat& X, const XVec& mu, const T& m0) {
   const Eigen::Index n = K.cols(), m = K.rows();
-  const MatrixX<T> Hx = r.H.leftCols(n).cast<T>(), Hu = r.H.rightCols(m).cast<T>();
-  const MatrixX<T> HE = Hx + Hu.lazyProduct(K);  // H E
-  const MatrixX<T> EHE = HE.topRows(n) + K.transpose().lazyProduct(HE.bottomRows(m));
-  const VectorX<T> He = Hu * k;  // H e
-  const VectorX<T> EHe = He.head(n) + K.transpose() * He.tail(m);
+  const Mat Hu = r.H.rightCols(m).cast<T>();
+  const Mat HE = r.H.leftCols(n).cast<T>() + Hu.lazyProduct(K);  // H E
+  const Mat EHE = HE.topRows(n) + K.transpose().lazyProduct(HE.bottomRows(m));
+  const Vec He = Hu * k;  // H e
+  const Vec EHe = He.head(n) + K.transpose() * He.tail(m);
   const T quadratic = EHE.cwiseProduct(X).sum() + T(2.0) * EHe.dot(mu) +
                       m0 * (k.dot(He.tail(m)) + Hu.bottomRows(m).cwiseProduct(noise).sum());
   const T linear = r.h.head(n).cast<T>().dot(mu) + r.h.tail(m).cast<T>().dot(K * mu + m0 * k);
@@ -80,18 +81,78 @@ LinearGaussian<T> Cast(const LinearGaussian<double>& s) {
 }
 
 // ∂/∂(K, k, Σ_η) of Σ_t γ^t L_t, L the expected true Q-function −½ zᵀ H̃ z + h̃ᵀ z at one
-// step, over the moments (X, μ, m0) of that step (or their discounted sums).
-void LocalGainAdjoint(const Eigen::MatrixXd& Ht, const Eigen::VectorXd& ht, const Eigen::MatrixXd& K,
-                      const Eigen::VectorXd& k, const Eigen::MatrixXd& X, const Eigen::VectorXd& mu,
-                      double m0, bool soft, Eigen::MatrixXd* Kbar, Eigen::VectorXd* kbar,
-                      Eigen::MatrixXd* covbar) {
+// step, over the moments (X, μ, m0) of that step (or their discounted sums), times `weight`.
+template <class Mat, class Vec, class XMat, class XVec>
+void LocalGainAdjoint(const Mat& Ht, const Vec& ht, const Eigen::MatrixXd& K, const Eigen::VectorXd& k,
+                      const XMat& X, const XVec& mu, double m0, bool soft, double weight,
+                      Eigen::MatrixXd* Kbar, Eigen::VectorXd* kbar, Eigen::MatrixXd* covbar) {
   const Eigen::Index n = K.cols(), m = K.rows();
-  const Eigen::MatrixXd Huu = Ht.bottomRightCorner(m, m);
-  const Eigen::MatrixXd HuE = Ht.bottomLeftCorner(m, n) + Huu.lazyProduct(K);  // H̃_u: E
-  const Eigen::VectorXd g = ht.tail(m) - Huu * k;
-  *Kbar = -HuE.lazyProduct(X) + g * mu.transpose();
-  *kbar = -HuE * mu + m0 * g;
-  *covbar = soft ? Eigen::MatrixXd(-0.5 * m0 * Huu) : Eigen::MatrixXd::Zero(m, m);
+  const auto Huu = Ht.bottomRightCorner(m, m);
+  const Mat HuE = Ht.bottomLeftCorner(m, n) + Huu.lazyProduct(K);  // H̃_u: E
+  const Vec g = ht.tail(m) - Huu * k;
+  *Kbar = weight * (g * mu.transpose() - HuE.lazyProduct(X));
+  *kbar = weight * (m0 * g - HuE * mu);
+  if (soft)
+    *covbar = (-0.5 * m0 * weight) * Huu;
+  else
+    covbar->setZero(m, m);
+}
+
+constexpr int kSmallDim = 16;  // n + m up to this: stack workspaces (no allocation per step)
+using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kSmallDim, kSmallDim>;
+using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kSmallDim, 1>;
+
+// The finite-horizon part of ExactReturnWithGainAdjoint over the workspace types.
+// Forward moments, then the true value backwards: W_t = Eᵀ H̃_t E, ω_t = Eᵀ(h̃_t − H̃_t e),
+// H̃_t = H + γ F*ᵀ W_{t+1} F*, h̃_t = h + γ F*ᵀ(ω_{t+1} − W_{t+1} c*).
+template <class Mat, class Vec>
+double FiniteReturnWithGainAdjoint(const SoftLqrPolicy<double>& policy, const QuadraticReward& reward,
+                                   const LinearDeployment& d, GainAdjoint* adjoint) {
+  const Eigen::Index n = d.truth.state_dim(), m = d.truth.control_dim();
+  const bool soft = d.policy == DeployedPolicy::kSoft;
+  const double gamma = d.gamma;
+  const int steps = policy.horizon();
+  Mat F(n, n + m);
+  F << d.truth.A, d.truth.B;
+  const Eigen::MatrixXd no_noise = Eigen::MatrixXd::Zero(m, m);
+  Eigen::MatrixXd mu(n, steps), X(n, n * steps);  // the moments of every step, one block each
+  Vec mean = d.initial.mean;
+  Mat S = d.initial.covariance, Acl(n, n), AS(n, n), BN(n, m);
+  double J = 0.0, discount = 1.0;
+  for (int t = 0; t < steps; ++t) {
+    mu.col(t) = mean;
+    auto Xt = X.middleCols(t * n, n);
+    Xt = S;
+    Xt.noalias() += mean * mean.transpose();
+    Acl = d.truth.A;
+    Acl += d.truth.B.lazyProduct(policy.K[t]);
+    const Eigen::MatrixXd& noise = soft ? policy.covariance[t] : no_noise;
+    J += discount * ExpectedReward<double, Mat, Vec>(reward, policy.K[t], policy.k[t], noise, Xt, mean, 1.0);
+    discount *= gamma;
+    mean = Acl * mean + d.truth.B * policy.k[t] + d.truth.c;
+    AS = Acl.lazyProduct(S);
+    S = AS.lazyProduct(Acl.transpose()) + d.truth.Sigma;
+    if (soft) {
+      BN = d.truth.B.lazyProduct(noise);
+      S += BN.lazyProduct(d.truth.B.transpose());
+    }
+  }
+  Mat W = Mat::Zero(n, n), WF(n, n + m), Ht(n + m, n + m), HtE(n + m, n);
+  Vec omega = Vec::Zero(n), ht(n + m), g(n + m);
+  for (int t = steps - 1; t >= 0; --t) {
+    WF = W.lazyProduct(F);
+    Ht = reward.H;
+    Ht += gamma * F.transpose().lazyProduct(WF);
+    ht = reward.h + gamma * (F.transpose() * (omega - W * d.truth.c));
+    LocalGainAdjoint(Ht, ht, policy.K[t], policy.k[t], X.middleCols(t * n, n), mu.col(t), 1.0, soft,
+                     std::pow(gamma, t), &adjoint->K[t], &adjoint->k[t], &adjoint->covariance[t]);
+    const Eigen::MatrixXd& K = policy.K[t];
+    HtE = Ht.leftCols(n) + Ht.rightCols(m).lazyProduct(K);
+    W = HtE.topRows(n) + K.transpose().lazyProduct(HtE.bottomRows(m));
+    g = ht - Ht.rightCols(m) * policy.k[t];
+    omega = g.head(n) + K.transpose() * g.tail(m);
+  }
+  return J;
 }
 
 }  // namespace
@@ -179,51 +240,13 @@ double ExactReturnWithGainAdjoint(const SoftLqrPolicy<double>& policy, const Qua
         Eigen::PartialPivLU<Eigen::MatrixXd>(Eigen::MatrixXd::Identity(n, n) - gamma * Acl.transpose())
             .solve(rhs);
     const Eigen::VectorXd ht = reward.h + gamma * F.transpose() * (omega - W * d.truth.c);
-    LocalGainAdjoint(Ht, ht, K, k, Y, m1, 1.0 / (1.0 - gamma), soft, &adjoint->K[0], &adjoint->k[0],
+    LocalGainAdjoint(Ht, ht, K, k, Y, m1, 1.0 / (1.0 - gamma), soft, 1.0, &adjoint->K[0], &adjoint->k[0],
                      &adjoint->covariance[0]);
     return ExpectedReward<double>(reward, K, k, noise, Y, m1, 1.0 / (1.0 - gamma));
   }
-  // Forward moments, then the true value backwards: W_t = Eᵀ H̃_t E, ω_t = Eᵀ(h̃_t − H̃_t e),
-  // H̃_t = H + γ F*ᵀ W_{t+1} F*, h̃_t = h + γ F*ᵀ(ω_{t+1} − W_{t+1} c*).
-  std::vector<Eigen::VectorXd> mu(steps);
-  std::vector<Eigen::MatrixXd> X(steps);
-  Eigen::VectorXd mean = d.initial.mean;
-  Eigen::MatrixXd S = d.initial.covariance;
-  double J = 0.0, discount = 1.0;
-  for (int t = 0; t < steps; ++t) {
-    mu[t] = mean;
-    X[t] = S + mean * mean.transpose();
-    const Eigen::MatrixXd Acl = d.truth.A + d.truth.B.lazyProduct(policy.K[t]);
-    const Eigen::MatrixXd& noise = soft ? policy.covariance[t] : no_noise;
-    J += discount * ExpectedReward<double>(reward, policy.K[t], policy.k[t], noise, X[t], mean, 1.0);
-    discount *= gamma;
-    mean = Acl * mean + d.truth.B * policy.k[t] + d.truth.c;
-    const Eigen::MatrixXd AS = Acl.lazyProduct(S);
-    S = AS.lazyProduct(Acl.transpose()) + d.truth.Sigma;
-    if (soft) {
-      const Eigen::MatrixXd BN = d.truth.B.lazyProduct(noise);
-      S += BN.lazyProduct(d.truth.B.transpose());
-    }
-  }
-  Eigen::MatrixXd W = Eigen::MatrixXd::Zero(n, n);
-  Eigen::VectorXd omega = Eigen::VectorXd::Zero(n);
-  for (int t = steps - 1; t >= 0; --t) {
-    const Eigen::MatrixXd WF = W.lazyProduct(F);
-    const Eigen::MatrixXd Ht = reward.H + gamma * F.transpose().lazyProduct(WF);
-    const Eigen::VectorXd ht = reward.h + gamma * F.transpose() * (omega - W * d.truth.c);
-    const double weight = std::pow(gamma, t);
-    LocalGainAdjoint(Ht, ht, policy.K[t], policy.k[t], X[t], mu[t], 1.0, soft, &adjoint->K[t], &adjoint->k[t],
-                     &adjoint->covariance[t]);
-    adjoint->K[t] *= weight;
-    adjoint->k[t] *= weight;
-    adjoint->covariance[t] *= weight;
-    const Eigen::MatrixXd& K = policy.K[t];
-    const Eigen::MatrixXd HtE = Ht.leftCols(n) + Ht.rightCols(m).lazyProduct(K);
-    W = HtE.topRows(n) + K.transpose().lazyProduct(HtE.bottomRows(m));
-    const Eigen::VectorXd g = ht - Ht.rightCols(m) * policy.k[t];
-    omega = g.head(n) + K.transpose() * g.tail(m);
-  }
-  return J;
+  if (n + m <= kSmallDim)
+    return FiniteReturnWithGainAdjoint<SmallMatrix, SmallVector>(policy, reward, d, adjoint);
+  return FiniteReturnWithGainAdjoint<Eigen::MatrixXd, Eigen::VectorXd>(policy, reward, d, adjoint);
 }
 
 template double ExactReturn(const SoftLqrPolicy<double>&, const QuadraticReward&, const LinearDeployment&,

@@ -17,24 +17,28 @@ Eigen::MatrixXd Values(const MatrixX<T>& M) {
   return out;
 }
 
-double SupNorm(const Eigen::MatrixXd& M) { return M.size() == 0 ? 0.0 : M.cwiseAbs().maxCoeff(); }
+template <class Mat>
+double SupNorm(const Mat& M) {
+  return M.size() == 0 ? 0.0 : M.cwiseAbs().maxCoeff();
+}
 
 double RelativeChange(const Eigen::MatrixXd& next, const Eigen::MatrixXd& previous) {
   return SupNorm(next - previous) / std::max(1.0, SupNorm(next));
 }
 
 // M_uu = −Q_uu must be positive definite for the backup's Gaussian to exist.
-void CheckControlCost(const Eigen::MatrixXd& Muu, int t, const std::string& where) {
+template <class Mat>
+void CheckControlCost(const Mat& Muu, int t, const std::string& where) {
   // Fast path: a Cholesky factor whose pivots are all clearly positive (the message's
   // eigenvalue is computed only on failure).
-  const Eigen::LLT<Eigen::MatrixXd> llt(Muu);
+  const Eigen::LLT<Mat> llt(Muu);
   if (llt.info() == Eigen::Success && Muu.allFinite() &&
       llt.matrixLLT().diagonal().cwiseAbs2().minCoeff() > 1e-12 * std::max(1.0, SupNorm(Muu)))
     return;
-  const double lowest =
-      Muu.allFinite()
-          ? Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Muu, Eigen::EigenvaluesOnly).eigenvalues()(0)
-          : std::nan("");
+  const double lowest = Muu.allFinite() ? Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(
+                                              Eigen::MatrixXd(Muu), Eigen::EigenvaluesOnly)
+                                              .eigenvalues()(0)
+                                        : std::nan("");
   if (!(lowest > 1e-12 * std::max(1.0, SupNorm(Muu))))
     throw NumericalError(Cat(where, ": soft LQR: control cost not positive definite ",
                              t >= 0 ? Cat("at t = ", t) : std::string("in the stationary (DARE) backup"),
@@ -185,30 +189,44 @@ void SoftLqrOptions::Validate() const {
     throw InputError("soft LQR: riccati_switch_tolerance and dare_tolerance must be > 0");
 }
 
-template <class T>
-SoftLqrBackup<T> SoftLqrStep(const LinearGaussian<T>& model, const QuadraticReward& reward,
-                             const MatrixX<T>& P, const VectorX<T>& p, const T& v, double tau, double gamma,
-                             int t, const std::string& where) {
+namespace {
+
+constexpr int kSmallDim = 16;  // n + m up to this: stack workspaces in the double backup
+using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kSmallDim, kSmallDim>;
+using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kSmallDim, 1>;
+
+// The backup over the workspace types Mat, Vec (of scalar T) for its temporaries; the
+// outputs are SoftLqrBackup's own matrices.
+template <class T, class Mat, class Vec>
+SoftLqrBackup<T> Backup(const LinearGaussian<T>& model, const QuadraticReward& reward, const MatrixX<T>& P,
+                        const VectorX<T>& p, const T& v, double tau, double gamma, int t,
+                        const std::string& where) {
   const int n = model.state_dim(), m = model.control_dim();
-  MatrixX<T> F(n, n + m);
+  Mat F(n, n + m);
   F << model.A, model.B;
   // Q(z) = −½ zᵀ M z + mᵀ z + q0 with M = H + γ FᵀPF, m = h + γ Fᵀ(p − P c).
   // Products of these small matrices are coefficient-based (lazyProduct): Eigen's GEMM
   // path packs its operands, which costs more than the product at n + m ≈ 10.
-  const MatrixX<T> PF = P.lazyProduct(F);
-  const MatrixX<T> M = reward.H.cast<T>() + T(gamma) * F.transpose().lazyProduct(PF);
-  const VectorX<T> Pc = P * model.c;
-  const VectorX<T> mv = reward.h.cast<T>() + T(gamma) * (F.transpose() * (p - Pc));
-  const MatrixX<T> Muu = M.bottomRightCorner(m, m);
-  CheckControlCost(Values<T>(Muu), t, where);
-  const Eigen::LLT<MatrixX<T>> llt(Muu);
-  MatrixX<T> G = llt.solve(MatrixX<T>::Identity(m, m));
-  G = (G + G.transpose()) * T(0.5);
   SoftLqrBackup<T> out;
+  const Mat PF = P.lazyProduct(F);
+  out.M = reward.H.cast<T>() + T(gamma) * F.transpose().lazyProduct(PF);
+  const MatrixX<T>& M = out.M;
+  const Vec Pc = P * model.c;
+  out.m = reward.h.cast<T>() + T(gamma) * (F.transpose() * (p - Pc));
+  const VectorX<T>& mv = out.m;
+  const Mat Muu = M.bottomRightCorner(m, m);
+  if constexpr (std::is_same<T, double>::value)
+    CheckControlCost(Muu, t, where);
+  else
+    CheckControlCost(Values<T>(Muu), t, where);
+  const Eigen::LLT<Mat> llt(Muu);
+  out.G = llt.solve(Mat::Identity(m, m));
+  out.G = (out.G + out.G.transpose()).eval() * T(0.5);
+  const MatrixX<T>& G = out.G;
   out.K = -G.lazyProduct(M.bottomLeftCorner(m, n));
   out.k = G * mv.tail(m);
   out.covariance = T(tau) * G;
-  const MatrixX<T> Praw = M.topLeftCorner(n, n) + M.topRightCorner(n, m).lazyProduct(out.K);
+  const Mat Praw = M.topLeftCorner(n, n) + M.topRightCorner(n, m).lazyProduct(out.K);
   out.P = (Praw + Praw.transpose()) * T(0.5);
   out.p = mv.head(n) + out.K.transpose() * mv.tail(m);
   const T q0 = T(reward.r0) + T(gamma) * (T(-0.5) * model.c.dot(Pc) - T(0.5) * (P * model.Sigma).trace() +
@@ -220,10 +238,19 @@ SoftLqrBackup<T> SoftLqrStep(const LinearGaussian<T>& model, const QuadraticRewa
     for (int i = 0; i < m; ++i) logdet += T(2.0) * log(llt.matrixL()(i, i));
     out.v += T(0.5 * tau) * (T(m * std::log(2.0 * M_PI * tau)) - logdet);
   }
-  out.M = M;
-  out.m = mv;
-  out.G = std::move(G);
   return out;
+}
+
+}  // namespace
+
+template <class T>
+SoftLqrBackup<T> SoftLqrStep(const LinearGaussian<T>& model, const QuadraticReward& reward,
+                             const MatrixX<T>& P, const VectorX<T>& p, const T& v, double tau, double gamma,
+                             int t, const std::string& where) {
+  if constexpr (std::is_same<T, double>::value)
+    if (model.state_dim() + model.control_dim() <= kSmallDim)
+      return Backup<double, SmallMatrix, SmallVector>(model, reward, P, p, v, tau, gamma, t, where);
+  return Backup<T, MatrixX<T>, VectorX<T>>(model, reward, P, p, v, tau, gamma, t, where);
 }
 
 template <class T>
