@@ -29,6 +29,7 @@ add_executable(rdfl_tests
   scalar_agreement_test.cc
   seeding_test.cc
   soft_lqr_test.cc
+  point_mass_test.cc
   sweep_test.cc
   sweep_store_test.cc
   mo_metrics_test.cc

@@ -1,0 +1,66 @@
+#include "domains/point_mass/point_mass_task.h"
+
+#include "domains/point_mass/affine_least_squares.h"
+
+namespace rdfl {
+
+std::vector<QuadraticReward> PointMassBases(const PointMassOptions& o) {
+  o.Validate();
+  Eigen::VectorXd diag(6);
+  diag << o.position_weight, o.position_weight, o.velocity_weight, o.velocity_weight, o.control_weight,
+      o.control_weight;
+  const Eigen::MatrixXd D = diag.asDiagonal();
+  std::vector<QuadraticReward> bases;
+  for (const Eigen::Vector2d& target : {o.target_a, o.target_b}) {
+    Eigen::VectorXd z = Eigen::VectorXd::Zero(6);
+    z.head(2) = target;
+    bases.push_back({D, D * z, -0.5 * z.dot(D * z)});  // −½ (z − z*)ᵀ D (z − z*)
+  }
+  return bases;
+}
+
+InitialState PointMassInitialState() {
+  Eigen::VectorXd sd(4);
+  sd << 0.05, 0.05, 0.02, 0.02;
+  return {Eigen::VectorXd::Zero(4), Eigen::MatrixXd(sd.cwiseAbs2().asDiagonal())};
+}
+
+LqrTask MakePointMassTask(const PointMassOptions& o) {
+  o.Validate();
+  LqrTask task;
+  task.bases = PointMassBases(o);
+  task.planner.tau = o.tau;
+  task.planner.gamma = 1.0;
+  task.planner.horizon = o.horizon;
+  const PointMassModel model(o);
+  const double rest_drag = o.linear_drag + o.quadratic_drag * o.speed_floor;
+  task.deployment.truth = model.Evaluate(Eigen::Vector3d(rest_drag, rest_drag, 1.0 / o.mass), "point mass");
+  task.deployment.initial = PointMassInitialState();
+  task.deployment.gamma = 1.0;
+  task.deployment.policy = DeployedPolicy::kSoft;
+  MonteCarloTruth truth;
+  truth.simulator = MakePointMassSimulator(o);
+  truth.crn = CommonRandomNumbers::Draw(o.seed, o.rollouts, o.horizon, truth.simulator);
+  task.monte_carlo = std::move(truth);
+  return task;
+}
+
+Eigen::VectorXd PointMassMle(const PointMassOptions& o, int episodes, std::uint64_t seed) {
+  const std::vector<ContinuousTransition> data =
+      SampleTransitions(MakePointMassSimulator(o), PointMassInitialState(), 1.0, episodes, o.horizon, seed);
+  return FitAffineLeastSquares(PointMassModel(o), data, "point mass MLE");
+}
+
+DomainDefaults PointMassDefaults() {
+  DomainDefaults d;
+  d.w_train = "0.75";
+  d.pw = "uniform:0:1";
+  d.pw_points = 11;
+  d.lambda = 1.0;
+  d.learning_rate = 0.05;
+  d.iterations = 100;
+  d.restarts = 4;
+  return d;
+}
+
+}  // namespace rdfl
