@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 
 #include "core/error.h"
+#include "solvers/small_matrix.h"
 #include "solvers/stein_equation.h"
 
 namespace rdfl {
@@ -80,8 +81,9 @@ void ReverseStep(const LinearGaussian<double>& model, const Eigen::MatrixXd& P, 
   // shares the product F (M̄ + M̄ᵀ) with F̄.
   const Mat Msum = Mbar + Mbar.transpose();
   const Mat FMsum = F.lazyProduct(Msum);
-  *p_bar = dbar;  // d = p − P c
-  P_bar->noalias() = (0.5 * gamma) * FMsum.lazyProduct(F.transpose());
+  *p_bar = dbar;                                        // d = p − P c
+  AssignSymmetricProduct(FMsum, F.transpose(), P_bar);  // F (M̄ + M̄ᵀ) Fᵀ
+  *P_bar *= 0.5 * gamma;
   P_bar->noalias() -= dbar * model.c.transpose();
   const Mat PFMsum = P.lazyProduct(FMsum);  // P symmetric
   model_bar->A.noalias() += gamma * d * mbar.head(n).transpose();
@@ -90,10 +92,6 @@ void ReverseStep(const LinearGaussian<double>& model, const Eigen::MatrixXd& P, 
   model_bar->B += gamma * PFMsum.rightCols(m);
   model_bar->c.noalias() -= P * dbar;
 }
-
-constexpr int kSmallDim = 16;
-using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kSmallDim, kSmallDim>;
-using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kSmallDim, 1>;
 
 }  // namespace
 

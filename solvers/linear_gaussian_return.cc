@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 
 #include "core/error.h"
+#include "solvers/small_matrix.h"
 #include "solvers/stein_equation.h"
 
 namespace rdfl {
@@ -98,10 +99,6 @@ void LocalGainAdjoint(const Mat& Ht, const Vec& ht, const Eigen::MatrixXd& K, co
     covbar->setZero(m, m);
 }
 
-constexpr int kSmallDim = 16;  // n + m up to this: stack workspaces (no allocation per step)
-using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kSmallDim, kSmallDim>;
-using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kSmallDim, 1>;
-
 // The finite-horizon part of ExactReturnWithGainAdjoint over the workspace types.
 // Forward moments, then the true value backwards: W_t = Eᵀ H̃_t E, ω_t = Eᵀ(h̃_t − H̃_t e),
 // H̃_t = H + γ F*ᵀ W_{t+1} F*, h̃_t = h + γ F*ᵀ(ω_{t+1} − W_{t+1} c*).
@@ -131,7 +128,8 @@ double FiniteReturnWithGainAdjoint(const SoftLqrPolicy<double>& policy, const Qu
     discount *= gamma;
     mean = Acl * mean + d.truth.B * policy.k[t] + d.truth.c;
     AS = Acl.lazyProduct(S);
-    S = AS.lazyProduct(Acl.transpose()) + d.truth.Sigma;
+    AssignSymmetricProduct(AS, Acl.transpose(), &S);  // A_cl S A_clᵀ
+    S += d.truth.Sigma;
     if (soft) {
       BN = d.truth.B.lazyProduct(noise);
       S += BN.lazyProduct(d.truth.B.transpose());
@@ -141,8 +139,8 @@ double FiniteReturnWithGainAdjoint(const SoftLqrPolicy<double>& policy, const Qu
   Vec omega = Vec::Zero(n), ht(n + m), g(n + m);
   for (int t = steps - 1; t >= 0; --t) {
     WF = W.lazyProduct(F);
-    Ht = reward.H;
-    Ht += gamma * F.transpose().lazyProduct(WF);
+    AssignSymmetricProduct(F.transpose(), WF, &Ht);  // F*ᵀ W F* (W symmetric)
+    Ht = reward.H + gamma * Ht;
     ht = reward.h + gamma * (F.transpose() * (omega - W * d.truth.c));
     LocalGainAdjoint(Ht, ht, policy.K[t], policy.k[t], X.middleCols(t * n, n), mu.col(t), 1.0, soft,
                      std::pow(gamma, t), &adjoint->K[t], &adjoint->k[t], &adjoint->covariance[t]);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "solvers/small_matrix.h"
 #include "solvers/stein_equation.h"
 
 namespace rdfl {
@@ -191,10 +192,6 @@ void SoftLqrOptions::Validate() const {
 
 namespace {
 
-constexpr int kSmallDim = 16;  // n + m up to this: stack workspaces in the double backup
-using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kSmallDim, kSmallDim>;
-using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kSmallDim, 1>;
-
 // The backup over the workspace types Mat, Vec (of scalar T) for its temporaries; the
 // outputs are SoftLqrBackup's own matrices.
 template <class T, class Mat, class Vec>
@@ -209,7 +206,8 @@ SoftLqrBackup<T> Backup(const LinearGaussian<T>& model, const QuadraticReward& r
   // path packs its operands, which costs more than the product at n + m ≈ 10.
   SoftLqrBackup<T> out;
   const Mat PF = P.lazyProduct(F);
-  out.M = reward.H.cast<T>() + T(gamma) * F.transpose().lazyProduct(PF);
+  AssignSymmetricProduct(F.transpose(), PF, &out.M);  // FᵀPF (P symmetric)
+  out.M = reward.H.cast<T>() + T(gamma) * out.M;
   const MatrixX<T>& M = out.M;
   const Vec Pc = P * model.c;
   out.m = reward.h.cast<T>() + T(gamma) * (F.transpose() * (p - Pc));
