@@ -30,6 +30,7 @@ add_executable(rdfl_tests
   seeding_test.cc
   soft_lqr_test.cc
   point_mass_test.cc
+  lqr_workspace_test.cc
   sweep_test.cc
   sweep_store_test.cc
   mo_metrics_test.cc
