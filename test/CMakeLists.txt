@@ -31,6 +31,7 @@ add_executable(rdfl_tests
   soft_lqr_test.cc
   point_mass_test.cc
   lqr_workspace_test.cc
+  linear_point_example_test.cc
   sweep_test.cc
   sweep_store_test.cc
   mo_metrics_test.cc
@@ -81,6 +82,10 @@ target_sources(rdfl_tests PRIVATE gradcheck_test.cc ${PROJECT_SOURCE_DIR}/docs/e
 add_test(NAME plugin_out_of_tree
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_out_of_tree.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(plugin_out_of_tree PROPERTIES TIMEOUT 400 LABELS plugin)
+# docs/examples/linear-point (an LQR model class) against the installed package.
+add_test(NAME linear_point_out_of_tree
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/linear_point_out_of_tree.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(linear_point_out_of_tree PROPERTIES TIMEOUT 400 LABELS plugin)
 
 # Fuzzing (test/fuzz): the checked-in corpora replayed through each harness in this
 # build, and — where clang is installed — a short libFuzzer run of each harness.
