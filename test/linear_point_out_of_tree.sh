@@ -19,6 +19,7 @@ grep -q -- '-O3' "$work/build.log" || { echo "linear_point_out_of_tree: the buil
 module="$work/linear-point/build/librdfl_linear_point.so"
 test -f "$module"
 for symbol in 'linear_point::MakeLinearPointProblem()' 'linear_point::MakeLinearPointModel()'; do
-  nm -C --defined-only "$module" | grep -qF "$symbol" || { echo "linear_point_out_of_tree: no $symbol"; exit 1; }
+  nm -C --defined-only "$module" | grep -qF "$symbol" ||
+    { echo "linear_point_out_of_tree: no $symbol"; exit 1; }
 done
 echo "linear_point_out_of_tree: built against the installed rdfl"
