@@ -161,3 +161,32 @@ TEST_CASE("point mass: a short DF run from theta_MLE, measured against MLE at w_
   CHECK(result.value >= result.start_value);  // the best iterate is kept
   CHECK(result.start_gradient_norm > 0.0);    // the objective moves with theta
 }
+
+TEST_CASE("point mass: RDF from theta_MLE, and each theta's return across w (measured, printed)") {
+  const PointMassOptions o;
+  const PointMassModel model(o);
+  const LqrTask task = MakePointMassTask(o);
+  const DomainDefaults defaults = PointMassDefaults();
+  const Preference w_train = ParsePreference(defaults.w_train, 2, "--w-train");
+  const auto rdf_terms =
+      RdfTerms(MakeQuadrature({defaults.pw, defaults.pw_points}), w_train, defaults.lambda);
+  const LqrObjective rdf(model, task, rdf_terms, LqrGradMode::kForwardJets);
+  const Eigen::VectorXd mle = PointMassMle(o);
+  AdamOptions adam;
+  adam.iterations = 10;
+  adam.learning_rate = defaults.learning_rate;
+  const AdamResult result = MaximizeAdam(
+      [&](const Eigen::VectorXd& t) {
+        const ObjectiveValue v = rdf.Evaluate(t, true);
+        return ValueAndGradient{v.value, v.gradient};
+      },
+      mle, model.lower_bounds(), model.upper_bounds(), adam, "point mass RDF");
+  CHECK(result.value >= result.start_value);
+  MESSAGE("RDF objective: MLE ", result.start_value, "; RDF ", result.value, " at ",
+          result.theta.transpose());
+  for (double w : {0.0, 0.5, 1.0}) {
+    const LqrObjective at_w(model, task, DfTerms(PreferenceFromScalar(w)), LqrGradMode::kForwardJets);
+    MESSAGE("J(w = ", w, "): MLE ", at_w.Evaluate(mle, false).value, ", RDF ",
+            at_w.Evaluate(result.theta, false).value);
+  }
+}
