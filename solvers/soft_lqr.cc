@@ -227,8 +227,10 @@ SoftLqrBackup<T> Backup(const LinearGaussian<T>& model, const QuadraticReward& r
   const Mat Praw = M.topLeftCorner(n, n) + M.topRightCorner(n, m).lazyProduct(out.K);
   out.P = (Praw + Praw.transpose()) * T(0.5);
   out.p = mv.head(n) + out.K.transpose() * mv.tail(m);
-  const T q0 = T(reward.r0) + T(gamma) * (T(-0.5) * model.c.dot(Pc) - T(0.5) * (P * model.Sigma).trace() +
-                                          p.dot(model.c) + v);
+  // tr(P Σ) = Σ_ij P_ij Σ_ji: n² products, not the n³ of forming P Σ.
+  const T trace_P_Sigma = P.cwiseProduct(model.Sigma.transpose()).sum();
+  const T q0 =
+      T(reward.r0) + T(gamma) * (T(-0.5) * model.c.dot(Pc) - T(0.5) * trace_P_Sigma + p.dot(model.c) + v);
   out.v = q0 + T(0.5) * mv.tail(m).dot(out.k);
   if (tau > 0) {
     // τ log ∫ exp(Q/τ) du = max_u Q + (τ/2)(m log(2πτ) − log det M_uu).
