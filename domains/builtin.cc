@@ -45,7 +45,8 @@ void RegisterBuiltinDomains() {
     registry.Register(
         "mountain-car",
         "the paper's multi-objective Mountain Car (§5.3): 15x15 tabular model, 81x81 true grid; "
-        "options model_nodes, true_nodes, gamma, mle_samples, eval_starts, prior",
+        "options model (tabular, physics, tied), model_nodes, true_nodes, gamma, mle_samples, eval_starts, "
+        "prior",
         [](const DomainConfig& config) {
           MountainCarOptions o;
           o.seed = config.seed;
@@ -55,6 +56,7 @@ void RegisterBuiltinDomains() {
           o.mle_samples = config.GetInt("mle_samples", o.mle_samples, 1, 100000000);
           o.eval_starts = config.GetInt("eval_starts", o.eval_starts, 1, 100000);
           o.prior = config.GetString("prior", o.prior, {"physics", "uniform"});
+          o.model = config.GetString("model", o.model, {"tabular", "physics", "tied"});
           return std::make_unique<MountainCarDomain>(o);
         });
   if (!registry.Contains("navigation"))

@@ -6,6 +6,8 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "domains/common/mle.h"
+#include "domains/mountain_car/mountain_car_physics_model.h"
+#include "domains/mountain_car/mountain_car_tied_model.h"
 
 namespace rdfl {
 
@@ -203,13 +205,15 @@ RDFL_DEFINE_MODEL_CLASS_SCALARS(MountainCarModel)
 
 namespace {
 
-DomainDefaults MountainCarDefaults() {
+DomainDefaults MountainCarDefaults(const std::string& model) {
   DomainDefaults d;
   d.w_train = "0.95";
   d.pw = "uniform:0.75:1";
   d.pw_points = 11;
   d.lambda = 1.0;
-  d.learning_rate = 0.3;
+  // The same step relative to the parameter box for every class: 0.3 of the logits'
+  // width 16; the physics parameters' boxes are 3, 3 and 1.7 wide (0.05 ≈ 0.3 · 3 / 16).
+  d.learning_rate = model == "physics" ? 0.05 : 0.3;
   d.iterations = 60;
   d.restarts = 1;
   return d;
@@ -218,7 +222,7 @@ DomainDefaults MountainCarDefaults() {
 }  // namespace
 
 MountainCarDomain::MountainCarDomain(MountainCarOptions options)
-    : BasicDomain(MountainCarDefaults()),
+    : BasicDomain(MountainCarDefaults(options.model)),
       options_(options),
       model_grid_(MountainCarGrid(options.model_nodes)),
       true_grid_(MountainCarGrid(options.true_nodes)) {
@@ -227,7 +231,21 @@ MountainCarDomain::MountainCarDomain(MountainCarOptions options)
                          "); gamma = 1 is singular for a policy that never reaches the goal"));
   problem_ = GridProblem(model_grid_, options_);
   true_problem_ = GridProblem(true_grid_, options_);
-  model_ = std::make_unique<MountainCarModel>(model_grid_, options_.prior);
+  stencil_ = std::make_unique<MountainCarModel>(model_grid_, options_.prior);
+  if (options_.model == "tabular")
+    model_ = std::make_unique<MountainCarModel>(model_grid_, options_.prior);
+  else if (options_.model == "physics" && options_.prior != "physics")
+    throw InputError(Cat("mountain car: --domain-option prior=", options_.prior,
+                         " does not apply to model=physics (its default is the linearised true physics; "
+                         "accepted with it: prior=physics)"));
+  else if (options_.model == "physics")
+    model_ = std::make_unique<MountainCarPhysicsModel>(model_grid_, stencil_->pattern());
+  else if (options_.model == "tied")
+    model_ =
+        std::make_unique<MountainCarTiedModel>(model_grid_, stencil_->pattern(), stencil_->default_theta());
+  else
+    throw InputError(Cat("mountain car: --domain-option model: unknown '", options_.model,
+                         "' (accepted: tabular, physics, tied)"));
 
   // True MDP: each fine node's deterministic successor interpolated onto the fine nodes;
   // a step reaching the goal terminates (no successor mass).
@@ -264,7 +282,7 @@ MountainCarDomain::MountainCarDomain(MountainCarOptions options)
 }
 
 std::vector<double> MountainCarDomain::SampleCounts(std::uint64_t seed, int samples, int* folded) const {
-  const auto& pat = *model_->pattern();
+  const auto& pat = *stencil_->pattern();
   std::vector<double> counts(pat.nnz(), 0.0);
   Rng rng(DeriveSeed(seed, 0x3c1e));
   std::uniform_real_distribution<double> pos(kMinPosition, kMountainCarGoal), vel(-kMaxSpeed, kMaxSpeed);
@@ -281,7 +299,7 @@ std::vector<double> MountainCarDomain::SampleCounts(std::uint64_t seed, int samp
     const int to = model_grid_.Index(
         {NearestIndex(model_grid_.axis(0), next[0]), NearestIndex(model_grid_.axis(1), next[1])});
     const int row = from * kMountainCarActions + a;
-    const int e = model_->NearestEntry(row, to);
+    const int e = stencil_->NearestEntry(row, to);
     if (folded && pat.col[e] != to) ++*folded;
     counts[e] += 1.0;
   }

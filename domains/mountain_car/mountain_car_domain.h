@@ -41,6 +41,11 @@ struct MountainCarOptions {
   // Default θ (restart 0 of DF/RDF, start of the MLE fit): "physics" puts the logits at
   // log(0.02 + interpolation weight of the true successor); "uniform" is all zeros.
   std::string prior = "physics";
+  // The model class (docs/domains/mountain-car.md, "Misspecified model classes"):
+  // "tabular" one logit per stencil entry; "physics" three parameters of a linearised
+  // gravity (mountain_car_physics_model.h); "tied" 9 logits shared by all rows
+  // (mountain_car_tied_model.h). All three share the tabular model's stencils.
+  std::string model = "tabular";
 };
 
 // One step of Gymnasium's MountainCar (domains.md §3).
@@ -89,7 +94,7 @@ class MountainCarModel final : public ModelClass {
   Eigen::VectorXd default_theta_;
 };
 
-class MountainCarDomain final : public BasicDomain<MountainCarModel> {
+class MountainCarDomain final : public BasicDomain<ModelClass> {
  public:
   explicit MountainCarDomain(MountainCarOptions options = {});
   const Problem& true_problem() const override { return true_problem_; }
@@ -115,6 +120,9 @@ class MountainCarDomain final : public BasicDomain<MountainCarModel> {
   Problem true_problem_;  // true_ (BasicDomain) is on these states, problem_ on the model's
   QLift lift_;
   std::vector<double> eval_starts_;
+  // The tabular model on the model grid: owns the stencils every model class shares and
+  // assigns MLE samples to pattern entries (model_ is the class planned with).
+  std::unique_ptr<MountainCarModel> stencil_;
 };
 
 }  // namespace rdfl
