@@ -17,6 +17,7 @@ add_executable(rdfl_tests
   export_test.cc
   methods_test.cc
   mountain_car_test.cc
+  mountain_car_models_test.cc
   navigation_test.cc
   parse_test.cc
   performance_equivalence_test.cc

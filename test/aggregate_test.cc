@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <vector>
@@ -53,5 +54,29 @@ TEST_CASE("aggregated per-seed lists are in seed order for every region, whateve
         CHECK(m.J_avg_regions[1].values[seed] == base + seed + 0.75);
       }
     }
+  }
+}
+
+TEST_CASE("aggregated mean returns at each w are bit-identical whatever the row order") {
+  // Per-seed returns of very different magnitudes: a floating-point sum of them depends
+  // on the order of its terms, so a mean taken in completion order (--jobs 2) would not
+  // repeat from run to run.
+  const auto row = [](int seed) {
+    const double J = (seed % 2 ? -1.0 : 1.0) * std::pow(10.0, 4 * (seed % 5)) + 0.1 * seed;
+    nlohmann::json r = Row("df", seed, 0);
+    r["per_w"] = nlohmann::json::array({{{"w", 0.5}, {"J", J}}, {{"w", 1.0}, {"J", J / 3.0}}});
+    return r;
+  };
+  std::vector<nlohmann::json> rows;
+  for (int seed = 0; seed < 10; ++seed) rows.push_back(row(seed));
+  const std::vector<double> in_order = rdfl::Aggregate(rows).begin()->second.front().J_at_w;
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::shuffle(rows.begin(), rows.end(), rng);
+    const std::vector<double> shuffled = rdfl::Aggregate(rows).begin()->second.front().J_at_w;
+    INFO("trial ", trial);
+    REQUIRE(shuffled.size() == 2);
+    CHECK(shuffled[0] == in_order[0]);  // exact: the same terms in the same (seed) order
+    CHECK(shuffled[1] == in_order[1]);
   }
 }

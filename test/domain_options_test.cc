@@ -115,6 +115,7 @@ TEST_CASE("domain options: every mountain car option value in range works") {
       {"mountain-car", "mle_samples", {"1", "1000", "100000000"}, {"0", "100000001"}},
       {"mountain-car", "eval_starts", {"1", "10", "100000"}, {"0", "100001"}},
       {"mountain-car", "prior", {"physics", "uniform"}, {"flat"}},
+      {"mountain-car", "model", {"tabular", "physics", "tied"}, {"spline"}},
   });
 }
 

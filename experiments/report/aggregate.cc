@@ -144,11 +144,15 @@ std::map<GroupKey, std::vector<MethodStats>> Aggregate(const std::vector<nlohman
         target.values.clear();
         for (const auto& [seed, v] : values) target.values.push_back(v);
       }
+      // Summed in seed order too: a floating-point sum in completion order differs in its
+      // last bits from run to run (--jobs 2), and so would every figure drawn from it.
       const auto& curves = per_w[key][id];
       sorted.J_at_w.assign(sorted.w.size(), 0.0);
-      for (const auto& c : curves)
-        for (std::size_t i = 0; i < c.size() && i < sorted.J_at_w.size(); ++i)
-          sorted.J_at_w[i] += c[i] / curves.size();
+      for (std::size_t i = 0; i < order.size(); ++i) {
+        const auto& c = curves[order[i]];
+        for (std::size_t k = 0; k < c.size() && k < sorted.J_at_w.size(); ++k)
+          sorted.J_at_w[k] += c[k] / curves.size();
+      }
       out[key].push_back(sorted);
     }
     std::sort(out[key].begin(), out[key].end(), [](const MethodStats& a, const MethodStats& b) {

@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -93,7 +94,14 @@ std::vector<nlohmann::json> RunCached(const Experiment& e, const ReproduceOption
   run.resume = true;
   run.manifest_ini = "# written by rdfl reproduce\n";
   RunSweep(e.definition, run);  // creates the cache folder and its parents
-  return ResultsStore::ReadRows(dir);
+  // results.jsonl holds rows in completion order, which --jobs > 1 varies from run to
+  // run; every table and figure below reads them in cell order (seed order within a
+  // method), so per-seed lists and sums are the same whatever the order cells finished.
+  auto rows = ResultsStore::ReadRows(dir);
+  std::stable_sort(rows.begin(), rows.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+    return a.at("index").get<long long>() < b.at("index").get<long long>();
+  });
+  return rows;
 }
 
 // Paired RDF − DF differences over seeds (a seed is the same patient / sample for both).
