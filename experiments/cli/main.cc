@@ -32,7 +32,8 @@ constexpr const char* kUsage =
     "  plot        render a sweep's figures (J vs w, J(avg) vs lambda, delta vs lambda)\n"
     "  select-lambda  the smallest lambda within a training-return loss delta of DF\n"
     "  quadrature  the P(w) rules' error against a fine reference vs their cost, at one θ\n"
-    "  reproduce   the paper's tables and figures into docs/ (table1|table2|table3|figures|all)\n";
+    "  reproduce   the paper's tables and figures into docs/ "
+    "(table1|table2|table3|table3-classes|figures|all)\n";
 
 }  // namespace
 

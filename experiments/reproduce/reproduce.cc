@@ -25,12 +25,12 @@
 namespace rdfl {
 
 void ReproduceOptions::Validate() const {
-  static const char* kWhat[] = {"table1", "table2", "table3", "figures", "all"};
+  static const char* kWhat[] = {"table1", "table2", "table3", "table3-classes", "figures", "all"};
   bool ok = false;
   for (const char* w : kWhat) ok = ok || what == w;
   if (!ok)
-    throw InputError(
-        Cat("rdfl reproduce: unknown target '", what, "' (accepted: table1, table2, table3, figures, all)"));
+    throw InputError(Cat("rdfl reproduce: unknown target '", what,
+                         "' (accepted: table1, table2, table3, table3-classes, figures, all)"));
   if (seeds < 2) throw InputError(Cat("--seeds: must be >= 2 for standard deviations (got ", seeds, ")"));
   if (figure_seeds < 1) throw InputError(Cat("--figure-seeds: must be >= 1 (got ", figure_seeds, ")"));
   if (jobs < 1) throw InputError(Cat("--jobs: must be >= 1 (got ", jobs, ")"));
@@ -59,10 +59,13 @@ std::string MeanStd(const Stat& s) { return Fixed(s.mean()) + " ± " + Fixed(s.s
 SweepDefinition Definition(const std::string& domain_name, std::vector<Method> methods,
                            std::vector<double> lambdas, const std::string& w_train,
                            std::vector<std::string> pws, std::vector<std::string> eval_pws, int seeds,
-                           int points = 0) {
-  auto domain = DomainRegistry::Global().Create(domain_name);
+                           int points = 0, std::vector<std::string> domain_options = {}) {
+  DomainConfig config;  // the defaults below are those of the domain with these options
+  for (const auto& kv : domain_options) config.Set(kv);
+  auto domain = DomainRegistry::Global().Create(domain_name, config);
   SweepDefinition d;
   d.domain = domain_name;
+  d.domain_options = std::move(domain_options);
   d.base = DefaultSettings(*domain, Method::kDf);
   d.base.w_train = ParsePreference(w_train, domain->problem().num_bases(), "w_train");
   d.methods = std::move(methods);
@@ -261,6 +264,23 @@ TableOutput WriteSetting(const std::string& table, const std::string& title,
   out.json["command"] = command;
   out.markdown = md.str();
   return out;
+}
+
+// The room above DF: the True method (planned on the fine grid of the true physics)
+// minus DF, paired by seed, on J(w_train) and J(avg).
+std::string RoomAboveDf(const std::vector<nlohmann::json>& rows, nlohmann::json* json) {
+  const auto groups = Aggregate(rows);
+  const MethodStats* truth = Find(groups.begin()->second, "true");
+  const MethodStats* df = Find(groups.begin()->second, "df");
+  if (!truth || !df) return "";
+  const Stat avg = Paired(*truth, *df, true), train = Paired(*truth, *df, false);
+  (*json) = {{"J_avg", StatJson(avg)},
+             {"J_avg_stderror", avg.stderror()},
+             {"J_train", StatJson(train)},
+             {"J_train_stderror", train.stderror()}};
+  return Cat("Room above DF (True − DF, paired): J(avg) ", Fixed(avg.mean(), 3), " ± ",
+             Fixed(avg.stderror(), 3), ", J(w_train) ", Fixed(train.mean(), 3), " ± ",
+             Fixed(train.stderror(), 3), " (s.e.).\n\n");
 }
 
 // Paper Fig 5: for each w and each method's seeds, the percentile of the return within
@@ -504,6 +524,29 @@ int Reproduce(const ReproduceOptions& o) {
     add("table3",
         WriteSetting("table3", "Mountain car, w_train = 0.95", rows,
                      "build/rdfl reproduce table3" + seeds_flag, o, "fig4_returns_vs_w_mountain_car"));
+  }
+  if ((all || o.what == "table3-classes") && DomainRegistry::Global().Contains("mountain-car")) {
+    // Model classes that cannot represent the physics (docs/domains/mountain-car.md,
+    // "Misspecified model classes"), each with the domain's defaults for that class.
+    md << "## Table 3 with misspecified model classes: mountain car\n\n";
+    struct ModelClassRun {
+      std::string id, title;
+      std::vector<std::string> options;
+    };
+    for (const auto& c : std::vector<ModelClassRun>{
+             {"physics", "linearised physics, 3 parameters (model=physics)", {"model=physics"}},
+             {"coarse", "7 × 7 tabular, 1215 logits (model_nodes=7)", {"model_nodes=7"}},
+             {"tied", "15 × 15, 9 tied logits (model=tied)", {"model=tied"}}}) {
+      const auto rows = RunCached(
+          {"table3-mc-" + c.id,
+           Definition("mountain-car", kAll, {1}, "0.95", {"uniform:0.75:1"}, {}, o.seeds, 0, c.options)},
+          o);
+      TableOutput t = WriteSetting("table3-" + c.id, "Mountain car, w_train = 0.95, " + c.title, rows,
+                                   "build/rdfl reproduce table3-classes" + seeds_flag, o,
+                                   "fig4_returns_vs_w_mountain_car_" + c.id);
+      t.markdown += RoomAboveDf(rows, &t.json["true_minus_df"]);
+      add("table3_" + c.id, t);
+    }
   }
   if (all || o.what == "figures") {
     md << "## Figures\n\n### Percentile of return (paper Fig 5)\n\n    build/rdfl reproduce figures\n\n"
