@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "experiments/report/aggregate.h"
+#include "experiments/reproduce/reproduce.h"
 
 namespace {
 
@@ -78,5 +79,27 @@ TEST_CASE("aggregated mean returns at each w are bit-identical whatever the row 
     REQUIRE(shuffled.size() == 2);
     CHECK(shuffled[0] == in_order[0]);  // exact: the same terms in the same (seed) order
     CHECK(shuffled[1] == in_order[1]);
+  }
+}
+
+TEST_CASE(
+    "reproduce reads rows in cell order: per-seed lists and sums repeat whatever the completion order") {
+  // Rows as results.jsonl holds them after --jobs 2: cells in completion order.
+  std::vector<nlohmann::json> rows;
+  for (int seed = 0; seed < 10; ++seed) {
+    rows.push_back(Row("df", seed, 0));
+    rows.push_back(Row("rdf", seed, 1.0));
+  }
+  for (std::size_t i = 0; i < rows.size(); ++i) rows[i]["index"] = (i % 2) * 10 + i / 2;  // df 0…9, rdf 10…19
+  const std::vector<nlohmann::json> ordered = rdfl::RowsInCellOrder(rows);
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 10; ++trial) {
+    std::shuffle(rows.begin(), rows.end(), rng);
+    const auto again = rdfl::RowsInCellOrder(rows);
+    REQUIRE(again.size() == ordered.size());
+    for (std::size_t i = 0; i < again.size(); ++i) {
+      CHECK(again[i]["index"] == static_cast<int>(i));
+      CHECK(again[i] == ordered[i]);
+    }
   }
 }

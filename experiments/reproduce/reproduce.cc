@@ -36,6 +36,13 @@ void ReproduceOptions::Validate() const {
   if (jobs < 1) throw InputError(Cat("--jobs: must be >= 1 (got ", jobs, ")"));
 }
 
+std::vector<nlohmann::json> RowsInCellOrder(std::vector<nlohmann::json> rows) {
+  std::stable_sort(rows.begin(), rows.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+    return a.at("index").get<long long>() < b.at("index").get<long long>();
+  });
+  return rows;
+}
+
 namespace {
 
 // δ of the verdict "RDF's J(w_train) within δ of DF's", as a fraction of |DF's mean
@@ -100,11 +107,7 @@ std::vector<nlohmann::json> RunCached(const Experiment& e, const ReproduceOption
   // results.jsonl holds rows in completion order, which --jobs > 1 varies from run to
   // run; every table and figure below reads them in cell order (seed order within a
   // method), so per-seed lists and sums are the same whatever the order cells finished.
-  auto rows = ResultsStore::ReadRows(dir);
-  std::stable_sort(rows.begin(), rows.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
-    return a.at("index").get<long long>() < b.at("index").get<long long>();
-  });
-  return rows;
+  return RowsInCellOrder(ResultsStore::ReadRows(dir));
 }
 
 // Paired RDF − DF differences over seeds (a seed is the same patient / sample for both).

@@ -3,12 +3,14 @@
 // Every experiment is a sweep cached under --cache (keyed by its definition and the
 // git commit, resumable), aggregated over seeds, and written to docs/results.md,
 // docs/results.json and docs/figures/*.png.
+#include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace rdfl {
 
 struct ReproduceOptions {
-  std::string what = "all";  // table1 | table2 | table3 | figures | all
+  std::string what = "all";  // table1 | table2 | table3 | table3-classes | figures | all
   int seeds = 10;            // seeds of the tables
   int figure_seeds = 3;      // seeds of the sensitivity figures (λ, P(w), points)
   int jobs = 1;
@@ -16,6 +18,10 @@ struct ReproduceOptions {
   std::string docs_dir = "docs";
   void Validate() const;
 };
+
+// A sweep's rows (results.jsonl: completion order, which --jobs > 1 varies) in cell
+// order, i.e. seed order within each method: what every table and figure reads.
+std::vector<nlohmann::json> RowsInCellOrder(std::vector<nlohmann::json> rows);
 
 // Returns the process exit status.
 int Reproduce(const ReproduceOptions& options);
