@@ -144,15 +144,18 @@ std::map<GroupKey, std::vector<MethodStats>> Aggregate(const std::vector<nlohman
         target.values.clear();
         for (const auto& [seed, v] : values) target.values.push_back(v);
       }
+      // Summed in seed order too: a floating-point sum in completion order differs in its
+      // last bits from run to run (--jobs 2), and so would every figure drawn from it.
       const auto& curves = per_w[key][id];  // one per row, in the rows' order like m's stats
       sorted.J_at_w.assign(sorted.w.size(), 0.0);
       sorted.J_w.assign(sorted.w.size(), Stat{});
-      for (const auto& c : curves)
-        for (std::size_t i = 0; i < c.size() && i < sorted.J_at_w.size(); ++i)
+      for (std::size_t seed = 0; seed < order.size() && order[seed] < curves.size(); ++seed) {
+        const auto& c = curves[order[seed]];
+        for (std::size_t i = 0; i < c.size() && i < sorted.J_at_w.size(); ++i) {
           sorted.J_at_w[i] += c[i] / curves.size();
-      for (std::size_t seed = 0; seed < order.size() && order[seed] < curves.size(); ++seed)
-        for (std::size_t i = 0; i < curves[order[seed]].size() && i < sorted.J_w.size(); ++i)
-          sorted.J_w[i].values.push_back(curves[order[seed]][i]);
+          sorted.J_w[i].values.push_back(c[i]);
+        }
+      }
       out[key].push_back(sorted);
     }
     std::sort(out[key].begin(), out[key].end(), [](const MethodStats& a, const MethodStats& b) {
