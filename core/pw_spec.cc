@@ -5,6 +5,7 @@
 #include <functional>
 #include <numeric>
 
+#include "core/enum_names.h"
 #include "core/error.h"
 #include "core/parse.h"
 #include "core/quadrature_rules.h"
@@ -18,28 +19,16 @@ const char* PwGrammar() {
          "terms joined by '+', optionally ';exclude=train' or ';exclude=W,...'";
 }
 
-QuadratureRule ParseQuadratureRule(const std::string& text) {
-  if (text == "mean") return QuadratureRule::kMean;
-  if (text == "trapezoid") return QuadratureRule::kTrapezoid;
-  if (text == "gauss") return QuadratureRule::kGauss;
-  if (text == "clenshaw-curtis") return QuadratureRule::kClenshawCurtis;
-  throw InputError(
-      Cat("--pw-rule: unknown rule ", Quoted(text), " (accepted: mean, trapezoid, gauss, clenshaw-curtis)"));
-}
+constexpr EnumName<QuadratureRule> kQuadratureRuleNames[] = {
+    {QuadratureRule::kMean, "mean"},
+    {QuadratureRule::kTrapezoid, "trapezoid"},
+    {QuadratureRule::kGauss, "gauss"},
+    {QuadratureRule::kClenshawCurtis, "clenshaw-curtis"}};
 
-std::string ToString(QuadratureRule rule) {
-  switch (rule) {
-    case QuadratureRule::kMean:
-      return "mean";
-    case QuadratureRule::kTrapezoid:
-      return "trapezoid";
-    case QuadratureRule::kGauss:
-      return "gauss";
-    case QuadratureRule::kClenshawCurtis:
-      return "clenshaw-curtis";
-  }
-  return "?";
+QuadratureRule ParseQuadratureRule(const std::string& text) {
+  return ParseEnum(text, kQuadratureRuleNames, "--pw-rule", "rule");
 }
+std::string ToString(QuadratureRule rule) { return EnumToString(rule, kQuadratureRuleNames); }
 
 namespace {
 

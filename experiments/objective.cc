@@ -1,7 +1,6 @@
 #include "experiments/objective.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -11,6 +10,7 @@
 #include "autodiff/unrolled_gradient.h"
 #include "core/error.h"
 #include "core/soft_bellman.h"
+#include "core/stopwatch.h"
 #include "experiments/parallel.h"
 #include "solvers/planner.h"
 #include "solvers/policy_evaluation.h"
@@ -19,11 +19,6 @@
 namespace rdfl {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // Two preferences closer than this are one fixed point (e.g. w_train on the P(w) grid).
 constexpr double kSamePreference = 1e-12;
@@ -36,40 +31,6 @@ bool LexicographicLess(const Preference& a, const Preference& b) {
   for (Eigen::Index k = 0; k < std::min(a.size(), b.size()); ++k)
     if (a[k] != b[k]) return a[k] < b[k];
   return a.size() < b.size();
-}
-
-void AddProfile(const ObjectiveProfile& from, ObjectiveProfile* to) {
-  to->build_seconds += from.build_seconds;
-  to->plan_seconds += from.plan_seconds;
-  to->evaluation_seconds += from.evaluation_seconds;
-  to->adjoint_seconds += from.adjoint_seconds;
-  to->jet_seconds += from.jet_seconds;
-  to->factorize_seconds += from.factorize_seconds;
-  to->solve_seconds += from.solve_seconds;
-  to->groups += from.groups;
-  to->newton_iterations += from.newton_iterations;
-  to->factorizations += from.factorizations;
-  to->ilu_factorizations += from.ilu_factorizations;
-  to->symbolic_factorizations += from.symbolic_factorizations;
-  to->direct_solves += from.direct_solves;
-  to->krylov_solves += from.krylov_solves;
-  to->krylov_iterations += from.krylov_iterations;
-  to->krylov_fallbacks += from.krylov_fallbacks;
-  to->lu_nnz = std::max(to->lu_nnz, from.lu_nnz);
-}
-
-// The linear-algebra part of a profile: what one solver did during one group.
-void AddSolveStats(const SolveStats& d, ObjectiveProfile* p) {
-  p->factorizations += d.factorizations;
-  p->symbolic_factorizations += d.symbolic_factorizations;
-  p->ilu_factorizations += d.ilu_factorizations;
-  p->direct_solves += d.direct_solves;
-  p->krylov_solves += d.krylov_solves;
-  p->krylov_iterations += d.krylov_iterations;
-  p->krylov_fallbacks += d.krylov_fallbacks;
-  p->factorize_seconds += d.factorize_seconds;
-  p->solve_seconds += d.solve_seconds;
-  p->lu_nnz = std::max(p->lu_nnz, d.lu_nnz);
 }
 
 // The groups of terms solved as one fixed point, and the order they are solved in.
@@ -123,78 +84,20 @@ V Extrapolate(const V& x1, const V* x2, double alpha) {
 
 }  // namespace
 
-GradMode ParseGradMode(const std::string& text) {
-  if (text == "ift") return GradMode::kIft;
-  if (text == "unroll") return GradMode::kUnroll;
-  if (text == "fd") return GradMode::kFd;
-  throw InputError(Cat("--grad-mode: unknown mode '", text, "' (accepted: ift, unroll, fd)"));
-}
-
-std::string ToString(GradMode mode) {
-  switch (mode) {
-    case GradMode::kIft:
-      return "ift";
-    case GradMode::kUnroll:
-      return "unroll";
-    case GradMode::kFd:
-      return "fd";
-  }
-  return "?";
+void ObjectiveProfile::Add(const ObjectiveProfile& o) {
+  build_seconds += o.build_seconds;
+  plan_seconds += o.plan_seconds;
+  evaluation_seconds += o.evaluation_seconds;
+  adjoint_seconds += o.adjoint_seconds;
+  jet_seconds += o.jet_seconds;
+  groups += o.groups;
+  newton_iterations += o.newton_iterations;
+  solves.Add(o.solves);
 }
 
 double GradientHealth::EstimatedRelativeError() const {
   const double eps = std::numeric_limits<double>::epsilon();
   return max_adjoint_relative_residual + eps * std::max(max_adjoint_cancellation, max_value_offset);
-}
-
-void ObjectiveOptions::ValidateTau(double tau) {
-  if (!(tau >= kMinTau && tau <= kMaxTau))
-    throw InputError(Cat("--tau: must be in [", kMinTau, ", ", kMaxTau, "] (got ", tau, ")"));
-}
-
-void ObjectiveOptions::Validate() const {
-  // 0: the domain's τ (the flag left out). The library takes any τ > 0 (tests probe τ far
-  // beyond the flag's range); --tau itself is held to [kMinTau, kMaxTau] by ValidateTau,
-  // which its setting calls (experiments/solver_settings.cc).
-  if (!(tau >= 0.0 && std::isfinite(tau)))
-    throw InputError(Cat("--tau: must be in [", kMinTau, ", ", kMaxTau, "] (got ", tau, ")"));
-  if (threads < 1 || threads > 1024)
-    throw InputError(Cat("--threads: must be in [1, 1024] (got ", threads, ")"));
-  const int max_it = ReuseOptions::kMaxIterations;
-  if (reuse.chains < 1 || reuse.chains > ReuseOptions::kMaxChains)
-    throw InputError(
-        Cat("--chains: must be in [1, ", ReuseOptions::kMaxChains, "] (got ", reuse.chains, ")"));
-  const double lo = ReuseOptions::kMinKrylovTolerance, hi = ReuseOptions::kMaxKrylovTolerance;
-  if (!(reuse.krylov.tolerance >= lo && reuse.krylov.tolerance <= hi))
-    throw InputError(
-        Cat("--krylov-tolerance: must be in [", lo, ", ", hi, "] (got ", reuse.krylov.tolerance, ")"));
-  if (reuse.krylov.max_iterations < 0 || reuse.krylov.max_iterations > max_it)
-    throw InputError(Cat("--krylov-iterations: must be in [0, ", max_it, "] (0: always factorise) (got ",
-                         reuse.krylov.max_iterations, ")"));
-  if (reuse.ilu_krylov.max_iterations < 1 || reuse.ilu_krylov.max_iterations > max_it)
-    throw InputError(
-        Cat("--ilu-iterations: must be in [1, ", max_it, "] (got ", reuse.ilu_krylov.max_iterations, ")"));
-  if (reuse.refresh_after < 0 || reuse.refresh_after > max_it)
-    throw InputError(Cat("--refresh-after: must be in [0, ", max_it, "] (got ", reuse.refresh_after, ")"));
-  // No flags: only a library caller can set these.
-  if (reuse.krylov.restart < 1 || reuse.ilu_krylov.restart < 1)
-    throw InputError("ReuseOptions: krylov.restart and ilu_krylov.restart must be >= 1");
-  planner.Validate();
-}
-
-std::vector<PreferenceTerm> DfTerms(const Preference& w_train) { return {{w_train, 1.0, "train"}}; }
-
-void ValidateLambda(double lambda) {
-  if (!(lambda >= 0.0 && lambda <= kMaxLambda))
-    throw InputError(Cat("--lambda: must be in [0, ", kMaxLambda, "] (got ", lambda, ")"));
-}
-
-std::vector<PreferenceTerm> RdfTerms(const Quadrature& q, const Preference& w_train, double lambda) {
-  ValidateLambda(lambda);
-  std::vector<PreferenceTerm> terms;
-  for (std::size_t i = 0; i < q.points.size(); ++i) terms.push_back({q.points[i], q.weights[i], "test"});
-  if (lambda > 0.0) terms.push_back({w_train, lambda, "train"});
-  return terms;
 }
 
 namespace {
@@ -345,10 +248,10 @@ void DecisionObjective::SolveGroup(int group, const TransitionsD& P, const Eigen
   if (!previous && neighbour)
     predicted = Extrapolate(neighbour->V, second ? &second->V : nullptr, near.alpha);
   const Eigen::VectorXd* warm = previous ? &previous->V : neighbour ? &predicted : nullptr;
-  auto start = Clock::now();
+  Stopwatch watch;
   const PlannerSolution sol = Plan(problem, P, *model_system_, R, tau_, warm, options_.planner, krylov,
                                    lane.planner_solver, &lane.jacobian, where);
-  out->profile.plan_seconds += SecondsSince(start);
+  out->profile.plan_seconds += watch.Seconds();
   out->profile.groups = 1;
   out->profile.newton_iterations = sol.health.iterations;
   out->V = sol.V;
@@ -369,10 +272,10 @@ void DecisionObjective::SolveGroup(int group, const TransitionsD& P, const Eigen
     predicted_eval.rho = Extrapolate(neighbour->eval.rho, second ? &second->eval.rho : nullptr, near.alpha);
   }
   const PolicyEvaluation* guess = previous ? &previous->eval : neighbour ? &predicted_eval : nullptr;
-  start = Clock::now();
+  watch.Restart();
   out->eval = EvaluatePolicy(truth, domain_.true_transitions(), *true_system_, R_true, pi, need_gradient,
                              krylov, lane.evaluation_solver, guess, where);
-  out->profile.evaluation_seconds += SecondsSince(start);
+  out->profile.evaluation_seconds += watch.Seconds();
   out->value.J = out->eval.J;
   out->value.planner = sol.health;
   // The rcond rule: the smaller estimate of the two factorised systems. −1 means the
@@ -381,7 +284,7 @@ void DecisionObjective::SolveGroup(int group, const TransitionsD& P, const Eigen
   out->rcond =
       std::min(sol.health.rcond < 0 ? 1.0 : sol.health.rcond, out->eval.rcond < 0 ? 1.0 : out->eval.rcond);
   if (need_gradient) {
-    start = Clock::now();
+    watch.Restart();
     const Eigen::VectorXd g = PullBackQGradient(lift, ReturnGradientWrtQ(out->eval, pi, m, tau_), m);
     if (options_.grad_mode == GradMode::kIft) {
       out->u = previous && !previous->u.empty() ? previous->u
@@ -399,10 +302,10 @@ void DecisionObjective::SolveGroup(int group, const TransitionsD& P, const Eigen
     } else {
       out->grad = UnrolledTermGradient(domain_.model(), theta, problem, R, tau_, sol.Q, g, directions, where);
     }
-    out->profile.adjoint_seconds += SecondsSince(start);
+    out->profile.adjoint_seconds += watch.Seconds();
   }
-  AddSolveStats(lane.planner_solver.stats().Since(plan_before), &out->profile);
-  AddSolveStats(lane.evaluation_solver.stats().Since(eval_before), &out->profile);
+  out->profile.solves.Add(lane.planner_solver.stats().Since(plan_before));
+  out->profile.solves.Add(lane.evaluation_solver.stats().Since(eval_before));
   if (options_.warm_start) {
     if (lane.planner_solver.iterative())
       previous_[group] = {out->V, out->eval, out->u};
@@ -475,16 +378,16 @@ void DecisionObjective::CheckAdjointPrecision(const std::vector<GroupOutput>& ou
 
 ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool with_gradient,
                                            const Eigen::MatrixXd* directions) {
-  const auto wall_start = Clock::now();
+  const Stopwatch wall;
   if (directions && directions->rows() != domain_.model().num_params())
     throw InputError(Cat("objective: directions must have ", domain_.model().num_params(), " rows"));
   const ModelClass& model = domain_.model();
   model.CheckTheta(theta, "theta");
   ObjectiveValue result;
-  auto start = Clock::now();
+  Stopwatch watch;
   const TransitionsD P = model.Evaluate(theta);
   ValidateTransitions(P, domain_.problem().num_actions, Cat("model transitions at theta"));
-  result.profile.build_seconds = SecondsSince(start);
+  result.profile.build_seconds = watch.Seconds();
   const int count = static_cast<int>(terms_.size());
   // One output per group (the plain path: one group per term).
   std::vector<GroupOutput> outs(group_terms_.size());
@@ -506,9 +409,9 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
       if (c < num_chains)
         SolveChain(c, P, theta, with_gradient, directions, &outs);
       else {
-        const auto jet_start = Clock::now();
+        const Stopwatch jet_watch;
         jets = EvaluateTransitionJets(model, plan_, theta);
-        jets_seconds = SecondsSince(jet_start);
+        jets_seconds = jet_watch.Seconds();
       }
     });
   } else {
@@ -530,7 +433,7 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
     // The value offset amplifies rounding in the IFT contraction only: counted where an adjoint was solved.
     if (o.y.size()) h.max_value_offset = std::max(h.max_value_offset, ValueOffset(o.V));
   }
-  for (const GroupOutput& o : outs) AddProfile(o.profile, &result.profile);
+  for (const GroupOutput& o : outs) result.profile.Add(o.profile);
   if (with_gradient && options_.grad_mode == GradMode::kIft) CheckAdjointPrecision(outs, &result.health);
   if (!std::isfinite(result.value)) throw NumericalError("objective: the value is NaN or Inf");
   if (with_gradient) {
@@ -540,7 +443,7 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
     for (int t = 0; t < count; ++t) weight[group_of_term_[t]] += terms_[t].weight;
     switch (options_.grad_mode) {
       case GradMode::kIft: {
-        start = Clock::now();
+        watch.Restart();
         std::vector<double> z;
         for (std::size_t k = 0; k < outs.size(); ++k)
           AccumulateAdjointOuter(*P.pattern, outs[k].y, outs[k].V, gamma * weight[k], &z);
@@ -548,7 +451,7 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
                                        : ContractTransitionDerivative(model, plan_, jets, z);
         if (directions) result.gradient = directions->transpose() * result.gradient;
         result.health.jet_passes = plan_.num_passes();
-        result.profile.jet_seconds = SecondsSince(start) + jets_seconds;
+        result.profile.jet_seconds = watch.Seconds() + jets_seconds;
         break;
       }
       case GradMode::kUnroll: {
@@ -567,7 +470,7 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
     }
     if (!result.gradient.allFinite()) throw NumericalError("objective: the gradient is NaN or Inf");
   }
-  result.profile.wall_seconds = SecondsSince(wall_start);
+  result.profile.wall_seconds = wall.Seconds();
   return result;
 }
 

@@ -1,12 +1,12 @@
 #include "experiments/quadrature_error.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 
 #include "core/error.h"
 #include "core/parse.h"
+#include "core/stopwatch.h"
 
 namespace rdfl {
 
@@ -17,10 +17,9 @@ QuadratureTerm EvaluateQuadratureTerm(const Domain& domain, PwOptions pw, int po
   const Quadrature q = MakeQuadrature(pw, &w_train);
   // λ = 0: the λ J(w_train) term of J_rdf is one preference and has no quadrature error.
   DecisionObjective objective(domain, RdfTerms(q, w_train, 0.0), options);
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   const ObjectiveValue v = objective.Evaluate(theta, true);
-  QuadratureTerm t{points, static_cast<int>(q.points.size()), v.value, v.gradient,
-                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+  QuadratureTerm t{points, static_cast<int>(q.points.size()), v.value, v.gradient, watch.Seconds()};
   if (!std::isfinite(t.value) || !t.gradient.allFinite())
     throw NumericalError(Cat("P(w) quadrature: the ", ToString(pw.rule), " rule with ", points,
                              " points per interval gave a non-finite value or gradient"));
@@ -106,7 +105,7 @@ QuadratureChoice ChooseQuadrature(const Domain& domain, const PwOptions& pw, dou
     throw InputError(Cat("--pw-tolerance: P(w) ", Quoted(pw.spec, 60),
                          " has fixed nodes (points:, simplex:, dirichlet:); the tolerance applies to "
                          "uniform:, beta: and normal: intervals"));
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   QuadratureChoice choice;
   choice.pw = pw;
   std::vector<QuadratureTerm> ladder;
@@ -143,7 +142,7 @@ QuadratureChoice ChooseQuadrature(const Domain& domain, const PwOptions& pw, dou
       break;
     }
   }
-  choice.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  choice.seconds = watch.Seconds();
   return choice;
 }
 

@@ -3,20 +3,19 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/enum_names.h"
 #include "core/error.h"
 #include "core/soft_bellman.h"
 
 namespace rdfl {
 
-PlannerMethod ParsePlannerMethod(const std::string& text) {
-  if (text == "newton") return PlannerMethod::kNewton;
-  if (text == "value-iteration") return PlannerMethod::kValueIteration;
-  throw InputError(Cat("--planner: unknown method '", text, "' (accepted: newton, value-iteration)"));
-}
+constexpr EnumName<PlannerMethod> kPlannerMethodNames[] = {
+    {PlannerMethod::kNewton, "newton"}, {PlannerMethod::kValueIteration, "value-iteration"}};
 
-std::string ToString(PlannerMethod method) {
-  return method == PlannerMethod::kNewton ? "newton" : "value-iteration";
+PlannerMethod ParsePlannerMethod(const std::string& text) {
+  return ParseEnum(text, kPlannerMethodNames, "--planner", "method");
 }
+std::string ToString(PlannerMethod method) { return EnumToString(method, kPlannerMethodNames); }
 
 void PlannerOptions::Validate() const {
   if (!(tolerance >= kMinTolerance && tolerance <= kMaxTolerance))

@@ -3,7 +3,6 @@
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 extern "C" {
@@ -11,52 +10,33 @@ extern "C" {
 #include <umfpack.h>
 }
 
+#include "core/enum_names.h"
 #include "core/error.h"
+#include "core/stopwatch.h"
 
 namespace rdfl {
 
+constexpr EnumName<LuBackend> kLuBackendNames[] = {
+    {LuBackend::kUmfpack, "umfpack"}, {LuBackend::kKlu, "klu"}, {LuBackend::kEigen, "eigen"}};
+
 LuBackend ParseLuBackend(const std::string& text) {
-  if (text == "umfpack") return LuBackend::kUmfpack;
-  if (text == "klu") return LuBackend::kKlu;
-  if (text == "eigen") return LuBackend::kEigen;
-  throw InputError(Cat("--lu: unknown backend '", text, "' (accepted: umfpack, klu, eigen)"));
+  return ParseEnum(text, kLuBackendNames, "--lu", "backend");
 }
+std::string ToString(LuBackend backend) { return EnumToString(backend, kLuBackendNames); }
 
-std::string ToString(LuBackend backend) {
-  switch (backend) {
-    case LuBackend::kUmfpack:
-      return "umfpack";
-    case LuBackend::kKlu:
-      return "klu";
-    case LuBackend::kEigen:
-      return "eigen";
+void SparseLu::Factorize(const CsrMatrix& A, const std::string& where) {
+  const ScopedSeconds timer(&stats_.factorize_seconds);
+  where_ = where;
+  const bool same_pattern = analysed_ && A.row_ptr == matrix_copy_.row_ptr && A.col == matrix_copy_.col;
+  matrix_copy_ = A;
+  if (!same_pattern) {
+    analysed_ = false;  // an analysis that throws leaves none
+    Analyse(where);
+    analysed_ = true;
+    ++stats_.symbolic_factorizations;
   }
-  return "?";
-}
-
-namespace {
-// Adds the wall time of its scope to a counter (phase timings of `rdfl bench`).
-class ScopedSeconds {
- public:
-  explicit ScopedSeconds(double* total) : total_(total), start_(std::chrono::steady_clock::now()) {}
-  ~ScopedSeconds() {
-    *total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-
- private:
-  double* total_;
-  std::chrono::steady_clock::time_point start_;
-};
-
-}  // namespace
-
-bool SparseLu::SamePattern(const CsrMatrix& A) const {
-  return A.row_ptr == pattern_row_ptr_ && A.col == pattern_col_;
-}
-
-void SparseLu::RememberPattern(const CsrMatrix& A) {
-  pattern_row_ptr_ = A.row_ptr;
-  pattern_col_ = A.col;
+  FactorizeNumeric(where);
+  ++stats_.numeric_factorizations;
 }
 
 void SparseLu::CheckRcond(double rcond, const std::string& where) {
@@ -118,23 +98,19 @@ class UmfpackLu final : public SparseLu {
   ~UmfpackLu() override { Free(); }
   LuBackend backend() const override { return LuBackend::kUmfpack; }
 
-  void Factorize(const CsrMatrix& A, const std::string& where) override {
-    const ScopedSeconds timer(&stats_.factorize_seconds);
-    where_ = where;
-    matrix_copy_ = A;
-    if (!symbolic_ || !SamePattern(A)) {
-      Free();
-      const int status = umfpack_di_symbolic(A.n, A.n, matrix_copy_.row_ptr.data(), matrix_copy_.col.data(),
-                                             matrix_copy_.val.data(), &symbolic_, control_, info_);
-      if (status != UMFPACK_OK)
-        throw NumericalError(Cat(where, ": UMFPACK symbolic analysis failed (status ", status, ")"));
-      RememberPattern(A);
-      ++stats_.symbolic_factorizations;
-    }
+  void Analyse(const std::string& where) override {
+    Free();
+    const CsrMatrix& A = matrix_copy_;
+    const int status = umfpack_di_symbolic(A.n, A.n, A.row_ptr.data(), A.col.data(), A.val.data(), &symbolic_,
+                                           control_, info_);
+    if (status != UMFPACK_OK)
+      throw NumericalError(Cat(where, ": UMFPACK symbolic analysis failed (status ", status, ")"));
+  }
+
+  void FactorizeNumeric(const std::string& where) override {
     if (numeric_) umfpack_di_free_numeric(&numeric_);
     const int status = umfpack_di_numeric(matrix_copy_.row_ptr.data(), matrix_copy_.col.data(),
                                           matrix_copy_.val.data(), symbolic_, &numeric_, control_, info_);
-    ++stats_.numeric_factorizations;
     if (status == UMFPACK_WARNING_singular_matrix) CheckRcond(0.0, where);
     if (status != UMFPACK_OK)
       throw NumericalError(Cat(where, ": UMFPACK numeric factorisation failed (status ", status, ")"));
@@ -179,36 +155,32 @@ class KluLu final : public SparseLu {
   ~KluLu() override { Free(); }
   LuBackend backend() const override { return LuBackend::kKlu; }
 
-  void Factorize(const CsrMatrix& A, const std::string& where) override {
-    const ScopedSeconds timer(&stats_.factorize_seconds);
-    where_ = where;
-    matrix_copy_ = A;
+  void Analyse(const std::string& where) override {
+    Free();
     auto& M = matrix_copy_;
-    if (!symbolic_ || !SamePattern(A)) {
-      Free();
-      symbolic_ = klu_analyze(A.n, M.row_ptr.data(), M.col.data(), &common_);
-      if (!symbolic_)
-        throw NumericalError(Cat(where, ": KLU symbolic analysis failed (status ", common_.status, ")"));
-      RememberPattern(A);
-      ++stats_.symbolic_factorizations;
-    }
+    symbolic_ = klu_analyze(M.n, M.row_ptr.data(), M.col.data(), &common_);
+    if (!symbolic_)
+      throw NumericalError(Cat(where, ": KLU symbolic analysis failed (status ", common_.status, ")"));
+  }
+
+  void FactorizeNumeric(const std::string& where) override {
+    auto& M = matrix_copy_;
     // Same pattern: klu_refactor keeps the pivot sequence of the last klu_factor, about
     // 3x cheaper. The matrices rdfl factorises (I − γΠP, γ < 1 or terminating rows) are
     // diagonally dominant, so partial pivoting picks the diagonal anyway; the rcond
     // estimate and the residual check of every solve guard the rest.
     if (numeric_ &&
         klu_refactor(M.row_ptr.data(), M.col.data(), M.val.data(), symbolic_, numeric_, &common_)) {
-      ++stats_.numeric_factorizations;
       stats_.lu_nnz = static_cast<long long>(numeric_->lnz) + numeric_->unz;
       klu_rcond(symbolic_, numeric_, &common_);
       if (common_.rcond >= 1e-10) {
         CheckRcond(common_.rcond, where);
         return;
       }
+      ++stats_.numeric_factorizations;  // this refactorisation, replaced by the klu_factor below
     }
     if (numeric_) klu_free_numeric(&numeric_, &common_);
     numeric_ = klu_factor(M.row_ptr.data(), M.col.data(), M.val.data(), symbolic_, &common_);
-    ++stats_.numeric_factorizations;
     if (!numeric_ || common_.status == KLU_SINGULAR) CheckRcond(0.0, where);
     stats_.lu_nnz = static_cast<long long>(numeric_->lnz) + numeric_->unz;
     klu_rcond(symbolic_, numeric_, &common_);
@@ -240,21 +212,14 @@ class EigenLu final : public SparseLu {
  public:
   LuBackend backend() const override { return LuBackend::kEigen; }
 
-  void Factorize(const CsrMatrix& A, const std::string& where) override {
-    const ScopedSeconds timer(&stats_.factorize_seconds);
-    where_ = where;
-    matrix_copy_ = A;
-    const Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor, int>> view(
-        A.n, A.n, static_cast<int>(A.col.size()), A.row_ptr.data(), A.col.data(), A.val.data());
-    matrix_ = view;  // column-major copy
-    if (!analysed_ || !SamePattern(A)) {
-      lu_.analyzePattern(matrix_);
-      analysed_ = true;
-      RememberPattern(A);
-      ++stats_.symbolic_factorizations;
-    }
+  void Analyse(const std::string&) override {
+    CopyColumnMajor();
+    lu_.analyzePattern(matrix_);
+  }
+
+  void FactorizeNumeric(const std::string& where) override {
+    CopyColumnMajor();
     lu_.factorize(matrix_);
-    ++stats_.numeric_factorizations;
     if (lu_.info() != Eigen::Success) CheckRcond(0.0, where);
     // SparseLU has no condition estimate; singularity shows in info() and in the
     // residual check of every solve.
@@ -272,9 +237,13 @@ class EigenLu final : public SparseLu {
   }
 
  private:
+  void CopyColumnMajor() {
+    const CsrMatrix& A = matrix_copy_;
+    matrix_ = Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor, int>>(
+        A.n, A.n, static_cast<int>(A.col.size()), A.row_ptr.data(), A.col.data(), A.val.data());
+  }
   Eigen::SparseMatrix<double> matrix_;
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_;
-  bool analysed_ = false;
 };
 
 }  // namespace

@@ -35,9 +35,10 @@ struct LuStats {
 class SparseLu {
  public:
   virtual ~SparseLu() = default;
-  // Factorises A. Throws NumericalError naming `where` if A is singular or its
+  // Factorises A: the symbolic analysis when A's pattern is not the last one's, then the
+  // numeric factorisation. Throws NumericalError naming `where` if A is singular or its
   // reciprocal condition estimate is below 1e-14.
-  virtual void Factorize(const CsrMatrix& A, const std::string& where) = 0;
+  void Factorize(const CsrMatrix& A, const std::string& where);
   // x = A⁻¹ b (transpose = false) or x = A⁻ᵀ b (transpose = true).
   // Checks the relative residual and throws NumericalError if it exceeds 1e-9.
   void Solve(const std::vector<double>& b, std::vector<double>* x, bool transpose) const;
@@ -52,11 +53,12 @@ class SparseLu {
   virtual LuBackend backend() const = 0;
 
  protected:
+  // The backend's steps on matrix_copy_ (Factorize has just set it to A).
+  virtual void Analyse(const std::string& where) = 0;
+  virtual void FactorizeNumeric(const std::string& where) = 0;
   virtual void SolveImpl(const double* b, double* x, bool transpose) const = 0;
   // Without iterative refinement where the backend has it (UMFPACK); default: SolveImpl.
   virtual void SolveRawImpl(const double* b, double* x, bool transpose) const { SolveImpl(b, x, transpose); }
-  bool SamePattern(const CsrMatrix& A) const;  // compared with the last analysed one
-  void RememberPattern(const CsrMatrix& A);
   void CheckRcond(double rcond, const std::string& where);
 
   mutable LuStats stats_;
@@ -64,8 +66,7 @@ class SparseLu {
   std::string where_;
 
  private:
-  std::vector<int> pattern_row_ptr_;
-  std::vector<int> pattern_col_;
+  bool analysed_ = false;  // a symbolic analysis of matrix_copy_'s pattern exists
 };
 
 std::unique_ptr<SparseLu> MakeSparseLu(LuBackend backend);

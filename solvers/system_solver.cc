@@ -1,27 +1,20 @@
 #include "solvers/system_solver.h"
 
 #include <algorithm>
-#include <chrono>
 
+#include "core/enum_names.h"
 #include "core/error.h"
+#include "core/stopwatch.h"
 
 namespace rdfl {
 
-namespace {
-double Seconds(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
-}  // namespace
+constexpr EnumName<Preconditioning> kPreconditioningNames[] = {{Preconditioning::kNearbyLu, "nearby-lu"},
+                                                               {Preconditioning::kIlu0, "ilu0"}};
 
 Preconditioning ParsePreconditioning(const std::string& text) {
-  if (text == "nearby-lu") return Preconditioning::kNearbyLu;
-  if (text == "ilu0") return Preconditioning::kIlu0;
-  throw InputError(Cat("--preconditioner: unknown value '", text, "' (accepted: nearby-lu, ilu0)"));
+  return ParseEnum(text, kPreconditioningNames, "--preconditioner", "value");
 }
-
-std::string ToString(Preconditioning preconditioning) {
-  return preconditioning == Preconditioning::kIlu0 ? "ilu0" : "nearby-lu";
-}
+std::string ToString(Preconditioning p) { return EnumToString(p, kPreconditioningNames); }
 
 void SolveStats::Accumulate(const SolveStats& o, int sign) {
   factorizations += sign * o.factorizations;
@@ -71,12 +64,12 @@ SolveStats SystemSolver::stats() const {
 }
 
 void SystemSolver::Factorize(const CsrMatrix& A, const std::string& where) {
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   has_reference_ = false;  // a factorisation that throws leaves nothing to solve with
   lu_->Factorize(A, where);
   has_reference_ = true;
   ++stats_.factorizations;
-  stats_.factorize_seconds += Seconds(start);
+  stats_.factorize_seconds += watch.Seconds();
 }
 
 void SystemSolver::Prepare(const CsrMatrix& A, const std::string& where) {
@@ -86,15 +79,15 @@ void SystemSolver::Prepare(const CsrMatrix& A, const std::string& where) {
 void SystemSolver::SolveDirect(const CsrMatrix& A, bool transpose, const std::vector<double>& b,
                                std::vector<double>* x, const std::string& where) {
   if (!has_reference_ || !lu_->Holds(A)) Factorize(A, where);
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   lu_->Solve(b, x, transpose);
   ++stats_.direct_solves;
-  stats_.solve_seconds += Seconds(start);
+  stats_.solve_seconds += watch.Seconds();
 }
 
 bool SystemSolver::SolveIlu(const CsrMatrix& A, bool transpose, const std::vector<double>& b,
                             const GmresOptions& options, std::vector<double>* x) {
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   if (!ilu_valid_ || ilu_values_ != A.val) {  // the V^π and ρ solves share one matrix
     ilu_valid_ = ilu_.Factorize(A);
     ilu_values_ = A.val;
@@ -109,7 +102,7 @@ bool SystemSolver::SolveIlu(const CsrMatrix& A, bool transpose, const std::vecto
     stats_.krylov_iterations += r.iterations;
     converged = r.converged;
   }
-  stats_.solve_seconds += Seconds(start);
+  stats_.solve_seconds += watch.Seconds();
   if (converged)
     ++stats_.krylov_solves;
   else
@@ -120,12 +113,12 @@ bool SystemSolver::SolveIlu(const CsrMatrix& A, bool transpose, const std::vecto
 bool SystemSolver::SolveNearbyLu(const CsrMatrix& A, bool transpose, const std::vector<double>& b,
                                  const GmresOptions& options, std::vector<double>* x,
                                  const std::string& where) {
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   const SparseLu& lu = *lu_;
   const Preconditioner M = [&](const double* v, double* out) { lu.SolveRaw(v, out, transpose); };
   const GmresResult r = Gmres(A, transpose, b, M, options, x, &gmres_workspace_);
   stats_.krylov_iterations += r.iterations;
-  stats_.solve_seconds += Seconds(start);
+  stats_.solve_seconds += watch.Seconds();
   if (!r.converged) {
     ++stats_.krylov_fallbacks;
     return false;

@@ -56,9 +56,9 @@ TEST_CASE(
   CHECK(r.value == doctest::Approx(p.value).epsilon(1e-10));
   CHECK((r.gradient - p.gradient).cwiseAbs().maxCoeff() < 1e-8 * p.gradient.cwiseAbs().maxCoeff());
   // Direct solves on the plain path, GMRES on the reuse path (ILU(0): no factorisation needed here).
-  CHECK(p.profile.krylov_solves == 0);
-  CHECK(p.profile.direct_solves > 0);
-  CHECK(r.profile.krylov_solves > 0);
+  CHECK(p.profile.solves.krylov_solves == 0);
+  CHECK(p.profile.solves.direct_solves > 0);
+  CHECK(r.profile.solves.krylov_solves > 0);
 }
 
 TEST_CASE(
@@ -90,12 +90,12 @@ TEST_CASE("objective: the rcond rule counts factorised systems only (ILU(0) thro
   const ObjectiveValue p = plain.Evaluate(theta, true), r = reuse.Evaluate(theta, true);
   CHECK(p.health.min_rcond > 0.0);
   CHECK(p.health.min_rcond < 1.0);  // the direct path's LUs are estimated
-  REQUIRE(r.profile.factorizations == 0);
+  REQUIRE(r.profile.solves.factorizations == 0);
   CHECK(r.health.min_rcond == 1.0);  // no LU, no estimate: not a sign of ill-conditioning
   ObjectiveOptions nearby;
   nearby.reuse.preconditioning = Preconditioning::kNearbyLu;
   const ObjectiveValue n = DecisionObjective(*d, TermsWithRepeat(), nearby).Evaluate(theta, true);
-  CHECK(n.profile.factorizations > 0);
+  CHECK(n.profile.solves.factorizations > 0);
   CHECK(n.health.min_rcond < 1.0);
 }
 
@@ -107,7 +107,7 @@ TEST_CASE("objective: value iteration takes the plain path and agrees with Newto
   const ObjectiveValue v = DecisionObjective(*d, TermsWithRepeat(), vi).Evaluate(theta, true);
   const ObjectiveValue n = DecisionObjective(*d, TermsWithRepeat(), Plain()).Evaluate(theta, true);
   CHECK(v.profile.groups == 3);
-  CHECK(v.profile.krylov_solves == 0);
+  CHECK(v.profile.solves.krylov_solves == 0);
   CHECK(v.value == doctest::Approx(n.value).epsilon(1e-9));
   CHECK((v.gradient - n.gradient).cwiseAbs().maxCoeff() < 1e-7 * n.gradient.cwiseAbs().maxCoeff());
 }

@@ -61,13 +61,13 @@ TEST_CASE("reuse path = straightforward path to 1e-8 on navigation, cold and alo
       // The reuse path solves 21 distinct preferences (w_train is a grid point) and
       // factorises far less often than once per Newton step; with ILU(0) not at all.
       CHECK(a.profile.groups == 21);
-      CHECK(a.profile.factorizations < b.profile.factorizations / 2);
+      CHECK(a.profile.solves.factorizations < b.profile.solves.factorizations / 2);
       if (kind == Preconditioning::kIlu0) {
-        CHECK(a.profile.factorizations == 0);
-        CHECK(a.profile.krylov_fallbacks == 0);
-        CHECK(a.profile.ilu_factorizations > 0);
+        CHECK(a.profile.solves.factorizations == 0);
+        CHECK(a.profile.solves.krylov_fallbacks == 0);
+        CHECK(a.profile.solves.ilu_factorizations > 0);
       } else {
-        CHECK(a.profile.ilu_factorizations == 0);
+        CHECK(a.profile.solves.ilu_factorizations == 0);
       }
       theta += 0.05 * a.gradient / a.gradient.cwiseAbs().maxCoeff();
     }
@@ -125,10 +125,10 @@ TEST_CASE("reuse path with nearby LUs: one symbolic analysis per chain and syste
   DecisionObjective objective(*d, Rdf(*d, 11), o);
   Eigen::VectorXd theta = d->model().default_theta();
   const ObjectiveValue first = objective.Evaluate(theta, true);
-  CHECK(first.profile.symbolic_factorizations == 4);  // 2 chains × (Newton Jacobian, evaluation in P*)
+  CHECK(first.profile.solves.symbolic_factorizations == 4);  // 2 chains × (Newton Jacobian, evaluation in P*)
   theta[1] += 0.02;
   const ObjectiveValue second = objective.Evaluate(theta, true);
-  CHECK(second.profile.symbolic_factorizations == 0);
+  CHECK(second.profile.solves.symbolic_factorizations == 0);
   // Warm from the previous θ, Newton needs few steps per preference.
   CHECK(second.profile.newton_iterations <= 3 * second.profile.groups);
 }

@@ -477,8 +477,8 @@ int Run(int argc, char** argv) {
   std::printf(
       "rdfl, one thread: DF %.4f s (%d GMRES iterations, %d Newton steps), RDF %.4f s (%d iterations, "
       "%d Newton steps, plan phase %.0f%% of the time), RDF/DF %.1f\n",
-      df.profile.wall_seconds, df.profile.krylov_iterations, df.profile.newton_iterations,
-      rdf.profile.wall_seconds, rdf.profile.krylov_iterations, rdf.profile.newton_iterations,
+      df.profile.wall_seconds, df.profile.solves.krylov_iterations, df.profile.newton_iterations,
+      rdf.profile.wall_seconds, rdf.profile.solves.krylov_iterations, rdf.profile.newton_iterations,
       100.0 * rdf.profile.plan_seconds / rdf.profile.wall_seconds,
       rdf.profile.wall_seconds / df.profile.wall_seconds);
   PrintTables(tally, dense);

@@ -31,18 +31,18 @@ nlohmann::json ProfileJson(const ObjectiveProfile& p) {
             {"policy_evaluation", p.evaluation_seconds},
             {"adjoint", p.adjoint_seconds},
             {"jet_passes", p.jet_seconds},
-            {"factorize", p.factorize_seconds},
-            {"solve", p.solve_seconds}}},
+            {"factorize", p.solves.factorize_seconds},
+            {"solve", p.solves.solve_seconds}}},
           {"preferences_solved", p.groups},
           {"newton_iterations", p.newton_iterations},
-          {"factorizations", p.factorizations},
-          {"symbolic_factorizations", p.symbolic_factorizations},
-          {"direct_solves", p.direct_solves},
-          {"krylov_solves", p.krylov_solves},
-          {"krylov_iterations", p.krylov_iterations},
-          {"ilu_factorizations", p.ilu_factorizations},
-          {"krylov_fallbacks", p.krylov_fallbacks},
-          {"lu_nnz", p.lu_nnz}};
+          {"factorizations", p.solves.factorizations},
+          {"symbolic_factorizations", p.solves.symbolic_factorizations},
+          {"direct_solves", p.solves.direct_solves},
+          {"krylov_solves", p.solves.krylov_solves},
+          {"krylov_iterations", p.solves.krylov_iterations},
+          {"ilu_factorizations", p.solves.ilu_factorizations},
+          {"krylov_fallbacks", p.solves.krylov_fallbacks},
+          {"lu_nnz", p.solves.lu_nnz}};
 }
 
 // CPU seconds of the whole process (all threads). On a shared machine wall time also
@@ -85,12 +85,13 @@ void PrintProfile(const std::string& name, const ObjectiveProfile& p) {
   std::cout << "  " << name << ": " << p.wall_seconds << " s wall  (build " << p.build_seconds << ", plan "
             << p.plan_seconds << ", policy evaluation " << p.evaluation_seconds << ", adjoint "
             << p.adjoint_seconds << ", Jet passes " << p.jet_seconds << "; of which factorise "
-            << p.factorize_seconds << ", solve " << p.solve_seconds << ")\n"
+            << p.solves.factorize_seconds << ", solve " << p.solves.solve_seconds << ")\n"
             << "      " << p.groups << " preferences, " << p.newton_iterations << " Newton iterations, "
-            << p.factorizations << " factorisations (" << p.symbolic_factorizations << " symbolic), "
-            << p.direct_solves << " direct solves, " << p.krylov_solves << " GMRES solves / "
-            << p.krylov_iterations << " iterations (" << p.ilu_factorizations << " ILU(0)s, "
-            << p.krylov_fallbacks << " fallbacks), L+U nnz " << p.lu_nnz << "\n";
+            << p.solves.factorizations << " factorisations (" << p.solves.symbolic_factorizations
+            << " symbolic), " << p.solves.direct_solves << " direct solves, " << p.solves.krylov_solves
+            << " GMRES solves / " << p.solves.krylov_iterations << " iterations ("
+            << p.solves.ilu_factorizations << " ILU(0)s, " << p.solves.krylov_fallbacks
+            << " fallbacks), L+U nnz " << p.solves.lu_nnz << "\n";
 }
 
 }  // namespace
