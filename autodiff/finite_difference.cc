@@ -159,6 +159,18 @@ DerivativeEstimate DifferentiateAlongLine(const std::function<double(double)>& g
   return best;
 }
 
+DerivativeEstimate DifferentiateOneSided(const std::function<double(double)>& g, double max_step,
+                                         const DerivativeOptions& options, int side) {
+  options.Validate();
+  if (side != 1 && side != -1) throw InputError("DifferentiateOneSided: side must be +1 or -1");
+  if (!(max_step > 0.0))
+    throw InputError("finite differences: theta sits on a bound along this direction; move it inside");
+  const double g0 = g(0.0);
+  DerivativeEstimate e = Ridders(g, max_step, options, side, g0);
+  ++e.evaluations;
+  return e;
+}
+
 TaylorTest TaylorRemainderTest(const ScalarFunction& f, const Eigen::VectorXd& theta,
                                const Eigen::VectorXd& grad, const Eigen::VectorXd& direction,
                                double first_step, int halvings) {

@@ -58,6 +58,12 @@ struct DerivativeOptions {
 DerivativeEstimate DifferentiateAlongLine(const std::function<double(double)>& g, double max_step,
                                           const DerivativeOptions& options);
 
+// One side's derivative, g'(0+) (side +1) or g'(0−) (side −1), by Ridders' extrapolation of
+// one-sided quotients (g(±h) − g(0)) / ±h. Where g has a kink at 0 the central estimate is
+// the mean of the two sides, which is neither; these tell the sides apart.
+DerivativeEstimate DifferentiateOneSided(const std::function<double(double)>& g, double max_step,
+                                         const DerivativeOptions& options, int side);
+
 // Taylor-remainder test: r(h) = |f(θ + h d) − f(θ) − h ∇f·d| must shrink as h² when h
 // halves (ratio 4) for a correct gradient; a wrong one leaves an O(h) term (ratio 2).
 // Unlike a finite-difference comparison it needs no step to be chosen well.

@@ -33,6 +33,36 @@ void GradientCheckOptions::Validate() const {
 namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
+// A component that failed against the central difference, judged one side at a time:
+// at a kink the central estimate is the mean of the two one-sided derivatives, and an
+// exact gradient (the IFT's Jets take one branch of a piecewise-linear model) is one of
+// them. Marks a kink only when the sides differ by more than their error estimates.
+void JudgeOneSided(const std::function<double(double)>& g, double room, const DerivativeOptions& fo,
+                   const GradientCheckOptions& check, GradientComponentCheck* c) {
+  const DerivativeEstimate forward = DifferentiateOneSided(g, room, fo, +1);
+  const DerivativeEstimate backward = DifferentiateOneSided(g, room, fo, -1);
+  c->fd_evaluations += forward.evaluations + backward.evaluations;
+  const double gap = std::abs(forward.value - backward.value);
+  if (!(gap > check.fd_safety * (forward.error + backward.error) + check.atol)) return;
+  c->kink = true;
+  c->forward = forward.value;
+  c->backward = backward.value;
+  for (const DerivativeEstimate* e : {&forward, &backward}) {
+    const double size = std::max(std::abs(c->ift), std::abs(e->value));
+    const double tolerance = check.atol + check.rtol * size + check.fd_safety * e->error;
+    if (std::abs(c->ift - e->value) > tolerance) continue;
+    c->side = e == &forward ? 1 : -1;
+    c->fd = e->value;
+    c->fd_error = e->error;
+    c->fd_step = e->step;
+    c->abs_error = std::abs(c->ift - e->value);
+    c->rel_error = size > 0.0 ? c->abs_error / size : 0.0;
+    c->tolerance = tolerance;
+    c->passed = true;
+    return;
+  }
+}
+
 // Ridders' first step relative to max(1, |θ_j|) (Ceres' ridders_relative_initial_step_size).
 constexpr double kInitialRelativeStep = 1e-2;
 
@@ -168,10 +198,11 @@ GradientCheckReport CheckGradient(const Domain& domain, const std::vector<Prefer
     c.fd_step = e.step;
     c.fd_evaluations = e.evaluations;
     c.passed = c.abs_error <= c.tolerance;
+    if (!c.passed && check.fd_step == 0.0) JudgeOneSided(g, RoomAlong(theta, d, lo, hi), fo, check, &c);
     // The FD estimate itself is uncertain to more than 10% (J's noise over the step is
     // comparable to the change of J, or J has a feature narrower than the steps): the
     // comparison cannot judge this component, and says so instead of failing.
-    c.inconclusive = !c.passed && check.fd_safety * e.error >= 0.1 * size;
+    c.inconclusive = !c.passed && !c.kink && check.fd_safety * e.error >= 0.1 * size;
     if (c.inconclusive) c.passed = true;
   }
   auto ratio = [](const GradientComponentCheck& c) {
@@ -185,6 +216,13 @@ GradientCheckReport CheckGradient(const Domain& domain, const std::vector<Prefer
     r.resolution = std::max(r.resolution,
                             fd_size > 0.0 ? c.tolerance / fd_size : std::numeric_limits<double>::infinity());
   r.rel_error_fd = RelativeError(r.ift, r.fd);
+  for (const auto& c : r.components)
+    if (c.kink && c.passed)
+      r.warnings.push_back(Cat(
+          "IFT vs finite differences: ", r.directional ? "direction " : "component ", c.index,
+          ": J has a kink at theta (one-sided derivatives: backward ", c.backward, ", forward ", c.forward,
+          "; e.g. theta on a node of a piecewise-linear model): ", "the IFT gradient ", c.ift, " is the ",
+          c.side > 0 ? "forward" : "backward", " one; move theta off the kink for a two-sided check"));
   for (const auto& c : r.components)
     if (c.inconclusive)
       r.warnings.push_back(Cat("IFT vs finite differences: ", r.directional ? "direction " : "component ",
@@ -223,7 +261,10 @@ GradientCheckReport CheckGradient(const Domain& domain, const std::vector<Prefer
                         " (error estimate ", c.fd_error, "), |difference| ", c.abs_error, " > tolerance ",
                         c.tolerance, " = atol ", check.atol, " + rtol ", check.rtol, " x ",
                         std::max(std::abs(c.ift), std::abs(c.fd)), " + ", check.fd_safety,
-                        " x FD error; relative error ", c.rel_error));
+                        " x FD error; relative error ", c.rel_error,
+                        c.kink ? Cat("; J has a kink here and the IFT matches neither side (backward ",
+                                     c.backward, ", forward ", c.forward, ")")
+                               : std::string()));
   }
   if (!unrolled_ok)
     r.log.push_back(Cat("IFT (adjoint) [", Head(r.ift), "] vs unrolled Jets [", Head(r.unrolled),

@@ -64,6 +64,14 @@ struct GradientComponentCheck {
   // Outside its tolerance, but the FD estimate is uncertain to more than 10% of its value
   // (safety·fd_error ≥ 0.1·max(|ift|, |fd|)): not judged (passed is true), and warned.
   bool inconclusive = false;
+  // A component outside its tolerance is re-judged one side at a time: J has a kink at θ
+  // along this direction when its one-sided derivatives differ by more than their error
+  // estimates (θ on a node of a piecewise-linear model, where the derivative does not
+  // exist and an exact gradient is one of the sides). It then passes when the IFT matches
+  // a side, which `fd` then holds; `side` says which (+1 forward, −1 backward, 0 none).
+  bool kink = false;
+  double forward = 0.0, backward = 0.0;
+  int side = 0;
 };
 
 struct GradientCheckReport {

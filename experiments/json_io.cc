@@ -58,7 +58,11 @@ nlohmann::json ToJson(const GradientCheckReport& r) {
                           {"fd_step", c.fd_step},
                           {"fd_evaluations", c.fd_evaluations},
                           {"passed", c.passed},
-                          {"inconclusive", c.inconclusive}});
+                          {"inconclusive", c.inconclusive},
+                          {"kink", c.kink},
+                          {"forward", c.forward},
+                          {"backward", c.backward},
+                          {"kink_side", c.side}});
   const GradientCheckOptions& o = r.options;
   nlohmann::json fd_step = o.fd_step > 0.0 ? nlohmann::json(o.fd_step) : nlohmann::json("auto");
   return {

@@ -329,3 +329,46 @@ TEST_CASE("gradcheck CLI: the JSON carries the settings and the per-component ta
     CHECK(j["resolution"].get<double>() < 1e-4);
   }
 }
+
+// A θ where the model is not differentiable: the toy interpolates s + c·a linearly between
+// grid nodes 0.5 apart, so at c = 4 every s + c·a is a node and J has a kink. There
+// the central difference is the mean of the two one-sided derivatives, which the exact
+// gradient (one branch, like the IFT's Jets) is not: before the one-sided re-judging,
+// `gradcheck --domain toy --objective rdf --tau 0.1 --theta 4` failed with relative error 1.
+// Now the IFT must match one side and say so; a 1e-4 fault there must still be caught, and
+// off the nodes no kink may be reported.
+TEST_CASE("gradcheck at a kink: theta on a node of the toy's piecewise-linear model, judged one side at a time") {
+  RegisterBuiltinDomains();
+  const auto toy = DomainRegistry::Global().Create("toy", DomainConfig{});
+  const Preference w = PreferenceFromScalar(1.0);
+  const Quadrature q = MakeQuadrature(PwOptions{"uniform:0.5:1", 3, QuadratureRule::kTrapezoid, 2});
+  int kinks = 0, points = 0;
+  for (double tau : {0.1})
+    for (double c : {4.0, 4.1})
+      for (const auto& terms : {DfTerms(w), RdfTerms(q, w, 1.0)}) {
+        ObjectiveOptions options;
+        options.tau = tau;
+        const Eigen::VectorXd theta = Eigen::VectorXd::Constant(1, c);
+        const GradientCheckReport r = CheckGradient(*toy, terms, theta, options);
+        INFO("tau ", tau, ", c ", c, ", ", terms.size(), " terms");
+        for (const auto& line : r.log) MESSAGE(line);
+        CHECK(r.ok);
+        ++points;
+        const GradientComponentCheck& k = r.components[0];
+        if (c == 4.1) CHECK_FALSE(k.kink);
+        if (k.kink) {
+          ++kinks;
+          CHECK(k.side != 0);
+          CHECK(std::abs(k.ift - (k.side > 0 ? k.forward : k.backward)) <= k.tolerance);
+          CHECK(r.warnings.size() == 1);
+          if (!r.warnings.empty()) CHECK(r.warnings[0].find("kink") != std::string::npos);
+        }
+        if (std::abs(k.ift) < 100.0 * r.gradient_floor) continue;  // a fault of 1e-4 of it is invisible
+        GradientCheckOptions faulty;
+        faulty.test_fault_component = 0;
+        faulty.test_fault_relative = 1e-4;
+        CHECK_FALSE(CheckGradient(*toy, terms, theta, options, faulty).fd_passed);
+      }
+  MESSAGE(kinks, " of ", points, " points on the nodes showed a kink");
+  CHECK(kinks > 0);
+}

@@ -34,9 +34,10 @@ void PrintComponents(const GradientCheckReport& r, const std::vector<std::string
     const std::string name = r.directional ? Cat("d", c.index) : names.at(c.index);
     std::printf("  %-12s %14.7g %14.7g %10.2e %10.2e %10.2e %10.2e %s\n", name.c_str(), c.ift, c.fd,
                 c.abs_error, c.rel_error, c.fd_error, c.tolerance,
-                c.inconclusive ? "not judged"
-                : c.passed     ? "ok"
-                               : "FAILED");
+                c.inconclusive       ? "not judged"
+                : c.passed && c.kink ? (c.side > 0 ? "ok (kink: forward side)" : "ok (kink: backward side)")
+                : c.passed           ? "ok"
+                                     : "FAILED");
   }
 }
 
