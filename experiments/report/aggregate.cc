@@ -166,6 +166,19 @@ std::map<GroupKey, std::vector<MethodStats>> Aggregate(const std::vector<nlohman
   return out;
 }
 
+const MethodStats* Find(const std::vector<MethodStats>& group, const std::string& method) {
+  for (const auto& m : group)
+    if (m.method == method) return &m;
+  return nullptr;
+}
+
+const MethodStats* BestRdf(const std::vector<MethodStats>& group) {
+  const MethodStats* best = nullptr;
+  for (const auto& m : group)
+    if (m.method == "rdf" && (!best || m.J_avg.mean() > best->J_avg.mean())) best = &m;
+  return best;
+}
+
 Stat PairedDifference(const MethodStats& a, const MethodStats& b, Stat MethodStats::*quantity) {
   Stat d;
   const Stat &x = a.*quantity, &y = b.*quantity;
@@ -176,9 +189,7 @@ Stat PairedDifference(const MethodStats& a, const MethodStats& b, Stat MethodSta
 }
 
 std::vector<DeltaPoint> DeltaCurve(const std::vector<MethodStats>& group) {
-  const MethodStats* df = nullptr;
-  for (const auto& m : group)
-    if (m.method == "df") df = &m;
+  const MethodStats* df = Find(group, "df");
   std::vector<DeltaPoint> out;
   if (!df) return out;
   for (const auto& m : group) {

@@ -62,6 +62,11 @@ constexpr int kMaxHypervolumeBases = 3;
 // A group's w_train as --w-train spells it: "1", "0.2/0.3/0.5" (titles, tables).
 std::string DisplayPreference(const std::string& w_train_json);
 
+// The entry of `method` in a group (nullptr if none), and the RDF entry with the best
+// mean J(avg): the paper's λ search, as the tables and figures choose it.
+const MethodStats* Find(const std::vector<MethodStats>& group, const std::string& method);
+const MethodStats* BestRdf(const std::vector<MethodStats>& group);
+
 // a − b seed by seed, over the seeds both have: `quantity` is &MethodStats::J_avg, say.
 // Pairs by seed_index, never by position, so rows in any order give the same difference.
 Stat PairedDifference(const MethodStats& a, const MethodStats& b, Stat MethodStats::*quantity);

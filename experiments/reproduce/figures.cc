@@ -37,20 +37,6 @@ void Index(const std::string& figures, const std::string& stem, const std::strin
   index.Write(figures, kFiguresHeading, command);
 }
 
-const MethodStats* Find(const std::vector<MethodStats>& ms, const std::string& method) {
-  for (const auto& m : ms)
-    if (m.method == method) return &m;
-  return nullptr;
-}
-
-// The RDF entry with the best mean J(avg) (the paper's λ search, as the tables choose it).
-const MethodStats* BestRdf(const std::vector<MethodStats>& ms) {
-  const MethodStats* best = nullptr;
-  for (const auto& m : ms)
-    if (m.method == "rdf" && (!best || m.J_avg.mean() > best->J_avg.mean())) best = &m;
-  return best;
-}
-
 // A method's statistic against λ as a series with a ± s.e. band: RDF's points, or a flat
 // line across the λ range for a method without λ.
 Series AgainstLambda(const std::vector<const MethodStats*>& rdf, const MethodStats& m,

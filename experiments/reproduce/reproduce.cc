@@ -111,31 +111,6 @@ std::vector<nlohmann::json> RunCached(const Experiment& e, const ReproduceOption
   return RowsInCellOrder(ResultsStore::ReadRows(dir));
 }
 
-// Paired RDF − DF differences over seeds (a seed is the same patient / sample for both).
-Stat Paired(const MethodStats& a, const MethodStats& b, bool use_avg) {
-  Stat d;
-  for (std::size_t i = 0; i < a.seed_index.size(); ++i)
-    for (std::size_t j = 0; j < b.seed_index.size(); ++j)
-      if (a.seed_index[i] == b.seed_index[j])
-        d.values.push_back(use_avg ? a.J_avg.values[i] - b.J_avg.values[j]
-                                   : a.J_train.values[i] - b.J_train.values[j]);
-  return d;
-}
-
-const MethodStats* Find(const std::vector<MethodStats>& ms, const std::string& method) {
-  for (const auto& m : ms)
-    if (m.method == method) return &m;
-  return nullptr;
-}
-
-// The RDF entry with the best mean J(avg) (the paper's λ search).
-const MethodStats* BestRdf(const std::vector<MethodStats>& ms) {
-  const MethodStats* best = nullptr;
-  for (const auto& m : ms)
-    if (m.method == "rdf" && (!best || m.J_avg.mean() > best->J_avg.mean())) best = &m;
-  return best;
-}
-
 nlohmann::json StatJson(const Stat& s) {
   return {{"mean", s.mean()}, {"std", s.stddev()}, {"values", s.values}};
 }
@@ -208,14 +183,15 @@ TableOutput WriteSetting(const std::string& table, const std::string& title,
     methods_json[m.method] = mj;
   }
   if (rdf && df) {
-    const Stat d_avg = Paired(*rdf, *df, true), d_train = Paired(*rdf, *df, false);
+    const Stat d_avg = PairedDifference(*rdf, *df, &MethodStats::J_avg),
+               d_train = PairedDifference(*rdf, *df, &MethodStats::J_train);
     const bool significant = d_avg.mean() > 2.0 * d_avg.stderror();
     // DF is best or tied on J(w_train) when no other learned model beats it by more than
     // two standard errors of the paired (by seed) difference (docs/reproducing.md).
     const auto tied_or_worse = [](const Stat& x_minus_df) {
       return x_minus_df.mean() <= 2.0 * x_minus_df.stderror();
     };
-    const Stat d_train_mle = mle ? Paired(*mle, *df, false) : Stat{};
+    const Stat d_train_mle = mle ? PairedDifference(*mle, *df, &MethodStats::J_train) : Stat{};
     const bool df_best_train = tied_or_worse(d_train) && (!mle || tied_or_worse(d_train_mle));
     // RDF may give up at most δ of DF's training return: δ = kDeltaFraction · |mean J_DF(w_train)|.
     const double delta = kDeltaFraction * std::abs(df->J_train.mean());
@@ -271,7 +247,8 @@ std::string RoomAboveDf(const std::vector<nlohmann::json>& rows, nlohmann::json*
   const MethodStats* truth = Find(groups.begin()->second, "true");
   const MethodStats* df = Find(groups.begin()->second, "df");
   if (!truth || !df) return "";
-  const Stat avg = Paired(*truth, *df, true), train = Paired(*truth, *df, false);
+  const Stat avg = PairedDifference(*truth, *df, &MethodStats::J_avg),
+             train = PairedDifference(*truth, *df, &MethodStats::J_train);
   (*json) = {{"J_avg", StatJson(avg)},
              {"J_avg_stderror", avg.stderror()},
              {"J_train", StatJson(train)},
