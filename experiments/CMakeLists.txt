@@ -3,7 +3,7 @@ add_library(rdfl_experiments evaluation.cc file_output.cc gradcheck.cc json_io.c
   report/aggregate.cc report/gnuplot.cc report/simplex_plot.cc report/metrics_table.cc reproduce/reproduce.cc
   sweep/cell_claims.cc sweep/folder_lock.cc sweep/input_fingerprint.cc sweep/progress.cc sweep/results_store.cc
   sweep/row_schema.cc sweep/run_sweep.cc sweep/sweep_definition.cc sweep/basis_returns.cc sweep/mo_metrics.cc
-  sweep/flat_row.cc)
+  sweep/flat_row.cc sweep/sweep_completeness.cc sweep/merge_shards.cc)
 # GitCommit() and RdflVersion() (version.cc) from a header regenerated at every build, not at configure.
 set(RDFL_GIT_COMMIT_HEADER ${PROJECT_BINARY_DIR}/generated/rdfl_git_commit.h)
 add_custom_target(rdfl_git_commit
@@ -15,8 +15,8 @@ target_include_directories(rdfl_experiments PRIVATE ${PROJECT_BINARY_DIR}/genera
 target_link_libraries(rdfl_experiments PUBLIC rdfl_core rdfl_solvers rdfl_autodiff rdfl_domains
   nlohmann_json::nlohmann_json Threads::Threads)
 
-add_library(rdfl_cli cli/allocator.cc cli/common.cc cli/help.cc cli/cmd_domains.cc cli/cmd_quadrature.cc cli/config_file.cc cli/config_paths.cc cli/train_settings.cc cli/cmd_train.cc cli/cmd_evaluate.cc
-  cli/cmd_gradcheck.cc cli/cmd_compare.cc cli/cmd_sweep.cc
+add_library(rdfl_cli cli/allocator.cc cli/common.cc cli/help.cc cli/cmd_domains.cc cli/cmd_quadrature.cc cli/config_file.cc cli/config_paths.cc cli/train_settings.cc cli/sweep_axes.cc cli/cmd_train.cc cli/cmd_evaluate.cc
+  cli/cmd_gradcheck.cc cli/cmd_compare.cc cli/cmd_sweep.cc cli/cmd_merge.cc
   cli/cmd_plot.cc cli/cmd_bench.cc cli/cmd_export.cc cli/cmd_reproduce.cc)
 target_link_libraries(rdfl_cli PUBLIC rdfl_experiments Boost::program_options)
 # Sweeps over MPI ranks (sweep/mpi_sweep.h, docs/distributed.md): only mpi_sweep.cc

@@ -34,6 +34,7 @@ add_executable(rdfl_tests
   mo_metrics_test.cc
   domain_defaults_test.cc
   sweep_rows_test.cc
+  sweep_axes_test.cc
   output_paths_test.cc
   toy_domain_test.cc
   reliability_test.cc

@@ -16,6 +16,7 @@
 #include "experiments/report/metrics_table.h"
 #include "experiments/report/simplex_plot.h"
 #include "experiments/sweep/results_store.h"
+#include "experiments/sweep/sweep_completeness.h"
 #include "experiments/version.h"
 
 namespace rdfl::cli {
@@ -170,6 +171,9 @@ int RunPlot(const std::vector<std::string>& args) {
   if (!Parse("plot", "DIR", desc, args, &vm, &pos)) return 0;
   const auto rows = ResultsStore::ReadRows(dir);
   if (rows.empty()) throw InputError(Cat("plot: '", dir, "/results.jsonl' has no finished cells"));
+  // An unfinished sweep (or one shard's folder) is plotted as far as it goes, with a note.
+  const std::string missing = MissingCellsNote(CompletenessOf(dir, static_cast<int>(rows.size())));
+  if (!missing.empty()) std::cerr << "plot: " << dir << ": " << missing << "; plotting the finished ones\n";
   const std::string out = dir + "/plots";
   CreateFolders(out, "plot");
   RemoveStrayTemporaries(out, {}, /*only_dead_owners=*/true);  // left by a plot that was killed
@@ -177,7 +181,7 @@ int RunPlot(const std::vector<std::string>& args) {
   int g = 0;
   for (const auto& [key, methods] : groups) {
     const std::string suffix = Cat("_", g++);
-    const std::string where = Cat("w_train = ", DisplayPreference(key.w_train), ", P(w) = ", key.pw);
+    const std::string where = GroupTitle(key);
     RenderReturnsOverPreferences(methods, where, out, suffix);
     RenderMetrics(methods, where, out + "/metrics" + suffix);
 
@@ -251,7 +255,11 @@ int RunSelectLambda(const std::vector<std::string>& args) {
   if (!Parse("select-lambda", "DIR --delta D", desc, args, &vm, &pos)) return 0;
   const double delta = ParseDouble(delta_text, "--delta");
   if (delta < 0.0) throw InputError(Cat("--delta: must be >= 0 (got ", delta_text, ")"));
-  const auto groups = Aggregate(ResultsStore::ReadRows(dir));
+  const auto rows = ResultsStore::ReadRows(dir);
+  const SweepCompleteness completeness = CompletenessOf(dir, static_cast<int>(rows.size()));
+  if (const std::string missing = MissingCellsNote(completeness); !missing.empty())
+    std::cerr << "select-lambda: " << dir << ": " << missing << "; choosing from the finished ones\n";
+  const auto groups = Aggregate(rows);
   nlohmann::json out = nlohmann::json::array();
   std::ostringstream text;  // printed after the finiteness check of the same numbers
   int found = 0;
@@ -260,6 +268,7 @@ int RunSelectLambda(const std::vector<std::string>& args) {
     if (curve.empty()) continue;
     // w_train as the rows wrote it: a number for K = 2, a K-vector otherwise.
     nlohmann::json j{{"w_train", nlohmann::json::parse(key.w_train)}, {"pw", key.pw}, {"delta", delta}};
+    if (!key.setting.empty()) j["setting"] = key.setting;
     const DeltaPoint* pick = nullptr;
     for (const auto& p : curve)  // sorted by λ
       if (p.delta <= delta) {
@@ -279,7 +288,8 @@ int RunSelectLambda(const std::vector<std::string>& args) {
     j["curve"] = all;
     out.push_back(j);
     if (!vm["json"].as<bool>()) {
-      text << "w_train = " << key.w_train << ", P(w) = " << key.pw << ": ";
+      text << (key.setting.empty() ? "" : key.setting + ", ") << "w_train = " << key.w_train
+           << ", P(w) = " << key.pw << ": ";
       if (pick)
         text << "lambda = " << pick->lambda << " (delta " << pick->delta << " <= " << delta << ", J(avg) "
              << pick->J_avg << ")\n";
@@ -290,6 +300,8 @@ int RunSelectLambda(const std::vector<std::string>& args) {
   }
   if (out.empty()) throw InputError(Cat("select-lambda: ", Quoted(dir), " needs both df and rdf cells"));
   nlohmann::json document{{"delta", delta}, {"groups", out}};
+  if (completeness.total > 0)
+    document["cells"] = {{"total", completeness.total}, {"missing", completeness.missing()}};
   Stamp(document);
   RequireFinite(document, "select-lambda");
   std::cout << (vm["json"].as<bool>() ? document.dump(2) + "\n" : text.str());

@@ -114,6 +114,7 @@ int RunEvaluate(const std::vector<std::string>& args);
 int RunGradcheck(const std::vector<std::string>& args);
 int RunCompare(const std::vector<std::string>& args);
 int RunSweep(const std::vector<std::string>& args);
+int RunMerge(const std::vector<std::string>& args);
 int RunPlot(const std::vector<std::string>& args);
 int RunBench(const std::vector<std::string>& args);
 int RunExport(const std::vector<std::string>& args);

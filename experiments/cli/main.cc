@@ -26,7 +26,8 @@ constexpr const char* kUsage =
     "  evaluate    true-environment return of the policy planned with a model\n"
     "  gradcheck   check the implicit θ-gradient every way\n"
     "  compare     train every method and print the comparison table (the main job)\n"
-    "  sweep       a resumable, parallel grid of cells: methods x w_train x P(w) x lambda x seeds\n"
+    "  sweep       a resumable, parallel grid of cells: methods x w_train x P(w) x lambda x seeds x axes\n"
+    "  merge       merge the folders of a sweep's shards into one sweep folder\n"
     "  export      write the problem at θ as Matrix Market files with J_rdf and its gradient\n"
     "  bench       time one DF and one RDF gradient by phase, with peak memory (docs/performance.md)\n"
     "  plot        render a sweep's figures (J vs w, J(avg) vs lambda, delta vs lambda)\n"
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
       {"bench", cli::RunBench},         {"export", cli::RunExport},
       {"plot", cli::RunPlot},           {"select-lambda", cli::RunSelectLambda},
       {"reproduce", cli::RunReproduce}, {"quadrature", cli::RunQuadrature},
+      {"merge", cli::RunMerge},
   };
   // `--plugin PATH` may appear anywhere in argv; take it out before dispatching.
   std::vector<std::string> rest(argv + 1, argv + argc), plugins;

@@ -72,17 +72,31 @@ Eigen::VectorXd HypervolumeReference(const std::vector<nlohmann::json>& group_ro
   return lo - range.unaryExpr([](double x) { return x > 0.0 ? 0.1 * x : 1.0; });
 }
 
+GroupKey GroupKeyOf(const nlohmann::json& row) {
+  GroupKey key{WText(row.at("w_train")), row.at("pw").get<std::string>(), ""};
+  if (row.contains("axes") && row.at("axes").is_object())
+    for (const auto& [name, value] : row.at("axes").items())
+      key.setting += (key.setting.empty() ? "" : ", ") + name + "=" +
+                     (value.is_string() ? value.get<std::string>() : value.dump());
+  return key;
+}
+
+std::string GroupTitle(const GroupKey& key) {
+  return (key.setting.empty() ? "" : key.setting + ", ") + "w_train = " + DisplayPreference(key.w_train) +
+         ", P(w) = " + key.pw;
+}
+
 std::map<GroupKey, std::vector<MethodStats>> Aggregate(const std::vector<nlohmann::json>& rows) {
   std::map<GroupKey, std::map<std::pair<std::string, double>, MethodStats>> groups;
   std::map<GroupKey, std::map<std::pair<std::string, double>, std::vector<std::vector<double>>>> per_w;
   std::map<GroupKey, std::vector<nlohmann::json>> group_rows;
-  for (const auto& r : rows) group_rows[{WText(r.at("w_train")), r.at("pw").get<std::string>()}].push_back(r);
+  for (const auto& r : rows) group_rows[GroupKeyOf(r)].push_back(r);
   std::map<GroupKey, Eigen::VectorXd> references;
   for (const auto& [key, members] : group_rows) references[key] = HypervolumeReference(members);
   // EUM and hypervolume by seed index, sorted with the other stats below.
   std::map<GroupKey, std::map<std::pair<std::string, double>, std::vector<std::pair<int, double>>>> eum, hv;
   for (const auto& r : rows) {
-    const GroupKey key{WText(r.at("w_train")), r.at("pw").get<std::string>()};
+    const GroupKey key = GroupKeyOf(r);
     const std::string method = r.at("method");
     const double lambda = method == "rdf" ? r.at("lambda").get<double>() : 0.0;
     MethodStats& m = groups[key][{method, lambda}];

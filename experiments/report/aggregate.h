@@ -22,8 +22,19 @@ struct Stat {
 struct GroupKey {
   std::string w_train;  // as the rows hold it, in JSON ("1", "[0.2,0.3,0.5]")
   std::string pw;
-  bool operator<(const GroupKey& o) const { return std::tie(w_train, pw) < std::tie(o.w_train, o.pw); }
+  // The values of the sweep's `--axis`es and several `--domain`s ("domain=toy, tau=0.1"), as
+  // the row's "axes" holds them; empty for a sweep without axes.
+  std::string setting;
+  bool operator<(const GroupKey& o) const {
+    return std::tie(setting, w_train, pw) < std::tie(o.setting, o.w_train, o.pw);
+  }
+  bool operator==(const GroupKey& o) const { return !(*this < o) && !(o < *this); }
 };
+
+// The group a sweep row belongs to.
+GroupKey GroupKeyOf(const nlohmann::json& row);
+// "domain=toy, tau=0.1, w_train = 1, P(w) = uniform:0.5:1": the group in titles and tables.
+std::string GroupTitle(const GroupKey& key);
 
 struct MethodStats {
   std::string method;  // "df", "mle", "true", "rdf"
@@ -48,7 +59,7 @@ struct MethodStats {
   std::string label() const;  // "df", "rdf λ=1"
 };
 
-// For each (w_train, P(w)) group, its methods sorted (df, mle, true, then rdf by λ).
+// For each (axis values, w_train, P(w)) group, its methods sorted (df, mle, true, then rdf by λ).
 std::map<GroupKey, std::vector<MethodStats>> Aggregate(const std::vector<nlohmann::json>& rows);
 
 // The hypervolume reference point of a group: per basis, the worst return any cell of the

@@ -38,14 +38,11 @@ std::string MetricsMarkdown(const std::map<GroupKey, std::vector<MethodStats>>& 
         "units)^K, against the group's reference point.\n";
   for (const auto& [key, methods] : groups) {
     std::vector<nlohmann::json> members;
-    for (const auto& r : rows) {
-      const auto& w = r.at("w_train");
-      if ((w.is_number() ? Cat(w.get<double>()) : w.dump()) == key.w_train && r.at("pw") == key.pw)
-        members.push_back(r);
-    }
+    for (const auto& r : rows)
+      if (GroupKeyOf(r) == key) members.push_back(r);
     const Eigen::VectorXd reference = HypervolumeReference(members);
     const int K = methods.empty() ? 2 : methods.front().num_bases;
-    md << "\n## w_train = " << DisplayPreference(key.w_train) << ", P(w) = " << key.pw << "\n\n";
+    md << "\n## " << GroupTitle(key) << "\n\n";
     if (reference.size() == 0)
       md << "No row of this group has per-basis returns (rows of schema 1).\n\n";
     else if (K <= kMaxHypervolumeBases)

@@ -139,9 +139,14 @@ SweepPlan PrepareSweep(const SweepDefinition& definition, const SweepRunOptions&
   if (options.jobs < 1) throw InputError("--jobs: must be >= 1");
   SweepPlan plan;
   plan.cells = EnumerateCells(definition);  // refuses duplicate axis values before any file is touched
-  DomainConfig probe;                       // validate the domain and its options before any work
-  for (const auto& kv : definition.domain_options) probe.Set(kv);
-  DomainRegistry::Global().Create(definition.domain, probe);
+  // Validate every domain and its options before any work.
+  const auto probe = [](const SweepDefinition& d) {
+    DomainConfig config;
+    for (const auto& kv : d.domain_options) config.Set(kv);
+    DomainRegistry::Global().Create(d.domain, config);
+  };
+  if (definition.variants.empty()) probe(definition);
+  for (const auto& v : definition.variants) probe(v);
   CreateFolders(options.out_dir);
   auto lock = std::make_shared<FolderLock>(options.out_dir);
   {
@@ -162,8 +167,9 @@ SweepPlan PrepareSweep(const SweepDefinition& definition, const SweepRunOptions&
   return plan;
 }
 
-nlohmann::json RunSweepCell(const SweepDefinition& definition, const SweepCell& c) {
+nlohmann::json RunSweepCell(const SweepDefinition& sweep, const SweepCell& c) {
   const auto start = std::chrono::steady_clock::now();
+  const SweepDefinition& definition = sweep.VariantOf(c);
   DomainConfig config;
   config.seed = c.seed;
   for (const auto& kv : definition.domain_options) config.Set(kv);

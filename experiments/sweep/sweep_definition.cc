@@ -104,7 +104,29 @@ std::vector<std::string> CanonicalDomainOptions(const std::vector<std::string>& 
   return out;
 }
 
+const SweepDefinition& SweepDefinition::VariantOf(const SweepCell& cell) const {
+  return variants.empty() ? *this : variants.at(static_cast<std::size_t>(cell.variant));
+}
+
+std::string SweepDefinition::VariantLabel() const {
+  std::string label;
+  if (axis_values.is_object())
+    for (const auto& [name, value] : axis_values.items())
+      label += (label.empty() ? "" : ",") + name + "=" + value.get<std::string>();
+  return label;
+}
+
 nlohmann::json SweepDefinition::ToJson() const {
+  if (!variants.empty()) {
+    // The axes say what was swept; each variant's resolved definition (keyed by its label, so
+    // that a changed axis value shows as that variant's difference) says what the cells ran.
+    nlohmann::json j;
+    j["axes"] = nlohmann::json::array();
+    for (const auto& a : axes) j["axes"].push_back({{"name", a.name}, {"values", a.values}});
+    j["variants"] = nlohmann::json::object();
+    for (const auto& v : variants) j["variants"][v.VariantLabel()] = v.ToJson();
+    return j;
+  }
   nlohmann::json j;
   j["domain"] = domain;
   j["domain_options"] = CanonicalDomainOptions(domain_options);
@@ -131,6 +153,17 @@ nlohmann::json SweepDefinition::ToJson() const {
 }
 
 void SweepDefinition::Validate() const {
+  if (!variants.empty()) {
+    std::map<std::string, std::string> seen;  // a variant's definition -> its label
+    for (const auto& v : variants) {
+      v.Validate();
+      const auto [at, fresh] = seen.emplace(v.ToJson().dump(), v.VariantLabel());
+      if (!fresh)
+        throw InputError(Cat("--axis: '", at->second, "' and '", v.VariantLabel(),
+                             "' are the same settings; give every axis value once"));
+    }
+    return;
+  }
   if (methods.empty()) throw InputError("--methods: give at least one of mle, df, rdf, true");
   if (pws.empty()) throw InputError("--pw: give at least one P(w) spec");
   if (w_trains.empty()) throw InputError("--w-train: give at least one training preference");
@@ -158,9 +191,11 @@ void SweepDefinition::Validate() const {
   DistinctDistributions(eval_pws, w_trains, "--eval-pw");
 }
 
-std::vector<SweepCell> EnumerateCells(const SweepDefinition& d) {
-  d.Validate();
-  std::vector<SweepCell> cells;
+namespace {
+
+// Appends the cells of one variant (or of a sweep without axes), numbered on from `cells`.
+void AppendCells(const SweepDefinition& d, int variant, std::vector<SweepCell>* cells_out) {
+  std::vector<SweepCell>& cells = *cells_out;
   const nlohmann::json shared = SharedSettingsWithSolverJson(d.base);
   const nlohmann::json eval_pws = d.eval_pws.empty() ? nlohmann::json() : d.ToJson()["eval_pws"];
   for (Method m : d.methods)
@@ -171,6 +206,7 @@ std::vector<SweepCell> EnumerateCells(const SweepDefinition& d) {
           for (int s = 0; s < d.seeds; ++s) {
             SweepCell c;
             c.index = static_cast<int>(cells.size());
+            c.variant = variant;
             c.method = m;
             c.lambda = lambda;
             c.pw_index = static_cast<int>(pi);
@@ -190,10 +226,22 @@ std::vector<SweepCell> EnumerateCells(const SweepDefinition& d) {
                 {"seed", c.seed},          {"shared", shared}};
             if (!d.eval_pws.empty()) c.resolved["eval_pws"] = eval_pws;
             if (!d.inputs.is_null() && !d.inputs.empty()) c.resolved["inputs"] = d.inputs;
+            // The swept values, as given: in the key (a setting the shared settings do not
+            // record still makes its own cells) and in every row (results.csv `axes.NAME`).
+            if (d.axis_values.is_object()) c.resolved["axes"] = d.axis_values;
             c.key = HashKey(c.resolved.dump());
             cells.push_back(std::move(c));
           }
       }
+}
+
+}  // namespace
+
+std::vector<SweepCell> EnumerateCells(const SweepDefinition& d) {
+  d.Validate();
+  std::vector<SweepCell> cells;
+  if (d.variants.empty()) AppendCells(d, 0, &cells);
+  for (std::size_t v = 0; v < d.variants.size(); ++v) AppendCells(d.variants[v], static_cast<int>(v), &cells);
   // Validate() refuses repeated axis values; this catches any other way two cells could
   // be one (a result would be "finished twice").
   std::map<std::string, int> seen;
@@ -202,6 +250,19 @@ std::vector<SweepCell> EnumerateCells(const SweepDefinition& d) {
       throw InputError(Cat("sweep: cells ", seen[c.key], " and ", c.index, " have the same settings (key ",
                            c.key, "); give every axis value once"));
   return cells;
+}
+
+int CountCells(const nlohmann::json& definition) {
+  if (definition.contains("variants")) {
+    int n = 0;
+    for (const auto& [label, v] : definition.at("variants").items()) n += CountCells(v);
+    return n;
+  }
+  int per_combination = 0;  // cells per (w_train, P(w), seed): one per method, one per λ for RDF
+  for (const auto& m : definition.at("methods"))
+    per_combination += m.get<std::string>() == "rdf" ? static_cast<int>(definition.at("lambdas").size()) : 1;
+  return per_combination * static_cast<int>(definition.at("w_trains").size()) *
+         static_cast<int>(definition.at("pws").size()) * definition.at("seeds").get<int>();
 }
 
 std::vector<std::string> DefinitionDifferences(const nlohmann::json& before, const nlohmann::json& after) {
@@ -220,8 +281,14 @@ std::vector<std::string> DefinitionDifferences(const nlohmann::json& before, con
     }
     const std::string path = ptr.to_string();
     if (!shown.insert(path).second) continue;
-    const std::string old_value = before.contains(ptr) ? before.at(ptr).dump() : "(absent)";
-    const std::string new_value = after.contains(ptr) ? after.at(ptr).dump() : "(absent)";
+    // A whole variant that one side lacks (an axis value added or removed; the "axes" line
+    // says which) is named, not printed: it is a full definition.
+    const bool whole_variant = ptr.parent_pointer().to_string() == "/variants";
+    const auto text = [&](const nlohmann::json& j) {
+      if (!j.contains(ptr)) return std::string("(absent)");
+      return whole_variant ? std::string("{…}") : j.at(ptr).dump();
+    };
+    const std::string old_value = text(before), new_value = text(after);
     diffs.push_back(Cat(path.substr(1), ": ", old_value, " -> ", new_value));
   }
   return diffs;

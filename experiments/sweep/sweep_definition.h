@@ -1,7 +1,9 @@
 #pragma once
 // A sweep: the Cartesian product of methods × w_train × P(w) × λ (RDF only) × seeds,
-// every other setting shared. Each cell is keyed by a hash of its resolved settings, so
-// a resumed sweep recognises finished cells whatever order they finished in.
+// every other setting shared; with axes (`--axis NAME=VALUES`, several `--domain`s), that
+// product once per combination of axis values (a "variant"). Each cell is keyed by a hash
+// of its resolved settings, so a resumed sweep recognises finished cells whatever order
+// they finished in.
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -10,6 +12,15 @@
 #include "experiments/methods.h"
 
 namespace rdfl {
+
+struct SweepCell;
+
+// One axis beyond the five shorthands: a train flag ("tau"), a domain option
+// ("domain.size") or "domain", with its values as the flag takes them.
+struct SweepAxis {
+  std::string name;
+  std::vector<std::string> values;
+};
 
 struct SweepDefinition {
   std::string domain;
@@ -27,6 +38,20 @@ struct SweepDefinition {
   // from. Part of every key and of the manifest; null for built-in domains without files.
   nlohmann::json inputs;
 
+  // With axes: the sweep is the cells of `variants` in order, one definition per
+  // combination of axis values (the last axis varies fastest), each naming its values in
+  // `axis_values` ({"tau": "0.1", "domain.size": "12"}); the fields above are then unused.
+  // Without axes `variants` is empty and the keys and manifest are those of a sweep
+  // without the feature.
+  std::vector<SweepAxis> axes;
+  std::vector<SweepDefinition> variants;
+  nlohmann::json axis_values;  // of a variant; null for a sweep without axes
+
+  // The definition that holds a cell's domain, options and regions.
+  const SweepDefinition& VariantOf(const SweepCell& cell) const;
+  // "domain=toy,tau=0.1": a variant's axis values as a label ("" without axes).
+  std::string VariantLabel() const;
+
   nlohmann::json ToJson() const;  // the manifest's "definition"
   // Throws InputError naming the flag: an empty axis, a bad value, or an axis value
   // given twice (the same λ, method, P(w) — also spelled differently — or w_train).
@@ -34,7 +59,8 @@ struct SweepDefinition {
 };
 
 struct SweepCell {
-  int index = 0;  // position in the canonical enumeration
+  int index = 0;    // position in the canonical enumeration
+  int variant = 0;  // index into SweepDefinition::variants (0 without axes)
   Method method = Method::kDf;
   double lambda = 0.0;
   int pw_index = 0;
@@ -46,8 +72,12 @@ struct SweepCell {
   std::string key;          // 16 hex digits of a 64-bit FNV-1a hash of `resolved`
 };
 
-// Cells in canonical order: method, w_train, P(w), λ, seed (innermost).
+// Cells in canonical order: variant (outermost), method, w_train, P(w), λ, seed (innermost).
 std::vector<SweepCell> EnumerateCells(const SweepDefinition& definition);
+
+// The number of cells of a manifest's definition (its JSON, as ToJson writes it), without
+// the domains: what `plot`, `select-lambda` and `merge` compare the rows they find with.
+int CountCells(const nlohmann::json& definition);
 
 // The fields whose values differ between two manifests' definitions, "key: a -> b"; a
 // list that differs is shown whole ("domain_options: [] -> [\"spacing=0.25\"]").

@@ -1,0 +1,124 @@
+#include "experiments/sweep/merge_shards.h"
+
+#include <dirent.h>
+#include <sys/stat.h>
+
+#include <fstream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <sstream>
+
+#include "core/error.h"
+#include "experiments/file_output.h"
+#include "experiments/json_io.h"
+#include "experiments/sweep/folder_lock.h"
+#include "experiments/sweep/results_store.h"
+#include "experiments/sweep/sweep_definition.h"
+
+namespace rdfl {
+
+namespace {
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+bool IsNonEmptyFolder(const std::string& dir) {
+  DIR* d = ::opendir(dir.c_str());
+  if (!d) return false;
+  bool any = false;
+  while (const dirent* e = ::readdir(d)) {
+    const std::string name = e->d_name;
+    if (name != "." && name != "..") any = true;
+  }
+  ::closedir(d);
+  return any;
+}
+
+// The results of a row, where two runs of one cell must agree (wall time, commit and host
+// may differ): the numbers a figure or table reads.
+constexpr const char* kResultFields[] = {
+    "theta", "J_train", "J_avg", "per_w", "EUM", "regions", "objective", "history", "restart_objectives"};
+
+struct Shard {
+  std::string dir;
+  nlohmann::json manifest;
+  std::vector<nlohmann::json> rows;
+};
+
+Shard ReadShard(const std::string& dir) {
+  Shard s{dir, nullptr, {}};
+  const std::string path = dir + "/manifest.json";
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0)
+    throw InputError(
+        Cat("merge: '", dir, "' holds no sweep (no manifest.json); give sweep or shard folders"));
+  s.manifest = nlohmann::json::parse(ReadText(path), nullptr, false);
+  if (s.manifest.is_discarded() || !s.manifest.contains("definition"))
+    throw InputError(Cat("merge: ", path, ": not a valid manifest"));
+  s.rows = ResultsStore::ReadRows(dir);
+  return s;
+}
+
+}  // namespace
+
+MergeSummary MergeShards(const std::string& out, const std::vector<std::string>& dirs) {
+  if (dirs.empty()) throw InputError("merge: give the output folder and at least one shard folder");
+  if (IsNonEmptyFolder(out))
+    throw InputError(Cat("merge: the output folder '", out, "' is not empty; choose a new or empty folder"));
+  std::vector<Shard> shards;
+  for (const auto& dir : dirs) shards.push_back(ReadShard(dir));
+  const nlohmann::json& definition = shards.front().manifest.at("definition");
+  for (const auto& s : shards) {
+    const auto diffs = DefinitionDifferences(definition, s.manifest.at("definition"));
+    if (diffs.empty()) continue;
+    std::string list;
+    for (std::size_t i = 0; i < diffs.size() && i < 3; ++i) list += (i ? "; " : "") + diffs[i];
+    if (diffs.size() > 3) list += Cat("; and ", diffs.size() - 3, " more");
+    throw InputError(Cat("merge: '", shards.front().dir, "' and '", s.dir,
+                         "' are shards of different sweeps (", list,
+                         "); merge only folders of one sweep definition"));
+  }
+  MergeSummary summary;
+  summary.shards = static_cast<int>(shards.size());
+  std::vector<nlohmann::json> merged;
+  std::map<std::string, std::pair<std::size_t, std::string>> seen;  // key -> (row in merged, its shard)
+  for (const auto& s : shards)
+    for (const auto& row : s.rows) {
+      const std::string key = row.at("key");
+      const auto found = seen.find(key);
+      if (found == seen.end()) {
+        seen.emplace(key, std::make_pair(merged.size(), s.dir));
+        merged.push_back(row);
+        continue;
+      }
+      const nlohmann::json& first = merged[found->second.first];
+      for (const char* field : kResultFields)
+        if (first.value(field, nlohmann::json()) != row.value(field, nlohmann::json()))
+          throw InputError(
+              Cat("merge: cell ", key, " is in '", found->second.second, "' and '", s.dir,
+                  "' with different results (field '", field,
+                  "'); the shards were not run with the same rdfl and inputs, so merge only one of them"));
+      ++summary.duplicates;
+    }
+  CreateFolders(out, "merge OUT");
+  auto lock = std::make_shared<FolderLock>(out);
+  std::unique_ptr<ResultsStore> store;
+  {
+    std::lock_guard<FolderLock> held(*lock);
+    WriteFileAtomic(out + "/manifest.json", ReadText(shards.front().dir + "/manifest.json"));
+    const std::string ini = shards.front().dir + "/manifest.ini";
+    struct stat st {};
+    if (::stat(ini.c_str(), &st) == 0) WriteFileAtomic(out + "/manifest.ini", ReadText(ini));
+    store = std::make_unique<ResultsStore>(out, lock);
+  }
+  for (const auto& row : merged) store->Append(row);
+  summary.cells = CompletenessOf(out, static_cast<int>(merged.size()));
+  return summary;
+}
+
+}  // namespace rdfl
