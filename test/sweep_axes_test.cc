@@ -187,6 +187,7 @@ TEST_CASE(
   REQUIRE(merged.status == 0);
   CHECK(merged.out.find("6 cells from 3 folders (3 found twice, kept once)") != std::string::npos);
   CHECK(test::SweepRowNumbers(out) == test::SweepRowNumbers(whole));
+  CHECK(ReadText(out + "/manifest.ini").rfind("# rdfl sweep --config " + out + "/manifest.ini", 0) == 0);
   const auto complete = RunRdfl("select-lambda " + out + " --delta 1000");
   CHECK(complete.err.find("missing") == std::string::npos);
   CHECK(RunRdfl("sweep --config " + out + "/manifest.ini --resume").out.find("6 already done, 0 run now") !=

@@ -113,7 +113,14 @@ MergeSummary MergeShards(const std::string& out, const std::vector<std::string>&
     WriteFileAtomic(out + "/manifest.json", ReadText(shards.front().dir + "/manifest.json"));
     const std::string ini = shards.front().dir + "/manifest.ini";
     struct stat st {};
-    if (::stat(ini.c_str(), &st) == 0) WriteFileAtomic(out + "/manifest.ini", ReadText(ini));
+    if (::stat(ini.c_str(), &st) == 0) {
+      // The first line says how to re-run the sweep: from OUT now, not from the shard.
+      std::string text = ReadText(ini);
+      if (text.rfind("# rdfl sweep --config ", 0) == 0)
+        text = Cat("# rdfl sweep --config ", out, "/manifest.ini --resume   re-runs this sweep",
+                   text.substr(text.find('\n')));
+      WriteFileAtomic(out + "/manifest.ini", text);
+    }
     store = std::make_unique<ResultsStore>(out, lock);
   }
   for (const auto& row : merged) store->Append(row);
