@@ -24,8 +24,8 @@ using rdfl::test::RunRdfl;
 
 namespace {
 
-const char* const kCommands[] = {"domains", "train", "evaluate", "gradcheck",     "compare",  "sweep",
-                                 "export",  "bench", "plot",     "select-lambda", "reproduce"};
+const char* const kCommands[] = {"domains", "train", "evaluate", "gradcheck",     "compare",   "sweep",
+                                 "export",  "bench", "plot",     "select-lambda", "reproduce", "merge"};
 
 struct Flag {
   std::string name;
@@ -125,6 +125,8 @@ TEST_CASE("a second value of a single-valued flag is refused, on the command lin
                                           "sweep --domain-option",
                                           "sweep --pw",
                                           "sweep --eval-pw",
+                                          "sweep --axis",
+                                          "merge --folders",
                                           "export --domain-option",
                                           "bench --domain-option"};
   CHECK(repeatable == expected);

@@ -54,6 +54,12 @@ TEST_CASE("sweep --axis: each flag class is parsed and validated by its own flag
       {"--axis tau=0.5 --tau 1", "--axis tau: --tau is given too"},
       {"--axis lambda=1,2 --lambda 3", "--axis lambda: --lambda is given too"},
       {"--axis taux=1", "--axis: unknown setting 'taux'; sweepable: "},
+      // The value at fault is named, whichever axis holds it; a combination that cannot be
+      // built (an option one of the domains lacks) is named by all its values.
+      {"--axis tau=0.5,1 --axis learning-rate=-1,0.1", "--axis learning-rate=-1: --learning-rate"},
+      {"--domain toy,slippery-ring --axis domain.spacing=0.5",
+       "--axis (domain=slippery-ring, domain.spacing=0.5): --domain-option: domain 'slippery-ring' has no "
+       "option 'spacing'"},
       {"--axis tau", "--axis: expected NAME=V1,V2"},
       {"--domain slippery-ring,nonexistent", "--axis domain=nonexistent:"},
   };

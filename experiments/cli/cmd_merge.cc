@@ -13,7 +13,7 @@ int RunMerge(const std::vector<std::string>& args) {
       "once)");
   std::vector<std::string> folders;
   desc.add_options()("folders", po::value(&folders)->composing(),
-                     "OUT, then the shard folders (positional arguments)");
+                     "OUT, then the shard folders; also positional (repeatable)");
   po::positional_options_description pos;
   pos.add("folders", -1);
   po::variables_map vm;

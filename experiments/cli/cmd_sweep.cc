@@ -102,50 +102,54 @@ SweepDefinition ResolveDefinition(const TrainFlags& flags, const std::string& me
   return d;
 }
 
-// The flags with one value per axis set, in axis order.
-TrainFlags WithAxisValues(TrainFlags flags, const std::vector<SweepAxis>& axes,
-                          const std::vector<std::size_t>& at) {
+// The flags with axis a's value at[a] set, in axis order (none where at[a] < 0).
+TrainFlags WithAxisValues(TrainFlags flags, const std::vector<SweepAxis>& axes, const std::vector<int>& at) {
   for (std::size_t a = 0; a < axes.size(); ++a) {
+    if (at[a] < 0) continue;
+    const std::string& value = axes[a].values[static_cast<std::size_t>(at[a])];
     if (axes[a].name == "domain")
-      flags.solver.domain = axes[a].values[at[a]];
+      flags.solver.domain = value;
     else
-      ApplyAxisValue(axes[a].name, axes[a].values[at[a]], &flags);
+      ApplyAxisValue(axes[a].name, value, &flags);
   }
   return flags;
 }
 
 // The variants of a sweep with axes, every one resolved (so every value is parsed and
-// validated by its flag's own parser) before anything runs. Each value is first tried with
-// the other axes at their first values, so that an error names the one value at fault.
+// validated by its flag's own parser) before anything runs. Each value is first tried
+// alone (on the first domain), so that an error names the one value at fault.
 void ResolveVariants(const TrainFlags& flags, const std::string& methods, const std::string& seeds,
                      const std::vector<std::string>& eval_pw, SweepDefinition* d) {
   const auto& axes = d->axes;
-  std::vector<std::size_t> at(axes.size(), 0);
+  const bool domains = axes.front().name == "domain";  // several --domain: always the first axis
   for (std::size_t a = 0; a < axes.size(); ++a)
     for (std::size_t v = 0; v < axes[a].values.size(); ++v) {
-      std::vector<std::size_t> one(axes.size(), 0);
-      one[a] = v;
+      std::vector<int> one(axes.size(), -1);
+      if (domains) one[0] = 0;
+      one[a] = static_cast<int>(v);
       try {
         ResolveDefinition(WithAxisValues(flags, axes, one), methods, seeds, eval_pw);
       } catch (const InputError& e) {
         throw InputError(Cat("--axis ", axes[a].name, "=", axes[a].values[v], ": ", e.what()));
       }
     }
+  std::vector<int> at(axes.size(), 0);
   for (bool more = true; more;) {
     nlohmann::json values = nlohmann::json::object();
-    for (std::size_t a = 0; a < axes.size(); ++a) values[axes[a].name] = axes[a].values[at[a]];
+    for (std::size_t a = 0; a < axes.size(); ++a)
+      values[axes[a].name] = axes[a].values[static_cast<std::size_t>(at[a])];
     try {
       d->variants.push_back(ResolveDefinition(WithAxisValues(flags, axes, at), methods, seeds, eval_pw));
     } catch (const InputError& e) {
       std::string label;
       for (const auto& [name, value] : values.items())
-        label += Cat(label.empty() ? "" : ", ", name, "=", value);
-      throw InputError(Cat("--axis (", label.substr(0), "): ", e.what()));
+        label += Cat(label.empty() ? "" : ", ", name, "=", value.get<std::string>());
+      throw InputError(Cat("--axis (", label, "): ", e.what()));
     }
     d->variants.back().axis_values = values;
     more = false;  // the next combination, the last axis fastest
     for (std::size_t a = axes.size(); a-- > 0;) {
-      if (++at[a] < axes[a].values.size()) {
+      if (++at[a] < static_cast<int>(axes[a].values.size())) {
         more = true;
         break;
       }

@@ -61,6 +61,8 @@ std::string ValueName(const std::string& flag) {
       {"what", "TARGET"},
       {"rtol", "X"},
       {"atol", "X"},
+      {"axis", "NAME=VALUES"},
+      {"folders", "DIR"},
       {"fd-step", "auto|H"},
   };
   for (const SolverSetting& s : SolverSettings())
