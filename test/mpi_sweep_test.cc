@@ -174,3 +174,20 @@ TEST_CASE("mpi sweep: an MPI job and a single-process sweep on one folder at onc
   CHECK(std::stoi(RunCommand("wc -l < " + dir + "/results.jsonl").out) == 16);
   RunCommand("rm -rf " + single + " " + dir + " " + dir + ".mpi");
 }
+
+TEST_CASE("mpi sweep: a sweep with --axis and several --domain writes the single-process rows") {
+  const std::string single = test::Scratch("mpi_axes_single"), mpi = test::Scratch("mpi_axes_two");
+  RunCommand("rm -rf " + single + " " + mpi);
+  const std::string sweep =
+      "sweep --domain toy,slippery-ring --axis tau=0.5,1 --methods df,mle --iterations 2 --restarts 1 "
+      "--pw-points 3 ";
+  REQUIRE(RunRdfl(sweep + "--jobs 1 --out " + single).status == 0);
+  const auto reference = Rows(single);
+  REQUIRE(reference.size() == 8);
+  const auto run = RunCommand(Mpirun(2) + sweep + "--out " + mpi);
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  CHECK(run.out.find("8 cells, 0 already done, 8 run now (2 MPI ranks)") != std::string::npos);
+  CHECK(Rows(mpi) == reference);
+  RunCommand("rm -rf " + single + " " + mpi);
+}
