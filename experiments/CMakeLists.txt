@@ -15,7 +15,7 @@ target_include_directories(rdfl_experiments PRIVATE ${PROJECT_BINARY_DIR}/genera
 target_link_libraries(rdfl_experiments PUBLIC rdfl_core rdfl_solvers rdfl_autodiff rdfl_domains
   nlohmann_json::nlohmann_json Threads::Threads)
 
-add_library(rdfl_cli cli/allocator.cc cli/common.cc cli/help.cc cli/cmd_domains.cc cli/cmd_quadrature.cc cli/config_file.cc cli/config_paths.cc cli/train_settings.cc cli/sweep_axes.cc cli/cmd_train.cc cli/cmd_evaluate.cc
+add_library(rdfl_cli cli/allocator.cc cli/common.cc cli/help.cc cli/cmd_domains.cc cli/cmd_quadrature.cc cli/config_file.cc cli/config_paths.cc cli/train_settings.cc cli/sweep_axes.cc cli/sweep_flags.cc cli/cmd_train.cc cli/cmd_evaluate.cc
   cli/cmd_gradcheck.cc cli/cmd_compare.cc cli/cmd_sweep.cc cli/cmd_merge.cc
   cli/cmd_plot.cc cli/cmd_bench.cc cli/cmd_export.cc cli/cmd_reproduce.cc)
 target_link_libraries(rdfl_cli PUBLIC rdfl_experiments Boost::program_options)

@@ -6,7 +6,6 @@
 #include <atomic>
 #include <cstdlib>
 #include <iostream>
-#include <set>
 #include <sstream>
 #include <thread>
 
@@ -14,10 +13,9 @@
 #include "core/parse.h"
 #include "core/plugin_loader.h"
 #include "experiments/cli/common.h"
-#include "experiments/cli/sweep_axes.h"
+#include "experiments/cli/sweep_flags.h"
 #include "experiments/cli/train_settings.h"
 #include "experiments/solver_settings.h"
-#include "experiments/sweep/input_fingerprint.h"
 #include "experiments/sweep/run_sweep.h"
 #ifdef RDFL_HAVE_MPI
 #include "experiments/sweep/mpi_sweep.h"
@@ -62,166 +60,6 @@ std::string ManifestIni(const SweepDefinition& d, const TrainFlags& f, const std
   return ini.str();
 }
 
-// One sweep without axes (or one variant of a sweep with axes) from the flags: the domain's
-// defaults, then the lists of the shorthand axes.
-SweepDefinition ResolveDefinition(const TrainFlags& flags, const std::string& methods,
-                                  const std::string& seeds, const std::vector<std::string>& eval_pw,
-                                  std::string* w_trains_text = nullptr) {
-  auto domain = flags.solver.MakeDomain();
-  const DomainDefaults defaults = domain->defaults();
-  const std::string lambdas = flags.lambda,
-                    w_trains = flags.w_train.empty() ? defaults.w_train : flags.w_train;
-  // Resolve the shared settings with the first λ and w_train, then the lists.
-  TrainFlags first = flags;
-  first.lambda = lambdas.empty() ? "" : Split(lambdas, ',').front();
-  first.w_train = Split(w_trains, ',').front();
-  SweepDefinition d;
-  d.base = first.Resolve(*domain, Method::kDf);
-  d.domain = flags.solver.domain;
-  d.domain_options = flags.solver.domain_options;
-  for (const auto& m : Split(methods, ',')) d.methods.push_back(ParseMethod(Trim(m)));
-  d.lambdas = {defaults.lambda};
-  if (!lambdas.empty()) {
-    d.lambdas.clear();
-    for (const auto& l : Split(lambdas, ',')) d.lambdas.push_back(ParseLambda(l, "--lambda"));
-  }
-  for (std::size_t i = 0; i < std::max<std::size_t>(1, flags.pw.pw.size()); ++i)
-    d.pws.push_back(flags.pw.Resolve(defaults, domain->problem().num_bases(), &d.base.w_train, i));
-  for (const auto& w : Split(w_trains, ','))
-    d.w_trains.push_back(ParsePreference(w, domain->problem().num_bases(), "--w-train"));
-  for (const auto& spec : eval_pw) {
-    PwOptions o = d.pws.front();
-    o.spec = spec;
-    MakeQuadrature(o, &d.base.w_train);
-    d.eval_pws.push_back(o);
-  }
-  d.seeds = ParsePositiveInt(seeds, "--seeds", 1, 1000000);
-  d.root_seed = flags.solver.Seed();
-  d.inputs = DomainInputs(d.domain, d.domain_options);
-  if (w_trains_text) *w_trains_text = w_trains;
-  return d;
-}
-
-// The flags with axis a's value at[a] set, in axis order (none where at[a] < 0).
-TrainFlags WithAxisValues(TrainFlags flags, const std::vector<SweepAxis>& axes, const std::vector<int>& at) {
-  for (std::size_t a = 0; a < axes.size(); ++a) {
-    if (at[a] < 0) continue;
-    const std::string& value = axes[a].values[static_cast<std::size_t>(at[a])];
-    if (axes[a].name == "domain")
-      flags.solver.domain = value;
-    else
-      ApplyAxisValue(axes[a].name, value, &flags);
-  }
-  return flags;
-}
-
-// The variants of a sweep with axes, every one resolved (so every value is parsed and
-// validated by its flag's own parser) before anything runs. Each value is first tried
-// alone (on the first domain), so that an error names the one value at fault.
-void ResolveVariants(const TrainFlags& flags, const std::string& methods, const std::string& seeds,
-                     const std::vector<std::string>& eval_pw, SweepDefinition* d) {
-  const auto& axes = d->axes;
-  const bool domains = axes.front().name == "domain";  // several --domain: always the first axis
-  for (std::size_t a = 0; a < axes.size(); ++a)
-    for (std::size_t v = 0; v < axes[a].values.size(); ++v) {
-      std::vector<int> one(axes.size(), -1);
-      if (domains) one[0] = 0;
-      one[a] = static_cast<int>(v);
-      try {
-        ResolveDefinition(WithAxisValues(flags, axes, one), methods, seeds, eval_pw);
-      } catch (const InputError& e) {
-        throw InputError(Cat("--axis ", axes[a].name, "=", axes[a].values[v], ": ", e.what()));
-      }
-    }
-  std::vector<int> at(axes.size(), 0);
-  for (bool more = true; more;) {
-    nlohmann::json values = nlohmann::json::object();
-    for (std::size_t a = 0; a < axes.size(); ++a)
-      values[axes[a].name] = axes[a].values[static_cast<std::size_t>(at[a])];
-    try {
-      d->variants.push_back(ResolveDefinition(WithAxisValues(flags, axes, at), methods, seeds, eval_pw));
-    } catch (const InputError& e) {
-      std::string label;
-      for (const auto& [name, value] : values.items())
-        label += Cat(label.empty() ? "" : ", ", name, "=", value.get<std::string>());
-      throw InputError(Cat("--axis (", label, "): ", e.what()));
-    }
-    d->variants.back().axis_values = values;
-    more = false;  // the next combination, the last axis fastest
-    for (std::size_t a = axes.size(); a-- > 0;) {
-      if (++at[a] < static_cast<int>(axes[a].values.size())) {
-        more = true;
-        break;
-      }
-      at[a] = 0;
-    }
-  }
-}
-
-// The axes of the command line: several --domain, then every --axis. A shorthand axis
-// (lambda, w-train, methods) becomes its flag's list; an axis whose flag is also given is
-// refused (one of the two values would be silently dropped).
-std::vector<SweepAxis> CommandLineAxes(const std::vector<std::string>& texts, const po::variables_map& vm,
-                                       TrainFlags* flags, std::string* methods) {
-  std::vector<SweepAxis> axes;
-  if (flags->solver.domain.find(',') != std::string::npos) {
-    SweepAxis domains{"domain", {}};
-    for (const auto& name : Split(flags->solver.domain, ',')) {
-      if (Trim(name).empty())
-        throw InputError(Cat("--domain: empty name in ", Quoted(flags->solver.domain), "; give D1,D2,…"));
-      if (std::find(domains.values.begin(), domains.values.end(), Trim(name)) != domains.values.end())
-        throw InputError(Cat("--domain: '", Trim(name), "' is given twice"));
-      domains.values.push_back(Trim(name));
-    }
-    axes.push_back(domains);
-  }
-  const auto given = [&](const std::string& flag) { return vm.count(flag) && !vm[flag].defaulted(); };
-  for (const auto& text : texts) {
-    SweepAxis axis = ParseAxis(text);
-    for (const auto& a : axes)
-      if (a.name == axis.name)
-        throw InputError(Cat("--axis ", axis.name, ": given twice; give its values once"));
-    const std::string flag = axis.name.rfind("domain.", 0) == 0 ? "domain-option" : axis.name;
-    bool conflict = given(flag);
-    if (flag == "domain-option") {
-      conflict = false;
-      for (const auto& kv : flags->solver.domain_options)
-        conflict = conflict || Trim(Split(kv, '=').front()) == axis.name.substr(7);
-    }
-    if (conflict)
-      throw InputError(
-          Cat("--axis ", axis.name, ": --", flag, " is given too; give the values once, in --axis"));
-    std::string joined;
-    for (const auto& v : axis.values) joined += (joined.empty() ? "" : ",") + v;
-    if (axis.name == "lambda")
-      flags->lambda = joined;
-    else if (axis.name == "w-train")
-      flags->w_train = joined;
-    else if (axis.name == "methods")
-      *methods = joined;
-    else
-      axes.push_back(axis);
-  }
-  return axes;
-}
-
-// manifest.ini of a sweep with axes: every flag as given (a config file's included), so that
-// `--config DIR/manifest.ini --resume` resolves the same variants.
-std::string AxesManifestIni(const po::variables_map& vm, const std::string& out) {
-  static const std::set<std::string> run_only = {"config", "out", "resume", "shard", "jobs", "dry-run"};
-  std::ostringstream ini;
-  ini << "# rdfl sweep --config " << out << "/manifest.ini --resume   re-runs this sweep\n";
-  for (const auto& [name, value] : vm) {
-    if (value.defaulted() || run_only.count(name)) continue;
-    if (const auto* text = boost::any_cast<std::string>(&value.value()))
-      ini << name << " = " << *text << "\n";
-    if (const auto* list = boost::any_cast<std::vector<std::string>>(&value.value()))
-      for (const auto& item : *list) ini << name << " = " << item << "\n";
-  }
-  ini << "out = .\n";
-  return ini.str();
-}
-
 // Parses the command line into the sweep; false if it only printed --help.
 bool ParseSweep(const std::vector<std::string>& args, SweepDefinition* definition, SweepRunOptions* options,
                 std::string* shard_text, bool* jobs_given, bool* dry_run = nullptr) {
@@ -257,10 +95,10 @@ bool ParseSweep(const std::vector<std::string>& args, SweepDefinition* definitio
   d.axes = CommandLineAxes(axis_texts, vm, &flags, &methods);
   if (d.axes.empty()) {
     std::string w_trains;
-    d = ResolveDefinition(flags, methods, seeds, eval_pw, &w_trains);
+    d = ResolveSweepDefinition(flags, methods, seeds, eval_pw, &w_trains);
     options->manifest_ini = ManifestIni(d, flags, methods, flags.lambda, w_trains, out);
   } else {
-    ResolveVariants(flags, methods, seeds, eval_pw, &d);
+    ResolveSweepVariants(flags, methods, seeds, eval_pw, &d);
     d.Validate();  // two values that resolve to the same settings ("0.1" and "0.10")
     options->manifest_ini = AxesManifestIni(vm, out);
   }
