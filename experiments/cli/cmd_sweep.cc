@@ -2,6 +2,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <iostream>
@@ -12,9 +13,9 @@
 #include "core/parse.h"
 #include "core/plugin_loader.h"
 #include "experiments/cli/common.h"
+#include "experiments/cli/sweep_flags.h"
 #include "experiments/cli/train_settings.h"
 #include "experiments/solver_settings.h"
-#include "experiments/sweep/input_fingerprint.h"
 #include "experiments/sweep/run_sweep.h"
 #ifdef RDFL_HAVE_MPI
 #include "experiments/sweep/mpi_sweep.h"
@@ -61,64 +62,52 @@ std::string ManifestIni(const SweepDefinition& d, const TrainFlags& f, const std
 
 // Parses the command line into the sweep; false if it only printed --help.
 bool ParseSweep(const std::vector<std::string>& args, SweepDefinition* definition, SweepRunOptions* options,
-                std::string* shard_text, bool* jobs_given) {
-  po::options_description desc("rdfl sweep: train a grid of cells (methods × w_train × P(w) × λ × seeds)");
+                std::string* shard_text, bool* jobs_given, bool* dry_run = nullptr) {
+  po::options_description desc(
+      "rdfl sweep: train a grid of cells (methods × w_train × P(w) × λ × seeds × axes)");
   TrainFlags flags;
   std::string methods = "df,rdf,mle", seeds = "1", jobs, out, shard;
-  std::vector<std::string> eval_pw;
+  std::vector<std::string> eval_pw, axis_texts;
   flags.Add(desc, /*pw_repeatable=*/true);
   desc.add_options()("methods", po::value(&methods)->default_value(methods),
                      "comma-separated subset of mle,df,rdf,true")(
       "seeds", po::value(&seeds)->default_value(seeds), "number of seeds per cell (derived from --seed)")(
+      "axis", po::value(&axis_texts)->composing(),
+      "sweep any train flag or domain option: NAME=V1,V2,… or NAME=LO:HI:N, e.g. tau=0.1,0.2 or "
+      "domain.size=12,24 (repeatable; docs/sweeps.md); --domain takes a list D1,D2,…")(
       "jobs", po::value(&jobs), "cells run in parallel (default: the number of cores)")(
-      "out", po::value(&out)->required(), "output folder (manifest, results.jsonl, results.csv)")(
+      "out", po::value(&out), "output folder (manifest, results.jsonl, results.csv); required")(
       "eval-pw", po::value(&eval_pw)->composing(),
       "extra P(w) regions every cell is also evaluated on (repeatable)")(
       "resume", po::bool_switch(), "finish the missing cells of an existing sweep in --out")(
-      "shard", po::value(&shard), "run only slice I of N of the cells, I/N (e.g. a Slurm array task)");
+      "shard", po::value(&shard), "run only slice I of N of the cells, I/N (e.g. a Slurm array task)")(
+      "dry-run", po::bool_switch(), "print the number of cells and the first few, run nothing");
   po::variables_map vm;
   if (!Parse("sweep",
-             "--domain D --out DIR [--lambda 0,1,10] [--pw SPEC ...] [--w-train 0.25,0.75] [--seeds N]", desc,
-             args, &vm))
+             "--domain D --out DIR [--lambda 0,1,10] [--pw SPEC ...] [--w-train 0.25,0.75] [--seeds N] "
+             "[--axis NAME=V1,V2 ...]",
+             desc, args, &vm))
     return false;
-  auto domain = flags.solver.MakeDomain();
-  const DomainDefaults defaults = domain->defaults();
-  const std::string lambdas = flags.lambda,
-                    w_trains = flags.w_train.empty() ? defaults.w_train : flags.w_train;
-  // Resolve the shared settings with the first λ and w_train, then the lists.
-  TrainFlags first = flags;
-  first.lambda = lambdas.empty() ? "" : Split(lambdas, ',').front();
-  first.w_train = Split(w_trains, ',').front();
+  if (dry_run) *dry_run = vm["dry-run"].as<bool>();
+  if (out.empty() && !vm["dry-run"].as<bool>())
+    throw InputError("the option '--out' is required but missing (see `rdfl sweep --help`)");
   SweepDefinition& d = *definition;
-  d.base = first.Resolve(*domain, Method::kDf);
-  d.domain = flags.solver.domain;
-  d.domain_options = flags.solver.domain_options;
-  for (const auto& m : Split(methods, ',')) d.methods.push_back(ParseMethod(Trim(m)));
-  d.lambdas = {defaults.lambda};
-  if (!lambdas.empty()) {
-    d.lambdas.clear();
-    for (const auto& l : Split(lambdas, ',')) d.lambdas.push_back(ParseLambda(l, "--lambda"));
+  d.axes = CommandLineAxes(axis_texts, vm, &flags, &methods);
+  if (d.axes.empty()) {
+    std::string w_trains;
+    d = ResolveSweepDefinition(flags, methods, seeds, eval_pw, &w_trains);
+    options->manifest_ini = ManifestIni(d, flags, methods, flags.lambda, w_trains, out);
+  } else {
+    ResolveSweepVariants(flags, methods, seeds, eval_pw, &d);
+    d.Validate();  // two values that resolve to the same settings ("0.1" and "0.10")
+    options->manifest_ini = AxesManifestIni(vm, out);
   }
-  for (std::size_t i = 0; i < std::max<std::size_t>(1, flags.pw.pw.size()); ++i)
-    d.pws.push_back(flags.pw.Resolve(defaults, domain->problem().num_bases(), &d.base.w_train, i));
-  for (const auto& w : Split(w_trains, ','))
-    d.w_trains.push_back(ParsePreference(w, domain->problem().num_bases(), "--w-train"));
-  for (const auto& spec : eval_pw) {
-    PwOptions o = d.pws.front();
-    o.spec = spec;
-    MakeQuadrature(o, &d.base.w_train);
-    d.eval_pws.push_back(o);
-  }
-  d.seeds = ParsePositiveInt(seeds, "--seeds", 1, 1000000);
-  d.root_seed = flags.solver.Seed();
-  d.inputs = DomainInputs(d.domain, d.domain_options);
   SweepRunOptions& o = *options;
   o.out_dir = out;
   o.resume = vm["resume"].as<bool>();
   o.jobs = jobs.empty() ? std::max(1u, std::thread::hardware_concurrency())
                         : ParsePositiveInt(jobs, "--jobs", 1, 4096);
   if (!shard.empty()) ParseShard(shard, &o);
-  o.manifest_ini = ManifestIni(d, flags, methods, lambdas, w_trains, out);
   *shard_text = shard;
   *jobs_given = !jobs.empty();
   return true;
@@ -187,7 +176,7 @@ void InstallInterruptMessage(const SweepDefinition& d, SweepRunOptions* o, const
   for (int k = 0; k < 2; ++k)
     g_interrupt.head[k] = Cat(lead, "rdfl sweep: interrupted by ", k == 0 ? "SIGINT" : "SIGTERM", " after ");
   std::string resume = ShellQuote(ProgramPath());
-  const std::string plugin = PluginOrigin(d.domain);
+  const std::string plugin = PluginOrigin(d.variants.empty() ? d.domain : d.variants.front().domain);
   if (!plugin.empty()) resume += " --plugin " + ShellQuote(plugin);
   resume += " sweep --config " + ShellQuote(o->out_dir + "/manifest.ini") + " --resume";
   if (o->shard_count > 1) resume += " --shard " + shard;
@@ -198,6 +187,33 @@ void InstallInterruptMessage(const SweepDefinition& d, SweepRunOptions* o, const
   action.sa_handler = OnInterrupt;
   sigemptyset(&action.sa_mask);
   for (int sig : {SIGINT, SIGTERM}) ::sigaction(sig, &action, nullptr);
+}
+
+// `--dry-run`: the cells the sweep (or this shard) would run, the first few of them in
+// canonical order, and nothing touched.
+void PrintDryRun(const SweepDefinition& d, const SweepRunOptions& o, const std::string& shard) {
+  constexpr int kShown = 10;
+  std::vector<SweepCell> cells;
+  for (auto& c : EnumerateCells(d))
+    if (c.index % o.shard_count == o.shard_index) cells.push_back(std::move(c));
+  std::cout << "sweep --dry-run: " << cells.size() << " cells"
+            << (o.shard_count > 1 ? Cat(" in shard ", shard) : "")
+            << (d.variants.empty() ? "" : Cat(" (", d.variants.size(), " axis combinations)"))
+            << "; nothing was run or written\n";
+  for (std::size_t i = 0; i < cells.size() && i < static_cast<std::size_t>(kShown); ++i) {
+    const SweepCell& c = cells[i];
+    const SweepDefinition& v = d.VariantOf(c);
+    std::cout << "  cell " << c.index << " " << c.key << ": domain=" << v.domain;
+    if (v.axis_values.is_object())
+      for (const auto& [name, value] : v.axis_values.items())
+        if (name != "domain") std::cout << " " << name << "=" << value.get<std::string>();
+    std::cout << " method=" << ToString(c.method);
+    if (c.method == Method::kRdf) std::cout << " lambda=" << c.lambda;
+    std::cout << " w_train=" << FormatPreference(c.settings.w_train) << " pw=" << c.settings.pw.spec
+              << " seed_index=" << c.seed_index << "\n";
+  }
+  if (cells.size() > static_cast<std::size_t>(kShown))
+    std::cout << "  … and " << cells.size() - kShown << " more\n";
 }
 
 // The cells of this shard, without touching the folder (for the interrupt message).
@@ -214,6 +230,13 @@ int RunSweep(const std::vector<std::string>& args) {
   SweepRunOptions o;
   std::string shard;
   bool jobs_given = false;
+  // A dry run only parses and enumerates, in one process (under mpirun too).
+  if (std::find(args.begin(), args.end(), "--dry-run") != args.end()) {
+    bool dry_run = false;
+    if (!ParseSweep(args, &d, &o, &shard, &jobs_given, &dry_run)) return 0;
+    PrintDryRun(d, o, shard);
+    return 0;
+  }
 #ifdef RDFL_HAVE_MPI
   // Under mpirun / srun with more than one rank, the cells are spread over the ranks
   // (experiments/sweep/mpi_sweep.h); with one rank, or without a launcher, this is the
