@@ -337,7 +337,7 @@ TEST_CASE("gradcheck CLI: the JSON carries the settings and the per-component ta
 // `gradcheck --domain toy --objective rdf --tau 0.1 --theta 4` failed with relative error 1.
 // Now the IFT must match one side and say so; a 1e-4 fault there must still be caught, and
 // off the nodes no kink may be reported.
-TEST_CASE("gradcheck at a kink: theta on a node of the toy's piecewise-linear model, judged one side at a time") {
+TEST_CASE("gradcheck at a kink: theta on a node of the toy's piecewise-linear model, one side at a time") {
   RegisterBuiltinDomains();
   const auto toy = DomainRegistry::Global().Create("toy", DomainConfig{});
   const Preference w = PreferenceFromScalar(1.0);
