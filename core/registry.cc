@@ -9,22 +9,53 @@ DomainRegistry& DomainRegistry::Global() {
   return registry;
 }
 
-void DomainRegistry::Register(std::string name, std::string description, DomainFactory factory) {
-  if (name.empty()) throw InputError("domain registry: a domain needs a non-empty name");
-  if (domains_.count(name))
-    throw InputError(Cat("domain registry: domain '", name, "' is already registered"));
-  if (!factory) throw InputError(Cat("domain registry: domain '", name, "' has no factory"));
-  DomainInfo info{name, std::move(description), std::move(factory)};
+void DomainRegistry::Insert(DomainInfo info) {
+  if (info.name.empty()) throw InputError("domain registry: a domain needs a non-empty name");
+  if (domains_.count(info.name))
+    throw InputError(Cat("domain registry: domain '", info.name, "' is already registered"));
+  if (!info.factory && !info.lqr_factory)
+    throw InputError(Cat("domain registry: domain '", info.name, "' has no factory"));
+  std::string name = info.name;
   domains_.emplace(std::move(name), std::move(info));
+}
+
+void DomainRegistry::Register(std::string name, std::string description, DomainFactory factory) {
+  Insert({std::move(name), std::move(description), std::move(factory), DomainFamily::kTabular, nullptr});
+}
+
+void DomainRegistry::RegisterLqr(std::string name, std::string description, LqrDomainFactory factory) {
+  Insert({std::move(name), std::move(description), nullptr, DomainFamily::kLqr, std::move(factory)});
 }
 
 bool DomainRegistry::Contains(const std::string& name) const { return domains_.count(name) > 0; }
 
-std::unique_ptr<Domain> DomainRegistry::Create(const std::string& name, const DomainConfig& config) const {
+const DomainInfo& DomainRegistry::Find(const std::string& name) const {
   const auto it = domains_.find(name);
   if (it == domains_.end())
     throw InputError(Cat("--domain: unknown domain ", Quoted(name), " (known: ", KnownNames(), ")"));
-  auto domain = it->second.factory(config);
+  return it->second;
+}
+
+DomainFamily DomainRegistry::Family(const std::string& name) const { return Find(name).family; }
+
+std::unique_ptr<LqrDomain> DomainRegistry::CreateLqr(const std::string& name,
+                                                     const DomainConfig& config) const {
+  const DomainInfo& info = Find(name);
+  if (info.family != DomainFamily::kLqr)
+    throw InputError(Cat("--domain: ", Quoted(name), " is a tabular domain; this needs an LQR domain"));
+  auto domain = info.lqr_factory(config);
+  if (!domain) throw InputError(Cat("domain '", name, "': its factory returned nothing"));
+  config.CheckAllUsed(name);
+  ValidateLqrDomain(*domain, name);
+  return domain;
+}
+
+std::unique_ptr<Domain> DomainRegistry::Create(const std::string& name, const DomainConfig& config) const {
+  const DomainInfo& info = Find(name);
+  if (info.family != DomainFamily::kTabular)
+    throw InputError(Cat("--domain: ", Quoted(name), " is an LQR domain (family lqr); this command or "
+                         "option needs a tabular domain"));
+  auto domain = info.factory(config);
   if (!domain) throw InputError(Cat("domain '", name, "': its factory returned nothing"));
   config.CheckAllUsed(name);
   ValidateDomain(*domain, name);
@@ -57,6 +88,13 @@ void ValidateDomain(const Domain& domain, const std::string& name) {
 std::vector<DomainInfo> DomainRegistry::List() const {
   std::vector<DomainInfo> out;
   for (const auto& [name, info] : domains_) out.push_back(info);
+  return out;
+}
+
+std::vector<DomainInfo> DomainRegistry::List(DomainFamily family) const {
+  std::vector<DomainInfo> out;
+  for (const auto& [name, info] : domains_)
+    if (info.family == family) out.push_back(info);
   return out;
 }
 

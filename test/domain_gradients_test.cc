@@ -31,7 +31,7 @@ std::vector<PreferenceTerm> RdfTermsFor(const Domain& d, int points) {
 
 TEST_CASE("every registered domain: DF and RDF gradients agree every way") {
   RegisterBuiltinDomains();
-  for (const auto& info : DomainRegistry::Global().List()) {
+  for (const auto& info : DomainRegistry::Global().List(DomainFamily::kTabular)) {
     auto d = DomainRegistry::Global().Create(info.name);
     const Eigen::VectorXd theta = d->model().default_theta();
     const Preference w = ParsePreference(d->defaults().w_train, d->problem().num_bases(), "w");
@@ -45,7 +45,7 @@ TEST_CASE("every registered domain: DF and RDF gradients agree every way") {
 
 TEST_CASE("the Taylor test rejects a gradient that is slightly wrong") {
   RegisterBuiltinDomains();
-  for (const auto& info : DomainRegistry::Global().List()) {
+  for (const auto& info : DomainRegistry::Global().List(DomainFamily::kTabular)) {
     INFO("domain ", info.name);
     auto d = DomainRegistry::Global().Create(info.name);
     const Eigen::VectorXd theta = d->model().default_theta();
@@ -65,7 +65,7 @@ TEST_CASE("the Taylor test rejects a gradient that is slightly wrong") {
 
 TEST_CASE("gradients are bit-identical whatever the thread count") {
   RegisterBuiltinDomains();
-  for (const auto& info : DomainRegistry::Global().List()) {
+  for (const auto& info : DomainRegistry::Global().List(DomainFamily::kTabular)) {
     INFO("domain ", info.name);
     auto d = DomainRegistry::Global().Create(info.name);
     const auto terms = RdfTermsFor(*d, 5);

@@ -55,7 +55,7 @@ std::vector<SweepDomain> AllDomains() {
       {"cancer", {"mtd_nodes=4", "conc_nodes=2", "rollouts=1"}},
   };
   std::vector<SweepDomain> out;
-  for (const auto& info : DomainRegistry::Global().List()) {
+  for (const auto& info : DomainRegistry::Global().List(DomainFamily::kTabular)) {
     DomainConfig config;
     if (small.count(info.name))
       for (const auto& kv : small.at(info.name)) config.Set(kv);

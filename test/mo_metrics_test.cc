@@ -59,7 +59,7 @@ TEST_CASE("expected utility: the best policy of the set at each test preference"
 
 TEST_CASE("per-basis returns: w·V is the deployed return, for every registered domain and both policies") {
   RegisterBuiltinDomains();
-  for (const auto& info : DomainRegistry::Global().List()) {
+  for (const auto& info : DomainRegistry::Global().List(DomainFamily::kTabular)) {
     CAPTURE(info.name);
     const auto domain = DomainRegistry::Global().Create(info.name);
     const int K = domain->problem().num_bases();

@@ -148,7 +148,7 @@ TEST_CASE(
 }
 
 TEST_CASE("domain defaults: every registered domain's defaults round-trip through their field table") {
-  for (const auto& info : DomainRegistry::Global().List()) {
+  for (const auto& info : DomainRegistry::Global().List(DomainFamily::kTabular)) {
     INFO(info.name);
     const DomainDefaults d = DomainRegistry::Global().Create(info.name)->defaults();
     DomainDefaults back;

@@ -76,7 +76,7 @@ TEST_CASE("reuse path = straightforward path to 1e-8 on navigation, cold and alo
 
 TEST_CASE("reuse path = straightforward path to 1e-8 on every registered domain") {
   RegisterBuiltinDomains();
-  for (const auto& info : DomainRegistry::Global().List()) {
+  for (const auto& info : DomainRegistry::Global().List(DomainFamily::kTabular)) {
     INFO("domain ", info.name);
     auto d = DomainRegistry::Global().Create(info.name);
     const auto terms = Rdf(*d, 5);

@@ -40,7 +40,7 @@ struct Loop {
 
 TEST_CASE("soft value iteration and Newton reach the same fixed point on every domain") {
   RegisterBuiltinDomains();
-  for (const auto& info : DomainRegistry::Global().List()) {
+  for (const auto& info : DomainRegistry::Global().List(DomainFamily::kTabular)) {
     auto d = DomainRegistry::Global().Create(info.name);
     INFO("domain ", info.name);
     PlannerOptions newton, vi;

@@ -8,7 +8,7 @@ using namespace rdfl;
 
 TEST_CASE("double and Jet evaluations agree on values for every domain's model and operator") {
   RegisterBuiltinDomains();
-  for (const auto& info : DomainRegistry::Global().List()) {
+  for (const auto& info : DomainRegistry::Global().List(DomainFamily::kTabular)) {
     INFO("domain ", info.name);
     auto d = DomainRegistry::Global().Create(info.name);
     const ModelClass& model = d->model();

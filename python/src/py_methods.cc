@@ -138,7 +138,7 @@ py::object Export(const std::shared_ptr<PyDomain>& d, const std::string& out, py
 
 py::list Domains() {
   py::list out;
-  for (const auto& info : DomainRegistry::Global().List()) {
+  for (const auto& info : DomainRegistry::Global().List(DomainFamily::kTabular)) {
     py::dict row;
     row["name"] = info.name;
     row["description"] = info.description;
