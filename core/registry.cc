@@ -53,7 +53,8 @@ std::unique_ptr<LqrDomain> DomainRegistry::CreateLqr(const std::string& name,
 std::unique_ptr<Domain> DomainRegistry::Create(const std::string& name, const DomainConfig& config) const {
   const DomainInfo& info = Find(name);
   if (info.family != DomainFamily::kTabular)
-    throw InputError(Cat("--domain: ", Quoted(name), " is an LQR domain (family lqr); this command or "
+    throw InputError(Cat("--domain: ", Quoted(name),
+                         " is an LQR domain (family lqr); this command or "
                          "option needs a tabular domain"));
   auto domain = info.factory(config);
   if (!domain) throw InputError(Cat("domain '", name, "': its factory returned nothing"));

@@ -46,7 +46,7 @@ class DomainRegistry {
   std::unique_ptr<LqrDomain> CreateLqr(const std::string& name, const DomainConfig& config = {}) const;
   std::vector<DomainInfo> List() const;                     // sorted by name, every family
   std::vector<DomainInfo> List(DomainFamily family) const;  // sorted by name, one family
-  std::string KnownNames() const;        // "a, b, c"
+  std::string KnownNames() const;                           // "a, b, c"
 
  private:
   const DomainInfo& Find(const std::string& name) const;

@@ -2,6 +2,7 @@
 
 #include "core/registry.h"
 #include "domains/cancer/cancer_domain.h"
+#include "domains/cancer_lqr/cancer_lqr_domain.h"
 #include "domains/chain/chain_domain.h"
 #include "domains/file/file_domain.h"
 #include "domains/mountain_car/mountain_car_domain.h"
@@ -27,6 +28,22 @@ void RegisterBuiltinDomains() {
           o.rollouts = config.GetInt("rollouts", o.rollouts, 1, 100000);
           o.mle_episodes = config.GetInt("mle_episodes", o.mle_episodes, 1, 100000);
           return std::make_unique<CancerDomain>(config.seed, o);
+        });
+  if (!registry.Contains("cancer-lqr"))
+    registry.RegisterLqr(
+        "cancer-lqr",
+        "the paper's cancer setting planned by soft LQR (§4): linear model of the Ribba/Yauney-Shah "
+        "compartments, horizon 30, deployed in the nonlinear simulator; options sigma, control_cost, "
+        "tau, train_rollouts, eval_rollouts, mle_episodes",
+        [](const DomainConfig& config) {
+          CancerLqrOptions o;
+          o.sigma = config.GetDouble("sigma", o.sigma, 0.0, 0.2);
+          o.control_cost = config.GetDouble("control_cost", o.control_cost, 0.1, 1000.0);
+          o.tau = config.GetDouble("tau", o.tau, 1e-3, 100.0);
+          o.train_rollouts = config.GetInt("train_rollouts", o.train_rollouts, 2, 100000);
+          o.eval_rollouts = config.GetInt("eval_rollouts", o.eval_rollouts, 2, 100000);
+          o.mle_episodes = config.GetInt("mle_episodes", o.mle_episodes, 1, 100000);
+          return std::make_unique<CancerLqrDomain>(config.seed, o);
         });
   if (!registry.Contains("toy"))
     registry.Register("toy",

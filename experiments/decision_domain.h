@@ -35,6 +35,7 @@ class DecisionDomain {
   virtual DomainFamily family() const = 0;
   virtual int num_bases() const = 0;
   virtual double default_tau() const = 0;  // the objective's τ when --tau is not given
+  virtual double gamma() const = 0;
   virtual DomainDefaults defaults() const = 0;
 
   // The model class's parameter box and names.
@@ -49,6 +50,9 @@ class DecisionDomain {
   virtual Eigen::VectorXd SeededStart(std::uint64_t seed) const = 0;
 
   virtual Eigen::VectorXd FitMle(std::uint64_t seed) const = 0;
+  // Whether the True method has a model to plan with (an LQR domain whose truth is a
+  // nonlinear simulator has none: the linear planner cannot plan in it).
+  virtual bool has_true_model() const = 0;
   // Refuses (InputError, one line naming them) options that do not apply to this family.
   virtual void CheckApplicable(const ObjectiveOptions& options) const = 0;
   virtual std::unique_ptr<TrainingObjective> MakeObjective(std::vector<PreferenceTerm> terms,
@@ -68,7 +72,8 @@ class DecisionDomain {
 std::unique_ptr<DecisionDomain> ViewDecisionDomain(const Domain& domain);
 std::unique_ptr<DecisionDomain> ViewDecisionDomain(const LqrDomain& domain);
 // Builds the registered domain `name` of either family and owns it.
-std::unique_ptr<DecisionDomain> CreateDecisionDomain(const std::string& name, const DomainConfig& config = {});
+std::unique_ptr<DecisionDomain> CreateDecisionDomain(const std::string& name,
+                                                     const DomainConfig& config = {});
 
 DeployedEvaluation EvaluateDeployed(const DecisionDomain& domain, const std::optional<Eigen::VectorXd>& theta,
                                     const Quadrature& quadrature, const EvaluationOptions& options);

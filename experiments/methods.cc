@@ -71,8 +71,8 @@ void TrainSettings::Validate() const {
 
 namespace {
 
-Eigen::VectorXd RestartPoint(const ModelClass& model, std::uint64_t seed, int restart) {
-  if (restart == 0) return SeededStart(model, seed);  // default θ, jittered by the seed
+Eigen::VectorXd RestartPoint(const DecisionDomain& model, std::uint64_t seed, int restart) {
+  if (restart == 0) return model.SeededStart(seed);  // default θ, jittered by the seed
   Rng rng(DeriveSeed(seed, static_cast<std::uint64_t>(restart)));
   const Eigen::VectorXd lo = model.lower_bounds(), hi = model.upper_bounds();
   Eigen::VectorXd theta(model.num_params());
@@ -94,9 +94,9 @@ struct TermSource {
 };
 
 // The stage temperatures of --anneal-tau (empty without it).
-std::vector<double> AnnealingTemperatures(const Domain& domain, const TrainSettings& settings) {
+std::vector<double> AnnealingTemperatures(const DecisionDomain& domain, const TrainSettings& settings) {
   if (!settings.anneal_tau) return {};
-  const double tau0 = settings.objective.tau > 0.0 ? settings.objective.tau : domain.problem().tau;
+  const double tau0 = settings.objective.tau > 0.0 ? settings.objective.tau : domain.default_tau();
   std::vector<double> taus;
   for (int k = 0; k < settings.anneal_stages; ++k)
     taus.push_back(
@@ -105,23 +105,22 @@ std::vector<double> AnnealingTemperatures(const Domain& domain, const TrainSetti
   return taus;
 }
 
-Eigen::VectorXd ClampToBox(const Eigen::VectorXd& theta, const ModelClass& model) {
+Eigen::VectorXd ClampToBox(const Eigen::VectorXd& theta, const DecisionDomain& model) {
   return theta.cwiseMax(model.lower_bounds()).cwiseMin(model.upper_bounds());
 }
 
 // Maximises the objective of the terms from each restart point; returns the best.
-void OptimiseTerms(const Domain& domain, const TermSource& source, const TrainSettings& settings,
+void OptimiseTerms(const DecisionDomain& domain, const TermSource& source, const TrainSettings& settings,
                    const std::vector<Eigen::VectorXd>& starts, TrainResult* result) {
-  const ModelClass& model = domain.model();
-  std::unique_ptr<DecisionObjective> objective;
+  const DecisionDomain& model = domain;
+  std::unique_ptr<TrainingObjective> objective;
   int evaluations = 0;
   // Rebuilding the objective drops its warm starts, so it is done only when the terms change.
   auto retarget = [&](const Eigen::VectorXd& theta, bool first) {
-    objective = std::make_unique<DecisionObjective>(domain, source.choose(theta, first), settings.objective);
+    objective = domain.MakeObjective(source.choose(theta, first), settings.objective);
     evaluations = 0;
   };
-  if (!source.choose)
-    objective = std::make_unique<DecisionObjective>(domain, source.fixed, settings.objective);
+  if (!source.choose) objective = domain.MakeObjective(source.fixed, settings.objective);
   auto f = [&](const Eigen::VectorXd& theta) {
     if (source.choose && (!objective || evaluations >= source.every)) retarget(theta, !objective);
     ++evaluations;
@@ -142,7 +141,7 @@ void OptimiseTerms(const Domain& domain, const TermSource& source, const TrainSe
     for (int k = 0; k < stages; ++k) {
       ObjectiveOptions o = settings.objective;
       o.tau = taus[k];
-      objective = std::make_unique<DecisionObjective>(domain, source.fixed, o);
+      objective = domain.MakeObjective(source.fixed, o);
       AdamOptions adam = settings.adam;
       adam.iterations = settings.adam.iterations / stages + (k < settings.adam.iterations % stages ? 1 : 0);
       const AdamResult run =
@@ -191,8 +190,8 @@ void OptimiseTerms(const Domain& domain, const TermSource& source, const TrainSe
 
 // The RDF terms for λ: on the quadrature of settings.pw, or (--pw-tolerance) on the one
 // chosen at the current θ, each choice recorded in `result`.
-TermSource RdfSource(const Domain& domain, const TrainSettings& settings, const Quadrature& quadrature,
-                     double lambda, TrainResult* result) {
+TermSource RdfSource(const DecisionDomain& decision, const TrainSettings& settings,
+                     const Quadrature& quadrature, double lambda, TrainResult* result) {
   TermSource source;
   if (!settings.pw_tolerance) {
     source.fixed = RdfTerms(quadrature, settings.w_train, lambda);
@@ -202,6 +201,8 @@ TermSource RdfSource(const Domain& domain, const TrainSettings& settings, const 
   // The gradient's error is judged against its size at the first choice of the run (a
   // restart's start), not only against its current size, which vanishes at the optimum.
   auto scale = std::make_shared<double>(0.0);
+  // The error estimate runs the tabular pipeline; Train refuses --pw-tolerance elsewhere.
+  const Domain& domain = *decision.tabular();
   source.choose = [&domain, &settings, lambda, result, scale](const Eigen::VectorXd& theta, bool first) {
     if (first) *scale = 0.0;
     QuadratureChoice choice = ChooseQuadrature(domain, settings.pw, *settings.pw_tolerance, settings.w_train,
@@ -215,28 +216,27 @@ TermSource RdfSource(const Domain& domain, const TrainSettings& settings, const 
   return source;
 }
 
-std::vector<Eigen::VectorXd> RestartPoints(const ModelClass& model, const TrainSettings& settings) {
+std::vector<Eigen::VectorXd> RestartPoints(const DecisionDomain& model, const TrainSettings& settings) {
   std::vector<Eigen::VectorXd> starts;
   for (int r = 0; r < settings.restarts; ++r) starts.push_back(RestartPoint(model, settings.seed, r));
   return starts;
 }
 
-double SoftReturn(const Domain& domain, const Eigen::VectorXd& theta, const Preference& w,
+double SoftReturn(const DecisionDomain& domain, const Eigen::VectorXd& theta, const Preference& w,
                   const ObjectiveOptions& o) {
-  DecisionObjective objective(domain, DfTerms(w), o);
-  return objective.Evaluate(theta, false).value;
+  return domain.MakeObjective(DfTerms(w), o)->Evaluate(theta, false).value;
 }
 
 // The constrained form (paper Eq 6): maximise Σ c_w J_w subject to
 // J_wt(θ_DF) − J_wt(θ) ≤ δ, by dual ascent on λ. Each dual step re-optimises θ for the
 // current λ (from the previous θ) and moves λ multiplicatively by the constraint's
 // violation; the best feasible iterate is returned.
-void TrainConstrained(const Domain& domain, const TrainSettings& settings, const Quadrature& quadrature,
-                      TrainResult* result) {
+void TrainConstrained(const DecisionDomain& domain, const TrainSettings& settings,
+                      const Quadrature& quadrature, TrainResult* result) {
   TrainSettings df = settings;
   df.method = Method::kDf;
   TrainResult df_result;
-  OptimiseTerms(domain, {DfTerms(settings.w_train)}, df, RestartPoints(domain.model(), settings), &df_result);
+  OptimiseTerms(domain, {DfTerms(settings.w_train)}, df, RestartPoints(domain, settings), &df_result);
   // Whether anything was learned is judged on the DF phase: it is the run from the starts.
   result->improved = df_result.improved;
   result->start_objective = df_result.start_objective;
@@ -283,11 +283,15 @@ void TrainConstrained(const Domain& domain, const TrainSettings& settings, const
 }  // namespace
 
 TrainSettings DefaultSettings(const Domain& domain, Method method) {
+  return DefaultSettings(*ViewDecisionDomain(domain), method);
+}
+
+TrainSettings DefaultSettings(const DecisionDomain& domain, Method method) {
   const DomainDefaults d = domain.defaults();
   TrainSettings s;
   s.method = method;
-  s.w_train = ParsePreference(d.w_train, domain.problem().num_bases(), "domain default w_train");
-  s.pw = {d.pw, d.pw_points, QuadratureRule::kTrapezoid, domain.problem().num_bases()};
+  s.w_train = ParsePreference(d.w_train, domain.num_bases(), "domain default w_train");
+  s.pw = {d.pw, d.pw_points, QuadratureRule::kTrapezoid, domain.num_bases()};
   s.lambda = d.lambda;
   s.restarts = d.restarts;
   s.adam.iterations = d.iterations;
@@ -307,12 +311,23 @@ std::string TrainingWarning(const TrainSettings& settings, const TrainResult& re
 }
 
 TrainResult Train(const Domain& domain, const TrainSettings& settings) {
+  return Train(*ViewDecisionDomain(domain), settings);
+}
+
+TrainResult Train(const DecisionDomain& domain, const TrainSettings& settings) {
   settings.Validate();
+  domain.CheckApplicable(settings.objective);
+  if (settings.method == Method::kTrue && !domain.has_true_model())
+    throw InputError(Cat("--method true: not applicable to this ", ToString(domain.family()),
+                         " domain: its truth is a nonlinear simulator, which the linear planner cannot plan in"));
+  if (settings.pw_tolerance && !domain.tabular())
+    throw InputError(Cat("--pw-tolerance: applies to tabular domains only (this one is ",
+                         ToString(domain.family()), "; choose --pw-points instead)"));
   const auto start = std::chrono::steady_clock::now();
   const Quadrature quadrature = MakeQuadrature(settings.pw, &settings.w_train);
   TrainResult result;
   result.objective = std::numeric_limits<double>::quiet_NaN();
-  const ModelClass& model = domain.model();
+  const DecisionDomain& model = domain;
   switch (settings.method) {
     case Method::kTrue:
       break;
@@ -331,11 +346,11 @@ TrainResult Train(const Domain& domain, const TrainSettings& settings) {
                       RestartPoints(model, settings), &result);
       break;
   }
-  result.J_train = DeployedReturn(domain, result.theta, settings.w_train, settings.evaluation);
+  result.J_train = domain.DeployedReturn(result.theta, settings.w_train, settings.evaluation);
   result.test = EvaluateDeployed(domain, result.theta, quadrature, settings.evaluation);
   EvaluationOptions other = settings.evaluation;
   other.policy = other.policy == PolicyKind::kGreedy ? PolicyKind::kSoft : PolicyKind::kGreedy;
-  result.J_train_other_policy = DeployedReturn(domain, result.theta, settings.w_train, other);
+  result.J_train_other_policy = domain.DeployedReturn(result.theta, settings.w_train, other);
   result.test_other_policy = EvaluateDeployed(domain, result.theta, quadrature, other);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -10,6 +10,7 @@
 #include "core/adam.h"
 #include "core/domain.h"
 #include "core/pw_spec.h"
+#include "experiments/decision_domain.h"
 #include "experiments/evaluation.h"
 #include "experiments/objective.h"
 #include "experiments/quadrature_error.h"
@@ -88,6 +89,9 @@ struct TrainResult {
   int quadrature_choices = 0;
 };
 
+// The one training code path, for every planner family (experiments/decision_domain.h);
+// the Domain overload views a tabular domain.
+TrainResult Train(const DecisionDomain& domain, const TrainSettings& settings);
 TrainResult Train(const Domain& domain, const TrainSettings& settings);
 
 // One line for stderr when training learned nothing (result.improved is false), naming the
@@ -95,6 +99,7 @@ TrainResult Train(const Domain& domain, const TrainSettings& settings);
 std::string TrainingWarning(const TrainSettings& settings, const TrainResult& result);
 
 // Settings from the domain's defaults (w_train, P(w), λ, Adam, restarts) and the engine's.
+TrainSettings DefaultSettings(const DecisionDomain& domain, Method method);
 TrainSettings DefaultSettings(const Domain& domain, Method method);
 
 }  // namespace rdfl

@@ -45,7 +45,7 @@ int RunCompare(const std::vector<std::string>& args) {
   po::variables_map vm;
   if (!Parse("compare", "--domain D [--pw SPEC] [--eval-pw SPEC ...] [--lambda 0,1,10]", desc, args, &vm))
     return 0;
-  auto domain = flags.solver.MakeDomain();
+  auto domain = flags.solver.MakeDecisionDomain();
   const DomainDefaults defaults = domain->defaults();
   std::vector<Method> method_list;
   for (const auto& m : Split(methods, ',')) method_list.push_back(ParseMethod(Trim(m)));
@@ -74,6 +74,11 @@ int RunCompare(const std::vector<std::string>& args) {
   };
   std::vector<Row> rows;
   for (Method m : method_list) {
+    if (m == Method::kTrue && !domain->has_true_model()) {
+      std::cerr << "compare: true: not applicable to " << flags.solver.domain
+                << " (its truth is a nonlinear simulator, no model to plan with); row left out\n";
+      continue;
+    }
     std::vector<double> tried = m == Method::kRdf ? lambda_list : std::vector<double>{base.lambda};
     TrainResult best;
     TrainSettings best_settings;
@@ -94,7 +99,7 @@ int RunCompare(const std::vector<std::string>& args) {
       }
     }
     Row row{ToString(m),
-            best.theta ? FormatTheta(*best.theta, domain->model(), 3) : "true dynamics",
+            best.theta ? FormatTheta(*best.theta, *domain, 3) : "true dynamics",
             m == Method::kRdf ? Cat(best_settings.lambda) : "-",
             best.J_train,
             {}};

@@ -17,8 +17,11 @@ int RunDomains(const std::vector<std::string>& args) {
   if (!Parse("domains", "[--defaults]", desc, args, &vm)) return 0;
   const bool defaults = vm["defaults"].as<bool>();
   for (const auto& info : DomainRegistry::Global().List()) {
-    std::cout << info.name << "\t" << info.description << "\n";
-    if (defaults) std::cout << DescribeDefaults(*DomainRegistry::Global().Create(info.name));
+    std::cout << info.name << "\t" << ToString(info.family) << "\t" << info.description << "\n";
+    if (defaults && info.family == DomainFamily::kTabular)
+      std::cout << DescribeDefaults(*DomainRegistry::Global().Create(info.name));
+    if (defaults && info.family == DomainFamily::kLqr)
+      std::cout << DescribeDefaults(*DomainRegistry::Global().CreateLqr(info.name));
   }
   return 0;
 }

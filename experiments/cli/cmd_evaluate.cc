@@ -12,8 +12,18 @@ namespace rdfl::cli {
 nlohmann::json DeployedEvaluationJson(const Domain& domain, const std::string& domain_name,
                                       const EvaluateSettings& s, const std::optional<Eigen::VectorXd>& theta,
                                       DeployedEvaluation* evaluation) {
-  if (theta) domain.model().CheckTheta(*theta, "--theta");
-  const int K = domain.problem().num_bases();
+  return DeployedEvaluationJson(*ViewDecisionDomain(domain), domain_name, s, theta, evaluation);
+}
+
+nlohmann::json DeployedEvaluationJson(const DecisionDomain& domain, const std::string& domain_name,
+                                      const EvaluateSettings& s, const std::optional<Eigen::VectorXd>& theta,
+                                      DeployedEvaluation* evaluation) {
+  if (theta) domain.CheckTheta(*theta, "--theta");
+  if (!theta && !domain.has_true_model())
+    throw InputError(Cat("--true-model: not applicable to ", Quoted(domain_name),
+                         ": its truth is a nonlinear simulator, which the linear planner cannot plan in"));
+  domain.CheckApplicable(s.solver.options);
+  const int K = domain.num_bases();
   Quadrature q;
   if (!s.w.empty()) {
     for (const auto& part : s.w) q.points.push_back(ParsePreference(part, K, "--w"));
@@ -57,9 +67,9 @@ int RunEvaluate(const std::vector<std::string>& args) {
   if (w.empty() == pw.pw.empty())
     throw InputError("rdfl evaluate: give exactly one of --w W1,W2,... or --pw SPEC");
   if (pw.pw.size() > 1) throw InputError("--pw: rdfl evaluate takes one P(w) spec");
-  auto domain = solver.MakeDomain();
+  auto domain = solver.MakeDecisionDomain();
   std::optional<Eigen::VectorXd> th;
-  if (!true_model) th = ParseTheta(theta, domain->model());
+  if (!true_model) th = ParseTheta(theta, *domain);
   const EvaluateSettings settings{solver, pw, w.empty() ? std::vector<std::string>{} : Split(w, ','), policy};
   DeployedEvaluation e;
   const nlohmann::json j = DeployedEvaluationJson(*domain, solver.domain, settings, th, &e);

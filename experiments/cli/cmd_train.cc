@@ -18,7 +18,7 @@ int RunTrain(const std::vector<std::string>& args) {
   po::variables_map vm;
   if (!Parse("train", "--domain D --method mle|df|rdf|true [options]", desc, args, &vm)) return 0;
   const Method m = ParseMethod(method);
-  auto domain = flags.solver.MakeDomain();
+  auto domain = flags.solver.MakeDecisionDomain();
   const TrainSettings settings = flags.Resolve(*domain, m);
   const TrainResult result = Train(*domain, settings);
   if (const std::string warning = TrainingWarning(settings, result); !warning.empty())
@@ -31,8 +31,7 @@ int RunTrain(const std::vector<std::string>& args) {
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << flags.solver.domain << " " << ToString(m) << ": "
-              << (result.theta ? FormatTheta(*result.theta, domain->model()) : std::string("true dynamics"))
-              << "\n"
+              << (result.theta ? FormatTheta(*result.theta, *domain) : std::string("true dynamics")) << "\n"
               << "  J(w_train = " << FormatPreference(settings.w_train) << ") = " << result.J_train << "\n"
               << "  J(avg over " << settings.pw.spec << ") = " << result.test.J_avg << "\n";
     if (std::isfinite(result.objective)) std::cout << "  training objective = " << result.objective << "\n";

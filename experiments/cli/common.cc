@@ -46,6 +46,13 @@ std::unique_ptr<Domain> SolverFlags::MakeDomain() const {
   return DomainRegistry::Global().Create(domain, config);
 }
 
+std::unique_ptr<DecisionDomain> SolverFlags::MakeDecisionDomain() const {
+  DomainConfig config;
+  config.seed = Seed();
+  for (const auto& kv : domain_options) config.Set(kv);
+  return CreateDecisionDomain(domain, config);
+}
+
 PlannerOptions SolverFlags::Planner() const { return Objective(ToString(options.grad_mode)).planner; }
 
 double SolverFlags::Tau() const { return Objective(ToString(options.grad_mode)).tau; }
@@ -144,7 +151,10 @@ bool Parse(const std::string& command, const std::string& synopsis, const po::op
   return true;
 }
 
-Eigen::VectorXd ParseTheta(const std::string& text, const ModelClass& model) {
+namespace {
+
+template <class Model>
+Eigen::VectorXd ParseThetaFor(const std::string& text, const Model& model) {
   const std::vector<double> values = ParseDoubleList(text, "--theta");
   Eigen::VectorXd theta =
       Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
@@ -152,8 +162,25 @@ Eigen::VectorXd ParseTheta(const std::string& text, const ModelClass& model) {
   return theta;
 }
 
+}  // namespace
+
+Eigen::VectorXd ParseTheta(const std::string& text, const ModelClass& model) {
+  return ParseThetaFor(text, model);
+}
+Eigen::VectorXd ParseTheta(const std::string& text, const DecisionDomain& domain) {
+  return ParseThetaFor(text, domain);
+}
+
 std::string FormatTheta(const Eigen::VectorXd& theta, const ModelClass& model, int max_items) {
-  const auto names = model.param_names();
+  return FormatThetaNamed(theta, model.param_names(), max_items);
+}
+
+std::string FormatTheta(const Eigen::VectorXd& theta, const DecisionDomain& domain, int max_items) {
+  return FormatThetaNamed(theta, domain.param_names(), max_items);
+}
+
+std::string FormatThetaNamed(const Eigen::VectorXd& theta, const std::vector<std::string>& names,
+                             int max_items) {
   std::ostringstream out;
   out.precision(4);
   for (int j = 0; j < std::min<int>(theta.size(), max_items); ++j)

@@ -12,6 +12,7 @@
 
 #include "core/domain.h"
 #include "core/pw_spec.h"
+#include "experiments/decision_domain.h"
 #include "experiments/evaluation.h"
 #include "experiments/gradcheck.h"
 #include "experiments/objective.h"
@@ -32,6 +33,8 @@ struct SolverFlags {
   // Sets "seed" or one solver setting from its text (the Python keywords come here).
   void Set(const std::string& flag, const std::string& text);
   std::unique_ptr<Domain> MakeDomain() const;  // with --seed as the instance seed
+  // Either planner family (experiments/decision_domain.h), with --seed as the instance seed.
+  std::unique_ptr<DecisionDomain> MakeDecisionDomain() const;
   std::uint64_t Seed() const { return seed; }
   // Validated (ObjectiveOptions::Validate) copies of the parsed settings.
   PlannerOptions Planner() const;
@@ -56,7 +59,11 @@ bool Parse(const std::string& command, const std::string& synopsis, const po::op
            const po::positional_options_description* positional = nullptr);
 
 Eigen::VectorXd ParseTheta(const std::string& text, const ModelClass& model);
+Eigen::VectorXd ParseTheta(const std::string& text, const DecisionDomain& domain);
 std::string FormatTheta(const Eigen::VectorXd& theta, const ModelClass& model, int max_items = 8);
+std::string FormatTheta(const Eigen::VectorXd& theta, const DecisionDomain& domain, int max_items = 8);
+std::string FormatThetaNamed(const Eigen::VectorXd& theta, const std::vector<std::string>& names,
+                             int max_items = 8);
 int ParsePositiveInt(const std::string& text, const std::string& flag, int lo, int hi);
 
 // The ranges of the scale flags, where the numerics hold (docs/cli.md, "Flag ranges"):
@@ -92,6 +99,10 @@ struct EvaluateSettings {
   std::vector<std::string> w;
   std::string policy = "greedy";
 };
+nlohmann::json DeployedEvaluationJson(const DecisionDomain& domain, const std::string& domain_name,
+                                      const EvaluateSettings& settings,
+                                      const std::optional<Eigen::VectorXd>& theta,
+                                      DeployedEvaluation* evaluation);
 nlohmann::json DeployedEvaluationJson(const Domain& domain, const std::string& domain_name,
                                       const EvaluateSettings& settings,
                                       const std::optional<Eigen::VectorXd>& theta,

@@ -127,20 +127,22 @@ void PrintHelp(std::ostream& out, const std::string& usage, const po::options_de
   }
 }
 
-std::string DescribeDefaults(const Domain& domain) {
-  const DomainDefaults d = domain.defaults();
-  const Problem& p = domain.problem();
-  const ModelClass& m = domain.model();
+namespace {
+
+std::string DefaultsLines(const DomainDefaults& d) {
   std::ostringstream out;
   out.precision(6);
   // The DomainDefaults fields under their flag names (config-file lines), then facts.
   for (const auto& [flag, text] : DefaultsFields(d))
     out << "  " << flag << std::string(flag.size() < 14 ? 14 - flag.size() : 1, ' ') << "= " << text << "\n";
-  out << "  tau           = " << p.tau << "\n"
-      << "  gamma         = " << p.gamma << "\n"
-      << "  states        = " << p.num_states << ", actions " << p.num_actions
-      << ", reward bases K = " << p.num_bases() << "\n"
-      << "  parameters    = " << m.num_params();
+  return out.str();
+}
+
+template <class Model>
+std::string ParameterLine(const Model& m) {
+  std::ostringstream out;
+  out.precision(6);
+  out << "  parameters    = " << m.num_params();
   const auto names = m.param_names();
   const Eigen::VectorXd lo = m.lower_bounds(), hi = m.upper_bounds(), th = m.default_theta();
   const int shown = std::min<int>(m.num_params(), 6);
@@ -149,6 +151,32 @@ std::string DescribeDefaults(const Domain& domain) {
   if (shown > 0) out << (m.num_params() > shown ? "; ...)" : ")");
   out << "\n";
   return out.str();
+}
+
+}  // namespace
+
+std::string DescribeDefaults(const Domain& domain) {
+  const DomainDefaults d = domain.defaults();
+  const Problem& p = domain.problem();
+  std::ostringstream out;
+  out << DefaultsLines(d) << "  tau           = " << p.tau << "\n"
+      << "  gamma         = " << p.gamma << "\n"
+      << "  states        = " << p.num_states << ", actions " << p.num_actions
+      << ", reward bases K = " << p.num_bases() << "\n";
+  return out.str() + ParameterLine(domain.model());
+}
+
+std::string DescribeDefaults(const LqrDomain& domain) {
+  const LqrSetting& s = domain.setting();
+  std::ostringstream out;
+  out << DefaultsLines(domain.defaults()) << "  tau           = " << s.tau << "\n"
+      << "  gamma         = " << s.gamma << "\n"
+      << "  horizon       = " << s.horizon << "\n"
+      << "  states        = " << domain.model().state_dim() << " (continuous), controls "
+      << domain.model().control_dim() << ", reward bases K = " << s.bases.size() << "\n"
+      << "  truth         = "
+      << (s.truth.linear ? "linear-Gaussian (exact returns)" : "simulator (Monte Carlo)") << "\n";
+  return out.str() + ParameterLine(domain.model());
 }
 
 void RefuseRenamedFlags(const std::string& command, const std::vector<std::string>& args) {

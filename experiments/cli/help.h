@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/domain.h"
+#include "core/lqr_domain.h"
 
 namespace rdfl::cli {
 
@@ -23,6 +24,7 @@ void PrintHelp(std::ostream& out, const std::string& usage,
 // The domain's resolved defaults, one "key = value" per line (for `--help --domain D` and
 // `rdfl domains --defaults`): the train defaults, γ, τ, sizes and the model's θ box.
 std::string DescribeDefaults(const Domain& domain);
+std::string DescribeDefaults(const LqrDomain& domain);
 
 // Throws InputError naming the new spelling if `args` uses a renamed flag of `command`.
 void RefuseRenamedFlags(const std::string& command, const std::vector<std::string>& args);

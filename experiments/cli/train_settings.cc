@@ -43,8 +43,12 @@ void TrainFlags::Add(po::options_description& desc, bool pw_repeatable) {
 }
 
 TrainSettings TrainFlags::Resolve(const Domain& domain, Method method) const {
+  return Resolve(*ViewDecisionDomain(domain), method);
+}
+
+TrainSettings TrainFlags::Resolve(const DecisionDomain& domain, Method method) const {
   const DomainDefaults d = domain.defaults();
-  const int K = domain.problem().num_bases();
+  const int K = domain.num_bases();
   TrainSettings s;
   s.method = method;
   s.w_train = ParsePreference(w_train.empty() ? d.w_train : w_train, K, "--w-train");
@@ -73,10 +77,17 @@ TrainSettings TrainFlags::Resolve(const Domain& domain, Method method) const {
   s.evaluation.tau = s.objective.tau;
   s.evaluation.planner = s.objective.planner;
   s.Validate();
+  domain.CheckApplicable(s.objective);
   return s;
 }
 
 nlohmann::json TrainResultJson(const Domain& domain, const std::string& domain_name,
+                               const std::vector<std::string>& domain_options, const TrainSettings& s,
+                               const TrainResult& r) {
+  return TrainResultJson(*ViewDecisionDomain(domain), domain_name, domain_options, s, r);
+}
+
+nlohmann::json TrainResultJson(const DecisionDomain& domain, const std::string& domain_name,
                                const std::vector<std::string>& domain_options, const TrainSettings& s,
                                const TrainResult& r) {
   nlohmann::json j;
@@ -85,7 +96,7 @@ nlohmann::json TrainResultJson(const Domain& domain, const std::string& domain_n
   j["domain_options"] = domain_options;
   j["method"] = ToString(s.method);
   j["theta"] = r.theta ? ToJson(*r.theta) : nlohmann::json(nullptr);
-  j["param_names"] = domain.model().param_names();
+  j["param_names"] = domain.param_names();
   j["objective"] = std::isfinite(r.objective) ? nlohmann::json(r.objective) : nlohmann::json(nullptr);
   j["J_train"] = r.J_train;
   j["J_avg"] = r.test.J_avg;
@@ -99,7 +110,7 @@ nlohmann::json TrainResultJson(const Domain& domain, const std::string& domain_n
   j["start_gradient_norm"] = r.improved ? nlohmann::json(r.start_gradient_norm) : nlohmann::json(nullptr);
   j["rollbacks"] = r.rollbacks;
   j["seconds"] = r.seconds;
-  const double tau = s.objective.tau > 0 ? s.objective.tau : domain.problem().tau;
+  const double tau = s.objective.tau > 0 ? s.objective.tau : domain.default_tau();
   j["settings"] = {{"w_train", PreferenceJson(s.w_train)},
                    {"pw", s.pw.spec},
                    {"pw_points", s.pw.points},
@@ -111,7 +122,8 @@ nlohmann::json TrainResultJson(const Domain& domain, const std::string& domain_n
                    {"learning_rate", s.adam.learning_rate},
                    {"grad_mode", ToString(s.objective.grad_mode)},
                    {"tau", tau},
-                   {"gamma", domain.problem().gamma},
+                   {"gamma", domain.gamma()},
+                   {"family", ToString(domain.family())},
                    {"planner", ToString(s.objective.planner.method)},
                    {"lu", ToString(s.objective.planner.lu)},
                    {"tolerance", s.objective.planner.tolerance},

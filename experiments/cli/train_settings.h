@@ -15,9 +15,13 @@ struct TrainFlags {
                                       grad_mode = "ift", policy = "greedy", pw_tolerance,
                                       pw_reestimate_every = "20", anneal_tau, anneal_stages = "4";
   void Add(po::options_description& desc, bool pw_repeatable = false);  // sweep: --pw is an axis
+  TrainSettings Resolve(const DecisionDomain& domain, Method method) const;
   TrainSettings Resolve(const Domain& domain, Method method) const;
 };
 
+nlohmann::json TrainResultJson(const DecisionDomain& domain, const std::string& domain_name,
+                               const std::vector<std::string>& domain_options, const TrainSettings& settings,
+                               const TrainResult& result);
 nlohmann::json TrainResultJson(const Domain& domain, const std::string& domain_name,
                                const std::vector<std::string>& domain_options, const TrainSettings& settings,
                                const TrainResult& result);
