@@ -5,6 +5,7 @@
 #include "domains/cancer_lqr/cancer_lqr_domain.h"
 #include "domains/chain/chain_domain.h"
 #include "domains/file/file_domain.h"
+#include "domains/linear_lqr/linear_lqr_domain.h"
 #include "domains/mountain_car/mountain_car_domain.h"
 #include "domains/navigation/navigation_domain.h"
 #include "domains/toy/toy_domain.h"
@@ -45,6 +46,12 @@ void RegisterBuiltinDomains() {
           o.mle_episodes = config.GetInt("mle_episodes", o.mle_episodes, 1, 100000);
           return std::make_unique<CancerLqrDomain>(config.seed, o);
         });
+  if (!registry.Contains("linear-lqr"))
+    registry.RegisterLqr(
+        "linear-lqr",
+        "2-state linear-Gaussian truth planned by soft LQR, 3 parameters (test domain: "
+        "adjoint gradients, exact returns, True)",
+        [](const DomainConfig& config) { return std::make_unique<LinearLqrDomain>(config.seed); });
   if (!registry.Contains("toy"))
     registry.Register("toy",
                       "the paper's synthetic toy (§5.1): s' = s + c·a against θ* = (1.5, 5); "

@@ -1,6 +1,9 @@
 #include <cstdio>
 #include <iostream>
 
+#include "core/registry.h"
+#include "experiments/lqr_gradcheck.h"
+
 #include "core/error.h"
 #include "core/parse.h"
 #include "core/registry.h"
@@ -76,6 +79,62 @@ nlohmann::json GradientCheckJson(const Domain& domain, const std::string& domain
   return j;
 }
 
+namespace {
+
+// An LQR domain: the family's gradient modes compared (experiments/lqr_gradcheck.h).
+int RunLqrGradcheck(const DecisionDomain& domain, const GradcheckSettings& s, const std::string& theta_text,
+                    bool json, bool fd_step_given) {
+  if (fd_step_given || s.atol != "0")
+    throw InputError("--fd-step, --atol: tabular gradcheck options; an LQR domain's check takes --rtol only");
+  if (s.objective != "df" && s.objective != "rdf")
+    throw InputError(Cat("--objective: unknown objective ", Quoted(s.objective), " (accepted: df, rdf)"));
+  const Eigen::VectorXd theta = theta_text.empty() ? domain.default_theta() : ParseTheta(theta_text, domain);
+  const int K = domain.num_bases();
+  const Preference wt =
+      ParsePreference(s.w_train.empty() ? domain.defaults().w_train : s.w_train, K, "--w-train");
+  const auto terms = s.objective == "df"
+                         ? DfTerms(wt)
+                         : RdfTerms(MakeQuadrature(s.pw.Resolve(domain.defaults(), K, &wt), &wt), wt,
+                                    ParseLambda(s.lambda, "--lambda"));
+  LqrGradientCheckOptions check;
+  check.rtol_fd = ParseDouble(s.rtol, "--rtol");
+  const LqrGradientCheckReport r = CheckLqrGradient(domain, terms, theta, s.solver.Objective("ift"), check);
+  nlohmann::json j = {{"domain", s.solver.domain},
+                      {"family", "lqr"},
+                      {"objective", s.objective},
+                      {"w_train", PreferenceJson(wt)},
+                      {"theta", ToJson(theta)},
+                      {"value", r.value},
+                      {"has_adjoint", r.has_adjoint},
+                      {"jets", ToJson(r.jets)},
+                      {"fd", ToJson(r.fd)},
+                      {"rel_error_fd", r.rel_error_fd},
+                      {"rel_error_modes", r.rel_error_modes},
+                      {"taylor_passed", r.taylor.passed},
+                      {"taylor", r.taylor.verdict},
+                      {"ok", r.ok},
+                      {"log", r.log}};
+  if (r.has_adjoint) j["adjoint"] = ToJson(r.adjoint);
+  Stamp(j);
+  RequireFinite(j, "gradcheck");
+  if (json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << s.solver.domain << " gradcheck (" << s.objective << ", " << theta.size()
+              << " parameters, LQR): " << (r.ok ? "ok" : "FAILED") << "\n"
+              << "  " << (r.has_adjoint ? "adjoint" : "forward Jets (no adjoint: simulator truth)")
+              << " vs finite differences: relative error " << r.rel_error_fd << " (rtol " << check.rtol_fd
+              << ")\n";
+    if (r.has_adjoint)
+      std::cout << "  adjoint vs forward Jets:   relative error " << r.rel_error_modes << "\n";
+    std::cout << "  Taylor remainder:          " << r.taylor.verdict << "\n";
+    for (const auto& line : r.log) std::cout << "  FAILED: " << line << "\n";
+  }
+  return r.ok ? 0 : 1;
+}
+
+}  // namespace
+
 int RunGradcheck(const std::vector<std::string>& args) {
   po::options_description desc(
       "rdfl gradcheck: the implicit θ-gradient against finite differences (with their error estimate), "
@@ -110,8 +169,11 @@ int RunGradcheck(const std::vector<std::string>& args) {
     return 0;
   if (vm.count("w"))
     throw InputError("--w: gradcheck's preference flag is --w-train (the training preference)");
-  auto domain = solver.MakeDomain();
   const GradcheckSettings settings{solver, pw, w_train, objective, lambda, rtol, atol, fd_step};
+  if (DomainRegistry::Global().Family(solver.domain) == DomainFamily::kLqr)
+    return RunLqrGradcheck(*solver.MakeDecisionDomain(), settings, theta, vm["json"].as<bool>(),
+                           !vm["fd-step"].defaulted());
+  auto domain = solver.MakeDomain();
   const Eigen::VectorXd th =
       theta.empty() ? domain->model().default_theta() : ParseTheta(theta, domain->model());
   GradientCheckReport r;
