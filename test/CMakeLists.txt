@@ -28,7 +28,7 @@ add_executable(rdfl_tests
   quadrature_error_test.cc
   scalar_agreement_test.cc
   seeding_test.cc
-  soft_lqr_test.cc
+  soft_lqr_test.cc lqr_domain_test.cc
   sweep_test.cc
   sweep_store_test.cc
   mo_metrics_test.cc
