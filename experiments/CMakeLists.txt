@@ -1,6 +1,6 @@
 add_library(rdfl_experiments decision_domain_lqr.cc decision_domain_tabular.cc evaluation.cc lqr_gradcheck.cc file_output.cc gradcheck.cc json_io.cc lqr_objective.cc methods.cc objective.cc
   quadrature_error.cc solver_settings.cc version.cc
-  report/aggregate.cc report/gnuplot.cc report/simplex_plot.cc report/metrics_table.cc reproduce/reproduce.cc
+  report/aggregate.cc report/gnuplot.cc report/simplex_plot.cc report/metrics_table.cc reproduce/reproduce.cc reproduce/lqr_rows.cc
   sweep/cell_claims.cc sweep/folder_lock.cc sweep/input_fingerprint.cc sweep/progress.cc sweep/results_store.cc
   sweep/row_schema.cc sweep/run_sweep.cc sweep/sweep_definition.cc sweep/basis_returns.cc sweep/mo_metrics.cc
   sweep/flat_row.cc)

@@ -61,6 +61,11 @@ class DecisionDomain {
   // truth itself when θ is nullopt: the True method) under preference w.
   virtual double DeployedReturn(const std::optional<Eigen::VectorXd>& theta, const Preference& w,
                                 const EvaluationOptions& options) const = 0;
+  // The same deployed policy's return under each reward basis alone (w·V = DeployedReturn;
+  // experiments/sweep/basis_returns.h), for the multi-objective metrics of sweep rows.
+  virtual Eigen::VectorXd DeployedBasisReturns(const std::optional<Eigen::VectorXd>& theta,
+                                               const Preference& w,
+                                               const EvaluationOptions& options) const = 0;
 
   // The family's own domain object, or null for the other family (features that exist
   // for one family only: --pw-tolerance's error estimate, export, the tabular gradcheck).

@@ -122,6 +122,22 @@ class LqrDecisionDomain : public DecisionDomain {
   }
   double DeployedReturn(const std::optional<Eigen::VectorXd>& theta, const Preference& w,
                         const EvaluationOptions& options) const override {
+    const double J = Returns(theta, w, options, false)[0];
+    if (!std::isfinite(J))
+      throw NumericalError(Cat("evaluation at w = ", FormatPreference(w), ": not finite"));
+    return J;
+  }
+  Eigen::VectorXd DeployedBasisReturns(const std::optional<Eigen::VectorXd>& theta, const Preference& w,
+                                       const EvaluationOptions& options) const override {
+    return Returns(theta, w, options, true);
+  }
+  const LqrDomain* lqr() const override { return &domain_; }
+
+ private:
+  // The deployed return of the policy planned at w: under R_w itself ([0]), or (per_basis)
+  // under every basis r_k alone, on the same rollouts.
+  Eigen::VectorXd Returns(const std::optional<Eigen::VectorXd>& theta, const Preference& w,
+                          const EvaluationOptions& options, bool per_basis) const {
     const LqrSetting& s = domain_.setting();
     const std::string where = Cat("evaluation at w = ", FormatPreference(w));
     if (w.size() != num_bases())
@@ -139,19 +155,21 @@ class LqrDecisionDomain : public DecisionDomain {
     const DeployedPolicy kind =
         options.policy == PolicyKind::kGreedy ? DeployedPolicy::kGreedy : DeployedPolicy::kSoft;
     const LqrTask task = Task(options.tau, kind, /*training=*/false);
-    const QuadraticReward reward = CombineQuadraticRewards(task.bases, w);
-    const SoftLqrPolicy<double> policy = PlanSoftLqr<double>(plan_with, reward, task.planner, where);
-    const double J = task.monte_carlo ? MonteCarloReturn<double>(policy, reward, task.monte_carlo->simulator,
-                                                                 task.deployment.initial, task.planner.gamma,
-                                                                 kind, task.monte_carlo->crn, where)
-                                            .mean
-                                      : ExactReturn<double>(policy, reward, task.deployment, where);
-    if (!std::isfinite(J)) throw NumericalError(Cat(where, ": the deployed return is not finite"));
-    return J;
+    const SoftLqrPolicy<double> policy =
+        PlanSoftLqr<double>(plan_with, CombineQuadraticRewards(task.bases, w), task.planner, where);
+    auto J = [&](const QuadraticReward& reward) {
+      return task.monte_carlo ? MonteCarloReturn<double>(policy, reward, task.monte_carlo->simulator,
+                                                         task.deployment.initial, task.planner.gamma, kind,
+                                                         task.monte_carlo->crn, where)
+                                    .mean
+                              : ExactReturn<double>(policy, reward, task.deployment, where);
+    };
+    if (!per_basis) return Eigen::VectorXd::Constant(1, J(CombineQuadraticRewards(task.bases, w)));
+    Eigen::VectorXd V(num_bases());
+    for (int k = 0; k < num_bases(); ++k) V[k] = J(task.bases[k]);
+    return V;
   }
-  const LqrDomain* lqr() const override { return &domain_; }
 
- private:
   LqrTask Task(double tau, DeployedPolicy kind, bool training) const {
     const LqrSetting& s = domain_.setting();
     LqrTask task;

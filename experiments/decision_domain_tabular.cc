@@ -2,6 +2,7 @@
 // and the exact (or simulated) deployed return of experiments/evaluation.h.
 #include "core/registry.h"
 #include "experiments/decision_domain.h"
+#include "experiments/sweep/basis_returns.h"
 
 namespace rdfl {
 
@@ -48,6 +49,10 @@ class TabularDecisionDomain : public DecisionDomain {
   double DeployedReturn(const std::optional<Eigen::VectorXd>& theta, const Preference& w,
                         const EvaluationOptions& options) const override {
     return ::rdfl::DeployedReturn(domain_, theta, w, options);
+  }
+  Eigen::VectorXd DeployedBasisReturns(const std::optional<Eigen::VectorXd>& theta, const Preference& w,
+                                       const EvaluationOptions& options) const override {
+    return ::rdfl::DeployedBasisReturns(domain_, theta, w, options);
   }
   const Domain* tabular() const override { return &domain_; }
 

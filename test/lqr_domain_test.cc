@@ -15,6 +15,9 @@
 #include "experiments/lqr_gradcheck.h"
 #include "experiments/methods.h"
 #include "experiments/solver_settings.h"
+#include "experiments/sweep/results_store.h"
+#include "experiments/sweep/run_sweep.h"
+#include "test/test_util.h"
 
 using namespace rdfl;
 
@@ -158,4 +161,45 @@ TEST_CASE("cancer-lqr: DF learns, and its deployed return beats its start") {
   REQUIRE(r.improved.has_value());
   CHECK(*r.improved);
   CHECK(std::isfinite(r.test.J_avg));
+}
+
+TEST_CASE("LQR per-basis returns add up to the deployed return, and a sweep runs on an LQR domain") {
+  RegisterBuiltinDomains();
+  for (const auto& info : DomainRegistry::Global().List(DomainFamily::kLqr)) {
+    INFO(info.name);
+    auto d = CreateDecisionDomain(info.name);
+    const Preference w = ParsePreference("0.3", d->num_bases(), "w");
+    EvaluationOptions options;
+    for (PolicyKind kind : {PolicyKind::kGreedy, PolicyKind::kSoft}) {
+      options.policy = kind;
+      const Eigen::VectorXd V = d->DeployedBasisReturns(d->default_theta(), w, options);
+      CHECK(w.dot(V) == doctest::Approx(d->DeployedReturn(d->default_theta(), w, options)).epsilon(1e-10));
+    }
+  }
+  auto d = CreateDecisionDomain("linear-lqr");
+  SweepDefinition def;
+  def.domain = "linear-lqr";
+  def.base = DefaultSettings(*d, Method::kDf);
+  def.base.adam.iterations = 3;
+  def.base.restarts = 1;
+  def.methods = {Method::kDf, Method::kMle, Method::kRdf, Method::kTrue};
+  def.lambdas = {1.0};
+  def.pws = {def.base.pw};
+  def.w_trains = {def.base.w_train};
+  def.seeds = 2;
+  def.root_seed = 5;
+  SweepRunOptions run;
+  run.out_dir = test::Scratch("lqr_sweep");
+  run.manifest_ini = "# lqr_domain_test\n";
+  RunSweep(def, run);
+  const auto rows = ResultsStore::ReadRows(run.out_dir);
+  CHECK(rows.size() == 8);
+  for (const auto& row : rows) {
+    CHECK(row["EUM"].is_number());
+    for (const auto& p : row["per_w"]) {
+      const double w1 = p["w"].get<double>();  // two bases: the weight of the first
+      const double total = w1 * p["V"][0].get<double>() + (1.0 - w1) * p["V"][1].get<double>();
+      CHECK(total == doctest::Approx(p["J"].get<double>()).epsilon(1e-9));
+    }
+  }
 }

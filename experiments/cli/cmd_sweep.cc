@@ -81,7 +81,7 @@ bool ParseSweep(const std::vector<std::string>& args, SweepDefinition* definitio
              "--domain D --out DIR [--lambda 0,1,10] [--pw SPEC ...] [--w-train 0.25,0.75] [--seeds N]", desc,
              args, &vm))
     return false;
-  auto domain = flags.solver.MakeDomain();
+  auto domain = flags.solver.MakeDecisionDomain();
   const DomainDefaults defaults = domain->defaults();
   const std::string lambdas = flags.lambda,
                     w_trains = flags.w_train.empty() ? defaults.w_train : flags.w_train;
@@ -100,9 +100,9 @@ bool ParseSweep(const std::vector<std::string>& args, SweepDefinition* definitio
     for (const auto& l : Split(lambdas, ',')) d.lambdas.push_back(ParseLambda(l, "--lambda"));
   }
   for (std::size_t i = 0; i < std::max<std::size_t>(1, flags.pw.pw.size()); ++i)
-    d.pws.push_back(flags.pw.Resolve(defaults, domain->problem().num_bases(), &d.base.w_train, i));
+    d.pws.push_back(flags.pw.Resolve(defaults, domain->num_bases(), &d.base.w_train, i));
   for (const auto& w : Split(w_trains, ','))
-    d.w_trains.push_back(ParsePreference(w, domain->problem().num_bases(), "--w-train"));
+    d.w_trains.push_back(ParsePreference(w, domain->num_bases(), "--w-train"));
   for (const auto& spec : eval_pw) {
     PwOptions o = d.pws.front();
     o.spec = spec;

@@ -1,5 +1,7 @@
 #include "experiments/reproduce/reproduce.h"
 
+#include "experiments/reproduce/lqr_rows.h"
+
 #include <sys/stat.h>
 
 #include <chrono>
@@ -59,11 +61,11 @@ SweepDefinition Definition(const std::string& domain_name, std::vector<Method> m
                            std::vector<double> lambdas, const std::string& w_train,
                            std::vector<std::string> pws, std::vector<std::string> eval_pws, int seeds,
                            int points = 0) {
-  auto domain = DomainRegistry::Global().Create(domain_name);
+  auto domain = CreateDecisionDomain(domain_name);  // either planner family
   SweepDefinition d;
   d.domain = domain_name;
   d.base = DefaultSettings(*domain, Method::kDf);
-  d.base.w_train = ParsePreference(w_train, domain->problem().num_bases(), "w_train");
+  d.base.w_train = ParsePreference(w_train, domain->num_bases(), "w_train");
   d.methods = std::move(methods);
   d.lambdas = std::move(lambdas);
   d.w_trains = {d.base.w_train};
@@ -486,6 +488,15 @@ int Reproduce(const ReproduceOptions& o) {
       add("table1_" + w,
           WriteSetting("table1", "Cancer, w_train = " + w, rows, "build/rdfl reproduce table1" + seeds_flag,
                        o, "fig4_returns_vs_w_cancer_" + w));
+    }
+    for (const LqrTableSetting& s : LqrTable1Settings()) {  // the soft-LQR rows (lqr_rows.h)
+      const auto rows = RunCached({"table1-" + s.domain + "-" + s.w_train,
+                                   Definition(s.domain, s.methods, {1}, s.w_train, {s.pw}, {}, o.seeds)},
+                                  o);
+      add("table1_" + s.domain + "_" + s.w_train,
+          WriteSetting("table1", "Cancer planned by soft LQR (" + s.domain + "), w_train = " + s.w_train,
+                       rows, "build/rdfl reproduce table1" + seeds_flag, o,
+                       "fig4_returns_vs_w_" + s.domain + "_" + s.w_train));
     }
   }
   if ((all || o.what == "table3") && DomainRegistry::Global().Contains("mountain-car")) {

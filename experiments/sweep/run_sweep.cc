@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/registry.h"
+#include "experiments/decision_domain.h"
 #include "experiments/file_output.h"
 #include "experiments/json_io.h"
 #include "experiments/parallel.h"
@@ -116,13 +117,13 @@ void CheckRowsBelong(const ResultsStore& store, const std::vector<SweepCell>& ce
 
 // per_w with each test preference's per-basis returns V (basis_returns.h), and the
 // expected utility of the set of policies planned at the test preferences (mo_metrics.h).
-void AddMultiObjective(const Domain& domain, const TrainSettings& s, const TrainResult& r,
+void AddMultiObjective(const DecisionDomain& domain, const TrainSettings& s, const TrainResult& r,
                        nlohmann::json* row) {
   const Quadrature q = MakeQuadrature(s.pw, &s.w_train);
   nlohmann::json per_w = ToJson(r.test)["per_w"];
   std::vector<Eigen::VectorXd> returns, w;
   for (std::size_t i = 0; i < r.test.per_w.size(); ++i) {
-    returns.push_back(DeployedBasisReturns(domain, r.theta, r.test.per_w[i].w, s.evaluation));
+    returns.push_back(domain.DeployedBasisReturns(r.theta, r.test.per_w[i].w, s.evaluation));
     w.push_back(r.test.per_w[i].w);
     per_w[i]["V"] = ToJson(returns.back());
   }
@@ -141,7 +142,7 @@ SweepPlan PrepareSweep(const SweepDefinition& definition, const SweepRunOptions&
   plan.cells = EnumerateCells(definition);  // refuses duplicate axis values before any file is touched
   DomainConfig probe;                       // validate the domain and its options before any work
   for (const auto& kv : definition.domain_options) probe.Set(kv);
-  DomainRegistry::Global().Create(definition.domain, probe);
+  CreateDecisionDomain(definition.domain, probe);  // either planner family
   CreateFolders(options.out_dir);
   auto lock = std::make_shared<FolderLock>(options.out_dir);
   {
@@ -167,7 +168,7 @@ nlohmann::json RunSweepCell(const SweepDefinition& definition, const SweepCell& 
   DomainConfig config;
   config.seed = c.seed;
   for (const auto& kv : definition.domain_options) config.Set(kv);
-  auto domain = DomainRegistry::Global().Create(definition.domain, config);
+  auto domain = CreateDecisionDomain(definition.domain, config);
   TrainResult r;
   const std::string cell =
       Cat("sweep cell ", c.index, " (", ToString(c.method), ", seed index ", c.seed_index, ")");
@@ -183,7 +184,7 @@ nlohmann::json RunSweepCell(const SweepDefinition& definition, const SweepCell& 
   // hash of the definition as resolved (so these edits never change which cells exist):
   // λ only where it was used, τ as resolved, the 64-bit seed as a decimal string.
   if (c.method != Method::kRdf) row["lambda"] = nullptr;
-  if (!(c.settings.objective.tau > 0)) row["shared"]["tau"] = domain->problem().tau;
+  if (!(c.settings.objective.tau > 0)) row["shared"]["tau"] = domain->default_tau();
   row["seed"] = std::to_string(c.seed);
   row["key"] = c.key;
   row["index"] = c.index;
