@@ -16,12 +16,13 @@
 // whose layout never changes) before it touches anything C++, so a plugin built
 // against other headers is refused with a message instead of crashing in a vtable.
 // Bump RDFL_PLUGIN_API_VERSION whenever Domain, ModelClass, Problem, Transitions,
-// DomainConfig or PluginRegistrar change layout or virtual functions.
+// LqrDomain, LinearGaussianModelClass, LqrSetting, DomainConfig or PluginRegistrar change
+// layout or virtual functions (2: AddLqrDomain, LQR domains).
 #include <string>
 
 #include "core/registry.h"
 
-#define RDFL_PLUGIN_API_VERSION 1
+#define RDFL_PLUGIN_API_VERSION 2
 
 namespace rdfl {
 
@@ -34,6 +35,9 @@ class PluginRegistrar {
  public:
   virtual ~PluginRegistrar() = default;
   virtual void AddDomain(std::string name, std::string description, DomainFactory factory) = 0;
+  // An LQR domain (core/lqr_domain.h), registered as DomainRegistry::RegisterLqr does. The
+  // default (for registrars that collect tabular domains only) throws InputError.
+  virtual void AddLqrDomain(std::string name, std::string description, LqrDomainFactory factory);
 };
 
 using PluginRegisterFunction = void (*)(PluginRegistrar& registrar);

@@ -30,4 +30,8 @@ std::unique_ptr<Domain> AttributeErrors(std::unique_ptr<Domain> domain, std::str
 // model validator (core/model_validation.h) on the instance, then the wrapper above.
 DomainFactory AttributedValidatingFactory(DomainFactory factory, std::string name, std::string path);
 
+// The same for a plugin's LQR domain (core/plugin_attribution_lqr.cc): construction, the
+// model class, FitMle and the simulator's steps attributed; CreateLqr validates it.
+LqrDomainFactory AttributedLqrFactory(LqrDomainFactory factory, std::string name, std::string path);
+
 }  // namespace rdfl

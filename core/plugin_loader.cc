@@ -34,15 +34,27 @@ std::string Canonical(const std::string& path) {
   return out;
 }
 
+}  // namespace
+
+void PluginRegistrar::AddLqrDomain(std::string name, std::string, LqrDomainFactory) {
+  throw InputError(Cat("domain '", name, "': this registrar takes tabular domains only (AddDomain)"));
+}
+
+namespace {
+
 struct PendingDomain {
   std::string name, description;
   DomainFactory factory;
+  LqrDomainFactory lqr_factory;  // an LQR domain instead (factory empty)
 };
 
 class CollectingRegistrar final : public PluginRegistrar {
  public:
   void AddDomain(std::string name, std::string description, DomainFactory factory) override {
-    pending.push_back({std::move(name), std::move(description), std::move(factory)});
+    pending.push_back({std::move(name), std::move(description), std::move(factory), nullptr});
+  }
+  void AddLqrDomain(std::string name, std::string description, LqrDomainFactory factory) override {
+    pending.push_back({std::move(name), std::move(description), nullptr, std::move(factory)});
   }
   std::vector<PendingDomain> pending;
 };
@@ -89,7 +101,7 @@ void LoadPlugin(const std::string& path, DomainRegistry& registry) {
   std::set<std::string> names;
   for (const auto& d : registrar.pending) {
     if (d.name.empty()) throw InputError(Cat(where, ": a domain has an empty name"));
-    if (!d.factory) throw InputError(Cat(where, ": domain '", d.name, "' has no factory"));
+    if (!d.factory && !d.lqr_factory) throw InputError(Cat(where, ": domain '", d.name, "' has no factory"));
     if (!names.insert(d.name).second) throw InputError(Cat(where, ": registers domain '", d.name, "' twice"));
     if (registry.Contains(d.name)) {
       const std::string other = PluginOrigin(d.name);
@@ -100,8 +112,12 @@ void LoadPlugin(const std::string& path, DomainRegistry& registry) {
   }
   for (auto& d : registrar.pending) {
     Origins()[d.name] = path;
-    registry.Register(d.name, Cat(d.description, " [plugin ", path, "]"),
-                      AttributedValidatingFactory(std::move(d.factory), d.name, path));
+    if (d.lqr_factory)
+      registry.RegisterLqr(d.name, Cat(d.description, " [plugin ", path, "]"),
+                           AttributedLqrFactory(std::move(d.lqr_factory), d.name, path));
+    else
+      registry.Register(d.name, Cat(d.description, " [plugin ", path, "]"),
+                        AttributedValidatingFactory(std::move(d.factory), d.name, path));
   }
   LoadedFiles().insert(canonical);
 }
