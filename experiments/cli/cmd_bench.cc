@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/parse.h"
+#include "core/registry.h"
 #include "experiments/cli/common.h"
 #include "experiments/json_io.h"
 
@@ -93,6 +94,52 @@ void PrintProfile(const std::string& name, const ObjectiveProfile& p) {
             << p.krylov_fallbacks << " fallbacks), L+U nnz " << p.lu_nnz << "\n";
 }
 
+// An LQR domain: the fastest of `repeat` DF and RDF gradients on fresh objectives, for
+// each gradient mode the domain has (adjoint and forward Jets with a linear truth, forward
+// Jets with a simulator), through DecisionDomain as training uses them.
+int RunLqrBench(const DecisionDomain& domain, const SolverFlags& solver, const PwFlags& pw,
+                const std::string& theta, const std::string& w, const std::string& lambda, int reps,
+                bool json) {
+  const Eigen::VectorXd th = theta.empty() ? domain.default_theta() : ParseTheta(theta, domain);
+  const int K = domain.num_bases();
+  const Preference wt = ParsePreference(w.empty() ? domain.defaults().w_train : w, K, "--w-train");
+  const Quadrature q = MakeQuadrature(pw.Resolve(domain.defaults(), K, &wt), &wt);
+  const auto rdf_terms = RdfTerms(q, wt, ParseLambda(lambda, "--lambda"));
+  std::vector<std::pair<std::string, GradMode>> modes{{"jets", GradMode::kUnroll}};
+  if (domain.has_true_model()) modes.insert(modes.begin(), {"adjoint", GradMode::kIft});
+  nlohmann::json j = {{"domain", solver.domain},
+                      {"domain_options", solver.domain_options},
+                      {"family", "lqr"},
+                      {"params", domain.num_params()},
+                      {"pw", q.description},
+                      {"pw_points", q.points.size()},
+                      {"rdf_terms", rdf_terms.size()},
+                      {"repeat", reps}};
+  if (!json)
+    std::cout << solver.domain << " (LQR): " << domain.num_params()
+              << " parameters, |W| = " << q.points.size() << " (" << rdf_terms.size()
+              << " terms), fastest of " << reps
+              << "
+                 ";
+        for (const auto& [name, mode] : modes) {
+      ObjectiveOptions options = solver.Objective("ift");
+      options.grad_mode = mode;
+      for (const auto& [objective, terms] : std::vector<std::pair<std::string, std::vector<PreferenceTerm>>>{
+               {"df", DfTerms(wt)}, {"rdf", rdf_terms}}) {
+        double best = 0.0;
+        for (int r = 0; r < reps; ++r) {
+          const ObjectiveValue v = domain.MakeObjective(terms, options)->Evaluate(th, true);
+          if (r == 0 || v.profile.wall_seconds < best) best = v.profile.wall_seconds;
+        }
+        j[objective + "_" + name + "_seconds"] = best;
+        if (!json) std::cout << "  " << objective << " gradient, " << name << ": " << best * 1e3 << " ms\n";
+      }
+    }
+  RequireFinite(j, "bench");
+  if (json) std::cout << j.dump(2) << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int RunBench(const std::vector<std::string>& args) {
@@ -121,6 +168,12 @@ int RunBench(const std::vector<std::string>& args) {
   if (!size.empty()) {
     ParsePositiveInt(size, "--size", 2, 100000);
     solver.domain_options.push_back("size=" + size);
+  }
+  if (DomainRegistry::Global().Family(solver.domain) == DomainFamily::kLqr) {
+    if (vm["warm"].as<bool>() || vm["straightforward"].as<bool>() || !size.empty())
+      throw InputError("--warm, --straightforward, --size: tabular bench options; not for an LQR domain");
+    return RunLqrBench(*solver.MakeDecisionDomain(), solver, pw, theta, w, lambda,
+                       ParsePositiveInt(repeat, "--repeat", 1, 1000), vm["json"].as<bool>());
   }
   auto domain = solver.MakeDomain();
   const ModelClass& model = domain->model();
