@@ -319,7 +319,8 @@ TrainResult Train(const DecisionDomain& domain, const TrainSettings& settings) {
   domain.CheckApplicable(settings.objective);
   if (settings.method == Method::kTrue && !domain.has_true_model())
     throw InputError(Cat("--method true: not applicable to this ", ToString(domain.family()),
-                         " domain: its truth is a nonlinear simulator, which the linear planner cannot plan in"));
+                         " domain: its truth is a nonlinear simulator, which the linear planner "
+                         "cannot plan in"));
   if (settings.pw_tolerance && !domain.tabular())
     throw InputError(Cat("--pw-tolerance: applies to tabular domains only (this one is ",
                          ToString(domain.family()), "; choose --pw-points instead)"));

@@ -49,7 +49,8 @@ struct Case {
 std::vector<Case> AllCases(const std::string& k3_dir) {
   RegisterBuiltinDomains();
   std::vector<Case> cases;
-  for (const auto& info : DomainRegistry::Global().List(DomainFamily::kTabular)) cases.push_back({info.name, {}});
+  for (const auto& info : DomainRegistry::Global().List(DomainFamily::kTabular))
+    cases.push_back({info.name, {}});
   for (const auto& [name, options] : test::BasesVariants()) cases.push_back({name, options});
   cases.push_back({"file", {"dir=" + k3_dir}});
   return cases;

@@ -21,7 +21,7 @@
 
 using namespace rdfl;
 
-TEST_CASE("the registry holds both families; each Create refuses the other's domains") {
+TEST_CASE("the registry holds both families, and each Create refuses the other's domains") {
   RegisterBuiltinDomains();
   auto& registry = DomainRegistry::Global();
   CHECK(registry.Family("cancer-lqr") == DomainFamily::kLqr);

@@ -118,23 +118,21 @@ int RunLqrBench(const DecisionDomain& domain, const SolverFlags& solver, const P
   if (!json)
     std::cout << solver.domain << " (LQR): " << domain.num_params()
               << " parameters, |W| = " << q.points.size() << " (" << rdf_terms.size()
-              << " terms), fastest of " << reps
-              << "
-                 ";
-        for (const auto& [name, mode] : modes) {
-      ObjectiveOptions options = solver.Objective("ift");
-      options.grad_mode = mode;
-      for (const auto& [objective, terms] : std::vector<std::pair<std::string, std::vector<PreferenceTerm>>>{
-               {"df", DfTerms(wt)}, {"rdf", rdf_terms}}) {
-        double best = 0.0;
-        for (int r = 0; r < reps; ++r) {
-          const ObjectiveValue v = domain.MakeObjective(terms, options)->Evaluate(th, true);
-          if (r == 0 || v.profile.wall_seconds < best) best = v.profile.wall_seconds;
-        }
-        j[objective + "_" + name + "_seconds"] = best;
-        if (!json) std::cout << "  " << objective << " gradient, " << name << ": " << best * 1e3 << " ms\n";
+              << " terms), fastest of " << reps << "\n";
+  for (const auto& [name, mode] : modes) {
+    ObjectiveOptions options = solver.Objective("ift");
+    options.grad_mode = mode;
+    for (const auto& [objective, terms] : std::vector<std::pair<std::string, std::vector<PreferenceTerm>>>{
+             {"df", DfTerms(wt)}, {"rdf", rdf_terms}}) {
+      double best = 0.0;
+      for (int r = 0; r < reps; ++r) {
+        const ObjectiveValue v = domain.MakeObjective(terms, options)->Evaluate(th, true);
+        if (r == 0 || v.profile.wall_seconds < best) best = v.profile.wall_seconds;
       }
+      j[objective + "_" + name + "_seconds"] = best;
+      if (!json) std::cout << "  " << objective << " gradient, " << name << ": " << best * 1e3 << " ms\n";
     }
+  }
   RequireFinite(j, "bench");
   if (json) std::cout << j.dump(2) << "\n";
   return 0;
