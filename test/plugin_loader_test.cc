@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <string>
 
+#include "core/plugin_api.h"
 #include "test/test_util.h"
 
 using rdfl::test::RunCommand;
@@ -92,7 +93,9 @@ TEST_CASE("plugin: every refusal is one line naming the file, exit 2") {
   ExpectRefused("--plugin " + no_entry + " domains", "no entry point 'rdfl_plugin_info'", no_entry);
   const std::string version = RDFL_PLUGIN_FIXTURE_bad_version;
   ExpectRefused("--plugin " + version + " domains",
-                "built for plugin API version 42 but this rdfl has version 1", version);
+                "built for plugin API version " + std::to_string(RDFL_PLUGIN_API_VERSION + 41) +
+                    " but this rdfl has version " + std::to_string(RDFL_PLUGIN_API_VERSION),
+                version);
   const std::string duplicate = RDFL_PLUGIN_FIXTURE_duplicate;
   ExpectRefused("--plugin " + duplicate + " domains",
                 "domain 'toy' is already registered (a built-in domain)", duplicate);
