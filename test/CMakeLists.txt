@@ -31,6 +31,7 @@ add_executable(rdfl_tests
   scalar_agreement_test.cc
   seeding_test.cc
   soft_lqr_test.cc
+  lqr_domain_test.cc
   point_mass_test.cc
   lqr_workspace_test.cc
   linear_point_example_test.cc
@@ -74,6 +75,12 @@ foreach(kind IN ITEMS bad_version no_entry duplicate throws bad_models throwing)
   target_compile_definitions(rdfl_tests PRIVATE RDFL_PLUGIN_FIXTURE_${kind}="$<TARGET_FILE:rdfl_plugin_fixture_${kind}>")
   add_dependencies(rdfl_tests rdfl_plugin_fixture_${kind})
 endforeach()
+# An LQR domain from a plugin (test/plugin_lqr_test.cc).
+add_library(rdfl_plugin_lqr_fixture MODULE plugin_lqr_fixture.cc)
+target_link_libraries(rdfl_plugin_lqr_fixture PRIVATE rdfl::rdfl)
+target_compile_definitions(rdfl_tests PRIVATE RDFL_PLUGIN_LQR_FIXTURE="$<TARGET_FILE:rdfl_plugin_lqr_fixture>")
+add_dependencies(rdfl_tests rdfl_plugin_lqr_fixture)
+target_sources(rdfl_tests PRIVATE plugin_lqr_test.cc)
 add_library(rdfl_plugin_windy_corridor MODULE ${PROJECT_SOURCE_DIR}/docs/examples/windy-corridor/windy_corridor.cc)
 target_link_libraries(rdfl_plugin_windy_corridor PRIVATE rdfl::rdfl)
 target_compile_definitions(rdfl_tests PRIVATE RDFL_PLUGIN_WINDY_CORRIDOR="$<TARGET_FILE:rdfl_plugin_windy_corridor>")

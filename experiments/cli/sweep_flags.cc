@@ -33,7 +33,7 @@ TrainFlags WithAxisValues(TrainFlags flags, const std::vector<SweepAxis>& axes, 
 SweepDefinition ResolveSweepDefinition(const TrainFlags& flags, const std::string& methods,
                                        const std::string& seeds, const std::vector<std::string>& eval_pw,
                                        std::string* w_trains_text) {
-  auto domain = flags.solver.MakeDomain();
+  auto domain = flags.solver.MakeDecisionDomain();  // either planner family
   const DomainDefaults defaults = domain->defaults();
   const std::string lambdas = flags.lambda,
                     w_trains = flags.w_train.empty() ? defaults.w_train : flags.w_train;
@@ -52,9 +52,9 @@ SweepDefinition ResolveSweepDefinition(const TrainFlags& flags, const std::strin
     for (const auto& l : Split(lambdas, ',')) d.lambdas.push_back(ParseLambda(l, "--lambda"));
   }
   for (std::size_t i = 0; i < std::max<std::size_t>(1, flags.pw.pw.size()); ++i)
-    d.pws.push_back(flags.pw.Resolve(defaults, domain->problem().num_bases(), &d.base.w_train, i));
+    d.pws.push_back(flags.pw.Resolve(defaults, domain->num_bases(), &d.base.w_train, i));
   for (const auto& w : Split(w_trains, ','))
-    d.w_trains.push_back(ParsePreference(w, domain->problem().num_bases(), "--w-train"));
+    d.w_trains.push_back(ParsePreference(w, domain->num_bases(), "--w-train"));
   for (const auto& spec : eval_pw) {
     PwOptions o = d.pws.front();
     o.spec = spec;

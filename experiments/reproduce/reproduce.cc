@@ -1,5 +1,7 @@
 #include "experiments/reproduce/reproduce.h"
 
+#include "experiments/reproduce/lqr_rows.h"
+
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -70,12 +72,12 @@ SweepDefinition Definition(const std::string& domain_name, std::vector<Method> m
                            int points = 0, std::vector<std::string> domain_options = {}) {
   DomainConfig config;  // the defaults below are those of the domain with these options
   for (const auto& kv : domain_options) config.Set(kv);
-  auto domain = DomainRegistry::Global().Create(domain_name, config);
+  auto domain = CreateDecisionDomain(domain_name, config);  // either planner family
   SweepDefinition d;
   d.domain = domain_name;
   d.domain_options = std::move(domain_options);
   d.base = DefaultSettings(*domain, Method::kDf);
-  d.base.w_train = ParsePreference(w_train, domain->problem().num_bases(), "w_train");
+  d.base.w_train = ParsePreference(w_train, domain->num_bases(), "w_train");
   d.methods = std::move(methods);
   d.lambdas = std::move(lambdas);
   d.w_trains = {d.base.w_train};
@@ -296,6 +298,15 @@ int Reproduce(const ReproduceOptions& o) {
       add("table1_" + w,
           WriteSetting("table1", "Cancer, w_train = " + w, rows, "build/rdfl reproduce table1" + seeds_flag,
                        o, "fig4_returns_vs_w_cancer_" + w));
+    }
+    for (const LqrTableSetting& s : LqrTable1Settings()) {  // the soft-LQR rows (lqr_rows.h)
+      const auto rows = RunCached({"table1-" + s.domain + "-" + s.w_train,
+                                   Definition(s.domain, s.methods, {1}, s.w_train, {s.pw}, {}, o.seeds)},
+                                  o);
+      add("table1_" + s.domain + "_" + s.w_train,
+          WriteSetting("table1", "Cancer planned by soft LQR (" + s.domain + "), w_train = " + s.w_train,
+                       rows, "build/rdfl reproduce table1" + seeds_flag, o,
+                       "fig4_returns_vs_w_" + s.domain + "_" + s.w_train));
     }
   }
   if ((all || o.what == "table3") && DomainRegistry::Global().Contains("mountain-car")) {
