@@ -1,6 +1,7 @@
 #include "domains/builtin.h"
 
 #include "core/registry.h"
+#include "core/rng.h"
 #include "domains/cancer/cancer_domain.h"
 #include "domains/cancer_lqr/cancer_lqr_domain.h"
 #include "domains/chain/chain_domain.h"
@@ -8,6 +9,7 @@
 #include "domains/linear_lqr/linear_lqr_domain.h"
 #include "domains/mountain_car/mountain_car_domain.h"
 #include "domains/navigation/navigation_domain.h"
+#include "domains/point_mass/point_mass_domain.h"
 #include "domains/toy/toy_domain.h"
 
 namespace rdfl {
@@ -52,6 +54,25 @@ void RegisterBuiltinDomains() {
         "2-state linear-Gaussian truth planned by soft LQR, 3 parameters (test domain: "
         "adjoint gradients, exact returns, True)",
         [](const DomainConfig& config) { return std::make_unique<LinearLqrDomain>(config.seed); });
+  if (!registry.Contains("point-mass"))
+    registry.RegisterLqr(
+        "point-mass",
+        "a puck with quadratic drag reaching target A or B, planned by soft LQR with a 3-parameter "
+        "linear model (docs/domains/point-mass.md); options quadratic_drag, velocity_noise, horizon, tau, "
+        "rollouts, eval_rollouts, mle_episodes",
+        [](const DomainConfig& config) {
+          PointMassDomainOptions o;
+          PointMassOptions& p = o.physics;
+          p.quadratic_drag = config.GetDouble("quadratic_drag", p.quadratic_drag, 0.0, 100.0);
+          p.velocity_noise = config.GetDouble("velocity_noise", p.velocity_noise, 0.0, 1.0);
+          p.horizon = config.GetInt("horizon", p.horizon, 1, 1000);
+          p.tau = config.GetDouble("tau", p.tau, 1e-6, 100.0);
+          p.rollouts = config.GetInt("rollouts", p.rollouts, 2, 100000);
+          p.seed = DeriveSeed(config.seed, 0xc12);
+          o.eval_rollouts = config.GetInt("eval_rollouts", o.eval_rollouts, 2, 100000);
+          o.mle_episodes = config.GetInt("mle_episodes", o.mle_episodes, 1, 100000);
+          return std::make_unique<PointMassDomain>(config.seed, o);
+        });
   if (!registry.Contains("toy"))
     registry.Register("toy",
                       "the paper's synthetic toy (§5.1): s' = s + c·a against θ* = (1.5, 5); "

@@ -34,7 +34,7 @@ constexpr const char* kUsage =
     "  select-lambda  the smallest lambda within a training-return loss delta of DF\n"
     "  quadrature  the P(w) rules' error against a fine reference vs their cost, at one θ\n"
     "  reproduce   the paper's tables and figures into docs/ "
-    "(table1|table2|table3|table3-classes|figures|all)\n";
+    "(table1|table2|table3|table3-classes|table4|figures|all)\n";
 
 }  // namespace
 

@@ -28,12 +28,12 @@
 namespace rdfl {
 
 void ReproduceOptions::Validate() const {
-  static const char* kWhat[] = {"table1", "table2", "table3", "table3-classes", "figures", "all"};
+  static const char* kWhat[] = {"table1", "table2", "table3", "table3-classes", "table4", "figures", "all"};
   bool ok = false;
   for (const char* w : kWhat) ok = ok || what == w;
   if (!ok)
     throw InputError(Cat("rdfl reproduce: unknown target '", what,
-                         "' (accepted: table1, table2, table3, table3-classes, figures, all)"));
+                         "' (accepted: table1, table2, table3, table3-classes, table4, figures, all)"));
   if (seeds < 2) throw InputError(Cat("--seeds: must be >= 2 for standard deviations (got ", seeds, ")"));
   if (figure_seeds < 1) throw InputError(Cat("--figure-seeds: must be >= 1 (got ", figure_seeds, ")"));
   if (jobs < 1) throw InputError(Cat("--jobs: must be >= 1 (got ", jobs, ")"));
@@ -317,6 +317,18 @@ int Reproduce(const ReproduceOptions& o) {
     add("table3",
         WriteSetting("table3", "Mountain car, w_train = 0.95", rows,
                      "build/rdfl reproduce table3" + seeds_flag, o, "fig4_returns_vs_w_mountain_car"));
+  }
+  if ((all || o.what == "table4") && DomainRegistry::Global().Contains("point-mass")) {
+    // The nonlinear continuous-control domain planned by soft LQR (docs/domains/point-mass.md).
+    // True is left out: the truth is a simulator, with no linear model to plan with.
+    md << "## Table 4: point mass, planned by soft LQR\n\n";
+    const auto rows =
+        RunCached({"table4-point-mass", Definition("point-mass", {Method::kDf, Method::kMle, Method::kRdf},
+                                                   {1}, "0.75", {"uniform:0:1"}, {}, o.seeds)},
+                  o);
+    add("table4",
+        WriteSetting("table4", "Point mass, w_train = 0.75 (towards target A)", rows,
+                     "build/rdfl reproduce table4" + seeds_flag, o, "fig4_returns_vs_w_point_mass"));
   }
   if ((all || o.what == "table3-classes") && DomainRegistry::Global().Contains("mountain-car")) {
     // Model classes that cannot represent the physics (docs/domains/mountain-car.md,

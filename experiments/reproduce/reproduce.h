@@ -10,7 +10,7 @@
 namespace rdfl {
 
 struct ReproduceOptions {
-  std::string what = "all";  // table1 | table2 | table3 | table3-classes | figures | all
+  std::string what = "all";  // table1 | table2 | table3 | table3-classes | table4 | figures | all
   int seeds = 10;            // seeds of the tables
   int figure_seeds = 3;      // seeds of the sensitivity figures (λ, P(w), points)
   int jobs = 1;
