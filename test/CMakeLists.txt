@@ -81,6 +81,12 @@ target_link_libraries(rdfl_plugin_lqr_fixture PRIVATE rdfl::rdfl)
 target_compile_definitions(rdfl_tests PRIVATE RDFL_PLUGIN_LQR_FIXTURE="$<TARGET_FILE:rdfl_plugin_lqr_fixture>")
 add_dependencies(rdfl_tests rdfl_plugin_lqr_fixture)
 target_sources(rdfl_tests PRIVATE plugin_lqr_test.cc)
+add_library(rdfl_plugin_linear_point MODULE ${PROJECT_SOURCE_DIR}/docs/examples/linear-point/linear_point.cc
+            ${PROJECT_SOURCE_DIR}/docs/examples/linear-point/linear_point_domain.cc)
+target_link_libraries(rdfl_plugin_linear_point PRIVATE rdfl::rdfl)
+target_compile_definitions(rdfl_tests PRIVATE RDFL_PLUGIN_LINEAR_POINT="$<TARGET_FILE:rdfl_plugin_linear_point>")
+add_dependencies(rdfl_tests rdfl_plugin_linear_point)
+
 add_library(rdfl_plugin_windy_corridor MODULE ${PROJECT_SOURCE_DIR}/docs/examples/windy-corridor/windy_corridor.cc)
 target_link_libraries(rdfl_plugin_windy_corridor PRIVATE rdfl::rdfl)
 target_compile_definitions(rdfl_tests PRIVATE RDFL_PLUGIN_WINDY_CORRIDOR="$<TARGET_FILE:rdfl_plugin_windy_corridor>")

@@ -6,8 +6,13 @@
 #include <random>
 
 #include "autodiff/finite_difference.h"
-#include "docs/examples/linear-point/linear_point.cc"
+#include "core/plugin_loader.h"
+#include "core/registry.h"
+#include "docs/examples/linear-point/linear_point.cc"  // model and problem only (no plugin symbol)
+#include "experiments/decision_domain.h"
+#include "experiments/lqr_gradcheck.h"
 #include "experiments/lqr_objective.h"
+#include "experiments/methods.h"
 
 using namespace rdfl;
 
@@ -41,4 +46,37 @@ TEST_CASE("linear-point example: adjoint, Jets and finite differences agree at 2
     const TaylorTest taylor = TaylorRemainderTest(f, theta, adjoint.gradient, dir, 0.05, 8);
     CHECK_MESSAGE(taylor.passed, taylor.verdict);
   }
+}
+
+// The same example as a plugin (linear_point_domain.cc, built as a module like a
+// researcher's): loaded, gradient-checked every way at 20 random θ and preferences as a
+// registered LQR domain, and trained.
+TEST_CASE("linear-point plugin: loaded as an LQR domain, gradients agree at 20 random theta, RDF trains") {
+  DomainRegistry registry;
+  LoadPlugin(RDFL_PLUGIN_LINEAR_POINT, registry);
+  REQUIRE(registry.Family("linear-point") == DomainFamily::kLqr);
+  const auto lqr = registry.CreateLqr("linear-point");
+  const auto d = ViewDecisionDomain(*lqr);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const Eigen::VectorXd lo = d->lower_bounds(), hi = d->upper_bounds();
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::VectorXd theta(2);
+    for (int i = 0; i < 2; ++i) theta(i) = lo(i) + (0.1 + 0.8 * unit(rng)) * (hi(i) - lo(i));
+    const Preference w = PreferenceFromScalar(unit(rng));
+    std::vector<PreferenceTerm> terms = DfTerms(w);
+    if (trial % 4 == 3) terms = RdfTerms(MakeQuadrature({d->defaults().pw, 3}, &w), w, 0.5);
+    INFO("trial ", trial);
+    const LqrGradientCheckReport r = CheckLqrGradient(*d, terms, theta, ObjectiveOptions{}, {});
+    for (const auto& line : r.log) MESSAGE(line);
+    CHECK(r.ok);
+    CHECK(r.has_adjoint);  // a linear truth: the adjoint is checked too
+  }
+  TrainSettings s = DefaultSettings(*d, Method::kRdf);
+  s.restarts = 1;
+  s.adam.iterations = 20;
+  const TrainResult result = Train(*d, s);
+  CHECK(result.improved.value_or(false));
+  const Eigen::VectorXd mle = d->FitMle(3);
+  CHECK(mle.allFinite());
 }

@@ -18,8 +18,13 @@ command -v ninja >/dev/null && generator=(-G Ninja)
 grep -q -- '-O3' "$work/build.log" || { echo "linear_point_out_of_tree: the build is not optimised"; exit 1; }
 module="$work/linear-point/build/librdfl_linear_point.so"
 test -f "$module"
-for symbol in 'linear_point::MakeLinearPointProblem()' 'linear_point::MakeLinearPointModel()'; do
-  nm -C --defined-only "$module" | grep -qF "$symbol" ||
+# nm into a file first: `nm | grep -q` under pipefail fails when grep exits early (SIGPIPE).
+nm -C --defined-only "$module" >"$work/symbols.txt"
+for symbol in 'linear_point::MakeLinearPointProblem()' 'linear_point::MakeLinearPointModel()' 'rdfl_plugin_info'; do
+  grep -qF "$symbol" "$work/symbols.txt" ||
     { echo "linear_point_out_of_tree: no $symbol"; exit 1; }
 done
-echo "linear_point_out_of_tree: built against the installed rdfl"
+# The module is a plugin: rdfl loads it and gradient-checks its LQR domain.
+"$build_dir/rdfl" gradcheck --plugin "$module" --domain linear-point --objective rdf >"$work/gradcheck.log" ||
+  { cat "$work/gradcheck.log"; echo "linear_point_out_of_tree: gradcheck of the plugin failed"; exit 1; }
+echo "linear_point_out_of_tree: built against the installed rdfl, loaded and gradient-checked"
