@@ -37,7 +37,11 @@ void ModelClass::CheckTheta(const Eigen::VectorXd& theta, const std::string& wha
 }
 
 Eigen::VectorXd SeededStart(const ModelClass& model, std::uint64_t seed) {
-  const Eigen::VectorXd d = model.default_theta(), lo = model.lower_bounds(), hi = model.upper_bounds();
+  return SeededStart(model.default_theta(), model.lower_bounds(), model.upper_bounds(), seed);
+}
+
+Eigen::VectorXd SeededStart(const Eigen::VectorXd& d, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
+                            std::uint64_t seed) {
   Rng rng(DeriveSeed(seed, 0x57a27));
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   Eigen::VectorXd theta(d.size());

@@ -59,6 +59,9 @@ class ModelClass {
 // gives a different start (optimisation variability enters the seed-to-seed spread).
 inline constexpr double kStartJitter = 0.05;
 Eigen::VectorXd SeededStart(const ModelClass& model, std::uint64_t seed);
+// The same for any parameter box (the LQR family's model classes use it too).
+Eigen::VectorXd SeededStart(const Eigen::VectorXd& default_theta, const Eigen::VectorXd& lower,
+                            const Eigen::VectorXd& upper, std::uint64_t seed);
 
 }  // namespace rdfl
 

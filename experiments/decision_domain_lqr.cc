@@ -88,17 +88,8 @@ class LqrDecisionDomain : public DecisionDomain {
     domain_.model().CheckTheta(theta, what);
   }
   Eigen::VectorXd SeededStart(std::uint64_t seed) const override {
-    const LinearGaussianModelClass& model = domain_.model();
-    const Eigen::VectorXd d = model.default_theta(), lo = model.lower_bounds(), hi = model.upper_bounds();
-    Rng rng(DeriveSeed(seed, 0x57a27));  // the tabular family's seeded start, same jitter
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    Eigen::VectorXd theta(d.size());
-    for (int j = 0; j < d.size(); ++j) {
-      const double l = std::isfinite(lo[j]) ? lo[j] : d[j] - 1.0,
-                   h = std::isfinite(hi[j]) ? hi[j] : d[j] + 1.0;
-      theta[j] = std::clamp(d[j] + kStartJitter * (h - l) * u(rng), lo[j], hi[j]);
-    }
-    return theta;
+    const LinearGaussianModelClass& model = domain_.model();  // the tabular family's start and jitter
+    return ::rdfl::SeededStart(model.default_theta(), model.lower_bounds(), model.upper_bounds(), seed);
   }
   Eigen::VectorXd FitMle(std::uint64_t seed) const override { return domain_.FitMle(seed); }
   bool has_true_model() const override { return domain_.setting().truth.linear.has_value(); }

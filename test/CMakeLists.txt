@@ -97,11 +97,11 @@ target_sources(rdfl_tests PRIVATE gradcheck_test.cc ${PROJECT_SOURCE_DIR}/docs/e
 # The example against the installed package (cmake --install into a temporary prefix).
 add_test(NAME plugin_out_of_tree
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_out_of_tree.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(plugin_out_of_tree PROPERTIES TIMEOUT 400 LABELS plugin)
+set_tests_properties(plugin_out_of_tree PROPERTIES TIMEOUT 400 LABELS plugin RESOURCE_LOCK rdfl_install)  # both run cmake --install on this build
 # docs/examples/linear-point (an LQR model class) against the installed package.
 add_test(NAME linear_point_out_of_tree
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/linear_point_out_of_tree.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(linear_point_out_of_tree PROPERTIES TIMEOUT 400 LABELS plugin)
+set_tests_properties(linear_point_out_of_tree PROPERTIES TIMEOUT 400 LABELS plugin RESOURCE_LOCK rdfl_install)
 
 # Fuzzing (test/fuzz): the checked-in corpora replayed through each harness in this
 # build, and — where clang is installed — a short libFuzzer run of each harness.
