@@ -33,16 +33,6 @@ void RethrowAttributed(const std::string& domain, const std::string& path) {
 
 namespace {
 
-// Runs `call` (a call into plugin code), attributing whatever it throws.
-template <class F>
-decltype(auto) Attributed(const std::string& name, const std::string& path, F&& call) {
-  try {
-    return call();
-  } catch (...) {
-    RethrowAttributed(name, path);
-  }
-}
-
 class AttributedModel final : public ModelClass {
  public:
   AttributedModel(const ModelClass& inner, const std::string& name, const std::string& path)

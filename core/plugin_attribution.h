@@ -23,6 +23,17 @@ std::string AttributeToPlugin(const std::string& message, const std::string& dom
 // Call from inside a catch block: rethrows the exception in flight, attributed.
 [[noreturn]] void RethrowAttributed(const std::string& domain, const std::string& path);
 
+// Runs `call` (a call into plugin code), attributing whatever it throws: what both
+// families' wrappers (plugin_attribution.cc, plugin_attribution_lqr.cc) put around each call.
+template <class F>
+decltype(auto) Attributed(const std::string& name, const std::string& path, F&& call) {
+  try {
+    return call();
+  } catch (...) {
+    RethrowAttributed(name, path);
+  }
+}
+
 // Wraps a plugin domain so that every call into it is attributed.
 std::unique_ptr<Domain> AttributeErrors(std::unique_ptr<Domain> domain, std::string name, std::string path);
 

@@ -9,15 +9,6 @@ namespace rdfl {
 
 namespace {
 
-template <class F>
-decltype(auto) Attributed(const std::string& name, const std::string& path, F&& call) {
-  try {
-    return call();
-  } catch (...) {
-    RethrowAttributed(name, path);
-  }
-}
-
 class AttributedLqrModel final : public LinearGaussianModelClass {
  public:
   AttributedLqrModel(const LinearGaussianModelClass& inner, const std::string& name, const std::string& path)
