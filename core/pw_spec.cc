@@ -269,6 +269,18 @@ Quadrature MakeQuadrature(const PwOptions& options, const Preference* w_train) {
       }
     }
   }
+  // An excluded preference that is not a node of W would drop nothing: the "excluded" P(w)
+  // would silently be the full one (cancer's 6 points 0.5, 0.6, … never hold w_train 0.75).
+  for (const auto& e : excluded) {
+    bool found = false;
+    for (std::size_t i = 0; i < all.w.size() && !found; ++i)
+      found = (all.w[i] - e).cwiseAbs().maxCoeff() < 1e-9;
+    if (!found)
+      Bad(spec, Cat("exclude: ", FormatPreference(e), " is not a point of W under ", ToString(options.rule),
+                    " with ", options.points,
+                    " points per interval, so nothing would be excluded; choose --pw-points so "
+                    "that it is a node, or leave a gap around it with '+' (uniform:0.5:0.7+uniform:0.8:1)"));
+  }
   Quadrature q;
   double total = 0.0;
   for (std::size_t i = 0; i < all.w.size(); ++i) {

@@ -106,6 +106,17 @@ TEST_CASE("P(w): exclude the training preference or listed points") {
   CHECK(test::MessageOf<InputError>([] {
           MakeQuadrature({"points:0.3;exclude=0.3", 5});
         }).find("no preference points") != std::string::npos);
+  // A preference that is not a node would exclude nothing: refused, for train and listed points alike,
+  // under every rule (Gauss nodes never hold the end points).
+  CHECK(test::MessageOf<InputError>([&] {
+          MakeQuadrature({"uniform:0.5:1;exclude=train", 6, QuadratureRule::kTrapezoid}, &w_train);
+        }).find("is not a point of W") != std::string::npos);
+  CHECK(test::MessageOf<InputError>([] {
+          MakeQuadrature({"uniform:0.5:1;exclude=0.52", 11, QuadratureRule::kTrapezoid});
+        }).find("nothing would be excluded") != std::string::npos);
+  CHECK_THROWS_AS(MakeQuadrature({"uniform:0.5:1;exclude=0.5", 3, QuadratureRule::kGauss}), InputError);
+  CHECK(MakeQuadrature({"uniform:0.5:1;exclude=train", 3, QuadratureRule::kClenshawCurtis}, &w_train)
+            .points.size() == 2);
   CHECK(test::MessageOf<InputError>([] {
           MakeQuadrature({"uniform:0.5:1;drop=train", 5});
         }).find("unknown modifier") != std::string::npos);

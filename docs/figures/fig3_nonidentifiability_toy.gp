@@ -1,10 +1,14 @@
 set terminal pngcairo size 960,600 font 'Sans,11' noenhanced
 set output "docs/figures/fig3_nonidentifiability_toy.png"
-set title "Toy: returns of the policy planned with c (paper Fig 3)"
+reset
+set title "Toy: returns of the policy planned with c (paper Fig 3)\nshaded: the c that maximise J(w_train), every one a DF solution"
 set xlabel "model parameter c"
 set ylabel "true return"
 set grid
-set key outside right top box
+set key outside below center horizontal Left reverse box height 0.6
+set bmargin 8.4
+set object 1 rect from 0.5, graph 0 to 2.9, graph 1 behind fc rgb '#D55E00' fs transparent solid 0.12 noborder
+set label 1 "argmax of J(w_train) = 58.0" at 0.5, graph 0.95 left offset 0.5,0 tc rgb '#D55E00' front
 $d0 << EOD
 0.5 58
 0.55 58
@@ -232,17 +236,22 @@ $d1 << EOD
 6 536.2050296
 EOD
 $d2 << EOD
-0.5 -43.86775148
-0.5 -43.86775148
+3.25 537.0050296
 EOD
-plot $d0 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "J(w_train = 1)", $d1 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "J(avg) over uniform:0.5:1", $d2 using 1:2 with points pt 7 ps 1.2 lw 2 title "two DF solutions (equal J(w_train))"
+plot $d0 using 1:2 with linespoints lc rgb '#332288' dt 1 pt 7 ps 0.5 lw 2 title "J(w_train = 1)", \
+     $d1 using 1:2 with linespoints lc rgb '#AA4499' dt 2 pt 5 ps 0.5 lw 2 title "J(avg) over uniform:0.5:1", \
+     $d2 using 1:2 with points lc rgb '#009E73' dt 1 pt 9 ps 1.8 lw 2 title "best J(avg), at c = 3.25 (J(w_train) 54.0)"
 set terminal svg size 960,600 font 'Sans,11' noenhanced
 set output "docs/figures/fig3_nonidentifiability_toy.svg"
-set title "Toy: returns of the policy planned with c (paper Fig 3)"
+reset
+set title "Toy: returns of the policy planned with c (paper Fig 3)\nshaded: the c that maximise J(w_train), every one a DF solution"
 set xlabel "model parameter c"
 set ylabel "true return"
 set grid
-set key outside right top box
+set key outside below center horizontal Left reverse box height 0.6
+set bmargin 8.4
+set object 1 rect from 0.5, graph 0 to 2.9, graph 1 behind fc rgb '#D55E00' fs transparent solid 0.12 noborder
+set label 1 "argmax of J(w_train) = 58.0" at 0.5, graph 0.95 left offset 0.5,0 tc rgb '#D55E00' front
 $d0 << EOD
 0.5 58
 0.55 58
@@ -470,7 +479,8 @@ $d1 << EOD
 6 536.2050296
 EOD
 $d2 << EOD
-0.5 -43.86775148
-0.5 -43.86775148
+3.25 537.0050296
 EOD
-plot $d0 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "J(w_train = 1)", $d1 using 1:2 with linespoints pt 7 ps 0.6 lw 2 title "J(avg) over uniform:0.5:1", $d2 using 1:2 with points pt 7 ps 1.2 lw 2 title "two DF solutions (equal J(w_train))"
+plot $d0 using 1:2 with linespoints lc rgb '#332288' dt 1 pt 7 ps 0.5 lw 2 title "J(w_train = 1)", \
+     $d1 using 1:2 with linespoints lc rgb '#AA4499' dt 2 pt 5 ps 0.5 lw 2 title "J(avg) over uniform:0.5:1", \
+     $d2 using 1:2 with points lc rgb '#009E73' dt 1 pt 9 ps 1.8 lw 2 title "best J(avg), at c = 3.25 (J(w_train) 54.0)"

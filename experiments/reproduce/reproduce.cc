@@ -367,7 +367,7 @@ int Reproduce(const ReproduceOptions& o) {
     const auto pw_rows =
         RunCached({"fig7-cancer-pw", Definition("cancer", {Method::kDf, Method::kRdf}, {1}, "0.75",
                                                 {"uniform:0.5:1", "uniform:0.75:1", "uniform:0.5:0.75",
-                                                 "beta:2:2:0.5:1", "uniform:0.5:1;exclude=train"},
+                                                 "beta:2:2:0.5:1", "uniform:0.5:0.7+uniform:0.8:1"},
                                                 {}, o.figure_seeds)},
                   o);
     md << "### P(w) variants (paper Fig 7 bottom; λ = 1)\n\n    build/rdfl reproduce figures\n\n"
