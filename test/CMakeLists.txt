@@ -25,6 +25,7 @@ add_executable(rdfl_tests
   planner_test.cc
   policy_evaluation_test.cc
   ilu0_test.cc
+  lockstep_gmres_test.cc
   pw_spec_test.cc
   quadrature_rules_test.cc
   quadrature_error_test.cc
