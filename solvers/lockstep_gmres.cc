@@ -55,10 +55,13 @@ std::vector<GmresResult> LockstepGmres(const LockstepSystems& A, bool transpose,
   LockstepGmresWorkspace local;
   LockstepGmresWorkspace& ws = workspace ? *workspace : local;
   ws.V.resize(B);
-  ws.in.assign(static_cast<std::size_t>(n) * B, 0.0);  // systems not running keep 0 here
-  ws.out.resize(static_cast<std::size_t>(n) * B);
+  // Two interleaved buffers: `in` holds the preconditioner's input and receives the
+  // matrix's output, `mid` the other way round, so an Arnoldi step's z = M⁻¹ v goes to
+  // the matrix without a copy. A system that is not running keeps 0 in both (M 0 = A 0 = 0).
+  ws.in.assign(static_cast<std::size_t>(n) * B, 0.0);
+  ws.mid.assign(static_cast<std::size_t>(n) * B, 0.0);
   double* in = ws.in.data();
-  double* out = ws.out.data();
+  double* mid = ws.mid.data();
 
   std::vector<Lane> lanes(B);
   auto finish = [&](int k) {
@@ -67,7 +70,8 @@ std::vector<GmresResult> LockstepGmres(const LockstepSystems& A, bool transpose,
     L.result.relative_residual = L.beta / L.b_norm;
     L.result.converged = std::isfinite(L.beta) && L.beta <= L.target;
     L.phase = Phase::kDone;
-    for (int i = 0; i < n; ++i) in[static_cast<std::size_t>(i) * B + k] = 0.0;
+    for (int i = 0; i < n; ++i)
+      in[static_cast<std::size_t>(i) * B + k] = mid[static_cast<std::size_t>(i) * B + k] = 0.0;
   };
   // After a true residual: another restart cycle, or the end (Gmres's while condition).
   auto start_cycle_or_finish = [&](int k) {
@@ -109,16 +113,16 @@ std::vector<GmresResult> LockstepGmres(const LockstepSystems& A, bool transpose,
     L.y.resize(m);
     L.h.resize(m + 1);
     L.phase = Phase::kUpdate;  // its first matrix product is the initial residual's
-    Put(L.x.data(), n, k, B, in);
+    Put(L.x.data(), n, k, B, mid);
   }
   auto residual = [&](int k) {  // r = b − op(A) x from the block's product; then the next cycle
     Lane& L = lanes[k];
-    Take(out, n, k, B, L.r.data());
+    Take(in, n, k, B, L.r.data());
     L.r = Eigen::Map<const Vec>(b[k].data(), n) - L.r;
     L.beta = L.r.norm();
     start_cycle_or_finish(k);
   };
-  ApplyLockstep(A, transpose, in, out);
+  ApplyLockstep(A, transpose, mid, in);
   for (int k = 0; k < B; ++k)
     if (lanes[k].phase == Phase::kUpdate) residual(k);
 
@@ -143,20 +147,16 @@ std::vector<GmresResult> LockstepGmres(const LockstepSystems& A, bool transpose,
         Put(L.w.data(), n, k, B, in);
       }
     }
-    M(in, out);
-    // 2. The matrix's input: z = M⁻¹ v, or the updated x (its true residual).
+    M(in, mid);
+    // 2. The matrix's input: z = M⁻¹ v as it is, or the updated x (for its true residual).
     for (int k = 0; k < B; ++k) {
       Lane& L = lanes[k];
-      if (L.phase == Phase::kDone) continue;
-      Take(out, n, k, B, L.z.data());
-      if (L.phase == Phase::kArnoldi) {
-        Put(L.z.data(), n, k, B, in);
-      } else {
-        L.x += L.z;
-        Put(L.x.data(), n, k, B, in);
-      }
+      if (L.phase != Phase::kUpdate) continue;
+      Take(mid, n, k, B, L.z.data());
+      L.x += L.z;
+      Put(L.x.data(), n, k, B, mid);
     }
-    ApplyLockstep(A, transpose, in, out);
+    ApplyLockstep(A, transpose, mid, in);
     // 3. Each system's own step: orthogonalise and rotate, or take the true residual.
     for (int k = 0; k < B; ++k) {
       Lane& L = lanes[k];
@@ -165,7 +165,7 @@ std::vector<GmresResult> LockstepGmres(const LockstepSystems& A, bool transpose,
         continue;
       }
       if (L.phase != Phase::kArnoldi) continue;
-      Take(out, n, k, B, L.w.data());
+      Take(in, n, k, B, L.w.data());
       Eigen::MatrixXd& V = *L.V;
       Eigen::MatrixXd& H = L.H;
       const int j = L.j;

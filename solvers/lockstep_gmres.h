@@ -29,7 +29,7 @@ using LockstepPreconditioner = std::function<void(const double* v, double* out)>
 // Storage kept between solves: one Krylov basis per system and the interleaved buffers.
 struct LockstepGmresWorkspace {
   std::vector<Eigen::MatrixXd> V;
-  std::vector<double> in, out;
+  std::vector<double> in, mid;
 };
 
 // Solves op(A_b) x_b = b_b for every system b of A. x holds the initial guesses on entry

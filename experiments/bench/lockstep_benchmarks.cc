@@ -14,6 +14,7 @@
 // Size 112 is 5·10⁴ state-action pairs (12 544 states); 56 is 1.25·10⁴.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 
@@ -121,15 +122,18 @@ void Lockstep(benchmark::State& state) {
   const int B = static_cast<int>(state.range(1));
   LockstepGmresWorkspace workspace;
   LockstepIlu0 ilu;
-  long long iterations = 0;
+  long long iterations = 0, lane_steps = 0;  // lane_steps: B × the block's longest solve
   auto solve = [&](const LockstepSystems& A, bool transpose, const std::vector<std::vector<double>>& rhs,
                    int first, int count) {
     const std::vector<std::vector<double>> b(rhs.begin() + first, rhs.begin() + first + count);
     std::vector<std::vector<double>> x(count);
+    int longest = 0;
     for (const GmresResult& r : LockstepIluGmres(A, ilu, transpose, b, kKrylov, &x, &workspace)) {
       if (!r.converged) state.SkipWithError("lockstep GMRES did not converge");
       iterations += r.iterations;
+      longest = std::max(longest, r.iterations);
     }
+    lane_steps += static_cast<long long>(count) * longest;
   };
   auto block = [&](const std::vector<CsrMatrix>& matrices, int first, int count) {
     std::vector<const CsrMatrix*> members;
@@ -137,7 +141,7 @@ void Lockstep(benchmark::State& state) {
     return LockstepSystems::Interleave(members, "lockstep bench");
   };
   for (auto _ : state) {
-    iterations = 0;
+    iterations = lane_steps = 0;
     for (int first = 0; first < s.count(); first += B) {
       const int count = std::min(B, s.count() - first);
       const LockstepSystems evaluation = block(s.evaluation, first, count);
@@ -150,6 +154,9 @@ void Lockstep(benchmark::State& state) {
     }
   }
   Report(state, s.count(), iterations);
+  // The share of the block's lanes doing useful work (1: all systems of a block needed
+  // the same number of iterations; a finished system's lane idles until the block ends).
+  state.counters["lane_use"] = static_cast<double>(iterations) / static_cast<double>(lane_steps);
 }
 
 // The sparse kernels alone, per system: y = A x, an ILU(0) solve and a transposed one,
