@@ -35,6 +35,24 @@ void Put(const double* v, int n, int b, int count, double* block) {
 void Take(const double* block, int n, int b, int count, double* v) {
   for (int i = 0; i < n; ++i) v[i] = block[static_cast<std::size_t>(i) * count + b];
 }
+// The same for the systems (lanes[k], vectors[k]) at once, in one pass over the block: one
+// system at a time would pass over the whole block (every cache line) once per system.
+void PutAll(const std::vector<int>& lanes, const std::vector<const double*>& vectors, int n, int count,
+            double* block) {
+  const std::size_t k_end = lanes.size();
+  for (int i = 0; i < n; ++i) {
+    double* row = block + static_cast<std::size_t>(i) * count;
+    for (std::size_t k = 0; k < k_end; ++k) row[lanes[k]] = vectors[k][i];
+  }
+}
+void TakeAll(const double* block, const std::vector<int>& lanes, const std::vector<double*>& vectors, int n,
+             int count) {
+  const std::size_t k_end = lanes.size();
+  for (int i = 0; i < n; ++i) {
+    const double* row = block + static_cast<std::size_t>(i) * count;
+    for (std::size_t k = 0; k < k_end; ++k) vectors[k][i] = row[lanes[k]];
+  }
+}
 
 }  // namespace
 
@@ -115,28 +133,39 @@ std::vector<GmresResult> LockstepGmres(const LockstepSystems& A, bool transpose,
     L.phase = Phase::kUpdate;  // its first matrix product is the initial residual's
     Put(L.x.data(), n, k, B, mid);
   }
-  auto residual = [&](int k) {  // r = b − op(A) x from the block's product; then the next cycle
+  auto residual = [&](int k) {  // r = b − op(A) x, op(A) x in L.r; then the next cycle
     Lane& L = lanes[k];
-    Take(in, n, k, B, L.r.data());
     L.r = Eigen::Map<const Vec>(b[k].data(), n) - L.r;
     L.beta = L.r.norm();
     start_cycle_or_finish(k);
   };
   ApplyLockstep(A, transpose, mid, in);
   for (int k = 0; k < B; ++k)
-    if (lanes[k].phase == Phase::kUpdate) residual(k);
+    if (lanes[k].phase == Phase::kUpdate) {
+      Take(in, n, k, B, lanes[k].r.data());
+      residual(k);
+    }
+  std::vector<int> active;
+  std::vector<const double*> sources;
+  std::vector<double*> targets;
 
   auto running = [&] {
     return std::any_of(lanes.begin(), lanes.end(), [](const Lane& L) { return L.phase != Phase::kDone; });
   };
   while (running()) {
     // 1. The preconditioner's input: the newest basis vector, or V y at a cycle's end.
+    active.clear();
+    sources.clear();
+    targets.clear();
     for (int k = 0; k < B; ++k) {
       Lane& L = lanes[k];
+      if (L.phase == Phase::kDone) continue;
+      active.push_back(k);
       if (L.phase == Phase::kArnoldi) {
         ++L.result.iterations;
-        Put(L.V->col(L.j).data(), n, k, B, in);
-      } else if (L.phase == Phase::kUpdate) {
+        sources.push_back(L.V->col(L.j).data());
+        targets.push_back(L.w.data());
+      } else {
         const int j = L.j;
         for (int i = j - 1; i >= 0; --i) {  // H y = g (upper triangular)
           double s = L.g[i];
@@ -144,9 +173,11 @@ std::vector<GmresResult> LockstepGmres(const LockstepSystems& A, bool transpose,
           L.y[i] = L.H(i, i) != 0.0 ? s / L.H(i, i) : 0.0;
         }
         L.w.noalias() = L.V->leftCols(j) * L.y.head(j);
-        Put(L.w.data(), n, k, B, in);
+        sources.push_back(L.w.data());
+        targets.push_back(L.r.data());
       }
     }
+    PutAll(active, sources, n, B, in);
     M(in, mid);
     // 2. The matrix's input: z = M⁻¹ v as it is, or the updated x (for its true residual).
     for (int k = 0; k < B; ++k) {
@@ -157,6 +188,7 @@ std::vector<GmresResult> LockstepGmres(const LockstepSystems& A, bool transpose,
       Put(L.x.data(), n, k, B, mid);
     }
     ApplyLockstep(A, transpose, mid, in);
+    TakeAll(in, active, targets, n, B);  // w = op(A) z, or op(A) x into r
     // 3. Each system's own step: orthogonalise and rotate, or take the true residual.
     for (int k = 0; k < B; ++k) {
       Lane& L = lanes[k];
@@ -165,7 +197,6 @@ std::vector<GmresResult> LockstepGmres(const LockstepSystems& A, bool transpose,
         continue;
       }
       if (L.phase != Phase::kArnoldi) continue;
-      Take(in, n, k, B, L.w.data());
       Eigen::MatrixXd& V = *L.V;
       Eigen::MatrixXd& H = L.H;
       const int j = L.j;

@@ -50,7 +50,7 @@ void LockstepIlu0::FactorizeBlock() {
   // The IKJ elimination of Ilu0::Factorize, with each multiplier and update done for the B
   // systems side by side (the same operations in the same order for each of them).
   std::vector<int> position(n_, -1);
-  double l[LockstepSystems::kMaxCount];
+  double l[kWidth > 0 ? kWidth : LockstepSystems::kMaxCount];
   for (int i = 0; i < n_; ++i) {
     for (int e = row_ptr_[i]; e < row_ptr_[i + 1]; ++e) position[col_[e]] = e;
     double* d = at(diag_[i]);
@@ -98,7 +98,7 @@ void LockstepIlu0::SolveBlock(const double* rhs, double* x, bool transpose) cons
   const double* inv = inverse_pivot_.data();
   auto at = [B](const double* p, int i) { return p + static_cast<std::size_t>(i) * B; };
   auto at_mut = [B](double* p, int i) { return p + static_cast<std::size_t>(i) * B; };
-  double s[LockstepSystems::kMaxCount];
+  double s[kWidth > 0 ? kWidth : LockstepSystems::kMaxCount];
   if (!transpose) {
     for (int i = 0; i < n_; ++i) {  // L y = b
       for (int k = 0; k < B; ++k) s[k] = at(rhs, i)[k];

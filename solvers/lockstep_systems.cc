@@ -57,7 +57,7 @@ void ApplyBlock(const LockstepSystems& A, bool transpose, const double* x, doubl
     }
     return;
   }
-  double acc[LockstepSystems::kMaxCount];
+  double acc[kWidth > 0 ? kWidth : LockstepSystems::kMaxCount];
   for (int i = 0; i < A.n; ++i) {
     for (int b = 0; b < B; ++b) acc[b] = 0.0;
     for (int e = row_ptr[i]; e < row_ptr[i + 1]; ++e) {

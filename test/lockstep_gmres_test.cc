@@ -208,7 +208,8 @@ TEST_CASE("lockstep GMRES: each system equals single-system GMRES, for any B and
 
 TEST_CASE("lockstep GMRES: a system that misses its budget is reported, the others are unaffected") {
   const Systems s = MakeSystems(12, kMixedGammas, 5);
-  const GmresOptions generous{1e-13, 300, 60};
+  const int restart = 7;  // a budget that ends inside a restart cycle
+  const GmresOptions generous{1e-13, 2000, restart};
   std::vector<int> counts(8);
   std::vector<std::vector<double>> alone(8);
   for (int k = 0; k < 8; ++k) {
@@ -219,8 +220,9 @@ TEST_CASE("lockstep GMRES: a system that misses its budget is reported, the othe
   int budget = 0;
   for (int k = 0; k < 8; ++k)
     if (k != hard) budget = std::max(budget, counts[k]);
+  if (budget % restart == 0) ++budget;
   REQUIRE(counts[hard] > budget);  // the budget lets every system but `hard` converge
-  const GmresOptions tight{1e-13, budget, 60};
+  const GmresOptions tight{1e-13, budget, restart};
   for (int k = 0; k < 8; ++k) SingleSolve(s.A[k], false, s.b[k], tight, &alone[k]);
   for (int B : {3, 8}) {
     std::vector<int> members;

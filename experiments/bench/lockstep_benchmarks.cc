@@ -14,6 +14,8 @@
 // Size 112 is 5·10⁴ state-action pairs (12 544 states); 56 is 1.25·10⁴.
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Core>
+
 #include <algorithm>
 #include <map>
 #include <memory>
@@ -34,6 +36,9 @@
 namespace {
 
 using namespace rdfl;
+
+// |W| of the performance targets (the domain's own default is 11 points).
+constexpr int kPreferences = 21;
 
 // Every preference's two matrices and three right-hand sides, at its exact fixed point.
 struct PreferenceSystems {
@@ -56,7 +61,7 @@ PreferenceSystems BuildSystems(int size) {
   const StateSystem model_system(P.pattern, m), true_system(P_true.pattern, m);
   SoftBellmanPlanner planner(PlannerOptions{});
   PolicyEvaluator evaluator(LuBackend::kUmfpack);
-  const Quadrature q = MakeQuadrature({domain->defaults().pw, domain->defaults().pw_points});
+  const Quadrature q = MakeQuadrature({domain->defaults().pw, kPreferences});
   PreferenceSystems s;
   for (const Preference& w : q.points) {
     const Eigen::VectorXd R = CombineRewards(problem.rewards, w);
@@ -159,7 +164,7 @@ void Lockstep(benchmark::State& state) {
   state.counters["lane_use"] = static_cast<double>(iterations) / static_cast<double>(lane_steps);
 }
 
-// The sparse kernels alone, per system: y = A x, an ILU(0) solve and a transposed one,
+// The sparse kernels alone, per system: y = A x, then an ILU(0) solve and a transposed one of y,
 // for a block of B (range(1); 0 = the single-system kernels). These are what lockstep
 // shares; GMRES's Gram–Schmidt passes over each system's basis it does not.
 void Kernels(benchmark::State& state) {
@@ -169,12 +174,13 @@ void Kernels(benchmark::State& state) {
   if (B == 0) {
     Ilu0 ilu;
     ilu.Factorize(s.evaluation[0]);
-    std::vector<double> x(s.value_rhs[0]), y(n), z(n);
+    std::vector<double> x(s.value_rhs[0]), y(n), z(n), u(n);
     for (auto _ : state) {
       Apply(s.evaluation[0], false, x.data(), y.data());
       ilu.Solve(y.data(), z.data(), false);
-      ilu.Solve(z.data(), x.data(), true);
-      benchmark::DoNotOptimize(x.data());
+      ilu.Solve(y.data(), u.data(), true);
+      benchmark::DoNotOptimize(z.data());
+      benchmark::DoNotOptimize(u.data());
     }
     state.counters["per_system"] =
         benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
@@ -185,12 +191,37 @@ void Kernels(benchmark::State& state) {
   const LockstepSystems A = LockstepSystems::Interleave(members, "lockstep bench");
   LockstepIlu0 ilu;
   ilu.Factorize(A);
-  std::vector<double> x(static_cast<std::size_t>(n) * B, 1.0), y(x.size()), z(x.size());
+  std::vector<double> x(static_cast<std::size_t>(n) * B, 1.0), y(x.size()), z(x.size()), u(x.size());
   for (auto _ : state) {
     ApplyLockstep(A, false, x.data(), y.data());
     ilu.Solve(y.data(), z.data(), false);
-    ilu.Solve(z.data(), x.data(), true);
-    benchmark::DoNotOptimize(x.data());
+    ilu.Solve(y.data(), u.data(), true);
+    benchmark::DoNotOptimize(z.data());
+    benchmark::DoNotOptimize(u.data());
+  }
+  state.counters["per_system"] =
+      benchmark::Counter(B, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// What lockstep does not share: CGS2 of a new vector against j = range(2) basis vectors,
+// for B = range(1) systems in turn, each with its own basis (n × 61, as GMRES(60) keeps),
+// per system. With B > 1 the bases are visited round-robin, as in a lockstep step, so the
+// working set is B bases instead of one.
+void GramSchmidt(benchmark::State& state) {
+  const int n = Systems(static_cast<int>(state.range(0))).evaluation[0].n;
+  const int B = static_cast<int>(state.range(1)), j = static_cast<int>(state.range(2));
+  std::vector<Eigen::MatrixXd> V(B, Eigen::MatrixXd::Random(n, kKrylov.restart + 1));
+  std::vector<Eigen::VectorXd> w(B, Eigen::VectorXd::Random(n));
+  Eigen::VectorXd h(j);
+  for (auto _ : state) {
+    for (int b = 0; b < B; ++b) {
+      const auto basis = V[b].leftCols(j);
+      h.noalias() = basis.transpose() * w[b];
+      w[b].noalias() -= 1e-3 * (basis * h);  // scaled so that w stays of the same size
+      const Eigen::VectorXd correction = basis.transpose() * w[b];
+      w[b].noalias() -= 1e-3 * (basis * correction);
+      benchmark::DoNotOptimize(w[b].data());
+    }
   }
   state.counters["per_system"] =
       benchmark::Counter(B, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
@@ -201,6 +232,7 @@ void Kernels(benchmark::State& state) {
 BENCHMARK(Single)->Arg(56)->Arg(112)->Unit(benchmark::kMillisecond);
 BENCHMARK(Lockstep)->ArgsProduct({{56, 112}, {1, 4, 8}})->Unit(benchmark::kMillisecond);
 BENCHMARK(Kernels)->ArgsProduct({{112}, {0, 1, 2, 4, 8}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(GramSchmidt)->ArgsProduct({{112}, {1, 4, 8}, {13, 26}})->Unit(benchmark::kMicrosecond);
 
 int main(int argc, char** argv) {
   rdfl::cli::ConfigureAllocator();  // as in rdfl itself, so the times match rdfl bench's
