@@ -35,7 +35,8 @@ struct LockstepGmresWorkspace {
 // Solves op(A_b) x_b = b_b for every system b of A. x holds the initial guesses on entry
 // (each resized to n and zeroed if it has the wrong size). `skip` (empty, or one flag per
 // system): systems not to solve — their x is left as given and their result is
-// "not converged, 0 iterations" (e.g. a system whose preconditioner failed).
+// "not converged, 0 iterations, relative residual +∞" (e.g. a system whose preconditioner
+// failed).
 std::vector<GmresResult> LockstepGmres(const LockstepSystems& A, bool transpose,
                                        const std::vector<std::vector<double>>& b,
                                        const LockstepPreconditioner& M, const GmresOptions& options,

@@ -274,6 +274,26 @@ TEST_CASE("lockstep GMRES: a zero pivot or a zero right-hand side in one system 
   }
 }
 
+TEST_CASE("lockstep ILU(0): a pattern without a diagonal entry fails every system, as Ilu0 fails") {
+  // Row 0 of [[0, 1], [1, 1]] has no (0, 0) entry: the pattern property fails the block.
+  CsrMatrix A;
+  A.n = 2;
+  A.row_ptr = {0, 1, 3};
+  A.col = {1, 0, 1};
+  A.val = {1.0, 1.0, 1.0};
+  Ilu0 single;
+  CHECK_FALSE(single.Factorize(A));
+  const LockstepSystems block = LockstepSystems::Interleave({&A, &A, &A}, "test");
+  LockstepIlu0 ilu;
+  CHECK(ilu.Factorize(block) == 0);
+  std::vector<std::vector<double>> x(3);
+  const std::vector<std::vector<double>> b(3, std::vector<double>{1.0, 2.0});
+  for (const GmresResult& r : LockstepIluGmres(block, ilu, false, b, GmresOptions{}, &x)) {
+    CHECK_FALSE(r.converged);
+    CHECK(r.iterations == 0);
+  }
+}
+
 TEST_CASE("lockstep GMRES: mismatched right-hand sides and guesses are refused") {
   const Systems s = MakeSystems(4, {0.9, 0.8}, 7);
   const LockstepSystems block = Block(s, {0, 1});
