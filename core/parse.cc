@@ -61,7 +61,10 @@ double ParseDouble(const std::string& raw, const std::string& what) {
   char* end = nullptr;
   errno = 0;
   const double x = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(x))
+  // strtod also reads hexadecimal ("0x10" is 16, "0x1p-3" is 0.125): not a number a flag
+  // means, so it is refused with the other malformed texts.
+  const bool hexadecimal = text.find_first_of("xX") != std::string::npos;
+  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(x) || hexadecimal)
     throw InputError(Cat(what, ": expected a finite number (got ", Quoted(raw), ")"));
   return x;
 }

@@ -65,7 +65,7 @@ void RegisterBuiltinDomains() {
           PointMassOptions& p = o.physics;
           p.quadratic_drag = config.GetDouble("quadratic_drag", p.quadratic_drag, 0.0, 100.0);
           p.velocity_noise = config.GetDouble("velocity_noise", p.velocity_noise, 0.0, 1.0);
-          p.horizon = config.GetInt("horizon", p.horizon, 1, 1000);
+          p.horizon = config.GetInt("horizon", p.horizon, 1, PointMassOptions::kMaxHorizon);
           p.tau = config.GetDouble("tau", p.tau, 1e-6, 100.0);
           p.rollouts = config.GetInt("rollouts", p.rollouts, 2, 100000);
           p.seed = DeriveSeed(config.seed, 0xc12);

@@ -41,6 +41,7 @@ add_executable(rdfl_tests
   domain_defaults_test.cc
   sweep_rows_test.cc
   sweep_axes_test.cc
+  misuse_test.cc
   output_paths_test.cc
   toy_domain_test.cc
   reliability_test.cc

@@ -172,7 +172,7 @@ TEST_CASE(
   const std::string whole = test::Scratch("merge_whole"), a = test::Scratch("merge_a"),
                     b = test::Scratch("merge_b"), out = test::Scratch("merge_out"),
                     other = test::Scratch("merge_other"), bad = test::Scratch("merge_bad");
-  RunCommand(Cat("rm -rf ", whole, " ", a, " ", b, " ", out, " ", other, " ", bad));
+  RunCommand(Cat("rm -rf ", whole, " ", a, " ", b, " ", a, "_copy ", out, " ", other, " ", bad));
   const std::string sweep =
       "sweep --domain toy --axis domain.spacing=0.5,1 --methods df,rdf --lambda 0.5,2 " + kTiny;
   REQUIRE(RunRdfl(sweep + "--out " + whole).status == 0);
@@ -187,8 +187,9 @@ TEST_CASE(
     CHECK(plot.status == 0);
     CHECK(plot.err.find("plot: " + a + ": 3 of 6 cells are finished, 3 missing") != std::string::npos);
   }
-  // The two shards (and a repeat of one, whose rows are the same) merge into the whole sweep.
-  const auto merged = RunRdfl(Cat("merge ", out, " ", a, " ", b, " ", a));
+  // The two shards (and a copy of one, whose rows are the same) merge into the whole sweep.
+  RunCommand(Cat("cp -r ", a, " ", a, "_copy"));
+  const auto merged = RunRdfl(Cat("merge ", out, " ", a, " ", b, " ", a, "_copy"));
   INFO(merged.err);
   REQUIRE(merged.status == 0);
   CHECK(merged.out.find("6 cells from 3 folders (3 found twice, kept once)") != std::string::npos);
@@ -220,5 +221,5 @@ TEST_CASE(
   CHECK(!Exists(out));
   // A non-empty output folder is refused.
   test::CheckOneLineInputError(RunRdfl(Cat("merge ", b, " ", a)), "is not empty");
-  RunCommand(Cat("rm -rf ", whole, " ", a, " ", b, " ", out, " ", other, " ", bad));
+  RunCommand(Cat("rm -rf ", whole, " ", a, " ", b, " ", a, "_copy ", out, " ", other, " ", bad));
 }

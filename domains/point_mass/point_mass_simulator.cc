@@ -26,8 +26,8 @@ void PointMassOptions::Validate() const {
   CheckNonNegative(linear_drag, "linear_drag");
   CheckPositive(speed_floor, "speed_floor");
   CheckNonNegative(velocity_noise, "velocity_noise");
-  if (horizon < 1 || horizon > 50)
-    throw InputError(Cat("point mass: horizon must be in [1, 50] (got ", horizon, ")"));
+  if (horizon < 1 || horizon > kMaxHorizon)
+    throw InputError(Cat("point mass: horizon must be in [1, ", kMaxHorizon, "] (got ", horizon, ")"));
   if (!target_a.allFinite() || !target_b.allFinite())
     throw InputError("point mass: target_a and target_b must be finite");
   CheckPositive(position_weight, "position_weight");

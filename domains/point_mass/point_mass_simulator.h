@@ -20,7 +20,8 @@ struct PointMassOptions {
   double linear_drag = 0.0;      // c_lin, 1/s: with quadratic_drag = 0 the truth is linear
   double speed_floor = 0.01;     // s₀, m/s: smooths ‖v‖ at rest
   double velocity_noise = 0.02;  // σ_v, m/s per step
-  int horizon = 40;              // steps (4 s)
+  int horizon = 40;              // steps (4 s), at most kMaxHorizon
+  static constexpr int kMaxHorizon = 50;
   // Two reward bases: reach target A (far, along x) or target B (near, along y).
   Eigen::Vector2d target_a{2.0, 0.0};
   Eigen::Vector2d target_b{0.0, 0.6};

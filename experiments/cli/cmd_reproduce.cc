@@ -1,9 +1,32 @@
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <thread>
+
+#include "core/error.h"
+#include "experiments/file_output.h"
 
 #include "experiments/cli/common.h"
 #include "experiments/reproduce/reproduce.h"
 
 namespace rdfl::cli {
+
+namespace {
+
+// `dir` (created with its parents) accepts a new file: checked before the first sweep, so
+// that a folder that cannot be written fails at once, not after hours of training.
+void CheckWritableFolder(const std::string& dir, const std::string& flag) {
+  CreateFolders(dir, flag);
+  const std::string probe = Cat(dir, "/.rdfl_write_check.", ::getpid());
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) throw InputError(Cat(flag, ": cannot write in '", dir, "': ", std::strerror(errno)));
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
+}  // namespace
 
 int RunReproduce(const std::vector<std::string>& args) {
   po::options_description desc(
@@ -30,6 +53,9 @@ int RunReproduce(const std::vector<std::string>& args) {
   o.figure_seeds = ParsePositiveInt(figure_seeds, "--figure-seeds", 1, 10000);
   o.jobs = jobs.empty() ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))
                         : ParsePositiveInt(jobs, "--jobs", 1, 4096);
+  o.Validate();
+  CheckWritableFolder(o.docs_dir, "--docs");
+  CheckWritableFolder(o.cache_dir, "--cache");
   return Reproduce(o);
 }
 

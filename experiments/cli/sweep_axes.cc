@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <set>
 
 #include "core/error.h"
@@ -93,11 +94,11 @@ SweepAxis ParseAxis(const std::string& text) {
           Cat("--axis ", axis.name, ": empty value in ", Quoted(text), "; give V1,V2,… or LO:HI:N"));
     if (!ExpandRange(value, axis.name, &axis.values)) axis.values.push_back(value);
   }
+  std::map<std::string, std::size_t> first;  // value -> its position (a set: ranges give 10 000 values)
   for (std::size_t i = 0; i < axis.values.size(); ++i)
-    for (std::size_t j = 0; j < i; ++j)
-      if (axis.values[i] == axis.values[j])
-        throw InputError(Cat("--axis ", axis.name, ": ", Quoted(axis.values[i]), " is given twice (values ",
-                             j + 1, " and ", i + 1, ")"));
+    if (const auto [at, fresh] = first.emplace(axis.values[i], i); !fresh)
+      throw InputError(Cat("--axis ", axis.name, ": ", Quoted(axis.values[i]), " is given twice (values ",
+                           at->second + 1, " and ", i + 1, ")"));
   return axis;
 }
 

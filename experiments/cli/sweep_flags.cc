@@ -46,6 +46,11 @@ SweepDefinition ResolveSweepDefinition(const TrainFlags& flags, const std::strin
   d.domain = flags.solver.domain;
   d.domain_options = flags.solver.domain_options;
   for (const auto& m : Split(methods, ',')) d.methods.push_back(ParseMethod(Trim(m)));
+  // Refused here, not when the first True cell runs after the others have trained.
+  if (std::find(d.methods.begin(), d.methods.end(), Method::kTrue) != d.methods.end() &&
+      !domain->has_true_model())
+    throw InputError(Cat("--methods true: domain ", Quoted(flags.solver.domain),
+                         " has no true model to plan with (its truth is a simulator); leave true out"));
   d.lambdas = {defaults.lambda};
   if (!lambdas.empty()) {
     d.lambdas.clear();
@@ -75,6 +80,17 @@ void ResolveSweepVariants(const TrainFlags& flags, const std::string& methods, c
                           const std::vector<std::string>& eval_pw, SweepDefinition* d) {
   const auto& axes = d->axes;
   const bool domains = axes.front().name == "domain";  // several --domain: always the first axis
+  // Counted before any combination is built (two 10 000-value ranges would build 10⁸).
+  long long combinations = 1;
+  std::string sizes;
+  for (const auto& a : axes) {
+    combinations *= static_cast<long long>(a.values.size());
+    sizes += Cat(sizes.empty() ? "" : " × ", a.values.size(), " (", a.name, ")");
+    if (combinations > kMaxAxisCombinations)
+      throw InputError(Cat("--axis: ", sizes, a.name == axes.back().name ? "" : " × …",
+                           " values are more than ", kMaxAxisCombinations,
+                           " combinations; give fewer values or split the sweep"));
+  }
   for (std::size_t a = 0; a < axes.size(); ++a)
     for (std::size_t v = 0; v < axes[a].values.size(); ++v) {
       std::vector<int> one(axes.size(), -1);
@@ -86,6 +102,13 @@ void ResolveSweepVariants(const TrainFlags& flags, const std::string& methods, c
         throw InputError(Cat("--axis ", axes[a].name, "=", axes[a].values[v], ": ", e.what()));
       }
     }
+  // The cells of all combinations, estimated from the first before the others are built.
+  const long long first_cells = CellCount(ResolveSweepDefinition(
+      WithAxisValues(flags, axes, std::vector<int>(axes.size(), 0)), methods, seeds, eval_pw));
+  if (first_cells * combinations > kMaxSweepCells)
+    throw InputError(Cat("sweep: about ", first_cells * combinations, " cells (", first_cells, " × ",
+                         combinations, " axis combinations) are more than ", kMaxSweepCells,
+                         " in one sweep; use fewer --seeds or axis values, or split the sweep"));
   std::vector<int> at(axes.size(), 0);
   for (bool more = true; more;) {
     nlohmann::json values = nlohmann::json::object();

@@ -32,7 +32,7 @@ void ReproduceOptions::Validate() const {
   bool ok = false;
   for (const char* w : kWhat) ok = ok || what == w;
   if (!ok)
-    throw InputError(Cat("rdfl reproduce: unknown target '", what,
+    throw InputError(Cat("--what: unknown target '", what,
                          "' (accepted: table1, table2, table3, table3-classes, table4, figures, all)"));
   if (seeds < 2) throw InputError(Cat("--seeds: must be >= 2 for standard deviations (got ", seeds, ")"));
   if (figure_seeds < 1) throw InputError(Cat("--figure-seeds: must be >= 1 (got ", figure_seeds, ")"));

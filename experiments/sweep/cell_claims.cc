@@ -69,6 +69,26 @@ std::set<std::string> CellClaims::ClaimedByOthers() const {
   return keys;
 }
 
+std::vector<std::string> CellClaims::LiveOwners(const std::string& dir) {
+  std::vector<std::string> live;
+  const std::string folder = dir + "/" + kFolderName;
+  DIR* d = ::opendir(folder.c_str());
+  if (!d) return live;
+  std::vector<std::string> names;
+  while (const dirent* e = ::readdir(d))
+    if (e->d_name[0] != '.') names.push_back(e->d_name);
+  ::closedir(d);
+  for (const auto& name : names) {
+    const int fd = ::open((folder + "/" + name).c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) continue;
+    // A shared lock is refused only while the owner holds its exclusive one; it is
+    // dropped again at close.
+    if (::flock(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK) live.push_back(name);
+    ::close(fd);
+  }
+  return live;
+}
+
 void CellClaims::Claim(const std::string& key) {
   const std::string line = key + "\n";
   if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size()))

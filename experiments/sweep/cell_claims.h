@@ -9,6 +9,7 @@
 // creating it.
 #include <set>
 #include <string>
+#include <vector>
 
 namespace rdfl {
 
@@ -22,6 +23,10 @@ class CellClaims {
   // The keys claimed by other live processes; removes the claim files of dead ones.
   std::set<std::string> ClaimedByOthers() const;
   void Claim(const std::string& key);
+
+  // The claim files in DIR held by live processes (HOST.PID.N), without taking the folder
+  // lock or changing anything: a folder some sweep is still running in.
+  static std::vector<std::string> LiveOwners(const std::string& dir);
 
   static constexpr const char* kFolderName = ".claims";
 

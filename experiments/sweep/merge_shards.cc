@@ -1,7 +1,10 @@
 #include "experiments/sweep/merge_shards.h"
 
 #include <dirent.h>
+#include <limits.h>
 #include <sys/stat.h>
+
+#include <cstdlib>
 
 #include <fstream>
 #include <map>
@@ -12,6 +15,7 @@
 #include "core/error.h"
 #include "experiments/file_output.h"
 #include "experiments/json_io.h"
+#include "experiments/sweep/cell_claims.h"
 #include "experiments/sweep/folder_lock.h"
 #include "experiments/sweep/results_store.h"
 #include "experiments/sweep/sweep_definition.h"
@@ -58,10 +62,55 @@ Shard ReadShard(const std::string& dir) {
     throw InputError(
         Cat("merge: '", dir, "' holds no sweep (no manifest.json); give sweep or shard folders"));
   s.manifest = nlohmann::json::parse(ReadText(path), nullptr, false);
-  if (s.manifest.is_discarded() || !s.manifest.contains("definition"))
-    throw InputError(Cat("merge: ", path, ": not a valid manifest"));
+  bool valid =
+      s.manifest.is_object() && s.manifest.contains("definition") && s.manifest.at("definition").is_object();
+  try {
+    if (valid) CountCells(s.manifest.at("definition"));  // reads every field a merge needs
+  } catch (const nlohmann::json::exception&) {
+    valid = false;
+  }
+  if (!valid) throw InputError(Cat("merge: ", path, ": not a valid manifest (no readable sweep definition)"));
+  // A live process still computing cells of this folder would append rows the merge
+  // never sees; they would be missing from OUT without anything saying why.
+  const auto running = CellClaims::LiveOwners(dir);
+  if (!running.empty())
+    throw InputError(Cat("merge: '", dir, "' is still running (process ", running.front(),
+                         " holds a claim there); merge when its sweep has finished"));
   s.rows = ResultsStore::ReadRows(dir);
   return s;
+}
+
+// `path` absolute and without symbolic links; a missing tail is kept as written.
+std::string ResolvedPath(std::string path) {
+  while (path.size() > 1 && path.back() == '/') path.pop_back();
+  std::string tail;
+  for (;;) {
+    char buffer[PATH_MAX];
+    if (::realpath(path.c_str(), buffer)) return std::string(buffer) + tail;
+    const auto slash = path.find_last_of('/');
+    tail = "/" + (slash == std::string::npos ? path : path.substr(slash + 1)) + tail;
+    path = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  }
+}
+
+// Refuses a shard folder given twice (however spelled: the same device and inode) and an
+// output folder inside a shard (the merged sweep would be written into that shard).
+void CheckFolders(const std::string& out, const std::vector<std::string>& dirs) {
+  std::vector<std::pair<std::pair<dev_t, ino_t>, std::string>> seen;
+  const std::string resolved_out = ResolvedPath(out);
+  for (const auto& dir : dirs) {
+    struct stat st {};
+    if (::stat(dir.c_str(), &st) != 0) continue;  // ReadShard names it as missing
+    for (const auto& [id, first] : seen)
+      if (id == std::make_pair(st.st_dev, st.st_ino))
+        throw InputError(Cat("merge: the shard folder '", dir, "' is given twice (also as '", first,
+                             "'); give each shard once"));
+    seen.push_back({{st.st_dev, st.st_ino}, dir});
+    const std::string shard = ResolvedPath(dir);
+    if (resolved_out == shard || resolved_out.rfind(shard + "/", 0) == 0)
+      throw InputError(Cat("merge: the output folder '", out, "' is inside the shard folder '", dir,
+                           "'; choose OUT outside every shard"));
+  }
 }
 
 }  // namespace
@@ -70,6 +119,7 @@ MergeSummary MergeShards(const std::string& out, const std::vector<std::string>&
   if (dirs.empty()) throw InputError("merge: give the output folder and at least one shard folder");
   if (IsNonEmptyFolder(out))
     throw InputError(Cat("merge: the output folder '", out, "' is not empty; choose a new or empty folder"));
+  CheckFolders(out, dirs);
   std::vector<Shard> shards;
   for (const auto& dir : dirs) shards.push_back(ReadShard(dir));
   const nlohmann::json& definition = shards.front().manifest.at("definition");

@@ -80,7 +80,41 @@ void DistinctDistributions(const std::vector<PwOptions>& pws, const std::vector<
     }
 }
 
+// A variant's settings with every domain option value that is a number written in one
+// canonical way, so that "spacing=0.5" and "spacing=0.50" are seen to be the same cells.
+// Only for the comparison: the keys keep the options as given.
+std::string SettingsIdentity(const SweepDefinition& v) {
+  nlohmann::json j = v.ToJson();
+  nlohmann::json options = nlohmann::json::array();
+  for (const auto& kv : CanonicalDomainOptions(v.domain_options)) {
+    const auto eq = kv.find('=');
+    std::string value = eq == std::string::npos ? "" : kv.substr(eq + 1);
+    try {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.17g", ParseDouble(value, "value"));
+      value = buf;
+    } catch (const InputError&) {  // not a number: compared as written
+    }
+    options.push_back(kv.substr(0, eq) + "=" + value);
+  }
+  j["domain_options"] = options;
+  return j.dump();
+}
+
 }  // namespace
+
+long long CellCount(const SweepDefinition& d) {
+  if (!d.variants.empty()) {
+    long long n = 0;
+    for (const auto& v : d.variants) n += CellCount(v);
+    return n;
+  }
+  long long per_combination = 0;  // one per method, one per λ for RDF
+  for (Method m : d.methods)
+    per_combination += m == Method::kRdf ? static_cast<long long>(d.lambdas.size()) : 1;
+  return per_combination * static_cast<long long>(d.w_trains.size()) * static_cast<long long>(d.pws.size()) *
+         d.seeds;
+}
 
 std::string HashKey(const std::string& text) {
   std::uint64_t h = 1469598103934665603ULL;
@@ -157,11 +191,12 @@ void SweepDefinition::Validate() const {
     std::map<std::string, std::string> seen;  // a variant's definition -> its label
     for (const auto& v : variants) {
       v.Validate();
-      const auto [at, fresh] = seen.emplace(v.ToJson().dump(), v.VariantLabel());
+      const auto [at, fresh] = seen.emplace(SettingsIdentity(v), v.VariantLabel());
       if (!fresh)
         throw InputError(Cat("--axis: '", at->second, "' and '", v.VariantLabel(),
                              "' are the same settings; give every axis value once"));
     }
+    CheckCellCount(*this);
     return;
   }
   if (methods.empty()) throw InputError("--methods: give at least one of mle, df, rdf, true");
@@ -189,6 +224,15 @@ void SweepDefinition::Validate() const {
                              " and ", i + 1, ")"));
   DistinctDistributions(pws, w_trains, "--pw");
   DistinctDistributions(eval_pws, w_trains, "--eval-pw");
+  CheckCellCount(*this);
+}
+
+void CheckCellCount(const SweepDefinition& d) {
+  const long long cells = CellCount(d);
+  if (cells > kMaxSweepCells)
+    throw InputError(Cat("sweep: ", cells, " cells (methods and λ × w_train × P(w) × seeds",
+                         d.variants.empty() ? "" : " × axis combinations", ") are more than ", kMaxSweepCells,
+                         " in one sweep; use fewer --seeds or axis values, or split the sweep"));
 }
 
 namespace {

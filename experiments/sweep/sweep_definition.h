@@ -72,6 +72,18 @@ struct SweepCell {
   std::string key;          // 16 hex digits of a 64-bit FNV-1a hash of `resolved`
 };
 
+// The most cells a sweep may have, and the most axis combinations: counted before the
+// cells (or the combinations' definitions) are built, so that a typo such as `--seeds
+// 1000000` or two 10 000-value ranges is one line at once instead of minutes of
+// enumeration and gigabytes of cells.
+constexpr long long kMaxSweepCells = 200000;
+constexpr long long kMaxAxisCombinations = 10000;
+
+// The number of cells `definition` enumerates (no domain is built), in 64 bits.
+long long CellCount(const SweepDefinition& definition);
+// InputError if CellCount(definition) > kMaxSweepCells, saying how many there would be.
+void CheckCellCount(const SweepDefinition& definition);
+
 // Cells in canonical order: variant (outermost), method, w_train, P(w), λ, seed (innermost).
 std::vector<SweepCell> EnumerateCells(const SweepDefinition& definition);
 
