@@ -33,6 +33,7 @@ add_executable(rdfl_tests
   soft_lqr_test.cc
   lqr_domain_test.cc
   point_mass_test.cc
+  point_mass_lqr_task.cc
   lqr_workspace_test.cc
   linear_point_example_test.cc
   sweep_test.cc

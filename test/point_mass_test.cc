@@ -9,8 +9,8 @@
 #include "core/adam.h"
 #include "core/error.h"
 #include "core/pw_spec.h"
-#include "domains/point_mass/affine_least_squares.h"
-#include "domains/point_mass/point_mass_task.h"
+#include "domains/common/lqr_mle.h"
+#include "test/point_mass_lqr_task.h"
 #include "test/test_util.h"
 
 using namespace rdfl;
@@ -129,12 +129,14 @@ TEST_CASE("point mass: least squares refuses a non-affine model class and data t
       LinearGaussianSimulator({Eigen::MatrixXd::Identity(1, 1), Eigen::MatrixXd::Ones(1, 1),
                                Eigen::VectorXd::Zero(1), Eigen::MatrixXd::Zero(1, 1)});
   const InitialState x0{Eigen::VectorXd::Zero(1), Eigen::MatrixXd::Identity(1, 1)};
-  const auto data = SampleTransitions(linear, x0, 1.0, 2, 5, 1);
+  const auto data =
+      SampleTransitions(linear, x0, GaussianBehaviour(1.0, 1), 2, 5, 1, EpisodeStreams::kPerEpisode);
   CHECK(test::MessageOf<InputError>([&] {
           FitAffineLeastSquares(SquaredGain(), data, "fit");
         }).find("affine in theta") != std::string::npos);
   const PointMassOptions o;
-  const auto no_control = SampleTransitions(MakePointMassSimulator(o), PointMassInitialState(), 0.0, 2, 5, 1);
+  const auto no_control = SampleTransitions(MakePointMassSimulator(o), PointMassInitialState(),
+                                            GaussianBehaviour(0.0, 2), 2, 5, 1, EpisodeStreams::kPerEpisode);
   CHECK(test::MessageOf<InputError>([&] {
           FitAffineLeastSquares(PointMassModel(o), no_control, "fit");
         }).find("rank-deficient") != std::string::npos);
@@ -189,4 +191,28 @@ TEST_CASE("point mass: RDF from theta_MLE, and each theta's return across w (mea
     MESSAGE("J(w = ", w, "): MLE ", at_w.Evaluate(mle, false).value, ", RDF ",
             at_w.Evaluate(result.theta, false).value);
   }
+}
+
+TEST_CASE("lqr MLE sampler: m-dimensional behaviour controls, per-episode streams, wrong sizes refused") {
+  const PointMassOptions o;
+  const Simulator truth = MakePointMassSimulator(o);
+  const auto sample = [&](int episodes, EpisodeStreams streams) {
+    return SampleTransitions(truth, PointMassInitialState(), GaussianBehaviour(1.0, 2), episodes, 5, 3,
+                             streams);
+  };
+  const auto per_episode = sample(3, EpisodeStreams::kPerEpisode);
+  REQUIRE(per_episode.size() == 15);
+  for (const auto& t : per_episode) CHECK(t.u.size() == 2);
+  CHECK(per_episode[0].u(0) != per_episode[0].u(1));  // two draws per step, not one repeated
+  // Per-episode streams: the first episode of a three-episode sample is the one-episode sample.
+  const auto one = sample(1, EpisodeStreams::kPerEpisode);
+  for (std::size_t k = 0; k < one.size(); ++k) CHECK(one[k].next == per_episode[k].next);
+  CHECK(sample(3, EpisodeStreams::kOneStream)[5].x != per_episode[5].x);
+  // A behaviour giving the wrong number of controls is named.
+  const BehaviourPolicy scalar = [](int, const Eigen::VectorXd&, BehaviourDraws& d) {
+    return Eigen::VectorXd::Constant(1, d.Uniform());
+  };
+  CHECK(test::MessageOf<InputError>([&] {
+          SampleTransitions(truth, PointMassInitialState(), scalar, 1, 2, 1);
+        }).find("gave 1 controls for 2") != std::string::npos);
 }

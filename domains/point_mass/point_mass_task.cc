@@ -1,6 +1,6 @@
 #include "domains/point_mass/point_mass_task.h"
 
-#include "domains/point_mass/affine_least_squares.h"
+#include "domains/common/lqr_mle.h"
 
 namespace rdfl {
 
@@ -25,29 +25,11 @@ InitialState PointMassInitialState() {
   return {Eigen::VectorXd::Zero(4), Eigen::MatrixXd(sd.cwiseAbs2().asDiagonal())};
 }
 
-LqrTask MakePointMassTask(const PointMassOptions& o) {
-  o.Validate();
-  LqrTask task;
-  task.bases = PointMassBases(o);
-  task.planner.tau = o.tau;
-  task.planner.gamma = 1.0;
-  task.planner.horizon = o.horizon;
-  const PointMassModel model(o);
-  const double rest_drag = o.linear_drag + o.quadratic_drag * o.speed_floor;
-  task.deployment.truth = model.Evaluate(Eigen::Vector3d(rest_drag, rest_drag, 1.0 / o.mass), "point mass");
-  task.deployment.initial = PointMassInitialState();
-  task.deployment.gamma = 1.0;
-  task.deployment.policy = DeployedPolicy::kSoft;
-  MonteCarloTruth truth;
-  truth.simulator = MakePointMassSimulator(o);
-  truth.crn = CommonRandomNumbers::Draw(o.seed, o.rollouts, o.horizon, truth.simulator);
-  task.monte_carlo = std::move(truth);
-  return task;
-}
-
 Eigen::VectorXd PointMassMle(const PointMassOptions& o, int episodes, std::uint64_t seed) {
-  const std::vector<ContinuousTransition> data =
-      SampleTransitions(MakePointMassSimulator(o), PointMassInitialState(), 1.0, episodes, o.horizon, seed);
+  const Simulator truth = MakePointMassSimulator(o);
+  const std::vector<LqrTransition> data =
+      SampleTransitions(truth, PointMassInitialState(), GaussianBehaviour(1.0, truth.control_dim), episodes,
+                        o.horizon, seed, EpisodeStreams::kPerEpisode);
   return FitAffineLeastSquares(PointMassModel(o), data, "point mass MLE");
 }
 
