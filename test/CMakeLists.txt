@@ -34,6 +34,7 @@ add_executable(rdfl_tests
   soft_lqr_test.cc
   lqr_domain_test.cc
   point_mass_test.cc
+  point_mass_lqr_task.cc
   lqr_workspace_test.cc
   linear_point_example_test.cc
   sweep_test.cc
@@ -42,6 +43,7 @@ add_executable(rdfl_tests
   domain_defaults_test.cc
   sweep_rows_test.cc
   sweep_axes_test.cc
+  misuse_test.cc
   output_paths_test.cc
   toy_domain_test.cc
   reliability_test.cc
