@@ -1,7 +1,7 @@
 add_library(rdfl_experiments decision_domain_lqr.cc decision_domain_tabular.cc evaluation.cc lqr_gradcheck.cc file_output.cc gradcheck.cc json_io.cc lqr_objective.cc methods.cc objective.cc objective_options.cc
   quadrature_error.cc solver_settings.cc version.cc
   report/aggregate.cc report/gnuplot.cc report/simplex_plot.cc report/metrics_table.cc
-  report/method_style.cc report/figure_index.cc report/returns_figure.cc reproduce/reproduce.cc reproduce/figures.cc reproduce/lqr_rows.cc
+  report/method_style.cc report/figure_index.cc report/returns_figure.cc reproduce/reproduce.cc reproduce/figures.cc reproduce/lqr_rows.cc reproduce/table_settings.cc reproduce/evidence_map.cc report/verdicts.cc
   sweep/cell_claims.cc sweep/folder_lock.cc sweep/input_fingerprint.cc sweep/progress.cc sweep/results_store.cc
   sweep/row_schema.cc sweep/run_sweep.cc sweep/sweep_definition.cc sweep/basis_returns.cc sweep/mo_metrics.cc
   sweep/flat_row.cc sweep/sweep_completeness.cc sweep/merge_shards.cc)

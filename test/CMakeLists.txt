@@ -6,6 +6,7 @@ add_executable(rdfl_tests
   test_main.cc
   test_util.cc
   aggregate_test.cc
+  evidence_map_test.cc
   backward_induction_test.cc
   cancer_test.cc
   cli_test.cc

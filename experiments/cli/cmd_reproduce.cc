@@ -11,8 +11,9 @@ int RunReproduce(const std::vector<std::string>& args) {
       "docs/figures/");
   ReproduceOptions o;
   std::string seeds = "10", figure_seeds = "3", jobs;
-  desc.add_options()("what", po::value(&o.what)->default_value(o.what),
-                     "table1 | table2 | table3 | table3-classes | table4 | figures | all (also positional)")(
+  desc.add_options()(
+      "what", po::value(&o.what)->default_value(o.what),
+      "table1 | table2 | table3 | table3-classes | table4 | figures | map | all (also positional)")(
       "seeds", po::value(&seeds)->default_value(seeds), "seeds per table cell")(
       "figure-seeds", po::value(&figure_seeds)->default_value(figure_seeds),
       "seeds per sensitivity-figure cell")("jobs", po::value(&jobs),
@@ -23,8 +24,8 @@ int RunReproduce(const std::vector<std::string>& args) {
   po::positional_options_description pos;
   pos.add("what", 1);
   po::variables_map vm;
-  if (!Parse("reproduce", "table1|table2|table3|table3-classes|table4|figures|all [--seeds 10]", desc, args,
-             &vm, &pos))
+  if (!Parse("reproduce", "table1|table2|table3|table3-classes|table4|figures|map|all [--seeds 10]", desc,
+             args, &vm, &pos))
     return 0;
   o.seeds = ParsePositiveInt(seeds, "--seeds", 1, 10000);
   o.figure_seeds = ParsePositiveInt(figure_seeds, "--figure-seeds", 1, 10000);

@@ -1,7 +1,5 @@
 #include "experiments/reproduce/reproduce.h"
 
-#include "experiments/reproduce/lqr_rows.h"
-
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -20,6 +18,7 @@
 #include "experiments/json_io.h"
 #include "experiments/report/aggregate.h"
 #include "experiments/report/gnuplot.h"
+#include "experiments/reproduce/evidence_map.h"
 #include "experiments/reproduce/figures.h"
 #include "experiments/reproduce/paper_numbers.h"
 #include "experiments/sweep/results_store.h"
@@ -28,15 +27,17 @@
 namespace rdfl {
 
 void ReproduceOptions::Validate() const {
-  static const char* kWhat[] = {"table1", "table2", "table3", "table3-classes", "table4", "figures", "all"};
+  static const char* kWhat[] = {"table1", "table2",  "table3", "table3-classes",
+                                "table4", "figures", "map",    "all"};
   bool ok = false;
   for (const char* w : kWhat) ok = ok || what == w;
   if (!ok)
     throw InputError(Cat("rdfl reproduce: unknown target '", what,
-                         "' (accepted: table1, table2, table3, table3-classes, table4, figures, all)"));
+                         "' (accepted: table1, table2, table3, table3-classes, table4, figures, map, all)"));
   if (seeds < 2) throw InputError(Cat("--seeds: must be >= 2 for standard deviations (got ", seeds, ")"));
   if (figure_seeds < 1) throw InputError(Cat("--figure-seeds: must be >= 1 (got ", figure_seeds, ")"));
   if (jobs < 1) throw InputError(Cat("--jobs: must be >= 1 (got ", jobs, ")"));
+  thresholds.Validate();
 }
 
 std::vector<nlohmann::json> RowsInCellOrder(std::vector<nlohmann::json> rows) {
@@ -48,16 +49,6 @@ std::vector<nlohmann::json> RowsInCellOrder(std::vector<nlohmann::json> rows) {
 
 namespace {
 
-// δ of the verdict "RDF's J(w_train) within δ of DF's", as a fraction of |DF's mean
-// J(w_train)|: the paper's own RDF gives up to 11% of DF's training return (Table 1,
-// w_train 0.75: 12.4 -> 11.0) and calls that loss minimal (docs/reproducing.md).
-constexpr double kDeltaFraction = 0.10;
-
-struct Experiment {
-  std::string name;  // cache folder stem
-  SweepDefinition definition;
-};
-
 std::string Fixed(double x, int digits = 1) {
   std::ostringstream o;
   o << std::fixed << std::setprecision(digits) << x;
@@ -65,37 +56,6 @@ std::string Fixed(double x, int digits = 1) {
 }
 
 std::string MeanStd(const Stat& s) { return Fixed(s.mean()) + " ± " + Fixed(s.stddev()); }
-
-SweepDefinition Definition(const std::string& domain_name, std::vector<Method> methods,
-                           std::vector<double> lambdas, const std::string& w_train,
-                           std::vector<std::string> pws, std::vector<std::string> eval_pws, int seeds,
-                           int points = 0, std::vector<std::string> domain_options = {}) {
-  DomainConfig config;  // the defaults below are those of the domain with these options
-  for (const auto& kv : domain_options) config.Set(kv);
-  auto domain = CreateDecisionDomain(domain_name, config);  // either planner family
-  SweepDefinition d;
-  d.domain = domain_name;
-  d.domain_options = std::move(domain_options);
-  d.base = DefaultSettings(*domain, Method::kDf);
-  d.base.w_train = ParsePreference(w_train, domain->num_bases(), "w_train");
-  d.methods = std::move(methods);
-  d.lambdas = std::move(lambdas);
-  d.w_trains = {d.base.w_train};
-  for (const auto& spec : pws) {
-    PwOptions o = d.base.pw;
-    o.spec = spec;
-    if (points > 0) o.points = points;
-    d.pws.push_back(o);
-  }
-  for (const auto& spec : eval_pws) {
-    PwOptions o = d.base.pw;
-    o.spec = spec;
-    d.eval_pws.push_back(o);
-  }
-  d.seeds = seeds;
-  d.root_seed = 2023;
-  return d;
-}
 
 std::vector<nlohmann::json> RunCached(const Experiment& e, const ReproduceOptions& o) {
   const std::string key = HashKey(e.definition.ToJson().dump() + GitCommit()).substr(0, 10);
@@ -136,9 +96,11 @@ struct TableOutput {
 };
 
 // One table setting: rows per method, significance, figures of J vs w.
-TableOutput WriteSetting(const std::string& table, const std::string& title,
-                         const std::vector<nlohmann::json>& rows, const std::string& command,
-                         const ReproduceOptions& o, const std::string& figure) {
+TableOutput WriteSetting(const TableSetting& setting, const std::vector<nlohmann::json>& rows,
+                         const std::string& command, const ReproduceOptions& o) {
+  const std::string &table = setting.table, &title = setting.title, &figure = setting.figure,
+                    &id = setting.id;
+  const VerdictThresholds& thresholds = o.thresholds;
   TableOutput out;
   const auto groups = Aggregate(rows);
   if (groups.size() != 1)
@@ -185,50 +147,45 @@ TableOutput WriteSetting(const std::string& table, const std::string& title,
     methods_json[m.method] = mj;
   }
   if (rdf && df) {
-    const Stat d_avg = PairedDifference(*rdf, *df, &MethodStats::J_avg),
-               d_train = PairedDifference(*rdf, *df, &MethodStats::J_train);
-    const bool significant = d_avg.mean() > 2.0 * d_avg.stderror();
-    // DF is best or tied on J(w_train) when no other learned model beats it by more than
-    // two standard errors of the paired (by seed) difference (docs/reproducing.md).
-    const auto tied_or_worse = [](const Stat& x_minus_df) {
-      return x_minus_df.mean() <= 2.0 * x_minus_df.stderror();
-    };
-    const Stat d_train_mle = mle ? PairedDifference(*mle, *df, &MethodStats::J_train) : Stat{};
-    const bool df_best_train = tied_or_worse(d_train) && (!mle || tied_or_worse(d_train_mle));
-    // RDF may give up at most δ of DF's training return: δ = kDeltaFraction · |mean J_DF(w_train)|.
-    const double delta = kDeltaFraction * std::abs(df->J_train.mean());
+    const SettingVerdicts v = JudgeSetting(*rdf, *df, mle, thresholds);
+    const Stat &d_avg = v.rdf_minus_df_avg, &d_train = v.rdf_minus_df_train,
+               &d_train_mle = v.mle_minus_df_train;
     const double rdf_loss = -d_train.mean();
-    const bool rdf_within_delta = rdf_loss <= delta;
-    const bool rdf_best_avg =
-        rdf->J_avg.mean() >= df->J_avg.mean() && (!mle || rdf->J_avg.mean() >= mle->J_avg.mean());
+    const std::string floor = Fixed(100.0 * thresholds.min_effect_fraction, 0) + " %";
     md << "\nPaired over seeds: RDF − DF on J(avg) = " << Fixed(d_avg.mean(), 3) << " ± "
        << Fixed(d_avg.stderror(), 3) << " (s.e.); on J(w_train) = " << Fixed(d_train.mean(), 3) << " ± "
        << Fixed(d_train.stderror(), 3);
     if (mle)
       md << "; MLE − DF on J(w_train) = " << Fixed(d_train_mle.mean(), 3) << " ± "
          << Fixed(d_train_mle.stderror(), 3);
-    md << ". Pattern: DF best or tied on J(w_train) among DF/MLE/RDF (no X − DF above 2 s.e.): **"
-       << (df_best_train ? "yes" : "no") << "**; RDF best J(avg): **" << (rdf_best_avg ? "yes" : "no")
-       << "**; RDF − DF > 2 s.e.: **" << (significant ? "yes" : "no")
-       << "**; RDF's J(w_train) within δ = " << Fixed(delta, 2) << " (" << Fixed(100.0 * kDeltaFraction, 0)
-       << "% of |DF's J(w_train)|) of DF's, loss " << Fixed(rdf_loss, 3) << ": **"
-       << (rdf_within_delta ? "yes" : "no") << "**.\n";
+    md << ". Pattern: DF best or tied on J(w_train) among DF/MLE/RDF (no X − DF above 2 s.e. and "
+       << Fixed(v.min_effect_train, 3) << " = " << floor
+       << " of |DF's J(w_train)|): " << YesNo(v.df_best_train)
+       << "; RDF best J(avg): " << YesNo(v.rdf_best_avg) << "; RDF − DF > 2 s.e. and ≥ "
+       << Fixed(v.min_effect_avg, 3) << " (" << floor << " of |DF's J(avg)|): " << YesNo(v.rdf_above_df)
+       << "; RDF's J(w_train) within δ = " << Fixed(v.delta, 2) << " ("
+       << Fixed(100.0 * thresholds.delta_fraction, 0) << "% of |DF's J(w_train)|) of DF's, loss "
+       << Fixed(rdf_loss, 3) << ": " << YesNo(v.rdf_within_delta) << ".\n";
     out.json["rdf_minus_df"] = {{"J_avg", StatJson(d_avg)},
                                 {"J_avg_stderror", d_avg.stderror()},
                                 {"J_train", StatJson(d_train)},
                                 {"J_train_stderror", d_train.stderror()},
-                                {"significant", significant},
-                                {"df_best_train", df_best_train},
-                                {"rdf_best_avg", rdf_best_avg},
-                                {"delta", delta},
-                                {"rdf_within_delta", rdf_within_delta}};
+                                {"significant", v.rdf_above_df},
+                                {"min_effect_J_avg", v.min_effect_avg},
+                                {"min_effect_J_train", v.min_effect_train},
+                                {"df_best_train", v.df_best_train},
+                                {"rdf_best_avg", v.rdf_best_avg},
+                                {"delta", v.delta},
+                                {"rdf_within_delta", v.rdf_within_delta}};
     if (mle)
       out.json["mle_minus_df"] = {{"J_train", StatJson(d_train_mle)},
                                   {"J_train_stderror", d_train_mle.stderror()}};
-    out.verdicts.push_back(Cat(
-        table, " w_train ", key.w_train, ": DF best or tied J(w_train) ", df_best_train ? "yes" : "no",
-        ", RDF best J(avg) ", rdf_best_avg ? "yes" : "no", ", RDF-DF > 2 s.e. ", significant ? "yes" : "no",
-        ", RDF J(w_train) within delta = ", Fixed(delta, 2), " ", rdf_within_delta ? "yes" : "no"));
+    const auto yn = [](bool x) { return x ? "yes" : "no"; };
+    out.verdicts.push_back(Cat(id, " w_train ", key.w_train, ": DF best or tied J(w_train) ",
+                               yn(v.df_best_train), ", RDF best J(avg) ", yn(v.rdf_best_avg),
+                               ", RDF-DF > 2 s.e. and >= ", Fixed(v.min_effect_avg, 3), " ",
+                               yn(v.rdf_above_df), ", RDF J(w_train) within delta = ", Fixed(v.delta, 2), " ",
+                               yn(v.rdf_within_delta)));
   }
   std::vector<const MethodStats*> shown;  // every method, RDF at the table's λ
   for (const auto& m : methods)
@@ -262,11 +219,13 @@ std::string RoomAboveDf(const std::vector<nlohmann::json>& rows, nlohmann::json*
 
 }  // namespace
 
-int Reproduce(const ReproduceOptions& o) {
+int Reproduce(const ReproduceOptions& o) { return Reproduce(o, PaperTableSettings(o.seeds)); }
+
+int Reproduce(const ReproduceOptions& o, const std::vector<TableSetting>& settings) {
   o.Validate();
   const auto start = std::chrono::steady_clock::now();
   CreateFolders(o.docs_dir + "/figures", "--docs");
-  const bool all = o.what == "all";
+  const bool all = o.what == "all", map = all || o.what == "map";
   const std::string seeds_flag = Cat(" --seeds ", o.seeds);
   std::ostringstream md;
   nlohmann::json json;
@@ -276,84 +235,34 @@ int Reproduce(const ReproduceOptions& o) {
     json["tables"][id] = t.json;
     verdicts.insert(verdicts.end(), t.verdicts.begin(), t.verdicts.end());
   };
-  const std::vector<Method> kAll{Method::kDf, Method::kMle, Method::kRdf, Method::kTrue};
+  // Each setting's sweep runs once, for its table, for the map or (the toy) for the
+  // figures: one cache folder whoever asks, so the map's numbers are the tables'.
   std::vector<nlohmann::json> toy_rows;
-  if (all || o.what == "table2" || o.what == "figures") {
-    toy_rows = RunCached({"table2-toy", Definition("toy", kAll, {0, 1, 10}, "1", {"uniform:0.5:1"},
-                                                   {"uniform:0.75:1"}, o.seeds)},
-                         o);
-  }
-  if (all || o.what == "table2") {
-    md << "## Table 2: synthetic toy\n\n";
-    add("table2",
-        WriteSetting("table2", "Toy, w_train = 1 (RDF trained on [0.5, 1], λ from {0, 1, 10})", toy_rows,
-                     "build/rdfl reproduce table2" + seeds_flag, o, "fig4_returns_vs_w_toy"));
-  }
-  if (all || o.what == "table1") {
-    md << "## Table 1: cancer\n\n";
-    for (const auto& [w, pw] : std::vector<std::pair<std::string, std::string>>{{"0.25", "uniform:0:0.5"},
-                                                                                {"0.75", "uniform:0.5:1"}}) {
-      const auto rows =
-          RunCached({"table1-cancer-" + w, Definition("cancer", kAll, {1}, w, {pw}, {}, o.seeds)}, o);
-      add("table1_" + w,
-          WriteSetting("table1", "Cancer, w_train = " + w, rows, "build/rdfl reproduce table1" + seeds_flag,
-                       o, "fig4_returns_vs_w_cancer_" + w));
+  std::vector<SettingRows> ran;
+  std::string section;
+  for (const TableSetting& s : settings) {
+    const bool table = all || o.what == s.target;
+    const bool for_figures = o.what == "figures" && s.id == "table2";
+    if (!table && !map && !for_figures) continue;
+    SettingRows r{&s, RunCached(s.experiment, o), {}};
+    if (map && s.second_seed_set) r.second_rows = RunCached(SecondSeedSet(s.experiment), o);
+    if (s.id == "table2") toy_rows = r.rows;
+    if (table) {
+      if (s.section != section) md << s.section << "\n\n";
+      section = s.section;
+      TableOutput t = WriteSetting(s, r.rows, "build/rdfl reproduce " + s.target + seeds_flag, o);
+      if (s.room_above_df) t.markdown += RoomAboveDf(r.rows, &t.json["true_minus_df"]);
+      add(s.id, t);
     }
-    for (const LqrTableSetting& s : LqrTable1Settings()) {  // the soft-LQR rows (lqr_rows.h)
-      const auto rows = RunCached({"table1-" + s.domain + "-" + s.w_train,
-                                   Definition(s.domain, s.methods, {1}, s.w_train, {s.pw}, {}, o.seeds)},
-                                  o);
-      add("table1_" + s.domain + "_" + s.w_train,
-          WriteSetting("table1", "Cancer planned by soft LQR (" + s.domain + "), w_train = " + s.w_train,
-                       rows, "build/rdfl reproduce table1" + seeds_flag, o,
-                       "fig4_returns_vs_w_" + s.domain + "_" + s.w_train));
-    }
+    ran.push_back(std::move(r));
   }
-  if ((all || o.what == "table3") && DomainRegistry::Global().Contains("mountain-car")) {
-    md << "## Table 3: mountain car\n\n";
-    const auto rows = RunCached({"table3-mountain-car", Definition("mountain-car", kAll, {1}, "0.95",
-                                                                   {"uniform:0.75:1"}, {}, o.seeds)},
-                                o);
-    add("table3",
-        WriteSetting("table3", "Mountain car, w_train = 0.95", rows,
-                     "build/rdfl reproduce table3" + seeds_flag, o, "fig4_returns_vs_w_mountain_car"));
-  }
-  if ((all || o.what == "table4") && DomainRegistry::Global().Contains("point-mass")) {
-    // The nonlinear continuous-control domain planned by soft LQR (docs/domains/point-mass.md).
-    // True is left out: the truth is a simulator, with no linear model to plan with.
-    md << "## Table 4: point mass, planned by soft LQR\n\n";
-    const auto rows =
-        RunCached({"table4-point-mass", Definition("point-mass", {Method::kDf, Method::kMle, Method::kRdf},
-                                                   {1}, "0.75", {"uniform:0:1"}, {}, o.seeds)},
-                  o);
-    add("table4",
-        WriteSetting("table4", "Point mass, w_train = 0.75 (towards target A)", rows,
-                     "build/rdfl reproduce table4" + seeds_flag, o, "fig4_returns_vs_w_point_mass"));
-  }
-  if ((all || o.what == "table3-classes") && DomainRegistry::Global().Contains("mountain-car")) {
-    // Model classes that cannot represent the physics (docs/domains/mountain-car.md,
-    // "Misspecified model classes"), each with the domain's defaults for that class.
-    md << "## Table 3 with misspecified model classes: mountain car\n\n";
-    struct ModelClassRun {
-      std::string id, title;
-      std::vector<std::string> options;
-    };
-    for (const auto& c : std::vector<ModelClassRun>{
-             {"physics", "linearised physics, 3 parameters (model=physics)", {"model=physics"}},
-             {"coarse", "7 × 7 tabular, 1215 logits (model_nodes=7)", {"model_nodes=7"}},
-             {"tied", "15 × 15, 9 tied logits (model=tied)", {"model=tied"}}}) {
-      const auto rows = RunCached(
-          {"table3-mc-" + c.id,
-           Definition("mountain-car", kAll, {1}, "0.95", {"uniform:0.75:1"}, {}, o.seeds, 0, c.options)},
-          o);
-      TableOutput t = WriteSetting("table3-" + c.id, "Mountain car, w_train = 0.95, " + c.title, rows,
-                                   "build/rdfl reproduce table3-classes" + seeds_flag, o,
-                                   "fig4_returns_vs_w_mountain_car_" + c.id);
-      t.markdown += RoomAboveDf(rows, &t.json["true_minus_df"]);
-      add("table3_" + c.id, t);
-    }
+  if (map) {
+    const std::string command = "build/rdfl reproduce map" + seeds_flag;
+    md << SeedSetsMarkdown(ran, o.thresholds, command, &json["seed_sets"]);
+    md << EvidenceMapMarkdown(ran, o.thresholds, command, &json["evidence_map"]);
   }
   if (all || o.what == "figures") {
+    if (toy_rows.empty()) throw InputError("rdfl reproduce figures: the settings hold no table2 (toy) sweep");
     md << "## Figures\n\n### Percentile of return (paper Fig 5)\n\n    build/rdfl reproduce figures\n\n"
        << PercentileFigure(toy_rows, o.docs_dir + "/figures");
     nlohmann::json fig3;
@@ -407,16 +316,21 @@ int Reproduce(const ReproduceOptions& o) {
   if (!verdicts.empty()) {
     head << "## Summary of the paper's pattern\n\n";
     for (const auto& v : verdicts) head << "- " << v << "\n";
-    head << "\nDefinitions (docs/reproducing.md, \"Verdicts\"); differences are paired by seed over the "
-         << o.seeds
-         << " seeds, s.e. = std / √seeds of the paired difference. *DF best or tied on J(w_train)*: for each "
-            "other "
-         << "learned model X ∈ {RDF, MLE}, mean(X − DF) on J(w_train) ≤ 2 s.e. of that difference. *RDF best "
-            "J(avg)*: "
-         << "RDF's mean J(avg) ≥ DF's and MLE's. *RDF − DF > 2 s.e.*: mean(RDF − DF) on J(avg) > 2 s.e. "
-            "*RDF's "
-         << "J(w_train) within δ*: mean(DF − RDF) on J(w_train) ≤ δ = " << Fixed(100.0 * kDeltaFraction, 0)
-         << "% of |DF's mean J(w_train)| in that setting.\n\n";
+    head
+        << "\nDefinitions (docs/reproducing.md, \"Verdicts\"); differences are paired by seed over the "
+        << o.seeds
+        << " seeds, s.e. = std / √seeds of the paired difference. *DF best or tied on J(w_train)*: for each "
+           "other "
+        << "learned model X ∈ {RDF, MLE}, no clear gain of X − DF on J(w_train). *RDF best "
+           "J(avg)*: "
+        << "RDF's mean J(avg) ≥ DF's and MLE's. *RDF − DF > 2 s.e.*: mean(RDF − DF) on J(avg) > 2 s.e. "
+           "*RDF's "
+        << "J(w_train) within δ*: mean(DF − RDF) on J(w_train) ≤ δ = "
+        << Fixed(100.0 * o.thresholds.delta_fraction, 0)
+        << "% of |DF's mean J(w_train)| in that setting. Every \"above 2 s.e.\" also needs the mean to be at "
+           "least "
+        << Fixed(100.0 * o.thresholds.min_effect_fraction, 0)
+        << " % of |DF's mean| on that return (the practical floor).\n\n";
   }
   json["generated"] = {{"command", Cat("build/rdfl reproduce ", o.what)},
                        {"seeds", o.seeds},

@@ -7,15 +7,20 @@
 #include <string>
 #include <vector>
 
+#include "experiments/report/verdicts.h"
+#include "experiments/reproduce/table_settings.h"
+
 namespace rdfl {
 
 struct ReproduceOptions {
-  std::string what = "all";  // table1 | table2 | table3 | table3-classes | table4 | figures | all
-  int seeds = 10;            // seeds of the tables
-  int figure_seeds = 3;      // seeds of the sensitivity figures (λ, P(w), points)
+  // table1 | table2 | table3 | table3-classes | table4 | figures | map | all
+  std::string what = "all";
+  int seeds = 10;        // seeds of the tables
+  int figure_seeds = 3;  // seeds of the sensitivity figures (λ, P(w), points)
   int jobs = 1;
   std::string cache_dir = "build/reproduce";
   std::string docs_dir = "docs";
+  VerdictThresholds thresholds;  // the practical floor and δ of the verdicts
   void Validate() const;
 };
 
@@ -25,5 +30,8 @@ std::vector<nlohmann::json> RowsInCellOrder(std::vector<nlohmann::json> rows);
 
 // Returns the process exit status.
 int Reproduce(const ReproduceOptions& options);
+// The same with another list of table settings than PaperTableSettings(options.seeds):
+// tests run every target's code path on a few cheap settings this way.
+int Reproduce(const ReproduceOptions& options, const std::vector<TableSetting>& settings);
 
 }  // namespace rdfl

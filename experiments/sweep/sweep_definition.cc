@@ -147,6 +147,7 @@ nlohmann::json SweepDefinition::ToJson() const {
     j["eval_pws"] = e;
   }
   j["seeds"] = seeds;
+  if (first_seed != 0) j["first_seed"] = first_seed;
   j["root_seed"] = root_seed;
   j["shared"] = SharedSettingsWithSolverJson(base);
   return j;
@@ -168,6 +169,7 @@ void SweepDefinition::Validate() const {
   if (pws.empty()) throw InputError("--pw: give at least one P(w) spec");
   if (w_trains.empty()) throw InputError("--w-train: give at least one training preference");
   if (seeds < 1) throw InputError(Cat("--seeds: must be >= 1 (got ", seeds, ")"));
+  if (first_seed < 0) throw InputError(Cat("first seed index: must be >= 0 (got ", first_seed, ")"));
   bool rdf = false;
   for (Method m : methods) rdf = rdf || m == Method::kRdf;
   if (rdf && lambdas.empty()) throw InputError("--lambda: RDF cells need at least one λ");
@@ -203,7 +205,7 @@ void AppendCells(const SweepDefinition& d, int variant, std::vector<SweepCell>* 
       for (std::size_t pi = 0; pi < d.pws.size(); ++pi) {
         const std::vector<double> lambdas = m == Method::kRdf ? d.lambdas : std::vector<double>{0.0};
         for (double lambda : lambdas)
-          for (int s = 0; s < d.seeds; ++s) {
+          for (int s = d.first_seed; s < d.first_seed + d.seeds; ++s) {
             SweepCell c;
             c.index = static_cast<int>(cells.size());
             c.variant = variant;

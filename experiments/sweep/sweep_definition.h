@@ -30,9 +30,13 @@ struct SweepDefinition {
   std::vector<PwOptions> pws;   // evaluation (and RDF training) distributions
   std::vector<Preference> w_trains;
   std::vector<PwOptions> eval_pws;  // extra regions every cell's model is evaluated on
-  int seeds = 1;                    // seed indices 0 … seeds−1
-  std::uint64_t root_seed = 0;      // cell seeds are DeriveSeed(root_seed, seed index)
-  TrainSettings base;               // everything else (Adam, planner, τ, policy, …)
+  int seeds = 1;                    // seed indices first_seed … first_seed+seeds−1
+  // 0 for every sweep but a second, disjoint seed set of the same definition (reproduce's
+  // seed sets): the manifest and keys name it only when it is not 0, so the keys of sweeps
+  // without it are what they were.
+  int first_seed = 0;
+  std::uint64_t root_seed = 0;  // cell seeds are DeriveSeed(root_seed, seed index)
+  TrainSettings base;           // everything else (Adam, planner, τ, policy, …)
   // What the cells read besides the settings, by content (DomainInputs in
   // input_fingerprint.h): the files a domain option names, the plugin the domain comes
   // from. Part of every key and of the manifest; null for built-in domains without files.
