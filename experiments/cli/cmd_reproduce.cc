@@ -1,5 +1,6 @@
 #include <thread>
 
+#include "core/parse.h"
 #include "experiments/cli/common.h"
 #include "experiments/reproduce/reproduce.h"
 
@@ -10,7 +11,7 @@ int RunReproduce(const std::vector<std::string>& args) {
       "rdfl reproduce: the paper's tables and figures into docs/results.md, docs/results.json, "
       "docs/figures/");
   ReproduceOptions o;
-  std::string seeds = "10", figure_seeds = "3", jobs;
+  std::string seeds = "10", figure_seeds = "3", jobs, only;
   desc.add_options()(
       "what", po::value(&o.what)->default_value(o.what),
       "table1 | table2 | table3 | table3-classes | table4 | figures | map | all (also positional)")(
@@ -18,6 +19,8 @@ int RunReproduce(const std::vector<std::string>& args) {
       "figure-seeds", po::value(&figure_seeds)->default_value(figure_seeds),
       "seeds per sensitivity-figure cell")("jobs", po::value(&jobs),
                                            "cells in parallel (default: the number of cores)")(
+      "only", po::value(&only),
+      "comma-separated table settings to run (results.json \"tables\" ids: table1_0.25, table3_physics, …)")(
       "cache", po::value(&o.cache_dir)->default_value(o.cache_dir), "folder of the cached, resumable sweeps")(
       "docs", po::value(&o.docs_dir)->default_value(o.docs_dir),
       "where results.md, results.json and figures/ go");
@@ -28,6 +31,8 @@ int RunReproduce(const std::vector<std::string>& args) {
              args, &vm, &pos))
     return 0;
   o.seeds = ParsePositiveInt(seeds, "--seeds", 1, 10000);
+  if (vm.count("only"))
+    for (const auto& id : Split(only, ',')) o.only.push_back(Trim(id));  // Validate refuses empty ids
   o.figure_seeds = ParsePositiveInt(figure_seeds, "--figure-seeds", 1, 10000);
   o.jobs = jobs.empty() ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))
                         : ParsePositiveInt(jobs, "--jobs", 1, 4096);

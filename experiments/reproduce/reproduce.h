@@ -20,6 +20,9 @@ struct ReproduceOptions {
   int jobs = 1;
   std::string cache_dir = "build/reproduce";
   std::string docs_dir = "docs";
+  // --only: the ids of the table settings to run (results.json "tables" keys: table1_0.25,
+  // table3_physics, …); empty: every setting of the target.
+  std::vector<std::string> only;
   VerdictThresholds thresholds;  // the practical floor and δ of the verdicts
   void Validate() const;
 };
