@@ -201,6 +201,21 @@ TEST_CASE("reproduce map: one row per table setting and policy, equal to the tab
   CHECK(md.find("## Where RDF helps") != std::string::npos);
   CHECK(md.find("## Disjoint seed sets") != std::string::npos);
   CHECK(md.find("build/rdfl reproduce map --seeds 2") != std::string::npos);
+  // --only: the named settings alone, from their cached sweeps (no new folder).
+  o.only = {"lqr"};
+  REQUIRE(Reproduce(o, settings) == 0);
+  const nlohmann::json only = ReadJson(o.docs_dir + "/results-map.json");
+  CHECK(only.at("evidence_map").size() == 2);
+  for (const auto& row : only.at("evidence_map")) CHECK(row.at("table") == "lqr");
+  CHECK(only.at("seed_sets").empty());
+  CHECK(Folders(o.cache_dir).size() == 3);
+  o.only = {"ring", "nope"};
+  CHECK(rdfl::test::MessageOf<InputError>([&] { Reproduce(o, settings); }) ==
+        "--only: unknown table setting 'nope' (accepted: ring, lqr)");
+  o.only = {"ring", "ring"};
+  CHECK(rdfl::test::MessageOf<InputError>([&] { Reproduce(o, settings); }) ==
+        "--only: 'ring' is given twice");
+  o.only.clear();
   fs::remove_all(root);
 }
 
@@ -215,4 +230,19 @@ TEST_CASE("reproduce map: the paper's settings give a map row to every domain an
   CHECK(classes.size() == 10);
   CHECK(second.count("table1_0.25") == 1);
   CHECK(second.count("table1_0.75") == 1);
+}
+
+TEST_CASE("rdfl reproduce: map is an accepted target, --only refuses unknown and repeated ids") {
+  const std::string docs = rdfl::test::Scratch("evidence_cli_docs"),
+                    cache = rdfl::test::Scratch("evidence_cli");
+  const std::string where = " --docs " + docs + " --cache " + cache;
+  rdfl::test::CheckOneLineInputError(rdfl::test::RunRdfl("reproduce nope" + where), "figures, map, all");
+  rdfl::test::CheckOneLineInputError(rdfl::test::RunRdfl("reproduce map --only nope" + where),
+                                     "--only: unknown table setting 'nope' (accepted: table2, table1_0.25,");
+  rdfl::test::CheckOneLineInputError(rdfl::test::RunRdfl("reproduce map --only table2,table2" + where),
+                                     "--only: 'table2' is given twice");
+  rdfl::test::CheckOneLineInputError(rdfl::test::RunRdfl("reproduce map --only table2,,table3" + where),
+                                     "--only: empty setting id");
+  CHECK_FALSE(fs::exists(cache));  // refused before anything ran
+  CHECK(rdfl::test::RunRdfl("reproduce --help").out.find("map") != std::string::npos);
 }

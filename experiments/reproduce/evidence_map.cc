@@ -184,6 +184,9 @@ std::string EvidenceMapMarkdown(const std::vector<SettingRows>& settings, const 
 std::string SeedSetsMarkdown(const std::vector<SettingRows>& settings, const VerdictThresholds& t,
                              const std::string& command, nlohmann::json* json) {
   *json = nlohmann::json::object();
+  if (std::none_of(settings.begin(), settings.end(),
+                   [](const SettingRows& s) { return !s.second_rows.empty(); }))
+    return "";  // --only left out every setting with a second set
   std::ostringstream md;
   md << "## Disjoint seed sets\n\n    " << command << "\n\n"
      << "Each cancer setting of Table 1 on two disjoint sets of seeds (seed indices of the same root "

@@ -229,7 +229,8 @@ int Reproduce(const ReproduceOptions& o) { return Reproduce(o, PaperTableSetting
 namespace {
 
 // The settings --only names (all without --only); an unknown id is an InputError listing the ids.
-std::vector<TableSetting> Selected(const std::vector<TableSetting>& settings, const std::vector<std::string>& only) {
+std::vector<TableSetting> Selected(const std::vector<TableSetting>& settings,
+                                   const std::vector<std::string>& only) {
   if (only.empty()) return settings;
   std::string ids;
   for (const auto& s : settings) ids += (ids.empty() ? "" : ", ") + s.id;
@@ -237,7 +238,8 @@ std::vector<TableSetting> Selected(const std::vector<TableSetting>& settings, co
   for (const auto& id : only) {
     const auto it =
         std::find_if(settings.begin(), settings.end(), [&](const TableSetting& s) { return s.id == id; });
-    if (it == settings.end()) throw InputError(Cat("--only: unknown table setting '", id, "' (accepted: ", ids, ")"));
+    if (it == settings.end())
+      throw InputError(Cat("--only: unknown table setting '", id, "' (accepted: ", ids, ")"));
     out.push_back(*it);
   }
   return out;
