@@ -85,8 +85,8 @@ TEST_CASE(
     "seed sets: the second set's seeds are disjoint from the first's, and the first set's keys unchanged") {
   RegisterBuiltinDomains();
   for (const int seeds : {2, 5}) {
-    Experiment first{"t", Definition("slippery-ring", {Method::kDf, Method::kRdf}, {1}, "0.5",
-                                     {"uniform:0:1"}, {}, seeds)};
+    const Experiment first{"t", Definition("slippery-ring", {Method::kDf, Method::kRdf}, {1}, "0.5",
+                                           {"uniform:0:1"}, {}, seeds)};
     const nlohmann::json before = first.definition.ToJson();
     CHECK_FALSE(before.contains("first_seed"));  // an existing definition hashes as it did
     const Experiment second = SecondSeedSet(first);
@@ -110,7 +110,7 @@ TEST_CASE(
     Experiment twice = first;
     twice.definition.seeds = 2 * seeds;
     std::set<std::string> pooled, doubled;
-    for (const auto* d : {&first.definition, &second.definition})
+    for (const SweepDefinition* d : {&first.definition, &second.definition})
       for (const auto& c : EnumerateCells(*d)) pooled.insert(c.key);
     for (const auto& c : EnumerateCells(twice.definition)) doubled.insert(c.key);
     CHECK(pooled == doubled);
