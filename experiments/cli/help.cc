@@ -59,6 +59,7 @@ std::string ValueName(const std::string& flag) {
       {"w", "W1,W2,..."},
       {"w-train", "W"},
       {"what", "TARGET"},
+      {"only", "ID,..."},
       {"rtol", "X"},
       {"atol", "X"},
       {"axis", "NAME=VALUES"},
