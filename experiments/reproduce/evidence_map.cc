@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iomanip>
 #include <sstream>
 
@@ -30,8 +31,17 @@ nlohmann::json Difference(const Stat& d) {
   return {{"mean", d.mean()}, {"stderror", d.stderror()}, {"values", d.values}};
 }
 
+// Three decimals, or two significant digits below 0.01 (point mass's differences are
+// ~1e-4: "0.000 ± 0.000" would hide what the practical floor decided on).
+std::string Short(double x) {
+  if (x == 0.0 || std::abs(x) >= 0.01) return Fixed(x);
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2g", x);
+  return text;
+}
+
 std::string MeanSe(const nlohmann::json& d) {
-  return Fixed(d.at("mean").get<double>()) + " ± " + Fixed(d.at("stderror").get<double>());
+  return Short(d.at("mean").get<double>()) + " ± " + Short(d.at("stderror").get<double>());
 }
 
 std::string Mark(const nlohmann::json& verdicts, const char* key) {
@@ -139,8 +149,8 @@ std::string EvidenceMapMarkdown(const std::vector<SettingRows>& settings, const 
     }
   std::ostringstream md;
   md << "## Where RDF helps\n\n    " << command << "\n\n"
-     << "One row per domain (setting), model class and deployed policy, from the rows of the tables above "
-        "(the same cached sweeps; greedy is what the tables print, soft reads the same cells' soft-policy "
+     << "One row per domain (setting), model class and deployed policy, from the rows of the tables' sweeps "
+        "(the same cache folders; greedy is what the tables print, soft reads the same cells' soft-policy "
         "returns). RDF is at the λ its table kept. Differences are paired by seed, mean ± s.e.; True − DF "
         "is the room above DF, where a True row exists. A gain is *clear* when its mean is above 2 s.e. "
         "and at least "
