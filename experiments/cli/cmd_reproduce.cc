@@ -60,6 +60,7 @@ int RunReproduce(const std::vector<std::string>& args) {
   o.jobs = jobs.empty() ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))
                         : ParsePositiveInt(jobs, "--jobs", 1, 4096);
   o.Validate();
+  CheckOnlyIds(o);  // before any folder is made
   CheckWritableFolder(o.docs_dir, "--docs");
   CheckWritableFolder(o.cache_dir, "--cache");
   return Reproduce(o);

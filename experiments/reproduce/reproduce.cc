@@ -247,6 +247,8 @@ std::vector<TableSetting> Selected(const std::vector<TableSetting>& settings,
 
 }  // namespace
 
+void CheckOnlyIds(const ReproduceOptions& o) { Selected(PaperTableSettings(o.seeds), o.only); }
+
 int Reproduce(const ReproduceOptions& o, const std::vector<TableSetting>& all_settings) {
   o.Validate();
   const std::vector<TableSetting> settings = Selected(all_settings, o.only);

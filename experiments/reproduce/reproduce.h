@@ -33,6 +33,9 @@ std::vector<nlohmann::json> RowsInCellOrder(std::vector<nlohmann::json> rows);
 
 // Returns the process exit status.
 int Reproduce(const ReproduceOptions& options);
+// Throws InputError for an --only id that is not a paper table setting, so the CLI can
+// refuse it before it creates --docs and --cache.
+void CheckOnlyIds(const ReproduceOptions& options);
 // The same with another list of table settings than PaperTableSettings(options.seeds):
 // tests run every target's code path on a few cheap settings this way.
 int Reproduce(const ReproduceOptions& options, const std::vector<TableSetting>& settings);
