@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <numeric>
+#include <optional>
 
 #include "core/enum_names.h"
 #include "core/error.h"
@@ -14,7 +15,8 @@ namespace rdfl {
 
 const char* PwGrammar() {
   return "accepted: uniform:LO:HI | beta:A:B[:LO:HI] (A, B >= 1) | normal:MU:SIGMA:LO:HI | "
-         "points:W[@C],... (C > 0) | simplex:N | dirichlet:A1/.../AK:N, with 0 <= LO < HI <= 1 and W in "
+         "points:W[@C],... (C > 0) | simplex:N | dirichlet:A1/.../AK:N | simplex-gauss:N | "
+         "dirichlet-gauss:A1/.../AK:N, with 0 <= LO < HI <= 1 and W in "
          "[0,1], "
          "terms joined by '+', optionally ';exclude=train' or ';exclude=W,...'";
 }
@@ -23,7 +25,8 @@ constexpr EnumName<QuadratureRule> kQuadratureRuleNames[] = {
     {QuadratureRule::kMean, "mean"},
     {QuadratureRule::kTrapezoid, "trapezoid"},
     {QuadratureRule::kGauss, "gauss"},
-    {QuadratureRule::kClenshawCurtis, "clenshaw-curtis"}};
+    {QuadratureRule::kClenshawCurtis, "clenshaw-curtis"},
+    {QuadratureRule::kAdaptive, "adaptive"}};
 
 QuadratureRule ParseQuadratureRule(const std::string& text) {
   return ParseEnum(text, kQuadratureRuleNames, "--pw-rule", "rule");
@@ -176,20 +179,20 @@ WeightedPoints SimplexTerm(const std::string& spec, const std::vector<std::strin
   return out;
 }
 
-WeightedPoints Term(const std::string& spec, const std::string& term, const PwOptions& options) {
-  const auto colon = term.find(':');
-  const std::string family = term.substr(0, colon);
-  const std::vector<std::string> f = Split(term, ':');
-  const bool scalar_family =
-      family == "uniform" || family == "beta" || family == "normal" || family == "points";
-  if (scalar_family && options.bases != 2)
-    Bad(spec, Cat(Quoted(family, 40), " describes a scalar w (K = 2 bases); with K = ", options.bases,
-                  " use simplex:N or dirichlet:…"));
+// uniform:, beta: and normal: — their bounds and un-normalised density.
+struct ParsedInterval {
+  double lo = 0.0, hi = 1.0;
+  std::function<double(double)> density;
+  std::optional<JacobiDensity> jacobi;  // beta: the density Gauss–Jacobi weights carry
+};
+
+ParsedInterval ParseInterval(const std::string& spec, const std::string& family,
+                             const std::vector<std::string>& f) {
   if (family == "uniform") {
     if (f.size() != 3) Bad(spec, "uniform takes two bounds, uniform:LO:HI");
     const double lo = Num(f[1], spec, "uniform LO"), hi = Num(f[2], spec, "uniform HI");
     CheckInterval(spec, lo, hi);
-    return IntervalTerm(lo, hi, options, [](double) { return 1.0; });
+    return {lo, hi, [](double) { return 1.0; }, std::nullopt};
   }
   if (family == "beta") {
     if (f.size() != 3 && f.size() != 5) Bad(spec, "beta takes beta:A:B or beta:A:B:LO:HI");
@@ -199,26 +202,110 @@ WeightedPoints Term(const std::string& spec, const std::string& term, const PwOp
     const double lo = f.size() == 5 ? Num(f[3], spec, "beta LO") : 0.0,
                  hi = f.size() == 5 ? Num(f[4], spec, "beta HI") : 1.0;
     CheckInterval(spec, lo, hi);
-    const JacobiDensity jacobi{a, b};
-    return IntervalTerm(
-        lo, hi, options,
-        [=](double w) {
-          const double u = (w - lo) / (hi - lo);
-          return std::pow(u, a - 1.0) * std::pow(1.0 - u, b - 1.0);
-        },
-        &jacobi);
+    auto density = [=](double w) {
+      const double u = (w - lo) / (hi - lo);
+      return std::pow(u, a - 1.0) * std::pow(1.0 - u, b - 1.0);
+    };
+    return {lo, hi, density, JacobiDensity{a, b}};
   }
-  if (family == "normal") {
-    if (f.size() != 5) Bad(spec, "normal takes normal:MU:SIGMA:LO:HI");
-    const double mu = Num(f[1], spec, "normal MU"), sigma = Num(f[2], spec, "normal SIGMA");
-    if (!(sigma > 0.0)) Bad(spec, "normal needs SIGMA > 0");
-    const double lo = Num(f[3], spec, "normal LO"), hi = Num(f[4], spec, "normal HI");
-    CheckInterval(spec, lo, hi);
-    // ((w − μ)/σ)², not (w − μ)²/σ²: σ² underflows to 0 below σ ≈ 1e-154 and 0/0 is NaN.
-    return IntervalTerm(lo, hi, options, [=](double w) {
-      const double z = (w - mu) / sigma;
-      return std::exp(-0.5 * z * z);
-    });
+  // normal
+  if (f.size() != 5) Bad(spec, "normal takes normal:MU:SIGMA:LO:HI");
+  const double mu = Num(f[1], spec, "normal MU"), sigma = Num(f[2], spec, "normal SIGMA");
+  if (!(sigma > 0.0)) Bad(spec, "normal needs SIGMA > 0");
+  const double lo = Num(f[3], spec, "normal LO"), hi = Num(f[4], spec, "normal HI");
+  CheckInterval(spec, lo, hi);
+  // ((w − μ)/σ)², not (w − μ)²/σ²: σ² underflows to 0 below σ ≈ 1e-154 and 0/0 is NaN.
+  auto density = [=](double w) {
+    const double z = (w - mu) / sigma;
+    return std::exp(-0.5 * z * z);
+  };
+  return {lo, hi, density, std::nullopt};
+}
+
+bool IsIntervalFamily(const std::string& family) {
+  return family == "uniform" || family == "beta" || family == "normal";
+}
+
+// The adaptive rule's break points of one interval term: the given ones (checked to run
+// from lo to hi, strictly ascending) or `points` equal pieces.
+std::vector<double> AdaptiveBreaks(const std::string& spec, const ParsedInterval& p, const PwOptions& options,
+                                   std::size_t index) {
+  if (options.pieces.empty()) {
+    std::vector<double> breaks;
+    for (int i = 0; i < options.points; ++i) breaks.push_back(p.lo + (p.hi - p.lo) * i / options.points);
+    breaks.push_back(p.hi);
+    return breaks;
+  }
+  if (index >= options.pieces.size())
+    Bad(spec, Cat("the adaptive rule has pieces for ", options.pieces.size(), " interval terms only"));
+  const std::vector<double>& b = options.pieces[index];
+  bool ok = b.size() >= 2 && b.front() == p.lo && b.back() == p.hi;
+  for (std::size_t i = 1; ok && i < b.size(); ++i) ok = b[i] > b[i - 1];
+  if (!ok)
+    Bad(spec, Cat("the adaptive rule has pieces of interval term ", index + 1,
+                  " that do not run strictly ascending from LO to HI"));
+  return b;
+}
+
+WeightedPoints AdaptiveTerm(const std::vector<double>& breaks, const std::function<double(double)>& density) {
+  WeightedPoints out;
+  for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
+    const KronrodPiece piece = MakeKronrodPiece(breaks[i], breaks[i + 1], density);
+    out.w.insert(out.w.end(), piece.w.begin(), piece.w.end());
+    out.c.insert(out.c.end(), piece.kronrod.begin(), piece.kronrod.end());
+  }
+  return out;
+}
+
+// simplex-gauss:N and dirichlet-gauss:A1/.../AK:N (Stroud's conical product).
+WeightedPoints StroudTerm(const std::string& spec, const std::vector<std::string>& f, int K, bool dirichlet) {
+  std::vector<double> alpha(K, 1.0);
+  if (dirichlet) {
+    if (f.size() != 3)
+      Bad(spec, "dirichlet-gauss takes concentrations and a node count, dirichlet-gauss:A1/.../AK:N");
+    alpha.clear();
+    for (const auto& a : Split(f[1], '/')) alpha.push_back(Num(a, spec, "dirichlet-gauss concentration"));
+    if (static_cast<int>(alpha.size()) != K)
+      Bad(spec, Cat("dirichlet-gauss needs K = ", K, " concentrations (got ", alpha.size(), ")"));
+    for (double a : alpha)
+      if (!(a >= 1.0 && std::isfinite(a))) Bad(spec, "dirichlet-gauss concentrations must be finite and >= 1");
+  } else if (f.size() != 2) {
+    Bad(spec, "simplex-gauss takes one node count per axis, simplex-gauss:N");
+  }
+  const double n_value = Num(f.back(), spec, "node count N");
+  if (n_value != std::floor(n_value) || n_value < 1 || n_value > 100)
+    Bad(spec, "node count N must be an integer in [1, 100]");
+  const int N = static_cast<int>(n_value);
+  const double count = std::pow(static_cast<double>(N), K - 1);
+  if (count > static_cast<double>(kMaxPoints))
+    Bad(spec, Cat("the rule has N^(K-1) = ", count, " points (at most ", kMaxPoints, "); choose a smaller N"));
+  const SimplexRule rule = StroudConicalProduct(N, alpha);
+  WeightedPoints out;
+  for (std::size_t i = 0; i < rule.points.size(); ++i) {
+    out.w.push_back(Eigen::Map<const Eigen::VectorXd>(rule.points[i].data(), K));
+    out.c.push_back(rule.weights[i]);
+  }
+  return out;
+}
+
+WeightedPoints Term(const std::string& spec, const std::string& term, const PwOptions& options,
+                    std::size_t* interval_index) {
+  const auto colon = term.find(':');
+  const std::string family = term.substr(0, colon);
+  const std::vector<std::string> f = Split(term, ':');
+  const bool scalar_family = IsIntervalFamily(family) || family == "points";
+  if (scalar_family && options.bases != 2)
+    Bad(spec, Cat(Quoted(family, 40), " describes a scalar w (K = 2 bases); with K = ", options.bases,
+                  " use simplex:N or dirichlet:…"));
+  if (options.rule == QuadratureRule::kAdaptive && !IsIntervalFamily(family))
+    throw InputError(Cat("--pw-rule adaptive: places nodes on uniform:, beta: and normal: intervals only (",
+                         Quoted(spec, 60), " has ", Quoted(family, 40), ")"));
+  if (IsIntervalFamily(family)) {
+    const ParsedInterval p = ParseInterval(spec, family, f);
+    const std::size_t index = (*interval_index)++;
+    if (options.rule == QuadratureRule::kAdaptive)
+      return AdaptiveTerm(AdaptiveBreaks(spec, p, options, index), p.density);
+    return IntervalTerm(p.lo, p.hi, options, p.density, p.jacobi ? &*p.jacobi : nullptr);
   }
   if (family == "points") {
     if (colon == std::string::npos) Bad(spec, "points needs a list, points:W[@C],...");
@@ -226,10 +313,38 @@ WeightedPoints Term(const std::string& spec, const std::string& term, const PwOp
   }
   if (family == "simplex" || family == "dirichlet")
     return SimplexTerm(spec, f, options.bases, family == "dirichlet");
+  if (family == "simplex-gauss" || family == "dirichlet-gauss")
+    return StroudTerm(spec, f, options.bases, family == "dirichlet-gauss");
   Bad(spec, Cat("unknown family ", Quoted(family, 40)));
 }
 
 }  // namespace
+
+KronrodPiece MakeKronrodPiece(double lo, double hi, const std::function<double(double)>& density) {
+  const KronrodPair& gk = GaussKronrod15();
+  const WeightedPoints k = MappedRule(lo, hi, gk.kronrod, density);
+  KronrodPiece piece{k.w, k.c, {}};
+  // The same nodes under the Gauss weights: the mapped masses scale with the rule's weights.
+  for (std::size_t i = 0; i < k.c.size(); ++i) piece.gauss.push_back(k.c[i] * gk.gauss_w[i] / gk.kronrod.w[i]);
+  return piece;
+}
+
+std::vector<IntervalFamilyTerm> AdaptiveIntervalTerms(const PwOptions& options) {
+  const std::string& spec = options.spec;
+  if (spec.find(';') != std::string::npos)
+    throw InputError(Cat("--pw-rule adaptive: cannot take a ;exclude= modifier (", Quoted(spec, 60), ")"));
+  std::vector<IntervalFamilyTerm> terms;
+  for (const auto& raw : Split(Trim(spec), '+')) {
+    const std::string term = Trim(raw);
+    const std::string family = term.substr(0, term.find(':'));
+    if (!IsIntervalFamily(family) || options.bases != 2)
+      throw InputError(Cat("--pw-rule adaptive: places nodes on uniform:, beta: and normal: intervals only (",
+                           Quoted(spec, 60), " has ", Quoted(family, 40), ")"));
+    const ParsedInterval p = ParseInterval(spec, family, Split(term, ':'));
+    terms.push_back({p.lo, p.hi, p.density});
+  }
+  return terms;
+}
 
 Quadrature MakeQuadrature(const PwOptions& options, const Preference* w_train) {
   if (options.points < 1 || options.points > 100000)
@@ -238,20 +353,30 @@ Quadrature MakeQuadrature(const PwOptions& options, const Preference* w_train) {
   // Gauss builds a dense n x n Jacobi eigenproblem and Clenshaw-Curtis O(n²) weights:
   // 100000 points would need 80 GB. Both converge long before kMaxHighOrderPoints
   // (`rdfl quadrature`, docs/performance.md).
-  if ((options.rule == QuadratureRule::kGauss || options.rule == QuadratureRule::kClenshawCurtis) &&
+  // adaptive: `points` equal pieces of 15 nodes each.
+  if ((options.rule == QuadratureRule::kGauss || options.rule == QuadratureRule::kClenshawCurtis ||
+       options.rule == QuadratureRule::kAdaptive) &&
       options.points > kMaxHighOrderPoints)
     throw InputError(Cat("--pw-points: the ", ToString(options.rule), " rule takes at most ",
-                         kMaxHighOrderPoints, " points per interval (got ", options.points, ")"));
+                         kMaxHighOrderPoints, options.rule == QuadratureRule::kAdaptive ? " pieces" : " points",
+                         " per interval (got ", options.points, ")"));
   const std::string& spec = options.spec;
   const auto semicolon = spec.find(';');
   const std::string body = Trim(spec.substr(0, semicolon));
   if (body.empty()) Bad(spec, "empty spec");
+  if (options.rule == QuadratureRule::kAdaptive && semicolon != std::string::npos)
+    throw InputError(Cat("--pw-rule adaptive: cannot take a ;exclude= modifier (", Quoted(spec, 60),
+                         "): removing a node would void its piece's error estimate"));
   WeightedPoints all;
+  std::size_t interval_index = 0;
   for (const auto& raw_term : Split(body, '+')) {
-    all.Append(Term(spec, Trim(raw_term), options));
+    all.Append(Term(spec, Trim(raw_term), options, &interval_index));
     if (all.w.size() > kMaxPoints)
       Bad(spec, Cat("more than ", kMaxPoints, " preference points in all; use fewer terms or --pw-points"));
   }
+  if (!options.pieces.empty() && interval_index != options.pieces.size())
+    Bad(spec, Cat("the adaptive rule has pieces for ", options.pieces.size(), " interval terms, the spec has ",
+                  interval_index));
 
   std::vector<Preference> excluded;
   if (semicolon != std::string::npos) {
@@ -292,7 +417,15 @@ Quadrature MakeQuadrature(const PwOptions& options, const Preference* w_train) {
     if (!(c > 0.0 && std::isfinite(c)))
       Bad(spec, "the density cannot be normalised (a point's weight underflows against the total)");
   }
-  q.description = Cat(spec, " (", ToString(options.rule), ", ", options.points, " points per interval)");
+  if (options.rule == QuadratureRule::kAdaptive) {
+    std::size_t pieces = 0;
+    for (const auto& b : options.pieces) pieces += b.size() - 1;
+    q.description = options.pieces.empty()
+                        ? Cat(spec, " (adaptive, ", options.points, " equal pieces per interval, 15 nodes each)")
+                        : Cat(spec, " (adaptive, ", pieces, " pieces, 15 nodes each)");
+  } else {
+    q.description = Cat(spec, " (", ToString(options.rule), ", ", options.points, " points per interval)");
+  }
   return q;
 }
 

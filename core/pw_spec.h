@@ -13,13 +13,21 @@
 //   any K (preferences on the simplex, --bases K):
 //           | "simplex:" N                     the uniform lattice {k/N : Σ k = N}
 //           | "dirichlet:" A1 "/" … "/" AK ":" N   the lattice weighted by a Dirichlet density
+//           | "simplex-gauss:" N               Stroud's conical product of N-point Gauss–Jacobi
+//           | "dirichlet-gauss:" A1 "/" … "/" AK ":" N   rules: N^(K−1) points, exact for
+//                                              polynomials of degree ≤ 2N − 1 (quadrature_rules.h)
 // Interval families take --pw-points points per interval, placed and weighted by --pw-rule:
 //   mean       paper Eq 10: evenly spaced, each point 1/|W| of the interval
 //   trapezoid  evenly spaced, the end points weighted half (the integral's trapezoid rule)
 //   gauss      Gauss–Legendre nodes times the density; for beta: Gauss–Jacobi, whose
 //              weights integrate the Beta density exactly (polynomials of degree ≤ 2n − 1)
 //   clenshaw-curtis  nodes cos(kπ/(n−1)) (end points included; nested for n = 2^j + 1)
+//   adaptive   the 15 Gauss–Kronrod nodes on each piece of the interval, times the density;
+//              the pieces are `PwOptions::pieces` (placed by --pw-tolerance's error
+//              estimate, experiments/quadrature_error.h) or, without them, --pw-points
+//              equal pieces. Interval terms only (no points:, no ;exclude=).
 // "exclude" removes the training preference (or the listed points) from W.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -27,8 +35,8 @@
 
 namespace rdfl {
 
-enum class QuadratureRule { kMean, kTrapezoid, kGauss, kClenshawCurtis };
-// "mean" | "trapezoid" | "gauss" | "clenshaw-curtis"
+enum class QuadratureRule { kMean, kTrapezoid, kGauss, kClenshawCurtis, kAdaptive };
+// "mean" | "trapezoid" | "gauss" | "clenshaw-curtis" | "adaptive"
 QuadratureRule ParseQuadratureRule(const std::string& text);
 std::string ToString(QuadratureRule rule);
 
@@ -46,7 +54,27 @@ struct PwOptions {
   int points = 11;
   QuadratureRule rule = QuadratureRule::kTrapezoid;
   int bases = 2;  // K, the number of reward bases of the domain
+  // adaptive only: for each interval term of the spec, in order, the ascending break
+  // points of its pieces, both ends included. Empty: `points` equal pieces per interval.
+  std::vector<std::vector<double>> pieces;
 };
+
+// The interval terms of a spec for the adaptive rule: bounds and the un-normalised density
+// MakeQuadrature weights its nodes with. Throws InputError naming --pw-rule adaptive when
+// the spec has any other term or a modifier.
+struct IntervalFamilyTerm {
+  double lo = 0.0, hi = 1.0;
+  std::function<double(double)> density;
+};
+std::vector<IntervalFamilyTerm> AdaptiveIntervalTerms(const PwOptions& options);
+
+// The 15 Kronrod nodes of the piece [lo, hi] with their un-normalised masses under the
+// Kronrod and (0 where none) the embedded Gauss weights, as MakeQuadrature places them.
+struct KronrodPiece {
+  std::vector<Preference> w;
+  std::vector<double> kronrod, gauss;
+};
+KronrodPiece MakeKronrodPiece(double lo, double hi, const std::function<double(double)>& density);
 
 // Throws InputError with the accepted grammar when the spec is malformed. `w_train` is
 // needed only by ";exclude=train".

@@ -22,4 +22,26 @@ inline RuleOnInterval GaussLegendre(int n) { return GaussJacobi(n, 0.0, 0.0); }
 // n = 2^j + 1 are among those of 2^(j+1) + 1).
 RuleOnInterval ClenshawCurtis(int n);
 
+// The 15-point Gauss–Kronrod rule (exact to degree 22) with its embedded 7-point Gauss
+// rule (exact to degree 13): `gauss_w[i]` is the Gauss weight of kronrod.x[i], 0 at the
+// 8 nodes that only Kronrod adds. |K15 − G7| on a piece is the error estimate of
+// `--pw-rule adaptive` (QUADPACK's qk15 constants, Piessens et al. 1983). All weights > 0.
+struct KronrodPair {
+  RuleOnInterval kronrod;
+  std::vector<double> gauss_w;
+};
+const KronrodPair& GaussKronrod15();
+
+// A degree-exact rule on the simplex {x ∈ R^K : x ≥ 0, Σ x = 1} for the Dirichlet
+// density ∝ Π x_k^(α_k − 1) (α_k ≥ 1; all 1: uniform), by Stroud's conical product: in
+// the collapsed coordinates x_1 = u_1, x_k = (1 − u_1)···(1 − u_{k−1}) u_k, the density
+// and the Jacobian are a product of one-dimensional Jacobi weights, integrated by n-point
+// Gauss–Jacobi rules. Exact for polynomials of total degree ≤ 2n − 1 against the density;
+// n^(K−1) nodes, weights positive and summing to 1. `points` are K-vectors.
+struct SimplexRule {
+  std::vector<std::vector<double>> points;
+  std::vector<double> weights;
+};
+SimplexRule StroudConicalProduct(int n, const std::vector<double>& alpha);
+
 }  // namespace rdfl

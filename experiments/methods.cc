@@ -52,6 +52,12 @@ void TrainSettings::Validate() const {
         Cat("--pw-tolerance: P(w) ", Quoted(pw.spec, 60),
             " has fixed nodes (points:, simplex:, dirichlet:); the tolerance applies to uniform:, beta: "
             "and normal: intervals"));
+  // adaptive places its nodes by J_w's error estimate, which only --pw-tolerance computes;
+  // without it the rule would be a fixed composite Gauss–Kronrod grid, not adaptive.
+  if (pw.rule == QuadratureRule::kAdaptive && method == Method::kRdf && !pw_tolerance)
+    throw InputError(
+        "--pw-rule adaptive: needs --pw-tolerance EPS for --method rdf (it bisects where the estimated "
+        "error of the P(w) term is largest until it is <= EPS)");
   if (anneal_tau && !(*anneal_tau >= 1e-3 && *anneal_tau <= 1e3))
     throw InputError(Cat("--anneal-tau: must be in [0.001, 1000] (got ", *anneal_tau, ")"));
   if (anneal_tau && method != Method::kDf && method != Method::kRdf)

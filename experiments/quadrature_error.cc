@@ -105,6 +105,8 @@ QuadratureChoice ChooseQuadrature(const Domain& domain, const PwOptions& pw, dou
     throw InputError(Cat("--pw-tolerance: P(w) ", Quoted(pw.spec, 60),
                          " has fixed nodes (points:, simplex:, dirichlet:); the tolerance applies to "
                          "uniform:, beta: and normal: intervals"));
+  if (pw.rule == QuadratureRule::kAdaptive)
+    return ChooseAdaptiveQuadrature(domain, pw, tolerance, w_train, theta, options, gradient_scale);
   const Stopwatch watch;
   QuadratureChoice choice;
   choice.pw = pw;
@@ -142,6 +144,207 @@ QuadratureChoice ChooseQuadrature(const Domain& domain, const PwOptions& pw, dou
       break;
     }
   }
+  choice.seconds = watch.Seconds();
+  return choice;
+}
+
+namespace {
+
+// One piece [a, b] of interval term `term`: the un-normalised sums of c_w J_w (N), of c_w
+// (D) and of c_w ∇J_w under the Kronrod (K) and embedded Gauss (G) weights.
+struct KronrodPieceSums {
+  std::size_t term = 0;
+  double a = 0.0, b = 0.0;
+  double NK = 0.0, NG = 0.0, DK = 0.0, DG = 0.0;
+  Eigen::VectorXd gK, gG;
+  int nodes = 0, solves = 0;
+};
+
+KronrodPieceSums EvaluatePiece(const Domain& domain, const IntervalFamilyTerm& term, std::size_t index,
+                               double a, double b, const Eigen::VectorXd& theta,
+                               const ObjectiveOptions& options) {
+  KronrodPieceSums s;
+  s.term = index;
+  s.a = a;
+  s.b = b;
+  s.gK = s.gG = Eigen::VectorXd::Zero(theta.size());
+  const KronrodPiece piece = MakeKronrodPiece(a, b, term.density);
+  std::vector<PreferenceTerm> kronrod, gauss;
+  std::vector<double> gauss_of_kronrod;  // the Gauss mass of each Kronrod term
+  for (std::size_t i = 0; i < piece.w.size(); ++i) {
+    if (!std::isfinite(piece.kronrod[i]))
+      throw NumericalError(Cat("--pw-rule adaptive: the density is not finite at w = ", piece.w[i][0]));
+    if (!(piece.kronrod[i] > 0.0)) continue;  // zero density (a normal's far tail)
+    kronrod.push_back({piece.w[i], piece.kronrod[i], "test"});
+    gauss_of_kronrod.push_back(piece.gauss[i]);
+    if (piece.gauss[i] > 0.0) gauss.push_back({piece.w[i], piece.gauss[i], "test"});
+    s.DK += piece.kronrod[i];
+    s.DG += piece.gauss[i];
+  }
+  s.nodes = static_cast<int>(kronrod.size());
+  if (kronrod.empty()) return s;
+  const ObjectiveValue k = DecisionObjective(domain, kronrod, options).Evaluate(theta, true);
+  s.NK = k.value;
+  s.gK = k.gradient;
+  for (std::size_t i = 0; i < kronrod.size(); ++i) s.NG += gauss_of_kronrod[i] * k.terms[i].J;
+  s.solves = static_cast<int>(kronrod.size());
+  if (!gauss.empty()) {
+    s.gG = DecisionObjective(domain, gauss, options).Evaluate(theta, true).gradient;
+    s.solves += static_cast<int>(gauss.size());
+  }
+  if (!std::isfinite(s.NK) || !std::isfinite(s.NG) || !s.gK.allFinite() || !s.gG.allFinite())
+    throw NumericalError(Cat("--pw-rule adaptive: the piece [", a, ", ", b,
+                             "] gave a non-finite value or gradient"));
+  return s;
+}
+
+// The pieces' error estimates of the normalised Q = N / D: to first order
+// δQ = (δN − Q δD) / D with δ = K − G, for the value and for each gradient component.
+struct AdaptiveTotals {
+  double value = 0.0;
+  Eigen::VectorXd gradient;
+  double D = 0.0;
+};
+
+AdaptiveTotals Totals(const std::vector<KronrodPieceSums>& pieces) {
+  AdaptiveTotals t;
+  double N = 0.0;
+  t.gradient = Eigen::VectorXd::Zero(pieces.front().gK.size());
+  for (const auto& p : pieces) {
+    N += p.NK;
+    t.D += p.DK;
+    t.gradient += p.gK;
+  }
+  if (!(t.D > 0.0))
+    throw NumericalError("--pw-rule adaptive: the density has no mass at the Kronrod nodes");
+  t.value = N / t.D;
+  t.gradient /= t.D;
+  return t;
+}
+
+double PieceValueError(const KronrodPieceSums& p, const AdaptiveTotals& t) {
+  return std::abs((p.NK - p.NG) - t.value * (p.DK - p.DG)) / t.D / std::max(std::abs(t.value), 1e-300);
+}
+
+Eigen::VectorXd PieceGradientError(const KronrodPieceSums& p, const AdaptiveTotals& t) {
+  return (((p.gK - p.gG) - t.gradient * (p.DK - p.DG)) / t.D).cwiseAbs();
+}
+
+}  // namespace
+
+namespace {
+
+// The summed estimate over the pieces, and the piece to bisect next.
+struct AdaptiveAssessment {
+  QuadratureErrorEstimate estimate;
+  std::size_t worst = 0;
+  double gradient_norm = 0.0;
+};
+
+AdaptiveAssessment Assess(const std::vector<KronrodPieceSums>& pieces, double gradient_scale) {
+  const AdaptiveTotals totals = Totals(pieces);
+  AdaptiveAssessment out;
+  out.gradient_norm = totals.gradient.size() ? totals.gradient.cwiseAbs().maxCoeff() : 0.0;
+  const double scale = std::max({out.gradient_norm, gradient_scale, 1e-300});
+  Eigen::VectorXd gradient_error = Eigen::VectorXd::Zero(totals.gradient.size());
+  double worst_score = -1.0;
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    const double v = PieceValueError(pieces[i], totals);
+    const Eigen::VectorXd g = PieceGradientError(pieces[i], totals);
+    out.estimate.value += v;
+    gradient_error += g;
+    const double score = std::max(v, g.size() ? g.maxCoeff() / scale : 0.0);
+    if (score > worst_score) {
+      worst_score = score;
+      out.worst = i;
+    }
+  }
+  out.estimate.gradient = gradient_error.size() ? gradient_error.maxCoeff() / scale : 0.0;
+  return out;
+}
+
+// The pieces of MakeQuadrature's adaptive rule for `pw` (its `pieces`, or `points` equal
+// pieces per interval term), evaluated.
+std::vector<KronrodPieceSums> EvaluateRulePieces(const Domain& domain, const PwOptions& pw,
+                                                 const std::vector<IntervalFamilyTerm>& terms,
+                                                 const Eigen::VectorXd& theta, const ObjectiveOptions& options) {
+  MakeQuadrature(pw);  // validates the pieces against the spec
+  std::vector<KronrodPieceSums> pieces;
+  for (std::size_t t = 0; t < terms.size(); ++t) {
+    std::vector<double> breaks = pw.pieces.empty() ? std::vector<double>{} : pw.pieces[t];
+    if (breaks.empty()) {
+      for (int i = 0; i < pw.points; ++i)
+        breaks.push_back(terms[t].lo + (terms[t].hi - terms[t].lo) * i / pw.points);
+      breaks.push_back(terms[t].hi);
+    }
+    for (std::size_t i = 0; i + 1 < breaks.size(); ++i)
+      pieces.push_back(EvaluatePiece(domain, terms[t], t, breaks[i], breaks[i + 1], theta, options));
+  }
+  return pieces;
+}
+
+}  // namespace
+
+AdaptiveEstimate EstimateAdaptive(const Domain& domain, const PwOptions& pw, const Eigen::VectorXd& theta,
+                                  const ObjectiveOptions& options, double gradient_scale) {
+  if (pw.rule != QuadratureRule::kAdaptive)
+    throw InputError(Cat("EstimateAdaptive: needs --pw-rule adaptive (got ", ToString(pw.rule), ")"));
+  const std::vector<KronrodPieceSums> pieces =
+      EvaluateRulePieces(domain, pw, AdaptiveIntervalTerms(pw), theta, options);
+  AdaptiveEstimate out;
+  out.estimate = Assess(pieces, gradient_scale).estimate;
+  for (const auto& p : pieces) out.solves += p.solves;
+  return out;
+}
+
+QuadratureChoice ChooseAdaptiveQuadrature(const Domain& domain, const PwOptions& pw, double tolerance,
+                                          const Preference& w_train, const Eigen::VectorXd& theta,
+                                          const ObjectiveOptions& options, double gradient_scale) {
+  if (!(tolerance > 0.0 && tolerance < 1.0))
+    throw InputError(Cat("--pw-tolerance: must be in (0, 1) (got ", tolerance, ")"));
+  (void)w_train;  // adaptive refuses ;exclude=, the only use of w_train in a spec
+  const std::vector<IntervalFamilyTerm> terms = AdaptiveIntervalTerms(pw);
+  const Stopwatch watch;
+  QuadratureChoice choice;
+  choice.pw = pw;
+  std::vector<KronrodPieceSums> pieces;
+  for (std::size_t i = 0; i < terms.size(); ++i) {
+    pieces.push_back(EvaluatePiece(domain, terms[i], i, terms[i].lo, terms[i].hi, theta, options));
+    choice.solves += pieces.back().solves;
+  }
+  for (;;) {
+    const AdaptiveAssessment assessed = Assess(pieces, gradient_scale);
+    const QuadratureErrorEstimate& e = assessed.estimate;
+    const std::size_t worst = assessed.worst;
+    if (e.Max() <= tolerance) {
+      choice.estimate = e;
+      choice.gradient_norm = assessed.gradient_norm;
+      break;
+    }
+    if (static_cast<int>(pieces.size()) + 1 > kMaxAdaptivePieces)
+      throw NumericalError(Cat("--pw-tolerance ", tolerance, ": the adaptive rule's estimated error with ",
+                               pieces.size(), " pieces is still ", e.Max(), ", and the next bisection would pass ",
+                               kMaxAdaptivePieces,
+                               " pieces; loosen the tolerance or choose another --pw-rule"));
+    // Bisect the worst piece: its halves replace it, in place, so pieces stay in order.
+    const KronrodPieceSums old = pieces[worst];
+    const double mid = 0.5 * (old.a + old.b);
+    const IntervalFamilyTerm& term = terms[old.term];
+    pieces[worst] = EvaluatePiece(domain, term, old.term, old.a, mid, theta, options);
+    pieces.insert(pieces.begin() + static_cast<std::ptrdiff_t>(worst) + 1,
+                  EvaluatePiece(domain, term, old.term, mid, old.b, theta, options));
+    choice.solves += pieces[worst].solves + pieces[worst + 1].solves;
+  }
+  // The chosen pieces as break points per interval term, for MakeQuadrature.
+  choice.pw.pieces.assign(terms.size(), {});
+  for (const auto& p : pieces) {
+    auto& breaks = choice.pw.pieces[p.term];
+    if (breaks.empty()) breaks.push_back(p.a);
+    breaks.push_back(p.b);
+  }
+  choice.pieces = static_cast<int>(pieces.size());
+  choice.pw.points = choice.pieces;  // reported as the rule's size; MakeQuadrature uses `pieces`
+  for (const auto& p : pieces) choice.nodes += p.nodes;
   choice.seconds = watch.Seconds();
   return choice;
 }

@@ -61,10 +61,11 @@ QuadratureErrorEstimate EstimateFromLadder(const QuadratureTerm& at_n, const Qua
 bool HasIntervalFamily(const std::string& spec);
 
 struct QuadratureChoice {
-  PwOptions pw;  // the input with `points` set to the chosen count
+  PwOptions pw;  // the input with `points` set to the chosen count (adaptive: `pieces` set)
   int nodes = 0;
   QuadratureErrorEstimate estimate;
-  std::vector<int> ladder;     // the counts evaluated, in order
+  std::vector<int> ladder;     // the counts evaluated, in order (adaptive: none)
+  int pieces = 0;              // adaptive: the pieces of all intervals (15 nodes each)
   int solves = 0;              // preference solves spent choosing (Σ nodes over the ladder)
   double gradient_norm = 0.0;  // ‖∇‖∞ of the P(w) term under the finest rule evaluated
   double seconds = 0.0;
@@ -74,8 +75,35 @@ struct QuadratureChoice {
 // and gradient is ≤ `tolerance` (`pw.points` is ignored). Throws InputError if the spec has
 // no interval family, or NumericalError naming the rule and the estimate reached when the
 // ladder's finest rule would pass kMaxHighOrderPoints first.
+// pw.rule == adaptive: ChooseAdaptiveQuadrature instead.
 QuadratureChoice ChooseQuadrature(const Domain& domain, const PwOptions& pw, double tolerance,
                                   const Preference& w_train, const Eigen::VectorXd& theta,
+                                  const ObjectiveOptions& options, double gradient_scale = 0.0);
+
+// --pw-rule adaptive (globally adaptive Gauss–Kronrod, as QUADPACK's qag): start from one
+// piece per interval term (`pw.points` and `pw.pieces` are ignored); on each piece the
+// 15-point Kronrod rule K and its embedded 7-point Gauss rule G give the piece's error
+// estimate |K − G| of the normalised term Σ c_w J_w / Σ c_w, for the value and (per
+// component) the gradient; bisect the piece with the largest estimate until the summed
+// estimates, relative as in EstimateFromLadder (the gradient's to max(‖∇Q‖∞,
+// gradient_scale)), are ≤ `tolerance`. The P(w) term is Q = K summed over the pieces.
+// The values of G come from K's solves; its gradient needs a second evaluation on the 7
+// Gauss nodes (the objective returns one summed gradient), so a piece costs 22 solves.
+// Throws NumericalError naming the rule and the estimate reached when the next bisection
+// would pass kMaxAdaptivePieces.
+inline constexpr int kMaxAdaptivePieces = 64;
+QuadratureChoice ChooseAdaptiveQuadrature(const Domain& domain, const PwOptions& pw, double tolerance,
+                                          const Preference& w_train, const Eigen::VectorXd& theta,
+                                          const ObjectiveOptions& options, double gradient_scale = 0.0);
+
+// The summed |K15 − G7| estimate of MakeQuadrature's adaptive rule for `pw` as it stands
+// (its `pieces`, or `points` equal pieces), without bisecting: `rdfl bench` without
+// --pw-tolerance. `solves`: the preference solves it took (22 per piece).
+struct AdaptiveEstimate {
+  QuadratureErrorEstimate estimate;
+  int solves = 0;
+};
+AdaptiveEstimate EstimateAdaptive(const Domain& domain, const PwOptions& pw, const Eigen::VectorXd& theta,
                                   const ObjectiveOptions& options, double gradient_scale = 0.0);
 
 }  // namespace rdfl

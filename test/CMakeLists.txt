@@ -27,6 +27,7 @@ add_executable(rdfl_tests
   ilu0_test.cc
   pw_spec_test.cc
   quadrature_rules_test.cc
+  adaptive_quadrature_rules_test.cc
   quadrature_error_test.cc
   scalar_agreement_test.cc
   seeding_test.cc

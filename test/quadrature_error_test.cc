@@ -169,3 +169,186 @@ TEST_CASE("quadrature error: train --pw-tolerance records its choice, and refuse
   test::CheckOneLineInputError(test::RunRdfl(t + "--method rdf --pw-tolerance 1e-3 --pw-reestimate-every 0"),
                                "--pw-reestimate-every");
 }
+
+TEST_CASE("quadrature error: the adaptive rule's estimate never underestimates the true error by more than 2x") {
+  RegisterBuiltinDomains();
+  // As the ladder's test: the same references; tolerances from loose to tight. On the toy
+  // J_w switches policy sharply in w: the rule must either keep bisecting there (its
+  // smallest piece far below the interval) and stay honest, or stop at the piece budget
+  // with a NumericalError (the honest "unresolved"), never return a silent underestimate.
+  const std::vector<Case> cases = {{"toy", 0.5, 1.0, 64, 2},
+                                   {"cancer", 0.5, 1.0, 8, 1},
+                                   {"mountain-car", 0.75, 1.0, 4, 0},
+                                   {"navigation", 0.2, 1.0, 8, 2}};
+  const ObjectiveOptions options;
+  int rows = 0, visible = 0, budget_stops = 0;
+  for (const Case& c : cases) {
+    auto domain = DomainRegistry::Global().Create(c.domain);
+    const ModelClass& model = domain->model();
+    const Preference wt = ParsePreference(domain->defaults().w_train, 2, "w_train");
+    std::vector<Eigen::VectorXd> thetas = {model.default_theta()};
+    std::mt19937_64 rng(7);
+    for (int r = 0; r < c.random_thetas; ++r) {
+      Eigen::VectorXd th(model.num_params());
+      for (int j = 0; j < th.size(); ++j)
+        th[j] = std::uniform_real_distribution<double>(model.lower_bounds()[j], model.upper_bounds()[j])(rng);
+      thetas.push_back(th);
+    }
+    for (const Eigen::VectorXd& theta : thetas) {
+      const QuadratureTerm reference = Reference(*domain, c.lo, c.hi, c.pieces, wt, theta, options);
+      PwOptions pw;
+      pw.spec = Cat("uniform:", c.lo, ":", c.hi);
+      pw.rule = QuadratureRule::kAdaptive;
+      for (double tolerance : {1e-2, 1e-3, 1e-4}) {
+        QuadratureChoice choice;
+        try {
+          choice = ChooseAdaptiveQuadrature(*domain, pw, tolerance, wt, theta, options);
+        } catch (const NumericalError& e) {
+          MESSAGE(c.domain, " tolerance ", tolerance, ": ", e.what());
+          CHECK(std::string(e.what()).find("adaptive rule's estimated error") != std::string::npos);
+          ++budget_stops;
+          break;
+        }
+        const QuadratureTerm chosen = EvaluateQuadratureTerm(*domain, choice.pw, choice.pieces, wt, theta, options);
+        const double true_value = RelativeDifference(chosen.value, reference.value);
+        const double true_gradient = RelativeDifference(chosen.gradient, reference.gradient);
+        double smallest = c.hi - c.lo;
+        for (const auto& breaks : choice.pw.pieces)
+          for (std::size_t i = 1; i < breaks.size(); ++i) smallest = std::min(smallest, breaks[i] - breaks[i - 1]);
+        INFO(c.domain, " tolerance ", tolerance, ": ", choice.pieces, " pieces (smallest ", smallest,
+             "), value: true ", true_value, " est ", choice.estimate.value, "; gradient: true ", true_gradient,
+             " est ", choice.estimate.gradient);
+        CHECK(choice.estimate.Max() <= tolerance);
+        CHECK(chosen.nodes == choice.nodes);
+        CHECK(true_value <= 2.0 * choice.estimate.value + 1e-10);
+        CHECK(true_gradient <= 2.0 * choice.estimate.gradient + 1e-10);
+        if (c.domain == "toy" && theta == model.default_theta())
+          MESSAGE("toy default theta, tolerance ", tolerance, ": ", choice.pieces, " pieces, smallest ", smallest,
+                  ", gradient est ", choice.estimate.gradient, " true ", true_gradient);
+        ++rows;
+        if (true_value > 1e-8 || true_gradient > 1e-8) ++visible;
+      }
+    }
+  }
+  // Beta densities with an exponent in (1, 2) have an infinite derivative at the end (the
+  // adaptive rule multiplies the density in; docs/math.md): the estimate must stay honest
+  // there too. Reference: 64-point Gauss–Jacobi, which carries the density exactly.
+  for (const std::string domain_name : {"cancer", "navigation"})
+    for (const std::string spec : {"beta:1.5:3:0.5:1", "beta:2:1.2:0.2:1"}) {
+      auto domain = DomainRegistry::Global().Create(domain_name);
+      const Preference wt = ParsePreference(domain->defaults().w_train, 2, "w_train");
+      const Eigen::VectorXd theta = domain->model().default_theta();
+      PwOptions pw;
+      pw.spec = spec;
+      pw.rule = QuadratureRule::kGauss;
+      const QuadratureTerm reference = EvaluateQuadratureTerm(*domain, pw, 64, wt, theta, options);
+      pw.rule = QuadratureRule::kAdaptive;
+      for (double tolerance : {1e-2, 1e-3, 1e-4}) {
+        const QuadratureChoice choice = ChooseAdaptiveQuadrature(*domain, pw, tolerance, wt, theta, options);
+        const QuadratureTerm chosen = EvaluateQuadratureTerm(*domain, choice.pw, choice.pieces, wt, theta, options);
+        const double true_value = RelativeDifference(chosen.value, reference.value);
+        const double true_gradient = RelativeDifference(chosen.gradient, reference.gradient);
+        INFO(domain_name, " ", spec, " tolerance ", tolerance, ": ", choice.pieces, " pieces, value: true ",
+             true_value, " est ", choice.estimate.value, "; gradient: true ", true_gradient, " est ",
+             choice.estimate.gradient);
+        CHECK(true_value <= 2.0 * choice.estimate.value + 1e-10);
+        CHECK(true_gradient <= 2.0 * choice.estimate.gradient + 1e-10);
+        ++rows;
+      }
+    }
+  MESSAGE(rows, " adaptive (domain, θ, tolerance) rows checked, ", visible, " with a visible true error, ",
+          budget_stops, " stopped at the piece budget");
+  CHECK(rows >= 20);  // the smooth domains do resolve: the check is not vacuous
+}
+
+TEST_CASE("quadrature error: train --pw-rule adaptive records its pieces, and needs --pw-tolerance") {
+  const auto r = test::RunRdfl(
+      "train --domain navigation --method rdf --pw-rule adaptive --pw-tolerance 1e-3 --restarts 1 "
+      "--iterations 3 --json");
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& q = j.at("training_quadrature");
+  CHECK(q.at("rule") == "adaptive");
+  CHECK(q.at("estimated_rel_error_value").get<double>() <= 1e-3);
+  CHECK(q.at("estimated_rel_error_gradient").get<double>() <= 1e-3);
+  const auto& pieces = q.at("pieces");
+  REQUIRE(pieces.size() == 1);
+  CHECK(pieces.at(0).front() == 0.2);
+  CHECK(pieces.at(0).back() == 1.0);
+  CHECK(q.at("nodes").get<int>() == 15 * (static_cast<int>(pieces.at(0).size()) - 1));
+  CHECK(q.at("solves").get<int>() >= q.at("nodes").get<int>());
+  const std::string t = "train --domain navigation --iterations 1 --restarts 1 --method rdf ";
+  test::CheckOneLineInputError(test::RunRdfl(t + "--pw-rule adaptive"),
+                               "--pw-rule adaptive: needs --pw-tolerance");
+  test::CheckOneLineInputError(test::RunRdfl(t + "--pw-rule adaptive --pw points:0.3,0.7 --pw-tolerance 1e-3"),
+                               "--pw-rule adaptive: places nodes on uniform:, beta: and normal:");
+  test::CheckOneLineInputError(
+      test::RunRdfl(t + "--pw-rule adaptive --pw 'uniform:0.2:1;exclude=train' --pw-tolerance 1e-3"),
+      "--pw-rule adaptive: cannot take a ;exclude= modifier");
+}
+
+TEST_CASE("quadrature error: rdfl quadrature's adaptive rows meet their tolerance against the reference") {
+  const auto r = test::RunRdfl(
+      "quadrature --domain cancer --rules adaptive,gauss --points 3 --tolerances 1e-2,1e-4 --json");
+  REQUIRE(r.status == 0);
+  const auto rows = nlohmann::json::parse(r.out).at("rows");
+  REQUIRE(rows.size() == 3);
+  for (int i = 0; i < 2; ++i) {
+    const auto& row = rows[i];
+    CHECK(row.at("rule") == "adaptive");
+    const double tolerance = row.at("tolerance").get<double>();
+    CHECK(row.at("estimated_rel_error_value").get<double>() <= tolerance);
+    CHECK(row.at("rel_error_value").get<double>() <= 2.0 * tolerance);
+    CHECK(row.at("rel_error_gradient").get<double>() <= 2.0 * tolerance);
+    CHECK(row.at("nodes").get<int>() == 15 * row.at("pieces").get<int>());
+    CHECK(row.at("estimate_solves").get<int>() >= row.at("nodes").get<int>());
+  }
+  CHECK(rows[1].at("nodes").get<int>() >= rows[0].at("nodes").get<int>());
+  CHECK(rows[2].at("rule") == "gauss");
+  test::CheckOneLineInputError(test::RunRdfl("quadrature --domain toy --rules adaptive --tolerances 0"),
+                               "--tolerances");
+  test::CheckOneLineInputError(test::RunRdfl("quadrature --domain toy --rules adaptive --tolerances 1,x"),
+                               "--tolerances");
+}
+
+TEST_CASE("quadrature error: rdfl bench --json reports the RDF nodes' rule, estimate and reference error") {
+  const auto r = test::RunRdfl(
+      "bench --domain cancer --pw-rule adaptive --pw-tolerance 1e-3 --pw-reference 16 --json");
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& q = j.at("quadrature");
+  CHECK(q.at("rule") == "adaptive");
+  CHECK(q.at("tolerance") == 1e-3);
+  CHECK(q.at("nodes") == j.at("pw_points"));
+  CHECK(q.at("nodes").get<int>() == 15 * q.at("points").get<int>());
+  CHECK(q.at("estimated_rel_error_value").get<double>() <= 1e-3);
+  CHECK(q.at("estimated_rel_error_gradient").get<double>() <= 1e-3);
+  CHECK(q.at("estimate_solves").get<int>() >= q.at("nodes").get<int>());
+  CHECK(q.at("reference").at("pieces") == 16);
+  CHECK(q.at("reference").at("rel_error_value").get<double>() <= 2e-3);
+  CHECK(q.at("reference").at("rel_error_gradient").get<double>() <= 2e-3);
+  CHECK(j.at("rdf_over_df").get<double>() > 0.0);
+  // Fixed rules: the estimate only on request (it costs two more rules' solves).
+  for (const char* rule : {"gauss", "trapezoid", "clenshaw-curtis", "mean", "adaptive"}) {
+    const std::string base = Cat("bench --domain cancer --pw-points 3 --pw-rule ", rule, " --json");
+    const auto plain = nlohmann::json::parse(test::RunRdfl(base).out).at("quadrature");
+    INFO(rule);
+    CHECK(plain.at("rule") == rule);
+    CHECK(plain.at("estimated_rel_error_value").is_null());
+    CHECK(!plain.contains("reference"));
+    const auto estimated = nlohmann::json::parse(test::RunRdfl(base + " --pw-estimate").out).at("quadrature");
+    CHECK(!estimated.at("estimated_rel_error_value").is_null());
+    CHECK(estimated.at("estimate_solves").get<int>() > 0);
+  }
+  const auto fixed =
+      nlohmann::json::parse(test::RunRdfl("bench --domain cancer --pw points:0.6,0.9 --pw-estimate --json").out);
+  CHECK(fixed.at("quadrature").at("estimated_rel_error_value").is_null());
+  const std::string b = "bench --domain cancer ";
+  test::CheckOneLineInputError(test::RunRdfl(b + "--pw-reference 0"), "--pw-reference");
+  test::CheckOneLineInputError(test::RunRdfl(b + "--pw-tolerance 2"), "--pw-tolerance");
+  test::CheckOneLineInputError(test::RunRdfl(b + "--pw points:0.6 --pw-tolerance 1e-3"),
+                               "--pw-tolerance: P(w) 'points:0.6' has fixed nodes");
+  test::CheckOneLineInputError(test::RunRdfl(b + "--pw points:0.6 --pw-reference 4"), "--pw-reference");
+  test::CheckOneLineInputError(test::RunRdfl("bench --domain linear-lqr --pw-tolerance 1e-3"),
+                               "--pw-tolerance");
+}

@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/parse.h"
 #include "core/registry.h"
+#include "experiments/cli/bench_quadrature.h"
 #include "experiments/cli/common.h"
 #include "experiments/json_io.h"
 
@@ -147,7 +148,7 @@ int RunBench(const std::vector<std::string>& args) {
       "memory");
   SolverFlags solver;
   PwFlags pw;
-  std::string size, theta, w, lambda = "1", repeat = "1";
+  std::string size, theta, w, lambda = "1", repeat = "1", pw_tolerance, pw_reference;
   solver.Add(desc);
   pw.Add(desc, "P(w) of the RDF objective (default: the domain's); --pw-points sets |W|");
   desc.add_options()("size", po::value(&size),
@@ -160,6 +161,14 @@ int RunBench(const std::vector<std::string>& args) {
       "warm", po::bool_switch(),
       "also time one gradient at a nearby θ after the cold one (an optimiser step)")(
       "straightforward", po::bool_switch(), "the same as --reuse off (the reference path)")(
+      "pw-tolerance", po::value(&pw_tolerance),
+      "RDF on the nodes --pw-tolerance would choose at θ for --pw-rule (as train does); in (0, 1)")(
+      "pw-estimate", po::bool_switch(),
+      "also estimate the RDF nodes' error without --pw-tolerance (the ladder's 2n-1 and 4n-3, or adaptive's "
+      "|K15 - G7|; after the timings)")(
+      "pw-reference", po::value(&pw_reference),
+      "also measure the RDF nodes' error against composite 15-point Gauss-Kronrod on this many equal pieces "
+      "per interval (costly)")(
       "json", po::bool_switch(), "print JSON on stdout");
   po::variables_map vm;
   if (!Parse("bench", "--domain D [--size N] [--pw-points K] [--threads T] [--json]", desc, args, &vm))
@@ -169,8 +178,11 @@ int RunBench(const std::vector<std::string>& args) {
     solver.domain_options.push_back("size=" + size);
   }
   if (DomainRegistry::Global().Family(solver.domain) == DomainFamily::kLqr) {
-    if (vm["warm"].as<bool>() || vm["straightforward"].as<bool>() || !size.empty())
-      throw InputError("--warm, --straightforward, --size: tabular bench options; not for an LQR domain");
+    if (vm["warm"].as<bool>() || vm["straightforward"].as<bool>() || !size.empty() || !pw_tolerance.empty() ||
+        !pw_reference.empty() || vm["pw-estimate"].as<bool>())
+      throw InputError(
+          "--warm, --straightforward, --size, --pw-tolerance, --pw-estimate, --pw-reference: tabular bench options; not for "
+          "an LQR domain");
     return RunLqrBench(*solver.MakeDecisionDomain(), solver, pw, theta, w, lambda,
                        ParsePositiveInt(repeat, "--repeat", 1, 1000), vm["json"].as<bool>());
   }
@@ -179,8 +191,19 @@ int RunBench(const std::vector<std::string>& args) {
   const Eigen::VectorXd th = theta.empty() ? model.default_theta() : ParseTheta(theta, model);
   const int K = domain->problem().num_bases();
   const Preference wt = ParsePreference(w.empty() ? domain->defaults().w_train : w, K, "--w-train");
-  const Quadrature q = MakeQuadrature(pw.Resolve(domain->defaults(), K, &wt), &wt);
-  const auto rdf_terms = RdfTerms(q, wt, ParseLambda(lambda, "--lambda"));
+  BenchQuadratureOptions quadrature_options;
+  if (!pw_tolerance.empty()) quadrature_options.tolerance = ParseDouble(pw_tolerance, "--pw-tolerance");
+  quadrature_options.estimate = vm["pw-estimate"].as<bool>();
+  if (!pw_reference.empty())
+    quadrature_options.reference_pieces = ParsePositiveInt(pw_reference, "--pw-reference", 1, 256);
+  const PwOptions pw_options = pw.Resolve(domain->defaults(), K, &wt);
+  quadrature_options.Validate(pw_options);  // before any timing
+  const double lambda_value = ParseLambda(lambda, "--lambda");
+  // --pw-tolerance's choice runs before the timings (its objectives count in the peak memory).
+  BenchQuadrature bench_quadrature =
+      ChooseBenchQuadrature(*domain, pw_options, quadrature_options, wt, th, solver.Objective("ift"));
+  const Quadrature& q = bench_quadrature.quadrature;
+  const auto rdf_terms = RdfTerms(q, wt, lambda_value);
   ObjectiveOptions options = solver.Objective("ift");
   options.warm_start = true;  // fresh objectives are cold anyway; --warm uses the memory
   if (vm["straightforward"].as<bool>()) options.reuse.enabled = false;
@@ -210,6 +233,7 @@ int RunBench(const std::vector<std::string>& args) {
                       {"pw", q.description},
                       {"pw_points", q.points.size()},
                       {"rdf_terms", rdf_terms.size()},
+                      {"quadrature", bench_quadrature.json},
                       {"repeat", reps},
                       {"df_seconds", df_s},
                       {"rdf_seconds", rdf_s},
@@ -234,6 +258,9 @@ int RunBench(const std::vector<std::string>& args) {
                       {"rdf_cpu_seconds", rdf.warm_cpu_seconds},
                       {"df", ProfileJson(df.warm.profile)},
                       {"rdf", ProfileJson(rdf.warm.profile)}};
+  AddBenchQuadratureErrors(*domain, pw_options, quadrature_options, wt, th, solver.Objective("ift"),
+                           &bench_quadrature);  // after peak_rss_bytes was read
+  j["quadrature"] = bench_quadrature.json;
   RequireFinite(j, "bench");  // the text below prints the same numbers
   if (vm["json"].as<bool>()) {
     std::cout << j.dump(2) << "\n";
@@ -242,6 +269,14 @@ int RunBench(const std::vector<std::string>& args) {
               << model.pattern()->nnz() << " nnz in P, " << options.threads << " thread(s), reuse "
               << (options.reuse.enabled ? "on" : "off") << ", |W| = " << q.points.size() << " ("
               << rdf_terms.size() << " terms)\n";
+    const nlohmann::json& bq = bench_quadrature.json;
+    std::cout << "  P(w): " << q.description << "; estimated relative error of the P(w) term "
+              << bq["estimated_rel_error_value"].dump() << ", of its gradient "
+              << bq["estimated_rel_error_gradient"].dump();
+    if (bq.contains("reference"))
+      std::cout << "; against the reference: " << bq["reference"]["rel_error_value"].get<double>() << ", "
+                << bq["reference"]["rel_error_gradient"].get<double>();
+    std::cout << "\n";
     PrintProfile("DF ", df.cold.profile);
     PrintProfile("RDF", rdf.cold.profile);
     std::cout << "  RDF / DF = " << rdf_s / df_s << " (wall), " << rdf.cold_cpu_seconds / df.cold_cpu_seconds
@@ -250,7 +285,7 @@ int RunBench(const std::vector<std::string>& args) {
       PrintProfile("DF  (next θ)", df.warm.profile);
       PrintProfile("RDF (next θ)", rdf.warm.profile);
     }
-    std::cout << "  peak RSS " << PeakRssBytes() / 1048576.0 << " MiB\n";
+    std::cout << "  peak RSS " << j["peak_rss_bytes"].get<long long>() / 1048576.0 << " MiB\n";
   }
   return 0;
 }

@@ -74,14 +74,17 @@ int RunQuadrature(const std::vector<std::string>& args) {
       "rdfl quadrature: the error of the P(w) term of the RDF objective and of its gradient against a fine "
       "reference, for each --pw-rule and node count, with the time of one gradient (docs/performance.md)");
   SolverFlags solver;
-  std::string pw_spec, theta, w_train, rules = "trapezoid,gauss,clenshaw-curtis",
-                                       points = "2,3,4,5,6,8,11,16,21", reference_points = "64";
+  std::string pw_spec, theta, w_train, rules = "trapezoid,gauss,clenshaw-curtis,adaptive",
+                                       points = "2,3,4,5,6,8,11,16,21", reference_points = "64",
+                                       tolerances = "1e-2,1e-3,1e-4,1e-5,1e-6";
   solver.Add(desc);
   desc.add_options()("pw", po::value(&pw_spec), "P(w) (default: the domain's)")(
       "theta", po::value(&theta), "parameters v1,v2,... (default: the model's default θ)")(
       "w-train", po::value(&w_train), "training preference, for ;exclude=train (default: the domain's)")(
       "rules", po::value(&rules)->default_value(rules), "comma-separated --pw-rule values to compare")(
       "points", po::value(&points)->default_value(points), "comma-separated points per interval to try")(
+      "tolerances", po::value(&tolerances)->default_value(tolerances),
+      "adaptive rows: comma-separated --pw-tolerance values, each in (0, 1), to choose pieces for")(
       "reference-points", po::value(&reference_points)->default_value(reference_points),
       "points per interval of the reference (Gauss), in [8, 1000]; the table also gives its distance to the "
       "401-point trapezoid")("json", po::bool_switch(), "print JSON on stdout");
@@ -103,8 +106,15 @@ int RunQuadrature(const std::vector<std::string>& args) {
       rule_list.push_back(ParseQuadratureRule(Trim(r)));
     } catch (const InputError&) {
       throw InputError(
-          Cat("--rules: unknown rule '", Trim(r), "' (accepted: mean, trapezoid, gauss, clenshaw-curtis)"));
+          Cat("--rules: unknown rule '", Trim(r),
+              "' (accepted: mean, trapezoid, gauss, clenshaw-curtis, adaptive)"));
     }
+  std::vector<double> tolerance_list;
+  for (const auto& t : Split(tolerances, ',')) {
+    const double x = ParseDouble(Trim(t), "--tolerances");
+    if (!(x > 0.0 && x < 1.0)) throw InputError(Cat("--tolerances: each must be in (0, 1) (got ", x, ")"));
+    tolerance_list.push_back(x);
+  }
   std::vector<int> point_list;
   for (const auto& p : Split(points, ','))
     point_list.push_back(ParsePositiveInt(Trim(p), "--points", 1, kMaxHighOrderPoints));
@@ -118,16 +128,46 @@ int RunQuadrature(const std::vector<std::string>& args) {
     std::string rule;
     QuadratureTerm term;
     std::optional<QuadratureErrorEstimate> estimate;
+    int estimate_solves = 0;             // preference solves the estimate took beyond the row's own
+    std::optional<double> tolerance;     // adaptive rows
+    std::string budget_error;            // adaptive: the chooser's refusal, when it ran out of pieces
   };
   std::vector<Row> results;
-  for (QuadratureRule rule : rule_list)
+  for (QuadratureRule rule : rule_list) {
+    if (rule == QuadratureRule::kAdaptive) {
+      for (double tolerance : tolerance_list) {
+        PwOptions apw = pw;
+        apw.rule = rule;
+        Row row{ToString(rule), {}, std::nullopt, 0, tolerance, ""};
+        try {
+          const QuadratureChoice choice = ChooseAdaptiveQuadrature(*domain, apw, tolerance, wt, th, options);
+          // The chosen rule evaluated alone, timed as the other rows are.
+          row.term = EvaluateQuadratureTerm(*domain, choice.pw, choice.pieces, wt, th, options);
+          row.estimate = choice.estimate;
+          row.estimate_solves = choice.solves;
+        } catch (const NumericalError& e) {
+          row.budget_error = e.what();
+        }
+        results.push_back(row);
+        if (!row.budget_error.empty()) break;  // smaller tolerances need even more pieces
+      }
+      continue;
+    }
     for (int n : point_list) {
       const QuadratureTerm term = cache.At(rule, n);  // timed alone: the estimate's rules are extra
-      results.push_back({ToString(rule), term, cache.Estimate(rule, n)});
+      const int next = NextLadderPoints(n), finest = NextLadderPoints(next);
+      const auto estimate = cache.Estimate(rule, n);
+      const int solves = estimate ? cache.At(rule, next).nodes + cache.At(rule, finest).nodes : 0;
+      results.push_back({ToString(rule), term, estimate, solves, std::nullopt, ""});
     }
+  }
   if (vm["json"].as<bool>()) {
     nlohmann::json rows = nlohmann::json::array();
-    for (const auto& r : results)
+    for (const auto& r : results) {
+      if (!r.budget_error.empty()) {
+        rows.push_back({{"rule", r.rule}, {"tolerance", *r.tolerance}, {"error", r.budget_error}});
+        continue;
+      }
       rows.push_back(
           {{"rule", r.rule},
            {"points", r.term.points},
@@ -137,7 +177,13 @@ int RunQuadrature(const std::vector<std::string>& args) {
            {"rel_error_gradient", RelativeDifference(r.term.gradient, reference.gradient)},
            {"estimated_rel_error_value", r.estimate ? EstimateJson(r.estimate->value) : nullptr},
            {"estimated_rel_error_gradient", r.estimate ? EstimateJson(r.estimate->gradient) : nullptr},
+           {"estimate_solves", r.estimate_solves},
            {"seconds", r.term.seconds}});
+      if (r.tolerance) {
+        rows.back()["tolerance"] = *r.tolerance;
+        rows.back()["pieces"] = r.term.points;
+      }
+    }
     nlohmann::json j = {
         {"domain", solver.domain},
         {"pw", pw.spec},
@@ -165,17 +211,29 @@ int RunQuadrature(const std::vector<std::string>& args) {
             << ", gradient " << RelativeDifference(trapezoid401.gradient, reference.gradient) << "\n";
   std::cout
       << "est: the error estimate of --pw-tolerance (n against 2n-1 and 4n-3; 'unresolved' until the rules "
-         "converge; docs/performance.md)\n";
-  std::cout << std::left << std::setw(17) << "rule" << std::setw(8) << "points" << std::setw(7) << "nodes"
-            << std::setw(12) << "rel err J" << std::setw(12) << "est err J" << std::setw(14) << "rel err grad"
-            << std::setw(14) << "est err grad"
+         "converge; docs/performance.md); est solves: the preference solves it took beyond the row's nodes\n"
+      << "adaptive rows: the pieces (15 Gauss-Kronrod nodes each) chosen for --pw-tolerance tol; their est is "
+         "the summed |K15 - G7|, est solves all solves of the choice\n";
+  std::cout << std::left << std::setw(17) << "rule" << std::setw(8) << "tol" << std::setw(8) << "points"
+            << std::setw(7) << "nodes" << std::setw(12) << "rel err J" << std::setw(12) << "est err J"
+            << std::setw(14) << "rel err grad" << std::setw(14) << "est err grad" << std::setw(11)
+            << "est solves"
             << "seconds\n";
-  for (const auto& r : results)
-    std::cout << std::setw(17) << r.rule << std::setw(8) << r.term.points << std::setw(7) << r.term.nodes
-              << std::setw(12) << std::setprecision(3) << RelativeDifference(r.term.value, reference.value)
-              << std::setw(12) << EstimateText(r.estimate, true) << std::setw(14)
+  for (const auto& r : results) {
+    std::ostringstream tol;
+    if (r.tolerance) tol << std::setprecision(2) << *r.tolerance;
+    if (!r.budget_error.empty()) {
+      std::cout << std::setw(17) << r.rule << std::setw(8) << tol.str() << r.budget_error << "\n";
+      continue;
+    }
+    std::cout << std::setw(17) << r.rule << std::setw(8) << (r.tolerance ? tol.str() : "-") << std::setw(8)
+              << r.term.points << std::setw(7) << r.term.nodes << std::setw(12) << std::setprecision(3)
+              << RelativeDifference(r.term.value, reference.value) << std::setw(12)
+              << EstimateText(r.estimate, true) << std::setw(14)
               << RelativeDifference(r.term.gradient, reference.gradient) << std::setw(14)
-              << EstimateText(r.estimate, false) << std::setprecision(4) << r.term.seconds << "\n";
+              << EstimateText(r.estimate, false) << std::setw(11) << r.estimate_solves << std::setprecision(4)
+              << r.term.seconds << "\n";
+  }
   return 0;
 }
 

@@ -77,7 +77,8 @@ void PwFlags::Add(po::options_description& desc, const std::string& pw_help, boo
       "pw-rule", po::value(&rule)->default_value(rule),
       "quadrature rule: trapezoid | mean (paper Eq 10: 1/|W|) | gauss (Gauss-Legendre; Gauss-Jacobi for "
       "beta:) | "
-      "clenshaw-curtis");
+      "clenshaw-curtis | adaptive (Gauss-Kronrod pieces bisected by --pw-tolerance; without it --pw-points "
+      "equal pieces of 15 nodes)");
 }
 
 PwOptions PwFlags::Resolve(const DomainDefaults& defaults, int bases, const Preference* w_train,

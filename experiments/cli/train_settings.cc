@@ -22,8 +22,8 @@ void TrainFlags::Add(po::options_description& desc, bool pw_repeatable) {
                     "then found by dual ascent starting from --lambda")(
       "dual-steps", po::value(&dual_steps)->default_value(dual_steps), "dual-ascent steps on λ for --delta")(
       "pw-tolerance", po::value(&pw_tolerance),
-      "RDF: train on the fewest --pw-rule points per interval whose estimated relative error of the P(w) "
-      "term "
+      "RDF: train on the fewest --pw-rule points per interval (adaptive: pieces, bisected where the error "
+      "is largest) whose estimated relative error of the P(w) term "
       "and its gradient is <= this, in (0, 1) (re-chosen every --pw-reestimate-every evaluations; "
       "docs/performance.md)")("pw-reestimate-every",
                               po::value(&pw_reestimate_every)->default_value(pw_reestimate_every),
@@ -147,6 +147,7 @@ nlohmann::json TrainResultJson(const DecisionDomain& domain, const std::string& 
                                   {"solves", q.solves},
                                   {"seconds", q.seconds},
                                   {"choices", r.quadrature_choices}};
+      if (q.pw.rule == QuadratureRule::kAdaptive) j["training_quadrature"]["pieces"] = q.pw.pieces;
     }
   }
   if (s.delta) {
