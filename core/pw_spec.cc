@@ -268,7 +268,8 @@ WeightedPoints StroudTerm(const std::string& spec, const std::vector<std::string
     if (static_cast<int>(alpha.size()) != K)
       Bad(spec, Cat("dirichlet-gauss needs K = ", K, " concentrations (got ", alpha.size(), ")"));
     for (double a : alpha)
-      if (!(a >= 1.0 && std::isfinite(a))) Bad(spec, "dirichlet-gauss concentrations must be finite and >= 1");
+      if (!(a >= 1.0 && std::isfinite(a)))
+        Bad(spec, "dirichlet-gauss concentrations must be finite and >= 1");
   } else if (f.size() != 2) {
     Bad(spec, "simplex-gauss takes one node count per axis, simplex-gauss:N");
   }
@@ -278,7 +279,8 @@ WeightedPoints StroudTerm(const std::string& spec, const std::vector<std::string
   const int N = static_cast<int>(n_value);
   const double count = std::pow(static_cast<double>(N), K - 1);
   if (count > static_cast<double>(kMaxPoints))
-    Bad(spec, Cat("the rule has N^(K-1) = ", count, " points (at most ", kMaxPoints, "); choose a smaller N"));
+    Bad(spec,
+        Cat("the rule has N^(K-1) = ", count, " points (at most ", kMaxPoints, "); choose a smaller N"));
   const SimplexRule rule = StroudConicalProduct(N, alpha);
   WeightedPoints out;
   for (std::size_t i = 0; i < rule.points.size(); ++i) {
@@ -325,7 +327,8 @@ KronrodPiece MakeKronrodPiece(double lo, double hi, const std::function<double(d
   const WeightedPoints k = MappedRule(lo, hi, gk.kronrod, density);
   KronrodPiece piece{k.w, k.c, {}};
   // The same nodes under the Gauss weights: the mapped masses scale with the rule's weights.
-  for (std::size_t i = 0; i < k.c.size(); ++i) piece.gauss.push_back(k.c[i] * gk.gauss_w[i] / gk.kronrod.w[i]);
+  for (std::size_t i = 0; i < k.c.size(); ++i)
+    piece.gauss.push_back(k.c[i] * gk.gauss_w[i] / gk.kronrod.w[i]);
   return piece;
 }
 
@@ -358,7 +361,8 @@ Quadrature MakeQuadrature(const PwOptions& options, const Preference* w_train) {
        options.rule == QuadratureRule::kAdaptive) &&
       options.points > kMaxHighOrderPoints)
     throw InputError(Cat("--pw-points: the ", ToString(options.rule), " rule takes at most ",
-                         kMaxHighOrderPoints, options.rule == QuadratureRule::kAdaptive ? " pieces" : " points",
+                         kMaxHighOrderPoints,
+                         options.rule == QuadratureRule::kAdaptive ? " pieces" : " points",
                          " per interval (got ", options.points, ")"));
   const std::string& spec = options.spec;
   const auto semicolon = spec.find(';');
@@ -375,8 +379,8 @@ Quadrature MakeQuadrature(const PwOptions& options, const Preference* w_train) {
       Bad(spec, Cat("more than ", kMaxPoints, " preference points in all; use fewer terms or --pw-points"));
   }
   if (!options.pieces.empty() && interval_index != options.pieces.size())
-    Bad(spec, Cat("the adaptive rule has pieces for ", options.pieces.size(), " interval terms, the spec has ",
-                  interval_index));
+    Bad(spec, Cat("the adaptive rule has pieces for ", options.pieces.size(),
+                  " interval terms, the spec has ", interval_index));
 
   std::vector<Preference> excluded;
   if (semicolon != std::string::npos) {
@@ -420,9 +424,9 @@ Quadrature MakeQuadrature(const PwOptions& options, const Preference* w_train) {
   if (options.rule == QuadratureRule::kAdaptive) {
     std::size_t pieces = 0;
     for (const auto& b : options.pieces) pieces += b.size() - 1;
-    q.description = options.pieces.empty()
-                        ? Cat(spec, " (adaptive, ", options.points, " equal pieces per interval, 15 nodes each)")
-                        : Cat(spec, " (adaptive, ", pieces, " pieces, 15 nodes each)");
+    q.description = options.pieces.empty() ? Cat(spec, " (adaptive, ", options.points,
+                                                 " equal pieces per interval, 15 nodes each)")
+                                           : Cat(spec, " (adaptive, ", pieces, " pieces, 15 nodes each)");
   } else {
     q.description = Cat(spec, " (", ToString(options.rule), ", ", options.points, " points per interval)");
   }

@@ -56,7 +56,7 @@ struct PwOptions {
   int bases = 2;  // K, the number of reward bases of the domain
   // adaptive only: for each interval term of the spec, in order, the ascending break
   // points of its pieces, both ends included. Empty: `points` equal pieces per interval.
-  std::vector<std::vector<double>> pieces;
+  std::vector<std::vector<double>> pieces{};
 };
 
 // The interval terms of a spec for the adaptive rule: bounds and the un-normalised density

@@ -118,7 +118,8 @@ SimplexRule StroudConicalProduct(int n, const std::vector<double>& alpha) {
   if (n < 1) throw InputError(Cat("simplex rule: the number of nodes per axis must be >= 1 (got ", n, ")"));
   for (double a : alpha)
     if (!(a >= 1.0 && std::isfinite(a)))
-      throw InputError(Cat("simplex rule: the Dirichlet concentrations must be finite and >= 1 (got ", a, ")"));
+      throw InputError(
+          Cat("simplex rule: the Dirichlet concentrations must be finite and >= 1 (got ", a, ")"));
   // Collapsed coordinate u_j ∈ [0, 1] (j < K − 1) carries the weight u^(α_j − 1)
   // (1 − u)^(Σ_{k>j} α_k − 1): the density's own factors plus the Jacobian's (1 − u_j)^(K−2−j).
   // On x = 2u − 1 that is Gauss–Jacobi with (1 − x)^(Σ_{k>j} α_k − 1) (1 + x)^(α_j − 1).

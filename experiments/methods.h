@@ -42,7 +42,8 @@ struct TrainSettings {
   // relative error of the P(w) term and its gradient is ≤ pw_tolerance (experiments/
   // quadrature_error.h), chosen at each restart's start and again every
   // pw_reestimate_every gradient evaluations (and once at θ_DF under delta). The reported
-  // test returns stay on pw's own grid, so results remain comparable.
+  // test returns stay on pw's own grid, so results remain comparable. With pw.rule
+  // adaptive (which RDF needs this for) the choice is of pieces, not points.
   std::optional<double> pw_tolerance;
   int pw_reestimate_every = 20;
   // DF/RDF: train through a τ schedule that ends at anneal_tau (towards the greedy limit

@@ -193,8 +193,8 @@ KronrodPieceSums EvaluatePiece(const Domain& domain, const IntervalFamilyTerm& t
     s.solves += static_cast<int>(gauss.size());
   }
   if (!std::isfinite(s.NK) || !std::isfinite(s.NG) || !s.gK.allFinite() || !s.gG.allFinite())
-    throw NumericalError(Cat("--pw-rule adaptive: the piece [", a, ", ", b,
-                             "] gave a non-finite value or gradient"));
+    throw NumericalError(
+        Cat("--pw-rule adaptive: the piece [", a, ", ", b, "] gave a non-finite value or gradient"));
   return s;
 }
 
@@ -215,8 +215,7 @@ AdaptiveTotals Totals(const std::vector<KronrodPieceSums>& pieces) {
     t.D += p.DK;
     t.gradient += p.gK;
   }
-  if (!(t.D > 0.0))
-    throw NumericalError("--pw-rule adaptive: the density has no mass at the Kronrod nodes");
+  if (!(t.D > 0.0)) throw NumericalError("--pw-rule adaptive: the density has no mass at the Kronrod nodes");
   t.value = N / t.D;
   t.gradient /= t.D;
   return t;
@@ -267,7 +266,8 @@ AdaptiveAssessment Assess(const std::vector<KronrodPieceSums>& pieces, double gr
 // pieces per interval term), evaluated.
 std::vector<KronrodPieceSums> EvaluateRulePieces(const Domain& domain, const PwOptions& pw,
                                                  const std::vector<IntervalFamilyTerm>& terms,
-                                                 const Eigen::VectorXd& theta, const ObjectiveOptions& options) {
+                                                 const Eigen::VectorXd& theta,
+                                                 const ObjectiveOptions& options) {
   MakeQuadrature(pw);  // validates the pieces against the spec
   std::vector<KronrodPieceSums> pieces;
   for (std::size_t t = 0; t < terms.size(); ++t) {
@@ -323,8 +323,8 @@ QuadratureChoice ChooseAdaptiveQuadrature(const Domain& domain, const PwOptions&
     }
     if (static_cast<int>(pieces.size()) + 1 > kMaxAdaptivePieces)
       throw NumericalError(Cat("--pw-tolerance ", tolerance, ": the adaptive rule's estimated error with ",
-                               pieces.size(), " pieces is still ", e.Max(), ", and the next bisection would pass ",
-                               kMaxAdaptivePieces,
+                               pieces.size(), " pieces is still ", e.Max(),
+                               ", and the next bisection would pass ", kMaxAdaptivePieces,
                                " pieces; loosen the tolerance or choose another --pw-rule"));
     // Bisect the worst piece: its halves replace it, in place, so pieces stay in order.
     const KronrodPieceSums old = pieces[worst];

@@ -88,8 +88,8 @@ TEST_CASE("Gauss-Kronrod 15: K15 exact to degree 22, its embedded G7 to degree 1
 }
 
 TEST_CASE("Stroud conical product: exact for Dirichlet moments up to degree 2n-1 on K = 3, 4") {
-  for (const std::vector<double>& alpha : std::vector<std::vector<double>>{
-           {1, 1, 1}, {2, 1, 3}, {1.5, 2.5, 1}, {1, 1, 1, 1}, {3, 1, 2, 1.5}}) {
+  for (const std::vector<double>& alpha :
+       std::vector<std::vector<double>>{{1, 1, 1}, {2, 1, 3}, {1.5, 2.5, 1}, {1, 1, 1, 1}, {3, 1, 2, 1.5}}) {
     const int K = static_cast<int>(alpha.size());
     for (int n = 1; n <= 4; ++n) {
       const SimplexRule rule = StroudConicalProduct(n, alpha);
@@ -156,13 +156,13 @@ TEST_CASE("P(w): simplex-gauss and dirichlet-gauss specs, and their refusals") {
            {"simplex-gauss:100", 5, "N^(K-1)"}}) {
     PwOptions bad{spec, 11, QuadratureRule::kTrapezoid, K};
     INFO(spec);
-    CHECK_THROWS_WITH_AS(MakeQuadrature(bad), doctest::Contains(needle), InputError);
+    CHECK_THROWS_WITH_AS(MakeQuadrature(bad), doctest::Contains(needle.c_str()), InputError);
   }
 }
 
 TEST_CASE("P(w): --pw-rule adaptive places 15 Kronrod nodes per piece and refuses what it cannot estimate") {
-  for (const std::string spec : {"uniform:0.2:1", "beta:1.5:3:0.5:1", "normal:0.6:0.2:0:1",
-                                 "uniform:0:0.25+uniform:0.75:1"}) {
+  for (const std::string spec :
+       {"uniform:0.2:1", "beta:1.5:3:0.5:1", "normal:0.6:0.2:0:1", "uniform:0:0.25+uniform:0.75:1"}) {
     INFO(spec);
     const int terms = spec.find('+') == std::string::npos ? 1 : 2;
     for (int pieces : {1, 3}) {
@@ -197,14 +197,15 @@ TEST_CASE("P(w): --pw-rule adaptive places 15 Kronrod nodes per piece and refuse
            {"uniform:0.5:1;exclude=0.75", "--pw-rule adaptive: cannot take a ;exclude= modifier"}}) {
     PwOptions bad{spec, 1, QuadratureRule::kAdaptive, 2};
     INFO(spec);
-    CHECK_THROWS_WITH_AS(MakeQuadrature(bad), doctest::Contains(needle), InputError);
-    CHECK_THROWS_WITH_AS(AdaptiveIntervalTerms(bad), doctest::Contains(needle), InputError);
+    CHECK_THROWS_WITH_AS(MakeQuadrature(bad), doctest::Contains(needle.c_str()), InputError);
+    CHECK_THROWS_WITH_AS(AdaptiveIntervalTerms(bad), doctest::Contains(needle.c_str()), InputError);
   }
   PwOptions bad_pieces{"uniform:0.2:1", 1, QuadratureRule::kAdaptive, 2};
   for (const std::vector<std::vector<double>>& pieces : std::vector<std::vector<std::vector<double>>>{
            {{0.2, 0.5}}, {{0.2, 0.6, 0.6, 1.0}}, {{0.2}}, {{0.2, 1.0}, {0.2, 1.0}}}) {
     bad_pieces.pieces = pieces;
-    CHECK_THROWS_WITH_AS(MakeQuadrature(bad_pieces), doctest::Contains("adaptive rule has pieces"), InputError);
+    CHECK_THROWS_WITH_AS(MakeQuadrature(bad_pieces), doctest::Contains("adaptive rule has pieces"),
+                         InputError);
   }
   PwOptions many{"uniform:0.2:1", kMaxHighOrderPoints + 1, QuadratureRule::kAdaptive, 2};
   CHECK_THROWS_WITH_AS(MakeQuadrature(many), doctest::Contains("--pw-points"), InputError);

@@ -45,7 +45,8 @@ void BenchQuadratureOptions::Validate(const PwOptions& pw) const {
                          " has fixed nodes (points:, simplex:, ...); it applies to uniform:, beta: and "
                          "normal: intervals"));
   if (reference_pieces && pw.spec.find(';') != std::string::npos)
-    throw InputError(Cat("--pw-reference: P(w) ", Quoted(pw.spec, 60), " has a modifier; the reference "
+    throw InputError(Cat("--pw-reference: P(w) ", Quoted(pw.spec, 60),
+                         " has a modifier; the reference "
                          "integrates the intervals themselves"));
   if (pw.rule == QuadratureRule::kAdaptive && !pw.pieces.empty())
     throw InputError("--pw-rule adaptive: bench takes no explicit pieces");
@@ -63,7 +64,8 @@ BenchQuadrature ChooseBenchQuadrature(const Domain& domain, const PwOptions& pw,
   j["estimated_rel_error_gradient"] = nullptr;
   j["estimate_solves"] = 0;
   if (options.tolerance) {
-    const QuadratureChoice choice = ChooseQuadrature(domain, pw, *options.tolerance, w_train, theta, objective);
+    const QuadratureChoice choice =
+        ChooseQuadrature(domain, pw, *options.tolerance, w_train, theta, objective);
     out.used = choice.pw;
     j["tolerance"] = *options.tolerance;
     j["estimated_rel_error_value"] = EstimateJson(choice.estimate.value);
@@ -78,9 +80,10 @@ BenchQuadrature ChooseBenchQuadrature(const Domain& domain, const PwOptions& pw,
   return out;
 }
 
-void AddBenchQuadratureErrors(const Domain& domain, const PwOptions& pw, const BenchQuadratureOptions& options,
-                              const Preference& w_train, const Eigen::VectorXd& theta,
-                              const ObjectiveOptions& objective, BenchQuadrature* bench) {
+void AddBenchQuadratureErrors(const Domain& domain, const PwOptions& pw,
+                              const BenchQuadratureOptions& options, const Preference& w_train,
+                              const Eigen::VectorXd& theta, const ObjectiveOptions& objective,
+                              BenchQuadrature* bench) {
   nlohmann::json& j = bench->json;
   const PwOptions& used = bench->used;
   if (options.estimate && !options.tolerance && HasIntervalFamily(pw.spec)) {
@@ -106,7 +109,8 @@ void AddBenchQuadratureErrors(const Domain& domain, const PwOptions& pw, const B
     reference.points = *options.reference_pieces;
     reference.pieces.clear();
     const Stopwatch watch;
-    const QuadratureTerm ref = EvaluateQuadratureTerm(domain, reference, reference.points, w_train, theta, objective);
+    const QuadratureTerm ref =
+        EvaluateQuadratureTerm(domain, reference, reference.points, w_train, theta, objective);
     const QuadratureTerm got = EvaluateQuadratureTerm(domain, used, used.points, w_train, theta, objective);
     j["reference"] = {{"rule", "adaptive (equal pieces)"},
                       {"pieces", reference.points},

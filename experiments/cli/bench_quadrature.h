@@ -12,9 +12,9 @@
 namespace rdfl::cli {
 
 struct BenchQuadratureOptions {
-  std::optional<double> tolerance;       // --pw-tolerance: choose the nodes as training does
-  bool estimate = false;                 // --pw-estimate: estimate the error of fixed nodes too
-  std::optional<int> reference_pieces;   // --pw-reference: composite 15-point Gauss–Kronrod pieces
+  std::optional<double> tolerance;           // --pw-tolerance: choose the nodes as training does
+  bool estimate = false;                     // --pw-estimate: estimate the error of fixed nodes too
+  std::optional<int> reference_pieces;       // --pw-reference: composite 15-point Gauss–Kronrod pieces
   void Validate(const PwOptions& pw) const;  // InputError naming the flag
 };
 
@@ -32,8 +32,9 @@ BenchQuadrature ChooseBenchQuadrature(const Domain& domain, const PwOptions& pw,
 // After the timings (so they and the peak memory are not the estimate's): with --pw-estimate
 // and no tolerance, the estimate of the nodes (the ladder's E(n), or adaptive's summed
 // |K15 − G7|; null for fixed-node specs); with --pw-reference, the error against the reference.
-void AddBenchQuadratureErrors(const Domain& domain, const PwOptions& pw, const BenchQuadratureOptions& options,
-                              const Preference& w_train, const Eigen::VectorXd& theta,
-                              const ObjectiveOptions& objective, BenchQuadrature* bench);
+void AddBenchQuadratureErrors(const Domain& domain, const PwOptions& pw,
+                              const BenchQuadratureOptions& options, const Preference& w_train,
+                              const Eigen::VectorXd& theta, const ObjectiveOptions& objective,
+                              BenchQuadrature* bench);
 
 }  // namespace rdfl::cli

@@ -168,8 +168,7 @@ int RunBench(const std::vector<std::string>& args) {
       "|K15 - G7|; after the timings)")(
       "pw-reference", po::value(&pw_reference),
       "also measure the RDF nodes' error against composite 15-point Gauss-Kronrod on this many equal pieces "
-      "per interval (costly)")(
-      "json", po::bool_switch(), "print JSON on stdout");
+      "per interval (costly)")("json", po::bool_switch(), "print JSON on stdout");
   po::variables_map vm;
   if (!Parse("bench", "--domain D [--size N] [--pw-points K] [--threads T] [--json]", desc, args, &vm))
     return 0;
@@ -181,7 +180,8 @@ int RunBench(const std::vector<std::string>& args) {
     if (vm["warm"].as<bool>() || vm["straightforward"].as<bool>() || !size.empty() || !pw_tolerance.empty() ||
         !pw_reference.empty() || vm["pw-estimate"].as<bool>())
       throw InputError(
-          "--warm, --straightforward, --size, --pw-tolerance, --pw-estimate, --pw-reference: tabular bench options; not for "
+          "--warm, --straightforward, --size, --pw-tolerance, --pw-estimate, --pw-reference: tabular bench "
+          "options; not for "
           "an LQR domain");
     return RunLqrBench(*solver.MakeDecisionDomain(), solver, pw, theta, w, lambda,
                        ParsePositiveInt(repeat, "--repeat", 1, 1000), vm["json"].as<bool>());

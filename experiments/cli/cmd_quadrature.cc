@@ -105,9 +105,8 @@ int RunQuadrature(const std::vector<std::string>& args) {
   for (const auto& r : Split(rules, ',')) try {
       rule_list.push_back(ParseQuadratureRule(Trim(r)));
     } catch (const InputError&) {
-      throw InputError(
-          Cat("--rules: unknown rule '", Trim(r),
-              "' (accepted: mean, trapezoid, gauss, clenshaw-curtis, adaptive)"));
+      throw InputError(Cat("--rules: unknown rule '", Trim(r),
+                           "' (accepted: mean, trapezoid, gauss, clenshaw-curtis, adaptive)"));
     }
   std::vector<double> tolerance_list;
   for (const auto& t : Split(tolerances, ',')) {
@@ -128,9 +127,9 @@ int RunQuadrature(const std::vector<std::string>& args) {
     std::string rule;
     QuadratureTerm term;
     std::optional<QuadratureErrorEstimate> estimate;
-    int estimate_solves = 0;             // preference solves the estimate took beyond the row's own
-    std::optional<double> tolerance;     // adaptive rows
-    std::string budget_error;            // adaptive: the chooser's refusal, when it ran out of pieces
+    int estimate_solves = 0;          // preference solves the estimate took beyond the row's own
+    std::optional<double> tolerance;  // adaptive rows
+    std::string budget_error;         // adaptive: the chooser's refusal, when it ran out of pieces
   };
   std::vector<Row> results;
   for (QuadratureRule rule : rule_list) {
@@ -212,7 +211,8 @@ int RunQuadrature(const std::vector<std::string>& args) {
   std::cout
       << "est: the error estimate of --pw-tolerance (n against 2n-1 and 4n-3; 'unresolved' until the rules "
          "converge; docs/performance.md); est solves: the preference solves it took beyond the row's nodes\n"
-      << "adaptive rows: the pieces (15 Gauss-Kronrod nodes each) chosen for --pw-tolerance tol; their est is "
+      << "adaptive rows: the pieces (15 Gauss-Kronrod nodes each) chosen for --pw-tolerance tol; their est "
+         "is "
          "the summed |K15 - G7|, est solves all solves of the choice\n";
   std::cout << std::left << std::setw(17) << "rule" << std::setw(8) << "tol" << std::setw(8) << "points"
             << std::setw(7) << "nodes" << std::setw(12) << "rel err J" << std::setw(12) << "est err J"

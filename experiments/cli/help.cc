@@ -42,6 +42,8 @@ std::string ValueName(const std::string& flag) {
       {"preconditioner", "KIND"},
       {"pw-reestimate-every", "N"},
       {"pw-tolerance", "EPS"},
+      {"pw-reference", "PIECES"},
+      {"tolerances", "EPS[,EPS...]"},
       {"pw", "SPEC"},
       {"pw-points", "N"},
       {"pw-rule", "RULE"},
