@@ -365,9 +365,8 @@ TEST_CASE("quadrature error: the adaptive rule stops at its piece budget with th
   PwOptions pw;
   pw.spec = "uniform:0.5:1";
   pw.rule = QuadratureRule::kAdaptive;
-  const std::string message = test::MessageOf<NumericalError>([&] {
-    ChooseAdaptiveQuadrature(*domain, pw, 1e-14, wt, domain->model().default_theta(), {});
-  });
+  const std::string message = test::MessageOf<NumericalError>(
+      [&] { ChooseAdaptiveQuadrature(*domain, pw, 1e-14, wt, domain->model().default_theta(), {}); });
   CHECK(message.find("--pw-tolerance 1e-14: the adaptive rule's estimated error with 64 pieces is still") !=
         std::string::npos);
   CHECK(message.find("loosen the tolerance or choose another --pw-rule") != std::string::npos);
