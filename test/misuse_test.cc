@@ -22,21 +22,14 @@
 using rdfl::Cat;
 using rdfl::test::CheckOneLineInputError;
 using rdfl::test::CommandResult;
+using rdfl::test::Exists;
+using rdfl::test::ReadText;
 using rdfl::test::RunCommand;
 
 namespace {
 
 // The binary under a 30 s timeout: a hang is exit 124, which no check below accepts.
 CommandResult Rdfl(const std::string& args) { return RunCommand(Cat("timeout 30 ", RDFL_BINARY, " ", args)); }
-
-bool Exists(const std::string& path) { return RunCommand("test -e " + path).status == 0; }
-
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 void WriteText(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 

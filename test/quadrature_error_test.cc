@@ -18,6 +18,19 @@ using namespace rdfl;
 
 namespace {
 
+// The model's default θ and `count` θ drawn uniformly in its box (seed 7).
+std::vector<Eigen::VectorXd> DefaultAndRandomThetas(const ModelClass& model, int count) {
+  std::vector<Eigen::VectorXd> thetas = {model.default_theta()};
+  std::mt19937_64 rng(7);
+  for (int r = 0; r < count; ++r) {
+    Eigen::VectorXd th(model.num_params());
+    for (int j = 0; j < th.size(); ++j)
+      th[j] = std::uniform_real_distribution<double>(model.lower_bounds()[j], model.upper_bounds()[j])(rng);
+    thetas.push_back(th);
+  }
+  return thetas;
+}
+
 // "uniform:LO:HI" as the union of `pieces` equal sub-intervals (the union weights pieces
 // by length, so this is the same distribution), each integrated by 16-point Gauss.
 QuadratureTerm Reference(const Domain& domain, double lo, double hi, int pieces, const Preference& wt,
@@ -54,14 +67,7 @@ TEST_CASE("quadrature error: the estimate never underestimates the true error by
     auto domain = DomainRegistry::Global().Create(c.domain);
     const ModelClass& model = domain->model();
     const Preference wt = ParsePreference(domain->defaults().w_train, 2, "w_train");
-    std::vector<Eigen::VectorXd> thetas = {model.default_theta()};
-    std::mt19937_64 rng(7);
-    for (int r = 0; r < c.random_thetas; ++r) {
-      Eigen::VectorXd th(model.num_params());
-      for (int j = 0; j < th.size(); ++j)
-        th[j] = std::uniform_real_distribution<double>(model.lower_bounds()[j], model.upper_bounds()[j])(rng);
-      thetas.push_back(th);
-    }
+    const std::vector<Eigen::VectorXd> thetas = DefaultAndRandomThetas(model, c.random_thetas);
     for (const Eigen::VectorXd& theta : thetas) {
       const QuadratureTerm reference = Reference(*domain, c.lo, c.hi, c.pieces, wt, theta, options);
       for (QuadratureRule rule :
@@ -187,14 +193,7 @@ TEST_CASE(
     auto domain = DomainRegistry::Global().Create(c.domain);
     const ModelClass& model = domain->model();
     const Preference wt = ParsePreference(domain->defaults().w_train, 2, "w_train");
-    std::vector<Eigen::VectorXd> thetas = {model.default_theta()};
-    std::mt19937_64 rng(7);
-    for (int r = 0; r < c.random_thetas; ++r) {
-      Eigen::VectorXd th(model.num_params());
-      for (int j = 0; j < th.size(); ++j)
-        th[j] = std::uniform_real_distribution<double>(model.lower_bounds()[j], model.upper_bounds()[j])(rng);
-      thetas.push_back(th);
-    }
+    const std::vector<Eigen::VectorXd> thetas = DefaultAndRandomThetas(model, c.random_thetas);
     for (const Eigen::VectorXd& theta : thetas) {
       const QuadratureTerm reference = Reference(*domain, c.lo, c.hi, c.pieces, wt, theta, options);
       PwOptions pw;

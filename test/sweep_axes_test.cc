@@ -13,6 +13,8 @@
 #include "test/test_util.h"
 
 using namespace rdfl;
+using test::Exists;
+using test::ReadText;
 using test::RunCommand;
 using test::RunRdfl;
 
@@ -20,15 +22,6 @@ namespace {
 
 // Tiny cells: two Adam iterations, one restart, three test preferences.
 const std::string kTiny = "--iterations 2 --restarts 1 --pw-points 3 --jobs 2 ";
-
-bool Exists(const std::string& path) { return RunCommand("test -e " + path).status == 0; }
-
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 }  // namespace
 

@@ -26,6 +26,15 @@ std::string Slurp(const std::string& path) {
 }
 }  // namespace
 
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool Exists(const std::string& path) { return RunCommand("test -e " + path).status == 0; }
+
 CommandResult RunCommand(const std::string& command) {
   static int counter = 0;
   const std::string base = Cat("/tmp/rdfl_test_", ::getpid(), "_", counter++);

@@ -31,6 +31,10 @@ std::string Scratch(const std::string& name);
 // (The file domain's K is its rewards.mtx's column count: see domain_defaults_test.cc.)
 std::vector<std::pair<std::string, std::vector<std::string>>> BasesVariants();
 
+// The whole content of a file ("" if it cannot be read), and whether a path exists.
+std::string ReadText(const std::string& path);
+bool Exists(const std::string& path);
+
 // Runs the rdfl binary with the given argument string.
 CommandResult RunRdfl(const std::string& args);
 
