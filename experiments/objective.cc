@@ -172,8 +172,12 @@ struct DecisionObjective::Memory {
 // a chain's (reuse path, iterative, its reference factorisations carried along the chain
 // and from one θ to the next).
 struct DecisionObjective::Lane {
-  Lane(SystemSolver planner, SystemSolver evaluation)
-      : planner_solver(std::move(planner)), evaluation_solver(std::move(evaluation)) {}
+  // `share_workspace`: the model's and the true MDP's systems have the same size, so
+  // the two solvers (which this lane's one thread runs in turn) can share GMRES storage.
+  Lane(SystemSolver planner, SystemSolver evaluation, bool share_workspace)
+      : planner_solver(std::move(planner)), evaluation_solver(std::move(evaluation)) {
+    if (share_workspace) evaluation_solver.ShareGmresWorkspaceWith(planner_solver);
+  }
   SystemSolver planner_solver, evaluation_solver;
   CsrMatrix jacobian;  // A = I − γ Π P_θ at the last fixed point (the adjoint's matrix)
 };
@@ -213,11 +217,13 @@ DecisionObjective::DecisionObjective(const Domain& domain, std::vector<Preferenc
   if (reuse) {
     chain_groups_ = ContiguousPieces(static_cast<int>(group_terms_.size()), options_.reuse.chains);
     for (std::size_t c = 0; c < chain_groups_.size(); ++c)
-      lanes_.push_back(std::make_unique<Lane>(ChainSolver(lu, options_.reuse, domain.problem().gamma),
-                                              ChainSolver(lu, options_.reuse, domain.true_problem().gamma)));
+      lanes_.push_back(
+          std::make_unique<Lane>(ChainSolver(lu, options_.reuse, domain.problem().gamma),
+                                 ChainSolver(lu, options_.reuse, domain.true_problem().gamma),
+                                 domain.problem().num_states == domain.true_problem().num_states));
   } else {
     for (int k = 0; k < options_.threads; ++k)
-      lanes_.push_back(std::make_unique<Lane>(SystemSolver::Direct(lu), SystemSolver::Direct(lu)));
+      lanes_.push_back(std::make_unique<Lane>(SystemSolver::Direct(lu), SystemSolver::Direct(lu), false));
   }
 }
 
@@ -306,6 +312,9 @@ void DecisionObjective::SolveGroup(int group, const TransitionsD& P, const Eigen
   }
   out->profile.solves.Add(lane.planner_solver.stats().Since(plan_before));
   out->profile.solves.Add(lane.evaluation_solver.stats().Since(eval_before));
+  // Q^π (n·m) served only g above; neighbours and warm starts use V^π and ρ (n), so it is
+  // not kept: two n·m vectors per preference less at the peak (docs/performance.md, "Peak memory").
+  out->eval.Qpi = Eigen::VectorXd();
   if (options_.warm_start) {
     if (lane.planner_solver.iterative())
       previous_[group] = {out->V, out->eval, out->u};
@@ -447,6 +456,9 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
         std::vector<double> z;
         for (std::size_t k = 0; k < outs.size(); ++k)
           AccumulateAdjointOuter(*P.pattern, outs[k].y, outs[k].V, gamma * weight[k], &z);
+        // The adjoints and values have served z: freed before the Jet passes below
+        // allocate nnz Jets, so the two do not add up at the peak.
+        std::vector<GroupOutput>().swap(outs);
         result.gradient = jets.empty() ? ContractTransitionDerivative(model, plan_, theta, z)
                                        : ContractTransitionDerivative(model, plan_, jets, z);
         if (directions) result.gradient = directions->transpose() * result.gradient;

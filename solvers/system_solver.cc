@@ -98,7 +98,7 @@ bool SystemSolver::SolveIlu(const CsrMatrix& A, bool transpose, const std::vecto
     GmresOptions budget = ilu_krylov_;
     budget.tolerance = options.tolerance;
     const Preconditioner M = [&](const double* v, double* out) { ilu_.Solve(v, out, transpose); };
-    const GmresResult r = Gmres(A, transpose, b, M, budget, x, &gmres_workspace_);
+    const GmresResult r = Gmres(A, transpose, b, M, budget, x, gmres_workspace_.get());
     stats_.krylov_iterations += r.iterations;
     converged = r.converged;
   }
@@ -116,7 +116,7 @@ bool SystemSolver::SolveNearbyLu(const CsrMatrix& A, bool transpose, const std::
   const Stopwatch watch;
   const SparseLu& lu = *lu_;
   const Preconditioner M = [&](const double* v, double* out) { lu.SolveRaw(v, out, transpose); };
-  const GmresResult r = Gmres(A, transpose, b, M, options, x, &gmres_workspace_);
+  const GmresResult r = Gmres(A, transpose, b, M, options, x, gmres_workspace_.get());
   stats_.krylov_iterations += r.iterations;
   stats_.solve_seconds += watch.Seconds();
   if (!r.converged) {

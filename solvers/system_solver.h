@@ -79,6 +79,11 @@ class SystemSolver {
   double rcond() const { return lu_->stats().numeric_factorizations > 0 ? lu_->stats().rcond : -1.0; }
   const SparseLu& lu() const { return *lu_; }
   SolveStats stats() const;
+  // Makes this solver's GMRES use `other`'s Krylov basis storage from now on, for two
+  // solvers that never solve at the same time (one thread, one after the other) on
+  // systems of the same size: their bases are scratch, so sharing one halves that memory
+  // (an (n × restart) block each: 122 MB at 2.5·10⁵ states) without changing a bit.
+  void ShareGmresWorkspaceWith(const SystemSolver& other) { gmres_workspace_ = other.gmres_workspace_; }
 
  private:
   SystemSolver(LuBackend backend, bool iterative, int refresh_after, Preconditioning preconditioning,
@@ -98,7 +103,7 @@ class SystemSolver {
   GmresOptions ilu_krylov_;
   bool has_reference_ = false;  // lu_ holds a factorisation usable for solves
   Ilu0 ilu_;
-  GmresWorkspace gmres_workspace_;
+  std::shared_ptr<GmresWorkspace> gmres_workspace_ = std::make_shared<GmresWorkspace>();
   bool ilu_valid_ = false;
   std::vector<double> ilu_values_;  // the values ilu_ factorised (the pattern is fixed per solver)
   SolveStats stats_;                // the LU's own counters are read from lu_ in stats()

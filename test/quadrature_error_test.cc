@@ -332,6 +332,14 @@ TEST_CASE("quadrature error: rdfl bench --json reports the RDF nodes' rule, esti
   CHECK(q.at("reference").at("rel_error_value").get<double>() <= 2e-3);
   CHECK(q.at("reference").at("rel_error_gradient").get<double>() <= 2e-3);
   CHECK(j.at("rdf_over_df").get<double>() > 0.0);
+  // The per-preference cost is (RDF − DF) spread over the preferences beyond DF's one.
+  const int extra =
+      j.at("rdf").at("preferences_solved").get<int>() - j.at("df").at("preferences_solved").get<int>();
+  REQUIRE(extra > 0);
+  CHECK(j.at("per_preference_seconds").get<double>() ==
+        doctest::Approx((j.at("rdf_seconds").get<double>() - j.at("df_seconds").get<double>()) / extra));
+  CHECK(j.at("per_preference_over_df").get<double>() ==
+        doctest::Approx(j.at("per_preference_seconds").get<double>() / j.at("df_seconds").get<double>()));
   // Fixed rules: the estimate only on request (it costs two more rules' solves).
   for (const char* rule : {"gauss", "trapezoid", "clenshaw-curtis", "mean", "adaptive"}) {
     const std::string base = Cat("bench --domain cancer --pw-points 3 --pw-rule ", rule, " --json");

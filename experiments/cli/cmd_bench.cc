@@ -218,6 +218,8 @@ int RunBench(const std::vector<std::string>& args) {
   const Timed rdf = Measure(*domain, rdf_terms, options, th, warm ? &step : nullptr, reps);
   const Problem& problem = domain->problem();
   const double df_s = df.cold.profile.wall_seconds, rdf_s = rdf.cold.profile.wall_seconds;
+  const int extra_preferences = std::max(1, rdf.cold.profile.groups - df.cold.profile.groups);
+  const double per_preference_s = (rdf_s - df_s) / extra_preferences;
   nlohmann::json j = {{"domain", solver.domain},
                       {"domain_options", solver.domain_options},
                       {"state_actions", problem.num_rows()},
@@ -241,6 +243,10 @@ int RunBench(const std::vector<std::string>& args) {
                       {"df_cpu_seconds", df.cold_cpu_seconds},
                       {"rdf_cpu_seconds", rdf.cold_cpu_seconds},
                       {"rdf_over_df_cpu", rdf.cold_cpu_seconds / df.cold_cpu_seconds},
+                      // What one more preference costs: (RDF − DF) over the preferences beyond
+                      // DF's one, in seconds and in DF gradients (docs/performance.md).
+                      {"per_preference_seconds", per_preference_s},
+                      {"per_preference_over_df", per_preference_s / df_s},
                       {"peak_rss_bytes", PeakRssBytes()},
                       {"df", ProfileJson(df.cold.profile)},
                       {"rdf", ProfileJson(rdf.cold.profile)},
@@ -280,7 +286,9 @@ int RunBench(const std::vector<std::string>& args) {
     PrintProfile("DF ", df.cold.profile);
     PrintProfile("RDF", rdf.cold.profile);
     std::cout << "  RDF / DF = " << rdf_s / df_s << " (wall), " << rdf.cold_cpu_seconds / df.cold_cpu_seconds
-              << " (CPU: DF " << df.cold_cpu_seconds << " s, RDF " << rdf.cold_cpu_seconds << " s)\n";
+              << " (CPU: DF " << df.cold_cpu_seconds << " s, RDF " << rdf.cold_cpu_seconds << " s)\n"
+              << "  per extra preference: " << per_preference_s << " s = " << per_preference_s / df_s
+              << " DF gradients\n";
     if (warm) {
       PrintProfile("DF  (next θ)", df.warm.profile);
       PrintProfile("RDF (next θ)", rdf.warm.profile);

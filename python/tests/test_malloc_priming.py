@@ -40,5 +40,9 @@ def test_primed_cold_gradients_reuse_their_memory():
     assert max(primed["faults"][1:]) < 500, primed
     unprimed = run(False)
     assert unprimed["primed"] is False
-    # glibc's untouched defaults: every cold gradient gets ~8600 fresh pages (35 MB).
-    assert min(unprimed["faults"][1:]) > 2000, unprimed
+    # glibc's untouched defaults: the second cold gradient still gets thousands of fresh
+    # pages (6454 at commit 20e36e4's successor, ~8600 before a preference stopped keeping
+    # Q^pi). Whether the third does depends on when glibc's adaptive mmap threshold rises
+    # past the sizes freed, which moves with every allocation the solvers make; the primed
+    # process must not depend on it, which the first assertion checks.
+    assert unprimed["faults"][1] > 2000, unprimed
