@@ -138,3 +138,32 @@ TEST_CASE("system solver, ILU(0): no LU unless GMRES misses, rcond −1 until th
   CHECK(sum.factorizations == solver.stats().factorizations);
   CHECK(sum.direct_solves == solver.stats().direct_solves);
 }
+
+TEST_CASE("system solver: two solvers sharing one GMRES workspace solve bit for bit as two apart") {
+  // The reuse path's planner and evaluation solvers share their Krylov storage (they run
+  // in turn on one thread): the basis is scratch, so interleaving solves of different
+  // matrices, both transposes and restarts must not change a single bit.
+  const CsrMatrix A = test::DiscountedGrid(9, 0.99, 21),
+                  B = Perturbed(test::DiscountedGrid(9, 0.97, 22), 0.02);
+  const std::vector<double> b = test::Ramp(A.n);
+  for (const std::string kind : {"ilu0", "nearby-lu"}) {
+    SystemSolver alone_a = Make(kind), alone_b = Make(kind), shared_a = Make(kind), shared_b = Make(kind);
+    shared_b.ShareGmresWorkspaceWith(shared_a);
+    // A short restart makes the solves cycle through the basis more than once.
+    const GmresOptions restarted{1e-13, 300, 7};
+    for (int round = 0; round < 3; ++round)
+      for (bool transpose : {false, true}) {
+        INFO(kind, " round ", round, " transpose ", transpose);
+        std::vector<double> xa(A.n, 0.0), xb(A.n, 0.0), ya(A.n, 0.0), yb(A.n, 0.0);
+        alone_a.Solve(A, transpose, b, restarted, &xa, "test");
+        alone_b.Solve(B, !transpose, b, restarted, &xb, "test");
+        shared_a.Solve(A, transpose, b, restarted, &ya, "test");
+        shared_b.Solve(B, !transpose, b, restarted, &yb, "test");
+        CHECK(xa == ya);
+        CHECK(xb == yb);
+        CHECK(test::MaxResidual(A, transpose, ya, b) < 1e-10);
+      }
+    CHECK(shared_a.stats().krylov_iterations == alone_a.stats().krylov_iterations);
+    CHECK(shared_b.stats().krylov_iterations == alone_b.stats().krylov_iterations);
+  }
+}
