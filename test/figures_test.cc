@@ -29,13 +29,6 @@ using test::RunRdfl;
 
 namespace {
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 long SizeOf(const std::string& path) {
   struct stat st {};
   return ::stat(path.c_str(), &st) == 0 ? static_cast<long>(st.st_size) : -1;
@@ -50,7 +43,7 @@ std::string CheckRendered(const std::string& stem) {
   CAPTURE(stem);
   CHECK(SizeOf(stem + ".png") > 8000);
   CHECK(SizeOf(stem + ".svg") > 4000);
-  const std::string gp = Slurp(stem + ".gp");
+  const std::string gp = test::ReadText(stem + ".gp");
   CHECK(Contains(gp, "plot $"));
   return gp;
 }
@@ -206,7 +199,7 @@ TEST_CASE("plot: every figure kind of a sweep, named by group, styled by method,
   INFO(r.err);
   REQUIRE(r.status == 0);
   const std::string plots = dir + "/plots/";
-  const std::string index = Slurp(plots + "figures.md");
+  const std::string index = test::ReadText(plots + "figures.md");
   std::map<std::string, std::string> gp;  // kind -> script of the first group
   for (const std::string group : {"wtrain0.7_pw-uniform-0.5-1", "wtrain0.7_pw-uniform-0.75-1"})
     for (const std::string kind :
@@ -288,7 +281,7 @@ TEST_CASE("reproduce: every figure kind renders from a small sweep and is indexe
   CHECK(Contains(variants, "paired by seed"));
   CHECK(Contains(md, "RDF − DF, paired"));
 
-  const std::string index = Slurp(docs + "/figures.md");
+  const std::string index = test::ReadText(docs + "/figures.md");
   for (const std::string stem :
        {"fig4_returns_vs_w_ring", "fig5_percentile_toy", "fig3_nonidentifiability_toy", "fig7_lambda_cancer",
         "fig6_delta_cancer", "fig7_pw_variants_ring"})

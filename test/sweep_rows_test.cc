@@ -19,13 +19,6 @@ using test::RunRdfl;
 
 namespace {
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::vector<std::string> Lines(const std::string& text) {
   std::vector<std::string> lines;
   std::istringstream in(text);
@@ -35,7 +28,8 @@ std::vector<std::string> Lines(const std::string& text) {
 
 std::vector<nlohmann::json> Rows(const std::string& dir) {
   std::vector<nlohmann::json> rows;
-  for (const auto& line : Lines(Slurp(dir + "/results.jsonl"))) rows.push_back(nlohmann::json::parse(line));
+  for (const auto& line : Lines(test::ReadText(dir + "/results.jsonl")))
+    rows.push_back(nlohmann::json::parse(line));
   return rows;
 }
 
@@ -91,7 +85,7 @@ TEST_CASE(
   }
   // Flat CSV: a header of scalars, the options and regions as columns, the same number of
   // fields in every line, and no JSON list or object in any field.
-  const auto lines = Lines(Slurp(dir + "/results.csv"));
+  const auto lines = Lines(test::ReadText(dir + "/results.csv"));
   REQUIRE(lines.size() == 9);
   const auto header = ParseCsvHeader(lines[0]);
   for (const char* column :
@@ -106,10 +100,10 @@ TEST_CASE(
     for (const auto& f : fields) CHECK((f.empty() || (f.front() != '[' && f.front() != '{')));
   }
   // A resumed store rebuilds the same CSV from the JSONL.
-  const std::string before = Slurp(dir + "/results.csv");
+  const std::string before = test::ReadText(dir + "/results.csv");
   RunCommand("rm " + dir + "/results.csv");
   REQUIRE(RunRdfl("sweep --config " + dir + "/manifest.ini --resume").status == 0);
-  CHECK(Slurp(dir + "/results.csv") == before);
+  CHECK(test::ReadText(dir + "/results.csv") == before);
 }
 
 TEST_CASE("sweep rows: rows of schema 1 are read (metrics left out, said so), a newer schema is refused") {
@@ -133,7 +127,7 @@ TEST_CASE("sweep rows: rows of schema 1 are read (metrics left out, said so), a 
   rewrite(old);
   const auto plot = RunRdfl("plot " + dir);
   CHECK(plot.status == 0);
-  const std::string metrics = Slurp(dir + "/plots/metrics.md");
+  const std::string metrics = test::ReadText(dir + "/plots/metrics.md");
   CHECK(metrics.find("schema 1") != std::string::npos);
   // A schema-2 row missing a field of schema 2 is refused naming the field.
   auto broken = rows;
@@ -168,7 +162,7 @@ TEST_CASE("plot: K = 2 on the w axis, K = 3 simplex figures per method, K = 4 a 
     CHECK(Exists(plots + "hypervolume" + tag + ".png") == (K <= 3));
     if (K == 3) {
       // Every test preference at its own place in the triangle (before: all at x = 0).
-      const std::string gp = Slurp(plots + "returns_simplex_df" + tag + ".gp");
+      const std::string gp = test::ReadText(plots + "returns_simplex_df" + tag + ".gp");
       const auto start = gp.find("$d << EOD\n") + 10;
       std::set<std::string> positions;
       for (const auto& line : Lines(gp.substr(start, gp.find("EOD", start) - start))) {
@@ -179,7 +173,7 @@ TEST_CASE("plot: K = 2 on the w axis, K = 3 simplex figures per method, K = 4 a 
       }
       CHECK(positions.size() == 6);  // simplex:2 has 6 points
     }
-    const std::string metrics = Slurp(plots + "metrics.md");
+    const std::string metrics = test::ReadText(plots + "metrics.md");
     CHECK(metrics.find(K <= 3 ? "Hypervolume reference point" : "no hypervolume") != std::string::npos);
   }
 }
@@ -189,7 +183,7 @@ TEST_CASE("sweep rows: the NumPy snippet of docs/sweeps.md reads results.jsonl i
     MESSAGE("skipped: no /usr/bin/python3 with NumPy");
     return;
   }
-  const std::string doc = Slurp(std::string(RDFL_TEST_SOURCE_DIR) + "/../docs/sweeps.md");
+  const std::string doc = test::ReadText(std::string(RDFL_TEST_SOURCE_DIR) + "/../docs/sweeps.md");
   const auto marker = doc.find("<!-- results.jsonl snippet");
   REQUIRE(marker != std::string::npos);
   const auto begin = doc.find("```python\n", marker) + 10;

@@ -19,13 +19,6 @@ using test::RunRdfl;
 
 namespace {
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 void Write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 // 40 cheap cells: (df + 3 rdf + mle) × 8 seeds.
@@ -71,9 +64,9 @@ TEST_CASE(
       RunCommand(script + "wait");
       int ran = 0;
       for (std::size_t p = 0; p < flags.size(); ++p) {
-        INFO(flags[p], ": ", Slurp(Cat(dir, ".err", p)));
-        CHECK(std::stoi(Slurp(Cat(dir, ".rc", p))) == 0);
-        const std::string out = Slurp(Cat(dir, ".out", p));
+        INFO(flags[p], ": ", test::ReadText(Cat(dir, ".err", p)));
+        CHECK(std::stoi(test::ReadText(Cat(dir, ".rc", p))) == 0);
+        const std::string out = test::ReadText(Cat(dir, ".out", p));
         const auto at = out.find(" run now");
         REQUIRE(at != std::string::npos);
         ran += std::stoi(out.substr(out.rfind(' ', at - 1) + 1));
@@ -94,7 +87,7 @@ TEST_CASE(
   const std::string dir = test::Scratch("store_test_rows");
   RunCommand("rm -rf " + dir);
   REQUIRE(RunRdfl(kSix + "--out " + dir).status == 0);
-  const std::string jsonl = dir + "/results.jsonl", good = Slurp(jsonl);
+  const std::string jsonl = dir + "/results.jsonl", good = test::ReadText(jsonl);
   const nlohmann::json first = nlohmann::json::parse(good.substr(0, good.find('\n')));
   nlohmann::json foreign = first, wrong_type = first, no_per_w = first;
   foreign["key"] = "0123456789abcdef";
@@ -123,7 +116,7 @@ TEST_CASE(
   CheckOneLineInputError(RunRdfl(kSix + "--resume --out " + dir),
                          "results.jsonl:7: cell " + first["key"].get<std::string>() + " appears twice");
   // The refusals touched nothing.
-  CHECK(Slurp(jsonl) == good + first.dump() + "\n");
+  CHECK(test::ReadText(jsonl) == good + first.dump() + "\n");
   RunCommand("rm -rf " + dir);
 }
 
@@ -136,19 +129,19 @@ TEST_CASE(
   for (const char* resume : {"", "--resume "}) {
     CheckOneLineInputError(RunRdfl(kSix + resume + "--out " + dir),
                            "is not empty and holds no sweep (it has 'results.csv')");
-    CHECK(Slurp(dir + "/results.csv") == "my,own,data\n");
+    CHECK(test::ReadText(dir + "/results.csv") == "my,own,data\n");
     CHECK(RunCommand("ls " + dir).out == "results.csv\n");
   }
   // A sweep whose manifest was deleted: its rows are of unknown origin.
   RunCommand("rm -rf " + dir);
   REQUIRE(RunRdfl(kSix + "--out " + dir).status == 0);
-  const std::string rows = Slurp(dir + "/results.jsonl");
+  const std::string rows = test::ReadText(dir + "/results.jsonl");
   RunCommand("rm " + dir + "/manifest.json");
   const std::string other =
       "sweep --domain slippery-ring --methods df,mle --seeds 3 --iterations 3 --restarts 1 ";
   CheckOneLineInputError(RunRdfl(other + "--resume --out " + dir),
                          "holds results.jsonl but no manifest.json");
-  CHECK(Slurp(dir + "/results.jsonl") == rows);
+  CHECK(test::ReadText(dir + "/results.jsonl") == rows);
   // An empty folder, or one holding only what a killed start leaves, becomes a sweep.
   RunCommand("rm -rf " + dir + " && mkdir -p " + dir + " && touch " + dir + "/.lock " + dir +
              "/manifest.json.tmp.12.0");

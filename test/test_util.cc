@@ -9,22 +9,13 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "experiments/sweep/results_store.h"
 
 namespace rdfl::test {
-
-namespace {
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  std::remove(path.c_str());
-  return s.str();
-}
-}  // namespace
 
 std::string ReadText(const std::string& path) {
   std::ifstream in(path);
@@ -33,7 +24,16 @@ std::string ReadText(const std::string& path) {
   return s.str();
 }
 
-bool Exists(const std::string& path) { return RunCommand("test -e " + path).status == 0; }
+bool Exists(const std::string& path) { return std::filesystem::exists(path); }
+
+namespace {
+// A command's captured output file, read and removed.
+std::string Slurp(const std::string& path) {
+  std::string text = ReadText(path);
+  std::remove(path.c_str());
+  return text;
+}
+}  // namespace
 
 CommandResult RunCommand(const std::string& command) {
   static int counter = 0;

@@ -4,6 +4,8 @@
 # per domain: the relative error of the RDF objective's P(w) term and of its gradient
 # against the 64-point Gauss reference, over the preference solves a gradient pays (its
 # nodes), one curve per rule. Usage: experiments/bench/quadrature_figure.sh [BUILD] [OUT]
+# QUADRATURE_DOMAINS="toy cancer" reruns only those domains (the figure is drawn from every
+# domain's .dat in OUT); QUADRATURE_DOMAINS=" " only redraws it.
 set -eu
 BUILD=${1:-build}
 OUT=${2:-docs/performance}
