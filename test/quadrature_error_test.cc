@@ -340,6 +340,15 @@ TEST_CASE("quadrature error: rdfl bench --json reports the RDF nodes' rule, esti
         doctest::Approx((j.at("rdf_seconds").get<double>() - j.at("df_seconds").get<double>()) / extra));
   CHECK(j.at("per_preference_over_df").get<double>() ==
         doctest::Approx(j.at("per_preference_seconds").get<double>() / j.at("df_seconds").get<double>()));
+  // No preference beyond DF's (P(w) is the point w_train): no per-preference cost, not a
+  // negative one.
+  const auto single = nlohmann::json::parse(
+      test::RunRdfl("bench --domain cancer --pw points:0.75 --w-train 0.75 --json").out);
+  CHECK(single.at("rdf").at("preferences_solved") == 1);
+  CHECK(single.at("per_preference_seconds").is_null());
+  CHECK(single.at("per_preference_over_df").is_null());
+  CHECK(test::RunRdfl("bench --domain cancer --pw points:0.75 --w-train 0.75")
+            .out.find("per extra preference: none") != std::string::npos);
   // Fixed rules: the estimate only on request (it costs two more rules' solves).
   for (const char* rule : {"gauss", "trapezoid", "clenshaw-curtis", "mean", "adaptive"}) {
     const std::string base = Cat("bench --domain cancer --pw-points 3 --pw-rule ", rule, " --json");

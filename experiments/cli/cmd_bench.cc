@@ -218,8 +218,13 @@ int RunBench(const std::vector<std::string>& args) {
   const Timed rdf = Measure(*domain, rdf_terms, options, th, warm ? &step : nullptr, reps);
   const Problem& problem = domain->problem();
   const double df_s = df.cold.profile.wall_seconds, rdf_s = rdf.cold.profile.wall_seconds;
-  const int extra_preferences = std::max(1, rdf.cold.profile.groups - df.cold.profile.groups);
-  const double per_preference_s = (rdf_s - df_s) / extra_preferences;
+  // What one more preference costs: (RDF − DF) over the preferences beyond DF's one; none
+  // when RDF solves no more preferences than DF (e.g. --pw points:W at w_train).
+  const int extra_preferences = rdf.cold.profile.groups - df.cold.profile.groups;
+  const nlohmann::json per_preference_s =
+      extra_preferences > 0 ? nlohmann::json((rdf_s - df_s) / extra_preferences) : nlohmann::json();
+  const nlohmann::json per_preference_over_df =
+      extra_preferences > 0 ? nlohmann::json(per_preference_s.get<double>() / df_s) : nlohmann::json();
   nlohmann::json j = {{"domain", solver.domain},
                       {"domain_options", solver.domain_options},
                       {"state_actions", problem.num_rows()},
@@ -243,10 +248,8 @@ int RunBench(const std::vector<std::string>& args) {
                       {"df_cpu_seconds", df.cold_cpu_seconds},
                       {"rdf_cpu_seconds", rdf.cold_cpu_seconds},
                       {"rdf_over_df_cpu", rdf.cold_cpu_seconds / df.cold_cpu_seconds},
-                      // What one more preference costs: (RDF − DF) over the preferences beyond
-                      // DF's one, in seconds and in DF gradients (docs/performance.md).
-                      {"per_preference_seconds", per_preference_s},
-                      {"per_preference_over_df", per_preference_s / df_s},
+                      {"per_preference_seconds", per_preference_s},  // null: no extra preference
+                      {"per_preference_over_df", per_preference_over_df},
                       {"peak_rss_bytes", PeakRssBytes()},
                       {"df", ProfileJson(df.cold.profile)},
                       {"rdf", ProfileJson(rdf.cold.profile)},
@@ -287,8 +290,12 @@ int RunBench(const std::vector<std::string>& args) {
     PrintProfile("RDF", rdf.cold.profile);
     std::cout << "  RDF / DF = " << rdf_s / df_s << " (wall), " << rdf.cold_cpu_seconds / df.cold_cpu_seconds
               << " (CPU: DF " << df.cold_cpu_seconds << " s, RDF " << rdf.cold_cpu_seconds << " s)\n"
-              << "  per extra preference: " << per_preference_s << " s = " << per_preference_s / df_s
-              << " DF gradients\n";
+              << "  per extra preference: ";
+    if (extra_preferences > 0)
+      std::cout << per_preference_s.get<double>() << " s = " << per_preference_over_df.get<double>()
+                << " DF gradients\n";
+    else
+      std::cout << "none (RDF solves no preference beyond DF's)\n";
     if (warm) {
       PrintProfile("DF  (next θ)", df.warm.profile);
       PrintProfile("RDF (next θ)", rdf.warm.profile);
