@@ -3,13 +3,14 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/parse.h"
 
 namespace rdfl {
 
 void AdamOptions::Validate() const {
   if (iterations < 0) throw InputError(Cat("--iterations: must be >= 0 (got ", iterations, ")"));
   if (!(learning_rate > 0.0 && std::isfinite(learning_rate)))
-    throw InputError(Cat("--learning-rate: must be > 0 (got ", learning_rate, ")"));
+    throw InputError(Cat("--learning-rate: must be > 0 (got ", RoundTripText(learning_rate), ")"));
   if (!(beta1 >= 0.0 && beta1 < 1.0 && beta2 >= 0.0 && beta2 < 1.0))
     throw InputError("adam: beta1 and beta2 must lie in [0, 1)");
   if (max_rollbacks < 0) throw InputError(Cat("adam: max_rollbacks must be >= 0 (got ", max_rollbacks, ")"));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -64,8 +65,18 @@ double ParseDouble(const std::string& raw, const std::string& what) {
   // strtod also reads hexadecimal ("0x10" is 16, "0x1p-3" is 0.125): not a number a flag
   // means, so it is refused with the other malformed texts.
   const bool hexadecimal = text.find_first_of("xX") != std::string::npos;
-  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(x) || hexadecimal)
-    throw InputError(Cat(what, ": expected a finite number (got ", Quoted(raw), ")"));
+  const bool range = errno == ERANGE;
+  if (end != text.c_str() + text.size() || !std::isfinite(x) || hexadecimal ||
+      (range && std::abs(x) >= DBL_MIN))
+    throw InputError(Cat(what, ": expected a finite number",
+                         range ? " of magnitude at most 1.7976931348623157e+308" : "", " (got ", Quoted(raw),
+                         ")"));
+  // Underflow: strtod gives a subnormal number or 0 for a text that is not 0. Refused with
+  // the range, so that "4.9e-324" is not read as 0 or as a number no flag can use.
+  if (range)
+    throw InputError(Cat(what, ": ", Quoted(raw),
+                         " is too small to represent: give 0 or a number of magnitude "
+                         ">= 2.2250738585072014e-308"));
   return x;
 }
 

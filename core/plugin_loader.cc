@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/plugin_api.h"
 #include "core/plugin_attribution.h"
+#include "core/regular_file.h"
 
 namespace rdfl {
 
@@ -69,6 +70,9 @@ void LoadPlugin(const std::string& path, DomainRegistry& registry) {
   // RTLD_LOCAL: two plugins cannot clash through their own symbols.
   // dlopen treats a name without '/' as a library to search for; we mean a file.
   const std::string file = path.find('/') == std::string::npos ? "./" + path : path;
+  // dlopen(3) of a FIFO waits for a writer forever, and of a device reads it: check first.
+  if (const std::string kind = FileKind(file); !kind.empty() && kind != "missing")
+    throw InputError(Cat(where, ": it is ", kind, ", not a shared library file"));
   void* handle = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
     const char* why = ::dlerror();

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/parse.h"
 
 namespace rdfl {
 
@@ -24,8 +25,9 @@ void Problem::Validate() const {
     throw InputError(
         Cat("problem: start distribution must be non-negative and sum to 1 (sum ", start.sum(), ")"));
   if (!(gamma > 0.0 && gamma <= 1.0))
-    throw InputError(Cat("problem: gamma must be in (0, 1] (got ", gamma, ")"));
-  if (!(tau > 0.0 && std::isfinite(tau))) throw InputError(Cat("problem: tau must be > 0 (got ", tau, ")"));
+    throw InputError(Cat("problem: gamma must be in (0, 1] (got ", RoundTripText(gamma), ")"));
+  if (!(tau > 0.0 && std::isfinite(tau)))
+    throw InputError(Cat("problem: tau must be > 0 (got ", RoundTripText(tau), ")"));
 }
 
 }  // namespace rdfl

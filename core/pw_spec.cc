@@ -14,7 +14,7 @@
 namespace rdfl {
 
 const char* PwGrammar() {
-  return "accepted: uniform:LO:HI | beta:A:B[:LO:HI] (A, B >= 1) | normal:MU:SIGMA:LO:HI | "
+  return "accepted: uniform:LO:HI | beta:A:B[:LO:HI] (1 <= A, B <= 500) | normal:MU:SIGMA:LO:HI | "
          "points:W[@C],... (C > 0) | simplex:N | dirichlet:A1/.../AK:N | simplex-gauss:N | "
          "dirichlet-gauss:A1/.../AK:N, with 0 <= LO < HI <= 1 and W in "
          "[0,1], "
@@ -46,6 +46,13 @@ struct WeightedPoints {
 
 // More points than this would take minutes per gradient and gigabytes; refuse early.
 constexpr std::size_t kMaxPoints = 200000;
+// The largest Beta/Dirichlet parameter a spec may give. Gauss–Jacobi builds its Jacobi
+// matrix from α², β² (quadrature_rules.cc): at A = 1e308 that overflowed into "the
+// eigensolver failed"; up to this bound every rule integrates the density (the moments are
+// checked in trust_input_test.cc). The densities are un-normalised, u^(A−1)(1−u)^(B−1), and
+// peak near 2^−(A+B−2): at A + B <= 1000 that stays a normal double under every rule, and a
+// Beta(500, 500) is already a spike of standard deviation 0.016.
+constexpr double kMaxConcentration = 500.0;
 
 [[noreturn]] void Bad(const std::string& spec, const std::string& why) {
   throw InputError(Cat("--pw ", Quoted(spec), ": ", why, "; ", PwGrammar()));
@@ -153,8 +160,9 @@ WeightedPoints SimplexTerm(const std::string& spec, const std::vector<std::strin
     if (static_cast<int>(alpha.size()) != K)
       Bad(spec, Cat("dirichlet needs K = ", K, " concentrations (got ", alpha.size(), ")"));
     for (double a : alpha)
-      if (!(a >= 1.0))
-        Bad(spec, "dirichlet concentrations must be >= 1 (the density is finite on the lattice)");
+      if (!(a >= 1.0 && a <= kMaxConcentration))
+        Bad(spec, Cat("dirichlet concentrations must be in [1, ", kMaxConcentration, "] (got ",
+                      RoundTripText(a), "; the density is finite on the lattice)"));
   } else if (f.size() != 2) {
     Bad(spec, "simplex takes one lattice size, simplex:N");
   }
@@ -197,8 +205,9 @@ ParsedInterval ParseInterval(const std::string& spec, const std::string& family,
   if (family == "beta") {
     if (f.size() != 3 && f.size() != 5) Bad(spec, "beta takes beta:A:B or beta:A:B:LO:HI");
     const double a = Num(f[1], spec, "beta A"), b = Num(f[2], spec, "beta B");
-    if (!(a >= 1.0 && b >= 1.0))
-      Bad(spec, "beta needs A, B >= 1 (the density must be finite at the end points)");
+    if (!(a >= 1.0 && b >= 1.0 && a <= kMaxConcentration && b <= kMaxConcentration))
+      Bad(spec, Cat("beta needs 1 <= A, B <= ", kMaxConcentration, " (got A = ", RoundTripText(a),
+                    ", B = ", RoundTripText(b), "; the density must be finite at the end points)"));
     const double lo = f.size() == 5 ? Num(f[3], spec, "beta LO") : 0.0,
                  hi = f.size() == 5 ? Num(f[4], spec, "beta HI") : 1.0;
     CheckInterval(spec, lo, hi);
@@ -268,8 +277,9 @@ WeightedPoints StroudTerm(const std::string& spec, const std::vector<std::string
     if (static_cast<int>(alpha.size()) != K)
       Bad(spec, Cat("dirichlet-gauss needs K = ", K, " concentrations (got ", alpha.size(), ")"));
     for (double a : alpha)
-      if (!(a >= 1.0 && std::isfinite(a)))
-        Bad(spec, "dirichlet-gauss concentrations must be finite and >= 1");
+      if (!(a >= 1.0 && a <= kMaxConcentration))
+        Bad(spec, Cat("dirichlet-gauss concentrations must be in [1, ", kMaxConcentration, "] (got ",
+                      RoundTripText(a), ")"));
   } else if (f.size() != 2) {
     Bad(spec, "simplex-gauss takes one node count per axis, simplex-gauss:N");
   }

@@ -7,7 +7,7 @@
 //   body   := term ("+" term)*                 union: intervals weighted by length·mass
 //   K = 2 (w is the weight of basis r1):
 //   term   := "uniform:" LO ":" HI             uniform on [LO, HI], 0 ≤ LO < HI ≤ 1
-//           | "beta:" A ":" B [":" LO ":" HI]   Beta(A, B) density (A, B ≥ 1) on [LO, HI]
+//           | "beta:" A ":" B [":" LO ":" HI]   Beta(A, B) density (1 ≤ A, B ≤ 500) on [LO, HI]
 //           | "normal:" MU ":" SIGMA ":" LO ":" HI   normal density truncated to [LO, HI]
 //           | "points:" W ["@" C] ("," W ["@" C])*    explicit points, weights C > 0
 //   any K (preferences on the simplex, --bases K):

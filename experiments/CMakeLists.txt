@@ -4,7 +4,7 @@ add_library(rdfl_experiments decision_domain_lqr.cc decision_domain_tabular.cc e
   report/method_style.cc report/figure_index.cc report/returns_figure.cc reproduce/reproduce.cc reproduce/figures.cc reproduce/lqr_rows.cc reproduce/table_settings.cc reproduce/evidence_map.cc report/verdicts.cc
   sweep/cell_claims.cc sweep/folder_lock.cc sweep/input_fingerprint.cc sweep/progress.cc sweep/results_store.cc
   sweep/row_schema.cc sweep/run_sweep.cc sweep/sweep_definition.cc sweep/basis_returns.cc sweep/mo_metrics.cc
-  sweep/flat_row.cc sweep/sweep_completeness.cc sweep/merge_shards.cc)
+  sweep/flat_row.cc sweep/sweep_completeness.cc sweep/merge_shards.cc sweep/definition_cells.cc sweep/cell_key.cc)
 # GitCommit() and RdflVersion() (version.cc) from a header regenerated at every build, not at configure.
 set(RDFL_GIT_COMMIT_HEADER ${PROJECT_BINARY_DIR}/generated/rdfl_git_commit.h)
 add_custom_target(rdfl_git_commit

@@ -6,6 +6,7 @@
 
 #include "autodiff/implicit_gradient.h"
 #include "core/error.h"
+#include "core/parse.h"
 #include "core/rng.h"
 #include "solvers/planner.h"
 
@@ -15,11 +16,12 @@ void GradientCheckOptions::Validate() const {
   if (max_full_params < 0) throw InputError("GradientCheckOptions.max_full_params: must be >= 0");
   if (directions < 1) throw InputError("GradientCheckOptions.directions: must be >= 1");
   if (!(rtol >= 0.0 && rtol < 1.0))
-    throw InputError(Cat("--rtol: must be a number in [0, 1) (got ", rtol, ")"));
+    throw InputError(Cat("--rtol: must be a number in [0, 1) (got ", RoundTripText(rtol), ")"));
   if (!(atol >= 0.0) || !std::isfinite(atol))
-    throw InputError(Cat("--atol: must be a finite number >= 0 (got ", atol, ")"));
+    throw InputError(Cat("--atol: must be a finite number >= 0 (got ", RoundTripText(atol), ")"));
   if (!(fd_step >= 0.0 && fd_step <= 0.1))
-    throw InputError(Cat("--fd-step: must be 'auto' or a step in (0, 0.1] (got ", fd_step, ")"));
+    throw InputError(
+        Cat("--fd-step: must be 'auto' or a step in (0, 0.1] (got ", RoundTripText(fd_step), ")"));
   if (!(fd_safety >= 1.0) || !std::isfinite(fd_safety))
     throw InputError("GradientCheckOptions.fd_safety: must be finite and >= 1");
   if (!(unroll_tolerance > 0.0)) throw InputError("GradientCheckOptions.unroll_tolerance: must be > 0");

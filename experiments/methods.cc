@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "core/error.h"
+#include "core/parse.h"
 #include "core/rng.h"
 
 namespace rdfl {
@@ -39,12 +40,12 @@ void TrainSettings::Validate() const {
     throw InputError(Cat("--restarts: must be in [1, 10000] (got ", restarts, ")"));
   ValidateLambda(lambda);
   if (delta && !(*delta >= 0.0 && std::isfinite(*delta)))
-    throw InputError(Cat("--delta: must be a finite number >= 0 (got ", *delta, ")"));
+    throw InputError(Cat("--delta: must be a finite number >= 0 (got ", RoundTripText(*delta), ")"));
   if (delta && method != Method::kRdf) throw InputError("--delta: applies to --method rdf only");
   if (dual_steps < 1 || dual_steps > 1000)
     throw InputError(Cat("--dual-steps: must be in [1, 1000] (got ", dual_steps, ")"));
   if (pw_tolerance && !(*pw_tolerance > 0.0 && *pw_tolerance < 1.0))
-    throw InputError(Cat("--pw-tolerance: must be in (0, 1) (got ", *pw_tolerance, ")"));
+    throw InputError(Cat("--pw-tolerance: must be in (0, 1) (got ", RoundTripText(*pw_tolerance), ")"));
   if (pw_tolerance && method != Method::kRdf)
     throw InputError("--pw-tolerance: applies to --method rdf only");
   if (pw_tolerance && !HasIntervalFamily(pw.spec))
@@ -59,7 +60,7 @@ void TrainSettings::Validate() const {
         "--pw-rule adaptive: needs --pw-tolerance EPS for --method rdf (it bisects where the estimated "
         "error of the P(w) term is largest until it is <= EPS)");
   if (anneal_tau && !(*anneal_tau >= 1e-3 && *anneal_tau <= 1e3))
-    throw InputError(Cat("--anneal-tau: must be in [0.001, 1000] (got ", *anneal_tau, ")"));
+    throw InputError(Cat("--anneal-tau: must be in [0.001, 1000] (got ", RoundTripText(*anneal_tau), ")"));
   if (anneal_tau && method != Method::kDf && method != Method::kRdf)
     throw InputError("--anneal-tau: applies to --method df and rdf only");
   if (anneal_tau && pw_tolerance)

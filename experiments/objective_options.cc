@@ -4,6 +4,7 @@
 
 #include "core/enum_names.h"
 #include "core/error.h"
+#include "core/parse.h"
 
 namespace rdfl {
 
@@ -17,7 +18,7 @@ std::string ToString(GradMode mode) { return EnumToString(mode, kGradModeNames);
 
 void ObjectiveOptions::ValidateTau(double tau) {
   if (!(tau >= kMinTau && tau <= kMaxTau))
-    throw InputError(Cat("--tau: must be in [", kMinTau, ", ", kMaxTau, "] (got ", tau, ")"));
+    throw InputError(Cat("--tau: must be in [", kMinTau, ", ", kMaxTau, "] (got ", RoundTripText(tau), ")"));
 }
 
 void ObjectiveOptions::Validate() const {
@@ -25,7 +26,7 @@ void ObjectiveOptions::Validate() const {
   // beyond the flag's range); --tau itself is held to [kMinTau, kMaxTau] by ValidateTau,
   // which its setting calls (experiments/solver_settings.cc).
   if (!(tau >= 0.0 && std::isfinite(tau)))
-    throw InputError(Cat("--tau: must be in [", kMinTau, ", ", kMaxTau, "] (got ", tau, ")"));
+    throw InputError(Cat("--tau: must be in [", kMinTau, ", ", kMaxTau, "] (got ", RoundTripText(tau), ")"));
   if (threads < 1 || threads > 1024)
     throw InputError(Cat("--threads: must be in [1, 1024] (got ", threads, ")"));
   const int max_it = ReuseOptions::kMaxIterations;
@@ -34,8 +35,8 @@ void ObjectiveOptions::Validate() const {
         Cat("--chains: must be in [1, ", ReuseOptions::kMaxChains, "] (got ", reuse.chains, ")"));
   const double lo = ReuseOptions::kMinKrylovTolerance, hi = ReuseOptions::kMaxKrylovTolerance;
   if (!(reuse.krylov.tolerance >= lo && reuse.krylov.tolerance <= hi))
-    throw InputError(
-        Cat("--krylov-tolerance: must be in [", lo, ", ", hi, "] (got ", reuse.krylov.tolerance, ")"));
+    throw InputError(Cat("--krylov-tolerance: must be in [", lo, ", ", hi, "] (got ",
+                         RoundTripText(reuse.krylov.tolerance), ")"));
   if (reuse.krylov.max_iterations < 0 || reuse.krylov.max_iterations > max_it)
     throw InputError(Cat("--krylov-iterations: must be in [0, ", max_it, "] (0: always factorise) (got ",
                          reuse.krylov.max_iterations, ")"));
@@ -54,7 +55,7 @@ std::vector<PreferenceTerm> DfTerms(const Preference& w_train) { return {{w_trai
 
 void ValidateLambda(double lambda) {
   if (!(lambda >= 0.0 && lambda <= kMaxLambda))
-    throw InputError(Cat("--lambda: must be in [0, ", kMaxLambda, "] (got ", lambda, ")"));
+    throw InputError(Cat("--lambda: must be in [0, ", kMaxLambda, "] (got ", RoundTripText(lambda), ")"));
 }
 
 std::vector<PreferenceTerm> RdfTerms(const Quadrature& q, const Preference& w_train, double lambda) {

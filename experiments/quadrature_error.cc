@@ -100,7 +100,7 @@ QuadratureChoice ChooseQuadrature(const Domain& domain, const PwOptions& pw, dou
                                   const Preference& w_train, const Eigen::VectorXd& theta,
                                   const ObjectiveOptions& options, double gradient_scale) {
   if (!(tolerance > 0.0 && tolerance < 1.0))
-    throw InputError(Cat("--pw-tolerance: must be in (0, 1) (got ", tolerance, ")"));
+    throw InputError(Cat("--pw-tolerance: must be in (0, 1) (got ", RoundTripText(tolerance), ")"));
   if (!HasIntervalFamily(pw.spec))
     throw InputError(Cat("--pw-tolerance: P(w) ", Quoted(pw.spec, 60),
                          " has fixed nodes (points:, simplex:, dirichlet:); the tolerance applies to "
@@ -301,7 +301,7 @@ QuadratureChoice ChooseAdaptiveQuadrature(const Domain& domain, const PwOptions&
                                           const Preference& w_train, const Eigen::VectorXd& theta,
                                           const ObjectiveOptions& options, double gradient_scale) {
   if (!(tolerance > 0.0 && tolerance < 1.0))
-    throw InputError(Cat("--pw-tolerance: must be in (0, 1) (got ", tolerance, ")"));
+    throw InputError(Cat("--pw-tolerance: must be in (0, 1) (got ", RoundTripText(tolerance), ")"));
   (void)w_train;  // adaptive refuses ;exclude=, the only use of w_train in a spec
   const std::vector<IntervalFamilyTerm> terms = AdaptiveIntervalTerms(pw);
   const Stopwatch watch;

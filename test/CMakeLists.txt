@@ -49,6 +49,7 @@ add_executable(rdfl_tests
   output_paths_test.cc
   toy_domain_test.cc
   reliability_test.cc
+  trust_input_test.cc
   gmres_test.cc
   implicit_gradient_test.cc
   objective_test.cc
@@ -110,7 +111,7 @@ set_tests_properties(linear_point_out_of_tree PROPERTIES TIMEOUT 400 LABELS plug
 
 # Fuzzing (test/fuzz): the checked-in corpora replayed through each harness in this
 # build, and — where clang is installed — a short libFuzzer run of each harness.
-foreach(harness IN ITEMS pw_spec config matrix_market)
+foreach(harness IN ITEMS pw_spec config matrix_market sweep_rows cli)
   add_executable(rdfl_fuzz_replay_${harness} fuzz/fuzz_${harness}.cc fuzz/replay_main.cc)
   add_test(NAME fuzz_corpus_${harness} COMMAND rdfl_fuzz_replay_${harness} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${harness})
   set_tests_properties(fuzz_corpus_${harness} PROPERTIES LABELS fuzz)
@@ -118,6 +119,8 @@ endforeach()
 target_link_libraries(rdfl_fuzz_replay_pw_spec PRIVATE rdfl_core)
 target_link_libraries(rdfl_fuzz_replay_config PRIVATE rdfl_cli)
 target_link_libraries(rdfl_fuzz_replay_matrix_market PRIVATE rdfl_domains)
+target_link_libraries(rdfl_fuzz_replay_sweep_rows PRIVATE rdfl_experiments)
+target_link_libraries(rdfl_fuzz_replay_cli PRIVATE rdfl_cli)
 find_program(RDFL_CLANGXX NAMES clang++ clang++-14)
 set(RDFL_FUZZ_SECONDS 15 CACHE STRING "seconds each libFuzzer harness runs in the fuzz_short test")
 if(RDFL_CLANGXX)

@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "core/memory_budget.h"
+#include "core/regular_file.h"
 #include "domains/common/mle.h"
 #include "domains/file/matrix_market.h"
 
@@ -56,9 +57,8 @@ struct Files {
       const auto it = ExampleFiles().find(name);
       return std::make_unique<std::istringstream>(it == ExampleFiles().end() ? "" : it->second);
     }
-    auto in = std::make_unique<std::ifstream>(Path(name));
-    if (!*in) throw InputError(Cat(Path(name), ": cannot read the file"));
-    return in;
+    // Read whole through the type check: a FIFO or /dev/zero named as a file would block or never end.
+    return std::make_unique<std::istringstream>(ReadRegularFile(Path(name), Path(name)));
   }
   MatrixMarket Read(const std::string& name) const { return ParseMatrixMarket(*Open(name), Path(name)); }
   MatrixMarket ReadSized(const std::string& name, int rows, int cols, const char* what) const {

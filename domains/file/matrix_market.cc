@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/regular_file.h"
 
 namespace rdfl {
 
@@ -31,8 +32,7 @@ Eigen::MatrixXd MatrixMarket::ToDense() const {
 }
 
 MatrixMarket ReadMatrixMarket(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(Cat(path, ": cannot read the file"));
+  std::istringstream in(ReadRegularFile(path, path));
   return ParseMatrixMarket(in, path);
 }
 

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/parse.h"
 #include "core/stopwatch.h"
 #include "experiments/quadrature_error.h"
 
@@ -36,7 +37,7 @@ LadderEstimate EstimateByLadder(const Domain& domain, const PwOptions& pw, const
 
 void BenchQuadratureOptions::Validate(const PwOptions& pw) const {
   if (tolerance && !(*tolerance > 0.0 && *tolerance < 1.0))
-    throw InputError(Cat("--pw-tolerance: must be in (0, 1) (got ", *tolerance, ")"));
+    throw InputError(Cat("--pw-tolerance: must be in (0, 1) (got ", RoundTripText(*tolerance), ")"));
   if (reference_pieces && (*reference_pieces < 1 || *reference_pieces > kMaxAdaptivePieces * 4))
     throw InputError(Cat("--pw-reference: must be in [1, ", kMaxAdaptivePieces * 4, "] pieces (got ",
                          *reference_pieces, ")"));

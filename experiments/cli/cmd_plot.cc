@@ -284,12 +284,14 @@ int RunPlot(const std::vector<std::string>& args) {
   const auto rows = ResultsStore::ReadRows(dir);
   if (rows.empty()) throw InputError(Cat("plot: '", dir, "/results.jsonl' has no finished cells"));
   // An unfinished sweep (or one shard's folder) is plotted as far as it goes, with a note.
-  const std::string missing = MissingCellsNote(CompletenessOf(dir, static_cast<int>(rows.size())));
+  const std::string missing = MissingCellsNote(CompletenessOf(dir, rows));
   if (!missing.empty()) std::cerr << "plot: " << dir << ": " << missing << "; plotting the finished ones\n";
   const std::string out = dir + "/plots";
   CreateFolders(out, "plot");
   RemoveStrayTemporaries(out, {}, /*only_dead_owners=*/true);  // left by a plot that was killed
   const auto groups = Aggregate(rows);
+  // Before any figure: a statistic that is not finite stops the plot with nothing drawn.
+  const std::string metrics = MetricsMarkdown(groups, rows);
   FigureIndex index;
   for (const auto& [key, methods] : groups) {
     const std::string tag = GroupFileTag(key);
@@ -298,7 +300,7 @@ int RunPlot(const std::vector<std::string>& args) {
     RenderMetrics(methods, where, out, tag, &index);
     RenderLambdaFigures(methods, where, out, tag, &index);
   }
-  WriteFileAtomic(out + "/metrics.md", MetricsMarkdown(groups, rows));
+  WriteFileAtomic(out + "/metrics.md", metrics);
   index.Write(out, "Figures of the sweep " + dir, "rdfl plot " + dir);
   std::cout << "plot: " << groups.size() << " group(s) of " << rows.size() << " cells rendered into " << out
             << "\n";
@@ -323,7 +325,7 @@ int RunSelectLambda(const std::vector<std::string>& args) {
   const double delta = ParseDouble(delta_text, "--delta");
   if (delta < 0.0) throw InputError(Cat("--delta: must be >= 0 (got ", delta_text, ")"));
   const auto rows = ResultsStore::ReadRows(dir);
-  const SweepCompleteness completeness = CompletenessOf(dir, static_cast<int>(rows.size()));
+  const SweepCompleteness completeness = CompletenessOf(dir, rows);
   if (const std::string missing = MissingCellsNote(completeness); !missing.empty())
     std::cerr << "select-lambda: " << dir << ": " << missing << "; choosing from the finished ones\n";
   const auto groups = Aggregate(rows);

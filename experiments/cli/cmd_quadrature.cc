@@ -111,7 +111,8 @@ int RunQuadrature(const std::vector<std::string>& args) {
   std::vector<double> tolerance_list;
   for (const auto& t : Split(tolerances, ',')) {
     const double x = ParseDouble(Trim(t), "--tolerances");
-    if (!(x > 0.0 && x < 1.0)) throw InputError(Cat("--tolerances: each must be in (0, 1) (got ", x, ")"));
+    if (!(x > 0.0 && x < 1.0))
+      throw InputError(Cat("--tolerances: each must be in (0, 1) (got ", RoundTripText(x), ")"));
     tolerance_list.push_back(x);
   }
   std::vector<int> point_list;

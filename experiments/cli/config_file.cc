@@ -44,7 +44,8 @@ void RefuseEmptyValues(const po::parsed_options& parsed, const std::string& wher
 
 std::string ReadConfigText(const std::string& path) {
   const std::string where = Cat("--config ", Quoted(path));
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  // O_NONBLOCK: opening a FIFO without a writer would wait forever (its type is refused below).
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) throw InputError(Cat("--config: cannot read ", Quoted(path), " (", std::strerror(errno), ")"));
   struct stat st {};
   if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {

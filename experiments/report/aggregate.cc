@@ -4,25 +4,43 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/parse.h"
 #include "experiments/sweep/mo_metrics.h"
 
 namespace rdfl {
 
+namespace {
+// The largest magnitude of the values: sums and squares are taken of values / scale, so
+// that finite values near the largest double (a return of -1e308 in a hand-edited row)
+// give a finite mean and standard deviation instead of ± inf.
+double Scale(const std::vector<double>& values) {
+  double scale = 0.0;
+  for (double v : values) scale = std::max(scale, std::abs(v));
+  return scale > 0.0 && std::isfinite(scale) ? scale : 1.0;
+}
+}  // namespace
+
 double Stat::mean() const {
+  if (values.empty()) return 0.0;
+  const double scale = Scale(values);
   double s = 0.0;
-  for (double v : values) s += v;
-  return values.empty() ? 0.0 : s / values.size();
+  for (double v : values) s += v / scale;
+  return s / static_cast<double>(values.size()) * scale;
 }
 
 double Stat::stddev() const {
   if (values.size() < 2) return 0.0;
-  const double m = mean();
+  const double scale = Scale(values);
+  double m = 0.0;
+  for (double v : values) m += v / scale;
+  m /= static_cast<double>(values.size());
   double s = 0.0;
-  for (double v : values) s += (v - m) * (v - m);
-  return std::sqrt(s / (values.size() - 1));
+  for (double v : values) s += (v / scale - m) * (v / scale - m);
+  return std::sqrt(s / static_cast<double>(values.size() - 1)) * scale;
 }
 
-std::string MethodStats::label() const { return method == "rdf" ? Cat("rdf λ=", lambda) : method; }
+// λ in as many digits as tell two values apart (0.1 and 0.1000000000001 are two cells).
+std::string MethodStats::label() const { return method == "rdf" ? "rdf λ=" + RoundTripText(lambda) : method; }
 
 namespace {
 int MethodOrder(const std::string& m) {
@@ -31,7 +49,11 @@ int MethodOrder(const std::string& m) {
   if (m == "true") return 2;
   return 3;
 }
-std::string WText(const nlohmann::json& w) { return w.is_number() ? Cat(w.get<double>()) : w.dump(); }
+// Groups are keyed as cells are, exactly: a number in round-trip digits (0.5 and
+// 0.5000000000001 are two cells, so two groups), a list as JSON writes it (also exact).
+std::string WText(const nlohmann::json& w) {
+  return w.is_number() ? RoundTripText(w.get<double>()) : w.dump();
+}
 
 Eigen::VectorXd PreferenceOf(const nlohmann::json& w) {
   if (w.is_number()) return Eigen::Vector2d(w.get<double>(), 1.0 - w.get<double>());
@@ -55,7 +77,7 @@ std::string DisplayPreference(const std::string& w_train_json) {
   const nlohmann::json w = nlohmann::json::parse(w_train_json, nullptr, false);
   if (!w.is_array()) return w_train_json;
   std::string text;
-  for (const auto& x : w) text += (text.empty() ? "" : "/") + Cat(x.get<double>());
+  for (const auto& x : w) text += (text.empty() ? "" : "/") + RoundTripText(x.get<double>());
   return text;
 }
 

@@ -1,5 +1,6 @@
 #include "experiments/report/metrics_table.h"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -9,8 +10,13 @@ namespace rdfl {
 
 namespace {
 
-std::string MeanStd(const Stat& s) {
+// A statistic that is not finite (a hypervolume of returns near the largest double
+// overflows) is refused, never printed as "inf" in a table that otherwise looks fine.
+std::string MeanStd(const Stat& s, const std::string& where) {
   if (s.values.empty()) return "–";
+  if (!std::isfinite(s.mean()) || !std::isfinite(s.stddev()))
+    throw NumericalError(Cat(where, ": the mean or standard deviation is not finite (", s.mean(), " ± ",
+                             s.stddev(), "); the rows hold numbers too large to aggregate"));
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.4g ± %.2g", s.mean(), s.stddev());
   return buf;
@@ -42,6 +48,10 @@ std::string MetricsMarkdown(const std::map<GroupKey, std::vector<MethodStats>>& 
       if (GroupKeyOf(r) == key) members.push_back(r);
     const Eigen::VectorXd reference = HypervolumeReference(members);
     const int K = methods.empty() ? 2 : methods.front().num_bases;
+    if (!reference.allFinite())
+      throw NumericalError(Cat("plot: metrics.md, ", GroupTitle(key), ": the hypervolume reference point ",
+                               VectorText(reference),
+                               " is not finite; the rows hold returns too large to compare"));
     md << "\n## " << GroupTitle(key) << "\n\n";
     if (reference.size() == 0)
       md << "No row of this group has per-basis returns (rows of schema 1).\n\n";
@@ -51,11 +61,13 @@ std::string MetricsMarkdown(const std::map<GroupKey, std::vector<MethodStats>>& 
       md << "K = " << K << ": no hypervolume (computed for K <= " << kMaxHypervolumeBases << ").\n\n";
     md << "| method | seeds | J(avg) | EUM | hypervolume |\n|---|---|---|---|---|\n";
     for (const auto& m : methods) {
+      const std::string where = Cat("plot: metrics.md, ", GroupTitle(key), ", ", m.label());
       const std::string note = m.rows_without_returns > 0 ? Cat(" (", m.rows_without_returns,
                                                                 " rows of schema 1: no EUM, hypervolume)")
                                                           : "";
-      md << "| " << m.label() << note << " | " << m.J_avg.values.size() << " | " << MeanStd(m.J_avg) << " | "
-         << MeanStd(m.EUM) << " | " << MeanStd(m.hypervolume) << " |\n";
+      md << "| " << m.label() << note << " | " << m.J_avg.values.size() << " | "
+         << MeanStd(m.J_avg, where + ", J(avg)") << " | " << MeanStd(m.EUM, where + ", EUM") << " | "
+         << MeanStd(m.hypervolume, where + ", hypervolume") << " |\n";
     }
   }
   return md.str();

@@ -3,12 +3,14 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/parse.h"
 
 namespace rdfl {
 
 void VerdictThresholds::Validate() const {
   const auto check = [](double x, const char* name) {
-    if (!(x >= 0.0 && x <= 1.0)) throw InputError(Cat(name, ": must be in [0, 1] (got ", x, ")"));
+    if (!(x >= 0.0 && x <= 1.0))
+      throw InputError(Cat(name, ": must be in [0, 1] (got ", RoundTripText(x), ")"));
   };
   check(min_effect_fraction, "minimum effect fraction");
   check(delta_fraction, "δ fraction");

@@ -12,6 +12,7 @@
 #include "core/parse.h"
 #include "core/plugin_api.h"
 #include "core/plugin_loader.h"
+#include "core/regular_file.h"
 
 namespace rdfl {
 
@@ -29,6 +30,11 @@ Kind KindOf(const std::string& path) {
 }  // namespace
 
 std::string FileContentHash(const std::string& path, const std::string& what) {
+  // A FIFO or device named by a domain option would block or never end: refused by type.
+  if (const std::string kind = FileKind(path); kind == "missing")
+    throw InputError(Cat(what, ": cannot read '", path, "'"));
+  else if (!kind.empty())
+    throw InputError(Cat(what, ": '", path, "' is ", kind, ", not a regular file"));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(Cat(what, ": cannot read '", path, "'"));
   std::uint64_t h = 1469598103934665603ULL;  // FNV-1a, as the cell keys

@@ -13,23 +13,21 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/regular_file.h"
 #include "experiments/file_output.h"
 #include "experiments/json_io.h"
 #include "experiments/sweep/cell_claims.h"
+#include "experiments/sweep/definition_cells.h"
 #include "experiments/sweep/folder_lock.h"
 #include "experiments/sweep/results_store.h"
+#include "experiments/sweep/sweep_completeness.h"
 #include "experiments/sweep/sweep_definition.h"
 
 namespace rdfl {
 
 namespace {
 
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string ReadText(const std::string& path) { return ReadRegularFile(path, Cat("merge: ", path)); }
 
 bool IsNonEmptyFolder(const std::string& dir) {
   DIR* d = ::opendir(dir.c_str());
@@ -61,15 +59,11 @@ Shard ReadShard(const std::string& dir) {
   if (::stat(path.c_str(), &st) != 0)
     throw InputError(
         Cat("merge: '", dir, "' holds no sweep (no manifest.json); give sweep or shard folders"));
-  s.manifest = nlohmann::json::parse(ReadText(path), nullptr, false);
-  bool valid =
-      s.manifest.is_object() && s.manifest.contains("definition") && s.manifest.at("definition").is_object();
   try {
-    if (valid) CountCells(s.manifest.at("definition"));  // reads every field a merge needs
-  } catch (const nlohmann::json::exception&) {
-    valid = false;
+    s.manifest = {{"definition", ReadManifestDefinition(dir, /*required=*/true)}};
+  } catch (const InputError& e) {
+    throw InputError(Cat("merge: ", e.what()));
   }
-  if (!valid) throw InputError(Cat("merge: ", path, ": not a valid manifest (no readable sweep definition)"));
   // A live process still computing cells of this folder would append rows the merge
   // never sees; they would be missing from OUT without anything saying why.
   const auto running = CellClaims::LiveOwners(dir);
@@ -77,6 +71,11 @@ Shard ReadShard(const std::string& dir) {
     throw InputError(Cat("merge: '", dir, "' is still running (process ", running.front(),
                          " holds a claim there); merge when its sweep has finished"));
   s.rows = ResultsStore::ReadRows(dir);
+  try {
+    CompletenessOf(dir, s.rows);  // every row a cell of the definition, each once
+  } catch (const InputError& e) {
+    throw InputError(Cat("merge: ", e.what()));
+  }
   return s;
 }
 
@@ -174,7 +173,7 @@ MergeSummary MergeShards(const std::string& out, const std::vector<std::string>&
     store = std::make_unique<ResultsStore>(out, lock);
   }
   for (const auto& row : merged) store->Append(row);
-  summary.cells = CompletenessOf(out, static_cast<int>(merged.size()));
+  summary.cells = CompletenessOf(out, merged);
   return summary;
 }
 

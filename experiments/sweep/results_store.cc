@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/regular_file.h"
 #include "experiments/json_io.h"
 #include "experiments/sweep/flat_row.h"
 #include "experiments/sweep/row_schema.h"
@@ -76,12 +77,10 @@ std::vector<nlohmann::json> ResultsStore::ReadRows(const std::string& dir) {
   if (::stat(dir.c_str(), &st) != 0) throw InputError(Cat("'", dir, "': no such folder"));
   if (!S_ISDIR(st.st_mode)) throw InputError(Cat("'", dir, "' is not a folder (expected a sweep folder)"));
   const std::string path = dir + "/" + kJsonl;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(Cat("'", dir, "' holds no sweep results (no ", kJsonl, ")"));
-  std::stringstream text;
-  text << in.rdbuf();
+  if (FileKind(path) == "missing")
+    throw InputError(Cat("'", dir, "' holds no sweep results (no ", kJsonl, ")"));
   std::vector<nlohmann::json> rows;
-  ParseLines(text.str(), 1, path, &rows);
+  ParseLines(ReadRegularFile(path, path), 1, path, &rows);
   return rows;
 }
 

@@ -82,6 +82,33 @@ void ValidateSweepRow(const nlohmann::json& row, const std::string& where) {
       "pw", [](const nlohmann::json& v) { return v.is_string(); }, "a P(w) spec string");
   c.Need("w_train", IsPreference, "a number or a list of numbers");
   c.Need("seed_index", IsIndex, "an integer >= 0");
+  // Optional fields that results.csv (flat_row.cc) and the reports read: checked when
+  // present, so a hand-written row cannot reach them as the wrong kind (was exit 4).
+  if (row.contains("domain_options"))
+    c.Need(
+        "domain_options",
+        [](const nlohmann::json& v) {
+          if (!v.is_array()) return false;
+          for (const auto& x : v)
+            if (!x.is_string()) return false;
+          return true;
+        },
+        "a list of KEY=VALUE strings");
+  if (row.contains("regions") && !row["regions"].is_null())
+    c.Need(
+        "regions",
+        [](const nlohmann::json& v) {
+          if (!v.is_array()) return false;
+          for (const auto& r : v)
+            if (!r.is_object() || !r.contains("pw") || !r["pw"].is_string() || !r.contains("J_avg") ||
+                !r["J_avg"].is_number())
+              return false;
+          return true;
+        },
+        "a list of {\"pw\": spec, \"J_avg\": number}");
+  if (row.contains("axes") && !row["axes"].is_null())
+    c.Need(
+        "axes", [](const nlohmann::json& v) { return v.is_object(); }, "an object of axis values");
   for (const char* f : {"J_train", "J_avg"})
     c.Need(
         f, [](const nlohmann::json& v) { return v.is_number(); }, "a number");

@@ -15,6 +15,7 @@
 #include "experiments/json_io.h"
 #include "experiments/parallel.h"
 #include "experiments/sweep/basis_returns.h"
+#include "experiments/sweep/definition_cells.h"
 #include "experiments/sweep/mo_metrics.h"
 #include "experiments/sweep/progress.h"
 #include "experiments/sweep/results_store.h"
@@ -82,13 +83,7 @@ void CheckManifest(const SweepDefinition& definition, const SweepRunOptions& opt
     throw InputError(Cat("--out: '", options.out_dir,
                          "' already holds a sweep; add --resume to finish it, or choose "
                          "another folder"));
-  std::ifstream in(path);
-  nlohmann::json saved;
-  try {
-    saved = nlohmann::json::parse(in).at("definition");
-  } catch (const nlohmann::json::exception&) {
-    throw InputError(Cat(path, ": not a valid manifest"));
-  }
+  const nlohmann::json saved = ReadManifestDefinition(options.out_dir, /*required=*/true);
   const auto diffs = DefinitionDifferences(saved, current);
   if (!diffs.empty()) {
     std::string list;
@@ -101,11 +96,17 @@ void CheckManifest(const SweepDefinition& definition, const SweepRunOptions& opt
 
 // Every row must be a cell of this sweep: a row of another sweep (or a hand-written one)
 // would otherwise be averaged into the figures.
-void CheckRowsBelong(const ResultsStore& store, const std::vector<SweepCell>& cells, const std::string& dir) {
+void CheckRowsBelong(const ResultsStore& store, const std::vector<SweepCell>& cells, const std::string& dir,
+                     const SweepDefinition& definition) {
   std::set<std::string> keys;
   for (const auto& c : cells) keys.insert(c.key);
   const auto rows = store.rows();
+  // And each row's values are its cell's (sizes, finiteness: definition_cells.h), so that a
+  // hand-edited row is refused here rather than skipped as finished and refused by plot.
+  const auto expected = DefinitionCells(definition.ToJson(), dir + "/manifest.json");
   for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (keys.count(rows[i]["key"].get<std::string>()))
+      CheckRowAgainstCells(rows[i], expected, Cat(dir, "/", ResultsStore::kJsonl, ":", i + 1));
     const std::string key = rows[i]["key"];
     if (!keys.count(key))
       throw InputError(
@@ -156,7 +157,7 @@ SweepPlan PrepareSweep(const SweepDefinition& definition, const SweepRunOptions&
     RemoveStrayTemporaries(options.out_dir, SweepFiles(), false);  // no live writer: we hold the lock
     plan.store = std::make_unique<ResultsStore>(options.out_dir, lock);
   }
-  CheckRowsBelong(*plan.store, plan.cells, options.out_dir);
+  CheckRowsBelong(*plan.store, plan.cells, options.out_dir, definition);
   for (const auto& c : plan.cells) {
     if (c.index % options.shard_count != options.shard_index) continue;
     ++plan.summary.total;

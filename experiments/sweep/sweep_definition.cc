@@ -10,6 +10,7 @@
 #include "core/rng.h"
 #include "experiments/json_io.h"
 #include "experiments/solver_settings.h"
+#include "experiments/sweep/definition_cells.h"
 
 namespace rdfl {
 
@@ -114,17 +115,6 @@ long long CellCount(const SweepDefinition& d) {
     per_combination += m == Method::kRdf ? static_cast<long long>(d.lambdas.size()) : 1;
   return per_combination * static_cast<long long>(d.w_trains.size()) * static_cast<long long>(d.pws.size()) *
          d.seeds;
-}
-
-std::string HashKey(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
 }
 
 std::vector<std::string> CanonicalDomainOptions(const std::vector<std::string>& options) {
@@ -299,16 +289,7 @@ std::vector<SweepCell> EnumerateCells(const SweepDefinition& d) {
 }
 
 int CountCells(const nlohmann::json& definition) {
-  if (definition.contains("variants")) {
-    int n = 0;
-    for (const auto& [label, v] : definition.at("variants").items()) n += CountCells(v);
-    return n;
-  }
-  int per_combination = 0;  // cells per (w_train, P(w), seed): one per method, one per λ for RDF
-  for (const auto& m : definition.at("methods"))
-    per_combination += m.get<std::string>() == "rdf" ? static_cast<int>(definition.at("lambdas").size()) : 1;
-  return per_combination * static_cast<int>(definition.at("w_trains").size()) *
-         static_cast<int>(definition.at("pws").size()) * definition.at("seeds").get<int>();
+  return static_cast<int>(DefinitionCells(definition, "manifest.json").size());
 }
 
 std::vector<std::string> DefinitionDifferences(const nlohmann::json& before, const nlohmann::json& after) {

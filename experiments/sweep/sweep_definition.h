@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "experiments/methods.h"
+#include "experiments/sweep/cell_key.h"
 
 namespace rdfl {
 
@@ -92,14 +93,12 @@ void CheckCellCount(const SweepDefinition& definition);
 std::vector<SweepCell> EnumerateCells(const SweepDefinition& definition);
 
 // The number of cells of a manifest's definition (its JSON, as ToJson writes it), without
-// the domains: what `plot`, `select-lambda` and `merge` compare the rows they find with.
+// the domains (DefinitionCells, definition_cells.h; InputError for a definition it cannot read).
 int CountCells(const nlohmann::json& definition);
 
 // The fields whose values differ between two manifests' definitions, "key: a -> b"; a
 // list that differs is shown whole ("domain_options: [] -> [\"spacing=0.25\"]").
 std::vector<std::string> DefinitionDifferences(const nlohmann::json& before, const nlohmann::json& after);
-
-std::string HashKey(const std::string& text);
 
 // Domain options in a canonical order (sorted by key; spaces around '=' removed), so
 // that the order they were given in does not change a cell's key.

@@ -1,5 +1,5 @@
-# libFuzzer harnesses for the parsers of untrusted text: P(w) specs, --config files and
-# Matrix Market files. A standalone project because libFuzzer needs clang:
+# libFuzzer harnesses for the parsers of untrusted text: P(w) specs, --config files,
+# Matrix Market files and sweep folders (manifest + rows). A standalone project because libFuzzer needs clang:
 #   cmake -S test/fuzz -B build/fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++
 #   cmake --build build/fuzz && build/fuzz/fuzz_pw_spec test/fuzz/corpus/pw_spec
 # test/fuzz/run_fuzzers.sh does this and runs each for a given time (ctest: fuzz_short).
@@ -26,5 +26,14 @@ target_link_libraries(fuzz_pw_spec PRIVATE Eigen3::Eigen)
 add_executable(fuzz_config fuzz_config.cc ${parsers} ${RDFL_ROOT}/core/domain_config.cc
   ${RDFL_ROOT}/experiments/cli/config_file.cc)
 target_link_libraries(fuzz_config PRIVATE Eigen3::Eigen Boost::program_options)
-add_executable(fuzz_matrix_market fuzz_matrix_market.cc ${RDFL_ROOT}/domains/file/matrix_market.cc)
+add_executable(fuzz_matrix_market fuzz_matrix_market.cc ${RDFL_ROOT}/domains/file/matrix_market.cc
+  ${RDFL_ROOT}/core/regular_file.cc ${RDFL_ROOT}/core/parse.cc)
 target_link_libraries(fuzz_matrix_market PRIVATE Eigen3::Eigen)
+# What plot, select-lambda, merge and sweep --resume read from a sweep folder.
+add_executable(fuzz_sweep_rows fuzz_sweep_rows.cc ${parsers} ${RDFL_ROOT}/core/regular_file.cc
+  ${RDFL_ROOT}/experiments/sweep/row_schema.cc ${RDFL_ROOT}/experiments/sweep/definition_cells.cc
+  ${RDFL_ROOT}/experiments/sweep/cell_key.cc ${RDFL_ROOT}/experiments/sweep/mo_metrics.cc
+  ${RDFL_ROOT}/experiments/report/aggregate.cc ${RDFL_ROOT}/experiments/report/metrics_table.cc)
+target_link_libraries(fuzz_sweep_rows PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
+# The command-line harness (fuzz_cli.cc) needs the whole engine; it is replayed over its
+# corpus by the main build (ctest fuzz_corpus_cli), not built here.

@@ -15,12 +15,14 @@ int main(int argc, char** argv) {
   namespace fs = std::filesystem;
   int files = 0;
   for (int i = 1; i < argc; ++i) {
+    // Absolute: a harness may change the working folder (fuzz_cli runs in a scratch one).
+    const fs::path arg = fs::absolute(argv[i]);
     std::vector<fs::path> paths;
-    if (fs::is_directory(argv[i])) {
-      for (const auto& e : fs::directory_iterator(argv[i]))
+    if (fs::is_directory(arg)) {
+      for (const auto& e : fs::directory_iterator(arg))
         if (e.is_regular_file()) paths.push_back(e.path());
     } else {
-      paths.emplace_back(argv[i]);
+      paths.push_back(arg);
     }
     for (const auto& p : paths) {
       std::ifstream in(p, std::ios::binary);
