@@ -17,14 +17,27 @@ option(RDFL_BUILD_BENCHMARKS "Build the Google Benchmark kernels (if found)" ON)
 option(RDFL_WITH_MPI "Spread rdfl sweep over MPI ranks under mpirun/srun (if MPI is found)" ON)
 option(RDFL_PYTHON "Build the Python module `import rdfl` (if pybind11 and Python 3 with NumPy are found)" ON)
 
+# ccache, with paths rewritten relative to this source tree (base_dir) and the build
+# directory left out of the hash, so that a fresh clone in another folder (CI) reuses the
+# objects an earlier clone compiled. Settings the user exported win.
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  set(RDFL_CCACHE_ENV)
+  if(NOT DEFINED ENV{CCACHE_BASEDIR})
+    list(APPEND RDFL_CCACHE_ENV "CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}")
+  endif()
+  if(NOT DEFINED ENV{CCACHE_NOHASHDIR} AND NOT DEFINED ENV{CCACHE_HASHDIR})
+    list(APPEND RDFL_CCACHE_ENV "CCACHE_NOHASHDIR=1")
+  endif()
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env ${RDFL_CCACHE_ENV} ${CCACHE_PROGRAM})
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
 if(RDFL_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1 after the build type's -O3: what the ASan documentation recommends, and it halves
+  # the sanitized build (UBSan's checks make -O3 compile slowly: 108 s vs 240 s for
+  # solvers/soft_lqr.cc, measured for issue 28).
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -55,18 +55,29 @@ add_executable(rdfl_tests
   sparse_lu_test.cc
   system_solver_test.cc)
 target_link_libraries(rdfl_tests PRIVATE rdfl_cli doctest::doctest)
-target_compile_definitions(rdfl_tests PRIVATE RDFL_BINARY="$<TARGET_FILE:rdfl>")
 add_dependencies(rdfl_tests rdfl)
+# The absolute paths the tests need (built binaries, plugins, this folder) live in one
+# generated header, rdfl_test_paths.h, included only by the files that use them: as
+# compile definitions they would differ between two clones and make every test object a
+# compiler-cache miss in a fresh clone (issue 28).
+set(RDFL_TEST_PATHS "#pragma once\n#define RDFL_BINARY \"$<TARGET_FILE:rdfl>\"\n")
+string(APPEND RDFL_TEST_PATHS "#define RDFL_TEST_SOURCE_DIR \"${CMAKE_CURRENT_SOURCE_DIR}\"\n")
+target_include_directories(rdfl_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+if(RDFL_SANITIZE)
+  # Under ASan the long grids run a sample of their cases (test_util.h: kSanitized).
+  target_compile_definitions(rdfl_tests PRIVATE RDFL_SANITIZED)
+endif()
 # rdfl sweep under mpirun (experiments/sweep/mpi_sweep.h), only when CMake found MPI.
 if(MPI_CXX_FOUND)
   target_sources(rdfl_tests PRIVATE mpi_sweep_test.cc)
-  set_source_files_properties(mpi_sweep_test.cc PROPERTIES COMPILE_DEFINITIONS
-    "RDFL_MPIEXEC=\"${MPIEXEC_EXECUTABLE}\";RDFL_TEST_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\";$<$<BOOL:${RDFL_SANITIZE}>:RDFL_SANITIZED>")
+  string(APPEND RDFL_TEST_PATHS "#define RDFL_MPIEXEC \"${MPIEXEC_EXECUTABLE}\"\n")
 endif()
-# The docs/sweeps.md snippet that sweep_rows_test.cc runs.
-set_source_files_properties(sweep_rows_test.cc PROPERTIES COMPILE_DEFINITIONS
-  "RDFL_TEST_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\"")
 doctest_discover_tests(rdfl_tests)
+# A test case's doctest suite is its ctest label; the labels say which CI phase runs it
+# (docs/reliability.md, "Which tests run where"): `statistical` (many random points, checks
+# numbers) and `end_to_end` (long runs of the binary) run in the normal phase only.
+include(${PROJECT_SOURCE_DIR}/cmake/DoctestSuiteLabels.cmake)
+rdfl_doctest_suite_labels(rdfl_tests SUITES statistical end_to_end)
 
 # Domain plugins (core/plugin_loader.h, docs/writing-a-domain.md). The fixtures are one
 # source compiled once per refusal case; the docs example is also built in-tree so the
@@ -77,24 +88,24 @@ foreach(kind IN ITEMS bad_version no_entry duplicate throws bad_models throwing)
   add_library(rdfl_plugin_fixture_${kind} MODULE plugin_fixtures.cc)
   target_compile_definitions(rdfl_plugin_fixture_${kind} PRIVATE RDFL_FIXTURE_${kind})
   target_link_libraries(rdfl_plugin_fixture_${kind} PRIVATE rdfl::rdfl)
-  target_compile_definitions(rdfl_tests PRIVATE RDFL_PLUGIN_FIXTURE_${kind}="$<TARGET_FILE:rdfl_plugin_fixture_${kind}>")
+  string(APPEND RDFL_TEST_PATHS "#define RDFL_PLUGIN_FIXTURE_${kind} \"$<TARGET_FILE:rdfl_plugin_fixture_${kind}>\"\n")
   add_dependencies(rdfl_tests rdfl_plugin_fixture_${kind})
 endforeach()
 # An LQR domain from a plugin (test/plugin_lqr_test.cc).
 add_library(rdfl_plugin_lqr_fixture MODULE plugin_lqr_fixture.cc)
 target_link_libraries(rdfl_plugin_lqr_fixture PRIVATE rdfl::rdfl)
-target_compile_definitions(rdfl_tests PRIVATE RDFL_PLUGIN_LQR_FIXTURE="$<TARGET_FILE:rdfl_plugin_lqr_fixture>")
+string(APPEND RDFL_TEST_PATHS "#define RDFL_PLUGIN_LQR_FIXTURE \"$<TARGET_FILE:rdfl_plugin_lqr_fixture>\"\n")
 add_dependencies(rdfl_tests rdfl_plugin_lqr_fixture)
 target_sources(rdfl_tests PRIVATE plugin_lqr_test.cc)
 add_library(rdfl_plugin_linear_point MODULE ${PROJECT_SOURCE_DIR}/docs/examples/linear-point/linear_point.cc
             ${PROJECT_SOURCE_DIR}/docs/examples/linear-point/linear_point_domain.cc)
 target_link_libraries(rdfl_plugin_linear_point PRIVATE rdfl::rdfl)
-target_compile_definitions(rdfl_tests PRIVATE RDFL_PLUGIN_LINEAR_POINT="$<TARGET_FILE:rdfl_plugin_linear_point>")
+string(APPEND RDFL_TEST_PATHS "#define RDFL_PLUGIN_LINEAR_POINT \"$<TARGET_FILE:rdfl_plugin_linear_point>\"\n")
 add_dependencies(rdfl_tests rdfl_plugin_linear_point)
 
 add_library(rdfl_plugin_windy_corridor MODULE ${PROJECT_SOURCE_DIR}/docs/examples/windy-corridor/windy_corridor.cc)
 target_link_libraries(rdfl_plugin_windy_corridor PRIVATE rdfl::rdfl)
-target_compile_definitions(rdfl_tests PRIVATE RDFL_PLUGIN_WINDY_CORRIDOR="$<TARGET_FILE:rdfl_plugin_windy_corridor>")
+string(APPEND RDFL_TEST_PATHS "#define RDFL_PLUGIN_WINDY_CORRIDOR \"$<TARGET_FILE:rdfl_plugin_windy_corridor>\"\n")
 add_dependencies(rdfl_tests rdfl_plugin_windy_corridor)
 # The gradient checker's sweep over every domain runs the example plugin in-process: its
 # source is compiled into the test binary and its entry point called directly.
@@ -107,6 +118,8 @@ set_tests_properties(plugin_out_of_tree PROPERTIES TIMEOUT 400 LABELS plugin RES
 add_test(NAME linear_point_out_of_tree
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/linear_point_out_of_tree.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(linear_point_out_of_tree PROPERTIES TIMEOUT 400 LABELS plugin RESOURCE_LOCK rdfl_install)
+
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/rdfl_test_paths.h CONTENT "${RDFL_TEST_PATHS}")
 
 # Fuzzing (test/fuzz): the checked-in corpora replayed through each harness in this
 # build, and — where clang is installed — a short libFuzzer run of each harness.
@@ -122,7 +135,8 @@ find_program(RDFL_CLANGXX NAMES clang++ clang++-14)
 set(RDFL_FUZZ_SECONDS 15 CACHE STRING "seconds each libFuzzer harness runs in the fuzz_short test")
 if(RDFL_CLANGXX)
   add_test(NAME fuzz_short COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzers.sh ${PROJECT_BINARY_DIR}/fuzz ${RDFL_FUZZ_SECONDS})
-  set_tests_properties(fuzz_short PROPERTIES LABELS fuzz TIMEOUT 900 ENVIRONMENT "RDFL_FUZZ_CXX=${RDFL_CLANGXX};RDFL_FUZZ_SEED=1")
+  # own_build: the harnesses are sanitized clang builds of their own, so the sanitized phase skips it.
+  set_tests_properties(fuzz_short PROPERTIES LABELS "fuzz;own_build" TIMEOUT 900 ENVIRONMENT "RDFL_FUZZ_CXX=${RDFL_CLANGXX};RDFL_FUZZ_SEED=1")
 else()
   message(STATUS "clang++ not found: the fuzz_short test (libFuzzer) is not registered; ./setup.sh installs clang")
 endif()

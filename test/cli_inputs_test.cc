@@ -14,6 +14,7 @@
 #include <set>
 #include <sstream>
 
+#include "rdfl_test_paths.h"  // generated: paths of the built binaries
 #include "test/test_util.h"
 
 using rdfl::Cat;
@@ -68,17 +69,17 @@ std::string WriteTemp(const std::string& name, const std::string& contents) {
 }  // namespace
 
 TEST_CASE("every flag of every command refuses an empty value: one line naming it, exit 2") {
-  int checked = 0;
+  int checked = 0, index = 0;
   for (const std::string command : kCommands)
     for (const Flag& f : FlagsOf(command)) {
-      if (!f.takes_value) continue;
+      if (!f.takes_value || !rdfl::test::InSanitizedSample(index++)) continue;
       const std::string args = command + " --" + f.name + " ''";
       INFO("rdfl ", args);
       CheckOneLineInputError(RunRdfl(args), "--" + f.name);
       CheckOneLineInputError(RunRdfl(command + " --" + f.name + "="), "--" + f.name);
       ++checked;
     }
-  CHECK(checked > 100);
+  CHECK(checked > 100 / rdfl::test::kSanitizedStride);
   // Positional arguments are flags too.
   CheckOneLineInputError(RunRdfl("plot ''"), "--dir: empty value");
   CheckOneLineInputError(RunRdfl("select-lambda '' --delta 1"), "--dir: empty value");
@@ -86,9 +87,10 @@ TEST_CASE("every flag of every command refuses an empty value: one line naming i
 }
 
 TEST_CASE("every --config key refuses an empty value: one line naming the file and the key, exit 2") {
+  int index = 0;
   for (const std::string command : {"train", "sweep", "evaluate", "gradcheck", "compare", "export", "bench"})
     for (const Flag& f : FlagsOf(command)) {
-      if (!f.takes_value || f.name == "config") continue;
+      if (!f.takes_value || f.name == "config" || !rdfl::test::InSanitizedSample(index++)) continue;
       const std::string path = WriteTemp("empty.ini", "domain = toy\n" + f.name + " =\n");
       INFO("rdfl ", command, " with '", f.name, " =' in --config");
       CheckOneLineInputError(RunRdfl(command + " --config " + path),
@@ -99,12 +101,14 @@ TEST_CASE("every --config key refuses an empty value: one line naming the file a
 
 TEST_CASE("a second value of a single-valued flag is refused, on the command line and in --config") {
   std::set<std::string> repeatable;
+  int index = 0;
   for (const std::string command : kCommands)
     for (const Flag& f : FlagsOf(command)) {
       if (f.repeatable) {
         repeatable.insert(command + " --" + f.name);
         continue;
       }
+      if (!rdfl::test::InSanitizedSample(index++)) continue;
       const std::string twice =
           f.takes_value ? Cat(" --", f.name, " 1 --", f.name, " 1") : Cat(" --", f.name, " --", f.name);
       INFO("rdfl ", command, twice);
@@ -187,7 +191,10 @@ TEST_CASE("output lost to a full disk or a closed stdout is exit 2 with the caus
     const auto begin = r.err.rfind('\n', r.err.size() >= 2 ? r.err.size() - 2 : 0);
     CHECK(r.err.find(needle, begin == std::string::npos ? 0 : begin) != std::string::npos);
   };
-  for (const auto& args : runs) {
+  // Sampled under the sanitizers, but never the sweep that select-lambda and plot then read.
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const std::string& args = runs[i];
+    if (!rdfl::test::InSanitizedSample(static_cast<int>(i)) && args.rfind("sweep ", 0) != 0) continue;
     INFO("rdfl ", args);
     // In a subshell: RunCommand's own redirection of stdout comes after, and would win.
     check_last_line(RunCommand("(" + std::string(RDFL_BINARY) + " " + args + " >/dev/full)"),

@@ -29,7 +29,8 @@ std::vector<PreferenceTerm> RdfTermsFor(const Domain& d, int points) {
 
 }  // namespace
 
-TEST_CASE("every registered domain: DF and RDF gradients agree every way") {
+TEST_CASE("every registered domain: DF and RDF gradients agree every way" *
+          doctest::test_suite("statistical")) {
   RegisterBuiltinDomains();
   for (const auto& info : DomainRegistry::Global().List(DomainFamily::kTabular)) {
     auto d = DomainRegistry::Global().Create(info.name);

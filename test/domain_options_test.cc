@@ -87,7 +87,7 @@ void CheckOptions(const std::vector<OptionValues>& grid) {
 
 }  // namespace
 
-TEST_CASE("domain options: every toy option value in range works") {
+TEST_CASE("domain options: every toy option value in range works" * doctest::test_suite("statistical")) {
   CheckOptions({
       {"toy",
        "spacing",
@@ -97,7 +97,7 @@ TEST_CASE("domain options: every toy option value in range works") {
   });
 }
 
-TEST_CASE("domain options: every cancer option value in range works") {
+TEST_CASE("domain options: every cancer option value in range works" * doctest::test_suite("statistical")) {
   CheckOptions({
       {"cancer", "mtd_nodes", {"4", "9", "60"}, {"3", "61"}},
       {"cancer", "conc_nodes", {"2", "5", "20"}, {"1", "21"}},
@@ -107,7 +107,8 @@ TEST_CASE("domain options: every cancer option value in range works") {
   });
 }
 
-TEST_CASE("domain options: every mountain car option value in range works") {
+TEST_CASE("domain options: every mountain car option value in range works" *
+          doctest::test_suite("statistical")) {
   CheckOptions({
       {"mountain-car", "model_nodes", {"3", "7", "31"}, {"2", "32"}},
       {"mountain-car", "true_nodes", {"3", "30", "161"}, {"2", "162"}},
@@ -121,7 +122,8 @@ TEST_CASE("domain options: every mountain car option value in range works") {
 
 // size = 1000 (4·10⁶ pairs, about 4 GB) is accepted when it fits in memory
 // (core/memory_budget.h, tested below) but too slow to check here.
-TEST_CASE("domain options: every navigation option value in range works") {
+TEST_CASE("domain options: every navigation option value in range works" *
+          doctest::test_suite("statistical")) {
   CheckOptions({
       {"navigation", "size", {"2", "3", "12", "60"}, {"1", "1001"}},
       {"navigation", "gamma", {"0.5", "0.9", "0.99"}, {"0.49", "0.991"}},

@@ -172,7 +172,8 @@ void CheckPoint(const SweepDomain& d, const std::vector<PreferenceTerm>& terms, 
 
 }  // namespace
 
-TEST_CASE("gradcheck sweep: no false failures and a 1e-4 fault caught, every domain, 20 theta x 5 w (DF)") {
+TEST_CASE("gradcheck sweep: no false failures and a 1e-4 fault caught, every domain, 20 theta x 5 w (DF)" *
+          doctest::test_suite("statistical")) {
   const auto start = std::chrono::steady_clock::now();
   Tally tally;
   std::uint64_t seed = 14;
@@ -190,7 +191,8 @@ TEST_CASE("gradcheck sweep: no false failures and a 1e-4 fault caught, every dom
   CHECK(tally.faults_caught == tally.faults);
 }
 
-TEST_CASE("gradcheck sweep: no false failures and a 1e-4 fault caught, every domain, RDF") {
+TEST_CASE("gradcheck sweep: no false failures and a 1e-4 fault caught, every domain, RDF" *
+          doctest::test_suite("statistical")) {
   const auto start = std::chrono::steady_clock::now();
   Tally tally;
   std::uint64_t seed = 1400;
@@ -337,7 +339,8 @@ TEST_CASE("gradcheck CLI: the JSON carries the settings and the per-component ta
 // `gradcheck --domain toy --objective rdf --tau 0.1 --theta 4` failed with relative error 1.
 // Now the IFT must match one side and say so; a 1e-4 fault there must still be caught, and
 // off the nodes no kink may be reported.
-TEST_CASE("gradcheck at a kink: theta on a node of the toy's piecewise-linear model, one side at a time") {
+TEST_CASE("gradcheck at a kink: theta on a node of the toy's piecewise-linear model, one side at a time" *
+          doctest::test_suite("statistical")) {
   RegisterBuiltinDomains();
   const auto toy = DomainRegistry::Global().Create("toy", DomainConfig{});
   const Preference w = PreferenceFromScalar(1.0);

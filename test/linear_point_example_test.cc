@@ -13,6 +13,7 @@
 #include "experiments/lqr_gradcheck.h"
 #include "experiments/lqr_objective.h"
 #include "experiments/methods.h"
+#include "rdfl_test_paths.h"  // generated: paths of the built binaries
 
 using namespace rdfl;
 

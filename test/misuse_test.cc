@@ -17,6 +17,7 @@
 #include <set>
 #include <sstream>
 
+#include "rdfl_test_paths.h"  // generated: paths of the built binaries
 #include "test/test_util.h"
 
 using rdfl::Cat;
@@ -209,12 +210,13 @@ TEST_CASE("misuse: merge refuses a shard twice, OUT inside a shard, a running sh
 
 TEST_CASE("misuse: every option of every LQR domain, at and beyond its range, NaN, Inf, text, unknown") {
   const std::string plugin = Cat("--plugin ", RDFL_PLUGIN_LINEAR_POINT, " ");
-  int checked = 0;
+  int checked = 0, index = 0;
   const std::vector<std::string> domains = {"--domain point-mass", "--domain cancer-lqr",
                                             "--domain linear-lqr", plugin + "--domain linear-point"};
   for (const std::string& domain_args : domains) {
     const std::string dry = "sweep --dry-run --methods df " + domain_args + " --domain-option ";
     for (const DomainOption& o : OptionsOf(domain_args)) {
+      if (!rdfl::test::InSanitizedSample(index++)) continue;
       CAPTURE(o.key);
       // The ends of the advertised range build the domain.
       for (double x : {o.lo, o.hi}) {
@@ -235,12 +237,14 @@ TEST_CASE("misuse: every option of every LQR domain, at and beyond its range, Na
     // A key the domain does not read, and a key given twice.
     CheckOneLineInputError(Rdfl(dry + "Horizon=3"), "has no option 'Horizon'");
   }
-  CHECK(checked >= 9 * 13);  // point-mass 7 options, cancer-lqr 6
+  CHECK(checked >= 9 * 13 / rdfl::test::kSanitizedStride);  // point-mass 7 options, cancer-lqr 6
   // The physics and temperature options at their ends train (one iteration) to a finite result
   // or stop with one line of numerical failure: never NaN, a crash or a hang.
+  int trained = 0;
   for (const std::string d : {"point-mass", "cancer-lqr"})
     for (const DomainOption& o : OptionsOf("--domain " + d)) {
-      if (o.key.find("rollouts") != std::string::npos || o.key.find("episodes") != std::string::npos)
+      if (o.key.find("rollouts") != std::string::npos || o.key.find("episodes") != std::string::npos ||
+          !rdfl::test::InSanitizedSample(trained++))
         continue;
       for (double x : {o.lo, o.hi}) {
         const std::string args =

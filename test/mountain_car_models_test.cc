@@ -56,7 +56,8 @@ void CheckReport(const GradientCheckReport& r) {
 
 }  // namespace
 
-TEST_CASE("mountain car classes: DF and RDF gradients agree every way (FD, unrolled Jets) for every model") {
+TEST_CASE("mountain car classes: DF and RDF gradients agree every way (FD, unrolled Jets) for every model" *
+          doctest::test_suite("statistical")) {
   // The coarse class, and the others on their 15 × 15 grid; a 21 × 21 fine grid keeps
   // each check short (the default 81 × 81 one is checked for every model value, DF, by
   // test/domain_options_test.cc). Tied logits on 7 × 7 are left out: that model never

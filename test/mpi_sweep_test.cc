@@ -9,6 +9,7 @@
 #include <string>
 
 #include "experiments/sweep/results_store.h"
+#include "rdfl_test_paths.h"  // generated: paths of the built binaries
 #include "test/test_util.h"
 
 using namespace rdfl;
@@ -61,7 +62,8 @@ int CountLines(const std::string& text, const std::string& needle) {
 }  // namespace
 
 TEST_CASE(
-    "mpi sweep: 3 ranks write the single-process rows, cell for cell, and --resume rules as without MPI") {
+    "mpi sweep: 3 ranks write the single-process rows, cell for cell, and --resume rules as without MPI" *
+    doctest::test_suite("end_to_end")) {
   const std::string single = test::Scratch("mpi_test_single"), mpi = test::Scratch("mpi_test_three");
   RunCommand("rm -rf " + single + " " + mpi);
   REQUIRE(RunRdfl(kSweep + "--jobs 1 --out " + single).status == 0);
@@ -102,7 +104,8 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "mpi sweep: killed midway with SIGKILL and resumed on another rank count, every cell once and equal") {
+    "mpi sweep: killed midway with SIGKILL and resumed on another rank count, every cell once and equal" *
+    doctest::test_suite("end_to_end")) {
   const std::string single = test::Scratch("mpi_test_ref"), dir = test::Scratch("mpi_test_killed");
   RunCommand("rm -rf " + single + " " + dir);
   // Twice the cells of the first test (4 seeds), so that a kill lands midway.
@@ -158,7 +161,8 @@ TEST_CASE(
   RunCommand("rm -rf " + dir);
 }
 
-TEST_CASE("mpi sweep: an MPI job and a single-process sweep on one folder at once compute every cell once") {
+TEST_CASE("mpi sweep: an MPI job and a single-process sweep on one folder at once compute every cell once" *
+          doctest::test_suite("end_to_end")) {
   const std::string single = test::Scratch("mpi_test_ref2"), dir = test::Scratch("mpi_test_shared");
   RunCommand("rm -rf " + single + " " + dir);
   REQUIRE(RunRdfl(kSweep + "--jobs 1 --out " + single).status == 0);

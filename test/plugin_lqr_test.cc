@@ -7,6 +7,7 @@
 #include "core/registry.h"
 #include "experiments/decision_domain.h"
 #include "experiments/methods.h"
+#include "rdfl_test_paths.h"  // generated: paths of the built binaries
 
 using namespace rdfl;
 

@@ -52,7 +52,8 @@ struct Case {
 
 }  // namespace
 
-TEST_CASE("quadrature error: the estimate never underestimates the true error by more than 2x") {
+TEST_CASE("quadrature error: the estimate never underestimates the true error by more than 2x" *
+          doctest::test_suite("statistical")) {
   RegisterBuiltinDomains();
   // The toy's J_w switches policy sharply in w (its 401-point trapezoid and 64-point Gauss
   // differ by 44 % in the gradient), so its reference needs many pieces.
@@ -104,7 +105,8 @@ TEST_CASE("quadrature error: the estimate never underestimates the true error by
   CHECK(resolved >= rows / 4);  // and a quarter of all rows give a finite estimate of a visible error
 }
 
-TEST_CASE("quadrature error: --pw-tolerance's choice meets the tolerance against the reference") {
+TEST_CASE("quadrature error: --pw-tolerance's choice meets the tolerance against the reference" *
+          doctest::test_suite("statistical")) {
   RegisterBuiltinDomains();
   auto domain = DomainRegistry::Global().Create("navigation");
   const Preference wt = ParsePreference(domain->defaults().w_train, 2, "w_train");
@@ -177,7 +179,8 @@ TEST_CASE("quadrature error: train --pw-tolerance records its choice, and refuse
 }
 
 TEST_CASE(
-    "quadrature error: the adaptive rule's estimate never underestimates the true error by more than 2x") {
+    "quadrature error: the adaptive rule's estimate never underestimates the true error by more than 2x" *
+    doctest::test_suite("statistical")) {
   RegisterBuiltinDomains();
   // As the ladder's test: the same references; tolerances from loose to tight. On the toy
   // J_w switches policy sharply in w: the rule must either keep bisecting there (its
@@ -291,7 +294,8 @@ TEST_CASE("quadrature error: train --pw-rule adaptive records its pieces, and ne
       "--pw-rule adaptive: cannot take a ;exclude= modifier");
 }
 
-TEST_CASE("quadrature error: rdfl quadrature's adaptive rows meet their tolerance against the reference") {
+TEST_CASE("quadrature error: rdfl quadrature's adaptive rows meet their tolerance against the reference" *
+          doctest::test_suite("statistical")) {
   const auto r = test::RunRdfl(
       "quadrature --domain cancer --rules adaptive,gauss --points 3 --tolerances 1e-2,1e-4 --json");
   REQUIRE(r.status == 0);
@@ -315,7 +319,8 @@ TEST_CASE("quadrature error: rdfl quadrature's adaptive rows meet their toleranc
                                "--tolerances");
 }
 
-TEST_CASE("quadrature error: rdfl bench --json reports the RDF nodes' rule, estimate and reference error") {
+TEST_CASE("quadrature error: rdfl bench --json reports the RDF nodes' rule, estimate and reference error" *
+          doctest::test_suite("end_to_end")) {
   const auto r =
       test::RunRdfl("bench --domain cancer --pw-rule adaptive --pw-tolerance 1e-3 --pw-reference 16 --json");
   REQUIRE(r.status == 0);
@@ -374,7 +379,8 @@ TEST_CASE("quadrature error: rdfl bench --json reports the RDF nodes' rule, esti
                                "--pw-tolerance");
 }
 
-TEST_CASE("quadrature error: the adaptive rule stops at its piece budget with the estimate it reached") {
+TEST_CASE("quadrature error: the adaptive rule stops at its piece budget with the estimate it reached" *
+          doctest::test_suite("statistical")) {
   RegisterBuiltinDomains();
   auto domain = DomainRegistry::Global().Create("toy");
   const Preference wt = ParsePreference(domain->defaults().w_train, 2, "w_train");

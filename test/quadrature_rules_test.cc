@@ -62,7 +62,8 @@ TEST_CASE("Gauss-Legendre is exact to degree 2n-1 and Clenshaw-Curtis to degree 
   }
 }
 
-TEST_CASE("Gauss-Jacobi integrates polynomial times (1-x)^a (1+x)^b exactly") {
+TEST_CASE("Gauss-Jacobi integrates polynomial times (1-x)^a (1+x)^b exactly" *
+          doctest::test_suite("statistical")) {
   for (int alpha = 0; alpha <= 3; ++alpha)
     for (int beta = 0; beta <= 3; ++beta)
       for (int n = 1; n <= 8; ++n) {

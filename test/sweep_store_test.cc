@@ -10,6 +10,7 @@
 
 #include "experiments/sweep/results_store.h"
 #include "experiments/sweep/sweep_definition.h"
+#include "rdfl_test_paths.h"  // generated: paths of the built binaries
 #include "test/test_util.h"
 
 using namespace rdfl;
@@ -33,7 +34,8 @@ const std::string kSix =
 
 TEST_CASE(
     "sweep: 2 and 3 concurrent shards, identical sweeps and a resume beside a sweep: every cell exactly "
-    "once") {
+    "once" *
+    doctest::test_suite("end_to_end")) {
   const std::string ref = test::Scratch("store_test_ref"), dir = test::Scratch("store_test_many");
   RunCommand("rm -rf " + ref + " " + dir);
   REQUIRE(RunRdfl(kForty + "--jobs 1 --out " + ref).status == 0);

@@ -12,6 +12,7 @@
 #include "domains/builtin.h"
 #include "experiments/sweep/results_store.h"
 #include "experiments/sweep/sweep_definition.h"
+#include "rdfl_test_paths.h"  // generated: paths of the built binaries
 #include "test/test_util.h"
 
 using namespace rdfl;
@@ -58,7 +59,8 @@ TEST_CASE("sweep cells: the Cartesian product, λ only for RDF, unique keys, has
   CHECK(diffs[0].find("shared/iterations") == 0);
 }
 
-TEST_CASE("sweep: killed with SIGKILL and resumed with other --jobs, it matches an uninterrupted run") {
+TEST_CASE("sweep: killed with SIGKILL and resumed with other --jobs, it matches an uninterrupted run" *
+          doctest::test_suite("end_to_end")) {
   const std::string a = test::Scratch("sweep_test_a"), b = test::Scratch("sweep_test_b");
   RunCommand("rm -rf " + a + " " + b);
   // Uninterrupted, one job.

@@ -1,4 +1,5 @@
 #include "test/test_util.h"
+#include "rdfl_test_paths.h"  // generated: paths of the built binaries
 
 #include <doctest/doctest.h>
 

@@ -35,6 +35,18 @@ std::vector<std::pair<std::string, std::vector<std::string>>> BasesVariants();
 std::string ReadText(const std::string& path);
 bool Exists(const std::string& path);
 
+// Under ASan + UBSan (the sanitized CI phase, RDFL_SANITIZED) the grids that start the
+// binary once per flag or option run every kSanitizedStride-th case: each case runs the same
+// parser, so a sample finds what the sanitizers can find, while the normal phase runs every
+// case (docs/reliability.md, "Which tests run where").
+#ifdef RDFL_SANITIZED
+inline constexpr int kSanitizedStride = 5;
+#else
+inline constexpr int kSanitizedStride = 1;
+#endif
+// Whether case `index` (counted from 0 within one grid) runs in this build.
+inline bool InSanitizedSample(int index) { return index % kSanitizedStride == 0; }
+
 // Runs the rdfl binary with the given argument string.
 CommandResult RunRdfl(const std::string& args);
 
