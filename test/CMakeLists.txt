@@ -56,13 +56,16 @@ add_executable(rdfl_tests
   system_solver_test.cc)
 target_link_libraries(rdfl_tests PRIVATE rdfl_cli doctest::doctest)
 add_dependencies(rdfl_tests rdfl)
-# The absolute paths the tests need (built binaries, plugins, this folder) live in one
-# generated header, rdfl_test_paths.h, included only by the files that use them: as
-# compile definitions they would differ between two clones and make every test object a
-# compiler-cache miss in a fresh clone (issue 28).
-set(RDFL_TEST_PATHS "#pragma once\n#define RDFL_BINARY \"$<TARGET_FILE:rdfl>\"\n")
-string(APPEND RDFL_TEST_PATHS "#define RDFL_TEST_SOURCE_DIR \"${CMAKE_CURRENT_SOURCE_DIR}\"\n")
-target_include_directories(rdfl_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# The absolute paths the tests need (built binaries, plugins, this folder) are defined in
+# one generated source, declared in test/test_paths.h: as compile definitions they would
+# differ between two clones and make every test object a compiler-cache miss in a fresh
+# clone (issue 28). RDFL_TEST_PATHS collects `name value` lines as targets are declared.
+set(RDFL_TEST_PATHS "")
+macro(rdfl_test_path name value)
+  string(APPEND RDFL_TEST_PATHS "extern const char* const ${name};\nconst char* const ${name} = \"${value}\";\n")
+endmacro()
+rdfl_test_path(kRdflBinary "$<TARGET_FILE:rdfl>")
+rdfl_test_path(kTestSourceDir "${CMAKE_CURRENT_SOURCE_DIR}")
 if(RDFL_SANITIZE)
   # Under ASan the long grids run a sample of their cases (test_util.h: kSanitized).
   target_compile_definitions(rdfl_tests PRIVATE RDFL_SANITIZED)
@@ -70,7 +73,7 @@ endif()
 # rdfl sweep under mpirun (experiments/sweep/mpi_sweep.h), only when CMake found MPI.
 if(MPI_CXX_FOUND)
   target_sources(rdfl_tests PRIVATE mpi_sweep_test.cc)
-  string(APPEND RDFL_TEST_PATHS "#define RDFL_MPIEXEC \"${MPIEXEC_EXECUTABLE}\"\n")
+  rdfl_test_path(kMpiexec "${MPIEXEC_EXECUTABLE}")
 endif()
 doctest_discover_tests(rdfl_tests)
 # A test case's doctest suite is its ctest label; the labels say which CI phase runs it
@@ -84,28 +87,34 @@ rdfl_doctest_suite_labels(rdfl_tests SUITES statistical end_to_end)
 # fast tests need no install. The rdfl binary loads them all (see plugin_loader_test.cc).
 target_sources(rdfl_tests PRIVATE file_domain_test.cc plugin_loader_test.cc plugin_validation_test.cc
   transition_writer_test.cc domain_options_test.cc)
+set(RDFL_FIXTURE_NAME_bad_version BadVersion)
+set(RDFL_FIXTURE_NAME_no_entry NoEntry)
+set(RDFL_FIXTURE_NAME_duplicate Duplicate)
+set(RDFL_FIXTURE_NAME_throws Throws)
+set(RDFL_FIXTURE_NAME_bad_models BadModels)
+set(RDFL_FIXTURE_NAME_throwing Throwing)
 foreach(kind IN ITEMS bad_version no_entry duplicate throws bad_models throwing)
   add_library(rdfl_plugin_fixture_${kind} MODULE plugin_fixtures.cc)
   target_compile_definitions(rdfl_plugin_fixture_${kind} PRIVATE RDFL_FIXTURE_${kind})
   target_link_libraries(rdfl_plugin_fixture_${kind} PRIVATE rdfl::rdfl)
-  string(APPEND RDFL_TEST_PATHS "#define RDFL_PLUGIN_FIXTURE_${kind} \"$<TARGET_FILE:rdfl_plugin_fixture_${kind}>\"\n")
+  rdfl_test_path(kPluginFixture${RDFL_FIXTURE_NAME_${kind}} "$<TARGET_FILE:rdfl_plugin_fixture_${kind}>")
   add_dependencies(rdfl_tests rdfl_plugin_fixture_${kind})
 endforeach()
 # An LQR domain from a plugin (test/plugin_lqr_test.cc).
 add_library(rdfl_plugin_lqr_fixture MODULE plugin_lqr_fixture.cc)
 target_link_libraries(rdfl_plugin_lqr_fixture PRIVATE rdfl::rdfl)
-string(APPEND RDFL_TEST_PATHS "#define RDFL_PLUGIN_LQR_FIXTURE \"$<TARGET_FILE:rdfl_plugin_lqr_fixture>\"\n")
+rdfl_test_path(kPluginLqrFixture "$<TARGET_FILE:rdfl_plugin_lqr_fixture>")
 add_dependencies(rdfl_tests rdfl_plugin_lqr_fixture)
 target_sources(rdfl_tests PRIVATE plugin_lqr_test.cc)
 add_library(rdfl_plugin_linear_point MODULE ${PROJECT_SOURCE_DIR}/docs/examples/linear-point/linear_point.cc
             ${PROJECT_SOURCE_DIR}/docs/examples/linear-point/linear_point_domain.cc)
 target_link_libraries(rdfl_plugin_linear_point PRIVATE rdfl::rdfl)
-string(APPEND RDFL_TEST_PATHS "#define RDFL_PLUGIN_LINEAR_POINT \"$<TARGET_FILE:rdfl_plugin_linear_point>\"\n")
+rdfl_test_path(kPluginLinearPoint "$<TARGET_FILE:rdfl_plugin_linear_point>")
 add_dependencies(rdfl_tests rdfl_plugin_linear_point)
 
 add_library(rdfl_plugin_windy_corridor MODULE ${PROJECT_SOURCE_DIR}/docs/examples/windy-corridor/windy_corridor.cc)
 target_link_libraries(rdfl_plugin_windy_corridor PRIVATE rdfl::rdfl)
-string(APPEND RDFL_TEST_PATHS "#define RDFL_PLUGIN_WINDY_CORRIDOR \"$<TARGET_FILE:rdfl_plugin_windy_corridor>\"\n")
+rdfl_test_path(kPluginWindyCorridor "$<TARGET_FILE:rdfl_plugin_windy_corridor>")
 add_dependencies(rdfl_tests rdfl_plugin_windy_corridor)
 # The gradient checker's sweep over every domain runs the example plugin in-process: its
 # source is compiled into the test binary and its entry point called directly.
@@ -119,7 +128,9 @@ add_test(NAME linear_point_out_of_tree
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/linear_point_out_of_tree.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(linear_point_out_of_tree PROPERTIES TIMEOUT 400 LABELS plugin RESOURCE_LOCK rdfl_install)
 
-file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/rdfl_test_paths.h CONTENT "${RDFL_TEST_PATHS}")
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/test_paths.cc
+  CONTENT "// Generated by test/CMakeLists.txt: see test/test_paths.h.\nnamespace rdfl::test::paths {\n${RDFL_TEST_PATHS}}\n")
+target_sources(rdfl_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/test_paths.cc)
 
 # Fuzzing (test/fuzz): the checked-in corpora replayed through each harness in this
 # build, and — where clang is installed — a short libFuzzer run of each harness.

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "core/domain_defaults.h"
-#include "rdfl_test_paths.h"  // generated: paths of the built binaries
+#include "test/test_paths.h"
 #include "test/test_util.h"
 
 namespace {

@@ -13,7 +13,7 @@
 #include "experiments/lqr_gradcheck.h"
 #include "experiments/lqr_objective.h"
 #include "experiments/methods.h"
-#include "rdfl_test_paths.h"  // generated: paths of the built binaries
+#include "test/test_paths.h"
 
 using namespace rdfl;
 

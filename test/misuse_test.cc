@@ -17,7 +17,7 @@
 #include <set>
 #include <sstream>
 
-#include "rdfl_test_paths.h"  // generated: paths of the built binaries
+#include "test/test_paths.h"
 #include "test/test_util.h"
 
 using rdfl::Cat;

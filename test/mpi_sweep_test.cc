@@ -9,7 +9,7 @@
 #include <string>
 
 #include "experiments/sweep/results_store.h"
-#include "rdfl_test_paths.h"  // generated: paths of the built binaries
+#include "test/test_paths.h"
 #include "test/test_util.h"
 
 using namespace rdfl;

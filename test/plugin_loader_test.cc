@@ -10,7 +10,7 @@
 #include <string>
 
 #include "core/plugin_api.h"
-#include "rdfl_test_paths.h"  // generated: paths of the built binaries
+#include "test/test_paths.h"
 #include "test/test_util.h"
 
 using rdfl::test::RunCommand;

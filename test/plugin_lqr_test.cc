@@ -7,7 +7,7 @@
 #include "core/registry.h"
 #include "experiments/decision_domain.h"
 #include "experiments/methods.h"
-#include "rdfl_test_paths.h"  // generated: paths of the built binaries
+#include "test/test_paths.h"
 
 using namespace rdfl;
 
@@ -25,5 +25,6 @@ TEST_CASE("a plugin's LQR domain: family lqr, trained like a built-in, its error
   CHECK(std::isfinite(r.J_train));
   CHECK(Train(*d, DefaultSettings(*d, Method::kTrue)).J_train >= r.J_train - 1e-6);
   CHECK_THROWS_WITH_AS(Train(*d, DefaultSettings(*d, Method::kMle)),
-                       doctest::Contains("[plugin " RDFL_PLUGIN_LQR_FIXTURE "]"), InputError);
+                       doctest::Contains(rdfl::Cat("[plugin ", RDFL_PLUGIN_LQR_FIXTURE, "]").c_str()),
+                       InputError);
 }

@@ -21,8 +21,8 @@
 #include "experiments/gradcheck.h"
 #include "experiments/json_io.h"
 #include "experiments/sweep/results_store.h"
-#include "rdfl_test_paths.h"  // generated: paths of the built binaries
 #include "solvers/sparse_lu.h"
+#include "test/test_paths.h"
 #include "test/test_util.h"
 
 using namespace rdfl;

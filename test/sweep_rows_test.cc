@@ -11,7 +11,7 @@
 
 #include "experiments/sweep/flat_row.h"
 #include "experiments/sweep/row_schema.h"
-#include "rdfl_test_paths.h"  // generated: paths of the built binaries
+#include "test/test_paths.h"
 #include "test/test_util.h"
 
 using namespace rdfl;

@@ -12,7 +12,7 @@
 #include "domains/builtin.h"
 #include "experiments/sweep/results_store.h"
 #include "experiments/sweep/sweep_definition.h"
-#include "rdfl_test_paths.h"  // generated: paths of the built binaries
+#include "test/test_paths.h"
 #include "test/test_util.h"
 
 using namespace rdfl;

@@ -1,5 +1,5 @@
 #include "test/test_util.h"
-#include "rdfl_test_paths.h"  // generated: paths of the built binaries
+#include "test/test_paths.h"
 
 #include <doctest/doctest.h>
 
