@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/domain_defaults.h"
+#include "test/test_paths.h"
 #include "test/test_util.h"
 
 namespace {

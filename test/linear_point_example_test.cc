@@ -13,6 +13,7 @@
 #include "experiments/lqr_gradcheck.h"
 #include "experiments/lqr_objective.h"
 #include "experiments/methods.h"
+#include "test/test_paths.h"
 
 using namespace rdfl;
 

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "experiments/sweep/results_store.h"
+#include "test/test_paths.h"
 #include "test/test_util.h"
 
 using namespace rdfl;

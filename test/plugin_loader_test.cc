@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/plugin_api.h"
+#include "test/test_paths.h"
 #include "test/test_util.h"
 
 using rdfl::test::RunCommand;

@@ -22,6 +22,7 @@
 #include "experiments/json_io.h"
 #include "experiments/sweep/results_store.h"
 #include "solvers/sparse_lu.h"
+#include "test/test_paths.h"
 #include "test/test_util.h"
 
 using namespace rdfl;

@@ -11,6 +11,7 @@
 
 #include "experiments/sweep/flat_row.h"
 #include "experiments/sweep/row_schema.h"
+#include "test/test_paths.h"
 #include "test/test_util.h"
 
 using namespace rdfl;

@@ -1,4 +1,5 @@
 #include "test/test_util.h"
+#include "test/test_paths.h"
 
 #include <doctest/doctest.h>
 
