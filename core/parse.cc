@@ -66,11 +66,12 @@ double ParseDouble(const std::string& raw, const std::string& what) {
   // means, so it is refused with the other malformed texts.
   const bool hexadecimal = text.find_first_of("xX") != std::string::npos;
   const bool range = errno == ERANGE;
-  if (end != text.c_str() + text.size() || !std::isfinite(x) || hexadecimal ||
-      (range && std::abs(x) >= DBL_MIN))
-    throw InputError(Cat(what, ": expected a finite number",
-                         range ? " of magnitude at most 1.7976931348623157e+308" : "", " (got ", Quoted(raw),
-                         ")"));
+  if (end != text.c_str() + text.size() || hexadecimal || (!range && !std::isfinite(x)))
+    throw InputError(Cat(what, ": expected a finite number (got ", Quoted(raw), ")"));
+  if (range && std::abs(x) >= DBL_MIN)  // overflow: strtod gives ±HUGE_VAL
+    throw InputError(Cat(what,
+                         ": expected a finite number of magnitude at most 1.7976931348623157e+308 (got ",
+                         Quoted(raw), ")"));
   // Underflow: strtod gives a subnormal number or 0 for a text that is not 0. Refused with
   // the range, so that "4.9e-324" is not read as 0 or as a number no flag can use.
   if (range)

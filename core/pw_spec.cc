@@ -161,7 +161,7 @@ WeightedPoints SimplexTerm(const std::string& spec, const std::vector<std::strin
       Bad(spec, Cat("dirichlet needs K = ", K, " concentrations (got ", alpha.size(), ")"));
     for (double a : alpha)
       if (!(a >= 1.0 && a <= kMaxConcentration))
-        Bad(spec, Cat("dirichlet concentrations must be in [1, ", kMaxConcentration, "] (got ",
+        Bad(spec, Cat("dirichlet concentrations must be >= 1 and <= ", kMaxConcentration, " (got ",
                       RoundTripText(a), "; the density is finite on the lattice)"));
   } else if (f.size() != 2) {
     Bad(spec, "simplex takes one lattice size, simplex:N");
@@ -206,7 +206,7 @@ ParsedInterval ParseInterval(const std::string& spec, const std::string& family,
     if (f.size() != 3 && f.size() != 5) Bad(spec, "beta takes beta:A:B or beta:A:B:LO:HI");
     const double a = Num(f[1], spec, "beta A"), b = Num(f[2], spec, "beta B");
     if (!(a >= 1.0 && b >= 1.0 && a <= kMaxConcentration && b <= kMaxConcentration))
-      Bad(spec, Cat("beta needs 1 <= A, B <= ", kMaxConcentration, " (got A = ", RoundTripText(a),
+      Bad(spec, Cat("beta needs A, B >= 1 and <= ", kMaxConcentration, " (got A = ", RoundTripText(a),
                     ", B = ", RoundTripText(b), "; the density must be finite at the end points)"));
     const double lo = f.size() == 5 ? Num(f[3], spec, "beta LO") : 0.0,
                  hi = f.size() == 5 ? Num(f[4], spec, "beta HI") : 1.0;
@@ -278,8 +278,8 @@ WeightedPoints StroudTerm(const std::string& spec, const std::vector<std::string
       Bad(spec, Cat("dirichlet-gauss needs K = ", K, " concentrations (got ", alpha.size(), ")"));
     for (double a : alpha)
       if (!(a >= 1.0 && a <= kMaxConcentration))
-        Bad(spec, Cat("dirichlet-gauss concentrations must be in [1, ", kMaxConcentration, "] (got ",
-                      RoundTripText(a), ")"));
+        Bad(spec, Cat("dirichlet-gauss concentrations must be finite and >= 1, and <= ", kMaxConcentration,
+                      " (got ", RoundTripText(a), ")"));
   } else if (f.size() != 2) {
     Bad(spec, "simplex-gauss takes one node count per axis, simplex-gauss:N");
   }

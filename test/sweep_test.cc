@@ -10,6 +10,7 @@
 
 #include "core/registry.h"
 #include "domains/builtin.h"
+#include "experiments/sweep/definition_cells.h"
 #include "experiments/sweep/results_store.h"
 #include "experiments/sweep/sweep_definition.h"
 #include "test/test_paths.h"
@@ -151,6 +152,35 @@ nlohmann::json Row(int index, const std::string& method, double lambda, const st
           {"per_w", nlohmann::json::array({{{"w", 1.0}, {"J", J_train}}})}};
 }
 
+// Writes `rows` as a sweep folder: with the manifest of the definition they are cells of (toy;
+// df and rdf λ = 0, 1, 10; each P(w) of `pws` at one point; w_train 1; 2 seeds), each row
+// keyed as its cell and its per_w at its cell's test point, since plot and select-lambda
+// check both against the manifest (definition_cells.h).
+void WriteSweep(const std::string& dir, std::vector<nlohmann::json> rows,
+                const std::vector<std::string>& pws) {
+  nlohmann::json d = {{"domain", "toy"},
+                      {"domain_options", nlohmann::json::array()},
+                      {"methods", {"df", "rdf"}},
+                      {"lambdas", {0.0, 1.0, 10.0}},
+                      {"w_trains", {1.0}},
+                      {"seeds", 2},
+                      {"root_seed", 0},
+                      {"shared", nlohmann::json::object()},
+                      {"pws", nlohmann::json::array()}};
+  for (const auto& pw : pws) d["pws"].push_back({{"spec", pw}, {"points", 1}, {"rule", "mean"}});
+  const auto cells = DefinitionCells(d, dir + "/manifest.json");
+  for (auto& row : rows)
+    for (const auto& [key, c] : cells)
+      if (c.method == row["method"] && c.pw_spec == row["pw"] && c.seed_index == row["seed_index"] &&
+          (c.method != "rdf" || c.lambda == row["lambda"])) {
+        row["key"] = key;
+        row["per_w"][0]["w"] = c.test_points[0][0];
+      }
+  std::ofstream(dir + "/manifest.json") << nlohmann::json{{"definition", d}}.dump() << "\n";
+  std::ofstream out(dir + "/results.jsonl");
+  for (const auto& row : rows) out << row.dump() << "\n";
+}
+
 }  // namespace
 
 TEST_CASE("select-lambda: when no λ qualifies, the advice follows the shape of δ(λ)") {
@@ -163,19 +193,21 @@ TEST_CASE("select-lambda: when no λ qualifies, the advice follows the shape of 
                                                              {"uniform:0.1:1", {4, 4, 4}},
                                                              {"uniform:0.5:1", {6, 4, 3}},
                                                              {"uniform:0.25:1", {5, 3, 4}}};
-  std::ofstream out(dir + "/results.jsonl");
+  std::vector<nlohmann::json> rows;
+  std::vector<std::string> pws;
   int index = 0;
-  for (const auto& [pw, delta] : deltas)
+  for (const auto& [pw, delta] : deltas) {
+    pws.push_back(pw);
     for (int seed = 0; seed < 2; ++seed) {
-      out << Row(index++, "df", 0.0, pw, seed, 10.0, 0.0).dump() << "\n";
+      rows.push_back(Row(index++, "df", 0.0, pw, seed, 10.0, 0.0));
       const double J_avg = pw == "uniform:0.1:1" ? -1.0 : 100.0;
       const double noise = seed == 0 ? 0.01 : -0.01;  // a standard error of 0.01
       for (std::size_t l = 0; l < 3; ++l)
-        out << Row(index++, "rdf", std::vector<double>{0, 1, 10}[l], pw, seed, 10.0 - delta[l] + noise, J_avg)
-                   .dump()
-            << "\n";
+        rows.push_back(
+            Row(index++, "rdf", std::vector<double>{0, 1, 10}[l], pw, seed, 10.0 - delta[l] + noise, J_avg));
     }
-  out.close();
+  }
+  WriteSweep(dir, rows, pws);
   const auto r = RunRdfl("select-lambda " + dir + " --delta 2");
   INFO(r.err);
   CHECK(r.status == 1);
