@@ -163,7 +163,7 @@ std::map<GroupKey, std::vector<MethodStats>> Aggregate(const std::vector<nlohman
       std::vector<std::size_t> order(m.seed_index.size());
       for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
       std::sort(order.begin(), order.end(),
-                [&](auto a, auto b) { return m.seed_index[a] < m.seed_index[b]; });
+                [&seeds = m.seed_index](auto a, auto b) { return seeds[a] < seeds[b]; });
       MethodStats sorted = m;
       for (std::size_t i = 0; i < order.size(); ++i) {
         sorted.J_train.values[i] = m.J_train.values[order[i]];
