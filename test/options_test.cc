@@ -82,9 +82,11 @@ TEST_CASE(
       "bench --domain toy",
       "sweep --domain toy --methods df --iterations 1 --restarts 1 --out " + scratch,
   };
+  int index = 0;
   for (const auto& command : commands)
     for (const auto& [flag, bad] : BadValuesByFlag())
       for (const std::string& value : {bad.unparsable, bad.out_of_range}) {
+        if (!test::InSanitizedSample(index++)) continue;
         const std::string args = command + " --" + flag + " " + value;
         INFO(args);
         test::CheckOneLineInputError(test::RunRdfl(args), "--" + flag + ":");
