@@ -14,6 +14,7 @@ packages=(build-essential cmake ninja-build ccache pkg-config
   openmpi-bin libopenmpi-dev  # MPI sweeps (docs/distributed.md)
   clang libclang-rt-dev       # clang: the libFuzzer harnesses (test/fuzz)
   clang-format                # the `format` test (.clang-format, test/check_format.sh)
+  python3-torch               # rdfl.torch (python/rdfl/torch.py, python/tests/test_torch.py)
   pybind11-dev python3-dev python3-numpy python3-scipy python3-pytest)  # `import rdfl` (docs/python.md)
 missing=()
 for p in "${packages[@]}"; do

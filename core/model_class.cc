@@ -14,6 +14,11 @@ std::vector<std::string> ModelClass::param_names() const {
   return names;
 }
 
+void ModelClass::VectorJacobianProduct(const double*, const double*, double*) const {
+  throw InputError(
+      "this model class has no vector-Jacobian product (has_vector_jacobian_product() is false)");
+}
+
 TransitionsD ModelClass::Evaluate(const Eigen::VectorXd& theta) const {
   TransitionsD P;
   P.pattern = pattern();
@@ -27,12 +32,13 @@ void ModelClass::CheckTheta(const Eigen::VectorXd& theta, const std::string& wha
     throw InputError(
         Cat(what, ": the model has ", num_params(), " parameters (got ", theta.size(), " values)"));
   const Eigen::VectorXd lo = lower_bounds(), hi = upper_bounds();
-  const auto names = param_names();
+  // The names only for the message: a model of p = 10⁶ values (core/transition_values.h)
+  // would otherwise build 10⁶ strings per evaluation.
   for (int j = 0; j < theta.size(); ++j) {
-    if (!std::isfinite(theta[j])) throw InputError(Cat(what, ": ", names[j], " is not finite"));
+    if (!std::isfinite(theta[j])) throw InputError(Cat(what, ": ", param_names()[j], " is not finite"));
     if (theta[j] < lo[j] || theta[j] > hi[j])
-      throw InputError(
-          Cat(what, ": ", names[j], " = ", theta[j], " is outside its bounds [", lo[j], ", ", hi[j], "]"));
+      throw InputError(Cat(what, ": ", param_names()[j], " = ", theta[j], " is outside its bounds [", lo[j],
+                           ", ", hi[j], "]"));
   }
 }
 

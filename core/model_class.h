@@ -46,6 +46,17 @@ class ModelClass {
   virtual void Transitions(const double* theta, double* values) const = 0;
   virtual void Transitions(const Jet* theta, Jet* values) const = 0;
 
+  // Optional reverse mode, a vector–Jacobian product: grad[j] = Σ_e z[e] ∂P_θ,e/∂θ_j for
+  // z on the pattern (nnz entries, pattern order), grad of num_params() entries. A class
+  // that implements it and returns true from has_vector_jacobian_product() is not
+  // differentiated by Jet passes in the IFT gradient: the objective calls it once per
+  // gradient with z = ∂J/∂P, whatever p is (docs/architecture.md, step 4). The Jet
+  // overload above stays required (the validator, gradcheck's unrolled Jets and
+  // --grad-mode unroll use it). The validator checks it against central differences of
+  // Transitions along random directions (core/vjp_check.h). The default throws.
+  virtual bool has_vector_jacobian_product() const { return false; }
+  virtual void VectorJacobianProduct(const double* theta, const double* z, double* grad) const;
+
   // Convenience: P_θ as a TransitionsD.
   TransitionsD Evaluate(const Eigen::VectorXd& theta) const;
   // Throws InputError if theta has the wrong size, is not finite or is out of bounds.

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/registry.h"
 #include "core/rng.h"
+#include "core/vjp_check.h"
 
 namespace rdfl {
 
@@ -157,6 +158,12 @@ void ValidateModelClass(const ModelClass& model, int num_actions, const std::str
                              RowName(RowOf(*pattern, e), num_actions), "): ", v, " vs ", values[e]));
     }
   }
+  // A model class by VJP: its reverse mode against central differences of Transitions
+  // along a few random directions at the default θ (2 evaluations per direction).
+  if (model.has_vector_jacobian_product())
+    WithContext(Cat(what, " (vector-Jacobian product)"), [&] {
+      CheckVectorJacobianProduct(model, model.default_theta(), 3, 0x5eed, Cat(what, " at default theta"));
+    });
 }
 
 void ValidateDomainModel(const Domain& domain, const std::string& name) {

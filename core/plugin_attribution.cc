@@ -64,6 +64,12 @@ class AttributedModel final : public ModelClass {
   void Transitions(const Jet* theta, Jet* values) const override {
     Attributed(name_, path_, [&] { inner_.Transitions(theta, values); });
   }
+  bool has_vector_jacobian_product() const override {
+    return Attributed(name_, path_, [&] { return inner_.has_vector_jacobian_product(); });
+  }
+  void VectorJacobianProduct(const double* theta, const double* z, double* grad) const override {
+    Attributed(name_, path_, [&] { inner_.VectorJacobianProduct(theta, z, grad); });
+  }
 
  private:
   const ModelClass& inner_;

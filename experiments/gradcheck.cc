@@ -24,6 +24,7 @@ void GradientCheckOptions::Validate() const {
     throw InputError("GradientCheckOptions.fd_safety: must be finite and >= 1");
   if (!(unroll_tolerance > 0.0)) throw InputError("GradientCheckOptions.unroll_tolerance: must be > 0");
   if (!(identity_tolerance > 0.0)) throw InputError("GradientCheckOptions.identity_tolerance: must be > 0");
+  if (!(vjp_tolerance > 0.0)) throw InputError("GradientCheckOptions.vjp_tolerance: must be > 0");
   if (!(fixed_point_tolerance > 0.0 && fixed_point_tolerance < 1e-3))
     throw InputError("GradientCheckOptions.fixed_point_tolerance: must be in (0, 1e-3)");
   if (!std::isfinite(test_fault_relative))
@@ -154,6 +155,17 @@ GradientCheckReport CheckGradient(const Domain& domain, const std::vector<Prefer
   r.health = v.health;
   r.unrolled = GradientBy(domain, terms, theta, exact, GradMode::kUnroll, dirs);
   r.rel_error_unrolled = RelativeError(r.ift, r.unrolled);
+  // The VJP route (the model's own zᵀ ∂P/∂θ) against the Jet route on the same z.
+  r.vjp_route = exact.model_vjp && model.has_vector_jacobian_product();
+  if (r.vjp_route) {
+    ObjectiveOptions jets = exact;
+    jets.model_vjp = false;
+    Eigen::VectorXd by_jets = GradientBy(domain, terms, theta, jets, GradMode::kIft, nullptr);
+    if (check.test_fault_component >= 0)
+      by_jets[check.test_fault_component] *= 1.0 + check.test_fault_relative;
+    const double size = by_jets.cwiseAbs().maxCoeff(), gap = (full_gradient - by_jets).cwiseAbs().maxCoeff();
+    r.rel_error_vjp_jets = size > 0.0 ? gap / size : (gap > 0.0 ? 1.0 : 0.0);
+  }
 
   // Finite differences with error estimates, one line search per component/direction.
   DecisionObjective objective(domain, terms, exact);
@@ -271,6 +283,9 @@ GradientCheckReport CheckGradient(const Domain& domain, const std::vector<Prefer
                         "]: max |difference| ", unrolled_gap, " > ", check.unroll_tolerance, " x ",
                         unrolled_size, " + round-off floor ", r.gradient_floor, " (relative error ",
                         r.rel_error_unrolled, ")"));
+  if (r.vjp_route && !(r.rel_error_vjp_jets <= check.vjp_tolerance))
+    r.log.push_back(Cat("IFT by the model's vector-Jacobian product vs by Jet passes: relative error ",
+                        r.rel_error_vjp_jets, " > ", check.vjp_tolerance));
   if (!(r.identity_residual <= check.identity_tolerance))
     r.log.push_back(
         Cat("identity M dQ/dtheta = B: residual ", r.identity_residual, " > ", check.identity_tolerance));

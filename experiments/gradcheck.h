@@ -37,6 +37,9 @@ struct GradientCheckOptions {
   double fd_safety = 4.0;             // multiplies the FD error estimate in the tolerance
   double unroll_tolerance = 1e-8;     // IFT vs unrolled Jets, normwise relative
   double identity_tolerance = 1e-10;  // ‖M X − B‖∞ / max(1, ‖B‖∞)
+  // A model class with a vector–Jacobian product: its IFT gradient (the VJP route) vs the
+  // same gradient by Jet passes, normwise relative in the max norm.
+  double vjp_tolerance = 1e-10;
   // Every fixed point of the check is solved to min(this, --tolerance), every linear
   // system directly (no GMRES, no reuse), so that J's noise is round-off.
   double fixed_point_tolerance = 1e-14;
@@ -91,6 +94,10 @@ struct GradientCheckReport {
   double rel_error_fd = 0.0;  // normwise, max_j |Δ_j| / ‖fd‖∞ (for comparison with older reports)
   double rel_error_unrolled = 0.0;
   double identity_residual = 0.0;
+  // The model class has a VJP: the IFT gradient took that route, and was compared with the
+  // Jet route's, ‖∇_vjp − ∇_jets‖∞ / ‖∇_jets‖∞ (0 when both are 0).
+  bool vjp_route = false;
+  double rel_error_vjp_jets = 0.0;
   TaylorTest taylor;
   GradientHealth health;
   GradientCheckOptions options;  // as used

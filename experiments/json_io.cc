@@ -77,6 +77,7 @@ nlohmann::json ToJson(const GradientCheckReport& r) {
         {"fd_safety", o.fd_safety},
         {"unroll_tolerance", o.unroll_tolerance},
         {"identity_tolerance", o.identity_tolerance},
+        {"vjp_tolerance", o.vjp_tolerance},
         {"max_full_params", o.max_full_params},
         {"directions", o.directions}}},
       {"fd_passed", r.fd_passed},
@@ -87,6 +88,9 @@ nlohmann::json ToJson(const GradientCheckReport& r) {
       {"max_rel_error", r.rel_error_fd},
       {"max_rel_error_unrolled", r.rel_error_unrolled},
       {"identity_residual", r.identity_residual},
+      // a model class with a vector-Jacobian product: its IFT gradient vs the Jet route's (null: no VJP)
+      {"max_rel_error_vjp_jets",
+       r.vjp_route ? nlohmann::json(r.rel_error_vjp_jets) : nlohmann::json(nullptr)},
       {"directional", r.directional},
       {"gradient_ift", ToJson(r.ift)},
       {"gradient_unrolled", ToJson(r.unrolled)},

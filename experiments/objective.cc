@@ -7,6 +7,7 @@
 
 #include "autodiff/finite_difference.h"
 #include "autodiff/implicit_gradient.h"
+#include "autodiff/model_vjp.h"
 #include "autodiff/unrolled_gradient.h"
 #include "core/error.h"
 #include "core/soft_bellman.h"
@@ -413,6 +414,7 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
     // runs them while the others finish, instead of all waiting for them afterwards.
     const int num_chains = static_cast<int>(chain_groups_.size());
     const bool jets_ahead = with_gradient && options_.grad_mode == GradMode::kIft && options_.threads > 1 &&
+                            !UsesModelVjp(model, options_.model_vjp) &&
                             JetStorageBytes(model, plan_) <= kMaxJetStorageBytes;
     ParallelForDynamic(num_chains + (jets_ahead ? 1 : 0), options_.threads, [&](int c, int) {
       if (c < num_chains)
@@ -459,10 +461,12 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
         // The adjoints and values have served z: freed before the Jet passes below
         // allocate nnz Jets, so the two do not add up at the peak.
         std::vector<GroupOutput>().swap(outs);
-        result.gradient = jets.empty() ? ContractTransitionDerivative(model, plan_, theta, z)
+        int passes = plan_.num_passes();
+        result.gradient = jets.empty() ? TransitionVjp(model, plan_, theta, z, options_.model_vjp, &passes)
                                        : ContractTransitionDerivative(model, plan_, jets, z);
         if (directions) result.gradient = directions->transpose() * result.gradient;
-        result.health.jet_passes = plan_.num_passes();
+        result.transition_gradient = std::move(z);
+        result.health.jet_passes = passes;
         result.profile.jet_seconds = watch.Seconds() + jets_seconds;
         break;
       }

@@ -72,6 +72,11 @@ struct TermValue {
 struct ObjectiveValue {
   double value = 0.0;
   Eigen::VectorXd gradient;  // empty unless requested
+  // ∂J/∂P on P_θ's pattern (pattern order): z_e = Σ_g γ c_g y_g[row e] V*_g[col e] of
+  // docs/architecture.md step 3, the cotangent the model class's ∂P/∂θ is contracted
+  // with. Filled with the IFT gradient only (empty otherwise). The rewards are not
+  // modelled (fixed bases), so there is no ∂J/∂r.
+  std::vector<double> transition_gradient;
   std::vector<TermValue> terms;
   GradientHealth health;
   ObjectiveProfile profile;

@@ -53,6 +53,10 @@ struct ObjectiveOptions {
   // reference factorisations of the previous θ as preconditioners).
   bool warm_start = true;
   ReuseOptions reuse;
+  // The IFT gradient's last step zᵀ ∂P/∂θ by the model class's own vector–Jacobian
+  // product when it has one (ModelClass::VectorJacobianProduct); false: by Jet passes
+  // whatever the model offers (gradcheck compares the two routes).
+  bool model_vjp = true;
   // τ's range, where the numerics hold (docs/cli.md, "Flag ranges"): above kMaxTau the
   // soft values are dominated by τ·log m and the gradient loses its digits to
   // cancellation (gradcheck --tau 1e170 was wrong by 3x); below kMinTau the soft-max is a

@@ -15,6 +15,8 @@ add_executable(rdfl_tests
   domain_lifetime_test.cc
   options_test.cc
   domain_gradients_test.cc
+  model_vjp_test.cc
+  shared_weights_vjp_test.cc
   export_test.cc
   figures_test.cc
   methods_test.cc

@@ -46,13 +46,33 @@ struct Exported {
   nlohmann::json problem;
   Eigen::MatrixXd P, P_true, rewards, rewards_true, d0_true, L;
   std::vector<Eigen::MatrixXd> dP;
+  std::vector<std::pair<long, long>> P_entries;  // P_model.mtx's (row, col), 0-based, in file order
 };
+
+std::vector<std::pair<long, long>> MtxEntries(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line) && line[0] == '%') {
+  }
+  std::istringstream size(line);
+  long rows = 0, cols = 0, nnz = 0;
+  size >> rows >> cols >> nnz;
+  std::vector<std::pair<long, long>> out;
+  for (long k = 0; k < nnz; ++k) {
+    long i, j;
+    double v;
+    in >> i >> j >> v;
+    out.emplace_back(i - 1, j - 1);
+  }
+  return out;
+}
 
 Exported Load(const std::filesystem::path& dir) {
   Exported e;
   std::ifstream in(dir / "problem.json");
   in >> e.problem;
   e.P = ReadMtx(dir / "P_model.mtx");
+  e.P_entries = MtxEntries(dir / "P_model.mtx");
   e.P_true = ReadMtx(dir / "P_true.mtx");
   const bool lift = e.problem["lift"].get<bool>();
   e.rewards_true = ReadMtx(dir / (lift ? "rewards_true.mtx" : "rewards.mtx"));
@@ -148,6 +168,23 @@ void CheckExport(const std::vector<std::string>& args, const std::string& folder
   INFO("rdfl grad ", grad.transpose(), " vs dense FD ", fd.transpose());
   CHECK(scale > 0.0);
   CHECK((grad - fd).cwiseAbs().maxCoeff() / scale <= 1e-6);
+  // dJ_dP: one entry per P_model.mtx entry, each the dense central difference of J_rdf in
+  // that entry of P alone, and contracted with the exported dP/dθ_j it is the gradient.
+  const Eigen::VectorXd dJ_dP = Vec(e.problem["dJ_dP"]);
+  REQUIRE(dJ_dP.size() == static_cast<Eigen::Index>(e.P_entries.size()));
+  Eigen::VectorXd fd_P(dJ_dP.size()), contracted = Eigen::VectorXd::Zero(grad.size());
+  for (Eigen::Index k = 0; k < dJ_dP.size(); ++k) {
+    const auto [i, j] = e.P_entries[k];
+    Eigen::MatrixXd plus = e.P, minus = e.P;
+    plus(i, j) += h;
+    minus(i, j) -= h;
+    fd_P[k] = (DenseRdf(e, plus) - DenseRdf(e, minus)) / (2 * h);
+    for (std::size_t t = 0; t < e.dP.size(); ++t) contracted[t] += dJ_dP[k] * e.dP[t](i, j);
+  }
+  const double scale_P = std::max(dJ_dP.cwiseAbs().maxCoeff(), fd_P.cwiseAbs().maxCoeff());
+  CHECK(scale_P > 0.0);
+  CHECK((dJ_dP - fd_P).cwiseAbs().maxCoeff() / scale_P <= 1e-6);
+  CHECK((contracted - grad).cwiseAbs().maxCoeff() <= 1e-10 * grad.cwiseAbs().maxCoeff());
   std::filesystem::remove_all(dir);
 }
 

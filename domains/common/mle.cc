@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "autodiff/implicit_gradient.h"
+#include "autodiff/model_vjp.h"
 #include "autodiff/seeding.h"
 #include "core/error.h"
 
@@ -26,7 +26,7 @@ Eigen::VectorXd FitCountsMle(const ModelClass& model, const std::vector<double>&
       vg.value += counts[e] * std::log(P.values[e]) / total;
       z[e] = counts[e] / (P.values[e] * total);
     }
-    vg.gradient = ContractTransitionDerivative(model, plan, theta, z);
+    vg.gradient = TransitionVjp(model, plan, theta, z, true);
     return vg;
   };
   return MaximizeAdam(objective, SeededStart(model, seed), model.lower_bounds(), model.upper_bounds(),

@@ -1,8 +1,8 @@
 #pragma once
 // Maximum likelihood (paper Eq 2) for a tabular-support model class from transition
 // counts: maximise Σ_e n_e log P_θ,e by projected Adam, with the gradient
-// Σ_e (n_e / P_θ,e) ∂P_θ,e/∂θ from the same Jet contraction the decision-focused
-// gradient uses.
+// Σ_e (n_e / P_θ,e) ∂P_θ,e/∂θ by the same contraction the decision-focused gradient
+// uses (autodiff/model_vjp.h: the model's VJP if it has one, else Jet passes).
 #include <Eigen/Core>
 #include <cstdint>
 #include <vector>

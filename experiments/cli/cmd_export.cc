@@ -170,7 +170,8 @@ nlohmann::json ExportProblem(const Domain& domain, const std::string& domain_nam
            ". J_w = d0' V^pi (d0_true with a lift) with V^pi = (I - gamma P_pi)^-1 r_pi: the return WITHOUT "
            "the entropy term. "
            "J_rdf = sum_i weights[i] J_{W[i]} + lambda J_{w_train}; grad = dJ_rdf/dtheta (dP_model_J = "
-           "dP/dtheta_J)."}};
+           "dP/dtheta_J); dJ_dP[e] = dJ_rdf/dP_model at the e-th entry of P_model.mtx (file order), so "
+           "grad_J = sum_e dJ_dP[e] dP_model_J[e]."}};
   Stamp(j);
   RequireFinite(j, "export problem.json");
   WriteFileAtomic((dir / "problem.json").string(), j.dump(2) + "\n");

@@ -201,6 +201,8 @@ int RunGradcheck(const std::vector<std::string>& args) {
             << c.rel_error << ", FD error estimate " << c.fd_error << ")\n"
             << "  IFT vs unrolled Jets:      relative error " << r.rel_error_unrolled << "\n"
             << "  M dQ/dtheta = B:           residual " << r.identity_residual << "\n"
+            << (r.vjp_route ? Cat("  model VJP vs Jet passes:   relative error ", r.rel_error_vjp_jets, "\n")
+                            : std::string())
             << "  Taylor remainder:          " << r.taylor.verdict << "\n";
   std::cout.flush();
   if (vm["components"].as<bool>() || r.components.size() <= 6) PrintComponents(r, names);

@@ -15,7 +15,7 @@ from . import _rdfl
 from ._rdfl import Domain, NumericalError
 
 __all__ = [
-    "Domain", "TabularDomain", "Objective", "NumericalError", "domains", "load_plugin", "train", "evaluate",
+    "Domain", "TabularDomain", "Objective", "TransitionObjective", "NumericalError", "domains", "load_plugin", "train", "evaluate",
     "gradcheck", "export", "read_sweep", "configure_allocator",
 ]
 
@@ -51,7 +51,8 @@ def load_plugin(path):
 
 
 def TabularDomain(P_true, kernels=None, rewards=None, d0=None, gamma=None, tau=None, *, model=None,
-                  jacobian=None, theta0=None, lower=None, upper=None, pattern=None, param_names=None):
+                  jacobian=None, vjp=None, theta0=None, lower=None, upper=None, pattern=None, param_names=None,
+                  _memory_budget=None):
     """An MDP from arrays: the file domain's model class without files, or your own.
 
     P_true: the true transitions, (n*m) x n (row s*m + a), a float64 ndarray or SciPy
@@ -62,10 +63,14 @@ def TabularDomain(P_true, kernels=None, rewards=None, d0=None, gamma=None, tau=N
       (theta in [-10, 10]^J, default 0);
     - model: a callable theta -> P_theta ((n*m) x n, dense or sparse) with jacobian: a
       callable theta -> [dP/dtheta_0, ..., dP/dtheta_{p-1}] (a list of p such matrices or
-      a (p, n*m, n) array), theta0 the default theta (it fixes p), lower/upper the box
-      (numbers or p-vectors; default unbounded), pattern an optional matrix whose non-zeros
-      P_theta may also use. The Jacobian is required (rdfl's gradients are exact) and is
-      checked against central differences of model at theta0.
+      a (p, n*m, n) array) and/or vjp: a callable (theta, z) -> z' dP/dtheta (p values; z is
+      dJ/dP as a SciPy CSR matrix on the pattern, z.data in pattern order), theta0 the
+      default theta (it fixes p), lower/upper the box (numbers or p-vectors; default
+      unbounded), pattern an optional matrix whose non-zeros P_theta may also use. One
+      derivative is required (rdfl's gradients are exact): the Jacobian is checked against
+      central differences of model at theta0 per coordinate, the VJP along 3 random
+      directions. With vjp the gradient calls it once, whatever p is; jacobian= holds
+      p x nnz values and is refused (ValueError) when they cannot fit in memory.
 
     Validated like a plugin's domain: each problem is one ValueError naming the argument
     and the row. An exception raised inside model or jacobian propagates unchanged.
@@ -85,9 +90,17 @@ def TabularDomain(P_true, kernels=None, rewards=None, d0=None, gamma=None, tau=N
                                 param_names=param_names).items():
             if value is not None:
                 raise ValueError(f"{name}: only with model= (the kernel mixture has its own parameters)")
+        if vjp is not None:
+            raise ValueError("vjp: only with model= (the kernel mixture has its own parameters)")
         return _rdfl.tabular_domain(P_true, kernels, rewards, d0, gamma, tau)
-    return _rdfl.callable_model_domain(P_true, rewards, d0, gamma, tau, model, jacobian, theta0, lower, upper,
-                                       pattern, param_names)
+    return _rdfl.callable_model_domain(P_true, rewards, d0, gamma, tau, model, jacobian, vjp, theta0, lower,
+                                       upper, pattern, param_names, _memory_budget)
+
+
+def _csr(values, pattern):
+    import scipy.sparse
+    indices, indptr, shape = pattern
+    return scipy.sparse.csr_matrix((values, indices, indptr), shape=shape)
 
 
 class Objective:
@@ -119,6 +132,21 @@ class Objective:
         value, grad = self._impl.value_and_grad(theta)
         return -value, -grad
 
+    def value_grad_and_dP(self, theta):
+        """(J, grad J, dJ/dP): dJ/dP is the gradient with respect to P_theta's entries, a
+        float64 array in the order of ``pattern`` (``to_csr`` makes it a SciPy matrix);
+        grad J = (dJ/dP)' dP/dtheta. Computed with grad_mode='ift' (the default) only."""
+        return self._impl.value_grad_and_dP(theta)
+
+    @property
+    def pattern(self):
+        """P_theta's sparsity pattern as CSR (indices, indptr, shape), rows s*m + a."""
+        return self._impl.pattern
+
+    def to_csr(self, values):
+        """Values on the pattern (P, or dJ/dP) as a scipy.sparse.csr_matrix."""
+        return _csr(values, self._impl.pattern)
+
     @property
     def bounds(self):
         """The model's box as a list of (lower, upper), the form scipy.optimize takes."""
@@ -146,6 +174,41 @@ class Objective:
     @property
     def evaluations(self):
         return self._impl.evaluations
+
+
+class TransitionObjective(Objective):
+    """The DF or RDF objective as a function of P's values alone: "here is P on this
+    pattern, give me J and dJ/dP" (any model upstream, e.g. rdfl.torch).
+
+    ``obj.value_and_grad(P_values) -> (J, dJ/dP)``: P_values is a float64 array on
+    ``pattern`` (CSR order; every entry in [0, 1], rows summing to at most 1), dJ/dP the
+    same shape. pattern: a matrix whose non-zeros are P's pattern, their values the
+    default P (``default_values``); default: the domain model's pattern and its P at the
+    default theta. The other keywords are Objective's. The solve releases the GIL.
+    """
+
+    def __init__(self, domain, method="rdf", *, pattern=None, w_train=None, pw=None, pw_points=None,
+                 pw_rule=None, lam=None, tau=None, threads=None, planner=None, lu=None, tolerance=None,
+                 preconditioner=None):
+        self._impl = _rdfl.Objective(domain, method, dict(
+            w_train=_preference(w_train, "w_train"), pw=pw, pw_points=pw_points, pw_rule=pw_rule, lam=lam,
+            tau=tau, threads=threads, planner=planner, lu=lu, tolerance=tolerance,
+            preconditioner=preconditioner), True, pattern)
+        self.domain = domain
+        self.method = method
+
+    @property
+    def default_values(self):
+        """The default P on the pattern (float64 array)."""
+        return self._impl.default_theta
+
+    @property
+    def num_entries(self):
+        return len(self._impl.pattern[0])
+
+    @property
+    def bounds(self):
+        return [(0.0, 1.0)] * self.num_entries
 
 
 def train(domain, method="rdf", *, w_train=None, pw=None, pw_points=None, pw_rule=None, lam=None,

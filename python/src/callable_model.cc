@@ -8,6 +8,7 @@
 
 #include "arrays.h"
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "core/model_validation.h"
 #include "domains/common/mle.h"
 #include "domains/file/file_domain.h"
@@ -59,12 +60,19 @@ std::vector<MatrixMarket> JacobianMatrices(const py::object& result, const std::
   return out;
 }
 
+// The bytes one value of ∂P/∂θ costs on the jacobian= path: the triplets of a returned
+// matrix (16), its values on the pattern (8), the cache (8) and its copy for a pass (8),
+// plus the caller's own sparse matrix (≥ 12: float64 data and int32 indices); rounded up.
+constexpr double kJacobianBytesPerValue = 56.0;
+
 class CallableModel final : public ModelClass {
  public:
-  CallableModel(py::object model, py::object jacobian, Eigen::VectorXd theta0, Eigen::VectorXd lower,
-                Eigen::VectorXd upper, std::vector<std::string> names, int rows, int cols, py::handle pattern)
+  CallableModel(py::object model, py::object jacobian, py::object vjp, Eigen::VectorXd theta0,
+                Eigen::VectorXd lower, Eigen::VectorXd upper, std::vector<std::string> names, int rows,
+                int cols, py::handle pattern, double memory_budget)
       : model_(std::move(model)),
         jacobian_(std::move(jacobian)),
+        vjp_(std::move(vjp)),
         theta0_(std::move(theta0)),
         lower_(std::move(lower)),
         upper_(std::move(upper)),
@@ -74,15 +82,26 @@ class CallableModel final : public ModelClass {
     const int p = static_cast<int>(theta0_.size());
     const MatrixMarket P0 =
         SizedMatrix(Call(model_, theta0_, "model(theta0)"), "model(theta0)", rows_, cols_);
-    const auto J0 =
-        JacobianMatrices(Call(jacobian_, theta0_, "jacobian(theta0)"), "jacobian(theta0)", p, rows_, cols_);
     std::vector<std::vector<int>> union_rows(rows_);
     const auto add = [&](const MatrixMarket& mm) {
       for (const auto& t : mm.entries) union_rows[t.row()].push_back(t.col());
     };
     add(P0);
-    for (const auto& J : J0) add(J);
     if (!pattern.is_none()) add(SizedMatrix(pattern, "pattern", rows_, cols_));
+    if (!jacobian_.is_none()) {
+      // p × nnz values of ∂P/∂θ are held at once: refused before jacobian is first called
+      // when they cannot fit (nnz of model(θ0) and pattern=, a lower bound of the final one).
+      const double nnz = SparsityPattern::FromRows(cols_, union_rows).nnz();
+      RefuseIfItCannotFit(
+          "jacobian=", kJacobianBytesPerValue * p * nnz,
+          Cat("p x nnz = ", p, " x ", nnz, " values of dP/dtheta, about ", kJacobianBytesPerValue,
+              " bytes each"),
+          "give vjp= instead (a callable (theta, z) -> z' dP/dtheta, for any p; docs/python.md)",
+          memory_budget);
+      const auto J0 =
+          JacobianMatrices(Call(jacobian_, theta0_, "jacobian(theta0)"), "jacobian(theta0)", p, rows_, cols_);
+      for (const auto& J : J0) add(J);
+    }
     pattern_ =
         std::make_shared<const SparsityPattern>(SparsityPattern::FromRows(cols_, std::move(union_rows)));
   }
@@ -93,6 +112,7 @@ class CallableModel final : public ModelClass {
     py::gil_scoped_acquire gil;
     model_ = py::object();
     jacobian_ = py::object();
+    vjp_ = py::object();
   }
 
   int num_params() const override { return static_cast<int>(theta0_.size()); }
@@ -108,7 +128,9 @@ class CallableModel final : public ModelClass {
   // choice): their error is O(h²) ≈ 1e-10 for a smooth model, far below a real mistake.
   // Called after the plugin checks, so that a bad P_θ is reported as such first.
   void CheckJacobianAgainstDifferences() const {
-    const auto J = Derivatives(theta0_);
+    if (jacobian_.is_none()) return;  // vjp= alone: the validator checks it along random directions
+    const auto J_ptr = Derivatives(theta0_);
+    const auto& J = *J_ptr;
     const double h0 = std::cbrt(std::numeric_limits<double>::epsilon());
     for (int j = 0; j < num_params(); ++j) {
       const double h = h0 * std::max(1.0, std::abs(theta0_[j]));
@@ -136,18 +158,56 @@ class CallableModel final : public ModelClass {
     std::copy(P.begin(), P.end(), values);
   }
 
+  // Only the seeded parameters (a pass seeds at most kJetStride of them) are visited: a
+  // pass costs O(8 nnz), not O(p nnz) (the unseeded ones add exact zeros).
   void Transitions(const Jet* theta, Jet* values) const override {
     const int p = num_params(), nnz = pattern_->nnz();
     Eigen::VectorXd th(p);
-    for (int j = 0; j < p; ++j) th[j] = theta[j].a;
+    std::vector<int> seeded;
+    for (int j = 0; j < p; ++j) {
+      th[j] = theta[j].a;
+      if ((theta[j].v.array() != 0.0).any()) seeded.push_back(j);
+    }
+    if (jacobian_.is_none() && !seeded.empty())
+      throw InputError(
+          "model= with vjp= only has no forward derivatives (Jets), which grad_mode='unroll', gradcheck's "
+          "unrolled comparison and export's dP files need; give jacobian= too for those");
     py::gil_scoped_acquire gil;
     const std::vector<double> P = Values(th);
-    const std::vector<std::vector<double>> dP = Derivatives(th);
-    for (int e = 0; e < nnz; ++e) {
-      values[e] = Jet(P[e]);
-      for (int j = 0; j < p; ++j)
-        if (dP[j][e] != 0.0) values[e].v += dP[j][e] * theta[j].v;
-    }
+    for (int e = 0; e < nnz; ++e) values[e] = Jet(P[e]);
+    if (seeded.empty()) return;
+    const auto dP = Derivatives(th);
+    for (int e = 0; e < nnz; ++e)
+      for (int j : seeded)
+        if ((*dP)[j][e] != 0.0) values[e].v += (*dP)[j][e] * theta[j].v;
+  }
+
+  bool has_vector_jacobian_product() const override { return !vjp_.is_none(); }
+
+  // vjp(θ, z) with z = ∂J/∂P as a SciPy CSR matrix on the pattern ((n·m) × n; z.data in
+  // pattern order), returning p values.
+  void VectorJacobianProduct(const double* theta, const double* z, double* grad) const override {
+    const int p = num_params(), nnz = pattern_->nnz();
+    const Eigen::VectorXd th = Eigen::Map<const Eigen::VectorXd>(theta, p);
+    py::gil_scoped_acquire gil;
+    const std::string name = Cat("vjp(theta = ", ThetaText(th), ", z)");
+    py::array_t<double> data(nnz);
+    std::copy(z, z + nnz, data.mutable_data());
+    const py::array_t<int> indices(static_cast<py::ssize_t>(nnz), pattern_->col.data());
+    const py::array_t<int> indptr(static_cast<py::ssize_t>(pattern_->row_ptr.size()),
+                                  pattern_->row_ptr.data());
+    const py::object csr = py::module_::import("scipy.sparse")
+                               .attr("csr_matrix")(py::make_tuple(data, indices, indptr),
+                                                   py::arg("shape") = py::make_tuple(rows_, cols_));
+    py::array_t<double> arg(p);
+    std::copy(th.data(), th.data() + p, arg.mutable_data());
+    const py::object result = vjp_(arg, csr);
+    if (result.is_none())
+      throw InputError(Cat(name, ": returned None (expected ", p, " values z' dP/dtheta)"));
+    const Eigen::VectorXd g = VectorArg(result, name, p);
+    for (int j = 0; j < p; ++j)
+      if (!std::isfinite(g[j])) throw InputError(Cat(name, ": entry ", j, " is ", g[j], " (not finite)"));
+    std::copy(g.data(), g.data() + p, grad);
   }
 
  private:
@@ -189,18 +249,19 @@ class CallableModel final : public ModelClass {
     return P;
   }
 
-  std::vector<std::vector<double>> Derivatives(const Eigen::VectorXd& theta) const {
+  // Shared, not copied: a Jet pass reads 8 of its p rows.
+  std::shared_ptr<const std::vector<std::vector<double>>> Derivatives(const Eigen::VectorXd& theta) const {
     if (derivatives_at_.size() == theta.size() && derivatives_at_ == theta) return derivatives_;
     const std::string name = Cat("jacobian(theta = ", ThetaText(theta), ")");
     const auto J = JacobianMatrices(Call(jacobian_, theta, name), name, num_params(), rows_, cols_);
-    std::vector<std::vector<double>> dP;
-    for (int j = 0; j < num_params(); ++j) dP.push_back(OnPattern(J[j], Cat(name, "[", j, "]")));
+    auto dP = std::make_shared<std::vector<std::vector<double>>>();
+    for (int j = 0; j < num_params(); ++j) dP->push_back(OnPattern(J[j], Cat(name, "[", j, "]")));
     derivatives_ = dP;
     derivatives_at_ = theta;
     return dP;
   }
 
-  py::object model_, jacobian_;
+  py::object model_, jacobian_, vjp_;
   Eigen::VectorXd theta0_, lower_, upper_;
   std::vector<std::string> names_;
   int rows_ = 0, cols_ = 0;
@@ -208,7 +269,7 @@ class CallableModel final : public ModelClass {
   // The last θ each callable was called at, and its result (guarded by the GIL).
   mutable Eigen::VectorXd values_at_, derivatives_at_;
   mutable std::vector<double> values_;
-  mutable std::vector<std::vector<double>> derivatives_;
+  mutable std::shared_ptr<const std::vector<std::vector<double>>> derivatives_;
 };
 
 // The file domain's MDP (P*, rewards, d0, γ, τ, validated by FileDomain itself, with P* as
@@ -252,18 +313,22 @@ Eigen::VectorXd BoundArg(py::handle value, const std::string& name, Eigen::Index
 
 std::shared_ptr<PyDomain> MakeCallableModelDomain(py::handle P_true, py::handle rewards, py::handle d0,
                                                   double gamma, double tau, py::object model,
-                                                  py::object jacobian, py::handle theta0, py::handle lower,
-                                                  py::handle upper, py::handle pattern,
-                                                  py::handle param_names) {
+                                                  py::object jacobian, py::object vjp, py::handle theta0,
+                                                  py::handle lower, py::handle upper, py::handle pattern,
+                                                  py::handle param_names, py::handle memory_budget) {
   if (!PyCallable_Check(model.ptr()))
     throw InputError(Cat("model: expected a callable theta -> P_theta (got ", TypeName(model), ")"));
-  if (jacobian.is_none())
+  if (jacobian.is_none() && vjp.is_none())
     throw InputError(
-        "jacobian: required with model= (a callable theta -> [dP/dtheta_j]); rdfl's gradients are "
-        "exact, so it does not differentiate model by finite differences");
-  if (!PyCallable_Check(jacobian.ptr()))
+        "jacobian or vjp: one is required with model= (jacobian: a callable theta -> [dP/dtheta_j]; vjp: a "
+        "callable (theta, z) -> z' dP/dtheta); rdfl's gradients are exact, so it does not differentiate "
+        "model by finite differences");
+  if (!jacobian.is_none() && !PyCallable_Check(jacobian.ptr()))
     throw InputError(
         Cat("jacobian: expected a callable theta -> [dP/dtheta_j] (got ", TypeName(jacobian), ")"));
+  if (!vjp.is_none() && !PyCallable_Check(vjp.ptr()))
+    throw InputError(Cat("vjp: expected a callable (theta, z) -> z' dP/dtheta (got ", TypeName(vjp), ")"));
+  const double budget = memory_budget.is_none() ? AvailableMemoryBytes() : memory_budget.cast<double>();
   if (theta0.is_none()) throw InputError("theta0: required with model= (the default theta; it fixes p)");
   const Eigen::VectorXd th0 = VectorArg(theta0, "theta0");
   const Eigen::Index p = th0.size();
@@ -286,7 +351,8 @@ std::shared_ptr<PyDomain> MakeCallableModelDomain(py::handle P_true, py::handle 
   const int rows = in.P_true.matrix.rows, n = in.P_true.matrix.cols;
   in.kernels.push_back({"P_true", in.P_true.matrix});
   auto arrays = std::make_unique<FileDomain>(in);
-  auto m = std::make_unique<CallableModel>(model, jacobian, th0, lo, hi, names, rows, n, pattern);
+  auto m =
+      std::make_unique<CallableModel>(model, jacobian, vjp, th0, lo, hi, names, rows, n, pattern, budget);
   const CallableModel& model_class = *m;
   auto d = std::make_shared<PyDomain>();
   d->domain = std::make_unique<CallableModelDomain>(std::move(arrays), std::move(m));
@@ -301,7 +367,8 @@ std::shared_ptr<PyDomain> MakeCallableModelDomain(py::handle P_true, py::handle 
 void BindCallableModelDomain(py::module_& m) {
   m.def("callable_model_domain", &MakeCallableModelDomain, py::arg("P_true"), py::arg("rewards"),
         py::arg("d0"), py::arg("gamma"), py::arg("tau"), py::arg("model"), py::arg("jacobian"),
-        py::arg("theta0"), py::arg("lower"), py::arg("upper"), py::arg("pattern"), py::arg("param_names"));
+        py::arg("vjp"), py::arg("theta0"), py::arg("lower"), py::arg("upper"), py::arg("pattern"),
+        py::arg("param_names"), py::arg("memory_budget") = py::none());
 }
 
 }  // namespace rdfl::python

@@ -123,7 +123,7 @@ def test_each_callable_evaluated_once_per_theta():
 
 BAD = [
     (dict(model=3), "model: expected a callable"),
-    (dict(jacobian=None), "jacobian: required with model="),
+    (dict(jacobian=None), "jacobian or vjp: one is required with model="),
     (dict(jacobian="x"), "jacobian: expected a callable"),
     (dict(theta0=None), "theta0: required"),
     (dict(theta0=np.zeros(3), lower=1.0), r"theta0\[0\] = 0 is not inside \[1, 3\]"),

@@ -1,0 +1,201 @@
+// The VJP route of the IFT gradient (ModelClass::VectorJacobianProduct, autodiff/model_vjp.h)
+// and ∂J/∂P as an output (ObjectiveValue::transition_gradient, core/transition_values.h),
+// on every registered tabular domain (Crocoddyl's every-model pattern):
+//  - a model class given a VJP computed apart from the objective (the dense Jacobian by
+//    Jet passes of one parameter block at a time, no row-local colouring) has its IFT
+//    gradient equal the Jet route's to 1e-10 (max norm) at many random θ, DF and RDF,
+//    with no Jet pass in the objective;
+//  - the objective over transition values at P_θ gives J and ∂J/∂P equal to the model's
+//    objective's, and (∂J/∂P)ᵀ ∂P/∂θ is its θ-gradient;
+//  - a wrong VJP is refused by the validator, and the gradient checker compares the routes.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "core/error.h"
+#include "core/model_validation.h"
+#include "core/registry.h"
+#include "core/transition_values.h"
+#include "domains/builtin.h"
+#include "experiments/gradcheck.h"
+#include "experiments/objective.h"
+
+using namespace rdfl;
+
+namespace {
+
+// ∂P_θ/∂θ as p dense vectors over the pattern, one Jet pass per block of kJetStride
+// parameters (dense seeding: independent of the objective's SeedPlan).
+std::vector<std::vector<double>> DenseJacobian(const ModelClass& model, const Eigen::VectorXd& theta) {
+  const int p = model.num_params(), nnz = model.pattern()->nnz();
+  std::vector<std::vector<double>> dP(p, std::vector<double>(nnz));
+  std::vector<Jet> th(p), values(nnz);
+  for (int begin = 0; begin < p; begin += kJetStride) {
+    for (int j = 0; j < p; ++j) {
+      th[j] = Jet(theta[j]);
+      if (j >= begin && j < begin + kJetStride) th[j].v[j - begin] = 1.0;
+    }
+    model.Transitions(th.data(), values.data());
+    for (int j = begin; j < std::min(p, begin + kJetStride); ++j)
+      for (int e = 0; e < nnz; ++e) dP[j][e] = values[e].v[j - begin];
+  }
+  return dP;
+}
+
+// A registered domain's model class with a VJP: zᵀ (dense Jacobian), optionally wrong by
+// a relative `fault` (to prove that the checks catch it).
+class VjpModel final : public ModelClass {
+ public:
+  VjpModel(const ModelClass& inner, double fault = 0.0) : inner_(inner), fault_(fault) {}
+  int num_params() const override { return inner_.num_params(); }
+  std::vector<std::string> param_names() const override { return inner_.param_names(); }
+  Eigen::VectorXd lower_bounds() const override { return inner_.lower_bounds(); }
+  Eigen::VectorXd upper_bounds() const override { return inner_.upper_bounds(); }
+  Eigen::VectorXd default_theta() const override { return inner_.default_theta(); }
+  std::shared_ptr<const SparsityPattern> pattern() const override { return inner_.pattern(); }
+  const RowDependence* row_dependence() const override { return inner_.row_dependence(); }
+  void Transitions(const double* theta, double* values) const override { inner_.Transitions(theta, values); }
+  void Transitions(const Jet* theta, Jet* values) const override { inner_.Transitions(theta, values); }
+  bool has_vector_jacobian_product() const override { return true; }
+  void VectorJacobianProduct(const double* theta, const double* z, double* grad) const override {
+    const auto dP = DenseJacobian(inner_, Eigen::Map<const Eigen::VectorXd>(theta, num_params()));
+    for (int j = 0; j < num_params(); ++j) {
+      double sum = 0.0;
+      for (std::size_t e = 0; e < dP[j].size(); ++e) sum += z[e] * dP[j][e];
+      grad[j] = sum * (1.0 + fault_);
+    }
+    ++calls;
+  }
+  mutable int calls = 0;
+
+ private:
+  const ModelClass& inner_;
+  double fault_;
+};
+
+class VjpDomain final : public Domain {
+ public:
+  explicit VjpDomain(const Domain& base, double fault = 0.0) : base_(base), model_(base.model(), fault) {}
+  const Problem& problem() const override { return base_.problem(); }
+  const VjpModel& model() const override { return model_; }
+  const TransitionsD& true_transitions() const override { return base_.true_transitions(); }
+  const Problem& true_problem() const override { return base_.true_problem(); }
+  const QLift* q_lift() const override { return base_.q_lift(); }
+  DomainDefaults defaults() const override { return base_.defaults(); }
+  Eigen::VectorXd FitMle(std::uint64_t seed) const override { return base_.FitMle(seed); }
+
+ private:
+  const Domain& base_;
+  VjpModel model_;
+};
+
+double MaxRelative(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  const double size = b.cwiseAbs().maxCoeff();
+  return size > 0.0 ? (a - b).cwiseAbs().maxCoeff() / size : (a - b).cwiseAbs().maxCoeff();
+}
+
+std::vector<PreferenceTerm> RdfTermsOf(const Domain& d, int points) {
+  const DomainDefaults defaults = d.defaults();
+  PwOptions pw{defaults.pw, points, QuadratureRule::kTrapezoid};
+  return RdfTerms(MakeQuadrature(pw), ParsePreference(defaults.w_train, d.problem().num_bases(), "w"), 0.5);
+}
+
+// The default θ and seeded random θ in the model's box (SeededStart's jitter).
+std::vector<Eigen::VectorXd> Thetas(const ModelClass& model, int random) {
+  std::vector<Eigen::VectorXd> out{model.default_theta()};
+  for (int s = 1; s <= random; ++s) out.push_back(SeededStart(model, 1000 + s));
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("every registered tabular domain: the VJP route's gradient equals the Jet route's to 1e-10") {
+  RegisterBuiltinDomains();
+  for (const auto& info : DomainRegistry::Global().List(DomainFamily::kTabular)) {
+    auto base = DomainRegistry::Global().Create(info.name);
+    const VjpDomain vjp(*base);
+    ValidateDomainModel(vjp, info.name);  // the validator's VJP check passes a correct one
+    const Preference w = ParsePreference(base->defaults().w_train, base->problem().num_bases(), "w");
+    for (const auto& terms : {DfTerms(w), RdfTermsOf(*base, 3)}) {
+      DecisionObjective by_jets(*base, terms, ObjectiveOptions{}), by_vjp(vjp, terms, ObjectiveOptions{});
+      for (const Eigen::VectorXd& theta : Thetas(base->model(), 5)) {
+        INFO("domain ", info.name, ", ", terms.size(), " terms, theta ", theta.transpose());
+        const ObjectiveValue a = by_jets.Evaluate(theta, true);
+        const int calls = vjp.model().calls;
+        const ObjectiveValue b = by_vjp.Evaluate(theta, true);
+        CHECK(vjp.model().calls == calls + 1);
+        CHECK(b.health.jet_passes == 0);
+        CHECK(a.health.jet_passes > 0);
+        CHECK(a.value == b.value);
+        CHECK(a.transition_gradient == b.transition_gradient);  // the same z, whatever the route
+        CHECK(a.gradient.cwiseAbs().maxCoeff() > 0.0);
+        CHECK(MaxRelative(b.gradient, a.gradient) <= 1e-10);
+      }
+    }
+  }
+}
+
+TEST_CASE("every registered tabular domain: the objective over transition values gives J and dJ/dP") {
+  RegisterBuiltinDomains();
+  for (const auto& info : DomainRegistry::Global().List(DomainFamily::kTabular)) {
+    auto base = DomainRegistry::Global().Create(info.name);
+    const TransitionValuesDomain values(*base);
+    const Preference w = ParsePreference(base->defaults().w_train, base->problem().num_bases(), "w");
+    for (const auto& terms : {DfTerms(w), RdfTermsOf(*base, 3)}) {
+      DecisionObjective of_theta(*base, terms, ObjectiveOptions{}), of_P(values, terms, ObjectiveOptions{});
+      for (const Eigen::VectorXd& theta : Thetas(base->model(), 2)) {
+        INFO("domain ", info.name, ", ", terms.size(), " terms");
+        const ObjectiveValue a = of_theta.Evaluate(theta, true);
+        const TransitionsD P = base->model().Evaluate(theta);
+        const Eigen::VectorXd p_values = Eigen::Map<const Eigen::VectorXd>(P.values.data(), P.values.size());
+        const ObjectiveValue b = of_P.Evaluate(p_values, true);
+        CHECK(b.health.jet_passes == 0);
+        CHECK(std::abs(a.value - b.value) <= 1e-12 * std::max(1.0, std::abs(a.value)));
+        const Eigen::VectorXd za =
+            Eigen::Map<const Eigen::VectorXd>(a.transition_gradient.data(), P.values.size());
+        CHECK(MaxRelative(b.gradient, za) <= 1e-9);  // two solves of one P (warm starts differ)
+        // (∂J/∂P)ᵀ ∂P/∂θ is the θ-gradient.
+        const auto dP = DenseJacobian(base->model(), theta);
+        Eigen::VectorXd contracted(theta.size());
+        for (Eigen::Index j = 0; j < theta.size(); ++j)
+          contracted[j] = za.dot(Eigen::Map<const Eigen::VectorXd>(dP[j].data(), za.size()));
+        CHECK(MaxRelative(contracted, a.gradient) <= 1e-10);
+      }
+    }
+  }
+}
+
+TEST_CASE("a wrong vector-Jacobian product is refused by the validator") {
+  RegisterBuiltinDomains();
+  for (const char* name : {"toy", "navigation", "slippery-ring"}) {
+    INFO(name);
+    auto base = DomainRegistry::Global().Create(name);
+    for (double fault : {1e-2, -2.0}) {  // 1% off; the sign flipped
+      const VjpDomain wrong(*base, fault);
+      CHECK_THROWS_WITH_AS(ValidateDomainModel(wrong, name),
+                           doctest::Contains("vector-Jacobian product disagrees with central differences"),
+                           InputError);
+    }
+  }
+}
+
+TEST_CASE("gradcheck compares the VJP route with the Jet route and fails a wrong VJP") {
+  RegisterBuiltinDomains();
+  auto toy = DomainRegistry::Global().Create("toy");
+  const Preference w = ParsePreference(toy->defaults().w_train, toy->problem().num_bases(), "w");
+  const Eigen::VectorXd theta = toy->model().default_theta();
+  const GradientCheckReport good = CheckGradient(VjpDomain(*toy), DfTerms(w), theta, ObjectiveOptions{});
+  for (const auto& line : good.log) MESSAGE(line);
+  CHECK(good.ok);
+  CHECK(good.vjp_route);
+  CHECK(good.rel_error_vjp_jets <= 1e-10);
+  const GradientCheckReport plain = CheckGradient(*toy, DfTerms(w), theta, ObjectiveOptions{});
+  CHECK_FALSE(plain.vjp_route);
+  const GradientCheckReport bad = CheckGradient(VjpDomain(*toy, 1e-6), DfTerms(w), theta, ObjectiveOptions{});
+  CHECK_FALSE(bad.ok);
+  CHECK(bad.rel_error_vjp_jets > 1e-10);
+  bool named = false;
+  for (const auto& line : bad.log)
+    named |= line.find("vector-Jacobian product vs by Jet passes") != std::string::npos;
+  CHECK(named);
+}
