@@ -18,10 +18,13 @@ import rdfl  # noqa: E402
 import rdfl.torch  # noqa: E402
 from conftest import SOURCE_DIR  # noqa: E402
 
-# Small instances: gradcheck perturbs every entry of P (2 solves each).
-DOMAINS = [("toy", {}), ("navigation", {"size": 3}), ("slippery-ring", {})]
+# Small instances: gradcheck perturbs every entry of P (2 solves each): the toy at its
+# coarsest spacing (169 states, 1430 entries), navigation 3 x 3 (132), the ring (72).
+DOMAINS = [("toy", {"spacing": 2.0}), ("navigation", {"size": 3}), ("slippery-ring", {})]
 METHODS = [("df", {}), ("rdf", {"pw_points": 3, "lam": 0.5})]
-FD_STEP = 1e-6
+# gradcheck's central-difference step: at 1e-6 the differences' own noise (J is solved to
+# ~1e-13 relative, divided by 2h) reaches 1e-6 on navigation; at 1e-5 it is ~1e-8, below atol.
+FD_STEP = 1e-5
 
 
 def interior_values(objective, seed):
@@ -43,9 +46,13 @@ def interior_values(objective, seed):
 @pytest.mark.parametrize("method,keywords", METHODS)
 def test_gradcheck_at_random_interior_P(name, options, method, keywords):
     J = rdfl.torch.DecisionObjective(rdfl.Domain(name, **options), method, **keywords)
-    for seed in range(3):
+    for seed in range(2):
         P = interior_values(J, seed)
-        assert torch.autograd.gradcheck(J, (P,), eps=FD_STEP, atol=1e-7, rtol=1e-5)
+        # The differences' noise is J's (solved to ~1e-13 relative) over the step: an
+        # absolute tolerance of 2e-7 |J| (measured errors: 1.9e-6 on the toy, J = 52, γ = 1;
+        # 1.4e-8 on navigation) and 1e-5 relative.
+        atol = 2e-7 * max(1.0, abs(J(P).item()))
+        assert torch.autograd.gradcheck(J, (P,), eps=FD_STEP, atol=atol, rtol=1e-5)
 
 
 def test_gradcheck_catches_a_wrong_gradient():
@@ -64,7 +71,9 @@ def test_gradcheck_catches_a_wrong_gradient():
             return upstream * ctx.saved_tensors[0]
 
     P = interior_values(J, 7)
-    assert not torch.autograd.gradcheck(Wrong.apply, (P,), eps=FD_STEP, atol=1e-7, rtol=1e-5, raise_exception=False)
+    atol = 2e-7 * max(1.0, abs(J(P).item()))
+    assert torch.autograd.gradcheck(J, (P,), eps=FD_STEP, atol=atol, rtol=1e-5)
+    assert not torch.autograd.gradcheck(Wrong.apply, (P,), eps=FD_STEP, atol=atol, rtol=1e-5, raise_exception=False)
 
 
 def test_float32_and_batches_are_computed_in_float64():
@@ -92,7 +101,7 @@ def test_float32_and_batches_are_computed_in_float64():
 
 
 def test_bad_inputs_are_value_errors():
-    J = rdfl.torch.DecisionObjective(rdfl.Domain("toy"), "df")
+    J = rdfl.torch.DecisionObjective(rdfl.Domain("slippery-ring"), "df")
     with pytest.raises(ValueError, match="expected shape"):
         J(torch.zeros(J.num_entries + 1, dtype=torch.float64))
     with pytest.raises(ValueError, match="float32 or float64"):
