@@ -7,7 +7,8 @@ model's gradient (Jet passes) plus the network's own forward and backward.
 
 Each configuration runs in a fresh interpreter (its peak RSS is the process's); every
 timing is the fastest of --repeat cold evaluations (a fresh objective each, its
-construction not timed), wall seconds. The MLP: features (x, y, one-hot a) of each
+construction included on every side, as it is cheap), CPU seconds of the process (one
+torch thread; robust to other jobs on a shared machine). The MLP: features (x, y, one-hot a) of each
 state-action pair -> two tanh layers of width h -> 5 logits over the candidate cells;
 h is chosen so that p is closest to the requested count. Prints one JSON line per p.
 """
@@ -35,7 +36,11 @@ def one(size, params, repeat, method, pw_points):
     torch.set_num_threads(1)
     N, m = size, 4
     nav = rdfl.Domain("navigation", size=N)
-    keywords = dict(pw_points=pw_points) if method == "rdf" else {}
+    # Explicit, so that the array domain (whose defaults are the file domain's) solves the same terms.
+    defaults = nav.defaults
+    keywords = dict(w_train=float(defaults["w_train"]))
+    if method == "rdf":
+        keywords.update(pw=defaults["pw"], pw_points=pw_points, lam=defaults["lam"])
     J = rdfl.torch.DecisionObjective(nav, method, **keywords)
     s = np.repeat(np.arange(N * N), m)
     a = np.tile(np.arange(m), N * N)
@@ -58,9 +63,9 @@ def one(size, params, repeat, method, pw_points):
     def best(f):
         times = []
         for _ in range(repeat):
-            start = time.perf_counter()
+            start = time.process_time()
             f()
-            times.append(time.perf_counter() - start)
+            times.append(time.process_time() - start)
         return min(times)
 
     theta4 = nav.default_theta
