@@ -60,10 +60,10 @@ std::vector<MatrixMarket> JacobianMatrices(const py::object& result, const std::
   return out;
 }
 
-// The bytes one value of ∂P/∂θ costs on the jacobian= path: the triplets of a returned
-// matrix (16), its values on the pattern (8), the cache (8) and its copy for a pass (8),
-// plus the caller's own sparse matrix (≥ 12: float64 data and int32 indices); rounded up.
-constexpr double kJacobianBytesPerValue = 56.0;
+// The bytes one value of ∂P/∂θ costs on the jacobian= path, measured (peak RSS growth,
+// python/tools/jacobian_memory.py 20000: 85 at p = 20 000, nnz = 36): the triplets of a
+// returned matrix, its values on the pattern, the cache, and the caller's own matrices.
+constexpr double kJacobianBytesPerValue = 85.0;
 
 class CallableModel final : public ModelClass {
  public:
