@@ -1,8 +1,8 @@
 // The VJP route of the IFT gradient (ModelClass::VectorJacobianProduct, autodiff/model_vjp.h)
 // and ∂J/∂P as an output (ObjectiveValue::transition_gradient, core/transition_values.h),
 // on every registered tabular domain (Crocoddyl's every-model pattern):
-//  - a model class given a VJP computed apart from the objective (the dense Jacobian by
-//    Jet passes of one parameter block at a time, no row-local colouring) has its IFT
+//  - a model class given a VJP computed apart from the objective (Jet passes of one
+//    parameter block at a time, no row-local colouring) has its IFT
 //    gradient equal the Jet route's to 1e-10 (max norm) at many random θ, DF and RDF,
 //    with no Jet pass in the objective;
 //  - the objective over transition values at P_θ gives J and ∂J/∂P equal to the model's
@@ -24,11 +24,11 @@ using namespace rdfl;
 
 namespace {
 
-// ∂P_θ/∂θ as p dense vectors over the pattern, one Jet pass per block of kJetStride
-// parameters (dense seeding: independent of the objective's SeedPlan).
-std::vector<std::vector<double>> DenseJacobian(const ModelClass& model, const Eigen::VectorXd& theta) {
+// zᵀ ∂P_θ/∂θ by Jet passes of one block of kJetStride parameters at a time (dense
+// seeding: independent of the objective's SeedPlan and its row-local colouring).
+Eigen::VectorXd DenseVjp(const ModelClass& model, const Eigen::VectorXd& theta, const double* z) {
   const int p = model.num_params(), nnz = model.pattern()->nnz();
-  std::vector<std::vector<double>> dP(p, std::vector<double>(nnz));
+  Eigen::VectorXd grad = Eigen::VectorXd::Zero(p);
   std::vector<Jet> th(p), values(nnz);
   for (int begin = 0; begin < p; begin += kJetStride) {
     for (int j = 0; j < p; ++j) {
@@ -36,10 +36,10 @@ std::vector<std::vector<double>> DenseJacobian(const ModelClass& model, const Ei
       if (j >= begin && j < begin + kJetStride) th[j].v[j - begin] = 1.0;
     }
     model.Transitions(th.data(), values.data());
-    for (int j = begin; j < std::min(p, begin + kJetStride); ++j)
-      for (int e = 0; e < nnz; ++e) dP[j][e] = values[e].v[j - begin];
+    for (int e = 0; e < nnz; ++e)
+      for (int j = begin; j < std::min(p, begin + kJetStride); ++j) grad[j] += z[e] * values[e].v[j - begin];
   }
-  return dP;
+  return grad;
 }
 
 // A registered domain's model class with a VJP: zᵀ (dense Jacobian), optionally wrong by
@@ -58,12 +58,8 @@ class VjpModel final : public ModelClass {
   void Transitions(const Jet* theta, Jet* values) const override { inner_.Transitions(theta, values); }
   bool has_vector_jacobian_product() const override { return true; }
   void VectorJacobianProduct(const double* theta, const double* z, double* grad) const override {
-    const auto dP = DenseJacobian(inner_, Eigen::Map<const Eigen::VectorXd>(theta, num_params()));
-    for (int j = 0; j < num_params(); ++j) {
-      double sum = 0.0;
-      for (std::size_t e = 0; e < dP[j].size(); ++e) sum += z[e] * dP[j][e];
-      grad[j] = sum * (1.0 + fault_);
-    }
+    const Eigen::VectorXd g = DenseVjp(inner_, Eigen::Map<const Eigen::VectorXd>(theta, num_params()), z);
+    for (int j = 0; j < num_params(); ++j) grad[j] = g[j] * (1.0 + fault_);
     ++calls;
   }
   mutable int calls = 0;
@@ -118,7 +114,9 @@ TEST_CASE("every registered tabular domain: the VJP route's gradient equals the 
     const Preference w = ParsePreference(base->defaults().w_train, base->problem().num_bases(), "w");
     for (const auto& terms : {DfTerms(w), RdfTermsOf(*base, 3)}) {
       DecisionObjective by_jets(*base, terms, ObjectiveOptions{}), by_vjp(vjp, terms, ObjectiveOptions{});
-      for (const Eigen::VectorXd& theta : Thetas(base->model(), 5)) {
+      // Five random θ besides the default; one for mountain-car's 5859 logits (its VJP
+      // here is 733 dense Jet passes).
+      for (const Eigen::VectorXd& theta : Thetas(base->model(), base->model().num_params() > 1000 ? 1 : 5)) {
         INFO("domain ", info.name, ", ", terms.size(), " terms, theta ", theta.transpose());
         const ObjectiveValue a = by_jets.Evaluate(theta, true);
         const int calls = vjp.model().calls;
@@ -143,7 +141,7 @@ TEST_CASE("every registered tabular domain: the objective over transition values
     const Preference w = ParsePreference(base->defaults().w_train, base->problem().num_bases(), "w");
     for (const auto& terms : {DfTerms(w), RdfTermsOf(*base, 3)}) {
       DecisionObjective of_theta(*base, terms, ObjectiveOptions{}), of_P(values, terms, ObjectiveOptions{});
-      for (const Eigen::VectorXd& theta : Thetas(base->model(), 2)) {
+      for (const Eigen::VectorXd& theta : Thetas(base->model(), base->model().num_params() > 1000 ? 0 : 2)) {
         INFO("domain ", info.name, ", ", terms.size(), " terms");
         const ObjectiveValue a = of_theta.Evaluate(theta, true);
         const TransitionsD P = base->model().Evaluate(theta);
@@ -155,11 +153,7 @@ TEST_CASE("every registered tabular domain: the objective over transition values
             Eigen::Map<const Eigen::VectorXd>(a.transition_gradient.data(), P.values.size());
         CHECK(MaxRelative(b.gradient, za) <= 1e-9);  // two solves of one P (warm starts differ)
         // (∂J/∂P)ᵀ ∂P/∂θ is the θ-gradient.
-        const auto dP = DenseJacobian(base->model(), theta);
-        Eigen::VectorXd contracted(theta.size());
-        for (Eigen::Index j = 0; j < theta.size(); ++j)
-          contracted[j] = za.dot(Eigen::Map<const Eigen::VectorXd>(dP[j].data(), za.size()));
-        CHECK(MaxRelative(contracted, a.gradient) <= 1e-10);
+        CHECK(MaxRelative(DenseVjp(base->model(), theta, za.data()), a.gradient) <= 1e-10);
       }
     }
   }
