@@ -1,4 +1,5 @@
-// rdfl export: the decision-focused problem at θ as Matrix Market files plus problem.json,
+// rdfl export: the decision-focused problem at θ as Matrix Market files plus problem.json
+// (J_rdf, its θ-gradient, and dJ_dP: its gradient in P_θ's entries),
 // so that the RDF objective and its gradient can be recomputed outside rdfl (the export
 // test does so with a dense implementation). Files (rows s·m + a, 1-based in the files):
 //   P_model.mtx      (n·m) × n coordinate real general: P_θ
@@ -155,6 +156,7 @@ nlohmann::json ExportProblem(const Domain& domain, const std::string& domain_nam
       {"lambda", lam},
       {"J_rdf", value.value},
       {"grad", ToJson(value.gradient)},
+      {"dJ_dP", value.transition_gradient},
       {"files", files},
       {"lift", lift != nullptr},
       {"n_true", truth.num_states},
