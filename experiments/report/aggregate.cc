@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "experiments/sweep/mo_metrics.h"
+#include "experiments/method/mo_metrics.h"
 
 namespace rdfl {
 

@@ -13,8 +13,8 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "experiments/file_output.h"
-#include "experiments/json_io.h"
+#include "experiments/io/file_output.h"
+#include "experiments/io/json_io.h"
 #include "experiments/sweep/cell_claims.h"
 #include "experiments/sweep/folder_lock.h"
 #include "experiments/sweep/results_store.h"

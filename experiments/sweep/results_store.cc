@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "experiments/json_io.h"
+#include "experiments/io/json_io.h"
 #include "experiments/sweep/flat_row.h"
 #include "experiments/sweep/row_schema.h"
 
