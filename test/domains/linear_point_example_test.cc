@@ -13,6 +13,7 @@
 #include "experiments/method/lqr_gradcheck.h"
 #include "experiments/method/lqr_objective.h"
 #include "experiments/method/training.h"
+#include "rdfl_test_paths.h"  // generated: paths of the built binaries
 
 using namespace rdfl;
 
