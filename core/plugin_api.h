@@ -17,12 +17,13 @@
 // against other headers is refused with a message instead of crashing in a vtable.
 // Bump RDFL_PLUGIN_API_VERSION whenever Domain, ModelClass, Problem, Transitions,
 // LqrDomain, LinearGaussianModelClass, LqrSetting, DomainConfig or PluginRegistrar change
-// layout or virtual functions (2: AddLqrDomain, LQR domains).
+// layout or virtual functions (2: AddLqrDomain, LQR domains; 3: Problem::termination).
+// CHANGELOG.md has every version and its migration note.
 #include <string>
 
 #include "core/registry.h"
 
-#define RDFL_PLUGIN_API_VERSION 2
+#define RDFL_PLUGIN_API_VERSION 3
 
 namespace rdfl {
 

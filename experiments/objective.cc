@@ -12,6 +12,7 @@
 #include "core/soft_bellman.h"
 #include "core/stopwatch.h"
 #include "experiments/parallel.h"
+#include "solvers/condition_estimate.h"
 #include "solvers/planner.h"
 #include "solvers/policy_evaluation.h"
 #include "solvers/state_system.h"
@@ -97,7 +98,10 @@ void ObjectiveProfile::Add(const ObjectiveProfile& o) {
 
 double GradientHealth::EstimatedRelativeError() const {
   const double eps = std::numeric_limits<double>::epsilon();
-  return max_adjoint_relative_residual + eps * std::max(max_adjoint_cancellation, max_value_offset);
+  const double estimate =
+      max_adjoint_relative_residual + eps * std::max(max_adjoint_cancellation, max_value_offset) +
+      (eps + max_planner_residual) * max_condition * std::max(max_value_offset, max_value_over_tau) + saturation;
+  return std::isfinite(estimate) ? std::min(estimate, 1.0) : 1.0;
 }
 
 namespace {
@@ -122,6 +126,29 @@ AdjointCheck CheckedAdjointResidual(const TransitionsD& P, const Eigen::VectorXd
     throw NumericalError(Cat(where, ": adjoint solve is inaccurate (relative residual ", c.residual, ")"));
   c.terms = y.cwiseAbs().maxCoeff() + carried.cwiseAbs().maxCoeff();
   return c;
+}
+
+// The sums of GradientHealth::saturation over the states of one evaluation: the weight of
+// state s in the gradient, w_s = ρ(s) (1 − max_a π) max_a |Q^π − V^π|, and the part of it
+// whose 1 − max_a π is below rounding (counted min(1, ε / (1 − max_a π))).
+void SaturationWeights(const PolicyEvaluation& eval, const Eigen::VectorXd& pi, int m, double* saturated,
+                       double* total) {
+  const double eps = std::numeric_limits<double>::epsilon();
+  *saturated = *total = 0.0;
+  for (Eigen::Index s = 0; s < eval.V.size(); ++s) {
+    Eigen::Index best = s * m;
+    for (Eigen::Index a = s * m; a < (s + 1) * m; ++a)
+      if (pi[a] > pi[best]) best = a;
+    double rest = 0.0, advantage = 0.0;  // 1 − max π as the sum of the others (no rounding of 1 − π)
+    for (Eigen::Index a = s * m; a < (s + 1) * m; ++a) {
+      if (a != best) rest += pi[a];
+      advantage = std::max(advantage, std::abs(eval.Qpi[a] - eval.V[s]));
+    }
+    const double w = std::abs(eval.rho[s]) * rest * advantage;
+    if (!(w > 0.0)) continue;
+    *total += w;
+    *saturated += w * std::min(1.0, eps / rest);
+  }
 }
 
 // ‖V‖∞ / (max V − min V), at most 1/ε: see GradientHealth::max_value_offset.
@@ -156,6 +183,11 @@ struct DecisionObjective::GroupOutput {
   double adjoint_error = 0.0, adjoint_rhs_norm = 0.0, adjoint_terms = 0.0;
   std::string where;
   double rcond = 1.0;
+  // κ∞ of the planner's A = I − γΠP_θ and of the evaluation's A* (solvers/condition_estimate.h).
+  double condition_model = 1.0, condition_true = 1.0;
+  // GradientHealth::saturation's sums over this group's states: Σ w_s min(1, ε/(1 − max π))
+  // and Σ w_s, w_s = ρ(s) (1 − max_a π(a|s)) max_a |A(s,a)|.
+  double saturated_weight = 0.0, gradient_weight = 0.0;
   PolicyEvaluation eval;
   std::vector<double> u;  // A⁻ᵀ Pᵀ g of the adjoint solve
   ObjectiveProfile profile;
@@ -292,6 +324,7 @@ void DecisionObjective::SolveGroup(int group, const TransitionsD& P, const Eigen
   if (need_gradient) {
     watch.Restart();
     const Eigen::VectorXd g = PullBackQGradient(lift, ReturnGradientWrtQ(out->eval, pi, m, tau_), m);
+    SaturationWeights(out->eval, pi, truth.num_actions, &out->saturated_weight, &out->gradient_weight);
     if (options_.grad_mode == GradMode::kIft) {
       out->u = previous && !previous->u.empty() ? previous->u
                : neighbour && !neighbour->u.empty()
@@ -307,6 +340,21 @@ void DecisionObjective::SolveGroup(int group, const TransitionsD& P, const Eigen
       out->where = where;
     } else {
       out->grad = UnrolledTermGradient(domain_.model(), theta, problem, R, tau_, sol.Q, g, directions, where);
+    }
+    // The conditioning of the two systems this gradient went through (issue 31): γ < 1
+    // costs nothing (the bound (1 + γ)/(1 − γ)); γ = 1 runs Hager's estimator on the
+    // lane's own solvers, whose last matrices these are.
+    out->condition_model =
+        problem.gamma < 1.0
+            ? (1.0 + problem.gamma) / (1.0 - problem.gamma)
+            : ConditionInf(lane.jacobian, problem.gamma, lane.planner_solver, krylov, Cat(where, ": model system"));
+    if (truth.gamma < 1.0) {
+      out->condition_true = (1.0 + truth.gamma) / (1.0 - truth.gamma);
+    } else {
+      CsrMatrix A_true;
+      true_system_->Assemble(domain_.true_transitions(), pi, truth.gamma, &A_true);
+      out->condition_true =
+          ConditionInf(A_true, truth.gamma, lane.evaluation_solver, krylov, Cat(where, ": true system"));
     }
     out->profile.adjoint_seconds += watch.Seconds();
   }
@@ -385,6 +433,26 @@ void DecisionObjective::CheckAdjointPrecision(const std::vector<GroupOutput>& ou
   }
 }
 
+// A gradient whose estimated error is above kRefuseRelativeError is no gradient: refused,
+// naming what made it so (issue 31: a 6x error had passed with precision_ok true).
+void DecisionObjective::RefuseUntrustworthy(const GradientHealth& h) const {
+  const double estimate = h.EstimatedRelativeError();
+  if (estimate <= GradientHealth::kRefuseRelativeError) return;
+  const double eps = std::numeric_limits<double>::epsilon();
+  const double conditioning =
+      (eps + h.max_planner_residual) * h.max_condition * std::max(h.max_value_offset, h.max_value_over_tau);
+  std::string cause;
+  if (h.saturation >= conditioning)
+    cause = Cat("the soft policy is saturated at τ = ", tau_, " (", h.saturation,
+                " of the gradient's weight is in states where 1 − max π is below rounding); try a larger --tau");
+  else
+    cause = Cat(h.condition_where, " has condition number ", h.max_condition, " and the values are ",
+                std::max(h.max_value_offset, h.max_value_over_tau),
+                " times their spread (or τ); γ closer to 1 or a larger τ amplify rounding beyond double precision");
+  throw NumericalError(Cat("objective: the gradient cannot be trusted (estimated relative error ", estimate,
+                           " > ", GradientHealth::kRefuseRelativeError, "): ", cause));
+}
+
 ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool with_gradient,
                                            const Eigen::MatrixXd* directions) {
   const Stopwatch wall;
@@ -396,6 +464,7 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
   Stopwatch watch;
   const TransitionsD P = model.Evaluate(theta);
   ValidateTransitions(P, domain_.problem().num_actions, Cat("model transitions at theta"));
+  CheckTermination(P, domain_.problem().termination, domain_.problem().num_actions, "model transitions at theta");
   result.profile.build_seconds = watch.Seconds();
   const int count = static_cast<int>(terms_.size());
   // One output per group (the plain path: one group per term).
@@ -441,8 +510,28 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
     h.max_adjoint_residual = std::max(h.max_adjoint_residual, o.adjoint_residual);
     // The value offset amplifies rounding in the IFT contraction only: counted where an adjoint was solved.
     if (o.y.size()) h.max_value_offset = std::max(h.max_value_offset, ValueOffset(o.V));
+    if (o.V.size()) h.max_value_over_tau = std::max(h.max_value_over_tau, o.V.cwiseAbs().maxCoeff() / tau_);
+    if (o.condition_model > h.max_condition) {
+      h.max_condition = o.condition_model;
+      h.condition_where = Cat(o.where, ": the planner's A = I − γΠP_θ (γ = ", domain_.problem().gamma, ")");
+    }
+    if (o.condition_true > h.max_condition) {
+      h.max_condition = o.condition_true;
+      h.condition_where = Cat(o.where, ": the evaluation's A* = I − γΠP* (γ = ", domain_.true_problem().gamma, ")");
+    }
   }
   for (const GroupOutput& o : outs) result.profile.Add(o.profile);
+  if (with_gradient) {
+    // Saturation over the whole objective: each group's sums weighted by its terms' weights.
+    std::vector<double> group_weight(outs.size(), 0.0);
+    for (int t = 0; t < count; ++t) group_weight[group_of_term_[t]] += std::abs(terms_[t].weight);
+    double saturated = 0.0, total = 0.0;
+    for (std::size_t k = 0; k < outs.size(); ++k) {
+      saturated += group_weight[k] * outs[k].saturated_weight;
+      total += group_weight[k] * outs[k].gradient_weight;
+    }
+    result.health.saturation = total > 0.0 ? saturated / total : 0.0;
+  }
   if (with_gradient && options_.grad_mode == GradMode::kIft) CheckAdjointPrecision(outs, &result.health);
   if (!std::isfinite(result.value)) throw NumericalError("objective: the value is NaN or Inf");
   if (with_gradient) {
@@ -481,6 +570,7 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
       }
     }
     if (!result.gradient.allFinite()) throw NumericalError("objective: the gradient is NaN or Inf");
+    RefuseUntrustworthy(result.health);
   }
   result.profile.wall_seconds = wall.Seconds();
   return result;

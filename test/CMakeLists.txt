@@ -49,6 +49,8 @@ add_executable(rdfl_tests
   output_paths_test.cc
   toy_domain_test.cc
   reliability_test.cc
+  health_bound_test.cc
+  high_precision_reference.cc
   gmres_test.cc
   implicit_gradient_test.cc
   objective_test.cc

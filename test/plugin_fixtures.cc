@@ -10,6 +10,12 @@
 //                "zero-gradient", whose Jet code computes in double (values right,
 //                every θ-gradient 0: training must say it learned nothing,
 //                test/cli_conventions_test.cc)
+//                Issue 31's slips: "bad-deficit" (rows sum to one except s=1, a=1, which
+//                sums to 0.9, and no termination declared), "bad-never-filled" (its
+//                "stay" entry P(s'=1 | s=1, a=1) is cleared but never given mass;
+//                termination declared, so only the never-filled check can catch it),
+//                "tiny-three-bases" (K = 3, no defaults() override) and
+//                "tiny-three-bases-partial" (K = 3, defaults() sets restarts only)
 //   throwing     tiny domains whose factory, FitMle or SimulatedReturn throw a
 //                NumericalError or another exception (the errors name the plugin)
 #include <cmath>
@@ -45,7 +51,14 @@ enum class Flaw {
   kFitThrowsNumerical,  // FitMle throws std::runtime_error / NumericalError
   kSimulateThrows,      // SimulatedReturn throws std::logic_error
   kCastsToDouble,       // the Jet overload drops θ's derivative part
+  kUndeclaredDeficit,   // rows sum to one but s=1, a=1 (0.9); no termination declared
+  kNeverFilled,         // s=1, a=1 never gets mass at s'=1 (a forgotten "stay" branch)
+  kThreeBases,          // K = 3 reward bases, defaults() not overridden
+  kThreeBasesPartial,   // K = 3, defaults() overridden with restarts only
 };
+
+// The flaws whose rows are meant to sum to one: P_θ(s' | s, a) = 0.5 ± θ·0.1.
+bool Stochastic(Flaw flaw) { return flaw == Flaw::kUndeclaredDeficit || flaw == Flaw::kNeverFilled; }
 
 // Two states, two actions, every row dense; P_θ(s' | s, a) = 0.4 ± θ·0.1.
 class TinyModel final : public ModelClass {
@@ -71,6 +84,16 @@ class TinyModel final : public ModelClass {
 
 template <class T>
 void TinyModel::TransitionsT(const T* theta, TransitionWriter<T>& out) const {
+  if (Stochastic(flaw_)) {
+    out.Clear();
+    for (int row = 0; row < 4; ++row)
+      for (int next = 0; next < 2; ++next) {
+        if (flaw_ == Flaw::kNeverFilled && row == 3 && next == 1) continue;  // the forgotten branch
+        out.Add(row, next, 0.5 + (next ? 0.1 : -0.1) * theta[0]);
+      }
+    if (flaw_ == Flaw::kUndeclaredDeficit) out.At(3, 1) -= T(0.1);
+    return;
+  }
   for (int row = 0; row < 4; ++row)
     for (int next = 0; next < 2; ++next) {
       if (flaw_ == Flaw::kUnwritten && row == 3 && next == 1) continue;
@@ -100,7 +123,20 @@ class TinyDomain final : public Domain {
     problem_.tau = 0.5;
     problem_.basis_names = {"r1", "r0"};
     problem_.rewards = Eigen::MatrixXd::Identity(4, 2);
+    if (flaw == Flaw::kThreeBases || flaw == Flaw::kThreeBasesPartial) {
+      problem_.basis_names = {"r1", "r0", "r2"};
+      problem_.rewards = Eigen::MatrixXd::Identity(4, 3);
+    }
     problem_.start = Eigen::Vector2d(0.5, 0.5);
+    // The tiny model's rows keep 0.8 (and P*'s 0.8 or 0.9): the rest terminates, declared.
+    // bad-deficit declares nothing; bad-never-filled declares termination, so that only
+    // the never-filled check is left to catch its forgotten branch.
+    problem_.termination = flaw == Flaw::kUndeclaredDeficit ? Termination::None() : Termination::AnyRow();
+    if (Stochastic(flaw)) {
+      true_ = TransitionsFromTriplets(
+          4, 2, {{0, 0, 0.5}, {0, 1, 0.5}, {1, 0, 0.3}, {1, 1, 0.7}, {2, 0, 0.4}, {2, 1, 0.6}, {3, 0, 0.2}, {3, 1, 0.8}});
+      return;
+    }
     true_ = TransitionsFromTriplets(4, 2,
                                     {{0, 0, 0.5},
                                      {0, 1, 0.4},
@@ -114,6 +150,12 @@ class TinyDomain final : public Domain {
   const Problem& problem() const override { return problem_; }
   const ModelClass& model() const override { return model_; }
   const TransitionsD& true_transitions() const override { return true_; }
+  DomainDefaults defaults() const override {
+    if (flaw_ != Flaw::kThreeBasesPartial) return Domain::defaults();
+    DomainDefaults d;  // w_train and pw left at their K = 2 texts
+    d.restarts = 1;
+    return d;
+  }
   Eigen::VectorXd FitMle(std::uint64_t) const override {
     const char* fail = std::getenv("RDFL_FIXTURE_FAIL_RANK");
     const char* rank = std::getenv("OMPI_COMM_WORLD_RANK");
@@ -171,6 +213,10 @@ class TinyDomain final : public Domain {
   add("bad-outside-pattern", Flaw::kOutsidePattern);
   add("tiny-fails-on-rank", Flaw::kFailsOnRank);
   add("zero-gradient", Flaw::kCastsToDouble);
+  add("bad-deficit", Flaw::kUndeclaredDeficit);
+  add("bad-never-filled", Flaw::kNeverFilled);
+  add("tiny-three-bases", Flaw::kThreeBases);
+  add("tiny-three-bases-partial", Flaw::kThreeBasesPartial);
 #endif
 }
 

@@ -51,7 +51,8 @@ def load_plugin(path):
 
 
 def TabularDomain(P_true, kernels=None, rewards=None, d0=None, gamma=None, tau=None, *, model=None,
-                  jacobian=None, theta0=None, lower=None, upper=None, pattern=None, param_names=None):
+                  jacobian=None, theta0=None, lower=None, upper=None, pattern=None, param_names=None,
+                  terminates=None):
     """An MDP from arrays: the file domain's model class without files, or your own.
 
     P_true: the true transitions, (n*m) x n (row s*m + a), a float64 ndarray or SciPy
@@ -66,6 +67,10 @@ def TabularDomain(P_true, kernels=None, rewards=None, d0=None, gamma=None, tau=N
       (numbers or p-vectors; default unbounded), pattern an optional matrix whose non-zeros
       P_theta may also use. The Jacobian is required (rdfl's gradients are exact) and is
       checked against central differences of model at theta0.
+
+    terminates: which rows of P_true (and of every kernel or P_theta) may sum below one,
+    the missing mass ending the episode: None or "none" (the default: every row sums to
+    one, and a row that does not is a ValueError naming it), "any", or a list of rows s*m + a.
 
     Validated like a plugin's domain: each problem is one ValueError naming the argument
     and the row. An exception raised inside model or jacobian propagates unchanged.
@@ -85,9 +90,9 @@ def TabularDomain(P_true, kernels=None, rewards=None, d0=None, gamma=None, tau=N
                                 param_names=param_names).items():
             if value is not None:
                 raise ValueError(f"{name}: only with model= (the kernel mixture has its own parameters)")
-        return _rdfl.tabular_domain(P_true, kernels, rewards, d0, gamma, tau)
+        return _rdfl.tabular_domain(P_true, kernels, rewards, d0, gamma, tau, terminates)
     return _rdfl.callable_model_domain(P_true, rewards, d0, gamma, tau, model, jacobian, theta0, lower, upper,
-                                       pattern, param_names)
+                                       pattern, param_names, terminates)
 
 
 class Objective:
