@@ -168,10 +168,11 @@ void ValidateModelClass(const ModelClass& model, const Problem& problem, const s
   }
   for (int e = 0; e < nnz; ++e)
     if (!filled[e])
-      throw InputError(Cat(what, ": P(s'=", pattern->col[e], " | ", RowName(RowOf(*pattern, e), num_actions),
-                           ") is in pattern() but the model never fills it (0, with zero derivative, at every θ"
-                           " tried): a forgotten branch of the dynamics? pattern() holds only entries P_θ can"
-                           " reach, and every one must be written"));
+      throw InputError(
+          Cat(what, ": P(s'=", pattern->col[e], " | ", RowName(RowOf(*pattern, e), num_actions),
+              ") is in pattern() but the model never fills it (0, with zero derivative, at every θ"
+              " tried): a forgotten branch of the dynamics? pattern() holds only entries P_θ can"
+              " reach, and every one must be written"));
 }
 
 void ValidateDomainModel(const Domain& domain, const std::string& name) {

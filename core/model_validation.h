@@ -3,8 +3,8 @@
 // evaluated at its default θ and at a few θ inside its bounds, in double and in Jet,
 // and must return probabilities on its declared pattern. Catches the usual mistakes of
 // a hand-written TransitionsT (a negative weight, a row summing above or, undeclared,
-// below one, a NaN, an entry never written or never filled or one written past the end, sizes that disagree) at startup,
-// naming the row, instead of as a confusing planner failure later.
+// below one, a NaN, an entry never written, never filled or written past the end, sizes
+// that disagree) at startup, naming the row, instead of as a confusing planner failure.
 #include <string>
 
 #include "core/domain.h"

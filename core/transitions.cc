@@ -74,8 +74,11 @@ void CheckTermination(const TransitionsD& P, const Termination& termination, int
     for (int e = pat.row_ptr[i]; e < pat.row_ptr[i + 1]; ++e) sum += P.values[e];
     if (sum < 1.0 - kTol && !termination.Allows(i))
       throw NumericalError(Cat(what, ": row s=", i / num_actions, ", a=", i % num_actions, " (row ", i,
-                               ") sums to ", sum, " < 1, but the domain declares no termination there"
-                               " (declared: ", termination.Describe(), "); add the missing mass, or declare"
+                               ") sums to ", sum,
+                               " < 1, but the domain declares no termination there"
+                               " (declared: ",
+                               termination.Describe(),
+                               "); add the missing mass, or declare"
                                " the row terminating (Problem::termination, docs/writing-a-domain.md)"));
   }
 }

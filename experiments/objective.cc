@@ -96,11 +96,28 @@ void ObjectiveProfile::Add(const ObjectiveProfile& o) {
   solves.Add(o.solves);
 }
 
+// The rounding that the conditioning amplifies: 100 ε, for the few dozen operations behind
+// each entry of P_θ, ∂P/∂θ, V* and Q^π (measured: the real error reached 26 ε κ o at
+// γ = 0.9, τ = 1e3, test health_bound; docs/math.md, "How accurate is a gradient").
+constexpr double kRoundingUnits = 100.0;
+// κ as an amplifier, capped: κ∞ = (1 + γ)/(1 − γ) is the constant mode's (A⁻¹1 = 1/(1 − γ)),
+// which moves every Q alike and so not π; the modes that move π are amplified by the
+// chain's mixing, at most κ. Measured (test health_bound, 12 000 cases): with the cap at
+// 1000 the estimate still bounds every real error, without it it overstates them by up to
+// 1e4 at 1 − γ = 1e-4, τ = 1, and refuses gradients that are good to 1e-7.
+constexpr double kMaxConditionFactor = 1000.0;
+
+double ConditioningTerm(const GradientHealth& h) {
+  const double eps = std::numeric_limits<double>::epsilon();
+  return (kRoundingUnits * eps + h.max_planner_residual) * std::min(h.max_condition, kMaxConditionFactor) *
+         std::max(h.max_value_offset, h.max_value_over_tau);
+}
+
 double GradientHealth::EstimatedRelativeError() const {
   const double eps = std::numeric_limits<double>::epsilon();
-  const double estimate =
-      max_adjoint_relative_residual + eps * std::max(max_adjoint_cancellation, max_value_offset) +
-      (eps + max_planner_residual) * max_condition * std::max(max_value_offset, max_value_over_tau) + saturation;
+  const double estimate = max_adjoint_relative_residual +
+                          eps * std::max(max_adjoint_cancellation, max_value_offset) +
+                          ConditioningTerm(*this) + saturation;
   return std::isfinite(estimate) ? std::min(estimate, 1.0) : 1.0;
 }
 
@@ -130,10 +147,14 @@ AdjointCheck CheckedAdjointResidual(const TransitionsD& P, const Eigen::VectorXd
 
 // The sums of GradientHealth::saturation over the states of one evaluation: the weight of
 // state s in the gradient, w_s = ρ(s) (1 − max_a π) max_a |Q^π − V^π|, and the part of it
-// whose 1 − max_a π is below rounding (counted min(1, ε / (1 − max_a π))).
-void SaturationWeights(const PolicyEvaluation& eval, const Eigen::VectorXd& pi, int m, double* saturated,
-                       double* total) {
+// that rounding decides: counted min(1, ε / (1 − max_a π) + u_ρ(s)), where 1 − max_a π is
+// below rounding (a saturated softmax) or ρ(s) is (u_ρ = 100 ε κ* ‖ρ‖∞ / |ρ(s)|: a state
+// that only the rounding of the visitation solve reaches, whose w_s is noise; issue 31, the
+// Eigen LU's ρ at an unreachable state carried a 1e39 relative error past the check).
+void SaturationWeights(const PolicyEvaluation& eval, const Eigen::VectorXd& pi, int m, double condition_true,
+                       double* saturated, double* total) {
   const double eps = std::numeric_limits<double>::epsilon();
+  const double rho_noise = kRoundingUnits * eps * condition_true * eval.rho.cwiseAbs().maxCoeff();
   *saturated = *total = 0.0;
   for (Eigen::Index s = 0; s < eval.V.size(); ++s) {
     Eigen::Index best = s * m;
@@ -144,11 +165,30 @@ void SaturationWeights(const PolicyEvaluation& eval, const Eigen::VectorXd& pi, 
       if (a != best) rest += pi[a];
       advantage = std::max(advantage, std::abs(eval.Qpi[a] - eval.V[s]));
     }
-    const double w = std::abs(eval.rho[s]) * rest * advantage;
+    const double rho = std::abs(eval.rho[s]);
+    const double w = rho * rest * advantage;
     if (!(w > 0.0)) continue;
     *total += w;
-    *saturated += w * std::min(1.0, eps / rest);
+    *saturated += w * std::min(1.0, eps / rest + rho_noise / rho);
   }
+}
+
+// ‖Q^π‖∞ / max_{s,a} |A^π(s,a)| over the visited states, at most 1/ε: the advantages that
+// ∂J/∂Q carries are differences of Q^π values, each rounded to ε‖Q^π‖ (issue 31: at τ = 1e3
+// the values are a common offset τ log m / (1 − γ) thousands of times the advantages).
+double AdvantageOffset(const PolicyEvaluation& eval, const Eigen::VectorXd& pi, int m) {
+  const double eps = std::numeric_limits<double>::epsilon();
+  double norm = 0.0, advantage = 0.0;
+  for (Eigen::Index s = 0; s < eval.V.size(); ++s) {
+    if (!(std::abs(eval.rho[s]) > 0.0)) continue;
+    for (Eigen::Index a = s * m; a < (s + 1) * m; ++a) {
+      double adv = 0.0;
+      for (Eigen::Index b = s * m; b < (s + 1) * m; ++b) adv += pi[b] * (eval.Qpi[a] - eval.Qpi[b]);
+      norm = std::max(norm, std::abs(eval.Qpi[a]));
+      advantage = std::max(advantage, std::abs(adv));
+    }
+  }
+  return norm > 0.0 ? std::max(1.0, norm / std::max(advantage, eps * norm)) : 1.0;
 }
 
 // ‖V‖∞ / (max V − min V), at most 1/ε: see GradientHealth::max_value_offset.
@@ -188,6 +228,7 @@ struct DecisionObjective::GroupOutput {
   // GradientHealth::saturation's sums over this group's states: Σ w_s min(1, ε/(1 − max π))
   // and Σ w_s, w_s = ρ(s) (1 − max_a π(a|s)) max_a |A(s,a)|.
   double saturated_weight = 0.0, gradient_weight = 0.0;
+  double advantage_offset = 1.0;  // AdvantageOffset: ‖Q^π‖∞ / max |A^π|
   PolicyEvaluation eval;
   std::vector<double> u;  // A⁻ᵀ Pᵀ g of the adjoint solve
   ObjectiveProfile profile;
@@ -324,7 +365,7 @@ void DecisionObjective::SolveGroup(int group, const TransitionsD& P, const Eigen
   if (need_gradient) {
     watch.Restart();
     const Eigen::VectorXd g = PullBackQGradient(lift, ReturnGradientWrtQ(out->eval, pi, m, tau_), m);
-    SaturationWeights(out->eval, pi, truth.num_actions, &out->saturated_weight, &out->gradient_weight);
+    out->advantage_offset = AdvantageOffset(out->eval, pi, truth.num_actions);
     if (options_.grad_mode == GradMode::kIft) {
       out->u = previous && !previous->u.empty() ? previous->u
                : neighbour && !neighbour->u.empty()
@@ -344,10 +385,10 @@ void DecisionObjective::SolveGroup(int group, const TransitionsD& P, const Eigen
     // The conditioning of the two systems this gradient went through (issue 31): γ < 1
     // costs nothing (the bound (1 + γ)/(1 − γ)); γ = 1 runs Hager's estimator on the
     // lane's own solvers, whose last matrices these are.
-    out->condition_model =
-        problem.gamma < 1.0
-            ? (1.0 + problem.gamma) / (1.0 - problem.gamma)
-            : ConditionInf(lane.jacobian, problem.gamma, lane.planner_solver, krylov, Cat(where, ": model system"));
+    out->condition_model = problem.gamma < 1.0
+                               ? (1.0 + problem.gamma) / (1.0 - problem.gamma)
+                               : ConditionInf(lane.jacobian, problem.gamma, lane.planner_solver, krylov,
+                                              Cat(where, ": model system"));
     if (truth.gamma < 1.0) {
       out->condition_true = (1.0 + truth.gamma) / (1.0 - truth.gamma);
     } else {
@@ -356,6 +397,8 @@ void DecisionObjective::SolveGroup(int group, const TransitionsD& P, const Eigen
       out->condition_true =
           ConditionInf(A_true, truth.gamma, lane.evaluation_solver, krylov, Cat(where, ": true system"));
     }
+    SaturationWeights(out->eval, pi, truth.num_actions, out->condition_true, &out->saturated_weight,
+                      &out->gradient_weight);
     out->profile.adjoint_seconds += watch.Seconds();
   }
   out->profile.solves.Add(lane.planner_solver.stats().Since(plan_before));
@@ -438,17 +481,17 @@ void DecisionObjective::CheckAdjointPrecision(const std::vector<GroupOutput>& ou
 void DecisionObjective::RefuseUntrustworthy(const GradientHealth& h) const {
   const double estimate = h.EstimatedRelativeError();
   if (estimate <= GradientHealth::kRefuseRelativeError) return;
-  const double eps = std::numeric_limits<double>::epsilon();
-  const double conditioning =
-      (eps + h.max_planner_residual) * h.max_condition * std::max(h.max_value_offset, h.max_value_over_tau);
+  const double conditioning = ConditioningTerm(h);
   std::string cause;
   if (h.saturation >= conditioning)
-    cause = Cat("the soft policy is saturated at τ = ", tau_, " (", h.saturation,
-                " of the gradient's weight is in states where 1 − max π is below rounding); try a larger --tau");
+    cause =
+        Cat("the soft policy is saturated at τ = ", tau_, " (", h.saturation,
+            " of the gradient's weight is in states where 1 − max π is below rounding); try a larger --tau");
   else
-    cause = Cat(h.condition_where, " has condition number ", h.max_condition, " and the values are ",
-                std::max(h.max_value_offset, h.max_value_over_tau),
-                " times their spread (or τ); γ closer to 1 or a larger τ amplify rounding beyond double precision");
+    cause = Cat(
+        h.condition_where, " has condition number ", h.max_condition, " and the values are ",
+        std::max(h.max_value_offset, h.max_value_over_tau),
+        " times their spread (or τ); γ closer to 1 or a larger τ amplify rounding beyond double precision");
   throw NumericalError(Cat("objective: the gradient cannot be trusted (estimated relative error ", estimate,
                            " > ", GradientHealth::kRefuseRelativeError, "): ", cause));
 }
@@ -464,7 +507,8 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
   Stopwatch watch;
   const TransitionsD P = model.Evaluate(theta);
   ValidateTransitions(P, domain_.problem().num_actions, Cat("model transitions at theta"));
-  CheckTermination(P, domain_.problem().termination, domain_.problem().num_actions, "model transitions at theta");
+  CheckTermination(P, domain_.problem().termination, domain_.problem().num_actions,
+                   "model transitions at theta");
   result.profile.build_seconds = watch.Seconds();
   const int count = static_cast<int>(terms_.size());
   // One output per group (the plain path: one group per term).
@@ -509,7 +553,7 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
     h.min_rcond = std::min(h.min_rcond, o.rcond);
     h.max_adjoint_residual = std::max(h.max_adjoint_residual, o.adjoint_residual);
     // The value offset amplifies rounding in the IFT contraction only: counted where an adjoint was solved.
-    if (o.y.size()) h.max_value_offset = std::max(h.max_value_offset, ValueOffset(o.V));
+    if (o.y.size()) h.max_value_offset = std::max({h.max_value_offset, ValueOffset(o.V), o.advantage_offset});
     if (o.V.size()) h.max_value_over_tau = std::max(h.max_value_over_tau, o.V.cwiseAbs().maxCoeff() / tau_);
     if (o.condition_model > h.max_condition) {
       h.max_condition = o.condition_model;
@@ -517,7 +561,8 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
     }
     if (o.condition_true > h.max_condition) {
       h.max_condition = o.condition_true;
-      h.condition_where = Cat(o.where, ": the evaluation's A* = I − γΠP* (γ = ", domain_.true_problem().gamma, ")");
+      h.condition_where =
+          Cat(o.where, ": the evaluation's A* = I − γΠP* (γ = ", domain_.true_problem().gamma, ")");
     }
   }
   for (const GroupOutput& o : outs) result.profile.Add(o.profile);

@@ -62,7 +62,8 @@ double EstimateInverseNormInf(const CsrMatrix& A, SystemSolver& solver, const Gm
 
 double ConditionInf(const CsrMatrix& A, double gamma, SystemSolver& solver, const GmresOptions& options,
                     const std::string& where) {
-  const double inverse = gamma < 1.0 ? 1.0 / (1.0 - gamma) : EstimateInverseNormInf(A, solver, options, where);
+  const double inverse =
+      gamma < 1.0 ? 1.0 / (1.0 - gamma) : EstimateInverseNormInf(A, solver, options, where);
   return NormInf(A) * inverse;
 }
 

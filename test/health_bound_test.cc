@@ -1,15 +1,18 @@
 // Does the gradient's health record bound its real error? Random small file-domain MDPs
-// over γ = 1 − 10^-k (k = 1 … 10), τ at both ends of --tau's range, every LU backend and
+// over γ = 1 − 10^-k (k = 1 … 10), τ at both ends of --tau's range and 1, every LU backend and
 // the reuse path, each gradient compared with a 50-digit reference
 // (test/high_precision_reference.h). The promise (docs/reliability.md): the estimated
 // relative error bounds the real one, or precision_ok is false, or the call is refused
-// (NumericalError). RDFL_HEALTH_TABLE=1 prints every case; RDFL_HEALTH_PROBLEMS=N sets
-// the number of random problems (default 3; docs/reliability.md's table used 20).
+// (NumericalError). RDFL_HEALTH_TABLE=1 prints the table of docs/math.md (the worst case of
+// each γ, τ and solver), RDFL_HEALTH_TABLE=cases every case; RDFL_HEALTH_PROBLEMS=N sets the
+// number of random problems (default 3; docs/math.md's table used 20).
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -137,17 +140,39 @@ int ProblemCount() {
 }  // namespace
 
 TEST_CASE("health: the estimated error bounds the real one, or precision_ok is false, or refused") {
-  const bool print = std::getenv("RDFL_HEALTH_TABLE") != nullptr;
+  const char* table = std::getenv("RDFL_HEALTH_TABLE");
+  const bool print = table != nullptr, print_cases = print && std::string(table) == "cases";
   const int problems = ProblemCount();
-  int judged = 0, bounded = 0, flagged = 0, refused = 0;
+  int judged = 0, bounded = 0, flagged = 0, refused = 0, missed_by_cancellation_alone = 0;
+  if (print)
+    std::printf("| 1 − γ | τ | solver | largest true error | its estimate | ok / not ok / refused |\n");
   for (int k = 1; k <= 10; ++k) {
     const double gamma = 1.0 - std::pow(10.0, -k);
-    for (double tau : {ObjectiveOptions::kMinTau, ObjectiveOptions::kMaxTau}) {
+    for (double tau : {ObjectiveOptions::kMinTau, 1.0, ObjectiveOptions::kMaxTau}) {
+      struct Worst {
+        double true_error = -1.0, estimate = 0.0;
+        int ok = 0, not_ok = 0, refused = 0;
+      } worst[std::size(kSolvers)];
       for (int p = 0; p < problems; ++p) {
         const RandomCase c = MakeCase(p, gamma, tau);
         const test::ReferenceGradient reference = test::HighPrecisionDfGradient(c.dense, c.theta);
-        for (const Solver& solver : kSolvers) {
+        for (std::size_t s = 0; s < std::size(kSolvers); ++s) {
+          const Solver& solver = kSolvers[s];
           const Outcome o = Measure(c, reference, solver);
+          Worst& w = worst[s];
+          (o.refused ? w.refused : o.precision_ok ? w.ok : w.not_ok)++;
+          if (!o.refused && o.true_error > w.true_error) {
+            w.true_error = o.true_error;
+            w.estimate = o.estimate;
+          }
+          // The estimate before issue 31 had the first two terms only (docs/math.md).
+          const double eps = std::numeric_limits<double>::epsilon();
+          const double cancellation_alone =
+              o.health.max_adjoint_relative_residual +
+              eps * std::max(o.health.max_adjoint_cancellation, o.health.max_value_offset);
+          if (!o.refused && cancellation_alone <= GradientHealth::kMaxRelativeError &&
+              o.true_error > cancellation_alone)
+            ++missed_by_cancellation_alone;
           ++judged;
           if (o.refused)
             ++refused;
@@ -155,25 +180,33 @@ TEST_CASE("health: the estimated error bounds the real one, or precision_ok is f
             ++flagged;
           else if (o.true_error <= o.estimate)
             ++bounded;
-          if (print)
+          if (print_cases)
             std::printf(
                 "k=%d tau=%g problem=%d %-14s true=%.2e estimate=%.2e kappa=%.1e offset=%.1e cancel=%.1e "
                 "adjres=%.1e planres=%.1e %s\n",
-                k, tau, p, solver.name, o.true_error, o.estimate, o.health.max_condition, o.health.max_value_offset,
-                o.health.max_adjoint_cancellation, o.health.max_adjoint_relative_residual,
-                o.health.max_planner_residual,
-                        o.refused ? ("refused: " + o.refusal).c_str()
-                        : o.precision_ok ? "precision_ok"
-                                         : "precision_ok=false");
+                k, tau, p, solver.name, o.true_error, o.estimate, o.health.max_condition,
+                o.health.max_value_offset, o.health.max_adjoint_cancellation,
+                o.health.max_adjoint_relative_residual, o.health.max_planner_residual,
+                o.refused        ? ("refused: " + o.refusal).c_str()
+                : o.precision_ok ? "precision_ok"
+                                 : "precision_ok=false");
           INFO("1 - gamma = 1e-", k, ", tau = ", tau, ", problem ", p, ", ", solver.name, ": true error ",
                o.true_error, ", estimate ", o.estimate);
           CHECK((o.refused || !o.precision_ok || o.true_error <= o.estimate));
         }
       }
+      if (print)
+        for (std::size_t s = 0; s < std::size(kSolvers); ++s)
+          std::printf("| 1e-%d | %g | %s | %.1e | %.1e | %d / %d / %d |\n", k, tau, kSolvers[s].name,
+                      std::max(worst[s].true_error, 0.0), worst[s].estimate, worst[s].ok, worst[s].not_ok,
+                      worst[s].refused);
     }
   }
   if (print)
-    std::printf("%d cases: %d bounded, %d precision_ok=false, %d refused\n", judged, bounded, flagged, refused);
+    std::printf(
+        "%d cases: %d bounded, %d precision_ok=false, %d refused; the cancellation terms alone would "
+        "have missed %d\n",
+        judged, bounded, flagged, refused, missed_by_cancellation_alone);
 }
 
 }  // namespace rdfl

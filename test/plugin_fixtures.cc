@@ -133,8 +133,15 @@ class TinyDomain final : public Domain {
     // the never-filled check is left to catch its forgotten branch.
     problem_.termination = flaw == Flaw::kUndeclaredDeficit ? Termination::None() : Termination::AnyRow();
     if (Stochastic(flaw)) {
-      true_ = TransitionsFromTriplets(
-          4, 2, {{0, 0, 0.5}, {0, 1, 0.5}, {1, 0, 0.3}, {1, 1, 0.7}, {2, 0, 0.4}, {2, 1, 0.6}, {3, 0, 0.2}, {3, 1, 0.8}});
+      true_ = TransitionsFromTriplets(4, 2,
+                                      {{0, 0, 0.5},
+                                       {0, 1, 0.5},
+                                       {1, 0, 0.3},
+                                       {1, 1, 0.7},
+                                       {2, 0, 0.4},
+                                       {2, 1, 0.6},
+                                       {3, 0, 0.2},
+                                       {3, 1, 0.8}});
       return;
     }
     true_ = TransitionsFromTriplets(4, 2,

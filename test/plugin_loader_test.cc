@@ -168,8 +168,8 @@ TEST_CASE(
 TEST_CASE("plugin: an undeclared row deficit and a never-filled pattern entry are refused, naming the row") {
   const std::string g = "--plugin " + kBadModels + " gradcheck --domain ";
   // Rows sum to one but s=1, a=1 keeps 0.9, and the domain declares no termination.
-  ExpectRefused(g + "bad-deficit", "row s=1, a=1 (row 3) sums to 0.9 < 1, but the domain declares no termination",
-                kBadModels);
+  ExpectRefused(g + "bad-deficit",
+                "row s=1, a=1 (row 3) sums to 0.9 < 1, but the domain declares no termination", kBadModels);
   // The "stay" entry is cleared and never given mass; termination is declared (so its row's
   // deficit is allowed), and the never-filled check is what catches it.
   ExpectRefused(g + "bad-never-filled", "P(s'=1 | s=1, a=1) is in pattern() but the model never fills it",

@@ -301,7 +301,8 @@ std::shared_ptr<PyDomain> MakeCallableModelDomain(py::handle P_true, py::handle 
 void BindCallableModelDomain(py::module_& m) {
   m.def("callable_model_domain", &MakeCallableModelDomain, py::arg("P_true"), py::arg("rewards"),
         py::arg("d0"), py::arg("gamma"), py::arg("tau"), py::arg("model"), py::arg("jacobian"),
-        py::arg("theta0"), py::arg("lower"), py::arg("upper"), py::arg("pattern"), py::arg("param_names"), py::arg("terminates"));
+        py::arg("theta0"), py::arg("lower"), py::arg("upper"), py::arg("pattern"), py::arg("param_names"),
+        py::arg("terminates"));
 }
 
 }  // namespace rdfl::python
