@@ -243,15 +243,23 @@ TEST_CASE("health: a gradient that lost its precision to cancellation is not hea
     const GradientCheckReport r = check(name, 0.5);
     INFO(name);
     CHECK(r.health.PrecisionOk());
-    CHECK(r.health.EstimatedRelativeError() < 1e-13);
+    // Since issue 31 the estimate includes the conditioning (100 ε min(κ, 1000) max(o, V/τ),
+    // docs/math.md), an upper bound rather than the cancellation alone: ~1e-11 here.
+    CHECK(r.health.EstimatedRelativeError() < 1e-9);
+    CHECK(r.health.EstimatedRelativeError() >= r.rel_error_unrolled);
     CHECK(r.rel_error_unrolled < 1e-12);
   }
   // γ < 1, τ = 1e10: V is a common offset τ log m / (1 − γ) 8e10 times its spread; the
-  // gradient keeps ~5 digits (IFT vs Jets 5e-5) and the record says so, within 10x.
-  const GradientCheckReport far = check("slippery-ring", 1e10);
-  CHECK(far.health.max_value_offset > 1e10);
-  CHECK_FALSE(far.health.PrecisionOk());
-  CHECK(far.health.EstimatedRelativeError() * 10 > far.rel_error_unrolled);
+  // gradient keeps ~5 digits (IFT vs Jets 5e-5): the record says so (estimate above the
+  // error), or, since issue 31, the gradient is refused as beyond double precision.
+  try {
+    const GradientCheckReport far = check("slippery-ring", 1e10);
+    CHECK(far.health.max_value_offset > 1e10);
+    CHECK_FALSE(far.health.PrecisionOk());
+    CHECK(far.health.EstimatedRelativeError() * 10 > far.rel_error_unrolled);
+  } catch (const NumericalError& e) {
+    CHECK(std::string(e.what()).find("the gradient cannot be trusted") != std::string::npos);
+  }
   // τ = 1e170 (the report's case): g is O(1e-170); the adjoint's residual relative to g
   // is 0.46 though relative to max(1, ‖g‖) it was tiny: now a NumericalError.
   // The check's own exact solves (experiments/gradcheck.cc) may keep it accurate; either
