@@ -14,8 +14,10 @@ namespace rdfl {
 
 // Throws InputError naming `what`, the θ tried and the row (as s, a) on the first
 // failure: also a row summing below one that `problem.termination` does not declare, and
-// a pattern entry that is 0 (value and derivative) at every θ tried.
-void ValidateModelClass(const ModelClass& model, const Problem& problem, const std::string& what);
+// with `require_filled` (plugins and Python domains, ValidateDomainModel), a pattern entry
+// that is 0 (value and derivative) at every θ tried in a row that loses mass at one of them.
+void ValidateModelClass(const ModelClass& model, const Problem& problem, const std::string& what,
+                        bool require_filled = false);
 
 // ValidateDomain (core/registry.h) followed by ValidateModelClass on the domain's model;
 // messages start "domain 'NAME'".
