@@ -179,14 +179,13 @@ TEST_CASE("plugin: an undeclared row deficit and a never-filled pattern entry ar
 
 TEST_CASE("plugin: a K = 3 domain gets K = 3 defaults whether or not it overrides defaults()") {
   for (const char* name : {"tiny-three-bases", "tiny-three-bases-partial"}) {
-    const auto r = RunRdfl("--plugin " + kBadModels + " evaluate --domain " + name + " --theta 0.2 --json");
-    INFO(name, "\n", r.out, r.err);
-    CHECK(r.status == 0);
-    // train without --w-train (the flag the user never typed was the one refused).
+    // train without --w-train or --pw: with the K = 2 defaults ("1", "uniform:0.5:1") it was
+    // refused on --w-train, a flag the user never typed.
     const auto t = RunRdfl("--plugin " + kBadModels + " train --domain " + std::string(name) +
                            " --method df --iterations 1 --restarts 1");
-    INFO(t.out, t.err);
+    INFO(name, "\n", t.out, t.err);
     CHECK(t.status == 0);
     CHECK(t.err.find("--w-train") == std::string::npos);
+    CHECK(t.out.find("simplex:4") != std::string::npos);  // the engine's K = 3 P(w)
   }
 }
