@@ -188,6 +188,8 @@ double AdvantageOffset(const PolicyEvaluation& eval, const Eigen::VectorXd& pi, 
       advantage = std::max(advantage, std::abs(adv));
     }
   }
+  // No advantage at all (one action, or a flat Q^π): g is exactly 0, and nothing cancels.
+  if (!(advantage > 0.0)) return 1.0;
   return norm > 0.0 ? std::max(1.0, norm / std::max(advantage, eps * norm)) : 1.0;
 }
 
@@ -553,7 +555,9 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
     h.min_rcond = std::min(h.min_rcond, o.rcond);
     h.max_adjoint_residual = std::max(h.max_adjoint_residual, o.adjoint_residual);
     // The value offset amplifies rounding in the IFT contraction only: counted where an adjoint was solved.
-    if (o.y.size()) h.max_value_offset = std::max({h.max_value_offset, ValueOffset(o.V), o.advantage_offset});
+    // (A term whose adjoint right-hand side is exactly 0 contributes an exact 0.)
+    if (o.y.size() && o.adjoint_rhs_norm > 0.0)
+      h.max_value_offset = std::max({h.max_value_offset, ValueOffset(o.V), o.advantage_offset});
     if (o.V.size()) h.max_value_over_tau = std::max(h.max_value_over_tau, o.V.cwiseAbs().maxCoeff() / tau_);
     if (o.condition_model > h.max_condition) {
       h.max_condition = o.condition_model;
