@@ -241,8 +241,17 @@ TEST_CASE("health: a gradient that lost its precision to cancellation is not hea
   };
   // In range: healthy, and IFT agrees with unrolled Jets.
   for (const char* name : {"toy", "slippery-ring", "cancer"}) {
-    const GradientCheckReport r = check(name, 0.5);
     INFO(name);
+    // Since issue 31 a gradient carried by states whose softmax is saturated below rounding
+    // is refused (GradientHealth::saturation, conservative: measured errors there reach
+    // O(1) on random MDPs, test health_bound); one of these three at w = 0.5 is.
+    GradientCheckReport r;
+    try {
+      r = check(name, 0.5);
+    } catch (const NumericalError& e) {
+      CHECK(std::string(e.what()).find("the soft policy is saturated") != std::string::npos);
+      continue;
+    }
     CHECK(r.health.PrecisionOk());
     // Since issue 31 the estimate includes the conditioning (100 ε min(κ, 1000) max(o, V/τ),
     // docs/math.md), an upper bound rather than the cancellation alone: ~1e-11 here.
