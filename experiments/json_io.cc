@@ -37,7 +37,8 @@ nlohmann::json ToJson(const GradientHealth& h) {
           {"max_condition", h.max_condition},
           {"condition_where", h.condition_where},
           {"estimated_relative_error", h.EstimatedRelativeError()},
-          {"precision_ok", h.PrecisionOk()}};
+          {"precision_ok", h.PrecisionOk()},
+          {"precision_cause", h.precision_cause}};
 }
 
 nlohmann::json ToJson(const DeployedEvaluation& e) {

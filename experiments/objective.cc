@@ -478,24 +478,21 @@ void DecisionObjective::CheckAdjointPrecision(const std::vector<GroupOutput>& ou
   }
 }
 
-// A gradient whose estimated error is above kRefuseRelativeError is no gradient: refused,
-// naming what made it so (issue 31: a 6x error had passed with precision_ok true).
-void DecisionObjective::RefuseUntrustworthy(const GradientHealth& h) const {
-  const double estimate = h.EstimatedRelativeError();
-  if (estimate <= GradientHealth::kRefuseRelativeError) return;
-  const double conditioning = ConditioningTerm(h);
-  std::string cause;
-  if (h.saturation >= conditioning)
-    cause =
-        Cat("the soft policy is saturated at τ = ", tau_, " (", h.saturation,
+// What makes a gradient's estimated error exceed kMaxRelativeError, in words (issue 31: a
+// 6x error had passed with precision_ok true; now the record says why it is not ok).
+void DecisionObjective::ExplainPrecision(GradientHealth* h) const {
+  h->precision_cause.clear();
+  if (h->PrecisionOk()) return;
+  const double conditioning = ConditioningTerm(*h);
+  if (h->saturation >= conditioning && h->saturation > 0)
+    h->precision_cause =
+        Cat("the soft policy is saturated at τ = ", tau_, " (", h->saturation,
             " of the gradient's weight is in states where 1 − max π is below rounding); try a larger --tau");
   else
-    cause = Cat(
-        h.condition_where, " has condition number ", h.max_condition, " and the values are ",
-        std::max(h.max_value_offset, h.max_value_over_tau),
+    h->precision_cause = Cat(
+        h->condition_where, " has condition number ", h->max_condition, " and the values are ",
+        std::max(h->max_value_offset, h->max_value_over_tau),
         " times their spread (or τ); γ closer to 1 or a larger τ amplify rounding beyond double precision");
-  throw NumericalError(Cat("objective: the gradient cannot be trusted (estimated relative error ", estimate,
-                           " > ", GradientHealth::kRefuseRelativeError, "): ", cause));
 }
 
 ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool with_gradient,
@@ -619,7 +616,7 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
       }
     }
     if (!result.gradient.allFinite()) throw NumericalError("objective: the gradient is NaN or Inf");
-    RefuseUntrustworthy(result.health);
+    ExplainPrecision(&result.health);
   }
   result.profile.wall_seconds = wall.Seconds();
   return result;

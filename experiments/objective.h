@@ -59,9 +59,12 @@ struct GradientHealth {
   //   + (ε + planner residual) κ max(offset, ‖V‖/τ) + saturation, capped at 1.
   double EstimatedRelativeError() const;
   static constexpr double kMaxRelativeError = 1e-6;  // above it the gradient is unhealthy
-  // Above it the gradient is refused (NumericalError naming the system, γ and κ).
-  static constexpr double kRefuseRelativeError = 1e-2;
   bool PrecisionOk() const { return EstimatedRelativeError() <= kMaxRelativeError; }
+  // When !PrecisionOk(): what limits the precision (the saturated policy and --tau, or the
+  // system, γ and κ and the values' offset); "" otherwise. The gradient is still returned:
+  // its estimate bounds its error (test/health_bound_test.cc), and a refusal would stop
+  // training at points where the gradient is merely small (w = 0, nearly constant V).
+  std::string precision_cause;
 };
 
 // Where the time of one evaluation went (seconds summed over terms and threads, so
@@ -120,8 +123,8 @@ class DecisionObjective {
   // Refuses (NumericalError) an adjoint whose error is large against the whole
   // objective's adjoint right-hand side, and records the health's precision fields.
   void CheckAdjointPrecision(const std::vector<GroupOutput>& outs, GradientHealth* health) const;
-  // Throws NumericalError when the health's estimated error exceeds kRefuseRelativeError.
-  void RefuseUntrustworthy(const GradientHealth& health) const;
+  // Sets health->precision_cause when the estimated error is above kMaxRelativeError.
+  void ExplainPrecision(GradientHealth* health) const;
   // The one pipeline of a group of equal preferences: rewards, warm start, plan, lift,
   // π, evaluation in P*, rcond, then the gradient per mode (experiments/objective.cc).
   void SolveGroup(int g, const TransitionsD& P, const Eigen::VectorXd& theta, bool with_gradient,

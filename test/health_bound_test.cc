@@ -213,25 +213,26 @@ TEST_CASE("health: the estimated error bounds the real one, or precision_ok is f
 
 namespace rdfl {
 
-TEST_CASE("health: a gradient beyond double precision is refused, naming the system, gamma and kappa") {
+TEST_CASE("health: a gradient beyond double precision says so, naming the system, gamma and kappa") {
   // 1 − γ = 1e-10 with τ = 1000: V is a common offset τ log 2 / (1 − γ) ~ 7e12 over a spread
   // of O(1), in a system with κ ~ 2e10: no digit of the gradient survives (measured: 1e-2
   // relative error against the 50-digit reference, docs/reliability.md).
   const RandomCase c = MakeCase(0, 1.0 - 1e-10, ObjectiveOptions::kMaxTau);
   const FileDomain domain(c.input);
   DecisionObjective objective(domain, DfTerms(c.w), ObjectiveOptions{});
-  std::string message;
-  try {
-    objective.Evaluate(c.theta, true);
-  } catch (const NumericalError& e) {
-    message = e.what();
-  }
+  const ObjectiveValue v = objective.Evaluate(c.theta, true);
+  const std::string& message = v.health.precision_cause;
   INFO(message);
-  CHECK(message.find("the gradient cannot be trusted") != std::string::npos);
+  CHECK_FALSE(v.health.PrecisionOk());
   CHECK(message.find("condition number") != std::string::npos);
   CHECK(message.find("γ = ") != std::string::npos);
-  // The value alone (no gradient) is still computed: the refusal is the gradient's.
-  CHECK_NOTHROW(objective.Evaluate(c.theta, false));
+  // A healthy gradient carries no cause.
+  const RandomCase easy = MakeCase(0, 0.9, 1.0);
+  const FileDomain easy_domain(easy.input);
+  DecisionObjective easy_objective(easy_domain, DfTerms(easy.w), ObjectiveOptions{});
+  const ObjectiveValue e = easy_objective.Evaluate(easy.theta, true);
+  CHECK(e.health.PrecisionOk());
+  CHECK(e.health.precision_cause.empty());
 }
 
 }  // namespace rdfl

@@ -243,16 +243,15 @@ TEST_CASE("health: a gradient that lost its precision to cancellation is not hea
   for (const char* name : {"toy", "slippery-ring", "cancer"}) {
     INFO(name);
     // Since issue 31 a gradient carried by states whose softmax is saturated below rounding
-    // is refused (GradientHealth::saturation, conservative: measured errors there reach
-    // O(1) on random MDPs, test health_bound); one of these three at w = 0.5 is.
-    GradientCheckReport r;
-    try {
-      r = check(name, 0.5);
-    } catch (const NumericalError& e) {
-      CHECK(std::string(e.what()).find("the soft policy is saturated") != std::string::npos);
+    // is not certified (GradientHealth::saturation, conservative: measured errors there reach
+    // O(1) on random MDPs, test health_bound); one of these three at w = 0.5 is, and says so.
+    const GradientCheckReport r = check(name, 0.5);
+    CHECK(r.rel_error_unrolled < 1e-12);
+    if (!r.health.PrecisionOk()) {
+      CHECK(r.health.precision_cause.find("the soft policy is saturated") != std::string::npos);
+      CHECK(r.health.EstimatedRelativeError() >= r.rel_error_unrolled);
       continue;
     }
-    CHECK(r.health.PrecisionOk());
     // Since issue 31 the estimate includes the conditioning (100 ε min(κ, 1000) max(o, V/τ),
     // docs/math.md), an upper bound rather than the cancellation alone: ~1e-11 here.
     CHECK(r.health.EstimatedRelativeError() < 1e-9);
@@ -261,14 +260,13 @@ TEST_CASE("health: a gradient that lost its precision to cancellation is not hea
   }
   // γ < 1, τ = 1e10: V is a common offset τ log m / (1 − γ) 8e10 times its spread; the
   // gradient keeps ~5 digits (IFT vs Jets 5e-5): the record says so (estimate above the
-  // error), or, since issue 31, the gradient is refused as beyond double precision.
-  try {
+  // error) and names the cause.
+  {
     const GradientCheckReport far = check("slippery-ring", 1e10);
     CHECK(far.health.max_value_offset > 1e10);
     CHECK_FALSE(far.health.PrecisionOk());
+    CHECK_FALSE(far.health.precision_cause.empty());
     CHECK(far.health.EstimatedRelativeError() * 10 > far.rel_error_unrolled);
-  } catch (const NumericalError& e) {
-    CHECK(std::string(e.what()).find("the gradient cannot be trusted") != std::string::npos);
   }
   // τ = 1e170 (the report's case): g is O(1e-170); the adjoint's residual relative to g
   // is 0.46 though relative to max(1, ‖g‖) it was tiny: now a NumericalError.
