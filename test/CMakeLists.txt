@@ -48,6 +48,7 @@ add_executable(rdfl_tests
   misuse_test.cc
   output_paths_test.cc
   toy_domain_test.cc
+  exact_front_test.cc
   reliability_test.cc
   gmres_test.cc
   implicit_gradient_test.cc
