@@ -16,18 +16,15 @@ constexpr std::array<double, kCols> kTreasure = {1, 2, 3, 5, 8, 16, 24, 50, 74, 
 constexpr int kDr[kActions] = {-1, 1, 0, 0};  // up, down, left, right
 constexpr int kDc[kActions] = {0, 0, -1, 1};
 
-// Cell (r, c) → state index: sea cells first (row-major), then the treasures by column;
-// −1 for rock.
+// Cell (r, c) → state index for the sea cells (row-major); −1 for rock and treasure.
 struct Cells {
   std::array<std::array<int, kCols>, kRows> index{};
-  int sea = 0, total = 0;
+  int sea = 0;
   Cells() {
     for (auto& row : index) row.fill(-1);
     for (int r = 0; r < kRows; ++r)
       for (int c = 0; c < kCols; ++c)
         if (r < kDepth[c]) index[r][c] = sea++;
-    total = sea;
-    for (int c = 0; c < kCols; ++c) index[kDepth[c]][c] = total++;
   }
 };
 
@@ -60,7 +57,7 @@ void DeepSeaTreasureModel::TransitionsT(const T* theta, TransitionWriter<T>& out
   out.Clear();
   for (int row = 0; row < out.rows(); ++row) {
     const int s = row / kActions, t = target_[row];
-    if (t < 0) continue;  // a treasure cell: terminal
+    if (t < 0) continue;  // onto a treasure: the voyage ends, in the model as in the truth
     if (t == s) {
       out.At(row, s) += T(1.0);
       continue;
@@ -76,7 +73,7 @@ RDFL_DEFINE_MODEL_CLASS_SCALARS(DeepSeaTreasureModel)
 DeepSeaTreasureDomain::DeepSeaTreasureDomain(DeepSeaTreasureOptions options)
     : BasicDomain(DeepSeaTreasureDefaults()) {
   const Cells cells;
-  const int n = cells.total;
+  const int n = cells.sea;
   std::vector<int> target(static_cast<std::size_t>(n) * kActions, -1);
   std::vector<std::vector<int>> rows(static_cast<std::size_t>(n) * kActions);
   problem_.num_states = n;
@@ -93,14 +90,14 @@ DeepSeaTreasureDomain::DeepSeaTreasureDomain(DeepSeaTreasureOptions options)
       if (s < 0) continue;
       for (int a = 0; a < kActions; ++a) {
         const int row = s * kActions + a;
-        if (s >= cells.sea) {  // treasure: collect it and stop
-          problem_.rewards(row, 0) = kTreasure[c];
-          continue;
-        }
         problem_.rewards(row, 1) = -1.0;
         const int r2 = r + kDr[a], c2 = c + kDc[a];
-        const bool inside = r2 >= 0 && r2 < kRows && c2 >= 0 && c2 < kCols && cells.index[r2][c2] >= 0;
-        target[row] = inside ? cells.index[r2][c2] : s;
+        if (r2 >= 0 && r2 < kRows && c2 >= 0 && c2 < kCols && r2 == kDepth[c2]) {
+          problem_.rewards(row, 0) = kTreasure[c2];  // onto a treasure: paid, and the voyage ends
+          continue;
+        }
+        const bool sea = r2 >= 0 && r2 < kRows && c2 >= 0 && c2 < kCols && cells.index[r2][c2] >= 0;
+        target[row] = sea ? cells.index[r2][c2] : s;
         rows[row] = {s, target[row]};
       }
     }

@@ -5,14 +5,14 @@
 // 7, 9, 10 worth 1, 2, 3, 5, 8, 16, 24, 50, 74, 124, with rock below it. Four moves, a
 // move off the grid or into rock stays. Reward bases: r1 the treasure, r0 = −1 per move.
 //
-// States: the 51 sea cells and the 10 treasure cells. Reaching a treasure cell ends the
-// voyage: every action there pays the treasure and terminates (its row is empty), so the
-// undiscounted returns are Vamplew's exactly and a discounted treasure arrives one step
-// later than in Vamplew's formulation (its component is γ times theirs). γ = 1 by default
-// (option gamma), with certain termination under the planner's proper start policy.
+// States: the 51 sea cells. The move onto a treasure pays it (and −1) and ends the
+// voyage (its row is empty), as in Vamplew et al. and MO-Gymnasium, so discounted
+// returns are theirs too: a treasure reached in L moves pays γ^(L−1)·v. γ = 1 by default
+// (option gamma); the planner starts γ = 1 from a proper policy (solvers/).
 //
 // Model class (4 parameters, misspecified): a move in direction a succeeds with
-// probability σ(θ_a) and otherwise leaves the submarine where it is; the true dynamics
+// probability σ(θ_a) and otherwise leaves the submarine where it is (a move onto a
+// treasure never fails, so no treasure is paid twice); the true dynamics
 // are deterministic, which the bounds θ ∈ [−4, 4] keep out of reach (σ(4) ≈ 0.982).
 #include <memory>
 
@@ -29,7 +29,7 @@ class DeepSeaTreasureModel final : public ModelClass {
  public:
   RDFL_MODEL_CLASS_SCALARS()
   // target[s·4 + a]: the cell move a leads to in the truth (s itself when blocked), −1 for
-  // the rows of treasure cells.
+  // a move onto a treasure (the row terminates).
   DeepSeaTreasureModel(std::shared_ptr<const SparsityPattern> pattern, std::vector<int> target);
   int num_params() const override { return 4; }
   std::vector<std::string> param_names() const override { return {"up", "down", "left", "right"}; }
