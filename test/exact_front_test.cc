@@ -11,6 +11,7 @@
 #include "core/rng.h"
 #include "domains/builtin.h"
 #include "solvers/exact_front.h"
+#include "solvers/pareto_front.h"
 #include "solvers/policy_evaluation.h"
 #include "test/test_util.h"
 
@@ -179,4 +180,61 @@ TEST_CASE("every registered tabular domain: no deterministic policy beats its ex
             "), value iteration sweeps <= ", worst_sweeps);
     CHECK(worst_excess <= ccs.epsilon);
   }
+}
+
+TEST_CASE("pareto: deep-sea-treasure's front is Vamplew et al.'s 10 points, of which the CCS holds 2") {
+  RegisterBuiltinDomains();
+  const auto domain = DomainRegistry::Global().Create("deep-sea-treasure");
+  const ParetoFront pareto = DeterministicParetoFront(domain->true_problem(), domain->true_transitions());
+  // Published in Vamplew et al. (2011) (treasure, −steps); docs/domains/deep-sea-treasure.md.
+  const std::vector<std::pair<double, double>> published = {
+      {124, -19}, {74, -17}, {50, -14}, {24, -13}, {16, -9}, {8, -8}, {5, -7}, {3, -5}, {2, -3}, {1, -1}};
+  REQUIRE(pareto.points.size() == published.size());
+  for (std::size_t i = 0; i < published.size(); ++i) {
+    CHECK(pareto.points[i][0] == published[i].first);
+    CHECK(pareto.points[i][1] == published[i].second);
+  }
+  const ExactFront front = ComputeExactFront(domain->true_problem(), domain->true_transitions());
+  CHECK(front.ccs.entries.size() < pareto.points.size());
+  for (const auto& e : front.ccs.entries) {
+    bool found = false;
+    for (const auto& p : pareto.points) found = found || (p - e.value).norm() == 0.0;
+    CHECK(found);
+  }
+}
+
+TEST_CASE("pareto: fruit tree (depth 5) by dynamic programming equals brute force over all 32 paths") {
+  RegisterBuiltinDomains();
+  DomainConfig config;
+  config.Set("depth=5");
+  const auto domain = DomainRegistry::Global().Create("fruit-tree", config);
+  const Problem& truth = domain->true_problem();
+  const TransitionsD& P = domain->true_transitions();
+  const ParetoFront pareto = DeterministicParetoFront(truth, P);
+  std::vector<Eigen::VectorXd> returns;  // every action sequence, followed through P
+  for (int code = 0; code < 32; ++code) {
+    int s = 0;
+    double discount = 1.0;
+    Eigen::VectorXd total = Eigen::VectorXd::Zero(truth.num_bases());
+    for (int depth = 0; depth < 5 && s >= 0; ++depth) {
+      const int row = s * truth.num_actions + ((code >> depth) & 1);
+      total += discount * truth.rewards.row(row).transpose();
+      discount *= truth.gamma;
+      const int e = P.pattern->row_ptr[row];
+      s = e < P.pattern->row_ptr[row + 1] ? P.pattern->col[e] : -1;
+    }
+    returns.push_back(total);
+  }
+  int non_dominated = 0;
+  for (const auto& v : returns) {
+    bool dominated = false;
+    for (const auto& u : returns) dominated = dominated || Dominates(u, v, 1e-12);
+    if (dominated) continue;
+    ++non_dominated;
+    bool found = false;
+    for (const auto& p : pareto.points) found = found || (p - v).norm() <= 1e-12;
+    CHECK(found);
+  }
+  CHECK(static_cast<int>(pareto.points.size()) == non_dominated);
+  MESSAGE("fruit tree depth 5: ", non_dominated, " of 32 leaves non-dominated");
 }

@@ -14,7 +14,8 @@
 #include "experiments/version.h"
 
 namespace rdfl::cli {
-int RunFront(const std::vector<std::string>& args);  // cmd_front.cc
+int RunFront(const std::vector<std::string>& args);   // cmd_front.cc
+int RunPareto(const std::vector<std::string>& args);  // cmd_pareto.cc
 }  // namespace rdfl::cli
 
 namespace {
@@ -37,6 +38,7 @@ constexpr const char* kUsage =
     "  plot        render a sweep's figures (J vs w, J(avg) vs lambda, delta vs lambda)\n"
     "  select-lambda  the smallest lambda within a training-return loss delta of DF\n"
     "  front       the exact convex coverage set of a tabular domain's true MDP (K >= 2 bases)\n"
+    "  pareto      the Pareto front of a small deterministic tabular domain, points in the CCS marked\n"
     "  quadrature  the P(w) rules' error against a fine reference vs their cost, at one θ\n"
     "  reproduce   the paper's tables and figures into docs/ "
     "(table1|table2|table3|table3-classes|table4|figures|all)\n";
@@ -54,6 +56,7 @@ int main(int argc, char** argv) {
       {"plot", cli::RunPlot},           {"select-lambda", cli::RunSelectLambda},
       {"reproduce", cli::RunReproduce}, {"quadrature", cli::RunQuadrature},
       {"merge", cli::RunMerge},         {"front", cli::RunFront},
+      {"pareto", cli::RunPareto},
   };
   // `--plugin PATH` may appear anywhere in argv; take it out before dispatching.
   std::vector<std::string> rest(argv + 1, argv + argc), plugins;
