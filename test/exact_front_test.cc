@@ -139,7 +139,8 @@ TEST_CASE("linear support on random finite sets matches brute force for K = 2, 3
     }
 }
 
-TEST_CASE("every registered tabular domain: no deterministic policy beats its exact CCS at random w") {
+TEST_CASE("every registered tabular domain: no deterministic policy beats its exact CCS at random w" *
+          doctest::test_suite("statistical")) {
   RegisterBuiltinDomains();
   Rng rng(DeriveSeed(11, 32));
   for (const auto& info : DomainRegistry::Global().List(DomainFamily::kTabular)) {
