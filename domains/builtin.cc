@@ -123,7 +123,7 @@ void RegisterBuiltinDomains() {
     registry.Register(
         "deep-sea-treasure",
         "Vamplew et al. 2011's deep sea treasure (treasure 1..124 vs -1 per move), a 4-parameter "
-        "slip model (docs/domains/deep-sea-treasure.md); options gamma (1), tau (0.1)",
+        "slip model (docs/domains/deep-sea-treasure.md); options gamma (0.99; 1 = undiscounted), tau (0.1)",
         [](const DomainConfig& config) {
           DeepSeaTreasureOptions o;
           o.gamma = config.GetDouble("gamma", o.gamma, 0.5, 1.0);

@@ -186,7 +186,9 @@ TEST_CASE("every registered tabular domain: no deterministic policy beats its ex
 
 TEST_CASE("pareto: deep-sea-treasure's front is Vamplew et al.'s 10 points, of which the CCS holds 2") {
   RegisterBuiltinDomains();
-  const auto domain = DomainRegistry::Global().Create("deep-sea-treasure");
+  DomainConfig config;
+  config.Set("gamma=1");  // Vamplew's undiscounted task
+  const auto domain = DomainRegistry::Global().Create("deep-sea-treasure", config);
   const ParetoFront pareto = DeterministicParetoFront(domain->true_problem(), domain->true_transitions());
   // Published in Vamplew et al. (2011) (treasure, −steps); docs/domains/deep-sea-treasure.md.
   const std::vector<std::pair<double, double>> published = {

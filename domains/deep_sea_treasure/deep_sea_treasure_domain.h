@@ -7,8 +7,10 @@
 //
 // States: the 51 sea cells. The move onto a treasure pays it (and −1) and ends the
 // voyage (its row is empty), as in Vamplew et al. and MO-Gymnasium, so discounted
-// returns are theirs too: a treasure reached in L moves pays γ^(L−1)·v. γ = 1 by default
-// (option gamma); the planner starts γ = 1 from a proper policy (solvers/).
+// returns are theirs too: a treasure reached in L moves pays γ^(L−1)·v. γ = 0.99 by
+// default (option gamma; gamma=1 is Vamplew's undiscounted task, which the exact planner
+// solves from a proper start policy, but whose soft-Bellman fixed point does not exist at
+// w = 1, where wandering forever earns τ log 4 per move and costs nothing).
 //
 // Model class (4 parameters, misspecified): a move in direction a succeeds with
 // probability σ(θ_a) and otherwise leaves the submarine where it is (a move onto a
@@ -21,7 +23,7 @@
 namespace rdfl {
 
 struct DeepSeaTreasureOptions {
-  double gamma = 1.0;
+  double gamma = 0.99;
   double tau = 0.1;
 };
 
