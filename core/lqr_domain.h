@@ -2,7 +2,7 @@
 // A domain of the soft-LQR planner family: the counterpart of core/domain.h for a
 // linear-Gaussian model class. It is registered in the same registry as the tabular
 // domains (DomainRegistry::RegisterLqr) and reaches every method through the same code
-// (experiments/decision_domain.h chooses the planner family, once, by what was created).
+// (experiments/method/decision_domain.h chooses the planner family, once, by what was created).
 //
 // What a domain author provides (domains/cancer_lqr/ is the template, ≈ 60 lines):
 //   - a LinearGaussianModelClass θ ↦ (A_θ, B_θ, c_θ, Σ_θ)   (core/linear_gaussian_model.h)

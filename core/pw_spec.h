@@ -24,7 +24,7 @@
 //   clenshaw-curtis  nodes cos(kπ/(n−1)) (end points included; nested for n = 2^j + 1)
 //   adaptive   the 15 Gauss–Kronrod nodes on each piece of the interval, times the density;
 //              the pieces are `PwOptions::pieces` (placed by --pw-tolerance's error
-//              estimate, experiments/quadrature_error.h) or, without them, --pw-points
+//              estimate, experiments/method/quadrature_error.h) or, without them, --pw-points
 //              equal pieces. Interval terms only (no points:, no ;exclude=).
 // "exclude" removes the training preference (or the listed points) from W.
 #include <functional>

@@ -1,9 +1,13 @@
-add_library(rdfl_experiments decision_domain_lqr.cc decision_domain_tabular.cc evaluation.cc lqr_gradcheck.cc file_output.cc gradcheck.cc json_io.cc lqr_objective.cc methods.cc objective.cc objective_options.cc
-  quadrature_error.cc solver_settings.cc version.cc
+add_library(rdfl_experiments
+  method/decision_domain_lqr.cc method/decision_domain_tabular.cc method/deployment.cc method/lqr_gradcheck.cc
+  method/gradcheck.cc method/lqr_objective.cc method/training.cc method/objective.cc method/objective_terms.cc
+  method/quadrature_error.cc method/solver_settings.cc method/basis_returns.cc method/mo_metrics.cc
+  method/result_json.cc
+  io/file_output.cc io/json_io.cc io/version.cc
   report/aggregate.cc report/gnuplot.cc report/simplex_plot.cc report/metrics_table.cc
   report/method_style.cc report/figure_index.cc report/returns_figure.cc reproduce/reproduce.cc reproduce/figures.cc reproduce/lqr_rows.cc reproduce/table_settings.cc reproduce/evidence_map.cc report/verdicts.cc
   sweep/cell_claims.cc sweep/folder_lock.cc sweep/input_fingerprint.cc sweep/progress.cc sweep/results_store.cc
-  sweep/row_schema.cc sweep/run_sweep.cc sweep/sweep_definition.cc sweep/basis_returns.cc sweep/mo_metrics.cc
+  sweep/row_schema.cc sweep/run_sweep.cc sweep/sweep_definition.cc
   sweep/flat_row.cc sweep/sweep_completeness.cc sweep/merge_shards.cc sweep/definition_cells.cc sweep/cell_key.cc)
 # GitCommit() and RdflVersion() (version.cc) from a header regenerated at every build, not at configure.
 set(RDFL_GIT_COMMIT_HEADER ${PROJECT_BINARY_DIR}/generated/rdfl_git_commit.h)
@@ -16,7 +20,8 @@ target_include_directories(rdfl_experiments PRIVATE ${PROJECT_BINARY_DIR}/genera
 target_link_libraries(rdfl_experiments PUBLIC rdfl_core rdfl_solvers rdfl_autodiff rdfl_domains
   nlohmann_json::nlohmann_json Threads::Threads)
 
-add_library(rdfl_cli cli/allocator.cc cli/common.cc cli/help.cc cli/cmd_domains.cc cli/cmd_quadrature.cc cli/config_file.cc cli/config_paths.cc cli/train_settings.cc cli/sweep_axes.cc cli/sweep_flags.cc cli/cmd_train.cc cli/cmd_evaluate.cc
+add_library(rdfl_cli api/allocator.cc api/settings.cc api/train_settings.cc api/gradcheck_json.cc api/evaluate_json.cc api/export_problem.cc
+  cli/parse_flags.cc cli/help.cc cli/cmd_domains.cc cli/cmd_quadrature.cc cli/config_file.cc cli/config_paths.cc cli/sweep_axes.cc cli/sweep_flags.cc cli/cmd_train.cc cli/cmd_evaluate.cc
   cli/cmd_gradcheck.cc cli/cmd_compare.cc cli/cmd_sweep.cc cli/cmd_merge.cc
   cli/cmd_plot.cc cli/cmd_bench.cc cli/bench_quadrature.cc cli/cmd_export.cc cli/cmd_reproduce.cc)
 target_link_libraries(rdfl_cli PUBLIC rdfl_experiments Boost::program_options)

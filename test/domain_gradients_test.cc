@@ -5,7 +5,7 @@
 
 #include "core/registry.h"
 #include "domains/builtin.h"
-#include "experiments/gradcheck.h"
+#include "experiments/method/gradcheck.h"
 
 using namespace rdfl;
 

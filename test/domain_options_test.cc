@@ -20,7 +20,7 @@
 #include "core/model_validation.h"
 #include "core/registry.h"
 #include "domains/builtin.h"
-#include "experiments/gradcheck.h"
+#include "experiments/method/gradcheck.h"
 #include "test/test_util.h"
 
 using namespace rdfl;

@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "domains/builtin.h"
-#include "experiments/cli/common.h"
+#include "experiments/api/settings.h"
 
 namespace {
 

@@ -6,7 +6,7 @@
 // hook, GradientCheckOptions::test_fault_component) is caught by the finite-difference
 // comparison at every one of those points. Also: the false-failure class of the issue
 // (a gradient small against |J|) passes at default settings, and the flags validate.
-#include "experiments/gradcheck.h"
+#include "experiments/method/gradcheck.h"
 
 #include <doctest/doctest.h>
 

@@ -9,10 +9,10 @@
 #include "core/plugin_loader.h"
 #include "core/registry.h"
 #include "docs/examples/linear-point/linear_point.cc"  // model and problem only (no plugin symbol)
-#include "experiments/decision_domain.h"
-#include "experiments/lqr_gradcheck.h"
-#include "experiments/lqr_objective.h"
-#include "experiments/methods.h"
+#include "experiments/method/decision_domain.h"
+#include "experiments/method/lqr_gradcheck.h"
+#include "experiments/method/lqr_objective.h"
+#include "experiments/method/training.h"
 #include "test/test_paths.h"
 
 using namespace rdfl;

@@ -8,7 +8,7 @@
 
 #include "autodiff/finite_difference.h"
 #include "core/affine_linear_gaussian_model.h"
-#include "experiments/lqr_objective.h"
+#include "experiments/method/lqr_objective.h"
 #include "solvers/small_matrix.h"
 
 using namespace rdfl;

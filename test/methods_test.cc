@@ -4,7 +4,7 @@
 
 #include "core/registry.h"
 #include "domains/builtin.h"
-#include "experiments/methods.h"
+#include "experiments/method/training.h"
 #include "test/test_util.h"
 
 using namespace rdfl;

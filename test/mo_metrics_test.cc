@@ -1,13 +1,13 @@
 // Multi-objective metrics against hand-computed cases, and the per-basis returns they are
 // computed from against the scalar deployed return of every registered domain.
-#include "experiments/sweep/mo_metrics.h"
+#include "experiments/method/mo_metrics.h"
 
 #include <doctest/doctest.h>
 
 #include "core/registry.h"
 #include "domains/builtin.h"
-#include "experiments/evaluation.h"
-#include "experiments/sweep/basis_returns.h"
+#include "experiments/method/basis_returns.h"
+#include "experiments/method/deployment.h"
 #include "test/test_util.h"
 
 using namespace rdfl;

@@ -17,8 +17,8 @@
 #include "core/registry.h"
 #include "core/transition_values.h"
 #include "domains/builtin.h"
-#include "experiments/gradcheck.h"
-#include "experiments/objective.h"
+#include "experiments/method/gradcheck.h"
+#include "experiments/method/objective.h"
 
 using namespace rdfl;
 

@@ -12,7 +12,7 @@
 #include "domains/builtin.h"
 #include "domains/mountain_car/mountain_car_domain.h"
 #include "domains/mountain_car/mountain_car_tied_model.h"
-#include "experiments/gradcheck.h"
+#include "experiments/method/gradcheck.h"
 #include "test/test_util.h"
 
 using namespace rdfl;

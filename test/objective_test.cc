@@ -1,9 +1,9 @@
-// DecisionObjective (experiments/objective.h) as a unit: its one group pipeline on both
+// DecisionObjective (experiments/method/objective.h) as a unit: its one group pipeline on both
 // paths — the plain path (one group per term, direct solvers) and the reuse path (equal
 // preferences merged, chains of iterative solvers) — its value Σ c_t J_t, its warm starts
 // and its rcond rule. The path-equivalence and gradient checks are in
 // performance_equivalence_test.cc and domain_gradients_test.cc.
-#include "experiments/objective.h"
+#include "experiments/method/objective.h"
 
 #include <doctest/doctest.h>
 

@@ -1,4 +1,4 @@
-// The typed solver options (experiments/solver_settings.h): every setting parsed once from
+// The typed solver options (experiments/method/solver_settings.h): every setting parsed once from
 // its flag, checked once (a bad value of any flag, on any command that builds an objective,
 // is one line naming that flag), written back as the same text, and recorded by a sweep
 // when it differs from the default; and the domain defaults struct's field table.
@@ -11,7 +11,7 @@
 
 #include "core/domain_defaults.h"
 #include "core/registry.h"
-#include "experiments/solver_settings.h"
+#include "experiments/method/solver_settings.h"
 #include "experiments/sweep/sweep_definition.h"
 #include "test/test_util.h"
 

@@ -7,7 +7,7 @@
 
 #include "core/registry.h"
 #include "domains/builtin.h"
-#include "experiments/objective.h"
+#include "experiments/method/objective.h"
 
 using namespace rdfl;
 

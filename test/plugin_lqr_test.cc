@@ -5,8 +5,8 @@
 #include "core/error.h"
 #include "core/plugin_loader.h"
 #include "core/registry.h"
-#include "experiments/decision_domain.h"
-#include "experiments/methods.h"
+#include "experiments/method/decision_domain.h"
+#include "experiments/method/training.h"
 #include "test/test_paths.h"
 
 using namespace rdfl;

@@ -1,9 +1,9 @@
 #pragma once
-// The point-mass decision problem as an LqrTask (experiments/lqr_objective.h) for the tests
+// The point-mass decision problem as an LqrTask (experiments/method/lqr_objective.h) for the tests
 // that drive LqrObjective on the point mass directly. Test code: the domain library must not
 // include experiments/ (the registered domain wires the same pieces, point_mass_domain.cc).
 #include "domains/point_mass/point_mass_task.h"
-#include "experiments/lqr_objective.h"
+#include "experiments/method/lqr_objective.h"
 
 namespace rdfl {
 

@@ -1,4 +1,4 @@
-// The P(w) quadrature error estimate (experiments/quadrature_error.h) against the true
+// The P(w) quadrature error estimate (experiments/method/quadrature_error.h) against the true
 // error, measured with a fine composite Gauss reference, on the four paper-style domains at
 // their default θ and at random θ in the box: the estimate must not underestimate the
 // true error by more than 2× (issue #18), and --pw-tolerance's choice must meet it.
@@ -11,7 +11,7 @@
 
 #include "core/registry.h"
 #include "domains/builtin.h"
-#include "experiments/quadrature_error.h"
+#include "experiments/method/quadrature_error.h"
 #include "test/test_util.h"
 
 using namespace rdfl;

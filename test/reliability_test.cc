@@ -18,8 +18,8 @@
 #include "core/registry.h"
 #include "core/transitions.h"
 #include "domains/builtin.h"
-#include "experiments/gradcheck.h"
-#include "experiments/json_io.h"
+#include "experiments/io/json_io.h"
+#include "experiments/method/gradcheck.h"
 #include "experiments/sweep/results_store.h"
 #include "solvers/sparse_lu.h"
 #include "test/test_paths.h"
@@ -255,7 +255,7 @@ TEST_CASE("health: a gradient that lost its precision to cancellation is not hea
   CHECK(far.health.EstimatedRelativeError() * 10 > far.rel_error_unrolled);
   // τ = 1e170 (the report's case): g is O(1e-170); the adjoint's residual relative to g
   // is 0.46 though relative to max(1, ‖g‖) it was tiny: now a NumericalError.
-  // The check's own exact solves (experiments/gradcheck.cc) may keep it accurate; either
+  // The check's own exact solves (experiments/method/gradcheck.cc) may keep it accurate; either
   // way a wrong gradient must not look healthy: it throws naming the precision loss, or
   // its record says the precision is gone, or it agrees with the unrolled Jets.
   try {

@@ -13,8 +13,8 @@
 #include "core/registry.h"
 #include "domains/builtin.h"
 #include "domains/navigation/navigation_domain.h"
-#include "experiments/gradcheck.h"
-#include "experiments/objective.h"
+#include "experiments/method/gradcheck.h"
+#include "experiments/method/objective.h"
 
 using namespace rdfl;
 

@@ -15,7 +15,7 @@
 #include "core/affine_linear_gaussian_model.h"
 #include "core/error.h"
 #include "core/pw_spec.h"
-#include "experiments/lqr_objective.h"
+#include "experiments/method/lqr_objective.h"
 #include "solvers/linear_gaussian_return.h"
 #include "solvers/monte_carlo_return.h"
 #include "solvers/stein_equation.h"

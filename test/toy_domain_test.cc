@@ -2,7 +2,7 @@
 
 #include "core/soft_bellman.h"
 #include "domains/toy/toy_domain.h"
-#include "experiments/evaluation.h"
+#include "experiments/method/deployment.h"
 #include "solvers/planner.h"
 #include "solvers/policy_evaluation.h"
 

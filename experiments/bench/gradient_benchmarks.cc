@@ -4,7 +4,7 @@
 
 #include "core/registry.h"
 #include "domains/builtin.h"
-#include "experiments/objective.h"
+#include "experiments/method/objective.h"
 #include "solvers/gmres.h"
 #include "solvers/planner.h"
 #include "solvers/policy_evaluation.h"

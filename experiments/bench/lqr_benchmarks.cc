@@ -10,7 +10,7 @@
 #include "autodiff/lqr_gradient.h"
 #include "core/affine_linear_gaussian_model.h"
 #include "core/pw_spec.h"
-#include "experiments/lqr_objective.h"
+#include "experiments/method/lqr_objective.h"
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include "core/error.h"
 #include "core/parse.h"
 #include "core/stopwatch.h"
-#include "experiments/quadrature_error.h"
+#include "experiments/method/quadrature_error.h"
 
 namespace rdfl::cli {
 

@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "core/pw_spec.h"
-#include "experiments/objective.h"
+#include "experiments/method/objective.h"
 
 namespace rdfl::cli {
 

@@ -12,8 +12,8 @@
 #include "core/parse.h"
 #include "core/registry.h"
 #include "experiments/cli/bench_quadrature.h"
-#include "experiments/cli/common.h"
-#include "experiments/json_io.h"
+#include "experiments/cli/commands.h"
+#include "experiments/method/result_json.h"
 
 namespace rdfl::cli {
 

@@ -7,10 +7,10 @@
 
 #include "core/error.h"
 #include "core/parse.h"
-#include "experiments/cli/common.h"
-#include "experiments/cli/train_settings.h"
-#include "experiments/json_io.h"
-#include "experiments/version.h"
+#include "experiments/api/train_settings.h"
+#include "experiments/cli/commands.h"
+#include "experiments/io/version.h"
+#include "experiments/method/result_json.h"
 
 namespace rdfl::cli {
 

@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "core/registry.h"
-#include "experiments/cli/common.h"
+#include "experiments/cli/commands.h"
 #include "experiments/cli/help.h"
 
 namespace rdfl::cli {

@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "core/error.h"
-#include "experiments/cli/common.h"
+#include "experiments/cli/commands.h"
 #include "experiments/sweep/merge_shards.h"
 
 namespace rdfl::cli {

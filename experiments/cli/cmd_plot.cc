@@ -8,9 +8,10 @@
 
 #include "core/error.h"
 #include "core/parse.h"
-#include "experiments/cli/common.h"
-#include "experiments/file_output.h"
-#include "experiments/json_io.h"
+#include "experiments/cli/commands.h"
+#include "experiments/io/file_output.h"
+#include "experiments/io/json_io.h"
+#include "experiments/io/version.h"
 #include "experiments/report/aggregate.h"
 #include "experiments/report/figure_index.h"
 #include "experiments/report/gnuplot.h"
@@ -19,7 +20,6 @@
 #include "experiments/report/simplex_plot.h"
 #include "experiments/sweep/results_store.h"
 #include "experiments/sweep/sweep_completeness.h"
-#include "experiments/version.h"
 
 namespace rdfl::cli {
 

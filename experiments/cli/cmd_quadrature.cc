@@ -12,18 +12,18 @@
 
 #include "core/error.h"
 #include "core/parse.h"
-#include "experiments/cli/common.h"
-#include "experiments/json_io.h"
-#include "experiments/objective.h"
-#include "experiments/quadrature_error.h"
-#include "experiments/version.h"
+#include "experiments/cli/commands.h"
+#include "experiments/io/version.h"
+#include "experiments/method/objective.h"
+#include "experiments/method/quadrature_error.h"
+#include "experiments/method/result_json.h"
 
 namespace rdfl::cli {
 
 namespace {
 
 // Every (rule, points) evaluated once: a row's error estimate needs the same rule at
-// 2n − 1 and 4n − 3 points (experiments/quadrature_error.h), which other rows may share.
+// 2n − 1 and 4n − 3 points (experiments/method/quadrature_error.h), which other rows may share.
 class RuleCache {
  public:
   RuleCache(const Domain& domain, const PwOptions& pw, const Preference& w_train,

@@ -7,9 +7,9 @@
 
 #include "core/error.h"
 #include "core/parse.h"
-#include "experiments/file_output.h"
+#include "experiments/io/file_output.h"
 
-#include "experiments/cli/common.h"
+#include "experiments/cli/commands.h"
 #include "experiments/reproduce/reproduce.h"
 
 namespace rdfl::cli {

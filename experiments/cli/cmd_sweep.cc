@@ -12,10 +12,10 @@
 #include "core/error.h"
 #include "core/parse.h"
 #include "core/plugin_loader.h"
-#include "experiments/cli/common.h"
+#include "experiments/api/train_settings.h"
+#include "experiments/cli/commands.h"
 #include "experiments/cli/sweep_flags.h"
-#include "experiments/cli/train_settings.h"
-#include "experiments/solver_settings.h"
+#include "experiments/method/solver_settings.h"
 #include "experiments/sweep/run_sweep.h"
 #ifdef RDFL_HAVE_MPI
 #include "experiments/sweep/mpi_sweep.h"

@@ -1,9 +1,9 @@
 #include <iostream>
 
 #include "core/error.h"
-#include "experiments/cli/common.h"
-#include "experiments/cli/train_settings.h"
-#include "experiments/json_io.h"
+#include "experiments/api/train_settings.h"
+#include "experiments/cli/commands.h"
+#include "experiments/io/json_io.h"
 
 namespace rdfl::cli {
 

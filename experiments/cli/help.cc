@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "experiments/solver_settings.h"
+#include "experiments/method/solver_settings.h"
 
 namespace rdfl::cli {
 

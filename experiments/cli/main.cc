@@ -8,10 +8,10 @@
 #include "core/error.h"
 #include "core/plugin_loader.h"
 #include "domains/builtin.h"
-#include "experiments/cli/allocator.h"
-#include "experiments/cli/common.h"
-#include "experiments/json_io.h"
-#include "experiments/version.h"
+#include "experiments/api/allocator.h"
+#include "experiments/cli/commands.h"
+#include "experiments/io/json_io.h"
+#include "experiments/io/version.h"
 
 namespace {
 

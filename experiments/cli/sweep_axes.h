@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/cli/train_settings.h"
+#include "experiments/api/train_settings.h"
 #include "experiments/sweep/sweep_definition.h"
 
 namespace rdfl::cli {

@@ -5,7 +5,7 @@
 
 #include "core/error.h"
 #include "core/parse.h"
-#include "experiments/sweep/mo_metrics.h"
+#include "experiments/method/mo_metrics.h"
 
 namespace rdfl {
 

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "experiments/json_io.h"
+#include "experiments/io/json_io.h"
 
 namespace rdfl {
 

@@ -8,8 +8,8 @@
 
 #include "core/error.h"
 #include "core/registry.h"
-#include "experiments/evaluation.h"
-#include "experiments/methods.h"
+#include "experiments/method/deployment.h"
+#include "experiments/method/training.h"
 #include "experiments/report/figure_index.h"
 #include "experiments/report/gnuplot.h"
 #include "experiments/report/returns_figure.h"

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/methods.h"
+#include "experiments/method/training.h"
 
 namespace rdfl {
 

@@ -14,8 +14,8 @@
 
 #include "core/error.h"
 #include "core/registry.h"
-#include "experiments/file_output.h"
-#include "experiments/json_io.h"
+#include "experiments/io/file_output.h"
+#include "experiments/method/result_json.h"
 #include "experiments/report/aggregate.h"
 #include "experiments/report/gnuplot.h"
 #include "experiments/reproduce/evidence_map.h"

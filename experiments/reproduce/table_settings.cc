@@ -2,7 +2,7 @@
 
 #include "core/error.h"
 #include "core/registry.h"
-#include "experiments/decision_domain.h"
+#include "experiments/method/decision_domain.h"
 #include "experiments/reproduce/lqr_rows.h"
 
 namespace rdfl {

@@ -12,7 +12,7 @@
 #include <fstream>
 
 #include "core/error.h"
-#include "experiments/file_output.h"
+#include "experiments/io/file_output.h"
 
 namespace rdfl {
 

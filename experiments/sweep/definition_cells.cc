@@ -8,7 +8,7 @@
 #include "core/pw_spec.h"
 #include "core/regular_file.h"
 #include "core/rng.h"
-#include "experiments/objective_options.h"
+#include "experiments/method/objective_terms.h"
 #include "experiments/sweep/cell_key.h"
 #include "experiments/sweep/sweep_definition.h"
 

@@ -14,8 +14,8 @@
 
 #include "core/error.h"
 #include "core/regular_file.h"
-#include "experiments/file_output.h"
-#include "experiments/json_io.h"
+#include "experiments/io/file_output.h"
+#include "experiments/io/json_io.h"
 #include "experiments/sweep/cell_claims.h"
 #include "experiments/sweep/definition_cells.h"
 #include "experiments/sweep/folder_lock.h"

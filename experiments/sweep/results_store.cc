@@ -12,7 +12,7 @@
 
 #include "core/error.h"
 #include "core/regular_file.h"
-#include "experiments/json_io.h"
+#include "experiments/io/json_io.h"
 #include "experiments/sweep/flat_row.h"
 #include "experiments/sweep/row_schema.h"
 

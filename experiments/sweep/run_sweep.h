@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "experiments/io/version.h"
 #include "experiments/sweep/results_store.h"
 #include "experiments/sweep/sweep_definition.h"
-#include "experiments/version.h"
 
 namespace rdfl {
 

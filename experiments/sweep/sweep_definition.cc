@@ -8,8 +8,9 @@
 #include "core/error.h"
 #include "core/parse.h"
 #include "core/rng.h"
-#include "experiments/json_io.h"
-#include "experiments/solver_settings.h"
+#include "experiments/io/json_io.h"
+#include "experiments/method/result_json.h"
+#include "experiments/method/solver_settings.h"
 #include "experiments/sweep/definition_cells.h"
 
 namespace rdfl {
@@ -44,7 +45,7 @@ void AddOptionalTrainingSettings(const TrainSettings& s, nlohmann::json* j) {
 }
 
 // The shared settings with the reuse/Krylov solver settings that differ from the
-// defaults (experiments/solver_settings.h): a sweep with the defaults keeps the keys it
+// defaults (experiments/method/solver_settings.h): a sweep with the defaults keeps the keys it
 // had before they were recorded, one with other values gets other keys.
 nlohmann::json SharedSettingsWithSolverJson(const TrainSettings& s) {
   nlohmann::json j = SharedSettingsJson(s);

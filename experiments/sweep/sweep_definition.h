@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/methods.h"
+#include "experiments/method/training.h"
 #include "experiments/sweep/cell_key.h"
 
 namespace rdfl {

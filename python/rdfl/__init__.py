@@ -32,7 +32,7 @@ def _preference(value, name):
 
 
 def configure_allocator():
-    """Applies the rdfl tool's malloc settings (experiments/cli/allocator.h) to this whole
+    """Applies the rdfl tool's malloc settings (experiments/api/allocator.h) to this whole
     process: large blocks from the heap and freed memory kept, so the solvers' vectors do
     not come back as fresh pages. It changes malloc for everything else in the
     interpreter too, hence opt-in; without it the module's import-time priming of glibc's

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "core/error.h"
-#include "experiments/solver_settings.h"
+#include "experiments/method/solver_settings.h"
 
 namespace py = pybind11;
 

@@ -1,6 +1,6 @@
 #pragma once
 // Keyword arguments from Python set the same text fields the CLI's flags set
-// (experiments/cli/common.h, train_settings.h), and are resolved by the same code: the
+// (experiments/api/settings.h, train_settings.h), and are resolved by the same code: the
 // same defaults, the same validation and the same one-line messages (which therefore
 // name the flag, e.g. `--w-train` for the keyword `w_train`).
 #include <pybind11/pybind11.h>
@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "experiments/cli/common.h"
-#include "experiments/cli/train_settings.h"
+#include "experiments/api/settings.h"
+#include "experiments/api/train_settings.h"
 
 namespace rdfl::python {
 
@@ -30,7 +30,7 @@ class FlagTable {
   explicit FlagTable(std::string function) : function_(std::move(function)) {}
   FlagTable& Text(const std::string& key, std::string* field);
   FlagTable& List(const std::string& key, std::vector<std::string>* field);
-  // seed and every solver setting (experiments/solver_settings.h), '-' spelled '_'.
+  // seed and every solver setting (experiments/method/solver_settings.h), '-' spelled '_'.
   FlagTable& Solver(cli::SolverFlags* s);
   FlagTable& Pw(cli::PwFlags* p);  // pw pw_points pw_rule
   void Apply(const FlagValues& values) const;

@@ -9,7 +9,7 @@
 // navigation at 5·10⁴ pairs). Both thresholds start at 128 KiB and adapt: freeing an
 // mmapped block raises the mmap threshold to that block's size (at most 32 MiB,
 // DEFAULT_MMAP_THRESHOLD_MAX) and the trim threshold to twice that. build/rdfl sets them
-// for good with mallopt (experiments/cli/allocator.h: 32 MiB, 1 GiB, 64 MiB top pad),
+// for good with mallopt (experiments/api/allocator.h: 32 MiB, 1 GiB, 64 MiB top pad),
 // which turns the adaptation off for the whole process — a library must not do that.
 //
 // PrimeMallocThresholds frees one mmapped block of just under 32 MiB at import, so that

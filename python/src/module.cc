@@ -7,7 +7,7 @@
 #include "core/plugin_loader.h"
 #include "domains/builtin.h"
 #include "errors.h"
-#include "experiments/cli/allocator.h"
+#include "experiments/api/allocator.h"
 #include "flags.h"
 #include "malloc_priming.h"
 #include "py_domain.h"

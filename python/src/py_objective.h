@@ -1,6 +1,6 @@
 #pragma once
 // rdfl.Objective: the DF or RDF objective J(θ) of one domain as a Python callable with
-// its θ-gradient (experiments/objective.h), for any optimiser. J is maximised by rdfl;
+// its θ-gradient (experiments/method/objective.h), for any optimiser. J is maximised by rdfl;
 // minimisers take (-J, -∇J) (docs/python.md).
 #include <pybind11/pybind11.h>
 

@@ -32,7 +32,7 @@ target_link_libraries(fuzz_matrix_market PRIVATE Eigen3::Eigen)
 # What plot, select-lambda, merge and sweep --resume read from a sweep folder.
 add_executable(fuzz_sweep_rows fuzz_sweep_rows.cc ${parsers} ${RDFL_ROOT}/core/regular_file.cc
   ${RDFL_ROOT}/experiments/sweep/row_schema.cc ${RDFL_ROOT}/experiments/sweep/definition_cells.cc
-  ${RDFL_ROOT}/experiments/sweep/cell_key.cc ${RDFL_ROOT}/experiments/sweep/mo_metrics.cc
+  ${RDFL_ROOT}/experiments/sweep/cell_key.cc ${RDFL_ROOT}/experiments/method/mo_metrics.cc
   ${RDFL_ROOT}/experiments/report/aggregate.cc ${RDFL_ROOT}/experiments/report/metrics_table.cc)
 target_link_libraries(fuzz_sweep_rows PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
 # The command-line harness (fuzz_cli.cc) needs the whole engine; it is replayed over its

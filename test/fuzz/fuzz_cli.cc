@@ -25,7 +25,7 @@
 
 #include "core/error.h"
 #include "domains/builtin.h"
-#include "experiments/cli/common.h"
+#include "experiments/api/settings.h"
 
 namespace {
 

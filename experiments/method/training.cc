@@ -1,0 +1,367 @@
+#include "experiments/method/training.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <memory>
+
+#include "core/error.h"
+#include "core/parse.h"
+#include "core/rng.h"
+
+namespace rdfl {
+
+Method ParseMethod(const std::string& text) {
+  if (text == "mle") return Method::kMle;
+  if (text == "df") return Method::kDf;
+  if (text == "rdf") return Method::kRdf;
+  if (text == "true") return Method::kTrue;
+  throw InputError(Cat("--method: unknown method '", text, "' (accepted: mle, df, rdf, true)"));
+}
+
+std::string ToString(Method method) {
+  switch (method) {
+    case Method::kMle:
+      return "mle";
+    case Method::kDf:
+      return "df";
+    case Method::kRdf:
+      return "rdf";
+    case Method::kTrue:
+      return "true";
+  }
+  return "?";
+}
+
+void TrainSettings::Validate() const {
+  if (restarts < 1 || restarts > 10000)
+    throw InputError(Cat("--restarts: must be in [1, 10000] (got ", restarts, ")"));
+  ValidateLambda(lambda);
+  if (delta && !(*delta >= 0.0 && std::isfinite(*delta)))
+    throw InputError(Cat("--delta: must be a finite number >= 0 (got ", RoundTripText(*delta), ")"));
+  if (delta && method != Method::kRdf) throw InputError("--delta: applies to --method rdf only");
+  if (dual_steps < 1 || dual_steps > 1000)
+    throw InputError(Cat("--dual-steps: must be in [1, 1000] (got ", dual_steps, ")"));
+  if (pw_tolerance && !(*pw_tolerance > 0.0 && *pw_tolerance < 1.0))
+    throw InputError(Cat("--pw-tolerance: must be in (0, 1) (got ", RoundTripText(*pw_tolerance), ")"));
+  if (pw_tolerance && method != Method::kRdf)
+    throw InputError("--pw-tolerance: applies to --method rdf only");
+  if (pw_tolerance && !HasIntervalFamily(pw.spec))
+    throw InputError(
+        Cat("--pw-tolerance: P(w) ", Quoted(pw.spec, 60),
+            " has fixed nodes (points:, simplex:, dirichlet:); the tolerance applies to uniform:, beta: "
+            "and normal: intervals"));
+  // adaptive places its nodes by J_w's error estimate, which only --pw-tolerance computes;
+  // without it the rule would be a fixed composite Gauss–Kronrod grid, not adaptive.
+  if (pw.rule == QuadratureRule::kAdaptive && method == Method::kRdf && !pw_tolerance)
+    throw InputError(
+        "--pw-rule adaptive: needs --pw-tolerance EPS for --method rdf (it bisects where the estimated "
+        "error of the P(w) term is largest until it is <= EPS)");
+  if (anneal_tau && !(*anneal_tau >= 1e-3 && *anneal_tau <= 1e3))
+    throw InputError(Cat("--anneal-tau: must be in [0.001, 1000] (got ", RoundTripText(*anneal_tau), ")"));
+  if (anneal_tau && method != Method::kDf && method != Method::kRdf)
+    throw InputError("--anneal-tau: applies to --method df and rdf only");
+  if (anneal_tau && pw_tolerance)
+    throw InputError("--anneal-tau: cannot be combined with --pw-tolerance yet");
+  if (anneal_stages < 2 || anneal_stages > 1000)
+    throw InputError(Cat("--anneal-stages: must be in [2, 1000] (got ", anneal_stages, ")"));
+  if (anneal_tau && adam.iterations < anneal_stages)
+    throw InputError(Cat("--anneal-stages: ", anneal_stages,
+                         " stages need at least as many --iterations (got ", adam.iterations, ")"));
+  if (pw_reestimate_every < 1 || pw_reestimate_every > 1000000)
+    throw InputError(Cat("--pw-reestimate-every: must be in [1, 1000000] (got ", pw_reestimate_every, ")"));
+  adam.Validate();
+  objective.Validate();
+}
+
+namespace {
+
+Eigen::VectorXd RestartPoint(const DecisionDomain& model, std::uint64_t seed, int restart) {
+  if (restart == 0) return model.SeededStart(seed);  // default θ, jittered by the seed
+  Rng rng(DeriveSeed(seed, static_cast<std::uint64_t>(restart)));
+  const Eigen::VectorXd lo = model.lower_bounds(), hi = model.upper_bounds();
+  Eigen::VectorXd theta(model.num_params());
+  for (int j = 0; j < theta.size(); ++j) theta[j] = std::uniform_real_distribution<double>(lo[j], hi[j])(rng);
+  return theta;
+}
+
+}  // namespace
+
+namespace {
+
+// Where an optimisation's preference terms come from: a fixed list, or (--pw-tolerance)
+// the quadrature chosen at the current θ, re-chosen every `every` evaluations.
+struct TermSource {
+  std::vector<PreferenceTerm> fixed;
+  // `first`: the first choice of a restart (the final re-choice at the returned θ is not).
+  std::function<std::vector<PreferenceTerm>(const Eigen::VectorXd& theta, bool first)> choose;
+  int every = 0;
+};
+
+// The stage temperatures of --anneal-tau (empty without it).
+std::vector<double> AnnealingTemperatures(const DecisionDomain& domain, const TrainSettings& settings) {
+  if (!settings.anneal_tau) return {};
+  const double tau0 = settings.objective.tau > 0.0 ? settings.objective.tau : domain.default_tau();
+  std::vector<double> taus;
+  for (int k = 0; k < settings.anneal_stages; ++k)
+    taus.push_back(
+        tau0 * std::pow(*settings.anneal_tau / tau0, static_cast<double>(k) / (settings.anneal_stages - 1)));
+  taus.back() = *settings.anneal_tau;
+  return taus;
+}
+
+Eigen::VectorXd ClampToBox(const Eigen::VectorXd& theta, const DecisionDomain& model) {
+  return theta.cwiseMax(model.lower_bounds()).cwiseMin(model.upper_bounds());
+}
+
+// Maximises the objective of the terms from each restart point; returns the best.
+void OptimiseTerms(const DecisionDomain& domain, const TermSource& source, const TrainSettings& settings,
+                   const std::vector<Eigen::VectorXd>& starts, TrainResult* result) {
+  const DecisionDomain& model = domain;
+  std::unique_ptr<TrainingObjective> objective;
+  int evaluations = 0;
+  // Rebuilding the objective drops its warm starts, so it is done only when the terms change.
+  auto retarget = [&](const Eigen::VectorXd& theta, bool first) {
+    objective = domain.MakeObjective(source.choose(theta, first), settings.objective);
+    evaluations = 0;
+  };
+  if (!source.choose) objective = domain.MakeObjective(source.fixed, settings.objective);
+  auto f = [&](const Eigen::VectorXd& theta) {
+    if (source.choose && (!objective || evaluations >= source.every)) retarget(theta, !objective);
+    ++evaluations;
+    const ObjectiveValue v = objective->Evaluate(theta, true);
+    return ValueAndGradient{v.value, v.gradient};
+  };
+  // --anneal-tau: the restart runs in stages at τ_k = τ_0 (τ_end/τ_0)^(k/(S−1)), each
+  // from the previous stage's θ with its own share of the iterations; its objective is
+  // the last stage's (at τ_end), and so is the restarts' comparison.
+  const std::vector<double> taus = AnnealingTemperatures(domain, settings);
+  auto run_restart = [&](const Eigen::VectorXd& start, std::size_t r) {
+    if (taus.empty())
+      return MaximizeAdam(f, start, model.lower_bounds(), model.upper_bounds(), settings.adam,
+                          Cat(ToString(settings.method), " restart ", r));
+    AdamResult merged;
+    Eigen::VectorXd theta = start;
+    const int stages = static_cast<int>(taus.size());
+    for (int k = 0; k < stages; ++k) {
+      ObjectiveOptions o = settings.objective;
+      o.tau = taus[k];
+      objective = domain.MakeObjective(source.fixed, o);
+      AdamOptions adam = settings.adam;
+      adam.iterations = settings.adam.iterations / stages + (k < settings.adam.iterations % stages ? 1 : 0);
+      const AdamResult run =
+          MaximizeAdam(f, theta, model.lower_bounds(), model.upper_bounds(), adam,
+                       Cat(ToString(settings.method), " restart ", r, " at tau ", taus[k]));
+      if (k == 0) merged.start_gradient_norm = run.start_gradient_norm;
+      merged.history.insert(merged.history.end(), run.history.begin(), run.history.end());
+      merged.rollbacks += run.rollbacks;
+      merged.evaluations += run.evaluations;
+      theta = run.theta;
+      merged.theta = run.theta;
+      merged.value = run.value;
+    }
+    // "Improved" compares like with like: the start under the last stage's τ.
+    merged.start_value = objective->Evaluate(ClampToBox(start, model), false).value;
+    return merged;
+  };
+  double best = -std::numeric_limits<double>::infinity();
+  result->restart_objectives.clear();
+  for (std::size_t r = 0; r < starts.size(); ++r) {
+    if (source.choose) objective.reset();  // each restart chooses at its own start
+    const AdamResult run = run_restart(starts[r], r);
+    result->restart_objectives.push_back(run.value);
+    result->rollbacks += run.rollbacks;
+    if (run.value > best) {
+      best = run.value;
+      result->theta = run.theta;
+      result->history = run.history;
+      result->start_objective = run.start_value;
+      result->start_gradient_norm = run.start_gradient_norm;
+    }
+  }
+  // The final objective under the quadrature chosen at the returned θ.
+  if (source.choose) retarget(*result->theta, false);
+  const ObjectiveValue final_value = objective->Evaluate(*result->theta, true);
+  result->objective = final_value.value;
+  result->health = final_value.health;
+  if (settings.adam.iterations > 0) {
+    // "Improved" needs a strictly better objective than the start, by more than rounding:
+    // a gradient that is identically zero (Jet code that casts to double) leaves θ where it began.
+    const double slack = 1e-12 * std::max(1.0, std::abs(result->start_objective));
+    result->improved =
+        result->start_gradient_norm > 0.0 && result->objective > result->start_objective + slack;
+  }
+}
+
+// The RDF terms for λ: on the quadrature of settings.pw, or (--pw-tolerance) on the one
+// chosen at the current θ, each choice recorded in `result`.
+TermSource RdfSource(const DecisionDomain& decision, const TrainSettings& settings,
+                     const Quadrature& quadrature, double lambda, TrainResult* result) {
+  TermSource source;
+  if (!settings.pw_tolerance) {
+    source.fixed = RdfTerms(quadrature, settings.w_train, lambda);
+    return source;
+  }
+  source.every = settings.pw_reestimate_every;
+  // The gradient's error is judged against its size at the first choice of the run (a
+  // restart's start), not only against its current size, which vanishes at the optimum.
+  auto scale = std::make_shared<double>(0.0);
+  // The error estimate runs the tabular pipeline; Train refuses --pw-tolerance elsewhere.
+  const Domain& domain = *decision.tabular();
+  source.choose = [&domain, &settings, lambda, result, scale](const Eigen::VectorXd& theta, bool first) {
+    if (first) *scale = 0.0;
+    QuadratureChoice choice = ChooseQuadrature(domain, settings.pw, *settings.pw_tolerance, settings.w_train,
+                                               theta, settings.objective, *scale);
+    if (first) *scale = choice.gradient_norm;
+    const Quadrature q = MakeQuadrature(choice.pw, &settings.w_train);
+    result->training_quadrature = std::move(choice);
+    ++result->quadrature_choices;
+    return RdfTerms(q, settings.w_train, lambda);
+  };
+  return source;
+}
+
+std::vector<Eigen::VectorXd> RestartPoints(const DecisionDomain& model, const TrainSettings& settings) {
+  std::vector<Eigen::VectorXd> starts;
+  for (int r = 0; r < settings.restarts; ++r) starts.push_back(RestartPoint(model, settings.seed, r));
+  return starts;
+}
+
+double SoftReturn(const DecisionDomain& domain, const Eigen::VectorXd& theta, const Preference& w,
+                  const ObjectiveOptions& o) {
+  return domain.MakeObjective(DfTerms(w), o)->Evaluate(theta, false).value;
+}
+
+// The constrained form (paper Eq 6): maximise Σ c_w J_w subject to
+// J_wt(θ_DF) − J_wt(θ) ≤ δ, by dual ascent on λ. Each dual step re-optimises θ for the
+// current λ (from the previous θ) and moves λ multiplicatively by the constraint's
+// violation; the best feasible iterate is returned.
+void TrainConstrained(const DecisionDomain& domain, const TrainSettings& settings,
+                      const Quadrature& quadrature, TrainResult* result) {
+  TrainSettings df = settings;
+  df.method = Method::kDf;
+  TrainResult df_result;
+  OptimiseTerms(domain, {DfTerms(settings.w_train)}, df, RestartPoints(domain, settings), &df_result);
+  // Whether anything was learned is judged on the DF phase: it is the run from the starts.
+  result->improved = df_result.improved;
+  result->start_objective = df_result.start_objective;
+  result->start_gradient_norm = df_result.start_gradient_norm;
+  const double J_df = df_result.objective;
+  const double delta = *settings.delta;
+  const double scale = std::max({delta, 1e-3 * std::abs(J_df), 1e-9});
+  double lambda = std::max(settings.lambda, 1e-3);
+  Eigen::VectorXd theta = *df_result.theta;
+  ConstrainedSolution& c = result->constrained;
+  c.J_df = J_df;
+  c.delta = delta;
+  double best_robust = -std::numeric_limits<double>::infinity();
+  for (int step = 0; step < settings.dual_steps; ++step) {
+    TrainResult inner;
+    OptimiseTerms(domain, RdfSource(domain, settings, quadrature, lambda, result), settings, {theta}, &inner);
+    theta = *inner.theta;
+    const double gap = J_df - SoftReturn(domain, theta, settings.w_train, settings.objective);
+    const double robust = inner.objective - lambda * (J_df - gap);
+    c.lambdas.push_back(lambda);
+    c.gaps.push_back(gap);
+    result->rollbacks += inner.rollbacks;
+    if (gap <= delta && robust > best_robust) {
+      best_robust = robust;
+      result->theta = theta;
+      result->objective = inner.objective;
+      result->health = inner.health;
+      result->history = inner.history;
+      c.lambda = lambda;
+      c.achieved_gap = gap;
+      c.feasible = true;
+    }
+    lambda *= std::exp(std::clamp((gap - delta) / scale, -1.0, 1.0));
+  }
+  if (!c.feasible) {  // DF itself satisfies the constraint (gap 0): fall back to it, and say so
+    result->theta = df_result.theta;
+    result->objective = df_result.objective;
+    result->health = df_result.health;
+    c.lambda = std::numeric_limits<double>::infinity();
+    c.achieved_gap = 0.0;
+  }
+}
+
+}  // namespace
+
+TrainSettings DefaultSettings(const Domain& domain, Method method) {
+  return DefaultSettings(*ViewDecisionDomain(domain), method);
+}
+
+TrainSettings DefaultSettings(const DecisionDomain& domain, Method method) {
+  const DomainDefaults d = domain.defaults();
+  TrainSettings s;
+  s.method = method;
+  s.w_train = ParsePreference(d.w_train, domain.num_bases(), "domain default w_train");
+  s.pw = {d.pw, d.pw_points, QuadratureRule::kTrapezoid, domain.num_bases()};
+  s.lambda = d.lambda;
+  s.restarts = d.restarts;
+  s.adam.iterations = d.iterations;
+  s.adam.learning_rate = d.learning_rate;
+  return s;
+}
+
+std::string TrainingWarning(const TrainSettings& settings, const TrainResult& result) {
+  if (!result.improved || *result.improved) return "";
+  return Cat("warning: ", ToString(settings.method), " did not improve on its start (training objective ",
+             result.start_objective, " -> ", result.objective, ", gradient max-norm at the start ",
+             result.start_gradient_norm, ")",
+             result.start_gradient_norm == 0.0
+                 ? "; a gradient of exactly 0 usually means the model's Jet code casts to double "
+                   "(docs/writing-a-domain.md)"
+                 : "; try another --learning-rate or more --iterations");
+}
+
+TrainResult Train(const Domain& domain, const TrainSettings& settings) {
+  return Train(*ViewDecisionDomain(domain), settings);
+}
+
+TrainResult Train(const DecisionDomain& domain, const TrainSettings& settings) {
+  settings.Validate();
+  domain.CheckApplicable(settings.objective);
+  if (settings.method == Method::kTrue && !domain.has_true_model())
+    throw InputError(Cat("--method true: not applicable to this ", ToString(domain.family()),
+                         " domain: its truth is a nonlinear simulator, which the linear planner "
+                         "cannot plan in"));
+  if (settings.pw_tolerance && !domain.tabular())
+    throw InputError(Cat("--pw-tolerance: applies to tabular domains only (this one is ",
+                         ToString(domain.family()), "; choose --pw-points instead)"));
+  const auto start = std::chrono::steady_clock::now();
+  const Quadrature quadrature = MakeQuadrature(settings.pw, &settings.w_train);
+  TrainResult result;
+  result.objective = std::numeric_limits<double>::quiet_NaN();
+  const DecisionDomain& model = domain;
+  switch (settings.method) {
+    case Method::kTrue:
+      break;
+    case Method::kMle:
+      result.theta = domain.FitMle(settings.seed);
+      model.CheckTheta(*result.theta, "MLE fit");
+      break;
+    case Method::kDf:
+      OptimiseTerms(domain, {DfTerms(settings.w_train)}, settings, RestartPoints(model, settings), &result);
+      break;
+    case Method::kRdf:
+      if (settings.delta)
+        TrainConstrained(domain, settings, quadrature, &result);
+      else
+        OptimiseTerms(domain, RdfSource(domain, settings, quadrature, settings.lambda, &result), settings,
+                      RestartPoints(model, settings), &result);
+      break;
+  }
+  result.J_train = domain.DeployedReturn(result.theta, settings.w_train, settings.evaluation);
+  result.test = EvaluateDeployed(domain, result.theta, quadrature, settings.evaluation);
+  EvaluationOptions other = settings.evaluation;
+  other.policy = other.policy == PolicyKind::kGreedy ? PolicyKind::kSoft : PolicyKind::kGreedy;
+  result.J_train_other_policy = domain.DeployedReturn(result.theta, settings.w_train, other);
+  result.test_other_policy = EvaluateDeployed(domain, result.theta, quadrature, other);
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace rdfl
