@@ -10,7 +10,8 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(RDFL_ENGINE_LIBRARIES rdfl_cli rdfl_experiments rdfl_domains rdfl_autodiff rdfl_solvers rdfl_core)
+set(RDFL_ENGINE_LIBRARIES rdfl_cli rdfl_reproduce rdfl_report rdfl_sweep rdfl_api rdfl_method rdfl_io rdfl_domains
+  rdfl_autodiff rdfl_solvers rdfl_core)
 add_library(rdfl_shared SHARED ${PROJECT_SOURCE_DIR}/core/plugin_host.cc)
 add_library(rdfl::rdfl ALIAS rdfl_shared)
 # --whole-archive: keep every object, not only those the (empty) library references.
