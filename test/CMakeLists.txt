@@ -188,3 +188,8 @@ find_program(RDFL_CLANG_FORMAT NAMES clang-format clang-format-14)
 if(RDFL_CLANG_FORMAT)
   add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh ${PROJECT_SOURCE_DIR} ${RDFL_CLANG_FORMAT})
 endif()
+# Layering: every #include "…" of core, autodiff, solvers, domains, experiments and python
+# points down the target graph (test/check_layering.py holds it; docs/architecture.md, "Targets").
+if(RDFL_SYSTEM_PYTHON3)
+  add_test(NAME layering COMMAND ${RDFL_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.py ${PROJECT_SOURCE_DIR})
+endif()
