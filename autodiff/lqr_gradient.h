@@ -1,7 +1,7 @@
 #pragma once
 // θ-gradients of J(θ) = the deployed return of the soft-LQR policy planned with
 // model(θ) (docs/math.md, "Soft LQR: gradients"). Three ways, checked against each other
-// and against finite differences in test/soft_lqr_test.cc:
+// and against finite differences in test/solvers/soft_lqr_test.cc:
 //  - forward Jets through the whole recursion (ForwardJetGradient): ⌈p/8⌉ passes of
 //    plan + deploy on Jets; exact, cost ∝ p.
 //  - the adjoint (reverse) of the Riccati recursion, hand-derived (ReverseSoftLqrStep),

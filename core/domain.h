@@ -24,7 +24,7 @@ std::string ToString(PolicyKind kind);
 
 // Not copyable and not movable: a domain's model may hold references into the domain
 // (its grid), which a copy or a move would leave pointing at the old object. Domains
-// live behind the registry's unique_ptr; test/domain_lifetime_test.cc checks this.
+// live behind the registry's unique_ptr; test/domains/domain_lifetime_test.cc checks this.
 class Domain {
  public:
   Domain() = default;

@@ -1,7 +1,7 @@
 #pragma once
 // The settings a domain suggests for its experiments, as one named struct, and its fields
 // as (flag, text) pairs: `rdfl domains --defaults` prints them through DefaultsFields, and
-// the text parses back to the same struct (SetDefaultsField; test/domain_defaults_test.cc).
+// the text parses back to the same struct (SetDefaultsField; test/domains/domain_defaults_test.cc).
 #include <string>
 #include <utility>
 #include <vector>

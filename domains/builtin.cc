@@ -14,7 +14,7 @@
 
 namespace rdfl {
 
-// Every option range below is what test/domain_options_test.cc builds and
+// Every option range below is what test/domains/domain_options_test.cc builds and
 // gradient-checks at both ends and inside; widen one only with that test.
 void RegisterBuiltinDomains() {
   auto& registry = DomainRegistry::Global();

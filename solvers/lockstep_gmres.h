@@ -9,7 +9,7 @@
 // with the same Eigen operations on its own basis (Gram–Schmidt, rotations, the update)
 // and the lockstep kernels' per-system arithmetic: its result is bit for bit the
 // single-system GMRES's with the same preconditioner, whatever B and whichever systems
-// share the block (test/lockstep_gmres_test.cc). What is shared is the sparse work; the
+// share the block (test/solvers/lockstep_gmres_test.cc). What is shared is the sparse work; the
 // Gram–Schmidt passes over each system's basis are not (docs/performance.md, "Lockstep
 // solves").
 #include <Eigen/Core>

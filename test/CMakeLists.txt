@@ -5,58 +5,58 @@ include(doctest)
 add_executable(rdfl_tests
   test_main.cc
   test_util.cc
-  aggregate_test.cc
-  evidence_map_test.cc
-  backward_induction_test.cc
-  cancer_test.cc
-  cli_test.cc
-  cli_conventions_test.cc
-  cli_inputs_test.cc
-  domain_lifetime_test.cc
-  options_test.cc
-  domain_gradients_test.cc
-  model_vjp_test.cc
-  shared_weights_vjp_test.cc
-  export_test.cc
-  figures_test.cc
-  methods_test.cc
-  mountain_car_test.cc
-  mountain_car_models_test.cc
-  navigation_test.cc
-  parse_test.cc
-  performance_equivalence_test.cc
-  planner_test.cc
-  policy_evaluation_test.cc
-  ilu0_test.cc
-  lockstep_gmres_test.cc
-  pw_spec_test.cc
-  quadrature_rules_test.cc
-  adaptive_quadrature_rules_test.cc
-  quadrature_error_test.cc
-  scalar_agreement_test.cc
-  seeding_test.cc
-  soft_lqr_test.cc
-  lqr_domain_test.cc
-  point_mass_test.cc
-  point_mass_lqr_task.cc
-  lqr_workspace_test.cc
-  linear_point_example_test.cc
-  sweep_test.cc
-  sweep_store_test.cc
-  mo_metrics_test.cc
-  domain_defaults_test.cc
-  sweep_rows_test.cc
-  sweep_axes_test.cc
-  misuse_test.cc
-  output_paths_test.cc
-  toy_domain_test.cc
-  reliability_test.cc
-  trust_input_test.cc
-  gmres_test.cc
-  implicit_gradient_test.cc
-  objective_test.cc
-  sparse_lu_test.cc
-  system_solver_test.cc)
+  experiments/report/aggregate_test.cc
+  experiments/reproduce/evidence_map_test.cc
+  solvers/backward_induction_test.cc
+  domains/cancer_test.cc
+  integration/cli_test.cc
+  integration/cli_conventions_test.cc
+  integration/cli_inputs_test.cc
+  domains/domain_lifetime_test.cc
+  experiments/method/solver_settings_test.cc
+  domains/domain_gradients_test.cc
+  experiments/api/export_test.cc
+  experiments/report/figures_test.cc
+  experiments/method/training_test.cc
+  domains/mountain_car_test.cc
+  domains/mountain_car_models_test.cc
+  domains/navigation_test.cc
+  core/parse_test.cc
+  experiments/method/performance_equivalence_test.cc
+  solvers/planner_test.cc
+  solvers/policy_evaluation_test.cc
+  solvers/ilu0_test.cc
+  solvers/lockstep_gmres_test.cc
+  core/pw_spec_test.cc
+  core/quadrature_rules_test.cc
+  core/adaptive_quadrature_rules_test.cc
+  experiments/method/quadrature_error_test.cc
+  core/scalar_agreement_test.cc
+  autodiff/seeding_test.cc
+  autodiff/model_vjp_test.cc
+  autodiff/shared_weights_vjp_test.cc
+  solvers/soft_lqr_test.cc
+  experiments/method/lqr_domain_test.cc
+  domains/point_mass_test.cc
+  fixtures/point_mass_lqr_task.cc
+  solvers/lqr_workspace_test.cc
+  domains/linear_point_example_test.cc
+  experiments/sweep/sweep_test.cc
+  experiments/sweep/sweep_store_test.cc
+  experiments/method/mo_metrics_test.cc
+  domains/domain_defaults_test.cc
+  experiments/sweep/sweep_rows_test.cc
+  experiments/cli/sweep_axes_test.cc
+  integration/misuse_test.cc
+  integration/output_paths_test.cc
+  domains/toy_domain_test.cc
+  integration/reliability_test.cc
+  integration/trust_input_test.cc
+  solvers/gmres_test.cc
+  autodiff/implicit_gradient_test.cc
+  experiments/method/objective_test.cc
+  solvers/sparse_lu_test.cc
+  solvers/system_solver_test.cc)
 target_link_libraries(rdfl_tests PRIVATE rdfl_cli doctest::doctest)
 add_dependencies(rdfl_tests rdfl)
 # The absolute paths the tests need (built binaries, plugins, this folder) are defined in
@@ -75,7 +75,7 @@ if(RDFL_SANITIZE)
 endif()
 # rdfl sweep under mpirun (experiments/sweep/mpi_sweep.h), only when CMake found MPI.
 if(MPI_CXX_FOUND)
-  target_sources(rdfl_tests PRIVATE mpi_sweep_test.cc)
+  target_sources(rdfl_tests PRIVATE experiments/sweep/mpi_sweep_test.cc)
   rdfl_test_path(kMpiexec "${MPIEXEC_EXECUTABLE}")
 endif()
 doctest_discover_tests(rdfl_tests)
@@ -87,9 +87,9 @@ rdfl_doctest_suite_labels(rdfl_tests SUITES statistical end_to_end)
 
 # Domain plugins (core/plugin_loader.h, docs/writing-a-domain.md). The fixtures are one
 # source compiled once per refusal case; the docs example is also built in-tree so the
-# fast tests need no install. The rdfl binary loads them all (see plugin_loader_test.cc).
-target_sources(rdfl_tests PRIVATE file_domain_test.cc plugin_loader_test.cc plugin_validation_test.cc
-  transition_writer_test.cc domain_options_test.cc)
+# fast tests need no install. The rdfl binary loads them all (see core/plugin_loader_test.cc).
+target_sources(rdfl_tests PRIVATE domains/file_domain_test.cc core/plugin_loader_test.cc core/plugin_validation_test.cc
+  core/transition_writer_test.cc domains/domain_options_test.cc)
 set(RDFL_FIXTURE_NAME_bad_version BadVersion)
 set(RDFL_FIXTURE_NAME_no_entry NoEntry)
 set(RDFL_FIXTURE_NAME_duplicate Duplicate)
@@ -97,18 +97,18 @@ set(RDFL_FIXTURE_NAME_throws Throws)
 set(RDFL_FIXTURE_NAME_bad_models BadModels)
 set(RDFL_FIXTURE_NAME_throwing Throwing)
 foreach(kind IN ITEMS bad_version no_entry duplicate throws bad_models throwing)
-  add_library(rdfl_plugin_fixture_${kind} MODULE plugin_fixtures.cc)
+  add_library(rdfl_plugin_fixture_${kind} MODULE fixtures/plugin_fixtures.cc)
   target_compile_definitions(rdfl_plugin_fixture_${kind} PRIVATE RDFL_FIXTURE_${kind})
   target_link_libraries(rdfl_plugin_fixture_${kind} PRIVATE rdfl::rdfl)
   rdfl_test_path(kPluginFixture${RDFL_FIXTURE_NAME_${kind}} "$<TARGET_FILE:rdfl_plugin_fixture_${kind}>")
   add_dependencies(rdfl_tests rdfl_plugin_fixture_${kind})
 endforeach()
-# An LQR domain from a plugin (test/plugin_lqr_test.cc).
-add_library(rdfl_plugin_lqr_fixture MODULE plugin_lqr_fixture.cc)
+# An LQR domain from a plugin (test/core/plugin_lqr_test.cc).
+add_library(rdfl_plugin_lqr_fixture MODULE fixtures/plugin_lqr_fixture.cc)
 target_link_libraries(rdfl_plugin_lqr_fixture PRIVATE rdfl::rdfl)
 rdfl_test_path(kPluginLqrFixture "$<TARGET_FILE:rdfl_plugin_lqr_fixture>")
 add_dependencies(rdfl_tests rdfl_plugin_lqr_fixture)
-target_sources(rdfl_tests PRIVATE plugin_lqr_test.cc)
+target_sources(rdfl_tests PRIVATE core/plugin_lqr_test.cc)
 add_library(rdfl_plugin_linear_point MODULE ${PROJECT_SOURCE_DIR}/docs/examples/linear-point/linear_point.cc
             ${PROJECT_SOURCE_DIR}/docs/examples/linear-point/linear_point_domain.cc)
 target_link_libraries(rdfl_plugin_linear_point PRIVATE rdfl::rdfl)
@@ -121,7 +121,7 @@ rdfl_test_path(kPluginWindyCorridor "$<TARGET_FILE:rdfl_plugin_windy_corridor>")
 add_dependencies(rdfl_tests rdfl_plugin_windy_corridor)
 # The gradient checker's sweep over every domain runs the example plugin in-process: its
 # source is compiled into the test binary and its entry point called directly.
-target_sources(rdfl_tests PRIVATE gradcheck_test.cc ${PROJECT_SOURCE_DIR}/docs/examples/windy-corridor/windy_corridor.cc)
+target_sources(rdfl_tests PRIVATE experiments/method/gradcheck_test.cc ${PROJECT_SOURCE_DIR}/docs/examples/windy-corridor/windy_corridor.cc)
 # The example against the installed package (cmake --install into a temporary prefix).
 add_test(NAME plugin_out_of_tree
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_out_of_tree.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
@@ -145,7 +145,7 @@ endforeach()
 target_link_libraries(rdfl_fuzz_replay_pw_spec PRIVATE rdfl_core)
 target_link_libraries(rdfl_fuzz_replay_config PRIVATE rdfl_cli)
 target_link_libraries(rdfl_fuzz_replay_matrix_market PRIVATE rdfl_domains)
-target_link_libraries(rdfl_fuzz_replay_sweep_rows PRIVATE rdfl_experiments)
+target_link_libraries(rdfl_fuzz_replay_sweep_rows PRIVATE rdfl_sweep rdfl_report)
 target_link_libraries(rdfl_fuzz_replay_cli PRIVATE rdfl_cli)
 find_program(RDFL_CLANGXX NAMES clang++ clang++-14)
 set(RDFL_FUZZ_SECONDS 15 CACHE STRING "seconds each libFuzzer harness runs in the fuzz_short test")
@@ -160,7 +160,7 @@ endif()
 # doctest_discover_tests cuts a TEST_CASE name at ';' (a CMake list separator): such a
 # case would be registered under a name that matches nothing and pass without running.
 add_test(NAME test_names_have_no_semicolons
-  COMMAND sh -c "! grep -n 'TEST_CASE(\"[^\"]*;' ${CMAKE_CURRENT_SOURCE_DIR}/*.cc")
+  COMMAND sh -c "! grep -rn --include=*.cc 'TEST_CASE(\"[^\"]*;' ${CMAKE_CURRENT_SOURCE_DIR}")
 
 # The oracle bound of docs/performance.md at a tiny size. The program checks that every
 # count it reports is that of a real solution (true residual within 10x the tolerance)

@@ -2,7 +2,7 @@
 // The point-mass domain's pieces for the soft-LQR methods (docs/domains/point-mass.md):
 // reward bases, initial state, θ_MLE and the suggested experiment settings, which
 // point_mass_domain.cc wires into an LQR domain. (The same problem as an experiments/
-// LqrTask, for tests that drive LqrObjective directly, is test/point_mass_lqr_task.h: the
+// LqrTask, for tests that drive LqrObjective directly, is test/fixtures/point_mass_lqr_task.h: the
 // domain library does not include experiments/.)
 #include <cstdint>
 #include <vector>

@@ -60,7 +60,7 @@ TEST_CASE("mountain car classes: DF and RDF gradients agree every way (FD, unrol
           doctest::test_suite("statistical")) {
   // The coarse class, and the others on their 15 × 15 grid; a 21 × 21 fine grid keeps
   // each check short (the default 81 × 81 one is checked for every model value, DF, by
-  // test/domain_options_test.cc). Tied logits on 7 × 7 are left out: that model never
+  // test/domains/domain_options_test.cc). Tied logits on 7 × 7 are left out: that model never
   // reaches the goal, its J is flat in θ (|∇J| ~ 1e-10) and relative errors mean nothing.
   for (const ClassCase& c : std::vector<ClassCase>{{"tabular", 7}, {"physics", 15}, {"tied", 15}}) {
     const MountainCarDomain car(Options(c));

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "test/solver_test_matrices.h"
+#include "test/fixtures/solver_test_matrices.h"
 
 using namespace rdfl;
 

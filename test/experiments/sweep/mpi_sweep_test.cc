@@ -138,7 +138,7 @@ TEST_CASE(
     "mpi sweep: a cell that fails on a worker rank or on rank 0 ends the job with one line and exit status "
     "3") {
   // The fixture domain's MLE fit throws a NumericalError on the rank named by
-  // RDFL_FIXTURE_FAIL_RANK only (test/plugin_fixtures.cc), so every other rank's cells
+  // RDFL_FIXTURE_FAIL_RANK only (test/fixtures/plugin_fixtures.cc), so every other rank's cells
   // succeed: the failure is a worker's (rank 2) or rank 0's own compute thread's.
   const std::string dir = test::Scratch("mpi_test_fail");
   for (const char* rank : {"2", "0"}) {

@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "test/solver_test_matrices.h"
+#include "test/fixtures/solver_test_matrices.h"
 
 using namespace rdfl;
 

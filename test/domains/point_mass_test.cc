@@ -10,7 +10,7 @@
 #include "core/error.h"
 #include "core/pw_spec.h"
 #include "domains/common/lqr_mle.h"
-#include "test/point_mass_lqr_task.h"
+#include "test/fixtures/point_mass_lqr_task.h"
 #include "test/test_util.h"
 
 using namespace rdfl;
