@@ -1,3 +1,4 @@
+// `rdfl evaluate --json`'s document from its settings as text, for the CLI and rdfl.evaluate alike.
 #include "core/error.h"
 #include "core/parse.h"
 #include "experiments/api/settings.h"

@@ -1,3 +1,4 @@
+// `rdfl gradcheck --json`'s document from its settings as text, for the CLI and rdfl.gradcheck alike.
 #include "core/error.h"
 #include "core/parse.h"
 #include "experiments/api/settings.h"

@@ -1,3 +1,4 @@
+// `rdfl CMD --help`, --config files and strict flag values: the one parser every command calls.
 #include <iostream>
 #include <set>
 #include <sstream>
