@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "domains/builtin.h"
-#include "experiments/api/settings.h"
+#include "experiments/cli/commands.h"
 
 namespace {
 
