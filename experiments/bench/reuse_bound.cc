@@ -5,7 +5,7 @@
 //   V^π:      A_w V = Π_w R_w        A_w = I − γ Π_w P*      (policy evaluation)
 //   ρ:        A_wᵀ ρ = d0                                      (visitation)
 //   adjoint:  Ã_wᵀ u = P_θᵀ g        Ã_w = I − γ Π_w P_θ      (∂J/∂Q pulled back)
-// exactly as solvers/nearby_planner.cc solves them. This program counts the GMRES
+// exactly as solvers/system_solver.cc solves them. This program counts the GMRES
 // iterations that reach a relative residual of --tolerance (the reuse path's 1e-13) for
 // each of them under increasingly well-informed starts, spaces and preconditioners:
 //   cold       x0 = 0, ILU(0) of the system's own matrix (what a DF gradient has)

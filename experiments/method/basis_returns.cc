@@ -8,7 +8,7 @@
 namespace rdfl {
 
 // Plans as DeployedReturn does (the same PlanForDeployment and DeployedPolicy), then
-// evaluates the one policy once per basis; test/basis_returns_test.cc checks w·V against
+// evaluates the one policy once per basis; test/experiments/method/mo_metrics_test.cc checks w·V against
 // DeployedReturn.
 Eigen::VectorXd DeployedBasisReturns(const Domain& domain, const std::optional<Eigen::VectorXd>& theta,
                                      const Preference& w, const EvaluationOptions& options) {

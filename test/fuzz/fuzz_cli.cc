@@ -11,7 +11,7 @@
 // evaluate, export, bench, quadrature and reproduce share sweep's flag parsers
 // (train_settings.h, sweep_flags.h) but start their work as soon as the flags are valid,
 // which no fuzzer's time budget allows; their refusals are tested flag by flag in
-// test/cli_inputs_test.cc. The harness runs in a scratch working folder, so that relative
+// test/integration/cli_inputs_test.cc. The harness runs in a scratch working folder, so that relative
 // paths it makes up land there.
 #include <unistd.h>
 
