@@ -19,7 +19,7 @@ class BasicDomain : public Domain {
   const Problem& problem() const override { return problem_; }
   const ModelClass& model() const override { return *model_; }
   const TransitionsD& true_transitions() const override { return true_; }
-  DomainDefaults defaults() const override { return defaults_; }
+  DomainDefaults defaults() const override { return DefaultsValidFor(defaults_, problem_.num_bases()); }
 
  protected:
   explicit BasicDomain(DomainDefaults defaults = {}) : defaults_(std::move(defaults)) {}

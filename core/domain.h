@@ -48,7 +48,10 @@ class Domain {
   // Q_true(x, a) = Σ_s L(x, s) Q(s, a), L being (n_true × n_model) with rows summing to
   // one (e.g. multilinear interpolation weights). nullptr means the identity.
   virtual const QLift* q_lift() const { return nullptr; }
-  virtual DomainDefaults defaults() const { return {}; }
+  // The domain's suggested settings. They must be valid for its number of reward bases K:
+  // by default, and for every field a domain leaves at its K = 2 value, the engine's
+  // defaults for K (DefaultsValidFor, core/domain_defaults.h).
+  virtual DomainDefaults defaults() const { return DefaultsValidFor({}, problem().num_bases()); }
 
   // θ_MLE from transitions sampled in the true environment (paper Eq 2).
   virtual Eigen::VectorXd FitMle(std::uint64_t seed) const = 0;

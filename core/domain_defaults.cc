@@ -15,6 +15,22 @@ int IntField(const std::string& text, const std::string& key) {
 
 }  // namespace
 
+DomainDefaults EngineDefaults(int num_bases) {
+  DomainDefaults d;
+  if (num_bases <= 2) return d;
+  d.w_train = "1";
+  for (int k = 1; k < num_bases; ++k) d.w_train += "/0";
+  d.pw = "simplex:4";
+  return d;
+}
+
+DomainDefaults DefaultsValidFor(DomainDefaults d, int num_bases) {
+  const DomainDefaults two_bases, engine = EngineDefaults(num_bases);
+  if (d.w_train == two_bases.w_train) d.w_train = engine.w_train;
+  if (d.pw == two_bases.pw) d.pw = engine.pw;
+  return d;
+}
+
 bool operator==(const DomainDefaults& a, const DomainDefaults& b) {
   return a.w_train == b.w_train && a.pw == b.pw && a.pw_points == b.pw_points && a.lambda == b.lambda &&
          a.learning_rate == b.learning_rate && a.iterations == b.iterations && a.restarts == b.restarts;

@@ -21,6 +21,16 @@ struct DomainDefaults {
   int restarts = 4;                  // --restarts
 };
 
+// The engine's defaults for K reward bases. K ≤ 2: DomainDefaults{}. K > 2: the same intent
+// as a K-vector, w_train all weight on basis 1 ("1/0/0" for K = 3) and P(w) the simplex
+// lattice "simplex:4" (15 points for K = 3); the K = 2 texts would be refused by the
+// K-preference parser on a flag the user never typed.
+DomainDefaults EngineDefaults(int num_bases);
+// `d` with every field left at its K = 2 engine default (w_train "1", pw "uniform:0.5:1")
+// replaced by EngineDefaults(num_bases)'s; fields the domain set are kept. Every domain's
+// defaults() is read through it (Domain, BasicDomain, LqrDomain, the plugin wrappers).
+DomainDefaults DefaultsValidFor(DomainDefaults d, int num_bases);
+
 bool operator==(const DomainDefaults& a, const DomainDefaults& b);
 inline bool operator!=(const DomainDefaults& a, const DomainDefaults& b) { return !(a == b); }
 

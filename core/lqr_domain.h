@@ -64,7 +64,7 @@ class LqrDomain {
 
   virtual const LinearGaussianModelClass& model() const = 0;
   virtual const LqrSetting& setting() const = 0;
-  virtual DomainDefaults defaults() const { return {}; }
+  virtual DomainDefaults defaults() const { return DefaultsValidFor({}, num_bases()); }
   // θ_MLE by least squares on transitions sampled in the truth (paper Eq 2).
   virtual Eigen::VectorXd FitMle(std::uint64_t seed) const = 0;
 
@@ -77,7 +77,7 @@ class BasicLqrDomain : public LqrDomain {
  public:
   const LinearGaussianModelClass& model() const override { return *model_; }
   const LqrSetting& setting() const override { return setting_; }
-  DomainDefaults defaults() const override { return defaults_; }
+  DomainDefaults defaults() const override { return DefaultsValidFor(defaults_, num_bases()); }
 
  protected:
   std::unique_ptr<Model> model_;

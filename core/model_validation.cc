@@ -121,10 +121,19 @@ void WithContext(const std::string& at, F&& evaluate) {
 
 }  // namespace
 
-void ValidateModelClass(const ModelClass& model, int num_actions, const std::string& what) {
+void ValidateModelClass(const ModelClass& model, const Problem& problem, const std::string& what,
+                        bool require_filled) {
   CheckSizes(model, what);
+  const int num_actions = problem.num_actions;
   const auto pattern = model.pattern();
   const int nnz = pattern->nnz();
+  // Whether each entry was non-zero (in value, or in a derivative) at some θ tried: an
+  // entry that never is was written by Clear() alone — a "stay" branch the model forgot
+  // is a pattern entry it never fills, and its mass would silently terminate.
+  // Only rows that lose mass at some θ tried count: a row that always sums to one has all
+  // its mass somewhere, and an entry that stays 0 in it is a generous pattern (Python's
+  // pattern=, the toy's box), not a lost branch.
+  std::vector<char> filled(nnz, 0), deficit(pattern->rows, 0);
   for (const auto& [label, theta] : TrialThetas(model)) {
     const std::string at = Cat(what, " at ", label, " ", FormatTheta(theta));
     std::vector<double> values(nnz + kGuard, Sentinel());
@@ -138,15 +147,23 @@ void ValidateModelClass(const ModelClass& model, int num_actions, const std::str
         throw InputError(Cat(at, ": P(s'=", pattern->col[e], " | ", RowName(RowOf(*pattern, e), num_actions),
                              ") was never written (every pattern entry must be filled, zeros included)"));
     TransitionsD P{pattern, std::vector<double>(values.begin(), values.begin() + nnz)};
+    for (int row = 0; row < pattern->rows; ++row) {
+      double sum = 0.0;
+      for (int e = pattern->row_ptr[row]; e < pattern->row_ptr[row + 1]; ++e) sum += values[e];
+      if (sum < 1.0 - 1e-9) deficit[row] = 1;
+    }
     try {
       ValidateTransitions(P, num_actions, at);
+      CheckTermination(P, problem.termination, num_actions, at);
     } catch (const NumericalError& e) {
       throw InputError(e.what());  // the plugin's model is wrong: the author's to fix
     }
     // The Jet overload must compute the same values (the template is written once, but
     // a branch or a cast on the Jet path can diverge).
     std::vector<Jet> jtheta(theta.size()), jvalues(nnz + kGuard, Jet(Sentinel()));
-    for (int j = 0; j < theta.size(); ++j) jtheta[j] = Jet(theta[j]);
+    // The first parameters seeded (a Jet carries kJetStride derivatives), so that an entry
+    // that is 0 here but moves with θ counts as filled.
+    for (int j = 0; j < theta.size(); ++j) jtheta[j] = j < kJetStride ? Jet(theta[j], j) : Jet(theta[j]);
     WithContext(Cat(at, " (Jet)"), [&] { model.Transitions(jtheta.data(), jvalues.data()); });
     for (int g = nnz; g < nnz + kGuard; ++g)
       if (!IsSentinel(jvalues[g].a))
@@ -156,6 +173,7 @@ void ValidateModelClass(const ModelClass& model, int num_actions, const std::str
       if (!(std::abs(v - values[e]) <= 1e-12 * std::max(1.0, std::abs(values[e]))))
         throw InputError(Cat(at, ": the Jet and double evaluations disagree at P(s'=", pattern->col[e], " | ",
                              RowName(RowOf(*pattern, e), num_actions), "): ", v, " vs ", values[e]));
+      if (values[e] != 0.0 || !jvalues[e].v.isZero()) filled[e] = 1;
     }
   }
   // A model class by VJP: its reverse mode against central differences of Transitions
@@ -164,13 +182,22 @@ void ValidateModelClass(const ModelClass& model, int num_actions, const std::str
     WithContext(Cat(what, " (vector-Jacobian product)"), [&] {
       CheckVectorJacobianProduct(model, model.default_theta(), 3, 0x5eed, Cat(what, " at default theta"));
     });
+  if (!require_filled) return;
+  for (int e = 0; e < nnz; ++e)
+    if (!filled[e] && deficit[RowOf(*pattern, e)])
+      throw InputError(
+          Cat(what, ": P(s'=", pattern->col[e], " | ", RowName(RowOf(*pattern, e), num_actions),
+              ") is in pattern() but the model never fills it (0, with zero derivative, at every θ"
+              " tried) while its row loses mass: a forgotten branch of the dynamics? pattern() holds"
+              " only entries P_θ can reach, and every one must be written"));
 }
 
 void ValidateDomainModel(const Domain& domain, const std::string& name) {
   if (!domain.model().pattern())
     throw InputError(Cat("domain '", name, "': the model's pattern() returned nullptr"));
   ValidateDomain(domain, name);
-  ValidateModelClass(domain.model(), domain.problem().num_actions, Cat("domain '", name, "' model"));
+  ValidateModelClass(domain.model(), domain.problem(), Cat("domain '", name, "' model"),
+                     /*require_filled=*/true);
 }
 
 }  // namespace rdfl

@@ -18,12 +18,13 @@
 // Bump RDFL_PLUGIN_API_VERSION whenever Domain, ModelClass, Problem, Transitions,
 // LqrDomain, LinearGaussianModelClass, LqrSetting, DomainConfig or PluginRegistrar change
 // layout or virtual functions (2: AddLqrDomain, LQR domains; 3: ModelClass's
-// has_vector_jacobian_product / VectorJacobianProduct; CHANGELOG.md).
+// has_vector_jacobian_product / VectorJacobianProduct; 4: Problem::termination).
+// CHANGELOG.md has every version and its migration note.
 #include <string>
 
 #include "core/registry.h"
 
-#define RDFL_PLUGIN_API_VERSION 3
+#define RDFL_PLUGIN_API_VERSION 4
 
 namespace rdfl {
 

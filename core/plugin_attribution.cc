@@ -100,7 +100,10 @@ class AttributedDomain final : public Domain {
     return Attributed(name_, path_, [&] { return inner_->q_lift(); });
   }
   DomainDefaults defaults() const override {
-    return Attributed(name_, path_, [&] { return inner_->defaults(); });
+    // Read for the domain's K: a K = 3 plugin that overrides defaults() but leaves w_train
+    // or pw at their K = 2 values gets the engine's K = 3 ones for those.
+    return Attributed(name_, path_,
+                      [&] { return DefaultsValidFor(inner_->defaults(), inner_->problem().num_bases()); });
   }
   Eigen::VectorXd FitMle(std::uint64_t seed) const override {
     return Attributed(name_, path_, [&] { return inner_->FitMle(seed); });

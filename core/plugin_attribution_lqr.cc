@@ -78,7 +78,8 @@ class AttributedLqrDomain final : public LqrDomain {
   const LinearGaussianModelClass& model() const override { return model_; }
   const LqrSetting& setting() const override { return setting_; }
   DomainDefaults defaults() const override {
-    return Attributed(name_, path_, [&] { return inner_->defaults(); });
+    return Attributed(name_, path_,
+                      [&] { return DefaultsValidFor(inner_->defaults(), inner_->num_bases()); });
   }
   Eigen::VectorXd FitMle(std::uint64_t seed) const override {
     return Attributed(name_, path_, [&] { return inner_->FitMle(seed); });

@@ -80,6 +80,11 @@ void ValidateDomain(const Domain& domain, const std::string& name) {
   if (P.rows() != truth.num_rows() || P.cols() != truth.num_states)
     throw InputError(Cat(what, ": the true transitions must be ", truth.num_rows(), " x ", truth.num_states));
   ValidateTransitions(P, truth.num_actions, Cat(what, " true transitions"));
+  try {
+    CheckTermination(P, truth.termination, truth.num_actions, Cat(what, " true transitions"));
+  } catch (const NumericalError& e) {
+    throw InputError(e.what());  // the domain's P* or its declaration is wrong: the author's to fix
+  }
   if (const QLift* L = domain.q_lift())
     ValidateQLift(*L, truth.num_states, model.num_states, what);
   else if (truth.num_states != model.num_states)

@@ -64,6 +64,25 @@ void ValidateTransitions(const TransitionsD& P, int num_actions, const std::stri
   }
 }
 
+void CheckTermination(const TransitionsD& P, const Termination& termination, int num_actions,
+                      const std::string& what) {
+  if (termination.kind == Termination::Kind::kAnyRow) return;
+  const SparsityPattern& pat = *P.pattern;
+  constexpr double kTol = 1e-9;
+  for (int i = 0; i < pat.rows; ++i) {
+    double sum = 0.0;
+    for (int e = pat.row_ptr[i]; e < pat.row_ptr[i + 1]; ++e) sum += P.values[e];
+    if (sum < 1.0 - kTol && !termination.Allows(i))
+      throw NumericalError(Cat(what, ": row s=", i / num_actions, ", a=", i % num_actions, " (row ", i,
+                               ") sums to ", sum,
+                               " < 1, but the domain declares no termination there"
+                               " (declared: ",
+                               termination.Describe(),
+                               "); add the missing mass, or declare"
+                               " the row terminating (Problem::termination, docs/writing-a-domain.md)"));
+  }
+}
+
 TransitionsD TransitionsFromTriplets(int rows, int cols,
                                      const std::vector<Eigen::Triplet<double>>& triplets) {
   Eigen::SparseMatrix<double, Eigen::RowMajor, int> m(rows, cols);

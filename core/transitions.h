@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "core/problem.h"
+
 namespace rdfl {
 
 struct SparsityPattern {
@@ -49,6 +51,12 @@ using TransitionsD = Transitions<double>;
 // Checks a double transition matrix: finite, entries in [0, 1], row sums ≤ 1 (+tol).
 // Throws NumericalError naming `what`, the row (as state/action) and the value.
 void ValidateTransitions(const TransitionsD& P, int num_actions, const std::string& what);
+
+// Checks that every row summing below one (by more than 1e-9) is one that `termination`
+// allows to terminate; NumericalError naming `what`, the row (as state/action), its sum
+// and how to declare it (Problem::termination, docs/writing-a-domain.md).
+void CheckTermination(const TransitionsD& P, const Termination& termination, int num_actions,
+                      const std::string& what);
 
 // Builds transitions from a dense-ish list of triplets (row, col, prob); used by domains
 // that construct P* directly. Duplicate entries are summed.

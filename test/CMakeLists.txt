@@ -51,6 +51,8 @@ add_executable(rdfl_tests
   integration/output_paths_test.cc
   domains/toy_domain_test.cc
   integration/reliability_test.cc
+  experiments/method/health_bound_test.cc
+  fixtures/high_precision_reference.cc
   integration/trust_input_test.cc
   solvers/gmres_test.cc
   autodiff/implicit_gradient_test.cc

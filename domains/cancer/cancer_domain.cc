@@ -160,6 +160,8 @@ void CancerDomain::BuildProblem() {
   problem_.num_actions = kActions;
   problem_.gamma = 1.0;
   problem_.tau = options_.tau;
+  // The horizon's last layer ends the episode (γ = 1 is finite through it).
+  problem_.termination = Termination::AnyRow();
   problem_.basis_names = {"r1: tumour shrinkage 1.1*(MTD_0 - MTD_T), paid at the terminal layer t = T",
                           "r0: -C_{t+1}, concentration after dosing and decay"};
   problem_.rewards = Eigen::MatrixXd::Zero(n * kActions, 2);

@@ -114,6 +114,7 @@ SlipperyRingDomain::SlipperyRingDomain() : BasicDomain(SlipperyRingDefaults()) {
   problem_.num_actions = kActions;
   problem_.gamma = 0.95;
   problem_.tau = 0.2;
+  problem_.termination = Termination::AnyRow();  // every step continues with probability 0.97
   problem_.basis_names = {"r1: goal state 5", "r0: move cost and hazard state 2"};
   problem_.rewards.resize(kStates * kActions, 2);
   problem_.start = Eigen::VectorXd::Constant(kStates, 1.0 / kStates);

@@ -4,9 +4,9 @@ namespace rdfl {
 
 DomainDefaults DefaultsForBases(DomainDefaults d, int num_bases) {
   if (num_bases == 2) return d;
-  d.w_train = "1";
-  for (int k = 1; k < num_bases; ++k) d.w_train += "/0";
-  d.pw = "simplex:4";
+  const DomainDefaults engine = EngineDefaults(num_bases);
+  d.w_train = engine.w_train;
+  d.pw = engine.pw;
   return d;
 }
 

@@ -25,7 +25,7 @@ namespace {
 // runs every registered domain) and `rdfl gradcheck --domain file` shows it working.
 const std::map<std::string, std::string>& ExampleFiles() {
   static const std::map<std::string, std::string> files = {
-      {"problem.json", R"({"n": 3, "m": 2, "gamma": 0.9, "tau": 0.3})"},
+      {"problem.json", R"({"n": 3, "m": 2, "gamma": 0.9, "tau": 0.3, "terminates": "any"})"},
       {"P_true.mtx",
        "%%MatrixMarket matrix coordinate real general\n6 3 9\n"
        "1 1 0.9\n2 2 0.7\n2 1 0.2\n3 2 0.9\n4 3 0.7\n4 2 0.2\n5 3 0.9\n6 1 0.7\n6 3 0.2\n"},
@@ -137,6 +137,23 @@ void CheckDeclared(const std::string& where, int n, int m, double gamma, double 
                       Cat(pairs, " state-action pairs at about 1 kB each"), "use a smaller MDP");
 }
 
+// problem.json's "terminates": "none", "any" or a list of rows; InputError otherwise.
+Termination ParseTermination(const nlohmann::json& value, const std::string& where) {
+  if (value.is_string() && value.get<std::string>() == "none") return Termination::None();
+  if (value.is_string() && value.get<std::string>() == "any") return Termination::AnyRow();
+  if (value.is_array()) {
+    std::vector<int> rows;
+    for (const auto& row : value) {
+      if (!row.is_number_integer())
+        throw InputError(Cat(where, ": \"terminates\" lists a row that is not an integer: ", row.dump()));
+      rows.push_back(row.get<int>());
+    }
+    return Termination::Rows(std::move(rows));
+  }
+  throw InputError(Cat(where, ": \"terminates\" must be \"none\", \"any\" or a list of rows s*m + a (got ",
+                       value.dump(), ")"));
+}
+
 FileDomainInput ReadFiles(const std::string& dir) {
   const Files files{dir};
   FileDomainInput in;
@@ -147,6 +164,7 @@ FileDomainInput ReadFiles(const std::string& dir) {
     in.m = j.at("m").get<int>();
     in.gamma = j.at("gamma").get<double>();
     in.tau = j.at("tau").get<double>();
+    if (j.contains("terminates")) in.termination = ParseTermination(j.at("terminates"), in.problem_name);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(Cat(in.problem_name, ": ", e.what(),
                          " (expected {\"n\": int, \"m\": int, \"gamma\": number, \"tau\": number})"));
@@ -180,8 +198,12 @@ FileDomain::FileDomain(const FileDomainInput& in) {
   problem_.num_actions = in.m;
   problem_.gamma = in.gamma;
   problem_.tau = in.tau;
+  problem_.termination = in.termination;
   const int n = problem_.num_states, m = problem_.num_actions;
   CheckDeclared(json_path, n, m, problem_.gamma, problem_.tau);
+  for (int row : in.termination.rows)
+    if (row < 0 || row >= n * m)
+      throw InputError(Cat(json_path, ": \"terminates\" names row ", row, " outside [0, n*m = ", n * m, ")"));
 
   const MatrixMarket& rewards = in.rewards.matrix;
   if (rewards.rows != n * m)
@@ -201,6 +223,7 @@ FileDomain::FileDomain(const FileDomainInput& in) {
   true_ = OnUnionPattern({in.P_true.matrix}, n * m, n).front();
   try {
     ValidateTransitions(true_, m, in.P_true.name);
+    CheckTermination(true_, problem_.termination, m, in.P_true.name);
   } catch (const NumericalError& e) {
     throw InputError(e.what());  // a bad file is the user's to fix
   }
@@ -215,6 +238,8 @@ FileDomain::FileDomain(const FileDomainInput& in) {
   for (std::size_t k = 0; k < kernels.size(); ++k) {
     try {
       ValidateTransitions(kernels[k], m, in.kernels[k].name);
+      // A mixture of kernels sums to one in a row only if each kernel does there.
+      CheckTermination(kernels[k], problem_.termination, m, in.kernels[k].name);
     } catch (const NumericalError& e) {
       throw InputError(e.what());
     }

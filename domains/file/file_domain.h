@@ -47,6 +47,9 @@ struct FileDomainInput {
   std::string problem_name;  // names n, m, gamma, tau in messages
   int n = 0, m = 0;
   double gamma = 1.0, tau = 1.0;
+  // problem.json's optional "terminates": "none" (the default: every row of P* and of each
+  // kernel sums to one), "any", or a list of rows s·m + a whose missing mass terminates.
+  Termination termination;
   NamedMatrix P_true, rewards, d0;
   std::vector<NamedMatrix> kernels;
   std::string rewards_label;  // reward basis k is named "column k of <rewards_label>"

@@ -70,6 +70,8 @@ Problem GridProblem(const Grid& grid, const MountainCarOptions& o) {
   p.num_actions = kMountainCarActions;
   p.gamma = o.gamma;
   p.tau = o.tau;
+  // A step that reaches the goal ends the episode (no successor mass).
+  p.termination = Termination::AnyRow();
   p.basis_names = {"r1: -1 per time step", "r0: -0.1 per accelerating step"};
   p.rewards = GridRewards(grid);
   p.start = StartDistribution(grid);

@@ -98,6 +98,8 @@ ToyDomain::ToyDomain(ToyOptions options)
   problem_.num_actions = kActions;
   problem_.gamma = 1.0;
   problem_.tau = 0.5;
+  // Mass that leaves the box ends the episode (kDrop); which rows lose it depends on θ.
+  problem_.termination = Termination::AnyRow();
   problem_.basis_names = {"r1: square wave in s1", "r0: quadratic in s2"};
   if (options_.bases == 3) problem_.basis_names.push_back("r2: -1 per step (time cost)");
   problem_.rewards.resize(n * kActions, options_.bases);

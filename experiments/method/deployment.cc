@@ -24,6 +24,7 @@ DeploymentPlan PlanForDeployment(const Domain& domain, const std::optional<Eigen
     domain.model().CheckTheta(*theta, "--theta");
     P = domain.model().Evaluate(*theta);
     ValidateTransitions(P, m, "model transitions");
+    CheckTermination(P, planning.termination, m, "model transitions");
   } else {
     P = domain.true_transitions();
   }

@@ -13,6 +13,7 @@
 #include "core/soft_bellman.h"
 #include "core/stopwatch.h"
 #include "experiments/method/parallel.h"
+#include "solvers/condition_estimate.h"
 #include "solvers/planner.h"
 #include "solvers/policy_evaluation.h"
 #include "solvers/state_system.h"
@@ -96,9 +97,29 @@ void ObjectiveProfile::Add(const ObjectiveProfile& o) {
   solves.Add(o.solves);
 }
 
+// The rounding that the conditioning amplifies: 100 ε, for the few dozen operations behind
+// each entry of P_θ, ∂P/∂θ, V* and Q^π (measured: the real error reached 26 ε κ o at
+// γ = 0.9, τ = 1e3, test health_bound; docs/math.md, "How accurate is a gradient").
+constexpr double kRoundingUnits = 100.0;
+// κ as an amplifier, capped: κ∞ = (1 + γ)/(1 − γ) is the constant mode's (A⁻¹1 = 1/(1 − γ)),
+// which moves every Q alike and so not π; the modes that move π are amplified by the
+// chain's mixing, at most κ. Measured (test health_bound, 12 000 cases): with the cap at
+// 1000 the estimate still bounds every real error, without it it overstates them by up to
+// 1e4 at 1 − γ = 1e-4, τ = 1, and refuses gradients that are good to 1e-7.
+constexpr double kMaxConditionFactor = 1000.0;
+
+double ConditioningTerm(const GradientHealth& h) {
+  const double eps = std::numeric_limits<double>::epsilon();
+  return (kRoundingUnits * eps + h.max_planner_residual) * std::min(h.max_condition, kMaxConditionFactor) *
+         std::max(h.max_value_offset, h.max_value_over_tau);
+}
+
 double GradientHealth::EstimatedRelativeError() const {
   const double eps = std::numeric_limits<double>::epsilon();
-  return max_adjoint_relative_residual + eps * std::max(max_adjoint_cancellation, max_value_offset);
+  const double estimate = max_adjoint_relative_residual +
+                          eps * std::max(max_adjoint_cancellation, max_value_offset) +
+                          ConditioningTerm(*this) + saturation;
+  return std::isfinite(estimate) ? std::min(estimate, 1.0) : 1.0;
 }
 
 namespace {
@@ -123,6 +144,54 @@ AdjointCheck CheckedAdjointResidual(const TransitionsD& P, const Eigen::VectorXd
     throw NumericalError(Cat(where, ": adjoint solve is inaccurate (relative residual ", c.residual, ")"));
   c.terms = y.cwiseAbs().maxCoeff() + carried.cwiseAbs().maxCoeff();
   return c;
+}
+
+// The sums of GradientHealth::saturation over the states of one evaluation: the weight of
+// state s in the gradient, w_s = ρ(s) (1 − max_a π) max_a |Q^π − V^π|, and the part of it
+// that rounding decides: counted min(1, ε / (1 − max_a π) + u_ρ(s)), where 1 − max_a π is
+// below rounding (a saturated softmax) or ρ(s) is (u_ρ = 100 ε κ* ‖ρ‖∞ / |ρ(s)|: a state
+// that only the rounding of the visitation solve reaches, whose w_s is noise; issue 31, the
+// Eigen LU's ρ at an unreachable state carried a 1e39 relative error past the check).
+void SaturationWeights(const PolicyEvaluation& eval, const Eigen::VectorXd& pi, int m, double condition_true,
+                       double* saturated, double* total) {
+  const double eps = std::numeric_limits<double>::epsilon();
+  const double rho_noise = kRoundingUnits * eps * condition_true * eval.rho.cwiseAbs().maxCoeff();
+  *saturated = *total = 0.0;
+  for (Eigen::Index s = 0; s < eval.V.size(); ++s) {
+    Eigen::Index best = s * m;
+    for (Eigen::Index a = s * m; a < (s + 1) * m; ++a)
+      if (pi[a] > pi[best]) best = a;
+    double rest = 0.0, advantage = 0.0;  // 1 − max π as the sum of the others (no rounding of 1 − π)
+    for (Eigen::Index a = s * m; a < (s + 1) * m; ++a) {
+      if (a != best) rest += pi[a];
+      advantage = std::max(advantage, std::abs(eval.Qpi[a] - eval.V[s]));
+    }
+    const double rho = std::abs(eval.rho[s]);
+    const double w = rho * rest * advantage;
+    if (!(w > 0.0)) continue;
+    *total += w;
+    *saturated += w * std::min(1.0, eps / rest + rho_noise / rho);
+  }
+}
+
+// ‖Q^π‖∞ / max_{s,a} |A^π(s,a)| over the visited states, at most 1/ε: the advantages that
+// ∂J/∂Q carries are differences of Q^π values, each rounded to ε‖Q^π‖ (issue 31: at τ = 1e3
+// the values are a common offset τ log m / (1 − γ) thousands of times the advantages).
+double AdvantageOffset(const PolicyEvaluation& eval, const Eigen::VectorXd& pi, int m) {
+  const double eps = std::numeric_limits<double>::epsilon();
+  double norm = 0.0, advantage = 0.0;
+  for (Eigen::Index s = 0; s < eval.V.size(); ++s) {
+    if (!(std::abs(eval.rho[s]) > 0.0)) continue;
+    for (Eigen::Index a = s * m; a < (s + 1) * m; ++a) {
+      double adv = 0.0;
+      for (Eigen::Index b = s * m; b < (s + 1) * m; ++b) adv += pi[b] * (eval.Qpi[a] - eval.Qpi[b]);
+      norm = std::max(norm, std::abs(eval.Qpi[a]));
+      advantage = std::max(advantage, std::abs(adv));
+    }
+  }
+  // No advantage at all (one action, or a flat Q^π): g is exactly 0, and nothing cancels.
+  if (!(advantage > 0.0)) return 1.0;
+  return norm > 0.0 ? std::max(1.0, norm / std::max(advantage, eps * norm)) : 1.0;
 }
 
 // ‖V‖∞ / (max V − min V), at most 1/ε: see GradientHealth::max_value_offset.
@@ -157,6 +226,12 @@ struct DecisionObjective::GroupOutput {
   double adjoint_error = 0.0, adjoint_rhs_norm = 0.0, adjoint_terms = 0.0;
   std::string where;
   double rcond = 1.0;
+  // κ∞ of the planner's A = I − γΠP_θ and of the evaluation's A* (solvers/condition_estimate.h).
+  double condition_model = 1.0, condition_true = 1.0;
+  // GradientHealth::saturation's sums over this group's states: Σ w_s min(1, ε/(1 − max π))
+  // and Σ w_s, w_s = ρ(s) (1 − max_a π(a|s)) max_a |A(s,a)|.
+  double saturated_weight = 0.0, gradient_weight = 0.0;
+  double advantage_offset = 1.0;  // AdvantageOffset: ‖Q^π‖∞ / max |A^π|
   PolicyEvaluation eval;
   std::vector<double> u;  // A⁻ᵀ Pᵀ g of the adjoint solve
   ObjectiveProfile profile;
@@ -293,6 +368,7 @@ void DecisionObjective::SolveGroup(int group, const TransitionsD& P, const Eigen
   if (need_gradient) {
     watch.Restart();
     const Eigen::VectorXd g = PullBackQGradient(lift, ReturnGradientWrtQ(out->eval, pi, m, tau_), m);
+    out->advantage_offset = AdvantageOffset(out->eval, pi, truth.num_actions);
     if (options_.grad_mode == GradMode::kIft) {
       out->u = previous && !previous->u.empty() ? previous->u
                : neighbour && !neighbour->u.empty()
@@ -309,6 +385,23 @@ void DecisionObjective::SolveGroup(int group, const TransitionsD& P, const Eigen
     } else {
       out->grad = UnrolledTermGradient(domain_.model(), theta, problem, R, tau_, sol.Q, g, directions, where);
     }
+    // The conditioning of the two systems this gradient went through (issue 31): γ < 1
+    // costs nothing (the bound (1 + γ)/(1 − γ)); γ = 1 runs Hager's estimator on the
+    // lane's own solvers, whose last matrices these are.
+    out->condition_model = problem.gamma < 1.0
+                               ? (1.0 + problem.gamma) / (1.0 - problem.gamma)
+                               : ConditionInf(lane.jacobian, problem.gamma, lane.planner_solver, krylov,
+                                              Cat(where, ": model system"));
+    if (truth.gamma < 1.0) {
+      out->condition_true = (1.0 + truth.gamma) / (1.0 - truth.gamma);
+    } else {
+      CsrMatrix A_true;
+      true_system_->Assemble(domain_.true_transitions(), pi, truth.gamma, &A_true);
+      out->condition_true =
+          ConditionInf(A_true, truth.gamma, lane.evaluation_solver, krylov, Cat(where, ": true system"));
+    }
+    SaturationWeights(out->eval, pi, truth.num_actions, out->condition_true, &out->saturated_weight,
+                      &out->gradient_weight);
     out->profile.adjoint_seconds += watch.Seconds();
   }
   out->profile.solves.Add(lane.planner_solver.stats().Since(plan_before));
@@ -386,6 +479,23 @@ void DecisionObjective::CheckAdjointPrecision(const std::vector<GroupOutput>& ou
   }
 }
 
+// What makes a gradient's estimated error exceed kMaxRelativeError, in words (issue 31: a
+// 6x error had passed with precision_ok true; now the record says why it is not ok).
+void DecisionObjective::ExplainPrecision(GradientHealth* h) const {
+  h->precision_cause.clear();
+  if (h->PrecisionOk()) return;
+  const double conditioning = ConditioningTerm(*h);
+  if (h->saturation >= conditioning && h->saturation > 0)
+    h->precision_cause =
+        Cat("the soft policy is saturated at τ = ", tau_, " (", h->saturation,
+            " of the gradient's weight is in states where 1 − max π is below rounding); try a larger --tau");
+  else
+    h->precision_cause = Cat(
+        h->condition_where, " has condition number ", h->max_condition, " and the values are ",
+        std::max(h->max_value_offset, h->max_value_over_tau),
+        " times their spread (or τ); γ closer to 1 or a larger τ amplify rounding beyond double precision");
+}
+
 ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool with_gradient,
                                            const Eigen::MatrixXd* directions) {
   const Stopwatch wall;
@@ -397,6 +507,8 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
   Stopwatch watch;
   const TransitionsD P = model.Evaluate(theta);
   ValidateTransitions(P, domain_.problem().num_actions, Cat("model transitions at theta"));
+  CheckTermination(P, domain_.problem().termination, domain_.problem().num_actions,
+                   "model transitions at theta");
   result.profile.build_seconds = watch.Seconds();
   const int count = static_cast<int>(terms_.size());
   // One output per group (the plain path: one group per term).
@@ -442,9 +554,32 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
     h.min_rcond = std::min(h.min_rcond, o.rcond);
     h.max_adjoint_residual = std::max(h.max_adjoint_residual, o.adjoint_residual);
     // The value offset amplifies rounding in the IFT contraction only: counted where an adjoint was solved.
-    if (o.y.size()) h.max_value_offset = std::max(h.max_value_offset, ValueOffset(o.V));
+    // (A term whose adjoint right-hand side is exactly 0 contributes an exact 0.)
+    if (o.y.size() && o.adjoint_rhs_norm > 0.0)
+      h.max_value_offset = std::max({h.max_value_offset, ValueOffset(o.V), o.advantage_offset});
+    if (o.V.size()) h.max_value_over_tau = std::max(h.max_value_over_tau, o.V.cwiseAbs().maxCoeff() / tau_);
+    if (o.condition_model > h.max_condition) {
+      h.max_condition = o.condition_model;
+      h.condition_where = Cat(o.where, ": the planner's A = I − γΠP_θ (γ = ", domain_.problem().gamma, ")");
+    }
+    if (o.condition_true > h.max_condition) {
+      h.max_condition = o.condition_true;
+      h.condition_where =
+          Cat(o.where, ": the evaluation's A* = I − γΠP* (γ = ", domain_.true_problem().gamma, ")");
+    }
   }
   for (const GroupOutput& o : outs) result.profile.Add(o.profile);
+  if (with_gradient) {
+    // Saturation over the whole objective: each group's sums weighted by its terms' weights.
+    std::vector<double> group_weight(outs.size(), 0.0);
+    for (int t = 0; t < count; ++t) group_weight[group_of_term_[t]] += std::abs(terms_[t].weight);
+    double saturated = 0.0, total = 0.0;
+    for (std::size_t k = 0; k < outs.size(); ++k) {
+      saturated += group_weight[k] * outs[k].saturated_weight;
+      total += group_weight[k] * outs[k].gradient_weight;
+    }
+    result.health.saturation = total > 0.0 ? saturated / total : 0.0;
+  }
   if (with_gradient && options_.grad_mode == GradMode::kIft) CheckAdjointPrecision(outs, &result.health);
   if (!std::isfinite(result.value)) throw NumericalError("objective: the value is NaN or Inf");
   if (with_gradient) {
@@ -485,6 +620,7 @@ ObjectiveValue DecisionObjective::Evaluate(const Eigen::VectorXd& theta, bool wi
       }
     }
     if (!result.gradient.allFinite()) throw NumericalError("objective: the gradient is NaN or Inf");
+    ExplainPrecision(&result.health);
   }
   result.profile.wall_seconds = wall.Seconds();
   return result;

@@ -40,11 +40,31 @@ struct GradientHealth {
   double max_adjoint_relative_residual = 0.0;
   double max_adjoint_cancellation = 1.0;
   double max_value_offset = 1.0;
-  // ε times the largest amplification above, plus the adjoint's relative residual: an
-  // estimate of the gradient's relative error from cancellation alone.
+  // Conditioning of the systems actually solved (issue 31): the largest estimate of
+  // κ₁(A) = ‖A‖₁ ‖A⁻¹‖₁ (Hager–Higham, through the lane's own solver) over the planner's
+  // A = I − γ Π P_θ and the evaluation's A* = I − γ Π P*, and which system that was.
+  // Rounding in the fixed point, the policy evaluation and the adjoint is amplified by it
+  // (docs/math.md, "How accurate is a gradient").
+  double max_condition = 1.0;
+  std::string condition_where;
+  // ‖V*‖∞ / τ: an error δ in V* moves π by δ/τ, so the fixed point's error counts in τ units.
+  double max_value_over_tau = 0.0;
+  // Saturation: the share of the gradient's weight Σ_s ρ(s) (1 − max_a π(a|s)) max_a |A(s,a)|
+  // carried by states where 1 − max_a π is below rounding, each counted min(1, ε / (1 − max π));
+  // a nearly greedy policy's gradient is e^(−ΔQ/τ)-small and has no certified digit there.
+  double saturation = 0.0;
+  // The estimate of the gradient's relative error (docs/math.md, "How accurate is a
+  // gradient"; measured against a 50-digit reference in test/experiments/method/health_bound_test.cc):
+  //   adjoint residual + ε max(cancellation, offset)
+  //   + (ε + planner residual) κ max(offset, ‖V‖/τ) + saturation, capped at 1.
   double EstimatedRelativeError() const;
   static constexpr double kMaxRelativeError = 1e-6;  // above it the gradient is unhealthy
   bool PrecisionOk() const { return EstimatedRelativeError() <= kMaxRelativeError; }
+  // When !PrecisionOk(): what limits the precision (the saturated policy and --tau, or the
+  // system, γ and κ and the values' offset); "" otherwise. The gradient is still returned:
+  // its estimate bounds its error (test/experiments/method/health_bound_test.cc), and a refusal would stop
+  // training at points where the gradient is merely small (w = 0, nearly constant V).
+  std::string precision_cause;
 };
 
 // Where the time of one evaluation went (seconds summed over terms and threads, so
@@ -108,6 +128,8 @@ class DecisionObjective {
   // Refuses (NumericalError) an adjoint whose error is large against the whole
   // objective's adjoint right-hand side, and records the health's precision fields.
   void CheckAdjointPrecision(const std::vector<GroupOutput>& outs, GradientHealth* health) const;
+  // Sets health->precision_cause when the estimated error is above kMaxRelativeError.
+  void ExplainPrecision(GradientHealth* health) const;
   // The one pipeline of a group of equal preferences: rewards, warm start, plan, lift,
   // π, evaluation in P*, rcond, then the gradient per mode (experiments/method/objective.cc).
   void SolveGroup(int g, const TransitionsD& P, const Eigen::VectorXd& theta, bool with_gradient,

@@ -16,8 +16,11 @@ nlohmann::json ToJson(const GradientHealth& h) {
           {"max_adjoint_relative_residual", h.max_adjoint_relative_residual},
           {"max_adjoint_cancellation", h.max_adjoint_cancellation},
           {"max_value_offset", h.max_value_offset},
+          {"max_condition", h.max_condition},
+          {"condition_where", h.condition_where},
           {"estimated_relative_error", h.EstimatedRelativeError()},
-          {"precision_ok", h.PrecisionOk()}};
+          {"precision_ok", h.PrecisionOk()},
+          {"precision_cause", h.precision_cause}};
 }
 
 nlohmann::json ToJson(const DeployedEvaluation& e) {

@@ -52,7 +52,7 @@ def load_plugin(path):
 
 def TabularDomain(P_true, kernels=None, rewards=None, d0=None, gamma=None, tau=None, *, model=None,
                   jacobian=None, vjp=None, theta0=None, lower=None, upper=None, pattern=None, param_names=None,
-                  _memory_budget=None):
+                  terminates=None, _memory_budget=None):
     """An MDP from arrays: the file domain's model class without files, or your own.
 
     P_true: the true transitions, (n*m) x n (row s*m + a), a float64 ndarray or SciPy
@@ -72,6 +72,10 @@ def TabularDomain(P_true, kernels=None, rewards=None, d0=None, gamma=None, tau=N
       directions. With vjp the gradient calls it once, whatever p is; jacobian= holds
       p x nnz values and is refused (ValueError) when they cannot fit in memory.
 
+    terminates: which rows of P_true (and of every kernel or P_theta) may sum below one,
+    the missing mass ending the episode: None or "none" (the default: every row sums to
+    one, and a row that does not is a ValueError naming it), "any", or a list of rows s*m + a.
+
     Validated like a plugin's domain: each problem is one ValueError naming the argument
     and the row. An exception raised inside model or jacobian propagates unchanged.
     """
@@ -86,15 +90,13 @@ def TabularDomain(P_true, kernels=None, rewards=None, d0=None, gamma=None, tau=N
         raise ValueError(
             "give either kernels=[K_0, ...] or model=callable (with jacobian=callable), not both")
     if model is None:
-        for name, value in dict(jacobian=jacobian, theta0=theta0, lower=lower, upper=upper, pattern=pattern,
-                                param_names=param_names).items():
+        for name, value in dict(jacobian=jacobian, vjp=vjp, theta0=theta0, lower=lower, upper=upper,
+                                pattern=pattern, param_names=param_names).items():
             if value is not None:
                 raise ValueError(f"{name}: only with model= (the kernel mixture has its own parameters)")
-        if vjp is not None:
-            raise ValueError("vjp: only with model= (the kernel mixture has its own parameters)")
-        return _rdfl.tabular_domain(P_true, kernels, rewards, d0, gamma, tau)
+        return _rdfl.tabular_domain(P_true, kernels, rewards, d0, gamma, tau, terminates)
     return _rdfl.callable_model_domain(P_true, rewards, d0, gamma, tau, model, jacobian, vjp, theta0, lower,
-                                       upper, pattern, param_names, _memory_budget)
+                                       upper, pattern, param_names, terminates, _memory_budget)
 
 
 def _csr(values, pattern):

@@ -315,7 +315,8 @@ std::shared_ptr<PyDomain> MakeCallableModelDomain(py::handle P_true, py::handle 
                                                   double gamma, double tau, py::object model,
                                                   py::object jacobian, py::object vjp, py::handle theta0,
                                                   py::handle lower, py::handle upper, py::handle pattern,
-                                                  py::handle param_names, py::handle memory_budget) {
+                                                  py::handle param_names, py::handle terminates,
+                                                  py::handle memory_budget) {
   if (!PyCallable_Check(model.ptr()))
     throw InputError(Cat("model: expected a callable theta -> P_theta (got ", TypeName(model), ")"));
   if (jacobian.is_none() && vjp.is_none())
@@ -347,7 +348,7 @@ std::shared_ptr<PyDomain> MakeCallableModelDomain(py::handle P_true, py::handle 
     if (static_cast<Eigen::Index>(names.size()) != p)
       throw InputError(Cat("param_names: expected ", p, " names (got ", names.size(), ")"));
   }
-  FileDomainInput in = TabularMdpInput(P_true, rewards, d0, gamma, tau);
+  FileDomainInput in = TabularMdpInput(P_true, rewards, d0, gamma, tau, terminates);
   const int rows = in.P_true.matrix.rows, n = in.P_true.matrix.cols;
   in.kernels.push_back({"P_true", in.P_true.matrix});
   auto arrays = std::make_unique<FileDomain>(in);
@@ -368,7 +369,7 @@ void BindCallableModelDomain(py::module_& m) {
   m.def("callable_model_domain", &MakeCallableModelDomain, py::arg("P_true"), py::arg("rewards"),
         py::arg("d0"), py::arg("gamma"), py::arg("tau"), py::arg("model"), py::arg("jacobian"),
         py::arg("vjp"), py::arg("theta0"), py::arg("lower"), py::arg("upper"), py::arg("pattern"),
-        py::arg("param_names"), py::arg("memory_budget") = py::none());
+        py::arg("param_names"), py::arg("terminates"), py::arg("memory_budget") = py::none());
 }
 
 }  // namespace rdfl::python

@@ -26,13 +26,16 @@ def random_mdp(n=6, m=2, kernels=3, K=2, seed=1):
     rewards = rng.normal(size=(n * m, K))
     d0 = np.zeros(n)
     d0[0] = 1.0
-    return dict(P_true=P, kernels=Ks, rewards=rewards, d0=d0, gamma=0.9, tau=0.5)
+    # The kernels' rows keep 0.97: the rest terminates, which the domain must declare.
+    return dict(P_true=P, kernels=Ks, rewards=rewards, d0=d0, gamma=0.9, tau=0.5, terminates="any")
 
 
 def write_files(folder, mdp):
     n = mdp["P_true"].shape[1]
     m = mdp["P_true"].shape[0] // n
     problem = {"n": n, "m": m, "gamma": mdp["gamma"], "tau": mdp["tau"]}
+    if mdp.get("terminates") is not None:
+        problem["terminates"] = mdp["terminates"]
     (folder / "problem.json").write_text(json.dumps(problem))
     scipy.io.mmwrite(str(folder / "P_true.mtx"), mdp["P_true"], precision=17)
     for j, K in enumerate(mdp["kernels"]):

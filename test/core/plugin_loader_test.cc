@@ -164,3 +164,28 @@ TEST_CASE(
                    "domain 'simulate-throws': the plugin threw: fixture: the simulator is not initialised",
                    kThrowing);
 }
+
+// Issue 31, class 2: a small slip in a domain must not change the science silently.
+TEST_CASE("plugin: an undeclared row deficit and a never-filled pattern entry are refused, naming the row") {
+  const std::string g = "--plugin " + kBadModels + " gradcheck --domain ";
+  // Rows sum to one but s=1, a=1 keeps 0.9, and the domain declares no termination.
+  ExpectRefused(g + "bad-deficit",
+                "row s=1, a=1 (row 3) sums to 0.9 < 1, but the domain declares no termination", kBadModels);
+  // The "stay" entry is cleared and never given mass; termination is declared (so its row's
+  // deficit is allowed), and the never-filled check is what catches it.
+  ExpectRefused(g + "bad-never-filled", "P(s'=1 | s=1, a=1) is in pattern() but the model never fills it",
+                kBadModels);
+}
+
+TEST_CASE("plugin: a K = 3 domain gets K = 3 defaults whether or not it overrides defaults()") {
+  for (const char* name : {"tiny-three-bases", "tiny-three-bases-partial"}) {
+    // train without --w-train or --pw: with the K = 2 defaults ("1", "uniform:0.5:1") it was
+    // refused on --w-train, a flag the user never typed.
+    const auto t = RunRdfl("--plugin " + kBadModels + " train --domain " + std::string(name) +
+                           " --method df --iterations 1 --restarts 1");
+    INFO(name, "\n", t.out, t.err);
+    CHECK(t.status == 0);
+    CHECK(t.err.find("--w-train") == std::string::npos);
+    CHECK(t.out.find("simplex:4") != std::string::npos);  // the engine's K = 3 P(w)
+  }
+}

@@ -41,7 +41,7 @@ void CheckWorks(const std::string& domain, const std::string& key, const std::st
   config.Set(key, value);
   std::unique_ptr<Domain> d;
   REQUIRE_NOTHROW(d = DomainRegistry::Global().Create(domain, config));
-  REQUIRE_NOTHROW(ValidateModelClass(d->model(), d->problem().num_actions, Cat(domain, " model")));
+  REQUIRE_NOTHROW(ValidateModelClass(d->model(), d->problem(), Cat(domain, " model")));
   const Preference w = ParsePreference(d->defaults().w_train, d->problem().num_bases(), "w");
   const GradientCheckReport r = CheckGradient(*d, DfTerms(w), d->model().default_theta(), ObjectiveOptions{});
   for (const auto& line : r.log) MESSAGE(line);

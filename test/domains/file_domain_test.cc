@@ -26,7 +26,7 @@ std::string WriteTinyMdp() {
   static int counter = 0;
   const std::string dir = rdfl::Cat(rdfl::test::Scratch("file_domain_"), counter++);
   if (std::system(("mkdir -p " + dir).c_str()) != 0) throw std::runtime_error("mkdir " + dir);
-  Write(dir + "/problem.json", R"({"n": 3, "m": 2, "gamma": 0.9, "tau": 0.3})");
+  Write(dir + "/problem.json", R"({"n": 3, "m": 2, "gamma": 0.9, "tau": 0.3, "terminates": "any"})");
   Write(dir + "/P_true.mtx",
         "%%MatrixMarket matrix coordinate real general\n% true: advance mostly works\n6 3 9\n"
         "1 1 0.9\n2 2 0.7\n2 1 0.2\n3 2 0.9\n4 3 0.7\n4 2 0.2\n5 3 0.9\n6 1 0.7\n6 3 0.2\n");

@@ -241,18 +241,33 @@ TEST_CASE("health: a gradient that lost its precision to cancellation is not hea
   };
   // In range: healthy, and IFT agrees with unrolled Jets.
   for (const char* name : {"toy", "slippery-ring", "cancer"}) {
-    const GradientCheckReport r = check(name, 0.5);
     INFO(name);
-    CHECK(r.health.PrecisionOk());
-    CHECK(r.health.EstimatedRelativeError() < 1e-13);
+    // Since issue 31 a gradient carried by states whose softmax is saturated below rounding
+    // is not certified (GradientHealth::saturation, conservative: measured errors there reach
+    // O(1) on random MDPs, test health_bound); one of these three at w = 0.5 is, and says so.
+    const GradientCheckReport r = check(name, 0.5);
+    CHECK(r.rel_error_unrolled < 1e-12);
+    if (!r.health.PrecisionOk()) {
+      CHECK(r.health.precision_cause.find("the soft policy is saturated") != std::string::npos);
+      CHECK(r.health.EstimatedRelativeError() >= r.rel_error_unrolled);
+      continue;
+    }
+    // Since issue 31 the estimate includes the conditioning (100 ε min(κ, 1000) max(o, V/τ),
+    // docs/math.md), an upper bound rather than the cancellation alone: ~1e-11 here.
+    CHECK(r.health.EstimatedRelativeError() < 1e-9);
+    CHECK(r.health.EstimatedRelativeError() >= r.rel_error_unrolled);
     CHECK(r.rel_error_unrolled < 1e-12);
   }
   // γ < 1, τ = 1e10: V is a common offset τ log m / (1 − γ) 8e10 times its spread; the
-  // gradient keeps ~5 digits (IFT vs Jets 5e-5) and the record says so, within 10x.
-  const GradientCheckReport far = check("slippery-ring", 1e10);
-  CHECK(far.health.max_value_offset > 1e10);
-  CHECK_FALSE(far.health.PrecisionOk());
-  CHECK(far.health.EstimatedRelativeError() * 10 > far.rel_error_unrolled);
+  // gradient keeps ~5 digits (IFT vs Jets 5e-5): the record says so (estimate above the
+  // error) and names the cause.
+  {
+    const GradientCheckReport far = check("slippery-ring", 1e10);
+    CHECK(far.health.max_value_offset > 1e10);
+    CHECK_FALSE(far.health.PrecisionOk());
+    CHECK_FALSE(far.health.precision_cause.empty());
+    CHECK(far.health.EstimatedRelativeError() * 10 > far.rel_error_unrolled);
+  }
   // τ = 1e170 (the report's case): g is O(1e-170); the adjoint's residual relative to g
   // is 0.46 though relative to max(1, ‖g‖) it was tiny: now a NumericalError.
   // The check's own exact solves (experiments/method/gradcheck.cc) may keep it accurate; either

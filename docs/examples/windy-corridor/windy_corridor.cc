@@ -96,6 +96,8 @@ class CorridorDomain final : public Domain {
     problem_.num_actions = kActions;
     problem_.gamma = 0.9;
     problem_.tau = 0.2;
+    // Mass blown past either end leaves the corridor: the episode ends (kDrop below).
+    problem_.termination = Termination::AnyRow();
     problem_.basis_names = {"r1: right end", "r0: left end, step cost"};
     problem_.rewards = Eigen::MatrixXd::Zero(n * kActions, 2);
     problem_.start = Eigen::VectorXd::Zero(n);
