@@ -5,11 +5,14 @@
 #include "domains/cancer/cancer_domain.h"
 #include "domains/cancer_lqr/cancer_lqr_domain.h"
 #include "domains/chain/chain_domain.h"
+#include "domains/deep_sea_treasure/deep_sea_treasure_domain.h"
 #include "domains/file/file_domain.h"
+#include "domains/fruit_tree/fruit_tree_domain.h"
 #include "domains/linear_lqr/linear_lqr_domain.h"
 #include "domains/mountain_car/mountain_car_domain.h"
 #include "domains/navigation/navigation_domain.h"
 #include "domains/point_mass/point_mass_domain.h"
+#include "domains/resource_gathering/resource_gathering_domain.h"
 #include "domains/toy/toy_domain.h"
 
 namespace rdfl {
@@ -115,6 +118,42 @@ void RegisterBuiltinDomains() {
           o.gamma = config.GetDouble("gamma", o.gamma, 0.5, 0.99);  // 0.999 fails Taylor
           o.tau = config.GetDouble("tau", o.tau, 0.01, 10.0);
           return std::make_unique<NavigationDomain>(o);
+        });
+  if (!registry.Contains("deep-sea-treasure"))
+    registry.Register(
+        "deep-sea-treasure",
+        "Vamplew et al. 2011's deep sea treasure (treasure 1..124 vs -1 per move), a 4-parameter "
+        "slip model (docs/domains/deep-sea-treasure.md); options gamma (0.99; 1 = undiscounted), tau (0.1)",
+        [](const DomainConfig& config) {
+          DeepSeaTreasureOptions o;
+          o.gamma = config.GetDouble("gamma", o.gamma, 0.5, 1.0);
+          o.tau = config.GetDouble("tau", o.tau, 0.01, 1.0);
+          return std::make_unique<DeepSeaTreasureDomain>(o);
+        });
+  if (!registry.Contains("resource-gathering"))
+    registry.Register(
+        "resource-gathering",
+        "Barrett & Narayanan 2008's resource gathering as MO-Gymnasium defines it (K = 3: killed, "
+        "gold, gem), a 4-parameter slip model (docs/domains/resource-gathering.md); options gamma "
+        "(0.96), tau (0.05)",
+        [](const DomainConfig& config) {
+          ResourceGatheringOptions o;
+          o.gamma = config.GetDouble("gamma", o.gamma, 0.5, 1.0);
+          o.tau = config.GetDouble("tau", o.tau, 0.01, 1.0);
+          return std::make_unique<ResourceGatheringDomain>(o);
+        });
+  if (!registry.Contains("fruit-tree"))
+    registry.Register(
+        "fruit-tree",
+        "Yang et al. 2019's fruit tree as MO-Gymnasium defines it (K = 6 nutrients at the leaves of a "
+        "binary tree), a 2-parameter slip model (docs/domains/fruit-tree.md); options depth (6: 5..7), "
+        "gamma (1), tau (0.1)",
+        [](const DomainConfig& config) {
+          FruitTreeOptions o;
+          o.depth = config.GetInt("depth", o.depth, 5, 7);
+          o.gamma = config.GetDouble("gamma", o.gamma, 0.5, 1.0);
+          o.tau = config.GetDouble("tau", o.tau, 0.01, 1.0);
+          return std::make_unique<FruitTreeDomain>(o);
         });
   if (!registry.Contains("file"))
     registry.Register(

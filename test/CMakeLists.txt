@@ -50,6 +50,7 @@ add_executable(rdfl_tests
   integration/misuse_test.cc
   integration/output_paths_test.cc
   domains/toy_domain_test.cc
+  solvers/exact_front_test.cc
   integration/reliability_test.cc
   experiments/method/health_bound_test.cc
   fixtures/high_precision_reference.cc

@@ -58,6 +58,7 @@ std::string ValueName(const std::string& flag) {
       {"theta", "V1,V2,..."},
       {"threads", "N"},
       {"tolerance", "X"},
+      {"epsilon", "E"},
       {"w", "W1,W2,..."},
       {"w-train", "W"},
       {"what", "TARGET"},

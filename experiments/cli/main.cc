@@ -13,6 +13,11 @@
 #include "experiments/io/json_io.h"
 #include "experiments/io/version.h"
 
+namespace rdfl::cli {
+int RunFront(const std::vector<std::string>& args);   // cmd_front.cc
+int RunPareto(const std::vector<std::string>& args);  // cmd_pareto.cc
+}  // namespace rdfl::cli
+
 namespace {
 
 constexpr const char* kUsage =
@@ -32,6 +37,8 @@ constexpr const char* kUsage =
     "  bench       time one DF and one RDF gradient by phase, with peak memory (docs/performance.md)\n"
     "  plot        render a sweep's figures (J vs w, J(avg) vs lambda, delta vs lambda)\n"
     "  select-lambda  the smallest lambda within a training-return loss delta of DF\n"
+    "  front       the exact convex coverage set of a tabular domain's true MDP (K >= 2 bases)\n"
+    "  pareto      the Pareto front of a small deterministic tabular domain, points in the CCS marked\n"
     "  quadrature  the P(w) rules' error against a fine reference vs their cost, at one θ\n"
     "  reproduce   the paper's tables and figures into docs/ "
     "(table1|table2|table3|table3-classes|table4|figures|all)\n";
@@ -48,7 +55,8 @@ int main(int argc, char** argv) {
       {"bench", cli::RunBench},         {"export", cli::RunExport},
       {"plot", cli::RunPlot},           {"select-lambda", cli::RunSelectLambda},
       {"reproduce", cli::RunReproduce}, {"quadrature", cli::RunQuadrature},
-      {"merge", cli::RunMerge},
+      {"merge", cli::RunMerge},         {"front", cli::RunFront},
+      {"pareto", cli::RunPareto},
   };
   // `--plugin PATH` may appear anywhere in argv; take it out before dispatching.
   std::vector<std::string> rest(argv + 1, argv + argc), plugins;

@@ -24,6 +24,7 @@ void CheckReport(const GradientCheckReport& r) {
 std::vector<PreferenceTerm> RdfTermsFor(const Domain& d, int points) {
   const DomainDefaults defaults = d.defaults();
   PwOptions pw{defaults.pw, points, QuadratureRule::kTrapezoid};
+  pw.bases = d.problem().num_bases();  // K = 3 and 6 domains (resource-gathering, fruit-tree)
   return RdfTerms(MakeQuadrature(pw), ParsePreference(defaults.w_train, d.problem().num_bases(), "w"), 0.5);
 }
 

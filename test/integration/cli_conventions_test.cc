@@ -248,8 +248,9 @@ TEST_CASE("compare's table keeps its columns for any theta length and shows the 
 }
 
 TEST_CASE("--help names values instead of Boost's arg, for every command") {
-  for (const std::string command : {"train", "evaluate", "gradcheck", "compare", "sweep", "plot",
-                                    "select-lambda", "export", "bench", "reproduce", "domains", "merge"}) {
+  for (const std::string command :
+       {"train", "evaluate", "gradcheck", "compare", "sweep", "plot", "select-lambda", "export", "bench",
+        "reproduce", "domains", "merge", "front", "pareto"}) {
     const CommandResult r = RunRdfl(command + " --help");
     INFO(command << "\n" << r.out);
     CHECK(r.status == 0);

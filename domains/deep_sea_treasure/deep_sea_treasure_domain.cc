@@ -1,0 +1,122 @@
+#include "domains/deep_sea_treasure/deep_sea_treasure_domain.h"
+
+#include <array>
+#include <cmath>
+
+#include "core/error.h"
+#include "domains/common/mle.h"
+
+namespace rdfl {
+
+namespace {
+
+constexpr int kRows = 11, kCols = 10, kActions = 4;
+constexpr std::array<int, kCols> kDepth = {1, 2, 3, 4, 4, 4, 7, 7, 9, 10};
+constexpr std::array<double, kCols> kTreasure = {1, 2, 3, 5, 8, 16, 24, 50, 74, 124};
+constexpr int kDr[kActions] = {-1, 1, 0, 0};  // up, down, left, right
+constexpr int kDc[kActions] = {0, 0, -1, 1};
+
+// Cell (r, c) → state index for the sea cells (row-major); −1 for rock and treasure.
+struct Cells {
+  std::array<std::array<int, kCols>, kRows> index{};
+  int sea = 0;
+  Cells() {
+    for (auto& row : index) row.fill(-1);
+    for (int r = 0; r < kRows; ++r)
+      for (int c = 0; c < kCols; ++c)
+        if (r < kDepth[c]) index[r][c] = sea++;
+  }
+};
+
+template <class T>
+T Sigmoid(const T& x) {
+  using std::exp;
+  return T(1.0) / (T(1.0) + exp(-x));
+}
+
+DomainDefaults DeepSeaTreasureDefaults() {
+  DomainDefaults d;
+  d.w_train = "0.5";
+  d.pw = "uniform:0.3:0.7";
+  d.pw_points = 9;
+  d.lambda = 1.0;
+  d.learning_rate = 0.1;
+  d.iterations = 60;
+  d.restarts = 2;
+  return d;
+}
+
+}  // namespace
+
+DeepSeaTreasureModel::DeepSeaTreasureModel(std::shared_ptr<const SparsityPattern> pattern,
+                                           std::vector<int> target)
+    : pattern_(std::move(pattern)), target_(std::move(target)) {}
+
+template <class T>
+void DeepSeaTreasureModel::TransitionsT(const T* theta, TransitionWriter<T>& out) const {
+  out.Clear();
+  for (int row = 0; row < out.rows(); ++row) {
+    const int s = row / kActions, t = target_[row];
+    if (t < 0) continue;  // onto a treasure: the voyage ends, in the model as in the truth
+    if (t == s) {
+      out.At(row, s) += T(1.0);
+      continue;
+    }
+    const T p = Sigmoid(theta[row % kActions]);
+    out.At(row, t) += p;
+    out.At(row, s) += T(1.0) - p;
+  }
+}
+
+RDFL_DEFINE_MODEL_CLASS_SCALARS(DeepSeaTreasureModel)
+
+DeepSeaTreasureDomain::DeepSeaTreasureDomain(DeepSeaTreasureOptions options)
+    : BasicDomain(DeepSeaTreasureDefaults()) {
+  const Cells cells;
+  const int n = cells.sea;
+  std::vector<int> target(static_cast<std::size_t>(n) * kActions, -1);
+  std::vector<std::vector<int>> rows(static_cast<std::size_t>(n) * kActions);
+  problem_.num_states = n;
+  problem_.num_actions = kActions;
+  problem_.gamma = options.gamma;
+  problem_.tau = options.tau;
+  problem_.basis_names = {"r1: treasure value", "r0: -1 per move"};
+  problem_.rewards = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n) * kActions, 2);
+  problem_.start = Eigen::VectorXd::Zero(n);
+  problem_.start[cells.index[0][0]] = 1.0;
+  for (int r = 0; r < kRows; ++r)
+    for (int c = 0; c < kCols; ++c) {
+      const int s = cells.index[r][c];
+      if (s < 0) continue;
+      for (int a = 0; a < kActions; ++a) {
+        const int row = s * kActions + a;
+        problem_.rewards(row, 1) = -1.0;
+        const int r2 = r + kDr[a], c2 = c + kDc[a];
+        if (r2 >= 0 && r2 < kRows && c2 >= 0 && c2 < kCols && r2 == kDepth[c2]) {
+          problem_.rewards(row, 0) = kTreasure[c2];  // onto a treasure: paid, and the voyage ends
+          continue;
+        }
+        const bool sea = r2 >= 0 && r2 < kRows && c2 >= 0 && c2 < kCols && cells.index[r2][c2] >= 0;
+        target[row] = sea ? cells.index[r2][c2] : s;
+        rows[row] = {s, target[row]};
+      }
+    }
+  auto pattern = std::make_shared<SparsityPattern>(SparsityPattern::FromRows(n, std::move(rows)));
+  true_.pattern = pattern;
+  true_.values.assign(pattern->nnz(), 0.0);
+  for (int row = 0; row < n * kActions; ++row)
+    if (target[row] >= 0) true_.values[pattern->FindOrMinusOne(row, target[row])] = 1.0;
+  model_ = std::make_unique<DeepSeaTreasureModel>(pattern, std::move(target));
+}
+
+Eigen::VectorXd DeepSeaTreasureDomain::FitMle(std::uint64_t seed) const {
+  // The limit of many transitions sampled uniformly over (s, a): counts ∝ P*.
+  std::vector<double> counts(true_.values.size());
+  for (std::size_t e = 0; e < counts.size(); ++e) counts[e] = 100.0 * true_.values[e];
+  AdamOptions adam;
+  adam.iterations = 200;
+  adam.learning_rate = 0.05;
+  return FitCountsMle(*model_, counts, adam, seed);
+}
+
+}  // namespace rdfl

@@ -1,0 +1,106 @@
+#include "domains/fruit_tree/fruit_tree_domain.h"
+
+#include <cmath>
+
+#include "core/error.h"
+#include "domains/common/mle.h"
+#include "domains/fruit_tree/fruit_tree_leaves.h"
+
+namespace rdfl {
+
+namespace {
+
+constexpr int kBases = 6;
+
+// Node v (heap order: children 2v + 1, 2v + 2) of the tree.
+const double* Leaf(int depth, int index) {
+  switch (depth) {
+    case 5:
+      return fruit_tree::kLeaves5[index];
+    case 6:
+      return fruit_tree::kLeaves6[index];
+    default:
+      return fruit_tree::kLeaves7[index];
+  }
+}
+
+template <class T>
+T Sigmoid(const T& x) {
+  using std::exp;
+  return T(1.0) / (T(1.0) + exp(-x));
+}
+
+DomainDefaults FruitTreeDefaults() {
+  DomainDefaults d;
+  d.w_train = "0.3/0.2/0.2/0.1/0.1/0.1";
+  d.pw = "simplex:2";
+  d.lambda = 1.0;
+  d.learning_rate = 0.1;
+  d.iterations = 40;
+  d.restarts = 2;
+  return d;
+}
+
+}  // namespace
+
+FruitTreeModel::FruitTreeModel(std::shared_ptr<const SparsityPattern> pattern, int inner_nodes,
+                               int last_row_start)
+    : pattern_(std::move(pattern)), inner_nodes_(inner_nodes), last_row_start_(last_row_start) {}
+
+template <class T>
+void FruitTreeModel::TransitionsT(const T* theta, TransitionWriter<T>& out) const {
+  out.Clear();
+  for (int v = 0; v < last_row_start_; ++v) {  // inner nodes above the last inner row
+    const T left = Sigmoid(theta[0]), right = Sigmoid(theta[1]);
+    out.At(2 * v, 2 * v + 1) += left;
+    out.At(2 * v, 2 * v + 2) += T(1.0) - left;
+    out.At(2 * v + 1, 2 * v + 2) += right;
+    out.At(2 * v + 1, 2 * v + 1) += T(1.0) - right;
+  }
+  (void)inner_nodes_;
+}
+
+RDFL_DEFINE_MODEL_CLASS_SCALARS(FruitTreeModel)
+
+FruitTreeDomain::FruitTreeDomain(FruitTreeOptions options) : BasicDomain(FruitTreeDefaults()) {
+  const int d = options.depth;
+  if (d < 5 || d > 7) throw InputError(Cat("fruit-tree: depth must be 5, 6 or 7, got ", d));
+  const int n = (1 << d) - 1,
+            last_row_start = (1 << (d - 1)) - 1;  // inner nodes; first of the last inner row
+  problem_.num_states = n;
+  problem_.num_actions = 2;
+  problem_.gamma = options.gamma;
+  problem_.tau = options.tau;
+  problem_.basis_names = {"protein", "carbs", "fats", "vitamins", "minerals", "water"};
+  problem_.rewards = Eigen::MatrixXd::Zero(2 * n, kBases);
+  problem_.start = Eigen::VectorXd::Zero(n);
+  problem_.start[0] = 1.0;
+  std::vector<std::vector<int>> rows(2 * n);
+  for (int v = 0; v < n; ++v)
+    for (int a = 0; a < 2; ++a) {
+      const int child = 2 * v + 1 + a;
+      if (v >= last_row_start) {  // the child is leaf (child − n) of the last row: paid, then the end
+        const double* leaf = Leaf(d, child - n);
+        for (int k = 0; k < kBases; ++k) problem_.rewards(2 * v + a, k) = leaf[k];
+      } else {
+        rows[2 * v + a] = {2 * v + 1, 2 * v + 2};
+      }
+    }
+  auto pattern = std::make_shared<SparsityPattern>(SparsityPattern::FromRows(n, std::move(rows)));
+  true_.pattern = pattern;
+  true_.values.assign(pattern->nnz(), 0.0);
+  for (int v = 0; v < last_row_start; ++v)
+    for (int a = 0; a < 2; ++a) true_.values[pattern->FindOrMinusOne(2 * v + a, 2 * v + 1 + a)] = 1.0;
+  model_ = std::make_unique<FruitTreeModel>(pattern, n, last_row_start);
+}
+
+Eigen::VectorXd FruitTreeDomain::FitMle(std::uint64_t seed) const {
+  std::vector<double> counts(true_.values.size());
+  for (std::size_t e = 0; e < counts.size(); ++e) counts[e] = 100.0 * true_.values[e];
+  AdamOptions adam;
+  adam.iterations = 200;
+  adam.learning_rate = 0.05;
+  return FitCountsMle(*model_, counts, adam, seed);
+}
+
+}  // namespace rdfl

@@ -1,0 +1,122 @@
+#include "domains/resource_gathering/resource_gathering_domain.h"
+
+#include <cmath>
+
+#include "core/error.h"
+#include "domains/common/mle.h"
+
+namespace rdfl {
+
+namespace {
+
+constexpr int kSize = 5, kActions = 4;
+constexpr int kHome = 4 * kSize + 2, kGold = 0 * kSize + 2, kGem = 1 * kSize + 4;
+constexpr int kEnemy1 = 1 * kSize + 2, kEnemy2 = 0 * kSize + 3;
+constexpr double kKill = 0.1;
+constexpr int kDr[kActions] = {-1, 1, 0, 0};  // up, down, left, right
+constexpr int kDc[kActions] = {0, 0, -1, 1};
+
+int State(int cell, int gold, int gem) { return (cell * 2 + gold) * 2 + gem; }
+bool IsEnemy(int cell) { return cell == kEnemy1 || cell == kEnemy2; }
+
+template <class T>
+T Sigmoid(const T& x) {
+  using std::exp;
+  return T(1.0) / (T(1.0) + exp(-x));
+}
+
+DomainDefaults ResourceGatheringDefaults() {
+  DomainDefaults d;
+  d.w_train = "0.2/0.4/0.4";
+  d.pw = "simplex:4";
+  d.pw_points = 10;
+  d.lambda = 1.0;
+  d.learning_rate = 0.1;
+  d.iterations = 60;
+  d.restarts = 2;
+  return d;
+}
+
+}  // namespace
+
+ResourceGatheringModel::ResourceGatheringModel(std::shared_ptr<const SparsityPattern> pattern,
+                                               std::vector<int> target, std::vector<double> survive_target,
+                                               std::vector<double> survive_here)
+    : pattern_(std::move(pattern)),
+      target_(std::move(target)),
+      survive_target_(std::move(survive_target)),
+      survive_here_(std::move(survive_here)) {}
+
+template <class T>
+void ResourceGatheringModel::TransitionsT(const T* theta, TransitionWriter<T>& out) const {
+  out.Clear();
+  for (int row = 0; row < out.rows(); ++row) {
+    const int s = row / kActions, t = target_[row];
+    if (t < 0) continue;  // onto home: the episode ends, in the model as in the truth
+    if (t == s) {
+      out.At(row, s) += T(survive_here_[row]);
+      continue;
+    }
+    const T p = Sigmoid(theta[row % kActions]);
+    out.At(row, t) += p * survive_target_[row];
+    out.At(row, s) += (T(1.0) - p) * survive_here_[row];
+  }
+}
+
+RDFL_DEFINE_MODEL_CLASS_SCALARS(ResourceGatheringModel)
+
+ResourceGatheringDomain::ResourceGatheringDomain(ResourceGatheringOptions options)
+    : BasicDomain(ResourceGatheringDefaults()) {
+  const int n = kSize * kSize * 4, rows_total = n * kActions;
+  std::vector<int> target(rows_total, -1);
+  std::vector<double> survive_target(rows_total, 1.0), survive_here(rows_total, 1.0);
+  std::vector<std::vector<int>> rows(rows_total);
+  problem_.num_states = n;
+  problem_.num_actions = kActions;
+  problem_.gamma = options.gamma;
+  problem_.tau = options.tau;
+  problem_.basis_names = {"r1: -1 when killed by an enemy", "r2: gold brought home", "r3: gem brought home"};
+  problem_.rewards = Eigen::MatrixXd::Zero(rows_total, 3);
+  problem_.start = Eigen::VectorXd::Zero(n);
+  problem_.start[State(kHome, 0, 0)] = 1.0;
+  for (int cell = 0; cell < kSize * kSize; ++cell)
+    for (int gold = 0; gold < 2; ++gold)
+      for (int gem = 0; gem < 2; ++gem) {
+        const int s = State(cell, gold, gem), r = cell / kSize, c = cell % kSize;
+        for (int a = 0; a < kActions; ++a) {
+          const int row = s * kActions + a;
+          const int r2 = r + kDr[a], c2 = c + kDc[a];
+          const int land = (r2 >= 0 && r2 < kSize && c2 >= 0 && c2 < kSize) ? r2 * kSize + c2 : cell;
+          survive_here[row] = IsEnemy(cell) ? 1.0 - kKill : 1.0;
+          if (land == kHome) {  // the episode ends and pays what is carried
+            problem_.rewards(row, 1) = gold;
+            problem_.rewards(row, 2) = gem;
+            continue;
+          }
+          const int t = State(land, gold || land == kGold, gem || land == kGem);
+          target[row] = t;
+          survive_target[row] = IsEnemy(land) ? 1.0 - kKill : 1.0;
+          problem_.rewards(row, 0) = IsEnemy(land) ? -kKill : 0.0;
+          rows[row] = {s, t};
+        }
+      }
+  auto pattern = std::make_shared<SparsityPattern>(SparsityPattern::FromRows(n, std::move(rows)));
+  true_.pattern = pattern;
+  true_.values.assign(pattern->nnz(), 0.0);
+  for (int row = 0; row < rows_total; ++row)
+    if (target[row] >= 0) true_.values[pattern->FindOrMinusOne(row, target[row])] = survive_target[row];
+  model_ = std::make_unique<ResourceGatheringModel>(pattern, std::move(target), std::move(survive_target),
+                                                    std::move(survive_here));
+}
+
+Eigen::VectorXd ResourceGatheringDomain::FitMle(std::uint64_t seed) const {
+  // The limit of many transitions sampled uniformly over (s, a): counts ∝ P*.
+  std::vector<double> counts(true_.values.size());
+  for (std::size_t e = 0; e < counts.size(); ++e) counts[e] = 100.0 * true_.values[e];
+  AdamOptions adam;
+  adam.iterations = 200;
+  adam.learning_rate = 0.05;
+  return FitCountsMle(*model_, counts, adam, seed);
+}
+
+}  // namespace rdfl
