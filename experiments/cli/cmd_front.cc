@@ -7,6 +7,7 @@
 #include "core/parse.h"
 #include "core/registry.h"
 #include "experiments/api/settings.h"
+#include "experiments/cli/commands.h"
 #include "experiments/cli/front_output.h"
 #include "experiments/io/file_output.h"
 #include "experiments/io/json_io.h"

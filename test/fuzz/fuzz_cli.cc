@@ -26,6 +26,7 @@
 #include "core/error.h"
 #include "domains/builtin.h"
 #include "experiments/api/settings.h"
+#include "experiments/cli/commands.h"
 
 namespace {
 
