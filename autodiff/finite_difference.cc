@@ -181,27 +181,42 @@ TaylorTest TaylorRemainderTest(const ScalarFunction& f, const Eigen::VectorXd& t
   // remainders are accurate to ~1e-5 relative, so their ratios can be trusted.
   const double noise = 1e5 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(f0));
   double h = first_step;
+  // Whether step k is inside the Taylor regime: the linear term h ∇f·d explains at least
+  // half of the change f(θ + h d) − f(θ). Beyond it (a step much wider than a steep but
+  // smooth feature of f, e.g. the toy's policy switching over 0.01 of c) the remainder is
+  // the change itself, ~h·|slope|, and its ratios are 2 for a correct gradient.
+  std::vector<char> in_regime;
   for (int k = 0; k <= halvings; ++k, h *= 0.5) {
+    const double change = f(theta + h * direction) - f0;
     t.steps.push_back(h);
-    t.remainders.push_back(std::abs(f(theta + h * direction) - f0 - h * slope));
+    t.remainders.push_back(std::abs(change - h * slope));
+    in_regime.push_back(t.remainders.back() <= 0.5 * std::abs(change));
   }
   // The asymptotic regime is at the smallest steps: judge the last two ratios whose
-  // remainders are both above the noise floor. A wrong gradient leaves a term linear in
-  // h there (ratio 2), however second-order the larger steps looked.
+  // remainders are both above the noise floor and inside the Taylor regime. A wrong
+  // gradient (an error below half the slope along d: a larger one is the finite
+  // differences' to catch) leaves a term linear in h there (ratio 2), however
+  // second-order the larger steps looked.
   std::vector<double> measured;
+  int above_noise = 0;
   for (std::size_t k = 0; k + 1 < t.remainders.size(); ++k) {
     const double r0 = t.remainders[k], r1 = t.remainders[k + 1];
     t.ratios.push_back(r1 > 0 ? r0 / r1 : std::numeric_limits<double>::infinity());
-    if (r0 > noise && r1 > noise) measured.push_back(r0 / r1);
+    if (r0 > noise && r1 > noise) {
+      ++above_noise;
+      if (in_regime[k] && in_regime[k + 1]) measured.push_back(r0 / r1);
+    }
   }
-  if (measured.empty()) {
+  if (above_noise == 0) {
     t.passed = true;
     t.verdict =
         "remainders at round-off level for every step: f is linear along d and the gradient matches it";
   } else if (measured.size() < 2) {
     t.passed = false;
     t.conclusive = false;
-    t.verdict = "inconclusive: only one step had a remainder above round-off (choose a larger first step)";
+    t.verdict =
+        "inconclusive: fewer than two steps had a remainder above round-off and inside the Taylor regime "
+        "(|remainder| at most half the change of f; choose another first step)";
   } else {
     // A wrong gradient leaves r(h) ≈ h·|error·d|: each ratio in the tail → 2, so two
     // halvings shrink r by 4. A correct one shrinks it by 16 (more where d'Hd happens to

@@ -183,13 +183,43 @@ void ValidateModelClass(const ModelClass& model, const Problem& problem, const s
       CheckVectorJacobianProduct(model, model.default_theta(), 3, 0x5eed, Cat(what, " at default theta"));
     });
   if (!require_filled) return;
-  for (int e = 0; e < nnz; ++e)
-    if (!filled[e] && deficit[RowOf(*pattern, e)])
-      throw InputError(
-          Cat(what, ": P(s'=", pattern->col[e], " | ", RowName(RowOf(*pattern, e), num_actions),
-              ") is in pattern() but the model never fills it (0, with zero derivative, at every θ"
-              " tried) while its row loses mass: a forgotten branch of the dynamics? pattern() holds"
-              " only entries P_θ can reach, and every one must be written"));
+  auto suspects = [&] {
+    std::vector<int> out;
+    for (int e = 0; e < nnz; ++e)
+      if (!filled[e] && deficit[RowOf(*pattern, e)]) out.push_back(e);
+    return out;
+  };
+  std::vector<int> unfilled = suspects();
+  if (unfilled.empty()) return;
+  // Before refusing, look harder: an entry may be reached only in a narrow window of θ (the
+  // toy's last node of a row, for c in (5, 5.5) of [0.5, 6]) that the trials above missed.
+  // kSearchThetas more points, evenly spaced for one parameter, uniform in the box otherwise,
+  // evaluated with Jets (value or derivative non-zero counts as filled).
+  constexpr int kSearchThetas = 512;
+  const Eigen::VectorXd lo = TrialThetas(model)[1].second, hi = TrialThetas(model)[2].second;
+  Rng rng(0xf111ed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Jet> jtheta(lo.size()), jvalues(nnz);
+  for (int k = 0; k < kSearchThetas && !unfilled.empty(); ++k) {
+    for (int j = 0; j < lo.size(); ++j) {
+      const double t = lo.size() == 1 ? (k + 0.5) / kSearchThetas : u(rng);
+      jtheta[j] = j < kJetStride ? Jet(lo[j] + t * (hi[j] - lo[j]), j) : Jet(lo[j] + t * (hi[j] - lo[j]));
+    }
+    WithContext(Cat(what, " (searching θ for never-filled entries)"),
+                [&] { model.Transitions(jtheta.data(), jvalues.data()); });
+    for (int e : unfilled)
+      if (jvalues[e].a != 0.0 || !jvalues[e].v.isZero()) filled[e] = 1;
+    unfilled = suspects();
+  }
+  if (!unfilled.empty()) {
+    const int e = unfilled.front();
+    throw InputError(
+        Cat(what, ": P(s'=", pattern->col[e], " | ", RowName(RowOf(*pattern, e), num_actions),
+            ") is in pattern() but the model never fills it (0, with zero derivative, at every one of ",
+            TrialThetas(model).size() + kSearchThetas,
+            " θ tried) while its row loses mass: a forgotten branch of the dynamics? pattern() holds"
+            " only entries P_θ can reach, and every one must be written"));
+  }
 }
 
 void ValidateDomainModel(const Domain& domain, const std::string& name) {

@@ -33,6 +33,7 @@ add_executable(rdfl_tests
   experiments/method/quadrature_error_test.cc
   core/scalar_agreement_test.cc
   autodiff/seeding_test.cc
+  autodiff/taylor_test.cc
   autodiff/model_vjp_test.cc
   autodiff/shared_weights_vjp_test.cc
   solvers/soft_lqr_test.cc
@@ -54,6 +55,7 @@ add_executable(rdfl_tests
   integration/reliability_test.cc
   experiments/method/health_bound_test.cc
   fixtures/high_precision_reference.cc
+  fixtures/domain_preferences.cc
   integration/trust_input_test.cc
   solvers/gmres_test.cc
   autodiff/implicit_gradient_test.cc

@@ -101,6 +101,11 @@ DeepSeaTreasureDomain::DeepSeaTreasureDomain(DeepSeaTreasureOptions options)
         rows[row] = {s, target[row]};
       }
     }
+  // The moves onto a treasure end the voyage: their rows are empty, in the model as in the truth.
+  std::vector<int> treasure_moves;
+  for (int row = 0; row < n * kActions; ++row)
+    if (target[row] < 0) treasure_moves.push_back(row);
+  problem_.termination = Termination::Rows(std::move(treasure_moves));
   auto pattern = std::make_shared<SparsityPattern>(SparsityPattern::FromRows(n, std::move(rows)));
   true_.pattern = pattern;
   true_.values.assign(pattern->nnz(), 0.0);

@@ -86,6 +86,10 @@ FruitTreeDomain::FruitTreeDomain(FruitTreeOptions options) : BasicDomain(FruitTr
         rows[2 * v + a] = {2 * v + 1, 2 * v + 2};
       }
     }
+  // The moves from the last inner row pay a leaf and end the episode: empty rows.
+  std::vector<int> leaf_moves;
+  for (int row = 2 * last_row_start; row < 2 * n; ++row) leaf_moves.push_back(row);
+  problem_.termination = Termination::Rows(std::move(leaf_moves));
   auto pattern = std::make_shared<SparsityPattern>(SparsityPattern::FromRows(n, std::move(rows)));
   true_.pattern = pattern;
   true_.values.assign(pattern->nnz(), 0.0);

@@ -100,6 +100,12 @@ ResourceGatheringDomain::ResourceGatheringDomain(ResourceGatheringOptions option
           rows[row] = {s, t};
         }
       }
+  // The episode ends on the move home (an empty row) and, with probability kKill, on a move
+  // from or onto an enemy: those rows sum below one, in the model as in the truth.
+  std::vector<int> ending;
+  for (int row = 0; row < rows_total; ++row)
+    if (target[row] < 0 || survive_here[row] < 1.0 || survive_target[row] < 1.0) ending.push_back(row);
+  problem_.termination = Termination::Rows(std::move(ending));
   auto pattern = std::make_shared<SparsityPattern>(SparsityPattern::FromRows(n, std::move(rows)));
   true_.pattern = pattern;
   true_.values.assign(pattern->nnz(), 0.0);

@@ -19,6 +19,7 @@
 #include "domains/builtin.h"
 #include "experiments/method/gradcheck.h"
 #include "experiments/method/objective.h"
+#include "test/fixtures/domain_preferences.h"
 
 using namespace rdfl;
 
@@ -90,12 +91,6 @@ double MaxRelative(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return size > 0.0 ? (a - b).cwiseAbs().maxCoeff() / size : (a - b).cwiseAbs().maxCoeff();
 }
 
-std::vector<PreferenceTerm> RdfTermsOf(const Domain& d, int points) {
-  const DomainDefaults defaults = d.defaults();
-  PwOptions pw{defaults.pw, points, QuadratureRule::kTrapezoid};
-  return RdfTerms(MakeQuadrature(pw), ParsePreference(defaults.w_train, d.problem().num_bases(), "w"), 0.5);
-}
-
 // The default θ and seeded random θ in the model's box (SeededStart's jitter).
 std::vector<Eigen::VectorXd> Thetas(const ModelClass& model, int random) {
   std::vector<Eigen::VectorXd> out{model.default_theta()};
@@ -112,7 +107,7 @@ TEST_CASE("every registered tabular domain: the VJP route's gradient equals the 
     const VjpDomain vjp(*base);
     ValidateDomainModel(vjp, info.name);  // the validator's VJP check passes a correct one
     const Preference w = ParsePreference(base->defaults().w_train, base->problem().num_bases(), "w");
-    for (const auto& terms : {DfTerms(w), RdfTermsOf(*base, 3)}) {
+    for (const auto& terms : {DfTerms(w), test::DefaultRdfTerms(*base, 3)}) {
       DecisionObjective by_jets(*base, terms, ObjectiveOptions{}), by_vjp(vjp, terms, ObjectiveOptions{});
       // Five random θ besides the default; one for mountain-car's 5859 logits (its VJP
       // here is 733 dense Jet passes).
@@ -139,7 +134,7 @@ TEST_CASE("every registered tabular domain: the objective over transition values
     auto base = DomainRegistry::Global().Create(info.name);
     const TransitionValuesDomain values(*base);
     const Preference w = ParsePreference(base->defaults().w_train, base->problem().num_bases(), "w");
-    for (const auto& terms : {DfTerms(w), RdfTermsOf(*base, 3)}) {
+    for (const auto& terms : {DfTerms(w), test::DefaultRdfTerms(*base, 3)}) {
       DecisionObjective of_theta(*base, terms, ObjectiveOptions{}), of_P(values, terms, ObjectiveOptions{});
       for (const Eigen::VectorXd& theta : Thetas(base->model(), base->model().num_params() > 1000 ? 0 : 2)) {
         INFO("domain ", info.name, ", ", terms.size(), " terms");

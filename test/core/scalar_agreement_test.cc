@@ -3,6 +3,7 @@
 #include "core/registry.h"
 #include "core/soft_bellman.h"
 #include "domains/builtin.h"
+#include "test/fixtures/domain_preferences.h"
 
 using namespace rdfl;
 
@@ -25,7 +26,7 @@ TEST_CASE("double and Jet evaluations agree on values for every domain's model a
       worst = std::max(worst, std::abs(PJ.values[e].a - P.values[e]));
     CHECK(worst <= 1e-14);  // Jet division multiplies by a reciprocal: a few ulps
 
-    const Eigen::VectorXd R = CombineRewards(d->problem().rewards, PreferenceFromScalar(0.5));
+    const Eigen::VectorXd R = CombineRewards(d->problem().rewards, test::PreferenceFor(*d, 0.5));
     Eigen::VectorXd V = Eigen::VectorXd::LinSpaced(d->problem().num_states, -1.0, 2.0), Q, Vout, pi;
     VectorT<Jet> VJ(V.size()), QJ, VoutJ;
     for (int s = 0; s < V.size(); ++s) VJ[s] = Jet(V[s]);

@@ -6,6 +6,7 @@
 #include "core/registry.h"
 #include "domains/builtin.h"
 #include "experiments/method/gradcheck.h"
+#include "test/fixtures/domain_preferences.h"
 
 using namespace rdfl;
 
@@ -21,13 +22,6 @@ void CheckReport(const GradientCheckReport& r) {
   CHECK(r.ift.cwiseAbs().maxCoeff() > 0.0);  // a zero gradient would pass FD trivially
 }
 
-std::vector<PreferenceTerm> RdfTermsFor(const Domain& d, int points) {
-  const DomainDefaults defaults = d.defaults();
-  PwOptions pw{defaults.pw, points, QuadratureRule::kTrapezoid};
-  pw.bases = d.problem().num_bases();  // K = 3 and 6 domains (resource-gathering, fruit-tree)
-  return RdfTerms(MakeQuadrature(pw), ParsePreference(defaults.w_train, d.problem().num_bases(), "w"), 0.5);
-}
-
 }  // namespace
 
 TEST_CASE("every registered domain: DF and RDF gradients agree every way" *
@@ -41,7 +35,7 @@ TEST_CASE("every registered domain: DF and RDF gradients agree every way" *
     INFO("domain ", info.name, " (DF)");
     CheckReport(CheckGradient(*d, DfTerms(w), theta, options));
     INFO("domain ", info.name, " (RDF)");
-    CheckReport(CheckGradient(*d, RdfTermsFor(*d, 3), theta, options));
+    CheckReport(CheckGradient(*d, test::DefaultRdfTerms(*d, 3), theta, options));
   }
 }
 
@@ -56,10 +50,12 @@ TEST_CASE("the Taylor test rejects a gradient that is slightly wrong") {
     const Eigen::VectorXd g = objective.Evaluate(theta, true).gradient;
     auto f = [&](const Eigen::VectorXd& x) { return objective.Evaluate(x, false).value; };
     const Eigen::VectorXd dir = Eigen::VectorXd::Constant(theta.size(), 1.0 / std::sqrt(theta.size()));
-    CHECK(TaylorRemainderTest(f, theta, g, dir, 0.02).passed);
+    // From 0.2 down 20 halvings (to 2e-7): the steps where each domain is second order
+    // (deep-sea-treasure: above 1e-4, below which its remainders are round-off).
+    CHECK(TaylorRemainderTest(f, theta, g, dir, 0.2, 20).passed);
     // An error of 1% of the gradient's size along the test direction must be caught.
     const Eigen::VectorXd wrong = g + 0.01 * g.cwiseAbs().maxCoeff() * dir / dir.squaredNorm();
-    const TaylorTest t = TaylorRemainderTest(f, theta, wrong, dir, 0.02);
+    const TaylorTest t = TaylorRemainderTest(f, theta, wrong, dir, 0.2, 20);
     INFO(t.verdict);
     CHECK_FALSE(t.passed);
   }
@@ -70,7 +66,7 @@ TEST_CASE("gradients are bit-identical whatever the thread count") {
   for (const auto& info : DomainRegistry::Global().List(DomainFamily::kTabular)) {
     INFO("domain ", info.name);
     auto d = DomainRegistry::Global().Create(info.name);
-    const auto terms = RdfTermsFor(*d, 5);
+    const auto terms = test::DefaultRdfTerms(*d, 5);
     ObjectiveOptions one, two;
     two.threads = 2;
     DecisionObjective a(*d, terms, one), b(*d, terms, two);

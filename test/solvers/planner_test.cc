@@ -4,6 +4,7 @@
 #include "core/soft_bellman.h"
 #include "domains/builtin.h"
 #include "solvers/planner.h"
+#include "test/fixtures/domain_preferences.h"
 #include "test/test_util.h"
 
 using namespace rdfl;
@@ -17,7 +18,7 @@ std::unique_ptr<Domain> Make(const std::string& name) {
 
 PlannerSolution SolveWith(const Domain& d, const Eigen::VectorXd& theta, double w, PlannerOptions o) {
   SoftBellmanPlanner planner(o);
-  const Eigen::VectorXd R = CombineRewards(d.problem().rewards, PreferenceFromScalar(w));
+  const Eigen::VectorXd R = CombineRewards(d.problem().rewards, test::PreferenceFor(d, w));
   return planner.Solve(d.problem(), d.model().Evaluate(theta), R, d.problem().tau, nullptr, "test");
 }
 

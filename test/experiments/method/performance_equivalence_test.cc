@@ -8,6 +8,7 @@
 #include "core/registry.h"
 #include "domains/builtin.h"
 #include "experiments/method/objective.h"
+#include "test/fixtures/domain_preferences.h"
 
 using namespace rdfl;
 
@@ -25,10 +26,7 @@ std::unique_ptr<Domain> Navigation(int size) {
 }
 
 // |W| points on the domain's P(w) plus λ = 1 at w_train (w_train 0.8 lies on the 21-point grid).
-std::vector<PreferenceTerm> Rdf(const Domain& d, int points) {
-  const Preference w = ParsePreference(d.defaults().w_train, d.problem().num_bases(), "w");
-  return RdfTerms(MakeQuadrature({d.defaults().pw, points, QuadratureRule::kTrapezoid}), w, 1.0);
-}
+std::vector<PreferenceTerm> Rdf(const Domain& d, int points) { return test::DefaultRdfTerms(d, points, 1.0); }
 
 ObjectiveOptions Reuse(Preconditioning kind) {
   ObjectiveOptions o;

@@ -40,7 +40,8 @@ bool Exists(const std::string& path) { return std::ifstream(path).good(); }
 std::string WriteRing(int K) {
   const std::string dir = test::Scratch(Cat("rows_ring_k", K));
   REQUIRE(RunCommand("rm -rf " + dir + " && mkdir -p " + dir).status == 0);
-  std::ofstream(dir + "/problem.json") << R"({"n": 3, "m": 2, "gamma": 0.9, "tau": 0.3})";
+  std::ofstream(dir + "/problem.json")
+      << R"({"n": 3, "m": 2, "gamma": 0.9, "tau": 0.3, "terminates": "any"})";
   std::ofstream(dir + "/P_true.mtx")
       << "%%MatrixMarket matrix coordinate real general\n6 3 9\n"
          "1 1 0.9\n2 2 0.7\n2 1 0.2\n3 2 0.9\n4 3 0.7\n4 2 0.2\n5 3 0.9\n6 1 0.7\n6 3 0.2\n";

@@ -178,7 +178,7 @@ TEST_CASE(
     "refused") {
   const std::string mdp = test::Scratch("store_test_mdp"), dir = test::Scratch("store_test_inputs");
   RunCommand("rm -rf " + mdp + " " + dir + " && mkdir -p " + mdp);
-  Write(mdp + "/problem.json", R"({"n": 3, "m": 2, "gamma": 0.9, "tau": 0.3})");
+  Write(mdp + "/problem.json", R"({"n": 3, "m": 2, "gamma": 0.9, "tau": 0.3, "terminates": "any"})");
   Write(mdp + "/P_true.mtx",
         "%%MatrixMarket matrix coordinate real general\n6 3 9\n"
         "1 1 0.9\n2 2 0.7\n2 1 0.2\n3 2 0.9\n4 3 0.7\n4 2 0.2\n5 3 0.9\n6 1 0.7\n6 3 0.2\n");
