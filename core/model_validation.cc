@@ -134,6 +134,7 @@ void ValidateModelClass(const ModelClass& model, const Problem& problem, const s
   // its mass somewhere, and an entry that stays 0 in it is a generous pattern (Python's
   // pattern=, the toy's box), not a lost branch.
   std::vector<char> filled(nnz, 0), deficit(pattern->rows, 0);
+  const bool seed_jets = !model.has_vector_jacobian_product();
   for (const auto& [label, theta] : TrialThetas(model)) {
     const std::string at = Cat(what, " at ", label, " ", FormatTheta(theta));
     std::vector<double> values(nnz + kGuard, Sentinel());
@@ -162,8 +163,10 @@ void ValidateModelClass(const ModelClass& model, const Problem& problem, const s
     // a branch or a cast on the Jet path can diverge).
     std::vector<Jet> jtheta(theta.size()), jvalues(nnz + kGuard, Jet(Sentinel()));
     // The first parameters seeded (a Jet carries kJetStride derivatives), so that an entry
-    // that is 0 here but moves with θ counts as filled.
-    for (int j = 0; j < theta.size(); ++j) jtheta[j] = j < kJetStride ? Jet(theta[j], j) : Jet(theta[j]);
+    // that is 0 here but moves with θ counts as filled; not for a model class by VJP, which
+    // may have no forward derivatives (Python's vjp= alone): there a value decides.
+    for (int j = 0; j < theta.size(); ++j)
+      jtheta[j] = j < kJetStride && seed_jets ? Jet(theta[j], j) : Jet(theta[j]);
     WithContext(Cat(at, " (Jet)"), [&] { model.Transitions(jtheta.data(), jvalues.data()); });
     for (int g = nnz; g < nnz + kGuard; ++g)
       if (!IsSentinel(jvalues[g].a))
@@ -203,7 +206,8 @@ void ValidateModelClass(const ModelClass& model, const Problem& problem, const s
   for (int k = 0; k < kSearchThetas && !unfilled.empty(); ++k) {
     for (int j = 0; j < lo.size(); ++j) {
       const double t = lo.size() == 1 ? (k + 0.5) / kSearchThetas : u(rng);
-      jtheta[j] = j < kJetStride ? Jet(lo[j] + t * (hi[j] - lo[j]), j) : Jet(lo[j] + t * (hi[j] - lo[j]));
+      jtheta[j] = j < kJetStride && seed_jets ? Jet(lo[j] + t * (hi[j] - lo[j]), j)
+                                              : Jet(lo[j] + t * (hi[j] - lo[j]));
     }
     WithContext(Cat(what, " (searching θ for never-filled entries)"),
                 [&] { model.Transitions(jtheta.data(), jvalues.data()); });
@@ -222,12 +226,11 @@ void ValidateModelClass(const ModelClass& model, const Problem& problem, const s
   }
 }
 
-void ValidateDomainModel(const Domain& domain, const std::string& name) {
+void ValidateDomainModel(const Domain& domain, const std::string& name, bool require_filled) {
   if (!domain.model().pattern())
     throw InputError(Cat("domain '", name, "': the model's pattern() returned nullptr"));
   ValidateDomain(domain, name);
-  ValidateModelClass(domain.model(), domain.problem(), Cat("domain '", name, "' model"),
-                     /*require_filled=*/true);
+  ValidateModelClass(domain.model(), domain.problem(), Cat("domain '", name, "' model"), require_filled);
 }
 
 }  // namespace rdfl

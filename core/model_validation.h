@@ -20,7 +20,8 @@ void ValidateModelClass(const ModelClass& model, const Problem& problem, const s
                         bool require_filled = false);
 
 // ValidateDomain (core/registry.h) followed by ValidateModelClass on the domain's model;
-// messages start "domain 'NAME'".
-void ValidateDomainModel(const Domain& domain, const std::string& name);
+// messages start "domain 'NAME'". `require_filled` is false where the pattern was widened
+// on purpose (Python's pattern=: entries P_θ may also use, so some may stay empty).
+void ValidateDomainModel(const Domain& domain, const std::string& name, bool require_filled = true);
 
 }  // namespace rdfl

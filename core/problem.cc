@@ -57,8 +57,7 @@ void Problem::Validate() const {
     throw InputError(Cat("problem: tau must be > 0 (got ", RoundTripText(tau), ")"));
   for (int row : termination.rows)
     if (row < 0 || row >= num_rows())
-      throw InputError(Cat("problem: termination names row ", row, " outside [0, n*m = ",
-                              num_rows(), ")"));
+      throw InputError(Cat("problem: termination names row ", row, " outside [0, n*m = ", num_rows(), ")"));
 }
 
 }  // namespace rdfl

@@ -42,7 +42,8 @@ void TransitionValuesModel::VectorJacobianProduct(const double*, const double* z
 TransitionValuesDomain::TransitionValuesDomain(const Domain& base,
                                                std::shared_ptr<const SparsityPattern> pattern,
                                                const Eigen::VectorXd* default_values)
-    : base_(base) {
+    : base_(base), problem_(base.problem()) {
+  problem_.termination = Termination::AnyRow();
   const ModelClass& inner = base.model();
   if (!pattern) pattern = inner.pattern();
   const SparsityPattern& own = *inner.pattern();

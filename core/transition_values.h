@@ -48,7 +48,10 @@ class TransitionValuesDomain final : public Domain {
  public:
   TransitionValuesDomain(const Domain& base, std::shared_ptr<const SparsityPattern> pattern = nullptr,
                          const Eigen::VectorXd* default_values = nullptr);
-  const Problem& problem() const override { return base_.problem(); }
+  // The base's problem with every row terminable: P's values are free in [0, 1] with rows
+  // at most one (θ's box), and an optimiser or gradcheck moving entries one at a time moves
+  // rows off one; their missing mass ends the episode, as in any terminating domain.
+  const Problem& problem() const override { return problem_; }
   const ModelClass& model() const override { return *model_; }
   const TransitionsD& true_transitions() const override { return base_.true_transitions(); }
   const Problem& true_problem() const override { return base_.true_problem(); }
@@ -62,6 +65,7 @@ class TransitionValuesDomain final : public Domain {
 
  private:
   const Domain& base_;
+  Problem problem_;
   std::unique_ptr<TransitionValuesModel> model_;
 };
 

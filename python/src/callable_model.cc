@@ -358,7 +358,8 @@ std::shared_ptr<PyDomain> MakeCallableModelDomain(py::handle P_true, py::handle 
   auto d = std::make_shared<PyDomain>();
   d->domain = std::make_unique<CallableModelDomain>(std::move(arrays), std::move(m));
   d->name = "tabular";
-  ValidateDomainModel(*d->domain, d->name);
+  // pattern= names entries P_θ may also use: some may stay empty at every θ tried.
+  ValidateDomainModel(*d->domain, d->name, /*require_filled=*/pattern.is_none());
   model_class.CheckJacobianAgainstDifferences();
   return d;
 }
