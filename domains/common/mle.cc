@@ -8,6 +8,17 @@
 
 namespace rdfl {
 
+Eigen::VectorXd FitExpectedCountsMle(const ModelClass& model, const TransitionsD& truth, std::uint64_t seed) {
+  if (truth.pattern.get() != model.pattern().get())
+    throw InputError("MLE: the expected counts need the truth on the model's own pattern");
+  std::vector<double> counts(truth.values.size());
+  for (std::size_t e = 0; e < counts.size(); ++e) counts[e] = 100.0 * truth.values[e];
+  AdamOptions adam;
+  adam.iterations = 200;
+  adam.learning_rate = 0.05;
+  return FitCountsMle(model, counts, adam, seed);
+}
+
 Eigen::VectorXd FitCountsMle(const ModelClass& model, const std::vector<double>& counts,
                              const AdamOptions& options, std::uint64_t seed) {
   const SeedPlan plan(model);

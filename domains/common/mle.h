@@ -9,6 +9,7 @@
 
 #include "core/adam.h"
 #include "core/model_class.h"
+#include "core/transitions.h"
 
 namespace rdfl {
 
@@ -16,5 +17,11 @@ namespace rdfl {
 // from SeededStart(model, seed), the same seeded start DF and RDF use.
 Eigen::VectorXd FitCountsMle(const ModelClass& model, const std::vector<double>& counts,
                              const AdamOptions& options, std::uint64_t seed);
+
+// The limit of many transitions sampled uniformly over (s, a) from `truth`, which lives on
+// the model's own pattern: counts ∝ P* (100 per unit of mass), fitted by 200 Adam steps at
+// learning rate 0.05. The exact-front domains (deep-sea-treasure, resource-gathering,
+// fruit-tree) fit their slip models this way.
+Eigen::VectorXd FitExpectedCountsMle(const ModelClass& model, const TransitionsD& truth, std::uint64_t seed);
 
 }  // namespace rdfl

@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "domains/common/mle.h"
+#include "domains/common/sigmoid.h"
 
 namespace rdfl {
 
@@ -27,12 +28,6 @@ struct Cells {
         if (r < kDepth[c]) index[r][c] = sea++;
   }
 };
-
-template <class T>
-T Sigmoid(const T& x) {
-  using std::exp;
-  return T(1.0) / (T(1.0) + exp(-x));
-}
 
 DomainDefaults DeepSeaTreasureDefaults() {
   DomainDefaults d;
@@ -115,13 +110,7 @@ DeepSeaTreasureDomain::DeepSeaTreasureDomain(DeepSeaTreasureOptions options)
 }
 
 Eigen::VectorXd DeepSeaTreasureDomain::FitMle(std::uint64_t seed) const {
-  // The limit of many transitions sampled uniformly over (s, a): counts ∝ P*.
-  std::vector<double> counts(true_.values.size());
-  for (std::size_t e = 0; e < counts.size(); ++e) counts[e] = 100.0 * true_.values[e];
-  AdamOptions adam;
-  adam.iterations = 200;
-  adam.learning_rate = 0.05;
-  return FitCountsMle(*model_, counts, adam, seed);
+  return FitExpectedCountsMle(*model_, true_, seed);
 }
 
 }  // namespace rdfl

@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "domains/common/mle.h"
+#include "domains/common/sigmoid.h"
 #include "domains/fruit_tree/fruit_tree_leaves.h"
 
 namespace rdfl {
@@ -22,12 +23,6 @@ const double* Leaf(int depth, int index) {
     default:
       return fruit_tree::kLeaves7[index];
   }
-}
-
-template <class T>
-T Sigmoid(const T& x) {
-  using std::exp;
-  return T(1.0) / (T(1.0) + exp(-x));
 }
 
 DomainDefaults FruitTreeDefaults() {
@@ -99,12 +94,7 @@ FruitTreeDomain::FruitTreeDomain(FruitTreeOptions options) : BasicDomain(FruitTr
 }
 
 Eigen::VectorXd FruitTreeDomain::FitMle(std::uint64_t seed) const {
-  std::vector<double> counts(true_.values.size());
-  for (std::size_t e = 0; e < counts.size(); ++e) counts[e] = 100.0 * true_.values[e];
-  AdamOptions adam;
-  adam.iterations = 200;
-  adam.learning_rate = 0.05;
-  return FitCountsMle(*model_, counts, adam, seed);
+  return FitExpectedCountsMle(*model_, true_, seed);
 }
 
 }  // namespace rdfl

@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "domains/common/mle.h"
+#include "domains/common/sigmoid.h"
 
 namespace rdfl {
 
@@ -18,12 +19,6 @@ constexpr int kDc[kActions] = {0, 0, -1, 1};
 
 int State(int cell, int gold, int gem) { return (cell * 2 + gold) * 2 + gem; }
 bool IsEnemy(int cell) { return cell == kEnemy1 || cell == kEnemy2; }
-
-template <class T>
-T Sigmoid(const T& x) {
-  using std::exp;
-  return T(1.0) / (T(1.0) + exp(-x));
-}
 
 DomainDefaults ResourceGatheringDefaults() {
   DomainDefaults d;
@@ -116,13 +111,7 @@ ResourceGatheringDomain::ResourceGatheringDomain(ResourceGatheringOptions option
 }
 
 Eigen::VectorXd ResourceGatheringDomain::FitMle(std::uint64_t seed) const {
-  // The limit of many transitions sampled uniformly over (s, a): counts ∝ P*.
-  std::vector<double> counts(true_.values.size());
-  for (std::size_t e = 0; e < counts.size(); ++e) counts[e] = 100.0 * true_.values[e];
-  AdamOptions adam;
-  adam.iterations = 200;
-  adam.learning_rate = 0.05;
-  return FitCountsMle(*model_, counts, adam, seed);
+  return FitExpectedCountsMle(*model_, true_, seed);
 }
 
 }  // namespace rdfl
