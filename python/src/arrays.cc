@@ -22,16 +22,33 @@ bool IsSparse(py::handle value) {
   return py::hasattr(value, "tocoo") && py::hasattr(value, "nnz") && py::hasattr(value, "shape");
 }
 
-// A list/tuple becomes a float64 array; anything else that is not an ndarray is refused.
+// A list/tuple of real numbers (int or float: not bool, str or complex) becomes a float64
+// array; anything else that is not an ndarray is refused. NumPy itself would cast '2' and
+// True to 2.0 and 1.0: the dtype NumPy infers without a cast says which it was.
 py::array AsArray(py::handle value, const std::string& name) {
   if (py::isinstance<py::array>(value)) return py::reinterpret_borrow<py::array>(value);
   if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
+    const auto expected = [&] {
+      return InputError(Cat(name,
+                            ": expected real numbers (a list or tuple of ints or floats, or a float64 "
+                            "array)"));
+    };
+    py::array inferred;
     try {
-      return py::array_t<double, py::array::c_style | py::array::forcecast>(
-          py::reinterpret_borrow<py::object>(value));
+      inferred = py::module_::import("numpy").attr("asarray")(value);
     } catch (const py::error_already_set&) {
-      throw InputError(Cat(name, ": expected numbers (a list or tuple of floats, or a float64 array)"));
+      throw expected();
     }
+    const char kind = inferred.dtype().kind();
+    if (kind != 'f' && kind != 'i' && kind != 'u') {
+      const std::string what = kind == 'b'   ? "booleans"
+                               : kind == 'U' ? "strings"
+                               : kind == 'c' ? "complex numbers"
+                                             : Cat("dtype ", DtypeName(inferred));
+      throw InputError(Cat(name, ": expected real numbers (got ", what,
+                           "; a list or tuple of ints or floats, or a float64 array)"));
+    }
+    return py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(inferred);
   }
   throw InputError(Cat(name, ": expected a float64 numpy array or a list of numbers (got ",
                        py::str(py::type::handle_of(value).attr("__name__")).cast<std::string>(), ")"));
@@ -88,13 +105,14 @@ Eigen::VectorXd VectorArg(py::handle value, const std::string& name, Eigen::Inde
   const py::array a = AsArray(value, name);
   CheckFloat64(a, name);
   if (a.ndim() != 1) throw InputError(Cat(name, ": expected a 1-D array (got ", a.ndim(), "-D)"));
-  if (!(a.flags() & py::array::c_style))
-    throw InputError(
-        Cat(name, ": the array is not contiguous (a strided view?); pass numpy.ascontiguousarray(x)"));
   if (expected_size >= 0 && a.shape(0) != expected_size)
     throw InputError(Cat(name, ": expected ", expected_size, " entries (got ", a.shape(0), ")"));
-  const double* data = static_cast<const double*>(a.data());
-  return Eigen::Map<const Eigen::VectorXd>(data, a.shape(0));
+  // Copied either way: a strided view (x[::2]) is read through its stride.
+  const py::array_t<double> typed = py::reinterpret_borrow<py::array_t<double>>(a);
+  const auto view = typed.unchecked<1>();
+  Eigen::VectorXd out(a.shape(0));
+  for (Eigen::Index i = 0; i < out.size(); ++i) out[i] = view(i);
+  return out;
 }
 
 MatrixMarket MatrixArg(py::handle value, const std::string& name) {

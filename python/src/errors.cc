@@ -1,18 +1,47 @@
 #include "errors.h"
 
+#include <cctype>
+#include <string>
+
 #include "core/error.h"
 
 namespace py = pybind11;
 
 namespace rdfl::python {
 
+// The engine's messages name the CLI's flags (`--lambda: must be in …`); from Python the
+// same setting is a keyword (`lam`, `w_train`, `pw_points`): every `--flag-name` token
+// reads as its keyword, '-' spelled '_', and --lambda as lam (docs/python.md).
+std::string PythonSpelling(const std::string& message) {
+  std::string out;
+  out.reserve(message.size());
+  for (std::size_t i = 0; i < message.size();) {
+    const bool starts = message.compare(i, 2, "--") == 0 && i + 2 < message.size() &&
+                        std::islower(static_cast<unsigned char>(message[i + 2])) &&
+                        (i == 0 || !std::isalnum(static_cast<unsigned char>(message[i - 1])));
+    if (!starts) {
+      out += message[i++];
+      continue;
+    }
+    std::size_t j = i + 2;
+    std::string key;
+    while (j < message.size() && (std::isalnum(static_cast<unsigned char>(message[j])) || message[j] == '-'))
+      key += message[j] == '-' ? '_' : message[j], ++j;
+    out += key == "lambda" ? "lam" : key;
+    i = j;
+  }
+  return out;
+}
+
 void RegisterErrors(py::module_& m) {
-  py::register_exception<NumericalError>(m, "NumericalError", PyExc_RuntimeError);
+  static py::exception<NumericalError> numerical(m, "NumericalError", PyExc_RuntimeError);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const InputError& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
+      PyErr_SetString(PyExc_ValueError, PythonSpelling(e.what()).c_str());
+    } catch (const NumericalError& e) {
+      PyErr_SetString(numerical.ptr(), PythonSpelling(e.what()).c_str());
     }
   });
 }

@@ -1,8 +1,8 @@
 #pragma once
 // Keyword arguments from Python set the same text fields the CLI's flags set
 // (experiments/api/settings.h, train_settings.h), and are resolved by the same code: the
-// same defaults, the same validation and the same one-line messages (which therefore
-// name the flag, e.g. `--w-train` for the keyword `w_train`).
+// same defaults, the same validation and the same one-line messages (naming the flag,
+// which errors.cc spells as the keyword on the way to Python: `w_train` for `--w-train`).
 #include <pybind11/pybind11.h>
 
 #include <functional>

@@ -1,5 +1,6 @@
 """Bad input from Python raises ValueError (or rdfl.NumericalError) with rdfl's one-line
 message; nothing crashes the interpreter."""
+import re
 import subprocess
 
 import numpy as np
@@ -21,8 +22,11 @@ def mixture():
     (np.zeros(2, dtype=np.int64), "theta: expected float64 values (got dtype int64)"),
     (np.zeros(2, dtype=np.float32), "theta: expected float64 values (got dtype float32)"),
     (np.array(["a", "b"]), "theta: expected float64 values"),
-    (np.zeros(4)[::2], "theta: the array is not contiguous"),
-    (["a", "b"], "theta: expected numbers"),
+    (["a", "b"], "theta: expected real numbers (got strings"),
+    (["2", "0"], "theta: expected real numbers (got strings"),
+    ([True, False], "theta: expected real numbers (got booleans"),
+    ((1j, 0.0), "theta: expected real numbers (got complex numbers"),
+    ([[0.0], [1.0, 2.0]], "theta: expected real numbers"),
     ("0,1", "theta: expected a float64 numpy array or a list of numbers (got str)"),
     ([np.nan, 0.0], "theta"),
     ([0.0, np.inf], "theta"),
@@ -36,6 +40,15 @@ def test_bad_theta_raises_value_error(mixture, theta, message):
             call(theta)
         assert message in str(info.value) and "\n" not in str(info.value)
     obj([0.0, 0.0])  # the objective still works after every refusal
+
+
+def test_theta_as_ints_tuples_or_a_strided_view_is_read_as_its_values(mixture):
+    obj = rdfl.Objective(mixture, "df")
+    reference = obj.value_and_grad(np.array([1.0, -2.0]))
+    strided = np.array([1.0, 5.0, -2.0, 7.0])[::2]
+    for theta in ([1, -2], (1.0, -2.0), [np.int64(1), np.float64(-2.0)], strided):
+        value, grad = obj.value_and_grad(theta)
+        assert value == reference[0] and np.array_equal(grad, reference[1])
 
 
 def tabular_errors():
@@ -97,17 +110,17 @@ def test_tabular_and_cli_name_the_same_fault(tmp_path, rdfl_binary):
     (lambda: rdfl.Domain("nope"), "nope"),
     (lambda: rdfl.Domain("toy", bogus=1), "bogus"),
     (lambda: rdfl.Domain("toy", spacing="abc"), "spacing"),
-    (lambda: rdfl.Domain("toy", seed=-1), "--seed"),
+    (lambda: rdfl.Domain("toy", seed=-1), "seed: "),
     (lambda: rdfl.Domain("toy", seed=True), "seed: expected a number or text (got a bool)"),
     (lambda: rdfl.Objective(rdfl.Domain("toy"), "xx"), "method: unknown objective 'xx' (accepted: df, rdf)"),
     (lambda: rdfl.Objective(rdfl.Domain("toy"), "rdf", pw="bogus"), "bogus"),
-    (lambda: rdfl.Objective(rdfl.Domain("toy"), "rdf", lam=float("nan")), "--lambda"),
-    (lambda: rdfl.Objective(rdfl.Domain("toy"), "rdf", threads=0), "--threads"),
-    (lambda: rdfl.Objective(rdfl.Domain("toy"), "rdf", w_train=[1, 2, 3]), "--w-train"),
+    (lambda: rdfl.Objective(rdfl.Domain("toy"), "rdf", lam=float("nan")), "lam: "),
+    (lambda: rdfl.Objective(rdfl.Domain("toy"), "rdf", threads=0), "threads: "),
+    (lambda: rdfl.Objective(rdfl.Domain("toy"), "rdf", w_train=[1, 2, 3]), "w_train: "),
     (lambda: rdfl.train(rdfl.Domain("toy"), "bogus"), "bogus"),
-    (lambda: rdfl.train(rdfl.Domain("toy"), "df", iterations=2.5), "--iterations"),
+    (lambda: rdfl.train(rdfl.Domain("toy"), "df", iterations=2.5), "iterations: "),
     (lambda: rdfl.evaluate(rdfl.Domain("toy"), [2.0]), "give exactly one of w=[...] or pw=SPEC"),
-    (lambda: rdfl.gradcheck(rdfl.Domain("toy"), objective="x"), "--objective"),
+    (lambda: rdfl.gradcheck(rdfl.Domain("toy"), objective="x"), "objective: "),
     (lambda: rdfl.load_plugin("/nonexistent/plugin.so"), "/nonexistent/plugin.so"),
     (lambda: rdfl.read_sweep("/nonexistent/sweep"), "/nonexistent/sweep"),
 ])
@@ -115,6 +128,15 @@ def test_bad_arguments_raise_value_error(call, message):
     with pytest.raises(ValueError) as info:
         call()
     assert message in str(info.value) and "\n" not in str(info.value)
+    assert "--" not in str(info.value)  # Python keywords, not the CLI's flags
+
+
+def keywords_for_flags(text):
+    """The CLI message as Python spells it: --flag-name -> flag_name, --lambda -> lam."""
+    def keyword(match):
+        name = match.group(1).replace("-", "_")
+        return "lam" if name == "lambda" else name
+    return re.sub(r"(?<![A-Za-z0-9])--([a-z][a-z0-9-]*)", keyword, text)
 
 
 @pytest.mark.parametrize("args, kwargs", [
@@ -125,13 +147,14 @@ def test_bad_arguments_raise_value_error(call, message):
     (["--planner", "magic"], dict(planner="magic")),
     (["--w-train", "1.5"], dict(w_train=1.5)),
 ])
-def test_messages_are_the_cli_messages(rdfl_binary, args, kwargs):
+def test_messages_are_the_cli_messages_with_keywords_for_flags(rdfl_binary, args, kwargs):
     out = subprocess.run([rdfl_binary, "train", "--domain", "toy", "--method", "rdf", *args],
                          capture_output=True, text=True)
     assert out.returncode == 2
     with pytest.raises(ValueError) as info:
         rdfl.train(rdfl.Domain("toy"), "rdf", **kwargs)
-    assert out.stderr.strip() == f"rdfl train: error: {info.value}"
+    assert keywords_for_flags(out.stderr.strip()) == f"rdfl train: error: {info.value}"
+    assert re.match(next(iter(kwargs)) + r"[: ]", str(info.value))  # names the keyword given
 
 
 def test_numerical_failure_is_rdfl_numerical_error_with_the_cli_message(tmp_path, rdfl_binary):
@@ -147,4 +170,4 @@ def test_numerical_failure_is_rdfl_numerical_error_with_the_cli_message(tmp_path
     out = subprocess.run([rdfl_binary, "gradcheck", "--domain", "file", "--domain-option", f"dir={tmp_path}"],
                          capture_output=True, text=True)
     assert out.returncode == 3
-    assert out.stderr.strip() == f"rdfl gradcheck: numerical failure: {info.value}"
+    assert keywords_for_flags(out.stderr.strip()) == f"rdfl gradcheck: numerical failure: {info.value}"

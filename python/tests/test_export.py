@@ -38,12 +38,12 @@ def test_export_equals_cli(rdfl_binary, tmp_path, domain, options, keywords, fla
 
 def test_export_bad_input(tmp_path):
     toy = rdfl.Domain("toy")
-    with pytest.raises(ValueError, match="--lambda"):
+    with pytest.raises(ValueError, match="^lam: "):
         rdfl.export(toy, tmp_path, lam=-1)
     with pytest.raises(ValueError, match="theta"):
         rdfl.export(toy, tmp_path, [1.0, 2.0])
-    with pytest.raises(ValueError, match="--theta"):
+    with pytest.raises(ValueError, match="^theta: "):
         rdfl.export(toy, tmp_path, [1e9])
-    with pytest.raises(ValueError, match="--out"):
+    with pytest.raises(ValueError, match="^out: "):
         rdfl.export(toy, "")
     assert not (tmp_path / "problem.json").exists()
