@@ -41,7 +41,9 @@ def configure_allocator():
 
 
 def domains():
-    """The registered domains: a list of {name, description, plugin} (plugin: its file, or "")."""
+    """The registered domains of both families: a list of {name, description, plugin, family}
+    (plugin: its file, or ""; family: "tabular" or "lqr"). rdfl.Domain builds the tabular
+    ones; an LQR domain is run with the rdfl binary (docs/python.md, "LQR domains")."""
     return _rdfl.domains()
 
 
@@ -125,12 +127,16 @@ class Objective:
         self.method = method
 
     def __call__(self, theta):
+        """J(theta), a float; theta: p numbers (float64 array of shape (p,), or a list)."""
         return self._impl(theta)
 
     def value_and_grad(self, theta):
+        """(J(theta), dJ/dtheta): a float and a float64 array of shape (p,), the implicit
+        gradient (paper Eq 8-9) unless grad_mode says otherwise; theta as for __call__."""
         return self._impl.value_and_grad(theta)
 
     def neg_value_and_grad(self, theta):
+        """(-J, -dJ/dtheta) for minimisers (scipy.optimize.minimize(..., jac=True))."""
         value, grad = self._impl.value_and_grad(theta)
         return -value, -grad
 
@@ -156,6 +162,7 @@ class Objective:
 
     @property
     def tau(self):
+        """The soft-Bellman temperature the objective plans with (float)."""
         return self._impl.tau
 
     @property
@@ -175,6 +182,7 @@ class Objective:
 
     @property
     def evaluations(self):
+        """How many times J was evaluated so far (int)."""
         return self._impl.evaluations
 
 
@@ -206,10 +214,12 @@ class TransitionObjective(Objective):
 
     @property
     def num_entries(self):
+        """The pattern's number of entries: the length of P's values (int)."""
         return len(self._impl.pattern[0])
 
     @property
     def bounds(self):
+        """[(0, 1)] per entry of P's values, the form scipy.optimize takes."""
         return [(0.0, 1.0)] * self.num_entries
 
 

@@ -138,11 +138,14 @@ py::object Export(const std::shared_ptr<PyDomain>& d, const std::string& out, py
 
 py::list Domains() {
   py::list out;
-  for (const auto& info : DomainRegistry::Global().List(DomainFamily::kTabular)) {
+  // Both families are listed; rdfl.Domain builds the tabular ones (an LQR name is refused
+  // with a message saying to use the rdfl binary: docs/python.md, "LQR domains").
+  for (const auto& info : DomainRegistry::Global().List()) {
     py::dict row;
     row["name"] = info.name;
     row["description"] = info.description;
     row["plugin"] = PluginOrigin(info.name);
+    row["family"] = ToString(info.family);
     out.append(row);
   }
   return out;

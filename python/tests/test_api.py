@@ -11,6 +11,20 @@ def test_domains_lists_the_builtin_domains():
     names = {d["name"]: d for d in rdfl.domains()}
     for name in ("toy", "cancer", "mountain-car", "navigation", "file"):
         assert name in names and names[name]["description"] and names[name]["plugin"] == ""
+        assert names[name]["family"] == "tabular"
+
+
+def test_lqr_domains_are_listed_and_refused_by_domain_with_the_binary_named():
+    """The Python module builds tabular domains only; the LQR family is listed and refused
+    with a message saying how to run it."""
+    lqr = [d["name"] for d in rdfl.domains() if d["family"] == "lqr"]
+    assert "linear-lqr" in lqr and "cancer-lqr" in lqr
+    for name in lqr:
+        with pytest.raises(ValueError) as info:
+            rdfl.Domain(name)
+        message = str(info.value)
+        assert message.startswith(f"rdfl.Domain: '{name}' is an LQR domain") and "\n" not in message
+        assert f"rdfl train --domain {name}" in message
 
 
 def test_domain_exposes_sizes_gamma_tau_bases_and_theta_box(toy):
