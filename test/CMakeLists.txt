@@ -56,6 +56,7 @@ add_executable(rdfl_tests
   experiments/method/health_bound_test.cc
   fixtures/high_precision_reference.cc
   fixtures/domain_preferences.cc
+  fixtures/gradient_report.cc
   integration/trust_input_test.cc
   solvers/gmres_test.cc
   autodiff/implicit_gradient_test.cc

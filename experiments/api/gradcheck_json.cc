@@ -35,20 +35,23 @@ GradientCheckOptions GradcheckSettings::Check() const {
   return check;
 }
 
+std::vector<PreferenceTerm> GradcheckSettings::Terms(const DomainDefaults& defaults, int K,
+                                                     Preference* w_train_out) const {
+  if (objective != "df" && objective != "rdf")
+    throw InputError(Cat("--objective: unknown objective ", Quoted(objective), " (accepted: df, rdf)"));
+  const Preference wt = ParsePreference(w_train.empty() ? defaults.w_train : w_train, K, "--w-train");
+  *w_train_out = wt;
+  if (objective == "df") return DfTerms(wt);
+  return RdfTerms(MakeQuadrature(pw.Resolve(defaults, K, &wt), &wt), wt, ParseLambda(lambda, "--lambda"));
+}
+
 nlohmann::json GradientCheckJson(const Domain& domain, const std::string& domain_name,
                                  const GradcheckSettings& s, const Eigen::VectorXd& theta,
                                  GradientCheckReport* report, GradientCheckOptions* check_used) {
-  if (s.objective != "df" && s.objective != "rdf")
-    throw InputError(Cat("--objective: unknown objective ", Quoted(s.objective), " (accepted: df, rdf)"));
+  Preference wt;
+  const auto terms = s.Terms(domain.defaults(), domain.problem().num_bases(), &wt);
   const GradientCheckOptions check = s.Check();
   domain.model().CheckTheta(theta, "--theta");
-  const int K = domain.problem().num_bases();
-  const Preference wt =
-      ParsePreference(s.w_train.empty() ? domain.defaults().w_train : s.w_train, K, "--w-train");
-  const auto terms = s.objective == "df"
-                         ? DfTerms(wt)
-                         : RdfTerms(MakeQuadrature(s.pw.Resolve(domain.defaults(), K, &wt), &wt), wt,
-                                    ParseLambda(s.lambda, "--lambda"));
   *report = CheckGradient(domain, terms, theta, s.solver.Objective("ift"), check);
   if (check_used) *check_used = check;
   nlohmann::json j = ToJson(*report);

@@ -79,6 +79,10 @@ struct GradcheckSettings {
   PwFlags pw;
   std::string w_train, objective = "df", lambda = "1", rtol = "1e-6", atol = "0", fd_step = "auto";
   GradientCheckOptions Check() const;  // --rtol, --atol, --fd-step parsed and validated
+  // The preference terms of --objective (df: w_train alone; rdf: P(w)'s quadrature and
+  // λ·w_train, Eq 7/10) for a domain with these defaults and K bases, either family;
+  // *w_train_out receives the training preference.
+  std::vector<PreferenceTerm> Terms(const DomainDefaults& defaults, int K, Preference* w_train_out) const;
 };
 nlohmann::json GradientCheckJson(const Domain& domain, const std::string& domain_name,
                                  const GradcheckSettings& settings, const Eigen::VectorXd& theta,

@@ -39,16 +39,9 @@ int RunLqrGradcheck(const DecisionDomain& domain, const GradcheckSettings& s, co
                     bool json, bool fd_step_given) {
   if (fd_step_given || s.atol != "0")
     throw InputError("--fd-step, --atol: tabular gradcheck options; an LQR domain's check takes --rtol only");
-  if (s.objective != "df" && s.objective != "rdf")
-    throw InputError(Cat("--objective: unknown objective ", Quoted(s.objective), " (accepted: df, rdf)"));
+  Preference wt;
+  const auto terms = s.Terms(domain.defaults(), domain.num_bases(), &wt);
   const Eigen::VectorXd theta = theta_text.empty() ? domain.default_theta() : ParseTheta(theta_text, domain);
-  const int K = domain.num_bases();
-  const Preference wt =
-      ParsePreference(s.w_train.empty() ? domain.defaults().w_train : s.w_train, K, "--w-train");
-  const auto terms = s.objective == "df"
-                         ? DfTerms(wt)
-                         : RdfTerms(MakeQuadrature(s.pw.Resolve(domain.defaults(), K, &wt), &wt), wt,
-                                    ParseLambda(s.lambda, "--lambda"));
   LqrGradientCheckOptions check;
   check.rtol_fd = ParseDouble(s.rtol, "--rtol");
   const LqrGradientCheckReport r = CheckLqrGradient(domain, terms, theta, s.solver.Objective("ift"), check);

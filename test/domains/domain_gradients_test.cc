@@ -7,22 +7,9 @@
 #include "domains/builtin.h"
 #include "experiments/method/gradcheck.h"
 #include "test/fixtures/domain_preferences.h"
+#include "test/fixtures/gradient_report.h"
 
 using namespace rdfl;
-
-namespace {
-
-void CheckReport(const GradientCheckReport& r) {
-  for (const auto& line : r.log) MESSAGE(line);
-  CHECK(r.ok);
-  CHECK(r.rel_error_fd <= 1e-6);
-  CHECK(r.rel_error_unrolled <= 1e-8);
-  CHECK(r.identity_residual <= 1e-10);
-  CHECK(r.taylor.passed);
-  CHECK(r.ift.cwiseAbs().maxCoeff() > 0.0);  // a zero gradient would pass FD trivially
-}
-
-}  // namespace
 
 TEST_CASE("every registered domain: DF and RDF gradients agree every way" *
           doctest::test_suite("statistical")) {
@@ -33,9 +20,9 @@ TEST_CASE("every registered domain: DF and RDF gradients agree every way" *
     const Preference w = ParsePreference(d->defaults().w_train, d->problem().num_bases(), "w");
     ObjectiveOptions options;
     INFO("domain ", info.name, " (DF)");
-    CheckReport(CheckGradient(*d, DfTerms(w), theta, options));
+    test::CheckCleanGradientReport(CheckGradient(*d, DfTerms(w), theta, options));
     INFO("domain ", info.name, " (RDF)");
-    CheckReport(CheckGradient(*d, test::DefaultRdfTerms(*d, 3), theta, options));
+    test::CheckCleanGradientReport(CheckGradient(*d, test::DefaultRdfTerms(*d, 3), theta, options));
   }
 }
 
@@ -87,7 +74,7 @@ TEST_CASE("directional gradient checks (for many parameters) agree with the full
   const GradientCheckReport r = CheckGradient(*d, terms, theta, ObjectiveOptions{}, check);
   CHECK(r.directional);
   CHECK(r.ift.size() == check.directions);
-  CheckReport(r);
+  test::CheckCleanGradientReport(r);
   const GradientCheckReport full = CheckGradient(*d, terms, theta, ObjectiveOptions{});
   CHECK_FALSE(full.directional);
   CHECK(full.ift.size() == theta.size());

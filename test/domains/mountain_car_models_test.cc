@@ -13,6 +13,7 @@
 #include "domains/mountain_car/mountain_car_domain.h"
 #include "domains/mountain_car/mountain_car_tied_model.h"
 #include "experiments/method/gradcheck.h"
+#include "test/fixtures/gradient_report.h"
 #include "test/test_util.h"
 
 using namespace rdfl;
@@ -44,16 +45,6 @@ Eigen::VectorXd InsideTheBox(const ModelClass& m, double t) {
   return theta;
 }
 
-void CheckReport(const GradientCheckReport& r) {
-  for (const auto& line : r.log) MESSAGE(line);
-  CHECK(r.ok);
-  CHECK(r.rel_error_fd <= 1e-6);
-  CHECK(r.rel_error_unrolled <= 1e-8);
-  CHECK(r.identity_residual <= 1e-10);
-  CHECK(r.taylor.passed);
-  CHECK(r.ift.cwiseAbs().maxCoeff() > 0.0);  // a zero gradient would pass FD trivially
-}
-
 }  // namespace
 
 TEST_CASE("mountain car classes: DF and RDF gradients agree every way (FD, unrolled Jets) for every model" *
@@ -68,11 +59,11 @@ TEST_CASE("mountain car classes: DF and RDF gradients agree every way (FD, unrol
     const PwOptions pw{car.defaults().pw, 3, QuadratureRule::kTrapezoid};
     for (const Eigen::VectorXd& theta : {car.model().default_theta(), InsideTheBox(car.model(), 1.3)}) {
       INFO("model=", c.model, " model_nodes=", c.model_nodes, " (DF) at ", theta.head(3).transpose());
-      CheckReport(CheckGradient(car, DfTerms(w), theta, ObjectiveOptions{}));
+      test::CheckCleanGradientReport(CheckGradient(car, DfTerms(w), theta, ObjectiveOptions{}));
     }
     INFO("model=", c.model, " model_nodes=", c.model_nodes, " (RDF)");
-    CheckReport(CheckGradient(car, RdfTerms(MakeQuadrature(pw), w, 0.5), car.model().default_theta(),
-                              ObjectiveOptions{}));
+    test::CheckCleanGradientReport(CheckGradient(car, RdfTerms(MakeQuadrature(pw), w, 0.5),
+                                                 car.model().default_theta(), ObjectiveOptions{}));
   }
 }
 
