@@ -58,6 +58,8 @@ add_executable(rdfl_tests
   fixtures/domain_preferences.cc
   fixtures/gradient_report.cc
   integration/trust_input_test.cc
+  integration/quadrature_flags_test.cc
+  integration/method_flags_test.cc
   solvers/gmres_test.cc
   autodiff/implicit_gradient_test.cc
   experiments/method/objective_test.cc

@@ -10,6 +10,7 @@
 #include "experiments/api/train_settings.h"
 #include "experiments/cli/commands.h"
 #include "experiments/io/version.h"
+#include "experiments/method/method_settings.h"
 #include "experiments/method/result_json.h"
 
 namespace rdfl::cli {
@@ -52,7 +53,8 @@ int RunCompare(const std::vector<std::string>& args) {
   // --lambda is a list here: every λ is tried for RDF and the best deployed J(avg) on --pw kept.
   TrainFlags single = flags;
   single.lambda.clear();
-  TrainSettings base = single.Resolve(*domain, Method::kDf);
+  TrainSettings base = single.Resolve(*domain, Method::kRdf);  // each method: ForMethod below
+  CheckFlagsApplyToMethods(base, method_list);
   std::vector<double> lambda_list{base.lambda};
   if (!flags.lambda.empty()) {
     lambda_list.clear();
@@ -84,8 +86,7 @@ int RunCompare(const std::vector<std::string>& args) {
     TrainSettings best_settings;
     bool have = false;
     for (double l : tried) {
-      TrainSettings s = base;
-      s.method = m;
+      TrainSettings s = ForMethod(base, m);
       s.lambda = l;
       std::cerr << "compare: training " << ToString(m) << (m == Method::kRdf ? Cat(" (lambda ", l, ")") : "")
                 << "\n";

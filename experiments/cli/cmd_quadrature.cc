@@ -67,9 +67,36 @@ std::string EstimateText(const std::optional<QuadratureErrorEstimate>& e, bool v
   return out.str();
 }
 
+// The engine's quadrature messages name train's flags (--pw-rule, --pw-points,
+// --pw-tolerance); this command compares rules, point counts and tolerances with its own
+// --rules, --points and --tolerances, and its messages must name those (issue 31, class 3).
+std::string QuadratureFlagNames(std::string message) {
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"--pw-rule", "--rules"},
+                                 {"--pw-points", "--points"},
+                                 {"--pw-tolerance", "--tolerances"}})
+    for (std::size_t at = message.find(from); at != std::string::npos;
+         at = message.find(from, at + to.size()))
+      message.replace(at, from.size(), to);
+  return message;
+}
+
+int RunQuadratureTable(const std::vector<std::string>& args);
+
 }  // namespace
 
 int RunQuadrature(const std::vector<std::string>& args) {
+  try {
+    return RunQuadratureTable(args);
+  } catch (const InputError& e) {
+    throw InputError(QuadratureFlagNames(e.what()));
+  } catch (const NumericalError& e) {
+    throw NumericalError(QuadratureFlagNames(e.what()));
+  }
+}
+
+namespace {
+
+int RunQuadratureTable(const std::vector<std::string>& args) {
   po::options_description desc(
       "rdfl quadrature: the error of the P(w) term of the RDF objective and of its gradient against a fine "
       "reference, for each --pw-rule and node count, with the time of one gradient (docs/performance.md)");
@@ -237,5 +264,7 @@ int RunQuadrature(const std::vector<std::string>& args) {
   }
   return 0;
 }
+
+}  // namespace
 
 }  // namespace rdfl::cli

@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/parse.h"
 #include "experiments/cli/sweep_axes.h"
+#include "experiments/method/method_settings.h"
 #include "experiments/sweep/input_fingerprint.h"
 
 namespace rdfl::cli {
@@ -42,10 +43,11 @@ SweepDefinition ResolveSweepDefinition(const TrainFlags& flags, const std::strin
   first.lambda = lambdas.empty() ? "" : Split(lambdas, ',').front();
   first.w_train = Split(w_trains, ',').front();
   SweepDefinition d;
-  d.base = first.Resolve(*domain, Method::kDf);
+  d.base = first.Resolve(*domain, Method::kRdf);  // each cell: ForMethod (sweep_definition.cc)
   d.domain = flags.solver.domain;
   d.domain_options = flags.solver.domain_options;
   for (const auto& m : Split(methods, ',')) d.methods.push_back(ParseMethod(Trim(m)));
+  CheckFlagsApplyToMethods(d.base, d.methods);
   // Refused here, not when the first True cell runs after the others have trained.
   if (std::find(d.methods.begin(), d.methods.end(), Method::kTrue) != d.methods.end() &&
       !domain->has_true_model())

@@ -9,6 +9,7 @@
 #include "core/parse.h"
 #include "core/rng.h"
 #include "experiments/io/json_io.h"
+#include "experiments/method/method_settings.h"
 #include "experiments/method/result_json.h"
 #include "experiments/method/solver_settings.h"
 #include "experiments/sweep/definition_cells.h"
@@ -250,8 +251,7 @@ void AppendCells(const SweepDefinition& d, int variant, std::vector<SweepCell>* 
             c.w_train_index = static_cast<int>(wi);
             c.seed_index = s;
             c.seed = DeriveSeed(d.root_seed, static_cast<std::uint64_t>(s));
-            c.settings = d.base;
-            c.settings.method = m;
+            c.settings = ForMethod(d.base, m);
             c.settings.lambda = lambda;
             c.settings.pw = d.pws[pi];
             c.settings.w_train = d.w_trains[wi];

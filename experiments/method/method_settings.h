@@ -1,0 +1,18 @@
+#pragma once
+// `compare` and `sweep` train several methods from one set of flags. The flags are resolved
+// once for RDF, the method every train flag applies to; each method then trains with the
+// settings that apply to it (docs/cli.md, "compare" and "sweep").
+#include <vector>
+
+#include "experiments/method/training.h"
+
+namespace rdfl {
+
+// `rdf_settings` for method m: --delta and --pw-tolerance (RDF only) are dropped for the
+// other methods, --anneal-tau (DF and RDF) for MLE and True.
+TrainSettings ForMethod(TrainSettings rdf_settings, Method m);
+
+// An RDF-only flag given while `methods` has no rdf is refused, naming --methods.
+void CheckFlagsApplyToMethods(const TrainSettings& rdf_settings, const std::vector<Method>& methods);
+
+}  // namespace rdfl
