@@ -12,11 +12,15 @@
 
 namespace rdfl {
 
+void ValidateGradcheckRtol(double rtol) {
+  if (!(rtol >= 0.0 && rtol < 1.0))
+    throw InputError(Cat("--rtol: must be a number in [0, 1) (got ", RoundTripText(rtol), ")"));
+}
+
 void GradientCheckOptions::Validate() const {
   if (max_full_params < 0) throw InputError("GradientCheckOptions.max_full_params: must be >= 0");
   if (directions < 1) throw InputError("GradientCheckOptions.directions: must be >= 1");
-  if (!(rtol >= 0.0 && rtol < 1.0))
-    throw InputError(Cat("--rtol: must be a number in [0, 1) (got ", RoundTripText(rtol), ")"));
+  ValidateGradcheckRtol(rtol);
   if (!(atol >= 0.0) || !std::isfinite(atol))
     throw InputError(Cat("--atol: must be a finite number >= 0 (got ", RoundTripText(atol), ")"));
   if (!(fd_step >= 0.0 && fd_step <= 0.1))

@@ -25,6 +25,9 @@
 
 namespace rdfl {
 
+// --rtol's one range for both families (the tabular and the LQR check): [0, 1).
+void ValidateGradcheckRtol(double rtol);
+
 struct GradientCheckOptions {
   // Up to this many parameters every component is checked; above it the check compares
   // directional derivatives along `directions` fixed pseudo-random ±1 vectors (one Jet

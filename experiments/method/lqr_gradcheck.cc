@@ -4,11 +4,12 @@
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "experiments/method/gradcheck.h"
 
 namespace rdfl {
 
 void LqrGradientCheckOptions::Validate() const {
-  if (!(rtol_fd > 0.0 && rtol_fd < 1.0)) throw InputError("--rtol: must be in (0, 1)");
+  ValidateGradcheckRtol(rtol_fd);
   if (!(rtol_modes > 0.0 && rtol_modes < 1.0))
     throw InputError("LQR gradcheck: rtol_modes must be in (0, 1)");
   if (!(taylor_step > 0.0 && taylor_step <= 0.5))

@@ -53,3 +53,17 @@ TEST_CASE("compare and sweep: a flag of rdf applies to the rdf runs, and names -
       RunRdfl("compare --methods mle,true" + kShort + " --anneal-tau 0.05 --anneal-stages 2"),
       "--anneal-tau: applies to df and rdf only, which --methods mle,true leaves out");
 }
+
+TEST_CASE("gradcheck: --rtol has one range, [0, 1), on either family") {
+  for (const std::string domain : {"toy --domain-option spacing=2", "linear-lqr"}) {
+    CAPTURE(domain);
+    for (const char* bad : {"1", "-1", "2", "1.5"})
+      test::CheckOneLineInputError(RunRdfl("gradcheck --domain " + domain + " --rtol " + bad),
+                                   Cat("--rtol: must be a number in [0, 1) (got ", bad, ")"));
+    for (const char* good : {"0", "0.5"}) {
+      const auto r = RunRdfl("gradcheck --domain " + domain + " --rtol " + good);
+      CHECK((r.status == 0 || r.status == 1));  // accepted: checked (1 = a comparison failed)
+      CHECK(r.err.find("--rtol") == std::string::npos);
+    }
+  }
+}
