@@ -6,6 +6,7 @@ add_executable(rdfl_tests
   test_main.cc
   test_util.cc
   experiments/report/aggregate_test.cc
+  experiments/report/separating_digits_test.cc
   experiments/reproduce/evidence_map_test.cc
   solvers/backward_induction_test.cc
   domains/cancer_test.cc

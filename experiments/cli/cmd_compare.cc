@@ -1,9 +1,7 @@
 // rdfl compare: the main job. Trains MLE, DF, RDF and True on one domain and prints
 // the paper's comparison table: θ, J(w_train) and J(avg) on each evaluation region.
 #include <cmath>
-#include <iomanip>
 #include <iostream>
-#include <sstream>
 
 #include "core/error.h"
 #include "core/parse.h"
@@ -11,6 +9,7 @@
 #include "experiments/cli/commands.h"
 #include "experiments/io/version.h"
 #include "experiments/method/result_json.h"
+#include "experiments/report/separating_digits.h"
 
 namespace rdfl::cli {
 
@@ -21,12 +20,6 @@ std::size_t DisplayWidth(const std::string& text) {
   std::size_t width = 0;
   for (unsigned char c : text) width += (c & 0xC0) != 0x80;
   return width;
-}
-
-std::string Fixed2(double v) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(2) << v;
-  return out.str();
 }
 
 }  // namespace
@@ -143,11 +136,22 @@ int RunCompare(const std::vector<std::string>& args) {
   for (std::size_t k = 0; k < regions.size(); ++k)
     std::cout << cell("J(avg) " + regions[k].spec, region_width[k]);
   std::cout << "\n";
+  // Each return column with the decimals that tell its rows apart (at most 6 significant
+  // digits): returns near 1 read the same at 2 decimals.
+  std::vector<double> J_train_column;
+  std::vector<std::vector<double>> J_avg_columns(regions.size());
   for (const auto& row : rows) {
+    J_train_column.push_back(row.J_train);
+    for (std::size_t k = 0; k < row.J_avg.size(); ++k) J_avg_columns[k].push_back(row.J_avg[k]);
+  }
+  const std::vector<std::string> J_train_text = FormatSeparating(J_train_column);
+  std::vector<std::vector<std::string>> J_avg_text;
+  for (const auto& column : J_avg_columns) J_avg_text.push_back(FormatSeparating(column));
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const Row& row = rows[r];
     std::cout << cell(row.method, 7) << cell(row.theta, theta_width) << cell(row.lambda, lambda_width)
-              << cell(Fixed2(row.J_train), 12);
-    for (std::size_t k = 0; k < row.J_avg.size(); ++k)
-      std::cout << cell(Fixed2(row.J_avg[k]), region_width[k]);
+              << cell(J_train_text[r], 12);
+    for (std::size_t k = 0; k < row.J_avg.size(); ++k) std::cout << cell(J_avg_text[k][r], region_width[k]);
     std::cout << "\n";
   }
   if (!out.empty()) WriteFileAtomic(out, result.dump(2) + "\n");
