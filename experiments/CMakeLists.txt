@@ -39,7 +39,7 @@ target_link_libraries(rdfl_sweep PUBLIC rdfl_method)
 add_library(rdfl_report
   report/aggregate.cc report/gnuplot.cc report/simplex_plot.cc report/metrics_table.cc
   report/method_style.cc report/figure_index.cc report/returns_figure.cc report/verdicts.cc
-  report/separating_digits.cc)
+  report/separating_digits.cc report/lambda_selection.cc)
 target_link_libraries(rdfl_report PUBLIC rdfl_method)
 
 add_library(rdfl_reproduce reproduce/reproduce.cc reproduce/figures.cc reproduce/lqr_rows.cc

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "core/error.h"
@@ -15,6 +16,7 @@
 #include "experiments/report/aggregate.h"
 #include "experiments/report/figure_index.h"
 #include "experiments/report/gnuplot.h"
+#include "experiments/report/lambda_selection.h"
 #include "experiments/report/metrics_table.h"
 #include "experiments/report/returns_figure.h"
 #include "experiments/report/simplex_plot.h"
@@ -42,6 +44,12 @@ const MethodStats& DfStats(const std::vector<MethodStats>& group) {
   for (const auto& m : group)
     if (m.method == "df") return m;
   throw InputError("select-lambda: a group without df cells");  // DeltaCurve is empty then
+}
+
+const MethodStats& RdfAt(const std::vector<MethodStats>& group, double lambda) {
+  for (const auto& m : group)
+    if (m.method == "rdf" && m.lambda == lambda) return m;
+  throw InputError(Cat("select-lambda: no rdf cells at lambda ", lambda));  // DeltaCurve came from them
 }
 
 std::string NoLambdaAdvice(const std::vector<DeltaPoint>& curve, double df_J_avg) {
@@ -311,8 +319,8 @@ int RunPlot(const std::vector<std::string>& args) {
 
 int RunSelectLambda(const std::vector<std::string>& args) {
   po::options_description desc(
-      "rdfl select-lambda: the smallest λ whose training-return loss against DF is within δ (paper Eq 6, Fig "
-      "6)");
+      "rdfl select-lambda: the smallest λ whose training-return loss against DF is within δ (paper Fig 6), "
+      "and the λ with the best J(avg) among those (paper Eq 6), saying when they differ");
   std::string dir, delta_text;
   desc.add_options()("dir", po::value(&dir)->required(),
                      "the sweep folder (also the first positional argument)")(
@@ -338,19 +346,30 @@ int RunSelectLambda(const std::vector<std::string>& args) {
     // w_train as the rows wrote it: a number for K = 2, a K-vector otherwise.
     nlohmann::json j{{"w_train", nlohmann::json::parse(key.w_train)}, {"pw", key.pw}, {"delta", delta}};
     if (!key.setting.empty()) j["setting"] = key.setting;
-    const DeltaPoint* pick = nullptr;
-    for (const auto& p : curve)  // sorted by λ
-      if (p.delta <= delta) {
-        pick = &p;
-        break;
-      }
+    // The paper's rule (Fig 6: the smallest feasible λ) and Eq 6's (the best J(avg) among
+    // the feasible λ); both are reported, and whether they differ.
+    const LambdaSelection selection = SelectLambda(curve, delta);
+    const std::optional<DeltaPoint>& pick = selection.smallest_feasible;
+    const std::optional<DeltaPoint>& best = selection.best_feasible;
+    // Paired by seed: how much J(avg) Eq 6's λ gains over the paper's.
+    Stat gain;
+    if (selection.rules_differ())
+      gain =
+          PairedDifference(RdfAt(methods, best->lambda), RdfAt(methods, pick->lambda), &MethodStats::J_avg);
     if (pick) {
       ++found;
       j["lambda"] = pick->lambda;
       j["achieved_delta"] = pick->delta;
       j["J_avg"] = pick->J_avg;
+      j["best_feasible"] = {{"lambda", best->lambda}, {"delta", best->delta}, {"J_avg", best->J_avg}};
+      j["rules_differ"] = selection.rules_differ();
+      if (selection.rules_differ())
+        j["J_avg_gain"] = {
+            {"mean", gain.mean()}, {"stderror", gain.stderror()}, {"seeds", gain.values.size()}};
     } else {
       j["lambda"] = nullptr;
+      j["best_feasible"] = nullptr;
+      j["rules_differ"] = false;
     }
     nlohmann::json all = nlohmann::json::array();
     for (const auto& p : curve) all.push_back({{"lambda", p.lambda}, {"delta", p.delta}, {"J_avg", p.J_avg}});
@@ -359,9 +378,15 @@ int RunSelectLambda(const std::vector<std::string>& args) {
     if (!vm["json"].as<bool>()) {
       text << (key.setting.empty() ? "" : key.setting + ", ") << "w_train = " << key.w_train
            << ", P(w) = " << key.pw << ": ";
-      if (pick)
+      if (pick && !selection.rules_differ())
         text << "lambda = " << pick->lambda << " (delta " << pick->delta << " <= " << delta << ", J(avg) "
-             << pick->J_avg << ")\n";
+             << pick->J_avg << "; also Eq 6's choice, the best J(avg) with delta <= " << delta << ")\n";
+      else if (pick)
+        text << "lambda = " << pick->lambda << " (delta " << pick->delta << " <= " << delta << ", J(avg) "
+             << pick->J_avg << "); the rules differ: Eq 6 (the best J(avg) with delta <= " << delta
+             << ") takes lambda = " << best->lambda << " (delta " << best->delta << ", J(avg) " << best->J_avg
+             << ", " << (gain.mean() >= 0 ? "+" : "") << gain.mean() << " paired over " << gain.values.size()
+             << (gain.values.size() == 1 ? " seed, no s.e." : Cat(" seeds, s.e. ", gain.stderror())) << ")\n";
       else
         text << "no lambda in the sweep keeps delta <= " << delta << ": "
              << NoLambdaAdvice(curve, DfStats(methods).J_avg.mean()) << "\n";

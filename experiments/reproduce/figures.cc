@@ -269,9 +269,11 @@ std::string LambdaFigures(const std::vector<nlohmann::json>& rows, const std::st
     md << "| " << curve[i].lambda << " | " << Fixed(rdf[i]->J_train.mean()) << " | "
        << Fixed(rdf[i]->J_avg.mean()) << " | " << Fixed(curve[i].delta, 2) << " ± "
        << Fixed(curve[i].delta_stderror, 2) << " |\n";
-  md << "\nA practitioner picks δ and takes the smallest λ whose δ(λ) is within it: `build/rdfl "
+  md << "\nA practitioner picks δ and takes the smallest λ whose δ(λ) is within it (paper Fig 6): "
+        "`build/rdfl "
         "select-lambda DIR --delta D` "
-        "on a sweep folder.\n\n![Fig 7](figures/fig7_lambda_cancer.png)\n![Fig "
+        "on a sweep folder, which also prints Eq 6's choice (the best J(avg) among the λ within δ) and says "
+        "when the two differ.\n\n![Fig 7](figures/fig7_lambda_cancer.png)\n![Fig "
         "6](figures/fig6_delta_cancer.png)\n\n";
   return md.str();
 }

@@ -2,14 +2,18 @@
 // definition changed, torn last lines, shards, and determinism.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <set>
 
 #include "core/registry.h"
 #include "domains/builtin.h"
+#include "experiments/report/lambda_selection.h"
 #include "experiments/sweep/definition_cells.h"
 #include "experiments/sweep/results_store.h"
 #include "experiments/sweep/sweep_definition.h"
@@ -233,4 +237,130 @@ TEST_CASE("select-lambda: when no λ qualifies, the advice follows the shape of 
   CHECK(ok.out.find("P(w) = uniform:0:1: lambda = 0 (delta 4") != std::string::npos);
   CHECK(ok.out.find("P(w) = uniform:0.5:1: lambda = 1 (delta 4") != std::string::npos);
   RunCommand("rm -rf " + dir);
+}
+
+TEST_CASE(
+    "select-lambda: reports the paper's smallest feasible λ and Eq 6's best J(avg), and when they differ") {
+  const std::string dir = test::Scratch("sweep_test_select_rules");
+  RunCommand("rm -rf " + dir + " && mkdir -p " + dir);
+  // DF J_train 10 on both seeds. Per group, RDF's J_train and J(avg) at λ = 0, 1, 10:
+  // - uniform:0.5:1: δ < 0 everywhere (RDF beats DF at w_train too) and J(avg) grows with
+  //   λ: the paper's rule takes λ = 0, the worst J(avg); Eq 6 takes λ = 10.
+  // - uniform:0:1: δ < 0 everywhere and J(avg) falls with λ: both take λ = 0.
+  // - uniform:0.25:1: δ = 5, 1, 0, so with D = 2 λ = 1 and 10 are feasible, J(avg) 3, 1, 2:
+  //   λ = 1 by the paper's rule, λ = 10 by Eq 6 (λ = 0 has the best J(avg) but is infeasible).
+  struct Group {
+    std::vector<double> J_train, J_avg;
+  };
+  const std::map<std::string, Group> groups = {{"uniform:0.5:1", {{11, 12, 13}, {1, 2, 3}}},
+                                               {"uniform:0:1", {{11, 12, 13}, {3, 2, 1}}},
+                                               {"uniform:0.25:1", {{5, 9, 10}, {3, 1, 2}}}};
+  std::vector<nlohmann::json> rows;
+  std::vector<std::string> pws;
+  int index = 0;
+  for (const auto& [pw, g] : groups) {
+    pws.push_back(pw);
+    for (int seed = 0; seed < 2; ++seed) {
+      rows.push_back(Row(index++, "df", 0.0, pw, seed, 10.0, 0.0));
+      for (std::size_t l = 0; l < 3; ++l) {
+        // Seed noise that grows with λ: the paired J(avg) gain of λ = 10 over λ = 0 is
+        // 2 ± 0.2 per seed (mean 2, standard error 0.2).
+        const double noise = (seed == 0 ? 0.1 : -0.1) * static_cast<double>(l);
+        rows.push_back(Row(index++, "rdf", std::vector<double>{0, 1, 10}[l], pw, seed, g.J_train[l],
+                           g.J_avg[l] + noise));
+      }
+    }
+  }
+  WriteSweep(dir, rows, pws);
+  const auto r = RunRdfl("select-lambda " + dir + " --delta 2");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto line = [&](const std::string& pw) {
+    const std::size_t at = r.out.find("P(w) = " + pw + ":");
+    REQUIRE(at != std::string::npos);
+    return r.out.substr(at, r.out.find('\n', at) - at);
+  };
+  INFO(r.out);
+  CHECK(line("uniform:0.5:1")
+            .find(": lambda = 0 (delta -1 <= 2, J(avg) 1); the rules differ: Eq 6 (the best "
+                  "J(avg) with delta <= 2) takes lambda = 10 (delta -3, J(avg) 3, +2 paired "
+                  "over 2 seeds, s.e. 0.2)") != std::string::npos);
+  CHECK(line("uniform:0:1").find(": lambda = 0 (delta -1 <= 2, J(avg) 3; also Eq 6's choice") !=
+        std::string::npos);
+  CHECK(line("uniform:0.25:1").find(": lambda = 1 (delta 1 <= 2, J(avg) 1); the rules differ: Eq 6") !=
+        std::string::npos);
+  CHECK(line("uniform:0.25:1").find("takes lambda = 10 (delta 0, J(avg) 2,") != std::string::npos);
+
+  const auto js = RunRdfl("select-lambda " + dir + " --delta 2 --json");
+  REQUIRE(js.status == 0);
+  std::map<std::string, nlohmann::json> by_pw;
+  const nlohmann::json document = nlohmann::json::parse(js.out);
+  for (const auto& g : document["groups"]) by_pw[g["pw"].get<std::string>()] = g;
+  const auto& up = by_pw.at("uniform:0.5:1");
+  CHECK(up["lambda"] == 0.0);
+  CHECK(up["best_feasible"]["lambda"] == 10.0);
+  CHECK(up["best_feasible"]["delta"].get<double>() == doctest::Approx(-3.0));
+  CHECK(up["best_feasible"]["J_avg"].get<double>() == doctest::Approx(3.0));
+  CHECK(up["rules_differ"] == true);
+  CHECK(up["J_avg_gain"]["mean"].get<double>() == doctest::Approx(2.0));
+  CHECK(up["J_avg_gain"]["stderror"].get<double>() == doctest::Approx(0.2));
+  CHECK(up["J_avg_gain"]["seeds"] == 2);
+  const auto& down = by_pw.at("uniform:0:1");
+  CHECK(down["lambda"] == 0.0);
+  CHECK(down["best_feasible"]["lambda"] == 0.0);
+  CHECK(down["rules_differ"] == false);
+  CHECK_FALSE(down.contains("J_avg_gain"));
+  CHECK(by_pw.at("uniform:0.25:1")["best_feasible"]["lambda"] == 10.0);
+
+  // D = 0: in uniform:0.25:1 only λ = 10 (δ = 0) is feasible, so both rules take it.
+  const auto tight = RunRdfl("select-lambda " + dir + " --delta 0 --json");
+  CHECK(tight.status == 0);
+  const nlohmann::json tight_document = nlohmann::json::parse(tight.out);
+  int seen = 0;
+  for (const auto& g : tight_document["groups"])
+    if (g["pw"] == "uniform:0.25:1") {
+      ++seen;
+      CHECK(g["lambda"] == 10.0);  // δ = 0 ≤ 0
+      CHECK(g["best_feasible"]["lambda"] == 10.0);
+      CHECK(g["rules_differ"] == false);
+    }
+  CHECK(seen == 1);
+  RunCommand("rm -rf " + dir);
+}
+
+TEST_CASE("select-lambda rules: on random δ(λ) curves, Fig 6 is the smallest feasible λ and Eq 6 the best") {
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int differ = 0, infeasible = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    std::vector<DeltaPoint> curve;
+    const int n = 1 + static_cast<int>(rng() % 6);
+    for (int i = 0; i < n; ++i)
+      curve.push_back({std::pow(10.0, i - 1.0), unit(rng), 0.0, std::round(4.0 * unit(rng))});  // ties in J
+    std::shuffle(curve.begin(), curve.end(), rng);
+    const double D = 0.5 * unit(rng);
+    const LambdaSelection s = SelectLambda(curve, D);
+    bool any = false;
+    for (const auto& p : curve) any |= p.delta <= D;
+    REQUIRE(s.smallest_feasible.has_value() == any);
+    REQUIRE(s.best_feasible.has_value() == any);
+    if (!any) {
+      ++infeasible;
+      CHECK_FALSE(s.rules_differ());
+      continue;
+    }
+    CHECK(s.smallest_feasible->delta <= D);
+    CHECK(s.best_feasible->delta <= D);
+    for (const auto& p : curve) {
+      if (p.delta > D) continue;
+      CHECK(s.smallest_feasible->lambda <= p.lambda);
+      CHECK(s.best_feasible->J_avg >= p.J_avg);
+      if (p.J_avg == s.best_feasible->J_avg) CHECK(s.best_feasible->lambda <= p.lambda);  // ties: smaller λ
+    }
+    CHECK(s.best_feasible->J_avg >= s.smallest_feasible->J_avg);
+    CHECK(s.rules_differ() == (s.best_feasible->lambda != s.smallest_feasible->lambda));
+    differ += s.rules_differ();
+  }
+  CHECK(differ > 100);
+  CHECK(infeasible > 50);
 }
