@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/parse.h"
 #include "core/rng.h"
+#include "experiments/method/zero_gradient_note.h"
 #include "solvers/planner.h"
 
 namespace rdfl {
@@ -256,6 +257,17 @@ GradientCheckReport CheckGradient(const Domain& domain, const std::vector<Prefer
   const Eigen::MatrixXd X =
       ImplicitQJacobian(P, sol.pi, problem.num_actions, problem.gamma, planner.jacobian_lu(), B);
   r.identity_residual = ImplicitIdentityResidual(P, sol.pi, problem.num_actions, problem.gamma, X, B);
+
+  // A zero IFT gradient: say which cause the FD comparison points to (train, without FD,
+  // can only guess a Jet overload that drops θ's derivatives).
+  int greedy_states = 0;
+  for (int s = 0; s < problem.num_states; ++s)
+    greedy_states +=
+        1.0 - sol.pi.segment(s * problem.num_actions, problem.num_actions).maxCoeff() < kGreedyToRounding;
+  if (const std::string note = ZeroGradientNote(
+          {r.ift, r.unrolled, r.fd, r.fd_passed, r.gradient_floor, greedy_states, problem.num_states, tau});
+      !note.empty())
+    r.warnings.push_back(note);
 
   // Taylor test along a fixed pseudo-random direction scaled to the bounds.
   Rng rng(0x7a11);

@@ -102,8 +102,10 @@ struct GradientCheckReport {
   GradientHealth health;
   GradientCheckOptions options;  // as used
   bool ok = false;
-  std::vector<std::string> log;       // one line per failed check, naming both sides
-  std::vector<std::string> warnings;  // one line per component the FD could not judge
+  std::vector<std::string> log;  // one line per failed check, naming both sides
+  // One line per component the FD could not judge, and one if the IFT gradient is zero
+  // (what that means here: experiments/method/zero_gradient_note.h).
+  std::vector<std::string> warnings;
 };
 
 GradientCheckReport CheckGradient(const Domain& domain, const std::vector<PreferenceTerm>& terms,
