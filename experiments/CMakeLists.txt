@@ -22,7 +22,8 @@ add_library(rdfl_method
   method/decision_domain_lqr.cc method/decision_domain_tabular.cc method/deployment.cc method/lqr_gradcheck.cc
   method/gradcheck.cc method/lqr_objective.cc method/training.cc method/objective.cc method/objective_terms.cc
   method/quadrature_error.cc method/solver_settings.cc method/basis_returns.cc method/mo_metrics.cc
-  method/result_json.cc method/method_settings.cc)
+  method/result_json.cc method/method_settings.cc
+  method/zero_gradient_note.cc)
 target_link_libraries(rdfl_method PUBLIC rdfl_io rdfl_domains rdfl_autodiff rdfl_solvers rdfl_core
   nlohmann_json::nlohmann_json Threads::Threads)
 
@@ -38,7 +39,8 @@ target_link_libraries(rdfl_sweep PUBLIC rdfl_method)
 
 add_library(rdfl_report
   report/aggregate.cc report/gnuplot.cc report/simplex_plot.cc report/metrics_table.cc
-  report/method_style.cc report/figure_index.cc report/returns_figure.cc report/verdicts.cc)
+  report/method_style.cc report/figure_index.cc report/returns_figure.cc report/verdicts.cc
+  report/separating_digits.cc report/lambda_selection.cc)
 target_link_libraries(rdfl_report PUBLIC rdfl_method)
 
 add_library(rdfl_reproduce reproduce/reproduce.cc reproduce/figures.cc reproduce/lqr_rows.cc
