@@ -135,7 +135,7 @@ void RegisterBuiltinDomains() {
         "resource-gathering",
         "Barrett & Narayanan 2008's resource gathering as MO-Gymnasium defines it (K = 3: killed, "
         "gold, gem), a 4-parameter slip model (docs/domains/resource-gathering.md); options gamma "
-        "(0.96), tau (0.05)",
+        "(0.96), tau (0.01)",
         [](const DomainConfig& config) {
           ResourceGatheringOptions o;
           o.gamma = config.GetDouble("gamma", o.gamma, 0.5, 1.0);

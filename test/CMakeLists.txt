@@ -169,8 +169,10 @@ endif()
 
 # doctest_discover_tests cuts a TEST_CASE name at ';' (a CMake list separator): such a
 # case would be registered under a name that matches nothing and pass without running.
+# An unclosed '[' ("[0, 1)") is as bad: CMake does not split a list inside brackets, so the
+# cases after it merge into one add_test that fails to register.
 add_test(NAME test_names_have_no_semicolons
-  COMMAND sh -c "! grep -rn --include=*.cc 'TEST_CASE(\"[^\"]*;' ${CMAKE_CURRENT_SOURCE_DIR}")
+  COMMAND sh -c "! grep -rn --include=*.cc -e 'TEST_CASE(\"[^\"]*;' -e 'TEST_CASE(\"[^\"]*\\[[^]\"]*\"' ${CMAKE_CURRENT_SOURCE_DIR}")
 
 # The oracle bound of docs/performance.md at a tiny size. The program checks that every
 # count it reports is that of a real solution (true residual within 10x the tolerance)

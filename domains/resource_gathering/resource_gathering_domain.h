@@ -23,7 +23,7 @@ namespace rdfl {
 
 struct ResourceGatheringOptions {
   double gamma = 0.96;
-  double tau = 0.05;
+  double tau = 0.01;  // at 0.02 and above even the greedy policy of the soft Q brings nothing home
 };
 
 class ResourceGatheringModel final : public ModelClass {

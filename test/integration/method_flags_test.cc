@@ -54,7 +54,7 @@ TEST_CASE("compare and sweep: a flag of rdf applies to the rdf runs, and names -
       "--anneal-tau: applies to df and rdf only, which --methods mle,true leaves out");
 }
 
-TEST_CASE("gradcheck: --rtol has one range, [0, 1), on either family") {
+TEST_CASE("gradcheck: --rtol has one range (from 0 to below 1) and one message on either family") {
   for (const std::string domain : {"toy --domain-option spacing=2", "linear-lqr"}) {
     CAPTURE(domain);
     for (const char* bad : {"1", "-1", "2", "1.5"})
