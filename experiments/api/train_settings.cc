@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "core/parse.h"
 #include "experiments/io/version.h"
+#include "experiments/method/method_settings.h"
 #include "experiments/method/result_json.h"
 
 namespace rdfl::cli {
@@ -78,6 +79,7 @@ TrainSettings TrainFlags::Resolve(const DecisionDomain& domain, Method method) c
   s.evaluation.planner = s.objective.planner;
   s.Validate();
   domain.CheckApplicable(s.objective);
+  CheckSettingsApplyToFamily(domain, s);
   return s;
 }
 

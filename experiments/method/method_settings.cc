@@ -16,6 +16,12 @@ TrainSettings ForMethod(TrainSettings s, Method m) {
   return s;
 }
 
+void CheckSettingsApplyToFamily(const DecisionDomain& domain, const TrainSettings& s) {
+  if (s.pw_tolerance && !domain.tabular())
+    throw InputError(Cat("--pw-tolerance: applies to tabular domains only (this one is ",
+                         ToString(domain.family()), "; choose --pw-points instead)"));
+}
+
 void CheckFlagsApplyToMethods(const TrainSettings& s, const std::vector<Method>& methods) {
   const auto has = [&](Method m) { return std::find(methods.begin(), methods.end(), m) != methods.end(); };
   std::string listed;

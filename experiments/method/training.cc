@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/parse.h"
 #include "core/rng.h"
+#include "experiments/method/method_settings.h"
 
 namespace rdfl {
 
@@ -328,9 +329,7 @@ TrainResult Train(const DecisionDomain& domain, const TrainSettings& settings) {
     throw InputError(Cat("--method true: not applicable to this ", ToString(domain.family()),
                          " domain: its truth is a nonlinear simulator, which the linear planner "
                          "cannot plan in"));
-  if (settings.pw_tolerance && !domain.tabular())
-    throw InputError(Cat("--pw-tolerance: applies to tabular domains only (this one is ",
-                         ToString(domain.family()), "; choose --pw-points instead)"));
+  CheckSettingsApplyToFamily(domain, settings);
   const auto start = std::chrono::steady_clock::now();
   const Quadrature quadrature = MakeQuadrature(settings.pw, &settings.w_train);
   TrainResult result;
