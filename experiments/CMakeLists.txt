@@ -20,7 +20,7 @@ target_link_libraries(rdfl_io PUBLIC rdfl_core nlohmann_json::nlohmann_json)
 
 add_library(rdfl_method
   method/decision_domain_lqr.cc method/decision_domain_tabular.cc method/deployment.cc method/lqr_gradcheck.cc
-  method/gradcheck.cc method/lqr_objective.cc method/training.cc method/objective.cc method/objective_terms.cc
+  method/gradcheck.cc method/lqr_objective.cc method/training.cc method/objective.cc method/objective_terms.cc method/pw_schedule.cc
   method/quadrature_error.cc method/solver_settings.cc method/basis_returns.cc method/mo_metrics.cc
   method/result_json.cc)
 target_link_libraries(rdfl_method PUBLIC rdfl_io rdfl_domains rdfl_autodiff rdfl_solvers rdfl_core

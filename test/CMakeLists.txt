@@ -18,6 +18,7 @@ add_executable(rdfl_tests
   experiments/api/export_test.cc
   experiments/report/figures_test.cc
   experiments/method/training_test.cc
+  experiments/method/pw_schedule_test.cc
   domains/mountain_car_test.cc
   domains/mountain_car_models_test.cc
   domains/navigation_test.cc

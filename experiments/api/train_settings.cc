@@ -28,6 +28,10 @@ void TrainFlags::Add(po::options_description& desc, bool pw_repeatable) {
       "docs/performance.md)")("pw-reestimate-every",
                               po::value(&pw_reestimate_every)->default_value(pw_reestimate_every),
                               "gradient evaluations between two choices of --pw-tolerance's points")(
+      "pw-schedule", po::value(&pw_schedule)->default_value(pw_schedule),
+      "RDF: how Adam's steps integrate P(w): full (every node every step) | aggregated (one block of "
+      "nodes refreshed per step, the others' last gradients kept; the start and last 10% of steps on the "
+      "full rule); restarts and the result are scored on the full rule (docs/cli.md)")(
       "anneal-tau", po::value(&anneal_tau),
       "DF/RDF: train through --anneal-stages temperatures from --tau down (geometrically) to this one, in "
       "[0.001, 1000], towards the greedy policy the reported returns deploy")(
@@ -64,6 +68,7 @@ TrainSettings TrainFlags::Resolve(const DecisionDomain& domain, Method method) c
   s.pw_reestimate_every = ParsePositiveInt(pw_reestimate_every, "--pw-reestimate-every", 1, 1000000);
   if (!anneal_tau.empty()) s.anneal_tau = ParseDouble(anneal_tau, "--anneal-tau");
   s.anneal_stages = ParsePositiveInt(anneal_stages, "--anneal-stages", 2, 1000);
+  s.pw_schedule = ParsePwSchedule(pw_schedule);
   s.restarts = restarts.empty() ? d.restarts : ParsePositiveInt(restarts, "--restarts", 1, 10000);
   s.adam.iterations =
       iterations.empty() ? d.iterations : ParsePositiveInt(iterations, "--iterations", 0, 1000000);
@@ -110,6 +115,11 @@ nlohmann::json TrainResultJson(const DecisionDomain& domain, const std::string& 
   j["start_gradient_norm"] = r.improved ? nlohmann::json(r.start_gradient_norm) : nlohmann::json(nullptr);
   j["rollbacks"] = r.rollbacks;
   j["seconds"] = r.seconds;
+  j["pw_schedule"] = ToString(s.pw_schedule);
+  j["preference_solves"] = r.preference_solves;
+  j["objective_full_rule"] = r.objective_full_rule && std::isfinite(*r.objective_full_rule)
+                                 ? nlohmann::json(*r.objective_full_rule)
+                                 : nlohmann::json(nullptr);
   const double tau = s.objective.tau > 0 ? s.objective.tau : domain.default_tau();
   j["settings"] = {{"w_train", PreferenceJson(s.w_train)},
                    {"pw", s.pw.spec},

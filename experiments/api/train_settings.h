@@ -11,9 +11,9 @@ namespace rdfl::cli {
 struct TrainFlags {
   SolverFlags solver;
   PwFlags pw;
-  std::string w_train, lambda, delta, dual_steps = "6", restarts, iterations, learning_rate,
-                                      grad_mode = "ift", policy = "greedy", pw_tolerance,
-                                      pw_reestimate_every = "20", anneal_tau, anneal_stages = "4";
+  std::string w_train, lambda, delta,
+      dual_steps = "6", restarts, iterations, learning_rate, grad_mode = "ift", policy = "greedy",
+      pw_tolerance, pw_reestimate_every = "20", anneal_tau, anneal_stages = "4", pw_schedule = "full";
   void Add(po::options_description& desc, bool pw_repeatable = false);  // sweep: --pw is an axis
   TrainSettings Resolve(const DecisionDomain& domain, Method method) const;
   TrainSettings Resolve(const Domain& domain, Method method) const;

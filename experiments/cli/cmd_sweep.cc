@@ -56,6 +56,8 @@ std::string ManifestIni(const SweepDefinition& d, const TrainFlags& f, const std
   for (const auto kind : {SolverSetting::Kind::kPlanner, SolverSetting::Kind::kReuse})
     for (const auto& [flag, text] : NonDefaultSolverSettings(f.solver.options, kind))
       ini << flag << " = " << text << "\n";
+  if (d.base.pw_schedule != PwSchedule::kFull)
+    ini << "pw-schedule = " << ToString(d.base.pw_schedule) << "\n";
   ini << "policy = " << f.policy << "\nout = .\n";
   return ini.str();
 }

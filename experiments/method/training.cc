@@ -72,6 +72,11 @@ void TrainSettings::Validate() const {
                          " stages need at least as many --iterations (got ", adam.iterations, ")"));
   if (pw_reestimate_every < 1 || pw_reestimate_every > 1000000)
     throw InputError(Cat("--pw-reestimate-every: must be in [1, 1000000] (got ", pw_reestimate_every, ")"));
+  if (pw_schedule == PwSchedule::kAggregated && pw_tolerance)
+    throw InputError("--pw-schedule aggregated: cannot be combined with --pw-tolerance yet (accepted: full)");
+  if (pw_schedule == PwSchedule::kAggregated && anneal_tau)
+    throw InputError("--pw-schedule aggregated: cannot be combined with --anneal-tau yet (accepted: full)");
+  aggregated.Validate();
   adam.Validate();
   objective.Validate();
 }
@@ -128,10 +133,27 @@ void OptimiseTerms(const DecisionDomain& domain, const TermSource& source, const
     evaluations = 0;
   };
   if (!source.choose) objective = domain.MakeObjective(source.fixed, settings.objective);
+  // --pw-schedule aggregated (RDF's terms): Adam steps on the aggregated gradient; `objective`
+  // (the full rule) scores each restart's θ and the returned one.
+  std::unique_ptr<AggregatedObjective> aggregated;
+  if (settings.method == Method::kRdf && settings.pw_schedule == PwSchedule::kAggregated && !source.choose)
+    aggregated =
+        std::make_unique<AggregatedObjective>(domain, source.fixed, settings.objective, settings.aggregated);
+  int restart_evaluations = 0;
+  const int full_from = settings.adam.iterations - settings.aggregated.FullSteps(settings.adam.iterations);
   auto f = [&](const Eigen::VectorXd& theta) {
+    if (aggregated) {
+      // The restart's start and its last steps on the full rule (pw_schedule.h).
+      const bool all = restart_evaluations == 0 || restart_evaluations > full_from;
+      ++restart_evaluations;
+      const ObjectiveValue v = aggregated->Evaluate(theta, all);
+      result->preference_solves += v.profile.groups;
+      return ValueAndGradient{v.value, v.gradient};
+    }
     if (source.choose && (!objective || evaluations >= source.every)) retarget(theta, !objective);
     ++evaluations;
     const ObjectiveValue v = objective->Evaluate(theta, true);
+    result->preference_solves += v.profile.groups;
     return ValueAndGradient{v.value, v.gradient};
   };
   // --anneal-tau: the restart runs in stages at τ_k = τ_0 (τ_end/τ_0)^(k/(S−1)), each
@@ -170,7 +192,13 @@ void OptimiseTerms(const DecisionDomain& domain, const TermSource& source, const
   result->restart_objectives.clear();
   for (std::size_t r = 0; r < starts.size(); ++r) {
     if (source.choose) objective.reset();  // each restart chooses at its own start
-    const AdamResult run = run_restart(starts[r], r);
+    restart_evaluations = 0;
+    AdamResult run = run_restart(starts[r], r);
+    if (aggregated) {  // restarts compare on the full rule, not on stale blocks
+      const ObjectiveValue full = objective->Evaluate(run.theta, false);
+      result->preference_solves += full.profile.groups;
+      run.value = full.value;
+    }
     result->restart_objectives.push_back(run.value);
     result->rollbacks += run.rollbacks;
     if (run.value > best) {
@@ -184,6 +212,7 @@ void OptimiseTerms(const DecisionDomain& domain, const TermSource& source, const
   // The final objective under the quadrature chosen at the returned θ.
   if (source.choose) retarget(*result->theta, false);
   const ObjectiveValue final_value = objective->Evaluate(*result->theta, true);
+  result->preference_solves += final_value.profile.groups;
   result->objective = final_value.value;
   result->health = final_value.health;
   if (settings.adam.iterations > 0) {
@@ -244,6 +273,7 @@ void TrainConstrained(const DecisionDomain& domain, const TrainSettings& setting
   df.method = Method::kDf;
   TrainResult df_result;
   OptimiseTerms(domain, {DfTerms(settings.w_train)}, df, RestartPoints(domain, settings), &df_result);
+  result->preference_solves += df_result.preference_solves;
   // Whether anything was learned is judged on the DF phase: it is the run from the starts.
   result->improved = df_result.improved;
   result->start_objective = df_result.start_objective;
@@ -260,6 +290,7 @@ void TrainConstrained(const DecisionDomain& domain, const TrainSettings& setting
   for (int step = 0; step < settings.dual_steps; ++step) {
     TrainResult inner;
     OptimiseTerms(domain, RdfSource(domain, settings, quadrature, lambda, result), settings, {theta}, &inner);
+    result->preference_solves += inner.preference_solves;
     theta = *inner.theta;
     const double gap = J_df - SoftReturn(domain, theta, settings.w_train, settings.objective);
     const double robust = inner.objective - lambda * (J_df - gap);
@@ -285,6 +316,19 @@ void TrainConstrained(const DecisionDomain& domain, const TrainSettings& setting
     c.lambda = std::numeric_limits<double>::infinity();
     c.achieved_gap = 0.0;
   }
+}
+
+// The RDF objective at the returned θ on the full rule of settings.pw: the training
+// objective itself unless --pw-tolerance trained on another quadrature (then one more
+// evaluation); none when the constrained form fell back to θ_DF.
+std::optional<double> ObjectiveOnFullRule(const DecisionDomain& domain, const TrainSettings& settings,
+                                          const Quadrature& quadrature, const TrainResult& result) {
+  const double lambda = settings.delta ? result.constrained.lambda : settings.lambda;
+  if (!std::isfinite(lambda)) return std::nullopt;
+  if (!settings.pw_tolerance) return result.objective;
+  return domain.MakeObjective(RdfTerms(quadrature, settings.w_train, lambda), settings.objective)
+      ->Evaluate(*result.theta, false)
+      .value;
 }
 
 }  // namespace
@@ -354,6 +398,8 @@ TrainResult Train(const DecisionDomain& domain, const TrainSettings& settings) {
                       RestartPoints(model, settings), &result);
       break;
   }
+  if (settings.method == Method::kRdf)
+    result.objective_full_rule = ObjectiveOnFullRule(domain, settings, quadrature, result);
   result.J_train = domain.DeployedReturn(result.theta, settings.w_train, settings.evaluation);
   result.test = EvaluateDeployed(domain, result.theta, quadrature, settings.evaluation);
   EvaluationOptions other = settings.evaluation;

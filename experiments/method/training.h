@@ -13,6 +13,7 @@
 #include "experiments/method/decision_domain.h"
 #include "experiments/method/deployment.h"
 #include "experiments/method/objective.h"
+#include "experiments/method/pw_schedule.h"
 #include "experiments/method/quadrature_error.h"
 
 namespace rdfl {
@@ -52,6 +53,10 @@ struct TrainSettings {
   // across restarts) is the last stage's. Deployed soft returns stay at the objective's τ.
   std::optional<double> anneal_tau;
   int anneal_stages = 4;
+  // RDF: how Adam's steps integrate P(w) (experiments/method/pw_schedule.h); the restarts
+  // and the returned θ are scored on the full rule whatever the schedule.
+  PwSchedule pw_schedule = PwSchedule::kFull;
+  AggregatedOptions aggregated;
   void Validate() const;
 };
 
@@ -88,6 +93,13 @@ struct TrainResult {
   // With pw_tolerance: the last choice (at the returned θ's run) and how many were made.
   std::optional<QuadratureChoice> training_quadrature;
   int quadrature_choices = 0;
+  // Preferences solved by the training objectives (every gradient evaluation, restart
+  // scoring and final evaluation; not the deployed evaluation, nor --pw-tolerance's error
+  // estimates, which training_quadrature counts).
+  long long preference_solves = 0;
+  // RDF: the objective at θ on the full rule of settings.pw (at the returned θ's λ); none
+  // for the other methods and for an infeasible constrained run (θ = θ_DF).
+  std::optional<double> objective_full_rule;
 };
 
 // The one training code path, for every planner family (experiments/method/decision_domain.h);

@@ -221,6 +221,11 @@ nlohmann::json RunSweepCell(const SweepDefinition& sweep, const SweepCell& c) {
   // restart's final objective (empty for MLE and True, which do not optimise).
   row["history"] = r.history;
   row["restart_objectives"] = r.restart_objectives;
+  row["pw_schedule"] = ToString(c.settings.pw_schedule);
+  row["preference_solves"] = r.preference_solves;
+  row["objective_full_rule"] = r.objective_full_rule && std::isfinite(*r.objective_full_rule)
+                                   ? nlohmann::json(*r.objective_full_rule)
+                                   : nlohmann::json(nullptr);
   row["schema"] = kSweepRowSchema;
   if (const std::string warning = TrainingWarning(c.settings, r); !warning.empty())
     std::cerr << "rdfl sweep: " << cell << ": " << warning << "\n";

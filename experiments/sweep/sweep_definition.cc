@@ -42,6 +42,7 @@ void AddOptionalTrainingSettings(const TrainSettings& s, nlohmann::json* j) {
     (*j)["anneal_tau"] = *s.anneal_tau;
     (*j)["anneal_stages"] = s.anneal_stages;
   }
+  if (s.pw_schedule != PwSchedule::kFull) (*j)["pw_schedule"] = ToString(s.pw_schedule);
 }
 
 // The shared settings with the reuse/Krylov solver settings that differ from the
