@@ -41,6 +41,7 @@ std::string ValueName(const std::string& flag) {
       {"policy", "KIND"},
       {"preconditioner", "KIND"},
       {"pw-reestimate-every", "N"},
+      {"pw-schedule", "SCHEDULE"},
       {"pw-tolerance", "EPS"},
       {"pw-reference", "PIECES"},
       {"tolerances", "EPS[,EPS...]"},
