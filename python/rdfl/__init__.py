@@ -216,7 +216,7 @@ class TransitionObjective(Objective):
 def train(domain, method="rdf", *, w_train=None, pw=None, pw_points=None, pw_rule=None, lam=None,
           delta=None, dual_steps=None, seed=None, restarts=None, iterations=None, learning_rate=None,
           grad_mode=None, policy=None, tau=None, threads=None, planner=None, lu=None, tolerance=None,
-          preconditioner=None):
+          preconditioner=None, pw_schedule=None):
     """Trains theta with mle | df | rdf | true; returns `rdfl train --json`'s document as a dict.
 
     seed defaults to the domain's instance seed, as `--seed` sets both on the CLI.
@@ -225,7 +225,7 @@ def train(domain, method="rdf", *, w_train=None, pw=None, pw_points=None, pw_rul
         w_train=_preference(w_train, "w_train"), pw=pw, pw_points=pw_points, pw_rule=pw_rule, lam=lam,
         delta=delta, dual_steps=dual_steps, seed=seed, restarts=restarts, iterations=iterations,
         learning_rate=learning_rate, grad_mode=grad_mode, policy=policy, tau=tau, threads=threads,
-        planner=planner, lu=lu, tolerance=tolerance, preconditioner=preconditioner))
+        planner=planner, lu=lu, tolerance=tolerance, preconditioner=preconditioner, pw_schedule=pw_schedule))
 
 
 def evaluate(domain, theta=None, *, w=None, pw=None, pw_points=None, pw_rule=None, policy=None, tau=None,

@@ -48,6 +48,7 @@ py::object Train(const std::shared_ptr<PyDomain>& d, const std::string& method, 
       .Text("learning_rate", &f.learning_rate)
       .Text("grad_mode", &f.grad_mode)
       .Text("policy", &f.policy)
+      .Text("pw_schedule", &f.pw_schedule)
       .Apply(ToFlagValues(kwargs));
   const Method m = ParseMethod(method);
   const TrainSettings settings = f.Resolve(*d->domain, m);

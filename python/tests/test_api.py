@@ -74,6 +74,17 @@ def test_train_returns_theta_returns_and_history(toy):
     assert {"J_train", "J_avg", "per_w", "health", "settings"} <= result.keys()
 
 
+def test_train_takes_the_pw_schedule_and_reports_its_cost():
+    ring = rdfl.Domain("slippery-ring")
+    full = rdfl.train(ring, "rdf", iterations=8, restarts=1, pw_schedule="full")
+    aggregated = rdfl.train(ring, "rdf", iterations=8, restarts=1, pw_schedule="aggregated")
+    assert (full["pw_schedule"], aggregated["pw_schedule"]) == ("full", "aggregated")
+    assert 0 < aggregated["preference_solves"] < full["preference_solves"]
+    assert aggregated["objective_full_rule"] == aggregated["objective"]
+    with pytest.raises(ValueError, match="--pw-schedule: unknown schedule"):
+        rdfl.train(ring, "rdf", iterations=1, restarts=1, pw_schedule="often")
+
+
 def test_load_plugin_registers_its_domains():
     path = os.environ.get("RDFL_TEST_PLUGIN")
     if not path:
