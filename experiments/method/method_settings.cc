@@ -11,6 +11,7 @@ TrainSettings ForMethod(TrainSettings s, Method m) {
   if (m != Method::kRdf) {
     s.delta.reset();
     s.pw_tolerance.reset();
+    s.pw_schedule = PwSchedule::kFull;
   }
   if (m != Method::kDf && m != Method::kRdf) s.anneal_tau.reset();
   return s;

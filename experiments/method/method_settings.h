@@ -9,8 +9,8 @@
 
 namespace rdfl {
 
-// `rdf_settings` for method m: --delta and --pw-tolerance (RDF only) are dropped for the
-// other methods, --anneal-tau (DF and RDF) for MLE and True.
+// `rdf_settings` for method m: --delta, --pw-tolerance and --pw-schedule (RDF only) are
+// dropped for the other methods, --anneal-tau (DF and RDF) for MLE and True.
 TrainSettings ForMethod(TrainSettings rdf_settings, Method m);
 
 // The settings' family checks (--pw-tolerance needs a tabular domain), at resolve time so

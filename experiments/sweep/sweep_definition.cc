@@ -235,9 +235,12 @@ namespace {
 // Appends the cells of one variant (or of a sweep without axes), numbered on from `cells`.
 void AppendCells(const SweepDefinition& d, int variant, std::vector<SweepCell>* cells_out) {
   std::vector<SweepCell>& cells = *cells_out;
-  const nlohmann::json shared = SharedSettingsWithSolverJson(d.base);
   const nlohmann::json eval_pws = d.eval_pws.empty() ? nlohmann::json() : d.ToJson()["eval_pws"];
-  for (Method m : d.methods)
+  for (Method m : d.methods) {
+    // The settings this method trains with (ForMethod drops what applies to other methods
+    // only), as its cells' keys and rows record them.
+    const TrainSettings settings = ForMethod(d.base, m);
+    const nlohmann::json shared = SharedSettingsWithSolverJson(settings);
     for (std::size_t wi = 0; wi < d.w_trains.size(); ++wi)
       for (std::size_t pi = 0; pi < d.pws.size(); ++pi) {
         const std::vector<double> lambdas = m == Method::kRdf ? d.lambdas : std::vector<double>{0.0};
@@ -252,7 +255,7 @@ void AppendCells(const SweepDefinition& d, int variant, std::vector<SweepCell>* 
             c.w_train_index = static_cast<int>(wi);
             c.seed_index = s;
             c.seed = DeriveSeed(d.root_seed, static_cast<std::uint64_t>(s));
-            c.settings = ForMethod(d.base, m);
+            c.settings = settings;
             c.settings.lambda = lambda;
             c.settings.pw = d.pws[pi];
             c.settings.w_train = d.w_trains[wi];
@@ -271,6 +274,7 @@ void AppendCells(const SweepDefinition& d, int variant, std::vector<SweepCell>* 
             cells.push_back(std::move(c));
           }
       }
+  }
 }
 
 }  // namespace

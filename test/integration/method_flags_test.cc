@@ -36,12 +36,29 @@ TEST_CASE("compare and sweep: a flag of rdf applies to the rdf runs, and names -
     const auto sweep =
         RunRdfl(std::string("sweep --methods df,rdf --seeds 1 --jobs 1 --out ") + dir + kShort + " " + flag);
     CHECK(sweep.status == 0);
-    // Each cell records the flags that applied to its method: the rdf cell the flag, df not.
+    // Each row records the settings its method trained with: the rdf row has the flag; the df
+    // row has it only where it applies to df too (--anneal-tau).
     const std::string rows = test::ReadText(dir + "/results.jsonl");
-    const std::string key = std::string(flag).find("tolerance") != std::string::npos ? "\"pw_tolerance\""
-                            : std::string(flag).find("delta") != std::string::npos   ? "\"delta\":0.5"
-                                                                                     : "\"anneal_tau\"";
-    CHECK(rows.find(key) != std::string::npos);
+    const std::string f = flag;
+    const bool df_too = f.find("anneal") != std::string::npos;
+    const std::string key = f.find("tolerance") != std::string::npos ? "\"pw_tolerance\""
+                            : f.find("delta") != std::string::npos   ? "\"delta\":0.5"
+                                                                     : "\"anneal_tau\"";
+    int rdf_rows = 0, df_rows = 0;
+    for (std::size_t start = 0, end = 0; start < rows.size(); start = end + 1) {
+      end = rows.find('\n', start);
+      if (end == std::string::npos) end = rows.size();
+      const std::string row = rows.substr(start, end - start);
+      if (row.find("\"method\":\"rdf\"") != std::string::npos) {
+        ++rdf_rows;
+        CHECK(row.find(key) != std::string::npos);
+      } else if (row.find("\"method\":\"df\"") != std::string::npos) {
+        ++df_rows;
+        CHECK((row.find(key) != std::string::npos) == df_too);
+      }
+    }
+    CHECK(rdf_rows == 1);
+    CHECK(df_rows == 1);
   }
   // A flag that applies to none of the methods is one line naming --methods.
   test::CheckOneLineInputError(RunRdfl("compare --methods mle,df" + kShort + " --pw-tolerance 1e-3"),
