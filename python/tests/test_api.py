@@ -95,7 +95,7 @@ def test_train_takes_the_pw_schedule_and_reports_its_cost():
     assert (full["pw_schedule"], aggregated["pw_schedule"]) == ("full", "aggregated")
     assert 0 < aggregated["preference_solves"] < full["preference_solves"]
     assert aggregated["objective_full_rule"] == aggregated["objective"]
-    with pytest.raises(ValueError, match="--pw-schedule: unknown schedule"):
+    with pytest.raises(ValueError, match="^pw_schedule: unknown schedule"):
         rdfl.train(ring, "rdf", iterations=1, restarts=1, pw_schedule="often")
 
 
