@@ -179,7 +179,7 @@ void CheckPoint(const SweepDomain& d, const std::vector<PreferenceTerm>& terms, 
 // The sweep's promise: no false failure; every fault caught where the checker's stated
 // resolution can see it; and few points where it cannot (at most 1 in 50).
 void Report(const char* label, const Tally& tally) {
-  MESSAGE(label, ": ", tally.points, " (domain, theta, w) points, ", tally.false_failures,
+  MESSAGE(std::string(label), ": ", tally.points, " (domain, theta, w) points, ", tally.false_failures,
           " false failures (old checker: ", tally.old_false_failures, "), ", tally.flat,
           " flat to round-off, ", tally.unresolved, " where the resolution is coarser than the fault, ",
           tally.not_judged, " with a component not judged, faults caught ", tally.faults_caught, "/",
