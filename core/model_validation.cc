@@ -135,7 +135,8 @@ void ValidateModelClass(const ModelClass& model, const Problem& problem, const s
   // pattern=, the toy's box), not a lost branch.
   std::vector<char> filled(nnz, 0), deficit(pattern->rows, 0);
   const bool seed_jets = !model.has_vector_jacobian_product();
-  for (const auto& [label, theta] : TrialThetas(model)) {
+  const auto trials = TrialThetas(model);  // [1], [2]: the box's lower and upper ends, for the search below
+  for (const auto& [label, theta] : trials) {
     const std::string at = Cat(what, " at ", label, " ", FormatTheta(theta));
     std::vector<double> values(nnz + kGuard, Sentinel());
     WithContext(at, [&] { model.Transitions(theta.data(), values.data()); });
@@ -199,7 +200,8 @@ void ValidateModelClass(const ModelClass& model, const Problem& problem, const s
   // kSearchThetas more points, evenly spaced for one parameter, uniform in the box otherwise,
   // evaluated with Jets (value or derivative non-zero counts as filled).
   constexpr int kSearchThetas = 512;
-  const Eigen::VectorXd lo = TrialThetas(model)[1].second, hi = TrialThetas(model)[2].second;
+  const Eigen::VectorXd& lo = trials[1].second;
+  const Eigen::VectorXd& hi = trials[2].second;
   Rng rng(0xf111ed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<Jet> jtheta(lo.size()), jvalues(nnz);
@@ -220,7 +222,7 @@ void ValidateModelClass(const ModelClass& model, const Problem& problem, const s
     throw InputError(
         Cat(what, ": P(s'=", pattern->col[e], " | ", RowName(RowOf(*pattern, e), num_actions),
             ") is in pattern() but the model never fills it (0, with zero derivative, at every one of ",
-            TrialThetas(model).size() + kSearchThetas,
+            trials.size() + kSearchThetas,
             " θ tried) while its row loses mass: a forgotten branch of the dynamics? pattern() holds"
             " only entries P_θ can reach, and every one must be written"));
   }
