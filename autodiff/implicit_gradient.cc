@@ -66,13 +66,40 @@ Eigen::MatrixXd ImplicitQJacobian(const TransitionsD& P, const Eigen::VectorXd& 
   return X;
 }
 
-Eigen::VectorXd AdjointSolve(const TransitionsD& P, const Eigen::VectorXd& pi, int m, double gamma,
-                             const CsrMatrix& jacobian, const Eigen::VectorXd& g, const GmresOptions& linear,
-                             SystemSolver& solver, std::vector<double>* u, const std::string& where) {
+Eigen::VectorXd ReturnGradientWrtQ(const PolicyEvaluation& eval, const Eigen::VectorXd& pi, int m,
+                                   double tau) {
+  // The advantage Q^π(s,b) − V^π(s) as Σ_a π(a|s) (Q^π(s,b) − Q^π(s,a)), not as the
+  // difference of the two: with a nearly greedy π (τ small) the greedy action's advantage
+  // is ~π(a'|s)·ΔQ, far below the rounding of Q^π − V^π (ε‖Q‖), and that rounding noise was
+  // the whole gradient (issue 31: relative errors of 1e46 at τ = 1e-3, test health_bound).
+  Eigen::VectorXd g(pi.size());
+  for (Eigen::Index i = 0; i < pi.size(); ++i) {
+    const Eigen::Index s = i / m;
+    double advantage = 0.0;
+    for (Eigen::Index a = s * m; a < (s + 1) * m; ++a) advantage += pi[a] * (eval.Qpi[i] - eval.Qpi[a]);
+    g[i] = eval.rho[s] * pi[i] * advantage / tau;
+  }
+  return g;
+}
+
+SoftBellmanAdjoint AdjointSolve(const TransitionsD& P, const Eigen::VectorXd& pi, int m, double gamma,
+                                const CsrMatrix& jacobian, const Eigen::VectorXd& g,
+                                const GmresOptions& linear, SystemSolver& solver, std::vector<double>* u,
+                                const std::string& where) {
   const Eigen::VectorXd Ptg = MultiplyTranspose(P, g);
   const std::vector<double> rhs(Ptg.data(), Ptg.data() + Ptg.size());
   solver.Solve(jacobian, true, rhs, linear, u, Cat(where, " (adjoint solve)"));
-  return g + gamma * ApplyPolicyTranspose(pi, m, Eigen::Map<const Eigen::VectorXd>(u->data(), u->size()));
+  SoftBellmanAdjoint a;
+  a.y = g + gamma * ApplyPolicyTranspose(pi, m, Eigen::Map<const Eigen::VectorXd>(u->data(), u->size()));
+  // The check in the operator's own form, Mᵀy = y − γ Πᵀ Pᵀ y: an inaccurate solve is an error.
+  const Eigen::VectorXd carried = gamma * ApplyPolicyTranspose(pi, m, MultiplyTranspose(P, a.y));
+  a.rhs_norm = g.cwiseAbs().maxCoeff();
+  a.error = (a.y - carried - g).cwiseAbs().maxCoeff();
+  a.residual = a.error / std::max(1.0, a.rhs_norm);
+  if (!(a.residual <= 1e-8))
+    throw NumericalError(Cat(where, ": adjoint solve is inaccurate (relative residual ", a.residual, ")"));
+  a.cancelling_terms = a.y.cwiseAbs().maxCoeff() + carried.cwiseAbs().maxCoeff();
+  return a;
 }
 
 void AccumulateAdjointOuter(const SparsityPattern& pat, const Eigen::VectorXd& y, const Eigen::VectorXd& V,

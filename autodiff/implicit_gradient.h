@@ -20,6 +20,7 @@
 #include "core/model_class.h"
 #include "core/transitions.h"
 #include "solvers/gmres.h"
+#include "solvers/policy_evaluation.h"
 #include "solvers/sparse_lu.h"
 #include "solvers/system_solver.h"
 
@@ -34,13 +35,31 @@ Eigen::MatrixXd BellmanParameterJacobian(const ModelClass& model, const SeedPlan
 Eigen::MatrixXd ImplicitQJacobian(const TransitionsD& P, const Eigen::VectorXd& pi, int num_actions,
                                   double gamma, const SparseLu& A_lu, const Eigen::MatrixXd& B);
 
-// The one adjoint solve: y = M⁻ᵀ g = g + γ Πᵀ u with Aᵀ u = Pᵀ g, A = `jacobian` (the
-// planner's, already prepared in `solver`, so a direct solver reuses its factorisation).
-// `u` holds the initial guess on entry (GMRES; a direct solver ignores it) and the
-// solution on exit, for the next preference's guess.
-Eigen::VectorXd AdjointSolve(const TransitionsD& P, const Eigen::VectorXd& pi, int num_actions, double gamma,
-                             const CsrMatrix& jacobian, const Eigen::VectorXd& g, const GmresOptions& linear,
-                             SystemSolver& solver, std::vector<double>* u, const std::string& where);
+// The cotangent the adjoint takes: g = ∂J/∂Q for the softmax policy π = softmax(Q/τ),
+// J the return of π evaluated in `eval` (which needs the visitation ρ).
+Eigen::VectorXd ReturnGradientWrtQ(const PolicyEvaluation& eval, const Eigen::VectorXd& pi, int num_actions,
+                                   double tau);
+
+// One soft-Bellman adjoint solve and its own check (as jaxopt's root_vjp: cotangent in,
+// one transposed solve, everything the caller needs to trust it out).
+struct SoftBellmanAdjoint {
+  Eigen::VectorXd y;      // M⁻ᵀ g
+  double residual = 0.0;  // ‖Mᵀy − g‖∞ / max(1, ‖g‖∞): at most 1e-8, else NumericalError
+  double error = 0.0;     // ‖Mᵀy − g‖∞
+  double rhs_norm = 0.0;  // ‖g‖∞
+  double cancelling_terms = 0.0;  // ‖y‖∞ + ‖γ Πᵀ Pᵀ y‖∞: the size of what cancels in Mᵀy,
+                                  // from which the caller judges the precision (GradientHealth)
+};
+
+// y = M⁻ᵀ g = g + γ Πᵀ u with Aᵀ u = Pᵀ g, A = `jacobian` (the planner's, already prepared
+// in `solver`, so a direct solver reuses its factorisation), then Mᵀy = y − γ Πᵀ Pᵀ y
+// checked against g. `u` holds the initial guess on entry (GMRES; a direct solver ignores
+// it) and the solution on exit, for the next preference's guess. NumericalError naming
+// `where` if the relative residual exceeds 1e-8.
+SoftBellmanAdjoint AdjointSolve(const TransitionsD& P, const Eigen::VectorXd& pi, int num_actions,
+                                double gamma, const CsrMatrix& jacobian, const Eigen::VectorXd& g,
+                                const GmresOptions& linear, SystemSolver& solver, std::vector<double>* u,
+                                const std::string& where);
 
 // z_e += weight · y[row e] · V[col e] over the pattern's entries.
 void AccumulateAdjointOuter(const SparsityPattern& pattern, const Eigen::VectorXd& y,

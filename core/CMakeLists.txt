@@ -1,5 +1,6 @@
 add_library(rdfl_core
   adam.cc affine_linear_gaussian_model.cc linear_gaussian.cc linear_gaussian_model.cc domain.cc domain_defaults.cc
+  policy_kind.cc
   lqr_domain.cc memory_budget.cc model_class.cc model_validation.cc parse.cc plugin_attribution.cc
   plugin_attribution_lqr.cc
   plugin_loader.cc preference.cc problem.cc pw_spec.cc quadrature_rules.cc q_lift.cc registry.cc domain_config.cc

@@ -10,17 +10,13 @@
 
 #include "core/domain_defaults.h"
 #include "core/model_class.h"
+#include "core/policy_kind.h"
 #include "core/preference.h"
 #include "core/problem.h"
 #include "core/q_lift.h"
 #include "core/transitions.h"
 
 namespace rdfl {
-
-// What the deployed policy does at a state: the planner's Q (n*m, row s*m+a) decides.
-enum class PolicyKind { kGreedy, kSoft };
-PolicyKind ParsePolicyKind(const std::string& text);  // "greedy" | "soft"
-std::string ToString(PolicyKind kind);
 
 // Not copyable and not movable: a domain's model may hold references into the domain
 // (its grid), which a copy or a move would leave pointing at the old object. Domains

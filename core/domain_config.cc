@@ -25,28 +25,44 @@ void DomainConfig::Set(const std::string& key, const std::string& value) {
   values_[key] = value;
 }
 
-std::string DomainConfig::Note(const std::string& key, const std::string& description) const {
-  accepted_[key] = description;
-  used_.insert(key);
-  const auto it = values_.find(key);
-  return it == values_.end() ? std::string() : it->second;
+std::string DomainConfig::Note(DomainOption option) const {
+  bool known = false;
+  for (const DomainOption& o : read_) known = known || o.key == option.key;
+  const auto it = values_.find(option.key);
+  const std::string value = it == values_.end() ? std::string() : it->second;
+  if (!known) read_.push_back(std::move(option));
+  return value;
 }
 
 double DomainConfig::GetDouble(const std::string& key, double fallback, double lo, double hi) const {
-  const std::string v = Note(key, Cat("number in [", lo, ", ", hi, "], default ", fallback));
+  const std::string range = Cat("[", lo, ", ", hi, "]");
+  const std::string v = Note({key,
+                              DomainOption::Kind::kNumber,
+                              lo,
+                              hi,
+                              Cat(fallback),
+                              {},
+                              Cat("number in ", range, ", default ", fallback)});
   if (v.empty()) return fallback;
   const double x = ParseDouble(v, Cat("--domain-option ", key));
   if (x < lo || x > hi)
-    throw InputError(Cat("--domain-option ", key, ": must be in [", lo, ", ", hi, "] (got ", v, ")"));
+    throw InputError(Cat("--domain-option ", key, ": must be in ", range, " (got ", v, ")"));
   return x;
 }
 
 int DomainConfig::GetInt(const std::string& key, int fallback, int lo, int hi) const {
-  const std::string v = Note(key, Cat("integer in [", lo, ", ", hi, "], default ", fallback));
+  const std::string range = Cat("[", lo, ", ", hi, "]");
+  const std::string v = Note({key,
+                              DomainOption::Kind::kInteger,
+                              static_cast<double>(lo),
+                              static_cast<double>(hi),
+                              Cat(fallback),
+                              {},
+                              Cat("integer in ", range, ", default ", fallback)});
   if (v.empty()) return fallback;
   const long long x = ParseInt(v, Cat("--domain-option ", key));
   if (x < lo || x > hi)
-    throw InputError(Cat("--domain-option ", key, ": must be in [", lo, ", ", hi, "] (got ", v, ")"));
+    throw InputError(Cat("--domain-option ", key, ": must be in ", range, " (got ", v, ")"));
   return static_cast<int>(x);
 }
 
@@ -54,7 +70,8 @@ std::string DomainConfig::GetString(const std::string& key, const std::string& f
                                     const std::vector<std::string>& accepted) const {
   std::string list;
   for (const auto& a : accepted) list += (list.empty() ? "" : ", ") + a;
-  const std::string v = Note(key, Cat("one of ", list, ", default ", fallback));
+  const std::string v = Note({key, DomainOption::Kind::kChoice, 0.0, 0.0, fallback, accepted,
+                              Cat("one of ", list, ", default ", fallback)});
   if (v.empty()) return fallback;
   for (const auto& a : accepted)
     if (a == v) return v;
@@ -62,14 +79,17 @@ std::string DomainConfig::GetString(const std::string& key, const std::string& f
 }
 
 std::string DomainConfig::GetText(const std::string& key, const std::string& description) const {
-  return Note(key, description);
+  return Note({key, DomainOption::Kind::kText, 0.0, 0.0, "", {}, description});
 }
 
 void DomainConfig::CheckAllUsed(const std::string& domain) const {
   for (const auto& [key, value] : values_) {
-    if (used_.count(key)) continue;
+    bool used = false;
+    for (const DomainOption& o : read_) used = used || o.key == key;
+    if (used) continue;
     std::string known;
-    for (const auto& [k, d] : accepted_) known += Cat(known.empty() ? "" : "; ", k, " (", d, ")");
+    for (const DomainOption& o : read_)
+      known += Cat(known.empty() ? "" : "; ", o.key, " (", o.description, ")");
     throw InputError(Cat("--domain-option: domain ", Quoted(domain), " has no option ", Quoted(key),
                          " (accepted: ", known.empty() ? "none" : known, ")"));
   }

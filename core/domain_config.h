@@ -5,11 +5,22 @@
 // keys the domain never asked for, listing the ones it accepts.
 #include <cstdint>
 #include <map>
-#include <set>
 #include <string>
 #include <vector>
 
 namespace rdfl {
+
+// One option a domain's factory read: what `rdfl domains --defaults` prints and what
+// test/domains/domain_options_test.cc builds at both ends of its range.
+struct DomainOption {
+  enum class Kind { kNumber, kInteger, kChoice, kText };
+  std::string key;
+  Kind kind = Kind::kText;
+  double lo = 0.0, hi = 0.0;         // kNumber, kInteger: the accepted closed range
+  std::string default_text;          // the value when the option is not given ("" for kText)
+  std::vector<std::string> choices;  // kChoice: the accepted values
+  std::string description;           // "integer in [4, 60], default 9"
+};
 
 class DomainConfig {
  public:
@@ -29,11 +40,14 @@ class DomainConfig {
   // Throws InputError if an option was given that the domain did not read.
   void CheckAllUsed(const std::string& domain) const;
 
+  // Every option read so far, in the order first read (a factory's options, after Create).
+  const std::vector<DomainOption>& OptionsRead() const { return read_; }
+
  private:
-  std::string Note(const std::string& key, const std::string& description) const;
+  // Records the option (once) and returns its given value, "" when absent.
+  std::string Note(DomainOption option) const;
   std::map<std::string, std::string> values_;
-  mutable std::set<std::string> used_;
-  mutable std::map<std::string, std::string> accepted_;  // key -> description, for errors
+  mutable std::vector<DomainOption> read_;
 };
 
 }  // namespace rdfl

@@ -68,4 +68,10 @@ void SetDefaultsField(const std::string& key, const std::string& text, DomainDef
   }
 }
 
+DomainDefaults DefaultsFrom(const std::vector<std::pair<std::string, std::string>>& fields) {
+  DomainDefaults d;
+  for (const auto& [key, text] : fields) SetDefaultsField(key, text, &d);
+  return d;
+}
+
 }  // namespace rdfl

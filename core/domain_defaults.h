@@ -34,6 +34,12 @@ DomainDefaults DefaultsValidFor(DomainDefaults d, int num_bases);
 bool operator==(const DomainDefaults& a, const DomainDefaults& b);
 inline bool operator!=(const DomainDefaults& a, const DomainDefaults& b) { return !(a == b); }
 
+// A domain's defaults from (flag, text) pairs, the vocabulary of `--config` files and of
+// `rdfl domains --defaults`: DefaultsFrom({{"w-train", "0.75"}, {"restarts", "4"}}). Each pair
+// is set by SetDefaultsField (by name, parsed, InputError naming an unknown key); fields not
+// named keep DomainDefaults{}'s.
+DomainDefaults DefaultsFrom(const std::vector<std::pair<std::string, std::string>>& fields);
+
 // Every field, in declaration order, as (flag name without "--", the text the flag takes);
 // numbers are written so that they parse back to the same double.
 std::vector<std::pair<std::string, std::string>> DefaultsFields(const DomainDefaults& defaults);

@@ -2,11 +2,17 @@
 
 #include <cmath>
 
+#include "core/enum_names.h"
 #include "core/error.h"
 
 namespace rdfl {
 
-std::string ToString(DomainFamily family) { return family == DomainFamily::kLqr ? "lqr" : "tabular"; }
+namespace {
+constexpr EnumName<DomainFamily> kDomainFamilyNames[] = {{DomainFamily::kTabular, "tabular"},
+                                                         {DomainFamily::kLqr, "lqr"}};
+}  // namespace
+
+std::string ToString(DomainFamily family) { return EnumToString(family, kDomainFamilyNames); }
 
 void ValidateLqrDomain(const LqrDomain& domain, const std::string& name) {
   const std::string what = Cat("domain '", name, "'");

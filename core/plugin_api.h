@@ -18,13 +18,14 @@
 // Bump RDFL_PLUGIN_API_VERSION whenever Domain, ModelClass, Problem, Transitions,
 // LqrDomain, LinearGaussianModelClass, LqrSetting, DomainConfig or PluginRegistrar change
 // layout or virtual functions (2: AddLqrDomain, LQR domains; 3: ModelClass's
-// has_vector_jacobian_product / VectorJacobianProduct; 4: Problem::termination).
+// has_vector_jacobian_product / VectorJacobianProduct; 4: Problem::termination; 5: DomainConfig
+// records the options read, DomainConfig::OptionsRead).
 // CHANGELOG.md has every version and its migration note.
 #include <string>
 
 #include "core/registry.h"
 
-#define RDFL_PLUGIN_API_VERSION 4
+#define RDFL_PLUGIN_API_VERSION 5
 
 namespace rdfl {
 

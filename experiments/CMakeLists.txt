@@ -51,7 +51,7 @@ add_library(rdfl_cli cli/parse_flags.cc cli/help.cc cli/cmd_domains.cc cli/cmd_q
   cli/config_paths.cc cli/sweep_axes.cc cli/sweep_flags.cc cli/cmd_train.cc cli/cmd_evaluate.cc
   cli/cmd_gradcheck.cc cli/cmd_compare.cc cli/cmd_sweep.cc cli/cmd_merge.cc
   cli/cmd_plot.cc cli/cmd_bench.cc cli/bench_quadrature.cc cli/cmd_export.cc cli/cmd_reproduce.cc
-  cli/cmd_front.cc cli/cmd_pareto.cc cli/front_output.cc)
+  cli/cmd_front.cc cli/cmd_pareto.cc cli/front_output.cc cli/command_table.cc)
 target_link_libraries(rdfl_cli PUBLIC rdfl_api rdfl_sweep rdfl_report rdfl_reproduce Boost::program_options)
 # Sweeps over MPI ranks (sweep/mpi_sweep.h, docs/distributed.md): only mpi_sweep.cc
 # includes mpi.h, and only cmd_sweep.cc sees RDFL_HAVE_MPI, so the rest of the build is

@@ -106,7 +106,7 @@ template <class Mat, class Vec>
 double FiniteReturnWithGainAdjoint(const SoftLqrPolicy<double>& policy, const QuadraticReward& reward,
                                    const LinearDeployment& d, GainAdjoint* adjoint) {
   const Eigen::Index n = d.truth.state_dim(), m = d.truth.control_dim();
-  const bool soft = d.policy == DeployedPolicy::kSoft;
+  const bool soft = d.policy == PolicyKind::kSoft;
   const double gamma = d.gamma;
   const int steps = policy.horizon();
   Mat F(n, n + m);
@@ -155,14 +155,6 @@ double FiniteReturnWithGainAdjoint(const SoftLqrPolicy<double>& policy, const Qu
 
 }  // namespace
 
-DeployedPolicy ParseDeployedPolicy(const std::string& text) {
-  if (text == "soft") return DeployedPolicy::kSoft;
-  if (text == "greedy") return DeployedPolicy::kGreedy;
-  throw InputError(Cat("deployed policy: ", Quoted(text), " is not one of soft, greedy"));
-}
-
-std::string ToString(DeployedPolicy kind) { return kind == DeployedPolicy::kSoft ? "soft" : "greedy"; }
-
 void LinearDeployment::Validate(int n, int m, const std::string& what) const {
   ValidateLinearGaussian(truth, what + ": truth");
   if (truth.state_dim() != n || truth.control_dim() != m)
@@ -177,7 +169,7 @@ T ExactReturn(const SoftLqrPolicy<T>& policy, const QuadraticReward& reward, con
               const std::string& where) {
   const LinearGaussian<T> truth = Cast<T>(d.truth);
   const Eigen::Index n = d.truth.state_dim(), m = d.truth.control_dim();
-  const bool soft = d.policy == DeployedPolicy::kSoft;
+  const bool soft = d.policy == PolicyKind::kSoft;
   const MatrixX<T> no_noise = MatrixX<T>::Zero(m, m);
   if (policy.stationary) {
     if (!(d.gamma < 1)) throw InputError(Cat(where, ": a stationary (DARE) policy needs gamma < 1"));
@@ -208,7 +200,7 @@ T ExactReturn(const SoftLqrPolicy<T>& policy, const QuadraticReward& reward, con
 double ExactReturnWithGainAdjoint(const SoftLqrPolicy<double>& policy, const QuadraticReward& reward,
                                   const LinearDeployment& d, const std::string& where, GainAdjoint* adjoint) {
   const Eigen::Index n = d.truth.state_dim(), m = d.truth.control_dim();
-  const bool soft = d.policy == DeployedPolicy::kSoft;
+  const bool soft = d.policy == PolicyKind::kSoft;
   const double gamma = d.gamma;
   Eigen::MatrixXd F(n, n + m);
   F << d.truth.A, d.truth.B;

@@ -8,14 +8,12 @@
 #include <vector>
 
 #include "core/linear_gaussian.h"
+#include "core/policy_kind.h"
 #include "solvers/soft_lqr.h"
 
 namespace rdfl {
 
-// kSoft: u ~ N(K x + k, τ M_uu⁻¹); kGreedy: u = K x + k (the soft policy's mean).
-enum class DeployedPolicy { kSoft, kGreedy };
-DeployedPolicy ParseDeployedPolicy(const std::string& text);  // "soft" | "greedy"; InputError otherwise
-std::string ToString(DeployedPolicy kind);
+// PolicyKind::kSoft: u ~ N(K x + k, τ M_uu⁻¹); kGreedy: u = K x + k (the soft policy's mean).
 
 // The true system and what is measured in it (everything of a deployment but the policy
 // and the reward, which come per preference).
@@ -23,7 +21,7 @@ struct LinearDeployment {
   LinearGaussian<double> truth;
   InitialState initial;
   double gamma = 1.0;
-  DeployedPolicy policy = DeployedPolicy::kSoft;
+  PolicyKind policy = PolicyKind::kSoft;
   void Validate(int n, int m, const std::string& what) const;  // InputError
 };
 

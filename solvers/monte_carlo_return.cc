@@ -55,7 +55,7 @@ CommonRandomNumbers CommonRandomNumbers::Draw(std::uint64_t seed, int rollouts, 
 template <class T>
 MonteCarloEstimate<T> MonteCarloReturn(const SoftLqrPolicy<T>& policy, const QuadraticReward& reward,
                                        const Simulator& sim, const InitialState& initial, double gamma,
-                                       DeployedPolicy kind, const CommonRandomNumbers& crn,
+                                       PolicyKind kind, const CommonRandomNumbers& crn,
                                        const std::string& where) {
   const int n = sim.state_dim, m = sim.control_dim;
   if (!policy.stationary && policy.horizon() != crn.horizon)
@@ -68,7 +68,7 @@ MonteCarloEstimate<T> MonteCarloReturn(const SoftLqrPolicy<T>& policy, const Qua
   const Eigen::MatrixXd L0 = PsdSquareRoot(initial.covariance);
   // Policy noise η = chol(τ M_uu⁻¹) ξ, per distinct gain (one if stationary).
   std::vector<MatrixX<T>> noise_root(policy.covariance.size(), MatrixX<T>::Zero(m, m));
-  if (kind == DeployedPolicy::kSoft)
+  if (kind == PolicyKind::kSoft)
     for (std::size_t t = 0; t < policy.covariance.size(); ++t)
       if (ValueOf(policy.covariance[t].trace()) > 0)
         noise_root[t] = Eigen::LLT<MatrixX<T>>(policy.covariance[t]).matrixL();
@@ -105,11 +105,10 @@ MonteCarloEstimate<T> MonteCarloReturn(const SoftLqrPolicy<T>& policy, const Qua
 
 template MonteCarloEstimate<double> MonteCarloReturn(const SoftLqrPolicy<double>&, const QuadraticReward&,
                                                      const Simulator&, const InitialState&, double,
-                                                     DeployedPolicy, const CommonRandomNumbers&,
+                                                     PolicyKind, const CommonRandomNumbers&,
                                                      const std::string&);
 template MonteCarloEstimate<Jet> MonteCarloReturn(const SoftLqrPolicy<Jet>&, const QuadraticReward&,
-                                                  const Simulator&, const InitialState&, double,
-                                                  DeployedPolicy, const CommonRandomNumbers&,
-                                                  const std::string&);
+                                                  const Simulator&, const InitialState&, double, PolicyKind,
+                                                  const CommonRandomNumbers&, const std::string&);
 
 }  // namespace rdfl

@@ -42,16 +42,16 @@ struct MonteCarloEstimate {
 template <class T>
 MonteCarloEstimate<T> MonteCarloReturn(const SoftLqrPolicy<T>& policy, const QuadraticReward& reward,
                                        const Simulator& simulator, const InitialState& initial, double gamma,
-                                       DeployedPolicy kind, const CommonRandomNumbers& crn,
+                                       PolicyKind kind, const CommonRandomNumbers& crn,
                                        const std::string& where);
 
 extern template MonteCarloEstimate<double> MonteCarloReturn(const SoftLqrPolicy<double>&,
                                                             const QuadraticReward&, const Simulator&,
-                                                            const InitialState&, double, DeployedPolicy,
+                                                            const InitialState&, double, PolicyKind,
                                                             const CommonRandomNumbers&, const std::string&);
 extern template MonteCarloEstimate<Jet> MonteCarloReturn(const SoftLqrPolicy<Jet>&, const QuadraticReward&,
                                                          const Simulator&, const InitialState&, double,
-                                                         DeployedPolicy, const CommonRandomNumbers&,
+                                                         PolicyKind, const CommonRandomNumbers&,
                                                          const std::string&);
 
 }  // namespace rdfl

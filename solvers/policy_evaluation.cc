@@ -49,20 +49,4 @@ PolicyEvaluation PolicyEvaluator::Evaluate(const Problem& problem, const Transit
                         where);
 }
 
-Eigen::VectorXd ReturnGradientWrtQ(const PolicyEvaluation& eval, const Eigen::VectorXd& pi, int m,
-                                   double tau) {
-  // The advantage Q^π(s,b) − V^π(s) as Σ_a π(a|s) (Q^π(s,b) − Q^π(s,a)), not as the
-  // difference of the two: with a nearly greedy π (τ small) the greedy action's advantage
-  // is ~π(a'|s)·ΔQ, far below the rounding of Q^π − V^π (ε‖Q‖), and that rounding noise was
-  // the whole gradient (issue 31: relative errors of 1e46 at τ = 1e-3, test health_bound).
-  Eigen::VectorXd g(pi.size());
-  for (Eigen::Index i = 0; i < pi.size(); ++i) {
-    const Eigen::Index s = i / m;
-    double advantage = 0.0;
-    for (Eigen::Index a = s * m; a < (s + 1) * m; ++a) advantage += pi[a] * (eval.Qpi[i] - eval.Qpi[a]);
-    g[i] = eval.rho[s] * pi[i] * advantage / tau;
-  }
-  return g;
-}
-
 }  // namespace rdfl

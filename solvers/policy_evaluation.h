@@ -46,8 +46,4 @@ class PolicyEvaluator {
   std::unique_ptr<StateSystem> system_;
 };
 
-// ∂J/∂Q for the softmax policy π = softmax(Q/τ) (needs the visitation ρ).
-Eigen::VectorXd ReturnGradientWrtQ(const PolicyEvaluation& eval, const Eigen::VectorXd& pi, int num_actions,
-                                   double tau);
-
 }  // namespace rdfl

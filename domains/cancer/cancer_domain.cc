@@ -108,15 +108,13 @@ RDFL_DEFINE_MODEL_CLASS_SCALARS(CancerModel)
 namespace {
 
 DomainDefaults CancerDefaults() {
-  DomainDefaults d;
-  d.w_train = "0.75";
-  d.pw = "uniform:0.5:1";
-  d.pw_points = 6;
-  d.lambda = 1.0;
-  d.learning_rate = 0.1;
-  d.iterations = 60;
-  d.restarts = 4;
-  return d;
+  return DefaultsFrom({{"w-train", "0.75"},
+                       {"pw", "uniform:0.5:1"},
+                       {"pw-points", "6"},
+                       {"lambda", "1"},
+                       {"learning-rate", "0.1"},
+                       {"iterations", "60"},
+                       {"restarts", "4"}});
 }
 
 }  // namespace

@@ -95,15 +95,13 @@ RDFL_DEFINE_MODEL_CLASS_SCALARS(SlipperyRingModel)
 namespace {
 
 DomainDefaults SlipperyRingDefaults() {
-  DomainDefaults d;
-  d.w_train = "0.7";
-  d.pw = "uniform:0.3:1";
-  d.pw_points = 8;
-  d.lambda = 1.0;
-  d.learning_rate = 0.05;
-  d.iterations = 80;
-  d.restarts = 2;
-  return d;
+  return DefaultsFrom({{"w-train", "0.7"},
+                       {"pw", "uniform:0.3:1"},
+                       {"pw-points", "8"},
+                       {"lambda", "1"},
+                       {"learning-rate", "0.05"},
+                       {"iterations", "80"},
+                       {"restarts", "2"}});
 }
 
 }  // namespace

@@ -30,15 +30,13 @@ struct Cells {
 };
 
 DomainDefaults DeepSeaTreasureDefaults() {
-  DomainDefaults d;
-  d.w_train = "0.5";
-  d.pw = "uniform:0.3:0.7";
-  d.pw_points = 9;
-  d.lambda = 1.0;
-  d.learning_rate = 0.1;
-  d.iterations = 60;
-  d.restarts = 2;
-  return d;
+  return DefaultsFrom({{"w-train", "0.5"},
+                       {"pw", "uniform:0.3:0.7"},
+                       {"pw-points", "9"},
+                       {"lambda", "1"},
+                       {"learning-rate", "0.1"},
+                       {"iterations", "60"},
+                       {"restarts", "2"}});
 }
 
 }  // namespace

@@ -26,14 +26,12 @@ const double* Leaf(int depth, int index) {
 }
 
 DomainDefaults FruitTreeDefaults() {
-  DomainDefaults d;
-  d.w_train = "0.3/0.2/0.2/0.1/0.1/0.1";
-  d.pw = "simplex:2";
-  d.lambda = 1.0;
-  d.learning_rate = 0.1;
-  d.iterations = 40;
-  d.restarts = 2;
-  return d;
+  return DefaultsFrom({{"w-train", "0.3/0.2/0.2/0.1/0.1/0.1"},
+                       {"pw", "simplex:2"},
+                       {"lambda", "1"},
+                       {"learning-rate", "0.1"},
+                       {"iterations", "40"},
+                       {"restarts", "2"}});
 }
 
 }  // namespace

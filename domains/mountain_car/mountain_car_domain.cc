@@ -208,17 +208,16 @@ RDFL_DEFINE_MODEL_CLASS_SCALARS(MountainCarModel)
 namespace {
 
 DomainDefaults MountainCarDefaults(const std::string& model) {
-  DomainDefaults d;
-  d.w_train = "0.95";
-  d.pw = "uniform:0.75:1";
-  d.pw_points = 11;
-  d.lambda = 1.0;
   // The same step relative to the parameter box for every class: 0.3 of the logits'
   // width 16; the physics parameters' boxes are 3, 3 and 1.7 wide (0.05 ≈ 0.3 · 3 / 16).
-  d.learning_rate = model == "physics" ? 0.05 : 0.3;
-  d.iterations = 60;
-  d.restarts = 1;
-  return d;
+  const char* learning_rate = model == "physics" ? "0.05" : "0.3";
+  return DefaultsFrom({{"w-train", "0.95"},
+                       {"pw", "uniform:0.75:1"},
+                       {"pw-points", "11"},
+                       {"lambda", "1"},
+                       {"learning-rate", learning_rate},
+                       {"iterations", "60"},
+                       {"restarts", "1"}});
 }
 
 }  // namespace

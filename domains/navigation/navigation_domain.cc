@@ -100,15 +100,13 @@ RDFL_DEFINE_MODEL_CLASS_SCALARS(NavigationModel)
 namespace {
 
 DomainDefaults NavigationDefaults() {
-  DomainDefaults d;
-  d.w_train = "0.8";
-  d.pw = "uniform:0.2:1";
-  d.pw_points = 11;
-  d.lambda = 1.0;
-  d.learning_rate = 0.1;
-  d.iterations = 60;
-  d.restarts = 2;
-  return d;
+  return DefaultsFrom({{"w-train", "0.8"},
+                       {"pw", "uniform:0.2:1"},
+                       {"pw-points", "11"},
+                       {"lambda", "1"},
+                       {"learning-rate", "0.1"},
+                       {"iterations", "60"},
+                       {"restarts", "2"}});
 }
 
 }  // namespace

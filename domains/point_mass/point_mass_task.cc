@@ -34,15 +34,13 @@ Eigen::VectorXd PointMassMle(const PointMassOptions& o, int episodes, std::uint6
 }
 
 DomainDefaults PointMassDefaults() {
-  DomainDefaults d;
-  d.w_train = "0.75";
-  d.pw = "uniform:0:1";
-  d.pw_points = 11;
-  d.lambda = 1.0;
-  d.learning_rate = 0.05;
-  d.iterations = 100;
-  d.restarts = 4;
-  return d;
+  return DefaultsFrom({{"w-train", "0.75"},
+                       {"pw", "uniform:0:1"},
+                       {"pw-points", "11"},
+                       {"lambda", "1"},
+                       {"learning-rate", "0.05"},
+                       {"iterations", "100"},
+                       {"restarts", "4"}});
 }
 
 }  // namespace rdfl

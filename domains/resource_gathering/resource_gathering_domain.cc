@@ -21,15 +21,13 @@ int State(int cell, int gold, int gem) { return (cell * 2 + gold) * 2 + gem; }
 bool IsEnemy(int cell) { return cell == kEnemy1 || cell == kEnemy2; }
 
 DomainDefaults ResourceGatheringDefaults() {
-  DomainDefaults d;
-  d.w_train = "0.2/0.4/0.4";
-  d.pw = "simplex:4";
-  d.pw_points = 10;
-  d.lambda = 1.0;
-  d.learning_rate = 0.1;
-  d.iterations = 60;
-  d.restarts = 2;
-  return d;
+  return DefaultsFrom({{"w-train", "0.2/0.4/0.4"},
+                       {"pw", "simplex:4"},
+                       {"pw-points", "10"},
+                       {"lambda", "1"},
+                       {"learning-rate", "0.1"},
+                       {"iterations", "60"},
+                       {"restarts", "2"}});
 }
 
 }  // namespace

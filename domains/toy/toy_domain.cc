@@ -75,15 +75,13 @@ RDFL_DEFINE_MODEL_CLASS_SCALARS(ToyModel)
 namespace {
 
 DomainDefaults ToyDefaults() {
-  DomainDefaults d;
-  d.w_train = "1";
-  d.pw = "uniform:0.5:1";
-  d.pw_points = 11;
-  d.lambda = 1.0;
-  d.learning_rate = 0.1;
-  d.iterations = 60;
-  d.restarts = 8;
-  return d;
+  return DefaultsFrom({{"w-train", "1"},
+                       {"pw", "uniform:0.5:1"},
+                       {"pw-points", "11"},
+                       {"lambda", "1"},
+                       {"learning-rate", "0.1"},
+                       {"iterations", "60"},
+                       {"restarts", "8"}});
 }
 
 }  // namespace

@@ -20,6 +20,7 @@
 #include <map>
 #include <memory>
 
+#include "autodiff/implicit_gradient.h"
 #include "core/domain_config.h"
 #include "core/registry.h"
 #include "domains/builtin.h"

@@ -68,7 +68,7 @@ LqrTask Task(int horizon) {
       truth,
       {Eigen::VectorXd::Constant(kStates, 0.2), 0.04 * Eigen::MatrixXd::Identity(kStates, kStates)},
       0.97,
-      DeployedPolicy::kSoft};
+      PolicyKind::kSoft};
   return task;
 }
 

@@ -36,6 +36,7 @@
 #include <string>
 #include <vector>
 
+#include "autodiff/implicit_gradient.h"
 #include "core/domain_config.h"
 #include "core/error.h"
 #include "core/preference.h"

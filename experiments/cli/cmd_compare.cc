@@ -42,7 +42,7 @@ int RunCompare(const std::vector<std::string>& args) {
   auto domain = flags.solver.MakeDecisionDomain();
   const DomainDefaults defaults = domain->defaults();
   std::vector<Method> method_list;
-  for (const auto& m : Split(methods, ',')) method_list.push_back(ParseMethod(Trim(m)));
+  for (const auto& m : Split(methods, ',')) method_list.push_back(ParseMethod(Trim(m), "--methods"));
   // --lambda is a list here: every λ is tried for RDF and the best deployed J(avg) on --pw kept.
   TrainFlags single = flags;
   single.lambda.clear();

@@ -12,16 +12,20 @@ int RunDomains(const std::vector<std::string>& args) {
   desc.add_options()(
       "defaults", po::bool_switch(),
       "also print each domain's resolved defaults (w_train, P(w), λ, Adam, τ, γ, sizes, θ box), "
-      "built with its default options");
+      "built with its default options, and its --domain-option keys with their ranges");
   po::variables_map vm;
   if (!Parse("domains", "[--defaults]", desc, args, &vm)) return 0;
   const bool defaults = vm["defaults"].as<bool>();
   for (const auto& info : DomainRegistry::Global().List()) {
     std::cout << info.name << "\t" << ToString(info.family) << "\t" << info.description << "\n";
-    if (defaults && info.family == DomainFamily::kTabular)
-      std::cout << DescribeDefaults(*DomainRegistry::Global().Create(info.name));
-    if (defaults && info.family == DomainFamily::kLqr)
-      std::cout << DescribeDefaults(*DomainRegistry::Global().CreateLqr(info.name));
+    if (!defaults) continue;
+    DomainConfig config;  // records the options the factory reads
+    if (info.family == DomainFamily::kTabular)
+      std::cout << DescribeDefaults(*DomainRegistry::Global().Create(info.name, config));
+    else
+      std::cout << DescribeDefaults(*DomainRegistry::Global().CreateLqr(info.name, config));
+    for (const DomainOption& option : config.OptionsRead())
+      std::cout << "  --domain-option " << option.key << ": " << option.description << "\n";
   }
   return 0;
 }

@@ -107,7 +107,8 @@ int RunQuadratureTable(const std::vector<std::string>& args) {
   solver.Add(desc);
   desc.add_options()("pw", po::value(&pw_spec), "P(w) (default: the domain's)")(
       "theta", po::value(&theta), "parameters v1,v2,... (default: the model's default θ)")(
-      "w-train", po::value(&w_train), "training preference, for ;exclude=train (default: the domain's)")(
+      "w-train", po::value(&w_train),
+      "training preference, what a --pw spec's ;exclude=train leaves out (default: the domain's)")(
       "rules", po::value(&rules)->default_value(rules), "comma-separated --pw-rule values to compare")(
       "points", po::value(&points)->default_value(points), "comma-separated points per interval to try")(
       "tolerances", po::value(&tolerances)->default_value(tolerances),

@@ -27,5 +27,7 @@ int RunExport(const std::vector<std::string>& args);
 int RunSelectLambda(const std::vector<std::string>& args);
 int RunReproduce(const std::vector<std::string>& args);
 int RunQuadrature(const std::vector<std::string>& args);
+int RunFront(const std::vector<std::string>& args);
+int RunPareto(const std::vector<std::string>& args);
 
 }  // namespace rdfl::cli

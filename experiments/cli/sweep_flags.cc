@@ -46,7 +46,7 @@ SweepDefinition ResolveSweepDefinition(const TrainFlags& flags, const std::strin
   d.base = first.Resolve(*domain, Method::kRdf);  // each cell: ForMethod (sweep_definition.cc)
   d.domain = flags.solver.domain;
   d.domain_options = flags.solver.domain_options;
-  for (const auto& m : Split(methods, ',')) d.methods.push_back(ParseMethod(Trim(m)));
+  for (const auto& m : Split(methods, ',')) d.methods.push_back(ParseMethod(Trim(m), "--methods"));
   CheckFlagsApplyToMethods(d.base, d.methods);
   // Refused here, not when the first True cell runs after the others have trained.
   if (std::find(d.methods.begin(), d.methods.end(), Method::kTrue) != d.methods.end() &&

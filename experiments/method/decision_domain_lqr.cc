@@ -108,7 +108,7 @@ class LqrDecisionDomain : public DecisionDomain {
     CheckApplicable(options);
     const bool monte_carlo = domain_.setting().truth.simulator.has_value();
     return std::make_unique<LqrTrainingObjective>(domain_.model(),
-                                                  Task(options.tau, DeployedPolicy::kSoft, /*training=*/true),
+                                                  Task(options.tau, PolicyKind::kSoft, /*training=*/true),
                                                   std::move(terms), LqrMode(options.grad_mode, monte_carlo));
   }
   double DeployedReturn(const std::optional<Eigen::VectorXd>& theta, const Preference& w,
@@ -143,8 +143,7 @@ class LqrDecisionDomain : public DecisionDomain {
           Cat("--method true: not applicable to an LQR domain whose truth is a nonlinear "
               "simulator (no linear-Gaussian true model to plan with; docs/cli.md)"));
     }
-    const DeployedPolicy kind =
-        options.policy == PolicyKind::kGreedy ? DeployedPolicy::kGreedy : DeployedPolicy::kSoft;
+    const PolicyKind kind = options.policy;
     const LqrTask task = Task(options.tau, kind, /*training=*/false);
     const SoftLqrPolicy<double> policy =
         PlanSoftLqr<double>(plan_with, CombineQuadraticRewards(task.bases, w), task.planner, where);
@@ -161,7 +160,7 @@ class LqrDecisionDomain : public DecisionDomain {
     return V;
   }
 
-  LqrTask Task(double tau, DeployedPolicy kind, bool training) const {
+  LqrTask Task(double tau, PolicyKind kind, bool training) const {
     const LqrSetting& s = domain_.setting();
     LqrTask task;
     task.bases = s.bases;

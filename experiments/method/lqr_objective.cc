@@ -5,28 +5,21 @@
 
 #include "autodiff/finite_difference.h"
 #include "autodiff/lqr_gradient.h"
+#include "core/enum_names.h"
 #include "core/error.h"
 
 namespace rdfl {
 
+namespace {
+constexpr EnumName<LqrGradMode> kLqrGradModeNames[] = {
+    {LqrGradMode::kAdjoint, "adjoint"}, {LqrGradMode::kForwardJets, "jets"}, {LqrGradMode::kFd, "fd"}};
+}  // namespace
+
 LqrGradMode ParseLqrGradMode(const std::string& text) {
-  if (text == "adjoint") return LqrGradMode::kAdjoint;
-  if (text == "jets") return LqrGradMode::kForwardJets;
-  if (text == "fd") return LqrGradMode::kFd;
-  throw InputError(Cat("LQR gradient mode: ", Quoted(text), " is not one of adjoint, jets, fd"));
+  return ParseEnum(text, kLqrGradModeNames, "LQR gradient mode", "mode");
 }
 
-std::string ToString(LqrGradMode mode) {
-  switch (mode) {
-    case LqrGradMode::kAdjoint:
-      return "adjoint";
-    case LqrGradMode::kForwardJets:
-      return "jets";
-    case LqrGradMode::kFd:
-      return "fd";
-  }
-  return "?";
-}
+std::string ToString(LqrGradMode mode) { return EnumToString(mode, kLqrGradModeNames); }
 
 void LqrTask::Validate(int n, int m) const {
   planner.Validate();

@@ -124,28 +124,6 @@ double GradientHealth::EstimatedRelativeError() const {
 
 namespace {
 
-// ‖Mᵀy − g‖∞ / max(1, ‖g‖∞) with Mᵀy = y − γ Πᵀ Pᵀ y; an inaccurate adjoint is an error.
-// Also returns ‖Mᵀy − g‖∞, ‖g‖∞ and the size of the terms that cancel in Mᵀy, from which
-// Evaluate judges the precision against the whole objective's gradient (PrecisionCheck).
-struct AdjointCheck {
-  double residual = 0.0, error = 0.0, g_norm = 0.0, terms = 0.0;
-};
-
-AdjointCheck CheckedAdjointResidual(const TransitionsD& P, const Eigen::VectorXd& pi, int m, double gamma,
-                                    const Eigen::VectorXd& y, const Eigen::VectorXd& g,
-                                    const std::string& where) {
-  const Eigen::VectorXd carried = gamma * ApplyPolicyTranspose(pi, m, MultiplyTranspose(P, y));
-  const Eigen::VectorXd Mty = y - carried;
-  AdjointCheck c;
-  c.g_norm = g.cwiseAbs().maxCoeff();
-  c.error = (Mty - g).cwiseAbs().maxCoeff();
-  c.residual = c.error / std::max(1.0, c.g_norm);
-  if (!(c.residual <= 1e-8))
-    throw NumericalError(Cat(where, ": adjoint solve is inaccurate (relative residual ", c.residual, ")"));
-  c.terms = y.cwiseAbs().maxCoeff() + carried.cwiseAbs().maxCoeff();
-  return c;
-}
-
 // The sums of GradientHealth::saturation over the states of one evaluation: the weight of
 // state s in the gradient, w_s = ρ(s) (1 − max_a π) max_a |Q^π − V^π|, and the part of it
 // that rounding decides: counted min(1, ε / (1 − max_a π) + u_ρ(s)), where 1 − max_a π is
@@ -374,13 +352,13 @@ void DecisionObjective::SolveGroup(int group, const TransitionsD& P, const Eigen
                : neighbour && !neighbour->u.empty()
                    ? Extrapolate(neighbour->u, second ? &second->u : nullptr, near.alpha)
                    : std::vector<double>(problem.num_states, 0.0);
-      out->y = AdjointSolve(P, sol.pi, m, problem.gamma, lane.jacobian, g, krylov, lane.planner_solver,
-                            &out->u, where);
-      const AdjointCheck check = CheckedAdjointResidual(P, sol.pi, m, problem.gamma, out->y, g, where);
-      out->adjoint_residual = check.residual;
-      out->adjoint_error = check.error;
-      out->adjoint_rhs_norm = check.g_norm;
-      out->adjoint_terms = check.terms;
+      SoftBellmanAdjoint adjoint = AdjointSolve(P, sol.pi, m, problem.gamma, lane.jacobian, g, krylov,
+                                                lane.planner_solver, &out->u, where);
+      out->y = std::move(adjoint.y);
+      out->adjoint_residual = adjoint.residual;
+      out->adjoint_error = adjoint.error;
+      out->adjoint_rhs_norm = adjoint.rhs_norm;
+      out->adjoint_terms = adjoint.cancelling_terms;
       out->where = where;
     } else {
       out->grad = UnrolledTermGradient(domain_.model(), theta, problem, R, tau_, sol.Q, g, directions, where);

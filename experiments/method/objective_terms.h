@@ -59,8 +59,7 @@ struct ObjectiveOptions {
   bool model_vjp = true;
   // τ's range, where the numerics hold (docs/cli.md, "Flag ranges"): above kMaxTau the
   // soft values are dominated by τ·log m and the gradient loses its digits to
-  // cancellation (gradcheck --tau 1e170 was wrong by 3x); below kMinTau the soft-max is a
-  // hard max and its derivatives overflow.
+  // cancellation; below kMinTau the soft-max is a hard max and its derivatives overflow.
   static constexpr double kMinTau = 1e-3, kMaxTau = 1e3;
   // The check of a τ given as --tau (0, the "domain's τ" marker, is refused: --tau 0 must
   // not silently mean the default). InputError naming --tau and the range. Validate()

@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 
+#include "core/enum_names.h"
 #include "core/error.h"
 #include "core/parse.h"
 #include "core/rng.h"
@@ -14,27 +15,16 @@
 
 namespace rdfl {
 
-Method ParseMethod(const std::string& text) {
-  if (text == "mle") return Method::kMle;
-  if (text == "df") return Method::kDf;
-  if (text == "rdf") return Method::kRdf;
-  if (text == "true") return Method::kTrue;
-  throw InputError(Cat("--method: unknown method '", text, "' (accepted: mle, df, rdf, true)"));
+namespace {
+constexpr EnumName<Method> kMethodNames[] = {
+    {Method::kMle, "mle"}, {Method::kDf, "df"}, {Method::kRdf, "rdf"}, {Method::kTrue, "true"}};
+}  // namespace
+
+Method ParseMethod(const std::string& text, const std::string& flag) {
+  return ParseEnum(text, kMethodNames, flag, "method");
 }
 
-std::string ToString(Method method) {
-  switch (method) {
-    case Method::kMle:
-      return "mle";
-    case Method::kDf:
-      return "df";
-    case Method::kRdf:
-      return "rdf";
-    case Method::kTrue:
-      return "true";
-  }
-  return "?";
-}
+std::string ToString(Method method) { return EnumToString(method, kMethodNames); }
 
 void TrainSettings::Validate() const {
   if (restarts < 1 || restarts > 10000)

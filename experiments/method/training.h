@@ -19,7 +19,8 @@
 namespace rdfl {
 
 enum class Method { kMle, kDf, kRdf, kTrue };
-Method ParseMethod(const std::string& text);  // "mle" | "df" | "rdf" | "true"
+// "mle" | "df" | "rdf" | "true"; InputError naming `flag` and the accepted names otherwise.
+Method ParseMethod(const std::string& text, const std::string& flag = "--method");
 std::string ToString(Method method);
 
 struct TrainSettings {

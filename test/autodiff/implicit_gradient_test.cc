@@ -52,7 +52,8 @@ Eigen::VectorXd AdjointWith(const Fixture& f, SystemSolver solver) {
            pr.tau, nullptr, PlannerOptions{}, GmresOptions{}, solver, &jacobian, "test");
   std::vector<double> u(pr.num_states, 0.0);
   return AdjointSolve(f.P, sol.pi, pr.num_actions, pr.gamma, jacobian, f.g, GmresOptions{}, solver, &u,
-                      "test");
+                      "test")
+      .y;
 }
 
 }  // namespace

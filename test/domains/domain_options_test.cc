@@ -1,18 +1,28 @@
-// Every value a built-in domain's option accepts works (issue 15 §5): for each option,
-// a grid of values (both ends of the accepted range and points inside) builds the
-// domain, passes the model validator plugins get (core/model_validation.h: double and
-// Jet at the default θ, the corners of the box and inside) and rdfl's gradient check
-// (IFT vs finite differences, unrolled Jets, M·dQ/dθ = B, Taylor) at the default θ;
-// values just outside the range are refused with the accepted range.
+// Every value a built-in domain's option accepts works (issue 15 §5), for every
+// registered domain, from the options the domain's factory itself reads
+// (DomainConfig::OptionsRead), so a new domain or option is covered without an edit here
+// (issue 29: no hand-copied list of ranges). For each option: both ends of the accepted
+// range, the default and the midpoint build the domain; a tabular domain then passes
+// the model validator plugins get (core/model_validation.h: double and Jet at the default
+// θ, the corners of the box and inside) and rdfl's gradient check (IFT vs finite
+// differences, unrolled Jets, M·dQ/dθ = B, Taylor) at the default θ; an LQR domain is
+// built (its gradients are checked by test/integration/misuse_test.cc and the LQR
+// gradcheck tests). The nearest doubles outside the range, and unknown choices, are
+// refused naming the option and the accepted range or values.
 #include <doctest/doctest.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
+#include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "core/error.h"
@@ -27,22 +37,96 @@ using namespace rdfl;
 
 namespace {
 
-struct OptionValues {
-  std::string domain, key;
-  std::vector<std::string> accepted;  // both ends of the range and interior points
-  std::vector<std::string> refused;   // just outside the range
+// Values a past bug lived at, checked besides the generated grid: the toy's spacing
+// where the model's grid met the true grid's nodes (the index-unit grid fix, 4faf877).
+const std::map<std::pair<std::string, std::string>, std::vector<std::string>> kRegressionValues = {
+    {{"toy", "spacing"}, {"0.3", "0.4", "0.45", "0.5", "0.55", "0.6", "0.7", "1", "1.3"}},
 };
+
+// Values a domain accepts for its exact front (`rdfl front`) that make the soft planner's
+// problem ill-posed: resource-gathering undiscounted, where a policy that never goes home
+// collects an unbounded entropy bonus (docs/domains/resource-gathering.md). There, training
+// and gradcheck must fail as a NumericalError that says why, not with NaN or a crash.
+const std::set<std::tuple<std::string, std::string, std::string>> kFrontOnlyValues = {
+    {"resource-gathering", "gamma", "1"},
+};
+
+// Upper ends too slow for a unit test, with the largest value checked instead. Their
+// ends are still refused and accepted at construction by the memory-budget tests below.
+const std::map<std::pair<std::string, std::string>, double> kCheckedUpTo = {
+    {{"navigation", "size"}, 60.0},  // 1000 is 4·10⁶ pairs, about 4 GB
+};
+
+std::string Text(double x, bool integer) {
+  if (integer) return std::to_string(static_cast<long long>(x));
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", x);
+  return buffer;
+}
+
+// The values of `o` that must build: the ends, the default, the midpoint.
+std::vector<std::string> AcceptedValues(const std::string& domain, const DomainOption& o) {
+  std::vector<std::string> values;
+  const bool integer = o.kind == DomainOption::Kind::kInteger;
+  if (o.kind == DomainOption::Kind::kChoice) {
+    values = o.choices;
+  } else if (o.kind != DomainOption::Kind::kText) {
+    const auto cap = kCheckedUpTo.find({domain, o.key});
+    const double hi = cap == kCheckedUpTo.end() ? o.hi : cap->second;
+    values.push_back(Text(o.lo, integer));
+    values.push_back(Text(hi, integer));
+    values.push_back(o.default_text);
+    const double mid = o.lo + (hi - o.lo) / 2;  // each value costs a gradient check: one interior point
+    values.push_back(Text(integer ? std::round(mid) : mid, integer));
+  }
+  if (const auto extra = kRegressionValues.find({domain, o.key}); extra != kRegressionValues.end())
+    values.insert(values.end(), extra->second.begin(), extra->second.end());
+  std::sort(values.begin(), values.end());
+  values.erase(std::unique(values.begin(), values.end()), values.end());
+  return values;
+}
+
+// Just outside: the nearest doubles beyond each end (integers: the next integers), and an
+// unknown choice.
+std::vector<std::string> RefusedValues(const DomainOption& o) {
+  switch (o.kind) {
+    case DomainOption::Kind::kNumber: {
+      // Below 0 the nearest double is subnormal, which the parser refuses as unrepresentable
+      // before any range check: the nearest normal one is the range's neighbour then.
+      double below = std::nextafter(o.lo, -HUGE_VAL);
+      if (below != 0.0 && std::abs(below) < DBL_MIN) below = -DBL_MIN;
+      return {Text(below, false), Text(std::nextafter(o.hi, HUGE_VAL), false)};
+    }
+    case DomainOption::Kind::kInteger:
+      return {Text(o.lo - 1, true), Text(o.hi + 1, true)};
+    case DomainOption::Kind::kChoice:
+      return {"no-such-" + o.key};
+    case DomainOption::Kind::kText:
+      return {};
+  }
+  return {};
+}
 
 // Builds the domain with key=value, validates the model everywhere the plugin
 // validator looks and gradient-checks DF at the default θ and preference.
-void CheckWorks(const std::string& domain, const std::string& key, const std::string& value) {
-  INFO("--domain ", domain, " --domain-option ", key, "=", value);
+void CheckWorks(const DomainInfo& info, const std::string& key, const std::string& value) {
+  INFO("--domain ", info.name, " --domain-option ", key, "=", value);
   DomainConfig config;
   config.Set(key, value);
+  if (info.family == DomainFamily::kLqr) {
+    CHECK_NOTHROW(DomainRegistry::Global().CreateLqr(info.name, config));
+    return;
+  }
   std::unique_ptr<Domain> d;
-  REQUIRE_NOTHROW(d = DomainRegistry::Global().Create(domain, config));
-  REQUIRE_NOTHROW(ValidateModelClass(d->model(), d->problem(), Cat(domain, " model")));
+  REQUIRE_NOTHROW(d = DomainRegistry::Global().Create(info.name, config));
+  REQUIRE_NOTHROW(ValidateModelClass(d->model(), d->problem(), Cat(info.name, " model")));
   const Preference w = ParsePreference(d->defaults().w_train, d->problem().num_bases(), "w");
+  if (kFrontOnlyValues.count({info.name, key, value})) {
+    const std::string message = rdfl::test::MessageOf<NumericalError>(
+        [&] { CheckGradient(*d, DfTerms(w), d->model().default_theta(), ObjectiveOptions{}); });
+    CHECK(message.find("gamma") != std::string::npos);
+    return;
+  }
   const GradientCheckReport r = CheckGradient(*d, DfTerms(w), d->model().default_theta(), ObjectiveOptions{});
   for (const auto& line : r.log) MESSAGE(line);
   // The independent checks at their default tolerances. The finite-difference side of
@@ -58,77 +142,97 @@ void CheckWorks(const std::string& domain, const std::string& key, const std::st
   CHECK((r.rel_error_fd <= 1e-4 || (r.ift - r.fd).cwiseAbs().maxCoeff() <= 1e-8));
 }
 
-void CheckRefused(const std::string& domain, const std::string& key, const std::string& value) {
-  INFO("--domain ", domain, " --domain-option ", key, "=", value);
+void CheckRefused(const DomainInfo& info, const DomainOption& o, const std::string& value) {
+  INFO("--domain ", info.name, " --domain-option ", o.key, "=", value);
   DomainConfig config;
-  config.Set(key, value);
+  config.Set(o.key, value);
   try {
-    DomainRegistry::Global().Create(domain, config);
+    if (info.family == DomainFamily::kLqr)
+      DomainRegistry::Global().CreateLqr(info.name, config);
+    else
+      DomainRegistry::Global().Create(info.name, config);
     FAIL("accepted");
   } catch (const InputError& e) {
     const std::string message = e.what();
     INFO(message);
-    CHECK(message.find(key) != std::string::npos);
-    CHECK((message.find("[") != std::string::npos || message.find("accepted") != std::string::npos));
+    CHECK(message.find("--domain-option " + o.key) != std::string::npos);
+    if (o.kind == DomainOption::Kind::kChoice) {
+      for (const std::string& choice : o.choices) CHECK(message.find(choice) != std::string::npos);
+    } else {
+      CHECK(message.find(o.description.substr(o.description.find('['),
+                                              o.description.find(']') - o.description.find('[') + 1)) !=
+            std::string::npos);
+    }
   }
 }
 
-void CheckOptions(const std::vector<OptionValues>& grid) {
+// The options of every registered domain whose index in the registry's sorted list is
+// `shard` mod `shards` (the shards are separate test cases, so ctest runs them in parallel).
+void CheckDomainOptions(int shard, int shards) {
   RegisterBuiltinDomains();
   const auto start = std::chrono::steady_clock::now();
-  int values = 0;
-  for (const auto& option : grid) {
-    for (const auto& v : option.accepted) CheckWorks(option.domain, option.key, v), ++values;
-    for (const auto& v : option.refused) CheckRefused(option.domain, option.key, v);
+  const std::vector<DomainInfo> domains = DomainRegistry::Global().List();
+  int values = 0, options = 0;
+  for (std::size_t i = shard; i < domains.size(); i += shards) {
+    const DomainInfo& info = domains[i];
+    DomainConfig defaults;
+    if (info.family == DomainFamily::kLqr)
+      DomainRegistry::Global().CreateLqr(info.name, defaults);
+    else
+      DomainRegistry::Global().Create(info.name, defaults);
+    for (const DomainOption& o : defaults.OptionsRead()) {
+      ++options;
+      for (const std::string& v : AcceptedValues(info.name, o)) CheckWorks(info, o.key, v), ++values;
+      for (const std::string& v : RefusedValues(o)) CheckRefused(info, o, v);
+    }
   }
-  MESSAGE(values, " option values built and gradient-checked in ",
+  MESSAGE(options, " options, ", values, " option values built and checked in ",
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), " s");
 }
 
+constexpr int kShards = 4;
+
 }  // namespace
 
-TEST_CASE("domain options: every toy option value in range works" * doctest::test_suite("statistical")) {
-  CheckOptions({
-      {"toy",
-       "spacing",
-       {"0.25", "0.3", "0.4", "0.45", "0.5", "0.55", "0.6", "0.7", "1", "1.3", "2"},
-       {"0.24", "2.01", "0"}},
-      {"toy", "mle_samples", {"1", "1000", "100000000"}, {"0", "100000001"}},
-  });
-}
-
-TEST_CASE("domain options: every cancer option value in range works" * doctest::test_suite("statistical")) {
-  CheckOptions({
-      {"cancer", "mtd_nodes", {"4", "9", "60"}, {"3", "61"}},
-      {"cancer", "conc_nodes", {"2", "5", "20"}, {"1", "21"}},
-      {"cancer", "sigma", {"0", "0.1", "0.5"}, {"-0.01", "0.51"}},
-      {"cancer", "rollouts", {"1", "100", "100000"}, {"0", "100001"}},
-      {"cancer", "mle_episodes", {"1", "100", "100000"}, {"0", "100001"}},
-  });
-}
-
-TEST_CASE("domain options: every mountain car option value in range works" *
+TEST_CASE("domain options: every option value in range works, every domain, shard 1 of 4" *
           doctest::test_suite("statistical")) {
-  CheckOptions({
-      {"mountain-car", "model_nodes", {"3", "7", "31"}, {"2", "32"}},
-      {"mountain-car", "true_nodes", {"3", "30", "161"}, {"2", "162"}},
-      {"mountain-car", "gamma", {"0.5", "0.9", "0.9999"}, {"0.49", "1"}},
-      {"mountain-car", "mle_samples", {"1", "1000", "100000000"}, {"0", "100000001"}},
-      {"mountain-car", "eval_starts", {"1", "10", "100000"}, {"0", "100001"}},
-      {"mountain-car", "prior", {"physics", "uniform"}, {"flat"}},
-      {"mountain-car", "model", {"tabular", "physics", "tied"}, {"spline"}},
-  });
+  CheckDomainOptions(0, kShards);
+}
+TEST_CASE("domain options: every option value in range works, every domain, shard 2 of 4" *
+          doctest::test_suite("statistical")) {
+  CheckDomainOptions(1, kShards);
+}
+TEST_CASE("domain options: every option value in range works, every domain, shard 3 of 4" *
+          doctest::test_suite("statistical")) {
+  CheckDomainOptions(2, kShards);
+}
+TEST_CASE("domain options: every option value in range works, every domain, shard 4 of 4" *
+          doctest::test_suite("statistical")) {
+  CheckDomainOptions(3, kShards);
 }
 
-// size = 1000 (4·10⁶ pairs, about 4 GB) is accepted when it fits in memory
-// (core/memory_budget.h, tested below) but too slow to check here.
-TEST_CASE("domain options: every navigation option value in range works" *
-          doctest::test_suite("statistical")) {
-  CheckOptions({
-      {"navigation", "size", {"2", "3", "12", "60"}, {"1", "1001"}},
-      {"navigation", "gamma", {"0.5", "0.9", "0.99"}, {"0.49", "0.991"}},
-      {"navigation", "tau", {"0.01", "0.2", "10"}, {"0.009", "10.1"}},
-  });
+TEST_CASE("domain options: every registered domain's options are listed by rdfl domains --defaults") {
+  RegisterBuiltinDomains();
+  int listed = 0;
+  for (const DomainInfo& info : DomainRegistry::Global().List()) {
+    DomainConfig config;
+    if (info.family == DomainFamily::kLqr)
+      DomainRegistry::Global().CreateLqr(info.name, config);
+    else
+      DomainRegistry::Global().Create(info.name, config);
+    for (const DomainOption& o : config.OptionsRead()) {
+      INFO(info.name, " ", o.key);
+      CHECK(!o.description.empty());
+      if (o.kind == DomainOption::Kind::kNumber || o.kind == DomainOption::Kind::kInteger)
+        CHECK(o.lo <= o.hi);
+      ++listed;
+    }
+  }
+  CHECK(listed >= 20);  // toy 3, cancer 5, mountain car 7, navigation 3, the LQR domains' 13, ...
+  const rdfl::test::CommandResult r = rdfl::test::RunRdfl("domains --defaults");
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("  --domain-option mtd_nodes: integer in [4, 60], default 20\n") != std::string::npos);
+  CHECK(r.out.find("  --domain-option model: one of tabular, physics, tied, default ") != std::string::npos);
 }
 
 TEST_CASE("memory budget: a problem larger than the available memory is refused before it is built") {

@@ -25,7 +25,7 @@ TEST_CASE("linear-point example: adjoint, Jets and finite differences agree at 2
   task.planner.tau = problem.tau;
   task.planner.gamma = problem.gamma;
   task.planner.horizon = problem.horizon;
-  task.deployment = {problem.truth, problem.initial, problem.gamma, DeployedPolicy::kSoft};
+  task.deployment = {problem.truth, problem.initial, problem.gamma, PolicyKind::kSoft};
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const Eigen::VectorXd lo = model->lower_bounds(), hi = model->upper_bounds();

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/domain_defaults.h"
+#include "experiments/cli/command_table.h"
 #include "test/test_paths.h"
 #include "test/test_util.h"
 
@@ -248,9 +249,10 @@ TEST_CASE("compare's table keeps its columns for any theta length and shows the 
 }
 
 TEST_CASE("--help names values instead of Boost's arg, for every command") {
-  for (const std::string command :
-       {"train", "evaluate", "gradcheck", "compare", "sweep", "plot", "select-lambda", "export", "bench",
-        "reproduce", "domains", "merge", "front", "pareto"}) {
+  const CommandResult usage = RunRdfl("--help");
+  for (const rdfl::cli::CommandEntry& entry : rdfl::cli::Commands()) {
+    const std::string command = entry.name;
+    CHECK(usage.out.find("  " + command + " ") != std::string::npos);  // listed by `rdfl --help`
     const CommandResult r = RunRdfl(command + " --help");
     INFO(command << "\n" << r.out);
     CHECK(r.status == 0);

@@ -14,6 +14,7 @@
 #include <set>
 #include <sstream>
 
+#include "experiments/cli/command_table.h"
 #include "test/test_paths.h"
 #include "test/test_util.h"
 
@@ -25,8 +26,12 @@ using rdfl::test::RunRdfl;
 
 namespace {
 
-const char* const kCommands[] = {"domains", "train", "evaluate", "gradcheck",     "compare",   "sweep",
-                                 "export",  "bench", "plot",     "select-lambda", "reproduce", "merge"};
+// Every command, from the one table main.cc dispatches through.
+std::vector<std::string> AllCommands() {
+  std::vector<std::string> names;
+  for (const rdfl::cli::CommandEntry& c : rdfl::cli::Commands()) names.push_back(c.name);
+  return names;
+}
 
 struct Flag {
   std::string name;
@@ -70,7 +75,7 @@ std::string WriteTemp(const std::string& name, const std::string& contents) {
 
 TEST_CASE("every flag of every command refuses an empty value: one line naming it, exit 2") {
   int checked = 0, index = 0;
-  for (const std::string command : kCommands)
+  for (const std::string& command : AllCommands())
     for (const Flag& f : FlagsOf(command)) {
       if (!f.takes_value || !rdfl::test::InSanitizedSample(index++)) continue;
       const std::string args = command + " --" + f.name + " ''";
@@ -102,7 +107,7 @@ TEST_CASE("every --config key refuses an empty value: one line naming the file a
 TEST_CASE("a second value of a single-valued flag is refused, on the command line and in --config") {
   std::set<std::string> repeatable;
   int index = 0;
-  for (const std::string command : kCommands)
+  for (const std::string& command : AllCommands())
     for (const Flag& f : FlagsOf(command)) {
       if (f.repeatable) {
         repeatable.insert(command + " --" + f.name);
@@ -132,7 +137,10 @@ TEST_CASE("a second value of a single-valued flag is refused, on the command lin
                                           "sweep --axis",
                                           "merge --folders",
                                           "export --domain-option",
-                                          "bench --domain-option"};
+                                          "bench --domain-option",
+                                          "front --domain-option",
+                                          "pareto --domain-option",
+                                          "quadrature --domain-option"};
   CHECK(repeatable == expected);
 }
 
@@ -202,7 +210,7 @@ TEST_CASE("output lost to a full disk or a closed stdout is exit 2 with the caus
     check_last_line(RunCommand("(" + std::string(RDFL_BINARY) + " " + args + " >&-)"),
                     "stdout: writing the output failed (Bad file descriptor)");
   }
-  for (const std::string command : kCommands)
+  for (const std::string& command : AllCommands())
     CheckOneLineInputError(RunCommand("(" + std::string(RDFL_BINARY) + " " + command + " --help >/dev/full)"),
                            "No space left on device");
   CheckOneLineInputError(RunCommand("(" + std::string(RDFL_BINARY) + " --help >/dev/full)"),

@@ -37,6 +37,12 @@ TEST_CASE("cli: domains lists every registered domain, unknown names list the kn
 TEST_CASE("cli: bad values for every flag family are one-line errors with exit 2") {
   const std::string t = "train --domain toy --iterations 1 --restarts 1 ";
   ExpectInputError(t + "--method dff", "--method: unknown method 'dff' (accepted: mle, df, rdf, true)");
+  // A list flag names itself, not its single-valued sibling.
+  for (const std::string command : {"compare", "sweep --dry-run --out x"})
+    ExpectInputError(command + " --domain toy --methods df,dff",
+                     "--methods: unknown method 'dff' (accepted: mle, df, rdf, true)");
+  ExpectInputError(t + "--method df --policy random",
+                   "--policy: unknown policy 'random' (accepted: greedy, soft)");
   ExpectInputError(t + "--method rdf --lambda -1", "--lambda: must be in [0, 1000000]");
   ExpectInputError(t + "--method rdf --lambda abc", "--lambda: expected a finite number");
   ExpectInputError(t + "--method rdf --pw uniform:0.9:0.1", "empty interval");

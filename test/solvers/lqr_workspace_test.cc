@@ -47,7 +47,7 @@ void CheckAdjointMatchesJets(int n, int m, int horizon) {
   task.deployment = {truth,
                      {Eigen::VectorXd::Constant(n, 0.2), 0.04 * Eigen::MatrixXd::Identity(n, n)},
                      0.95,
-                     DeployedPolicy::kSoft};
+                     PolicyKind::kSoft};
   const std::vector<PreferenceTerm> terms = DfTerms(PreferenceFromScalar(0.7));
   const Eigen::VectorXd theta = Normal(3, 1, rng, 0.3);
   const ObjectiveValue adjoint =

@@ -2,6 +2,7 @@
 
 #include <random>
 
+#include "autodiff/implicit_gradient.h"
 #include "core/registry.h"
 #include "core/soft_bellman.h"
 #include "domains/builtin.h"

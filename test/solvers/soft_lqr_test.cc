@@ -77,7 +77,7 @@ InitialState Start(int n) {
   return {Eigen::VectorXd::LinSpaced(n, -0.5, 0.5), 0.04 * Eigen::MatrixXd::Identity(n, n)};
 }
 
-LinearDeployment Deployment(const LinearGaussian<double>& truth, double gamma, DeployedPolicy kind) {
+LinearDeployment Deployment(const LinearGaussian<double>& truth, double gamma, PolicyKind kind) {
   LinearDeployment d;
   d.truth = truth;
   d.initial = Start(truth.state_dim());
@@ -142,11 +142,11 @@ TEST_CASE("soft LQR: as tau -> 0 the soft return tends to the greedy (standard L
   for (int horizon : {12, 0}) {
     CAPTURE(horizon);
     const double greedy = ExactReturn<double>(PlanSoftLqr<double>(model, r, Options(0.5, 0.9, horizon), "t"),
-                                              r, Deployment(truth, 0.9, DeployedPolicy::kGreedy), "t");
+                                              r, Deployment(truth, 0.9, PolicyKind::kGreedy), "t");
     double previous_gap = INFINITY;
     for (double tau : {1e-1, 1e-3, 1e-5, 1e-8}) {
       const double soft = ExactReturn<double>(PlanSoftLqr<double>(model, r, Options(tau, 0.9, horizon), "t"),
-                                              r, Deployment(truth, 0.9, DeployedPolicy::kSoft), "t");
+                                              r, Deployment(truth, 0.9, PolicyKind::kSoft), "t");
       const double gap = std::abs(soft - greedy);
       CHECK(gap < previous_gap);
       previous_gap = gap;
@@ -161,7 +161,7 @@ TEST_CASE("soft LQR: the soft value is the model's expected reward plus tau time
   const LinearGaussian<double> model = RandomSystem(3, 2, 3);
   const QuadraticReward r = CombineQuadraticRewards(TwoBases(3, 2), PreferenceFromScalar(0.4));
   const double tau = 0.6, gamma = 0.93;
-  const LinearDeployment own = Deployment(model, gamma, DeployedPolicy::kSoft);
+  const LinearDeployment own = Deployment(model, gamma, PolicyKind::kSoft);
   const SoftLqrPolicy<double> finite = PlanSoftLqr<double>(model, r, Options(tau, gamma, 15), "t");
   double entropy = 0.0;
   for (int t = 0; t < 15; ++t) entropy += std::pow(gamma, t) * GaussianEntropy(finite.covariance[t]);
@@ -194,7 +194,7 @@ TEST_CASE("soft LQR: the exact return equals the mean of Monte Carlo rollouts in
   const QuadraticReward r = CombineQuadraticRewards(TwoBases(3, 2), PreferenceFromScalar(0.6));
   const Simulator simulator = LinearGaussianSimulator(truth);
   for (int horizon : {15, 0}) {
-    for (DeployedPolicy kind : {DeployedPolicy::kSoft, DeployedPolicy::kGreedy}) {
+    for (PolicyKind kind : {PolicyKind::kSoft, PolicyKind::kGreedy}) {
       CAPTURE(horizon);
       CAPTURE(ToString(kind));
       const double gamma = 0.85;
@@ -248,7 +248,7 @@ TEST_CASE("soft LQR: refusals name the control cost, the DARE, the deployment an
     LinearGaussian<double> wild = s;
     wild.A(0, 0) = 9.0;
     CHECK(test::MessageOf<NumericalError>([&] {
-            ExactReturn<double>(policy, concave, Deployment(wild, 0.9, DeployedPolicy::kSoft), "e");
+            ExactReturn<double>(policy, concave, Deployment(wild, 0.9, PolicyKind::kSoft), "e");
           }).find("e: deployment: the true closed loop A*+B*K has spectral radius") != std::string::npos);
   }
   SUBCASE("options and shapes") {
@@ -277,8 +277,9 @@ TEST_CASE("soft LQR: refusals name the control cost, the DARE, the deployment an
     CHECK(test::MessageOf<InputError>([&] {
             model.Evaluate(Eigen::VectorXd::Zero(2));
           }).find("theta has 2 entries, the model has 3") != std::string::npos);
-    CHECK(test::MessageOf<InputError>([&] { ParseDeployedPolicy("mean"); }).find("soft, greedy") !=
-          std::string::npos);
+    CHECK(test::MessageOf<InputError>([&] {
+            ParsePolicyKind("mean");
+          }).find("--policy: unknown policy 'mean' (accepted: greedy, soft)") != std::string::npos);
     CHECK(test::MessageOf<InputError>([&] { ParseLqrGradMode("reverse"); }).find("adjoint, jets, fd") !=
           std::string::npos);
   }
@@ -303,8 +304,7 @@ void CheckThreeGradientsAgree(int horizon, double gamma) {
     const Eigen::VectorXd theta = model.default_theta() + RandomMatrix(model.num_params(), 1, rng, 0.05);
     const QuadraticReward r = CombineQuadraticRewards(bases, PreferenceFromScalar(0.05 * trial));
     const SoftLqrOptions o = Options(trial % 3 == 0 ? 0.0 : 0.4, gamma, horizon);
-    const LinearDeployment d =
-        Deployment(truth, gamma, trial % 2 ? DeployedPolicy::kGreedy : DeployedPolicy::kSoft);
+    const LinearDeployment d = Deployment(truth, gamma, trial % 2 ? PolicyKind::kGreedy : PolicyKind::kSoft);
     const ScalarFunction f = [&](const Eigen::VectorXd& t) { return ReturnAt(model, t, r, o, d); };
     // (b)/(c) the adjoint sweep or the DARE's IFT, contracted through the model class.
     LinearGaussianAdjoint adjoint = LinearGaussianAdjoint::Zero(n, m);
@@ -371,15 +371,14 @@ TEST_CASE("soft LQR gradients: pathwise Jets through a nonlinear simulator match
     const Eigen::VectorXd theta = model.default_theta() + RandomMatrix(model.num_params(), 1, rng, 0.05);
     const ScalarFunction f = [&](const Eigen::VectorXd& t) {
       const SoftLqrPolicy<double> policy = PlanSoftLqr<double>(model.Evaluate(t), r, o, "t");
-      return MonteCarloReturn<double>(policy, r, simulator, Start(n), 0.95, DeployedPolicy::kSoft, crn, "t")
-          .mean;
+      return MonteCarloReturn<double>(policy, r, simulator, Start(n), 0.95, PolicyKind::kSoft, crn, "t").mean;
     };
     double value = 0.0;
     const Eigen::VectorXd g = ForwardJetGradient(
         model, theta,
         [&](const LinearGaussian<Jet>& s) {
           return MonteCarloReturn<Jet>(PlanSoftLqr<Jet>(s, r, o, "t"), r, simulator, Start(n), 0.95,
-                                       DeployedPolicy::kSoft, crn, "t")
+                                       PolicyKind::kSoft, crn, "t")
               .mean;
         },
         &value);
@@ -401,7 +400,7 @@ TEST_CASE("LqrObjective: DF and RDF terms, every gradient mode agrees and the va
     LqrTask task;
     task.bases = TwoBases(n, m);
     task.planner = Options(0.3, 0.9, horizon);
-    task.deployment = Deployment(Perturbed(nominal, 41), 0.9, DeployedPolicy::kSoft);
+    task.deployment = Deployment(Perturbed(nominal, 41), 0.9, PolicyKind::kSoft);
     const Preference w = PreferenceFromScalar(0.75);
     const std::vector<PreferenceTerm> rdf = RdfTerms(MakeQuadrature({"uniform:0.5:1", 5}), w, 0.5);
     const Eigen::VectorXd theta = model.default_theta();
@@ -431,7 +430,7 @@ TEST_CASE("LqrObjective: DF and RDF terms, every gradient mode agrees and the va
   LqrTask bad;
   bad.bases = TwoBases(n, m);
   bad.planner = Options(0.3, 0.9, 8);
-  bad.deployment = Deployment(Perturbed(nominal, 41), 0.8, DeployedPolicy::kSoft);
+  bad.deployment = Deployment(Perturbed(nominal, 41), 0.8, PolicyKind::kSoft);
   CHECK(test::MessageOf<InputError>([&] {
           LqrObjective(model, bad, DfTerms(PreferenceFromScalar(0.5)));
         }).find("deployment.gamma (0.8) must equal planner.gamma (0.9)") != std::string::npos);
