@@ -51,6 +51,7 @@ add_executable(rdfl_tests
   domains/domain_defaults_test.cc
   experiments/sweep/sweep_rows_test.cc
   experiments/cli/sweep_axes_test.cc
+  experiments/cli/front_output_test.cc
   integration/misuse_test.cc
   integration/output_paths_test.cc
   domains/toy_domain_test.cc

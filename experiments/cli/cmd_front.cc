@@ -20,7 +20,7 @@ int RunFront(const std::vector<std::string>& args) {
   po::options_description desc(
       "rdfl front: the exact convex coverage set of a tabular domain's true MDP (optimistic linear support "
       "over exact policy iteration)");
-  std::string domain, epsilon, out;
+  std::string domain, epsilon, out, hv_reference;
   std::vector<std::string> domain_options;
   std::string seed = "0";
   desc.add_options()("domain", po::value(&domain)->required(), "tabular domain name (see `rdfl domains`)")(
@@ -29,7 +29,11 @@ int RunFront(const std::vector<std::string>& args) {
                                                            "domain instance seed")(
       "epsilon", po::value(&epsilon),
       "ε of the ε-CCS: no w has V*(w) more than ε above the set (default: round-off level, "
-      "1e-9·(1 + max |V|))")("out", po::value(&out), "folder for front.json, policies.json and the figure")(
+      "1e-9·(1 + max |V|))")(
+      "hv-reference", po::value(&hv_reference),
+      "reference point R1/R2/... (one number per reward basis) of the CCS's hypervolume (default: per "
+      "basis, the lowest entry minus a tenth of the entries' range, 1 when the range is 0)")(
+      "out", po::value(&out), "folder for front.json, policies.json and the figure")(
       "json", po::bool_switch(), "print the JSON document on stdout");
   po::variables_map vm;
   if (!Parse("front", "--domain D [--epsilon E] [--out DIR] [--json]", desc, args, &vm)) return 0;
@@ -50,6 +54,12 @@ int RunFront(const std::vector<std::string>& args) {
   const Problem& truth = instance->true_problem();
   const ExactFront front = ComputeExactFront(truth, instance->true_transitions(), options);
   nlohmann::json j = FrontJson(front, truth, domain, domain_options);
+  const Eigen::VectorXd reference = vm.count("hv-reference") ? ParseHypervolumeReference(hv_reference, truth)
+                                                             : DefaultHypervolumeReference(front);
+  const FrontHypervolume hv = CcsHypervolume(front, reference);
+  j["hypervolume"] = hv.value;
+  j["hypervolume_reference"] = std::vector<double>(reference.data(), reference.data() + reference.size());
+  j["hypervolume_seconds"] = hv.seconds;
   Stamp(j);
   RequireFinite(j, "front");
   if (!out.empty()) {
@@ -63,6 +73,8 @@ int RunFront(const std::vector<std::string>& args) {
     std::cout << j.dump(2) << "\n";
   } else {
     PrintFrontTable(front, truth, domain, std::cout);
+    std::cout << "  hypervolume " << hv.value << " above the reference (" << j["hypervolume_reference"].dump()
+              << "), " << hv.seconds << " s\n";
   }
   return 0;
 }

@@ -4,8 +4,11 @@
 #include <iomanip>
 
 #include "core/error.h"
+#include "core/parse.h"
 #include "core/registry.h"
+#include "core/stopwatch.h"
 #include "experiments/io/json_io.h"
+#include "experiments/method/mo_metrics.h"
 #include "experiments/report/gnuplot.h"
 #include "experiments/report/simplex_plot.h"
 
@@ -104,6 +107,43 @@ void PrintFrontTable(const ExactFront& front, const Problem& truth, const std::s
   }
   out << "  planner calls " << ccs.planner_calls << " (corner weights visited " << ccs.visited.size()
       << "), policy evaluations " << front.policy_evaluations << ", " << ccs.seconds << " s\n";
+}
+
+FrontHypervolume CcsHypervolume(const ExactFront& front, const Eigen::VectorXd& reference) {
+  std::vector<Eigen::VectorXd> values;
+  for (const CcsEntry& e : front.ccs.entries) values.push_back(e.value);
+  Stopwatch watch;
+  FrontHypervolume hv;
+  hv.value = Hypervolume(values, reference);
+  hv.seconds = watch.Seconds();
+  return hv;
+}
+
+Eigen::VectorXd DefaultHypervolumeReference(const ExactFront& front) {
+  const auto& entries = front.ccs.entries;
+  if (entries.empty()) throw NumericalError("front: the CCS has no entries");
+  Eigen::VectorXd low = entries.front().value, high = low;
+  for (const CcsEntry& e : entries) {
+    low = low.cwiseMin(e.value);
+    high = high.cwiseMax(e.value);
+  }
+  Eigen::VectorXd reference(low.size());
+  for (Eigen::Index k = 0; k < low.size(); ++k) {
+    const double range = high[k] - low[k];
+    reference[k] = low[k] - (range > 0.0 ? 0.1 * range : 1.0);
+  }
+  return reference;
+}
+
+Eigen::VectorXd ParseHypervolumeReference(const std::string& text, const Problem& truth) {
+  const std::vector<std::string> parts = Split(text, '/');
+  const int K = truth.num_bases();
+  if (static_cast<int>(parts.size()) != K)
+    throw InputError(Cat("--hv-reference: expected ", K,
+                         " numbers separated by '/' (one per reward basis), got ", Quoted(text)));
+  Eigen::VectorXd reference(K);
+  for (int k = 0; k < K; ++k) reference[k] = ParseDouble(Trim(parts[k]), "--hv-reference");
+  return reference;
 }
 
 nlohmann::json RenderFrontFigure(const ExactFront& front, const Problem& truth, const std::string& domain,

@@ -9,25 +9,61 @@ namespace rdfl {
 
 namespace {
 
-// Points given relative to the reference, every coordinate > 0.
-double HypervolumeAboveZero(std::vector<Eigen::VectorXd> points) {
+using Points = std::vector<Eigen::VectorXd>;
+
+// a weakly dominates b (maximisation): a ≥ b in every coordinate.
+bool WeaklyDominates(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return (a.array() >= b.array()).all();
+}
+
+// The points no other point weakly dominates (of equal points, the first is kept).
+Points NonDominated(const Points& points) {
+  Points kept;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    bool dominated = false;
+    for (std::size_t j = 0; j < points.size() && !dominated; ++j)
+      dominated = j != i && WeaklyDominates(points[j], points[i]) && (j < i || points[j] != points[i]);
+    if (!dominated) kept.push_back(points[i]);
+  }
+  return kept;
+}
+
+// K = 2, points > 0: sorted by the first coordinate, descending, each adds the strip its
+// second coordinate rises above the best so far.
+double Hypervolume2d(Points points) {
+  std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) { return a[0] > b[0]; });
+  double volume = 0.0, height = 0.0;
+  for (const auto& p : points)
+    if (p[1] > height) {
+      volume += p[0] * (p[1] - height);
+      height = p[1];
+    }
+  return volume;
+}
+
+// WFG (While, Bradstreet & Barone 2012, "A fast way of calculating exact hypervolumes",
+// IEEE TEC 16(1)): the union's volume is the sum of each point's exclusive contribution,
+//   HV(p_1..p_n) = Σ_k [ |[0, p_k]| − HV(limit_k) ],  limit_k = {min(p_k, p_j) : j > k},
+// where the limit set (the part of p_k's box already covered by the later points) is
+// reduced to its non-dominated points before the recursion. Points sorted by the last
+// coordinate (descending) keep the limit sets small, as in the paper. Points given
+// relative to the reference, every coordinate > 0.
+double Wfg(Points points) {
   if (points.empty()) return 0.0;
-  const Eigen::Index d = points.front().size();
-  if (d == 1) {
+  const Eigen::Index K = points.front().size();
+  if (K == 1) {
     double best = 0.0;
     for (const auto& p : points) best = std::max(best, p[0]);
     return best;
   }
-  // Slices between consecutive values of the last coordinate, from the top down: the slice
-  // (z_{i+1}, z_i] is covered by the (d−1)-dimensional union of the points reaching z_i.
-  std::sort(points.begin(), points.end(), [d](const auto& a, const auto& b) { return a[d - 1] > b[d - 1]; });
+  if (K == 2) return Hypervolume2d(std::move(points));
+  std::sort(points.begin(), points.end(), [K](const auto& a, const auto& b) { return a[K - 1] > b[K - 1]; });
   double volume = 0.0;
-  std::vector<Eigen::VectorXd> reaching;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    reaching.push_back(points[i].head(d - 1));
-    const double next = i + 1 < points.size() ? points[i + 1][d - 1] : 0.0;
-    const double height = points[i][d - 1] - next;
-    if (height > 0.0) volume += height * HypervolumeAboveZero(reaching);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    Points limit;
+    limit.reserve(points.size() - k - 1);
+    for (std::size_t j = k + 1; j < points.size(); ++j) limit.push_back(points[k].cwiseMin(points[j]));
+    volume += points[k].prod() - Wfg(NonDominated(limit));
   }
   return volume;
 }
@@ -43,7 +79,7 @@ double Hypervolume(const std::vector<Eigen::VectorXd>& points, const Eigen::Vect
     const Eigen::VectorXd shifted = p - reference;
     if ((shifted.array() > 0.0).all()) above.push_back(shifted);
   }
-  return HypervolumeAboveZero(std::move(above));
+  return Wfg(NonDominated(above));
 }
 
 double ExpectedUtility(const std::vector<Eigen::VectorXd>& returns, const std::vector<Eigen::VectorXd>& w,

@@ -11,9 +11,11 @@
 
 namespace rdfl {
 
-// Exact, by recursive slicing along the last coordinate (fine for the tens of points of a
-// sweep's test preferences, any K ≥ 1). Coordinates at or below r contribute nothing; an
-// empty set has hypervolume 0. Throws InputError when a point's size differs from r's.
+// Exact, any K ≥ 1: a sweep over the sorted points for K = 2, WFG (While, Bradstreet &
+// Barone 2012) above, on the non-dominated points (docs/performance.md, "Hypervolume":
+// a 6-objective CCS of 128 entries in milliseconds). A point not above r in every
+// coordinate contributes nothing; an empty set has hypervolume 0. Throws InputError when
+// a point's size differs from r's.
 double Hypervolume(const std::vector<Eigen::VectorXd>& points, const Eigen::VectorXd& reference);
 
 // EUM for the test preferences `w` (each of size K) with quadrature weights `c`.

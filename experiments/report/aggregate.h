@@ -68,7 +68,9 @@ std::map<GroupKey, std::vector<MethodStats>> Aggregate(const std::vector<nlohman
 // unit when the range is 0), so that every cell's points dominate it. Empty when no row
 // carries per-basis returns.
 Eigen::VectorXd HypervolumeReference(const std::vector<nlohmann::json>& group_rows);
-constexpr int kMaxHypervolumeBases = 3;
+// Up to the benchmark domains' K (fruit-tree: 6), where WFG takes milliseconds for the tens
+// of points of a group (experiments/bench/hypervolume_benchmarks.cc); beyond, none is written.
+constexpr int kMaxHypervolumeBases = 6;
 
 // A group's w_train as --w-train spells it: "1", "0.2/0.3/0.5" (titles, tables).
 std::string DisplayPreference(const std::string& w_train_json);

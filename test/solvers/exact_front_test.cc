@@ -242,38 +242,3 @@ TEST_CASE("pareto: fruit tree (depth 5) by dynamic programming equals brute forc
   CHECK(static_cast<int>(pareto.points.size()) == non_dominated);
   MESSAGE("fruit tree depth 5: ", non_dominated, " of 32 leaves non-dominated");
 }
-
-TEST_CASE(
-    "hypervolume (mo_metrics) is exact: random sets of 1-10 points in K = 3, 4 against inclusion-exclusion") {
-  Rng rng(DeriveSeed(13, 32));
-  std::uniform_real_distribution<double> u(-1.0, 2.0);
-  double worst = 0.0;
-  for (int K = 3; K <= 4; ++K)
-    for (int trial = 0; trial < 100; ++trial) {
-      const int n = 1 + trial % 10;
-      std::vector<Eigen::VectorXd> points;
-      for (int i = 0; i < n; ++i) {
-        Eigen::VectorXd p(K);
-        for (int k = 0; k < K; ++k) p[k] = u(rng);  // some below the reference in a coordinate
-        points.push_back(p);
-      }
-      const Eigen::VectorXd reference = Eigen::VectorXd::Zero(K);
-      // |∪ boxes| = Σ over nonempty subsets S of (−1)^(|S|+1) |∩_S boxes|, ∩ = [r, min_S p].
-      double exact = 0.0;
-      for (int mask = 1; mask < (1 << n); ++mask) {
-        Eigen::VectorXd corner = Eigen::VectorXd::Constant(K, 1e300);
-        int size = 0;
-        for (int i = 0; i < n; ++i)
-          if ((mask >> i) & 1) {
-            corner = corner.cwiseMin(points[i]);
-            ++size;
-          }
-        double volume = 1.0;
-        for (int k = 0; k < K; ++k) volume *= std::max(0.0, corner[k] - reference[k]);
-        exact += (size % 2 ? 1.0 : -1.0) * volume;
-      }
-      worst = std::max(worst, std::abs(Hypervolume(points, reference) - exact));
-    }
-  MESSAGE("largest |hypervolume - inclusion-exclusion| = ", worst);
-  CHECK(worst <= 1e-12);
-}

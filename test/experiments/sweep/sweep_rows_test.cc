@@ -161,7 +161,7 @@ TEST_CASE("plot: K = 2 on the w axis, K = 3 simplex figures per method, K = 4 a 
     CHECK(Exists(plots + "returns_simplex_rdf_lambda1" + tag + ".png") == (K == 3));
     for (int k = 1; k <= 4; ++k) CHECK(Exists(Cat(plots, "returns_vs_w", k, tag, ".png")) == (K == 4));
     CHECK(Exists(plots + "eum" + tag + ".png"));
-    CHECK(Exists(plots + "hypervolume" + tag + ".png") == (K <= 3));
+    CHECK(Exists(plots + "hypervolume" + tag + ".png"));  // K ≤ kMaxHypervolumeBases = 6
     if (K == 3) {
       // Every test preference at its own place in the triangle (before: all at x = 0).
       const std::string gp = test::ReadText(plots + "returns_simplex_df" + tag + ".gp");
@@ -176,7 +176,7 @@ TEST_CASE("plot: K = 2 on the w axis, K = 3 simplex figures per method, K = 4 a 
       CHECK(positions.size() == 6);  // simplex:2 has 6 points
     }
     const std::string metrics = test::ReadText(plots + "metrics.md");
-    CHECK(metrics.find(K <= 3 ? "Hypervolume reference point" : "no hypervolume") != std::string::npos);
+    CHECK(metrics.find("Hypervolume reference point") != std::string::npos);
   }
 }
 
