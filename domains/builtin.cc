@@ -7,6 +7,7 @@
 #include "domains/chain/chain_domain.h"
 #include "domains/deep_sea_treasure/deep_sea_treasure_domain.h"
 #include "domains/file/file_domain.h"
+#include "domains/four_room/four_room_domain.h"
 #include "domains/fruit_tree/fruit_tree_domain.h"
 #include "domains/linear_lqr/linear_lqr_domain.h"
 #include "domains/mountain_car/mountain_car_domain.h"
@@ -115,7 +116,7 @@ void RegisterBuiltinDomains() {
         [](const DomainConfig& config) {
           NavigationOptions o;
           o.size = config.GetInt("size", o.size, 2, 1000);          // if it fits in memory
-          o.gamma = config.GetDouble("gamma", o.gamma, 0.5, 0.99);  // 0.999 fails Taylor
+          o.gamma = config.GetDouble("gamma", o.gamma, 0.8, 0.99);  // 0.999 fails Taylor
           o.tau = config.GetDouble("tau", o.tau, 0.01, 10.0);
           return std::make_unique<NavigationDomain>(o);
         });
@@ -130,6 +131,17 @@ void RegisterBuiltinDomains() {
           o.tau = config.GetDouble("tau", o.tau, 0.01, 1.0);
           return std::make_unique<DeepSeaTreasureDomain>(o);
         });
+  if (!registry.Contains("four-room"))
+    registry.Register("four-room",
+                      "Sutton et al. 1999's four rooms, stochastic moves and a wind in the right rooms, two "
+                      "goals (K = 2), a 4-parameter slip model without wind; the true dynamics are drawn per "
+                      "seed (docs/domains/four-room.md); options gamma (0.95), tau (0.01)",
+                      [](const DomainConfig& config) {
+                        FourRoomOptions o;
+                        o.gamma = config.GetDouble("gamma", o.gamma, 0.8, 0.99);
+                        o.tau = config.GetDouble("tau", o.tau, 0.005, 1.0);
+                        return std::make_unique<FourRoomDomain>(config.seed, o);
+                      });
   if (!registry.Contains("resource-gathering"))
     registry.Register(
         "resource-gathering",

@@ -28,6 +28,45 @@ namespace {
 
 constexpr double kWeightTolerance = 1e-9;  // two corner weights closer than this are one
 
+// K = 2: the exact upper envelope max_i f_i(w), f_i(w) = (w, 1 − w)·V_i on [0, 1], walked
+// from w = 0: from the entry on top at w, the next is the one whose line crosses it first
+// to the right (ties: the steeper). Each entry on it gets the interval between its
+// crossings and those two ends as corners; an entry the walk never reaches is optimal
+// nowhere (it was within the search's tie tolerance of the surface only) and is dropped,
+// so that no entry of a K = 2 CCS is a point that no weight maximises, and neighbouring
+// intervals meet exactly at the crossing of their lines. Entries come out by increasing w.
+std::vector<CcsEntry> EnvelopeOfLines(std::vector<CcsEntry> entries) {
+  if (entries.empty()) return entries;
+  auto slope = [&](std::size_t i) { return entries[i].value[0] - entries[i].value[1]; };
+  auto at0 = [&](std::size_t i) { return entries[i].value[1]; };
+  std::size_t current = 0;
+  for (std::size_t i = 1; i < entries.size(); ++i)
+    if (at0(i) > at0(current) || (at0(i) == at0(current) && slope(i) > slope(current))) current = i;
+  std::vector<CcsEntry> envelope;
+  double w = 0.0;
+  while (true) {
+    double cross = std::numeric_limits<double>::infinity();
+    std::size_t next = entries.size();
+    for (std::size_t j = 0; j < entries.size(); ++j) {
+      if (!(slope(j) > slope(current))) continue;
+      // (c, 1 − c)·(V_current − V_j) = 0, in differences of the values (as exact as they are).
+      const Eigen::VectorXd d = entries[current].value - entries[j].value;
+      const double c = std::max(w, d[1] / (d[1] - d[0]));
+      if (c < cross || (c == cross && next < entries.size() && slope(j) > slope(next))) cross = c, next = j;
+    }
+    CcsEntry e = entries[current];
+    e.w_low = w;
+    e.w_high = next == entries.size() || cross >= 1.0 ? 1.0 : cross;
+    e.corners = {PreferenceFromScalar(e.w_low), PreferenceFromScalar(e.w_high)};
+    const bool last = e.w_high == 1.0;
+    if (e.w_high > e.w_low || (last && envelope.empty())) envelope.push_back(std::move(e));
+    if (last) break;
+    w = cross;
+    current = next;
+  }
+  return envelope;
+}
+
 struct Corner {
   Preference w;
   bool checked = false;
@@ -81,18 +120,9 @@ class LinearSupport {
       entry.value = e.value;
       entry.policy = e.policy;
       entry.corners = CornersOf(e.value);
-      if (K_ == 2 && !entry.corners.empty()) {
-        entry.w_low = entry.w_high = entry.corners[0][0];
-        for (const auto& c : entry.corners) {
-          entry.w_low = std::min(entry.w_low, c[0]);
-          entry.w_high = std::max(entry.w_high, c[0]);
-        }
-      }
       out.entries.push_back(std::move(entry));
     }
-    if (K_ == 2)
-      std::sort(out.entries.begin(), out.entries.end(),
-                [](const CcsEntry& a, const CcsEntry& b) { return a.w_low < b.w_low; });
+    if (K_ == 2) out.entries = EnvelopeOfLines(std::move(out.entries));
     return out;
   }
 

@@ -53,7 +53,7 @@ struct VisitedCorner {
 };
 
 struct CcsResult {
-  std::vector<CcsEntry> entries;  // K = 2: by increasing w; else in order of discovery
+  std::vector<CcsEntry> entries;  // K = 2: the envelope's pieces by increasing w; else in order of discovery
   std::vector<VisitedCorner> visited;
   double epsilon = 0.0;  // the ε used
   int planner_calls = 0;
