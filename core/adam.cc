@@ -21,7 +21,8 @@ bool Finite(const ValueAndGradient& vg) { return std::isfinite(vg.value) && vg.g
 }  // namespace
 
 AdamResult MaximizeAdam(const ObjectiveFn& f, Eigen::VectorXd theta, const Eigen::VectorXd& lower,
-                        const Eigen::VectorXd& upper, const AdamOptions& options, const std::string& where) {
+                        const Eigen::VectorXd& upper, const AdamOptions& options, const std::string& where,
+                        const StopToken& stop) {
   options.Validate();
   theta = theta.cwiseMax(lower).cwiseMin(upper);
   AdamResult result;
@@ -37,6 +38,10 @@ AdamResult MaximizeAdam(const ObjectiveFn& f, Eigen::VectorXd theta, const Eigen
   Eigen::VectorXd m = Eigen::VectorXd::Zero(theta.size()), v = m;
   double lr = options.learning_rate;
   for (int t = 1; t <= options.iterations; ++t) {
+    if (stop.StopRequested()) {
+      result.stopped = true;
+      break;
+    }
     m = options.beta1 * m + (1 - options.beta1) * current.gradient;
     v = options.beta2 * v + (1 - options.beta2) * current.gradient.cwiseAbs2();
     const Eigen::VectorXd m_hat = m / (1 - std::pow(options.beta1, t));
@@ -62,6 +67,7 @@ AdamResult MaximizeAdam(const ObjectiveFn& f, Eigen::VectorXd theta, const Eigen
     theta = candidate;
     current = next;
     result.history.push_back(current.value);
+    ++result.steps;
     if (current.value > result.value) {
       result.value = current.value;
       result.theta = theta;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/stop_token.h"
+
 namespace rdfl {
 
 struct AdamOptions {
@@ -32,11 +34,16 @@ struct AdamResult {
   std::vector<double> history;       // objective at each accepted iterate
   int evaluations = 0;
   int rollbacks = 0;
+  int steps = 0;         // accepted steps (history.size() - 1)
+  bool stopped = false;  // a stop request ended the run before options.iterations steps
 };
 
 using ObjectiveFn = std::function<ValueAndGradient(const Eigen::VectorXd&)>;
 
+// `stop` is polled once before each step (never inside one): a request returns the best
+// iterate of the steps taken so far.
 AdamResult MaximizeAdam(const ObjectiveFn& f, Eigen::VectorXd theta, const Eigen::VectorXd& lower,
-                        const Eigen::VectorXd& upper, const AdamOptions& options, const std::string& where);
+                        const Eigen::VectorXd& upper, const AdamOptions& options, const std::string& where,
+                        const StopToken& stop = StopToken());
 
 }  // namespace rdfl

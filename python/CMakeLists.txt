@@ -9,7 +9,8 @@ set(RDFL_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/rdfl)
 # the work is in librdfl.so).
 pybind11_add_module(_rdfl MODULE NO_EXTRAS
   src/module.cc src/arrays.cc src/callable_model.cc src/errors.cc src/flags.cc src/json_to_python.cc
-  src/malloc_priming.cc src/py_domain.cc src/py_methods.cc src/py_objective.cc src/tabular_domain.cc)
+  src/malloc_priming.cc src/py_domain.cc src/py_methods.cc src/py_objective.cc src/stop_on_signal.cc
+  src/tabular_domain.cc)
 target_link_libraries(_rdfl PRIVATE rdfl_shared nlohmann_json::nlohmann_json Eigen3::Eigen)
 set_target_properties(_rdfl PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${RDFL_PYTHON_PACKAGE_DIR}
   RDFL_ALLOW_UNDEFINED ON)  # no -z defs: libpython provides its symbols at import

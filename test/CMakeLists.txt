@@ -20,6 +20,9 @@ add_executable(rdfl_tests
   experiments/api/export_test.cc
   experiments/report/figures_test.cc
   experiments/method/training_test.cc
+  experiments/method/training_stop_test.cc
+  integration/interrupt_test.cc
+  integration/gradcheck_schema_test.cc
   experiments/method/pw_schedule_test.cc
   domains/mountain_car_test.cc
   domains/mountain_car_models_test.cc

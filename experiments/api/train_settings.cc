@@ -174,6 +174,14 @@ nlohmann::json TrainResultJson(const DecisionDomain& domain, const std::string& 
         {"lambda_path", c.lambdas},
         {"gap_path", c.gaps}};
   }
+  // A stop request (Ctrl-C, core/stop_token.h): how far training got; a run whose scoring
+  // was skipped has no return, objective or health to report.
+  j["interrupted"] = r.interrupted;
+  j["scored"] = r.scored;
+  j["steps_run"] = r.steps_run;
+  j["restarts_run"] = r.restarts_run;
+  if (!r.scored)
+    for (const char* key : {"objective", "J_train", "J_avg", "per_w", "deployed", "health"}) j[key] = nullptr;
   return j;
 }
 

@@ -7,6 +7,7 @@
 #include "core/parse.h"
 #include "experiments/api/train_settings.h"
 #include "experiments/cli/commands.h"
+#include "experiments/cli/interrupt.h"
 #include "experiments/io/version.h"
 #include "experiments/method/method_settings.h"
 #include "experiments/method/result_json.h"
@@ -21,6 +22,12 @@ std::size_t DisplayWidth(const std::string& text) {
   std::size_t width = 0;
   for (unsigned char c : text) width += (c & 0xC0) != 0x80;
   return width;
+}
+
+std::string Joined(const std::vector<std::string>& names) {
+  std::string text;
+  for (const auto& name : names) text += (text.empty() ? "" : ", ") + name;
+  return text;
 }
 
 }  // namespace
@@ -68,7 +75,16 @@ int RunCompare(const std::vector<std::string>& args) {
     std::vector<double> J_avg;
   };
   std::vector<Row> rows;
+  // Ctrl-C / SIGTERM (experiments/cli/interrupt.h): the method training stops after its
+  // step and keeps its best θ so far; the rows trained are kept, the methods and λ not
+  // reached are left out and named. A second signal drops the run it lands in.
+  const StopToken stop = InstallCooperativeStop("rdfl compare");
+  std::vector<std::string> not_run;
   for (Method m : method_list) {
+    if (stop.StopRequested()) {
+      not_run.push_back(ToString(m));
+      continue;
+    }
     if (m == Method::kTrue && !domain->has_true_model()) {
       std::cerr << "compare: true: not applicable to " << flags.solver.domain
                 << " (its truth is a nonlinear simulator, no model to plan with); row left out\n";
@@ -78,12 +94,18 @@ int RunCompare(const std::vector<std::string>& args) {
     TrainResult best;
     TrainSettings best_settings;
     bool have = false;
+    std::vector<double> lambdas_done;
+    std::string interruption;
     for (double l : tried) {
+      if (stop.StopRequested()) break;
       TrainSettings s = ForMethod(base, m);
       s.lambda = l;
       std::cerr << "compare: training " << ToString(m) << (m == Method::kRdf ? Cat(" (lambda ", l, ")") : "")
                 << "\n";
-      TrainResult r = Train(*domain, s);
+      TrainResult r = Train(*domain, s, stop);
+      if (!r.scored) break;
+      lambdas_done.push_back(l);
+      if (r.interrupted) interruption = Cat(ToString(m), " ", InterruptionSummary(s, r));
       if (const std::string warning = TrainingWarning(s, r); !warning.empty())
         std::cerr << "rdfl compare: " << warning << "\n";
       if (!have || r.test.J_avg > best.test.J_avg) {
@@ -92,6 +114,11 @@ int RunCompare(const std::vector<std::string>& args) {
         have = true;
       }
     }
+    if (!have) {
+      not_run.push_back(ToString(m));
+      continue;
+    }
+    if (!interruption.empty()) std::cerr << "rdfl compare: " << interruption << "\n";
     Row row{ToString(m),
             best.theta ? FormatTheta(*best.theta, *domain, 3) : "true dynamics",
             m == Method::kRdf ? Cat(best_settings.lambda) : "-",
@@ -109,12 +136,14 @@ int RunCompare(const std::vector<std::string>& args) {
       regions_json.push_back(rj);
     }
     j["regions"] = regions_json;
-    if (m == Method::kRdf) j["lambdas_tried"] = lambda_list;
+    if (m == Method::kRdf) j["lambdas_tried"] = lambdas_done;
     all.push_back(j);
     rows.push_back(row);
   }
 
   nlohmann::json result = {{"domain", flags.solver.domain}, {"results", all}};
+  result["interrupted"] = stop.StopRequested();
+  result["not_run"] = not_run;
   Stamp(result);
   RequireFinite(result, "compare");  // the table below prints the same numbers
   std::cout << flags.solver.domain << ": w_train = " << FormatPreference(base.w_train)
@@ -156,6 +185,16 @@ int RunCompare(const std::vector<std::string>& args) {
     std::cout << "\n";
   }
   if (!out.empty()) WriteFileAtomic(out, result.dump(2) + "\n");
+  if (stop.StopRequested()) {
+    std::cout.flush();
+    std::vector<std::string> kept;
+    for (const auto& row : rows) kept.push_back(row.method);
+    std::cerr << "rdfl compare: interrupted by " << InterruptSignalName()
+              << "; rows kept: " << (kept.empty() ? std::string("none") : Joined(kept))
+              << "; not run: " << (not_run.empty() ? std::string("none") : Joined(not_run))
+              << (out.empty() ? "" : Cat("; written to ", out)) << "\n";
+    return InterruptExitCode();
+  }
   return 0;
 }
 

@@ -45,22 +45,10 @@ int RunLqrGradcheck(const DecisionDomain& domain, const GradcheckSettings& s, co
   LqrGradientCheckOptions check;
   check.rtol_fd = ParseDouble(s.rtol, "--rtol");
   const LqrGradientCheckReport r = CheckLqrGradient(domain, terms, theta, s.solver.Objective("ift"), check);
-  nlohmann::json j = {{"domain", s.solver.domain},
-                      {"family", "lqr"},
-                      {"objective", s.objective},
-                      {"w_train", PreferenceJson(wt)},
-                      {"theta", ToJson(theta)},
-                      {"value", r.value},
-                      {"has_adjoint", r.has_adjoint},
-                      {"jets", ToJson(r.jets)},
-                      {"fd", ToJson(r.fd)},
-                      {"rel_error_fd", r.rel_error_fd},
-                      {"rel_error_modes", r.rel_error_modes},
-                      {"taylor_passed", r.taylor.passed},
-                      {"taylor", r.taylor.verdict},
-                      {"ok", r.ok},
-                      {"log", r.log}};
-  if (r.has_adjoint) j["adjoint"] = ToJson(r.adjoint);
+  nlohmann::json j = ToJson(r, check);  // the one schema of both families (gradcheck_report_json.h)
+  j["domain"] = s.solver.domain;
+  j["objective"] = s.objective;
+  j["w_train"] = PreferenceJson(wt);
   Stamp(j);
   RequireFinite(j, "gradcheck");
   if (json) {

@@ -1,5 +1,4 @@
 // rdfl sweep: λ × P(w) × w_train × seeds grids, resumable, parallel, shardable.
-#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -14,6 +13,7 @@
 #include "core/plugin_loader.h"
 #include "experiments/api/train_settings.h"
 #include "experiments/cli/commands.h"
+#include "experiments/cli/interrupt.h"
 #include "experiments/cli/sweep_flags.h"
 #include "experiments/method/solver_settings.h"
 #include "experiments/sweep/run_sweep.h"
@@ -136,35 +136,8 @@ std::string ShellQuote(const std::string& s) {
 
 // SIGINT / SIGTERM during a sweep: finished rows are already on disk (each is appended
 // and fsync'ed as its cell ends), so the handler only says how far the sweep got and how
-// to finish it, then exits with 128 + the signal's number. Everything the handler
-// touches is prepared before it is installed; it calls only write(2) and _exit(2).
-struct InterruptMessage {
-  std::string head[2], tail;  // "...interrupted by SIGINT after ", " of N cells ...resume with: ...\n"
-  std::atomic<int> done{0};
-};
-InterruptMessage g_interrupt;
-
-void AppendNumber(char* buffer, std::size_t* at, int value) {
-  char digits[12];
-  int n = 0;
-  do digits[n++] = static_cast<char>('0' + value % 10);
-  while ((value /= 10) > 0 && n < 11);
-  while (n > 0) buffer[(*at)++] = digits[--n];
-}
-
-extern "C" void OnInterrupt(int signal_number) {
-  char buffer[4096];
-  std::size_t at = 0;
-  const std::string& head = g_interrupt.head[signal_number == SIGTERM ? 1 : 0];
-  const std::string& tail = g_interrupt.tail;
-  if (head.size() + tail.size() + 16 < sizeof buffer) {
-    for (char c : head) buffer[at++] = c;
-    AppendNumber(buffer, &at, g_interrupt.done.load());
-    for (char c : tail) buffer[at++] = c;
-    [[maybe_unused]] const ssize_t n = ::write(2, buffer, at);
-  }
-  ::_exit(128 + signal_number);
-}
+// to finish it, then exits with 128 + the signal's number (experiments/cli/interrupt.h).
+std::atomic<int> g_cells_done{0};
 
 std::string ProgramPath() {
   char path[4096];
@@ -175,20 +148,16 @@ std::string ProgramPath() {
 void InstallInterruptMessage(const SweepDefinition& d, SweepRunOptions* o, const std::string& shard,
                              int total) {
   const std::string lead = ::isatty(2) ? "\n" : "";
-  for (int k = 0; k < 2; ++k)
-    g_interrupt.head[k] = Cat(lead, "rdfl sweep: interrupted by ", k == 0 ? "SIGINT" : "SIGTERM", " after ");
+  auto head = [&](const char* signal) { return Cat(lead, "rdfl sweep: interrupted by ", signal, " after "); };
   std::string resume = ShellQuote(ProgramPath());
   const std::string plugin = PluginOrigin(d.variants.empty() ? d.domain : d.variants.front().domain);
   if (!plugin.empty()) resume += " --plugin " + ShellQuote(plugin);
   resume += " sweep --config " + ShellQuote(o->out_dir + "/manifest.ini") + " --resume";
   if (o->shard_count > 1) resume += " --shard " + shard;
-  g_interrupt.tail = Cat(" of ", total, " cells", o->shard_count > 1 ? " of this shard" : "",
-                         " (finished rows are kept in ", o->out_dir, "); resume with: ", resume, "\n");
-  o->cells_done = &g_interrupt.done;
-  struct sigaction action {};
-  action.sa_handler = OnInterrupt;
-  sigemptyset(&action.sa_mask);
-  for (int sig : {SIGINT, SIGTERM}) ::sigaction(sig, &action, nullptr);
+  const std::string tail = Cat(" of ", total, " cells", o->shard_count > 1 ? " of this shard" : "",
+                               " (finished rows are kept in ", o->out_dir, "); resume with: ", resume, "\n");
+  o->cells_done = &g_cells_done;
+  ExitOnInterrupt(head("SIGINT"), head("SIGTERM"), tail, &g_cells_done);
 }
 
 // `--dry-run`: the cells the sweep (or this shard) would run, the first few of them in

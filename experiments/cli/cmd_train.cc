@@ -1,8 +1,10 @@
 #include <iostream>
 
 #include "core/error.h"
+#include "core/parse.h"
 #include "experiments/api/train_settings.h"
 #include "experiments/cli/commands.h"
+#include "experiments/cli/interrupt.h"
 #include "experiments/io/json_io.h"
 
 namespace rdfl::cli {
@@ -20,7 +22,9 @@ int RunTrain(const std::vector<std::string>& args) {
   const Method m = ParseMethod(method);
   auto domain = flags.solver.MakeDecisionDomain();
   const TrainSettings settings = flags.Resolve(*domain, m);
-  const TrainResult result = Train(*domain, settings);
+  // Ctrl-C / SIGTERM: training stops after its current step and keeps the best θ so far
+  // (experiments/cli/interrupt.h); the result is written as usual, the exit status says so.
+  const TrainResult result = Train(*domain, settings, InstallCooperativeStop("rdfl train"));
   if (const std::string warning = TrainingWarning(settings, result); !warning.empty())
     std::cerr << "rdfl train: " << warning << "\n";
   const nlohmann::json j =
@@ -32,10 +36,19 @@ int RunTrain(const std::vector<std::string>& args) {
   } else {
     std::cout << flags.solver.domain << " " << ToString(m) << ": "
               << (result.theta ? FormatTheta(*result.theta, *domain) : std::string("true dynamics")) << "\n"
-              << "  J(w_train = " << FormatPreference(settings.w_train) << ") = " << result.J_train << "\n"
-              << "  J(avg over " << settings.pw.spec << ") = " << result.test.J_avg << "\n";
+              << "  J(w_train = " << FormatPreference(settings.w_train)
+              << ") = " << (result.scored ? Cat(result.J_train) : "not scored") << "\n"
+              << "  J(avg over " << settings.pw.spec
+              << ") = " << (result.scored ? Cat(result.test.J_avg) : "not scored") << "\n";
     if (std::isfinite(result.objective)) std::cout << "  training objective = " << result.objective << "\n";
     std::cout << "  " << result.seconds << " s\n";
+  }
+  if (result.interrupted) {
+    std::cout.flush();
+    std::cerr << "rdfl train: interrupted by " << InterruptSignalName() << " "
+              << InterruptionSummary(settings, result) << (out.empty() ? "" : Cat("; written to ", out))
+              << "\n";
+    return InterruptExitCode();
   }
   return 0;
 }

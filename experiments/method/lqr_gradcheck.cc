@@ -27,17 +27,18 @@ LqrGradientCheckReport CheckLqrGradient(const DecisionDomain& domain,
   LqrGradientCheckReport r;
   r.theta = theta;
   r.has_adjoint = domain.has_true_model();
-  auto gradient = [&](GradMode mode, double* value) {
+  auto gradient = [&](GradMode mode, double* value, GradientHealth* health) {
     ObjectiveOptions o = options;
     o.grad_mode = mode;
     const ObjectiveValue v = domain.MakeObjective(terms, o)->Evaluate(theta, true);
     if (value) *value = v.value;
+    if (health) *health = v.health;
     return v.gradient;
   };
   // ift is the adjoint with a linear truth and forward Jets with a simulator; unroll is Jets.
-  r.jets = gradient(GradMode::kUnroll, &r.value);
-  if (r.has_adjoint) r.adjoint = gradient(GradMode::kIft, nullptr);
-  r.fd = gradient(GradMode::kFd, nullptr);
+  r.jets = gradient(GradMode::kUnroll, &r.value, r.has_adjoint ? nullptr : &r.health);
+  if (r.has_adjoint) r.adjoint = gradient(GradMode::kIft, nullptr, &r.health);
+  r.fd = gradient(GradMode::kFd, nullptr, nullptr);
   const Eigen::VectorXd& exact = r.has_adjoint ? r.adjoint : r.jets;
   r.rel_error_fd = RelativeError(exact, r.fd);
   if (r.has_adjoint) r.rel_error_modes = RelativeError(r.adjoint, r.jets);

@@ -12,6 +12,7 @@
 
 #include "autodiff/finite_difference.h"
 #include "experiments/method/decision_domain.h"
+#include "experiments/method/objective.h"
 
 namespace rdfl {
 
@@ -30,6 +31,7 @@ struct LqrGradientCheckReport {
   double rel_error_fd = 0.0;          // exact (adjoint, else Jets) vs fd
   double rel_error_modes = 0.0;       // adjoint vs Jets (0 without an adjoint)
   TaylorTest taylor;                  // of the exact gradient along a random direction
+  GradientHealth health;              // of the exact gradient's evaluation (--grad-mode ift)
   bool ok = false;
   std::vector<std::string> log;  // one line per failed comparison
 };

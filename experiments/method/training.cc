@@ -122,9 +122,12 @@ Eigen::VectorXd ClampToBox(const Eigen::VectorXd& theta, const DecisionDomain& m
   return theta.cwiseMax(model.lower_bounds()).cwiseMin(model.upper_bounds());
 }
 
-// Maximises the objective of the terms from each restart point; returns the best.
+// Maximises the objective of the terms from each restart point; returns the best. A stop
+// request ends the restart at its next step and skips the restarts not yet started; the
+// best θ so far is then scored as usual (on the full rule), unless a second request asks
+// to skip that too (result->objective NaN).
 void OptimiseTerms(const DecisionDomain& domain, const TermSource& source, const TrainSettings& settings,
-                   const std::vector<Eigen::VectorXd>& starts, TrainResult* result) {
+                   const std::vector<Eigen::VectorXd>& starts, const StopToken& stop, TrainResult* result) {
   const DecisionDomain& model = domain;
   std::unique_ptr<TrainingObjective> objective;
   int evaluations = 0;
@@ -164,11 +167,12 @@ void OptimiseTerms(const DecisionDomain& domain, const TermSource& source, const
   auto run_restart = [&](const Eigen::VectorXd& start, std::size_t r) {
     if (taus.empty())
       return MaximizeAdam(f, start, model.lower_bounds(), model.upper_bounds(), settings.adam,
-                          Cat(ToString(settings.method), " restart ", r));
+                          Cat(ToString(settings.method), " restart ", r), stop);
     AdamResult merged;
     Eigen::VectorXd theta = start;
     const int stages = static_cast<int>(taus.size());
-    for (int k = 0; k < stages; ++k) {
+    int k = 0;
+    for (; k < stages; ++k) {
       ObjectiveOptions o = settings.objective;
       o.tau = taus[k];
       objective = domain.MakeObjective(source.fixed, o);
@@ -176,26 +180,46 @@ void OptimiseTerms(const DecisionDomain& domain, const TermSource& source, const
       adam.iterations = settings.adam.iterations / stages + (k < settings.adam.iterations % stages ? 1 : 0);
       const AdamResult run =
           MaximizeAdam(f, theta, model.lower_bounds(), model.upper_bounds(), adam,
-                       Cat(ToString(settings.method), " restart ", r, " at tau ", taus[k]));
-      if (k == 0) merged.start_gradient_norm = run.start_gradient_norm;
+                       Cat(ToString(settings.method), " restart ", r, " at tau ", taus[k]), stop);
+      if (k == 0) {
+        merged.start_gradient_norm = run.start_gradient_norm;
+        merged.start_value = run.start_value;  // replaced below unless the scoring is skipped
+      }
       merged.history.insert(merged.history.end(), run.history.begin(), run.history.end());
       merged.rollbacks += run.rollbacks;
       merged.evaluations += run.evaluations;
+      merged.steps += run.steps;
       theta = run.theta;
       merged.theta = run.theta;
       merged.value = run.value;
+      if (run.stopped) {  // the stages not reached are skipped
+        merged.stopped = true;
+        break;
+      }
+    }
+    if (k < stages - 1 && !stop.SkipScoring()) {
+      // Stopped before its last stage: scored at τ_end like every other restart.
+      ObjectiveOptions o = settings.objective;
+      o.tau = taus.back();
+      objective = domain.MakeObjective(source.fixed, o);
+      const ObjectiveValue v = objective->Evaluate(merged.theta, false);
+      result->preference_solves += v.profile.groups;
+      merged.value = v.value;
     }
     // "Improved" compares like with like: the start under the last stage's τ.
-    merged.start_value = objective->Evaluate(ClampToBox(start, model), false).value;
+    if (!stop.SkipScoring()) merged.start_value = objective->Evaluate(ClampToBox(start, model), false).value;
     return merged;
   };
   double best = -std::numeric_limits<double>::infinity();
   result->restart_objectives.clear();
   for (std::size_t r = 0; r < starts.size(); ++r) {
+    if (r > 0 && stop.StopRequested()) break;
     if (source.choose) objective.reset();  // each restart chooses at its own start
     restart_evaluations = 0;
     AdamResult run = run_restart(starts[r], r);
-    if (aggregated) {  // restarts compare on the full rule, not on stale blocks
+    ++result->restarts_run;
+    result->steps_run += run.steps;
+    if (aggregated && !stop.SkipScoring()) {  // restarts compare on the full rule, not on stale blocks
       const ObjectiveValue full = objective->Evaluate(run.theta, false);
       result->preference_solves += full.profile.groups;
       run.value = full.value;
@@ -209,7 +233,9 @@ void OptimiseTerms(const DecisionDomain& domain, const TermSource& source, const
       result->start_objective = run.start_value;
       result->start_gradient_norm = run.start_gradient_norm;
     }
+    if (run.stopped) break;
   }
+  if (stop.SkipScoring()) return;  // objective stays NaN, improved none
   // The final objective under the quadrature chosen at the returned θ.
   if (source.choose) retarget(*result->theta, false);
   const ObjectiveValue final_value = objective->Evaluate(*result->theta, true);
@@ -268,13 +294,18 @@ double SoftReturn(const DecisionDomain& domain, const Eigen::VectorXd& theta, co
 // J_wt(θ_DF) − J_wt(θ) ≤ δ, by dual ascent on λ. Each dual step re-optimises θ for the
 // current λ (from the previous θ) and moves λ multiplicatively by the constraint's
 // violation; the best feasible iterate is returned.
+// A stop request ends the phase it lands in at its next step and skips the dual steps
+// not yet started (during the DF phase: all of them, θ = θ_DF).
 void TrainConstrained(const DecisionDomain& domain, const TrainSettings& settings,
-                      const Quadrature& quadrature, TrainResult* result) {
+                      const Quadrature& quadrature, const StopToken& stop, TrainResult* result) {
   TrainSettings df = settings;
   df.method = Method::kDf;
   TrainResult df_result;
-  OptimiseTerms(domain, {DfTerms(settings.w_train)}, df, RestartPoints(domain, settings), &df_result);
+  df_result.objective = std::numeric_limits<double>::quiet_NaN();
+  OptimiseTerms(domain, {DfTerms(settings.w_train)}, df, RestartPoints(domain, settings), stop, &df_result);
   result->preference_solves += df_result.preference_solves;
+  result->steps_run += df_result.steps_run;
+  result->restarts_run = df_result.restarts_run;
   // Whether anything was learned is judged on the DF phase: it is the run from the starts.
   result->improved = df_result.improved;
   result->start_objective = df_result.start_objective;
@@ -288,10 +319,13 @@ void TrainConstrained(const DecisionDomain& domain, const TrainSettings& setting
   c.J_df = J_df;
   c.delta = delta;
   double best_robust = -std::numeric_limits<double>::infinity();
-  for (int step = 0; step < settings.dual_steps; ++step) {
+  for (int step = 0; step < settings.dual_steps && !stop.StopRequested(); ++step) {
     TrainResult inner;
-    OptimiseTerms(domain, RdfSource(domain, settings, quadrature, lambda, result), settings, {theta}, &inner);
+    OptimiseTerms(domain, RdfSource(domain, settings, quadrature, lambda, result), settings, {theta}, stop,
+                  &inner);
     result->preference_solves += inner.preference_solves;
+    result->steps_run += inner.steps_run;
+    if (stop.SkipScoring()) break;  // its gap would be a scoring solve
     theta = *inner.theta;
     const double gap = J_df - SoftReturn(domain, theta, settings.w_train, settings.objective);
     const double robust = inner.objective - lambda * (J_df - gap);
@@ -332,6 +366,38 @@ std::optional<double> ObjectiveOnFullRule(const DecisionDomain& domain, const Tr
       .value;
 }
 
+// The returns of the trained θ (and RDF's objective on the full rule); false, leaving the
+// rest undone, when a second stop request asks to skip the scoring. Each step is one
+// deployed evaluation over the quadrature: the request is seen between them.
+bool Score(const DecisionDomain& domain, const TrainSettings& settings, const Quadrature& quadrature,
+           const StopToken& stop, TrainResult* result) {
+  if (stop.SkipScoring()) return false;
+  if (settings.method == Method::kRdf)
+    result->objective_full_rule = ObjectiveOnFullRule(domain, settings, quadrature, *result);
+  if (stop.SkipScoring()) return false;
+  result->J_train = domain.DeployedReturn(result->theta, settings.w_train, settings.evaluation);
+  if (stop.SkipScoring()) return false;
+  result->test = EvaluateDeployed(domain, result->theta, quadrature, settings.evaluation);
+  if (stop.SkipScoring()) return false;
+  EvaluationOptions other = settings.evaluation;
+  other.policy = other.policy == PolicyKind::kGreedy ? PolicyKind::kSoft : PolicyKind::kGreedy;
+  result->J_train_other_policy = domain.DeployedReturn(result->theta, settings.w_train, other);
+  if (stop.SkipScoring()) return false;
+  result->test_other_policy = EvaluateDeployed(domain, result->theta, quadrature, other);
+  return true;
+}
+
+// A result whose scoring was skipped: no number that was not computed for this θ.
+void Unscored(TrainResult* result) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  result->objective = result->J_train = result->J_train_other_policy = nan;
+  result->test = result->test_other_policy = DeployedEvaluation{};
+  result->test.J_avg = result->test_other_policy.J_avg = nan;
+  result->objective_full_rule.reset();
+  result->health = GradientHealth{};
+  result->improved.reset();
+}
+
 }  // namespace
 
 TrainSettings DefaultSettings(const Domain& domain, Method method) {
@@ -352,7 +418,7 @@ TrainSettings DefaultSettings(const DecisionDomain& domain, Method method) {
 }
 
 std::string TrainingWarning(const TrainSettings& settings, const TrainResult& result) {
-  if (!result.improved || *result.improved) return "";
+  if (!result.improved || *result.improved || result.interrupted) return "";
   return Cat("warning: ", ToString(settings.method), " did not improve on its start (training objective ",
              result.start_objective, " -> ", result.objective, ", gradient max-norm at the start ",
              result.start_gradient_norm, ")",
@@ -362,11 +428,24 @@ std::string TrainingWarning(const TrainSettings& settings, const TrainResult& re
                  : "; try another --learning-rate or more --iterations");
 }
 
-TrainResult Train(const Domain& domain, const TrainSettings& settings) {
-  return Train(*ViewDecisionDomain(domain), settings);
+std::string InterruptionSummary(const TrainSettings& settings, const TrainResult& result) {
+  const std::string kept = result.scored ? "scored as usual" : "not scored (a second signal)";
+  if (settings.method == Method::kMle || settings.method == Method::kTrue)
+    return Cat("after training (", ToString(settings.method), " has no steps to stop between); ", kept);
+  const int dual_steps = settings.delta ? settings.dual_steps : 0;
+  const long long planned = static_cast<long long>(settings.restarts + dual_steps) * settings.adam.iterations;
+  return Cat("after ", result.steps_run, " of ", planned, " Adam steps (", result.restarts_run, " of ",
+             settings.restarts, " restarts",
+             settings.delta ? Cat(", ", result.constrained.lambdas.size(), " of ", dual_steps, " dual steps")
+                            : std::string(),
+             "); kept the best theta so far, ", kept);
 }
 
-TrainResult Train(const DecisionDomain& domain, const TrainSettings& settings) {
+TrainResult Train(const Domain& domain, const TrainSettings& settings, const StopToken& stop) {
+  return Train(*ViewDecisionDomain(domain), settings, stop);
+}
+
+TrainResult Train(const DecisionDomain& domain, const TrainSettings& settings, const StopToken& stop) {
   settings.Validate();
   domain.CheckApplicable(settings.objective);
   if (settings.method == Method::kTrue && !domain.has_true_model())
@@ -387,24 +466,20 @@ TrainResult Train(const DecisionDomain& domain, const TrainSettings& settings) {
       model.CheckTheta(*result.theta, "MLE fit");
       break;
     case Method::kDf:
-      OptimiseTerms(domain, {DfTerms(settings.w_train)}, settings, RestartPoints(model, settings), &result);
+      OptimiseTerms(domain, {DfTerms(settings.w_train)}, settings, RestartPoints(model, settings), stop,
+                    &result);
       break;
     case Method::kRdf:
       if (settings.delta)
-        TrainConstrained(domain, settings, quadrature, &result);
+        TrainConstrained(domain, settings, quadrature, stop, &result);
       else
         OptimiseTerms(domain, RdfSource(domain, settings, quadrature, settings.lambda, &result), settings,
-                      RestartPoints(model, settings), &result);
+                      RestartPoints(model, settings), stop, &result);
       break;
   }
-  if (settings.method == Method::kRdf)
-    result.objective_full_rule = ObjectiveOnFullRule(domain, settings, quadrature, result);
-  result.J_train = domain.DeployedReturn(result.theta, settings.w_train, settings.evaluation);
-  result.test = EvaluateDeployed(domain, result.theta, quadrature, settings.evaluation);
-  EvaluationOptions other = settings.evaluation;
-  other.policy = other.policy == PolicyKind::kGreedy ? PolicyKind::kSoft : PolicyKind::kGreedy;
-  result.J_train_other_policy = domain.DeployedReturn(result.theta, settings.w_train, other);
-  result.test_other_policy = EvaluateDeployed(domain, result.theta, quadrature, other);
+  result.scored = Score(domain, settings, quadrature, stop, &result);
+  if (!result.scored) Unscored(&result);
+  result.interrupted = stop.StopRequested();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

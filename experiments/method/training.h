@@ -10,6 +10,7 @@
 #include "core/adam.h"
 #include "core/domain.h"
 #include "core/pw_spec.h"
+#include "core/stop_token.h"
 #include "experiments/method/decision_domain.h"
 #include "experiments/method/deployment.h"
 #include "experiments/method/objective.h"
@@ -100,16 +101,32 @@ struct TrainResult {
   // RDF: the objective at θ on the full rule of settings.pw (at the returned θ's λ); none
   // for the other methods and for an infeasible constrained run (θ = θ_DF).
   std::optional<double> objective_full_rule;
+  // A stop request (StopToken: Ctrl-C) was seen during this call. Training then ended at
+  // the next boundary (Adam step, restart, dual step): theta is the best iterate of the
+  // steps taken, scored as usual, unless `scored` is false (a second request: the returns,
+  // objectives and health are then NaN / empty). A request seen only during the scoring
+  // leaves the training whole (steps_run and restarts_run say how much ran).
+  bool interrupted = false;
+  bool scored = true;
+  int steps_run = 0;     // Adam steps taken, over every restart, stage and dual step
+  int restarts_run = 0;  // restarts started (of the DF phase under delta)
 };
 
 // The one training code path, for every planner family (experiments/method/decision_domain.h);
-// the Domain overload views a tabular domain.
-TrainResult Train(const DecisionDomain& domain, const TrainSettings& settings);
-TrainResult Train(const Domain& domain, const TrainSettings& settings);
+// the Domain overload views a tabular domain. `stop` is polled between Adam steps and
+// between restarts (core/stop_token.h; MLE's fit and the scoring run to their end).
+TrainResult Train(const DecisionDomain& domain, const TrainSettings& settings,
+                  const StopToken& stop = StopToken());
+TrainResult Train(const Domain& domain, const TrainSettings& settings, const StopToken& stop = StopToken());
 
 // One line for stderr when training learned nothing (result.improved is false), naming the
-// method and what to check; empty otherwise.
+// method and what to check; empty otherwise (and for an interrupted run, which may simply
+// not have taken a step).
 std::string TrainingWarning(const TrainSettings& settings, const TrainResult& result);
+
+// What an interrupted run kept, for the one line a command prints: "after 37 of 400 Adam
+// steps (1 of 4 restarts); kept the best theta so far, scored as usual".
+std::string InterruptionSummary(const TrainSettings& settings, const TrainResult& result);
 
 // Settings from the domain's defaults (w_train, P(w), λ, Adam, restarts) and the engine's.
 TrainSettings DefaultSettings(const DecisionDomain& domain, Method method);

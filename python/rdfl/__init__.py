@@ -15,9 +15,26 @@ from . import _rdfl
 from ._rdfl import Domain, NumericalError
 
 __all__ = [
-    "Domain", "TabularDomain", "Objective", "TransitionObjective", "NumericalError", "domains", "load_plugin", "train", "evaluate",
-    "gradcheck", "export", "read_sweep", "configure_allocator",
+    "Domain", "TabularDomain", "Objective", "TransitionObjective", "NumericalError", "TrainingInterrupted", "domains",
+    "load_plugin", "train", "evaluate", "gradcheck", "export", "read_sweep", "configure_allocator",
 ]
+
+
+class TrainingInterrupted(KeyboardInterrupt):
+    """Ctrl-C (SIGINT) during rdfl.train: training stopped after its current Adam step.
+
+    A KeyboardInterrupt, so a script stops as it would on any Ctrl-C, but it carries what
+    training had: ``result`` is the dict rdfl.train returns, with ``result["interrupted"]``
+    True, the best theta so far, ``steps_run`` and ``restarts_run``, and the returns scored
+    as usual; a second Ctrl-C skips that scoring (``result["scored"]`` False, returns None).
+    """
+
+    def __init__(self, result):
+        kept = "scored as usual" if result.get("scored") else "not scored (a second Ctrl-C)"
+        super().__init__(f"rdfl.train: interrupted after {result.get('steps_run')} Adam steps "
+                         f"({result.get('restarts_run')} restarts); the best theta so far is in this "
+                         f"exception's .result, {kept}")
+        self.result = result
 
 
 def _preference(value, name):
@@ -230,12 +247,17 @@ def train(domain, method="rdf", *, w_train=None, pw=None, pw_points=None, pw_rul
     """Trains theta with mle | df | rdf | true; returns `rdfl train --json`'s document as a dict.
 
     seed defaults to the domain's instance seed, as `--seed` sets both on the CLI.
+    Ctrl-C stops training after its current Adam step and raises rdfl.TrainingInterrupted
+    (a KeyboardInterrupt) whose ``result`` is the partial result (docs/python.md).
     """
-    return _rdfl.train(domain, method, dict(
+    result = _rdfl.train(domain, method, dict(
         w_train=_preference(w_train, "w_train"), pw=pw, pw_points=pw_points, pw_rule=pw_rule, lam=lam,
         delta=delta, dual_steps=dual_steps, seed=seed, restarts=restarts, iterations=iterations,
         learning_rate=learning_rate, grad_mode=grad_mode, policy=policy, tau=tau, threads=threads,
         planner=planner, lu=lu, tolerance=tolerance, preconditioner=preconditioner, pw_schedule=pw_schedule))
+    if result.get("interrupted"):
+        raise TrainingInterrupted(result)
+    return result
 
 
 def evaluate(domain, theta=None, *, w=None, pw=None, pw_points=None, pw_rule=None, policy=None, tau=None,

@@ -16,6 +16,7 @@
 #include "flags.h"
 #include "json_to_python.h"
 #include "py_domain.h"
+#include "stop_on_signal.h"
 
 namespace py = pybind11;
 
@@ -52,13 +53,19 @@ py::object Train(const std::shared_ptr<PyDomain>& d, const std::string& method, 
       .Apply(ToFlagValues(kwargs));
   const Method m = ParseMethod(method);
   const TrainSettings settings = f.Resolve(*d->domain, m);
+  // Ctrl-C stops training after its current Adam step (stop_on_signal.h): the partial
+  // result comes back with "interrupted": true, which rdfl.train raises as
+  // rdfl.TrainingInterrupted (docs/python.md, "Interrupting").
+  StopOnSignal signals;
   nlohmann::json j;
   {
     py::gil_scoped_release release;
-    const TrainResult result = rdfl::Train(*d->domain, settings);
+    const TrainResult result = rdfl::Train(*d->domain, settings, signals.Token());
     j = cli::TrainResultJson(*d->domain, d->name, d->options, settings, result);
   }
-  return ToPython(j);
+  py::object out = ToPython(j);
+  signals.RaiseOther(out);
+  return out;
 }
 
 // `rdfl evaluate --json`: theta None plans with the true dynamics (--true-model); w (a

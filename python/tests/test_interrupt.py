@@ -1,0 +1,92 @@
+"""Ctrl-C during rdfl.train, as a user presses it: a real interpreter running training gets
+SIGINT, training stops after its current Adam step and rdfl.TrainingInterrupted (a
+KeyboardInterrupt) carries the partial result; a second SIGINT skips the scoring."""
+import json
+import math
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+import rdfl
+
+# Prints "ready" just before training (10^6 steps per restart: minutes of work, so only
+# the signal ends it), then one JSON line with what the exception carried.
+CHILD = r"""
+import json, sys
+import rdfl
+d = rdfl.Domain("slippery-ring")
+print("ready", flush=True)
+try:
+    rdfl.train(d, "df", restarts=2, iterations=1000000)
+    print(json.dumps({"returned": True}))
+except rdfl.TrainingInterrupted as e:
+    print(json.dumps({"is_keyboard_interrupt": isinstance(e, KeyboardInterrupt), "message": str(e),
+                      "result": e.result}))
+"""
+
+
+def interrupt_child(signals, gap=0.3):
+    """Runs CHILD, sends SIGINT `signals` times (the first `gap` s after "ready", the others
+    0.01 s apart) and returns (its parsed last line, seconds from the first signal to exit)."""
+    env = dict(os.environ)
+    child = subprocess.Popen([sys.executable, "-c", CHILD], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                             text=True, env=env)
+    try:
+        assert child.stdout.readline().strip() == "ready"
+        time.sleep(gap)
+        start = time.monotonic()
+        for k in range(signals):
+            child.send_signal(signal.SIGINT)
+            time.sleep(0.01)
+        out, err = child.communicate(timeout=30)
+        elapsed = time.monotonic() - start
+    finally:
+        if child.poll() is None:
+            child.kill()
+            child.wait()
+    assert child.returncode == 0, err
+    return json.loads(out.strip().splitlines()[-1]), elapsed
+
+
+def test_sigint_stops_train_within_a_step_and_the_exception_carries_the_partial_result():
+    got, elapsed = interrupt_child(1)
+    assert got.get("is_keyboard_interrupt") is True, got
+    # a slippery-ring step takes milliseconds; the bound leaves room for a loaded machine
+    assert elapsed < 3.0
+    r = got["result"]
+    assert r["interrupted"] is True and r["scored"] is True
+    assert r["restarts_run"] == 1
+    assert 0 <= r["steps_run"] < 1000000
+    assert len(r["history"]) == r["steps_run"] + 1
+    assert all(math.isfinite(x) for x in r["theta"])
+    assert math.isfinite(r["J_train"]) and math.isfinite(r["J_avg"])
+    assert f"after {r['steps_run']} Adam steps (1 restarts)" in got["message"]
+
+
+def test_a_second_sigint_skips_the_scoring():
+    got, elapsed = interrupt_child(2)
+    r = got["result"]
+    assert r["interrupted"] is True
+    assert elapsed < 3.0
+    # Both signals land while training (0.01 s apart): the scoring is skipped, theta kept.
+    assert r["scored"] is False, r
+    assert r["J_train"] is None and r["J_avg"] is None and r["deployed"] is None
+    assert all(math.isfinite(x) for x in r["theta"])
+
+
+def test_train_without_a_signal_returns_and_says_not_interrupted(tmp_path):
+    r = rdfl.train(rdfl.Domain("slippery-ring"), "df", restarts=1, iterations=3)
+    assert r["interrupted"] is False and r["scored"] is True
+    assert r["steps_run"] == 3 and r["restarts_run"] == 1
+
+
+def test_training_interrupted_is_a_keyboard_interrupt():
+    assert issubclass(rdfl.TrainingInterrupted, KeyboardInterrupt)
+    e = rdfl.TrainingInterrupted({"interrupted": True, "scored": True, "steps_run": 5, "restarts_run": 1})
+    assert e.result["steps_run"] == 5
+    with pytest.raises(KeyboardInterrupt):
+        raise e
