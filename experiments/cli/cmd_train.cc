@@ -1,4 +1,5 @@
 #include <iostream>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/parse.h"
@@ -8,6 +9,18 @@
 #include "experiments/io/json_io.h"
 
 namespace rdfl::cli {
+
+namespace {
+
+// A return as the text has always printed it (6 significant digits), or why there is none.
+std::string Return(const TrainResult& result, double J) {
+  if (!result.scored) return "not scored (interrupted twice)";
+  std::ostringstream text;
+  text << J;
+  return text.str();
+}
+
+}  // namespace
 
 int RunTrain(const std::vector<std::string>& args) {
   po::options_description desc("rdfl train: learn θ with one method and report its deployed returns");
@@ -37,9 +50,8 @@ int RunTrain(const std::vector<std::string>& args) {
     std::cout << flags.solver.domain << " " << ToString(m) << ": "
               << (result.theta ? FormatTheta(*result.theta, *domain) : std::string("true dynamics")) << "\n"
               << "  J(w_train = " << FormatPreference(settings.w_train)
-              << ") = " << (result.scored ? Cat(result.J_train) : "not scored") << "\n"
-              << "  J(avg over " << settings.pw.spec
-              << ") = " << (result.scored ? Cat(result.test.J_avg) : "not scored") << "\n";
+              << ") = " << Return(result, result.J_train) << "\n"
+              << "  J(avg over " << settings.pw.spec << ") = " << Return(result, result.test.J_avg) << "\n";
     if (std::isfinite(result.objective)) std::cout << "  training objective = " << result.objective << "\n";
     std::cout << "  " << result.seconds << " s\n";
   }

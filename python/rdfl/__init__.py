@@ -32,7 +32,7 @@ class TrainingInterrupted(KeyboardInterrupt):
     def __init__(self, result):
         kept = "scored as usual" if result.get("scored") else "not scored (a second Ctrl-C)"
         super().__init__(f"rdfl.train: interrupted after {result.get('steps_run')} Adam steps "
-                         f"({result.get('restarts_run')} restarts); the best theta so far is in this "
+                         f"(restarts run: {result.get('restarts_run')}); the best theta so far is in this "
                          f"exception's .result, {kept}")
         self.result = result
 

@@ -13,6 +13,7 @@
 #include "domains/common/mle.h"
 #include "domains/file/file_domain.h"
 #include "py_domain.h"
+#include "stop_on_signal.h"
 #include "tabular_domain.h"
 
 namespace py = pybind11;
@@ -201,7 +202,7 @@ class CallableModel final : public ModelClass {
                                                    py::arg("shape") = py::make_tuple(rows_, cols_));
     py::array_t<double> arg(p);
     std::copy(th.data(), th.data() + p, arg.mutable_data());
-    const py::object result = vjp_(arg, csr);
+    const py::object result = CallAgainAfterStop([&] { return vjp_(arg, csr); });  // again after a Ctrl-C
     if (result.is_none())
       throw InputError(Cat(name, ": returned None (expected ", p, " values z' dP/dtheta)"));
     const Eigen::VectorXd g = VectorArg(result, name, p);
@@ -213,9 +214,11 @@ class CallableModel final : public ModelClass {
  private:
   // f(θ) with θ as a fresh float64 array (the callable may keep or change it).
   static py::object Call(const py::object& f, const Eigen::VectorXd& theta, const std::string& what) {
-    py::array_t<double> arg(theta.size());
-    std::copy(theta.data(), theta.data() + theta.size(), arg.mutable_data());
-    py::object result = f(arg);
+    const py::object result = CallAgainAfterStop([&] {  // the same θ again after a Ctrl-C
+      py::array_t<double> arg(theta.size());
+      std::copy(theta.data(), theta.data() + theta.size(), arg.mutable_data());
+      return f(arg);
+    });
     if (result.is_none()) throw InputError(Cat(what, ": returned None (expected a matrix)"));
     return result;
   }

@@ -4,6 +4,25 @@ namespace py = pybind11;
 
 namespace rdfl::python {
 
+namespace {
+// The StopOnSignal of the training now running, if any (read and written with the GIL held).
+StopOnSignal* g_active = nullptr;
+}  // namespace
+
+StopOnSignal::StopOnSignal() {
+  if (!g_active) g_active = this;
+}
+
+StopOnSignal::~StopOnSignal() {
+  if (g_active == this) g_active = nullptr;
+}
+
+bool StopOnSignal::Absorb(const py::error_already_set& error) {
+  if (!g_active || !error.matches(PyExc_KeyboardInterrupt) || g_active->raised_ >= 2) return false;
+  ++g_active->raised_;
+  return true;
+}
+
 StopToken StopOnSignal::Token() {
   return StopToken([this] { return Poll(); });
 }

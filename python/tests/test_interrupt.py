@@ -14,11 +14,14 @@ import pytest
 import rdfl
 
 # Prints "ready" just before training (10^6 steps per restart: minutes of work, so only
-# the signal ends it), then one JSON line with what the exception carried.
+# the signal ends it), then one JSON line with what the exception carried. DOMAIN builds
+# the domain: a built-in one, or a TabularDomain whose model is a slow Python callable
+# (Ctrl-C then lands inside it, where Python's own handler raises KeyboardInterrupt).
 CHILD = r"""
-import json, sys
+import json, sys, time
+sys.path.insert(0, TESTS)
 import rdfl
-d = rdfl.Domain("slippery-ring")
+DOMAIN
 print("ready", flush=True)
 try:
     rdfl.train(d, "df", restarts=2, iterations=1000000)
@@ -28,13 +31,23 @@ except rdfl.TrainingInterrupted as e:
                       "result": e.result}))
 """
 
+BUILT_IN = 'd = rdfl.Domain("slippery-ring")'
+SLOW_CALLABLE = """
+from test_callable_model import LogitRows, domain
+class Slow(LogitRows):
+    def model(self, theta):
+        time.sleep(0.05)
+        return super().model(theta)
+d = domain(Slow())
+"""
 
-def interrupt_child(signals, gap=0.3):
+
+def interrupt_child(signals, gap=0.3, make_domain=BUILT_IN):
     """Runs CHILD, sends SIGINT `signals` times (the first `gap` s after "ready", the others
     0.01 s apart) and returns (its parsed last line, seconds from the first signal to exit)."""
-    env = dict(os.environ)
-    child = subprocess.Popen([sys.executable, "-c", CHILD], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                             text=True, env=env)
+    code = CHILD.replace("TESTS", repr(os.path.dirname(os.path.abspath(__file__)))).replace("DOMAIN", make_domain)
+    child = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                             text=True)
     try:
         assert child.stdout.readline().strip() == "ready"
         time.sleep(gap)
@@ -64,7 +77,7 @@ def test_sigint_stops_train_within_a_step_and_the_exception_carries_the_partial_
     assert len(r["history"]) == r["steps_run"] + 1
     assert all(math.isfinite(x) for x in r["theta"])
     assert math.isfinite(r["J_train"]) and math.isfinite(r["J_avg"])
-    assert f"after {r['steps_run']} Adam steps (1 restarts)" in got["message"]
+    assert f"after {r['steps_run']} Adam steps (restarts run: 1)" in got["message"]
 
 
 def test_a_second_sigint_skips_the_scoring():
@@ -76,6 +89,18 @@ def test_a_second_sigint_skips_the_scoring():
     assert r["scored"] is False, r
     assert r["J_train"] is None and r["J_avg"] is None and r["deployed"] is None
     assert all(math.isfinite(x) for x in r["theta"])
+
+
+def test_sigint_inside_a_python_model_function_stops_training_the_same_way():
+    """The KeyboardInterrupt raised inside the model callable is taken as the stop request
+    and the call made again (a model function is pure): training stops at its next step."""
+    got, elapsed = interrupt_child(1, make_domain=SLOW_CALLABLE)
+    assert got.get("is_keyboard_interrupt") is True, got
+    assert elapsed < 5.0  # a step calls the 0.05 s model a few times
+    r = got["result"]
+    assert r["interrupted"] is True and r["scored"] is True
+    assert r["restarts_run"] == 1 and r["steps_run"] < 1000000
+    assert all(math.isfinite(x) for x in r["theta"]) and math.isfinite(r["J_avg"])
 
 
 def test_train_without_a_signal_returns_and_says_not_interrupted(tmp_path):
