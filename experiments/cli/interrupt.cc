@@ -3,7 +3,7 @@
 #include <signal.h>
 #include <unistd.h>
 
-#include "core/parse.h"
+#include "core/error.h"
 
 namespace rdfl::cli {
 
