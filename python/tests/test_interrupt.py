@@ -24,7 +24,7 @@ import rdfl
 DOMAIN
 print("ready", flush=True)
 try:
-    rdfl.train(d, "df", restarts=2, iterations=1000000)
+    rdfl.train(d, "df", restarts=2, iterations=1000000, pw_points=PW_POINTS)
     print(json.dumps({"returned": True}))
 except rdfl.TrainingInterrupted as e:
     print(json.dumps({"is_keyboard_interrupt": isinstance(e, KeyboardInterrupt), "message": str(e),
@@ -42,10 +42,12 @@ d = domain(Slow())
 """
 
 
-def interrupt_child(signals, gap=0.3, make_domain=BUILT_IN):
+def interrupt_child(signals, gap=0.3, make_domain=BUILT_IN, pw_points=5):
     """Runs CHILD, sends SIGINT `signals` times (the first `gap` s after "ready", the others
-    0.01 s apart) and returns (its parsed last line, seconds from the first signal to exit)."""
-    code = CHILD.replace("TESTS", repr(os.path.dirname(os.path.abspath(__file__)))).replace("DOMAIN", make_domain)
+    0.01 s apart) and returns (its parsed last line, seconds from the first signal to exit).
+    pw_points sets the size of the scoring's deployed evaluations (not of DF's steps)."""
+    code = (CHILD.replace("TESTS", repr(os.path.dirname(os.path.abspath(__file__))))
+            .replace("DOMAIN", make_domain).replace("PW_POINTS", str(pw_points)))
     child = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                              text=True)
     try:
@@ -81,11 +83,12 @@ def test_sigint_stops_train_within_a_step_and_the_exception_carries_the_partial_
 
 
 def test_a_second_sigint_skips_the_scoring():
-    got, elapsed = interrupt_child(2)
+    # 5000 test preferences: each deployed evaluation of the scoring takes 0.2 s or more, so the
+    # second signal (0.01 s after the first) lands in the scoring, which then stops.
+    got, elapsed = interrupt_child(2, pw_points=5000)
     r = got["result"]
     assert r["interrupted"] is True
     assert elapsed < 3.0
-    # Both signals land while training (0.01 s apart): the scoring is skipped, theta kept.
     assert r["scored"] is False, r
     assert r["J_train"] is None and r["J_avg"] is None and r["deployed"] is None
     assert all(math.isfinite(x) for x in r["theta"])

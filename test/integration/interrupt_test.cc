@@ -94,6 +94,33 @@ TEST_CASE(
   RunCommand("rm -rf " + dir);
 }
 
+TEST_CASE("train: a second SIGINT skips the scoring, keeps theta and writes no return") {
+  const std::string dir = test::Scratch("interrupt_train_twice");
+  // 5000 test preferences: each deployed evaluation of the scoring takes 0.2 s or more,
+  // so the second signal, 0.05 s after the first, lands in the scoring.
+  const Interrupted r = InterruptRdfl(
+      "train --domain slippery-ring --method df --restarts 1 --iterations 1000000 --pw-points 5000 --out "
+      "r.json",
+      "INT $pid; sleep 0.05; kill -INT", dir);  // two signals
+  INFO("stderr: ", r.err);
+  CHECK(r.status == 130);
+  CHECK(r.ms_to_exit < 3000);
+  CHECK(r.err.find("SIGINT again: stopping without scoring") != std::string::npos);
+  CHECK(
+      LastLine(r.err).find("; kept the best theta so far, not scored (a second signal); written to r.json") !=
+      std::string::npos);
+  const nlohmann::json j = nlohmann::json::parse(ReadText(dir + "/r.json"));
+  CHECK(j["interrupted"] == true);
+  CHECK(j["scored"] == false);
+  for (const char* key : {"J_train", "J_avg", "per_w", "deployed", "objective", "health"}) {
+    CAPTURE(key);
+    CHECK(j[key].is_null());
+  }
+  for (const auto& v : j["theta"]) CHECK(v.is_number());
+  CHECK(r.out.find("J(w_train = 0.7) = not scored") != std::string::npos);
+  RunCommand("rm -rf " + dir);
+}
+
 TEST_CASE("compare: SIGINT keeps the row in training with its best theta and names the methods not run") {
   const std::string dir = test::Scratch("interrupt_compare");
   const Interrupted r = InterruptRdfl(
