@@ -23,6 +23,7 @@ add_executable(rdfl_tests
   experiments/method/training_stop_test.cc
   integration/interrupt_test.cc
   integration/gradcheck_schema_test.cc
+  integration/documented_flags_test.cc
   experiments/method/pw_schedule_test.cc
   domains/mountain_car_test.cc
   domains/mountain_car_models_test.cc

@@ -70,7 +70,11 @@ std::string EstimateText(const std::optional<QuadratureErrorEstimate>& e, bool v
 // The engine's quadrature messages name train's flags (--pw-rule, --pw-points,
 // --pw-tolerance); this command compares rules, point counts and tolerances with its own
 // --rules, --points and --tolerances, and its messages must name those (issue 31, class 3).
+// A message about a flag the command line itself gave ("unrecognised option '--pw-rule'",
+// "option '--pw' cannot be specified more than once") keeps that flag's spelling: renamed,
+// it said "unrecognised option '--rules'" of a flag this command accepts.
 std::string QuadratureFlagNames(std::string message) {
+  if (message.find("option '--") != std::string::npos) return message;
   for (const auto& [from, to] : {std::pair<std::string, std::string>{"--pw-rule", "--rules"},
                                  {"--pw-points", "--points"},
                                  {"--pw-tolerance", "--tolerances"}})

@@ -71,12 +71,13 @@ Documented ReadDocs() {
   std::istringstream lines(doc);
   std::string line, section, synopsis_command;
   // The solver table's commands, from its sentence.
-  static const std::regex solver_commands("taken by every command that builds an objective — ([a-z, -]+) —");
+  static const std::regex solver_commands(
+      "taken by every command that builds an objective — ([a-z,\\s-]+) —");
   std::smatch m;
   REQUIRE(std::regex_search(doc, m, solver_commands));
   const std::vector<std::string> solver_table_commands = CommandList(m[1]);
   REQUIRE(solver_table_commands.size() >= 8);
-  bool train_flags_marker_compare = false, train_flags_marker_sweep = false;
+  bool train_flags_marker_compare = false, train_flags_marker_sweep = false, commands_column = false;
   while (std::getline(lines, line)) {
     if (line.rfind("## ", 0) == 0) section = line;
     if (line.rfind("### ", 0) == 0 && line.find("Empty, repeated") != std::string::npos) section = line;
@@ -100,12 +101,14 @@ Documented ReadDocs() {
     synopsis_command.clear();
     if (line.rfind("| `--", 0) != 0 && line.rfind("| ", 0) != 0) continue;
     const std::vector<std::string> cells = Cells(line);
+    if (section.rfind("## Flags shared by", 0) == 0 && cells.size() >= 3 && cells[0] == "flag")
+      commands_column = cells[2] == "commands";
     if (section.rfind("## Flags shared by", 0) == 0 && line.rfind("| `--", 0) == 0) {
       const FlagSet f = FlagsIn(cells.at(0));
       REQUIRE(f.size() == 1);
-      // The P(w) and training table has a commands column (4 cells), the solver table not.
+      // The P(w) and training table has a commands column, the solver table not.
       const std::vector<std::string> commands =
-          cells.size() == 4 ? CommandList(cells[2]) : solver_table_commands;
+          commands_column ? CommandList(cells.at(2)) : solver_table_commands;
       for (const auto& c : commands) d.flags[c].insert(*f.begin());
     }
     if (section.rfind("## LQR domains on each command", 0) == 0 && cells.size() == 2) {
@@ -182,13 +185,17 @@ std::string ValueOf(const std::string& command, const std::string& flag, bool lq
       {"fd-step", "1e-4"},
       {"components", ""},
       {"rules", "trapezoid,gauss"},
+      {"points", "2,3"},
+      {"tolerances", "1e-2"},
+      {"reference-points", "16"},
       {"size", "3"},
       {"resume", ""},
       {"dry-run", ""},
       {"axis", "learning-rate=0.01,0.02"},
   };
   if (flag == "lambda") return list ? "0,2" : "2";
-  if (flag == "domain-option") return command == "bench" ? "gamma=0.95" : "spacing=2";  // navigation, toy
+  // navigation (bench's --size sets its size=; the other commands' base sets it with this flag)
+  if (flag == "domain-option") return command == "bench" ? "gamma=0.95" : "size=3";
   const auto it = values.find(flag);
   return it == values.end() ? "?" : it->second;
 }
@@ -197,7 +204,8 @@ std::string ValueOf(const std::string& command, const std::string& flag, bool lq
 std::string DefaultTheta(const std::string& domain) {
   static std::map<std::string, std::string> known;
   if (known.count(domain)) return known[domain];
-  const auto g = RunRdfl("gradcheck --json --domain " + domain);
+  const auto g = RunRdfl("gradcheck --json --domain " + domain +
+                         (domain == "navigation" ? " --domain-option size=3" : ""));
   static const std::regex theta_array(R"("theta": \[\s*([^\]]*)\])");
   std::smatch m;
   REQUIRE(std::regex_search(g.out, m, theta_array));
@@ -207,14 +215,15 @@ std::string DefaultTheta(const std::string& domain) {
 }
 
 struct Family {
-  std::string name, domain, bench_domain;
+  std::string name, domain;
 };
 
 // What each command needs to run at all, quickly (flags under test override these).
 std::map<std::string, std::string> BaseOf(const std::string& command, const Family& family,
                                           const std::string& scratch) {
-  const std::string& d = command == "bench" ? family.bench_domain : family.domain;
-  std::map<std::string, std::string> base{{"domain", d}};
+  std::map<std::string, std::string> base{{"domain", family.domain}};
+  // navigation's default grid is large: 3 x 3 here (bench: by its --size)
+  if (family.name == "tabular" && command != "bench") base["domain-option"] = "size=3";
   if (command == "train" || command == "compare" || command == "sweep") {
     base["iterations"] = "2";
     base["restarts"] = "1";
@@ -259,16 +268,16 @@ TEST_CASE(
   CHECK(docs.lqr_refused_by.at("gradcheck") == FlagSet{"fd-step", "atol"});
   CHECK(docs.lqr_not_applicable == std::set<std::string>{"export", "quadrature"});
   // Exclusive flags: each in a batch of its own with what it needs.
-  const std::vector<FlagSet> apart = {{"anneal-tau", "anneal-stages"},
-                                      {"pw-schedule"},
-                                      {"dry-run"},
-                                      {"resume"},
-                                      {"axis"},
-                                      {"true-model", "pw", "pw-points", "pw-rule"}};
+  const std::vector<FlagSet> apart = {
+      {"anneal-tau", "anneal-stages"},
+      {"pw-schedule"},
+      {"dry-run"},
+      {"resume"},
+      {"axis"},
+      {"true-model", "pw", "pw-points", "pw-rule", "pw-tolerance", "pw-reestimate-every"}};
   const std::string scratch = test::Scratch("documented_flags");
   int runs = 0;
-  for (const Family& family :
-       {Family{"tabular", "toy", "navigation"}, Family{"lqr", "linear-lqr", "linear-lqr"}}) {
+  for (const Family& family : {Family{"tabular", "navigation"}, Family{"lqr", "linear-lqr"}}) {
     const bool lqr = family.name == "lqr";
     for (const auto& [command, documented] : docs.flags) {
       if (command == "domains" || command == "merge" || command == "plot" || command == "select-lambda" ||
@@ -355,5 +364,9 @@ TEST_CASE(
     }
   }
   CHECK(runs > 40);
+  // A flag quadrature does not take is named as typed (its renaming of the engine's
+  // --pw-rule to --rules once said "unrecognised option '--rules'" of a flag it accepts).
+  test::CheckOneLineInputError(RunRdfl("quadrature --domain navigation --pw-rule gauss"),
+                               "unrecognised option '--pw-rule'");
   test::RunCommand("rm -rf " + scratch + " " + scratch + ".json");
 }
