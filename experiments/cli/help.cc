@@ -55,6 +55,7 @@ std::string ValueName(const std::string& flag) {
       {"size", "N"},
       {"theta", "V1,V2,..."},
       {"epsilon", "E"},
+      {"hv-reference", "R1/R2/..."},
       {"w", "W1,W2,..."},
       {"w-train", "W"},
       {"what", "TARGET"},

@@ -125,9 +125,12 @@ Documented ReadDocs() {
         if (applies != std::string::npos && applies < refused) from = applies;
         d.lqr_refused_by[cells[0]] = FlagsIn(text.substr(from, refused - from));
       }
-      if (cells[0] == "not applicable")
-        for (const char* c : {"export", "quadrature"})
-          if (cells[1].find(Cat("`", c, "`")) != std::string::npos) d.lqr_not_applicable.insert(c);
+      if (cells[0] == "not applicable") {  // "`export`, `quadrature` build a tabular problem …"
+        static const std::regex command(R"(`([a-z][a-z-]*)`)");
+        for (auto it = std::sregex_iterator(cells[1].begin(), cells[1].end(), command);
+             it != std::sregex_iterator(); ++it)
+          d.lqr_not_applicable.insert((*it)[1]);
+      }
     }
   }
   // "[train flags]": the flags of train's synopsis that are not train's own command flags.
