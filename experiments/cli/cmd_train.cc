@@ -1,11 +1,26 @@
 #include <iostream>
+#include <sstream>
 
 #include "core/error.h"
+#include "core/parse.h"
 #include "experiments/api/train_settings.h"
 #include "experiments/cli/commands.h"
+#include "experiments/cli/interrupt.h"
 #include "experiments/io/json_io.h"
 
 namespace rdfl::cli {
+
+namespace {
+
+// A return as the text has always printed it (6 significant digits), or why there is none.
+std::string Return(const TrainResult& result, double J) {
+  if (!result.scored) return "not scored (interrupted twice)";
+  std::ostringstream text;
+  text << J;
+  return text.str();
+}
+
+}  // namespace
 
 int RunTrain(const std::vector<std::string>& args) {
   po::options_description desc("rdfl train: learn θ with one method and report its deployed returns");
@@ -20,7 +35,9 @@ int RunTrain(const std::vector<std::string>& args) {
   const Method m = ParseMethod(method);
   auto domain = flags.solver.MakeDecisionDomain();
   const TrainSettings settings = flags.Resolve(*domain, m);
-  const TrainResult result = Train(*domain, settings);
+  // Ctrl-C / SIGTERM: training stops after its current step and keeps the best θ so far
+  // (experiments/cli/interrupt.h); the result is written as usual, the exit status says so.
+  const TrainResult result = Train(*domain, settings, InstallCooperativeStop("rdfl train"));
   if (const std::string warning = TrainingWarning(settings, result); !warning.empty())
     std::cerr << "rdfl train: " << warning << "\n";
   const nlohmann::json j =
@@ -32,10 +49,18 @@ int RunTrain(const std::vector<std::string>& args) {
   } else {
     std::cout << flags.solver.domain << " " << ToString(m) << ": "
               << (result.theta ? FormatTheta(*result.theta, *domain) : std::string("true dynamics")) << "\n"
-              << "  J(w_train = " << FormatPreference(settings.w_train) << ") = " << result.J_train << "\n"
-              << "  J(avg over " << settings.pw.spec << ") = " << result.test.J_avg << "\n";
+              << "  J(w_train = " << FormatPreference(settings.w_train)
+              << ") = " << Return(result, result.J_train) << "\n"
+              << "  J(avg over " << settings.pw.spec << ") = " << Return(result, result.test.J_avg) << "\n";
     if (std::isfinite(result.objective)) std::cout << "  training objective = " << result.objective << "\n";
     std::cout << "  " << result.seconds << " s\n";
+  }
+  if (result.interrupted) {
+    std::cout.flush();
+    std::cerr << "rdfl train: interrupted by " << InterruptSignalName() << " "
+              << InterruptionSummary(settings, result) << (out.empty() ? "" : Cat("; written to ", out))
+              << "\n";
+    return InterruptExitCode();
   }
   return 0;
 }
