@@ -103,6 +103,70 @@ void Render(const Plot& plot, const std::string& out, const std::string& stem, c
   index->Add(stem, what);
 }
 
+// Per test preference, the paired (by seed) difference a − b: its mean over seeds, and the
+// largest standard error of it at any preference. False unless both have the same test
+// preferences and seeds.
+bool PairedDifference(const MethodStats& a, const MethodStats& b, std::vector<double>* mean,
+                      double* largest_se) {
+  if (a.w_points.size() != b.w_points.size() || a.seed_index != b.seed_index || a.J_w.size() != b.J_w.size())
+    return false;
+  mean->clear();
+  *largest_se = 0.0;
+  for (std::size_t i = 0; i < a.w_points.size(); ++i) {
+    if (a.w_points[i] != b.w_points[i] || a.J_w[i].values.size() != b.J_w[i].values.size()) return false;
+    Stat d;
+    for (std::size_t s = 0; s < a.J_w[i].values.size(); ++s)
+      d.values.push_back(a.J_w[i].values[s] - b.J_w[i].values[s]);
+    mean->push_back(d.values.empty() ? a.J_at_w[i] - b.J_at_w[i] : d.mean());
+    *largest_se = std::max(*largest_se, d.stderror());
+  }
+  return true;
+}
+
+// K = 3: raw J(w) mostly shows the reward scale (issue 31, class 7), so also the maps that
+// answer the questions: RDF − DF for each λ (a colour range symmetric about 0), and each
+// method's gap to True (True − method: what the misspecified model costs at each w).
+void RenderSimplexDifferences(const std::vector<MethodStats>& methods, const std::string& where,
+                              const std::string& out, const std::string& tag, FigureIndex* index) {
+  const MethodStats* df = nullptr;
+  const MethodStats* truth = nullptr;
+  for (const auto& m : methods) {
+    if (m.method == "df") df = &m;
+    if (m.method == "true") truth = &m;
+  }
+  const int seeds = SeedCount(Pointers(methods));
+  auto subtitle = [&](double se) {
+    return seeds > 1 ? Cat("mean over ", seeds, " seeds, paired by seed; largest s.e. at any preference ",
+                           Short(se))
+                     : std::string("one seed");
+  };
+  std::vector<double> diff;
+  double se = 0.0;
+  for (const auto& m : methods) {
+    if (m.method != "rdf" || !df || !PairedDifference(m, *df, &diff, &se)) continue;
+    double a = 0.0;
+    for (double x : diff) a = std::max(a, std::abs(x));
+    const std::string stem = "returns_simplex_" + FileLabel(m) + "_minus_df_" + tag;
+    RenderSimplex({Cat("RDF λ=", m.lambda, " − DF over the simplex (", where, ")\n", subtitle(se)),
+                   m.w_points, diff, -a, a, "J_RDF(w) − J_DF(w)", /*diverging=*/true},
+                  out + "/" + stem);
+    index->Add(stem, Cat("ternary map of ", m.label(), " − df at each test preference, paired by seed (",
+                         where, ")"));
+  }
+  if (!truth) return;
+  for (const auto& m : methods) {
+    if (&m == truth || !PairedDifference(*truth, m, &diff, &se)) continue;
+    const double lo = std::min(0.0, *std::min_element(diff.begin(), diff.end()));
+    const double hi = std::max(0.0, *std::max_element(diff.begin(), diff.end()));
+    const std::string stem = "gap_to_true_simplex_" + FileLabel(m) + "_" + tag;
+    RenderSimplex({Cat("Gap to True, True − ", m.label(), " (", where, ")\n", subtitle(se)), m.w_points, diff,
+                   lo, hi, "J_True(w) − J(w)"},
+                  out + "/" + stem);
+    index->Add(stem, Cat("ternary map of the true model's return minus ", m.label(),
+                         "'s at each test preference, paired by seed (", where, ")"));
+  }
+}
+
 // The deployed return over the test preferences, per method: against w for K = 2; a
 // ternary heat map per method for K = 3 (one colour range for the group); for K > 3 one
 // slice per basis k, the return against w_k.
@@ -137,6 +201,7 @@ void RenderReturnsOverPreferences(const std::vector<MethodStats>& methods, const
       index->Add(stem, Cat("ternary heat map of the deployed return of ", m.label(),
                            " over the test preferences, one colour range for the group (", where, ")"));
     }
+    RenderSimplexDifferences(methods, where, out, tag, index);
     return;
   }
   for (int k = 0; k < K; ++k) {

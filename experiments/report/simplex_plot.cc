@@ -30,7 +30,10 @@ void RenderSimplex(const SimplexFigure& f, const std::string& stem) {
         gp << "set title " << GnuplotQuote(f.title) << "\n";
         gp << "set size ratio -1\nunset xtics\nunset ytics\nunset border\nunset key\n";
         gp << "set xrange [-0.12:1.12]\nset yrange [-0.1:0.95]\n";
-        gp << "set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', 4 '#fde725')\n";
+        if (f.diverging)
+          gp << "set palette defined (0 '#2166ac', 1 '#67a9cf', 2 '#f7f7f7', 3 '#ef8a62', 4 '#b2182b')\n";
+        else
+          gp << "set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', 4 '#fde725')\n";
         gp << "set cbrange [" << f.colour_min - pad << ":" << f.colour_max + pad << "]\n";
         gp << "set cblabel " << GnuplotQuote(f.colour_label) << "\n";
         gp << "set object 1 polygon from 0,0 to 1,0 to 0.5," << 0.5 * std::sqrt(3.0)

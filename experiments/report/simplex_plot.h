@@ -15,6 +15,9 @@ struct SimplexFigure {
   std::vector<double> J;           // the value at each
   double colour_min = 0.0, colour_max = 1.0;
   std::string colour_label = "J(w), mean over seeds";
+  // A difference (RDF − DF): blue below 0, white at 0, red above, over a range symmetric
+  // about 0; otherwise a sequential palette (viridis).
+  bool diverging = false;
 };
 
 // (x, y) of a preference in the triangle with vertices basis 1 at (0, 0), basis 2 at

@@ -148,8 +148,9 @@ TEST_CASE("plot: K = 2 on the w axis, K = 3 simplex figures per method, K = 4 a 
     const std::string ring = WriteRing(K), dir = test::Scratch(Cat("rows_plot_k", K));
     RunCommand("rm -rf " + dir);
     const std::string pw = K == 2 ? "uniform:0:1" : "simplex:2";
-    REQUIRE(RunRdfl("sweep --domain file --domain-option dir=" + ring + " --methods df,rdf --lambda 1 --pw " +
-                    pw + " --iterations 2 --restarts 1 --jobs 1 --out " + dir)
+    REQUIRE(RunRdfl("sweep --domain file --domain-option dir=" + ring +
+                    " --methods df,rdf,true --lambda 1 --pw " + pw +
+                    " --iterations 2 --restarts 1 --jobs 1 --out " + dir)
                 .status == 0);
     REQUIRE(RunRdfl("plot " + dir).status == 0);
     const std::string plots = dir + "/plots/";
@@ -162,6 +163,34 @@ TEST_CASE("plot: K = 2 on the w axis, K = 3 simplex figures per method, K = 4 a 
     for (int k = 1; k <= 4; ++k) CHECK(Exists(Cat(plots, "returns_vs_w", k, tag, ".png")) == (K == 4));
     CHECK(Exists(plots + "eum" + tag + ".png"));
     CHECK(Exists(plots + "hypervolume" + tag + ".png"));  // K ≤ kMaxHypervolumeBases = 6
+    CHECK(Exists(plots + "returns_simplex_rdf_lambda1_minus_df_" + tag.substr(1) + ".png") == (K == 3));
+    CHECK(Exists(plots + "gap_to_true_simplex_df_" + tag.substr(1) + ".png") == (K == 3));
+    CHECK(Exists(plots + "gap_to_true_simplex_rdf_lambda1_" + tag.substr(1) + ".png") == (K == 3));
+    if (K == 3) {
+      // The difference maps hold the differences of the per-method maps, preference by preference.
+      const auto column = [&](const std::string& stem) {
+        const std::string gp = test::ReadText(plots + stem + ".gp");
+        const auto start = gp.find("$d << EOD\n") + 10;
+        std::vector<double> values;
+        for (const auto& line : Lines(gp.substr(start, gp.find("EOD", start) - start))) {
+          std::istringstream in(line);
+          double x = 0, y = 0, v = 0;
+          in >> x >> y >> v;
+          values.push_back(v);
+        }
+        return values;
+      };
+      const auto df = column("returns_simplex_df" + tag), rdf = column("returns_simplex_rdf_lambda1" + tag),
+                 truth = column("returns_simplex_true" + tag),
+                 minus = column("returns_simplex_rdf_lambda1_minus_df_" + tag.substr(1)),
+                 gap = column("gap_to_true_simplex_df_" + tag.substr(1));
+      REQUIRE(minus.size() == df.size());
+      REQUIRE(gap.size() == df.size());
+      for (std::size_t i = 0; i < df.size(); ++i) {
+        CHECK(minus[i] == doctest::Approx(rdf[i] - df[i]).epsilon(1e-9).scale(std::abs(df[i])));
+        CHECK(gap[i] == doctest::Approx(truth[i] - df[i]).epsilon(1e-9).scale(std::abs(df[i])));
+      }
+    }
     if (K == 3) {
       // Every test preference at its own place in the triangle (before: all at x = 0).
       const std::string gp = test::ReadText(plots + "returns_simplex_df" + tag + ".gp");
