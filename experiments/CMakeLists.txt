@@ -23,7 +23,8 @@ add_library(rdfl_method
   method/gradcheck.cc method/lqr_objective.cc method/training.cc method/objective.cc method/objective_terms.cc method/pw_schedule.cc
   method/quadrature_error.cc method/solver_settings.cc method/basis_returns.cc method/mo_metrics.cc
   method/result_json.cc method/method_settings.cc
-  method/zero_gradient_note.cc)
+  method/zero_gradient_note.cc method/regret.cc method/regret_json.cc method/regret_reference.cc
+  method/worst_regret.cc)
 target_link_libraries(rdfl_method PUBLIC rdfl_io rdfl_domains rdfl_autodiff rdfl_solvers rdfl_core
   nlohmann_json::nlohmann_json Threads::Threads)
 
@@ -51,7 +52,7 @@ add_library(rdfl_cli cli/parse_flags.cc cli/help.cc cli/cmd_domains.cc cli/cmd_q
   cli/config_paths.cc cli/sweep_axes.cc cli/sweep_flags.cc cli/cmd_train.cc cli/cmd_evaluate.cc
   cli/cmd_gradcheck.cc cli/cmd_compare.cc cli/cmd_sweep.cc cli/cmd_merge.cc
   cli/cmd_plot.cc cli/cmd_bench.cc cli/bench_quadrature.cc cli/cmd_export.cc cli/cmd_reproduce.cc
-  cli/cmd_front.cc cli/cmd_pareto.cc cli/front_output.cc)
+  cli/cmd_front.cc cli/cmd_pareto.cc cli/front_output.cc cli/regret_table.cc)
 target_link_libraries(rdfl_cli PUBLIC rdfl_api rdfl_sweep rdfl_report rdfl_reproduce Boost::program_options)
 # Sweeps over MPI ranks (sweep/mpi_sweep.h, docs/distributed.md): only mpi_sweep.cc
 # includes mpi.h, and only cmd_sweep.cc sees RDFL_HAVE_MPI, so the rest of the build is

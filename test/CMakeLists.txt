@@ -48,6 +48,8 @@ add_executable(rdfl_tests
   experiments/sweep/sweep_test.cc
   experiments/sweep/sweep_store_test.cc
   experiments/method/mo_metrics_test.cc
+  experiments/method/regret_test.cc
+  experiments/method/worst_regret_test.cc
   domains/domain_defaults_test.cc
   experiments/sweep/sweep_rows_test.cc
   experiments/cli/sweep_axes_test.cc

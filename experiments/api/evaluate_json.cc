@@ -4,6 +4,7 @@
 #include "experiments/api/settings.h"
 #include "experiments/io/version.h"
 #include "experiments/method/deployment.h"
+#include "experiments/method/regret_json.h"
 #include "experiments/method/result_json.h"
 
 namespace rdfl::cli {
@@ -24,11 +25,13 @@ nlohmann::json DeployedEvaluationJson(const DecisionDomain& domain, const std::s
   domain.CheckApplicable(s.solver.options);
   const int K = domain.num_bases();
   Quadrature q;
+  std::optional<PwOptions> pw;  // none: the --w points are the distribution
   if (!s.w.empty()) {
     for (const auto& part : s.w) q.points.push_back(ParsePreference(part, K, "--w"));
     q.weights.assign(q.points.size(), 1.0 / q.points.size());
   } else {
-    q = MakeQuadrature(s.pw.Resolve(domain.defaults(), K, nullptr));
+    pw = s.pw.Resolve(domain.defaults(), K, nullptr);
+    q = MakeQuadrature(*pw);
   }
   EvaluationOptions options;
   options.policy = ParsePolicyKind(s.policy);
@@ -39,6 +42,7 @@ nlohmann::json DeployedEvaluationJson(const DecisionDomain& domain, const std::s
   j["domain"] = domain_name;
   j["theta"] = theta ? ToJson(*theta) : nlohmann::json(nullptr);
   j["policy"] = s.policy;
+  if (auto regret = RegretJson(domain, theta, q, pw ? &*pw : nullptr, options)) j["regret"] = *regret;
   Stamp(j);
   RequireFinite(j, "evaluate");  // the text output prints the same numbers
   return j;

@@ -4,6 +4,7 @@
 #include "core/parse.h"
 #include "experiments/io/version.h"
 #include "experiments/method/method_settings.h"
+#include "experiments/method/regret_json.h"
 #include "experiments/method/result_json.h"
 
 namespace rdfl::cli {
@@ -109,6 +110,7 @@ nlohmann::json TrainResultJson(const DecisionDomain& domain, const std::string& 
   j["J_avg"] = r.test.J_avg;
   j["per_w"] = ToJson(r.test)["per_w"];
   j["deployed"] = DeployedByPolicyJson(s, r);
+  if (auto regret = RegretJson(domain, r.theta, s.pw, s.w_train, s.evaluation)) j["regret"] = *regret;
   j["restart_objectives"] = r.restart_objectives;
   j["history"] = r.history;
   j["health"] = ToJson(r.health);

@@ -7,8 +7,10 @@
 #include "core/parse.h"
 #include "experiments/api/train_settings.h"
 #include "experiments/cli/commands.h"
+#include "experiments/cli/regret_table.h"
 #include "experiments/io/version.h"
 #include "experiments/method/method_settings.h"
+#include "experiments/method/regret_json.h"
 #include "experiments/method/result_json.h"
 #include "experiments/report/separating_digits.h"
 
@@ -106,6 +108,11 @@ int RunCompare(const std::vector<std::string>& args) {
       row.J_avg.push_back(e.J_avg);
       nlohmann::json rj = ToJson(e);
       rj["pw"] = region.spec;
+      // Region 0 is the training P(w): its regret is the row's own (TrainResultJson).
+      if (&region == &regions.front() && j.contains("regret"))
+        rj["regret"] = j["regret"];
+      else if (auto regret = RegretJson(*domain, best.theta, region, base.w_train, best_settings.evaluation))
+        rj["regret"] = *regret;
       regions_json.push_back(rj);
     }
     j["regions"] = regions_json;
@@ -155,6 +162,7 @@ int RunCompare(const std::vector<std::string>& args) {
     for (std::size_t k = 0; k < row.J_avg.size(); ++k) std::cout << cell(J_avg_text[k][r], region_width[k]);
     std::cout << "\n";
   }
+  PrintRegretTable(all, std::cout);
   if (!out.empty()) WriteFileAtomic(out, result.dump(2) + "\n");
   return 0;
 }

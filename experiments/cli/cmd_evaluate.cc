@@ -6,6 +6,7 @@
 #include "experiments/io/json_io.h"
 #include "experiments/io/version.h"
 #include "experiments/method/deployment.h"
+#include "experiments/method/regret_json.h"
 
 namespace rdfl::cli {
 
@@ -42,6 +43,7 @@ int RunEvaluate(const std::vector<std::string>& args) {
   } else {
     for (const auto& r : e.per_w) std::cout << "w = " << FormatPreference(r.w) << "  J = " << r.J << "\n";
     std::cout << "J_avg = " << e.J_avg << "\n";
+    if (j.contains("regret")) std::cout << RegretSummary(j["regret"]) << " (docs/cli.md, Regret)\n";
   }
   return 0;
 }

@@ -4,6 +4,7 @@
 #include "experiments/api/train_settings.h"
 #include "experiments/cli/commands.h"
 #include "experiments/io/json_io.h"
+#include "experiments/method/regret_json.h"
 
 namespace rdfl::cli {
 
@@ -34,6 +35,7 @@ int RunTrain(const std::vector<std::string>& args) {
               << (result.theta ? FormatTheta(*result.theta, *domain) : std::string("true dynamics")) << "\n"
               << "  J(w_train = " << FormatPreference(settings.w_train) << ") = " << result.J_train << "\n"
               << "  J(avg over " << settings.pw.spec << ") = " << result.test.J_avg << "\n";
+    if (j.contains("regret")) std::cout << "  " << RegretSummary(j["regret"]) << " (docs/cli.md, Regret)\n";
     if (std::isfinite(result.objective)) std::cout << "  training objective = " << result.objective << "\n";
     std::cout << "  " << result.seconds << " s\n";
   }

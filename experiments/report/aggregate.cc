@@ -116,7 +116,8 @@ std::map<GroupKey, std::vector<MethodStats>> Aggregate(const std::vector<nlohman
   std::map<GroupKey, Eigen::VectorXd> references;
   for (const auto& [key, members] : group_rows) references[key] = HypervolumeReference(members);
   // EUM and hypervolume by seed index, sorted with the other stats below.
-  std::map<GroupKey, std::map<std::pair<std::string, double>, std::vector<std::pair<int, double>>>> eum, hv;
+  std::map<GroupKey, std::map<std::pair<std::string, double>, std::vector<std::pair<int, double>>>> eum, hv,
+      regret, worst, captured;
   for (const auto& r : rows) {
     const GroupKey key = GroupKeyOf(r);
     const std::string method = r.at("method");
@@ -154,6 +155,15 @@ std::map<GroupKey, std::vector<MethodStats>> Aggregate(const std::vector<nlohman
       if (returns.front().size() <= kMaxHypervolumeBases)
         hv[key][{method, lambda}].emplace_back(seed, Hypervolume(returns, references[key]));
     }
+    if (r.contains("regret") && r.at("regret").is_object() && r.at("regret").contains("expected")) {
+      const nlohmann::json& g = r.at("regret");
+      regret[key][{method, lambda}].emplace_back(seed, g.at("expected").get<double>());
+      worst[key][{method, lambda}].emplace_back(seed, g.at("worst").at("regret").get<double>());
+      if (g.contains("captured") && g.at("captured").is_number())
+        captured[key][{method, lambda}].emplace_back(seed, g.at("captured").get<double>());
+    } else {
+      ++m.rows_without_regret;
+    }
     per_w[key][{method, lambda}].push_back(js);
   }
   std::map<GroupKey, std::vector<MethodStats>> out;
@@ -173,13 +183,21 @@ std::map<GroupKey, std::vector<MethodStats>> Aggregate(const std::vector<nlohman
           if (order[i] < m.J_avg_regions[k].values.size())
             sorted.J_avg_regions[k].values[i] = m.J_avg_regions[k].values[order[i]];
       }
-      for (auto* source : {&eum, &hv}) {
+      const std::vector<std::pair<decltype(&eum), Stat*>> sources = {{&eum, &sorted.EUM},
+                                                                     {&hv, &sorted.hypervolume},
+                                                                     {&regret, &sorted.regret},
+                                                                     {&worst, &sorted.worst_regret},
+                                                                     {&captured, &sorted.captured}};
+      for (const auto& [source, target] : sources) {
         auto values = (*source)[key][id];
         std::sort(values.begin(), values.end());
-        Stat& target = source == &eum ? sorted.EUM : sorted.hypervolume;
-        target.values.clear();
-        for (const auto& [seed, v] : values) target.values.push_back(v);
+        target->values.clear();
+        for (const auto& [seed, v] : values) target->values.push_back(v);
       }
+      // Paired differences line regret up with seed_index: all rows or none.
+      if (m.rows_without_regret > 0 || sorted.captured.values.size() != sorted.seed_index.size())
+        sorted.captured.values.clear();
+      if (m.rows_without_regret > 0) sorted.regret.values.clear(), sorted.worst_regret.values.clear();
       // Summed in seed order too: a floating-point sum in completion order differs in its
       // last bits from run to run (--jobs 2), and so would every figure drawn from it.
       const auto& curves = per_w[key][id];  // one per row, in the rows' order like m's stats

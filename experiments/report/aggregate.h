@@ -57,6 +57,13 @@ struct MethodStats {
   // test preferences against the group's reference point (the same for every method).
   Stat EUM, hypervolume;
   int rows_without_returns = 0;
+  // Regret against the true MDP's exact CCS (experiments/method/regret.h), per seed: the
+  // expectation over P(w) by the row's rule, the worst case over its support, and the
+  // fraction captured (its values only when every row has one). Empty when any row of the
+  // method lacks a "regret" object (LQR domains, rows written before it existed), counted
+  // in rows_without_regret.
+  Stat regret, worst_regret, captured;
+  int rows_without_regret = 0;
   std::string label() const;  // "df", "rdf λ=1"
 };
 

@@ -41,7 +41,9 @@ std::string MetricsMarkdown(const std::map<GroupKey, std::vector<MethodStats>>& 
         "policy "
         "planned at each test preference; EUM = Σ c_w max over the cell's policies of w·V (docs/sweeps.md, "
         "\"Multi-objective metrics\"); hypervolume of the cell's deployed vector returns V, in (return "
-        "units)^K, against the group's reference point.\n";
+        "units)^K, against the group's reference point. E[regret] and worst regret: against V*(w), the exact "
+        "CCS of the true MDP, by the row's P(w) rule and over its support; captured = 1 − E[regret] / "
+        "E[V* − J_uniform-random] (docs/cli.md, \"Regret\"; – where the domain has no CCS).\n";
   for (const auto& [key, methods] : groups) {
     std::vector<nlohmann::json> members;
     for (const auto& r : rows)
@@ -59,7 +61,8 @@ std::string MetricsMarkdown(const std::map<GroupKey, std::vector<MethodStats>>& 
       md << "Hypervolume reference point: " << VectorText(reference) << ".\n\n";
     else
       md << "K = " << K << ": no hypervolume (computed for K <= " << kMaxHypervolumeBases << ").\n\n";
-    md << "| method | seeds | J(avg) | EUM | hypervolume |\n|---|---|---|---|---|\n";
+    md << "| method | seeds | J(avg) | EUM | hypervolume | E[regret] | worst regret | captured |\n"
+          "|---|---|---|---|---|---|---|---|\n";
     for (const auto& m : methods) {
       const std::string where = Cat("plot: metrics.md, ", GroupTitle(key), ", ", m.label());
       const std::string note = m.rows_without_returns > 0 ? Cat(" (", m.rows_without_returns,
@@ -67,7 +70,23 @@ std::string MetricsMarkdown(const std::map<GroupKey, std::vector<MethodStats>>& 
                                                           : "";
       md << "| " << m.label() << note << " | " << m.J_avg.values.size() << " | "
          << MeanStd(m.J_avg, where + ", J(avg)") << " | " << MeanStd(m.EUM, where + ", EUM") << " | "
-         << MeanStd(m.hypervolume, where + ", hypervolume") << " |\n";
+         << MeanStd(m.hypervolume, where + ", hypervolume") << " | "
+         << MeanStd(m.regret, where + ", E[regret]") << " | "
+         << MeanStd(m.worst_regret, where + ", worst regret") << " | "
+         << MeanStd(m.captured, where + ", captured") << " |\n";
+    }
+    const MethodStats* df = Find(methods, "df");
+    const MethodStats* rdf = BestRdf(methods);
+    if (df && rdf && !df->regret.values.empty() && !rdf->regret.values.empty()) {
+      const Stat d = PairedDifference(*rdf, *df, &MethodStats::regret);
+      const Stat w = PairedDifference(*rdf, *df, &MethodStats::worst_regret);
+      char buf[200];
+      std::snprintf(
+          buf, sizeof buf,
+          "\nRDF (%s) − DF, paired by seed over %zu seeds: E[regret] %.4g ± %.2g (s.e.), worst regret "
+          "%.4g ± %.2g (negative: RDF nearer V*).\n",
+          rdf->label().c_str(), d.values.size(), d.mean(), d.stderror(), w.mean(), w.stderror());
+      md << buf;
     }
   }
   return md.str();

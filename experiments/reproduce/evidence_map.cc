@@ -49,7 +49,8 @@ std::string Mark(const nlohmann::json& verdicts, const char* key) {
 }
 
 // The rows with J_train and J_avg of the `deployment` policy (deployed.greedy / .soft);
-// false if a row does not carry it. Regions are dropped: they hold the headline policy only.
+// false if a row does not carry it. Regions are dropped: they hold the headline policy only;
+// so is the regret of another policy than the headline (the rows' shared.policy).
 bool RowsDeployedAs(const std::vector<nlohmann::json>& rows, const std::string& deployment,
                     std::vector<nlohmann::json>* out) {
   out->clear();
@@ -59,6 +60,10 @@ bool RowsDeployedAs(const std::vector<nlohmann::json>& rows, const std::string& 
     x["J_train"] = r.at("deployed").at(deployment).at("J_train");
     x["J_avg"] = r.at("deployed").at(deployment).at("J_avg");
     x.erase("regions");
+    const std::string headline = r.contains("shared") && r.at("shared").contains("policy")
+                                     ? r.at("shared").at("policy").get<std::string>()
+                                     : "greedy";
+    if (headline != deployment) x.erase("regret");
     out->push_back(std::move(x));
   }
   return !out->empty();
@@ -108,6 +113,14 @@ nlohmann::json VerdictJson(const std::vector<nlohmann::json>& rows, const Verdic
   if (truth)
     j["true_minus_df"] = {{"J_avg", Difference(PairedDifference(*truth, *df, &MethodStats::J_avg))},
                           {"J_train", Difference(PairedDifference(*truth, *df, &MethodStats::J_train))}};
+  // Regret against the exact CCS (tabular rows that carry it): a tie where both methods
+  // capture 99 % reads differently from one where both capture 10 %.
+  if (!df->regret.values.empty() && !rdf->regret.values.empty()) {
+    j["rdf_minus_df"]["regret"] = Difference(PairedDifference(*rdf, *df, &MethodStats::regret));
+    j["rdf_minus_df"]["worst_regret"] = Difference(PairedDifference(*rdf, *df, &MethodStats::worst_regret));
+    if (!df->captured.values.empty() && !rdf->captured.values.empty())
+      j["captured"] = {{"df", df->captured.mean()}, {"rdf", rdf->captured.mean()}};
+  }
   j["df"] = {{"J_avg", df->J_avg.mean()}, {"J_train", df->J_train.mean()}};
   j["min_effect"] = {{"J_avg", v.min_effect_avg}, {"J_train", v.min_effect_train}};
   j["delta"] = v.delta;
@@ -152,15 +165,18 @@ std::string EvidenceMapMarkdown(const std::vector<SettingRows>& settings, const 
      << "One row per domain (setting), model class and deployed policy, from the rows of the tables' sweeps "
         "(the same cache folders; greedy is what the tables print, soft reads the same cells' soft-policy "
         "returns). RDF is at the λ its table kept. Differences are paired by seed, mean ± s.e.; True − DF "
-        "is the room above DF, where a True row exists. A gain is *clear* when its mean is above 2 s.e. "
+        "is the room above DF, where a True row exists. E[regret] is against V*(w), the exact CCS of the "
+        "true MDP (negative: RDF nearer V*), and captured = 1 − E[regret] / E[V* − J_uniform-random], "
+        "both for the headline (greedy) policy on tabular domains whose rows carry them (docs/cli.md, "
+        "\"Regret\"; — otherwise). A gain is *clear* when its mean is above 2 s.e. "
         "and at least "
      << Fixed(100.0 * t.min_effect_fraction, 0)
      << " % of |DF's mean| on that return (docs/reproducing.md, \"Verdicts\").\n\n"
      << "| domain | model class | deployed | seeds | RDF − DF J(avg) | RDF − DF J(w_train) | True − DF "
-        "J(avg) "
+        "J(avg) | RDF − DF E[regret] | captured DF / RDF "
         "|";
   for (const auto& n : kVerdicts) md << " " << n.label << " |";
-  md << "\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::vector<std::string> helps, below_floor, none;
   for (const auto& r : *json) {
     const std::string name =
@@ -169,8 +185,12 @@ std::string EvidenceMapMarkdown(const std::vector<SettingRows>& settings, const 
     md << "| " << r.at("domain").get<std::string>() << " | " << r.at("model_class").get<std::string>()
        << " | " << r.at("deployment").get<std::string>() << " | " << r.at("seed_count").get<int>() << " | "
        << MeanSe(r.at("rdf_minus_df").at("J_avg")) << " | " << MeanSe(r.at("rdf_minus_df").at("J_train"))
-       << " | " << (r.contains("true_minus_df") ? MeanSe(r.at("true_minus_df").at("J_avg")) : "—") << " |"
-       << VerdictCells(r) << "\n";
+       << " | " << (r.contains("true_minus_df") ? MeanSe(r.at("true_minus_df").at("J_avg")) : "—") << " | "
+       << (r.at("rdf_minus_df").contains("regret") ? MeanSe(r.at("rdf_minus_df").at("regret")) : "—") << " | "
+       << (r.contains("captured") ? Cat(Fixed(100.0 * r.at("captured").at("df").get<double>(), 1), " % / ",
+                                        Fixed(100.0 * r.at("captured").at("rdf").get<double>(), 1), " %")
+                                  : "—")
+       << " |" << VerdictCells(r) << "\n";
     if (r.at("verdicts").at("rdf_above_df").get<bool>())
       helps.push_back(name);
     else if (r.at("above_2se_below_floor").get<bool>())

@@ -43,8 +43,8 @@ bool IsNonEmptyFolder(const std::string& dir) {
 
 // The results of a row, where two runs of one cell must agree (wall time, commit and host
 // may differ): the numbers a figure or table reads.
-constexpr const char* kResultFields[] = {
-    "theta", "J_train", "J_avg", "per_w", "EUM", "regions", "objective", "history", "restart_objectives"};
+constexpr const char* kResultFields[] = {"theta",  "J_train", "J_avg",     "per_w",   "EUM",
+                                         "regret", "regions", "objective", "history", "restart_objectives"};
 
 struct Shard {
   std::string dir;

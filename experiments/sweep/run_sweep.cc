@@ -16,6 +16,7 @@
 #include "experiments/method/decision_domain.h"
 #include "experiments/method/mo_metrics.h"
 #include "experiments/method/parallel.h"
+#include "experiments/method/regret_json.h"
 #include "experiments/method/result_json.h"
 #include "experiments/sweep/definition_cells.h"
 #include "experiments/sweep/progress.h"
@@ -205,11 +206,15 @@ nlohmann::json RunSweepCell(const SweepDefinition& sweep, const SweepCell& c) {
   row["J_avg"] = r.test.J_avg;
   row["deployed"] = DeployedByPolicyJson(c.settings, r);
   AddMultiObjective(*domain, c.settings, r, &row);
+  if (auto regret = RegretJson(*domain, r.theta, c.settings.pw, c.settings.w_train, c.settings.evaluation))
+    row["regret"] = *regret;
   nlohmann::json regions = nlohmann::json::array();
   for (const auto& pw : definition.eval_pws) {
     nlohmann::json e = ToJson(
         EvaluateDeployed(*domain, r.theta, MakeQuadrature(pw, &c.settings.w_train), c.settings.evaluation));
     e["pw"] = pw.spec;
+    if (auto regret = RegretJson(*domain, r.theta, pw, c.settings.w_train, c.settings.evaluation))
+      e["regret"] = *regret;
     regions.push_back(e);
   }
   if (!definition.eval_pws.empty()) row["regions"] = regions;

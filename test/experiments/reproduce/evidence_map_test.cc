@@ -184,6 +184,9 @@ TEST_CASE("reproduce map: one row per table setting and policy, equal to the tab
       CHECK(row.at("verdicts").at("rdf_best_avg") == t.at("rdf_best_avg"));
       CHECK(row.at("verdicts").at("rdf_within_delta") == t.at("rdf_within_delta"));
       CHECK(row.contains("true_minus_df") == (s.id == "ring"));
+      // Regret against the exact CCS: the tabular setting only (LQR has no CCS).
+      CHECK(m.contains("regret") == (s.id == "ring"));
+      if (s.id == "ring") CHECK(std::isfinite(m.at("regret").at("stderror").get<double>()));
     }
     CHECK(greedy == 1);
     CHECK(soft == 1);

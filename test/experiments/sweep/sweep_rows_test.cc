@@ -4,6 +4,7 @@
 // axis for K = 2, simplex figures for K = 3, per-basis slices for K > 3.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -84,15 +85,20 @@ TEST_CASE(
             doctest::Approx(p["J"].get<double>()));
     }
     CHECK(r["EUM"].get<double>() >= r["J_avg"].get<double>() - 1e-9);  // the best of the set at each w
+    // Regret against the exact CCS (experiments/method/regret.h), on P(w) and each region.
+    REQUIRE(r["regret"].is_object());
+    CHECK(r["regret"]["per_w"].size() == r["per_w"].size());
+    CHECK(r["regret"]["worst"]["regret"].get<double>() >= r["regret"]["expected"].get<double>() - 1e-9);
+    for (const auto& region : r["regions"]) CHECK(std::isfinite(region["regret"]["expected"].get<double>()));
   }
   // Flat CSV: a header of scalars, the options and regions as columns, the same number of
   // fields in every line, and no JSON list or object in any field.
   const auto lines = Lines(test::ReadText(dir + "/results.csv"));
   REQUIRE(lines.size() == 9);
   const auto header = ParseCsvHeader(lines[0]);
-  for (const char* column :
-       {"domain", "domain.spacing", "method", "lambda", "w_train", "seed_index", "J_avg",
-        "J_avg[uniform:0.9:1]", "J_avg[points:0.6@2,0.9@1]", "EUM", "shared.iterations", "health.min_rcond"})
+  for (const char* column : {"domain", "domain.spacing", "method", "lambda", "w_train", "seed_index", "J_avg",
+                             "J_avg[uniform:0.9:1]", "J_avg[points:0.6@2,0.9@1]", "EUM", "shared.iterations",
+                             "health.min_rcond", "regret.expected", "regret.worst.regret", "regret.captured"})
     CHECK_MESSAGE(std::find(header.begin(), header.end(), column) != header.end(), column);
   for (const char* list : {"theta", "per_w", "history", "restart_objectives", "regions", "domain_options"})
     CHECK(std::find(header.begin(), header.end(), list) == header.end());
