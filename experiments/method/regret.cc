@@ -26,17 +26,7 @@ DeployedValue DeployedValueAt(const Domain& domain, const std::optional<Eigen::V
   out.V.resize(truth.num_bases());
   for (int k = 0; k < truth.num_bases(); ++k)
     out.V[k] = evaluator.Evaluate(truth, domain.true_transitions(), truth.rewards.col(k), pi, false, where).J;
-  if (evaluation.policy == PolicyKind::kGreedy) {
-    // FNV-1a over the chosen action of every state (GreedyPolicy is one-hot).
-    std::uint64_t hash = 14695981039346656037ull;
-    const int m = truth.num_actions;
-    for (int s = 0; s < truth.num_states; ++s) {
-      int a = 0;
-      while (a + 1 < m && pi[s * m + a] != 1.0) ++a;
-      hash = (hash ^ static_cast<std::uint64_t>(a)) * 1099511628211ull;
-    }
-    out.policy = hash;
-  }
+  out.greedy = evaluation.policy == PolicyKind::kGreedy;
   return out;
 }
 
@@ -186,6 +176,9 @@ std::optional<RegretReport> EvaluateRegret(const DecisionDomain& decision_domain
   const int K = ref->num_bases();
   RegretReport out;
   out.ccs_entries = static_cast<int>(ref->ccs.size());
+  out.reference = ref->exact_ccs() ? "V*(w): the exact CCS of the true MDP"
+                                   : Cat("V*(w): exact policy iteration at each w (the CCS needs more than ",
+                                         kMaxCcsPlannerCalls, " planner calls)");
   out.ccs_epsilon = ref->epsilon;
   // Every probe of this report through one memo: the worst-case search revisits the nodes.
   std::map<std::vector<double>, DeployedValue> memo;
@@ -222,7 +215,7 @@ std::optional<RegretReport> EvaluateRegret(const DecisionDomain& decision_domain
   const RegretSupport support = SupportOf(pw, quadrature, K);
   out.worst = FindWorstRegret(deploy, surface, support, options.worst);
 
-  if (pw && K == 2) {
+  if (pw && K == 2 && ref->exact_ccs()) {
     const std::vector<IntervalFamilyTerm> terms = pw->spec.find(';') == std::string::npos
                                                       ? IntervalTerms(*pw, pw->spec)
                                                       : std::vector<IntervalFamilyTerm>{};
@@ -238,7 +231,7 @@ std::optional<RegretReport> EvaluateRegret(const DecisionDomain& decision_domain
         out.quadrature_error = std::abs(out.expected - exact.regret);
       }
     }
-  } else if (pw && K > 2) {
+  } else if (pw && K > 2 && ref->exact_ccs()) {
     const std::vector<double> alpha = SimplexAlpha(pw->spec, K);
     if (!alpha.empty()) IntegrateSimplex(*ref, alpha, &out);
   }

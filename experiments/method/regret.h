@@ -56,7 +56,8 @@ struct RegretReport {
   // the soft planner reaches at its τ) and V_star_avg − it.
   std::optional<double> soft_optimal_avg, soft_gap;
   bool simulated_headline = false;  // the row's J comes from the domain's simulator
-  int ccs_entries = 0;
+  std::string reference;            // the exact CCS, or pointwise policy iteration (regret_reference.h)
+  int ccs_entries = 0;              // 0: pointwise
   double ccs_epsilon = 0.0;
   double seconds = 0.0;  // of this report (the CCS is cached, its seconds not included)
 };
@@ -77,7 +78,7 @@ std::optional<RegretReport> EvaluateRegret(const DecisionDomain& domain,
                                            const RegretOptions& options = {});
 
 // The deployed policy at w as the worst-case search sees it: its exact value vector in
-// the true MDP and, when greedy, the identity of its actions (exposed for the tests).
+// the true MDP and whether it is greedy (exposed for the tests).
 DeployedValue DeployedValueAt(const Domain& domain, const std::optional<Eigen::VectorXd>& theta,
                               const Preference& w, const EvaluationOptions& evaluation);
 

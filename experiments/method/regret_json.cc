@@ -18,7 +18,7 @@ nlohmann::json OrNull(const std::optional<double>& v) {
 nlohmann::json ToJson(const RegretReport& r) {
   const WorstRegret& worst = r.worst;
   return {{"available", true},
-          {"reference", "V*(w): the exact CCS of the true MDP"},
+          {"reference", r.reference},
           {"ccs_entries", r.ccs_entries},
           {"ccs_epsilon", r.ccs_epsilon},
           {"evaluated_in", "true MDP (exact)"},

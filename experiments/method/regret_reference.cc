@@ -1,6 +1,7 @@
 #include "experiments/method/regret_reference.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <deque>
@@ -12,6 +13,19 @@
 #include "solvers/policy_evaluation.h"
 
 namespace rdfl {
+
+double RegretReference::VStar(const Preference& w) const {
+  if (exact_ccs()) return CcsSurface(ccs, w);
+  const std::vector<double> key(w.data(), w.data() + w.size());
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (auto it = memo_.find(key); it != memo_.end()) return it->second;
+  if (!planner_) planner_ = std::make_unique<DeterministicPlanner>(truth_, P_);
+  const DeterministicPolicy policy = planner_->Solve(w, warm_);
+  warm_ = policy.action;
+  const double v = w.dot(policy.value);
+  memo_.emplace(key, v);
+  return v;
+}
 
 std::vector<double> RegretReference::Breakpoints() const {
   std::vector<double> out;
@@ -99,24 +113,39 @@ std::shared_ptr<const RegretReference> RegretReferenceFor(const Domain& domain) 
   std::lock_guard<std::mutex> lock(cache.mutex);
   for (const auto& [k, ref] : cache.entries)
     if (k == key) return ref;
-  const Problem& truth = domain.true_problem();
-  ExactFront front;
-  try {
-    front = ComputeExactFront(truth, domain.true_transitions());
-  } catch (const InputError& e) {  // the true MDP itself (a state that cannot terminate at γ = 1)
-    throw NumericalError(Cat("the exact CCS of the true MDP cannot be computed: ", e.what()));
-  }
-  auto ref = std::make_shared<RegretReference>();
-  ref->ccs = front.ccs.entries;
-  ref->epsilon = front.ccs.epsilon;
-  ref->planner_calls = front.ccs.planner_calls;
-  ref->seconds = front.ccs.seconds;
-  for (auto& e : ref->ccs) e.policy.clear();  // the policies are rdfl front's; regret needs the values
-  ref->uniform_random = UniformRandomValue(truth, domain.true_transitions());
+  auto ref = std::make_shared<RegretReference>(domain.true_problem(), domain.true_transitions());
   cache.entries.emplace_back(key, ref);
   if (cache.entries.size() > kCacheEntries) cache.entries.pop_front();
   ++cache.computed;
   return ref;
+}
+
+RegretReference::RegretReference(const Problem& truth, const TransitionsD& P, int max_ccs_planner_calls)
+    : truth_(truth), P_(P) {
+  const auto start = std::chrono::steady_clock::now();
+  ExactFrontOptions options;
+  options.support.max_planner_calls = max_ccs_planner_calls;
+  try {
+    const ExactFront front = ComputeExactFront(truth_, P_, options);
+    ccs = front.ccs.entries;
+    epsilon = front.ccs.epsilon;
+    planner_calls = front.ccs.planner_calls;
+    for (auto& e : ccs) e.policy.clear();  // the policies are rdfl front's; regret needs the values
+  } catch (const NumericalError&) {
+    // Over the budget (or a planner failure, which VStar meets again and reports where).
+    ccs.clear();
+    planner_calls = max_ccs_planner_calls;
+  } catch (const InputError& e) {  // the true MDP itself (a state that cannot terminate at γ = 1)
+    throw NumericalError(Cat("the exact CCS of the true MDP cannot be computed: ", e.what()));
+  }
+  const int K = truth_.num_bases();
+  for (int k = 0; k < K; ++k)
+    value_scale = std::max(value_scale, 1.0 + std::abs(VStar(Eigen::VectorXd::Unit(K, k))));
+  for (const auto& e : ccs) value_scale = std::max(value_scale, 1.0 + e.value.cwiseAbs().maxCoeff());
+  // Pointwise: policy iteration stops at a Bellman residual of round-off (deterministic_planner.h).
+  if (!exact_ccs()) epsilon = 1e-9 * value_scale;
+  seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  uniform_random = UniformRandomValue(truth_, P_);
 }
 
 int RegretReferencesComputed() {

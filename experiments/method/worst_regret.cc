@@ -25,7 +25,7 @@ namespace {
 
 // The compass search stops at this step (simplex coordinates): finer moves change the
 // regret of a smooth (soft) deployment by O(step²) near its maximum.
-constexpr double kCompassMinStep = 1e-4;
+constexpr double kCompassMinStep = 1e-5;
 constexpr double kCompassFirstStep = 0.05;
 
 struct Probe {
@@ -69,21 +69,24 @@ class Search {
   bool have_ = false;
 };
 
+// Greedy policies with the same value vector (to round-off): the same regret function.
 bool SamePolicy(const DeployedValue& a, const DeployedValue& b) {
-  return a.policy && b.policy && *a.policy == *b.policy;
+  if (!a.greedy || !b.greedy) return false;
+  const double scale = 1.0 + std::max(a.V.cwiseAbs().maxCoeff(), b.V.cwiseAbs().maxCoeff());
+  return (a.V - b.V).cwiseAbs().maxCoeff() <= 1e-10 * scale;
 }
 
 // K = 2, greedy: the deployed policies' profile on [a, b] between probes `pa` and `pb`.
 void Refine(Search& search, const Probe& pa, const Probe& pb, double tolerance, bool* budget,
-            std::vector<PolicySegment>* segments, std::vector<std::uint64_t>* ids) {
+            std::vector<PolicySegment>* segments) {
   const double a = pa.w[0], b = pb.w[0];
   auto push = [&](double lo, double hi, const Probe& p) {
-    if (!ids->empty() && ids->back() == *p.deployed.policy && segments->back().hi == lo) {
+    if (!segments->empty() && segments->back().hi == lo &&
+        SamePolicy(DeployedValue{segments->back().V, true}, p.deployed)) {
       segments->back().hi = hi;
       return;
     }
     segments->push_back({lo, hi, p.deployed.V});
-    ids->push_back(*p.deployed.policy);
   };
   if (SamePolicy(pa.deployed, pb.deployed)) {
     push(a, b, pa);
@@ -97,8 +100,8 @@ void Refine(Search& search, const Probe& pa, const Probe& pb, double tolerance, 
     return;
   }
   const Probe pm = search.At(PreferenceFromScalar(0.5 * (a + b)));
-  Refine(search, pa, pm, tolerance, budget, segments, ids);
-  Refine(search, pm, pb, tolerance, budget, segments, ids);
+  Refine(search, pa, pm, tolerance, budget, segments);
+  Refine(search, pm, pb, tolerance, budget, segments);
 }
 
 // K = 2, soft: golden-section search for a maximum of the regret on [a, b].
@@ -138,12 +141,11 @@ void SearchInterval(Search& search, double lo, double hi, const std::vector<Pref
   }
   const double tolerance = options.switch_tolerance * (hi - lo);
   bool greedy = true;
-  for (const auto& p : grid) greedy = greedy && p.deployed.policy.has_value();
+  for (const auto& p : grid) greedy = greedy && p.deployed.greedy;
   if (greedy) {
-    std::vector<std::uint64_t> ids;
     std::vector<PolicySegment> segments;
     for (std::size_t i = 0; i + 1 < grid.size(); ++i)
-      Refine(search, grid[i], grid[i + 1], tolerance, &out->budget_reached, &segments, &ids);
+      Refine(search, grid[i], grid[i + 1], tolerance, &out->budget_reached, &segments);
     if (grid.size() == 1) segments.push_back({lo, lo, grid[0].deployed.V});
     // Convex on each segment: its supremum is at the segment's ends.
     for (const auto& s : segments)
@@ -228,11 +230,11 @@ void SearchSimplex(Search& search, const RegretSupport& support, const WorstRegr
   std::vector<Probe> starts;
   for (int i : order) starts.push_back(probes[i]);
   for (int i : order) {
-    if (!probes[i].deployed.policy) continue;
+    if (!probes[i].deployed.greedy) continue;
     // Its nearest samples deploying another policy.
     std::vector<std::pair<double, int>> near;
     for (std::size_t j = 0; j < probes.size(); ++j)
-      if (!SamePolicy(probes[i].deployed, probes[j].deployed) && probes[j].deployed.policy)
+      if (!SamePolicy(probes[i].deployed, probes[j].deployed) && probes[j].deployed.greedy)
         near.push_back({(probes[j].w - probes[i].w).norm(), static_cast<int>(j)});
     std::sort(near.begin(), near.end());
     for (std::size_t k = 0; k < near.size() && k < 4; ++k)

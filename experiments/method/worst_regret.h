@@ -3,16 +3,18 @@
 // space"), found by search rather than read off a grid. The search sees the deployed
 // method only through two callables, so that a test can plant a maximum:
 //   deploy(w)  → the deployed policy's value vector V (K entries, exact in the true MDP)
-//                and, for a deterministic (greedy) policy, an identity of its actions;
+//                and whether the policy is deterministic (greedy);
 //   surface(w) → V*(w), the exact envelope.
 // regret(w) = surface(w) − w·V(w).
 //
 // What makes the search exact for greedy deployments: while the deployed policy π stays
 // the same, regret(w) = V*(w) − w·V^π is convex in w (V* is a maximum of linear functions),
 // so its supremum over any segment on which π is deployed is at the segment's ends. Only
-// the places where the deployed policy switches need to be located:
+// the places where the deployed policy switches need to be located; two greedy policies
+// are the same here when their value vectors agree to 1e-10 (relative): regret sees V only,
+// and a switch of actions in states the policy never reaches changes nothing.
 //  - K = 2, greedy: a grid over each interval of the support; every pair of neighbours
-//    deploying different policies is bisected (recursively: a midpoint policy unlike both
+//    deploying different value vectors is bisected (recursively: a midpoint policy unlike both
 //    ends splits the bracket) down to `switch_tolerance`, giving the piecewise-constant
 //    profile of deployed policies. The worst case is the largest segment-end regret: exact
 //    up to the tolerance, provided no policy is deployed only on a window narrower than
@@ -38,8 +40,8 @@
 namespace rdfl {
 
 struct DeployedValue {
-  Eigen::VectorXd V;                    // K: the deployed policy's return in each basis
-  std::optional<std::uint64_t> policy;  // a greedy policy's identity (hash of its actions); none if soft
+  Eigen::VectorXd V;    // K: the deployed policy's return in each basis
+  bool greedy = false;  // deterministic: constant between switches in w
 };
 using DeployFunction = std::function<DeployedValue(const Preference& w)>;
 using SurfaceFunction = std::function<double(const Preference& w)>;
@@ -57,12 +59,14 @@ struct RegretSupport {
 
 struct WorstRegretOptions {
   int grid = 33;                   // K = 2: grid points per interval
-  double switch_tolerance = 1e-7;  // bisection bracket, relative to the interval's length (K = 2) or 1
+  double switch_tolerance = 1e-6;  // bisection bracket, relative to the interval's length (K = 2) or 1
   int samples = 64;                // K > 2: random points of the simplex
   int starts = 4;                  // local refinements started from the best points
-  int max_probes = 2000;           // deploy() calls before the search stops (reported)
-  std::uint64_t seed = 0x7e9;      // of the K > 2 samples
-  void Validate() const;           // InputError naming the field
+  // deploy() calls before the search stops (reported): a row's regret costs at most this
+  // many plans beyond its J(avg)'s (cancer's deployed policies switch hundreds of times in w).
+  int max_probes = 400;
+  std::uint64_t seed = 0x7e9;  // of the K > 2 samples
+  void Validate() const;       // InputError naming the field
 };
 
 // A stretch of w (K = 2) on which one greedy policy is deployed.

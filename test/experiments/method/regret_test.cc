@@ -60,11 +60,7 @@ Eigen::VectorXd RandomTheta(const Domain& d, Rng& rng) {
   return theta;
 }
 
-double Scale(const RegretReference& ref) {
-  double scale = 1.0;
-  for (const auto& e : ref.ccs) scale = std::max(scale, e.value.cwiseAbs().maxCoeff());
-  return scale;
-}
+double Scale(const RegretReference& ref) { return ref.value_scale; }
 
 PwOptions DefaultPw(const Domain& d) {
   PwOptions pw;
@@ -99,7 +95,7 @@ TEST_CASE("regret: >= -epsilon at random w for random theta and the True method,
           const double regret = ref->VStar(w) - w.dot(d.V);
           lowest = std::min(lowest, regret);
           CHECK(regret >= -tol);
-          CHECK(d.policy.has_value() == (policy == PolicyKind::kGreedy));
+          CHECK(d.greedy == (policy == PolicyKind::kGreedy));
         }
       }
     }
@@ -233,6 +229,23 @@ TEST_CASE("regret: V*'s exact integral under beta and union densities matches a 
   }
 }
 
+TEST_CASE("regret: V* pointwise (the CCS over its budget) equals the CCS's surface at random w") {
+  RegisterBuiltinDomains();
+  Rng rng(DeriveSeed(32, 13));
+  for (const char* name : {"deep-sea-treasure", "slippery-ring", "resource-gathering"}) {
+    CAPTURE(name);
+    const auto domain = Small(name);
+    const RegretReference exact(domain->true_problem(), domain->true_transitions());
+    const RegretReference pointwise(domain->true_problem(), domain->true_transitions(), 1);
+    REQUIRE(exact.exact_ccs());
+    REQUIRE_FALSE(pointwise.exact_ccs());
+    for (int t = 0; t < 50; ++t) {
+      const Preference w = RandomWeight(exact.num_bases(), rng);
+      CHECK(pointwise.VStar(w) == doctest::Approx(exact.VStar(w)).epsilon(1e-9).scale(exact.value_scale));
+    }
+  }
+}
+
 TEST_CASE("regret: the reference is computed once per true MDP, and LQR domains get none") {
   RegisterBuiltinDomains();
   const auto a = Small("deep-sea-treasure"), b = Small("deep-sea-treasure");
@@ -243,7 +256,9 @@ TEST_CASE("regret: the reference is computed once per true MDP, and LQR domains 
   for (const auto& info : DomainRegistry::Global().List(DomainFamily::kLqr)) {
     CAPTURE(info.name);
     const auto lqr = CreateDecisionDomain(info.name);
-    PwOptions pw = lqr->defaults().pw;
+    PwOptions pw;
+    pw.spec = lqr->defaults().pw;
+    pw.points = lqr->defaults().pw_points;
     pw.bases = lqr->num_bases();
     CHECK_FALSE(EvaluateRegret(*lqr, std::nullopt, MakeQuadrature(pw), &pw, EvaluationOptions{}).has_value());
   }
@@ -256,7 +271,8 @@ void CheckRegretObject(const nlohmann::json& r, std::size_t nodes) {
   REQUIRE(r.is_object());
   for (const char* key : {"expected", "J_avg_exact", "V_star_avg", "ccs_epsilon"})
     CHECK_MESSAGE((r.at(key).is_number() && std::isfinite(r.at(key).get<double>())), key);
-  CHECK(r.at("ccs_entries").get<int>() >= 1);
+  CHECK(r.at("ccs_entries").get<int>() >= 0);
+  CHECK(r.at("reference").get<std::string>().rfind("V*(w): ", 0) == 0);
   CHECK(r.at("per_w").size() == nodes);
   CHECK(std::isfinite(r.at("worst").at("regret").get<double>()));
   CHECK(r.at("worst").at("regret").get<double>() >= r.at("worst").at("sampled").get<double>());

@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+#include "core/error.h"
+
 using namespace rdfl;
 
 namespace {
@@ -27,9 +29,9 @@ TEST_CASE("worst regret, K = 2 greedy: a policy window between two grid points a
   int calls = 0;
   const DeployFunction deploy = [&](const Preference& w) {
     ++calls;
-    if (w[0] < s1) return DeployedValue{V2(0, 1), 1};
-    if (w[0] < s2) return DeployedValue{V2(0, 0), 3};
-    return DeployedValue{V2(2, 0), 2};
+    if (w[0] < s1) return DeployedValue{V2(0, 1), true};
+    if (w[0] < s2) return DeployedValue{V2(0, 0), true};
+    return DeployedValue{V2(2, 0), true};
   };
   RegretSupport support;
   support.intervals = {{0.0, 1.0}};
@@ -52,7 +54,7 @@ TEST_CASE("worst regret, K = 2 greedy: a policy window between two grid points a
 TEST_CASE("worst regret, K = 2 greedy: A's regret growing to its switch is found at the switch") {
   const double s = 0.4137;
   const DeployFunction deploy = [&](const Preference& w) {
-    return w[0] < s ? DeployedValue{V2(0, 1), 1} : DeployedValue{V2(2, 0), 2};
+    return w[0] < s ? DeployedValue{V2(0, 1), true} : DeployedValue{V2(2, 0), true};
   };
   RegretSupport support;
   support.intervals = {{0.2, 0.9}};
@@ -67,7 +69,7 @@ TEST_CASE("worst regret, K = 2 soft: a narrow smooth peak between grid points is
   // V* = 1 everywhere; the deployed policy loses bump(w) at w (no identity: soft).
   const SurfaceFunction flat = [](const Preference&) { return 1.0; };
   const DeployFunction deploy = [&](const Preference& w) {
-    return DeployedValue{V2(1 - bump(w[0]), 1 - bump(w[0])), std::nullopt};
+    return DeployedValue{V2(1 - bump(w[0]), 1 - bump(w[0])), false};
   };
   RegretSupport support;
   support.intervals = {{0.0, 1.0}};
@@ -85,13 +87,15 @@ TEST_CASE("worst regret, K = 3 greedy: the switch where A's regret peaks is foun
     return std::max(w.dot(V3(2, 0, 0)), w.dot(V3(0, 1, 1)));
   };
   const DeployFunction deploy = [](const Preference& w) {
-    return w[0] < 0.45 ? DeployedValue{V3(0, 1, 1), 1} : DeployedValue{V3(2, 0, 0), 2};
+    return w[0] < 0.45 ? DeployedValue{V3(0, 1, 1), true} : DeployedValue{V3(2, 0, 0), true};
   };
   RegretSupport support;
   support.bases = 3;
   support.alpha = {1, 1, 1};
   support.points = {V3(1, 0, 0), V3(0, 1, 0), V3(0, 0, 1)};
-  const WorstRegret worst = FindWorstRegret(deploy, surface, support);
+  WorstRegretOptions options;
+  options.max_probes = 2000;  // the bisections and compass runs to their ends (default: 400)
+  const WorstRegret worst = FindWorstRegret(deploy, surface, support, options);
   CHECK(worst.method == "samples+bisection+compass");
   CHECK_FALSE(worst.budget_reached);
   CHECK(worst.regret == doctest::Approx(0.35).epsilon(1e-5));
@@ -103,7 +107,7 @@ TEST_CASE("worst regret, K = 3 soft: compass search climbs a smooth peak the sam
   const SurfaceFunction flat = [](const Preference&) { return 1.0; };
   const DeployFunction deploy = [&](const Preference& w) {
     const double loss = 0.5 * std::exp(-(w - w0).squaredNorm() / (2 * 0.05 * 0.05));
-    return DeployedValue{V3(1 - loss, 1 - loss, 1 - loss), std::nullopt};
+    return DeployedValue{V3(1 - loss, 1 - loss, 1 - loss), false};
   };
   RegretSupport support;
   support.bases = 3;
@@ -115,7 +119,7 @@ TEST_CASE("worst regret, K = 3 soft: compass search climbs a smooth peak the sam
 }
 
 TEST_CASE("worst regret: a discrete support is its points, and bad options name the field") {
-  const DeployFunction deploy = [](const Preference& w) { return DeployedValue{V2(0, 1), 1}; };
+  const DeployFunction deploy = [](const Preference&) { return DeployedValue{V2(0, 1), true}; };
   RegretSupport support;
   support.points = {PreferenceFromScalar(0.2), PreferenceFromScalar(0.7)};
   const WorstRegret worst = FindWorstRegret(deploy, Envelope2, support);
