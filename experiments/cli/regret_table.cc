@@ -33,7 +33,8 @@ const nlohmann::json* RegretOf(const nlohmann::json& result, std::size_t region)
 void PrintRegretTable(const nlohmann::json& results, std::ostream& out) {
   if (results.empty() || !RegretOf(results[0], 0)) return;
   const std::size_t regions = results[0]["regions"].size();
-  out << "\nregret against V*(w), the exact CCS of the true MDP (each policy's exact return there; "
+  out << "\nregret against V*(w), the best return of any policy in the true MDP (its exact CCS, or exact "
+         "policy iteration at each w; each method's exact return there; "
          "docs/cli.md, Regret):\n";
   out << Pad("method", 8);
   for (std::size_t k = 0; k < regions; ++k) {

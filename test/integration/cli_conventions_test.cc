@@ -217,7 +217,8 @@ TEST_CASE("compare's table keeps its columns for any theta length and shows the 
     REQUIRE(j_train != std::string::npos);
     REQUIRE(lambda != std::string::npos);
     int rows = 0;
-    while (std::getline(lines, line)) {
+    // The comparison table ends at the blank line before the regret table (regret_table.h).
+    while (std::getline(lines, line) && !line.empty()) {
       INFO(domain << ": " << line);
       ++rows;
       // Byte offsets equal display offsets only for ASCII; compare cells by display columns.
