@@ -4,6 +4,7 @@
 #include "core/parse.h"
 #include "experiments/io/version.h"
 #include "experiments/method/method_settings.h"
+#include "experiments/method/regret_json.h"
 #include "experiments/method/result_json.h"
 
 namespace rdfl::cli {
@@ -109,6 +110,9 @@ nlohmann::json TrainResultJson(const DecisionDomain& domain, const std::string& 
   j["J_avg"] = r.test.J_avg;
   j["per_w"] = ToJson(r.test)["per_w"];
   j["deployed"] = DeployedByPolicyJson(s, r);
+  // Regret is scoring too: a run whose scoring was skipped (a second Ctrl-C) has none.
+  if (r.scored)
+    if (auto regret = RegretJson(domain, r.theta, s.pw, s.w_train, s.evaluation)) j["regret"] = *regret;
   j["restart_objectives"] = r.restart_objectives;
   j["history"] = r.history;
   j["health"] = ToJson(r.health);
@@ -181,7 +185,8 @@ nlohmann::json TrainResultJson(const DecisionDomain& domain, const std::string& 
   j["steps_run"] = r.steps_run;
   j["restarts_run"] = r.restarts_run;
   if (!r.scored)
-    for (const char* key : {"objective", "J_train", "J_avg", "per_w", "deployed", "health"}) j[key] = nullptr;
+    for (const char* key : {"objective", "J_train", "J_avg", "per_w", "deployed", "health", "regret"})
+      j[key] = nullptr;
   return j;
 }
 

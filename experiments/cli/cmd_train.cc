@@ -7,6 +7,7 @@
 #include "experiments/cli/commands.h"
 #include "experiments/cli/interrupt.h"
 #include "experiments/io/json_io.h"
+#include "experiments/method/regret_json.h"
 
 namespace rdfl::cli {
 
@@ -52,6 +53,7 @@ int RunTrain(const std::vector<std::string>& args) {
               << "  J(w_train = " << FormatPreference(settings.w_train)
               << ") = " << Return(result, result.J_train) << "\n"
               << "  J(avg over " << settings.pw.spec << ") = " << Return(result, result.test.J_avg) << "\n";
+    if (j.contains("regret")) std::cout << "  " << RegretSummary(j["regret"]) << " (docs/cli.md, Regret)\n";
     if (std::isfinite(result.objective)) std::cout << "  training objective = " << result.objective << "\n";
     std::cout << "  " << result.seconds << " s\n";
   }
