@@ -53,7 +53,8 @@ int RunTrain(const std::vector<std::string>& args) {
               << "  J(w_train = " << FormatPreference(settings.w_train)
               << ") = " << Return(result, result.J_train) << "\n"
               << "  J(avg over " << settings.pw.spec << ") = " << Return(result, result.test.J_avg) << "\n";
-    if (j.contains("regret")) std::cout << "  " << RegretSummary(j["regret"]) << " (docs/cli.md, Regret)\n";
+    if (j.contains("regret") && j["regret"].is_object())
+      std::cout << "  " << RegretSummary(j["regret"]) << " (docs/cli.md, Regret)\n";
     if (std::isfinite(result.objective)) std::cout << "  training objective = " << result.objective << "\n";
     std::cout << "  " << result.seconds << " s\n";
   }
