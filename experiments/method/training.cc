@@ -292,7 +292,8 @@ void TrainConstrained(const DecisionDomain& domain, const TrainSettings& setting
   df.method = Method::kDf;
   TrainResult df_result;
   df_result.objective = std::numeric_limits<double>::quiet_NaN();
-  OptimiseTerms(domain, {DfTerms(settings.w_train)}, df, RestartPoints(domain, settings), stop, &df_result);
+  OptimiseTerms(domain, TermSource{DfTerms(settings.w_train), nullptr, 0}, df,
+                RestartPoints(domain, settings), stop, &df_result);
   result->preference_solves += df_result.preference_solves;
   result->steps_run += df_result.steps_run;
   result->restarts_run = df_result.restarts_run;
@@ -456,8 +457,8 @@ TrainResult Train(const DecisionDomain& domain, const TrainSettings& settings, c
       model.CheckTheta(*result.theta, "MLE fit");
       break;
     case Method::kDf:
-      OptimiseTerms(domain, {DfTerms(settings.w_train)}, settings, RestartPoints(model, settings), stop,
-                    &result);
+      OptimiseTerms(domain, TermSource{DfTerms(settings.w_train), nullptr, 0}, settings,
+                    RestartPoints(model, settings), stop, &result);
       break;
     case Method::kRdf:
       if (settings.delta)

@@ -143,7 +143,7 @@ Documented ReadDocs() {
 }
 
 // A valid value of each flag, by command where it differs ("" for a switch).
-std::string ValueOf(const std::string& command, const std::string& flag, bool lqr) {
+std::string ValueOf(const std::string& command, const std::string& flag, bool /*lqr*/) {
   const bool list = command == "compare" || command == "sweep";
   static const std::map<std::string, std::string> values = {
       {"seed", "3"},

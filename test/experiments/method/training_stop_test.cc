@@ -52,7 +52,7 @@ TEST_CASE("adam: a stop request before step k+1 leaves exactly k steps and the b
   AdamOptions o;
   o.iterations = 30;
   o.learning_rate = 0.1;
-  for (const Eigen::VectorXd& start : {Eigen::Vector2d(1.5, -1.0), Eigen::Vector2d(-1.9, 1.7)})
+  for (const Eigen::Vector2d& start : {Eigen::Vector2d(1.5, -1.0), Eigen::Vector2d(-1.9, 1.7)})
     for (int k : {0, 1, 2, 7, 29, 30}) {
       CAPTURE(k);
       int polls = 0;
