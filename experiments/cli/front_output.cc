@@ -22,6 +22,12 @@ nlohmann::json Vector(const Eigen::VectorXd& v) {
   return a;
 }
 
+std::vector<Eigen::VectorXd> EntryValues(const ExactFront& front) {
+  std::vector<Eigen::VectorXd> values;
+  for (const CcsEntry& e : front.ccs.entries) values.push_back(e.value);
+  return values;
+}
+
 }  // namespace
 
 std::string TabularDomainNames() {
@@ -110,8 +116,7 @@ void PrintFrontTable(const ExactFront& front, const Problem& truth, const std::s
 }
 
 FrontHypervolume CcsHypervolume(const ExactFront& front, const Eigen::VectorXd& reference) {
-  std::vector<Eigen::VectorXd> values;
-  for (const CcsEntry& e : front.ccs.entries) values.push_back(e.value);
+  const std::vector<Eigen::VectorXd> values = EntryValues(front);
   Stopwatch watch;
   FrontHypervolume hv;
   hv.value = Hypervolume(values, reference);
@@ -120,19 +125,8 @@ FrontHypervolume CcsHypervolume(const ExactFront& front, const Eigen::VectorXd& 
 }
 
 Eigen::VectorXd DefaultHypervolumeReference(const ExactFront& front) {
-  const auto& entries = front.ccs.entries;
-  if (entries.empty()) throw NumericalError("front: the CCS has no entries");
-  Eigen::VectorXd low = entries.front().value, high = low;
-  for (const CcsEntry& e : entries) {
-    low = low.cwiseMin(e.value);
-    high = high.cwiseMax(e.value);
-  }
-  Eigen::VectorXd reference(low.size());
-  for (Eigen::Index k = 0; k < low.size(); ++k) {
-    const double range = high[k] - low[k];
-    reference[k] = low[k] - (range > 0.0 ? 0.1 * range : 1.0);
-  }
-  return reference;
+  if (front.ccs.entries.empty()) throw NumericalError("front: the CCS has no entries");
+  return ReferenceBelow(EntryValues(front));
 }
 
 Eigen::VectorXd ParseHypervolumeReference(const std::string& text, const Problem& truth) {

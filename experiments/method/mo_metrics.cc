@@ -82,6 +82,16 @@ double Hypervolume(const std::vector<Eigen::VectorXd>& points, const Eigen::Vect
   return Wfg(NonDominated(above));
 }
 
+Eigen::VectorXd ReferenceBelow(const std::vector<Eigen::VectorXd>& points) {
+  if (points.empty()) return Eigen::VectorXd();
+  Eigen::VectorXd lo = points.front(), hi = lo;
+  for (const auto& V : points) {
+    lo = lo.cwiseMin(V);
+    hi = hi.cwiseMax(V);
+  }
+  return lo - (hi - lo).unaryExpr([](double x) { return x > 0.0 ? 0.1 * x : 1.0; });
+}
+
 double ExpectedUtility(const std::vector<Eigen::VectorXd>& returns, const std::vector<Eigen::VectorXd>& w,
                        const std::vector<double>& c) {
   if (w.size() != c.size()) throw InputError("expected utility: one weight per test preference");

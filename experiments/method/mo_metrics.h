@@ -18,6 +18,11 @@ namespace rdfl {
 // a point's size differs from r's.
 double Hypervolume(const std::vector<Eigen::VectorXd>& points, const Eigen::VectorXd& reference);
 
+// The reference point rdfl uses when none is given: per basis, the lowest coordinate of
+// `points` minus a tenth of their range (1 when the range is 0), so that every point
+// dominates it (`rdfl plot`'s groups and `rdfl front`'s CCS). Empty for no points.
+Eigen::VectorXd ReferenceBelow(const std::vector<Eigen::VectorXd>& points);
+
 // EUM for the test preferences `w` (each of size K) with quadrature weights `c`.
 double ExpectedUtility(const std::vector<Eigen::VectorXd>& returns, const std::vector<Eigen::VectorXd>& w,
                        const std::vector<double>& c);

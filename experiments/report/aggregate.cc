@@ -82,16 +82,10 @@ std::string DisplayPreference(const std::string& w_train_json) {
 }
 
 Eigen::VectorXd HypervolumeReference(const std::vector<nlohmann::json>& group_rows) {
-  Eigen::VectorXd lo, hi;
+  std::vector<Eigen::VectorXd> points;
   for (const auto& r : group_rows)
-    for (const auto& V : ReturnsOf(r)) {
-      if (lo.size() == 0) lo = hi = V;
-      lo = lo.cwiseMin(V);
-      hi = hi.cwiseMax(V);
-    }
-  if (lo.size() == 0) return lo;
-  const Eigen::VectorXd range = hi - lo;
-  return lo - range.unaryExpr([](double x) { return x > 0.0 ? 0.1 * x : 1.0; });
+    for (const auto& V : ReturnsOf(r)) points.push_back(V);
+  return ReferenceBelow(points);
 }
 
 GroupKey GroupKeyOf(const nlohmann::json& row) {
