@@ -1,5 +1,6 @@
 // rdfl front: the exact convex coverage set (CCS) of a tabular domain's true MDP under
 // linear scalarisation (solvers/exact_front.h, docs/math.md "Exact fronts").
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 
@@ -57,6 +58,10 @@ int RunFront(const std::vector<std::string>& args) {
   const Eigen::VectorXd reference = vm.count("hv-reference") ? ParseHypervolumeReference(hv_reference, truth)
                                                              : DefaultHypervolumeReference(front);
   const FrontHypervolume hv = CcsHypervolume(front, reference);
+  if (!std::isfinite(hv.value) && vm.count("hv-reference"))
+    throw InputError(Cat("--hv-reference: the CCS's hypervolume above ", Quoted(hv_reference),
+                         " overflows a double; give a reference point nearer the entries (the default is the "
+                         "lowest entry minus a tenth of the range, per basis)"));
   j["hypervolume"] = hv.value;
   j["hypervolume_reference"] = std::vector<double>(reference.data(), reference.data() + reference.size());
   j["hypervolume_seconds"] = hv.seconds;

@@ -73,7 +73,7 @@ TEST_CASE("front: the CCS's hypervolume, default and given reference points, on 
         nlohmann::json::parse(RunRdfl("front --domain " + domain + " --json --hv-reference " + above).out);
     CHECK(none.at("hypervolume").get<double>() == 0.0);
   }
-  for (const std::string bad : {"0/0", "0/x/0", "0/nan/0", "0/inf/0", "0//0", "''"})
+  for (const std::string bad : {"0/0", "0/x/0", "0/nan/0", "0/inf/0", "0//0", "''", "-1e308/-1e308/-1e308"})
     CheckOneLineInputError(RunRdfl("front --domain resource-gathering --hv-reference " + bad),
                            "--hv-reference");
 }
