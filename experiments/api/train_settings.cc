@@ -33,7 +33,8 @@ void TrainFlags::Add(po::options_description& desc, bool pw_repeatable) {
       "pw-schedule", po::value(&pw_schedule)->default_value(pw_schedule),
       "RDF: how Adam's steps integrate P(w): full (every node every step) | aggregated (one block of "
       "nodes refreshed per step, the others' last gradients kept; the start and last 10% of steps on the "
-      "full rule); restarts and the result are scored on the full rule (docs/cli.md)")(
+      "full rule) | multilevel (the restarts on the 1-node centroid rule, the best polished on the full "
+      "rule); restarts and the result are scored on the full rule (docs/cli.md)")(
       "anneal-tau", po::value(&anneal_tau),
       "DF/RDF: train through --anneal-stages temperatures from --tau down (geometrically) to this one, in "
       "[0.001, 1000], towards the greedy policy the reported returns deploy")(

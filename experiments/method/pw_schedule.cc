@@ -10,7 +10,8 @@
 namespace rdfl {
 
 constexpr EnumName<PwSchedule> kPwScheduleNames[] = {{PwSchedule::kFull, "full"},
-                                                     {PwSchedule::kAggregated, "aggregated"}};
+                                                     {PwSchedule::kAggregated, "aggregated"},
+                                                     {PwSchedule::kMultilevel, "multilevel"}};
 
 PwSchedule ParsePwSchedule(const std::string& text) {
   return ParseEnum(text, kPwScheduleNames, "--pw-schedule", "schedule");
@@ -27,6 +28,48 @@ void AggregatedOptions::Validate() const {
   if (!(full_tail_fraction >= 0.0 && full_tail_fraction <= 1.0))
     throw InputError(Cat("AggregatedOptions: full_tail_fraction must be in [0, 1] (got ",
                          RoundTripText(full_tail_fraction), ")"));
+}
+
+int MultilevelOptions::PolishSteps(int iterations) const {
+  if (iterations <= 0) return 0;
+  return std::max(1, static_cast<int>(std::ceil(polish_fraction * iterations)));
+}
+
+void MultilevelOptions::Validate() const {
+  if (coarse_nodes < 1)
+    throw InputError(Cat("MultilevelOptions: coarse_nodes must be >= 1 (got ", coarse_nodes, ")"));
+  if (!(polish_fraction >= 0.0 && polish_fraction <= 10.0))
+    throw InputError(Cat("MultilevelOptions: polish_fraction must be in [0, 10] (got ",
+                         RoundTripText(polish_fraction), ")"));
+  if (!(polish_learning_rate_scale > 0.0 && polish_learning_rate_scale <= 1.0))
+    throw InputError(Cat("MultilevelOptions: polish_learning_rate_scale must be in (0, 1] (got ",
+                         RoundTripText(polish_learning_rate_scale), ")"));
+}
+
+int NodeCount(const std::vector<PreferenceTerm>& terms) {
+  return static_cast<int>(
+      std::count_if(terms.begin(), terms.end(), [](const PreferenceTerm& t) { return t.role != "train"; }));
+}
+
+std::vector<PreferenceTerm> CoarseTerms(const std::vector<PreferenceTerm>& terms, int coarse_nodes) {
+  std::vector<PreferenceTerm> out, nodes;
+  for (const PreferenceTerm& t : terms) (t.role == "train" ? out : nodes).push_back(t);
+  const int n = static_cast<int>(nodes.size());
+  if (coarse_nodes >= n) return terms;
+  for (int g = 0; g < coarse_nodes; ++g) {
+    // Group g holds nodes [n g / G, n (g + 1) / G): contiguous, sizes differing by at most 1.
+    const int begin = n * g / coarse_nodes, end = n * (g + 1) / coarse_nodes;
+    PreferenceTerm merged = nodes[begin];
+    merged.weight = 0.0;
+    merged.w.setZero();
+    for (int i = begin; i < end; ++i) {
+      merged.weight += nodes[i].weight;
+      merged.w += nodes[i].weight * nodes[i].w;
+    }
+    merged.w /= merged.weight;  // a convex combination: still on the simplex
+    out.push_back(std::move(merged));
+  }
+  return out;
 }
 
 AggregatedObjective::AggregatedObjective(const DecisionDomain& domain,

@@ -10,6 +10,15 @@
 //               restart starts and ends on the full rule's gradient. When every block is
 //               refreshed the sum is the full rule's objective and gradient (up to summation
 //               order; test/experiments/method/pw_schedule_test.cc).
+//   multilevel  every restart runs its Adam steps on a coarse rule — the nodes of P(w) merged
+//               into `coarse_nodes` contiguous groups, each group one preference at its
+//               weighted centroid carrying the group's weight (exact for J_w linear in w
+//               over a group) — plus the training terms, so a step costs 1 + coarse_nodes
+//               solves against DF's 1. Each restart's θ is scored on the full rule; the best
+//               is then polished on the full rule for `PolishSteps` Adam steps at
+//               `polish_learning_rate_scale` × the learning rate (the steps shrink as the
+//               rule is refined). With coarse_nodes ≥ the number of nodes the coarse rule
+//               is the full rule and the polish is skipped: the schedule is `full`'s run.
 // Whatever the schedule, Train scores every restart and the returned θ on the full rule.
 #include <Eigen/Core>
 #include <memory>
@@ -21,8 +30,8 @@
 
 namespace rdfl {
 
-enum class PwSchedule { kFull, kAggregated };
-PwSchedule ParsePwSchedule(const std::string& text);  // "full" | "aggregated"
+enum class PwSchedule { kFull, kAggregated, kMultilevel };
+PwSchedule ParsePwSchedule(const std::string& text);  // "full" | "aggregated" | "multilevel"
 std::string ToString(PwSchedule schedule);
 
 struct AggregatedOptions {
@@ -32,6 +41,23 @@ struct AggregatedOptions {
   int FullSteps(int iterations) const;
   void Validate() const;  // InputError naming the field
 };
+
+struct MultilevelOptions {
+  int coarse_nodes = 1;                     // P(w) groups of the coarse rule
+  double polish_fraction = 0.2;             // full-rule polish steps, as a share of `iterations`
+  double polish_learning_rate_scale = 0.2;  // the polish's learning rate over Adam's
+  // Polish steps for `iterations` per restart: at least one (none when iterations is 0).
+  int PolishSteps(int iterations) const;
+  void Validate() const;  // InputError naming the field
+};
+
+// The coarse rule of `terms` (as RdfTerms builds them): the "train" terms unchanged, first;
+// the other terms, in their order, cut into min(coarse_nodes, count) contiguous groups of
+// near-equal size, each replaced by one term at Σ c_i w_i / Σ c_i with weight Σ c_i. With
+// coarse_nodes ≥ the count, the terms themselves.
+std::vector<PreferenceTerm> CoarseTerms(const std::vector<PreferenceTerm>& terms, int coarse_nodes);
+// The number of non-"train" terms (the nodes of P(w)).
+int NodeCount(const std::vector<PreferenceTerm>& terms);
 
 class AggregatedObjective {
  public:

@@ -63,11 +63,14 @@ void TrainSettings::Validate() const {
                          " stages need at least as many --iterations (got ", adam.iterations, ")"));
   if (pw_reestimate_every < 1 || pw_reestimate_every > 1000000)
     throw InputError(Cat("--pw-reestimate-every: must be in [1, 1000000] (got ", pw_reestimate_every, ")"));
-  if (pw_schedule == PwSchedule::kAggregated && pw_tolerance)
-    throw InputError("--pw-schedule aggregated: cannot be combined with --pw-tolerance yet (accepted: full)");
-  if (pw_schedule == PwSchedule::kAggregated && anneal_tau)
-    throw InputError("--pw-schedule aggregated: cannot be combined with --anneal-tau yet (accepted: full)");
+  if (pw_schedule != PwSchedule::kFull && pw_tolerance)
+    throw InputError(Cat("--pw-schedule ", ToString(pw_schedule),
+                         ": cannot be combined with --pw-tolerance yet (accepted: full)"));
+  if (pw_schedule != PwSchedule::kFull && anneal_tau)
+    throw InputError(Cat("--pw-schedule ", ToString(pw_schedule),
+                         ": cannot be combined with --anneal-tau yet (accepted: full)"));
   aggregated.Validate();
+  multilevel.Validate();
   adam.Validate();
   objective.Validate();
 }
@@ -133,6 +136,14 @@ void OptimiseTerms(const DecisionDomain& domain, const TermSource& source, const
   if (settings.method == Method::kRdf && settings.pw_schedule == PwSchedule::kAggregated && !source.choose)
     aggregated =
         std::make_unique<AggregatedObjective>(domain, source.fixed, settings.objective, settings.aggregated);
+  // --pw-schedule multilevel (RDF's terms): the restarts step on the coarse rule; the best
+  // restart is polished on the full rule below (pw_schedule.h). No coarse rule when it
+  // would be the full one.
+  std::unique_ptr<TrainingObjective> coarse;
+  if (settings.method == Method::kRdf && settings.pw_schedule == PwSchedule::kMultilevel && !source.choose &&
+      NodeCount(source.fixed) > settings.multilevel.coarse_nodes)
+    coarse =
+        domain.MakeObjective(CoarseTerms(source.fixed, settings.multilevel.coarse_nodes), settings.objective);
   int restart_evaluations = 0;
   const int full_from = settings.adam.iterations - settings.aggregated.FullSteps(settings.adam.iterations);
   auto f = [&](const Eigen::VectorXd& theta) {
@@ -141,6 +152,11 @@ void OptimiseTerms(const DecisionDomain& domain, const TermSource& source, const
       const bool all = restart_evaluations == 0 || restart_evaluations > full_from;
       ++restart_evaluations;
       const ObjectiveValue v = aggregated->Evaluate(theta, all);
+      result->preference_solves += v.profile.groups;
+      return ValueAndGradient{v.value, v.gradient};
+    }
+    if (coarse) {
+      const ObjectiveValue v = coarse->Evaluate(theta, true);
       result->preference_solves += v.profile.groups;
       return ValueAndGradient{v.value, v.gradient};
     }
@@ -209,7 +225,8 @@ void OptimiseTerms(const DecisionDomain& domain, const TermSource& source, const
     AdamResult run = run_restart(starts[r], r);
     ++result->restarts_run;
     result->steps_run += run.steps;
-    if (aggregated && !stop.SkipScoring()) {  // restarts compare on the full rule, not on stale blocks
+    if ((aggregated || coarse) &&
+        !stop.SkipScoring()) {  // restarts compare on the full rule, not on stale blocks
       const ObjectiveValue full = objective->Evaluate(run.theta, false);
       result->preference_solves += full.profile.groups;
       run.value = full.value;
@@ -224,6 +241,19 @@ void OptimiseTerms(const DecisionDomain& domain, const TermSource& source, const
       result->start_gradient_norm = run.start_gradient_norm;
     }
     if (run.stopped) break;
+  }
+  if (coarse && result->theta && !stop.StopRequested()) {
+    // The multilevel polish: the best restart on the full rule, at a smaller step.
+    coarse.reset();
+    AdamOptions polish = settings.adam;
+    polish.iterations = settings.multilevel.PolishSteps(settings.adam.iterations);
+    polish.learning_rate *= settings.multilevel.polish_learning_rate_scale;
+    const AdamResult run = MaximizeAdam(f, *result->theta, model.lower_bounds(), model.upper_bounds(), polish,
+                                        "rdf multilevel polish", stop);
+    result->steps_run += run.steps;
+    result->rollbacks += run.rollbacks;
+    result->history.insert(result->history.end(), run.history.begin(), run.history.end());
+    if (run.value > best) result->theta = run.theta;
   }
   if (stop.SkipScoring()) return;  // objective stays NaN, improved none
   // The final objective under the quadrature chosen at the returned θ.

@@ -59,6 +59,7 @@ struct TrainSettings {
   // and the returned θ are scored on the full rule whatever the schedule.
   PwSchedule pw_schedule = PwSchedule::kFull;
   AggregatedOptions aggregated;
+  MultilevelOptions multilevel;
   void Validate() const;
 };
 

@@ -198,7 +198,7 @@ TEST_CASE("pw-schedule: bad values are one-line errors naming the flag and the a
     INFO(command);
     const auto r = rdfl::test::RunRdfl(command + " --pw-schedule sometimes");
     rdfl::test::CheckOneLineInputError(
-        r, "--pw-schedule: unknown schedule 'sometimes' (accepted: full, aggregated)");
+        r, "--pw-schedule: unknown schedule 'sometimes' (accepted: full, aggregated, multilevel)");
   }
   rdfl::test::CheckOneLineInputError(
       rdfl::test::RunRdfl("train --domain toy --method rdf --pw-schedule aggregated --pw-tolerance 0.01"),
@@ -206,6 +206,154 @@ TEST_CASE("pw-schedule: bad values are one-line errors naming the flag and the a
   rdfl::test::CheckOneLineInputError(
       rdfl::test::RunRdfl("train --domain toy --method rdf --pw-schedule aggregated --anneal-tau 0.1"),
       "--pw-schedule aggregated: cannot be combined with --anneal-tau");
+  rdfl::test::CheckOneLineInputError(
+      rdfl::test::RunRdfl("train --domain toy --method rdf --pw-schedule multilevel --pw-tolerance 0.01"),
+      "--pw-schedule multilevel: cannot be combined with --pw-tolerance");
   CHECK(rdfl::test::MessageOf<InputError>([] { ParsePwSchedule("Full"); }).find("--pw-schedule") !=
         std::string::npos);
+}
+
+// --pw-schedule multilevel: the coarse rule, training to the full rule's optimum, the full
+// rule as its own coarse rule, restarts, the constrained form and thread counts.
+
+TEST_CASE("pw-schedule: the multilevel coarse rule merges contiguous nodes at their weighted centroid") {
+  std::unique_ptr<Domain> holder;
+  const auto d = Make("slippery-ring", &holder);
+  const std::vector<PreferenceTerm> terms = Terms(*d, 7);
+  REQUIRE(NodeCount(terms) == 7);
+  double total = 0.0;
+  for (const PreferenceTerm& t : terms) total += t.weight;
+  for (int groups : {1, 2, 3, 6}) {
+    INFO("groups " << groups);
+    const std::vector<PreferenceTerm> coarse = CoarseTerms(terms, groups);
+    CHECK(NodeCount(coarse) == groups);
+    double coarse_total = 0.0;
+    Preference first_moment = Preference::Zero(terms[0].w.size()), coarse_moment = first_moment;
+    for (const PreferenceTerm& t : terms) first_moment += t.weight * t.w;
+    for (const PreferenceTerm& t : coarse) {
+      coarse_total += t.weight;
+      coarse_moment += t.weight * t.w;
+      CHECK(t.w.minCoeff() >= 0.0);
+      CHECK(std::abs(t.w.sum() - 1.0) < 1e-12);
+    }
+    // The same mass and the same mean preference: the coarse rule integrates J_w exactly
+    // where J_w is linear in w.
+    CHECK(coarse_total == doctest::Approx(total).epsilon(1e-14));
+    CHECK((coarse_moment - first_moment).cwiseAbs().maxCoeff() < 1e-13);
+    // Group g is the centroid of the nodes [7g/G, 7(g+1)/G) in order.
+    std::vector<PreferenceTerm> nodes;
+    for (const PreferenceTerm& t : terms)
+      if (t.role != "train") nodes.push_back(t);
+    int k = 0;
+    for (const PreferenceTerm& t : coarse) {
+      if (t.role == "train") continue;
+      const int begin = 7 * k / groups, end = 7 * (k + 1) / groups;
+      double weight = 0.0;
+      Preference w = Preference::Zero(t.w.size());
+      for (int i = begin; i < end; ++i) {
+        weight += nodes[i].weight;
+        w += nodes[i].weight * nodes[i].w;
+      }
+      CHECK(t.weight == doctest::Approx(weight).epsilon(1e-14));
+      CHECK((t.w - w / weight).cwiseAbs().maxCoeff() < 1e-14);
+      ++k;
+    }
+  }
+  // As many groups as nodes (or more): the terms themselves.
+  for (int groups : {7, 20}) {
+    const std::vector<PreferenceTerm> same = CoarseTerms(terms, groups);
+    REQUIRE(same.size() == terms.size());
+    for (std::size_t i = 0; i < terms.size(); ++i) {
+      CHECK(same[i].w == terms[i].w);
+      CHECK(same[i].weight == terms[i].weight);
+      CHECK(same[i].role == terms[i].role);
+    }
+  }
+  CHECK(rdfl::test::MessageOf<InputError>([] {
+          MultilevelOptions o;
+          o.coarse_nodes = 0;
+          o.Validate();
+        }).find("coarse_nodes") != std::string::npos);
+}
+
+TEST_CASE("pw-schedule: multilevel training reaches the full schedule's full-rule objective over seeds") {
+  // As the aggregated case above: the same starts, and the multilevel run must end within 1%
+  // of the full schedule's gain over its start, on fewer preference solves.
+  std::unique_ptr<Domain> holder;
+  const auto d = Make("slippery-ring", &holder);
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    INFO("seed " << seed);
+    const TrainResult full = Train(*d, Small(*d, PwSchedule::kFull, seed));
+    const TrainResult multilevel = Train(*d, Small(*d, PwSchedule::kMultilevel, seed));
+    REQUIRE(multilevel.objective_full_rule);
+    const double gain = full.objective - full.start_objective;
+    REQUIRE(gain > 0.5);
+    CHECK(*multilevel.objective_full_rule >= *full.objective_full_rule - 0.01 * gain);
+    CHECK(*multilevel.improved);
+    CHECK(multilevel.preference_solves < full.preference_solves / 2);
+  }
+}
+
+TEST_CASE("pw-schedule: multilevel whose coarse rule is the full rule is the full schedule's run") {
+  std::unique_ptr<Domain> holder;
+  const auto d = Make("slippery-ring", &holder);
+  TrainSettings full = Small(*d, PwSchedule::kFull, 4), multilevel = full;
+  multilevel.pw_schedule = PwSchedule::kMultilevel;
+  multilevel.multilevel.coarse_nodes = full.pw.points;  // every node its own group
+  const TrainResult a = Train(*d, full), b = Train(*d, multilevel);
+  CHECK(*a.theta == *b.theta);
+  CHECK(a.objective == b.objective);
+  CHECK(a.history == b.history);
+  CHECK(a.restart_objectives == b.restart_objectives);
+  CHECK(a.preference_solves == b.preference_solves);
+  CHECK(a.steps_run == b.steps_run);
+}
+
+TEST_CASE(
+    "pw-schedule: multilevel restarts are scored on the full rule, the polish only improves, the "
+    "constrained form runs") {
+  std::unique_ptr<Domain> holder;
+  const auto d = Make("slippery-ring", &holder);
+  TrainSettings s = Small(*d, PwSchedule::kMultilevel, 3);
+  s.restarts = 3;
+  const TrainResult r = Train(*d, s);
+  REQUIRE(r.restart_objectives.size() == 3);
+  CHECK(r.objective == doctest::Approx(FullRuleObjective(*d, s, *r.theta, s.lambda)).epsilon(1e-12));
+  CHECK(*r.objective_full_rule == r.objective);
+  // Each restart's recorded objective is its θ on the full rule; the polish starts from the
+  // best of them and keeps its best iterate, so the result is at least that good.
+  CHECK(r.objective >= *std::max_element(r.restart_objectives.begin(), r.restart_objectives.end()) -
+                           1e-12 * std::abs(r.objective));
+  CHECK(r.steps_run == 3 * s.adam.iterations + s.multilevel.PolishSteps(s.adam.iterations));
+
+  TrainSettings constrained = s;
+  constrained.restarts = 2;
+  constrained.delta = 0.05;
+  constrained.dual_steps = 3;
+  const TrainResult c = Train(*d, constrained);
+  REQUIRE(c.theta);
+  CHECK(c.constrained.lambdas.size() == 3);
+  if (c.constrained.feasible) {
+    REQUIRE(c.objective_full_rule);
+    CHECK(*c.objective_full_rule ==
+          doctest::Approx(FullRuleObjective(*d, s, *c.theta, c.constrained.lambda)).epsilon(1e-12));
+  }
+  TrainSettings constrained_full = constrained;
+  constrained_full.pw_schedule = PwSchedule::kFull;
+  CHECK(c.preference_solves < Train(*d, constrained_full).preference_solves);
+}
+
+TEST_CASE("pw-schedule: multilevel training gives the same bits for 1 and 2 threads") {
+  std::unique_ptr<Domain> holder;
+  const auto d = Make("slippery-ring", &holder);
+  TrainSettings one = Small(*d, PwSchedule::kMultilevel, 2), two = one;
+  one.multilevel.coarse_nodes = 2;  // two P(w) groups and the training term: work for 2 chains
+  two = one;
+  two.objective.threads = 2;
+  const TrainResult a = Train(*d, one), b = Train(*d, two);
+  CHECK(*a.theta == *b.theta);
+  CHECK(a.objective == b.objective);
+  CHECK(a.history == b.history);
+  CHECK(a.restart_objectives == b.restart_objectives);
+  CHECK(a.preference_solves == b.preference_solves);
 }
