@@ -95,6 +95,10 @@ def test_train_takes_the_pw_schedule_and_reports_its_cost():
     assert (full["pw_schedule"], aggregated["pw_schedule"]) == ("full", "aggregated")
     assert 0 < aggregated["preference_solves"] < full["preference_solves"]
     assert aggregated["objective_full_rule"] == aggregated["objective"]
+    multilevel = rdfl.train(ring, "rdf", iterations=8, restarts=1, pw_schedule="multilevel")
+    assert multilevel["pw_schedule"] == "multilevel"
+    assert 0 < multilevel["preference_solves"] < full["preference_solves"]
+    assert multilevel["objective_full_rule"] == multilevel["objective"]
     with pytest.raises(ValueError, match="^pw_schedule: unknown schedule"):
         rdfl.train(ring, "rdf", iterations=1, restarts=1, pw_schedule="often")
 
