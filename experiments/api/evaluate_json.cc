@@ -40,6 +40,7 @@ nlohmann::json DeployedEvaluationJson(const DecisionDomain& domain, const std::s
   *evaluation = EvaluateDeployed(domain, theta, q, options);
   nlohmann::json j = ToJson(*evaluation);
   j["domain"] = domain_name;
+  j["basis_names"] = domain.basis_names();
   j["theta"] = theta ? ToJson(*theta) : nlohmann::json(nullptr);
   j["policy"] = s.policy;
   if (auto regret = RegretJson(domain, theta, q, pw ? &*pw : nullptr, options)) j["regret"] = *regret;

@@ -102,6 +102,7 @@ nlohmann::json TrainResultJson(const DecisionDomain& domain, const std::string& 
   Stamp(j);
   j["domain"] = domain_name;
   j["domain_options"] = domain_options;
+  j["basis_names"] = domain.basis_names();
   j["method"] = ToString(s.method);
   j["theta"] = r.theta ? ToJson(*r.theta) : nlohmann::json(nullptr);
   j["param_names"] = domain.param_names();

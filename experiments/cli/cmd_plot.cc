@@ -148,7 +148,7 @@ void RenderSimplexDifferences(const std::vector<MethodStats>& methods, const std
     for (double x : diff) a = std::max(a, std::abs(x));
     const std::string stem = "returns_simplex_" + FileLabel(m) + "_minus_df_" + tag;
     RenderSimplex({Cat("RDF λ=", m.lambda, " − DF over the simplex (", where, ")\n", subtitle(se)),
-                   m.w_points, diff, -a, a, "J_RDF(w) − J_DF(w)", /*diverging=*/true},
+                   m.w_points, diff, -a, a, "J_RDF(w) − J_DF(w)", /*diverging=*/true, m.basis_names},
                   out + "/" + stem);
     index->Add(stem, Cat("ternary map of ", m.label(), " − df at each test preference, paired by seed (",
                          where, ")"));
@@ -160,7 +160,7 @@ void RenderSimplexDifferences(const std::vector<MethodStats>& methods, const std
     const double hi = std::max(0.0, *std::max_element(diff.begin(), diff.end()));
     const std::string stem = "gap_to_true_simplex_" + FileLabel(m) + "_" + tag;
     RenderSimplex({Cat("Gap to True, True − ", m.label(), " (", where, ")\n", subtitle(se)), m.w_points, diff,
-                   lo, hi, "J_True(w) − J(w)"},
+                   lo, hi, "J_True(w) − J(w)", /*diverging=*/false, m.basis_names},
                   out + "/" + stem);
     index->Add(stem, Cat("ternary map of the true model's return minus ", m.label(),
                          "'s at each test preference, paired by seed (", where, ")"));
@@ -192,12 +192,13 @@ void RenderReturnsOverPreferences(const std::vector<MethodStats>& methods, const
       double largest_se = 0.0;  // a heat map has no room for bands: the title says how large they would be
       for (const auto& stat : m.J_w) largest_se = std::max(largest_se, stat.stderror());
       const std::string stem = "returns_simplex_" + FileLabel(m) + "_" + tag;
-      RenderSimplex({Cat("Deployed return over the simplex, ", m.label(), " (", where, ")\n",
-                         seeds > 1 ? Cat("mean over ", seeds, " seeds; largest s.e. at any preference ",
-                                         Short(largest_se))
-                                   : std::string("one seed")),
-                     m.w_points, m.J_at_w, lo, hi, "J(w), mean over seeds"},
-                    out + "/" + stem);
+      RenderSimplex(
+          {Cat("Deployed return over the simplex, ", m.label(), " (", where, ")\n",
+               seeds > 1
+                   ? Cat("mean over ", seeds, " seeds; largest s.e. at any preference ", Short(largest_se))
+                   : std::string("one seed")),
+           m.w_points, m.J_at_w, lo, hi, "J(w), mean over seeds", /*diverging=*/false, m.basis_names},
+          out + "/" + stem);
       index->Add(stem, Cat("ternary heat map of the deployed return of ", m.label(),
                            " over the test preferences, one colour range for the group (", where, ")"));
     }
@@ -207,7 +208,9 @@ void RenderReturnsOverPreferences(const std::vector<MethodStats>& methods, const
   for (int k = 0; k < K; ++k) {
     Plot slice{Cat("Deployed return vs the weight of basis ", k + 1, " (", where, ")\nmean ± s.e. over ",
                    seeds, " seeds"),
-               Cat("w_", k + 1, " (weight of basis ", k + 1, ")"), "true return J(w)"};
+               Cat("w_", k + 1, " (weight of basis ", k + 1,
+                   methods.front().basis_names.empty() ? "" : ": " + methods.front().basis_names[k], ")"),
+               "true return J(w)"};
     for (const auto& m : methods) {
       Series s{m.label(), {}, m.J_at_w, {}, true, MethodStyle(m.method, m.lambda)};
       for (const auto& w : m.w_points) s.x.push_back(w[k]);

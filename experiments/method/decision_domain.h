@@ -34,6 +34,9 @@ class DecisionDomain {
 
   virtual DomainFamily family() const = 0;
   virtual int num_bases() const = 0;
+  // The reward bases' names, K of them (a domain's own words, for figure labels and
+  // output), or empty when an LQR setting names none.
+  virtual std::vector<std::string> basis_names() const = 0;
   virtual double default_tau() const = 0;  // the objective's τ when --tau is not given
   virtual double gamma() const = 0;
   virtual DomainDefaults defaults() const = 0;

@@ -76,6 +76,7 @@ class LqrDecisionDomain : public DecisionDomain {
   }
   DomainFamily family() const override { return DomainFamily::kLqr; }
   int num_bases() const override { return domain_.num_bases(); }
+  std::vector<std::string> basis_names() const override { return domain_.setting().basis_names; }
   double default_tau() const override { return domain_.setting().tau; }
   double gamma() const override { return domain_.setting().gamma; }
   DomainDefaults defaults() const override { return domain_.defaults(); }

@@ -25,6 +25,7 @@ class TabularDecisionDomain : public DecisionDomain {
   explicit TabularDecisionDomain(const Domain& domain) : domain_(domain) {}
   DomainFamily family() const override { return DomainFamily::kTabular; }
   int num_bases() const override { return domain_.problem().num_bases(); }
+  std::vector<std::string> basis_names() const override { return domain_.problem().basis_names; }
   double default_tau() const override { return domain_.problem().tau; }
   double gamma() const override { return domain_.problem().gamma; }
   DomainDefaults defaults() const override { return domain_.defaults(); }

@@ -140,6 +140,15 @@ std::map<GroupKey, std::vector<MethodStats>> Aggregate(const std::vector<nlohman
       js.push_back(p.at("J"));
     }
     if (!m.w_points.empty()) m.num_bases = static_cast<int>(m.w_points.front().size());
+    const std::vector<std::string> names = r.contains("basis_names") && r.at("basis_names").is_array()
+                                               ? r.at("basis_names").get<std::vector<std::string>>()
+                                               : std::vector<std::string>{};
+    const bool first_row = m.J_avg.values.size() == 1;
+    if (first_row)
+      m.basis_names = names;
+    else if (m.basis_names != names)
+      m.basis_names.clear();
+    if (static_cast<int>(m.basis_names.size()) != m.num_bases) m.basis_names.clear();
     const int seed = r.value("seed_index", 0);
     const auto returns = ReturnsOf(r);
     if (returns.empty() || !r.contains("EUM")) {

@@ -51,6 +51,9 @@ struct MethodStats {
   std::vector<double> J_at_w;             // mean over seeds at each w
   std::vector<Stat> J_w;                  // the per-seed returns at each w (seed order), for bands
   int num_bases = 2;
+  // The reward bases' names when every row of the method gives the same K names (rows
+  // written before 0.x's "basis_names", or disagreeing rows: empty), for figure labels.
+  std::vector<std::string> basis_names;
   // Multi-objective metrics (docs/sweeps.md), per seed, over the rows that carry per-basis
   // returns (row schema 2; `rows_without_returns` counts the others): the expected utility
   // over P(w) and, for K <= 3, the hypervolume of the cell's deployed vector returns at the

@@ -62,8 +62,12 @@ int SeedCount(const std::vector<const MethodStats*>& methods) {
 Plot ReturnsVsW(const std::vector<const MethodStats*>& methods, const GroupKey& key,
                 const std::string& title) {
   const int seeds = SeedCount(methods);
-  Plot plot{Cat(title, "\n", seeds > 1 ? Cat("mean over ", seeds, " seeds, band: ± s.e.") : "one seed"),
-            "test preference w (weight of r1)", "true return J(w)"};
+  Plot plot{
+      Cat(title, "\n", seeds > 1 ? Cat("mean over ", seeds, " seeds, band: ± s.e.") : "one seed"),
+      Cat("test preference w (weight of ",
+          methods.empty() || methods.front()->basis_names.empty() ? "r1" : methods.front()->basis_names[0],
+          ")"),
+      "true return J(w)"};
   std::vector<std::string> eval_pws;
   for (const auto* m : methods)
     for (const auto& pw : m->region_pw)

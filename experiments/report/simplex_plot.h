@@ -18,7 +18,12 @@ struct SimplexFigure {
   // A difference (RDF − DF): blue below 0, white at 0, red above, over a range symmetric
   // about 0; otherwise a sequential palette (viridis).
   bool diverging = false;
+  // The reward bases' names for the vertex labels (empty: "basis k"); 3 entries otherwise.
+  std::vector<std::string> basis_names;
 };
+
+// The label of vertex k (0, 1, 2): its weight vector and the basis' name, if any.
+std::string SimplexVertexLabel(const std::vector<std::string>& basis_names, int k);
 
 // (x, y) of a preference in the triangle with vertices basis 1 at (0, 0), basis 2 at
 // (1, 0), basis 3 at (1/2, √3/2).

@@ -106,6 +106,16 @@ void ValidateSweepRow(const nlohmann::json& row, const std::string& where) {
           return true;
         },
         "a list of {\"pw\": spec, \"J_avg\": number}");
+  if (row.contains("basis_names") && !row["basis_names"].is_null())
+    c.Need(
+        "basis_names",
+        [](const nlohmann::json& v) {
+          if (!v.is_array()) return false;
+          for (const auto& x : v)
+            if (!x.is_string()) return false;
+          return true;
+        },
+        "a list of strings (the reward bases' names)");
   if (row.contains("axes") && !row["axes"].is_null())
     c.Need(
         "axes", [](const nlohmann::json& v) { return v.is_object(); }, "an object of axis values");

@@ -195,6 +195,7 @@ nlohmann::json RunSweepCell(const SweepDefinition& sweep, const SweepCell& c) {
   if (c.method != Method::kRdf) row["lambda"] = nullptr;
   if (!(c.settings.objective.tau > 0)) row["shared"]["tau"] = domain->default_tau();
   row["seed"] = std::to_string(c.seed);
+  row["basis_names"] = domain->basis_names();  // as train's JSON, for the figures' labels
   row["key"] = c.key;
   row["index"] = c.index;
   row["seed_index"] = c.seed_index;

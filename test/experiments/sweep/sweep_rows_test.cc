@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "experiments/report/simplex_plot.h"
 #include "experiments/sweep/flat_row.h"
 #include "experiments/sweep/row_schema.h"
 #include "test/test_paths.h"
@@ -210,6 +211,18 @@ TEST_CASE("plot: K = 2 on the w axis, K = 3 simplex figures per method, K = 4 a 
       }
       CHECK(positions.size() == 6);  // simplex:2 has 6 points
     }
+    // The domain's basis names label the axes or vertices (the file domain names its
+    // columns "column k of rewards.mtx"): every figure over the preferences names them.
+    const std::string over_w = K == 2   ? "returns_vs_w" + tag
+                               : K == 3 ? "returns_simplex_df" + tag
+                                        : Cat("returns_vs_w", 1, tag);
+    const std::string script = test::ReadText(plots + over_w + ".gp");
+    for (int k = 0; k < (K == 3 ? 3 : 1); ++k)
+      CHECK(script.find(Cat("column ", k, " of rewards.mtx")) != std::string::npos);
+    if (K == 3)
+      for (const char* stem : {"returns_simplex_rdf_lambda1_minus_df_", "gap_to_true_simplex_df_"})
+        CHECK(test::ReadText(plots + stem + tag.substr(1) + ".gp").find("column 2 of rewards.mtx") !=
+              std::string::npos);
     const std::string metrics = test::ReadText(plots + "metrics.md");
     CHECK(metrics.find("Hypervolume reference point") != std::string::npos);
   }
@@ -242,4 +255,54 @@ TEST_CASE("sweep rows: the NumPy snippet of docs/sweeps.md reads results.jsonl i
   REQUIRE(lines.size() == 3);  // df, mle, rdf
   CHECK(lines[0].rfind("df ", 0) == 0);
   CHECK(lines[2].rfind("rdf ", 0) == 0);
+}
+
+TEST_CASE(
+    "plot: simplex vertices named by the rows' basis names, or by number when rows lack or disagree on "
+    "them") {
+  CHECK(SimplexVertexLabel({"gold", "gems", "enemy"}, 1) == "gems\nw = 0/1/0 (basis 2)");
+  CHECK(SimplexVertexLabel({}, 2) == "w = 0/0/1 (basis 3)");
+  const std::string ring = WriteRing(3), dir = test::Scratch("rows_plot_names");
+  RunCommand("rm -rf " + dir);
+  REQUIRE(
+      RunRdfl("sweep --domain file --domain-option dir=" + ring +
+              " --methods df,rdf --lambda 1 --pw simplex:2 --seeds 2 --iterations 2 --restarts 1 --jobs 1 "
+              "--out " +
+              dir)
+          .status == 0);
+  std::vector<nlohmann::json> rows;
+  for (const auto& line : Lines(test::ReadText(dir + "/results.jsonl")))
+    rows.push_back(nlohmann::json::parse(line));
+  REQUIRE(rows.size() == 4);
+  for (const auto& r : rows)
+    CHECK(r.at("basis_names") ==
+          nlohmann::json({"column 0 of rewards.mtx", "column 1 of rewards.mtx", "column 2 of rewards.mtx"}));
+  const auto replot = [&](const std::vector<nlohmann::json>& edited) {
+    std::ofstream out(dir + "/results.jsonl");
+    for (const auto& r : edited) out << r.dump() << "\n";
+    out.close();
+    REQUIRE(RunRdfl("plot " + dir).status == 0);
+    return test::ReadText(dir + "/plots/returns_simplex_df_wtrain1-0-0_pw-simplex-2.gp");
+  };
+  const auto strip = [](const nlohmann::json& r, bool disagree) {
+    nlohmann::json e = r;
+    if (disagree)
+      e["basis_names"][0] = "renamed";
+    else
+      e.erase("basis_names");  // a row written before the field existed
+    return e;
+  };
+  for (const bool disagree : {false, true}) {
+    CAPTURE(disagree);
+    std::vector<nlohmann::json> edited = rows;
+    for (auto& r : edited)
+      if (r.at("method") == "df" && (!disagree || r.at("seed_index") == 1)) r = strip(r, disagree);
+    const std::string gp = replot(edited);
+    CHECK(gp.find("rewards.mtx") == std::string::npos);
+    CHECK(gp.find("w = 1/0/0 (basis 1)") != std::string::npos);
+  }
+  auto wrong = rows;
+  wrong[0]["basis_names"] = {1, 2, 3};
+  std::ofstream(dir + "/results.jsonl") << wrong[0].dump() << "\n";
+  test::CheckOneLineInputError(RunRdfl("plot " + dir), "field 'basis_names' must be a list of strings");
 }
