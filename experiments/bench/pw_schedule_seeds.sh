@@ -7,7 +7,8 @@
 # J(avg) and J(w_train).
 # Usage: [SCHEDULES="full aggregated multilevel"] [DOMAINS="toy cancer navigation"] [FIRST_SEED=1] \
 #        experiments/bench/pw_schedule_seeds.sh [build/rdfl] [OUT_DIR] [SEEDS]
-#   (defaults build/rdfl, pw_schedule_out, 10; `full` must be among SCHEDULES for the deltas)
+#   (defaults build/rdfl, pw_schedule_out, 10; `full` must be among SCHEDULES for the deltas).
+#   Lines are appended to OUT_DIR/times.txt, so FIRST_SEED resumes a run; remove OUT_DIR to start afresh.
 set -uo pipefail
 rdfl="$(realpath "${1:-build/rdfl}")"
 out="${2:-pw_schedule_out}"

@@ -1,6 +1,7 @@
 """The summary of experiments/bench/pw_schedule_seeds.sh: OUT_DIR/times.txt (one /usr/bin/time
 line per command: domain, method, schedule, seed, wall s, user s, peak KB) and the train
-JSONs beside it. Means over the seeds that ran every arm; Δ is schedule − full, paired by
+JSONs beside it (a failed command's line is skipped; a later line of the same arm and seed
+replaces an earlier one). Means over the seeds that ran every arm; Δ is schedule − full, paired by
 seed, ± its paired standard error; RDF/DF ratios per seed, min–max (mean). `regret s` is the
 share of the command outside Train (the row's regret object, mostly its worst-case search,
 plus start-up and output): wall − the JSON's `seconds`."""
@@ -10,9 +11,15 @@ import math
 import sys
 rows = collections.defaultdict(dict)
 arms_seen = []
+failed = False  # /usr/bin/time writes "Command exited with non-zero status N" before a failed run's line
 for line in open(sys.argv[1] + '/times.txt'):
     parts = line.split()
-    if len(parts) != 7: continue
+    if line.startswith('Command exited') or line.startswith('Command terminated'):
+        failed = True
+        continue
+    if len(parts) != 7 or failed:
+        failed = False
+        continue
     dom, method, sched, seed, wall, user, rss = parts
     arm = 'df' if method == 'df' else 'rdf-' + sched
     if arm not in arms_seen: arms_seen.append(arm)
