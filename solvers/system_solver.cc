@@ -73,7 +73,9 @@ void SystemSolver::Factorize(const CsrMatrix& A, const std::string& where) {
 }
 
 void SystemSolver::Prepare(const CsrMatrix& A, const std::string& where) {
-  if (!iterative_) Factorize(A, where);
+  // A matrix already factorised (the same policy evaluated under each reward basis, the
+  // V^π and ρ systems of one policy) keeps its LU: its rcond was checked then.
+  if (!iterative_ && !(has_reference_ && lu_->Holds(A))) Factorize(A, where);
 }
 
 void SystemSolver::SolveDirect(const CsrMatrix& A, bool transpose, const std::vector<double>& b,

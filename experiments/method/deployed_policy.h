@@ -21,10 +21,30 @@ struct DeploymentPlan {
   int num_actions = 0;  // of the planning problem
 };
 
-// `where` names the caller in planner errors.
+// One method's deployments at many preferences: P_θ evaluated and checked once, and one
+// planner (its state system and symbolic analysis) reused for every w. The domain (and
+// its transitions) must outlive it. Not thread-safe.
+class DeploymentPlanner {
+ public:
+  DeploymentPlanner(const Domain& domain, const std::optional<Eigen::VectorXd>& theta,
+                    const EvaluationOptions& options);
+  // `where` names the caller in planner errors. `warm_V` (may be null): a neighbouring
+  // preference's soft values on the same planning problem, where Newton starts (the
+  // solution is the same to the planner's tolerance, reached in fewer factorisations).
+  DeploymentPlan Plan(const Preference& w, const std::string& where, const Eigen::VectorXd* warm_V = nullptr);
+
+ private:
+  const Domain& domain_;
+  bool on_truth_;
+  double tau_;
+  TransitionsD model_P_;  // P_θ (empty for the True method, which plans on the domain's P*)
+  SoftBellmanPlanner planner_;
+};
+
+// A DeploymentPlanner's one plan.
 DeploymentPlan PlanForDeployment(const Domain& domain, const std::optional<Eigen::VectorXd>& theta,
                                  const Preference& w, const EvaluationOptions& options,
-                                 const std::string& where);
+                                 const std::string& where, const Eigen::VectorXd* warm_V = nullptr);
 
 // π at the true states (n·m): greedy or softmax(Q/τ) of the lifted Q.
 Eigen::VectorXd DeployedPolicy(const Domain& domain, const DeploymentPlan& plan,

@@ -8,29 +8,39 @@
 
 namespace rdfl {
 
-DeploymentPlan PlanForDeployment(const Domain& domain, const std::optional<Eigen::VectorXd>& theta,
-                                 const Preference& w, const EvaluationOptions& options,
-                                 const std::string& where) {
-  // The True method plans in the true MDP itself (no lift); a model plans on its own
-  // discretisation and its Q is read at the true states through the domain's lift.
-  const Problem& planning = theta ? domain.problem() : domain.true_problem();
-  const int m = planning.num_actions;
-  DeploymentPlan plan;
-  plan.tau = options.tau > 0.0 ? options.tau : domain.problem().tau;
-  plan.planned_on_truth = !theta;
-  plan.num_actions = m;
-  TransitionsD P;
+DeploymentPlanner::DeploymentPlanner(const Domain& domain, const std::optional<Eigen::VectorXd>& theta,
+                                     const EvaluationOptions& options)
+    : domain_(domain),
+      on_truth_(!theta),
+      tau_(options.tau > 0.0 ? options.tau : domain.problem().tau),
+      planner_(options.planner) {
   if (theta) {
     domain.model().CheckTheta(*theta, "--theta");
-    P = domain.model().Evaluate(*theta);
-    ValidateTransitions(P, m, "model transitions");
-    CheckTermination(P, planning.termination, m, "model transitions");
-  } else {
-    P = domain.true_transitions();
+    model_P_ = domain.model().Evaluate(*theta);
+    ValidateTransitions(model_P_, domain.problem().num_actions, "model transitions");
+    CheckTermination(model_P_, domain.problem().termination, domain.problem().num_actions,
+                     "model transitions");
   }
-  SoftBellmanPlanner planner(options.planner);
-  plan.solution = planner.Solve(planning, P, CombineRewards(planning.rewards, w), plan.tau, nullptr, where);
+}
+
+DeploymentPlan DeploymentPlanner::Plan(const Preference& w, const std::string& where,
+                                       const Eigen::VectorXd* warm_V) {
+  // The True method plans in the true MDP itself (no lift); a model plans on its own
+  // discretisation and its Q is read at the true states through the domain's lift.
+  const Problem& planning = on_truth_ ? domain_.true_problem() : domain_.problem();
+  DeploymentPlan plan;
+  plan.tau = tau_;
+  plan.planned_on_truth = on_truth_;
+  plan.num_actions = planning.num_actions;
+  plan.solution = planner_.Solve(planning, on_truth_ ? domain_.true_transitions() : model_P_,
+                                 CombineRewards(planning.rewards, w), plan.tau, warm_V, where);
   return plan;
+}
+
+DeploymentPlan PlanForDeployment(const Domain& domain, const std::optional<Eigen::VectorXd>& theta,
+                                 const Preference& w, const EvaluationOptions& options,
+                                 const std::string& where, const Eigen::VectorXd* warm_V) {
+  return DeploymentPlanner(domain, theta, options).Plan(w, where, warm_V);
 }
 
 Eigen::VectorXd DeployedPolicy(const Domain& domain, const DeploymentPlan& plan,
@@ -45,27 +55,43 @@ Eigen::VectorXd DeployedPolicy(const Domain& domain, const DeploymentPlan& plan,
   return pi;
 }
 
-double DeployedReturn(const Domain& domain, const std::optional<Eigen::VectorXd>& theta, const Preference& w,
-                      const EvaluationOptions& options) {
-  const std::string where = Cat("evaluation at w = ", FormatPreference(w));
-  const DeploymentPlan plan = PlanForDeployment(domain, theta, w, options, where);
+namespace {
+
+double DeployedReturnOf(const Domain& domain, const DeploymentPlan& plan, const Preference& w,
+                        const EvaluationOptions& options, PolicyEvaluator& evaluator,
+                        const std::string& where) {
   if (auto simulated =
           domain.SimulatedReturn(plan.solution.Q, w, options.policy, plan.tau, plan.planned_on_truth))
     return *simulated;
   const Problem& truth = domain.true_problem();
-  PolicyEvaluator evaluator(options.planner.lu);
   return evaluator
       .Evaluate(truth, domain.true_transitions(), CombineRewards(truth.rewards, w),
                 DeployedPolicy(domain, plan, options), false, where)
       .J;
 }
 
+std::string EvaluationWhere(const Preference& w) { return Cat("evaluation at w = ", FormatPreference(w)); }
+
+}  // namespace
+
+double DeployedReturn(const Domain& domain, const std::optional<Eigen::VectorXd>& theta, const Preference& w,
+                      const EvaluationOptions& options) {
+  const std::string where = EvaluationWhere(w);
+  PolicyEvaluator evaluator(options.planner.lu);
+  return DeployedReturnOf(domain, PlanForDeployment(domain, theta, w, options, where), w, options, evaluator,
+                          where);
+}
+
 DeployedEvaluation EvaluateDeployed(const Domain& domain, const std::optional<Eigen::VectorXd>& theta,
                                     const Quadrature& quadrature, const EvaluationOptions& options) {
   DeployedEvaluation out;
+  DeploymentPlanner planner(domain, theta, options);
+  PolicyEvaluator evaluator(options.planner.lu);
   for (std::size_t i = 0; i < quadrature.points.size(); ++i) {
-    const double J = DeployedReturn(domain, theta, quadrature.points[i], options);
-    out.per_w.push_back({quadrature.points[i], J});
+    const Preference& w = quadrature.points[i];
+    const std::string where = EvaluationWhere(w);
+    const double J = DeployedReturnOf(domain, planner.Plan(w, where), w, options, evaluator, where);
+    out.per_w.push_back({w, J});
     out.J_avg += quadrature.weights[i] * J;
   }
   return out;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 
 #include "core/error.h"
@@ -15,19 +16,34 @@
 
 namespace rdfl {
 
-DeployedValue DeployedValueAt(const Domain& domain, const std::optional<Eigen::VectorXd>& theta,
-                              const Preference& w, const EvaluationOptions& evaluation) {
+namespace {
+
+// One probe: plan at w (from warm_V), deploy, evaluate the policy under each basis (one
+// factorisation: the K systems share I − γ P*_π).
+DeployedValue ProbeDeployedValue(const Domain& domain, DeploymentPlanner& planner, PolicyEvaluator& evaluator,
+                                 const Preference& w, const EvaluationOptions& evaluation,
+                                 const Eigen::VectorXd* warm_V, Eigen::VectorXd* planned_V) {
   const std::string where = Cat("regret at w = ", FormatPreference(w));
-  const DeploymentPlan plan = PlanForDeployment(domain, theta, w, evaluation, where);
+  const DeploymentPlan plan = planner.Plan(w, where, warm_V);
+  if (planned_V) *planned_V = plan.solution.V;
   const Eigen::VectorXd pi = DeployedPolicy(domain, plan, evaluation);
   const Problem& truth = domain.true_problem();
-  PolicyEvaluator evaluator(evaluation.planner.lu);
   DeployedValue out;
   out.V.resize(truth.num_bases());
   for (int k = 0; k < truth.num_bases(); ++k)
     out.V[k] = evaluator.Evaluate(truth, domain.true_transitions(), truth.rewards.col(k), pi, false, where).J;
   out.greedy = evaluation.policy == PolicyKind::kGreedy;
   return out;
+}
+
+}  // namespace
+
+DeployedValue DeployedValueAt(const Domain& domain, const std::optional<Eigen::VectorXd>& theta,
+                              const Preference& w, const EvaluationOptions& evaluation,
+                              const Eigen::VectorXd* warm_V, Eigen::VectorXd* planned_V) {
+  DeploymentPlanner planner(domain, theta, evaluation);
+  PolicyEvaluator evaluator(evaluation.planner.lu);
+  return ProbeDeployedValue(domain, planner, evaluator, w, evaluation, warm_V, planned_V);
 }
 
 namespace {
@@ -181,11 +197,25 @@ std::optional<RegretReport> EvaluateRegret(const DecisionDomain& decision_domain
                                          kMaxCcsPlannerCalls, " planner calls)");
   out.ccs_epsilon = ref->epsilon;
   // Every probe of this report through one memo: the worst-case search revisits the nodes.
+  // A new probe's planner starts from the soft values planned at the nearest preference
+  // probed so far (bisection probes are close together; a cold Newton start cost most of
+  // a row's regret: 85 % of its time in toy's planner factorisations).
   std::map<std::vector<double>, DeployedValue> memo;
+  std::vector<std::pair<Preference, Eigen::VectorXd>> planned;  // probe order
+  DeploymentPlanner planner(*domain, theta, evaluation);        // P_θ once, one state system
+  PolicyEvaluator evaluator(evaluation.planner.lu);
   const DeployFunction deploy = [&](const Preference& w) {
     const std::vector<double> key(w.data(), w.data() + w.size());
     auto it = memo.find(key);
-    if (it == memo.end()) it = memo.emplace(key, DeployedValueAt(*domain, theta, w, evaluation)).first;
+    if (it == memo.end()) {
+      const Eigen::VectorXd* warm = nullptr;
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const auto& [v, V] : planned)
+        if (const double d = (v - w).lpNorm<1>(); d < nearest) nearest = d, warm = &V;
+      Eigen::VectorXd V;
+      it = memo.emplace(key, ProbeDeployedValue(*domain, planner, evaluator, w, evaluation, warm, &V)).first;
+      planned.emplace_back(w, std::move(V));
+    }
     return it->second;
   };
   const SurfaceFunction surface = [&](const Preference& w) { return ref->VStar(w); };

@@ -78,9 +78,12 @@ std::optional<RegretReport> EvaluateRegret(const DecisionDomain& domain,
                                            const RegretOptions& options = {});
 
 // The deployed policy at w as the worst-case search sees it: its exact value vector in
-// the true MDP and whether it is greedy (exposed for the tests).
+// the true MDP and whether it is greedy (exposed for the tests). `warm_V` (may be null):
+// the planner's start (PlanForDeployment); `planned_V` (may be null) receives the plan's
+// soft values, the warm start of the next probe.
 DeployedValue DeployedValueAt(const Domain& domain, const std::optional<Eigen::VectorXd>& theta,
-                              const Preference& w, const EvaluationOptions& evaluation);
+                              const Preference& w, const EvaluationOptions& evaluation,
+                              const Eigen::VectorXd* warm_V = nullptr, Eigen::VectorXd* planned_V = nullptr);
 
 // The support of P(w) that `pw` describes (with `quadrature`'s nodes as its points).
 RegretSupport SupportOf(const PwOptions* pw, const Quadrature& quadrature, int bases);
