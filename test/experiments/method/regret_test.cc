@@ -202,6 +202,59 @@ TEST_CASE("regret: the exact expectation matches a dense integration and the wor
   CHECK(switches > 0);  // the comparison is not only of linear integrands
 }
 
+TEST_CASE(
+    "regret: the warm-started probes give the regret a cold plan gives, greedy and soft, random theta") {
+  // EvaluateRegret plans each probe from the nearest probed preference's values with one
+  // reused planner; DeployedValueAt plans cold with its own. Same policy, same numbers.
+  RegisterBuiltinDomains();
+  Rng rng(DeriveSeed(32, 13));
+  for (const std::string name : {"toy", "deep-sea-treasure", "four-room", "slippery-ring"}) {
+    CAPTURE(name);
+    const auto domain = Small(name);
+    const auto view = ViewDecisionDomain(*domain);
+    const auto ref = RegretReferenceFor(*domain);
+    const double scale = Scale(*ref);
+    PwOptions pw;
+    pw.spec = "uniform:0.1:0.95";
+    pw.points = 7;
+    const Quadrature q = MakeQuadrature(pw);
+    for (const PolicyKind policy : {PolicyKind::kGreedy, PolicyKind::kSoft}) {
+      EvaluationOptions o;
+      o.policy = policy;
+      const std::string kind = ToString(policy);
+      CAPTURE(kind);
+      for (int draw = 0; draw < 3; ++draw) {
+        CAPTURE(draw);
+        const Eigen::VectorXd theta = RandomTheta(*domain, rng);
+        const auto report = EvaluateRegret(*view, theta, q, &pw, o);
+        REQUIRE(report);
+        REQUIRE(report->per_w.size() == q.points.size());
+        for (std::size_t i = 0; i < q.points.size(); ++i) {
+          const Preference& w = q.points[i];
+          const double cold = ref->VStar(w) - w.dot(DeployedValueAt(*domain, theta, w, o).V);
+          CHECK(report->per_w[i] == doctest::Approx(cold).epsilon(1e-9).scale(1 + scale));
+        }
+        // Soft: the worst case is attained at its w. Greedy: at a switch of the deployed
+        // policy it is a one-sided limit (docs/math.md), so a cold plan a bisection bracket
+        // (10⁻⁶ of the interval) to either side attains it, up to the regret's slope × that.
+        const auto cold_regret = [&](double x) {
+          const Preference w = PreferenceFromScalar(x);
+          return ref->VStar(w) - w.dot(DeployedValueAt(*domain, theta, w, o).V);
+        };
+        const double x = report->worst.w[0], h = 1e-6 * 0.85;
+        if (policy == PolicyKind::kSoft) {
+          CHECK(report->worst.regret == doctest::Approx(cold_regret(x)).epsilon(1e-9).scale(1 + scale));
+        } else {
+          CHECK(report->worst.regret >= cold_regret(x) - 1e-9 * (1 + scale));
+          const double sides =
+              std::max(cold_regret(std::max(0.1, x - h)), cold_regret(std::min(0.95, x + h)));
+          CHECK(report->worst.regret == doctest::Approx(sides).epsilon(1e-5).scale(1 + scale));
+        }
+      }
+    }
+  }
+}
+
 TEST_CASE("regret: V*'s exact integral under beta and union densities matches a dense weighted sum") {
   RegisterBuiltinDomains();
   const auto domain = Small("deep-sea-treasure");
