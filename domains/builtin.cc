@@ -124,12 +124,13 @@ void RegisterBuiltinDomains() {
     registry.Register(
         "deep-sea-treasure",
         "Vamplew et al. 2011's deep sea treasure (treasure 1..124 vs -1 per move), a 4-parameter "
-        "slip model (docs/domains/deep-sea-treasure.md); options gamma (0.99; 1 = undiscounted), tau (0.1)",
+        "slip model; seed > 0 adds a current that grows with depth (docs/domains/deep-sea-treasure.md); "
+        "options gamma (0.99; 1 = undiscounted), tau (0.1)",
         [](const DomainConfig& config) {
           DeepSeaTreasureOptions o;
           o.gamma = config.GetDouble("gamma", o.gamma, 0.5, 1.0);
           o.tau = config.GetDouble("tau", o.tau, 0.01, 1.0);
-          return std::make_unique<DeepSeaTreasureDomain>(o);
+          return std::make_unique<DeepSeaTreasureDomain>(config.seed, o);
         });
   if (!registry.Contains("four-room"))
     registry.Register("four-room",
@@ -146,26 +147,28 @@ void RegisterBuiltinDomains() {
     registry.Register(
         "resource-gathering",
         "Barrett & Narayanan 2008's resource gathering as MO-Gymnasium defines it (K = 3: killed, "
-        "gold, gem), a 4-parameter slip model (docs/domains/resource-gathering.md); options gamma "
+        "gold, gem), a 4-parameter slip model; seed > 0 draws the enemies' attack probabilities "
+        "(docs/domains/resource-gathering.md); options gamma "
         "(0.96), tau (0.01)",
         [](const DomainConfig& config) {
           ResourceGatheringOptions o;
           o.gamma = config.GetDouble("gamma", o.gamma, 0.5, 1.0);
           o.tau = config.GetDouble("tau", o.tau, 0.01, 1.0);
-          return std::make_unique<ResourceGatheringDomain>(o);
+          return std::make_unique<ResourceGatheringDomain>(config.seed, o);
         });
   if (!registry.Contains("fruit-tree"))
     registry.Register(
         "fruit-tree",
         "Yang et al. 2019's fruit tree as MO-Gymnasium defines it (K = 6 nutrients at the leaves of a "
-        "binary tree), a 2-parameter slip model (docs/domains/fruit-tree.md); options depth (6: 5..7), "
+        "binary tree), a 2-parameter slip model; seed > 0 draws a fall probability per fork "
+        "(docs/domains/fruit-tree.md); options depth (6: 5..7), "
         "gamma (1), tau (0.1)",
         [](const DomainConfig& config) {
           FruitTreeOptions o;
           o.depth = config.GetInt("depth", o.depth, 5, 7);
           o.gamma = config.GetDouble("gamma", o.gamma, 0.5, 1.0);
           o.tau = config.GetDouble("tau", o.tau, 0.01, 1.0);
-          return std::make_unique<FruitTreeDomain>(o);
+          return std::make_unique<FruitTreeDomain>(config.seed, o);
         });
   if (!registry.Contains("file"))
     registry.Register(

@@ -17,6 +17,7 @@ add_executable(rdfl_tests
   domains/domain_lifetime_test.cc
   experiments/method/solver_settings_test.cc
   domains/domain_gradients_test.cc
+  domains/problem_instances_test.cc
   experiments/api/export_test.cc
   experiments/report/figures_test.cc
   experiments/method/training_test.cc

@@ -2,8 +2,10 @@
 
 #include <array>
 #include <cmath>
+#include <random>
 
 #include "core/error.h"
+#include "core/rng.h"
 #include "domains/common/mle.h"
 #include "domains/common/sigmoid.h"
 
@@ -41,6 +43,14 @@ DomainDefaults DeepSeaTreasureDefaults() {
 
 }  // namespace
 
+DeepSeaTreasureDynamics DeepSeaTreasureDynamics::ForSeed(std::uint64_t seed) {
+  DeepSeaTreasureDynamics d;
+  if (seed == 0) return d;
+  Rng rng(DeriveSeed(seed, 0xd57));
+  d.current = std::uniform_real_distribution<double>(0.1, 0.3)(rng);
+  return d;
+}
+
 DeepSeaTreasureModel::DeepSeaTreasureModel(std::shared_ptr<const SparsityPattern> pattern,
                                            std::vector<int> target)
     : pattern_(std::move(pattern)), target_(std::move(target)) {}
@@ -63,12 +73,13 @@ void DeepSeaTreasureModel::TransitionsT(const T* theta, TransitionWriter<T>& out
 
 RDFL_DEFINE_MODEL_CLASS_SCALARS(DeepSeaTreasureModel)
 
-DeepSeaTreasureDomain::DeepSeaTreasureDomain(DeepSeaTreasureOptions options)
-    : BasicDomain(DeepSeaTreasureDefaults()) {
+DeepSeaTreasureDomain::DeepSeaTreasureDomain(std::uint64_t seed, DeepSeaTreasureOptions options)
+    : BasicDomain(DeepSeaTreasureDefaults()), dynamics_(DeepSeaTreasureDynamics::ForSeed(seed)) {
   const Cells cells;
   const int n = cells.sea;
   std::vector<int> target(static_cast<std::size_t>(n) * kActions, -1);
   std::vector<std::vector<int>> rows(static_cast<std::size_t>(n) * kActions);
+  std::vector<int> depth_of(n);  // the sea row of each state
   problem_.num_states = n;
   problem_.num_actions = kActions;
   problem_.gamma = options.gamma;
@@ -81,6 +92,7 @@ DeepSeaTreasureDomain::DeepSeaTreasureDomain(DeepSeaTreasureOptions options)
     for (int c = 0; c < kCols; ++c) {
       const int s = cells.index[r][c];
       if (s < 0) continue;
+      depth_of[s] = r;
       for (int a = 0; a < kActions; ++a) {
         const int row = s * kActions + a;
         problem_.rewards(row, 1) = -1.0;
@@ -102,8 +114,14 @@ DeepSeaTreasureDomain::DeepSeaTreasureDomain(DeepSeaTreasureOptions options)
   auto pattern = std::make_shared<SparsityPattern>(SparsityPattern::FromRows(n, std::move(rows)));
   true_.pattern = pattern;
   true_.values.assign(pattern->nnz(), 0.0);
-  for (int row = 0; row < n * kActions; ++row)
-    if (target[row] >= 0) true_.values[pattern->FindOrMinusOne(row, target[row])] = 1.0;
+  // The move, or (seeds > 0, below the surface) the current holding the submarine where it is.
+  for (int row = 0; row < n * kActions; ++row) {
+    const int s = row / kActions, t = target[row];
+    if (t < 0) continue;
+    const double fail = t == s ? 1.0 : dynamics_.FailureAt(depth_of[s]);
+    true_.values[pattern->FindOrMinusOne(row, t)] += 1.0 - fail;
+    true_.values[pattern->FindOrMinusOne(row, s)] += fail;
+  }
   model_ = std::make_unique<DeepSeaTreasureModel>(pattern, std::move(target));
 }
 

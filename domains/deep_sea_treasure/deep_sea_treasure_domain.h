@@ -12,10 +12,18 @@
 // solves from a proper start policy, but whose soft-Bellman fixed point does not exist at
 // w = 1, where wandering forever earns τ log 4 per move and costs nothing).
 //
+// Problem instances per seed: seed 0 is Vamplew et al.'s deterministic sea. Seed s > 0
+// draws a current ~ U[0.1, 0.3] from the seed: below the surface a move from a cell r rows
+// deep fails (the submarine stays) with probability current·r/9, up to `current` at the
+// deepest sea row; a move onto a treasure never fails, as in the model (the row pays the
+// treasure, so a failed one would pay it without reaching it).
+//
 // Model class (4 parameters, misspecified): a move in direction a succeeds with
 // probability σ(θ_a) and otherwise leaves the submarine where it is (a move onto a
-// treasure never fails, so no treasure is paid twice); the true dynamics
-// are deterministic, which the bounds θ ∈ [−4, 4] keep out of reach (σ(4) ≈ 0.982).
+// treasure never fails, so no treasure is paid twice). It cannot hold a failure rate that
+// grows with depth (seeds > 0) nor, at seed 0, deterministic moves, which the bounds
+// θ ∈ [−4, 4] keep out of reach (σ(4) ≈ 0.982).
+#include <cstdint>
 #include <memory>
 
 #include "core/basic_domain.h"
@@ -25,6 +33,14 @@ namespace rdfl {
 struct DeepSeaTreasureOptions {
   double gamma = 0.99;
   double tau = 0.1;
+};
+
+// The true dynamics' one parameter: seed 0's (no current), or the seed's draw.
+struct DeepSeaTreasureDynamics {
+  double current = 0.0;
+  static DeepSeaTreasureDynamics ForSeed(std::uint64_t seed);
+  // The probability that a move from a cell in sea row `row` (0: the surface) fails.
+  double FailureAt(int row) const { return current * row / 9.0; }
 };
 
 class DeepSeaTreasureModel final : public ModelClass {
@@ -47,8 +63,12 @@ class DeepSeaTreasureModel final : public ModelClass {
 
 class DeepSeaTreasureDomain final : public BasicDomain<DeepSeaTreasureModel> {
  public:
-  explicit DeepSeaTreasureDomain(DeepSeaTreasureOptions options = {});
+  explicit DeepSeaTreasureDomain(std::uint64_t seed = 0, DeepSeaTreasureOptions options = {});
   Eigen::VectorXd FitMle(std::uint64_t seed) const override;
+  const DeepSeaTreasureDynamics& dynamics() const { return dynamics_; }
+
+ private:
+  DeepSeaTreasureDynamics dynamics_;
 };
 
 }  // namespace rdfl

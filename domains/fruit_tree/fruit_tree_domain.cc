@@ -1,8 +1,10 @@
 #include "domains/fruit_tree/fruit_tree_domain.h"
 
 #include <cmath>
+#include <random>
 
 #include "core/error.h"
+#include "core/rng.h"
 #include "domains/common/mle.h"
 #include "domains/common/sigmoid.h"
 #include "domains/fruit_tree/fruit_tree_leaves.h"
@@ -36,6 +38,16 @@ DomainDefaults FruitTreeDefaults() {
 
 }  // namespace
 
+FruitTreeDynamics FruitTreeDynamics::ForSeed(std::uint64_t seed, int forks) {
+  FruitTreeDynamics d;
+  d.fall.assign(forks, 0.0);
+  if (seed == 0) return d;
+  Rng rng(DeriveSeed(seed, 0xf7));
+  std::uniform_real_distribution<double> fall(0.0, 0.2);
+  for (double& p : d.fall) p = fall(rng);
+  return d;
+}
+
 FruitTreeModel::FruitTreeModel(std::shared_ptr<const SparsityPattern> pattern, int inner_nodes,
                                int last_row_start)
     : pattern_(std::move(pattern)), inner_nodes_(inner_nodes), last_row_start_(last_row_start) {}
@@ -55,11 +67,13 @@ void FruitTreeModel::TransitionsT(const T* theta, TransitionWriter<T>& out) cons
 
 RDFL_DEFINE_MODEL_CLASS_SCALARS(FruitTreeModel)
 
-FruitTreeDomain::FruitTreeDomain(FruitTreeOptions options) : BasicDomain(FruitTreeDefaults()) {
+FruitTreeDomain::FruitTreeDomain(std::uint64_t seed, FruitTreeOptions options)
+    : BasicDomain(FruitTreeDefaults()) {
   const int d = options.depth;
   if (d < 5 || d > 7) throw InputError(Cat("fruit-tree: depth must be 5, 6 or 7, got ", d));
   const int n = (1 << d) - 1,
             last_row_start = (1 << (d - 1)) - 1;  // inner nodes; first of the last inner row
+  dynamics_ = FruitTreeDynamics::ForSeed(seed, last_row_start);
   problem_.num_states = n;
   problem_.num_actions = 2;
   problem_.gamma = options.gamma;
@@ -79,15 +93,19 @@ FruitTreeDomain::FruitTreeDomain(FruitTreeOptions options) : BasicDomain(FruitTr
         rows[2 * v + a] = {2 * v + 1, 2 * v + 2};
       }
     }
-  // The moves from the last inner row pay a leaf and end the episode: empty rows.
-  std::vector<int> leaf_moves;
-  for (int row = 2 * last_row_start; row < 2 * n; ++row) leaf_moves.push_back(row);
-  problem_.termination = Termination::Rows(std::move(leaf_moves));
+  // The moves from the last inner row pay a leaf and end the episode: empty rows. At seeds
+  // > 0 a move from a fork with fall_v > 0 may end it too.
+  std::vector<int> ending;
+  for (int v = 0; v < last_row_start; ++v)
+    if (dynamics_.fall[v] > 0.0) ending.insert(ending.end(), {2 * v, 2 * v + 1});
+  for (int row = 2 * last_row_start; row < 2 * n; ++row) ending.push_back(row);
+  problem_.termination = Termination::Rows(std::move(ending));
   auto pattern = std::make_shared<SparsityPattern>(SparsityPattern::FromRows(n, std::move(rows)));
   true_.pattern = pattern;
   true_.values.assign(pattern->nnz(), 0.0);
-  for (int v = 0; v < last_row_start; ++v)
-    for (int a = 0; a < 2; ++a) true_.values[pattern->FindOrMinusOne(2 * v + a, 2 * v + 1 + a)] = 1.0;
+  for (int v = 0; v < last_row_start; ++v)  // the move, unless the agent falls
+    for (int a = 0; a < 2; ++a)
+      true_.values[pattern->FindOrMinusOne(2 * v + a, 2 * v + 1 + a)] = 1.0 - dynamics_.fall[v];
   model_ = std::make_unique<FruitTreeModel>(pattern, n, last_row_start);
 }
 

@@ -1,8 +1,10 @@
 #include "domains/resource_gathering/resource_gathering_domain.h"
 
 #include <cmath>
+#include <random>
 
 #include "core/error.h"
+#include "core/rng.h"
 #include "domains/common/mle.h"
 #include "domains/common/sigmoid.h"
 
@@ -13,12 +15,10 @@ namespace {
 constexpr int kSize = 5, kActions = 4;
 constexpr int kHome = 4 * kSize + 2, kGold = 0 * kSize + 2, kGem = 1 * kSize + 4;
 constexpr int kEnemy1 = 1 * kSize + 2, kEnemy2 = 0 * kSize + 3;
-constexpr double kKill = 0.1;
 constexpr int kDr[kActions] = {-1, 1, 0, 0};  // up, down, left, right
 constexpr int kDc[kActions] = {0, 0, -1, 1};
 
 int State(int cell, int gold, int gem) { return (cell * 2 + gold) * 2 + gem; }
-bool IsEnemy(int cell) { return cell == kEnemy1 || cell == kEnemy2; }
 
 DomainDefaults ResourceGatheringDefaults() {
   return DefaultsFrom({{"w-train", "0.2/0.4/0.4"},
@@ -31,6 +31,15 @@ DomainDefaults ResourceGatheringDefaults() {
 }
 
 }  // namespace
+
+ResourceGatheringDynamics ResourceGatheringDynamics::ForSeed(std::uint64_t seed) {
+  ResourceGatheringDynamics d;
+  if (seed == 0) return d;
+  Rng rng(DeriveSeed(seed, 0x26a));
+  std::uniform_real_distribution<double> attack(0.05, 0.15);
+  for (double& p : d.attack) p = attack(rng);
+  return d;
+}
 
 ResourceGatheringModel::ResourceGatheringModel(std::shared_ptr<const SparsityPattern> pattern,
                                                std::vector<int> target, std::vector<double> survive_target,
@@ -58,8 +67,12 @@ void ResourceGatheringModel::TransitionsT(const T* theta, TransitionWriter<T>& o
 
 RDFL_DEFINE_MODEL_CLASS_SCALARS(ResourceGatheringModel)
 
-ResourceGatheringDomain::ResourceGatheringDomain(ResourceGatheringOptions options)
-    : BasicDomain(ResourceGatheringDefaults()) {
+ResourceGatheringDomain::ResourceGatheringDomain(std::uint64_t seed, ResourceGatheringOptions options)
+    : BasicDomain(ResourceGatheringDefaults()), dynamics_(ResourceGatheringDynamics::ForSeed(seed)) {
+  // The probability of being killed on landing on `cell` (0 off the enemies).
+  const auto kill = [this](int cell) {
+    return cell == kEnemy1 ? dynamics_.attack[0] : cell == kEnemy2 ? dynamics_.attack[1] : 0.0;
+  };
   const int n = kSize * kSize * 4, rows_total = n * kActions;
   std::vector<int> target(rows_total, -1);
   std::vector<double> survive_target(rows_total, 1.0), survive_here(rows_total, 1.0);
@@ -80,7 +93,7 @@ ResourceGatheringDomain::ResourceGatheringDomain(ResourceGatheringOptions option
           const int row = s * kActions + a;
           const int r2 = r + kDr[a], c2 = c + kDc[a];
           const int land = (r2 >= 0 && r2 < kSize && c2 >= 0 && c2 < kSize) ? r2 * kSize + c2 : cell;
-          survive_here[row] = IsEnemy(cell) ? 1.0 - kKill : 1.0;
+          survive_here[row] = 1.0 - kill(cell);
           if (land == kHome) {  // the episode ends and pays what is carried
             problem_.rewards(row, 1) = gold;
             problem_.rewards(row, 2) = gem;
@@ -88,13 +101,13 @@ ResourceGatheringDomain::ResourceGatheringDomain(ResourceGatheringOptions option
           }
           const int t = State(land, gold || land == kGold, gem || land == kGem);
           target[row] = t;
-          survive_target[row] = IsEnemy(land) ? 1.0 - kKill : 1.0;
-          problem_.rewards(row, 0) = IsEnemy(land) ? -kKill : 0.0;
+          survive_target[row] = 1.0 - kill(land);
+          if (kill(land) > 0.0) problem_.rewards(row, 0) = -kill(land);  // not −0 elsewhere
           rows[row] = {s, t};
         }
       }
-  // The episode ends on the move home (an empty row) and, with probability kKill, on a move
-  // from or onto an enemy: those rows sum below one, in the model as in the truth.
+  // The episode ends on the move home (an empty row) and, with the enemy's attack
+  // probability, on a move from or onto an enemy: those rows sum below one, in the model as in the truth.
   std::vector<int> ending;
   for (int row = 0; row < rows_total; ++row)
     if (target[row] < 0 || survive_here[row] < 1.0 || survive_target[row] < 1.0) ending.push_back(row);

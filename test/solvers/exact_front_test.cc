@@ -144,44 +144,55 @@ TEST_CASE("every registered tabular domain: no deterministic policy beats its ex
           doctest::test_suite("statistical")) {
   RegisterBuiltinDomains();
   Rng rng(DeriveSeed(11, 32));
-  for (const auto& info : DomainRegistry::Global().List(DomainFamily::kTabular)) {
-    const Instance instance = SmallInstance(info.name);
-    DomainConfig config;
-    for (const auto& kv : instance.options) config.Set(kv);
-    const auto domain = DomainRegistry::Global().Create(info.name, config);
-    const Problem& truth = domain->true_problem();
-    const TransitionsD& P = domain->true_transitions();
-    const int K = truth.num_bases();
-    const ExactFront front = ComputeExactFront(truth, P);
-    const CcsResult& ccs = front.ccs;
-    MESSAGE(info.name, ": ", ccs.entries.size(), " CCS entries, ", ccs.planner_calls, " planner calls, ",
-            instance.weights, " random weights");
-    INFO("domain ", info.name);
-    REQUIRE(!ccs.entries.empty());
-    double scale = 0.0;
-    for (const auto& e : ccs.entries) scale = std::max(scale, e.value.cwiseAbs().maxCoeff());
-    CheckEntriesAreNeeded(ccs, K, scale);
-    PolicyEvaluator evaluator(LuBackend::kUmfpack);
-    // Each entry is achieved by its policy (re-evaluated by the existing evaluator).
-    for (const auto& e : ccs.entries) {
-      const Preference w = e.corners[0];
-      Eigen::VectorXd pi = OneHotPolicy(e.policy, truth.num_actions);
-      const double J = evaluator.Evaluate(truth, P, CombineRewards(truth.rewards, w), pi, false, "entry").J;
-      CHECK(std::abs(J - w.dot(e.value)) <= 1e-9 * (1.0 + scale));
+  // Seed 0 (the documented instance), and seed 5 where the domain draws its true dynamics
+  // per seed (docs/domains/: the benchmark domains' families, cancer's patients).
+  for (const auto& info : DomainRegistry::Global().List(DomainFamily::kTabular))
+    for (const std::uint64_t seed : {0, 5}) {
+      const Instance instance = SmallInstance(info.name);
+      DomainConfig config;
+      for (const auto& kv : instance.options) config.Set(kv);
+      config.seed = seed;
+      const auto domain = DomainRegistry::Global().Create(info.name, config);
+      if (seed != 0) {
+        DomainConfig zero = config;
+        zero.seed = 0;
+        if (DomainRegistry::Global().Create(info.name, zero)->true_transitions().values ==
+            domain->true_transitions().values)
+          continue;  // the seed does not change this domain's true MDP
+      }
+      const Problem& truth = domain->true_problem();
+      const TransitionsD& P = domain->true_transitions();
+      const int K = truth.num_bases();
+      const ExactFront front = ComputeExactFront(truth, P);
+      const CcsResult& ccs = front.ccs;
+      MESSAGE(info.name, " seed ", seed, ": ", ccs.entries.size(), " CCS entries, ", ccs.planner_calls,
+              " planner calls, ", instance.weights, " random weights");
+      INFO("domain ", info.name, " seed ", seed);
+      REQUIRE(!ccs.entries.empty());
+      double scale = 0.0;
+      for (const auto& e : ccs.entries) scale = std::max(scale, e.value.cwiseAbs().maxCoeff());
+      CheckEntriesAreNeeded(ccs, K, scale);
+      PolicyEvaluator evaluator(LuBackend::kUmfpack);
+      // Each entry is achieved by its policy (re-evaluated by the existing evaluator).
+      for (const auto& e : ccs.entries) {
+        const Preference w = e.corners[0];
+        Eigen::VectorXd pi = OneHotPolicy(e.policy, truth.num_actions);
+        const double J = evaluator.Evaluate(truth, P, CombineRewards(truth.rewards, w), pi, false, "entry").J;
+        CHECK(std::abs(J - w.dot(e.value)) <= 1e-9 * (1.0 + scale));
+      }
+      int worst_sweeps = 0;
+      double worst_excess = -1e300;
+      for (int t = 0; t < instance.weights; ++t) {
+        const Preference w = RandomWeight(K, rng);
+        int sweeps = 0;
+        const double optimum = IndependentOptimum(truth, P, w, evaluator, &sweeps);
+        worst_sweeps = std::max(worst_sweeps, sweeps);
+        worst_excess = std::max(worst_excess, optimum - CcsSurface(ccs.entries, w));
+      }
+      MESSAGE(info.name, ": largest V_VI(w) - u(w) = ", worst_excess, " (epsilon ", ccs.epsilon,
+              "), value iteration sweeps <= ", worst_sweeps);
+      CHECK(worst_excess <= ccs.epsilon);
     }
-    int worst_sweeps = 0;
-    double worst_excess = -1e300;
-    for (int t = 0; t < instance.weights; ++t) {
-      const Preference w = RandomWeight(K, rng);
-      int sweeps = 0;
-      const double optimum = IndependentOptimum(truth, P, w, evaluator, &sweeps);
-      worst_sweeps = std::max(worst_sweeps, sweeps);
-      worst_excess = std::max(worst_excess, optimum - CcsSurface(ccs.entries, w));
-    }
-    MESSAGE(info.name, ": largest V_VI(w) - u(w) = ", worst_excess, " (epsilon ", ccs.epsilon,
-            "), value iteration sweeps <= ", worst_sweeps);
-    CHECK(worst_excess <= ccs.epsilon);
-  }
 }
 
 TEST_CASE("pareto: deep-sea-treasure's front is Vamplew et al.'s 10 points, of which the CCS holds 2") {
