@@ -45,7 +45,7 @@ add_library(rdfl_report
 target_link_libraries(rdfl_report PUBLIC rdfl_method)
 
 add_library(rdfl_reproduce reproduce/reproduce.cc reproduce/figures.cc reproduce/lqr_rows.cc
-  reproduce/table_settings.cc reproduce/evidence_map.cc)
+  reproduce/table_settings.cc reproduce/evidence_map.cc reproduce/replication.cc)
 target_link_libraries(rdfl_reproduce PUBLIC rdfl_sweep rdfl_report)
 
 add_library(rdfl_cli cli/parse_flags.cc cli/help.cc cli/cmd_domains.cc cli/cmd_quadrature.cc cli/config_file.cc

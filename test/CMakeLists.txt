@@ -8,6 +8,7 @@ add_executable(rdfl_tests
   experiments/report/aggregate_test.cc
   experiments/report/separating_digits_test.cc
   experiments/method/zero_gradient_note_test.cc
+  experiments/reproduce/replication_test.cc
   experiments/reproduce/evidence_map_test.cc
   solvers/backward_induction_test.cc
   domains/cancer_test.cc

@@ -149,6 +149,7 @@ bool EvidenceRow(const SettingRows& s, const std::string& deployment, const Verd
   (*json)["model_class"] = setting.model_class;
   (*json)["deployment"] = deployment;
   (*json)["cache"] = setting.experiment.name;
+  (*json)["replication"] = ReplicationText(setting.replication);
   return true;
 }
 
@@ -164,19 +165,23 @@ std::string EvidenceMapMarkdown(const std::vector<SettingRows>& settings, const 
   md << "## Where RDF helps\n\n    " << command << "\n\n"
      << "One row per domain (setting), model class and deployed policy, from the rows of the tables' sweeps "
         "(the same cache folders; greedy is what the tables print, soft reads the same cells' soft-policy "
-        "returns). RDF is at the λ its table kept. Differences are paired by seed, mean ± s.e.; True − DF "
-        "is the room above DF, where a True row exists. E[regret] is against V*(w), the exact CCS of the "
+        "returns). RDF is at the λ its table kept. Differences are paired by seed, mean ± s.e.; the s.e. "
+        "measures what the seeds replicate (column replication: the problem instance, the patient, or "
+        "only the optimiser's starts and the MLE's samples; docs/reproducing.md, \"Replication\"). "
+        "True − DF is the room above DF, where a True row exists. E[regret] is against V*(w), the exact CCS "
+        "of the "
         "true MDP (negative: RDF nearer V*), and captured = 1 − E[regret] / E[V* − J_uniform-random], "
         "both for the headline (greedy) policy on tabular domains whose rows carry them (docs/cli.md, "
         "\"Regret\"; — otherwise). A gain is *clear* when its mean is above 2 s.e. "
         "and at least "
      << Fixed(100.0 * t.min_effect_fraction, 0)
      << " % of |DF's mean| on that return (docs/reproducing.md, \"Verdicts\").\n\n"
-     << "| domain | model class | deployed | seeds | RDF − DF J(avg) | RDF − DF J(w_train) | True − DF "
+     << "| domain | model class | deployed | seeds | replication | RDF − DF J(avg) | RDF − DF J(w_train) | "
+        "True − DF "
         "J(avg) | RDF − DF E[regret] | captured DF / RDF "
         "|";
   for (const auto& n : kVerdicts) md << " " << n.label << " |";
-  md << "\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::vector<std::string> helps, below_floor, none;
   for (const auto& r : *json) {
     const std::string name =
@@ -184,8 +189,9 @@ std::string EvidenceMapMarkdown(const std::vector<SettingRows>& settings, const 
             r.at("deployment").get<std::string>());
     md << "| " << r.at("domain").get<std::string>() << " | " << r.at("model_class").get<std::string>()
        << " | " << r.at("deployment").get<std::string>() << " | " << r.at("seed_count").get<int>() << " | "
-       << MeanSe(r.at("rdf_minus_df").at("J_avg")) << " | " << MeanSe(r.at("rdf_minus_df").at("J_train"))
-       << " | " << (r.contains("true_minus_df") ? MeanSe(r.at("true_minus_df").at("J_avg")) : "—") << " | "
+       << r.at("replication").get<std::string>() << " | " << MeanSe(r.at("rdf_minus_df").at("J_avg")) << " | "
+       << MeanSe(r.at("rdf_minus_df").at("J_train")) << " | "
+       << (r.contains("true_minus_df") ? MeanSe(r.at("true_minus_df").at("J_avg")) : "—") << " | "
        << (r.at("rdf_minus_df").contains("regret") ? MeanSe(r.at("rdf_minus_df").at("regret")) : "—") << " | "
        << (r.contains("captured") ? Cat(Fixed(100.0 * r.at("captured").at("df").get<double>(), 1), " % / ",
                                         Fixed(100.0 * r.at("captured").at("rdf").get<double>(), 1), " %")
@@ -230,7 +236,8 @@ std::string SeedSetsMarkdown(const std::vector<SettingRows>& settings, const Ver
     const nlohmann::json first = VerdictJson(s.rows, t, setting.id),
                          second = VerdictJson(s.second_rows, t, setting.id + " (second seed set)"),
                          both = VerdictJson(pooled, t, setting.id + " (pooled seed sets)");
-    md << "### " << setting.title << "\n\n| seeds | RDF − DF J(avg) | RDF − DF J(w_train) |";
+    md << "### " << setting.title << "\n\nReplication: " << ReplicationText(setting.replication)
+       << ".\n\n| seeds | RDF − DF J(avg) | RDF − DF J(w_train) |";
     for (const auto& n : kVerdicts) md << " " << n.label << " |";
     md << "\n|---|---|---|---|---|---|---|\n";
     using Line = std::pair<const nlohmann::json*, const char*>;
@@ -253,7 +260,11 @@ std::string SeedSetsMarkdown(const std::vector<SettingRows>& settings, const Ver
                             : "The two sets disagree on " + line + ".")
        << " Pooled (" << both.at("seed_count").get<int>() << " seeds): RDF − DF clear gain **"
        << Mark(both.at("verdicts"), "rdf_above_df") << "**.\n\n";
-    (*json)[setting.id] = {{"first", first}, {"second", second}, {"pooled", both}, {"disagree", disagree}};
+    (*json)[setting.id] = {{"first", first},
+                           {"second", second},
+                           {"pooled", both},
+                           {"disagree", disagree},
+                           {"replication", ReplicationText(setting.replication)}};
   }
   return md.str();
 }

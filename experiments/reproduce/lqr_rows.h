@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "experiments/method/training.h"
+#include "experiments/reproduce/replication.h"
 
 namespace rdfl {
 
@@ -15,6 +16,7 @@ struct LqrTableSetting {
   std::string w_train;  // as Table 1's grid settings
   std::string pw;
   std::vector<Method> methods;
+  Replication replication = Replication::kPatients;  // cancer-lqr draws the patient per seed
 };
 
 // The settings, in the order they are written; each one is a cached sweep like the grid's.

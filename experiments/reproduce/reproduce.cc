@@ -117,7 +117,7 @@ TableOutput WriteSetting(const TableSetting& setting, const std::vector<nlohmann
   std::ostringstream md;
   md << "### " << title << "\n\n    " << command << "\n\n";
   md << "w_train = " << key.w_train << ", P(w) = " << key.pw << ", " << o.seeds
-     << " seeds, mean ± std over seeds.";
+     << " seeds, mean ± std over seeds. Replication: " << ReplicationText(setting.replication) << ".";
   if (rdf) md << " RDF's λ = " << rdf->lambda << ".";
   md << "\n\n| method | J(w_train) | J(avg) |";
   const bool extra = rows.front().contains("regions");
@@ -200,6 +200,7 @@ TableOutput WriteSetting(const TableSetting& setting, const std::vector<nlohmann
   out.json["pw"] = key.pw;
   out.json["methods"] = methods_json;
   out.json["command"] = command;
+  out.json["replication"] = ReplicationText(setting.replication);
   out.markdown = md.str();
   return out;
 }
@@ -272,7 +273,7 @@ int Reproduce(const ReproduceOptions& o, const std::vector<TableSetting>& all_se
   std::vector<SettingRows> ran;
   std::string section;
   for (const TableSetting& s : settings) {
-    const bool table = all || o.what == s.target;
+    const bool table = !s.map_only && (all || o.what == s.target);
     const bool for_figures = o.what == "figures" && s.id == "table2";
     if (!table && !map && !for_figures) continue;
     SettingRows r{&s, RunCached(s.experiment, o), {}};
@@ -345,10 +346,11 @@ int Reproduce(const ReproduceOptions& o, const std::vector<TableSetting>& all_se
           "docs/domains/, and "
        << "why our numbers differ from the paper's is in docs/reproducing.md (\"Differences from the "
           "paper\"). "
-       << "A seed varies the domain instance (cancer: the patient), the MLE samples and the optimiser's "
-          "starting points "
-       << "(restart 0: the default θ jittered by ±5% of the box, docs/reproducing.md); "
-       << "RDF − DF is paired by seed.\n\n";
+       << "A seed varies the MLE samples and the optimiser's starting points "
+       << "(restart 0: the default θ jittered by ±5% of the box, docs/reproducing.md), and where the "
+          "domain draws them, the true dynamics (cancer: the patient; the benchmark domains: the problem "
+          "instance); every table and map row says which (\"Replication\", docs/reproducing.md), since "
+          "that is what its s.e. measures. RDF − DF is paired by seed.\n\n";
   if (!verdicts.empty()) {
     head << "## Summary of the paper's pattern\n\n";
     for (const auto& v : verdicts) head << "- " << v << "\n";

@@ -74,6 +74,7 @@ std::vector<TableSetting> PaperTableSettings(int seeds) {
     s.model_class = "linear MTD model on the grid";
     s.experiment = {"table1-cancer-" + w, Definition("cancer", all, {1}, w, {pw}, {}, seeds)};
     s.second_seed_set = true;
+    s.replication = Replication::kPatients;
     out.push_back(s);
   }
   for (const LqrTableSetting& l : LqrTable1Settings()) {  // the soft-LQR rows (lqr_rows.h)
@@ -89,6 +90,7 @@ std::vector<TableSetting> PaperTableSettings(int seeds) {
     s.experiment = {"table1-" + l.domain + "-" + l.w_train,
                     Definition(l.domain, l.methods, {1}, l.w_train, {l.pw}, {}, seeds)};
     s.second_seed_set = true;
+    s.replication = l.replication;
     out.push_back(s);
   }
   if (registered("mountain-car")) {
@@ -148,6 +150,43 @@ std::vector<TableSetting> PaperTableSettings(int seeds) {
       s.room_above_df = true;
       out.push_back(s);
     }
+  }
+  for (auto& s : BenchmarkMapSettings(seeds)) out.push_back(std::move(s));
+  return out;
+}
+
+std::vector<TableSetting> BenchmarkMapSettings(int seeds) {
+  struct Benchmark {
+    std::string domain, model_class;
+    std::vector<std::string> options;
+  };
+  // Model classes: docs/domains/<name>.md. fruit-tree at its default depth 6.
+  const std::vector<Benchmark> benchmarks = {
+      {"deep-sea-treasure", "slip per direction, 4 parameters", {}},
+      {"resource-gathering", "slip per direction, 4 parameters", {}},
+      {"fruit-tree", "slip per action, 2 parameters", {}},
+      {"four-room", "slip per direction, no wind, 4 parameters", {}},
+  };
+  std::vector<TableSetting> out;
+  for (const Benchmark& b : benchmarks) {
+    if (!DomainRegistry::Global().Contains(b.domain)) continue;
+    DomainConfig config;
+    for (const auto& kv : b.options) config.Set(kv);
+    const DomainDefaults defaults = CreateDecisionDomain(b.domain, config)->defaults();
+    TableSetting s;
+    s.target = "map";
+    s.section = "## Benchmark domains";
+    s.id = s.table = "bench_" + b.domain;
+    s.title = Cat(b.domain, ", w_train = ", defaults.w_train);
+    s.figure = "";
+    s.domain = Cat(b.domain, " (w_train ", defaults.w_train, ")");
+    s.model_class = b.model_class;
+    s.experiment = {"map-" + b.domain,
+                    Definition(b.domain, {Method::kDf, Method::kMle, Method::kRdf, Method::kTrue},
+                               {defaults.lambda}, defaults.w_train, {defaults.pw}, {}, seeds, 0, b.options)};
+    s.replication = Replication::kProblemInstances;
+    s.map_only = true;
+    out.push_back(std::move(s));
   }
   return out;
 }

@@ -229,8 +229,9 @@ TEST_CASE("reproduce map: the paper's settings give a map row to every domain an
     classes.insert(s.domain + " / " + s.model_class);
     if (s.second_seed_set) second.insert(s.id);
   }
-  // toy, cancer ×2, cancer-lqr ×2, mountain car (tabular + three classes), point mass.
-  CHECK(classes.size() == 10);
+  // toy, cancer ×2, cancer-lqr ×2, mountain car (tabular + three classes), point mass, and
+  // the four benchmark domains (deep-sea-treasure, resource-gathering, fruit-tree, four-room).
+  CHECK(classes.size() == 14);
   CHECK(second.count("table1_0.25") == 1);
   CHECK(second.count("table1_0.75") == 1);
 }
