@@ -8,6 +8,7 @@ add_executable(rdfl_tests
   experiments/report/aggregate_test.cc
   experiments/report/separating_digits_test.cc
   experiments/method/zero_gradient_note_test.cc
+  experiments/reproduce/replication_test.cc
   experiments/reproduce/evidence_map_test.cc
   solvers/backward_induction_test.cc
   domains/cancer_test.cc
@@ -17,6 +18,7 @@ add_executable(rdfl_tests
   domains/domain_lifetime_test.cc
   experiments/method/solver_settings_test.cc
   domains/domain_gradients_test.cc
+  domains/problem_instances_test.cc
   experiments/api/export_test.cc
   experiments/report/figures_test.cc
   experiments/method/training_test.cc
