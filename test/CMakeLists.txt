@@ -73,6 +73,7 @@ add_executable(rdfl_tests
   solvers/gmres_test.cc
   autodiff/implicit_gradient_test.cc
   experiments/method/objective_test.cc
+  experiments/method/objective_terms_test.cc
   solvers/sparse_lu_test.cc
   solvers/system_solver_test.cc)
 target_link_libraries(rdfl_tests PRIVATE rdfl_cli doctest::doctest)

@@ -107,7 +107,7 @@ nlohmann::json ExportProblem(const Domain& domain, const std::string& domain_nam
   const double lam = ParseLambda(s.lambda, "--lambda");
   if (s.out.empty()) throw InputError("--out: give the output folder");
   ObjectiveOptions options = s.solver.Objective("ift");
-  DecisionObjective objective(domain, RdfTerms(q, wt, lam), options);
+  DecisionObjective objective(domain, MakeTerms(ObjectiveKind::kRdf, wt, q, lam), options);
   const ObjectiveValue value = objective.Evaluate(th, true);
   RequireFinite({{"J_rdf", value.value}, {"grad", ToJson(value.gradient)}}, "export");  // before any file
 

@@ -37,12 +37,12 @@ GradientCheckOptions GradcheckSettings::Check() const {
 
 std::vector<PreferenceTerm> GradcheckSettings::Terms(const DomainDefaults& defaults, int K,
                                                      Preference* w_train_out) const {
-  if (objective != "df" && objective != "rdf")
-    throw InputError(Cat("--objective: unknown objective ", Quoted(objective), " (accepted: df, rdf)"));
+  const ObjectiveKind kind = ParseObjectiveKind(objective, "--objective");
   const Preference wt = ParsePreference(w_train.empty() ? defaults.w_train : w_train, K, "--w-train");
   *w_train_out = wt;
-  if (objective == "df") return DfTerms(wt);
-  return RdfTerms(MakeQuadrature(pw.Resolve(defaults, K, &wt), &wt), wt, ParseLambda(lambda, "--lambda"));
+  return MakeTerms(
+      kind, wt, [&] { return MakeQuadrature(pw.Resolve(defaults, K, &wt), &wt); },
+      [&] { return ParseLambda(lambda, "--lambda"); });
 }
 
 nlohmann::json GradientCheckJson(const Domain& domain, const std::string& domain_name,

@@ -106,7 +106,8 @@ int RunLqrBench(const DecisionDomain& domain, const SolverFlags& solver, const P
   const int K = domain.num_bases();
   const Preference wt = ParsePreference(w.empty() ? domain.defaults().w_train : w, K, "--w-train");
   const Quadrature q = MakeQuadrature(pw.Resolve(domain.defaults(), K, &wt), &wt);
-  const auto rdf_terms = RdfTerms(q, wt, ParseLambda(lambda, "--lambda"));
+  const double lambda_value = ParseLambda(lambda, "--lambda");
+  const auto rdf_terms = MakeTerms(ObjectiveKind::kRdf, wt, q, lambda_value);
   std::vector<std::pair<std::string, GradMode>> modes{{"jets", GradMode::kUnroll}};
   if (domain.has_true_model()) modes.insert(modes.begin(), {"adjoint", GradMode::kIft});
   nlohmann::json j = {{"domain", solver.domain},
@@ -124,8 +125,9 @@ int RunLqrBench(const DecisionDomain& domain, const SolverFlags& solver, const P
   for (const auto& [name, mode] : modes) {
     ObjectiveOptions options = solver.Objective("ift");
     options.grad_mode = mode;
-    for (const auto& [objective, terms] : std::vector<std::pair<std::string, std::vector<PreferenceTerm>>>{
-             {"df", DfTerms(wt)}, {"rdf", rdf_terms}}) {
+    for (const auto& [kind, kind_name] : kObjectiveKindNames) {
+      const std::string objective = kind_name;
+      const std::vector<PreferenceTerm> terms = MakeTerms(kind, wt, q, lambda_value);
       double best = 0.0;
       for (int r = 0; r < reps; ++r) {
         const ObjectiveValue v = domain.MakeObjective(terms, options)->Evaluate(th, true);
@@ -203,7 +205,7 @@ int RunBench(const std::vector<std::string>& args) {
   BenchQuadrature bench_quadrature =
       ChooseBenchQuadrature(*domain, pw_options, quadrature_options, wt, th, solver.Objective("ift"));
   const Quadrature& q = bench_quadrature.quadrature;
-  const auto rdf_terms = RdfTerms(q, wt, lambda_value);
+  const auto rdf_terms = MakeTerms(ObjectiveKind::kRdf, wt, q, lambda_value);
   ObjectiveOptions options = solver.Objective("ift");
   options.warm_start = true;  // fresh objectives are cold anyway; --warm uses the memory
   if (vm["straightforward"].as<bool>()) options.reuse.enabled = false;
@@ -214,7 +216,8 @@ int RunBench(const std::vector<std::string>& args) {
   for (int j = 0; j < step.size(); ++j)
     step[j] = std::clamp(th[j] + 0.01 * (hi[j] - lo[j]) * (j % 2 ? -1 : 1), lo[j], hi[j]);
   const bool warm = vm["warm"].as<bool>();
-  const Timed df = Measure(*domain, DfTerms(wt), options, th, warm ? &step : nullptr, reps);
+  const Timed df = Measure(*domain, MakeTerms(ObjectiveKind::kDf, wt, q, lambda_value), options, th,
+                           warm ? &step : nullptr, reps);
   const Timed rdf = Measure(*domain, rdf_terms, options, th, warm ? &step : nullptr, reps);
   const Problem& problem = domain->problem();
   const double df_s = df.cold.profile.wall_seconds, rdf_s = rdf.cold.profile.wall_seconds;

@@ -1,6 +1,7 @@
 #include "experiments/method/objective_terms.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "core/enum_names.h"
 #include "core/error.h"
@@ -64,6 +65,30 @@ std::vector<PreferenceTerm> RdfTerms(const Quadrature& q, const Preference& w_tr
   for (std::size_t i = 0; i < q.points.size(); ++i) terms.push_back({q.points[i], q.weights[i], "test"});
   if (lambda > 0.0) terms.push_back({w_train, lambda, "train"});
   return terms;
+}
+
+ObjectiveKind ParseObjectiveKind(const std::string& text, const std::string& flag) {
+  return ParseEnum(text, kObjectiveKindNames, flag, "objective");
+}
+std::string ToString(ObjectiveKind kind) { return EnumToString(kind, kObjectiveKindNames); }
+
+std::vector<PreferenceTerm> MakeTerms(ObjectiveKind kind, const Preference& w_train,
+                                      const Quadrature& quadrature, double lambda) {
+  switch (kind) {
+    case ObjectiveKind::kDf:
+      return DfTerms(w_train);
+    case ObjectiveKind::kRdf:
+      return RdfTerms(quadrature, w_train, lambda);
+  }
+  throw std::logic_error("MakeTerms: unknown ObjectiveKind");
+}
+
+std::vector<PreferenceTerm> MakeTerms(ObjectiveKind kind, const Preference& w_train,
+                                      const std::function<Quadrature()>& quadrature,
+                                      const std::function<double()>& lambda) {
+  if (kind == ObjectiveKind::kDf) return MakeTerms(kind, w_train, Quadrature{}, 0.0);
+  const double checked_lambda = lambda();  // a bad λ is reported before a bad P(w), as it always was
+  return MakeTerms(kind, w_train, quadrature(), checked_lambda);
 }
 
 }  // namespace rdfl

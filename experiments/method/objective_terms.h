@@ -2,9 +2,11 @@
 // The options of the decision-focused objectives (experiments/method/objective.h, and the LQR
 // family's experiments/method/lqr_objective.h) and their preference terms: what a caller sets,
 // each field's one check naming its flag, and the DF / RDF term lists (paper Eq 3, 7, 10).
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "core/preference.h"
 #include "core/pw_spec.h"
 #include "solvers/gmres.h"
@@ -84,5 +86,26 @@ constexpr double kMaxLambda = 1e6;
 void ValidateLambda(double lambda);
 // RDF: the quadrature of P(w) plus λ times the training preference (paper Eq 7/10).
 std::vector<PreferenceTerm> RdfTerms(const Quadrature& quadrature, const Preference& w_train, double lambda);
+
+// The two decision-focused objectives: DF (the training preference alone, paper Eq 3) and
+// RDF (Eq 7/10). The one table of their names, for the parser, ToString and the loops
+// over both kinds (rdfl bench).
+enum class ObjectiveKind { kDf, kRdf };
+inline constexpr EnumName<ObjectiveKind> kObjectiveKindNames[] = {{ObjectiveKind::kDf, "df"},
+                                                                  {ObjectiveKind::kRdf, "rdf"}};
+// "df" | "rdf"; otherwise InputError "FLAG: unknown objective 'x' (accepted: df, rdf)".
+ObjectiveKind ParseObjectiveKind(const std::string& text, const std::string& flag);
+std::string ToString(ObjectiveKind kind);
+
+// The one map from an objective kind to its preference terms: DfTerms(w_train), or
+// RdfTerms(quadrature, w_train, lambda) (which checks λ). DF reads neither the
+// quadrature nor λ.
+std::vector<PreferenceTerm> MakeTerms(ObjectiveKind kind, const Preference& w_train,
+                                      const Quadrature& quadrature, double lambda);
+// The same with P(w)'s quadrature and λ built on demand, for settings given as text: they
+// are resolved (and their flags checked) only for RDF, so a DF objective ignores them.
+std::vector<PreferenceTerm> MakeTerms(ObjectiveKind kind, const Preference& w_train,
+                                      const std::function<Quadrature()>& quadrature,
+                                      const std::function<double()>& lambda);
 
 }  // namespace rdfl

@@ -16,7 +16,7 @@ QuadratureTerm EvaluateQuadratureTerm(const Domain& domain, PwOptions pw, int po
   pw.points = points;
   const Quadrature q = MakeQuadrature(pw, &w_train);
   // λ = 0: the λ J(w_train) term of J_rdf is one preference and has no quadrature error.
-  DecisionObjective objective(domain, RdfTerms(q, w_train, 0.0), options);
+  DecisionObjective objective(domain, MakeTerms(ObjectiveKind::kRdf, w_train, q, 0.0), options);
   const Stopwatch watch;
   const ObjectiveValue v = objective.Evaluate(theta, true);
   QuadratureTerm t{points, static_cast<int>(q.points.size()), v.value, v.gradient, watch.Seconds()};

@@ -247,7 +247,7 @@ TermSource RdfSource(const DecisionDomain& decision, const TrainSettings& settin
                      const Quadrature& quadrature, double lambda, TrainResult* result) {
   TermSource source;
   if (!settings.pw_tolerance) {
-    source.fixed = RdfTerms(quadrature, settings.w_train, lambda);
+    source.fixed = MakeTerms(ObjectiveKind::kRdf, settings.w_train, quadrature, lambda);
     return source;
   }
   source.every = settings.pw_reestimate_every;
@@ -264,7 +264,7 @@ TermSource RdfSource(const DecisionDomain& decision, const TrainSettings& settin
     const Quadrature q = MakeQuadrature(choice.pw, &settings.w_train);
     result->training_quadrature = std::move(choice);
     ++result->quadrature_choices;
-    return RdfTerms(q, settings.w_train, lambda);
+    return MakeTerms(ObjectiveKind::kRdf, settings.w_train, q, lambda);
   };
   return source;
 }
@@ -292,7 +292,8 @@ void TrainConstrained(const DecisionDomain& domain, const TrainSettings& setting
   df.method = Method::kDf;
   TrainResult df_result;
   df_result.objective = std::numeric_limits<double>::quiet_NaN();
-  OptimiseTerms(domain, TermSource{DfTerms(settings.w_train), nullptr, 0}, df,
+  OptimiseTerms(domain,
+                TermSource{MakeTerms(ObjectiveKind::kDf, settings.w_train, quadrature, 0.0), nullptr, 0}, df,
                 RestartPoints(domain, settings), stop, &df_result);
   result->preference_solves += df_result.preference_solves;
   result->steps_run += df_result.steps_run;
@@ -352,7 +353,8 @@ std::optional<double> ObjectiveOnFullRule(const DecisionDomain& domain, const Tr
   const double lambda = settings.delta ? result.constrained.lambda : settings.lambda;
   if (!std::isfinite(lambda)) return std::nullopt;
   if (!settings.pw_tolerance) return result.objective;
-  return domain.MakeObjective(RdfTerms(quadrature, settings.w_train, lambda), settings.objective)
+  return domain
+      .MakeObjective(MakeTerms(ObjectiveKind::kRdf, settings.w_train, quadrature, lambda), settings.objective)
       ->Evaluate(*result.theta, false)
       .value;
 }
@@ -457,8 +459,9 @@ TrainResult Train(const DecisionDomain& domain, const TrainSettings& settings, c
       model.CheckTheta(*result.theta, "MLE fit");
       break;
     case Method::kDf:
-      OptimiseTerms(domain, TermSource{DfTerms(settings.w_train), nullptr, 0}, settings,
-                    RestartPoints(model, settings), stop, &result);
+      OptimiseTerms(domain,
+                    TermSource{MakeTerms(ObjectiveKind::kDf, settings.w_train, quadrature, 0.0), nullptr, 0},
+                    settings, RestartPoints(model, settings), stop, &result);
       break;
     case Method::kRdf:
       if (settings.delta)

@@ -63,14 +63,9 @@ class PyObjective {
     const int K = d.problem().num_bases();
     const Preference wt = ParsePreference(w_train.empty() ? defaults.w_train : w_train, K, "--w-train");
     const double lam = lambda.empty() ? defaults.lambda : cli::ParseLambda(lambda, "--lambda");
-    std::vector<PreferenceTerm> terms;
-    if (method == "df") {
-      terms = DfTerms(wt);
-    } else if (method == "rdf") {
-      terms = RdfTerms(MakeQuadrature(pw.Resolve(defaults, K, &wt), &wt), wt, lam);
-    } else {
-      throw InputError(Cat("method: unknown objective '", method, "' (accepted: df, rdf)"));
-    }
+    std::vector<PreferenceTerm> terms = MakeTerms(
+        ParseObjectiveKind(method, "method"), wt,
+        [&] { return MakeQuadrature(pw.Resolve(defaults, K, &wt), &wt); }, [lam] { return lam; });
     method_ = method;
     objective_ = std::make_unique<DecisionObjective>(d, std::move(terms), solver.Objective(grad_mode));
   }
