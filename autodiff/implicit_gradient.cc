@@ -88,8 +88,8 @@ SoftBellmanAdjoint AdjointSolve(const TransitionsD& P, const Eigen::VectorXd& pi
                                 const std::string& where) {
   const Eigen::VectorXd Ptg = MultiplyTranspose(P, g);
   const std::vector<double> rhs(Ptg.data(), Ptg.data() + Ptg.size());
-  solver.Solve(jacobian, true, rhs, linear, u, Cat(where, " (adjoint solve)"));
   SoftBellmanAdjoint a;
+  a.solve = solver.Solve(jacobian, true, rhs, linear, u, Cat(where, " (adjoint solve)"));
   a.y = g + gamma * ApplyPolicyTranspose(pi, m, Eigen::Map<const Eigen::VectorXd>(u->data(), u->size()));
   // The check in the operator's own form, Mᵀy = y − γ Πᵀ Pᵀ y: an inaccurate solve is an error.
   const Eigen::VectorXd carried = gamma * ApplyPolicyTranspose(pi, m, MultiplyTranspose(P, a.y));

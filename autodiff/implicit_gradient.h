@@ -49,6 +49,7 @@ struct SoftBellmanAdjoint {
   double rhs_norm = 0.0;  // ‖g‖∞
   double cancelling_terms = 0.0;  // ‖y‖∞ + ‖γ Πᵀ Pᵀ y‖∞: the size of what cancels in Mᵀy,
                                   // from which the caller judges the precision (GradientHealth)
+  SolveSummary solve;             // what the transposed solve did
 };
 
 // y = M⁻ᵀ g = g + γ Πᵀ u with Aᵀ u = Pᵀ g, A = `jacobian` (the planner's, already prepared

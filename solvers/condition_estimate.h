@@ -17,12 +17,13 @@ namespace rdfl {
 
 double NormInf(const CsrMatrix& A);  // max_i Σ_j |A_ij|
 
-// ‖A⁻¹‖∞ by Hager–Higham through `solver` (its direct LU, or GMRES to `options`).
+// ‖A⁻¹‖∞ by Hager–Higham through `solver` (its direct LU, or GMRES to `options`); the
+// summaries of its solves are added to *solves (if not null).
 double EstimateInverseNormInf(const CsrMatrix& A, SystemSolver& solver, const GmresOptions& options,
-                              const std::string& where);
+                              const std::string& where, SolveStats* solves = nullptr);
 
 // κ∞(A) as above: the bound 1/(1 − γ) when γ < 1, else the estimate.
 double ConditionInf(const CsrMatrix& A, double gamma, SystemSolver& solver, const GmresOptions& options,
-                    const std::string& where);
+                    const std::string& where, SolveStats* solves = nullptr);
 
 }  // namespace rdfl

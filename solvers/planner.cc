@@ -110,14 +110,18 @@ PlannerSolution Plan(const Problem& problem, const TransitionsD& P, const StateS
     GmresOptions forcing = linear;
     forcing.tolerance = ForcingTerm(residual, options.tolerance, linear);
     step.assign(n, 0.0);
-    solver.Solve(*jacobian, false, rhs, forcing, &step, Cat(where, " (Newton iteration ", it, ")"));
+    sol.solves.Add(
+        solver.Solve(*jacobian, false, rhs, forcing, &step, Cat(where, " (Newton iteration ", it, ")"))
+            .Counts());
     for (int s = 0; s < n; ++s) V[s] += step[s];
   }
   // sol.Q, sol.pi are at V (the converged iterate); report V itself, not F(V), so that
   // Q = R + γ P V holds exactly.
   sol.V = V;
   system.Assemble(P, sol.pi, problem.gamma, jacobian);
-  solver.Prepare(*jacobian, Cat(where, " (Jacobian at the ", ToString(options.method), " solution)"));
+  sol.solves.Add(
+      solver.Prepare(*jacobian, Cat(where, " (Jacobian at the ", ToString(options.method), " solution)"))
+          .Counts());
   sol.health.iterations = it;
   sol.health.residual = residual;
   sol.health.rcond = solver.rcond();

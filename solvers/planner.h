@@ -48,6 +48,7 @@ struct PlannerSolution {
   Eigen::VectorXd Q;   // n·m: Q*(s,a) = R + γ P V*
   Eigen::VectorXd pi;  // n·m: softmax(Q*/τ)
   PlannerHealth health;
+  SolveStats solves;  // the summaries of this plan's Newton solves and its final Prepare, summed
 };
 
 // The one Newton loop. `warm_V` (may be null or empty) seeds the iteration; `linear`

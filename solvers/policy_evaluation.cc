@@ -20,10 +20,10 @@ PolicyEvaluation EvaluatePolicy(const Problem& truth, const TransitionsD& P_true
   CsrMatrix A;
   system.Assemble(P_true, pi, truth.gamma, &A);
   const std::string what = Cat(where, " (policy evaluation in the true MDP)");
-  solver.Prepare(A, what);  // V^π and ρ share A: a direct solver factorises it once
-  std::vector<double> x = guess ? ToStd(guess->V) : std::vector<double>(n, 0.0);
-  solver.Solve(A, false, ToStd(ApplyPolicy(pi, m, R)), linear, &x, what);
   PolicyEvaluation out;
+  out.solves.Add(solver.Prepare(A, what).Counts());  // V^π and ρ share A: a direct solver factorises it once
+  std::vector<double> x = guess ? ToStd(guess->V) : std::vector<double>(n, 0.0);
+  out.solves.Add(solver.Solve(A, false, ToStd(ApplyPolicy(pi, m, R)), linear, &x, what).Counts());
   out.V = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
   out.J = truth.start.dot(out.V);
   out.Qpi = R + truth.gamma * Multiply(P_true, out.V);
@@ -31,7 +31,8 @@ PolicyEvaluation EvaluatePolicy(const Problem& truth, const TransitionsD& P_true
   if (with_visitation) {
     std::vector<double> rho =
         guess && guess->rho.size() == n ? ToStd(guess->rho) : std::vector<double>(n, 0.0);
-    solver.Solve(A, true, ToStd(truth.start), linear, &rho, Cat(what, ", visitation"));
+    out.solves.Add(
+        solver.Solve(A, true, ToStd(truth.start), linear, &rho, Cat(what, ", visitation")).Counts());
     out.rho = Eigen::Map<const Eigen::VectorXd>(rho.data(), n);
   }
   if (!std::isfinite(out.J)) throw NumericalError(Cat(where, ": the true return is not finite"));

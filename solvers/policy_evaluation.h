@@ -23,6 +23,7 @@ struct PolicyEvaluation {
   Eigen::VectorXd rho;  // n (empty unless requested)
   double J = 0.0;
   double rcond = 0.0;
+  SolveStats solves;  // the summaries of this evaluation's Prepare and solves, summed
 };
 
 // The one policy evaluation: A = I − γ Π P* assembled by `system`, V^π (and ρ) solved

@@ -16,27 +16,32 @@ Preconditioning ParsePreconditioning(const std::string& text) {
 }
 std::string ToString(Preconditioning p) { return EnumToString(p, kPreconditioningNames); }
 
-void SolveStats::Accumulate(const SolveStats& o, int sign) {
-  factorizations += sign * o.factorizations;
-  symbolic_factorizations += sign * o.symbolic_factorizations;
-  ilu_factorizations += sign * o.ilu_factorizations;
-  direct_solves += sign * o.direct_solves;
-  krylov_solves += sign * o.krylov_solves;
-  krylov_iterations += sign * o.krylov_iterations;
-  krylov_fallbacks += sign * o.krylov_fallbacks;
-  factorize_seconds += sign * o.factorize_seconds;
-  solve_seconds += sign * o.solve_seconds;
-}
-
-SolveStats SolveStats::Since(const SolveStats& before) const {
-  SolveStats d = *this;  // lu_nnz stays this one's
-  d.Accumulate(before, -1);
-  return d;
-}
-
 void SolveStats::Add(const SolveStats& o) {
-  Accumulate(o, 1);
+  factorizations += o.factorizations;
+  symbolic_factorizations += o.symbolic_factorizations;
+  ilu_factorizations += o.ilu_factorizations;
+  direct_solves += o.direct_solves;
+  krylov_solves += o.krylov_solves;
+  krylov_iterations += o.krylov_iterations;
+  krylov_fallbacks += o.krylov_fallbacks;
+  factorize_seconds += o.factorize_seconds;
+  solve_seconds += o.solve_seconds;
   lu_nnz = std::max(lu_nnz, o.lu_nnz);
+}
+
+SolveStats SolveSummary::Counts() const {
+  SolveStats s;
+  s.factorizations = factorized ? 1 : 0;
+  s.symbolic_factorizations = symbolic ? 1 : 0;
+  s.ilu_factorizations = ilu_factorized ? 1 : 0;
+  // A fallback ends in a direct solve, counted as one (as it always was).
+  s.direct_solves = route == Route::kDirect || route == Route::kFallback ? 1 : 0;
+  s.krylov_solves = route == Route::kKrylov ? 1 : 0;
+  s.krylov_iterations = krylov_iterations;
+  s.krylov_fallbacks = route == Route::kFallback ? 1 : 0;
+  s.factorize_seconds = factorize_seconds;
+  s.solve_seconds = solve_seconds;
+  return s;
 }
 
 SystemSolver::SystemSolver(LuBackend backend, bool iterative, int refresh_after,
@@ -63,35 +68,48 @@ SolveStats SystemSolver::stats() const {
   return s;
 }
 
-void SystemSolver::Factorize(const CsrMatrix& A, const std::string& where) {
+SolveSummary SystemSolver::Record(const SolveSummary& summary) {
+  stats_.Add(summary.Counts());
+  return summary;
+}
+
+void SystemSolver::Factorize(const CsrMatrix& A, const std::string& where, SolveSummary* summary) {
   const Stopwatch watch;
+  const int symbolic_before = lu_->stats().symbolic_factorizations;
   has_reference_ = false;  // a factorisation that throws leaves nothing to solve with
   lu_->Factorize(A, where);
   has_reference_ = true;
-  ++stats_.factorizations;
-  stats_.factorize_seconds += watch.Seconds();
+  summary->factorized = true;
+  summary->symbolic = lu_->stats().symbolic_factorizations > symbolic_before;
+  summary->factorize_seconds += watch.Seconds();
 }
 
-void SystemSolver::Prepare(const CsrMatrix& A, const std::string& where) {
-  if (!iterative_) Factorize(A, where);
+SolveSummary SystemSolver::Prepare(const CsrMatrix& A, const std::string& where) {
+  SolveSummary summary;
+  try {
+    if (!iterative_) Factorize(A, where, &summary);
+  } catch (...) {
+    Record(summary);
+    throw;
+  }
+  return Record(summary);
 }
 
 void SystemSolver::SolveDirect(const CsrMatrix& A, bool transpose, const std::vector<double>& b,
-                               std::vector<double>* x, const std::string& where) {
-  if (!has_reference_ || !lu_->Holds(A)) Factorize(A, where);
+                               std::vector<double>* x, const std::string& where, SolveSummary* summary) {
+  if (!has_reference_ || !lu_->Holds(A)) Factorize(A, where, summary);
   const Stopwatch watch;
   lu_->Solve(b, x, transpose);
-  ++stats_.direct_solves;
-  stats_.solve_seconds += watch.Seconds();
+  summary->solve_seconds += watch.Seconds();
 }
 
 bool SystemSolver::SolveIlu(const CsrMatrix& A, bool transpose, const std::vector<double>& b,
-                            const GmresOptions& options, std::vector<double>* x) {
+                            const GmresOptions& options, std::vector<double>* x, SolveSummary* summary) {
   const Stopwatch watch;
   if (!ilu_valid_ || ilu_values_ != A.val) {  // the V^π and ρ solves share one matrix
     ilu_valid_ = ilu_.Factorize(A);
     ilu_values_ = A.val;
-    ++stats_.ilu_factorizations;
+    summary->ilu_factorized = true;
   }
   bool converged = false;
   if (ilu_valid_) {
@@ -99,49 +117,54 @@ bool SystemSolver::SolveIlu(const CsrMatrix& A, bool transpose, const std::vecto
     budget.tolerance = options.tolerance;
     const Preconditioner M = [&](const double* v, double* out) { ilu_.Solve(v, out, transpose); };
     const GmresResult r = Gmres(A, transpose, b, M, budget, x, gmres_workspace_.get());
-    stats_.krylov_iterations += r.iterations;
+    summary->krylov_iterations += r.iterations;
     converged = r.converged;
   }
-  stats_.solve_seconds += watch.Seconds();
-  if (converged)
-    ++stats_.krylov_solves;
-  else
-    ++stats_.krylov_fallbacks;
+  summary->solve_seconds += watch.Seconds();
   return converged;
 }
 
 bool SystemSolver::SolveNearbyLu(const CsrMatrix& A, bool transpose, const std::vector<double>& b,
                                  const GmresOptions& options, std::vector<double>* x,
-                                 const std::string& where) {
+                                 const std::string& where, SolveSummary* summary) {
   const Stopwatch watch;
   const SparseLu& lu = *lu_;
   const Preconditioner M = [&](const double* v, double* out) { lu.SolveRaw(v, out, transpose); };
   const GmresResult r = Gmres(A, transpose, b, M, options, x, gmres_workspace_.get());
-  stats_.krylov_iterations += r.iterations;
-  stats_.solve_seconds += watch.Seconds();
-  if (!r.converged) {
-    ++stats_.krylov_fallbacks;
-    return false;
-  }
-  ++stats_.krylov_solves;
-  if (r.iterations > refresh_after_) Factorize(A, where);
+  summary->krylov_iterations += r.iterations;
+  summary->solve_seconds += watch.Seconds();
+  if (!r.converged) return false;
+  if (r.iterations > refresh_after_) Factorize(A, where, summary);
   return true;
 }
 
-void SystemSolver::Solve(const CsrMatrix& A, bool transpose, const std::vector<double>& b,
-                         const GmresOptions& options, std::vector<double>* x, const std::string& where) {
-  if (iterative_) {
-    if (options.max_iterations > 0) {
-      if (preconditioning_ == Preconditioning::kIlu0) {
-        if (SolveIlu(A, transpose, b, options, x)) return;
-      } else if (has_reference_ && SolveNearbyLu(A, transpose, b, options, x, where)) {
-        return;
+SolveSummary SystemSolver::Solve(const CsrMatrix& A, bool transpose, const std::vector<double>& b,
+                                 const GmresOptions& options, std::vector<double>* x,
+                                 const std::string& where) {
+  SolveSummary summary;
+  try {
+    bool missed = false;
+    if (iterative_) {
+      if (options.max_iterations > 0 && (preconditioning_ == Preconditioning::kIlu0 || has_reference_)) {
+        const bool converged = preconditioning_ == Preconditioning::kIlu0
+                                   ? SolveIlu(A, transpose, b, options, x, &summary)
+                                   : SolveNearbyLu(A, transpose, b, options, x, where, &summary);
+        if (converged) {
+          summary.route = SolveSummary::Route::kKrylov;
+          return Record(summary);
+        }
+        missed = true;
       }
+      // No reference, no budget, or GMRES missed it: A becomes the reference, solved with its own LU.
+      Factorize(A, where, &summary);
     }
-    // No reference, no budget, or GMRES missed it: A becomes the reference, solved with its own LU.
-    Factorize(A, where);
+    SolveDirect(A, transpose, b, x, where, &summary);
+    summary.route = missed ? SolveSummary::Route::kFallback : SolveSummary::Route::kDirect;
+  } catch (...) {
+    Record(summary);  // what the call did before it failed (its route stays kNone)
+    throw;
   }
-  SolveDirect(A, transpose, b, x, where);
+  return Record(summary);
 }
 
 }  // namespace rdfl

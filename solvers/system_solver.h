@@ -30,7 +30,8 @@ enum class Preconditioning { kNearbyLu, kIlu0 };
 Preconditioning ParsePreconditioning(const std::string& text);  // "nearby-lu" | "ilu0"
 std::string ToString(Preconditioning preconditioning);
 
-// What a SystemSolver did, cumulative over its lifetime (subtract two snapshots for a phase).
+// What SystemSolver calls did, as counters: a solver's lifetime totals (stats()), or the
+// sum of the SolveSummary of the calls of one phase (SolveSummary::Counts, Add).
 struct SolveStats {
   int factorizations = 0;           // numeric sparse LU factorisations
   int symbolic_factorizations = 0;  // symbolic analyses (reused while the pattern stays)
@@ -40,14 +41,30 @@ struct SolveStats {
   int krylov_iterations = 0;
   int krylov_fallbacks = 0;  // GMRES missed the budget: factorised and solved directly
   double factorize_seconds = 0.0;
-  double solve_seconds = 0.0;  // triangular solves and GMRES (including its preconditioner)
-  long long lu_nnz = 0;        // L + U of the last factorisation (0: none or not reported)
-  // this − before for the counters and times; lu_nnz is this one's (a level, not a count).
-  SolveStats Since(const SolveStats& before) const;
+  double solve_seconds = 0.0;         // triangular solves and GMRES (including its preconditioner)
+  long long lu_nnz = 0;               // L + U of the last factorisation (0: none or not reported)
   void Add(const SolveStats& other);  // counters and times summed, lu_nnz the larger
+};
 
- private:
-  void Accumulate(const SolveStats& other, int sign);  // counters and times += sign · other's
+// What one SystemSolver::Prepare or Solve did (Ceres' LinearSolver::Summary): the route the
+// system took and what it cost. A solver's stats() are the sum of its calls' summaries.
+struct SolveSummary {
+  enum class Route {
+    kNone,      // nothing solved: Prepare
+    kDirect,    // A's own LU (a direct solver, or no reference / no GMRES budget)
+    kKrylov,    // preconditioned GMRES met the tolerance
+    kFallback,  // GMRES missed its budget (or ILU(0) met a zero pivot): A factorised, solved directly
+  };
+  Route route = Route::kNone;
+  int krylov_iterations = 0;    // GMRES iterations, a missed attempt's included
+  bool factorized = false;      // A's numeric LU computed by this call (at most one per call)
+  bool symbolic = false;        // ... after a new symbolic analysis
+  bool ilu_factorized = false;  // A's ILU(0) built by this call (kIlu0)
+  double factorize_seconds = 0.0;
+  double solve_seconds = 0.0;  // triangular solves and GMRES (including its preconditioner)
+  double seconds() const { return factorize_seconds + solve_seconds; }
+  // This call as counters (lu_nnz 0: the fill is a level of the solver, read from stats()).
+  SolveStats Counts() const;
 };
 
 class SystemSolver {
@@ -66,18 +83,20 @@ class SystemSolver {
   // Announces A as the matrix of the next solves. Direct: factorises it now, so that
   // its rcond (and a singular A, named by `where`) is known before any solve; iterative:
   // nothing (a reference is made only when GMRES needs one).
-  void Prepare(const CsrMatrix& A, const std::string& where);
+  SolveSummary Prepare(const CsrMatrix& A, const std::string& where);
   // Solves op(A) x = b. Iterative: to `options.tolerance` (relative true residual),
   // x the initial guess; direct: exactly, with A's LU (factorised here unless A is the
-  // matrix factorised last), x's content ignored.
-  void Solve(const CsrMatrix& A, bool transpose, const std::vector<double>& b, const GmresOptions& options,
-             std::vector<double>* x, const std::string& where);
+  // matrix factorised last), x's content ignored. Returns what this call did.
+  SolveSummary Solve(const CsrMatrix& A, bool transpose, const std::vector<double>& b,
+                     const GmresOptions& options, std::vector<double>* x, const std::string& where);
   // Drops the reference (the next solve factorises) but keeps the symbolic analysis.
   void Forget() { has_reference_ = false; }
   // The last LU's reciprocal condition estimate, or −1 if there is none (kIlu0 without
   // a fallback: ILU(0) gives no estimate).
   double rcond() const { return lu_->stats().numeric_factorizations > 0 ? lu_->stats().rcond : -1.0; }
   const SparseLu& lu() const { return *lu_; }
+  // The totals over this solver's lifetime: the sum of every call's summary, and the fill
+  // of its last factorisation.
   SolveStats stats() const;
   // Makes this solver's GMRES use `other`'s Krylov basis storage from now on, for two
   // solvers that never solve at the same time (one thread, one after the other) on
@@ -88,13 +107,17 @@ class SystemSolver {
  private:
   SystemSolver(LuBackend backend, bool iterative, int refresh_after, Preconditioning preconditioning,
                GmresOptions ilu_krylov);
-  void Factorize(const CsrMatrix& A, const std::string& where);
+  // Each step records what it did in *summary.
+  void Factorize(const CsrMatrix& A, const std::string& where, SolveSummary* summary);
   void SolveDirect(const CsrMatrix& A, bool transpose, const std::vector<double>& b, std::vector<double>* x,
-                   const std::string& where);
+                   const std::string& where, SolveSummary* summary);
   bool SolveIlu(const CsrMatrix& A, bool transpose, const std::vector<double>& b, const GmresOptions& options,
-                std::vector<double>* x);
+                std::vector<double>* x, SolveSummary* summary);
   bool SolveNearbyLu(const CsrMatrix& A, bool transpose, const std::vector<double>& b,
-                     const GmresOptions& options, std::vector<double>* x, const std::string& where);
+                     const GmresOptions& options, std::vector<double>* x, const std::string& where,
+                     SolveSummary* summary);
+  // Adds a call's summary to the lifetime totals, also when the call throws.
+  SolveSummary Record(const SolveSummary& summary);
 
   std::unique_ptr<SparseLu> lu_;
   bool iterative_;
@@ -106,7 +129,7 @@ class SystemSolver {
   std::shared_ptr<GmresWorkspace> gmres_workspace_ = std::make_shared<GmresWorkspace>();
   bool ilu_valid_ = false;
   std::vector<double> ilu_values_;  // the values ilu_ factorised (the pattern is fixed per solver)
-  SolveStats stats_;                // the LU's own counters are read from lu_ in stats()
+  SolveStats stats_;                // the sum of the summaries; lu_nnz is read from lu_ in stats()
 };
 
 }  // namespace rdfl

@@ -298,7 +298,6 @@ void DecisionObjective::SolveGroup(int group, const TransitionsD& P, const Eigen
   const GmresOptions& krylov = options_.reuse.krylov;  // ignored by direct solvers
   const Memory* previous = options_.warm_start && previous_[group].V.size() ? &previous_[group] : nullptr;
   const GroupOutput *neighbour = near.first, *second = near.second;
-  const SolveStats plan_before = lane.planner_solver.stats(), eval_before = lane.evaluation_solver.stats();
 
   // The warm start: the same preference at the previous θ if there is one (θ moves by an
   // optimiser step, so that fixed point is the nearest), else the secant prediction from
@@ -314,6 +313,7 @@ void DecisionObjective::SolveGroup(int group, const TransitionsD& P, const Eigen
   out->profile.plan_seconds += watch.Seconds();
   out->profile.groups = 1;
   out->profile.newton_iterations = sol.health.iterations;
+  out->profile.solves.Add(sol.solves);
   out->V = sol.V;
   const bool need_gradient = with_gradient && options_.grad_mode != GradMode::kFd;
 
@@ -336,6 +336,7 @@ void DecisionObjective::SolveGroup(int group, const TransitionsD& P, const Eigen
   out->eval = EvaluatePolicy(truth, domain_.true_transitions(), *true_system_, R_true, pi, need_gradient,
                              krylov, lane.evaluation_solver, guess, where);
   out->profile.evaluation_seconds += watch.Seconds();
+  out->profile.solves.Add(out->eval.solves);
   out->value.J = out->eval.J;
   out->value.planner = sol.health;
   // The rcond rule: the smaller estimate of the two factorised systems. −1 means the
@@ -354,6 +355,7 @@ void DecisionObjective::SolveGroup(int group, const TransitionsD& P, const Eigen
                    : std::vector<double>(problem.num_states, 0.0);
       SoftBellmanAdjoint adjoint = AdjointSolve(P, sol.pi, m, problem.gamma, lane.jacobian, g, krylov,
                                                 lane.planner_solver, &out->u, where);
+      out->profile.solves.Add(adjoint.solve.Counts());
       out->y = std::move(adjoint.y);
       out->adjoint_residual = adjoint.residual;
       out->adjoint_error = adjoint.error;
@@ -369,21 +371,22 @@ void DecisionObjective::SolveGroup(int group, const TransitionsD& P, const Eigen
     out->condition_model = problem.gamma < 1.0
                                ? (1.0 + problem.gamma) / (1.0 - problem.gamma)
                                : ConditionInf(lane.jacobian, problem.gamma, lane.planner_solver, krylov,
-                                              Cat(where, ": model system"));
+                                              Cat(where, ": model system"), &out->profile.solves);
     if (truth.gamma < 1.0) {
       out->condition_true = (1.0 + truth.gamma) / (1.0 - truth.gamma);
     } else {
       CsrMatrix A_true;
       true_system_->Assemble(domain_.true_transitions(), pi, truth.gamma, &A_true);
-      out->condition_true =
-          ConditionInf(A_true, truth.gamma, lane.evaluation_solver, krylov, Cat(where, ": true system"));
+      out->condition_true = ConditionInf(A_true, truth.gamma, lane.evaluation_solver, krylov,
+                                         Cat(where, ": true system"), &out->profile.solves);
     }
     SaturationWeights(out->eval, pi, truth.num_actions, out->condition_true, &out->saturated_weight,
                       &out->gradient_weight);
     out->profile.adjoint_seconds += watch.Seconds();
   }
-  out->profile.solves.Add(lane.planner_solver.stats().Since(plan_before));
-  out->profile.solves.Add(lane.evaluation_solver.stats().Since(eval_before));
+  // The fill is a level, not a count: the lanes' current factorisations.
+  out->profile.solves.lu_nnz = std::max({out->profile.solves.lu_nnz, lane.planner_solver.stats().lu_nnz,
+                                         lane.evaluation_solver.stats().lu_nnz});
   // Q^π (n·m) served only g above; neighbours and warm starts use V^π and ρ (n), so it is
   // not kept: two n·m vectors per preference less at the peak (docs/performance.md, "Peak memory").
   out->eval.Qpi = Eigen::VectorXd();
