@@ -84,15 +84,4 @@ std::unique_ptr<DecisionDomain> CreateDecisionDomain(const std::string& name, co
   return std::make_unique<OwningTabularDecisionDomain>(registry.Create(name, config));
 }
 
-DeployedEvaluation EvaluateDeployed(const DecisionDomain& domain, const std::optional<Eigen::VectorXd>& theta,
-                                    const Quadrature& quadrature, const EvaluationOptions& options) {
-  DeployedEvaluation out;
-  for (std::size_t i = 0; i < quadrature.points.size(); ++i) {
-    const double J = domain.DeployedReturn(theta, quadrature.points[i], options);
-    out.per_w.push_back({quadrature.points[i], J});
-    out.J_avg += quadrature.weights[i] * J;
-  }
-  return out;
-}
-
 }  // namespace rdfl

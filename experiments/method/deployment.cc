@@ -1,5 +1,6 @@
 #include "experiments/method/deployment.h"
 
+#include "experiments/method/decision_domain.h"
 #include "experiments/method/deployed_policy.h"
 
 #include "core/error.h"
@@ -60,15 +61,22 @@ double DeployedReturn(const Domain& domain, const std::optional<Eigen::VectorXd>
       .J;
 }
 
-DeployedEvaluation EvaluateDeployed(const Domain& domain, const std::optional<Eigen::VectorXd>& theta,
+// The one loop over P(w)'s nodes, for either planner family (experiments/method/decision_domain.h).
+DeployedEvaluation EvaluateDeployed(const DecisionDomain& domain, const std::optional<Eigen::VectorXd>& theta,
                                     const Quadrature& quadrature, const EvaluationOptions& options) {
   DeployedEvaluation out;
   for (std::size_t i = 0; i < quadrature.points.size(); ++i) {
-    const double J = DeployedReturn(domain, theta, quadrature.points[i], options);
+    const double J = domain.DeployedReturn(theta, quadrature.points[i], options);
     out.per_w.push_back({quadrature.points[i], J});
     out.J_avg += quadrature.weights[i] * J;
   }
   return out;
+}
+
+// A tabular domain through its DecisionDomain view, whose DeployedReturn is the one above.
+DeployedEvaluation EvaluateDeployed(const Domain& domain, const std::optional<Eigen::VectorXd>& theta,
+                                    const Quadrature& quadrature, const EvaluationOptions& options) {
+  return EvaluateDeployed(*ViewDecisionDomain(domain), theta, quadrature, options);
 }
 
 }  // namespace rdfl
