@@ -213,7 +213,7 @@ TEST_CASE(
   CHECK(first.route == Route::kDirect);
   CHECK(first.factorized);
   CHECK(first.krylov_iterations == 0);
-  const CsrMatrix near = Perturbed(A, 1e-4);
+  const CsrMatrix near = Perturbed(A, 1e-8);
   x.assign(A.n, 0.0);
   const SolveSummary krylov = t.Solve(near, false, b, kTight, &x);
   CHECK(krylov.route == Route::kKrylov);
@@ -223,7 +223,7 @@ TEST_CASE(
   CHECK(test::MaxResidual(near, false, x, b) < 1e-11);
   // Further away GMRES converges but needs more than refresh_after = 3 iterations: the
   // matrix becomes the new reference (factorised) and the route is still GMRES.
-  const CsrMatrix further = Perturbed(A, 0.05);
+  const CsrMatrix further = Perturbed(A, 0.05);  // (1e-4 already needs 4 iterations)
   x.assign(A.n, 0.0);
   const SolveSummary refreshed = t.Solve(further, false, b, kTight, &x);
   CHECK(refreshed.route == Route::kKrylov);
