@@ -20,6 +20,7 @@
 #include "experiments/method/gradcheck.h"
 #include "experiments/method/objective.h"
 #include "test/fixtures/domain_preferences.h"
+#include "test/fixtures/forwarding_model.h"
 
 using namespace rdfl;
 
@@ -45,45 +46,33 @@ Eigen::VectorXd DenseVjp(const ModelClass& model, const Eigen::VectorXd& theta, 
 
 // A registered domain's model class with a VJP: zᵀ (dense Jacobian), optionally wrong by
 // a relative `fault` (to prove that the checks catch it).
-class VjpModel final : public ModelClass {
+class VjpModel final : public test::ForwardingModel {
  public:
-  VjpModel(const ModelClass& inner, double fault = 0.0) : inner_(inner), fault_(fault) {}
-  int num_params() const override { return inner_.num_params(); }
-  std::vector<std::string> param_names() const override { return inner_.param_names(); }
-  Eigen::VectorXd lower_bounds() const override { return inner_.lower_bounds(); }
-  Eigen::VectorXd upper_bounds() const override { return inner_.upper_bounds(); }
-  Eigen::VectorXd default_theta() const override { return inner_.default_theta(); }
-  std::shared_ptr<const SparsityPattern> pattern() const override { return inner_.pattern(); }
-  const RowDependence* row_dependence() const override { return inner_.row_dependence(); }
-  void Transitions(const double* theta, double* values) const override { inner_.Transitions(theta, values); }
-  void Transitions(const Jet* theta, Jet* values) const override { inner_.Transitions(theta, values); }
+  VjpModel(const ModelClass& inner, double fault = 0.0) : ForwardingModel(inner), fault_(fault) {}
   bool has_vector_jacobian_product() const override { return true; }
   void VectorJacobianProduct(const double* theta, const double* z, double* grad) const override {
-    const Eigen::VectorXd g = DenseVjp(inner_, Eigen::Map<const Eigen::VectorXd>(theta, num_params()), z);
+    const Eigen::VectorXd g = DenseVjp(inner(), Eigen::Map<const Eigen::VectorXd>(theta, num_params()), z);
     for (int j = 0; j < num_params(); ++j) grad[j] = g[j] * (1.0 + fault_);
     ++calls;
   }
   mutable int calls = 0;
 
  private:
-  const ModelClass& inner_;
   double fault_;
 };
 
-class VjpDomain final : public Domain {
+// `base` with its model given the VJP above (the model is declared first: the domain refers to it).
+class VjpDomain final {
  public:
-  explicit VjpDomain(const Domain& base, double fault = 0.0) : base_(base), model_(base.model(), fault) {}
-  const Problem& problem() const override { return base_.problem(); }
-  const VjpModel& model() const override { return model_; }
-  const TransitionsD& true_transitions() const override { return base_.true_transitions(); }
-  const Problem& true_problem() const override { return base_.true_problem(); }
-  const QLift* q_lift() const override { return base_.q_lift(); }
-  DomainDefaults defaults() const override { return base_.defaults(); }
-  Eigen::VectorXd FitMle(std::uint64_t seed) const override { return base_.FitMle(seed); }
+  explicit VjpDomain(const Domain& base, double fault = 0.0)
+      : model_(base.model(), fault), domain_(base, model_) {}
+  VjpDomain(const VjpDomain&) = delete;
+  const VjpModel& model() const { return model_; }
+  operator const Domain&() const { return domain_; }
 
  private:
-  const Domain& base_;
   VjpModel model_;
+  test::WithModel domain_;
 };
 
 double MaxRelative(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {

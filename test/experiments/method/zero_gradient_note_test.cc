@@ -17,6 +17,7 @@
 #include "domains/builtin.h"
 #include "experiments/method/gradcheck.h"
 #include "experiments/method/objective_terms.h"
+#include "test/fixtures/forwarding_model.h"
 #include "test/test_paths.h"
 #include "test/test_util.h"
 
@@ -25,43 +26,19 @@ namespace {
 
 // `inner`'s model with the classic first-plugin mistake: the Jet overload evaluates the
 // model at θ's values and writes constants, so ∂P/∂θ = 0 while P_θ itself is right.
-class DropsJets final : public ModelClass {
+class DropsJets final : public test::ForwardingModel {
  public:
-  explicit DropsJets(const ModelClass& inner) : inner_(inner) {}
-  int num_params() const override { return inner_.num_params(); }
-  std::vector<std::string> param_names() const override { return inner_.param_names(); }
-  Eigen::VectorXd lower_bounds() const override { return inner_.lower_bounds(); }
-  Eigen::VectorXd upper_bounds() const override { return inner_.upper_bounds(); }
-  Eigen::VectorXd default_theta() const override { return inner_.default_theta(); }
-  std::shared_ptr<const SparsityPattern> pattern() const override { return inner_.pattern(); }
-  const RowDependence* row_dependence() const override { return inner_.row_dependence(); }
-  void Transitions(const double* t, double* v) const override { inner_.Transitions(t, v); }
+  explicit DropsJets(const ModelClass& inner) : ForwardingModel(inner) {}
+  void Transitions(const double* t, double* v) const override { inner().Transitions(t, v); }
   void Transitions(const Jet* t, Jet* v) const override {
     std::vector<double> theta(num_params()), values(pattern()->nnz());
     for (int j = 0; j < num_params(); ++j) theta[j] = t[j].a;
-    inner_.Transitions(theta.data(), values.data());
+    inner().Transitions(theta.data(), values.data());
     for (std::size_t e = 0; e < values.size(); ++e) v[e] = Jet(values[e]);
   }
-
- private:
-  const ModelClass& inner_;
 };
 
-// A domain with another domain's everything but its model.
-class WithModel final : public Domain {
- public:
-  WithModel(const Domain& inner, const ModelClass& model) : inner_(inner), model_(model) {}
-  const Problem& problem() const override { return inner_.problem(); }
-  const ModelClass& model() const override { return model_; }
-  const TransitionsD& true_transitions() const override { return inner_.true_transitions(); }
-  const Problem& true_problem() const override { return inner_.true_problem(); }
-  const QLift* q_lift() const override { return inner_.q_lift(); }
-  Eigen::VectorXd FitMle(std::uint64_t seed) const override { return inner_.FitMle(seed); }
-
- private:
-  const Domain& inner_;
-  const ModelClass& model_;
-};
+using test::WithModel;
 
 bool Has(const std::vector<std::string>& lines, const std::string& needle) {
   for (const auto& line : lines)
