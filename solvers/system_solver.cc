@@ -87,7 +87,9 @@ void SystemSolver::Factorize(const CsrMatrix& A, const std::string& where, Solve
 SolveSummary SystemSolver::Prepare(const CsrMatrix& A, const std::string& where) {
   SolveSummary summary;
   try {
-    if (!iterative_) Factorize(A, where, &summary);
+    // A matrix already factorised (the same policy evaluated under each reward basis, the
+    // V^π and ρ systems of one policy) keeps its LU: its rcond was checked then.
+    if (!iterative_ && !(has_reference_ && lu_->Holds(A))) Factorize(A, where, &summary);
   } catch (...) {
     Record(summary);
     throw;
