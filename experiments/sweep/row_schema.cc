@@ -30,6 +30,13 @@ bool IsNumberList(const nlohmann::json& v) {
   return true;
 }
 
+bool IsStringList(const nlohmann::json& v) {
+  if (!v.is_array()) return false;
+  for (const auto& x : v)
+    if (!x.is_string()) return false;
+  return true;
+}
+
 bool IsIndex(const nlohmann::json& v) { return v.is_number_integer() && v.get<long long>() >= 0; }
 
 struct Checker {
@@ -84,16 +91,7 @@ void ValidateSweepRow(const nlohmann::json& row, const std::string& where) {
   c.Need("seed_index", IsIndex, "an integer >= 0");
   // Optional fields that results.csv (flat_row.cc) and the reports read: checked when
   // present, so a hand-written row cannot reach them as the wrong kind (was exit 4).
-  if (row.contains("domain_options"))
-    c.Need(
-        "domain_options",
-        [](const nlohmann::json& v) {
-          if (!v.is_array()) return false;
-          for (const auto& x : v)
-            if (!x.is_string()) return false;
-          return true;
-        },
-        "a list of KEY=VALUE strings");
+  if (row.contains("domain_options")) c.Need("domain_options", IsStringList, "a list of KEY=VALUE strings");
   if (row.contains("regions") && !row["regions"].is_null())
     c.Need(
         "regions",
@@ -107,15 +105,7 @@ void ValidateSweepRow(const nlohmann::json& row, const std::string& where) {
         },
         "a list of {\"pw\": spec, \"J_avg\": number}");
   if (row.contains("basis_names") && !row["basis_names"].is_null())
-    c.Need(
-        "basis_names",
-        [](const nlohmann::json& v) {
-          if (!v.is_array()) return false;
-          for (const auto& x : v)
-            if (!x.is_string()) return false;
-          return true;
-        },
-        "a list of strings (the reward bases' names)");
+    c.Need("basis_names", IsStringList, "a list of strings (the reward bases' names)");
   if (row.contains("axes") && !row["axes"].is_null())
     c.Need(
         "axes", [](const nlohmann::json& v) { return v.is_object(); }, "an object of axis values");
