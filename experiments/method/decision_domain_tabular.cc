@@ -87,13 +87,8 @@ std::unique_ptr<DecisionDomain> CreateDecisionDomain(const std::string& name, co
 
 DeployedEvaluation EvaluateDeployed(const DecisionDomain& domain, const std::optional<Eigen::VectorXd>& theta,
                                     const Quadrature& quadrature, const EvaluationOptions& options) {
-  DeployedEvaluation out;
-  for (std::size_t i = 0; i < quadrature.points.size(); ++i) {
-    const double J = domain.DeployedReturn(theta, quadrature.points[i], options);
-    out.per_w.push_back({quadrature.points[i], J});
-    out.J_avg += quadrature.weights[i] * J;
-  }
-  return out;
+  return EvaluateAtNodes(quadrature,
+                         [&](const Preference& w) { return domain.DeployedReturn(theta, w, options); });
 }
 
 }  // namespace rdfl

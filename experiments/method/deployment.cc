@@ -84,15 +84,21 @@ double DeployedReturn(const Domain& domain, const std::optional<Eigen::VectorXd>
 
 DeployedEvaluation EvaluateDeployed(const Domain& domain, const std::optional<Eigen::VectorXd>& theta,
                                     const Quadrature& quadrature, const EvaluationOptions& options) {
-  DeployedEvaluation out;
   DeploymentPlanner planner(domain, theta, options);
   PolicyEvaluator evaluator(options.planner.lu);
-  for (std::size_t i = 0; i < quadrature.points.size(); ++i) {
-    const Preference& w = quadrature.points[i];
+  return EvaluateAtNodes(quadrature, [&](const Preference& w) {
     const std::string where = EvaluationWhere(w);
-    const double J = DeployedReturnOf(domain, planner.Plan(w, where), w, options, evaluator, where);
-    out.per_w.push_back({w, J});
-    out.J_avg += quadrature.weights[i] * J;
+    return DeployedReturnOf(domain, planner.Plan(w, where), w, options, evaluator, where);
+  });
+}
+
+DeployedEvaluation EvaluateAtNodes(const Quadrature& quadrature,
+                                   const std::function<double(const Preference& w)>& J) {
+  DeployedEvaluation out;
+  for (std::size_t i = 0; i < quadrature.points.size(); ++i) {
+    const double value = J(quadrature.points[i]);
+    out.per_w.push_back({quadrature.points[i], value});
+    out.J_avg += quadrature.weights[i] * value;
   }
   return out;
 }

@@ -3,6 +3,7 @@
 // preference w, deploy the policy in the true environment, and measure its return —
 // in the domain's own simulator where it has one, else exactly in P*.
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -34,5 +35,10 @@ double DeployedReturn(const Domain& domain, const std::optional<Eigen::VectorXd>
 
 DeployedEvaluation EvaluateDeployed(const Domain& domain, const std::optional<Eigen::VectorXd>& theta,
                                     const Quadrature& quadrature, const EvaluationOptions& options);
+
+// J(w) at each of the quadrature's nodes, in order, and Σ c_w J(w): the one loop behind
+// both families' EvaluateDeployed (this file's and decision_domain.h's).
+DeployedEvaluation EvaluateAtNodes(const Quadrature& quadrature,
+                                   const std::function<double(const Preference& w)>& J);
 
 }  // namespace rdfl
