@@ -63,6 +63,39 @@ double FullRuleObjective(const DecisionDomain& d, const TrainSettings& s, const 
       .value;
 }
 
+// The constrained form (Eq 6, dual ascent) trains with the schedule of `s`: its λ path has
+// one entry per dual step, a feasible result is scored on the full rule, and it costs
+// fewer preference solves than the same run on the full schedule.
+void CheckConstrainedFormRuns(const DecisionDomain& d, const TrainSettings& s) {
+  TrainSettings constrained = s;
+  constrained.restarts = 2;
+  constrained.delta = 0.05;
+  constrained.dual_steps = 3;
+  const TrainResult c = Train(d, constrained);
+  REQUIRE(c.theta);
+  CHECK(c.constrained.lambdas.size() == 3);
+  if (c.constrained.feasible) {
+    REQUIRE(c.objective_full_rule);
+    CHECK(*c.objective_full_rule ==
+          doctest::Approx(FullRuleObjective(d, s, *c.theta, c.constrained.lambda)).epsilon(1e-12));
+  }
+  TrainSettings constrained_full = constrained;
+  constrained_full.pw_schedule = PwSchedule::kFull;
+  CHECK(c.preference_solves < Train(d, constrained_full).preference_solves);
+}
+
+// `one` trained on 1 and on 2 threads gives the same bits.
+void CheckSameBitsForThreads(const DecisionDomain& d, const TrainSettings& one) {
+  TrainSettings two = one;
+  two.objective.threads = 2;
+  const TrainResult a = Train(d, one), b = Train(d, two);
+  CHECK(*a.theta == *b.theta);
+  CHECK(a.objective == b.objective);
+  CHECK(a.history == b.history);
+  CHECK(a.restart_objectives == b.restart_objectives);
+  CHECK(a.preference_solves == b.preference_solves);
+}
+
 }  // namespace
 
 TEST_CASE("pw-schedule: the aggregated gradient equals the full rule's when every node is refreshed") {
@@ -162,34 +195,14 @@ TEST_CASE("pw-schedule: restarts and the result are scored on the full rule, the
         doctest::Approx(*std::max_element(r.restart_objectives.begin(), r.restart_objectives.end()))
             .epsilon(1e-12));
 
-  TrainSettings constrained = s;
-  constrained.restarts = 2;
-  constrained.delta = 0.05;
-  constrained.dual_steps = 3;
-  const TrainResult c = Train(*d, constrained);
-  REQUIRE(c.theta);
-  CHECK(c.constrained.lambdas.size() == 3);
-  if (c.constrained.feasible) {
-    REQUIRE(c.objective_full_rule);
-    CHECK(*c.objective_full_rule ==
-          doctest::Approx(FullRuleObjective(*d, s, *c.theta, c.constrained.lambda)).epsilon(1e-12));
-  }
-  TrainSettings constrained_full = constrained;
-  constrained_full.pw_schedule = PwSchedule::kFull;
-  CHECK(c.preference_solves < Train(*d, constrained_full).preference_solves);
+  CheckConstrainedFormRuns(*d, s);
 }
 
 TEST_CASE("pw-schedule: aggregated training gives the same bits for 1 and 2 threads") {
   std::unique_ptr<Domain> holder;
   const auto d = Make("slippery-ring", &holder);
-  TrainSettings one = Small(*d, PwSchedule::kAggregated, 2), two = one;
-  two.objective.threads = 2;
-  const TrainResult a = Train(*d, one), b = Train(*d, two);
-  CHECK(*a.theta == *b.theta);
-  CHECK(a.objective == b.objective);
-  CHECK(a.history == b.history);
-  CHECK(a.restart_objectives == b.restart_objectives);
-  CHECK(a.preference_solves == b.preference_solves);
+  const TrainSettings one = Small(*d, PwSchedule::kAggregated, 2);
+  CheckSameBitsForThreads(*d, one);
 }
 
 TEST_CASE("pw-schedule: bad values are one-line errors naming the flag and the accepted values") {
@@ -326,34 +339,13 @@ TEST_CASE(
                            1e-12 * std::abs(r.objective));
   CHECK(r.steps_run == 3 * s.adam.iterations + s.multilevel.PolishSteps(s.adam.iterations));
 
-  TrainSettings constrained = s;
-  constrained.restarts = 2;
-  constrained.delta = 0.05;
-  constrained.dual_steps = 3;
-  const TrainResult c = Train(*d, constrained);
-  REQUIRE(c.theta);
-  CHECK(c.constrained.lambdas.size() == 3);
-  if (c.constrained.feasible) {
-    REQUIRE(c.objective_full_rule);
-    CHECK(*c.objective_full_rule ==
-          doctest::Approx(FullRuleObjective(*d, s, *c.theta, c.constrained.lambda)).epsilon(1e-12));
-  }
-  TrainSettings constrained_full = constrained;
-  constrained_full.pw_schedule = PwSchedule::kFull;
-  CHECK(c.preference_solves < Train(*d, constrained_full).preference_solves);
+  CheckConstrainedFormRuns(*d, s);
 }
 
 TEST_CASE("pw-schedule: multilevel training gives the same bits for 1 and 2 threads") {
   std::unique_ptr<Domain> holder;
   const auto d = Make("slippery-ring", &holder);
-  TrainSettings one = Small(*d, PwSchedule::kMultilevel, 2), two = one;
+  TrainSettings one = Small(*d, PwSchedule::kMultilevel, 2);
   one.multilevel.coarse_nodes = 2;  // two P(w) groups and the training term: work for 2 chains
-  two = one;
-  two.objective.threads = 2;
-  const TrainResult a = Train(*d, one), b = Train(*d, two);
-  CHECK(*a.theta == *b.theta);
-  CHECK(a.objective == b.objective);
-  CHECK(a.history == b.history);
-  CHECK(a.restart_objectives == b.restart_objectives);
-  CHECK(a.preference_solves == b.preference_solves);
+  CheckSameBitsForThreads(*d, one);
 }

@@ -70,6 +70,23 @@ PwOptions DefaultPw(const Domain& d) {
   return pw;
 }
 
+// A small instance of `name` with its regret reference and `points` trapezoid nodes of
+// uniform:0.1:0.95 (the K = 2 support the search and dense-grid cases integrate over).
+struct SmallRegretCase {
+  SmallRegretCase(const std::string& name, int points)
+      : domain(Small(name)), view(ViewDecisionDomain(*domain)), ref(RegretReferenceFor(*domain)) {
+    pw.spec = "uniform:0.1:0.95";
+    pw.points = points;
+    q = MakeQuadrature(pw);
+  }
+  std::unique_ptr<Domain> domain;
+  std::unique_ptr<DecisionDomain> view;
+  std::shared_ptr<const RegretReference> ref;
+  PwOptions pw;
+  Quadrature q;
+  double scale() const { return Scale(*ref); }
+};
+
 }  // namespace
 
 TEST_CASE("regret: >= -epsilon at random w for random theta and the True method, every tabular domain" *
@@ -164,14 +181,13 @@ TEST_CASE("regret: the exact expectation matches a dense integration and the wor
   int switches = 0;
   for (const char* name : {"deep-sea-treasure", "slippery-ring", "toy"}) {
     CAPTURE(name);
-    const auto domain = Small(name);
-    const auto view = ViewDecisionDomain(*domain);
-    const auto ref = RegretReferenceFor(*domain);
-    const double scale = Scale(*ref);
-    PwOptions pw;
-    pw.spec = "uniform:0.1:0.95";
-    pw.points = 9;
-    const Quadrature q = MakeQuadrature(pw);
+    const SmallRegretCase c(name, 9);
+    const auto& domain = c.domain;
+    const auto& view = c.view;
+    const auto& ref = c.ref;
+    const double scale = c.scale();
+    const PwOptions& pw = c.pw;
+    const Quadrature& q = c.q;
     EvaluationOptions greedy;
     for (int draw = 0; draw < 3; ++draw) {
       const Eigen::VectorXd theta = RandomTheta(*domain, rng);
@@ -210,14 +226,13 @@ TEST_CASE(
   Rng rng(DeriveSeed(32, 13));
   for (const std::string name : {"toy", "deep-sea-treasure", "four-room", "slippery-ring"}) {
     CAPTURE(name);
-    const auto domain = Small(name);
-    const auto view = ViewDecisionDomain(*domain);
-    const auto ref = RegretReferenceFor(*domain);
-    const double scale = Scale(*ref);
-    PwOptions pw;
-    pw.spec = "uniform:0.1:0.95";
-    pw.points = 7;
-    const Quadrature q = MakeQuadrature(pw);
+    const SmallRegretCase c(name, 7);
+    const auto& domain = c.domain;
+    const auto& view = c.view;
+    const auto& ref = c.ref;
+    const double scale = c.scale();
+    const PwOptions& pw = c.pw;
+    const Quadrature& q = c.q;
     for (const PolicyKind policy : {PolicyKind::kGreedy, PolicyKind::kSoft}) {
       EvaluationOptions o;
       o.policy = policy;
